@@ -1,0 +1,36 @@
+// blockplan: one executable, one subcommand per job (apps/cli/*.cpp).
+#include <iostream>
+
+#include "blockplan/error.hpp"
+#include "cli/command.hpp"
+
+int main(int argc, char** argv) {
+  using namespace blockplan;
+  CLI::App root{"blockplan: assembly planning by subassembly decomposition (Watson & Hermans 2019)"};
+  root.require_subcommand(1);
+  root.set_version_flag("--version", std::string("blockplan ") + BLOCKPLAN_VERSION);
+  cli::Commands commands;
+  cli::add_info_command(root, commands);
+  cli::add_voxelize_command(root, commands);
+  try {
+    try {
+      root.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      const int code = root.exit(e);  // prints help or the parse error
+      return code == 0 ? 0 : exit_code(ErrorCategory::usage);
+    }
+    for (const auto& command : commands)
+      if (command.app->parsed()) return command.run();
+  } catch (const Error& e) {
+    std::cerr << "blockplan: " << category_name(e.category()) << ": " << e.what() << "\n";
+    return exit_code(e.category());
+  } catch (const std::bad_alloc&) {
+    std::cerr << "blockplan: " << category_name(ErrorCategory::limit)
+              << ": out of memory; try a coarser --resolution or a smaller --memory-budget\n";
+    return exit_code(ErrorCategory::limit);
+  } catch (const std::exception& e) {
+    std::cerr << "blockplan: " << category_name(ErrorCategory::internal) << ": " << e.what() << "\n";
+    return exit_code(ErrorCategory::internal);
+  }
+  return exit_code(ErrorCategory::usage);
+}

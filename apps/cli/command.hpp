@@ -1,0 +1,48 @@
+// The CLI's shared pieces: how a subcommand registers, the option groups several subcommands share,
+// and how diagnostics reach the terminal.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "blockplan/assembly.hpp"
+#include "blockplan/voxel.hpp"
+
+namespace blockplan::cli {
+
+/// A subcommand: its CLI11 parser and what runs when it was chosen (returns the exit code).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+using Commands = std::vector<Command>;
+
+void add_info_command(CLI::App& root, Commands& commands);
+void add_voxelize_command(CLI::App& root, Commands& commands);
+
+/// --threads N (0: OpenMP's default). Applied by apply_threads() before the work starts.
+struct ThreadOptions {
+  int threads = 0;
+};
+void add_thread_options(CLI::App& app, ThreadOptions& options);
+void apply_threads(const ThreadOptions& options);
+
+/// --overlap-tolerance F, --no-overlap-check.
+void add_load_options(CLI::App& app, LoadOptions& options);
+
+/// --resolution R, --memory-budget SIZE (e.g. 512M, 4G).
+void add_voxel_options(CLI::App& app, VoxelOptions& options);
+
+/// Parses a byte count with an optional K/M/G/T suffix (powers of 1024; "B"/"iB" accepted).
+std::size_t parse_size(const std::string& text);
+
+/// Loads the assembly and prints its warnings on stderr.
+Assembly load_for_cli(const std::string& path, const LoadOptions& options);
+void print_warnings(const std::vector<Warning>& warnings);
+
+/// A progress callback drawing "label done/total" on stderr, or nothing when stderr is no terminal.
+std::function<void(std::size_t, std::size_t)> progress_line(const std::string& label);
+
+}  // namespace blockplan::cli

@@ -1,0 +1,56 @@
+// blockplan voxelize ASSEMBLY [--resolution R] --out DIR: octrees per part and a coloured scene.
+#include <chrono>
+#include <cstdio>
+
+#include "command.hpp"
+
+namespace blockplan::cli {
+namespace {
+
+struct VoxelizeOptions {
+  std::string assembly, out;
+  LoadOptions load;
+  VoxelOptions voxel;
+  ThreadOptions threads;
+};
+
+int run(const VoxelizeOptions& o) {
+  apply_threads(o.threads);
+  const Assembly a = load_for_cli(o.assembly, o.load);
+  VoxelOptions voxel = o.voxel;
+  voxel.progress = progress_line("voxelising parts");
+  const auto start = std::chrono::steady_clock::now();
+  const VoxelScene scene = voxelize(a, voxel);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  print_warnings(scene.warnings);
+  const auto files = write_octrees(scene, a, o.out);
+
+  const char* u = units_name(a.units);
+  std::printf("assembly   %s, %zu parts\n", a.name.c_str(), a.parts.size());
+  std::printf("resolution %.6g %s\n\n", scene.resolution, u);
+  std::printf("  %-3s %-20s %10s %13s %13s %9s\n", "#", "name", "voxels", "voxel vol", "mesh vol", "error");
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    const PartVoxels& p = scene.parts[i];
+    std::printf("  %-3zu %-20s %10zu %13.6g %13.6g %+8.2f%%\n", i, a.parts[i].name.c_str(), p.keys.size(),
+                p.voxel_volume, p.mesh_volume, 100 * p.relative_error());
+  }
+  std::printf("\nvoxels     %zu in %.3f s; octrees hold %.1f MiB\n", scene.voxel_count(), seconds,
+              scene.memory_bytes() / 1048576.0);
+  std::printf("wrote      %zu part octrees (.bt) and scene.ot to %s\n", files.size() - 1, o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_voxelize_command(CLI::App& root, Commands& commands) {
+  auto options = std::make_shared<VoxelizeOptions>();
+  CLI::App* app = root.add_subcommand("voxelize", "Voxelise every part into OctoMap octrees");
+  app->add_option("ASSEMBLY", options->assembly, "assembly.json, or a directory of meshes")->required();
+  app->add_option("--out,-o", options->out, "output directory for <part>.bt and scene.ot")->required();
+  add_voxel_options(*app, options->voxel);
+  add_load_options(*app, options->load);
+  add_thread_options(*app, options->threads);
+  commands.push_back({app, [options] { return run(*options); }});
+}
+
+}  // namespace blockplan::cli

@@ -1,0 +1,6 @@
+cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/info.cpp', 'cli/voxelize.cpp')
+
+blockplan_exe = executable('blockplan', cli_sources,
+  dependencies : [blockplan_dep, cli11_dep, json_dep],
+  cpp_args : ['-DBLOCKPLAN_VERSION="' + meson.project_version() + '"'],
+  install : true)

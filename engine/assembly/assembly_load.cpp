@@ -1,0 +1,190 @@
+// Parsing assembly.json (or listing a directory of meshes) and reading every part's mesh.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "blockplan/assembly.hpp"
+#include "blockplan/error.hpp"
+#include "blockplan/mesh_io.hpp"
+
+namespace blockplan {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string type_of(const json& value) { return value.type_name(); }
+
+/// Keys beginning with '_' are the user's own (comments, provenance); any other unknown key is an
+/// error, since a mistyped "rotation_xyzw" would otherwise silently leave a part unrotated.
+void check_keys(const json& object, const std::set<std::string>& known, const std::string& where) {
+  for (const auto& item : object.items()) {
+    if (known.count(item.key()) || (!item.key().empty() && item.key()[0] == '_')) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    BP_FAIL(input, where << ": unknown key '" << item.key() << "' (known: " << list << ")");
+  }
+}
+
+std::string get_string(const json& object, const std::string& key, const std::string& where) {
+  BP_CHECK(object.contains(key), input, where << ": missing \"" << key << "\"");
+  const json& value = object.at(key);
+  BP_CHECK(value.is_string(), input,
+           where << "." << key << ": expected a string, got " << type_of(value));
+  return value.get<std::string>();
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> get_numbers(const json& value, const std::string& where) {
+  BP_CHECK(value.is_array() && value.size() == N, input,
+           where << ": expected an array of " << N << " numbers, got "
+                 << (value.is_array() ? "an array of " + std::to_string(value.size()) : type_of(value)));
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) {
+    BP_CHECK(value[static_cast<std::size_t>(i)].is_number(), input,
+             where << "[" << i << "]: expected a number, got " << type_of(value[static_cast<std::size_t>(i)]));
+    out[i] = value[static_cast<std::size_t>(i)].get<double>();
+    BP_CHECK(std::isfinite(out[i]), input, where << "[" << i << "]: not a finite number");
+  }
+  return out;
+}
+
+Units parse_units(const std::string& text, const std::string& where) {
+  if (text == "mm") return Units::mm;
+  if (text == "cm") return Units::cm;
+  if (text == "m") return Units::m;
+  BP_FAIL(input, where << ": unknown units '" << text << "' (use \"mm\", \"cm\" or \"m\")");
+}
+
+Pose parse_pose(const json& value, const std::string& where) {
+  BP_CHECK(value.is_object(), input, where << ": expected an object, got " << type_of(value));
+  check_keys(value, {"translation", "rotation_xyzw"}, where);
+  Pose pose;
+  if (value.contains("translation"))
+    pose.translation = get_numbers<3>(value.at("translation"), where + ".translation");
+  if (value.contains("rotation_xyzw")) {
+    const Eigen::Vector4d q = get_numbers<4>(value.at("rotation_xyzw"), where + ".rotation_xyzw");
+    const double norm = q.norm();
+    // Rounded quaternions from CAD exports are common; a norm far from 1 is a wrong field.
+    BP_CHECK(std::abs(norm - 1.0) <= 1e-3, input,
+             where << ".rotation_xyzw: not a unit quaternion (norm " << norm << ")");
+    pose.rotation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+  }
+  return pose;
+}
+
+json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  BP_CHECK(in.good(), input, "cannot open for reading");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto cut = what.find("] ");
+    if (cut != std::string::npos) what = what.substr(cut + 2);
+    BP_FAIL(input, "malformed JSON: " << what);
+  }
+}
+
+struct PartEntry {
+  std::string name;
+  fs::path mesh_file;
+  Pose pose;
+};
+
+Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entries) {
+  const json root = read_json(file);
+  BP_CHECK(root.is_object(), input, "expected a JSON object at the top, got " << type_of(root));
+  check_keys(root, {"name", "units", "gravity", "parts", "format"}, "assembly");
+  Assembly assembly;
+  assembly.source = file;
+  assembly.name = root.contains("name") ? get_string(root, "name", "assembly")
+                                        : file.parent_path().filename().string();
+  if (root.contains("units")) {
+    assembly.units = parse_units(get_string(root, "units", "assembly"), "assembly.units");
+  } else {
+    assembly.warnings.push_back({file.string(), "", "no \"units\" given: assuming mm"});
+  }
+  if (root.contains("gravity")) {
+    const Eigen::Vector3d g = get_numbers<3>(root.at("gravity"), "assembly.gravity");
+    BP_CHECK(g.norm() > 0, input, "assembly.gravity: the zero vector has no direction");
+    assembly.gravity = g.normalized();
+  }
+  BP_CHECK(root.contains("parts"), input, "assembly: missing \"parts\"");
+  const json& parts = root.at("parts");
+  BP_CHECK(parts.is_array(), input, "assembly.parts: expected an array, got " << type_of(parts));
+  BP_CHECK(!parts.empty(), input, "assembly.parts: no parts");
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string where = "parts[" + std::to_string(i) + "]";
+    const json& p = parts[i];
+    BP_CHECK(p.is_object(), input, where << ": expected an object, got " << type_of(p));
+    check_keys(p, {"name", "mesh", "pose"}, where);
+    PartEntry entry;
+    entry.name = get_string(p, "name", where);
+    BP_CHECK(!entry.name.empty(), input, where << ".name: empty");
+    try {
+      const fs::path mesh = get_string(p, "mesh", where);
+      entry.mesh_file = mesh.is_absolute() ? mesh : file.parent_path() / mesh;
+      if (p.contains("pose")) entry.pose = parse_pose(p.at("pose"), where + ".pose");
+    } catch (Error& e) {
+      throw e.with_part(entry.name);
+    }
+    entries.push_back(std::move(entry));
+  }
+  return assembly;
+}
+
+Assembly list_mesh_directory(const fs::path& dir, std::vector<PartEntry>& entries) {
+  Assembly assembly;
+  assembly.source = dir;
+  assembly.name = fs::absolute(dir).lexically_normal().filename().string();
+  if (assembly.name.empty()) assembly.name = fs::absolute(dir).parent_path().filename().string();
+  std::vector<fs::path> files;
+  for (const auto& item : fs::directory_iterator(dir))
+    if (item.is_regular_file() && is_mesh_file(item.path())) files.push_back(item.path());
+  std::sort(files.begin(), files.end());
+  BP_CHECK(!files.empty(), input, "directory holds no assembly.json and no .stl, .obj or .ply file");
+  for (const auto& f : files) entries.push_back({f.stem().string(), f, Pose{}});
+  assembly.warnings.push_back({dir.string(), "", "directory of meshes: assuming mm and identity poses"});
+  return assembly;
+}
+
+}  // namespace
+
+Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
+  std::error_code ec;
+  BP_CHECK(fs::exists(path, ec), input, "no such file or directory: " << path.string());
+  std::vector<PartEntry> entries;
+  Assembly assembly;
+  fs::path described_by = path;
+  if (fs::is_directory(path, ec) && !fs::exists(path / "assembly.json", ec)) {
+    assembly = list_mesh_directory(path, entries);
+  } else {
+    if (fs::is_directory(path, ec)) described_by = path / "assembly.json";
+    try {
+      assembly = parse_assembly_json(described_by, entries);
+    } catch (Error& e) {
+      throw e.with_file(described_by.string());
+    }
+  }
+  // VTK's readers share global state, so meshes are read one after another; repair runs in parallel.
+  for (const PartEntry& entry : entries) {
+    Part part;
+    part.name = entry.name;
+    part.mesh_file = entry.mesh_file;
+    part.pose = entry.pose;
+    try {
+      part.mesh = transformed(read_mesh(entry.mesh_file), entry.pose.isometry());
+    } catch (Error& e) {
+      throw e.with_part(entry.name).with_file(entry.mesh_file.string());
+    }
+    assembly.parts.push_back(std::move(part));
+  }
+  validate_assembly(assembly, options);
+  return assembly;
+}
+
+}  // namespace blockplan

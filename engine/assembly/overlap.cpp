@@ -1,0 +1,81 @@
+#include "blockplan/overlap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "../voxel/column_raster.hpp"
+
+namespace blockplan {
+namespace {
+
+/// Length of the intersection of two sorted, disjoint span lists.
+double common_length(const detail::ColumnSpans& a, const detail::ColumnSpans& b, std::size_t column) {
+  double total = 0;
+  std::size_t i = a.begin(column), j = b.begin(column);
+  while (i < a.end(column) && j < b.end(column)) {
+    const auto &s = a.spans[i], &t = b.spans[j];
+    total += std::max(0.0, std::min(s.exit, t.exit) - std::max(s.enter, t.enter));
+    (s.exit < t.exit) ? ++i : ++j;
+  }
+  return total;
+}
+
+double common_volume(const TriMesh& a, const TriMesh& b, const Box3& common, double part_extent,
+                     const OverlapOptions& options) {
+  const Eigen::Vector3d size = common.sizes();
+  const double spacing =
+      std::min(part_extent / options.columns_across, std::max(size.x(), size.y()) / 64.0);
+  if (!(spacing > 0)) return 0;
+  // cell-centred columns, each standing for dx·dy of area
+  const int nx = std::max(1, static_cast<int>(std::ceil(size.x() / spacing)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(size.y() / spacing)));
+  const double dx = size.x() / nx, dy = size.y() / ny;
+  detail::ColumnLattice lattice;
+  for (int i = 0; i < nx; ++i) lattice.xs.push_back(common.min().x() + (i + 0.5) * dx);
+  for (int j = 0; j < ny; ++j) lattice.ys.push_back(common.min().y() + (j + 0.5) * dy);
+  const auto spans_a = detail::cut_columns(a, lattice);
+  const auto spans_b = detail::cut_columns(b, lattice);
+  double length = 0;
+  for (std::size_t c = 0; c < lattice.column_count(); ++c) length += common_length(spans_a, spans_b, c);
+  return length * dx * dy;
+}
+
+}  // namespace
+
+std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes,
+                                   const OverlapOptions& options) {
+  const std::size_t n = meshes.size();
+  std::vector<Box3> boxes(n);
+  for (std::size_t i = 0; i < n; ++i) boxes[i] = bounds_of(*meshes[i]);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return boxes[a].min().x() != boxes[b].min().x() ? boxes[a].min().x() < boxes[b].min().x() : a < b;
+  });
+  // Candidate pairs: boxes that overlap with positive volume (faces that only touch share none).
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t u = 0; u < n; ++u) {
+    const Box3& bu = boxes[order[u]];
+    for (std::size_t v = u + 1; v < n && boxes[order[v]].min().x() < bu.max().x(); ++v) {
+      const Box3 common = bu.intersection(boxes[order[v]]);
+      if (!common.isEmpty() && (common.sizes().array() > 0).all())
+        pairs.emplace_back(std::min(order[u], order[v]), std::max(order[u], order[v]));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<double> volume(pairs.size(), 0.0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(pairs.size()); ++p) {
+    const auto [a, b] = pairs[static_cast<std::size_t>(p)];
+    const double extent = std::min(boxes[a].sizes().maxCoeff(), boxes[b].sizes().maxCoeff());
+    volume[static_cast<std::size_t>(p)] =
+        common_volume(*meshes[a], *meshes[b], boxes[a].intersection(boxes[b]), extent, options);
+  }
+  std::vector<Overlap> out;
+  for (std::size_t p = 0; p < pairs.size(); ++p)
+    if (volume[p] > 0) out.push_back({pairs[p].first, pairs[p].second, volume[p]});
+  return out;
+}
+
+}  // namespace blockplan

@@ -1,0 +1,137 @@
+#include "blockplan/mesh_io.hpp"
+
+#include <pcl/PolygonMesh.h>
+#include <pcl/conversions.h>
+#include <pcl/io/obj_io.h>
+#include <pcl/io/vtk_lib_io.h>
+#include <pcl/point_types.h>
+#include <vtkObject.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <fstream>
+#include <mutex>
+
+#include "blockplan/error.hpp"
+
+namespace blockplan {
+namespace fs = std::filesystem;
+namespace {
+
+std::string lower_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+void quiet_vtk() {
+  // VTK reports parse failures on stderr in several lines; we report one line of our own instead.
+  static std::once_flag once;
+  std::call_once(once, [] { vtkObject::GlobalWarningDisplayOff(); });
+}
+
+/// VTK reads a short binary STL without complaint, as fewer triangles or garbage: check the size.
+void check_stl_size(const fs::path& path) {
+  const auto size = fs::file_size(path);
+  std::ifstream in(path, std::ios::binary);
+  std::array<char, 84> header{};
+  in.read(header.data(), header.size());
+  const auto got = static_cast<std::uintmax_t>(in.gcount());
+  if (got >= 84) {
+    std::uint32_t count = 0;
+    std::copy_n(header.data() + 80, 4, reinterpret_cast<char*>(&count));
+    if (size == 84 + 50ull * count) {  // a well-formed binary STL
+      BP_CHECK(count > 0, input, "empty mesh: binary STL with no triangles");
+      return;
+    }
+  }
+  const bool ascii = got >= 5 && std::string(header.data(), 5) == "solid";
+  if (ascii) return;
+  if (got < 84)
+    BP_FAIL(input, "truncated binary STL: " << size << " bytes, shorter than the 84-byte header");
+  std::uint32_t count = 0;
+  std::copy_n(header.data() + 80, 4, reinterpret_cast<char*>(&count));
+  BP_FAIL(input, "truncated binary STL: header announces " << count << " triangles ("
+                                                           << 84 + 50ull * count << " bytes), file has "
+                                                           << size << " bytes");
+}
+
+}  // namespace
+
+bool is_mesh_file(const fs::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".stl" || ext == ".obj" || ext == ".ply";
+}
+
+TriMesh read_mesh(const fs::path& path) {
+  try {
+    std::error_code ec;
+    BP_CHECK(fs::exists(path, ec), input, "mesh file not found");
+    BP_CHECK(fs::is_regular_file(path, ec), input, "mesh path is not a regular file");
+    BP_CHECK(is_mesh_file(path), input,
+             "unsupported mesh format '" << path.extension().string() << "' (use .stl, .obj or .ply)");
+    {
+      std::ifstream probe(path, std::ios::binary);
+      BP_CHECK(probe.good(), input, "mesh file cannot be opened for reading");
+    }
+    BP_CHECK(fs::file_size(path) > 0, input, "mesh file is empty");
+    if (lower_extension(path) == ".stl") check_stl_size(path);
+
+    quiet_vtk();
+    pcl::PolygonMesh polygon_mesh;
+    const int points = pcl::io::loadPolygonFile(path.string(), polygon_mesh);
+    BP_CHECK(points > 0, input, "mesh file could not be parsed, or is empty: no vertices read");
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    pcl::fromPCLPointCloud2(polygon_mesh.cloud, cloud);
+
+    TriMesh mesh;
+    mesh.vertices.resize(static_cast<Eigen::Index>(cloud.size()), 3);
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      mesh.vertices.row(static_cast<Eigen::Index>(i)) << cloud[i].x, cloud[i].y, cloud[i].z;
+    std::size_t triangles = 0;
+    for (const auto& polygon : polygon_mesh.polygons)
+      if (polygon.vertices.size() >= 3) triangles += polygon.vertices.size() - 2;
+    mesh.triangles.resize(static_cast<Eigen::Index>(triangles), 3);
+    Eigen::Index t = 0;
+    for (const auto& polygon : polygon_mesh.polygons) {
+      const auto& v = polygon.vertices;
+      for (std::size_t k = 1; k + 1 < v.size(); ++k, ++t) {
+        for (std::uint32_t index : {v[0], v[k], v[k + 1]})
+          BP_CHECK(index < cloud.size(), input,
+                   "polygon refers to vertex " << index << " of " << cloud.size());
+        mesh.triangles.row(t) << static_cast<int>(v[0]), static_cast<int>(v[k]),
+            static_cast<int>(v[k + 1]);
+      }
+    }
+    return mesh;
+  } catch (Error& e) {
+    throw e.with_file(path.string());
+  }
+}
+
+void write_mesh(const fs::path& path, const TriMesh& mesh) {
+  BP_CHECK(is_mesh_file(path), usage,
+           "cannot write mesh format '" << path.extension().string() << "' (use .stl, .obj or .ply)");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  cloud.resize(static_cast<std::size_t>(mesh.vertex_count()));
+  for (Eigen::Index v = 0; v < mesh.vertex_count(); ++v)
+    cloud[static_cast<std::size_t>(v)] =
+        pcl::PointXYZ(static_cast<float>(mesh.vertices(v, 0)), static_cast<float>(mesh.vertices(v, 1)),
+                      static_cast<float>(mesh.vertices(v, 2)));
+  pcl::PolygonMesh polygon_mesh;
+  pcl::toPCLPointCloud2(cloud, polygon_mesh.cloud);
+  polygon_mesh.polygons.resize(static_cast<std::size_t>(mesh.triangle_count()));
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k)
+      polygon_mesh.polygons[static_cast<std::size_t>(t)].vertices.push_back(
+          static_cast<pcl::index_t>(mesh.triangles(t, k)));
+  quiet_vtk();
+  // savePolygonFile has no OBJ writer; PCL's own does
+  const bool ok = lower_extension(path) == ".obj" ? pcl::io::saveOBJFile(path.string(), polygon_mesh) == 0
+                                                  : pcl::io::savePolygonFile(path.string(), polygon_mesh, true);
+  BP_CHECK(ok, input, "cannot write mesh file " << path.string());
+}
+
+}  // namespace blockplan

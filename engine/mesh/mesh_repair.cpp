@@ -1,0 +1,257 @@
+#include "blockplan/mesh_repair.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+#include "blockplan/error.hpp"
+
+namespace blockplan {
+namespace {
+
+struct CoordKey {
+  std::uint64_t bits[3];
+  bool operator==(const CoordKey& o) const {
+    return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2];
+  }
+};
+struct CoordHash {
+  std::size_t operator()(const CoordKey& k) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::uint64_t b : k.bits) h = (h ^ b) * 1099511628211ull + (h >> 29);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+CoordKey key_of(const Eigen::Vector3d& p) {
+  CoordKey k;
+  for (int i = 0; i < 3; ++i) {
+    const double v = p[i] == 0.0 ? 0.0 : p[i];  // -0 and +0 are the same point
+    std::memcpy(&k.bits[i], &v, sizeof v);
+  }
+  return k;
+}
+
+std::string point_text(const Eigen::Vector3d& p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+void check_finite(const TriMesh& mesh) {
+  for (Eigen::Index v = 0; v < mesh.vertex_count(); ++v)
+    BP_CHECK(mesh.vertices.row(v).allFinite(), input,
+             "non-finite coordinate (NaN or infinity) at vertex " << v);
+}
+
+std::size_t weld(TriMesh& mesh) {
+  std::unordered_map<CoordKey, int, CoordHash> index_of;
+  index_of.reserve(static_cast<std::size_t>(mesh.vertex_count()));
+  std::vector<int> remap(static_cast<std::size_t>(mesh.vertex_count()));
+  Vertices kept(mesh.vertex_count(), 3);
+  int next = 0;
+  for (Eigen::Index v = 0; v < mesh.vertex_count(); ++v) {
+    auto [it, inserted] = index_of.emplace(key_of(mesh.vertices.row(v).transpose()), next);
+    if (inserted) kept.row(next++) = mesh.vertices.row(v);
+    remap[static_cast<std::size_t>(v)] = it->second;
+  }
+  const std::size_t merged = static_cast<std::size_t>(mesh.vertex_count() - next);
+  kept.conservativeResize(next, 3);
+  mesh.vertices = std::move(kept);
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) mesh.triangles(t, k) = remap[static_cast<std::size_t>(mesh.triangles(t, k))];
+  return merged;
+}
+
+std::size_t drop_degenerate(TriMesh& mesh, double min_twice_area) {
+  Eigen::Index out = 0;
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) {
+    const int a = mesh.triangles(t, 0), b = mesh.triangles(t, 1), c = mesh.triangles(t, 2);
+    if (a == b || b == c || a == c) continue;
+    const Eigen::Vector3d pa = mesh.corner(t, 0);
+    if ((mesh.corner(t, 1) - pa).cross(mesh.corner(t, 2) - pa).norm() <= min_twice_area) continue;
+    mesh.triangles.row(out++) = mesh.triangles.row(t);
+  }
+  const std::size_t dropped = static_cast<std::size_t>(mesh.triangle_count() - out);
+  mesh.triangles.conservativeResize(out, 3);
+  return dropped;
+}
+
+struct EdgeUse {
+  int lo, hi;      // vertex indices, lo < hi
+  int triangle;
+  bool forward;    // the triangle traverses lo→hi
+  bool operator<(const EdgeUse& o) const {
+    return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : triangle < o.triangle;
+  }
+};
+
+struct Neighbour {
+  int triangle;
+  bool same_direction;  // both triangles traverse the shared edge the same way: orientations disagree
+};
+
+/// Adjacency across every edge; throws for open or non-manifold surfaces.
+std::vector<std::vector<Neighbour>> adjacency(const TriMesh& mesh, std::size_t dropped) {
+  std::vector<EdgeUse> uses;
+  uses.reserve(static_cast<std::size_t>(mesh.triangle_count()) * 3);
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.triangles(t, k), b = mesh.triangles(t, (k + 1) % 3);
+      uses.push_back({std::min(a, b), std::max(a, b), static_cast<int>(t), a < b});
+    }
+  std::sort(uses.begin(), uses.end());
+  std::vector<std::vector<Neighbour>> next(static_cast<std::size_t>(mesh.triangle_count()));
+  std::size_t open_edges = 0, nonmanifold_edges = 0;
+  const EdgeUse* first_open = nullptr;
+  const EdgeUse* first_nonmanifold = nullptr;
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
+    if (j - i == 1) {
+      if (!open_edges++) first_open = &uses[i];
+    } else if (j - i > 2) {
+      if (!nonmanifold_edges++) first_nonmanifold = &uses[i];
+    } else {
+      const EdgeUse &u = uses[i], &v = uses[i + 1];
+      const bool same = u.forward == v.forward;
+      next[static_cast<std::size_t>(u.triangle)].push_back({v.triangle, same});
+      next[static_cast<std::size_t>(v.triangle)].push_back({u.triangle, same});
+    }
+    i = j;
+  }
+  auto midpoint = [&](const EdgeUse* e) {
+    return point_text(0.5 * (mesh.vertices.row(e->lo) + mesh.vertices.row(e->hi)).transpose());
+  };
+  const std::string after =
+      dropped ? " (after dropping " + std::to_string(dropped) + " degenerate triangles)" : "";
+  BP_CHECK(nonmanifold_edges == 0, input,
+           "non-manifold mesh: " << nonmanifold_edges << " edges shared by three or more triangles, "
+                                 << "first at " << midpoint(first_nonmanifold) << after);
+  BP_CHECK(open_edges == 0, input,
+           "open (non-watertight) mesh: " << open_edges << " boundary edges, first at "
+                                          << midpoint(first_open) << after);
+  return next;
+}
+
+void flip(TriMesh& mesh, Eigen::Index t) { std::swap(mesh.triangles(t, 1), mesh.triangles(t, 2)); }
+
+/// Generalised winding number of `mesh`'s triangles `tris` around p (±1 inside, 0 outside).
+double winding_number(const TriMesh& mesh, const std::vector<int>& tris, const Eigen::Vector3d& p) {
+  double total = 0;
+  for (int t : tris) {
+    const Eigen::Vector3d a = mesh.corner(t, 0) - p, b = mesh.corner(t, 1) - p,
+                          c = mesh.corner(t, 2) - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double num = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    total += 2.0 * std::atan2(num, den);  // Van Oosterom & Strackee
+  }
+  return total / (4.0 * M_PI);
+}
+
+}  // namespace
+
+std::vector<std::string> RepairReport::warnings() const {
+  std::vector<std::string> out;
+  if (degenerate_dropped)
+    out.push_back("dropped " + std::to_string(degenerate_dropped) + " degenerate triangles");
+  if (flipped_triangles)
+    out.push_back("reoriented " + std::to_string(flipped_triangles) +
+                  " triangles that disagreed with their neighbours");
+  if (inverted) out.push_back("inverted orientation (normals pointing inward) repaired");
+  return out;
+}
+
+RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
+  RepairReport report;
+  BP_CHECK(mesh.triangle_count() > 0, input, "empty mesh: no triangles");
+  check_finite(mesh);
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k)
+      BP_CHECK(mesh.triangles(t, k) >= 0 && mesh.triangles(t, k) < mesh.vertex_count(), input,
+               "triangle " << t << " refers to vertex " << mesh.triangles(t, k) << " of "
+                           << mesh.vertex_count());
+  report.welded_vertices = weld(mesh);
+  const double diagonal = bounds_of(mesh).diagonal().norm();
+  const double min_twice_area = 2.0 * std::pow(options.degenerate_relative * diagonal, 2);
+  report.degenerate_dropped = drop_degenerate(mesh, min_twice_area);
+  BP_CHECK(mesh.triangle_count() > 0, input, "empty mesh: every triangle is degenerate");
+
+  const auto next = adjacency(mesh, report.degenerate_dropped);
+  const auto n = static_cast<std::size_t>(mesh.triangle_count());
+
+  // Orient each shell consistently with its first triangle (breadth first, deterministic).
+  std::vector<int> shell_of(n, -1);
+  std::vector<char> flipped(n, 0);
+  std::vector<std::vector<int>> shells;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (shell_of[seed] >= 0) continue;
+    const int id = static_cast<int>(shells.size());
+    shells.emplace_back();
+    std::vector<int>& members = shells.back();
+    shell_of[seed] = id;
+    members.push_back(static_cast<int>(seed));
+    for (std::size_t head = 0; head < members.size(); ++head) {
+      const int t = members[head];
+      for (const Neighbour& nb : next[static_cast<std::size_t>(t)]) {
+        const char want = static_cast<char>(flipped[static_cast<std::size_t>(t)] ^ nb.same_direction);
+        auto& other = shell_of[static_cast<std::size_t>(nb.triangle)];
+        if (other < 0) {
+          other = id;
+          flipped[static_cast<std::size_t>(nb.triangle)] = want;
+          members.push_back(nb.triangle);
+        } else {
+          BP_CHECK(flipped[static_cast<std::size_t>(nb.triangle)] == want, input,
+                   "non-orientable surface (like a Moebius strip) near "
+                       << point_text(mesh.corner(nb.triangle, 0)));
+        }
+      }
+    }
+  }
+  // Keep the majority orientation of each shell so the count names the few odd triangles.
+  for (const auto& members : shells) {
+    std::size_t odd = 0;
+    for (int t : members) odd += flipped[static_cast<std::size_t>(t)];
+    const bool invert_choice = odd * 2 > members.size();
+    for (int t : members) {
+      if (flipped[static_cast<std::size_t>(t)] != invert_choice) {
+        flip(mesh, t);
+        ++report.flipped_triangles;
+      }
+    }
+  }
+  report.shells = shells.size();
+
+  // Outward orientation: a shell nested in an odd number of others bounds a cavity and faces inward.
+  std::vector<Box3> shell_box(shells.size());
+  std::vector<double> shell_volume(shells.size(), 0.0);
+  for (std::size_t s = 0; s < shells.size(); ++s)
+    for (int t : shells[s]) {
+      for (int k = 0; k < 3; ++k) shell_box[s].extend(mesh.corner(t, k));
+      shell_volume[s] += mesh.corner(t, 0).dot(mesh.corner(t, 1).cross(mesh.corner(t, 2))) / 6.0;
+    }
+  std::size_t reversed = 0;
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    const Eigen::Vector3d probe = mesh.corner(shells[s].front(), 0);
+    int depth = 0;
+    for (std::size_t o = 0; o < shells.size(); ++o)
+      if (o != s && shell_box[o].contains(probe) &&
+          std::abs(winding_number(mesh, shells[o], probe)) > 0.5)
+        ++depth;
+    const bool want_positive = depth % 2 == 0;
+    if ((shell_volume[s] > 0) != want_positive) {
+      for (int t : shells[s]) flip(mesh, t);
+      ++reversed;
+    }
+  }
+  report.inverted = reversed > 0;
+  return report;
+}
+
+}  // namespace blockplan

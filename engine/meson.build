@@ -1,0 +1,37 @@
+# PCL (and through it VTK) is seen only by the translation unit that reads meshes, so the rest of
+# the engine compiles without its heavy headers and include paths.
+mesh_io_lib = static_library('blockplan_mesh_io',
+  'mesh/mesh_io.cpp',
+  include_directories : inc,
+  dependencies : [eigen_dep, pcl_dep],
+  pic : true)
+
+engine_sources = files(
+  'assembly/assembly.cpp',
+  'assembly/assembly_load.cpp',
+  'assembly/assembly_write.cpp',
+  'assembly/overlap.cpp',
+  'error.cpp',
+  'mesh/mesh.cpp',
+  'mesh/mesh_repair.cpp',
+  'mesh/primitives.cpp',
+  'voxel/column_raster.cpp',
+  'voxel/label_octree.cpp',
+  'voxel/voxelize.cpp',
+)
+
+engine_deps = [octomap_dep, eigen_dep, openmp_dep, json_dep]
+
+blockplan_lib = static_library('blockplan',
+  engine_sources,
+  include_directories : inc,
+  dependencies : engine_deps,
+  link_whole : mesh_io_lib,
+  pic : true)
+
+# What apps and tests build against: our headers, OctoMap/Eigen (they appear in the public API),
+# OpenMP for thread control. PCL's libraries are linked but its headers are not exposed.
+blockplan_dep = declare_dependency(
+  include_directories : inc,
+  link_with : blockplan_lib,
+  dependencies : [octomap_dep, eigen_dep, openmp_dep, pcl_dep.partial_dependency(links : true)])

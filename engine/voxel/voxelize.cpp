@@ -1,0 +1,280 @@
+#include <octomap/ColorOcTree.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "blockplan/error.hpp"
+#include "blockplan/voxel.hpp"
+#include "column_raster.hpp"
+
+namespace blockplan {
+namespace fs = std::filesystem;
+namespace {
+
+// OctoMap 1.9.7 trees have depth 16: key k covers [k − 32768, k − 32767)·resolution.
+constexpr int kKeyOffset = 32768;
+constexpr int kKeyMax = 65535;
+
+// Bytes per voxel at peak: the key (6), the part's tree before pruning (leaf 16 + a share of the
+// inner nodes and their 64-byte child arrays ≈ 12), the labelled scene (≈ 28), a span share (≈ 2).
+// Calibrated against memoryUsage() on solid boxes; pruning then frees most of it.
+constexpr double kBytesPerVoxel = 64;
+
+double key_centre(int key, double resolution) {
+  return (static_cast<double>(key - kKeyOffset) + 0.5) * resolution;  // as OcTree::keyToCoord
+}
+
+std::string length_text(double v, const Assembly& assembly) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v << " " << units_name(assembly.units);
+  return s.str();
+}
+
+/// Smallest resolution at which every coordinate fits the key range, a little rounded up.
+double resolution_for_key_range(double far) {
+  const double r = far / (kKeyOffset - 16);
+  const double scale = std::pow(10.0, std::floor(std::log10(r)) - 1);
+  return std::ceil(r / scale) * scale;
+}
+
+void check_key_range(const Assembly& assembly, double resolution) {
+  const Box3 box = assembly.bounds();
+  const double far = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
+  const double reach = (kKeyOffset - 2) * resolution;  // keep a voxel of margin on either side
+  BP_CHECK(far < reach, limit,
+           "at resolution " << length_text(resolution, assembly) << " OctoMap's 16-bit keys reach ±"
+                            << length_text(kKeyOffset * resolution, assembly) << ", but the assembly reaches "
+                            << length_text(far, assembly) << " from the origin; use --resolution "
+                            << resolution_for_key_range(far) << " or coarser");
+}
+
+std::string bytes_text(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  if (bytes >= 1 << 30) s << bytes / (1 << 30) << " GiB";
+  else if (bytes >= 1 << 20) s << bytes / (1 << 20) << " MiB";
+  else s << bytes / 1024 << " KiB";
+  return s.str();
+}
+
+void check_memory(const Assembly& assembly, double resolution, std::size_t budget) {
+  const VoxelEstimate estimate = estimate_voxels(assembly, resolution);
+  if (static_cast<double>(estimate.bytes) <= static_cast<double>(budget)) return;
+  // memory scales with resolution⁻³
+  const double fits = resolution * std::cbrt(static_cast<double>(estimate.bytes) / budget) * 1.01;
+  BP_FAIL(limit, "voxelising at resolution " << length_text(resolution, assembly) << " needs about "
+                                             << bytes_text(estimate.bytes) << " (" << estimate.voxels
+                                             << " voxels), beyond the memory budget of " << bytes_text(budget)
+                                             << "; use --resolution " << length_text(fits, assembly)
+                                             << " or coarser, or raise --memory-budget");
+}
+
+/// Voxel keys of one part, column by column.
+std::vector<octomap::OcTreeKey> part_keys(const TriMesh& mesh, const Box3& box, double resolution) {
+  const double inv = 1.0 / resolution;
+  auto key_of = [&](double c) { return static_cast<int>(std::floor(c * inv)) + kKeyOffset; };
+  const int kx0 = key_of(box.min().x()), kx1 = key_of(box.max().x());
+  const int ky0 = key_of(box.min().y()), ky1 = key_of(box.max().y());
+  detail::ColumnLattice lattice;
+  for (int k = kx0; k <= kx1; ++k) lattice.xs.push_back(key_centre(k, resolution));
+  for (int k = ky0; k <= ky1; ++k) lattice.ys.push_back(key_centre(k, resolution));
+  const detail::ColumnSpans spans = detail::cut_columns(mesh, lattice);
+
+  std::vector<octomap::OcTreeKey> keys;
+  for (std::size_t j = 0; j < lattice.ys.size(); ++j)
+    for (std::size_t i = 0; i < lattice.xs.size(); ++i) {
+      const std::size_t c = lattice.index(i, j);
+      for (std::size_t s = spans.begin(c); s < spans.end(c); ++s) {
+        const detail::Span span = spans.spans[s];
+        // first key whose centre is ≥ enter, first key whose centre is ≥ exit (half-open span)
+        int lo = static_cast<int>(std::ceil(span.enter * inv - 0.5)) + kKeyOffset;
+        while (key_centre(lo, resolution) < span.enter) ++lo;
+        while (key_centre(lo - 1, resolution) >= span.enter) --lo;
+        int hi = static_cast<int>(std::ceil(span.exit * inv - 0.5)) + kKeyOffset;
+        while (key_centre(hi, resolution) < span.exit) ++hi;
+        while (key_centre(hi - 1, resolution) >= span.exit) --hi;
+        for (int kz = std::max(lo, 0); kz < std::min(hi, kKeyMax + 1); ++kz)
+          keys.emplace_back(static_cast<octomap::key_type>(kx0 + static_cast<int>(i)),
+                            static_cast<octomap::key_type>(ky0 + static_cast<int>(j)),
+                            static_cast<octomap::key_type>(kz));
+      }
+    }
+  return keys;
+}
+
+std::unique_ptr<octomap::OcTree> tree_of(const std::vector<octomap::OcTreeKey>& keys, double resolution) {
+  auto tree = std::make_unique<octomap::OcTree>(resolution);
+  const float occupied = tree->getClampingThresMaxLog();
+  for (const auto& key : keys) tree->setNodeValue(key, occupied, /*lazy_eval=*/true);
+  tree->updateInnerOccupancy();
+  tree->prune();
+  return tree;
+}
+
+std::string file_safe(const std::string& name) {
+  std::string out;
+  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  if (out.empty() || out[0] == '.') out = "_" + out;
+  return out;
+}
+
+}  // namespace
+
+std::size_t VoxelScene::voxel_count() const {
+  std::size_t n = 0;
+  for (const auto& p : parts) n += p.keys.size();
+  return n;
+}
+
+std::size_t VoxelScene::memory_bytes() const {
+  std::size_t bytes = labels ? labels->memoryUsage() : 0;
+  for (const auto& p : parts)
+    bytes += (p.tree ? p.tree->memoryUsage() : 0) + p.keys.capacity() * sizeof(octomap::OcTreeKey);
+  return bytes;
+}
+
+int VoxelScene::part_at(const octomap::OcTreeKey& key) const {
+  const PartLabel label = labels->label_at(key);
+  return label == kNoPart || label == kMixedLabel ? -1 : static_cast<int>(label) - 1;
+}
+
+int VoxelScene::part_at(const Eigen::Vector3d& point) const {
+  octomap::OcTreeKey key;
+  if (!labels->coordToKeyChecked(point.x(), point.y(), point.z(), key)) return -1;
+  return part_at(key);
+}
+
+double default_resolution(const Assembly& assembly) { return assembly.bounds().diagonal().norm() / 256.0; }
+
+VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution) {
+  VoxelEstimate e;
+  double voxels = 0;
+  for (const Part& p : assembly.parts) voxels += std::max(1.0, p.mass.volume / std::pow(resolution, 3));
+  e.voxels = static_cast<std::size_t>(std::min(voxels, 1e18));
+  e.bytes = static_cast<std::size_t>(std::min(voxels * kBytesPerVoxel, 1e18));
+  return e;
+}
+
+std::size_t default_memory_budget() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return std::size_t{4} << 30;
+  return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) / 2;
+}
+
+VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
+  VoxelScene scene;
+  scene.resolution = options.resolution > 0 ? options.resolution : default_resolution(assembly);
+  BP_CHECK(std::isfinite(scene.resolution) && scene.resolution > 0, usage,
+           "resolution must be a positive number, got " << scene.resolution);
+  BP_CHECK(assembly.parts.size() <= kMaxLabelledParts, limit,
+           "the labelled scene holds at most " << kMaxLabelledParts << " parts; this assembly has "
+                                               << assembly.parts.size());
+  check_key_range(assembly, scene.resolution);
+  check_memory(assembly, scene.resolution,
+               options.memory_budget ? options.memory_budget : default_memory_budget());
+
+  const std::size_t n = assembly.parts.size();
+  scene.parts.resize(n);
+  std::size_t done = 0;
+  std::mutex progress_mutex;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+    const Part& part = assembly.parts[static_cast<std::size_t>(i)];
+    PartVoxels& out = scene.parts[static_cast<std::size_t>(i)];
+    out.keys = part_keys(part.mesh, part.mass.bounds, scene.resolution);
+    out.tree = tree_of(out.keys, scene.resolution);
+    out.mesh_volume = part.mass.volume;
+    out.voxel_volume = static_cast<double>(out.keys.size()) * std::pow(scene.resolution, 3);
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(++done, n);
+    }
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const Part& part = assembly.parts[i];
+    const PartVoxels& pv = scene.parts[i];
+    const std::string file = part.mesh_file.empty() ? assembly.source.string() : part.mesh_file.string();
+    if (pv.keys.empty())
+      throw Error(ErrorCategory::input,
+                  "vanishes at resolution " + length_text(scene.resolution, assembly) +
+                      ": no voxel centre lies inside it (its smallest extent is " +
+                      length_text(part.mass.bounds.sizes().minCoeff(), assembly) + "); use --resolution " +
+                      length_text(part.mass.bounds.sizes().minCoeff() / 2, assembly) + " or finer",
+                  file, part.name);
+    if (std::abs(pv.relative_error()) > options.volume_warning) {
+      std::ostringstream s;
+      s.precision(3);
+      s << "voxel volume differs from the mesh volume by " << 100 * pv.relative_error() << "% at resolution "
+        << length_text(scene.resolution, assembly);
+      scene.warnings.push_back({file, part.name, s.str()});
+    }
+  }
+
+  // The scene is filled in part order, so a voxel claimed twice (a tolerated overlap) always stays
+  // with the lower-numbered part, whatever the thread count.
+  scene.labels = std::make_unique<LabelOcTree>(scene.resolution);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const auto& key : scene.parts[i].keys)
+      if (!scene.labels->fill(key, static_cast<PartLabel>(i + 1))) ++scene.conflicts;
+  scene.labels->finish();
+  if (scene.conflicts)
+    scene.warnings.push_back({assembly.source.string(), "",
+                              std::to_string(scene.conflicts) +
+                                  " voxels lie inside two parts (tolerated overlaps); each stays with "
+                                  "the first of them"});
+  return scene;
+}
+
+std::array<std::uint8_t, 3> part_colour(std::size_t index) {
+  const double hue = std::fmod(index * 137.50776405, 360.0) / 60.0;  // golden angle
+  const double s = 0.65, v = 0.92;
+  const double c = v * s, x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1)), m = v - c;
+  double r = 0, g = 0, b = 0;
+  switch (static_cast<int>(hue)) {
+    case 0: r = c, g = x; break;
+    case 1: r = x, g = c; break;
+    case 2: g = c, b = x; break;
+    case 3: g = x, b = c; break;
+    case 4: r = x, b = c; break;
+    default: r = c, b = x; break;
+  }
+  auto byte = [&](double u) { return static_cast<std::uint8_t>(std::lround(255 * (u + m))); };
+  return {byte(r), byte(g), byte(b)};
+}
+
+std::vector<fs::path> write_octrees(const VoxelScene& scene, const Assembly& assembly, const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  BP_CHECK(!ec && fs::is_directory(dir), input, "cannot create output directory " << dir.string());
+  std::vector<fs::path> written;
+  std::set<std::string> used;
+  octomap::ColorOcTree coloured(scene.resolution);
+  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    std::string stem = file_safe(assembly.parts[i].name);
+    if (stem == "scene" || !used.insert(stem).second) stem += "_" + std::to_string(i);
+    used.insert(stem);
+    const fs::path file = dir / (stem + ".bt");
+    BP_CHECK(scene.parts[i].tree->writeBinaryConst(file.string()), input, "cannot write " << file.string());
+    written.push_back(file);
+    const auto colour = part_colour(i);
+    for (const auto& key : scene.parts[i].keys) {
+      coloured.setNodeValue(key, coloured.getClampingThresMaxLog(), true);
+      coloured.setNodeColor(key, colour[0], colour[1], colour[2]);
+    }
+  }
+  coloured.updateInnerOccupancy();
+  coloured.prune();
+  const fs::path scene_file = dir / "scene.ot";
+  BP_CHECK(coloured.write(scene_file.string()), input, "cannot write " << scene_file.string());
+  written.push_back(scene_file);
+  return written;
+}
+
+}  // namespace blockplan

@@ -1,0 +1,47 @@
+// Triangle meshes and their closed-form mass properties.
+//
+// A TriMesh is an indexed triangle list in double precision. For a closed mesh the triangles are
+// ordered counter-clockwise seen from outside (outward normals), which is what mesh_repair makes of
+// any loaded mesh.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace blockplan {
+
+using Vertices = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  ///< V×3, model units
+using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;    ///< F×3, vertex indices
+using Box3 = Eigen::AlignedBox3d;
+
+struct TriMesh {
+  Vertices vertices;
+  Triangles triangles;
+
+  Eigen::Index vertex_count() const { return vertices.rows(); }
+  Eigen::Index triangle_count() const { return triangles.rows(); }
+  Eigen::Vector3d corner(Eigen::Index triangle, int k) const {
+    return vertices.row(triangles(triangle, k)).transpose();
+  }
+};
+
+struct MassProperties {
+  double volume = 0;         ///< model units³, positive for an outward-oriented closed mesh
+  Eigen::Vector3d centroid;  ///< volume centroid, model units
+  double area = 0;           ///< surface area, model units²
+  Box3 bounds;               ///< axis-aligned bounding box of the vertices
+};
+
+/// Volume, volume centroid (divergence theorem over the triangles), area and bounds. Exact up to
+/// rounding for any closed mesh; the volume is signed (negative when the mesh is inside out).
+MassProperties mass_properties(const TriMesh& mesh);
+
+Box3 bounds_of(const TriMesh& mesh);
+
+/// The mesh with every vertex mapped by `pose` (rigid motion).
+TriMesh transformed(const TriMesh& mesh, const Eigen::Isometry3d& pose);
+
+/// Appends `other` to `mesh` (indices shifted), e.g. to build one part from several shells.
+void append(TriMesh& mesh, const TriMesh& other);
+
+}  // namespace blockplan

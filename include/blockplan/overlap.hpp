@@ -1,0 +1,28 @@
+// Parts whose solids overlap: the common volume of every pair, for assembly validation.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "blockplan/mesh.hpp"
+
+namespace blockplan {
+
+struct OverlapOptions {
+  /// Column spacing of the volume estimate: the smaller part's largest extent divided by this.
+  int columns_across = 256;
+};
+
+struct Overlap {
+  std::size_t a = 0, b = 0;  ///< indices into the mesh list, a < b
+  double volume = 0;         ///< common volume, model units³
+};
+
+/// Every pair of closed, outward-oriented meshes whose solids share volume, with the common volume:
+/// exact along z, sampled in x and y on a column lattice. Parts that merely touch (coincident faces)
+/// share none. Bounding boxes prune the pairs (sort and sweep), so the cost follows the number of
+/// pairs whose boxes overlap in volume, not n². Sorted by (a, b); deterministic for any thread count.
+std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes,
+                                   const OverlapOptions& options = {});
+
+}  // namespace blockplan

@@ -1,0 +1,83 @@
+// Solid voxelisation of an assembly into OctoMap trees: one OcTree per part and one labelled scene
+// tree that says which part fills each voxel.
+//
+// Voxels are OctoMap's own grid cells (centres at (key − 32768 + ½)·resolution). A voxel belongs to a
+// part when its centre lies inside the part's closed mesh; the centres of two touching parts never
+// coincide with both, so the part voxels partition the occupied space.
+#pragma once
+
+#include <octomap/OcTree.h>
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "blockplan/assembly.hpp"
+#include "blockplan/label_octree.hpp"
+
+namespace blockplan {
+
+struct VoxelOptions {
+  /// Voxel edge, model units; 0 picks default_resolution().
+  double resolution = 0;
+  /// Refuse (Error limit) when the estimated memory exceeds this many bytes; 0: half the RAM.
+  std::size_t memory_budget = 0;
+  /// Warn when a part's voxel volume differs from its mesh volume by more than this fraction.
+  double volume_warning = 0.05;
+  /// Called after each part, from one thread at a time: (parts done, parts in all).
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+struct PartVoxels {
+  std::unique_ptr<octomap::OcTree> tree;  ///< pruned; every voxel at the clamped occupied log-odds
+  std::vector<octomap::OcTreeKey> keys;   ///< every voxel, column by column (y, then x, then z)
+  double mesh_volume = 0;                 ///< model units³
+  double voxel_volume = 0;                ///< keys.size() · resolution³
+  double relative_error() const { return (voxel_volume - mesh_volume) / mesh_volume; }
+};
+
+struct VoxelScene {
+  double resolution = 0;
+  std::vector<PartVoxels> parts;        ///< in assembly order
+  std::unique_ptr<LabelOcTree> labels;  ///< pruned; leaf label = part index + 1
+  std::size_t conflicts = 0;            ///< voxels claimed by two parts (kept by the first)
+  std::vector<Warning> warnings;
+
+  std::size_t voxel_count() const;
+  std::size_t memory_bytes() const;  ///< octrees and key lists as held now
+
+  /// Index of the part filling the voxel at `key` or containing `point` (model units), else -1.
+  int part_at(const octomap::OcTreeKey& key) const;
+  int part_at(const Eigen::Vector3d& point) const;
+};
+
+/// The assembly's bounding-box diagonal / 256.
+double default_resolution(const Assembly& assembly);
+
+/// What voxelising at `resolution` would take, without doing it.
+struct VoxelEstimate {
+  std::size_t voxels = 0;  ///< expected count (Σ part volume / resolution³)
+  std::size_t bytes = 0;   ///< expected peak memory
+};
+VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution);
+
+/// Half the machine's physical memory.
+std::size_t default_memory_budget();
+
+/// Voxelises every part (OpenMP across parts) and builds the labelled scene. Identical trees for any
+/// thread count. Throws Error(limit) when the grid exceeds OctoMap's 16-bit key range or the memory
+/// estimate exceeds the budget (the message names a resolution that fits), Error(input) when a part
+/// gets no voxel at all. Parts losing more than volume_warning of their volume become warnings.
+VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options = {});
+
+/// Writes DIR/<part>.bt (one OcTree per part) and DIR/scene.ot (a ColorOcTree coloured by part),
+/// both readable by octovis. Part names are made file-safe. Returns the files written.
+std::vector<std::filesystem::path> write_octrees(const VoxelScene& scene, const Assembly& assembly,
+                                                 const std::filesystem::path& dir);
+
+/// A distinct, stable colour for part `index` (golden-angle hues), shared by every picture.
+std::array<std::uint8_t, 3> part_colour(std::size_t index);
+
+}  // namespace blockplan

@@ -1,0 +1,30 @@
+project('blockplan', 'cpp',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>=1.0.0',
+  default_options : [
+    'cpp_std=c++17',
+    'buildtype=debugoptimized',
+    'warning_level=2',
+    'b_ndebug=if-release',
+  ])
+
+cpp = meson.get_compiler('cpp')
+
+# Libraries fixed by the user, plus the well-kept ones that do a job better than our own code would
+# (README, "Dependencies").
+octomap_dep = dependency('octomap')
+eigen_dep = dependency('eigen3')
+openmp_dep = dependency('openmp')
+json_dep = dependency('nlohmann_json')
+cli11_dep = dependency('CLI11')
+# PCL's pkg-config files lack VTK's include paths, so only the CMake route compiles vtk_lib_io.h
+# (shared/PLATFORM.md). Only engine sources that read meshes see PCL.
+pcl_dep = dependency('PCL', method : 'cmake', modules : ['pcl_common', 'pcl_io'])
+doctest_dep = dependency('doctest', method : 'cmake')
+
+inc = include_directories('include')
+
+subdir('engine')
+subdir('apps')
+subdir('tests')

@@ -1,0 +1,15 @@
+# One doctest executable per pipeline stage (tests/test_<stage>.cpp), each a meson test.
+test_env = [
+  '-DBLOCKPLAN_TEST_TMP="' + meson.current_build_dir() / 'tmp' + '"',
+  '-DBLOCKPLAN_EXE="' + blockplan_exe.full_path() + '"',
+  '-DBLOCKPLAN_SOURCE_ROOT="' + meson.project_source_root() + '"',
+]
+test_main = static_library('test_main', 'test_main.cpp', dependencies : doctest_dep)
+
+foreach stage : ['mesh', 'assembly', 'voxel', 'cli']
+  exe = executable('test_' + stage, 'test_' + stage + '.cpp',
+    dependencies : [blockplan_dep, doctest_dep],
+    link_with : test_main,
+    cpp_args : test_env)
+  test(stage, exe, depends : blockplan_exe, timeout : 300, is_parallel : true)
+endforeach

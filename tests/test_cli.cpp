@@ -1,0 +1,193 @@
+// The CLI as a user runs it: the happy path, and every class of bad input with its one-line error
+// and exit code (usage 2, input 3, limit 5).
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "blockplan/mesh_io.hpp"
+#include "blockplan/primitives.hpp"
+#include "blockplan/assembly.hpp"
+#include "support.hpp"
+
+using namespace blockplan;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A two-part assembly (a plate and a block on it) whose second mesh and JSON a test may spoil.
+fs::path two_parts(const std::string& name) {
+  const auto dir = test::scratch("cli_" + name);
+  write_assembly(dir, name, Units::mm,
+                 {{"plate", make_box({0, 0, 0}, {40, 40, 5})}, {"block", make_box({10, 10, 5}, {30, 30, 15})}});
+  return dir;
+}
+
+void spoil_json(const fs::path& dir, const std::string& from, const std::string& to) {
+  std::string text = test::read_text(dir / "assembly.json");
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  test::write_text(dir / "assembly.json", text);
+}
+
+/// Runs `info` and checks the exit code and that stderr's last line holds every expected fragment.
+void expect_error(const std::string& args, int code, std::initializer_list<std::string> words) {
+  const auto r = test::run_cli(args);
+  CAPTURE(args);
+  CAPTURE(r.err);
+  CHECK(r.exit_code == code);
+  for (const auto& w : words) CHECK(r.err.find(w) != std::string::npos);
+  // one line, no crash trace
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') >= 1);
+  CHECK(r.err.find("terminate called") == std::string::npos);
+}
+
+std::string mesh_of(const fs::path& dir, const std::string& part) {
+  return (dir / "meshes" / (part + ".stl")).string();
+}
+
+}  // namespace
+
+TEST_CASE("info prints the parts and validation; --json is machine-readable") {
+  const auto dir = two_parts("info");
+  auto r = test::run_cli("info " + dir.string());
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("parts      2") != std::string::npos);
+  CHECK(r.out.find("block") != std::string::npos);
+  CHECK(r.out.find("validation ok") != std::string::npos);
+  r = test::run_cli("info --json " + (dir / "assembly.json").string());
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["format"] == "blockplan-info/1");
+  CHECK(j["parts"].size() == 2);
+  CHECK(j["parts"][1]["volume"].get<double>() == doctest::Approx(4000));
+  CHECK(j["parts"][0]["area"].get<double>() == doctest::Approx(2 * (1600 + 200 + 200)));
+}
+
+TEST_CASE("voxelize writes the octrees and reports voxel-volume error per part") {
+  const auto dir = two_parts("voxelize");
+  const auto out = dir / "octrees";
+  const auto r = test::run_cli("voxelize " + dir.string() + " --resolution 1 --out " + out.string());
+  CHECK(r.exit_code == 0);
+  CHECK(fs::exists(out / "plate.bt"));
+  CHECK(fs::exists(out / "block.bt"));
+  CHECK(fs::exists(out / "scene.ot"));
+  CHECK(r.out.find("8000") != std::string::npos);  // the plate's 40·40·5 voxels
+  CHECK(r.out.find("+0.00%") != std::string::npos);
+}
+
+TEST_CASE("usage errors exit 2") {
+  expect_error("", 2, {});
+  expect_error("info", 2, {"ASSEMBLY"});
+  expect_error("frobnicate x", 2, {});
+  expect_error("voxelize x --resolution -1 --out y", 2, {"resolution"});
+  expect_error("voxelize x --memory-budget 12Q --out y", 2, {"12Q"});
+}
+
+TEST_CASE("bad files exit 3 naming the file, the part and the problem") {
+  const auto missing = two_parts("missing");
+  fs::remove(mesh_of(missing, "block"));
+  expect_error("info " + missing.string(), 3, {mesh_of(missing, "block"), "part 'block'", "mesh file not found"});
+
+  const auto unreadable = two_parts("unreadable");
+  fs::remove(mesh_of(unreadable, "block"));
+  fs::create_directory(mesh_of(unreadable, "block"));
+  expect_error("info " + unreadable.string(), 3, {"part 'block'", "not a regular file"});
+
+  const auto format = two_parts("format");
+  spoil_json(format, "block.stl", "block.step");
+  test::write_text(format / "meshes" / "block.step", "ISO-10303-21;");
+  expect_error("info " + format.string(), 3, {"part 'block'", "unsupported mesh format '.step'"});
+
+  const auto truncated = two_parts("truncated");
+  fs::resize_file(mesh_of(truncated, "block"), 84 + 50 * 7 + 20);
+  expect_error("info " + truncated.string(), 3, {"part 'block'", "truncated binary STL", "12 triangles"});
+
+  const auto empty = two_parts("empty");
+  test::write_text(mesh_of(empty, "block"), "solid empty\nendsolid empty\n");
+  expect_error("info " + empty.string(), 3, {"part 'block'", "mesh"});
+
+  const auto garbage = two_parts("garbage");
+  spoil_json(garbage, "block.stl", "block.ply");
+  test::write_text(garbage / "meshes" / "block.ply", "ply\nthis is not a ply file\n");
+  expect_error("info " + garbage.string(), 3, {"part 'block'", "could not be parsed"});
+}
+
+TEST_CASE("bad geometry exits 3; repairable geometry warns and loads") {
+  const auto open = two_parts("open");
+  TriMesh box = make_box({10, 10, 5}, {30, 30, 15});
+  box.triangles.conservativeResize(10, 3);
+  write_mesh(mesh_of(open, "block"), box);
+  expect_error("info " + open.string(), 3, {"part 'block'", "open (non-watertight) mesh"});
+
+  const auto nan = two_parts("nan");
+  test::write_text(mesh_of(nan, "block"),
+                   "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 1 0\nvertex 0 1 0\n"
+                   "endloop\nendfacet\nendsolid x\n");
+  expect_error("info " + nan.string(), 3, {"part 'block'"});
+
+  const auto huge = two_parts("huge");
+  write_mesh(mesh_of(huge, "block"), make_box({5e7, 0, 0}, {5e7 + 1000, 10, 10}));
+  expect_error("info " + huge.string(), 3, {"part 'block'", "beyond", "wrong units"});
+
+  const auto inverted = two_parts("inverted");
+  TriMesh flipped = make_box({10, 10, 5}, {30, 30, 15});
+  for (Eigen::Index t = 0; t < flipped.triangle_count(); ++t) std::swap(flipped.triangles(t, 1), flipped.triangles(t, 2));
+  write_mesh(mesh_of(inverted, "block"), flipped);
+  auto r = test::run_cli("info " + inverted.string());
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("part 'block': inverted orientation (normals pointing inward) repaired") != std::string::npos);
+
+  // VTK's STL reader drops repeated-corner triangles itself; PLY keeps them for us to drop
+  const auto degenerate = two_parts("degenerate");
+  spoil_json(degenerate, "block.stl", "block.ply");
+  TriMesh sliver = make_box({10, 10, 5}, {30, 30, 15});
+  sliver.triangles.conservativeResize(13, 3);
+  sliver.triangles.row(12) << 0, 1, 0;
+  write_mesh(degenerate / "meshes" / "block.ply", sliver);
+  r = test::run_cli("info " + degenerate.string());
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("part 'block': dropped 1 degenerate triangles") != std::string::npos);
+}
+
+TEST_CASE("bad assembly.json exits 3 naming what is wrong") {
+  const auto malformed = two_parts("malformed");
+  spoil_json(malformed, "\"parts\"", "parts");
+  expect_error("info " + malformed.string(), 3, {"assembly.json", "malformed JSON", "line"});
+
+  const auto types = two_parts("types");
+  spoil_json(types, "\"translation\": [\n          0,", "\"translation\": [\n          \"zero\",");
+  expect_error("info " + types.string(), 3, {"part 'plate'", "parts[0].pose.translation[0]: expected a number, got string"});
+
+  const auto units = two_parts("units");
+  spoil_json(units, "\"mm\"", "\"furlongs\"");
+  expect_error("info " + units.string(), 3, {"unknown units 'furlongs'"});
+
+  const auto key = two_parts("key");
+  spoil_json(key, "rotation_xyzw", "rotation");
+  expect_error("info " + key.string(), 3, {"part 'plate'", "unknown key 'rotation'"});
+
+  const auto duplicate = two_parts("duplicate");
+  spoil_json(duplicate, "\"name\": \"block\"", "\"name\": \"plate\"");
+  expect_error("info " + duplicate.string(), 3, {"part 'plate'", "duplicate part name (parts 0 and 1)"});
+
+  const auto quaternion = two_parts("quaternion");
+  spoil_json(quaternion, "1\n        ]", "2\n        ]");
+  expect_error("info " + quaternion.string(), 3, {"part 'plate'", "not a unit quaternion (norm 2)"});
+
+  const auto overlap = two_parts("overlap");
+  write_mesh(mesh_of(overlap, "block"), make_box({10, 10, 3}, {30, 30, 15}));
+  expect_error("info " + overlap.string(), 3, {"part 'plate'", "'plate' and 'block' share 800 mm^3"});
+
+  expect_error("info /nonexistent/assembly.json", 3, {"no such file or directory"});
+}
+
+TEST_CASE("voxelisation limits exit 5 and say what would fit; a vanishing part exits 3") {
+  const auto dir = two_parts("limits");
+  const std::string out = " --out " + (dir / "octrees").string();
+  expect_error("voxelize " + dir.string() + " --resolution 0.0001" + out, 5, {"16-bit keys", "use --resolution"});
+  expect_error("voxelize " + dir.string() + " --resolution 0.01 --memory-budget 1M" + out, 5,
+               {"memory budget of 1 MiB", "use --resolution"});
+  expect_error("voxelize " + dir.string() + " --resolution 12" + out, 3, {"part 'plate'", "vanishes"});
+}

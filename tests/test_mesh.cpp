@@ -1,0 +1,152 @@
+// Mass properties against closed forms; mesh repair and its refusals.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "blockplan/error.hpp"
+#include "blockplan/mesh.hpp"
+#include "blockplan/mesh_repair.hpp"
+#include "blockplan/primitives.hpp"
+
+using namespace blockplan;
+using Eigen::Vector3d;
+
+namespace {
+
+void check_relative(double got, double want, double tolerance = 1e-9) {
+  CHECK(std::abs(got - want) <= tolerance * std::abs(want));
+}
+
+Eigen::Isometry3d some_pose() {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  pose.translation() = Vector3d(120.5, -40.25, 1000);
+  return pose;
+}
+
+std::string error_of(TriMesh mesh) {
+  try {
+    repair_mesh(mesh);
+  } catch (const Error& e) {
+    CHECK(e.category() == ErrorCategory::input);
+    return e.message();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("box: volume, centroid and area in closed form, also after a rigid motion") {
+  const TriMesh box = make_box({1, 2, 3}, {4, 7, 11});  // 3 × 5 × 8
+  MassProperties m = mass_properties(box);
+  check_relative(m.volume, 120);
+  check_relative(m.area, 2 * (15 + 24 + 40));
+  CHECK((m.centroid - Vector3d(2.5, 4.5, 7)).norm() < 1e-12);
+  const MassProperties moved = mass_properties(transformed(box, some_pose()));
+  check_relative(moved.volume, 120);
+  check_relative(moved.area, 158);
+  CHECK((moved.centroid - some_pose() * Vector3d(2.5, 4.5, 7)).norm() < 1e-9 * 1000);
+}
+
+TEST_CASE("cylinder (regular prism): volume, centroid and area in closed form") {
+  const int n = 96;
+  const double r = 7.5, h = 20;
+  const TriMesh cyl = make_cylinder({10, -5, 2}, r, h, n);
+  const MassProperties m = mass_properties(cyl);
+  const double polygon_area = 0.5 * n * r * r * std::sin(2 * M_PI / n);
+  const double side = 2 * r * std::sin(M_PI / n);
+  check_relative(m.volume, polygon_area * h);
+  check_relative(m.area, 2 * polygon_area + n * side * h);
+  CHECK((m.centroid - Vector3d(10, -5, 12)).norm() < 1e-12 * 20);
+}
+
+TEST_CASE("tetrahedron: volume |det|/6 and centroid at the vertex mean, for either vertex order") {
+  const Vector3d a(0, 0, 0), b(3, 0, 0), c(0, 4, 0), d(0, 0, 5);
+  for (const TriMesh& t : {make_tetrahedron(a, b, c, d), make_tetrahedron(a, c, b, d)}) {
+    const MassProperties m = mass_properties(t);
+    check_relative(m.volume, 3.0 * 4 * 5 / 6);
+    CHECK((m.centroid - (a + b + c + d) / 4).norm() < 1e-12);
+    const double slanted = 0.5 * (b - c).cross(d - c).norm();
+    check_relative(m.area, 6 + 7.5 + 10 + slanted);
+  }
+}
+
+TEST_CASE("cell solid: a plate with a corner notch is closed, with the notch's volume missing") {
+  const TriMesh plate = make_cell_solid({0, 20, 40}, {0, 20, 40}, {0, 10, 20},
+                                        [](int i, int j, int k) { return !(i == 1 && j == 1 && k == 1); });
+  TriMesh copy = plate;
+  const RepairReport report = repair_mesh(copy);
+  CHECK(report.warnings().empty());
+  CHECK(report.shells == 1);
+  check_relative(mass_properties(plate).volume, 40 * 40 * 20 - 20 * 20 * 10);
+}
+
+TEST_CASE("repair welds a triangle soup and drops degenerate triangles") {
+  const TriMesh box = make_box({0, 0, 0}, {1, 1, 1});
+  TriMesh soup;
+  soup.vertices.resize(box.triangle_count() * 3 + 3, 3);
+  soup.triangles.resize(box.triangle_count() + 1, 3);
+  for (Eigen::Index t = 0; t < box.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      soup.vertices.row(3 * t + k) = box.corner(t, k).transpose();
+      soup.triangles(t, k) = static_cast<int>(3 * t + k);
+    }
+  const Eigen::Index last = box.triangle_count();
+  soup.vertices.row(3 * last) << 0, 0, 0;  // a sliver with a repeated corner
+  soup.vertices.row(3 * last + 1) << 1, 0, 0;
+  soup.vertices.row(3 * last + 2) << 0, 0, 0;
+  soup.triangles.row(last) << static_cast<int>(3 * last), static_cast<int>(3 * last + 1),
+      static_cast<int>(3 * last + 2);
+  const RepairReport report = repair_mesh(soup);
+  CHECK(soup.vertex_count() == 8);
+  CHECK(report.degenerate_dropped == 1);
+  CHECK(soup.triangle_count() == 12);
+  check_relative(mass_properties(soup).volume, 1);
+}
+
+TEST_CASE("repair turns an inside-out mesh outward and fixes single flipped triangles") {
+  TriMesh box = make_cylinder({0, 0, 0}, 1, 2, 12);
+  const double volume = mass_properties(box).volume;
+  TriMesh inverted = box;
+  for (Eigen::Index t = 0; t < inverted.triangle_count(); ++t) std::swap(inverted.triangles(t, 1), inverted.triangles(t, 2));
+  RepairReport r = repair_mesh(inverted);
+  CHECK(r.inverted);
+  check_relative(mass_properties(inverted).volume, volume);
+
+  TriMesh odd = box;
+  std::swap(odd.triangles(3, 1), odd.triangles(3, 2));
+  std::swap(odd.triangles(7, 1), odd.triangles(7, 2));
+  r = repair_mesh(odd);
+  CHECK(r.flipped_triangles == 2);
+  CHECK_FALSE(r.inverted);
+  check_relative(mass_properties(odd).volume, volume);
+}
+
+TEST_CASE("a hollow part keeps its cavity facing inward") {
+  TriMesh shell = make_box({0, 0, 0}, {10, 10, 10});
+  TriMesh cavity = make_box({2, 2, 2}, {8, 8, 8});  // outward as built: must be turned inward
+  append(shell, cavity);
+  const RepairReport r = repair_mesh(shell);
+  CHECK(r.shells == 2);
+  check_relative(mass_properties(shell).volume, 1000 - 216);
+}
+
+TEST_CASE("repair refuses open, non-manifold, non-finite and empty meshes") {
+  TriMesh open = make_box({0, 0, 0}, {1, 1, 1});
+  open.triangles.conservativeResize(11, 3);
+  CHECK(error_of(open).find("open (non-watertight) mesh: 3 boundary edges") == 0);
+
+  TriMesh fin = make_box({0, 0, 0}, {1, 1, 1});
+  TriMesh extra;
+  extra.vertices = fin.vertices;
+  extra.triangles = fin.triangles.topRows(1);  // one triangle repeated: its edges are used 3 times
+  append(fin, extra);
+  // the appended copy has its own vertices, welded onto the originals
+  CHECK(error_of(fin).find("non-manifold mesh") == 0);
+
+  TriMesh nan = make_box({0, 0, 0}, {1, 1, 1});
+  nan.vertices(5, 1) = std::nan("");
+  CHECK(error_of(nan).find("non-finite coordinate") == 0);
+
+  CHECK(error_of(TriMesh{}).find("empty mesh") == 0);
+}

@@ -1,0 +1,244 @@
+// Solid voxelisation into OctoMap trees: convergence, partition, labels, limits, determinism, export.
+#include <doctest/doctest.h>
+#include <octomap/ColorOcTree.h>
+#include <omp.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "blockplan/error.hpp"
+#include "blockplan/primitives.hpp"
+#include "blockplan/voxel.hpp"
+#include "support.hpp"
+
+using namespace blockplan;
+using Eigen::Vector3d;
+
+namespace {
+
+Assembly single(const TriMesh& mesh) { return make_assembly("single", Units::mm, {{"part", mesh}}); }
+
+double volume_error(const Assembly& a, double resolution) {
+  VoxelOptions o;
+  o.resolution = resolution;
+  return std::abs(voxelize(a, o).parts[0].relative_error());
+}
+
+TriMesh rotated_box() {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(0.5, Vector3d(1, 1, 0.3).normalized()).toRotationMatrix();
+  pose.translation() = Vector3d(3.3, -1.7, 2.1);
+  return transformed(make_box({-5, -5, -5}, {5, 5, 5}), pose);
+}
+
+std::string bytes_of(const octomap::AbstractOccupancyOcTree& tree) {
+  std::ostringstream s;
+  tree.writeBinaryConst(s);
+  return s.str();
+}
+
+Assembly three_parts() {
+  return make_assembly("three", Units::mm,
+                       {{"base", make_box({0, 0, 0}, {30, 20, 4})},
+                        {"block", make_box({2, 2, 4}, {14, 18, 12})},
+                        {"post", make_cylinder({22, 10, 4}, 4, 16, 32)}});
+}
+
+}  // namespace
+
+TEST_CASE("voxel volume converges to the mesh volume, error roughly halving with the voxel size") {
+  // The centre rule's error has either sign and cancels between faces, so one placement can be
+  // lucky. First order shows in the worst case over placements: bounded by about
+  // (area · voxel / 2) / volume, and roughly halving with the voxel size.
+  const TriMesh shapes[] = {make_box({0.13, 0.27, 0.41}, {10.26, 9.98, 8.79}), rotated_box(),
+                            make_cylinder({0.3, 0.1, 0.2}, 5, 10, 128)};
+  for (const TriMesh& shape : shapes) {
+    const MassProperties m = mass_properties(shape);
+    const double extent = m.bounds.sizes().maxCoeff();
+    std::vector<double> worst;
+    for (int across : {16, 32, 64}) {
+      const double r = extent / across;
+      double w = 0;
+      for (int k = 0; k < 8; ++k) {  // sub-voxel shifts along a skew diagonal
+        Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+        shift.translation() = r * (k / 8.0) * Vector3d(1.0, 0.618, 0.382);
+        const double e = volume_error(single(transformed(shape, shift)), r);
+        CHECK(e <= 0.5 * m.area * r / m.volume);
+        w = std::max(w, e);
+      }
+      CAPTURE(across);
+      CAPTURE(w);
+      if (across == 64) CHECK(w <= 0.02);
+      worst.push_back(w);
+    }
+    CAPTURE(worst[0]);
+    CAPTURE(worst[1]);
+    CAPTURE(worst[2]);
+    // two halvings: first order predicts a quarter; at least half of it, whatever the placement luck
+    CHECK(worst[2] < 0.5 * worst[0]);
+  }
+}
+
+TEST_CASE("touching parts share no voxel, and their voxels partition the occupied space") {
+  // faces on voxel-centre planes (x = 10.5 with resolution 1) are the hard case for the tie rule
+  const Assembly a = make_assembly("touching", Units::mm,
+                                   {{"left", make_box({0.5, 0.5, 0.5}, {10.5, 8.5, 6.5})},
+                                    {"right", make_box({10.5, 0.5, 0.5}, {20.5, 8.5, 6.5})},
+                                    {"top", make_box({0.5, 0.5, 6.5}, {20.5, 8.5, 9.5})}});
+  VoxelOptions o;
+  o.resolution = 1.0;
+  const VoxelScene s = voxelize(a, o);
+  std::set<octomap::OcTreeKey, bool (*)(const octomap::OcTreeKey&, const octomap::OcTreeKey&)> seen(
+      [](const octomap::OcTreeKey& p, const octomap::OcTreeKey& q) {
+        return std::make_tuple(p[0], p[1], p[2]) < std::make_tuple(q[0], q[1], q[2]);
+      });
+  std::size_t total = 0;
+  for (const auto& part : s.parts)
+    for (const auto& key : part.keys) {
+      CHECK(seen.insert(key).second);
+      ++total;
+    }
+  CHECK(s.conflicts == 0);
+  // the union is a 20 × 8 × 9 block of voxel centres, each inside exactly one part
+  CHECK(total == 20 * 8 * 9);
+  CHECK(s.parts[0].keys.size() + s.parts[1].keys.size() == 20 * 8 * 6);
+}
+
+TEST_CASE("the labelled scene names the right part at interior points and none outside") {
+  const Assembly a = three_parts();
+  VoxelOptions o;
+  o.resolution = 0.5;
+  const VoxelScene s = voxelize(a, o);
+  CHECK(s.part_at(Vector3d(15, 10, 2)) == 0);
+  CHECK(s.part_at(Vector3d(8, 10, 8)) == 1);
+  CHECK(s.part_at(Vector3d(22, 10, 15)) == 2);
+  CHECK(s.part_at(Vector3d(22, 10, 21)) == -1);   // above the post
+  CHECK(s.part_at(Vector3d(8, 10, 13)) == -1);    // above the block
+  CHECK(s.part_at(Vector3d(-5, 0, 0)) == -1);     // outside everything
+  CHECK(s.part_at(Vector3d(1e6, 0, 0)) == -1);    // beyond the key range
+  // every voxel of every part reads back with its own label, after pruning
+  for (std::size_t i = 0; i < s.parts.size(); ++i)
+    for (const auto& key : s.parts[i].keys) REQUIRE(s.part_at(key) == static_cast<int>(i));
+  // and sampled points match the meshes (points off the voxel centres: the voxel decides)
+  int agree = 0, total = 0;
+  for (double x = 0.25; x < 30; x += 1.5)
+    for (double z = 0.25; z < 20; z += 1.5) {
+      const Vector3d p(x, 10.25, z);
+      const double r = std::hypot(x - 22, 0.25);
+      if (r > 3.9 && r < 4.0) continue;  // between the 32-gon and its circumcircle
+      int want = -1;
+      if (p.z() < 4) want = 0;
+      else if (x > 2 && x < 14 && p.z() < 12) want = 1;
+      else if (r < 3.9 && p.z() < 20) want = 2;
+      agree += s.part_at(p) == want;
+      ++total;
+    }
+  CHECK(agree == total);
+}
+
+TEST_CASE("the same octrees for 1 and 2 threads") {
+  const Assembly a = three_parts();
+  VoxelOptions o;
+  o.resolution = 0.4;
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const VoxelScene one = voxelize(a, o);
+  omp_set_num_threads(2);
+  const VoxelScene two = voxelize(a, o);
+  omp_set_num_threads(before);
+  REQUIRE(one.parts.size() == two.parts.size());
+  for (std::size_t i = 0; i < one.parts.size(); ++i) {
+    CHECK(one.parts[i].keys == two.parts[i].keys);
+    CHECK(bytes_of(*one.parts[i].tree) == bytes_of(*two.parts[i].tree));
+  }
+  CHECK(one.labels->size() == two.labels->size());
+  CHECK(one.voxel_count() == two.voxel_count());
+}
+
+TEST_CASE("part trees are pruned and hold exactly the part's voxels") {
+  const Assembly a = single(make_box({0, 0, 0}, {16, 16, 16}));
+  VoxelOptions o;
+  o.resolution = 1;
+  const VoxelScene s = voxelize(a, o);
+  CHECK(s.parts[0].keys.size() == 16 * 16 * 16);
+  // an aligned 16³ block prunes down to a handful of nodes
+  CHECK(s.parts[0].tree->getNumLeafNodes() < 64);
+  for (const auto& key : s.parts[0].keys) {
+    const auto* node = s.parts[0].tree->search(key);
+    REQUIRE(node);
+    CHECK(s.parts[0].tree->isNodeOccupied(node));
+  }
+}
+
+TEST_CASE("refusals: beyond the key range, beyond the memory budget, a part that vanishes") {
+  const Assembly big = single(make_box({0, 0, 0}, {100, 100, 100}));
+  VoxelOptions o;
+  o.resolution = 0.001;  // 100 mm needs 100,000 keys per axis
+  try {
+    voxelize(big, o);
+    FAIL("no key range error");
+  } catch (const Error& e) {
+    CHECK(e.category() == ErrorCategory::limit);
+    CHECK(e.message().find("16-bit keys") != std::string::npos);
+    CHECK(e.message().find("use --resolution 0.0031 or coarser") != std::string::npos);
+  }
+  o.resolution = 0.05;
+  o.memory_budget = 64u << 20;
+  try {
+    voxelize(big, o);
+    FAIL("no memory budget error");
+  } catch (const Error& e) {
+    CHECK(e.category() == ErrorCategory::limit);
+    CHECK(e.message().find("beyond the memory budget of 64 MiB") != std::string::npos);
+  }
+  const Assembly thin = make_assembly("thin", Units::mm,
+                                      {{"plate", make_box({0, 0, 0}, {50, 50, 10})},
+                                       {"foil", make_box({0, 0, 10}, {50, 50, 10.2})}});
+  o = {};
+  o.resolution = 1;
+  try {
+    voxelize(thin, o);
+    FAIL("no vanishing error");
+  } catch (const Error& e) {
+    CHECK(e.category() == ErrorCategory::input);
+    CHECK(e.part() == "foil");
+    CHECK(e.message().find("vanishes at resolution 1 mm") == 0);
+  }
+}
+
+TEST_CASE("a part losing much of its volume is a warning") {
+  const Assembly a = make_assembly("coarse", Units::mm, {{"bar", make_box({0, 0, 0}, {40, 40, 1.4})}});
+  VoxelOptions o;
+  o.resolution = 1;
+  const VoxelScene s = voxelize(a, o);
+  REQUIRE(s.warnings.size() == 1);
+  CHECK(s.warnings[0].message.find("voxel volume differs") == 0);
+}
+
+TEST_CASE("export: one .bt per part and a coloured scene.ot that OctoMap reads back") {
+  const Assembly a = three_parts();
+  VoxelOptions o;
+  o.resolution = 1;
+  const VoxelScene s = voxelize(a, o);
+  const auto dir = test::scratch("voxel_export");
+  const auto files = write_octrees(s, a, dir);
+  REQUIRE(files.size() == 4);
+  CHECK(files[0] == dir / "base.bt");
+  octomap::OcTree back(0.1);
+  REQUIRE(back.readBinary((dir / "post.bt").string()));
+  CHECK(back.getResolution() == doctest::Approx(1));
+  for (const auto& key : s.parts[2].keys) {
+    const auto* node = back.search(key);
+    REQUIRE(node);
+    CHECK(back.isNodeOccupied(node));
+  }
+  std::unique_ptr<octomap::AbstractOcTree> scene(octomap::AbstractOcTree::read((dir / "scene.ot").string()));
+  REQUIRE(scene);
+  auto* coloured = dynamic_cast<octomap::ColorOcTree*>(scene.get());
+  REQUIRE(coloured);
+  const auto* node = coloured->search(s.parts[1].keys.front());
+  REQUIRE(node);
+  const auto want = part_colour(1);
+  CHECK(node->getColor() == octomap::ColorOcTreeNode::Color(want[0], want[1], want[2]));
+}
