@@ -10,6 +10,9 @@ project('blockplan', 'cpp',
   ])
 
 cpp = meson.get_compiler('cpp')
+# OctoMap's headers print progress on stderr unless told not to (they key it on NDEBUG, which
+# debugoptimized builds leave undefined so that our asserts stay on).
+add_project_arguments('-DOCTOMAP_NODEBUGOUT', language : 'cpp')
 
 # Libraries fixed by the user, plus the well-kept ones that do a job better than our own code would
 # (README, "Dependencies").

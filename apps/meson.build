@@ -4,3 +4,9 @@ blockplan_exe = executable('blockplan', cli_sources,
   dependencies : [blockplan_dep, cli11_dep, json_dep],
   cpp_args : ['-DBLOCKPLAN_VERSION="' + meson.project_version() + '"'],
   install : true)
+
+executable('blockplan-cases', 'cases.cpp', dependencies : [blockplan_dep, cli11_dep])
+
+if get_option('benchmarks')
+  executable('blockplan-bench', 'bench.cpp', dependencies : [blockplan_dep, cli11_dep])
+endif

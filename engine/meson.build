@@ -12,11 +12,13 @@ engine_sources = files(
   'assembly/assembly_write.cpp',
   'assembly/overlap.cpp',
   'error.cpp',
+  'fixtures.cpp',
   'mesh/mesh.cpp',
   'mesh/mesh_repair.cpp',
   'mesh/primitives.cpp',
   'voxel/column_raster.cpp',
   'voxel/label_octree.cpp',
+  'voxel/octree_build.cpp',
   'voxel/voxelize.cpp',
 )
 

@@ -242,3 +242,30 @@ TEST_CASE("export: one .bt per part and a coloured scene.ot that OctoMap reads b
   const auto want = part_colour(1);
   CHECK(node->getColor() == octomap::ColorOcTreeNode::Color(want[0], want[1], want[2]));
 }
+
+TEST_CASE("trees built bottom-up equal trees built by inserting every voxel and pruning") {
+  const Assembly a = three_parts();
+  VoxelOptions o;
+  o.resolution = 0.37;
+  const VoxelScene s = voxelize(a, o);
+  LabelOcTree inserted(s.resolution);
+  for (std::size_t i = 0; i < s.parts.size(); ++i) {
+    octomap::OcTree part(s.resolution);
+    for (const auto& key : s.parts[i].keys) {
+      part.setNodeValue(key, part.getClampingThresMaxLog(), true);
+      inserted.fill(key, static_cast<PartLabel>(i + 1));
+    }
+    part.updateInnerOccupancy();
+    part.prune();
+    CHECK(part.size() == s.parts[i].tree->size());
+    CHECK(bytes_of(part) == bytes_of(*s.parts[i].tree));
+  }
+  inserted.finish();
+  CHECK(inserted.size() == s.labels->size());
+  CHECK(inserted.getNumLeafNodes() == s.labels->getNumLeafNodes());
+  for (auto it = inserted.begin_leafs(), end = inserted.end_leafs(); it != end; ++it) {
+    const LabelNode* other = s.labels->search(it.getKey(), it.getDepth());
+    REQUIRE(other);
+    CHECK(other->label() == it->label());
+  }
+}

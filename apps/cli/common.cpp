@@ -23,7 +23,8 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
   app.add_option("--overlap-tolerance", options.overlap_tolerance,
                  "largest common volume two parts may share, as a fraction of the smaller part")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_flag("--no-overlap-check{false}", options.check_overlaps, "skip the overlap check");
+  app.add_flag_callback("--no-overlap-check", [&options] { options.check_overlaps = false; },
+                        "skip the overlap check");
 }
 
 std::size_t parse_size(const std::string& text) {

@@ -1,5 +1,8 @@
 #include <octomap/ColorOcTree.h>
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cstdio>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +14,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/voxel.hpp"
 #include "column_raster.hpp"
+#include "octree_build.hpp"
 
 namespace blockplan {
 namespace fs = std::filesystem;
@@ -108,14 +112,54 @@ std::vector<octomap::OcTreeKey> part_keys(const TriMesh& mesh, const Box3& box, 
   return keys;
 }
 
+/// An OcTree that can be built in one go from sorted voxels (octree_build.hpp).
+class PartOcTree : public octomap::OcTree {
+ public:
+  explicit PartOcTree(double resolution) : OcTree(resolution) {}
+
+  void build(const std::vector<std::uint64_t>& sorted_codes) {
+    clear();
+    if (sorted_codes.empty()) return;
+    root = new octomap::OcTreeNode();
+    tree_size = 1;
+    size_changed = true;
+    const float occupied = getClampingThresMaxLog();
+    detail::build_octant(
+        root, detail::kTreeDepth, sorted_codes.data(), sorted_codes.data() + sorted_codes.size(), 0,
+        [](std::uint64_t, std::uint64_t) { return true; },
+        [occupied](octomap::OcTreeNode* n, std::uint64_t) { n->setLogOdds(occupied); },
+        [this](octomap::OcTreeNode* n, unsigned i) { return createNodeChild(n, i); });  // counts nodes
+  }
+};
+
 std::unique_ptr<octomap::OcTree> tree_of(const std::vector<octomap::OcTreeKey>& keys, double resolution) {
-  auto tree = std::make_unique<octomap::OcTree>(resolution);
-  const float occupied = tree->getClampingThresMaxLog();
-  for (const auto& key : keys) tree->setNodeValue(key, occupied, /*lazy_eval=*/true);
-  tree->updateInnerOccupancy();
-  tree->prune();
+  std::vector<std::uint64_t> codes(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) codes[i] = detail::morton_code(keys[i]);
+  detail::radix_sort_codes(codes, 0);
+  auto tree = std::make_unique<PartOcTree>(resolution);
+  tree->build(codes);
   return tree;
 }
+
+/// Debian's liboctomap was built with its debug output on, so its writers print " done." on stderr.
+/// Silence file descriptor 2 while they run; the CLI's own diagnostics stay untouched.
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(dup(STDERR_FILENO)) {
+    std::fflush(stderr);
+    const int null = open("/dev/null", O_WRONLY);
+    if (null >= 0) dup2(null, STDERR_FILENO), close(null);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) dup2(saved_, STDERR_FILENO), close(saved_);
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
 
 std::string file_safe(const std::string& name) {
   std::string out;
@@ -217,13 +261,24 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
     }
   }
 
-  // The scene is filled in part order, so a voxel claimed twice (a tolerated overlap) always stays
-  // with the lower-numbered part, whatever the thread count.
-  scene.labels = std::make_unique<LabelOcTree>(scene.resolution);
+  // Every voxel tagged with its part, sorted stably by position: of two parts claiming a voxel (a
+  // tolerated overlap) the lower-numbered one comes first and keeps it, whatever the thread count.
+  std::vector<std::uint64_t> entries;
+  entries.reserve(scene.voxel_count());
   for (std::size_t i = 0; i < n; ++i)
-    for (const auto& key : scene.parts[i].keys)
-      if (!scene.labels->fill(key, static_cast<PartLabel>(i + 1))) ++scene.conflicts;
-  scene.labels->finish();
+    for (const auto& key : scene.parts[i].keys) entries.push_back(detail::morton_code(key) << 16 | (i + 1));
+  detail::radix_sort_codes(entries, 16);
+  std::size_t kept = 0;
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    if (kept && (entries[kept - 1] >> 16) == (entries[e] >> 16)) {
+      ++scene.conflicts;
+      continue;
+    }
+    entries[kept++] = entries[e];
+  }
+  entries.resize(kept);
+  scene.labels = std::make_unique<LabelOcTree>(scene.resolution);
+  scene.labels->build(entries);
   if (scene.conflicts)
     scene.warnings.push_back({assembly.source.string(), "",
                               std::to_string(scene.conflicts) +
@@ -261,7 +316,12 @@ std::vector<fs::path> write_octrees(const VoxelScene& scene, const Assembly& ass
     if (stem == "scene" || !used.insert(stem).second) stem += "_" + std::to_string(i);
     used.insert(stem);
     const fs::path file = dir / (stem + ".bt");
-    BP_CHECK(scene.parts[i].tree->writeBinaryConst(file.string()), input, "cannot write " << file.string());
+    bool ok = false;
+    {
+      QuietStderr quiet;
+      ok = scene.parts[i].tree->writeBinaryConst(file.string());
+    }
+    BP_CHECK(ok, input, "cannot write " << file.string());
     written.push_back(file);
     const auto colour = part_colour(i);
     for (const auto& key : scene.parts[i].keys) {
@@ -272,7 +332,12 @@ std::vector<fs::path> write_octrees(const VoxelScene& scene, const Assembly& ass
   coloured.updateInnerOccupancy();
   coloured.prune();
   const fs::path scene_file = dir / "scene.ot";
-  BP_CHECK(coloured.write(scene_file.string()), input, "cannot write " << scene_file.string());
+  bool ok = false;
+  {
+    QuietStderr quiet;
+    ok = coloured.write(scene_file.string());
+  }
+  BP_CHECK(ok, input, "cannot write " << scene_file.string());
   written.push_back(scene_file);
   return written;
 }

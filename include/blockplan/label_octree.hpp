@@ -9,6 +9,7 @@
 #include <octomap/OccupancyOcTreeBase.h>
 
 #include <cstdint>
+#include <vector>
 
 namespace blockplan {
 
@@ -34,6 +35,10 @@ class LabelNode : public octomap::OcTreeNode {
   /// Inner nodes: the most occupied child's occupancy, and the children's common label if any.
   void updateOccupancyChildren();
 
+  /// Creates child i without touching the owning tree's node count, so that disjoint subtrees can
+  /// be built in parallel (LabelOcTree::build counts the nodes afterwards).
+  LabelNode* add_child(unsigned i);
+
  private:
   PartLabel label_ = kNoPart;
 };
@@ -43,6 +48,11 @@ class LabelOcTree : public octomap::OccupancyOcTreeBase<LabelNode> {
   explicit LabelOcTree(double resolution);
   LabelOcTree* create() const override { return new LabelOcTree(resolution); }
   std::string getTreeType() const override { return "LabelOcTree"; }
+
+  /// Replaces the content with the given voxels, pruned. `entries` holds (Morton code << 16 | label)
+  /// per voxel, sorted by code, one entry per code. Disjoint octants are built in parallel; the tree
+  /// is the same for any thread count.
+  void build(const std::vector<std::uint64_t>& entries);
 
   /// Fills the voxel at `key` with `label`. If another part already fills it, keeps that part and
   /// returns false (the caller counts the conflict).
