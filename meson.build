@@ -25,6 +25,8 @@ cli11_dep = dependency('CLI11')
 # (shared/PLATFORM.md). Only engine sources that read meshes see PCL.
 pcl_dep = dependency('PCL', method : 'cmake', modules : ['pcl_common', 'pcl_io'])
 doctest_dep = dependency('doctest', method : 'cmake')
+# Header-only; triangulates polygons with holes for the generated parts (engine/mesh/prism.cpp).
+cgal_dep = dependency('CGAL', method : 'cmake')
 
 inc = include_directories('include')
 

@@ -6,6 +6,13 @@ mesh_io_lib = static_library('blockplan_mesh_io',
   dependencies : [eigen_dep, pcl_dep],
   pic : true)
 
+# CGAL likewise stays inside the one file that triangulates polygons with holes.
+prism_lib = static_library('blockplan_prism',
+  'mesh/prism.cpp',
+  include_directories : inc,
+  dependencies : [eigen_dep, cgal_dep],
+  pic : true)
+
 engine_sources = files(
   'assembly/assembly.cpp',
   'assembly/assembly_load.cpp',
@@ -28,7 +35,7 @@ blockplan_lib = static_library('blockplan',
   engine_sources,
   include_directories : inc,
   dependencies : engine_deps,
-  link_whole : mesh_io_lib,
+  link_whole : [mesh_io_lib, prism_lib],
   pic : true)
 
 # What apps and tests build against: our headers, OctoMap/Eigen (they appear in the public API),

@@ -150,3 +150,32 @@ TEST_CASE("repair refuses open, non-manifold, non-finite and empty meshes") {
 
   CHECK(error_of(TriMesh{}).find("empty mesh") == 0);
 }
+
+TEST_CASE("prisms with through and blind holes are closed, outward and of the closed-form volume") {
+  const int n = 32;
+  auto disc = [&](double r) { return 0.5 * n * r * r * std::sin(2 * M_PI / n); };
+  const Polygon2 l_shape = {{0, 0}, {60, 0}, {60, 20}, {20, 20}, {20, 50}, {0, 50}};  // area 60·20 + 20·30 = 1800
+  const TriMesh plate = make_prism(l_shape,
+                                   {{circle_polygon({10, 10}, 4, n), 0, 8},     // through
+                                    {circle_polygon({45, 10}, 3, n), 5, 8},     // blind from the top
+                                    {circle_polygon({10, 40}, 2.5, n), 0, 6}},  // blind from below
+                                   0, 8);
+  TriMesh copy = plate;
+  const RepairReport r = repair_mesh(copy);
+  CHECK(r.warnings().empty());  // nothing flipped: every triangle was built facing out
+  CHECK(r.shells == 1);
+  check_relative(mass_properties(plate).volume, 1800 * 8 - disc(4) * 8 - disc(3) * 3 - disc(2.5) * 6);
+  // a pin made with the same circle fits its hole: same vertices on the wall
+  const TriMesh pin = make_cylinder({45, 10, 5}, 3, 10, n);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    bool found = false;
+    for (Eigen::Index w = 0; w < plate.vertex_count() && !found; ++w)
+      found = (plate.vertices.row(w) - pin.vertices.row(v)).norm() == 0;
+    CHECK(found);
+  }
+}
+
+TEST_CASE("prism refuses a hole that reaches neither face") {
+  CHECK_THROWS_AS(make_prism(rectangle({0, 0}, {10, 10}), {{circle_polygon({5, 5}, 2, 12), 2, 4}}, 0, 6),
+                  Error);
+}

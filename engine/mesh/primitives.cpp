@@ -17,11 +17,11 @@ TriMesh make_cylinder(const Eigen::Vector3d& base, double radius, double height,
            "cylinder needs segments ≥ 3 and positive radius and height");
   TriMesh m;
   m.vertices.resize(2 * segments + 2, 3);
+  const Polygon2 ring = circle_polygon(base.head<2>(), radius, segments);  // the points round holes use
   for (int s = 0; s < segments; ++s) {
-    const double a = 2 * M_PI * s / segments;
-    const double x = base.x() + radius * std::cos(a), y = base.y() + radius * std::sin(a);
-    m.vertices.row(s) << x, y, base.z();
-    m.vertices.row(segments + s) << x, y, base.z() + height;
+    m.vertices.row(s) << ring[static_cast<std::size_t>(s)].x(), ring[static_cast<std::size_t>(s)].y(), base.z();
+    m.vertices.row(segments + s) << ring[static_cast<std::size_t>(s)].x(), ring[static_cast<std::size_t>(s)].y(),
+        base.z() + height;
   }
   const int bottom = 2 * segments, top = 2 * segments + 1;
   m.vertices.row(bottom) = base.transpose();

@@ -30,3 +30,30 @@ TriMesh make_cell_solid(const std::vector<double>& xs, const std::vector<double>
                         const std::function<bool(int i, int j, int k)>& filled);
 
 }  // namespace blockplan
+
+namespace blockplan {
+
+using Polygon2 = std::vector<Eigen::Vector2d>;  ///< simple polygon, either orientation, model units
+
+/// Regular `segments`-gon inscribed in the circle (centre, radius); vertex k at angle
+/// phase + 2πk/segments. make_cylinder and round holes use the same points, so a pin built with the
+/// same centre, radius and segments fits its hole face to face.
+Polygon2 circle_polygon(const Eigen::Vector2d& centre, double radius, int segments, double phase = 0);
+
+/// Axis-aligned rectangle [lo, hi].
+Polygon2 rectangle(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
+
+/// A prismatic hole through part of a prism: the polygon, extruded over [z_from, z_to]. A hole must
+/// reach the top or the bottom of the prism (or both: a through hole); one reaching only the top is
+/// a blind hole with a floor at z_from.
+struct PrismHole {
+  Polygon2 polygon;
+  double z_from = 0, z_to = 0;
+};
+
+/// Prism over the simple polygon `outer` from z0 to z1 with the given holes (strictly inside
+/// `outer`, disjoint). Caps are triangulated with CGAL's constrained Delaunay triangulation, without
+/// added points. Volume: area(outer)·(z1 − z0) − Σ area(hole)·(z_to − z_from).
+TriMesh make_prism(const Polygon2& outer, const std::vector<PrismHole>& holes, double z0, double z1);
+
+}  // namespace blockplan
