@@ -21,24 +21,27 @@ double common_length(const detail::ColumnSpans& a, const detail::ColumnSpans& b,
   return total;
 }
 
-double common_volume(const TriMesh& a, const TriMesh& b, const Box3& common, double part_extent,
-                     const OverlapOptions& options) {
+double common_volume(const TriMesh& a, const TriMesh& b, const Box3& common, const OverlapOptions& options) {
+  // Columns run along the box's thinnest axis, where the estimate is exact: parts pushed into each
+  // other overlap in a layer that is thin along the push.
   const Eigen::Vector3d size = common.sizes();
-  const double spacing =
-      std::min(part_extent / options.columns_across, std::max(size.x(), size.y()) / 64.0);
-  if (!(spacing > 0)) return 0;
-  // cell-centred columns, each standing for dx·dy of area
-  const int nx = std::max(1, static_cast<int>(std::ceil(size.x() / spacing)));
-  const int ny = std::max(1, static_cast<int>(std::ceil(size.y() / spacing)));
-  const double dx = size.x() / nx, dy = size.y() / ny;
   detail::ColumnLattice lattice;
-  for (int i = 0; i < nx; ++i) lattice.xs.push_back(common.min().x() + (i + 0.5) * dx);
-  for (int j = 0; j < ny; ++j) lattice.ys.push_back(common.min().y() + (j + 0.5) * dy);
-  const auto spans_a = detail::cut_columns(a, lattice);
-  const auto spans_b = detail::cut_columns(b, lattice);
+  size.minCoeff(&lattice.axis);
+  const int u = (lattice.axis + 1) % 3, v = (lattice.axis + 2) % 3;
+  const double spacing = std::max(size[u], size[v]) / options.columns_across;
+  if (!(spacing > 0)) return 0;
+  // cell-centred columns, each standing for du·dv of area
+  const int nu = std::max(1, static_cast<int>(std::ceil(size[u] / spacing)));
+  const int nv = std::max(1, static_cast<int>(std::ceil(size[v] / spacing)));
+  const double du = size[u] / nu, dv = size[v] / nv;
+  for (int i = 0; i < nu; ++i) lattice.xs.push_back(common.min()[u] + (i + 0.5) * du);
+  for (int j = 0; j < nv; ++j) lattice.ys.push_back(common.min()[v] + (j + 0.5) * dv);
+  thread_local detail::ColumnSpans spans_a, spans_b;
+  detail::cut_columns(a, lattice, spans_a);
+  detail::cut_columns(b, lattice, spans_b);
   double length = 0;
   for (std::size_t c = 0; c < lattice.column_count(); ++c) length += common_length(spans_a, spans_b, c);
-  return length * dx * dy;
+  return length * du * dv;
 }
 
 }  // namespace
@@ -68,9 +71,8 @@ std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes,
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(pairs.size()); ++p) {
     const auto [a, b] = pairs[static_cast<std::size_t>(p)];
-    const double extent = std::min(boxes[a].sizes().maxCoeff(), boxes[b].sizes().maxCoeff());
     volume[static_cast<std::size_t>(p)] =
-        common_volume(*meshes[a], *meshes[b], boxes[a].intersection(boxes[b]), extent, options);
+        common_volume(*meshes[a], *meshes[b], boxes[a].intersection(boxes[b]), options);
   }
   std::vector<Overlap> out;
   for (std::size_t p = 0; p < pairs.size(); ++p)

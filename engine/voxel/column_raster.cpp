@@ -45,9 +45,24 @@ bool owns_edge(const P2& a, const P2& b) {
 }  // namespace
 
 ColumnSpans cut_columns(const TriMesh& mesh, const ColumnLattice& lattice) {
-  std::vector<Crossing> crossings;
+  ColumnSpans out;
+  cut_columns(mesh, lattice, out);
+  return out;
+}
+
+void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans& out) {
+  // Scratch kept per thread: callers cut many small lattices, and fresh large vectors each time
+  // cost more in page faults than the cutting itself.
+  thread_local std::vector<Crossing> crossings, sorted;
+  thread_local std::vector<std::uint32_t> start, next;
+  crossings.clear();
+  const int u = (lattice.axis + 1) % 3, w = (lattice.axis + 2) % 3, h = lattice.axis;
   for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) {
-    Eigen::Vector3d v[3] = {mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)};
+    Eigen::Vector3d v[3];
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d p = mesh.corner(t, k);
+      v[k] = Eigen::Vector3d(p[u], p[w], p[h]);  // (u, v, w) of the header: the column runs along z here
+    }
     const double area2 = (v[1].x() - v[0].x()) * (v[2].y() - v[0].y()) -
                          (v[1].y() - v[0].y()) * (v[2].x() - v[0].x());
     if (area2 == 0) continue;  // vertical in projection: no line crosses its interior
@@ -77,34 +92,40 @@ ColumnSpans cut_columns(const TriMesh& mesh, const ColumnLattice& lattice) {
       }
     }
   }
-  std::sort(crossings.begin(), crossings.end());
+  // Bucket by column (counting sort, linear), then order each column's few crossings by height.
+  const std::size_t columns = lattice.column_count();
+  start.assign(columns + 1, 0);
+  for (const Crossing& x : crossings) ++start[x.column + 1];
+  for (std::size_t k = 0; k < columns; ++k) start[k + 1] += start[k];
+  sorted.resize(crossings.size());
+  next.assign(start.begin(), start.end() - 1);
+  for (const Crossing& x : crossings) sorted[next[x.column]++] = x;
 
-  ColumnSpans out;
-  out.first.assign(lattice.column_count() + 1, 0);
-  std::size_t c = 0;
-  for (std::size_t a = 0; a < crossings.size();) {
-    const std::uint32_t column = crossings[a].column;
-    for (; c <= column; ++c) out.first[c] = static_cast<std::uint32_t>(out.spans.size());
+  out.spans.clear();
+  out.first.assign(columns + 1, 0);
+  for (std::size_t column = 0; column < columns; ++column) {
+    out.first[column] = static_cast<std::uint32_t>(out.spans.size());
+    Crossing* first = sorted.data() + start[column];
+    Crossing* last = sorted.data() + start[column + 1];
+    if (first == last) continue;
+    std::sort(first, last);
     int winding = 0;
     double enter = 0;
-    std::size_t b = a;
-    for (; b < crossings.size() && crossings[b].column == column; ++b) {
+    for (const Crossing* x = first; x < last; ++x) {
       const int before = winding;
-      winding += crossings[b].sign;
+      winding += x->sign;
       if (before <= 0 && winding > 0) {
-        enter = crossings[b].z;
+        enter = x->z;
       } else if (before > 0 && winding <= 0) {
-        const double exit = crossings[b].z;
-        if (!out.spans.empty() && out.first[column] < out.spans.size() && out.spans.back().exit == enter)
+        const double exit = x->z;
+        if (out.first[column] < out.spans.size() && out.spans.back().exit == enter)
           out.spans.back().exit = exit;  // touching shells of one part: one span
         else if (exit > enter)
           out.spans.push_back({enter, exit});
       }
     }
-    a = b;
   }
-  for (; c <= lattice.column_count(); ++c) out.first[c] = static_cast<std::uint32_t>(out.spans.size());
-  return out;
+  out.first[columns] = static_cast<std::uint32_t>(out.spans.size());
 }
 
 }  // namespace blockplan::detail

@@ -16,16 +16,20 @@
 
 namespace blockplan::detail {
 
-/// Lines at x = xs[i], y = ys[j]; both ascending. Callers pass coordinates computed exactly as their
-/// grid computes them (e.g. OctoMap's keyToCoord), so neighbouring parts test identical lines.
+/// Lines along `axis` through (u, v) = (xs[i], ys[j]), both ascending, where (u, v, w) is the
+/// cyclic relabelling of (x, y, z) that makes `axis` the w direction: axis 2 (z) → (x, y, z),
+/// axis 0 (x) → (y, z, x), axis 1 (y) → (z, x, y). Cyclic relabelling is a rotation, so outward
+/// stays outward. Callers pass coordinates computed exactly as their grid computes them (e.g.
+/// OctoMap's keyToCoord), so neighbouring parts test identical lines.
 struct ColumnLattice {
   std::vector<double> xs, ys;
+  int axis = 2;
   std::size_t column_count() const { return xs.size() * ys.size(); }
   std::size_t index(std::size_t i, std::size_t j) const { return j * xs.size() + i; }
 };
 
 struct Span {
-  double enter, exit;  ///< z range inside the solid, enter < exit
+  double enter, exit;  ///< range along the axis inside the solid, enter < exit
 };
 
 /// Spans of every column, in column order (index() above), each column's spans sorted and disjoint.
@@ -38,5 +42,7 @@ struct ColumnSpans {
 
 /// Cuts `mesh` (closed, outward oriented) by the lattice. Cost O(triangles + crossings).
 ColumnSpans cut_columns(const TriMesh& mesh, const ColumnLattice& lattice);
+/// The same into `out`, reusing its storage.
+void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans& out);
 
 }  // namespace blockplan::detail

@@ -9,8 +9,8 @@
 namespace blockplan {
 
 struct OverlapOptions {
-  /// Column spacing of the volume estimate: the smaller part's largest extent divided by this.
-  int columns_across = 256;
+  /// Columns across the larger side of the common bounding box (a lattice of up to this squared).
+  int columns_across = 48;
 };
 
 struct Overlap {
@@ -19,7 +19,7 @@ struct Overlap {
 };
 
 /// Every pair of closed, outward-oriented meshes whose solids share volume, with the common volume:
-/// exact along z, sampled in x and y on a column lattice. Parts that merely touch (coincident faces)
+/// exact along the thinnest axis of the pair's common bounding box, sampled across it on a lattice. Parts that merely touch (coincident faces)
 /// share none. Bounding boxes prune the pairs (sort and sweep), so the cost follows the number of
 /// pairs whose boxes overlap in volume, not n². Sorted by (a, b); deterministic for any thread count.
 std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes,
