@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   cli::Commands commands;
   cli::add_info_command(root, commands);
   cli::add_voxelize_command(root, commands);
+  cli::add_generate_command(root, commands);
   try {
     try {
       root.parse(argc, argv);

@@ -1,4 +1,5 @@
-cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/info.cpp', 'cli/voxelize.cpp')
+cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/info.cpp', 'cli/voxelize.cpp',
+  'cli/generate.cpp')
 
 blockplan_exe = executable('blockplan', cli_sources,
   dependencies : [blockplan_dep, cli11_dep, json_dep],

@@ -121,6 +121,8 @@ void validate_assembly(Assembly& assembly, const LoadOptions& options) {
     pair.precision(3);
     pair << "'" << a.name << "' and '" << b.name << "' share " << volume_text(o.volume, assembly.units)
          << " (" << 100.0 * fraction << "% of the smaller)";
+    // Round parts in round holes overlap by rounding noise (~1e-14 of their volume): not worth a word.
+    if (fraction <= 1e-9) continue;
     if (fraction > options.overlap_tolerance) {
       refused << (refused_count++ ? "; " : "") << pair.str();
       if (!first_refused) first_refused = &a;

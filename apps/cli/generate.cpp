@@ -1,0 +1,48 @@
+// blockplan generate KIND --parts N --seed S --out DIR: a large assembly with a known disassembly.
+#include <chrono>
+#include <cstdio>
+
+#include "blockplan/generate.hpp"
+#include "command.hpp"
+
+namespace blockplan::cli {
+namespace {
+
+struct GenerateOptions {
+  std::string kind, out;
+  int parts = 100;
+  std::uint64_t seed = 1;
+};
+
+int run(const GenerateOptions& o) {
+  GenerateRequest request;
+  request.kind = parse_generated_kind(o.kind);
+  request.parts = o.parts;
+  request.seed = o.seed;
+  const auto start = std::chrono::steady_clock::now();
+  const Case c = generate(request);
+  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto file = write_case(o.out, c);
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s: %zu parts (asked %d), %zu designed contacts\n", file.string().c_str(), c.parts.size(), o.parts,
+              c.liaisons.size());
+  std::printf("generated in %.3f s, written in %.3f s\n", build_s, total_s - build_s);
+  return 0;
+}
+
+}  // namespace
+
+void add_generate_command(CLI::App& root, Commands& commands) {
+  auto options = std::make_shared<GenerateOptions>();
+  CLI::App* app = root.add_subcommand("generate", "Generate a large assembly with a known disassembly");
+  app->add_option("KIND", options->kind, "module-grid, tower or bricks")
+      ->required()
+      ->check(CLI::IsMember({"module-grid", "tower", "bricks"}));
+  app->add_option("--parts,-n", options->parts, "part count, 10..10000 (the result is within 10%)")
+      ->check(CLI::Range(10, 10000));
+  app->add_option("--seed,-s", options->seed, "random seed: the same seed gives the same assembly");
+  app->add_option("--out,-o", options->out, "output directory (assembly.json + meshes/)")->required();
+  commands.push_back({app, [options] { return run(*options); }});
+}
+
+}  // namespace blockplan::cli

@@ -1,0 +1,32 @@
+// Generated assemblies from 10 to 10,000 parts, deterministic for a seed, each with a known
+// feasible disassembly by straight-line translations (top down). Parts touch exactly and never
+// overlap; part 0 is the base, always the largest.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "blockplan/cases.hpp"
+
+namespace blockplan {
+
+enum class GeneratedKind {
+  module_grid,  ///< a base plate carrying a grid of module boxes (tray, board, chips, lid), bridges
+                ///< spanning neighbouring modules, antennas on some
+  tower,        ///< towers of plates on posts whose ends sit in blind holes: deep precedence stacks
+  bricks,       ///< running-bond brick walls, studs in recesses: most single bricks are locked
+};
+
+GeneratedKind parse_generated_kind(const std::string& name);  ///< "module-grid" | "tower" | "bricks"
+const char* generated_kind_name(GeneratedKind kind);
+
+struct GenerateRequest {
+  GeneratedKind kind = GeneratedKind::module_grid;
+  int parts = 100;          ///< wanted part count, 10..10,000; the result is within ±10%
+  std::uint64_t seed = 1;   ///< same seed, same assembly, on any machine
+};
+
+/// Builds the assembly in memory (no files). Throws Error(usage) for a part count out of range.
+Case generate(const GenerateRequest& request);
+
+}  // namespace blockplan
