@@ -27,6 +27,8 @@ pcl_dep = dependency('PCL', method : 'cmake', modules : ['pcl_common', 'pcl_io']
 doctest_dep = dependency('doctest', method : 'cmake')
 # Header-only; triangulates polygons with holes for the generated parts (engine/mesh/prism.cpp).
 cgal_dep = dependency('CGAL', method : 'cmake')
+# Exact closest points (contacts) and, later, the exact engine's rays.
+embree_dep = dependency('embree', method : 'cmake')
 
 inc = include_directories('include')
 

@@ -1,6 +1,6 @@
-// blockplan-bench: medians of repeated runs, per stage, per thread count, per assembly size.
-// Performance is measured here, never in timed tests. Compare ratios measured in the same run:
-// the machines are shared and noisy.
+// blockplan-bench: medians of repeated runs, per stage, per thread count, per assembly kind and size.
+// Performance is measured here, never in timed tests. The machines are shared and noisy: compare
+// ratios measured in the same run.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -9,8 +9,9 @@
 #include <cstdio>
 #include <functional>
 
+#include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
-#include "blockplan/primitives.hpp"
+#include "blockplan/generate.hpp"
 #include "blockplan/voxel.hpp"
 
 using namespace blockplan;
@@ -23,63 +24,87 @@ double seconds_of(const std::function<void()>& work) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+double median_of(int repeats, const std::function<void()>& work) {
+  std::vector<double> runs;
+  for (int r = 0; r < repeats; ++r) runs.push_back(seconds_of(work));
+  std::sort(runs.begin(), runs.end());
+  const std::size_t n = runs.size();
+  return n % 2 ? runs[n / 2] : 0.5 * (runs[n / 2 - 1] + runs[n / 2]);
 }
 
-/// A plate carrying a square grid of cells, each a block with a post on top: 1 + 2·cells parts.
-Assembly block_grid(int parts) {
-  const int cells = std::max(1, (parts - 1) / 2);
-  const int side = static_cast<int>(std::ceil(std::sqrt(cells)));
-  std::vector<PartMesh> meshes;
-  const double pitch = 20;
-  meshes.push_back({"plate", make_box({0, 0, 0}, {side * pitch, side * pitch, 4})});
-  for (int c = 0; c < cells; ++c) {
-    const double x = (c % side) * pitch, y = (c / side) * pitch;
-    meshes.push_back({"block" + std::to_string(c), make_box({x + 2, y + 2, 4}, {x + 18, y + 18, 14})});
-    meshes.push_back({"post" + std::to_string(c), make_cylinder({x + 10, y + 10, 14}, 4, 12, 32)});
-  }
-  return make_assembly("grid" + std::to_string(parts), Units::mm, meshes);
+struct Row {
+  std::string kind;
+  std::size_t parts;
+  const char* stage;
+  int threads;
+  double seconds;
+  std::size_t items;  // voxels for voxelize, contacts for contacts, triangles otherwise
+  double speedup;
+};
+
+void print(const Row& r) {
+  std::printf("%-12s %6zu %-10s %7d %10.4f %11.4f %12zu %8.2f\n", r.kind.c_str(), r.parts, r.stage, r.threads,
+              r.seconds, 1e3 * r.seconds / r.parts, r.items, r.speedup);
+  std::fflush(stdout);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"blockplan benchmark driver: medians of repeated runs"};
-  std::vector<int> sizes{11, 101, 1001};
+  CLI::App app{"blockplan benchmark driver: medians of repeated runs per stage, thread count and size"};
+  std::vector<std::string> kinds{"module-grid", "tower", "bricks"};
+  std::vector<int> sizes{100, 1000, 10000};
   std::vector<int> threads{1, 2};
   int repeats = 5;
-  double voxels_across = 32;
-  app.add_option("--parts", sizes, "assembly sizes (parts) of the generated block grids")->delimiter(',');
-  app.add_option("--threads", threads, "thread counts to compare")->delimiter(',');
-  app.add_option("--repeats", repeats, "runs per measurement (the median is printed)")->check(CLI::PositiveNumber);
-  app.add_option("--voxels-across", voxels_across, "voxels across a 16 mm block (sets the resolution)")
-      ->check(CLI::PositiveNumber);
+  double resolution = 1.0;
+  app.add_option("--kinds", kinds, "generated kinds")->delimiter(',');
+  app.add_option("--parts", sizes, "assembly sizes (parts)")->delimiter(',');
+  app.add_option("--threads", threads, "thread counts to compare (speedup is against the first)")->delimiter(',');
+  app.add_option("--repeats", repeats, "runs per measurement; the median is printed")->check(CLI::PositiveNumber);
+  app.add_option("--resolution", resolution, "voxel edge, mm")->check(CLI::PositiveNumber);
+  bool products_too = true;
+  app.add_flag("!--no-products", products_too, "skip the paper's two products");
   CLI11_PARSE(app, argc, argv);
 
   try {
-    std::printf("# stage voxelize: median of %d runs; speedup is against the first thread count\n", repeats);
-    std::printf("%-10s %6s %10s %8s %10s %12s %12s %8s\n", "assembly", "parts", "voxels", "threads",
-                "median_s", "ms_per_part", "s_per_Mvox", "speedup");
-    for (int n : sizes) {
-      const Assembly a = block_grid(n);
+    std::printf("# medians of %d runs; voxel edge %g mm; speedup against %d thread(s)\n", repeats, resolution,
+                threads.front());
+    std::printf("%-12s %6s %-10s %7s %10s %11s %12s %8s\n", "kind", "parts", "stage", "threads", "median_s",
+                "ms_per_part", "items", "speedup");
+    // the paper's products first, then the generated corpus
+    std::vector<std::pair<std::string, std::function<Case()>>> inputs;
+    if (products_too)
+      for (const Case& c : products::all()) inputs.push_back({c.name, [c] { return c; }});
+    for (const std::string& kind_name : kinds) {
+      const GeneratedKind kind = parse_generated_kind(kind_name);
+      for (int n : sizes) inputs.push_back({kind_name, [kind, n] { return generate({kind, n, 1}); }});
+    }
+    for (const auto& [label, make] : inputs) {
+      Case c;
+      omp_set_num_threads(threads.front());
+      const double generate_s = median_of(repeats, [&] { c = make(); });
+      std::size_t triangles = 0;
+      for (const auto& p : c.parts) triangles += static_cast<std::size_t>(p.mesh.triangle_count());
+      print({label, c.parts.size(), "generate", 1, generate_s, triangles, 1.0});
+      Assembly a;
+      auto stage = [&](const char* name, const std::function<std::size_t()>& work) {
+        double base = 0;
+        for (int t : threads) {
+          omp_set_num_threads(t);
+          std::size_t items = 0;
+          const double s = median_of(repeats, [&] { items = work(); });
+          if (base == 0) base = s;
+          print({label, c.parts.size(), name, t, s, items, base / s});
+        }
+      };
+      stage("validate", [&] {
+        a = assembly_of(c);
+        return triangles;
+      });
       VoxelOptions o;
-      o.resolution = 16.0 / voxels_across;
-      double base = 0;
-      for (int t : threads) {
-        omp_set_num_threads(t);
-        std::vector<double> runs;
-        std::size_t voxels = 0;
-        for (int r = 0; r < repeats; ++r)
-          runs.push_back(seconds_of([&] { voxels = voxelize(a, o).voxel_count(); }));
-        const double m = median(runs);
-        if (base == 0) base = m;
-        std::printf("%-10s %6zu %10zu %8d %10.4f %12.4f %12.4f %8.2f\n", a.name.c_str(), a.parts.size(), voxels, t,
-                    m, 1e3 * m / a.parts.size(), m / (voxels / 1e6), base / m);
-        std::fflush(stdout);
-      }
+      o.resolution = resolution;
+      stage("voxelize", [&] { return voxelize(a, o).voxel_count(); });
+      stage("contacts", [&] { return find_contacts(a).contacts.size(); });
     }
   } catch (const Error& e) {
     std::fprintf(stderr, "blockplan-bench: %s: %s\n", category_name(e.category()), e.what());

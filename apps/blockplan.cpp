@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   cli::add_info_command(root, commands);
   cli::add_voxelize_command(root, commands);
   cli::add_generate_command(root, commands);
+  cli::add_contacts_command(root, commands);
   try {
     try {
       root.parse(argc, argv);

@@ -13,6 +13,14 @@ prism_lib = static_library('blockplan_prism',
   dependencies : [eigen_dep, cgal_dep],
   pic : true)
 
+# Embree (contacts now, the exact engine's rays later) and CGAL's exact LP/QP solver (cone
+# classification) are seen only by the files that use them.
+contact_lib = static_library('blockplan_contact',
+  'contact/contact.cpp', 'contact/freedom.cpp',
+  include_directories : inc,
+  dependencies : [eigen_dep, cgal_dep, embree_dep, openmp_dep],
+  pic : true)
+
 engine_sources = files(
   'assembly/assembly.cpp',
   'assembly/assembly_load.cpp',
@@ -38,7 +46,7 @@ blockplan_lib = static_library('blockplan',
   engine_sources,
   include_directories : inc,
   dependencies : engine_deps,
-  link_whole : [mesh_io_lib, prism_lib],
+  link_whole : [mesh_io_lib, prism_lib, contact_lib],
   pic : true)
 
 # What apps and tests build against: our headers, OctoMap/Eigen (they appear in the public API),
@@ -46,4 +54,5 @@ blockplan_lib = static_library('blockplan',
 blockplan_dep = declare_dependency(
   include_directories : inc,
   link_with : blockplan_lib,
-  dependencies : [octomap_dep, eigen_dep, openmp_dep, pcl_dep.partial_dependency(links : true)])
+  dependencies : [octomap_dep, eigen_dep, openmp_dep, pcl_dep.partial_dependency(links : true),
+                  embree_dep.partial_dependency(links : true)])

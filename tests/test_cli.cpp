@@ -191,3 +191,25 @@ TEST_CASE("voxelisation limits exit 5 and say what would fit; a vanishing part e
                {"memory budget of 1 MiB", "use --resolution"});
   expect_error("voxelize " + dir.string() + " --resolution 12" + out, 3, {"part 'plate'", "vanishes"});
 }
+
+TEST_CASE("contacts prints the liaison graph and each part's freedom; --json and --dot") {
+  const std::string notch = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/cube_notch";
+  auto r = test::run_cli("contacts " + notch);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("cone (3 DOF) of 1.571 sr") != std::string::npos);
+  const auto dot = fs::path(BLOCKPLAN_TEST_TMP) / "cli" / "liaisons.dot";
+  r = test::run_cli("contacts --json --dot " + dot.string() + " " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["format"] == "blockplan-contacts/1");
+  CHECK(j["contacts"].size() == 9);
+  CHECK(j["base"] == "bottom_cover");
+  for (const auto& p : j["parts"])
+    if (p["name"] == "post_front") {
+      CHECK(p["freedom"]["type"] == "locked");
+      CHECK(p["freedom_base_only"]["type"] == "ray");
+    }
+  const std::string graph = test::read_text(dot);
+  CHECK(graph.find("graph \"motor_driver\"") == 0);
+  CHECK(std::count(graph.begin(), graph.end(), '-') >= 2 * 9);
+}

@@ -76,8 +76,8 @@ Case module_grid(int wanted, Rng& rng) {
       b.touch("lid" + id, "antenna" + id);
       ++count;
     }
-    if (count < wanted && col > 0 && rng.chance(0.6)) {  // to the module on the left
-      b.add("bridge" + id + "w", make_box({x0 - pitch + 20, y0 + 30, 28}, {x0 + 20, y0 + 36, 31}));
+    if (count < wanted && col > 0 && rng.chance(0.6)) {  // to the module on the left, clear of its twin
+      b.add("bridge" + id + "w", make_box({x0 - pitch + 22, y0 + 30, 28}, {x0 + 18, y0 + 36, 31}));
       b.touch("lid" + std::to_string(m - 1), "bridge" + id + "w");
       b.touch("lid" + id, "bridge" + id + "w");
       ++count;

@@ -1,0 +1,141 @@
+// blockplan contacts ASSEMBLY [--json] [--dot FILE]: the liaison graph and each part's freedom.
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "blockplan/contact.hpp"
+#include "blockplan/error.hpp"
+#include "blockplan/freedom.hpp"
+#include "command.hpp"
+
+namespace blockplan::cli {
+namespace {
+
+struct ContactsOptions {
+  std::string assembly, dot;
+  bool json = false;
+  LoadOptions load;
+  ContactOptions contact;
+  ThreadOptions threads;
+};
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+std::size_t base_of(const Assembly& a) {
+  std::size_t base = 0;
+  for (std::size_t i = 1; i < a.parts.size(); ++i)
+    if (a.parts[i].mass.volume > a.parts[base].mass.volume) base = i;
+  return base;
+}
+
+nlohmann::json freedom_json(const Freedom& f) {
+  nlohmann::json j{{"type", freedom_type_name(f.type)}, {"dof", f.dof()}};
+  if (f.type != FreedomType::locked) j["axis"] = vec(f.axis);
+  if (f.type == FreedomType::cone) j["solid_angle_sr"] = f.solid_angle;
+  if (f.type == FreedomType::fan) j["arc_deg"] = f.arc_angle * 180 / M_PI;
+  return j;
+}
+
+std::string freedom_text(const Freedom& f) {
+  char buf[160];
+  switch (f.type) {
+    case FreedomType::locked: return "locked (0 DOF)";
+    case FreedomType::ray:
+      std::snprintf(buf, sizeof buf, "ray (1 DOF) along (%.3g, %.3g, %.3g)", f.axis.x(), f.axis.y(), f.axis.z());
+      return buf;
+    case FreedomType::line:
+      std::snprintf(buf, sizeof buf, "line (1 DOF) along ±(%.3g, %.3g, %.3g)", f.axis.x(), f.axis.y(), f.axis.z());
+      return buf;
+    case FreedomType::fan:
+      std::snprintf(buf, sizeof buf, "fan (2 DOF) of %.0f° in the plane ⊥ (%.3g, %.3g, %.3g)",
+                    f.arc_angle * 180 / M_PI, f.plane_normal.x() + 0.0, f.plane_normal.y() + 0.0,
+                    f.plane_normal.z() + 0.0);
+      return buf;
+    case FreedomType::cone:
+      std::snprintf(buf, sizeof buf, "cone (3 DOF) of %.4g sr about (%.3g, %.3g, %.3g)", f.solid_angle, f.axis.x(),
+                    f.axis.y(), f.axis.z());
+      return buf;
+  }
+  return "";
+}
+
+void write_dot(const std::string& file, const Assembly& a, const LiaisonGraph& g) {
+  std::ofstream out(file);
+  BP_CHECK(out.good(), input, "cannot write " << file);
+  out << "graph \"" << a.name << "\" {\n  node [shape=box, style=rounded];\n";
+  for (std::size_t i = 0; i < a.parts.size(); ++i) out << "  p" << i << " [label=\"" << a.parts[i].name << "\"];\n";
+  for (const Contact& c : g.contacts) {
+    char label[64];
+    std::snprintf(label, sizeof label, "%.4g", c.area);
+    out << "  p" << c.a << " -- p" << c.b << " [label=\"" << label << "\"];\n";
+  }
+  out << "}\n";
+}
+
+int run(const ContactsOptions& o) {
+  apply_threads(o.threads);
+  const Assembly a = load_for_cli(o.assembly, o.load);
+  const LiaisonGraph g = find_contacts(a, o.contact);
+  const std::size_t base = base_of(a);
+  std::vector<Freedom> all_others, base_only;
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    std::vector<std::size_t> rest;
+    for (std::size_t j = 0; j < a.parts.size(); ++j)
+      if (j != i) rest.push_back(j);
+    all_others.push_back(local_freedom(constraint_normals(g, {i}, rest)));
+    base_only.push_back(i == base ? Freedom{} : local_freedom(constraint_normals(g, {i}, {base})));
+  }
+  if (!o.dot.empty()) write_dot(o.dot, a, g);
+  if (o.json) {
+    nlohmann::json out{{"format", "blockplan-contacts/1"}, {"assembly", a.name}, {"units", units_name(a.units)},
+                       {"distance_tolerance", g.distance_tolerance}, {"base", a.parts[base].name}};
+    out["contacts"] = nlohmann::json::array();
+    for (const Contact& c : g.contacts) {
+      nlohmann::json normals = nlohmann::json::array();
+      for (const auto& n : c.normals) normals.push_back({{"direction", vec(n.direction)}, {"area", n.area}});
+      out["contacts"].push_back(
+          {{"a", a.parts[c.a].name}, {"b", a.parts[c.b].name}, {"area", c.area}, {"normals_a_to_b", normals}});
+    }
+    for (std::size_t i = 0; i < a.parts.size(); ++i) {
+      nlohmann::json p{{"name", a.parts[i].name}, {"freedom", freedom_json(all_others[i])}};
+      if (i != base) p["freedom_base_only"] = freedom_json(base_only[i]);
+      out["parts"].push_back(p);
+    }
+    std::printf("%s\n", out.dump(2).c_str());
+    return 0;
+  }
+  const char* u = units_name(a.units);
+  std::printf("assembly   %s, %zu parts, %zu contacts (tolerance %.3g %s)\n\n", a.name.c_str(), a.parts.size(),
+              g.contacts.size(), g.distance_tolerance, u);
+  std::printf("  %-18s %-18s %12s %8s\n", "part a", "part b", "area", "normals");
+  for (const Contact& c : g.contacts)
+    std::printf("  %-18s %-18s %12.5g %8zu\n", a.parts[c.a].name.c_str(), a.parts[c.b].name.c_str(), c.area,
+                c.normals.size());
+  std::printf("\n  area in %s^2; freedom w.r.t. all other parts | w.r.t. the base '%s' only\n", u,
+              a.parts[base].name.c_str());
+  for (std::size_t i = 0; i < a.parts.size(); ++i)
+    std::printf("  %-18s %-46s | %s\n", a.parts[i].name.c_str(), freedom_text(all_others[i]).c_str(),
+                i == base ? "(base)" : freedom_text(base_only[i]).c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_contacts_command(CLI::App& root, Commands& commands) {
+  auto options = std::make_shared<ContactsOptions>();
+  CLI::App* app = root.add_subcommand("contacts", "Liaison graph and each part's local freedom (removal cone)");
+  app->add_option("ASSEMBLY", options->assembly, "assembly.json, or a directory of meshes")->required();
+  app->add_flag("--json", options->json, "machine-readable output");
+  app->add_option("--dot", options->dot, "write the liaison graph for Graphviz");
+  app->add_option("--contact-tolerance", options->contact.distance_tolerance,
+                  "largest surface distance that counts as touching, model units (default: 5e-4 of the diagonal)")
+      ->check(CLI::PositiveNumber);
+  app->add_option("--cluster-angle", options->contact.cluster_angle_deg,
+                  "normals within this many degrees form one cluster")
+      ->check(CLI::Range(0.01, 45.0));
+  add_load_options(*app, options->load);
+  add_thread_options(*app, options->threads);
+  commands.push_back({app, [options] { return run(*options); }});
+}
+
+}  // namespace blockplan::cli

@@ -1,0 +1,307 @@
+// Contact detection: surface samples on one part, exact closest points on the other through an
+// Embree BVH (Embree is seen only here and in the exact engine).
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <optional>
+
+#include "blockplan/contact.hpp"
+#include "blockplan/error.hpp"
+
+namespace blockplan {
+namespace {
+
+/// Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+class EmbreeDevice {
+ public:
+  EmbreeDevice() : device_(rtcNewDevice(nullptr)) {
+    BP_CHECK(device_, internal, "Embree device could not be created (error " << rtcGetDeviceError(nullptr) << ")");
+  }
+  ~EmbreeDevice() { rtcReleaseDevice(device_); }
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+  RTCDevice get() const { return device_; }
+
+ private:
+  RTCDevice device_;
+};
+
+/// One part's triangles in an Embree BVH, answering "closest surface point within r".
+class SurfaceIndex {
+ public:
+  SurfaceIndex(RTCDevice device, const TriMesh& mesh) : mesh_(mesh), scene_(rtcNewScene(device)) {
+    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                          3 * sizeof(float), static_cast<std::size_t>(mesh.vertex_count())));
+    for (Eigen::Index i = 0; i < mesh.vertex_count(); ++i)
+      for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices(i, k));
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(unsigned),
+                                                             static_cast<std::size_t>(mesh.triangle_count())));
+    for (Eigen::Index i = 0; i < mesh.triangle_count(); ++i)
+      for (int k = 0; k < 3; ++k) t[3 * i + k] = static_cast<unsigned>(mesh.triangles(i, k));
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(scene_, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(scene_);
+  }
+  ~SurfaceIndex() { rtcReleaseScene(scene_); }
+  SurfaceIndex(const SurfaceIndex&) = delete;
+  SurfaceIndex& operator=(const SurfaceIndex&) = delete;
+
+  struct Hit {
+    double distance;
+    int triangle;
+  };
+
+  /// The closest point of the surface within `radius` of p (distances in double precision; the
+  /// float BVH only prunes, with a margin).
+  std::optional<Hit> closest(const Eigen::Vector3d& p, double radius) const {
+    struct Query {
+      const TriMesh* mesh;
+      Eigen::Vector3d p;
+      double best;
+      int triangle;
+    } query{&mesh_, p, radius, -1};
+    RTCPointQuery q;
+    q.x = static_cast<float>(p.x());
+    q.y = static_cast<float>(p.y());
+    q.z = static_cast<float>(p.z());
+    q.time = 0;
+    q.radius = static_cast<float>(radius * (1 + 1e-3) + 1e-5 * (1 + p.cwiseAbs().maxCoeff()));
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    rtcPointQuery(scene_, &q, &context,
+                  [](RTCPointQueryFunctionArguments* args) -> bool {
+                    auto* query = static_cast<Query*>(args->userPtr);
+                    const auto t = static_cast<Eigen::Index>(args->primID);
+                    const Eigen::Vector3d c = closest_on_triangle(query->p, query->mesh->corner(t, 0),
+                                                                  query->mesh->corner(t, 1), query->mesh->corner(t, 2));
+                    const double d = (c - query->p).norm();
+                    if (d <= query->best && (d < query->best || static_cast<int>(t) < query->triangle || query->triangle < 0)) {
+                      query->best = d;
+                      query->triangle = static_cast<int>(t);
+                    }
+                    return false;  // keep the float search radius: it only prunes
+                  },
+                  &query);
+    if (query.triangle < 0) return std::nullopt;
+    return Hit{query.best, query.triangle};
+  }
+
+ private:
+  const TriMesh& mesh_;
+  RTCScene scene_;
+};
+
+Eigen::Vector3d unit_normal(const TriMesh& m, Eigen::Index t) {
+  return (m.corner(t, 1) - m.corner(t, 0)).cross(m.corner(t, 2) - m.corner(t, 0)).normalized();
+}
+
+struct Sample {
+  Eigen::Vector3d normal;  // part a's outward normal at the sample
+  double area;
+};
+
+/// Stratified samples on the triangles of `mesh` that meet `box`. The area-preserving map
+/// (λ, v) = (√u, v) ↦ a + λ(1 − v)(b − a) + λv(c − a) from the unit square onto a triangle, with a
+/// the corner opposite the longest edge, is cut into n_u × n_v equal-area cells (n_u from the
+/// triangle's height, n_v from its longest edge, each about h across, at most 256), so thin facets
+/// are not oversampled and the weights over a triangle add up to its area exactly.
+template <class Visit>
+void sample_surface_in_box(const TriMesh& mesh, const Box3& box, double h, const Visit& visit) {
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) {
+    Eigen::Vector3d corner[3] = {mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)};
+    Box3 tri_box;
+    tri_box.extend(corner[0]).extend(corner[1]).extend(corner[2]);
+    if (!tri_box.intersects(box)) continue;
+    int apex = 0;  // opposite the longest edge
+    double longest = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double e = (corner[(k + 2) % 3] - corner[(k + 1) % 3]).norm();
+      if (e > longest) longest = e, apex = k;
+    }
+    const Eigen::Vector3d a = corner[apex], b = corner[(apex + 1) % 3], c = corner[(apex + 2) % 3];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    if (area == 0) continue;
+    const int n_u = std::clamp(static_cast<int>(std::ceil(2 * area / longest / h)), 1, 256);
+    const int n_v = std::clamp(static_cast<int>(std::ceil(longest / h)), 1, 256);
+    const double weight = area / (static_cast<double>(n_u) * n_v);
+    // cull rows and columns with the box's shadow in the triangle's coordinates (s, t),
+    // p = a + s(b − a) + t(c − a): here s = λ(1 − v), t = λv
+    Eigen::Matrix<double, 3, 2> frame;
+    frame << b - a, c - a;
+    const Eigen::Matrix<double, 2, 3> to_st = (frame.transpose() * frame).inverse() * frame.transpose();
+    Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector2d st = to_st * (box.corner(static_cast<Box3::CornerType>(k)) - a);
+      lo = lo.cwiseMin(st);
+      hi = hi.cwiseMax(st);
+    }
+    for (int i = 0; i < n_u; ++i) {
+      const double lambda = std::sqrt((i + 0.5) / n_u);
+      const double band = 1.0 / n_u;  // margin: a cell spans about this much in λ
+      if (lambda + band < lo.x() + lo.y() || lambda - band > hi.x() + hi.y()) continue;
+      const double v_lo = std::max({0.0, lo.y() / lambda, 1 - hi.x() / lambda}) - 1.0 / n_v;
+      const double v_hi = std::min({1.0, hi.y() / lambda, 1 - lo.x() / lambda}) + 1.0 / n_v;
+      const int j0 = std::max(0, static_cast<int>(std::floor(v_lo * n_v)));
+      const int j1 = std::min(n_v - 1, static_cast<int>(std::ceil(v_hi * n_v)));
+      for (int j = j0; j <= j1; ++j) {
+        const double v = (j + 0.5) / n_v;
+        const Eigen::Vector3d p = a + lambda * (1 - v) * (b - a) + lambda * v * (c - a);
+        if (box.contains(p)) visit(t, p, weight);
+      }
+    }
+  }
+}
+
+std::vector<ContactNormal> cluster(const std::vector<Sample>& samples, double cos_angle) {
+  std::vector<Eigen::Vector3d> sum;  // area-weighted normal sums
+  std::vector<ContactNormal> out;
+  for (const Sample& s : samples) {
+    std::size_t k = 0;
+    for (; k < out.size(); ++k)
+      if (out[k].direction.dot(s.normal) >= cos_angle) break;
+    if (k == out.size()) {
+      out.push_back({s.normal, 0});
+      sum.emplace_back(Eigen::Vector3d::Zero());
+    }
+    out[k].area += s.area;
+    sum[k] += s.area * s.normal;
+    out[k].direction = sum[k].normalized();
+  }
+  std::stable_sort(out.begin(), out.end(), [](const ContactNormal& p, const ContactNormal& q) { return p.area > q.area; });
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::size_t> LiaisonGraph::contacts_of(std::size_t part) const {
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    if (contacts[k].a == part || contacts[k].b == part) out.push_back(k);
+  return out;
+}
+
+const Contact* LiaisonGraph::find(std::size_t i, std::size_t j) const {
+  const std::size_t a = std::min(i, j), b = std::max(i, j);
+  const auto it = std::lower_bound(contacts.begin(), contacts.end(), std::make_pair(a, b),
+                                   [](const Contact& c, const std::pair<std::size_t, std::size_t>& key) {
+                                     return std::make_pair(c.a, c.b) < key;
+                                   });
+  return it != contacts.end() && it->a == a && it->b == b ? &*it : nullptr;
+}
+
+LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& options) {
+  LiaisonGraph graph;
+  const std::size_t n = assembly.parts.size();
+  graph.part_count = n;
+  graph.distance_tolerance =
+      options.distance_tolerance > 0 ? options.distance_tolerance : 5e-4 * assembly.bounds().diagonal().norm();
+  const double tol = graph.distance_tolerance;
+  const double cos_facing = std::cos(options.facing_angle_deg * M_PI / 180);
+  const double cos_cluster = std::cos(options.cluster_angle_deg * M_PI / 180);
+
+  // broad phase: sort and sweep on x over boxes grown by the tolerance
+  std::vector<Box3> grown(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    grown[i] = assembly.parts[i].mass.bounds;
+    grown[i].min().array() -= tol;
+    grown[i].max().array() += tol;
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) {
+    return grown[p].min().x() != grown[q].min().x() ? grown[p].min().x() < grown[q].min().x() : p < q;
+  });
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t u = 0; u < n; ++u)
+    for (std::size_t v = u + 1; v < n && grown[order[v]].min().x() <= grown[order[u]].max().x(); ++v)
+      if (grown[order[u]].intersects(grown[order[v]]))
+        pairs.emplace_back(std::min(order[u], order[v]), std::max(order[u], order[v]));
+  std::sort(pairs.begin(), pairs.end());
+
+  // an Embree index for every part in some pair (either side may be the one queried)
+  EmbreeDevice device;
+  std::vector<std::unique_ptr<SurfaceIndex>> index(n);
+  for (const auto& [a, b] : pairs)
+    for (std::size_t p : {a, b})
+      if (!index[p]) index[p] = std::make_unique<SurfaceIndex>(device.get(), assembly.parts[p].mesh);
+
+  std::vector<std::optional<Contact>> found(pairs.size());
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs.size()); ++k) {
+    const auto [a, b] = pairs[static_cast<std::size_t>(k)];
+    const Part &pa = assembly.parts[a], &pb = assembly.parts[b];
+    // sample the smaller part, whose facets are the finer ones near the contact
+    const bool sample_a = pa.mass.bounds.sizes().maxCoeff() <= pb.mass.bounds.sizes().maxCoeff();
+    const Part &sampled = sample_a ? pa : pb, &other = sample_a ? pb : pa;
+    const double h = sampled.mass.bounds.sizes().maxCoeff() / options.samples_across;
+    const Box3 region = grown[a].intersection(grown[b]);
+    const SurfaceIndex& other_index = *index[sample_a ? b : a];
+    std::vector<Sample> samples;
+    sample_surface_in_box(sampled.mesh, region, h, [&](Eigen::Index t, const Eigen::Vector3d& p, double weight) {
+      const auto hit = other_index.closest(p, tol);
+      if (!hit) return;
+      const Eigen::Vector3d n = unit_normal(sampled.mesh, t);
+      if (n.dot(unit_normal(other.mesh, hit->triangle)) > -cos_facing) return;
+      samples.push_back({sample_a ? n : Eigen::Vector3d(-n), weight});  // from a into b
+    });
+    if (samples.empty()) continue;
+    Contact c;
+    c.a = a;
+    c.b = b;
+    const double floor = options.min_area_fraction * std::min(pa.mass.area, pb.mass.area);
+    for (ContactNormal& cn : cluster(samples, cos_cluster))
+      if (cn.area >= floor) {
+        c.area += cn.area;
+        c.normals.push_back(cn);
+      }
+    if (!c.normals.empty()) found[static_cast<std::size_t>(k)] = std::move(c);
+  }
+  for (auto& c : found)
+    if (c) graph.contacts.push_back(std::move(*c));
+  return graph;
+}
+
+std::vector<Eigen::Vector3d> constraint_normals(const LiaisonGraph& graph, const std::vector<std::size_t>& moving,
+                                                const std::vector<std::size_t>& reference) {
+  std::vector<char> role(graph.part_count, 0);  // 1 moving, 2 reference
+  for (std::size_t p : moving) role[p] = 1;
+  for (std::size_t p : reference)
+    if (role[p] == 0) role[p] = 2;
+  std::vector<Eigen::Vector3d> out;
+  for (const Contact& c : graph.contacts) {
+    if (role[c.a] == 2 && role[c.b] == 1)
+      for (const auto& cn : c.normals) out.push_back(cn.direction);  // a is the reference
+    else if (role[c.a] == 1 && role[c.b] == 2)
+      for (const auto& cn : c.normals) out.push_back(-cn.direction);
+  }
+  return out;
+}
+
+}  // namespace blockplan

@@ -1,0 +1,66 @@
+// Contacts between parts and the liaison graph, on the exact meshes.
+//
+// Two parts are in contact where their surfaces face each other within a distance tolerance. Each
+// contact carries its area and its normals: the reference part's outward normals over the patch,
+// i.e. directions from the reference part into the other, clustered within an angle tolerance. A
+// planar contact has one normal; a pin in a faceted hole has one per facet.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "blockplan/assembly.hpp"
+
+namespace blockplan {
+
+struct ContactOptions {
+  /// Largest surface distance that counts as touching, model units; 0: 5e-4 × the assembly's
+  /// bounding-box diagonal (0.1 mm on a 200 mm product: covers float rounding and modelled fits).
+  double distance_tolerance = 0;
+  /// Facing surfaces: normals within this angle (degrees) of opposite.
+  double facing_angle_deg = 10;
+  /// Normals within this angle (degrees) of a cluster's mean join it.
+  double cluster_angle_deg = 3;
+  /// Sampling density: sub-triangles no longer than the smaller part's extent / this.
+  double samples_across = 128;
+  /// Patches smaller than this fraction of the smaller part's surface area are ignored (edge and
+  /// point touches carry no area, and so no normal).
+  double min_area_fraction = 1e-4;
+};
+
+struct ContactNormal {
+  Eigen::Vector3d direction;  ///< unit, from the contact's part a into part b
+  double area = 0;            ///< model units²
+};
+
+struct Contact {
+  std::size_t a = 0, b = 0;  ///< part indices, a < b
+  double area = 0;           ///< total contact area, model units² (measured on the smaller part)
+  std::vector<ContactNormal> normals;  ///< clusters, largest area first
+};
+
+/// Parts as vertices, contacts as edges.
+struct LiaisonGraph {
+  std::size_t part_count = 0;
+  double distance_tolerance = 0;  ///< as used
+  std::vector<Contact> contacts;  ///< sorted by (a, b)
+
+  /// Contacts of part i, as indices into `contacts`.
+  std::vector<std::size_t> contacts_of(std::size_t part) const;
+  /// The contact between parts i and j (either order), or nullptr.
+  const Contact* find(std::size_t i, std::size_t j) const;
+};
+
+/// Finds every contact. A sweep over bounding boxes inflated by the tolerance prunes the pairs; each
+/// candidate pair is sampled on one side and each sample's closest point found on the other side
+/// through an Embree BVH, so the cost follows the number of touching pairs, not n². Deterministic for
+/// any thread count.
+LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& options = {});
+
+/// Contact normals constraining the parts of `moving` against the parts of `reference`: for every
+/// contact between a part of each, its normals oriented from the reference part into the moving
+/// one. Parts in neither set are ignored.
+std::vector<Eigen::Vector3d> constraint_normals(const LiaisonGraph& graph, const std::vector<std::size_t>& moving,
+                                                const std::vector<std::size_t>& reference);
+
+}  // namespace blockplan

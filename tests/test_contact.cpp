@@ -1,0 +1,172 @@
+// Contacts and the liaison graph on the exact meshes; freedom of the fixtures from their contacts.
+#include <doctest/doctest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <set>
+
+#include "blockplan/cases.hpp"
+#include "blockplan/contact.hpp"
+#include "blockplan/freedom.hpp"
+#include "blockplan/generate.hpp"
+#include "blockplan/primitives.hpp"
+
+using namespace blockplan;
+using Eigen::Vector3d;
+
+namespace {
+
+using NamePair = std::pair<std::string, std::string>;
+
+std::set<NamePair> found_liaisons(const Assembly& a, const LiaisonGraph& g) {
+  std::set<NamePair> out;
+  for (const Contact& c : g.contacts) out.insert(std::minmax(a.parts[c.a].name, a.parts[c.b].name));
+  return out;
+}
+
+/// Equal sets, or a message naming what is missing and what is extra.
+bool same_liaisons(const std::set<NamePair>& found, const std::set<NamePair>& designed) {
+  for (const auto& p : designed)
+    if (!found.count(p)) MESSAGE("missing contact " << p.first << " - " << p.second);
+  for (const auto& p : found)
+    if (!designed.count(p)) MESSAGE("unexpected contact " << p.first << " - " << p.second);
+  return found == designed;
+}
+
+std::set<NamePair> designed_liaisons(const Case& c) {
+  std::set<NamePair> out;
+  for (const auto& [p, q] : c.liaisons) out.insert(std::minmax(p, q));
+  return out;
+}
+
+/// Freedom of the named parts against every other part.
+Freedom freedom_of(const Assembly& a, const LiaisonGraph& g, const std::vector<std::string>& names) {
+  std::vector<std::size_t> moving, rest;
+  for (const auto& name : names) moving.push_back(static_cast<std::size_t>(a.find_part(name)));
+  for (std::size_t i = 0; i < a.parts.size(); ++i)
+    if (std::find(moving.begin(), moving.end(), i) == moving.end()) rest.push_back(i);
+  return local_freedom(constraint_normals(g, moving, rest));
+}
+
+double polygon_side(double r, int n) { return 2 * r * std::sin(M_PI / n); }
+double polygon_area(double r, int n) { return 0.5 * n * r * r * std::sin(2 * M_PI / n); }
+
+}  // namespace
+
+TEST_CASE("contact areas and normals of the fixtures in closed form") {
+  {
+    const Assembly a = assembly_of(fixtures::cube_notch());
+    const LiaisonGraph g = find_contacts(a);
+    REQUIRE(g.contacts.size() == 1);
+    const Contact& c = g.contacts[0];
+    CHECK(c.area == doctest::Approx(1200).epsilon(0.01));  // floor and two walls, 20 × 20 each
+    REQUIRE(c.normals.size() == 3);
+    for (const Vector3d& axis : {Vector3d::UnitX(), Vector3d::UnitY(), Vector3d::UnitZ()}) {
+      bool found = false;
+      for (const auto& n : c.normals) found = found || (n.direction - axis).norm() < 1e-9;  // plate → cube
+      CHECK(found);
+    }
+  }
+  {
+    const Assembly a = assembly_of(fixtures::peg_blind_hole());
+    const LiaisonGraph g = find_contacts(a);
+    REQUIRE(g.contacts.size() == 1);
+    // 32 wall facets 15 deep plus the floor disc
+    CHECK(g.contacts[0].area == doctest::Approx(32 * polygon_side(5, 32) * 15 + polygon_area(5, 32)).epsilon(0.01));
+    CHECK(g.contacts[0].normals.size() == 33);
+  }
+  {
+    const Assembly a = assembly_of(fixtures::pin_through_hole());
+    const LiaisonGraph g = find_contacts(a);
+    REQUIRE(g.contacts.size() == 1);
+    CHECK(g.contacts[0].area == doctest::Approx(32 * polygon_side(5, 32) * 10).epsilon(0.01));
+  }
+}
+
+TEST_CASE("each fixture gets its exact class and cone from its own contacts") {
+  auto single = [](const Case& c, const std::string& part) {
+    const Assembly a = assembly_of(c);
+    return freedom_of(a, find_contacts(a), {part});
+  };
+  const Freedom cube = single(fixtures::cube_notch(), "cube");
+  CHECK(cube.type == FreedomType::cone);
+  CHECK(cube.solid_angle == doctest::Approx(M_PI / 2).epsilon(0.01));
+  const Freedom peg = single(fixtures::peg_blind_hole(), "peg");
+  CHECK(peg.type == FreedomType::ray);
+  CHECK((peg.axis - Vector3d::UnitZ()).norm() < 1e-6);
+  const Freedom pin = single(fixtures::pin_through_hole(), "pin");
+  CHECK(pin.type == FreedomType::line);
+  CHECK((pin.axis - Vector3d::UnitZ()).norm() < 1e-6);
+  const Freedom slot = single(fixtures::block_in_slot(), "block");
+  CHECK(slot.type == FreedomType::fan);
+  CHECK(slot.arc_angle == doctest::Approx(M_PI).epsilon(1e-6));
+  CHECK(std::abs(slot.plane_normal.y()) == doctest::Approx(1));
+  CHECK(single(fixtures::sealed_box(), "content").type == FreedomType::locked);
+  const Freedom slab_cube = single(fixtures::slab_over_part(), "cube");
+  CHECK(slab_cube.shape == ConeShape::half_space);  // on the plate, the slab does not touch it
+}
+
+TEST_CASE("A needs B (Fig. 7): A alone is locked, {A, B} leaves upward") {
+  const Assembly a = assembly_of(fixtures::a_needs_b());
+  const LiaisonGraph g = find_contacts(a);
+  CHECK(freedom_of(a, g, {"A"}).type == FreedomType::locked);
+  const Freedom both = freedom_of(a, g, {"A", "B"});
+  CHECK(both.type == FreedomType::cone);
+  CHECK(both.shape == ConeShape::half_space);
+  CHECK((both.axis - Vector3d::UnitZ()).norm() < 1e-9);
+}
+
+TEST_CASE("the liaison graphs of the paper's products match their READMEs") {
+  for (const Case& c : products::all()) {
+    CAPTURE(c.name);
+    const Assembly a = assembly_of(c);
+    CHECK(same_liaisons(found_liaisons(a, find_contacts(a)), designed_liaisons(c)));
+  }
+}
+
+TEST_CASE("the designed contacts of every fixture and generated assembly are found, and no others") {
+  for (const Case& c : fixtures::all()) {
+    CAPTURE(c.name);
+    const Assembly a = assembly_of(c);
+    CHECK(same_liaisons(found_liaisons(a, find_contacts(a)), designed_liaisons(c)));
+  }
+  for (GeneratedKind kind : {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks}) {
+    const std::string kind_name = generated_kind_name(kind);
+    CAPTURE(kind_name);
+    const Case c = generate({kind, 300, 5});
+    const Assembly a = assembly_of(c);
+    CHECK(same_liaisons(found_liaisons(a, find_contacts(a)), designed_liaisons(c)));
+  }
+}
+
+TEST_CASE("contacts are the same for 1 and 2 threads") {
+  const Assembly a = assembly_of(generate({GeneratedKind::bricks, 200, 2}));
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const LiaisonGraph one = find_contacts(a);
+  omp_set_num_threads(2);
+  const LiaisonGraph two = find_contacts(a);
+  omp_set_num_threads(before);
+  REQUIRE(one.contacts.size() == two.contacts.size());
+  for (std::size_t k = 0; k < one.contacts.size(); ++k) {
+    CHECK(one.contacts[k].a == two.contacts[k].a);
+    CHECK(one.contacts[k].b == two.contacts[k].b);
+    CHECK(one.contacts[k].area == two.contacts[k].area);
+    REQUIRE(one.contacts[k].normals.size() == two.contacts[k].normals.size());
+    for (std::size_t n = 0; n < one.contacts[k].normals.size(); ++n)
+      CHECK(one.contacts[k].normals[n].direction == two.contacts[k].normals[n].direction);
+  }
+}
+
+TEST_CASE("a part short of its neighbour by more than the tolerance is not in contact") {
+  const Assembly a = make_assembly("gap", Units::mm,
+                                   {{"a", make_box({0, 0, 0}, {10, 10, 10})}, {"b", make_box({10.5, 0, 0}, {20, 10, 10})}});
+  ContactOptions o;
+  o.distance_tolerance = 0.1;
+  CHECK(find_contacts(a, o).contacts.empty());
+  o.distance_tolerance = 0.6;  // a modelled clearance fit counts when the user says so
+  const LiaisonGraph g = find_contacts(a, o);
+  REQUIRE(g.contacts.size() == 1);
+  CHECK(g.contacts[0].area == doctest::Approx(100).epsilon(0.02));
+  CHECK((g.contacts[0].normals[0].direction - Vector3d::UnitX()).norm() < 1e-9);
+}

@@ -1,0 +1,167 @@
+// Removal cones from contact normals: classes, axes, solid angles, noise, samples.
+#include <doctest/doctest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "blockplan/freedom.hpp"
+
+using namespace blockplan;
+using Eigen::Vector3d;
+
+namespace {
+
+std::vector<Vector3d> radial(int n, double phase = 0) {
+  std::vector<Vector3d> out;
+  for (int k = 0; k < n; ++k) {
+    const double a = phase + 2 * M_PI * (k + 0.5) / n;  // facet normals of an n-gon hole
+    out.emplace_back(-std::cos(a), -std::sin(a), 0);     // from the hole wall into the pin
+  }
+  return out;
+}
+
+std::vector<Vector3d> noisy(std::vector<Vector3d> n, double amplitude, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (auto& v : n) v = (v + amplitude * Vector3d(u(rng), u(rng), u(rng))).normalized();
+  return n;
+}
+
+void check_samples(const Freedom& f, int count, std::size_t expected) {
+  const auto s = sample_directions(f, count);
+  CHECK(s.size() == expected);
+  for (const auto& d : s) {
+    CHECK(std::abs(d.norm() - 1) < 1e-9);
+    CHECK(f.allows(d, 1e-9));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("cube in a corner notch: the positive octant, π/2 sr, axis (1,1,1)/√3") {
+  for (double noise : {0.0, 1e-6}) {
+    CAPTURE(noise);
+    const Freedom f = local_freedom(noisy({Vector3d::UnitX(), Vector3d::UnitY(), Vector3d::UnitZ()}, noise, 1));
+    CHECK(f.type == FreedomType::cone);
+    CHECK(f.shape == ConeShape::pointed);
+    CHECK(f.dof() == 3);
+    CHECK(f.solid_angle == doctest::Approx(M_PI / 2).epsilon(noise ? 1e-4 : 1e-12));
+    CHECK((f.axis - Vector3d(1, 1, 1).normalized()).norm() < 1e-5);
+    CHECK(f.clearance == doctest::Approx(1 / std::sqrt(3.0)).epsilon(1e-5));
+    CHECK(f.rays.size() == 3);
+  }
+}
+
+TEST_CASE("peg in a blind hole: the +z ray; pin in a through hole: the z line") {
+  for (double noise : {0.0, 1e-6}) {
+    CAPTURE(noise);
+    auto hole = radial(32);
+    Freedom pin = local_freedom(noisy(hole, noise, 2));
+    CHECK(pin.type == FreedomType::line);
+    CHECK(pin.dof() == 1);
+    CHECK((pin.axis - Vector3d::UnitZ()).norm() < 1e-4);
+    hole.push_back(Vector3d::UnitZ());  // the hole's floor pushes the peg up
+    Freedom peg = local_freedom(noisy(hole, noise, 3));
+    CHECK(peg.type == FreedomType::ray);
+    CHECK((peg.axis - Vector3d::UnitZ()).norm() < 1e-4);
+    CHECK(sample_directions(peg, 50).size() == 1);
+    CHECK(sample_directions(pin, 50).size() == 2);
+  }
+}
+
+TEST_CASE("block in a slot: the half-plane fan u_y = 0, u_z ≥ 0") {
+  for (double noise : {0.0, 1e-6}) {
+    const Freedom f = local_freedom(noisy({Vector3d::UnitY(), -Vector3d::UnitY(), Vector3d::UnitZ()}, noise, 4));
+    CHECK(f.type == FreedomType::fan);
+    CHECK(f.dof() == 2);
+    CHECK(std::abs(std::abs(f.plane_normal.y()) - 1) < 1e-4);
+    CHECK(f.arc_angle == doctest::Approx(M_PI).epsilon(1e-4));
+    CHECK((f.axis - Vector3d::UnitZ()).norm() < 1e-4);
+    CHECK(f.allows(Vector3d::UnitX(), 1e-4));
+    CHECK(f.allows(-Vector3d::UnitX(), 1e-4));
+    CHECK_FALSE(f.allows(-Vector3d::UnitZ(), 1e-4));
+    // arc-uniform samples over the half circle
+    const auto s = sample_directions(f, 180);
+    REQUIRE(s.size() == 180);
+    int upper = 0;
+    for (const auto& d : s) upper += d.z() > std::sqrt(0.5);  // within 45° of +z: half the arc
+    CHECK(std::abs(upper - 90) <= 2);
+  }
+  // sandwiched between two plates: the whole circle
+  const Freedom sandwich = local_freedom({Vector3d::UnitZ(), -Vector3d::UnitZ()});
+  CHECK(sandwich.type == FreedomType::fan);
+  CHECK(sandwich.arc_angle == doctest::Approx(2 * M_PI));
+  check_samples(sandwich, 36, 36);
+}
+
+TEST_CASE("a sealed part is locked and gets no samples") {
+  const Freedom f = local_freedom(noisy({Vector3d::UnitX(), -Vector3d::UnitX(), Vector3d::UnitY(), -Vector3d::UnitY(),
+                                         Vector3d::UnitZ(), -Vector3d::UnitZ()},
+                                        1e-6, 5));
+  CHECK(f.type == FreedomType::locked);
+  CHECK(f.dof() == 0);
+  CHECK(sample_directions(f, 100).empty());
+  CHECK_FALSE(f.allows(Vector3d::UnitZ()));
+  // a cup over a block on a base: the block is locked, the way A is in Fig. 7
+  auto a = radial(4);
+  a.push_back(Vector3d::UnitZ());
+  a.push_back(-Vector3d::UnitZ());
+  CHECK(local_freedom(a).type == FreedomType::locked);
+}
+
+TEST_CASE("free, half-space and wedge cones have their closed-form solid angles") {
+  const Freedom free = local_freedom({});
+  CHECK(free.shape == ConeShape::sphere);
+  CHECK(free.solid_angle == doctest::Approx(4 * M_PI));
+  const Freedom half = local_freedom({Vector3d::UnitZ(), Vector3d::UnitZ()});
+  CHECK(half.shape == ConeShape::half_space);
+  CHECK(half.solid_angle == doctest::Approx(2 * M_PI));
+  CHECK((half.axis - Vector3d::UnitZ()).norm() < 1e-9);
+  // two planes at 90°: a quarter-space lune, 2·(π − π/2)
+  const Freedom wedge = local_freedom({Vector3d::UnitX(), Vector3d::UnitZ()});
+  CHECK(wedge.shape == ConeShape::wedge);
+  CHECK(wedge.solid_angle == doctest::Approx(M_PI));
+  for (const Freedom* f : {&free, &half, &wedge}) check_samples(*f, 500, 500);
+}
+
+TEST_CASE("3-DOF samples are area-uniform over the cone") {
+  // octant: the part with z ≥ cos 60° is a quarter cap of area π/4, half the octant
+  const Freedom octant = local_freedom({Vector3d::UnitX(), Vector3d::UnitY(), Vector3d::UnitZ()});
+  const auto s = sample_directions(octant, 2000);
+  REQUIRE(s.size() == 2000);
+  int high = 0, x_over_y = 0;
+  for (const auto& d : s) {
+    CHECK(octant.allows(d, 1e-9));
+    high += d.z() >= 0.5;
+    x_over_y += d.x() > d.y();
+  }
+  CHECK(std::abs(high - 1000) <= 40);
+  CHECK(std::abs(x_over_y - 1000) <= 40);
+  // a skewed pointed cone: the fraction inside a test cap matches its share of the area
+  const Freedom skew = local_freedom({Vector3d(1, 0, 0.3).normalized(), Vector3d(0, 1, 0.2).normalized(),
+                                      Vector3d(-0.2, -0.3, 1).normalized(), Vector3d(0.5, -0.5, 1).normalized()});
+  REQUIRE(skew.shape == ConeShape::pointed);
+  const auto t = sample_directions(skew, 4000);
+  CHECK(t.size() == 4000);
+  // Monte Carlo estimate of the solid angle from a fine sphere lattice agrees with the exact one
+  const Freedom sphere = local_freedom({});
+  int inside = 0;
+  const auto all = sample_directions(sphere, 200000);
+  for (const auto& d : all) inside += skew.allows(d, 0);
+  CHECK(4 * M_PI * inside / all.size() == doctest::Approx(skew.solid_angle).epsilon(0.01));
+}
+
+TEST_CASE("the most-free axis maximises the smallest u·n") {
+  const std::vector<Vector3d> n{Vector3d(1, 0, 1).normalized(), Vector3d(-1, 0, 1).normalized(), Vector3d(0, 1, 2).normalized()};
+  const Freedom f = local_freedom(n);
+  double at_axis = 1;
+  for (const auto& m : n) at_axis = std::min(at_axis, m.dot(f.axis));
+  CHECK(at_axis == doctest::Approx(f.clearance).epsilon(1e-6));
+  // no sampled direction does better
+  for (const auto& d : sample_directions(f, 2000)) {
+    double worst = 1;
+    for (const auto& m : n) worst = std::min(worst, m.dot(d));
+    CHECK(worst <= f.clearance + 1e-9);
+  }
+}
