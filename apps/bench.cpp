@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "blockplan/blocking.hpp"
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/generate.hpp"
@@ -38,7 +39,7 @@ struct Row {
   const char* stage;
   int threads;
   double seconds;
-  std::size_t items;  // voxels for voxelize, contacts for contacts, triangles otherwise
+  std::size_t items;  // voxels for voxelize, contacts for contacts, matrix entries for DIGs, else triangles
   double speedup;
 };
 
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "runs per measurement; the median is printed")->check(CLI::PositiveNumber);
   app.add_option("--resolution", resolution, "voxel edge, mm")->check(CLI::PositiveNumber);
   bool products_too = true;
+  int directions = 256, exact_limit = 1000;
+  app.add_option("--directions", directions, "directions per removal cone in the DIG stages")->check(CLI::PositiveNumber);
+  app.add_option("--exact-up-to", exact_limit, "run the exact engine's DIG only up to this many parts");
   app.add_flag("!--no-products", products_too, "skip the paper's two products");
   CLI11_PARSE(app, argc, argv);
 
@@ -104,7 +108,22 @@ int main(int argc, char** argv) {
       VoxelOptions o;
       o.resolution = resolution;
       stage("voxelize", [&] { return voxelize(a, o).voxel_count(); });
-      stage("contacts", [&] { return find_contacts(a).contacts.size(); });
+      LiaisonGraph contacts;
+      stage("contacts", [&] {
+        contacts = find_contacts(a);
+        return contacts.contacts.size();
+      });
+      // the DIG at the same shell spacing on both engines (directions per cone: --directions)
+      DigOptions dig;
+      dig.step = resolution;
+      dig.directions = directions;
+      const VoxelScene scene = voxelize(a, o);
+      const auto voxel_engine = make_voxel_engine(scene, a);
+      stage("dig-voxel", [&] { return static_cast<std::size_t>(compute_dig(a, contacts, *voxel_engine, dig).w.size()); });
+      if (static_cast<int>(c.parts.size()) <= exact_limit) {
+        const auto exact_engine = make_exact_engine(a);
+        stage("dig-exact", [&] { return static_cast<std::size_t>(compute_dig(a, contacts, *exact_engine, dig).w.size()); });
+      }
     }
   } catch (const Error& e) {
     std::fprintf(stderr, "blockplan-bench: %s: %s\n", category_name(e.category()), e.what());

@@ -16,7 +16,7 @@ prism_lib = static_library('blockplan_prism',
 # Embree (contacts now, the exact engine's rays later) and CGAL's exact LP/QP solver (cone
 # classification) are seen only by the files that use them.
 contact_lib = static_library('blockplan_contact',
-  'contact/contact.cpp', 'contact/freedom.cpp',
+  'contact/contact.cpp', 'contact/freedom.cpp', 'blocking/exact_engine.cpp',
   include_directories : inc,
   dependencies : [eigen_dep, cgal_dep, embree_dep, openmp_dep],
   pic : true)
@@ -26,6 +26,8 @@ engine_sources = files(
   'assembly/assembly_load.cpp',
   'assembly/assembly_write.cpp',
   'assembly/overlap.cpp',
+  'blocking/blocking.cpp',
+  'blocking/voxel_engine.cpp',
   'cases/case.cpp',
   'cases/fixtures.cpp',
   'cases/generate.cpp',

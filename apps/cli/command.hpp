@@ -23,6 +23,7 @@ void add_info_command(CLI::App& root, Commands& commands);
 void add_voxelize_command(CLI::App& root, Commands& commands);
 void add_generate_command(CLI::App& root, Commands& commands);
 void add_contacts_command(CLI::App& root, Commands& commands);
+void add_dig_command(CLI::App& root, Commands& commands);
 
 /// --threads N (0: OpenMP's default). Applied by apply_threads() before the work starts.
 struct ThreadOptions {

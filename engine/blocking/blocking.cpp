@@ -1,0 +1,128 @@
+#include "blockplan/blocking.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "blockplan/error.hpp"
+
+namespace blockplan {
+
+BlockingMeasure parse_blocking(const std::string& name) {
+  if (name == "shell") return BlockingMeasure::shell;
+  if (name == "swept") return BlockingMeasure::swept;
+  BP_FAIL(usage, "unknown blocking measure '" << name << "' (use shell or swept)");
+}
+
+const char* blocking_name(BlockingMeasure measure) { return measure == BlockingMeasure::shell ? "shell" : "swept"; }
+
+double Dig::tau(std::size_t i) const { return w.row(static_cast<Eigen::Index>(i)).sum(); }
+
+double Dig::tau(const std::vector<std::size_t>& set) const {
+  std::vector<char> in(static_cast<std::size_t>(w.rows()), 0);
+  for (std::size_t i : set) in[i] = 1;
+  double total = 0;
+  for (std::size_t i : set)
+    for (Eigen::Index j = 0; j < w.cols(); ++j)
+      if (!in[static_cast<std::size_t>(j)]) total += w(static_cast<Eigen::Index>(i), j);
+  return total;
+}
+
+Eigen::VectorXd blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone, const GeometryEngine& engine,
+                             const DigOptions& options) {
+  const std::size_t n = assembly.parts.size();
+  Eigen::VectorXd row = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  const std::vector<Eigen::Vector3d> directions = sample_directions(cone, options.directions);
+  if (directions.empty()) return row;
+  const double step = options.step > 0 ? options.step : engine.resolution();
+  const Eigen::Vector3d centre = assembly.parts[i].mass.centroid;
+  // out to the far side of the assembly
+  const Box3 box = assembly.bounds();
+  double reach = 0;
+  for (int c = 0; c < 8; ++c) reach = std::max(reach, (box.corner(static_cast<Box3::CornerType>(c)) - centre).norm());
+  const int shells = static_cast<int>(std::ceil(reach / step));
+
+  std::map<int, std::vector<int>> hits_per_shell;  // part j → directions inside j, per shell
+  std::vector<int> swept(n, 0);
+  std::vector<RaySegment> segments;
+  std::vector<char> met(n, 0);
+  for (const Eigen::Vector3d& u : directions) {
+    engine.trace(centre, u, reach, segments);
+    std::fill(met.begin(), met.end(), 0);
+    for (const RaySegment& s : segments) {
+      if (s.part == static_cast<int>(i)) continue;  // a part does not block itself
+      met[static_cast<std::size_t>(s.part)] = 1;
+      if (options.measure != BlockingMeasure::shell) continue;
+      // shells k ≥ 1 with k·step in [enter, exit)
+      const int k0 = std::max(1, static_cast<int>(std::ceil(s.enter / step)));
+      const int k1 = std::min(shells, static_cast<int>(std::ceil(s.exit / step)) - 1);
+      if (k1 < k0) continue;
+      auto& counts = hits_per_shell[s.part];
+      if (counts.empty()) counts.assign(static_cast<std::size_t>(shells) + 1, 0);
+      for (int k = k0; k <= k1; ++k) ++counts[static_cast<std::size_t>(k)];
+    }
+    for (std::size_t j = 0; j < n; ++j) swept[j] += met[j];
+  }
+  const double total = static_cast<double>(directions.size());
+  if (options.measure == BlockingMeasure::swept) {
+    for (std::size_t j = 0; j < n; ++j) row[static_cast<Eigen::Index>(j)] = swept[j] / total;
+  } else {
+    for (const auto& [j, counts] : hits_per_shell)
+      row[j] = *std::max_element(counts.begin(), counts.end()) / total;
+  }
+  return row;
+}
+
+Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const GeometryEngine& engine,
+                const DigOptions& options) {
+  const std::size_t n = assembly.parts.size();
+  std::size_t base = options.base;
+  if (base >= n) {
+    base = 0;
+    for (std::size_t i = 1; i < n; ++i)
+      if (assembly.parts[i].mass.volume > assembly.parts[base].mass.volume) base = i;
+  }
+  Dig dig;
+  dig.w = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  dig.freedom.resize(n);
+  dig.step = options.step > 0 ? options.step : engine.resolution();
+  dig.directions = options.directions;
+  dig.measure = options.measure;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    std::vector<std::size_t> reference;
+    if (options.base_only) {
+      if (i != base) reference.push_back(base);
+    } else {
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i) reference.push_back(j);
+    }
+    Freedom cone = local_freedom(constraint_normals(contacts, {i}, reference));
+    if (cone.type == FreedomType::locked) {
+      for (std::size_t j : reference)
+        if (contacts.find(i, j)) dig.w(ii, static_cast<Eigen::Index>(j)) = 1;
+    } else {
+      dig.w.row(ii) = blocking_row(assembly, i, cone, engine, options).transpose();
+    }
+    dig.freedom[i] = std::move(cone);
+  }
+  return dig;
+}
+
+void write_dig_csv(const std::string& file, const Assembly& assembly, const Dig& dig) {
+  std::ofstream out(file);
+  BP_CHECK(out.good(), input, "cannot write " << file);
+  for (const Part& p : assembly.parts) out << "," << p.name;
+  out << "\n";
+  out.precision(6);
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
+    out << assembly.parts[i].name;
+    for (Eigen::Index j = 0; j < dig.w.cols(); ++j) out << "," << dig.w(static_cast<Eigen::Index>(i), j);
+    out << "\n";
+  }
+  BP_CHECK(out.good(), input, "cannot write " << file);
+}
+
+}  // namespace blockplan

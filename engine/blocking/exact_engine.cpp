@@ -1,0 +1,140 @@
+// The exact engine: every part's triangles in one Embree scene (geometry id = part index). A ray
+// collects every crossing through a context filter that records each hit and rejects it, so the
+// traversal goes on to the next; crossings are then paired per part into inside segments.
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "blockplan/error.hpp"
+#include "blockplan/geometry_engine.hpp"
+
+namespace blockplan {
+namespace {
+
+struct Crossing {
+  float t;
+  int part;
+  int entering;  // +1 entering the part, −1 leaving
+};
+
+struct CollectingContext {
+  RTCIntersectContext context;  // first member: Embree passes this pointer back to the filter
+  const Assembly* assembly;
+  Eigen::Vector3d direction;
+  std::vector<Crossing>* hits;
+};
+
+void collect(const RTCFilterFunctionNArguments* args) {
+  auto* c = reinterpret_cast<const CollectingContext*>(args->context);
+  const unsigned part = RTCHitN_geomID(args->hit, args->N, 0);
+  const unsigned prim = RTCHitN_primID(args->hit, args->N, 0);
+  const TriMesh& mesh = c->assembly->parts[part].mesh;
+  const Eigen::Vector3d n = (mesh.corner(prim, 1) - mesh.corner(prim, 0)).cross(mesh.corner(prim, 2) - mesh.corner(prim, 0));
+  const double facing = n.dot(c->direction);
+  if (facing != 0)
+    c->hits->push_back({RTCRayN_tfar(args->ray, args->N, 0), static_cast<int>(part), facing < 0 ? +1 : -1});
+  args->valid[0] = 0;  // reject: keep traversing
+}
+
+class ExactEngine final : public GeometryEngine {
+ public:
+  explicit ExactEngine(const Assembly& assembly)
+      : assembly_(assembly), device_(rtcNewDevice(nullptr)), resolution_(default_step(assembly)) {
+    BP_CHECK(device_, internal, "Embree device could not be created");
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
+      const TriMesh& mesh = assembly.parts[p].mesh;
+      RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                            3 * sizeof(float), static_cast<std::size_t>(mesh.vertex_count())));
+      for (Eigen::Index i = 0; i < mesh.vertex_count(); ++i)
+        for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices(i, k));
+      auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                               3 * sizeof(unsigned),
+                                                               static_cast<std::size_t>(mesh.triangle_count())));
+      for (Eigen::Index i = 0; i < mesh.triangle_count(); ++i)
+        for (int k = 0; k < 3; ++k) t[3 * i + k] = static_cast<unsigned>(mesh.triangles(i, k));
+      rtcCommitGeometry(g);
+      rtcAttachGeometryByID(scene_, g, static_cast<unsigned>(p));
+      rtcReleaseGeometry(g);
+    }
+    rtcCommitScene(scene_);
+  }
+  ~ExactEngine() override {
+    rtcReleaseScene(scene_);
+    rtcReleaseDevice(device_);
+  }
+
+  EngineKind kind() const override { return EngineKind::exact; }
+  double resolution() const override { return resolution_; }
+
+  void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
+             std::vector<RaySegment>& out) const override {
+    out.clear();
+    thread_local std::vector<Crossing> hits;
+    hits.clear();
+    CollectingContext c;
+    rtcInitIntersectContext(&c.context);
+    c.context.filter = collect;
+    c.assembly = &assembly_;
+    c.direction = direction;
+    c.hits = &hits;
+    RTCRayHit rh;
+    rh.ray.org_x = static_cast<float>(origin.x());
+    rh.ray.org_y = static_cast<float>(origin.y());
+    rh.ray.org_z = static_cast<float>(origin.z());
+    rh.ray.dir_x = static_cast<float>(direction.x());
+    rh.ray.dir_y = static_cast<float>(direction.y());
+    rh.ray.dir_z = static_cast<float>(direction.z());
+    rh.ray.tnear = 0;
+    rh.ray.tfar = static_cast<float>(t_max);
+    rh.ray.mask = 0xFFFFFFFF;
+    rh.ray.flags = 0;
+    rh.ray.time = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene_, &c.context, &rh);
+    // pair the crossings of each part into inside segments, by winding
+    std::sort(hits.begin(), hits.end(), [](const Crossing& a, const Crossing& b) {
+      return a.part != b.part ? a.part < b.part : a.t != b.t ? a.t < b.t : a.entering < b.entering;
+    });
+    for (std::size_t k = 0; k < hits.size();) {
+      const int part = hits[k].part;
+      // a ray whose first crossing of a part leaves it started inside: inside from t = 0
+      int depth = hits[k].entering < 0 ? 1 : 0;
+      double enter = 0;
+      const std::size_t first = k;
+      for (; k < hits.size() && hits[k].part == part; ++k) {
+        // an edge or vertex hit twice reports the same crossing twice: count it once
+        if (k > first && hits[k - 1].entering == hits[k].entering &&
+            std::abs(hits[k - 1].t - hits[k].t) <= 1e-5f * (1 + std::abs(hits[k].t)))
+          continue;
+        const int before = depth;
+        depth += hits[k].entering;
+        if (before <= 0 && depth > 0) enter = hits[k].t;
+        if (before > 0 && depth <= 0 && hits[k].t > enter) out.push_back({part, enter, hits[k].t});
+      }
+      if (depth > 0 && t_max > enter) out.push_back({part, enter, t_max});  // still inside at t_max
+    }
+    std::sort(out.begin(), out.end(), [](const RaySegment& a, const RaySegment& b) {
+      return a.enter != b.enter ? a.enter < b.enter : a.part < b.part;
+    });
+  }
+
+ private:
+  static double default_step(const Assembly& assembly) { return assembly.bounds().diagonal().norm() / 256.0; }
+  const Assembly& assembly_;
+  RTCDevice device_;
+  RTCScene scene_ = nullptr;
+  double resolution_;
+};
+
+}  // namespace
+
+std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly) {
+  return std::make_unique<ExactEngine>(assembly);
+}
+
+}  // namespace blockplan

@@ -1,0 +1,66 @@
+// Blocking fractions and the disassembly interference graph (paper §III-B Alg. 1, §III-C).
+//
+// Shells of part i are concentric caps of its removal cone centred at its volume centroid, every
+// `step` from the centroid out to the far side of the assembly. w_ij = max over shells of the
+// fraction of the shell inside part j. One ray per sampled direction of the cone, traced once,
+// answers every shell and every part at the same time: shell k of direction u is the point
+// centroid + k·step·u, inside part j when it lies on one of the ray's segments in j.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "blockplan/contact.hpp"
+#include "blockplan/freedom.hpp"
+#include "blockplan/geometry_engine.hpp"
+
+namespace blockplan {
+
+enum class BlockingMeasure {
+  shell,  ///< the paper's: the largest fraction of any one shell inside j
+  swept,  ///< the fraction of removal directions along which j is met at any distance
+};
+BlockingMeasure parse_blocking(const std::string& name);  ///< "shell" | "swept"
+const char* blocking_name(BlockingMeasure measure);
+
+struct DigOptions {
+  BlockingMeasure measure = BlockingMeasure::shell;
+  int directions = 256;  ///< samples per 3-DOF cone or 2-DOF fan (a ray or line has its own 1 or 2)
+  double step = 0;       ///< shell spacing, model units; 0: the engine's resolution
+  /// Freedom of each part from contacts with every other part, or only with `base` (what the
+  /// decomposer uses at each level).
+  bool base_only = false;
+  std::size_t base = std::numeric_limits<std::size_t>::max();  ///< default: the largest volume
+};
+
+/// W = [w_ij] (rows: the blocked part i, columns: the blocking part j), not symmetric.
+struct Dig {
+  Eigen::MatrixXd w;
+  std::vector<Freedom> freedom;  ///< the cone each row was computed over
+  double step = 0;
+  int directions = 0;
+  BlockingMeasure measure = BlockingMeasure::shell;
+
+  /// τ_i = Σ_j w_ij
+  double tau(std::size_t i) const;
+  /// τ_S = Σ_{i∈S} Σ_{j∉S} w_ij
+  double tau(const std::vector<std::size_t>& set) const;
+};
+
+/// The DIG of every part. A locked part has no removal space and so no shells: its row holds 1 for
+/// every part that locks it (those it touches) and 0 elsewhere, since it is blocked completely by
+/// them and by nothing else. OpenMP across parts; identical for any thread count.
+Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const GeometryEngine& engine,
+                const DigOptions& options = {});
+
+/// The blocking fractions of part i alone, over the given cone (one DIG row).
+Eigen::VectorXd blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone, const GeometryEngine& engine,
+                             const DigOptions& options);
+
+/// Writes the DIG as CSV: a header row of part names (first cell empty), then one row per part:
+/// its name, then w_i1..w_in.
+void write_dig_csv(const std::string& file, const Assembly& assembly, const Dig& dig);
+
+}  // namespace blockplan

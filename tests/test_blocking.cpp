@@ -1,0 +1,186 @@
+// Blocking fractions and the DIG on both engines: closed forms, limits, convergence, determinism.
+#include <doctest/doctest.h>
+#include <omp.h>
+
+#include <cmath>
+
+#include "blockplan/blocking.hpp"
+#include "blockplan/cases.hpp"
+#include "blockplan/primitives.hpp"
+#include "blockplan/voxel.hpp"
+#include "support.hpp"
+
+using namespace blockplan;
+using Eigen::Vector3d;
+
+namespace {
+
+struct Setup {
+  Assembly assembly;
+  LiaisonGraph contacts;
+  VoxelScene scene;
+  std::unique_ptr<GeometryEngine> engine;
+};
+
+std::unique_ptr<Setup> setup(const Case& c, EngineKind kind, double resolution) {
+  auto s = std::make_unique<Setup>();
+  s->assembly = assembly_of(c);
+  s->contacts = find_contacts(s->assembly);
+  if (kind == EngineKind::voxel) {
+    VoxelOptions o;
+    o.resolution = resolution;
+    s->scene = voxelize(s->assembly, o);
+    s->engine = make_voxel_engine(s->scene, s->assembly);
+  } else {
+    s->engine = make_exact_engine(s->assembly);
+  }
+  return s;
+}
+
+Dig dig_of(const Setup& s, double step, BlockingMeasure measure = BlockingMeasure::shell, int directions = 2000,
+           bool base_only = false) {
+  DigOptions o;
+  o.base_only = base_only;
+  o.step = step;
+  o.directions = directions;
+  o.measure = measure;
+  return compute_dig(s.assembly, s.contacts, *s.engine, o);
+}
+
+double w(const Setup& s, const Dig& d, const char* blocked, const char* by) {
+  return d.w(s.assembly.find_part(blocked), s.assembly.find_part(by));
+}
+
+/// A small cube on a plate under a thick cup that does not touch it.
+Case cube_under_cup() {
+  Case c;
+  c.name = "cube_under_cup";
+  c.parts.push_back({"plate", make_box({-60, -60, -5}, {60, 60, 0})});
+  c.parts.push_back({"cube", make_box({-5, -5, 0}, {5, 5, 10})});
+  // a thick cup: every point of a hemisphere of radius 35..45 about the cube's centroid (0, 0, 5)
+  // lies in its wall (the cavity reaches at most 34.6 from the centroid)
+  c.parts.push_back({"cup", make_cell_solid({-50, -20, 20, 50}, {-50, -20, 20, 50}, {0, 25, 50},
+                                            [](int i, int j, int k) { return !(i == 1 && j == 1 && k == 0); })});
+  c.parts.push_back({"far", make_box({-60, 70, -5}, {60, 80, 0})});  // beside the plate, below the cube
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("slab over a part: w = t/(h+t), exact engine within 2%, voxel engine within 5% at 0.5 mm") {
+  for (const auto& [t, h] : {std::pair<double, double>{4, 16}, {2, 10}, {8, 8}}) {
+    CAPTURE(t);
+    CAPTURE(h);
+    const Case c = fixtures::slab_over_part(t, h);
+    const double expected = t / (h + t);
+    const auto exact = setup(c, EngineKind::exact, 0);
+    const double step = 0.1;
+    CHECK(w(*exact, dig_of(*exact, step), "cube", "slab") == doctest::Approx(expected).epsilon(0.02));
+    const auto voxel = setup(c, EngineKind::voxel, 0.5);
+    CHECK(w(*voxel, dig_of(*voxel, 0.5), "cube", "slab") == doctest::Approx(expected).epsilon(0.05));
+    // the swept measure: the share of upward directions whose line meets the slab at all, here
+    // integrated independently (ray against the slab's underside plane) over a fine spiral
+    const Assembly& a = exact->assembly;
+    const Box3 slab = a.parts[static_cast<std::size_t>(a.find_part("slab"))].mass.bounds;
+    const Vector3d centre = a.parts[static_cast<std::size_t>(a.find_part("cube"))].mass.centroid;
+    const auto fine = sample_directions(local_freedom({Vector3d::UnitZ()}), 200000);
+    int through = 0;
+    for (const Vector3d& u : fine) {
+      const Vector3d p = centre + (slab.min().z() - centre.z()) / u.z() * u;
+      through += p.x() >= slab.min().x() && p.x() <= slab.max().x() && p.y() >= slab.min().y() && p.y() <= slab.max().y();
+    }
+    const double swept = w(*exact, dig_of(*exact, step, BlockingMeasure::swept), "cube", "slab");
+    CHECK(swept == doctest::Approx(static_cast<double>(through) / fine.size()).epsilon(0.02));
+    CHECK(swept >= w(*exact, dig_of(*exact, step), "cube", "slab"));
+    if (t < h / 2) CHECK(swept > 3 * expected);  // why a second measure: a thin slab blocks most ways out
+  }
+}
+
+TEST_CASE("a part enclosed by another's shell is blocked 1; a part out of every removal path 0") {
+  for (EngineKind kind : {EngineKind::exact, EngineKind::voxel}) {
+    CAPTURE(engine_name(kind));
+    const auto s = setup(cube_under_cup(), kind, 1.0);
+    const Dig d = dig_of(*s, 1.0, BlockingMeasure::shell, 1000);
+    CHECK(w(*s, d, "cube", "cup") == doctest::Approx(1.0));
+    CHECK(w(*s, d, "cube", "far") == 0);
+    CHECK(w(*s, d, "cube", "plate") == 0);  // the cone is the upper hemisphere
+    CHECK(d.tau(s->assembly.find_part("cube")) == doctest::Approx(1.0));
+  }
+}
+
+TEST_CASE("a locked part's row is 1 for the parts that lock it") {
+  const auto s = setup(fixtures::sealed_box(), EngineKind::exact, 0);
+  const Dig d = dig_of(*s, 1.0);
+  CHECK(d.freedom[1].type == FreedomType::locked);
+  CHECK(w(*s, d, "content", "box") == 1);
+  CHECK(d.tau(std::vector<std::size_t>{0, 1}) == 0);  // nothing outside the whole set
+}
+
+TEST_CASE("the voxel DIG converges to the exact one as the resolution refines") {
+  // cones from base contacts only, as the decomposer uses them: mostly 3-DOF, a rich matrix
+  const Case c = products::motor_driver();
+  const auto exact = setup(c, EngineKind::exact, 0);
+  double previous = 1;
+  for (double r : {4.0, 2.0, 1.0}) {
+    const Dig de = dig_of(*exact, r, BlockingMeasure::shell, 400, true);
+    const auto voxel = setup(c, EngineKind::voxel, r);
+    const Dig dv = dig_of(*voxel, r, BlockingMeasure::shell, 400, true);
+    const double mean = (dv.w - de.w).cwiseAbs().mean();
+    CAPTURE(r);
+    CAPTURE(mean);
+    CHECK(mean < previous);
+    previous = mean;
+  }
+  CHECK(previous <= 0.02);
+}
+
+TEST_CASE("1 and 2 threads give identical matrices, on both engines") {
+  const Case c = products::module_box();
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    const auto s = setup(c, kind, 1.0);
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const Dig one = dig_of(*s, 1.0, BlockingMeasure::shell, 300);
+    omp_set_num_threads(2);
+    const Dig two = dig_of(*s, 1.0, BlockingMeasure::shell, 300);
+    omp_set_num_threads(before);
+    CHECK(one.w == two.w);
+  }
+}
+
+TEST_CASE("the voxel engine's grid holds exactly the labelled scene") {
+  const Assembly a = assembly_of(products::module_box());
+  VoxelOptions o;
+  o.resolution = 1.5;
+  const VoxelScene scene = voxelize(a, o);
+  const auto engine = make_voxel_engine(scene, a);
+  // trace axis-parallel rays through voxel centres and compare every crossing with the tree
+  std::vector<RaySegment> segments;
+  int checked = 0;
+  for (double x = 2.25; x < 160; x += 7.5)
+    for (double y = 2.25; y < 100; y += 7.5) {
+      const Vector3d origin(x, y, -10);
+      engine->trace(origin, Vector3d::UnitZ(), 100, segments);
+      for (double t = 0.75; t < 100; t += 1.5) {
+        const Vector3d p = origin + t * Vector3d::UnitZ();
+        int from_ray = -1;
+        for (const auto& s : segments)
+          if (t >= s.enter && t < s.exit) from_ray = s.part;
+        CHECK(from_ray == scene.part_at(p));
+        ++checked;
+      }
+    }
+  CHECK(checked > 1000);
+}
+
+TEST_CASE("dig CLI writes the CSV: a header of names, one row per part") {
+  const auto dir = test::scratch("dig_cli");
+  const auto csv = dir / "dig.csv";
+  const auto r = test::run_cli("dig " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver --csv " + csv.string(), "dig");
+  REQUIRE(r.exit_code == 0);
+  const std::string text = test::read_text(csv);
+  CHECK(text.find(",bottom_cover,top_cover,motor,") == 0);
+  CHECK(std::count(text.begin(), text.end(), '\n') == 9);
+  const auto bad = test::run_cli("dig x --engine gpu", "dig_bad");
+  CHECK(bad.exit_code == 2);
+}
