@@ -8,6 +8,7 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
+#include "../embree/embree_mesh.hpp"
 
 namespace blockplan {
 namespace {
@@ -46,18 +47,7 @@ class ExactEngine final : public GeometryEngine {
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
     for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
-      const TriMesh& mesh = assembly.parts[p].mesh;
-      RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                            3 * sizeof(float), static_cast<std::size_t>(mesh.vertex_count())));
-      for (Eigen::Index i = 0; i < mesh.vertex_count(); ++i)
-        for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices(i, k));
-      auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                               3 * sizeof(unsigned),
-                                                               static_cast<std::size_t>(mesh.triangle_count())));
-      for (Eigen::Index i = 0; i < mesh.triangle_count(); ++i)
-        for (int k = 0; k < 3; ++k) t[3 * i + k] = static_cast<unsigned>(mesh.triangles(i, k));
-      rtcCommitGeometry(g);
+      RTCGeometry g = detail::embree_triangles(device_, assembly.parts[p].mesh);
       rtcAttachGeometryByID(scene_, g, static_cast<unsigned>(p));
       rtcReleaseGeometry(g);
     }

@@ -10,6 +10,7 @@
 
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
+#include "../embree/embree_mesh.hpp"
 
 namespace blockplan {
 namespace {
@@ -54,17 +55,7 @@ class EmbreeDevice {
 class SurfaceIndex {
  public:
   SurfaceIndex(RTCDevice device, const TriMesh& mesh) : mesh_(mesh), scene_(rtcNewScene(device)) {
-    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), static_cast<std::size_t>(mesh.vertex_count())));
-    for (Eigen::Index i = 0; i < mesh.vertex_count(); ++i)
-      for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices(i, k));
-    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned),
-                                                             static_cast<std::size_t>(mesh.triangle_count())));
-    for (Eigen::Index i = 0; i < mesh.triangle_count(); ++i)
-      for (int k = 0; k < 3; ++k) t[3 * i + k] = static_cast<unsigned>(mesh.triangles(i, k));
-    rtcCommitGeometry(geometry);
+    RTCGeometry geometry = detail::embree_triangles(device, mesh);
     rtcAttachGeometry(scene_, geometry);
     rtcReleaseGeometry(geometry);
     rtcCommitScene(scene_);
