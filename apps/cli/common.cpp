@@ -60,12 +60,18 @@ void add_voxel_options(CLI::App& app, VoxelOptions& options) {
 }
 
 void print_warnings(const std::vector<Warning>& warnings) {
-  for (const Warning& w : warnings) {
+  // a large assembly can repeat one warning for thousands of parts: show the first few
+  constexpr std::size_t kShown = 10;
+  for (std::size_t k = 0; k < warnings.size() && k < kShown; ++k) {
+    const Warning& w = warnings[k];
     std::cerr << "blockplan: warning: ";
     if (!w.file.empty()) std::cerr << w.file << ": ";
     if (!w.part.empty()) std::cerr << "part '" << w.part << "': ";
     std::cerr << w.message << "\n";
   }
+  if (warnings.size() > kShown)
+    std::cerr << "blockplan: warning: " << warnings.size() - kShown
+              << " more warnings not shown (`blockplan info --json` lists every validation warning)\n";
 }
 
 Assembly load_for_cli(const std::string& path, const LoadOptions& options) {

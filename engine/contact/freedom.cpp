@@ -7,6 +7,9 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <optional>
 
 #include "blockplan/freedom.hpp"
 
@@ -26,53 +29,36 @@ CGAL::Quadratic_program_options solver_options() {
 
 constexpr double kGolden = 0.6180339887498949;  // frac of the golden ratio
 
-/// The point of the normals' convex hull nearest the origin, as weights λ (Σλ = 1, λ ≥ 0).
-/// Variables (λ_1..λ_m, p_x, p_y, p_z) with p = Σ λ_j n_j and objective p·p: the quadratic form is
-/// exactly positive semidefinite, as the exact solver requires (a Gram matrix of rounded normals
-/// need not be).
-std::vector<double> nearest_hull_point(const std::vector<Eigen::Vector3d>& n) {
-  const int m = static_cast<int>(n.size());
-  Program qp(CGAL::EQUAL, true, 0, false, 0);
-  for (int k = 0; k < 3; ++k) {
-    const int p = m + k;
-    qp.set_l(p, false);  // p is free
-    for (int j = 0; j < m; ++j) qp.set_a(j, k, n[static_cast<std::size_t>(j)][k]);
-    qp.set_a(p, k, -1.0);
-    qp.set_b(k, 0.0);
-    qp.set_d(p, p, 2.0);
+/// The shortest u with n·u ≥ 1 for every normal n (|u_k| ≤ 1/tol), if any. Its direction is the
+/// most-free axis and 1/|u| its clearance (max over unit u of min n·u): the dual of the point of the
+/// normals' hull nearest the origin, with three variables whatever the number of normals, which is
+/// where the exact solver is fast.
+std::optional<Eigen::Vector3d> shortest_clearing(const std::vector<Eigen::Vector3d>& n, double tol) {
+  Program qp(CGAL::LARGER, true, -1 / tol, true, 1 / tol);
+  for (int k = 0; k < 3; ++k) qp.set_d(k, k, 2.0);
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    for (int k = 0; k < 3; ++k) qp.set_a(k, static_cast<int>(i), n[i][k]);
+    qp.set_b(static_cast<int>(i), 1.0);
   }
-  for (int j = 0; j < m; ++j) qp.set_a(j, 3, 1.0);
-  qp.set_b(3, 1.0);
   const Solution s = CGAL::solve_quadratic_program(qp, CGAL::Gmpzf(), solver_options());
-  std::vector<double> lambda;
-  for (auto it = s.variable_values_begin(); it != s.variable_values_end() && static_cast<int>(lambda.size()) < m; ++it)
-    lambda.push_back(CGAL::to_double(*it));
-  return lambda;
+  if (s.is_infeasible()) return std::nullopt;
+  Eigen::Vector3d u;
+  int k = 0;
+  for (auto it = s.variable_values_begin(); it != s.variable_values_end() && k < 3; ++it) u[k++] = CGAL::to_double(*it);
+  return u;
 }
 
-/// The largest weight normal i can carry in a combination of the normals that cancels to within
-/// `tol` (weights λ ≥ 0, Σλ = 1, |Σ λ_j n_j| ≤ tol per coordinate), with the weights found.
-/// Normals that must balance carry a weight bounded away from zero; a normal that does not carries
-/// at most about tol.
-std::vector<double> heaviest_balance(const std::vector<Eigen::Vector3d>& n, std::size_t i, double tol) {
-  const int m = static_cast<int>(n.size());
-  Program lp(CGAL::SMALLER, true, 0, false, 0);
-  int row = 0;
-  for (int k = 0; k < 3; ++k)
-    for (double sign : {1.0, -1.0}) {  // ±Σ λ_j n_jk ≤ tol
-      for (int j = 0; j < m; ++j) lp.set_a(j, row, sign * n[static_cast<std::size_t>(j)][k]);
-      lp.set_b(row, tol);
-      ++row;
-    }
-  for (int j = 0; j < m; ++j) lp.set_a(j, row, 1.0);
-  lp.set_r(row, CGAL::EQUAL);
-  lp.set_b(row, 1.0);
-  lp.set_c(static_cast<int>(i), -1.0);  // maximise λ_i
+/// How far the cone, widened by `tol`, reaches along n_i: max n_i·u over n_j·u ≥ −tol for all j and
+/// |u_k| ≤ 1. About zero exactly when n_i is balanced by the others (the cone lies in its plane).
+double reach_along(const std::vector<Eigen::Vector3d>& n, std::size_t i, double tol) {
+  Program lp(CGAL::LARGER, true, -1, true, 1);
+  for (std::size_t j = 0; j < n.size(); ++j) {
+    for (int k = 0; k < 3; ++k) lp.set_a(k, static_cast<int>(j), n[j][k]);
+    lp.set_b(static_cast<int>(j), -tol);
+  }
+  for (int k = 0; k < 3; ++k) lp.set_c(k, -n[i][k]);  // minimise −n_i·u
   const Solution s = CGAL::solve_linear_program(lp, CGAL::Gmpzf(), solver_options());
-  if (s.is_infeasible()) return {};
-  std::vector<double> lambda;
-  for (auto it = s.variable_values_begin(); it != s.variable_values_end(); ++it) lambda.push_back(CGAL::to_double(*it));
-  return lambda;
+  return -CGAL::to_double(s.objective_value());
 }
 
 Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& v) {
@@ -221,37 +207,72 @@ bool Freedom::allows(const Eigen::Vector3d& u, double tolerance) const {
   return true;
 }
 
+namespace {
+
+/// Unit normals, sorted, exact repeats removed: the same constraint from two contacts (a post's
+/// two holes have the same facet normals) counts once.
+std::vector<Eigen::Vector3d> canonical_normals(const std::vector<Eigen::Vector3d>& normals) {
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& n : normals)
+    if (n.norm() > 0) out.push_back(n.normalized());
+  const auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return a.x() != b.x() ? a.x() < b.x() : a.y() != b.y() ? a.y() < b.y() : a.z() < b.z();
+  };
+  std::sort(out.begin(), out.end(), less);
+  out.erase(std::unique(out.begin(), out.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+              return (a - b).norm() <= 1e-12;
+            }),
+            out.end());
+  return out;
+}
+
+Freedom classify(std::vector<Eigen::Vector3d> normals, const FreedomOptions& options);
+
+}  // namespace
+
 Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals_in, const FreedomOptions& options) {
+  // Identical parts in identical surroundings (fasteners, generated modules) ask the same question
+  // many times: the answer depends only on the set of normals, so it is remembered.
+  using Key = std::pair<std::vector<double>, double>;
+  static std::mutex mutex;
+  static std::map<Key, Freedom> cache;
+  std::vector<Eigen::Vector3d> normals = canonical_normals(normals_in);
+  Key key{{}, options.tolerance};
+  for (const auto& n : normals) key.first.insert(key.first.end(), {n.x(), n.y(), n.z()});
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  Freedom f = classify(std::move(normals), options);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() > 100000) cache.clear();  // bounded memory on endless streams of new sets
+  cache.emplace(std::move(key), f);
+  return f;
+}
+
+namespace {
+
+Freedom classify(std::vector<Eigen::Vector3d> normals, const FreedomOptions& options) {
   Freedom f;
   const double tol = options.tolerance;
-  for (const auto& n : normals_in)
-    if (n.norm() > 0) f.normals.push_back(n.normalized());
+  f.normals = std::move(normals);
   const auto& n = f.normals;
   if (n.empty()) {
     classify_cone(f, n, tol);
     return f;
   }
-  // Distance from the origin to the hull of the normals: the most-free axis's clearance.
-  const std::vector<double> lambda = nearest_hull_point(n);
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < n.size(); ++i) p += lambda[i] * n[i];
-  if (p.norm() > tol) {
-    f.axis = p.normalized();
-    f.clearance = p.norm();
+  // A 3-DOF cone has an axis clearing every normal by more than the tolerance.
+  if (const auto u = shortest_clearing(n, tol); u && 1 / u->norm() > tol) {
+    f.axis = u->normalized();
+    f.clearance = 1 / u->norm();
     classify_cone(f, n, tol);
     return f;
   }
-  // No interior: the balanced normals are equalities; the cone lives in their orthogonal space.
-  constexpr double kBalancedWeight = 1e-2;
+  // No interior: the normals the cone cannot lean along (balanced by others) are equalities; the
+  // cone lives in their orthogonal space.
+  constexpr double kBalancedReach = 1e-3;
   std::vector<char> balanced(n.size(), 0);
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    if (balanced[i]) continue;
-    const std::vector<double> weights = heaviest_balance(n, i, tol);
-    if (weights.empty()) break;  // nothing balances at all
-    if (weights[i] < kBalancedWeight) continue;
-    for (std::size_t j = 0; j < n.size(); ++j)
-      if (weights[j] >= kBalancedWeight) balanced[j] = 1;
-  }
+  for (std::size_t i = 0; i < n.size(); ++i) balanced[i] = reach_along(n, i, tol) < kBalancedReach;
   Eigen::Matrix<double, Eigen::Dynamic, 3> eq(0, 3);
   std::vector<Eigen::Vector3d> rest;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -303,6 +324,8 @@ Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals_in, const Free
   }
   return f;
 }
+
+}  // namespace
 
 std::vector<Eigen::Vector3d> sample_directions(const Freedom& f, int count) {
   std::vector<Eigen::Vector3d> out;

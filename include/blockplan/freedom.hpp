@@ -58,9 +58,10 @@ struct FreedomOptions {
   double tolerance = 1e-5;
 };
 
-/// Classifies the cone of `normals` (unit vectors) exactly up to `tolerance`: CGAL's exact QP solver
-/// finds the distance from the origin to the normals' convex hull (zero: no interior) and which
-/// normals take part in a balanced combination (those constrain to equality).
+/// Classifies the cone of `normals` (unit vectors) exactly up to `tolerance`, with CGAL's exact
+/// QP/LP solver over three variables: the shortest u with n·u ≥ 1 for all n gives the most-free
+/// axis and its clearance (none: no interior); then each normal along which the cone cannot reach
+/// is balanced by the others and constrains to equality.
 Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options = {});
 
 /// `count` deterministic directions over the cone: area-uniform on the sphere for 3 DOF, uniform in
