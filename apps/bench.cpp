@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
   app.add_option("--resolution", resolution, "voxel edge, mm")->check(CLI::PositiveNumber);
   bool products_too = true;
   int directions = 256, exact_limit = 1000;
+  std::vector<std::string> only;
+  app.add_option("--stages", only, "time only these stages (validate, voxelize, contacts, dig); inputs are still built")
+      ->delimiter(',');
   app.add_option("--directions", directions, "directions per removal cone in the DIG stages")->check(CLI::PositiveNumber);
   app.add_option("--exact-up-to", exact_limit, "run the exact engine's DIG only up to this many parts");
   app.add_flag("!--no-products", products_too, "skip the paper's two products");
@@ -92,6 +95,11 @@ int main(int argc, char** argv) {
       print({label, c.parts.size(), "generate", 1, generate_s, triangles, 1.0});
       Assembly a;
       auto stage = [&](const char* name, const std::function<std::size_t()>& work) {
+        const std::string family = std::string(name).substr(0, std::string(name).find('-'));
+        if (!only.empty() && std::find(only.begin(), only.end(), family) == only.end()) {
+          work();  // still build what later stages need
+          return;
+        }
         double base = 0;
         for (int t : threads) {
           omp_set_num_threads(t);
@@ -116,13 +124,21 @@ int main(int argc, char** argv) {
       // the DIG at the same shell spacing on both engines (directions per cone: --directions)
       DigOptions dig;
       dig.step = resolution;
+      dig.base_only = true;  // the decomposer's setting: mostly 3-DOF cones
       dig.directions = directions;
       const VoxelScene scene = voxelize(a, o);
       const auto voxel_engine = make_voxel_engine(scene, a);
-      stage("dig-voxel", [&] { return static_cast<std::size_t>(compute_dig(a, contacts, *voxel_engine, dig).w.size()); });
+      // cold: removal cones are solved afresh in every run
+      stage("dig-voxel", [&] {
+        forget_freedom_answers();
+        return static_cast<std::size_t>(compute_dig(a, contacts, *voxel_engine, dig).w.size());
+      });
       if (static_cast<int>(c.parts.size()) <= exact_limit) {
         const auto exact_engine = make_exact_engine(a);
-        stage("dig-exact", [&] { return static_cast<std::size_t>(compute_dig(a, contacts, *exact_engine, dig).w.size()); });
+        stage("dig-exact", [&] {
+          forget_freedom_answers();
+          return static_cast<std::size_t>(compute_dig(a, contacts, *exact_engine, dig).w.size());
+        });
       }
     }
   } catch (const Error& e) {

@@ -230,12 +230,21 @@ Freedom classify(std::vector<Eigen::Vector3d> normals, const FreedomOptions& opt
 
 }  // namespace
 
+// Identical parts in identical surroundings (fasteners, generated modules) ask the same question
+// many times: the answer depends only on the set of normals, so it is remembered.
+using AnswerKey = std::pair<std::vector<double>, double>;
+std::mutex answers_mutex;
+std::map<AnswerKey, Freedom> answers;
+
+void forget_freedom_answers() {
+  std::lock_guard<std::mutex> lock(answers_mutex);
+  answers.clear();
+}
+
 Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals_in, const FreedomOptions& options) {
-  // Identical parts in identical surroundings (fasteners, generated modules) ask the same question
-  // many times: the answer depends only on the set of normals, so it is remembered.
-  using Key = std::pair<std::vector<double>, double>;
-  static std::mutex mutex;
-  static std::map<Key, Freedom> cache;
+  using Key = AnswerKey;
+  auto& mutex = answers_mutex;
+  auto& cache = answers;
   std::vector<Eigen::Vector3d> normals = canonical_normals(normals_in);
   Key key{{}, options.tolerance};
   for (const auto& n : normals) key.first.insert(key.first.end(), {n.x(), n.y(), n.z()});

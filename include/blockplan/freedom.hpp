@@ -64,6 +64,10 @@ struct FreedomOptions {
 /// is balanced by the others and constrains to equality.
 Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options = {});
 
+/// local_freedom remembers its answer per set of normals (process-wide, thread-safe, bounded);
+/// this forgets them all, for benchmarks that want cold timings.
+void forget_freedom_answers();
+
 /// `count` deterministic directions over the cone: area-uniform on the sphere for 3 DOF, uniform in
 /// angle over the arc for 2 DOF, the ray or both line directions for 1 DOF, none when locked.
 std::vector<Eigen::Vector3d> sample_directions(const Freedom& freedom, int count);
