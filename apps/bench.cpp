@@ -44,8 +44,8 @@ struct Row {
 };
 
 void print(const Row& r) {
-  std::printf("%-12s %6zu %-10s %7d %10.4f %11.4f %12zu %8.2f\n", r.kind.c_str(), r.parts, r.stage, r.threads,
-              r.seconds, 1e3 * r.seconds / r.parts, r.items, r.speedup);
+  std::printf("%-12s %6zu %-10s %7d %10.4f %11.4f %12zu %10.4f %8.2f\n", r.kind.c_str(), r.parts, r.stage, r.threads,
+              r.seconds, 1e3 * r.seconds / r.parts, r.items, r.items ? r.seconds / (r.items / 1e6) : 0.0, r.speedup);
   std::fflush(stdout);
 }
 
@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
   try {
     std::printf("# medians of %d runs; voxel edge %g mm; speedup against %d thread(s)\n", repeats, resolution,
                 threads.front());
-    std::printf("%-12s %6s %-10s %7s %10s %11s %12s %8s\n", "kind", "parts", "stage", "threads", "median_s",
-                "ms_per_part", "items", "speedup");
+    std::printf("%-12s %6s %-10s %7s %10s %11s %12s %10s %8s\n", "kind", "parts", "stage", "threads", "median_s",
+                "ms_per_part", "items", "s_per_M", "speedup");
     // the paper's products first, then the generated corpus
     std::vector<std::pair<std::string, std::function<Case()>>> inputs;
     if (products_too)
