@@ -25,6 +25,9 @@ void add_generate_command(CLI::App& root, Commands& commands);
 void add_contacts_command(CLI::App& root, Commands& commands);
 void add_dig_command(CLI::App& root, Commands& commands);
 
+/// The ASSEMBLY positional every subcommand that reads an assembly takes.
+void add_assembly_argument(CLI::App& app, std::string& path);
+
 /// --threads N (0: OpenMP's default). Applied by apply_threads() before the work starts.
 struct ThreadOptions {
   int threads = 0;

@@ -10,6 +10,10 @@
 
 namespace blockplan::cli {
 
+void add_assembly_argument(CLI::App& app, std::string& path) {
+  app.add_option("ASSEMBLY", path, "assembly.json, a directory holding one, or a directory of meshes")->required();
+}
+
 void add_thread_options(CLI::App& app, ThreadOptions& options) {
   app.add_option("--threads", options.threads, "OpenMP threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);

@@ -124,7 +124,7 @@ int run(const ContactsOptions& o) {
 void add_contacts_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<ContactsOptions>();
   CLI::App* app = root.add_subcommand("contacts", "Liaison graph and each part's local freedom (removal cone)");
-  app->add_option("ASSEMBLY", options->assembly, "assembly.json, or a directory of meshes")->required();
+  add_assembly_argument(*app, options->assembly);
   app->add_flag("--json", options->json, "machine-readable output");
   app->add_option("--dot", options->dot, "write the liaison graph for Graphviz");
   app->add_option("--contact-tolerance", options->contact.distance_tolerance,

@@ -80,7 +80,7 @@ int run(DigCliOptions o) {
 void add_dig_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<DigCliOptions>();
   CLI::App* app = root.add_subcommand("dig", "Blocking fractions: the disassembly interference graph");
-  app->add_option("ASSEMBLY", options->assembly, "assembly.json, or a directory of meshes")->required();
+  add_assembly_argument(*app, options->assembly);
   app->add_option("--engine", options->engine, "voxel (default) or exact")->check(CLI::IsMember({"voxel", "exact"}));
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
       ->check(CLI::IsMember({"shell", "swept"}));

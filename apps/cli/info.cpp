@@ -72,7 +72,7 @@ void print_text(const Assembly& a) {
 void add_info_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* app = root.add_subcommand("info", "Load and validate an assembly; list its parts");
-  app->add_option("ASSEMBLY", options->assembly, "assembly.json, or a directory of meshes")->required();
+  add_assembly_argument(*app, options->assembly);
   app->add_flag("--json", options->json, "machine-readable output");
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);

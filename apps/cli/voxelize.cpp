@@ -45,7 +45,7 @@ int run(const VoxelizeOptions& o) {
 void add_voxelize_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<VoxelizeOptions>();
   CLI::App* app = root.add_subcommand("voxelize", "Voxelise every part into OctoMap octrees");
-  app->add_option("ASSEMBLY", options->assembly, "assembly.json, or a directory of meshes")->required();
+  add_assembly_argument(*app, options->assembly);
   app->add_option("--out,-o", options->out, "output directory for <part>.bt and scene.ot")->required();
   add_voxel_options(*app, options->voxel);
   add_load_options(*app, options->load);
