@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <map>
 
 #include "blockplan/error.hpp"
 
@@ -43,33 +42,45 @@ Eigen::VectorXd blocking_row(const Assembly& assembly, std::size_t i, const Free
   for (int c = 0; c < 8; ++c) reach = std::max(reach, (box.corner(static_cast<Box3::CornerType>(c)) - centre).norm());
   const int shells = static_cast<int>(std::ceil(reach / step));
 
-  std::map<int, std::vector<int>> hits_per_shell;  // part j → directions inside j, per shell
+  // Directions inside part j at shell k, for the parts met so far: counts[slot[j] · (shells + 1) + k].
+  // Kept per thread and reset by slot, so a row allocates nothing once the buffers have grown.
+  thread_local std::vector<int> slot, counts, met_parts;
+  thread_local std::vector<RaySegment> segments;
+  slot.assign(n, -1);
+  met_parts.clear();
+  counts.clear();
+  const std::size_t stride = static_cast<std::size_t>(shells) + 1;
   std::vector<int> swept(n, 0);
-  std::vector<RaySegment> segments;
   std::vector<char> met(n, 0);
   for (const Eigen::Vector3d& u : directions) {
     engine.trace(centre, u, reach, segments);
-    std::fill(met.begin(), met.end(), 0);
     for (const RaySegment& s : segments) {
       if (s.part == static_cast<int>(i)) continue;  // a part does not block itself
-      met[static_cast<std::size_t>(s.part)] = 1;
+      const auto j = static_cast<std::size_t>(s.part);
+      if (!met[j]) met[j] = 1, ++swept[j];
       if (options.measure != BlockingMeasure::shell) continue;
       // shells k ≥ 1 with k·step in [enter, exit)
       const int k0 = std::max(1, static_cast<int>(std::ceil(s.enter / step)));
       const int k1 = std::min(shells, static_cast<int>(std::ceil(s.exit / step)) - 1);
       if (k1 < k0) continue;
-      auto& counts = hits_per_shell[s.part];
-      if (counts.empty()) counts.assign(static_cast<std::size_t>(shells) + 1, 0);
-      for (int k = k0; k <= k1; ++k) ++counts[static_cast<std::size_t>(k)];
+      if (slot[j] < 0) {
+        slot[j] = static_cast<int>(met_parts.size());
+        met_parts.push_back(s.part);
+        counts.resize(counts.size() + stride, 0);
+      }
+      int* c = counts.data() + static_cast<std::size_t>(slot[j]) * stride;
+      for (int k = k0; k <= k1; ++k) ++c[k];
     }
-    for (std::size_t j = 0; j < n; ++j) swept[j] += met[j];
+    for (const RaySegment& s : segments) met[static_cast<std::size_t>(s.part)] = 0;
   }
   const double total = static_cast<double>(directions.size());
   if (options.measure == BlockingMeasure::swept) {
     for (std::size_t j = 0; j < n; ++j) row[static_cast<Eigen::Index>(j)] = swept[j] / total;
   } else {
-    for (const auto& [j, counts] : hits_per_shell)
-      row[j] = *std::max_element(counts.begin(), counts.end()) / total;
+    for (std::size_t m = 0; m < met_parts.size(); ++m) {
+      const int* c = counts.data() + m * stride;
+      row[met_parts[m]] = *std::max_element(c, c + stride) / total;
+    }
   }
   return row;
 }
