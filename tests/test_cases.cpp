@@ -85,10 +85,8 @@ TEST_CASE("the paper's products: part counts, the base is the largest part, they
   CHECK(box.parts.size() == 12);
   for (const Case& c : {motor, box}) {
     const Assembly a = assembly_of(c);
-    std::size_t largest = 0;
-    for (std::size_t i = 1; i < a.parts.size(); ++i)
-      if (a.parts[i].mass.volume > a.parts[largest].mass.volume) largest = i;
-    CHECK(largest == 0);
+    for (std::size_t i = 1; i < a.parts.size(); ++i) CHECK(a.parts[i].mass.volume < a.parts[0].mass.volume);
+    CHECK(a.base_part() == 0);
     CHECK(comes_apart_upward(a, 1.0));
   }
   // the interior parts of the motor driver are boxed in by its covers

@@ -21,13 +21,6 @@ struct ContactsOptions {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-std::size_t base_of(const Assembly& a) {
-  std::size_t base = 0;
-  for (std::size_t i = 1; i < a.parts.size(); ++i)
-    if (a.parts[i].mass.volume > a.parts[base].mass.volume) base = i;
-  return base;
-}
-
 nlohmann::json freedom_json(const Freedom& f) {
   nlohmann::json j{{"type", freedom_type_name(f.type)}, {"dof", f.dof()}};
   if (f.type != FreedomType::locked) j["axis"] = vec(f.axis);
@@ -76,7 +69,7 @@ int run(const ContactsOptions& o) {
   apply_threads(o.threads);
   const Assembly a = load_for_cli(o.assembly, o.load);
   const LiaisonGraph g = find_contacts(a, o.contact);
-  const std::size_t base = base_of(a);
+  const std::size_t base = a.base_part();
   std::vector<Freedom> all_others, base_only;
   for (std::size_t i = 0; i < a.parts.size(); ++i) {
     std::vector<std::size_t> rest;

@@ -41,6 +41,13 @@ Box3 Assembly::bounds() const {
   return box;
 }
 
+std::size_t Assembly::base_part() const {
+  std::size_t base = 0;
+  for (std::size_t i = 1; i < parts.size(); ++i)
+    if (parts[i].mass.volume > parts[base].mass.volume) base = i;
+  return base;
+}
+
 int Assembly::find_part(const std::string& name) const {
   for (std::size_t i = 0; i < parts.size(); ++i)
     if (parts[i].name == name) return static_cast<int>(i);

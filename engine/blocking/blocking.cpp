@@ -88,12 +88,7 @@ Eigen::VectorXd blocking_row(const Assembly& assembly, std::size_t i, const Free
 Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const GeometryEngine& engine,
                 const DigOptions& options) {
   const std::size_t n = assembly.parts.size();
-  std::size_t base = options.base;
-  if (base >= n) {
-    base = 0;
-    for (std::size_t i = 1; i < n; ++i)
-      if (assembly.parts[i].mass.volume > assembly.parts[base].mass.volume) base = i;
-  }
+  const std::size_t base = options.base < n ? options.base : assembly.base_part();
   Dig dig;
   dig.w = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   dig.freedom.resize(n);

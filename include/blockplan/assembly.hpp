@@ -2,6 +2,7 @@
 // a directory of meshes, validated, with closed-form mass properties.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -46,6 +47,8 @@ struct Assembly {
   Box3 bounds() const;
   /// Index of the part called `name`, or -1.
   int find_part(const std::string& name) const;
+  /// The base part (paper §III-D): the largest volume, the first of equals.
+  std::size_t base_part() const;
 };
 
 struct LoadOptions {
