@@ -25,6 +25,7 @@ engine_sources = files(
   'assembly/assembly.cpp',
   'assembly/assembly_load.cpp',
   'assembly/assembly_write.cpp',
+  'assembly/box_sweep.cpp',
   'assembly/overlap.cpp',
   'blocking/blocking.cpp',
   'blocking/voxel_engine.cpp',

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "../voxel/column_raster.hpp"
+#include "box_sweep.hpp"
 
 namespace blockplan {
 namespace {
@@ -51,22 +51,10 @@ std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes,
   const std::size_t n = meshes.size();
   std::vector<Box3> boxes(n);
   for (std::size_t i = 0; i < n; ++i) boxes[i] = bounds_of(*meshes[i]);
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return boxes[a].min().x() != boxes[b].min().x() ? boxes[a].min().x() < boxes[b].min().x() : a < b;
-  });
   // Candidate pairs: boxes that overlap with positive volume (faces that only touch share none).
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t u = 0; u < n; ++u) {
-    const Box3& bu = boxes[order[u]];
-    for (std::size_t v = u + 1; v < n && boxes[order[v]].min().x() < bu.max().x(); ++v) {
-      const Box3 common = bu.intersection(boxes[order[v]]);
-      if (!common.isEmpty() && (common.sizes().array() > 0).all())
-        pairs.emplace_back(std::min(order[u], order[v]), std::max(order[u], order[v]));
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [a, b] : detail::intersecting_box_pairs(boxes))
+    if ((boxes[a].intersection(boxes[b]).sizes().array() > 0).all()) pairs.emplace_back(a, b);
   std::vector<double> volume(pairs.size(), 0.0);
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(pairs.size()); ++p) {

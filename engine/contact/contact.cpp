@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <numeric>
 #include <optional>
 
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
+#include "../assembly/box_sweep.hpp"
 #include "../embree/embree_mesh.hpp"
 
 namespace blockplan {
@@ -191,13 +191,6 @@ std::vector<ContactNormal> cluster(const std::vector<Sample>& samples, double co
 
 }  // namespace
 
-std::vector<std::size_t> LiaisonGraph::contacts_of(std::size_t part) const {
-  std::vector<std::size_t> out;
-  for (std::size_t k = 0; k < contacts.size(); ++k)
-    if (contacts[k].a == part || contacts[k].b == part) out.push_back(k);
-  return out;
-}
-
 const Contact* LiaisonGraph::find(std::size_t i, std::size_t j) const {
   const std::size_t a = std::min(i, j), b = std::max(i, j);
   const auto it = std::lower_bound(contacts.begin(), contacts.end(), std::make_pair(a, b),
@@ -224,17 +217,7 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
     grown[i].min().array() -= tol;
     grown[i].max().array() += tol;
   }
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) {
-    return grown[p].min().x() != grown[q].min().x() ? grown[p].min().x() < grown[q].min().x() : p < q;
-  });
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t u = 0; u < n; ++u)
-    for (std::size_t v = u + 1; v < n && grown[order[v]].min().x() <= grown[order[u]].max().x(); ++v)
-      if (grown[order[u]].intersects(grown[order[v]]))
-        pairs.emplace_back(std::min(order[u], order[v]), std::max(order[u], order[v]));
-  std::sort(pairs.begin(), pairs.end());
+  const auto pairs = detail::intersecting_box_pairs(grown);
 
   // an Embree index for every part in some pair (either side may be the one queried)
   EmbreeDevice device;

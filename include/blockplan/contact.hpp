@@ -45,8 +45,6 @@ struct LiaisonGraph {
   double distance_tolerance = 0;  ///< as used
   std::vector<Contact> contacts;  ///< sorted by (a, b)
 
-  /// Contacts of part i, as indices into `contacts`.
-  std::vector<std::size_t> contacts_of(std::size_t part) const;
   /// The contact between parts i and j (either order), or nullptr.
   const Contact* find(std::size_t i, std::size_t j) const;
 };
