@@ -8,6 +8,7 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
+#include "blockplan/voxel.hpp"  // default_resolution: both engines space shells alike
 #include "../embree/embree_mesh.hpp"
 
 namespace blockplan {
@@ -41,7 +42,7 @@ void collect(const RTCFilterFunctionNArguments* args) {
 class ExactEngine final : public GeometryEngine {
  public:
   explicit ExactEngine(const Assembly& assembly)
-      : assembly_(assembly), device_(rtcNewDevice(nullptr)), resolution_(default_step(assembly)) {
+      : assembly_(assembly), device_(rtcNewDevice(nullptr)), resolution_(default_resolution(assembly)) {
     BP_CHECK(device_, internal, "Embree device could not be created");
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
@@ -114,7 +115,6 @@ class ExactEngine final : public GeometryEngine {
   }
 
  private:
-  static double default_step(const Assembly& assembly) { return assembly.bounds().diagonal().norm() / 256.0; }
   const Assembly& assembly_;
   RTCDevice device_;
   RTCScene scene_ = nullptr;
