@@ -13,6 +13,7 @@
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/generate.hpp"
+#include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"
 
 using namespace blockplan;
@@ -64,12 +65,15 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "runs per measurement; the median is printed")->check(CLI::PositiveNumber);
   app.add_option("--resolution", resolution, "voxel edge, mm")->check(CLI::PositiveNumber);
   bool products_too = true;
-  int directions = 256, exact_limit = 1000;
+  int directions = 256, exact_limit = 1000, removal_parts = 200;
   std::vector<std::string> only;
   app.add_option("--stages", only, "time only these stages (validate, voxelize, contacts, dig); inputs are still built")
       ->delimiter(',');
   app.add_option("--directions", directions, "directions per removal cone in the DIG stages")->check(CLI::PositiveNumber);
   app.add_option("--exact-up-to", exact_limit, "run the exact engine's DIG only up to this many parts");
+  app.add_option("--removal-parts", removal_parts,
+                 "parts (spread evenly) whose single-part removal sweeps the removal stages time")
+      ->check(CLI::PositiveNumber);
   app.add_flag("!--no-products", products_too, "skip the paper's two products");
   CLI11_PARSE(app, argc, argv);
 
@@ -133,13 +137,49 @@ int main(int argc, char** argv) {
         forget_freedom_answers();
         return static_cast<std::size_t>(compute_dig(a, contacts, *voxel_engine, dig).w.size());
       });
+      const auto exact_engine = make_exact_engine(a);
       if (static_cast<int>(c.parts.size()) <= exact_limit) {
-        const auto exact_engine = make_exact_engine(a);
         stage("dig-exact", [&] {
           forget_freedom_answers();
           return static_cast<std::size_t>(compute_dig(a, contacts, *exact_engine, dig).w.size());
         });
       }
+      // Removal sweeps: single parts against all the others, along each one's most-free axis and 7
+      // samples of its cone (stability and turning over off: the sweep is what the engines differ in).
+      // items = sweeps.
+      struct Check {
+        RemovalRequest request;
+      };
+      std::vector<Check> checks;
+      const std::size_t n = a.parts.size(), stride = std::max<std::size_t>(1, n / removal_parts);
+      for (std::size_t i = 0; i < n; i += stride) {
+        RemovalRequest r;
+        r.moving = {i};
+        for (std::size_t j = 0; j < n; ++j)
+          if (j != i) r.reference.push_back(j);
+        const Freedom f = local_freedom(constraint_normals(contacts, r.moving, r.reference));
+        if (f.type == FreedomType::locked) continue;
+        std::vector<Eigen::Vector3d> dirs{f.axis};
+        for (const auto& u : sample_directions(f, 7)) dirs.push_back(u);
+        for (const auto& u : dirs) {
+          r.direction = u;
+          checks.push_back({r});
+        }
+      }
+      RemovalOptions sweep_only;
+      sweep_only.check_stability = false;
+      sweep_only.reorient = false;
+      for (const auto& [engine_stage, engine] :
+           {std::pair<const char*, const GeometryEngine*>{"removal-voxel", voxel_engine.get()},
+            {"removal-exact", exact_engine.get()}})
+        stage(engine_stage, [&, engine = engine] {
+          std::size_t sweeps = 0;
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : sweeps)
+          for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(checks.size()); ++k)
+            sweeps += static_cast<std::size_t>(
+                check_removal(a, contacts, *engine, checks[static_cast<std::size_t>(k)].request, sweep_only).directions_tried);
+          return sweeps;
+        });
     }
   } catch (const Error& e) {
     std::fprintf(stderr, "blockplan-bench: %s: %s\n", category_name(e.category()), e.what());

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   cli::add_generate_command(root, commands);
   cli::add_contacts_command(root, commands);
   cli::add_dig_command(root, commands);
+  cli::add_removable_command(root, commands);
   try {
     try {
       root.parse(argc, argv);

@@ -1,7 +1,8 @@
 cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/info.cpp', 'cli/voxelize.cpp',
   'cli/generate.cpp',
   'cli/contacts.cpp',
-  'cli/dig.cpp')
+  'cli/dig.cpp',
+  'cli/removable.cpp')
 
 blockplan_exe = executable('blockplan', cli_sources,
   dependencies : [blockplan_dep, cli11_dep, json_dep],

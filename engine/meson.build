@@ -13,10 +13,11 @@ prism_lib = static_library('blockplan_prism',
   dependencies : [eigen_dep, cgal_dep],
   pic : true)
 
-# Embree (contacts now, the exact engine's rays later) and CGAL's exact LP/QP solver (cone
-# classification) are seen only by the files that use them.
-contact_lib = static_library('blockplan_contact',
-  'contact/contact.cpp', 'contact/freedom.cpp', 'blocking/exact_engine.cpp',
+# Embree (contacts, the exact engine's rays and sweeps) and CGAL (the exact LP/QP solver that
+# classifies cones, the convex hulls of stability) are seen only by the files that use them.
+exact_geometry_lib = static_library('blockplan_exact_geometry',
+  'contact/contact.cpp', 'contact/freedom.cpp', 'geometry/exact_engine.cpp', 'geometry/exact_sweep.cpp',
+  'removal/stability.cpp',
   include_directories : inc,
   dependencies : [eigen_dep, cgal_dep, embree_dep, openmp_dep],
   pic : true)
@@ -28,7 +29,8 @@ engine_sources = files(
   'assembly/box_sweep.cpp',
   'assembly/overlap.cpp',
   'blocking/blocking.cpp',
-  'blocking/voxel_engine.cpp',
+  'geometry/voxel_engine.cpp',
+  'removal/removal.cpp',
   'cases/case.cpp',
   'cases/fixtures.cpp',
   'cases/generate.cpp',
@@ -49,7 +51,7 @@ blockplan_lib = static_library('blockplan',
   engine_sources,
   include_directories : inc,
   dependencies : engine_deps,
-  link_whole : [mesh_io_lib, prism_lib, contact_lib],
+  link_whole : [mesh_io_lib, prism_lib, exact_geometry_lib],
   pic : true)
 
 # What apps and tests build against: our headers, OctoMap/Eigen (they appear in the public API),

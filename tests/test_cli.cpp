@@ -213,3 +213,44 @@ TEST_CASE("contacts prints the liaison graph and each part's freedom; --json and
   CHECK(graph.find("graph \"motor_driver\"") == 0);
   CHECK(std::count(graph.begin(), graph.end(), '-') >= 2 * 9);
 }
+
+TEST_CASE("removable answers with exit 0 or 1, says why, and reads gravity from assembly.json") {
+  const std::string fixtures = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/";
+  auto r = test::run_cli("removable " + fixtures + "peg_blind_hole --parts peg");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("{peg} leaves along (0, 0, 1), 15 mm to clear the rest") != std::string::npos);
+  r = test::run_cli("removable " + fixtures + "peg_blind_hole --parts peg --dir 1,0,0 --engine exact");
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("locked by its contact with 'block'") != std::string::npos);
+  r = test::run_cli("removable " + fixtures + "table --parts leg1 --json");
+  CHECK(r.exit_code == 1);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["verdict"] == "unstable");
+  CHECK(j["falling"].size() == 3);
+  r = test::run_cli("removable " + fixtures + "lip_over_block --parts block --dir 0,0,1 --engine exact --json");
+  CHECK(r.exit_code == 1);
+  j = nlohmann::json::parse(r.out);
+  CHECK(j["verdict"] == "blocked");
+  CHECK(j["blocking_part"] == "lip");
+
+  // the same peg, flush and upside down: out only after turning it over
+  const auto dir = test::scratch("cli_flush_peg");
+  write_assembly(dir, "flush_peg", Units::mm,
+                 {{"block", make_prism(rectangle({0, 0}, {40, 40}), {{circle_polygon({20, 20}, 5, 32), 5, 20}}, 0, 20)},
+                  {"peg", make_cylinder({20, 20, 5}, 5, 15, 32)}});
+  auto doc = nlohmann::json::parse(test::read_text(dir / "assembly.json"));
+  doc["gravity"] = {0, 0, 1};
+  test::write_text(dir / "assembly.json", doc.dump(2));
+  r = test::run_cli("removable " + dir.string() + " --parts peg --json");
+  CHECK(r.exit_code == 0);
+  j = nlohmann::json::parse(r.out);
+  CHECK(j["reoriented"] == true);
+  CHECK(j["gravity"][2].get<double>() == doctest::Approx(-1));
+  r = test::run_cli("removable " + dir.string() + " --parts peg --no-reorient");
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("into the floor") != std::string::npos);
+
+  expect_error("removable " + fixtures + "table --parts nosuch", 2, {"no part called 'nosuch'"});
+  expect_error("removable " + fixtures + "table --parts leg1 --dir 0,0,0", 2, {"--dir must be a non-zero vector"});
+  expect_error("removable " + fixtures + "table --parts leg1,leg1", 2, {"named twice"});
+}

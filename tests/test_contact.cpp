@@ -61,7 +61,7 @@ TEST_CASE("contact areas and normals of the fixtures in closed form") {
     const Contact& c = g.contacts[0];
     CHECK(c.area == doctest::Approx(1200).epsilon(0.01));  // floor and two walls, 20 × 20 each
     REQUIRE(c.normals.size() == 3);
-    for (const Vector3d& axis : {Vector3d::UnitX(), Vector3d::UnitY(), Vector3d::UnitZ()}) {
+    for (const Vector3d& axis : {Vector3d(Vector3d::UnitX()), Vector3d(Vector3d::UnitY()), Vector3d(Vector3d::UnitZ())}) {
       bool found = false;
       for (const auto& n : c.normals) found = found || (n.direction - axis).norm() < 1e-9;  // plate → cube
       CHECK(found);

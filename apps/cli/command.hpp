@@ -24,9 +24,13 @@ void add_voxelize_command(CLI::App& root, Commands& commands);
 void add_generate_command(CLI::App& root, Commands& commands);
 void add_contacts_command(CLI::App& root, Commands& commands);
 void add_dig_command(CLI::App& root, Commands& commands);
+void add_removable_command(CLI::App& root, Commands& commands);
 
 /// The ASSEMBLY positional every subcommand that reads an assembly takes.
 void add_assembly_argument(CLI::App& app, std::string& path);
+
+/// --engine voxel|exact (voxel by default).
+void add_engine_option(CLI::App& app, std::string& engine);
 
 /// --threads N (0: OpenMP's default). Applied by apply_threads() before the work starts.
 struct ThreadOptions {

@@ -14,6 +14,11 @@ void add_assembly_argument(CLI::App& app, std::string& path) {
   app.add_option("ASSEMBLY", path, "assembly.json, a directory holding one, or a directory of meshes")->required();
 }
 
+void add_engine_option(CLI::App& app, std::string& engine) {
+  app.add_option("--engine", engine, "voxel (octree approximation, default) or exact (meshes)")
+      ->check(CLI::IsMember({"voxel", "exact"}));
+}
+
 void add_thread_options(CLI::App& app, ThreadOptions& options) {
   app.add_option("--threads", options.threads, "OpenMP threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);

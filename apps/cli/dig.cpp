@@ -28,17 +28,11 @@ int run(DigCliOptions o) {
   o.dig.step = resolution;  // both engines sample the same radii
   const auto start = std::chrono::steady_clock::now();
   const LiaisonGraph contacts = find_contacts(a);
-  VoxelScene scene;
-  std::unique_ptr<GeometryEngine> engine;
-  if (kind == EngineKind::voxel) {
-    VoxelOptions voxel = o.voxel;
-    voxel.resolution = resolution;
-    scene = voxelize(a, voxel);
-    print_warnings(scene.warnings);
-    engine = make_voxel_engine(scene, a);
-  } else {
-    engine = make_exact_engine(a);
-  }
+  VoxelOptions voxel = o.voxel;
+  voxel.resolution = resolution;
+  const EngineSetup setup = make_engine(a, kind, voxel);
+  if (setup.scene) print_warnings(setup.scene->warnings);
+  const GeometryEngine* engine = setup.engine.get();
   const auto dig_start = std::chrono::steady_clock::now();
   const Dig dig = compute_dig(a, contacts, *engine, o.dig);
   const auto end = std::chrono::steady_clock::now();
@@ -81,7 +75,7 @@ void add_dig_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<DigCliOptions>();
   CLI::App* app = root.add_subcommand("dig", "Blocking fractions: the disassembly interference graph");
   add_assembly_argument(*app, options->assembly);
-  app->add_option("--engine", options->engine, "voxel (default) or exact")->check(CLI::IsMember({"voxel", "exact"}));
+  add_engine_option(*app, options->engine);
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
       ->check(CLI::IsMember({"shell", "swept"}));
   app->add_option("--directions", options->dig.directions, "directions sampled per removal cone")

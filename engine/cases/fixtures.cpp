@@ -117,9 +117,22 @@ Case table() {
   return c;
 }
 
+Case lip_over_block() {
+  Case c;
+  c.name = "lip_over_block";
+  c.description = "a block under a lip that overhangs it by 0.8 mm: straight up is blocked, tilted away is free; "
+                  "a 2 mm grid has no voxel centre under the overhang and lets it through";
+  c.parts.push_back({"base", make_box({0, 0, 0}, {80, 40, 5})});
+  c.parts.push_back({"block", make_box({10, 10, 5}, {30, 30, 25})});
+  c.parts.push_back({"post", make_box({32, 10, 5}, {40, 30, 30})});
+  c.parts.push_back({"lip", make_box({29.2, 10, 30}, {40, 30, 34})});
+  c.liaisons = {{"base", "block"}, {"base", "post"}, {"post", "lip"}};
+  return c;
+}
+
 std::vector<Case> all() {
-  return {cube_notch(), peg_blind_hole(), pin_through_hole(), block_in_slot(),
-          sealed_box(), a_needs_b(),      slab_over_part(),   table()};
+  return {cube_notch(), peg_blind_hole(), pin_through_hole(), block_in_slot(), sealed_box(),
+          a_needs_b(),  slab_over_part(), table(),            lip_over_block()};
 }
 
 }  // namespace blockplan::fixtures

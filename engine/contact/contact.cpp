@@ -191,6 +191,35 @@ std::vector<ContactNormal> cluster(const std::vector<Sample>& samples, double co
 
 }  // namespace
 
+double default_contact_tolerance(const Assembly& assembly) { return 5e-4 * assembly.bounds().diagonal().norm(); }
+
+std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph, const std::vector<std::size_t>& parts) {
+  // union–find over the parts, by position in `parts`
+  std::vector<std::ptrdiff_t> slot(graph.part_count, -1);
+  for (std::size_t k = 0; k < parts.size(); ++k) slot[parts[k]] = static_cast<std::ptrdiff_t>(k);
+  std::vector<std::size_t> parent(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) parent[k] = k;
+  auto root = [&](std::size_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  for (const Contact& c : graph.contacts)
+    if (slot[c.a] >= 0 && slot[c.b] >= 0) {
+      const std::size_t ra = root(static_cast<std::size_t>(slot[c.a])), rb = root(static_cast<std::size_t>(slot[c.b]));
+      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  std::vector<std::size_t> sorted = parts;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::vector<std::size_t>> pieces;
+  std::vector<std::ptrdiff_t> piece_of_root(parts.size(), -1);
+  for (std::size_t p : sorted) {
+    const std::size_t r = root(static_cast<std::size_t>(slot[p]));
+    if (piece_of_root[r] < 0) piece_of_root[r] = static_cast<std::ptrdiff_t>(pieces.size()), pieces.emplace_back();
+    pieces[static_cast<std::size_t>(piece_of_root[r])].push_back(p);
+  }
+  return pieces;
+}
+
 const Contact* LiaisonGraph::find(std::size_t i, std::size_t j) const {
   const std::size_t a = std::min(i, j), b = std::max(i, j);
   const auto it = std::lower_bound(contacts.begin(), contacts.end(), std::make_pair(a, b),
@@ -205,7 +234,7 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
   const std::size_t n = assembly.parts.size();
   graph.part_count = n;
   graph.distance_tolerance =
-      options.distance_tolerance > 0 ? options.distance_tolerance : 5e-4 * assembly.bounds().diagonal().norm();
+      options.distance_tolerance > 0 ? options.distance_tolerance : default_contact_tolerance(assembly);
   const double tol = graph.distance_tolerance;
   const double cos_facing = std::cos(options.facing_angle_deg * M_PI / 180);
   const double cos_cluster = std::cos(options.cluster_angle_deg * M_PI / 180);

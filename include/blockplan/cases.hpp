@@ -49,6 +49,10 @@ Case a_needs_b();
 Case slab_over_part(double t = 4, double h = 16);
 /// A table top on three legs: removing a leg leaves the rest on two legs, unstable.
 Case table();
+/// A block on a base under a lip (on a post) that overhangs it by 0.8 mm, 5 mm above it: straight up
+/// is blocked, tilted away from the lip is free. Voxel centres on a 2 mm grid (odd millimetres)
+/// miss the overhang [29.2, 30], so a grid that coarse decides wrongly that the block rises freely.
+Case lip_over_block();
 
 /// Every fixture, in a stable order (slab_over_part with its defaults).
 std::vector<Case> all();

@@ -13,9 +13,12 @@
 
 namespace blockplan {
 
+/// 5e-4 × the assembly's bounding-box diagonal: surfaces this close touch (0.1 mm on a 200 mm
+/// product: covers float rounding and modelled fits). Contacts, sweeps and the floor all use it.
+double default_contact_tolerance(const Assembly& assembly);
+
 struct ContactOptions {
-  /// Largest surface distance that counts as touching, model units; 0: 5e-4 × the assembly's
-  /// bounding-box diagonal (0.1 mm on a 200 mm product: covers float rounding and modelled fits).
+  /// Largest surface distance that counts as touching, model units; 0: default_contact_tolerance.
   double distance_tolerance = 0;
   /// Facing surfaces: normals within this angle (degrees) of opposite.
   double facing_angle_deg = 10;
@@ -54,6 +57,10 @@ struct LiaisonGraph {
 /// through an Embree BVH, so the cost follows the number of touching pairs, not n². Deterministic for
 /// any thread count.
 LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& options = {});
+
+/// The connected pieces of `parts` (the contacts among them as edges): each piece sorted, pieces
+/// ordered by their first part.
+std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph, const std::vector<std::size_t>& parts);
 
 /// Contact normals constraining the parts of `moving` against the parts of `reference`: for every
 /// contact between a part of each, its normals oriented from the reference part into the moving

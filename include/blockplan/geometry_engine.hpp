@@ -2,8 +2,12 @@
 // either by the voxel engine (the labelled scene as a flat grid) or by the exact engine (the
 // triangle meshes through Embree). Both answer the same question the same way, so the two differ
 // only by voxelisation.
+//
+// Two questions: which parts a ray passes through (the blocking stage's shells), and what a part set
+// runs into when it translates along a straight line (the removal stage's sweeps).
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +22,25 @@ struct RaySegment {
   double enter, exit;
 };
 
+/// A straight-line sweep: the parts `moving` translate by t·direction for 0 ≤ t ≤ distance.
+struct SweepRequest {
+  std::vector<std::size_t> moving;  ///< part indices
+  std::vector<char> obstacle;       ///< one flag per part of the assembly: may this part be hit?
+  Eigen::Vector3d direction;        ///< unit
+  double distance = 0;              ///< model units
+  /// Exact engine: surfaces that overlap by less than this (model units) touch, they do not
+  /// collide; 0 picks default_contact_tolerance (contact.hpp), as the contact finder does. The
+  /// voxel engine's tolerance is its grid.
+  double tolerance = 0;
+};
+
+/// The first collision of a sweep, if any.
+struct SweepHit {
+  int part = -1;        ///< the obstacle met first (the lowest index among equals), or −1: free
+  double distance = 0;  ///< how far the moving parts had gone when they met it, model units
+  bool free() const { return part < 0; }
+};
+
 enum class EngineKind { voxel, exact };
 EngineKind parse_engine(const std::string& name);  ///< "voxel" | "exact"
 const char* engine_name(EngineKind kind);
@@ -30,16 +53,36 @@ class GeometryEngine {
   /// sorted by `enter`. Thread-safe; `out` is cleared first.
   virtual void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
                      std::vector<RaySegment>& out) const = 0;
+  /// Sweeps the moving parts and reports the first obstacle they would pass into. Touching at the
+  /// start, and sliding along a touching face, is not a collision. Thread-safe.
+  virtual SweepHit sweep(const SweepRequest& request) const = 0;
   /// The length scale below which the engine cannot tell things apart (voxel edge; for the exact
   /// engine a small fraction of the model).
   virtual double resolution() const = 0;
 };
 
 struct VoxelScene;
+struct VoxelOptions;
 
 /// The voxel engine over a voxelised assembly (kept alive by the caller).
 std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const Assembly& assembly);
 /// The exact engine over the assembly's meshes (kept alive by the caller).
 std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
+
+/// An engine together with what it stands on (the voxel scene, for the voxel engine).
+struct EngineSetup {
+  EngineSetup();
+  EngineSetup(EngineSetup&&) noexcept;
+  EngineSetup& operator=(EngineSetup&&) noexcept;
+  ~EngineSetup();
+
+  EngineKind kind = EngineKind::voxel;
+  std::unique_ptr<VoxelScene> scene;  ///< voxel engine only
+  std::unique_ptr<GeometryEngine> engine;
+};
+
+/// Voxelises the assembly (voxel: at options.resolution, default_resolution when 0) or builds the
+/// exact engine's BVH.
+EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options);
 
 }  // namespace blockplan

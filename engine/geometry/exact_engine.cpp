@@ -10,6 +10,7 @@
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"  // default_resolution: both engines space shells alike
 #include "../embree/embree_mesh.hpp"
+#include "exact_sweep.hpp"
 
 namespace blockplan {
 namespace {
@@ -61,6 +62,10 @@ class ExactEngine final : public GeometryEngine {
 
   EngineKind kind() const override { return EngineKind::exact; }
   double resolution() const override { return resolution_; }
+
+  SweepHit sweep(const SweepRequest& request) const override {
+    return detail::exact_sweep(assembly_, scene_, request);
+  }
 
   void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
              std::vector<RaySegment>& out) const override {

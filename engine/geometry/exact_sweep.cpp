@@ -1,0 +1,151 @@
+// The exact engine's sweep. The region a translating solid passes through is its start pose plus
+// the prisms its front-facing triangles (n·u > 0) sweep out; the start pose holds no other part
+// (validation rejects overlaps), so an obstacle collides exactly when one of its triangles reaches
+// into one of those prisms. "Reaches into" means deeper than the tolerance ε: each prism is shrunk
+// by ε on every face before the obstacle triangle is clipped against it, so faces that touch at the
+// start, or slide along each other, or overlap by less than ε, do not collide.
+#include "exact_sweep.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "blockplan/contact.hpp"
+
+namespace blockplan::detail {
+namespace {
+
+struct Plane {
+  Eigen::Vector3d n;  ///< unit, outward
+  double d;           ///< inside: n·x ≤ d
+};
+
+/// The prism a triangle (a, b, c) sweeps along u over [0, D], as five planes.
+struct Prism {
+  std::array<Plane, 5> planes;
+  Eigen::Vector3d a, normal;  ///< a corner and the unit face normal
+  double rate;                ///< normal·u > 0: how fast the face advances
+
+  Prism(const Eigen::Vector3d& a_, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& normal_,
+        const Eigen::Vector3d& u, double D)
+      : a(a_), normal(normal_), rate(normal_.dot(u)) {
+    planes[0] = {-normal, -normal.dot(a)};
+    planes[1] = {normal, normal.dot(a + D * u)};
+    const Eigen::Vector3d corner[3] = {a, b, c};
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& p = corner[k];
+      const Eigen::Vector3d& q = corner[(k + 1) % 3];
+      Eigen::Vector3d m = (q - p).cross(u).normalized();
+      if (m.dot(corner[(k + 2) % 3] - p) > 0) m = -m;
+      planes[2 + k] = {m, m.dot(p)};
+    }
+  }
+
+  /// How far the face had advanced when the triangle (p, q, r) first reached deeper than ε into the
+  /// prism, or +∞ if it never does: the triangle clipped to the shrunk prism, then the smallest
+  /// advance over the clipped polygon's corners (a linear function is least at a corner).
+  double first_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r, double eps) const {
+    // Sutherland–Hodgman: a triangle clipped by five planes has at most eight corners
+    std::array<Eigen::Vector3d, 8> buffer[2];
+    int count = 3;
+    buffer[0][0] = p, buffer[0][1] = q, buffer[0][2] = r;
+    int from = 0;
+    for (const Plane& plane : planes) {
+      const auto& in = buffer[from];
+      auto& out = buffer[1 - from];
+      int kept = 0;
+      const double limit = plane.d - eps;
+      for (int k = 0; k < count; ++k) {
+        const Eigen::Vector3d& x = in[k];
+        const Eigen::Vector3d& y = in[(k + 1) % count];
+        const double fx = plane.n.dot(x) - limit, fy = plane.n.dot(y) - limit;
+        if (fx <= 0) out[kept++] = x;
+        if ((fx < 0 && fy > 0) || (fx > 0 && fy < 0)) out[kept++] = x + (fx / (fx - fy)) * (y - x);
+      }
+      count = kept;
+      from = 1 - from;
+      if (count == 0) return std::numeric_limits<double>::infinity();
+    }
+    double t = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < count; ++k) t = std::min(t, normal.dot(buffer[from][k] - a) / rate);
+    return std::max(0.0, t);
+  }
+};
+
+struct QueryState {
+  const Assembly* assembly;
+  const std::vector<char>* obstacle;
+  const Prism* prism;
+  double eps;
+  SweepHit* best;
+};
+
+bool visit(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<QueryState*>(args->userPtr);
+  const unsigned part = args->geomID;
+  if (!(*s->obstacle)[part]) return false;
+  const TriMesh& mesh = s->assembly->parts[part].mesh;
+  const auto t = static_cast<Eigen::Index>(args->primID);
+  const double at = s->prism->first_contact(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), s->eps);
+  SweepHit& best = *s->best;
+  if (at < best.distance || (at == best.distance && static_cast<int>(part) < best.part))
+    best = {static_cast<int>(part), at};
+  return false;
+}
+
+}  // namespace
+
+SweepHit exact_sweep(const Assembly& assembly, RTCScene scene, const SweepRequest& request) {
+  const double D = request.distance;
+  const Eigen::Vector3d& u = request.direction;
+  const double eps = request.tolerance > 0 ? request.tolerance : default_contact_tolerance(assembly);
+  Box3 obstacles;
+  for (std::size_t j = 0; j < assembly.parts.size(); ++j)
+    if (request.obstacle[j]) obstacles.extend(assembly.parts[j].mass.bounds);
+  SweepHit best;
+  best.distance = std::numeric_limits<double>::infinity();
+  if (D <= 0 || obstacles.isEmpty()) return {};
+  obstacles = Box3(obstacles.min().array() - eps, obstacles.max().array() + eps);
+
+  for (std::size_t s : request.moving) {
+    const TriMesh& mesh = assembly.parts[s].mesh;
+    for (Eigen::Index f = 0; f < mesh.triangle_count(); ++f) {
+      const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
+      const Eigen::Vector3d n = (b - a).cross(c - a);
+      const double length = n.norm();
+      if (length == 0) continue;
+      const Eigen::Vector3d normal = n / length;
+      // back faces sweep through the solid's own start; a prism thinner than 2ε is empty once shrunk
+      if (normal.dot(u) * D <= 2 * eps) continue;
+      Box3 swept;
+      for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x + D * u));
+      if (!swept.intersects(obstacles)) continue;
+
+      const Prism prism(a, b, c, normal, u, D);
+      const Eigen::Vector3d centre = (a + b + c) / 3;
+      const double radius = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
+      // Sphere queries along the prism, in order, each no wider than it must be; a contact found
+      // in one is exact for the whole prism, so once one is known the farther ones cannot beat it.
+      const double chunk = std::max(2 * radius, D / 8);
+      const int chunks = static_cast<int>(std::ceil(D / chunk));
+      QueryState state{&assembly, &request.obstacle, &prism, eps, &best};
+      for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
+        const Eigen::Vector3d at = centre + (k + 0.5) * chunk * u;
+        RTCPointQuery query;
+        query.x = static_cast<float>(at.x());
+        query.y = static_cast<float>(at.y());
+        query.z = static_cast<float>(at.z());
+        query.time = 0;
+        query.radius = static_cast<float>((radius + chunk / 2 + eps) * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
+        RTCPointQueryContext context;
+        rtcInitPointQueryContext(&context);
+        rtcPointQuery(scene, &query, &context, visit, &state);
+      }
+    }
+  }
+  if (best.part < 0) return {};
+  return best;
+}
+
+}  // namespace blockplan::detail

@@ -1,0 +1,236 @@
+// The voxel engine: the labelled scene flattened into a blocked label grid (8³ bricks, allocated
+// only where some part is), traversed by 3D DDA (Amanatides & Woo). A lookup is an index
+// computation instead of a 16-level tree descent; the grid holds exactly the scene's labels (tested).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "blockplan/error.hpp"
+#include "blockplan/geometry_engine.hpp"
+#include "blockplan/voxel.hpp"
+
+namespace blockplan {
+namespace {
+
+constexpr int kBrick = 8;  // voxels per brick edge
+constexpr int kKeyOffset = 32768;
+
+/// One ray's walk through the grid, voxel by voxel (Amanatides & Woo): from grid point g along d =
+/// direction / resolution, so that t is the distance travelled in model units.
+struct Walk {
+  int v[3], step[3];
+  double t_next[3], t_delta[3];
+  double t = 0;  ///< where the current voxel was entered
+
+  Walk(const Eigen::Vector3d& g, const Eigen::Vector3d& d) {
+    for (int a = 0; a < 3; ++a) {
+      v[a] = static_cast<int>(std::floor(g[a]));
+      step[a] = d[a] > 0 ? 1 : -1;
+      t_delta[a] = d[a] != 0 ? std::abs(1.0 / d[a]) : std::numeric_limits<double>::infinity();
+      t_next[a] = d[a] > 0 ? (v[a] + 1 - g[a]) / d[a] : d[a] < 0 ? (g[a] - v[a]) / -d[a]
+                                                              : std::numeric_limits<double>::infinity();
+    }
+  }
+  /// Into the next voxel (t stops at t_max).
+  void advance(double t_max) {
+    const int axis = t_next[0] < t_next[1] ? (t_next[0] < t_next[2] ? 0 : 2) : (t_next[1] < t_next[2] ? 1 : 2);
+    t = std::min(t_next[axis], t_max);
+    v[axis] += step[axis];
+    t_next[axis] += t_delta[axis];
+  }
+};
+
+class VoxelEngine final : public GeometryEngine {
+ public:
+  VoxelEngine(const VoxelScene& scene, const Assembly& assembly)
+      : scene_(scene), assembly_(assembly), resolution_(scene.resolution) {
+    int lo[3] = {kKeyOffset * 2, kKeyOffset * 2, kKeyOffset * 2}, hi[3] = {-1, -1, -1};
+    for (const auto& part : scene.parts)
+      for (const auto& key : part.keys)
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], int(key[a])), hi[a] = std::max(hi[a], int(key[a]));
+    for (int a = 0; a < 3; ++a) {
+      origin_key_[a] = lo[a];
+      bricks_[a] = hi[a] >= lo[a] ? (hi[a] - lo[a]) / kBrick + 1 : 0;
+    }
+    index_.assign(static_cast<std::size_t>(bricks_[0]) * bricks_[1] * bricks_[2], -1);
+    // fill in part order: a voxel claimed twice keeps the first part, as the labelled scene does
+    for (std::size_t p = scene.parts.size(); p-- > 0;)
+      for (const auto& key : scene.parts[p].keys) writable_cell(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2]) =
+                                                     static_cast<PartLabel>(p + 1);
+  }
+
+  EngineKind kind() const override { return EngineKind::voxel; }
+  double resolution() const override { return resolution_; }
+
+  PartLabel label(int x, int y, int z) const {
+    if (x < 0 || y < 0 || z < 0) return kNoPart;
+    const int bx = x / kBrick, by = y / kBrick, bz = z / kBrick;
+    if (bx >= bricks_[0] || by >= bricks_[1] || bz >= bricks_[2]) return kNoPart;
+    const std::int32_t b = index_[(static_cast<std::size_t>(bz) * bricks_[1] + by) * bricks_[0] + bx];
+    if (b < 0) return kNoPart;
+    return cells_[static_cast<std::size_t>(b) * kBrick * kBrick * kBrick +
+                  ((z % kBrick) * kBrick + (y % kBrick)) * kBrick + (x % kBrick)];
+  }
+
+  void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
+             std::vector<RaySegment>& out) const override {
+    out.clear();
+    if (index_.empty()) return;
+    Walk w(grid_point(origin), direction / resolution_);
+    // Rays start inside or near the grid; march until t_max or until the ray has left the grid
+    int current = -1;
+    double enter = 0;
+    while (w.t < t_max) {
+      const PartLabel l = label(w.v[0], w.v[1], w.v[2]);
+      const int part = l == kNoPart ? -1 : static_cast<int>(l) - 1;
+      if (part != current) {
+        if (current >= 0) out.push_back({current, enter, w.t});
+        current = part;
+        enter = w.t;
+      }
+      w.advance(t_max);
+      if (outside_for_good(w.v, w.step)) break;
+    }
+    if (current >= 0) out.push_back({current, enter, std::min(w.t, t_max)});
+  }
+
+  /// A ray from the centre of every front voxel of the moving parts, marched through the grid; the
+  /// nearest obstacle voxel met wins. A front voxel has a face the motion advances (a neighbour one
+  /// step along some axis the direction has a component on) outside the moving parts: the voxel
+  /// form of a front-facing triangle, which the leading axis alone would miss on tilted motions. Rays stop at the obstacles' bounds and at the best hit so far.
+  SweepHit sweep(const SweepRequest& request) const override {
+    const Eigen::Vector3d& u = request.direction;
+    Box3 obstacles;
+    for (std::size_t j = 0; j < assembly_.parts.size(); ++j)
+      if (request.obstacle[j]) obstacles.extend(assembly_.parts[j].mass.bounds);
+    if (request.distance <= 0 || obstacles.isEmpty() || index_.empty()) return {};
+    obstacles = Box3(obstacles.min().array() - resolution_, obstacles.max().array() + resolution_);
+    thread_local std::vector<char> moving;
+    moving.assign(assembly_.parts.size() + 1, 0);
+    for (std::size_t s : request.moving) moving[s + 1] = 1;  // by label
+
+    // the axes the motion advances along, with their step
+    int axes[3], steps[3], moving_axes = 0;
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(u[a]) > 1e-12) axes[moving_axes] = a, steps[moving_axes++] = u[a] > 0 ? 1 : -1;
+    const Eigen::Vector3d d = u / resolution_;
+    const double reach = request.distance + resolution_;  // Walk's t is a distance, model units
+    double best = std::numeric_limits<double>::infinity();
+    int best_part = -1;
+    for (std::size_t s : request.moving)
+      for (const auto& key : scene_.parts[s].keys) {
+        int v[3] = {key[0] - origin_key_[0], key[1] - origin_key_[1], key[2] - origin_key_[2]};
+        bool front = false;
+        for (int k = 0; k < moving_axes && !front; ++k) {
+          v[axes[k]] += steps[k];
+          front = !moving[label(v[0], v[1], v[2])];
+          v[axes[k]] -= steps[k];
+        }
+        if (!front) continue;
+        const Eigen::Vector3d g(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5);
+        // the stretch of the ray inside the obstacles' bounds
+        const Eigen::Vector3d start = world_point(g);
+        double t0 = 0, t1 = std::min(reach, best);
+        for (int a = 0; a < 3 && t0 <= t1; ++a) {
+          if (u[a] == 0) {
+            if (start[a] < obstacles.min()[a] || start[a] > obstacles.max()[a]) t1 = -1;
+            continue;
+          }
+          double lo = (obstacles.min()[a] - start[a]) / u[a], hi = (obstacles.max()[a] - start[a]) / u[a];
+          if (lo > hi) std::swap(lo, hi);
+          t0 = std::max(t0, lo), t1 = std::min(t1, hi);
+        }
+        if (t0 > t1) continue;
+        const double limit = t1;
+        Walk w(g, d);
+        while (w.t < limit) {
+          const PartLabel l = label(w.v[0], w.v[1], w.v[2]);
+          if (l != kNoPart && request.obstacle[l - 1]) {
+            if (w.t < best || (w.t == best && l - 1 < best_part)) best = w.t, best_part = l - 1;
+            break;
+          }
+          w.advance(limit);
+          if (outside_for_good(w.v, w.step)) break;
+        }
+      }
+    if (best_part < 0) return {};
+    return {best_part, std::max(0.0, best - 0.5 * resolution_)};
+  }
+
+ private:
+  PartLabel& writable_cell(int x, int y, int z) {
+    const int bx = x / kBrick, by = y / kBrick, bz = z / kBrick;
+    std::int32_t& b = index_[(static_cast<std::size_t>(bz) * bricks_[1] + by) * bricks_[0] + bx];
+    if (b < 0) {
+      b = static_cast<std::int32_t>(cells_.size() / (kBrick * kBrick * kBrick));
+      cells_.resize(cells_.size() + kBrick * kBrick * kBrick, kNoPart);
+    }
+    return cells_[static_cast<std::size_t>(b) * kBrick * kBrick * kBrick + ((z % kBrick) * kBrick + (y % kBrick)) * kBrick +
+                  (x % kBrick)];
+  }
+
+  /// Past the grid and moving away from it on some axis: nothing more to meet.
+  bool outside_for_good(const int v[3], const int step[3]) const {
+    for (int a = 0; a < 3; ++a) {
+      const int n = bricks_[a] * kBrick;
+      if ((v[a] < 0 && step[a] < 0) || (v[a] >= n && step[a] > 0)) return true;
+    }
+    return false;
+  }
+
+  /// grid coordinates: voxel (x, y, z) spans [x, x + 1) in g = p / resolution + 32768 − origin_key
+  Eigen::Vector3d grid_point(const Eigen::Vector3d& p) const {
+    Eigen::Vector3d g;
+    for (int a = 0; a < 3; ++a) g[a] = p[a] / resolution_ + kKeyOffset - origin_key_[a];
+    return g;
+  }
+  Eigen::Vector3d world_point(const Eigen::Vector3d& g) const {
+    Eigen::Vector3d p;
+    for (int a = 0; a < 3; ++a) p[a] = (g[a] - kKeyOffset + origin_key_[a]) * resolution_;
+    return p;
+  }
+
+  const VoxelScene& scene_;
+  const Assembly& assembly_;
+  double resolution_;
+  int origin_key_[3] = {0, 0, 0};
+  int bricks_[3] = {0, 0, 0};
+  std::vector<std::int32_t> index_;
+  std::vector<PartLabel> cells_;
+};
+
+}  // namespace
+
+EngineKind parse_engine(const std::string& name) {
+  if (name == "voxel") return EngineKind::voxel;
+  if (name == "exact") return EngineKind::exact;
+  BP_FAIL(usage, "unknown engine '" << name << "' (use voxel or exact)");
+}
+
+const char* engine_name(EngineKind kind) { return kind == EngineKind::voxel ? "voxel" : "exact"; }
+
+EngineSetup::EngineSetup() = default;
+EngineSetup::EngineSetup(EngineSetup&&) noexcept = default;
+EngineSetup& EngineSetup::operator=(EngineSetup&&) noexcept = default;
+EngineSetup::~EngineSetup() = default;
+
+EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options) {
+  EngineSetup setup;
+  setup.kind = kind;
+  if (kind == EngineKind::voxel) {
+    VoxelOptions voxel = options;
+    if (voxel.resolution <= 0) voxel.resolution = default_resolution(assembly);
+    setup.scene = std::make_unique<VoxelScene>(voxelize(assembly, voxel));
+    setup.engine = make_voxel_engine(*setup.scene, assembly);
+  } else {
+    setup.engine = make_exact_engine(assembly);
+  }
+  return setup;
+}
+
+std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const Assembly& assembly) {
+  return std::make_unique<VoxelEngine>(scene, assembly);
+}
+
+}  // namespace blockplan

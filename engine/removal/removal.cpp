@@ -1,0 +1,325 @@
+#include "blockplan/removal.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "blockplan/error.hpp"
+#include "blockplan/stability.hpp"
+
+namespace blockplan {
+namespace {
+
+Box3 bounds_of_parts(const Assembly& assembly, const std::vector<std::size_t>& parts) {
+  Box3 box;
+  for (std::size_t p : parts) box.extend(assembly.parts[p].mass.bounds);
+  return box;
+}
+
+/// Whether box `moving`, translated by t·u for some 0 < t ≤ D, overlaps `fixed` grown by `margin`.
+bool sweep_meets(const Box3& moving, const Box3& fixed, const Eigen::Vector3d& u, double D, double margin) {
+  double t0 = 0, t1 = D;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = fixed.min()[a] - margin - moving.max()[a], hi = fixed.max()[a] + margin - moving.min()[a];
+    if (u[a] == 0) {
+      if (lo >= 0 || hi <= 0) return false;
+      continue;
+    }
+    double ta = lo / u[a], tb = hi / u[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+  }
+  return t1 > t0 && t1 > 0;
+}
+
+/// The parts of R that touch S, in index order.
+std::vector<std::size_t> touching(const LiaisonGraph& graph, const std::vector<std::size_t>& S,
+                                  const std::vector<std::size_t>& R) {
+  std::vector<char> in_s(graph.part_count, 0), in_r(graph.part_count, 0);
+  for (std::size_t p : S) in_s[p] = 1;
+  for (std::size_t p : R) in_r[p] = 1;
+  std::vector<std::size_t> out;
+  for (const Contact& c : graph.contacts) {
+    if (in_s[c.a] && in_r[c.b]) out.push_back(c.b);
+    if (in_s[c.b] && in_r[c.a]) out.push_back(c.a);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+/// Records a piece that would not stand; true when there is one.
+bool falls(Removal& out, RemovalVerdict verdict, StandingCheck check) {
+  if (check.stable) return false;
+  out.verdict = verdict;
+  out.falling = std::move(check.falling);
+  out.support_margin = check.support.margin;
+  return true;
+}
+
+struct Candidate {
+  explicit Candidate(const Eigen::Vector3d& direction) : u(direction) {}
+  Eigen::Vector3d u;
+  double distance = 0;
+  bool floor_free = true;  ///< in the request's pose
+  SweepHit hit;
+  bool swept = false;
+};
+
+std::string part_list(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown = 6) {
+  std::ostringstream s;
+  s << "{";
+  for (std::size_t k = 0; k < parts.size() && k < shown; ++k) s << (k ? ", " : "") << assembly.parts[parts[k]].name;
+  if (parts.size() > shown) s << ", … " << parts.size() - shown << " more";
+  s << "}";
+  return s.str();
+}
+
+std::string vector_text(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s.precision(4);
+  auto clean = [](double x) { return std::abs(x) < 5e-5 ? 0.0 : x; };
+  s << "(" << clean(v.x()) << ", " << clean(v.y()) << ", " << clean(v.z()) << ")";
+  return s.str();
+}
+
+std::string support_text(double margin, const char* units) {
+  std::ostringstream s;
+  s.precision(4);
+  if (margin == -std::numeric_limits<double>::infinity()) s << "it does not reach the floor";
+  else if (margin < 0) s << "centre of mass " << -margin << " " << units << " outside its support";
+  else s << "centre of mass on the edge of its support";
+  return s.str();
+}
+
+}  // namespace
+
+const char* verdict_name(RemovalVerdict verdict) {
+  switch (verdict) {
+    case RemovalVerdict::removable: return "removable";
+    case RemovalVerdict::disconnected: return "disconnected";
+    case RemovalVerdict::unstable_before: return "unstable-before";
+    case RemovalVerdict::locked: return "locked";
+    case RemovalVerdict::blocked: return "blocked";
+    case RemovalVerdict::floor: return "floor";
+    case RemovalVerdict::unstable: return "unstable";
+  }
+  return "?";
+}
+
+double clearing_distance(const Box3& moving, const Box3& fixed, const Eigen::Vector3d& u) {
+  // clear for good along axis a once past the far side of `fixed`; clear overall once along any axis
+  double best = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    if (u[a] > 0) best = std::min(best, (fixed.max()[a] - moving.min()[a]) / u[a]);
+    else if (u[a] < 0) best = std::min(best, (moving.max()[a] - fixed.min()[a]) / -u[a]);
+    else if (moving.min()[a] >= fixed.max()[a] || moving.max()[a] <= fixed.min()[a]) best = 0;
+  }
+  return std::max(0.0, best);
+}
+
+Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
+                      const RemovalRequest& request, const RemovalOptions& options) {
+  const std::vector<std::size_t>& S = request.moving;
+  const std::vector<std::size_t>& R = request.reference;
+  BP_CHECK(!S.empty(), usage, "the moving set is empty");
+  {
+    std::vector<char> seen(assembly.parts.size(), 0);
+    for (std::size_t p : S) {
+      BP_CHECK(p < assembly.parts.size(), usage, "part index " << p << " out of range");
+      BP_CHECK(!seen[p], usage, "part '" << assembly.parts[p].name << "' is named twice");
+      seen[p] = 1;
+    }
+    for (std::size_t p : R) {
+      BP_CHECK(p < assembly.parts.size(), usage, "part index " << p << " out of range");
+      BP_CHECK(!seen[p], usage, "part '" << assembly.parts[p].name << "' is both moving and staying");
+      seen[p] = 1;
+    }
+  }
+  const double tol = options.tolerance > 0 ? options.tolerance
+                     : graph.distance_tolerance > 0 ? graph.distance_tolerance
+                                                    : default_contact_tolerance(assembly);
+  const Eigen::Vector3d g = request.gravity.normalized();
+  Removal out;
+  out.gravity = g;
+
+  if (connected_pieces(graph, S).size() != 1) {
+    out.verdict = RemovalVerdict::disconnected;
+    return out;
+  }
+  std::vector<std::size_t> W = S;
+  W.insert(W.end(), R.begin(), R.end());
+  const double floor = floor_height(assembly, W, g);
+  if (options.check_stability && falls(out, RemovalVerdict::unstable_before, check_standing(assembly, graph, W, g, floor, tol)))
+    return out;
+
+  out.freedom = local_freedom(constraint_normals(graph, S, R));
+  std::vector<Candidate> candidates;
+  if (request.direction) {
+    const Eigen::Vector3d u = request.direction->normalized();
+    BP_CHECK(u.allFinite(), usage, "the direction has no length");
+    if (!out.freedom.allows(u, 1e-6)) {
+      // name the contact that forbids it: the first reference part whose normals u turns into
+      out.verdict = RemovalVerdict::locked;
+      for (std::size_t r : touching(graph, S, R))
+        for (const Eigen::Vector3d& n : constraint_normals(graph, S, {r}))
+          if (out.blocking_part < 0 && n.dot(u) < -1e-6) out.blocking_part = static_cast<int>(r);
+      return out;
+    }
+    candidates.emplace_back(u);
+  } else {
+    if (out.freedom.type == FreedomType::locked) {
+      out.verdict = RemovalVerdict::locked;
+      const std::vector<std::size_t> held_by = touching(graph, S, R);
+      if (!held_by.empty()) out.blocking_part = static_cast<int>(held_by.front());
+      return out;
+    }
+    // an unconstrained set goes up first
+    const bool sphere = out.freedom.type == FreedomType::cone && out.freedom.shape == ConeShape::sphere;
+    candidates.emplace_back(sphere ? Eigen::Vector3d(-g) : out.freedom.axis);
+    for (const Eigen::Vector3d& u : sample_directions(out.freedom, options.directions))
+      if ((u - candidates.front().u).norm() > 1e-9) candidates.emplace_back(u);
+  }
+
+  // after the removal, in this pose
+  if (options.check_stability && falls(out, RemovalVerdict::unstable, check_standing(assembly, graph, R, g, floor, tol)))
+    return out;
+
+  const Box3 box_s = bounds_of_parts(assembly, S), box_r = bounds_of_parts(assembly, R);
+  const double lowest_s = floor_height(assembly, S, g);
+  // a set may go down by as much as it stands above the floor
+  auto floor_free = [&](const Eigen::Vector3d& u, double D, const Eigen::Vector3d& gravity, double floor_at,
+                        double lowest) { return gravity.dot(u) * D <= lowest - floor_at + tol; };
+  for (Candidate& c : candidates) {
+    c.distance = R.empty() ? 0 : clearing_distance(box_s, box_r, c.u);
+    c.floor_free = floor_free(c.u, c.distance, g, floor, lowest_s);
+  }
+  auto sweep = [&](Candidate& c) {
+    if (c.swept) return;
+    SweepRequest q;
+    q.moving = S;
+    q.obstacle.assign(assembly.parts.size(), 0);
+    for (std::size_t r : R)
+      if (sweep_meets(box_s, assembly.parts[r].mass.bounds, c.u, c.distance, tol)) q.obstacle[r] = 1;
+    q.direction = c.u;
+    q.distance = c.distance;
+    q.tolerance = tol;
+    c.hit = engine.sweep(q);
+    c.swept = true;
+  };
+  // Sweep the candidates `pick` accepts, in order, a batch at a time across threads; the first
+  // free one in order wins, so the answer does not depend on the thread count.
+  auto first_free = [&](auto pick) -> Candidate* {
+    std::vector<Candidate*> queue;
+    for (Candidate& c : candidates)
+      if (pick(c)) queue.push_back(&c);
+    const std::size_t batch = 2 * static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+    for (std::size_t begin = 0; begin < queue.size();) {
+      const std::size_t end = std::min(queue.size(), begin == 0 ? 1 : begin + batch);  // the axis alone first
+      for (std::size_t k = begin; k < end; ++k) out.directions_tried += queue[k]->swept ? 0 : 1;
+#pragma omp parallel for schedule(dynamic, 1)
+      for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(begin); k < static_cast<std::ptrdiff_t>(end); ++k)
+        sweep(*queue[static_cast<std::size_t>(k)]);
+      for (std::size_t k = begin; k < end; ++k)
+        if (queue[k]->hit.free()) return queue[k];
+      begin = end;
+    }
+    return nullptr;
+  };
+  auto accept = [&](const Candidate& c, const Eigen::Vector3d& gravity, bool reoriented) {
+    out.verdict = RemovalVerdict::removable;
+    out.direction = c.u;
+    out.distance = c.distance;
+    out.reoriented = reoriented;
+    out.gravity = gravity;
+    return out;
+  };
+
+  if (const Candidate* c = first_free([](const Candidate& c) { return c.floor_free; })) return accept(*c, g, false);
+
+  // Free of R but into the floor: turn the subassembly onto the stable resting pose that points
+  // the direction most nearly up, then check the floor and the pieces left in that pose.
+  bool floor_only = false;
+  std::vector<char> turned(candidates.size(), 0);
+  std::vector<RestingPose> poses;
+  bool poses_known = false;
+  while (Candidate* c = first_free([&](const Candidate& c) { return !c.floor_free && !turned[&c - candidates.data()]; })) {
+    floor_only = true;
+    turned[c - candidates.data()] = 1;
+    if (!options.reorient) break;
+    if (!poses_known) poses = resting_poses(assembly, W, tol), poses_known = true;
+    std::vector<const RestingPose*> order;
+    for (const RestingPose& p : poses) order.push_back(&p);
+    std::stable_sort(order.begin(), order.end(), [&](const RestingPose* a, const RestingPose* b) {
+      const double ua = -a->gravity.dot(c->u), ub = -b->gravity.dot(c->u);
+      if (std::abs(ua - ub) > 1e-9) return ua > ub;
+      return a->gravity.dot(g) > b->gravity.dot(g);  // then the smallest turn
+    });
+    for (const RestingPose* p : order) {
+      const double floor_p = floor_height(assembly, W, p->gravity);
+      if (!floor_free(c->u, c->distance, p->gravity, floor_p, floor_height(assembly, S, p->gravity))) continue;
+      if (options.check_stability && !check_standing(assembly, graph, R, p->gravity, floor_p, tol).stable) continue;
+      return accept(*c, p->gravity, true);
+    }
+  }
+
+  // Nothing worked: report what stands in the way, along the first direction tried that met R.
+  if (floor_only) {
+    out.verdict = RemovalVerdict::floor;
+    return out;
+  }
+  out.verdict = RemovalVerdict::blocked;
+  for (const Candidate& c : candidates)
+    if (c.swept && !c.hit.free()) {
+      out.direction = c.u;
+      out.blocking_part = c.hit.part;
+      out.blocked_at = c.hit.distance;
+      break;
+    }
+  return out;
+}
+
+std::string describe(const Assembly& assembly, const RemovalRequest& request, const Removal& removal) {
+  std::ostringstream s;
+  s.precision(4);
+  const std::string set = part_list(assembly, request.moving);
+  const char* units = units_name(assembly.units);
+  switch (removal.verdict) {
+    case RemovalVerdict::removable:
+      s << set << " leaves along " << vector_text(removal.direction);
+      if (removal.distance > 0) s << ", " << removal.distance << " " << units << " to clear the rest";
+      else s << ", clear of the rest at once";
+      if (removal.reoriented) s << ", after turning the subassembly to rest with gravity " << vector_text(removal.gravity);
+      break;
+    case RemovalVerdict::disconnected: s << set << " is not one connected piece, so it cannot move as one"; break;
+    case RemovalVerdict::unstable_before:
+      s << "the subassembly does not stand stably to begin with: " << part_list(assembly, removal.falling)
+        << " would tip (" << support_text(removal.support_margin, units) << ")";
+      break;
+    case RemovalVerdict::locked:
+      s << set << " is locked";
+      if (removal.blocking_part >= 0) s << " by its contact with '" << assembly.parts[removal.blocking_part].name << "'";
+      s << (request.direction ? ": that direction pushes into it" : ": its contacts leave no direction free");
+      break;
+    case RemovalVerdict::blocked:
+      s << set << " is blocked";
+      if (removal.blocking_part >= 0)
+        s << ": along " << vector_text(removal.direction) << " it meets '" << assembly.parts[removal.blocking_part].name << "' after " << removal.blocked_at << " "
+          << units;
+      s << " (" << removal.directions_tried << " directions tried)";
+      break;
+    case RemovalVerdict::floor:
+      s << set << " is free of the rest only along directions into the floor, and no stable resting pose turns them up";
+      break;
+    case RemovalVerdict::unstable:
+      s << "removing " << set << " leaves " << part_list(assembly, removal.falling) << " unable to stand ("
+        << support_text(removal.support_margin, units) << ")";
+      break;
+  }
+  return s.str();
+}
+
+}  // namespace blockplan

@@ -1,0 +1,183 @@
+// Support polygons and resting poses, with CGAL's convex hulls (seen only here).
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "blockplan/stability.hpp"
+
+namespace blockplan {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point2 = Kernel::Point_2;
+using Point3 = Kernel::Point_3;
+using HullMesh = CGAL::Surface_mesh<Point3>;
+
+/// Two directions spanning the plane perpendicular to `normal` (unit): a right-handed frame seen
+/// from the side `normal` points away from.
+struct PlaneFrame {
+  Eigen::Vector3d e1, e2;
+  explicit PlaneFrame(const Eigen::Vector3d& normal) : e1(normal.unitOrthogonal()), e2(normal.cross(e1)) {}
+  Point2 project(const Eigen::Vector3d& p) const { return {p.dot(e1), p.dot(e2)}; }
+};
+
+/// Signed distance from `c` to the boundary of the convex hull of `points` (positive inside), and
+/// the hull's corners in order. A hull of one or two corners has no inside: minus the distance.
+double hull_margin(std::vector<Point2>& points, const Point2& c, std::vector<Point2>& hull) {
+  hull.clear();
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));  // counter-clockwise
+  if (hull.empty()) return -std::numeric_limits<double>::infinity();
+  if (hull.size() == 1) return -std::sqrt(CGAL::squared_distance(c, hull[0]));
+  if (hull.size() == 2) return -std::sqrt(CGAL::squared_distance(c, Kernel::Segment_2(hull[0], hull[1])));
+  double margin = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Point2& a = hull[k];
+    const Point2& b = hull[(k + 1) % hull.size()];
+    const double ex = b.x() - a.x(), ey = b.y() - a.y();
+    const double left = (ex * (c.y() - a.y()) - ey * (c.x() - a.x())) / std::hypot(ex, ey);
+    margin = std::min(margin, left);
+  }
+  return margin;
+}
+
+}  // namespace
+
+double floor_height(const Assembly& assembly, const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity) {
+  // Each part's bounding box bounds its lowest vertex from below (exactly, when gravity runs along an
+  // axis): scan vertices only of parts whose box reaches below the lowest vertex found so far.
+  std::vector<std::pair<double, std::size_t>> bound;
+  bound.reserve(parts.size());
+  for (std::size_t p : parts) {
+    const Box3& box = assembly.parts[p].mass.bounds;
+    double low = 0;
+    for (int a = 0; a < 3; ++a) low += -gravity[a] * (gravity[a] > 0 ? box.max()[a] : box.min()[a]);
+    bound.emplace_back(low, p);
+  }
+  std::sort(bound.begin(), bound.end());
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& [low, p] : bound) {
+    if (low >= lowest) break;
+    lowest = std::min(lowest, (-assembly.parts[p].mesh.vertices * gravity).minCoeff());
+  }
+  return lowest;
+}
+
+Eigen::Vector3d centre_of_mass(const Assembly& assembly, const std::vector<std::size_t>& parts) {
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  double mass = 0;
+  for (std::size_t p : parts) {
+    moment += assembly.parts[p].mass.volume * assembly.parts[p].mass.centroid;
+    mass += assembly.parts[p].mass.volume;
+  }
+  return moment / mass;
+}
+
+Support support_on_floor(const Assembly& assembly, const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity,
+                         double floor, double tolerance) {
+  Support s;
+  s.centre_of_mass = centre_of_mass(assembly, parts);
+  const PlaneFrame frame(-gravity);
+  std::vector<Point2> touching;
+  for (std::size_t p : parts) {
+    const Vertices& v = assembly.parts[p].mesh.vertices;
+    for (Eigen::Index i = 0; i < v.rows(); ++i) {
+      const Eigen::Vector3d x = v.row(i).transpose();
+      if (-gravity.dot(x) <= floor + tolerance) touching.push_back(frame.project(x));
+    }
+  }
+  std::vector<Point2> hull;
+  s.margin = hull_margin(touching, frame.project(s.centre_of_mass), hull);
+  for (const Point2& q : hull) s.polygon.push_back(q.x() * frame.e1 + q.y() * frame.e2 - floor * gravity);
+  s.stable = hull.size() >= 3 && s.margin > tolerance;
+  return s;
+}
+
+StandingCheck check_standing(const Assembly& assembly, const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
+                             const Eigen::Vector3d& gravity, double floor, double tolerance) {
+  StandingCheck check;
+  for (auto& piece : connected_pieces(graph, parts)) {
+    Support s = support_on_floor(assembly, piece, gravity, floor, tolerance);
+    if (!s.stable) {
+      check.stable = false;
+      check.falling = std::move(piece);
+      check.support = std::move(s);
+      return check;
+    }
+  }
+  return check;
+}
+
+std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts, double tolerance) {
+  std::vector<Point3> points;
+  for (std::size_t p : parts) {
+    const Vertices& v = assembly.parts[p].mesh.vertices;
+    for (Eigen::Index i = 0; i < v.rows(); ++i) points.emplace_back(v(i, 0), v(i, 1), v(i, 2));
+  }
+  std::vector<RestingPose> poses;
+  if (points.size() < 4) return poses;
+  HullMesh hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  if (hull.number_of_faces() < 4) return poses;  // flat: no solid to rest
+
+  auto eigen = [](const Point3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };
+  auto face_normal = [&](HullMesh::Face_index f) {
+    std::vector<Eigen::Vector3d> c;
+    for (auto v : hull.vertices_around_face(hull.halfedge(f))) c.push_back(eigen(hull.point(v)));
+    return Eigen::Vector3d((c[1] - c[0]).cross(c[2] - c[0]));  // CGAL orients hull facets outward
+  };
+  // Merge hull facets into faces: flood across edges while the normal stays within 1e-4 rad of the
+  // seed's (coplanar facets of one face differ only by rounding).
+  const Eigen::Vector3d com = centre_of_mass(assembly, parts);
+  std::vector<char> seen(hull.number_of_faces(), 0);
+  for (auto seed : hull.faces()) {
+    if (seen[seed.idx()]) continue;
+    const Eigen::Vector3d n0 = face_normal(seed).normalized();
+    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+    std::vector<HullMesh::Face_index> stack{seed}, group;
+    seen[seed.idx()] = 1;
+    while (!stack.empty()) {
+      const auto f = stack.back();
+      stack.pop_back();
+      group.push_back(f);
+      weighted += face_normal(f);
+      for (auto h : hull.halfedges_around_face(hull.halfedge(f))) {
+        const auto g = hull.face(hull.opposite(h));
+        if (g == HullMesh::null_face() || seen[g.idx()]) continue;
+        if (face_normal(g).normalized().dot(n0) < std::cos(1e-4)) continue;
+        seen[g.idx()] = 1;
+        stack.push_back(g);
+      }
+    }
+    const Eigen::Vector3d n = weighted.normalized();
+    const PlaneFrame frame(-n);
+    std::vector<Point2> corners;
+    double offset = -std::numeric_limits<double>::infinity();
+    for (auto f : group)
+      for (auto v : hull.vertices_around_face(hull.halfedge(f))) {
+        corners.push_back(frame.project(eigen(hull.point(v))));
+        offset = std::max(offset, n.dot(eigen(hull.point(v))));
+      }
+    std::vector<Point2> polygon;
+    const double margin = hull_margin(corners, frame.project(com), polygon);
+    if (polygon.size() < 3 || margin <= tolerance) continue;
+    RestingPose pose;
+    pose.gravity = n;
+    pose.support.stable = true;
+    pose.support.margin = margin;
+    pose.support.centre_of_mass = com;
+    for (const Point2& q : polygon) pose.support.polygon.push_back(q.x() * frame.e1 + q.y() * frame.e2 + offset * n);
+    poses.push_back(std::move(pose));
+  }
+  std::sort(poses.begin(), poses.end(), [](const RestingPose& a, const RestingPose& b) {
+    return std::lexicographical_compare(a.gravity.data(), a.gravity.data() + 3, b.gravity.data(), b.gravity.data() + 3);
+  });
+  return poses;
+}
+
+}  // namespace blockplan

@@ -1,0 +1,83 @@
+// Straight-line removal of a part set from the rest of a (sub)assembly standing on the floor (paper
+// §III-F, §IV-D).
+//
+// A set S leaves the rest R along a unit direction u when translating S along u, from where it is
+// until its bounds clear R's bounds, meets nothing of R and takes no point of S below the floor;
+// touching at the start is allowed, penetration is not. Gravity: S ∪ R stands stably before, every
+// connected piece of R stands stably after, and S is one connected piece (stability.hpp). Directions
+// come from S's local freedom against R: the most-free axis first, then the cone's samples; the
+// first free one wins. When only the floor is in the way, the subassembly may be turned onto another
+// stable resting pose, the one that brings the direction closest to straight up.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "blockplan/contact.hpp"
+#include "blockplan/freedom.hpp"
+#include "blockplan/geometry_engine.hpp"
+
+namespace blockplan {
+
+struct RemovalOptions {
+  int directions = 64;   ///< directions sampled from the set's freedom after its most-free axis
+  bool reorient = true;  ///< turn the subassembly over when only the floor blocks
+  bool check_stability = true;
+  /// Distance within which surfaces touch (sweeps, floor contact, stability margin), model units;
+  /// 0: the liaison graph's.
+  double tolerance = 0;
+};
+
+struct RemovalRequest {
+  std::vector<std::size_t> moving;     ///< S
+  std::vector<std::size_t> reference;  ///< R: the rest of the subassembly on the floor
+  /// The subassembly's pose, as the direction of gravity in the assembly's frame (unit).
+  Eigen::Vector3d gravity{0, 0, -1};
+  std::optional<Eigen::Vector3d> direction;  ///< try this direction only (need not be unit)
+};
+
+enum class RemovalVerdict {
+  removable,
+  disconnected,     ///< S is not one connected piece
+  unstable_before,  ///< S ∪ R does not stand stably to begin with
+  locked,           ///< S's contacts with R leave it no direction (or not the one asked for)
+  blocked,          ///< every direction tried runs into R
+  floor,            ///< free of R only into the floor, and no resting pose turns that upward
+  unstable,         ///< without S, a piece of R would not stand
+};
+const char* verdict_name(RemovalVerdict verdict);
+
+struct Removal {
+  RemovalVerdict verdict = RemovalVerdict::blocked;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< removable: the direction (unit)
+  double distance = 0;                                  ///< removable: how far until S's bounds clear R's
+  bool reoriented = false;                              ///< removable: the subassembly was turned first
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();    ///< the pose the removal happens in
+  /// locked: a part of R whose contact forbids the motion; blocked: the first part of R met along
+  /// the first direction tried, after `blocked_at` model units.
+  int blocking_part = -1;
+  double blocked_at = 0;
+  std::vector<std::size_t> falling;  ///< unstable, unstable_before: the piece that would not stand
+  double support_margin = 0;         ///< unstable, unstable_before: its margin (model units; < 0: outside)
+  Freedom freedom;                   ///< S against R
+  int directions_tried = 0;          ///< sweeps run
+
+  bool removable() const { return verdict == RemovalVerdict::removable; }
+};
+
+/// Decides whether `request.moving` can leave `request.reference`. Sweeps go to `engine`; contacts,
+/// freedom, the floor and stability are exact whatever the engine. OpenMP across directions; the
+/// answer is the same for any thread count.
+Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
+                      const RemovalRequest& request, const RemovalOptions& options = {});
+
+/// How far a box `moving` must translate along u (unit) until it no longer overlaps `fixed` and
+/// never will again (0 when it is clear already).
+double clearing_distance(const Box3& moving, const Box3& fixed, const Eigen::Vector3d& u);
+
+/// One line saying what check_removal found, naming parts and directions.
+std::string describe(const Assembly& assembly, const RemovalRequest& request, const Removal& removal);
+
+}  // namespace blockplan

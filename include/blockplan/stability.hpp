@@ -1,0 +1,61 @@
+// Gravity: how a part set rests on the floor (paper §III-F, assumption 5).
+//
+// Density is uniform, so a part's mass is its volume. Parts in contact are rigidly joined, so each
+// connected piece of a set (in the liaison graph) is one rigid body. The floor is a plane
+// perpendicular to gravity; heights are measured against gravity (height = −gravity·p). A piece rests
+// stably when it touches the floor and its centre of mass projects strictly inside the convex hull
+// of its floor contact points.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "blockplan/assembly.hpp"
+#include "blockplan/contact.hpp"
+
+namespace blockplan {
+
+/// The height (model units, against `gravity`, unit) of the lowest vertex of `parts`: where their floor is.
+double floor_height(const Assembly& assembly, const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity);
+
+/// The volume-weighted centroid of `parts` (model units).
+Eigen::Vector3d centre_of_mass(const Assembly& assembly, const std::vector<std::size_t>& parts);
+
+struct Support {
+  bool stable = false;
+  /// Distance (model units) from the centre of mass's projection to the nearest edge of the support
+  /// polygon: positive inside, negative outside; −∞ when the piece does not reach the floor.
+  double margin = 0;
+  Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();
+  /// The support polygon: the convex hull of the floor contact points, on the floor, in order.
+  /// Fewer than three corners when they are collinear (an edge or a point: never stable).
+  std::vector<Eigen::Vector3d> polygon;
+};
+
+/// How the rigid piece `parts` rests on a floor at height `floor`: its floor contact points are the
+/// vertices within `tolerance` of the floor; stable when the margin exceeds `tolerance`.
+Support support_on_floor(const Assembly& assembly, const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity,
+                         double floor, double tolerance);
+
+struct StandingCheck {
+  bool stable = true;
+  std::vector<std::size_t> falling;  ///< the first connected piece that does not rest stably
+  Support support;                   ///< of `falling`
+};
+
+/// Whether every connected piece of `parts` rests stably on the floor at height `floor`.
+StandingCheck check_standing(const Assembly& assembly, const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
+                             const Eigen::Vector3d& gravity, double floor, double tolerance);
+
+/// A stable resting pose of a rigid set: the face of its convex hull it stands on.
+struct RestingPose {
+  Eigen::Vector3d gravity;  ///< in the assembly's frame: the face's outward normal
+  Support support;          ///< on that face
+};
+
+/// Every stable resting pose of `parts` taken as one rigid body: the faces of the convex hull of
+/// their vertices (coplanar hull facets merged) whose polygon holds the centre of mass's projection
+/// by more than `tolerance`. Ordered by the gravity vector (deterministic).
+std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts, double tolerance);
+
+}  // namespace blockplan

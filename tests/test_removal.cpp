@@ -1,0 +1,281 @@
+// Removal validation on both engines: straight-line sweeps, the floor, stability, reorientation.
+#include <doctest/doctest.h>
+#include <omp.h>
+
+#include <cmath>
+
+#include "blockplan/cases.hpp"
+#include "blockplan/primitives.hpp"
+#include "blockplan/removal.hpp"
+#include "blockplan/stability.hpp"
+#include "blockplan/voxel.hpp"
+#include "support.hpp"
+
+using namespace blockplan;
+using Eigen::Vector3d;
+
+namespace {
+
+struct Setup {
+  Assembly assembly;
+  LiaisonGraph graph;
+  EngineSetup engine;
+};
+
+std::unique_ptr<Setup> setup(const Case& c, EngineKind kind, double resolution = 0) {
+  auto s = std::make_unique<Setup>();
+  s->assembly = assembly_of(c);
+  s->graph = find_contacts(s->assembly);
+  VoxelOptions o;
+  o.resolution = resolution;
+  s->engine = make_engine(s->assembly, kind, o);
+  return s;
+}
+
+std::vector<std::size_t> indices(const Assembly& a, const std::vector<std::string>& names) {
+  std::vector<std::size_t> out;
+  for (const auto& n : names) {
+    const int p = a.find_part(n);
+    REQUIRE(p >= 0);
+    out.push_back(static_cast<std::size_t>(p));
+  }
+  return out;
+}
+
+/// Removing the named parts from all the others.
+Removal remove(const Setup& s, const std::vector<std::string>& moving, std::optional<Vector3d> direction = {},
+               const RemovalOptions& options = {}) {
+  RemovalRequest r;
+  r.moving = indices(s.assembly, moving);
+  for (std::size_t p = 0; p < s.assembly.parts.size(); ++p)
+    if (std::find(r.moving.begin(), r.moving.end(), p) == r.moving.end()) r.reference.push_back(p);
+  r.gravity = s.assembly.gravity;
+  r.direction = direction;
+  return check_removal(s.assembly, s.graph, *s.engine.engine, r, options);
+}
+
+std::string blocker(const Setup& s, const Removal& r) {
+  return r.blocking_part >= 0 ? s.assembly.parts[r.blocking_part].name : "";
+}
+
+/// The peg of peg_blind_hole, but flush with the block's top, with the assembly upside down:
+/// its one way out points into the floor.
+Case flush_peg_upside_down() {
+  Case c;
+  c.name = "flush_peg";
+  c.parts.push_back({"block", make_prism(rectangle({0, 0}, {40, 40}), {{circle_polygon({20, 20}, 5, 32), 5, 20}}, 0, 20)});
+  c.parts.push_back({"peg", make_cylinder({20, 20, 5}, 5, 15, 32)});
+  return c;
+}
+
+/// A box sheared along x by 3 per unit of height: it cannot stand on its top or bottom face.
+TriMesh sheared_box() {
+  TriMesh m = make_box({0, 0, 0}, {10, 10, 10});
+  for (Eigen::Index i = 0; i < m.vertex_count(); ++i) m.vertices(i, 0) += 3 * m.vertices(i, 2);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("clearing distance: until the moving box is past the fixed one for good") {
+  const Box3 fixed(Vector3d(0, 0, 0), Vector3d(10, 10, 10));
+  CHECK(clearing_distance(Box3(Vector3d(2, 2, 2), Vector3d(4, 4, 4)), fixed, Vector3d::UnitZ()) == doctest::Approx(8));
+  CHECK(clearing_distance(Box3(Vector3d(2, 2, 2), Vector3d(4, 4, 4)), fixed, -Vector3d::UnitX()) == doctest::Approx(4));
+  // diagonal: clear as soon as one axis is
+  CHECK(clearing_distance(Box3(Vector3d(2, 2, 2), Vector3d(4, 4, 4)), fixed, Vector3d(1, 1, 0).normalized()) ==
+        doctest::Approx(8 * std::sqrt(2.0)));
+  // resting on top, moving up: clear at once
+  CHECK(clearing_distance(Box3(Vector3d(0, 0, 10), Vector3d(5, 5, 12)), fixed, Vector3d::UnitZ()) == 0);
+  // beside it, sliding along it: the other axis already separates them
+  CHECK(clearing_distance(Box3(Vector3d(10, 0, 0), Vector3d(12, 5, 5)), fixed, Vector3d::UnitZ()) == 0);
+}
+
+TEST_CASE("support polygons and resting poses") {
+  const Assembly a = make_assembly("one box", Units::mm, {{"box", make_box({0, 0, 0}, {40, 20, 10})}});
+  const Support s = support_on_floor(a, {0}, Vector3d(0, 0, -1), 0, 1e-3);
+  CHECK(s.stable);
+  CHECK(s.margin == doctest::Approx(10));  // centre to the nearer long edge
+  CHECK(s.polygon.size() == 4);
+  const Support high = support_on_floor(a, {0}, Vector3d(0, 0, -1), -1, 1e-3);  // floor below the box
+  CHECK_FALSE(high.stable);
+  CHECK(std::isinf(high.margin));
+  CHECK(resting_poses(a, {0}, 1e-3).size() == 6);
+
+  const Assembly sheared = make_assembly("sheared", Units::mm, {{"box", sheared_box()}});
+  const auto poses = resting_poses(sheared, {0}, 1e-3);
+  // the two ±y faces and the two slanted faces; top and bottom would tip it over
+  REQUIRE(poses.size() == 4);
+  for (const RestingPose& p : poses) {
+    CHECK(std::abs(p.gravity.z()) < 0.99);
+    CHECK(p.support.margin > 0);
+  }
+  CHECK_FALSE(support_on_floor(sheared, {0}, Vector3d(0, 0, -1), 0, 1e-3).stable);
+}
+
+TEST_CASE("blind peg: only along its axis, on both engines") {
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(kind));
+    const auto s = setup(fixtures::peg_blind_hole(), kind);
+    const Removal r = remove(*s, {"peg"});
+    REQUIRE(r.removable());
+    CHECK((r.direction - Vector3d::UnitZ()).norm() < 1e-9);
+    CHECK(r.distance == doctest::Approx(15));  // its foot (z 5) past the block's top (z 20)
+    CHECK_FALSE(r.reoriented);
+    for (const Vector3d& u : {Vector3d(1, 0, 0), Vector3d(0.05, 0, 1), Vector3d(0, -0.05, 1), Vector3d(0, 0, -1)}) {
+      const Removal t = remove(*s, {"peg"}, u);
+      CHECK(t.verdict == RemovalVerdict::locked);
+      CHECK(blocker(*s, t) == "block");
+    }
+    CHECK(remove(*s, {"peg"}, Vector3d(0, 0, 2)).removable());
+  }
+}
+
+TEST_CASE("a sealed part never leaves") {
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    const auto s = setup(fixtures::sealed_box(), kind);
+    const Removal r = remove(*s, {"content"});
+    CHECK(r.verdict == RemovalVerdict::locked);
+    CHECK(blocker(*s, r) == "box");
+    CHECK(remove(*s, {"content"}, Vector3d(0, 0, 1)).verdict == RemovalVerdict::locked);
+    CHECK(r.directions_tried == 0);
+  }
+}
+
+TEST_CASE("cube in the notch: the positive octant, and only it") {
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(kind));
+    const auto s = setup(fixtures::cube_notch(), kind);
+    const Removal r = remove(*s, {"cube"});
+    REQUIRE(r.removable());
+    CHECK((r.direction - Vector3d(1, 1, 1).normalized()).norm() < 1e-6);
+    for (int sx : {-1, 1})
+      for (int sy : {-1, 1})
+        for (int sz : {-1, 1}) {
+          const Vector3d u(sx, sy, sz);
+          CAPTURE(u.transpose());
+          CHECK(remove(*s, {"cube"}, u).removable() == (sx > 0 && sy > 0 && sz > 0));
+        }
+    // on the octant's faces and edges it slides along the plate and still leaves
+    CHECK(remove(*s, {"cube"}, Vector3d(1, 0, 0)).removable());
+    CHECK(remove(*s, {"cube"}, Vector3d(1, 1, 0)).removable());
+    CHECK(remove(*s, {"cube"}, Vector3d(0, 2, 1)).removable());
+    CHECK_FALSE(remove(*s, {"cube"}, Vector3d(1, 1, -0.01)).removable());
+  }
+}
+
+TEST_CASE("A alone is locked; A with B leaves upward") {
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    const auto s = setup(fixtures::a_needs_b(), kind);
+    CHECK(remove(*s, {"A"}).verdict == RemovalVerdict::locked);
+    const Removal ab = remove(*s, {"A", "B"});
+    REQUIRE(ab.removable());
+    CHECK((ab.direction - Vector3d::UnitZ()).norm() < 1e-9);
+    CHECK(remove(*s, {"B"}).removable());  // the cup lifts off A
+    CHECK(remove(*s, {"base", "B"}).verdict == RemovalVerdict::locked);    // A is held between them
+    CHECK(remove(*s, {"base"}).verdict == RemovalVerdict::unstable);        // A and B would float
+  }
+}
+
+TEST_CASE("a moving set must be connected") {
+  const auto s = setup(fixtures::table(), EngineKind::exact);
+  CHECK(remove(*s, {"leg0", "leg1"}).verdict == RemovalVerdict::disconnected);
+}
+
+TEST_CASE("removing a leg of the three-legged table is unstable") {
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    const auto s = setup(fixtures::table(), kind);
+    for (const char* leg : {"leg0", "leg1", "leg2"}) {
+      const Removal r = remove(*s, {leg});
+      CHECK(r.verdict == RemovalVerdict::unstable);
+      CHECK(r.falling.size() == 3);  // the top on the other two legs
+      CHECK(r.support_margin <= 0);
+    }
+    const Removal top = remove(*s, {"top"});
+    CHECK(top.removable());  // each leg stands on its own foot
+    CHECK(top.distance == 0);
+  }
+}
+
+TEST_CASE("into the floor only: rejected, then accepted after turning the assembly over") {
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(kind));
+    const auto s = setup(flush_peg_upside_down(), kind);
+    s->assembly.gravity = Vector3d(0, 0, 1);  // upside down: it stands on the block's top and the peg's end
+    RemovalOptions no_turn;
+    no_turn.reorient = false;
+    const Removal stuck = remove(*s, {"peg"}, {}, no_turn);
+    CHECK(stuck.verdict == RemovalVerdict::floor);
+    const Removal r = remove(*s, {"peg"});
+    REQUIRE(r.removable());
+    CHECK(r.reoriented);
+    CHECK((r.gravity - Vector3d(0, 0, -1)).norm() < 1e-9);  // turned back onto its bottom face
+    CHECK((r.direction - Vector3d::UnitZ()).norm() < 1e-9);
+    // upright, no turn is needed
+    s->assembly.gravity = Vector3d(0, 0, -1);
+    const Removal upright = remove(*s, {"peg"});
+    CHECK(upright.removable());
+    CHECK_FALSE(upright.reoriented);
+  }
+}
+
+TEST_CASE("voxel and exact engines agree on every fixture at the default resolution") {
+  for (const Case& c : fixtures::all()) {
+    const auto v = setup(c, EngineKind::voxel), e = setup(c, EngineKind::exact);
+    std::vector<std::vector<std::string>> sets;
+    for (const auto& p : c.parts) sets.push_back({p.name});
+    if (c.name == "a_needs_b") sets.push_back({"A", "B"});
+    for (const auto& set : sets) {
+      CAPTURE(c.name);
+      CAPTURE(set.front());
+      const Removal rv = remove(*v, set), re = remove(*e, set);
+      CHECK(verdict_name(rv.verdict) == std::string(verdict_name(re.verdict)));
+      CHECK((rv.direction - re.direction).norm() < 1e-9);
+      CHECK(rv.reoriented == re.reoriented);
+      CHECK(rv.blocking_part == re.blocking_part);
+    }
+  }
+}
+
+TEST_CASE("tight clearance: a grid coarser than the overhang decides wrongly, the exact engine right") {
+  const Vector3d up = Vector3d::UnitZ();
+  const auto exact = setup(fixtures::lip_over_block(), EngineKind::exact);
+  const Removal e = remove(*exact, {"block"}, up);
+  CHECK(e.verdict == RemovalVerdict::blocked);
+  CHECK(blocker(*exact, e) == "lip");
+  CHECK(e.blocked_at == doctest::Approx(5).epsilon(0.02));  // the 5 mm gap under the lip
+  const auto fine = setup(fixtures::lip_over_block(), EngineKind::voxel);
+  CHECK(fine->engine.engine->resolution() < 0.4);
+  CHECK(blocker(*fine, remove(*fine, {"block"}, up)) == "lip");
+  // 2 mm voxels: centres at odd millimetres, none under the 0.8 mm overhang at x 29.2..30
+  const auto coarse = setup(fixtures::lip_over_block(), EngineKind::voxel, 2.0);
+  CHECK(remove(*coarse, {"block"}, up).removable());  // wrong, and documented as such
+  // left to choose, every engine finds a way out tilted away from the lip
+  for (const Setup* s : {exact.get(), fine.get()}) {
+    const Removal r = remove(*s, {"block"});
+    REQUIRE(r.removable());
+    CHECK(r.direction.x() < 0);
+  }
+}
+
+TEST_CASE("removal answers do not depend on the thread count") {
+  const auto s = setup(fixtures::slab_over_part(), EngineKind::voxel);
+  omp_set_num_threads(1);
+  const Removal one = remove(*s, {"cube"});
+  omp_set_num_threads(2);
+  const Removal two = remove(*s, {"cube"});
+  REQUIRE(one.removable());
+  CHECK(one.direction == two.direction);
+  CHECK(one.directions_tried <= two.directions_tried);  // two threads sweep a wider batch
+}
+
+TEST_CASE("the products: the top covers leave upward, inner parts are held") {
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    const auto md = setup(products::motor_driver(), kind);
+    const Removal top = remove(*md, {"top_cover"});
+    REQUIRE(top.removable());
+    CHECK(top.direction.z() > 0.99);
+    CHECK_FALSE(remove(*md, {"motor"}).removable());
+    const auto mb = setup(products::module_box(), kind);
+    CHECK(remove(*mb, {"lid"}).verdict != RemovalVerdict::removable);  // the antenna passes through it
+  }
+}
