@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   cli::add_contacts_command(root, commands);
   cli::add_dig_command(root, commands);
   cli::add_removable_command(root, commands);
+  cli::add_plan_command(root, commands);
+  cli::add_verify_command(root, commands);
   try {
     try {
       root.parse(argc, argv);

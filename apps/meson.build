@@ -2,7 +2,9 @@ cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/info.cpp', 'cli/voxe
   'cli/generate.cpp',
   'cli/contacts.cpp',
   'cli/dig.cpp',
-  'cli/removable.cpp')
+  'cli/removable.cpp',
+  'cli/plan.cpp',
+  'cli/verify.cpp')
 
 blockplan_exe = executable('blockplan', cli_sources,
   dependencies : [blockplan_dep, cli11_dep, json_dep],

@@ -25,6 +25,8 @@ void add_generate_command(CLI::App& root, Commands& commands);
 void add_contacts_command(CLI::App& root, Commands& commands);
 void add_dig_command(CLI::App& root, Commands& commands);
 void add_removable_command(CLI::App& root, Commands& commands);
+void add_plan_command(CLI::App& root, Commands& commands);
+void add_verify_command(CLI::App& root, Commands& commands);
 
 /// The ASSEMBLY positional every subcommand that reads an assembly takes.
 void add_assembly_argument(CLI::App& app, std::string& path);

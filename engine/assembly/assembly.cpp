@@ -48,6 +48,14 @@ std::size_t Assembly::base_part() const {
   return base;
 }
 
+std::size_t Assembly::base_part(const std::vector<std::size_t>& among) const {
+  std::size_t base = among.front();
+  for (std::size_t i : among)
+    if (parts[i].mass.volume > parts[base].mass.volume || (parts[i].mass.volume == parts[base].mass.volume && i < base))
+      base = i;
+  return base;
+}
+
 int Assembly::find_part(const std::string& name) const {
   for (std::size_t i = 0; i < parts.size(); ++i)
     if (parts[i].name == name) return static_cast<int>(i);

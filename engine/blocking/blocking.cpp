@@ -88,7 +88,12 @@ Eigen::VectorXd blocking_row(const Assembly& assembly, std::size_t i, const Free
 Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const GeometryEngine& engine,
                 const DigOptions& options) {
   const std::size_t n = assembly.parts.size();
-  const std::size_t base = options.base < n ? options.base : assembly.base_part();
+  std::vector<std::size_t> parts = options.parts;
+  if (parts.empty())
+    for (std::size_t i = 0; i < n; ++i) parts.push_back(i);
+  std::vector<char> present(n, 0);
+  for (std::size_t p : parts) present[p] = 1;
+  const std::size_t base = options.base < n && present[options.base] ? options.base : assembly.base_part(parts);
   Dig dig;
   dig.w = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   dig.freedom.resize(n);
@@ -96,13 +101,14 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
   dig.directions = options.directions;
   dig.measure = options.measure;
 #pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
+  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(parts.size()); ++k) {
+    const std::size_t i = parts[static_cast<std::size_t>(k)];
+    const auto ii = static_cast<Eigen::Index>(i);
     std::vector<std::size_t> reference;
     if (options.base_only) {
       if (i != base) reference.push_back(base);
     } else {
-      for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t j : parts)
         if (j != i) reference.push_back(j);
     }
     Freedom cone = local_freedom(constraint_normals(contacts, {i}, reference));
@@ -110,7 +116,9 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
       for (std::size_t j : reference)
         if (contacts.find(i, j)) dig.w(ii, static_cast<Eigen::Index>(j)) = 1;
     } else {
-      dig.w.row(ii) = blocking_row(assembly, i, cone, engine, options).transpose();
+      Eigen::VectorXd row = blocking_row(assembly, i, cone, engine, options);
+      for (std::size_t j = 0; j < n; ++j)
+        if (present[j]) dig.w(ii, static_cast<Eigen::Index>(j)) = row[static_cast<Eigen::Index>(j)];
     }
     dig.freedom[i] = std::move(cone);
   }

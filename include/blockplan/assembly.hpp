@@ -49,6 +49,8 @@ struct Assembly {
   int find_part(const std::string& name) const;
   /// The base part (paper §III-D): the largest volume, the first of equals.
   std::size_t base_part() const;
+  /// The base of a subassembly: the largest volume among `parts` (non-empty), the first of equals.
+  std::size_t base_part(const std::vector<std::size_t>& parts) const;
 };
 
 struct LoadOptions {

@@ -32,7 +32,10 @@ struct DigOptions {
   /// Freedom of each part from contacts with every other part, or only with `base` (what the
   /// decomposer uses at each level).
   bool base_only = false;
-  std::size_t base = std::numeric_limits<std::size_t>::max();  ///< default: the largest volume
+  std::size_t base = std::numeric_limits<std::size_t>::max();  ///< default: the largest volume of `parts`
+  /// The subassembly to compute the DIG of (the parts still there at a level of the decomposition):
+  /// rows and columns of other parts stay 0. Empty: every part.
+  std::vector<std::size_t> parts;
 };
 
 /// W = [w_ij] (rows: the blocked part i, columns: the blocking part j), not symmetric.

@@ -1,0 +1,71 @@
+// blockplan plan ASSEMBLY [--method blocking-reduction] [--engine voxel|exact] [--resolution R]
+//                [--out plan.json] [--dot tree.dot] [--explain]: the disassembly tree and the assembly
+// sequence.
+#include <cstdio>
+#include <iostream>
+
+#include "blockplan/decompose.hpp"
+#include "blockplan/error.hpp"
+#include "blockplan/report.hpp"
+#include "command.hpp"
+
+namespace blockplan::cli {
+namespace {
+
+struct PlanCliOptions {
+  std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", out, dot;
+  std::vector<double> weights;
+  bool explain = false, quiet = false;
+  LoadOptions load;
+  PlanOptions plan;
+  ThreadOptions threads;
+};
+
+int run(PlanCliOptions o) {
+  apply_threads(o.threads);
+  const Assembly a = load_for_cli(o.assembly, o.load);
+  o.plan.engine = parse_engine(o.engine);
+  o.plan.measure = parse_blocking(o.blocking);
+  if (!o.weights.empty()) o.plan.weights = {o.weights[0], o.weights[1], o.weights[2]};
+  if (o.explain) o.plan.explain = [](const std::string& line) { std::cout << line << "\n"; };
+  const Plan plan = plan_assembly(a, o.plan);
+  if (!o.out.empty()) write_plan_json(o.out, a, plan);
+  if (!o.dot.empty()) write_tree_dot(o.dot, a, plan);
+  if (o.explain) std::cout << "\n";
+  if (!o.quiet) std::cout << plan_text(a, plan);
+  return 0;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& root, Commands& commands) {
+  auto options = std::make_shared<PlanCliOptions>();
+  CLI::App* app = root.add_subcommand("plan", "Plan the disassembly (tree) and assembly (sequence) of an assembly");
+  add_assembly_argument(*app, options->assembly);
+  app->add_option("--method", options->method, "blocking-reduction (the paper's)")
+      ->check(CLI::IsMember({"blocking-reduction"}));
+  add_engine_option(*app, options->engine);
+  app->add_option("--out,-o", options->out, "write plan.json");
+  app->add_option("--dot", options->dot, "write the tree for Graphviz (dot -Tpng tree.dot -o tree.png)");
+  app->add_flag("--explain", options->explain, "print every decision with its numbers");
+  app->add_flag("--quiet,-q", options->quiet, "no summary on stdout");
+  app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
+      ->check(CLI::IsMember({"shell", "swept"}));
+  app->add_option("--directions", options->plan.directions, "DIG directions per removal cone")
+      ->check(CLI::Range(1, 100000));
+  app->add_option("--removal-directions", options->plan.removal.directions,
+                  "directions tried per removal after the most-free axis")
+      ->check(CLI::Range(0, 100000));
+  app->add_option("--f-accept", options->plan.f_accept, "largest total blockage τ of a set worth validating")
+      ->check(CLI::Range(0.0, 1e6));
+  app->add_option("--weights", options->weights, "nucleus fitness weights: volume,contact-area,liaisons")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(CLI::NonNegativeNumber);
+  add_voxel_options(*app, options->plan.voxel);
+  add_load_options(*app, options->load);
+  add_thread_options(*app, options->threads);
+  commands.push_back({app, [options] { return run(*options); }});
+}
+
+}  // namespace blockplan::cli

@@ -1,0 +1,49 @@
+// blockplan verify ASSEMBLY plan.json: replays every step with the exact engine. Exit 0: valid;
+// 1: invalid (the first invalid step is named); 3: the plan does not belong to the assembly.
+#include <chrono>
+#include <cstdio>
+
+#include "blockplan/error.hpp"
+#include "blockplan/verify.hpp"
+#include "command.hpp"
+
+namespace blockplan::cli {
+namespace {
+
+struct VerifyCliOptions {
+  std::string assembly, plan;
+  LoadOptions load;
+  ThreadOptions threads;
+};
+
+int run(const VerifyCliOptions& o) {
+  apply_threads(o.threads);
+  const Assembly a = load_for_cli(o.assembly, o.load);
+  const std::vector<PlanStep> steps = read_plan_steps(o.plan);
+  const auto start = std::chrono::steady_clock::now();
+  const LiaisonGraph graph = find_contacts(a);
+  const auto engine = make_exact_engine(a);
+  const Verdict v = verify_plan(a, graph, *engine, steps);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (v.valid) {
+    std::printf("valid: %d steps replayed with the exact engine take %s apart completely (%.3f s)\n", v.steps_checked,
+                a.name.c_str(), seconds);
+    return 0;
+  }
+  std::printf("invalid: %s\n", v.reason.c_str());
+  return 1;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& root, Commands& commands) {
+  auto options = std::make_shared<VerifyCliOptions>();
+  CLI::App* app = root.add_subcommand("verify", "Replay a plan's steps with the exact engine (exit 0: valid, 1: not)");
+  add_assembly_argument(*app, options->assembly);
+  app->add_option("PLAN", options->plan, "plan.json written by blockplan plan")->required();
+  add_load_options(*app, options->load);
+  add_thread_options(*app, options->threads);
+  commands.push_back({app, [options] { return run(*options); }});
+}
+
+}  // namespace blockplan::cli

@@ -1,0 +1,365 @@
+#include "blockplan/decompose.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <optional>
+#include <queue>
+#include <sstream>
+
+#include "blockplan/error.hpp"
+#include "blockplan/stability.hpp"
+
+namespace blockplan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string names(const Assembly& a, const std::vector<std::size_t>& parts, std::size_t shown = 8) {
+  std::ostringstream s;
+  s << "{";
+  for (std::size_t k = 0; k < parts.size() && k < shown; ++k) s << (k ? ", " : "") << a.parts[parts[k]].name;
+  if (parts.size() > shown) s << ", … " << parts.size() - shown << " more";
+  s << "}";
+  return s.str();
+}
+
+std::vector<std::size_t> minus(const std::vector<std::size_t>& from, const std::vector<std::size_t>& take) {
+  std::vector<std::size_t> sorted_take = take, out;
+  std::sort(sorted_take.begin(), sorted_take.end());
+  for (std::size_t p : from)
+    if (!std::binary_search(sorted_take.begin(), sorted_take.end(), p)) out.push_back(p);
+  return out;
+}
+
+/// The pose a set is put down in after its removal: as it is if it stands so, else the stable
+/// resting pose that turns it least.
+Eigen::Vector3d rest_pose(const Assembly& a, const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
+                          const Eigen::Vector3d& gravity, double tol) {
+  if (check_standing(a, graph, parts, gravity, floor_height(a, parts, gravity), tol).stable) return gravity;
+  const std::vector<RestingPose> poses = resting_poses(a, parts, tol);
+  const RestingPose* best = nullptr;
+  for (const RestingPose& p : poses)
+    if (!best || p.gravity.dot(gravity) > best->gravity.dot(gravity) + 1e-12) best = &p;
+  return best ? best->gravity : gravity;
+}
+
+class Planner {
+ public:
+  Planner(const Assembly& a, const LiaisonGraph& g, const GeometryEngine& e, const PlanOptions& o)
+      : a_(a), graph_(g), engine_(e), o_(o),
+        tol_(o.removal.tolerance > 0 ? o.removal.tolerance : g.distance_tolerance) {}
+
+  Plan run() {
+    const auto start = Clock::now();
+    plan_.engine = engine_.kind();
+    plan_.resolution = engine_.resolution();
+    TreeNode root;
+    for (std::size_t p = 0; p < a_.parts.size(); ++p) root.parts.push_back(p);
+    root.gravity = rest_pose(a_, graph_, root.parts, a_.gravity, tol_);
+    plan_.nodes.push_back(root);
+    std::deque<int> queue{0};
+    while (!queue.empty()) {
+      const int id = queue.front();
+      queue.pop_front();
+      for (int child : decompose(id))
+        if (!plan_.nodes[static_cast<std::size_t>(child)].leaf()) queue.push_back(child);
+    }
+    plan_.timings.total = since(start);
+    return std::move(plan_);
+  }
+
+ private:
+  void say(const std::string& line) const {
+    if (o_.explain) o_.explain(line);
+  }
+
+  bool locked(const std::vector<std::size_t>& S, const std::vector<std::size_t>& W) const {
+    return local_freedom(constraint_normals(graph_, S, minus(W, S))).type == FreedomType::locked;
+  }
+
+  /// Splits node `id` into its precedence layer and remainder; returns the new children.
+  std::vector<int> decompose(int id) {
+    const std::vector<std::size_t> W = plan_.nodes[static_cast<std::size_t>(id)].parts;
+    Eigen::Vector3d g = plan_.nodes[static_cast<std::size_t>(id)].gravity;
+    const std::size_t base = a_.base_part(W);
+    const std::vector<std::size_t> nuclei = find_nuclei(a_, graph_, W, base, o_.weights);
+    std::ostringstream head;
+    head << "node " << id << " " << names(a_, W) << ": base " << a_.parts[base].name << ", nuclei " << names(a_, nuclei);
+    say(head.str());
+
+    auto t = Clock::now();
+    DigOptions d;
+    d.measure = o_.measure;
+    d.directions = o_.directions;
+    d.step = engine_.resolution();
+    d.base_only = true;
+    d.base = base;
+    d.parts = W;
+    const Dig dig = compute_dig(a_, graph_, engine_, d);
+    ++plan_.digs;
+    plan_.timings.dig += since(t);
+
+    t = Clock::now();
+    const std::vector<std::vector<std::size_t>> sets = grow_sets(W, base, nuclei, dig);
+    plan_.timings.identify += since(t);
+
+    // validate the sets worth trying, in turn, each against what is left of the node
+    t = Clock::now();
+    std::vector<std::size_t> rest = W;
+    std::vector<int> children;
+    for (const auto& S : sets) {
+      const double tau = dig.tau(S);
+      if (tau > o_.f_accept) {
+        std::ostringstream s;
+        s << "  skip " << names(a_, S) << ": τ " << tau << " > f_accept " << o_.f_accept;
+        say(s.str());
+        continue;
+      }
+      if (const int child = try_remove(id, S, rest, g, tau); child >= 0) children.push_back(child);
+    }
+    if (children.empty()) {
+      // No group leaves: single parts, least blocked first, and the base itself last (a base
+      // resting on the others, like a motor on its bracket, comes off them rather than they off it).
+      std::vector<std::size_t> singles = minus(W, {base});
+      std::stable_sort(singles.begin(), singles.end(),
+                       [&](std::size_t p, std::size_t q) { return dig.tau(p) < dig.tau(q); });
+      singles.push_back(base);
+      say("  no group leaves: trying single parts");
+      for (std::size_t p : singles)
+        if (const int child = try_remove(id, {p}, rest, g, dig.tau(p)); child >= 0) {
+          children.push_back(child);
+          break;
+        }
+      // Still nothing: in this pose every single removal leaves something that cannot stand (a plate
+      // held up by the one post left in it). Turn the subassembly onto its other stable resting poses,
+      // the smallest turn first, and try the single parts again.
+      if (children.empty()) {
+        std::vector<RestingPose> poses = resting_poses(a_, W, tol_);
+        std::stable_sort(poses.begin(), poses.end(), [&](const RestingPose& x, const RestingPose& y) {
+          return x.gravity.dot(g) > y.gravity.dot(g);
+        });
+        for (const RestingPose& pose : poses) {
+          if ((pose.gravity - g).norm() < 1e-9) continue;
+          say("  turning the subassembly to rest on gravity (" + std::to_string(pose.gravity.x()) + ", " +
+              std::to_string(pose.gravity.y()) + ", " + std::to_string(pose.gravity.z()) + ")");
+          for (std::size_t p : singles) {
+            Eigen::Vector3d turned = pose.gravity;
+            if (const int child = try_remove(id, {p}, rest, turned, dig.tau(p), g); child >= 0) {
+              children.push_back(child);
+              g = turned;
+              break;
+            }
+          }
+          if (!children.empty()) break;
+        }
+      }
+    }
+    plan_.timings.validate += since(t);
+    if (children.empty()) {
+      std::vector<std::size_t> stuck = minus(W, {base});
+      BP_FAIL(infeasible, "cannot take apart " << names(a_, W) << ": " << names(a_, stuck)
+                                               << " stay locked or blocked (no part or group can leave "
+                                               << a_.parts[base].name << ", nor it them)");
+    }
+    TreeNode remainder;
+    remainder.parts = rest;
+    remainder.parent = id;
+    remainder.remainder = true;
+    remainder.gravity = g;
+    plan_.nodes.push_back(remainder);
+    const int rid = static_cast<int>(plan_.nodes.size()) - 1;
+    plan_.nodes[static_cast<std::size_t>(id)].children = children;
+    plan_.nodes[static_cast<std::size_t>(id)].children.push_back(rid);
+    children.push_back(rid);
+    return children;
+  }
+
+  /// Grows every nucleus not yet taken into a set (paper §III-D).
+  std::vector<std::vector<std::size_t>> grow_sets(const std::vector<std::size_t>& W, std::size_t base,
+                                                  const std::vector<std::size_t>& nuclei, const Dig& dig) {
+    std::vector<char> in_w(a_.parts.size(), 0), assigned(a_.parts.size(), 0);
+    for (std::size_t p : W) in_w[p] = 1;
+    assigned[base] = 1;
+    std::vector<std::vector<std::size_t>> neighbours(a_.parts.size());
+    for (const Contact& c : graph_.contacts)
+      if (in_w[c.a] && in_w[c.b]) neighbours[c.a].push_back(c.b), neighbours[c.b].push_back(c.a);
+
+    std::vector<std::vector<std::size_t>> sets;
+    for (std::size_t nucleus : nuclei) {
+      if (assigned[nucleus]) continue;
+      std::vector<std::size_t> S{nucleus};
+      assigned[nucleus] = 1;
+      std::vector<char> evaluated(a_.parts.size(), 0);
+      evaluated[nucleus] = 1;
+      // most blocking first (how much the candidate blocks the set when enqueued), then by index
+      using Entry = std::pair<double, std::size_t>;
+      auto later = [](const Entry& x, const Entry& y) { return x.first != y.first ? x.first < y.first : x.second > y.second; };
+      std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+      auto enqueue_neighbours = [&](std::size_t of) {
+        for (std::size_t j : neighbours[of])
+          if (!assigned[j] && !evaluated[j]) {
+            double blocks = 0;
+            for (std::size_t i : S) blocks += dig.w(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+            queue.push({blocks, j});
+          }
+      };
+      enqueue_neighbours(nucleus);
+      bool is_locked = locked(S, W);
+      double tau = dig.tau(S);
+      while (!queue.empty()) {
+        const std::size_t p = queue.top().second;
+        queue.pop();
+        if (assigned[p] || evaluated[p]) continue;
+        evaluated[p] = 1;
+        std::vector<std::size_t> grown = S;
+        grown.push_back(p);
+        const bool grown_locked = locked(grown, W);
+        const double grown_tau = dig.tau(grown);
+        bool accept;
+        const char* why;
+        if (is_locked && !grown_locked) accept = true, why = "frees the locked set";
+        else if (!is_locked && grown_locked) accept = false, why = "would lock the set";
+        else if (grown_tau <= tau + 1e-12) accept = true, why = "τ does not rise";
+        else accept = false, why = "τ rises";
+        if (o_.explain) {
+          std::ostringstream s;
+          s << "  grow " << names(a_, S) << " + " << a_.parts[p].name << ": τ " << tau << " → " << grown_tau
+            << (is_locked ? " (locked)" : "") << (grown_locked ? " (locked after)" : "") << ", "
+            << (accept ? "accept" : "reject") << ": " << why;
+          say(s.str());
+        }
+        if (!accept) continue;
+        S = std::move(grown);
+        assigned[p] = 1;
+        is_locked = grown_locked;
+        tau = grown_tau;
+        enqueue_neighbours(p);
+      }
+      std::sort(S.begin(), S.end());
+      sets.push_back(std::move(S));
+    }
+    return sets;
+  }
+
+  /// Validates the removal of S from `rest` (the node minus the sets already out) in pose g; on
+  /// success records the step and the child and updates rest and g. Returns the child or −1.
+  /// `turned_from`: the pose the subassembly was in before it was turned to g, if it was.
+  int try_remove(int parent, const std::vector<std::size_t>& S, std::vector<std::size_t>& rest, Eigen::Vector3d& g,
+                 double tau, std::optional<Eigen::Vector3d> turned_from = std::nullopt) {
+    RemovalRequest q;
+    q.moving = S;
+    q.reference = minus(rest, S);
+    q.gravity = g;
+    const Removal r = check_removal(a_, graph_, engine_, q, o_.removal);
+    ++plan_.validations;
+    if (o_.explain) {
+      std::ostringstream s;
+      s << "  validate (τ " << tau << "): " << describe(a_, q, r);
+      say(s.str());
+    }
+    if (!r.removable()) return -1;
+    RemovalStep step;
+    step.moving = S;
+    step.reference = q.reference;
+    step.direction = r.direction;
+    step.distance = r.distance;
+    step.reoriented = r.reoriented || turned_from.has_value();
+    step.gravity_before = turned_from.value_or(g);
+    step.gravity = r.gravity;
+    step.parent = parent;
+    TreeNode child;
+    child.parts = S;
+    std::sort(child.parts.begin(), child.parts.end());
+    child.parent = parent;
+    child.step = static_cast<int>(plan_.steps.size());
+    child.tau = tau;
+    child.gravity = rest_pose(a_, graph_, child.parts, r.gravity, tol_);
+    plan_.nodes.push_back(child);
+    step.node = static_cast<int>(plan_.nodes.size()) - 1;
+    plan_.steps.push_back(step);
+    rest = q.reference;
+    g = r.gravity;
+    return step.node;
+  }
+
+  const Assembly& a_;
+  const LiaisonGraph& graph_;
+  const GeometryEngine& engine_;
+  const PlanOptions& o_;
+  double tol_;
+  Plan plan_;
+};
+
+}  // namespace
+
+std::vector<std::size_t> find_nuclei(const Assembly& assembly, const LiaisonGraph& graph,
+                                     const std::vector<std::size_t>& parts, std::size_t base,
+                                     const FitnessWeights& weights) {
+  const std::size_t n = assembly.parts.size();
+  std::vector<char> in(n, 0);
+  for (std::size_t p : parts) in[p] = 1;
+  std::vector<double> area(n, 0), liaisons(n, 0);
+  for (const Contact& c : graph.contacts)
+    if (in[c.a] && in[c.b]) {
+      area[c.a] += c.area, area[c.b] += c.area;
+      liaisons[c.a] += 1, liaisons[c.b] += 1;
+    }
+  std::vector<std::size_t> candidates;
+  for (std::size_t p : parts)
+    if (p != base) candidates.push_back(p);
+  if (candidates.empty()) return {};
+  double max_volume = 0, max_area = 0, max_liaisons = 0;
+  for (std::size_t p : candidates) {
+    max_volume = std::max(max_volume, assembly.parts[p].mass.volume);
+    max_area = std::max(max_area, area[p]);
+    max_liaisons = std::max(max_liaisons, liaisons[p]);
+  }
+  auto normalised = [](double x, double largest) { return largest > 0 ? x / largest : 0.0; };
+  std::vector<std::pair<double, std::size_t>> scored;
+  for (std::size_t p : candidates)
+    scored.push_back({weights.volume * normalised(assembly.parts[p].mass.volume, max_volume) +
+                          weights.contact_area * normalised(area[p], max_area) +
+                          weights.liaisons * normalised(liaisons[p], max_liaisons),
+                      p});
+  std::sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first > y.first : x.second < y.second;
+  });
+  // cut after the largest gap (the first of equal gaps); no gap at all: every candidate
+  std::size_t cut = scored.size();
+  double widest = 1e-12;
+  for (std::size_t k = 0; k + 1 < scored.size(); ++k)
+    if (scored[k].first - scored[k + 1].first > widest) widest = scored[k].first - scored[k + 1].first, cut = k + 1;
+  std::vector<std::size_t> nuclei;
+  for (std::size_t k = 0; k < cut; ++k) nuclei.push_back(scored[k].second);
+  return nuclei;
+}
+
+Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
+                             const PlanOptions& options) {
+  return Planner(assembly, graph, engine, options).run();
+}
+
+Plan plan_assembly(const Assembly& assembly, const PlanOptions& options) {
+  const auto start = Clock::now();
+  const LiaisonGraph graph = find_contacts(assembly);
+  const double contacts = since(start);
+  const auto engine_start = Clock::now();
+  const EngineSetup setup = make_engine(assembly, options.engine, options.voxel);
+  const double engine = since(engine_start);
+  Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
+  plan.timings.contacts = contacts;
+  plan.timings.engine = engine;
+  plan.timings.total = since(start);
+  return plan;
+}
+
+std::vector<const RemovalStep*> assembly_sequence(const Plan& plan) {
+  std::vector<const RemovalStep*> joins;
+  for (auto it = plan.steps.rbegin(); it != plan.steps.rend(); ++it) joins.push_back(&*it);
+  return joins;
+}
+
+}  // namespace blockplan

@@ -1,0 +1,234 @@
+#include "blockplan/report.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "blockplan/error.hpp"
+
+namespace blockplan {
+namespace {
+
+using nlohmann::json;
+
+json vec(const Eigen::Vector3d& v) {
+  // −0 and rounding dust print as 0, so that equal plans print equal
+  auto clean = [](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; };
+  return {clean(v.x()), clean(v.y()), clean(v.z())};
+}
+
+json names(const Assembly& a, const std::vector<std::size_t>& parts) {
+  json j = json::array();
+  for (std::size_t p : parts) j.push_back(a.parts[p].name);
+  return j;
+}
+
+std::string short_names(const Assembly& a, const std::vector<std::size_t>& parts, std::size_t shown = 6,
+                        const char* separator = ", ") {
+  std::ostringstream s;
+  for (std::size_t k = 0; k < parts.size() && k < shown; ++k) s << (k ? separator : "") << a.parts[parts[k]].name;
+  if (parts.size() > shown) s << separator << "… " << parts.size() - shown << " more";
+  return s.str();
+}
+
+std::string direction_text(const Eigen::Vector3d& v) {
+  char buf[96];
+  auto clean = [](double x) { return std::abs(x) < 5e-4 ? 0.0 : x; };
+  std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", clean(v.x()), clean(v.y()), clean(v.z()));
+  return buf;
+}
+
+int depth_of(const Plan& plan, int id) {
+  int depth = 0;
+  for (int p = plan.nodes[static_cast<std::size_t>(id)].parent; p >= 0; p = plan.nodes[static_cast<std::size_t>(p)].parent)
+    ++depth;
+  return depth;
+}
+
+Eigen::Vector3d read_vector(const json& j, const std::string& what) {
+  BP_CHECK(j.is_array() && j.size() == 3, input, what << " must be an array of 3 numbers");
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) {
+    BP_CHECK(j[static_cast<std::size_t>(k)].is_number(), input, what << " must be an array of 3 numbers");
+    v[k] = j[static_cast<std::size_t>(k)].get<double>();
+  }
+  BP_CHECK(v.allFinite() && v.norm() > 0, input, what << " must be a non-zero finite vector");
+  return v;
+}
+
+}  // namespace
+
+std::string plan_json(const Assembly& a, const Plan& plan) {
+  json out{{"format", "blockplan-plan/1"},
+           {"assembly", a.name},
+           {"units", units_name(a.units)},
+           {"gravity", vec(a.gravity)},
+           {"method", plan.method},
+           {"engine", engine_name(plan.engine)},
+           {"resolution", plan.resolution}};
+  json parts = json::array();
+  for (const Part& p : a.parts) parts.push_back(p.name);
+  out["parts"] = parts;
+  json nodes = json::array();
+  for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
+    const TreeNode& n = plan.nodes[id];
+    json node{{"id", id},
+              {"parts", names(a, n.parts)},
+              {"parent", n.parent},
+              {"children", n.children},
+              {"kind", n.parent < 0 ? "root" : n.remainder ? "remainder" : "removed"},
+              {"gravity", vec(n.gravity)}};
+    if (n.step >= 0) node["step"] = n.step, node["tau"] = n.tau;
+    nodes.push_back(node);
+  }
+  out["tree"] = {{"root", 0}, {"nodes", nodes}};
+  json steps = json::array();
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const RemovalStep& s = plan.steps[k];
+    steps.push_back({{"index", k},
+                     {"node", s.node},
+                     {"parent", s.parent},
+                     {"moving", names(a, s.moving)},
+                     {"reference", names(a, s.reference)},
+                     {"direction", vec(s.direction)},
+                     {"distance", s.distance},
+                     {"reoriented", s.reoriented},
+                     {"gravity_before", vec(s.gravity_before)},
+                     {"gravity", vec(s.gravity)}});
+  }
+  out["steps"] = steps;
+  json sequence = json::array();
+  for (const RemovalStep* s : assembly_sequence(plan))
+    sequence.push_back({{"join", names(a, s->moving)},
+                        {"onto", names(a, s->reference)},
+                        {"along", vec(-s->direction)},
+                        {"step", s - plan.steps.data()}});
+  out["sequence"] = sequence;
+  out["stats"] = {{"digs", plan.digs}, {"validations", plan.validations}, {"steps", plan.steps.size()}};
+  out["timings"] = {{"contacts_s", plan.timings.contacts}, {"engine_s", plan.timings.engine},
+                    {"dig_s", plan.timings.dig},           {"identify_s", plan.timings.identify},
+                    {"validate_s", plan.timings.validate}, {"total_s", plan.timings.total}};
+  return out.dump(2) + "\n";
+}
+
+void write_plan_json(const std::filesystem::path& file, const Assembly& assembly, const Plan& plan) {
+  std::ofstream out(file);
+  BP_CHECK(out.good(), input, "cannot write " << file.string());
+  out << plan_json(assembly, plan);
+  BP_CHECK(out.good(), input, "cannot write " << file.string());
+}
+
+void write_tree_dot(const std::filesystem::path& file, const Assembly& a, const Plan& plan) {
+  std::ofstream out(file);
+  BP_CHECK(out.good(), input, "cannot write " << file.string());
+  out << "digraph \"" << a.name << "\" {\n"
+      << "  rankdir=TB;\n  node [shape=box, fontname=\"Helvetica\", fontsize=10];\n"
+      << "  edge [fontname=\"Helvetica\", fontsize=9];\n";
+  for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
+    const TreeNode& n = plan.nodes[id];
+    out << "  n" << id << " [label=\"" << short_names(a, n.parts, 8, "\\n") << "\""
+        << (n.leaf() ? ", style=rounded" : n.remainder ? ", style=dashed" : ", style=bold") << "];\n";
+  }
+  for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
+    const TreeNode& n = plan.nodes[id];
+    if (n.children.empty()) continue;
+    for (int c : n.children) out << "  n" << id << " -> n" << c << " [arrowhead=none, color=gray50];\n";
+    // each removed set points at the remainder it leaves, labelled with its direction
+    const int remainder = n.children.back();
+    for (int c : n.children) {
+      const TreeNode& child = plan.nodes[static_cast<std::size_t>(c)];
+      if (child.step < 0) continue;
+      const RemovalStep& s = plan.steps[static_cast<std::size_t>(child.step)];
+      out << "  n" << c << " -> n" << remainder << " [style=dashed, constraint=false, label=\""
+          << direction_text(s.direction) << (s.reoriented ? " (turned)" : "") << "\"];\n";
+    }
+    out << "  { rank=same;";
+    for (int c : n.children) out << " n" << c << ";";
+    out << " }\n";
+  }
+  out << "}\n";
+  BP_CHECK(out.good(), input, "cannot write " << file.string());
+}
+
+std::string plan_text(const Assembly& a, const Plan& plan) {
+  std::ostringstream s;
+  int depth = 0;
+  for (std::size_t id = 0; id < plan.nodes.size(); ++id) depth = std::max(depth, depth_of(plan, static_cast<int>(id)));
+  const char* units = units_name(a.units);
+  char line[256];
+  std::snprintf(line, sizeof line, "plan       %s, %zu parts: %zu removals, tree depth %d; %s engine at %.4g %s\n",
+                a.name.c_str(), a.parts.size(), plan.steps.size(), depth, engine_name(plan.engine), plan.resolution,
+                units);
+  s << line << "\ndisassembly tree (removed sets, then the remainder that keeps the base)\n";
+  std::function<void(int, const std::string&, bool)> draw = [&](int id, const std::string& indent, bool last) {
+    const TreeNode& n = plan.nodes[static_cast<std::size_t>(id)];
+    s << indent << (id == 0 ? "" : last ? "└─ " : "├─ ") << "{" << short_names(a, n.parts) << "}";
+    if (n.step >= 0) {
+      const RemovalStep& st = plan.steps[static_cast<std::size_t>(n.step)];
+      std::snprintf(line, sizeof line, "  out along %s, %.4g %s%s", direction_text(st.direction).c_str(), st.distance,
+                    units, st.reoriented ? (", after turning to rest on gravity " + direction_text(st.gravity)).c_str() : "");
+      s << line;
+    } else if (n.remainder) {
+      s << "  remainder";
+    }
+    s << "\n";
+    const std::string next = id == 0 ? "" : indent + (last ? "   " : "│  ");
+    for (std::size_t k = 0; k < n.children.size(); ++k) draw(n.children[k], next, k + 1 == n.children.size());
+  };
+  draw(0, "  ", true);
+  s << "\nassembly sequence (leaf first; the reverse of the removals)\n";
+  int k = 1;
+  for (const RemovalStep* st : assembly_sequence(plan)) {
+    s << "  " << k++ << ". join {" << short_names(a, st->moving) << "} onto {" << short_names(a, st->reference, 4)
+      << "} along " << direction_text(-st->direction) << "\n";
+  }
+  const PlanTimings& t = plan.timings;
+  std::snprintf(line, sizeof line,
+                "\ntime       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks)\n",
+                t.total, t.contacts, plan.engine == EngineKind::voxel ? "voxels" : "BVH", t.engine, t.dig, plan.digs,
+                t.identify, t.validate, plan.validations);
+  s << line;
+  return s.str();
+}
+
+std::vector<PlanStep> read_plan_steps(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  BP_CHECK(in.good(), input, "cannot read " << file.string());
+  try {
+    json j;
+    try {
+      j = json::parse(in);
+    } catch (const json::parse_error& e) {
+      BP_FAIL(input, "not valid JSON: " << e.what());
+    }
+    BP_CHECK(j.is_object() && j.contains("format") && j["format"] == "blockplan-plan/1", input,
+             "not a blockplan plan (\"format\" must be \"blockplan-plan/1\")");
+    BP_CHECK(j.contains("steps") && j["steps"].is_array(), input, "no \"steps\" array");
+    std::vector<PlanStep> steps;
+    for (std::size_t k = 0; k < j["steps"].size(); ++k) {
+      const json& s = j["steps"][k];
+      const std::string at = "steps[" + std::to_string(k) + "]";
+      BP_CHECK(s.is_object(), input, at << " must be an object");
+      PlanStep step;
+      BP_CHECK(s.contains("moving") && s["moving"].is_array() && !s["moving"].empty(), input,
+               at << ".moving must be a non-empty array of part names");
+      for (const json& name : s["moving"]) {
+        BP_CHECK(name.is_string(), input, at << ".moving must hold part names");
+        step.moving.push_back(name.get<std::string>());
+      }
+      BP_CHECK(s.contains("direction") && s.contains("gravity"), input, at << " needs direction and gravity");
+      step.direction = read_vector(s["direction"], at + ".direction").normalized();
+      step.gravity = read_vector(s["gravity"], at + ".gravity").normalized();
+      BP_CHECK(s.contains("reoriented") && s["reoriented"].is_boolean(), input, at << ".reoriented must be true or false");
+      step.reoriented = s["reoriented"].get<bool>();
+      steps.push_back(std::move(step));
+    }
+    return steps;
+  } catch (Error& e) {
+    throw e.with_file(file.string());
+  }
+}
+
+}  // namespace blockplan

@@ -1,0 +1,101 @@
+// The blocking-reduction planner (paper §III-D Alg. 2, §III-E): subassembly identification by
+// blocking reduction, recursion, the disassembly tree.
+//
+// At each node (a subassembly standing on the floor): the base is its largest part; nuclei are the
+// other parts whose fitness (Belhadj: volume, contact area, liaison count, each normalised by its
+// largest value) lies above the largest gap of the sorted scores; the DIG of the node is computed
+// with each part's freedom from its contacts with the base only. Each nucleus grows through a queue
+// of its neighbours, most blocking first: an addition that frees a locked set is accepted, one that
+// locks it rejected, any other accepted iff τ_S does not rise. Sets with τ_S ≤ f_accept are
+// validated in turn (removal.hpp); those that leave form the node's precedence layer, the rest and
+// the parts left over stay with the base as the remainder. Every removed set (re-rested on the
+// floor) and the remainder are decomposed again. Only when no group leaves does a single part go.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "blockplan/blocking.hpp"
+#include "blockplan/removal.hpp"
+#include "blockplan/voxel.hpp"
+
+namespace blockplan {
+
+/// Weights of Belhadj's nucleus fitness; each term is normalised to [0, 1] over the candidates.
+struct FitnessWeights {
+  double volume = 1, contact_area = 1, liaisons = 1;
+};
+
+struct PlanOptions {
+  EngineKind engine = EngineKind::voxel;
+  VoxelOptions voxel;  ///< resolution (0: default_resolution) and memory budget, voxel engine
+  BlockingMeasure measure = BlockingMeasure::shell;
+  int directions = 128;     ///< DIG samples per cone
+  double f_accept = 0.85;   ///< largest τ_S of a set worth validating
+  FitnessWeights weights;
+  RemovalOptions removal;
+  /// Receives every decision as one line (nuclei, each growth step with τ before and after and
+  /// lock changes, each validation with its outcome and blocking part); null: silent.
+  std::function<void(const std::string&)> explain;
+};
+
+/// One straight-line removal: `moving` leaves `reference` (the rest of its subassembly then).
+struct RemovalStep {
+  std::vector<std::size_t> moving, reference;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< unit
+  double distance = 0;                                  ///< model units, to clear the reference's bounds
+  bool reoriented = false;                              ///< the subassembly was turned over first
+  Eigen::Vector3d gravity_before = Eigen::Vector3d::Zero();  ///< its pose before the step
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();         ///< the pose the removal happens in
+  int node = -1;    ///< the tree node of the moving set
+  int parent = -1;  ///< the tree node it leaves
+};
+
+struct TreeNode {
+  std::vector<std::size_t> parts;  ///< sorted
+  int parent = -1;
+  /// The precedence layer (removed sets, in the order of their steps), then the remainder.
+  std::vector<int> children;
+  int step = -1;           ///< the step that removed this set; −1 for the root and remainders
+  bool remainder = false;  ///< what stayed with the base at its parent
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the pose it is taken apart in
+  double tau = 0;          ///< τ_S within its parent when accepted (removed sets)
+  /// A leaf: one part.
+  bool leaf() const { return parts.size() == 1; }
+};
+
+struct PlanTimings {
+  double contacts = 0, engine = 0, dig = 0, identify = 0, validate = 0, total = 0;  ///< seconds
+};
+
+struct Plan {
+  std::string method = "blocking-reduction";
+  EngineKind engine = EngineKind::voxel;
+  double resolution = 0;  ///< voxel edge (voxel engine) or shell spacing (exact), model units
+  std::vector<TreeNode> nodes;     ///< nodes[0] is the whole assembly
+  std::vector<RemovalStep> steps;  ///< in the order they are carried out
+  PlanTimings timings;
+  std::size_t digs = 0, validations = 0;  ///< how many DIGs and removal checks the plan took
+};
+
+/// The nuclei of a subassembly: its non-base parts whose fitness lies above the largest gap in the
+/// sorted scores (all of them when the scores are equal), best first.
+std::vector<std::size_t> find_nuclei(const Assembly& assembly, const LiaisonGraph& graph,
+                                     const std::vector<std::size_t>& parts, std::size_t base,
+                                     const FitnessWeights& weights);
+
+/// Plans with the given contacts and engine. Throws Error(infeasible) naming the parts that stay
+/// locked when a subassembly cannot be taken apart at all.
+Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
+                             const PlanOptions& options = {});
+
+/// Finds the contacts, builds the engine and plans; the timings include both.
+Plan plan_assembly(const Assembly& assembly, const PlanOptions& options = {});
+
+/// The assembly sequence: the steps reversed, each a join of its moving set onto its reference
+/// (leaf-first: a subassembly is complete before it is joined).
+std::vector<const RemovalStep*> assembly_sequence(const Plan& plan);
+
+}  // namespace blockplan

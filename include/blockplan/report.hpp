@@ -1,0 +1,38 @@
+// What a plan looks like outside the program: plan.json (versioned, "format": "blockplan-plan/1"),
+// tree.dot for Graphviz, a text summary; and reading the steps back for `verify`.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "blockplan/decompose.hpp"
+
+namespace blockplan {
+
+/// The plan as JSON text (format documented in the README). Timings are the only part that
+/// differs between runs.
+std::string plan_json(const Assembly& assembly, const Plan& plan);
+void write_plan_json(const std::filesystem::path& file, const Assembly& assembly, const Plan& plan);
+
+/// The disassembly tree for Graphviz, drawn like the paper's figures: each subassembly a box listing
+/// its parts, an arrow from each removed set to the remainder it leaves (labelled with the
+/// direction), the remainder beneath its parent.
+void write_tree_dot(const std::filesystem::path& file, const Assembly& assembly, const Plan& plan);
+
+/// A readable summary: the tree with each removal, the assembly sequence, the timings.
+std::string plan_text(const Assembly& assembly, const Plan& plan);
+
+/// One step as read from a plan.json: part names and the motion, nothing else.
+struct PlanStep {
+  std::vector<std::string> moving;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the pose the removal happens in
+  bool reoriented = false;
+};
+
+/// Reads the steps of `file`. Throws Error(input) naming the file for malformed JSON, a wrong
+/// format version or missing fields.
+std::vector<PlanStep> read_plan_steps(const std::filesystem::path& file);
+
+}  // namespace blockplan

@@ -1,0 +1,152 @@
+// The planner end to end: complete plans that the exact replay accepts, from both engines, on the
+// fixtures, the paper's products and generated assemblies; infeasibility; determinism; the CLI.
+#include <doctest/doctest.h>
+#include <omp.h>
+
+#include <nlohmann/json.hpp>
+
+#include "blockplan/cases.hpp"
+#include "blockplan/error.hpp"
+#include "blockplan/generate.hpp"
+#include "blockplan/verify.hpp"
+#include "support.hpp"
+
+using namespace blockplan;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Plans `c` on `kind` and replays the plan's steps, read back from its JSON, with the exact engine.
+Plan plan_and_verify(const Case& c, EngineKind kind) {
+  const Assembly a = assembly_of(c);
+  PlanOptions o;
+  o.engine = kind;
+  const Plan plan = plan_assembly(a, o);
+  const auto file = test::scratch("plan_" + c.name + "_" + engine_name(kind)) / "plan.json";
+  write_plan_json(file, a, plan);
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  const Verdict v = verify_plan(a, graph, *exact, read_plan_steps(file));
+  CAPTURE(c.name);
+  CAPTURE(engine_name(kind));
+  CAPTURE(v.reason);
+  CHECK(v.valid);
+  CHECK(plan.steps.size() == a.parts.size() - 1);  // a binary split per step, down to single parts
+  return plan;
+}
+
+bool has_node(const Assembly& a, const Plan& plan, std::vector<std::string> names) {
+  std::sort(names.begin(), names.end());
+  for (const TreeNode& n : plan.nodes) {
+    std::vector<std::string> got;
+    for (std::size_t p : n.parts) got.push_back(a.parts[p].name);
+    std::sort(got.begin(), got.end());
+    if (got == names && n.step >= 0) return true;
+  }
+  return false;
+}
+
+std::string without_timings(const std::string& json_text) {
+  auto j = nlohmann::json::parse(json_text);
+  j.erase("timings");
+  return j.dump();
+}
+
+}  // namespace
+
+TEST_CASE("every fixture that comes apart gets a complete plan the exact replay accepts, on both engines") {
+  for (const Case& c : fixtures::all()) {
+    if (c.name == "sealed_box") continue;
+    for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) plan_and_verify(c, kind);
+  }
+}
+
+TEST_CASE("A needs B: the planner takes {A, B} out together") {
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    const Plan plan = plan_and_verify(fixtures::a_needs_b(), kind);
+    CHECK(has_node(assembly_of(fixtures::a_needs_b()), plan, {"A", "B"}));
+  }
+}
+
+TEST_CASE("the sealed part ends 'infeasible', naming it") {
+  const Assembly a = assembly_of(fixtures::sealed_box());
+  try {
+    plan_assembly(a);
+    FAIL("planned the unplannable");
+  } catch (const Error& e) {
+    CHECK(e.category() == ErrorCategory::infeasible);
+    CHECK(std::string(e.what()).find("content") != std::string::npos);
+  }
+}
+
+TEST_CASE("the paper's products: complete, verified plans from both engines") {
+  for (const Case& c : products::all())
+    for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+      const Plan plan = plan_and_verify(c, kind);
+      if (c.name == "module_box") {
+        const Assembly a = assembly_of(c);
+        // the tip comes off first, the lid leaves with the mast through it
+        CHECK(a.parts[plan.steps.front().moving.front()].name == "antenna_tip");
+        CHECK(has_node(a, plan, {"lid", "antenna_mast"}));
+      }
+    }
+}
+
+TEST_CASE("generated assemblies: complete, verified plans") {
+  for (GeneratedKind kind : {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks}) {
+    plan_and_verify(generate({kind, 10, 1}), EngineKind::voxel);
+    plan_and_verify(generate({kind, 10, 1}), EngineKind::exact);
+  }
+  plan_and_verify(generate({GeneratedKind::module_grid, 100, 1}), EngineKind::voxel);
+  plan_and_verify(generate({GeneratedKind::bricks, 100, 1}), EngineKind::exact);
+}
+
+TEST_CASE("the same plan for one and two threads") {
+  const Assembly a = assembly_of(products::motor_driver());
+  omp_set_num_threads(1);
+  const std::string one = plan_json(a, plan_assembly(a));
+  omp_set_num_threads(2);
+  const std::string two = plan_json(a, plan_assembly(a));
+  CHECK(without_timings(one) == without_timings(two));
+}
+
+TEST_CASE("plan and verify on the command line; a tampered step is named, a foreign plan refused") {
+  const std::string md = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver";
+  const auto dir = test::scratch("cli_plan");
+  const auto plan = dir / "plan.json", dot = dir / "tree.dot";
+  auto r = test::run_cli("plan " + md + " --out " + plan.string() + " --dot " + dot.string(), "plan");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("disassembly tree") != std::string::npos);
+  CHECK(r.out.find("assembly sequence") != std::string::npos);
+  CHECK(test::read_text(dot).find("digraph \"motor_driver\"") == 0);
+  r = test::run_cli("verify " + md + " " + plan.string(), "verify");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("valid: 7 steps") == 0);
+
+  // send the first step's set down instead of up
+  auto j = nlohmann::json::parse(test::read_text(plan));
+  CHECK(j["format"] == "blockplan-plan/1");
+  j["steps"][0]["direction"] = {0, 0, -1};
+  const auto tampered = dir / "tampered.json";
+  test::write_text(tampered, j.dump(2));
+  r = test::run_cli("verify " + md + " " + tampered.string(), "verify_tampered");
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("invalid: step 0") == 0);
+
+  // drop the last step: incomplete
+  j = nlohmann::json::parse(test::read_text(plan));
+  j["steps"].erase(j["steps"].size() - 1);
+  test::write_text(tampered, j.dump(2));
+  r = test::run_cli("verify " + md + " " + tampered.string(), "verify_short");
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("incomplete") != std::string::npos);
+
+  // a plan for another assembly
+  r = test::run_cli("verify " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/module_box " + plan.string(), "verify_foreign");
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find("the plan is not for this assembly") != std::string::npos);
+
+  r = test::run_cli("plan " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/sealed_box -q", "plan_sealed");
+  CHECK(r.exit_code == 4);
+  CHECK(r.err.find("content") != std::string::npos);
+}
