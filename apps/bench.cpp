@@ -14,6 +14,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/removal.hpp"
+#include "blockplan/verify.hpp"
 #include "blockplan/voxel.hpp"
 
 using namespace blockplan;
@@ -67,7 +68,8 @@ int main(int argc, char** argv) {
   bool products_too = true;
   int directions = 256, exact_limit = 1000, removal_parts = 200;
   std::vector<std::string> only;
-  app.add_option("--stages", only, "time only these stages (validate, voxelize, contacts, dig); inputs are still built")
+  app.add_option("--stages", only,
+                 "time only these stages (validate, voxelize, contacts, dig, removal, plan, verify); inputs are still built")
       ->delimiter(',');
   app.add_option("--directions", directions, "directions per removal cone in the DIG stages")->check(CLI::PositiveNumber);
   app.add_option("--exact-up-to", exact_limit, "run the exact engine's DIG only up to this many parts");
@@ -180,6 +182,33 @@ int main(int argc, char** argv) {
                 check_removal(a, contacts, *engine, checks[static_cast<std::size_t>(k)].request, sweep_only).directions_tried);
           return sweeps;
         });
+      // The planner on each engine (contacts and voxels are the stages above), then the exact replay
+      // of the voxel plan. Cones are solved afresh in every run.
+      Plan voxel_plan;
+      for (const auto& [plan_stage, engine] :
+           {std::pair<const char*, const GeometryEngine*>{"plan-voxel", voxel_engine.get()},
+            {"plan-exact", exact_engine.get()}})
+        stage(plan_stage, [&, engine = engine] {
+          forget_freedom_answers();
+          Plan p = plan_blocking_reduction(a, contacts, *engine, PlanOptions{});
+          const std::size_t steps = p.steps.size();
+          if (engine == voxel_engine.get()) voxel_plan = std::move(p);
+          return steps;
+        });
+      std::vector<PlanStep> replay;
+      for (const RemovalStep& s : voxel_plan.steps) {
+        PlanStep step;
+        for (std::size_t p : s.moving) step.moving.push_back(a.parts[p].name);
+        step.direction = s.direction;
+        step.gravity = s.gravity;
+        step.reoriented = s.reoriented;
+        replay.push_back(step);
+      }
+      stage("verify", [&] {
+        const Verdict v = verify_plan(a, contacts, *exact_engine, replay);
+        BP_CHECK(v.valid, internal, "the voxel plan of " << label << " does not verify: " << v.reason);
+        return static_cast<std::size_t>(v.steps_checked);
+      });
     }
   } catch (const Error& e) {
     std::fprintf(stderr, "blockplan-bench: %s: %s\n", category_name(e.category()), e.what());

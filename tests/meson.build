@@ -6,10 +6,10 @@ test_env = [
 ]
 test_main = static_library('test_main', 'test_main.cpp', dependencies : doctest_dep)
 
-foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'cli']
+foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'scale', 'cli']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep],
     link_with : test_main,
     cpp_args : test_env)
-  test(stage, exe, depends : blockplan_exe, timeout : 300, is_parallel : true)
+  test(stage, exe, depends : blockplan_exe, timeout : 900, is_parallel : true)
 endforeach

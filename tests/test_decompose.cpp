@@ -17,10 +17,11 @@ namespace fs = std::filesystem;
 namespace {
 
 /// Plans `c` on `kind` and replays the plan's steps, read back from its JSON, with the exact engine.
-Plan plan_and_verify(const Case& c, EngineKind kind) {
+Plan plan_and_verify(const Case& c, EngineKind kind, bool lookahead = false) {
   const Assembly a = assembly_of(c);
   PlanOptions o;
   o.engine = kind;
+  o.lookahead = lookahead;
   const Plan plan = plan_assembly(a, o);
   const auto file = test::scratch("plan_" + c.name + "_" + engine_name(kind)) / "plan.json";
   write_plan_json(file, a, plan);
@@ -90,6 +91,29 @@ TEST_CASE("the paper's products: complete, verified plans from both engines") {
         CHECK(has_node(a, plan, {"lid", "antenna_mast"}));
       }
     }
+}
+
+TEST_CASE("module box: the paper's rule splits the module groups; with lookahead they leave whole, together") {
+  const Assembly a = assembly_of(products::module_box());
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    const Plan paper = plan_and_verify(products::module_box(), kind);
+    CHECK_FALSE(has_node(a, paper, {"a_base", "a_board", "a_chip"}));
+    const Plan ahead = plan_and_verify(products::module_box(), kind, true);
+    CHECK(has_node(a, ahead, {"a_base", "a_board", "a_chip"}));
+    CHECK(has_node(a, ahead, {"b_base", "b_board", "b_chip"}));
+    CHECK(has_node(a, ahead, {"lid", "antenna_mast"}));
+    // both groups in one precedence layer: siblings, so two robots can take them out at once
+    int a_node = -1, b_node = -1;
+    for (std::size_t k = 0; k < ahead.nodes.size(); ++k) {
+      std::vector<std::string> got;
+      for (std::size_t p : ahead.nodes[k].parts) got.push_back(a.parts[p].name);
+      if (got == std::vector<std::string>{"a_base", "a_board", "a_chip"}) a_node = static_cast<int>(k);
+      if (got == std::vector<std::string>{"b_base", "b_board", "b_chip"}) b_node = static_cast<int>(k);
+    }
+    REQUIRE(a_node >= 0);
+    REQUIRE(b_node >= 0);
+    CHECK(ahead.nodes[static_cast<std::size_t>(a_node)].parent == ahead.nodes[static_cast<std::size_t>(b_node)].parent);
+  }
 }
 
 TEST_CASE("generated assemblies: complete, verified plans") {

@@ -49,6 +49,8 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   app->add_option("--dot", options->dot, "write the tree for Graphviz (dot -Tpng tree.dot -o tree.png)");
   app->add_flag("--explain", options->explain, "print every decision with its numbers");
   app->add_flag("--quiet,-q", options->quiet, "no summary on stdout");
+  app->add_flag("--lookahead", options->plan.lookahead,
+                "grow sets by a part and one of its neighbours when the part alone raises τ (not in the paper)");
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
       ->check(CLI::IsMember({"shell", "swept"}));
   app->add_option("--directions", options->plan.directions, "DIG directions per removal cone")

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <memory>
 #include <optional>
 #include <queue>
 #include <sstream>
@@ -15,6 +16,7 @@ namespace blockplan {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 std::string names(const Assembly& a, const std::vector<std::size_t>& parts, std::size_t shown = 8) {
@@ -45,6 +47,47 @@ Eigen::Vector3d rest_pose(const Assembly& a, const LiaisonGraph& graph, const st
     if (!best || p.gravity.dot(gravity) > best->gravity.dot(gravity) + 1e-12) best = &p;
   return best ? best->gravity : gravity;
 }
+
+/// A level's DIG as sparse rows, shared by every node with the same base: a part's row depends only
+/// on its cone (from contacts with the base) and on the whole scene, so a remainder that keeps its
+/// parent's base reads the parent's rows and only ignores the columns of parts gone since.
+struct SparseDig {
+  std::size_t base = 0;
+  std::vector<std::vector<std::pair<std::size_t, double>>> rows;  ///< by part: (blocking part, w)
+};
+
+/// The DIG as one node sees it: columns of parts not in the node do not count.
+class LevelDig {
+ public:
+  LevelDig(std::shared_ptr<const SparseDig> dig, const std::vector<std::size_t>& parts, std::size_t n)
+      : dig_(std::move(dig)), present_(n, 0), in_set_(n, 0) {
+    for (std::size_t p : parts) present_[p] = 1;
+  }
+  /// τ_S = Σ_{i∈S} Σ_{j in the node, j∉S} w_ij
+  double tau(const std::vector<std::size_t>& S) const {
+    for (std::size_t i : S) in_set_[i] = 1;
+    double total = 0;
+    for (std::size_t i : S)
+      for (const auto& [j, w] : dig_->rows[i])
+        if (present_[j] && !in_set_[j]) total += w;
+    for (std::size_t i : S) in_set_[i] = 0;
+    return total;
+  }
+  double tau(std::size_t i) const { return tau(std::vector<std::size_t>{i}); }
+  /// How much j blocks the set S.
+  double blocks(const std::vector<std::size_t>& S, std::size_t j) const {
+    double total = 0;
+    for (std::size_t i : S)
+      for (const auto& [k, w] : dig_->rows[i])
+        if (k == j) total += w;
+    return total;
+  }
+
+ private:
+  std::shared_ptr<const SparseDig> dig_;
+  std::vector<char> present_;
+  mutable std::vector<char> in_set_;
+};
 
 class Planner {
  public:
@@ -77,7 +120,20 @@ class Planner {
   }
 
   bool locked(const std::vector<std::size_t>& S, const std::vector<std::size_t>& W) const {
-    return local_freedom(constraint_normals(graph_, S, minus(W, S))).type == FreedomType::locked;
+    const std::vector<Eigen::Vector3d> normals = constraint_normals(graph_, S, minus(W, S));
+    if (normals.empty()) return false;
+    // Most sets that are free are free along an axis or against their mean normal: a direction that
+    // meets every constraint settles it without the exact solver (the growth loop asks thousands
+    // of times on large assemblies).
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& n : normals) mean += n;
+    std::vector<Eigen::Vector3d> tries;
+    for (int k = 0; k < 3; ++k) tries.push_back(Eigen::Vector3d::Unit(k)), tries.push_back(-Eigen::Vector3d::Unit(k));
+    if (mean.norm() > 1e-9) tries.push_back(mean.normalized());
+    for (const Eigen::Vector3d& u : tries)
+      if (std::all_of(normals.begin(), normals.end(), [&](const Eigen::Vector3d& n) { return n.dot(u) >= -1e-9; }))
+        return false;
+    return local_freedom(normals).type == FreedomType::locked;
   }
 
   /// Splits node `id` into its precedence layer and remainder; returns the new children.
@@ -91,15 +147,39 @@ class Planner {
     say(head.str());
 
     auto t = Clock::now();
-    DigOptions d;
-    d.measure = o_.measure;
-    d.directions = o_.directions;
-    d.step = engine_.resolution();
-    d.base_only = true;
-    d.base = base;
-    d.parts = W;
-    const Dig dig = compute_dig(a_, graph_, engine_, d);
-    ++plan_.digs;
+    const int parent = plan_.nodes[static_cast<std::size_t>(id)].parent;
+    std::shared_ptr<const SparseDig> shared;
+    if (parent >= 0 && digs_[static_cast<std::size_t>(parent)] && digs_[static_cast<std::size_t>(parent)]->base == base) {
+      shared = digs_[static_cast<std::size_t>(parent)];
+      say("  DIG: the parent's rows (same base)");
+    } else {
+      DigOptions d;
+      d.measure = o_.measure;
+      d.directions = o_.directions;
+      d.step = engine_.resolution();
+      d.base_only = true;
+      d.base = base;
+      d.parts = W;
+      const Dig full = compute_dig(a_, graph_, engine_, d);
+      auto sparse = std::make_shared<SparseDig>();
+      sparse->base = base;
+      sparse->rows.resize(a_.parts.size());
+      for (std::size_t i : W)
+        for (std::size_t j : W)
+          if (const double w = full.w(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)); w > 0)
+            sparse->rows[i].push_back({j, w});
+      LevelDigRecord record;
+      record.node = id;
+      record.base = base;
+      for (std::size_t i : W)
+        for (const auto& [j, w] : sparse->rows[i]) record.entries.emplace_back(i, j, w);
+      plan_.digs_per_level.push_back(std::move(record));
+      shared = std::move(sparse);
+      ++plan_.digs;
+    }
+    if (digs_.size() < plan_.nodes.size()) digs_.resize(plan_.nodes.size());
+    digs_[static_cast<std::size_t>(id)] = shared;
+    const LevelDig dig(shared, W, a_.parts.size());
     plan_.timings.dig += since(t);
 
     t = Clock::now();
@@ -179,7 +259,7 @@ class Planner {
 
   /// Grows every nucleus not yet taken into a set (paper §III-D).
   std::vector<std::vector<std::size_t>> grow_sets(const std::vector<std::size_t>& W, std::size_t base,
-                                                  const std::vector<std::size_t>& nuclei, const Dig& dig) {
+                                                  const std::vector<std::size_t>& nuclei, const LevelDig& dig) {
     std::vector<char> in_w(a_.parts.size(), 0), assigned(a_.parts.size(), 0);
     for (std::size_t p : W) in_w[p] = 1;
     assigned[base] = 1;
@@ -201,9 +281,7 @@ class Planner {
       auto enqueue_neighbours = [&](std::size_t of) {
         for (std::size_t j : neighbours[of])
           if (!assigned[j] && !evaluated[j]) {
-            double blocks = 0;
-            for (std::size_t i : S) blocks += dig.w(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-            queue.push({blocks, j});
+            queue.push({dig.blocks(S, j), j});
           }
       };
       enqueue_neighbours(nucleus);
@@ -217,7 +295,7 @@ class Planner {
         std::vector<std::size_t> grown = S;
         grown.push_back(p);
         const bool grown_locked = locked(grown, W);
-        const double grown_tau = dig.tau(grown);
+        double grown_tau = dig.tau(grown);
         bool accept;
         const char* why;
         if (is_locked && !grown_locked) accept = true, why = "frees the locked set";
@@ -231,12 +309,35 @@ class Planner {
             << (accept ? "accept" : "reject") << ": " << why;
           say(s.str());
         }
+        std::size_t partner = kNone;
+        if (!accept && o_.lookahead && grown_tau > tau + 1e-12 && !grown_locked) {
+          // one step further: p together with one of its own free neighbours, if that pair lowers τ
+          double best_tau = tau + 1e-12;
+          for (std::size_t q : neighbours[p]) {
+            if (assigned[q] || q == p || std::find(S.begin(), S.end(), q) != S.end()) continue;
+            std::vector<std::size_t> pair = grown;
+            pair.push_back(q);
+            const double pair_tau = dig.tau(pair);
+            if (pair_tau <= best_tau && !locked(pair, W) && (partner == kNone || pair_tau < best_tau))
+              best_tau = pair_tau, partner = q;
+          }
+          if (partner != kNone) {
+            grown.push_back(partner);
+            grown_tau = dig.tau(grown);
+            accept = true;
+            if (o_.explain)
+              say("    with " + a_.parts[partner].name + " (lookahead): τ " + std::to_string(tau) + " → " +
+                  std::to_string(grown_tau) + ", accept both");
+          }
+        }
         if (!accept) continue;
         S = std::move(grown);
         assigned[p] = 1;
-        is_locked = grown_locked;
+        is_locked = false;
         tau = grown_tau;
         enqueue_neighbours(p);
+        if (partner != kNone) assigned[partner] = 1, evaluated[partner] = 1, enqueue_neighbours(partner);
+        else is_locked = grown_locked;
       }
       std::sort(S.begin(), S.end());
       sets.push_back(std::move(S));
@@ -291,6 +392,7 @@ class Planner {
   const PlanOptions& o_;
   double tol_;
   Plan plan_;
+  std::vector<std::shared_ptr<const SparseDig>> digs_;  ///< by node: the DIG its children may share
 };
 
 }  // namespace

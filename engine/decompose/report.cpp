@@ -106,6 +106,13 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
                         {"along", vec(-s->direction)},
                         {"step", s - plan.steps.data()}});
   out["sequence"] = sequence;
+  json digs = json::array();
+  for (const LevelDigRecord& d : plan.digs_per_level) {
+    json entries = json::array();
+    for (const auto& [i, j, w] : d.entries) entries.push_back({a.parts[i].name, a.parts[j].name, w});
+    digs.push_back({{"node", d.node}, {"base", a.parts[d.base].name}, {"entries", entries}});
+  }
+  out["digs"] = digs;
   out["stats"] = {{"digs", plan.digs}, {"validations", plan.validations}, {"steps", plan.steps.size()}};
   out["timings"] = {{"contacts_s", plan.timings.contacts}, {"engine_s", plan.timings.engine},
                     {"dig_s", plan.timings.dig},           {"identify_s", plan.timings.identify},

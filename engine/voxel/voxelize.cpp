@@ -194,7 +194,12 @@ int VoxelScene::part_at(const Eigen::Vector3d& point) const {
   return part_at(key);
 }
 
-double default_resolution(const Assembly& assembly) { return assembly.bounds().diagonal().norm() / 256.0; }
+double default_resolution(const Assembly& assembly) {
+  double resolution = assembly.bounds().diagonal().norm() / 256.0;
+  // no part thinner than two voxels, so that none vanishes (a 2 mm chip on a 1 m board)
+  for (const Part& p : assembly.parts) resolution = std::min(resolution, p.mass.bounds.sizes().minCoeff() / 2);
+  return resolution;
+}
 
 VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution) {
   VoxelEstimate e;

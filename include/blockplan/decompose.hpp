@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "blockplan/blocking.hpp"
@@ -35,6 +36,10 @@ struct PlanOptions {
   int directions = 128;     ///< DIG samples per cone
   double f_accept = 0.85;   ///< largest τ_S of a set worth validating
   FitnessWeights weights;
+  /// Not in the paper: when adding a neighbour p would raise τ, try p together with one of its own
+  /// free neighbours, and accept the pair if it lowers τ (a stack whose middle part is blocked by
+  /// the top one grows whole). Off: the paper's rule, one part at a time.
+  bool lookahead = false;
   RemovalOptions removal;
   /// Receives every decision as one line (nuclei, each growth step with τ before and after and
   /// lock changes, each validation with its outcome and blocking part); null: silent.
@@ -66,6 +71,14 @@ struct TreeNode {
   bool leaf() const { return parts.size() == 1; }
 };
 
+/// A DIG the plan computed: at `node`, with freedom from contacts with `base`; its non-zero
+/// entries (blocked part, blocking part, w). Nodes that kept their parent's base reuse its DIG.
+struct LevelDigRecord {
+  int node = -1;
+  std::size_t base = 0;
+  std::vector<std::tuple<std::size_t, std::size_t, double>> entries;
+};
+
 struct PlanTimings {
   double contacts = 0, engine = 0, dig = 0, identify = 0, validate = 0, total = 0;  ///< seconds
 };
@@ -76,6 +89,7 @@ struct Plan {
   double resolution = 0;  ///< voxel edge (voxel engine) or shell spacing (exact), model units
   std::vector<TreeNode> nodes;     ///< nodes[0] is the whole assembly
   std::vector<RemovalStep> steps;  ///< in the order they are carried out
+  std::vector<LevelDigRecord> digs_per_level;
   PlanTimings timings;
   std::size_t digs = 0, validations = 0;  ///< how many DIGs and removal checks the plan took
 };

@@ -53,7 +53,8 @@ struct VoxelScene {
   int part_at(const Eigen::Vector3d& point) const;
 };
 
-/// The assembly's bounding-box diagonal / 256.
+/// The assembly's bounding-box diagonal / 256, or half the thinnest part's smallest extent if that
+/// is finer (no part vanishes at the default).
 double default_resolution(const Assembly& assembly);
 
 /// What voxelising at `resolution` would take, without doing it.

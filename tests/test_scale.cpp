@@ -1,0 +1,33 @@
+// Generated assemblies of 1,000 parts of every kind: complete plans from both engines that the
+// exact replay accepts (the smaller sizes are in test_decompose).
+#include <doctest/doctest.h>
+
+#include "blockplan/generate.hpp"
+#include "blockplan/verify.hpp"
+#include "support.hpp"
+
+using namespace blockplan;
+
+TEST_CASE("1,000-part generated assemblies plan completely on both engines and verify") {
+  for (GeneratedKind kind : {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks}) {
+    const Case c = generate({kind, 1000, 1});
+    const Assembly a = assembly_of(c);
+    const LiaisonGraph graph = find_contacts(a);
+    const auto exact = make_exact_engine(a);
+    for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
+      CAPTURE(c.name);
+      CAPTURE(engine_name(engine));
+      VoxelOptions voxel;
+      const EngineSetup setup = make_engine(a, engine, voxel);
+      PlanOptions o;
+      o.engine = engine;
+      const Plan plan = plan_blocking_reduction(a, graph, *setup.engine, o);
+      CHECK(plan.steps.size() == a.parts.size() - 1);
+      const auto file = test::scratch("scale_" + c.name + "_" + engine_name(engine)) / "plan.json";
+      write_plan_json(file, a, plan);
+      const Verdict v = verify_plan(a, graph, *exact, read_plan_steps(file));
+      CAPTURE(v.reason);
+      CHECK(v.valid);
+    }
+  }
+}
