@@ -195,15 +195,7 @@ int main(int argc, char** argv) {
           if (engine == voxel_engine.get()) voxel_plan = std::move(p);
           return steps;
         });
-      std::vector<PlanStep> replay;
-      for (const RemovalStep& s : voxel_plan.steps) {
-        PlanStep step;
-        for (std::size_t p : s.moving) step.moving.push_back(a.parts[p].name);
-        step.direction = s.direction;
-        step.gravity = s.gravity;
-        step.reoriented = s.reoriented;
-        replay.push_back(step);
-      }
+      const std::vector<PlanStep> replay = plan_steps(a, voxel_plan);
       stage("verify", [&] {
         const Verdict v = verify_plan(a, contacts, *exact_engine, replay);
         BP_CHECK(v.valid, internal, "the voxel plan of " << label << " does not verify: " << v.reason);

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   cli::add_removable_command(root, commands);
   cli::add_plan_command(root, commands);
   cli::add_verify_command(root, commands);
+  cli::add_simulate_command(root, commands);
+  cli::add_compare_command(root, commands);
   try {
     try {
       root.parse(argc, argv);

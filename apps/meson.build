@@ -4,7 +4,9 @@ cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/info.cpp', 'cli/voxe
   'cli/dig.cpp',
   'cli/removable.cpp',
   'cli/plan.cpp',
-  'cli/verify.cpp')
+  'cli/verify.cpp',
+  'cli/simulate.cpp',
+  'cli/compare.cpp')
 
 blockplan_exe = executable('blockplan', cli_sources,
   dependencies : [blockplan_dep, cli11_dep, json_dep],

@@ -27,6 +27,8 @@ void add_dig_command(CLI::App& root, Commands& commands);
 void add_removable_command(CLI::App& root, Commands& commands);
 void add_plan_command(CLI::App& root, Commands& commands);
 void add_verify_command(CLI::App& root, Commands& commands);
+void add_simulate_command(CLI::App& root, Commands& commands);
+void add_compare_command(CLI::App& root, Commands& commands);
 
 /// The ASSEMBLY positional every subcommand that reads an assembly takes.
 void add_assembly_argument(CLI::App& app, std::string& path);

@@ -24,6 +24,7 @@ struct PlanCliOptions {
 int run(PlanCliOptions o) {
   apply_threads(o.threads);
   const Assembly a = load_for_cli(o.assembly, o.load);
+  o.plan.method = parse_method(o.method);
   o.plan.engine = parse_engine(o.engine);
   o.plan.measure = parse_blocking(o.blocking);
   if (!o.weights.empty()) o.plan.weights = {o.weights[0], o.weights[1], o.weights[2]};
@@ -42,8 +43,9 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<PlanCliOptions>();
   CLI::App* app = root.add_subcommand("plan", "Plan the disassembly (tree) and assembly (sequence) of an assembly");
   add_assembly_argument(*app, options->assembly);
-  app->add_option("--method", options->method, "blocking-reduction (the paper's)")
-      ->check(CLI::IsMember({"blocking-reduction"}));
+  app->add_option("--method", options->method,
+                  "blocking-reduction (the paper's, default), morato (k-means) or belhadj (contact fitness)")
+      ->check(CLI::IsMember({"blocking-reduction", "morato", "belhadj"}));
   add_engine_option(*app, options->engine);
   app->add_option("--out,-o", options->out, "write plan.json");
   app->add_option("--dot", options->dot, "write the tree for Graphviz (dot -Tpng tree.dot -o tree.png)");

@@ -9,6 +9,7 @@
 #include <queue>
 #include <sstream>
 
+#include "blockplan/baselines.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/stability.hpp"
 
@@ -98,6 +99,7 @@ class Planner {
   Plan run() {
     const auto start = Clock::now();
     plan_.engine = engine_.kind();
+    plan_.method = method_name(o_.method);
     plan_.resolution = engine_.resolution();
     TreeNode root;
     for (std::size_t p = 0; p < a_.parts.size(); ++p) root.parts.push_back(p);
@@ -136,17 +138,8 @@ class Planner {
     return local_freedom(normals).type == FreedomType::locked;
   }
 
-  /// Splits node `id` into its precedence layer and remainder; returns the new children.
-  std::vector<int> decompose(int id) {
-    const std::vector<std::size_t> W = plan_.nodes[static_cast<std::size_t>(id)].parts;
-    Eigen::Vector3d g = plan_.nodes[static_cast<std::size_t>(id)].gravity;
-    const std::size_t base = a_.base_part(W);
-    const std::vector<std::size_t> nuclei = find_nuclei(a_, graph_, W, base, o_.weights);
-    std::ostringstream head;
-    head << "node " << id << " " << names(a_, W) << ": base " << a_.parts[base].name << ", nuclei " << names(a_, nuclei);
-    say(head.str());
-
-    auto t = Clock::now();
+  /// The DIG of node `id`: its parent's when the base is the same, else computed afresh.
+  LevelDig level_dig(int id, const std::vector<std::size_t>& W, std::size_t base) {
     const int parent = plan_.nodes[static_cast<std::size_t>(id)].parent;
     std::shared_ptr<const SparseDig> shared;
     if (parent >= 0 && digs_[static_cast<std::size_t>(parent)] && digs_[static_cast<std::size_t>(parent)]->base == base) {
@@ -179,20 +172,43 @@ class Planner {
     }
     if (digs_.size() < plan_.nodes.size()) digs_.resize(plan_.nodes.size());
     digs_[static_cast<std::size_t>(id)] = shared;
-    const LevelDig dig(shared, W, a_.parts.size());
+    return LevelDig(shared, W, a_.parts.size());
+  }
+
+  /// Splits node `id` into its precedence layer and remainder; returns the new children.
+  std::vector<int> decompose(int id) {
+    const std::vector<std::size_t> W = plan_.nodes[static_cast<std::size_t>(id)].parts;
+    Eigen::Vector3d g = plan_.nodes[static_cast<std::size_t>(id)].gravity;
+    const std::size_t base = a_.base_part(W);
+    const bool reduction = o_.method == PlanMethod::blocking_reduction;
+    const std::vector<std::size_t> nuclei =
+        o_.method == PlanMethod::morato ? std::vector<std::size_t>{} : find_nuclei(a_, graph_, W, base, o_.weights);
+    std::ostringstream head;
+    head << "node " << id << " " << names(a_, W) << ": base " << a_.parts[base].name;
+    if (!nuclei.empty()) head << ", nuclei " << names(a_, nuclei);
+    say(head.str());
+
+    auto t = Clock::now();
+    std::optional<LevelDig> dig;
+    if (reduction) dig = level_dig(id, W, base);
     plan_.timings.dig += since(t);
 
     t = Clock::now();
-    const std::vector<std::vector<std::size_t>> sets = grow_sets(W, base, nuclei, dig);
+    const std::vector<std::vector<std::size_t>> sets =
+        reduction ? grow_sets(W, base, nuclei, *dig)
+        : o_.method == PlanMethod::morato ? morato_sets(a_, graph_, W, base, g)
+                                          : belhadj_sets(a_, graph_, W, base, o_.weights);
     plan_.timings.identify += since(t);
+    auto tau_of = [&](const std::vector<std::size_t>& S) { return dig ? dig->tau(S) : 0.0; };
 
     // validate the sets worth trying, in turn, each against what is left of the node
     t = Clock::now();
     std::vector<std::size_t> rest = W;
     std::vector<int> children;
     for (const auto& S : sets) {
-      const double tau = dig.tau(S);
-      if (tau > o_.f_accept) {
+      const double tau = tau_of(S);
+      if (reduction && tau > o_.f_accept) {
+
         std::ostringstream s;
         s << "  skip " << names(a_, S) << ": τ " << tau << " > f_accept " << o_.f_accept;
         say(s.str());
@@ -205,11 +221,11 @@ class Planner {
       // resting on the others, like a motor on its bracket, comes off them rather than they off it).
       std::vector<std::size_t> singles = minus(W, {base});
       std::stable_sort(singles.begin(), singles.end(),
-                       [&](std::size_t p, std::size_t q) { return dig.tau(p) < dig.tau(q); });
+                       [&](std::size_t p, std::size_t q) { return tau_of({p}) < tau_of({q}); });
       singles.push_back(base);
       say("  no group leaves: trying single parts");
       for (std::size_t p : singles)
-        if (const int child = try_remove(id, {p}, rest, g, dig.tau(p)); child >= 0) {
+        if (const int child = try_remove(id, {p}, rest, g, tau_of({p})); child >= 0) {
           children.push_back(child);
           break;
         }
@@ -227,7 +243,7 @@ class Planner {
               std::to_string(pose.gravity.y()) + ", " + std::to_string(pose.gravity.z()) + ")");
           for (std::size_t p : singles) {
             Eigen::Vector3d turned = pose.gravity;
-            if (const int child = try_remove(id, {p}, rest, turned, dig.tau(p), g); child >= 0) {
+            if (const int child = try_remove(id, {p}, rest, turned, tau_of({p}), g); child >= 0) {
               children.push_back(child);
               g = turned;
               break;
@@ -396,6 +412,22 @@ class Planner {
 };
 
 }  // namespace
+
+PlanMethod parse_method(const std::string& name) {
+  if (name == "blocking-reduction") return PlanMethod::blocking_reduction;
+  if (name == "morato") return PlanMethod::morato;
+  if (name == "belhadj") return PlanMethod::belhadj;
+  BP_FAIL(usage, "unknown method '" << name << "' (use blocking-reduction, morato or belhadj)");
+}
+
+const char* method_name(PlanMethod method) {
+  switch (method) {
+    case PlanMethod::blocking_reduction: return "blocking-reduction";
+    case PlanMethod::morato: return "morato";
+    case PlanMethod::belhadj: return "belhadj";
+  }
+  return "?";
+}
 
 std::vector<std::size_t> find_nuclei(const Assembly& assembly, const LiaisonGraph& graph,
                                      const std::vector<std::size_t>& parts, std::size_t base,

@@ -113,6 +113,14 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
     digs.push_back({{"node", d.node}, {"base", a.parts[d.base].name}, {"entries", entries}});
   }
   out["digs"] = digs;
+  json schedule = json::array();
+  const JobTree jobs = job_tree(plan);
+  const int one = simulate_line(jobs, 1).makespan;
+  for (int k = 1; k <= 3; ++k) {
+    const int m = simulate_line(jobs, k).makespan;
+    schedule.push_back({{"robots", k}, {"makespan", m}, {"speedup", m > 0 ? double(one) / m : 1.0}});
+  }
+  out["schedule"] = schedule;
   out["stats"] = {{"digs", plan.digs}, {"validations", plan.validations}, {"steps", plan.steps.size()}};
   out["timings"] = {{"contacts_s", plan.timings.contacts}, {"engine_s", plan.timings.engine},
                     {"dig_s", plan.timings.dig},           {"identify_s", plan.timings.identify},
@@ -200,18 +208,80 @@ std::string plan_text(const Assembly& a, const Plan& plan) {
   return s.str();
 }
 
-std::vector<PlanStep> read_plan_steps(const std::filesystem::path& file) {
+std::vector<PlanStep> plan_steps(const Assembly& a, const Plan& plan) {
+  std::vector<PlanStep> steps;
+  for (const RemovalStep& s : plan.steps) {
+    PlanStep p;
+    for (std::size_t i : s.moving) p.moving.push_back(a.parts[i].name);
+    p.direction = s.direction;
+    p.gravity = s.gravity;
+    p.reoriented = s.reoriented;
+    steps.push_back(std::move(p));
+  }
+  return steps;
+}
+
+JobTree job_tree(const Plan& plan) {
+  JobTree t;
+  for (const TreeNode& n : plan.nodes) t.children.push_back(n.children);
+  return t;
+}
+
+namespace {
+json read_plan_json(const std::filesystem::path& file) {
   std::ifstream in(file);
   BP_CHECK(in.good(), input, "cannot read " << file.string());
+  json j;
   try {
-    json j;
-    try {
-      j = json::parse(in);
-    } catch (const json::parse_error& e) {
-      BP_FAIL(input, "not valid JSON: " << e.what());
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    BP_FAIL(input, "not valid JSON: " << e.what());
+  }
+  BP_CHECK(j.is_object() && j.contains("format") && j["format"] == "blockplan-plan/1", input,
+           "not a blockplan plan (\"format\" must be \"blockplan-plan/1\")");
+  return j;
+}
+}  // namespace
+
+PlanTree read_plan_tree(const std::filesystem::path& file) {
+  try {
+    const json j = read_plan_json(file);
+    BP_CHECK(j.contains("tree") && j["tree"].is_object() && j["tree"].contains("nodes") && j["tree"]["nodes"].is_array(),
+             input, "no tree.nodes array");
+    PlanTree t;
+    t.assembly = j.value("assembly", "");
+    t.method = j.value("method", "");
+    const json& nodes = j["tree"]["nodes"];
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const json& n = nodes[k];
+      const std::string at = "tree.nodes[" + std::to_string(k) + "]";
+      BP_CHECK(n.is_object() && n.contains("children") && n["children"].is_array() && n.contains("parts") &&
+                   n["parts"].is_array(),
+               input, at << " needs children and parts arrays");
+      std::vector<int> children;
+      for (const json& c : n["children"]) {
+        BP_CHECK(c.is_number_integer() && c.get<long long>() > 0 && c.get<long long>() < static_cast<long long>(nodes.size()),
+                 input, at << ".children must hold node ids of this tree");
+        children.push_back(c.get<int>());
+      }
+      std::vector<std::string> parts;
+      for (const json& p : n["parts"]) {
+        BP_CHECK(p.is_string(), input, at << ".parts must hold part names");
+        parts.push_back(p.get<std::string>());
+      }
+      t.jobs.children.push_back(std::move(children));
+      t.parts.push_back(std::move(parts));
     }
-    BP_CHECK(j.is_object() && j.contains("format") && j["format"] == "blockplan-plan/1", input,
-             "not a blockplan plan (\"format\" must be \"blockplan-plan/1\")");
+    BP_CHECK(!t.jobs.children.empty(), input, "the tree has no nodes");
+    return t;
+  } catch (Error& e) {
+    throw e.with_file(file.string());
+  }
+}
+
+std::vector<PlanStep> read_plan_steps(const std::filesystem::path& file) {
+  try {
+    const json j = read_plan_json(file);
     BP_CHECK(j.contains("steps") && j["steps"].is_array(), input, "no \"steps\" array");
     std::vector<PlanStep> steps;
     for (std::size_t k = 0; k < j["steps"].size(); ++k) {

@@ -29,7 +29,17 @@ struct FitnessWeights {
   double volume = 1, contact_area = 1, liaisons = 1;
 };
 
+/// How candidate sets are found at each node; validation, recursion and the tree are shared.
+enum class PlanMethod {
+  blocking_reduction,  ///< the paper's (this header)
+  morato,              ///< k-means on centroids, clusters split into connected pieces (baselines.hpp)
+  belhadj,             ///< fitness nuclei grown by contact area (baselines.hpp)
+};
+PlanMethod parse_method(const std::string& name);  ///< "blocking-reduction" | "morato" | "belhadj"
+const char* method_name(PlanMethod method);
+
 struct PlanOptions {
+  PlanMethod method = PlanMethod::blocking_reduction;
   EngineKind engine = EngineKind::voxel;
   VoxelOptions voxel;  ///< resolution (0: default_resolution) and memory budget, voxel engine
   BlockingMeasure measure = BlockingMeasure::shell;

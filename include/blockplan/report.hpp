@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "blockplan/decompose.hpp"
+#include "blockplan/schedule.hpp"
 
 namespace blockplan {
 
@@ -30,6 +31,21 @@ struct PlanStep {
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the pose the removal happens in
   bool reoriented = false;
 };
+
+/// The plan's tree as jobs for the assembly line.
+JobTree job_tree(const Plan& plan);
+
+/// A plan.json's tree as the simulator needs it, with each node's part names (for the Gantt chart).
+struct PlanTree {
+  std::string assembly, method;
+  JobTree jobs;
+  std::vector<std::vector<std::string>> parts;
+};
+/// Reads the tree of `file`; Error(input) naming the file when it is malformed.
+PlanTree read_plan_tree(const std::filesystem::path& file);
+
+/// The plan's steps as verify reads them (what read_plan_steps gives back from plan.json).
+std::vector<PlanStep> plan_steps(const Assembly& assembly, const Plan& plan);
 
 /// Reads the steps of `file`. Throws Error(input) naming the file for malformed JSON, a wrong
 /// format version or missing fields.

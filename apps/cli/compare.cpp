@@ -1,0 +1,95 @@
+// blockplan compare ASSEMBLY --robots 1,2,3 [--csv FILE] [--markdown FILE]: the paper's table
+// (Tables II–III) for all three methods, each plan verified with the exact engine first.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+#include "blockplan/error.hpp"
+#include "blockplan/report.hpp"
+#include "blockplan/verify.hpp"
+#include "command.hpp"
+
+namespace blockplan::cli {
+namespace {
+
+struct CompareCliOptions {
+  std::string assembly, engine = "voxel", csv, markdown;
+  std::vector<int> robots{1, 2, 3};
+  LoadOptions load;
+  VoxelOptions voxel;
+  ThreadOptions threads;
+  bool lookahead = false;
+};
+
+struct Row {
+  std::string method;
+  int robots, makespan;
+  double speedup, seconds;
+};
+
+int run(const CompareCliOptions& o) {
+  apply_threads(o.threads);
+  const Assembly a = load_for_cli(o.assembly, o.load);
+  const LiaisonGraph graph = find_contacts(a);
+  const EngineSetup setup = make_engine(a, parse_engine(o.engine), o.voxel);
+  if (setup.scene) print_warnings(setup.scene->warnings);
+  const auto exact = make_exact_engine(a);
+  std::vector<Row> rows;
+  for (PlanMethod method : {PlanMethod::blocking_reduction, PlanMethod::morato, PlanMethod::belhadj}) {
+    PlanOptions po;
+    po.method = method;
+    po.lookahead = o.lookahead;
+    const auto start = std::chrono::steady_clock::now();
+    const Plan plan = plan_blocking_reduction(a, graph, *setup.engine, po);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Verdict v = verify_plan(a, graph, *exact, plan_steps(a, plan));
+    BP_CHECK(v.valid, internal, "the " << method_name(method) << " plan does not verify: " << v.reason);
+    const JobTree jobs = job_tree(plan);
+    const int one = simulate_line(jobs, 1).makespan;
+    for (int k : o.robots) {
+      const int m = simulate_line(jobs, k).makespan;
+      rows.push_back({method_name(method), k, m, m ? double(one) / m : 1.0, seconds});
+    }
+  }
+  std::printf("assembly   %s, %zu parts; every plan verified with the exact engine\n\n", a.name.c_str(), a.parts.size());
+  std::printf("  %-20s %6s %9s %8s %9s\n", "method", "robots", "makespan", "speedup", "seconds");
+  for (const Row& r : rows)
+    std::printf("  %-20s %6d %9d %8.2f %9.3f\n", r.method.c_str(), r.robots, r.makespan, r.speedup, r.seconds);
+  if (!o.csv.empty()) {
+    std::ofstream out(o.csv);
+    BP_CHECK(out.good(), input, "cannot write " << o.csv);
+    out << "method,robots,makespan,speedup,seconds\n";
+    for (const Row& r : rows) out << r.method << "," << r.robots << "," << r.makespan << "," << r.speedup << "," << r.seconds << "\n";
+  }
+  if (!o.markdown.empty()) {
+    std::ofstream out(o.markdown);
+    BP_CHECK(out.good(), input, "cannot write " << o.markdown);
+    out << "| method | robots | makespan | speedup | seconds |\n|---|---|---|---|---|\n";
+    char line[160];
+    for (const Row& r : rows) {
+      std::snprintf(line, sizeof line, "| %s | %d | %d | %.2f | %.3f |\n", r.method.c_str(), r.robots, r.makespan,
+                    r.speedup, r.seconds);
+      out << line;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& root, Commands& commands) {
+  auto options = std::make_shared<CompareCliOptions>();
+  CLI::App* app = root.add_subcommand("compare", "The paper's comparison: blocking reduction, Morato and Belhadj");
+  add_assembly_argument(*app, options->assembly);
+  app->add_option("--robots", options->robots, "robot counts, e.g. 1,2,3")->delimiter(',')->check(CLI::Range(1, 10000));
+  app->add_option("--csv", options->csv, "write method,robots,makespan,speedup,seconds");
+  app->add_option("--markdown", options->markdown, "write the same as a markdown table");
+  app->add_flag("--lookahead", options->lookahead, "blocking reduction with --lookahead");
+  add_engine_option(*app, options->engine);
+  add_voxel_options(*app, options->voxel);
+  add_load_options(*app, options->load);
+  add_thread_options(*app, options->threads);
+  commands.push_back({app, [options] { return run(*options); }});
+}
+
+}  // namespace blockplan::cli

@@ -1,0 +1,85 @@
+#include "blockplan/schedule.hpp"
+
+#include <algorithm>
+
+#include "blockplan/error.hpp"
+
+namespace blockplan {
+
+Schedule simulate_line(const JobTree& tree, int robots) {
+  BP_CHECK(robots >= 1, usage, "the line needs at least one robot, not " << robots);
+  const int n = static_cast<int>(tree.children.size());
+  Schedule s;
+  s.robots = robots;
+  if (n == 0) return s;
+  std::vector<int> depth(static_cast<std::size_t>(n), 0), parent(static_cast<std::size_t>(n), -1);
+  for (int v = 0; v < n; ++v)
+    for (int c : tree.children[static_cast<std::size_t>(v)]) {
+      BP_CHECK(c > 0 && c < n && parent[static_cast<std::size_t>(c)] < 0, input, "the tree is malformed at node " << c);
+      parent[static_cast<std::size_t>(c)] = v;
+    }
+  // depth by walking up (nodes are few and the tree is acyclic: each node has one parent)
+  for (int v = 0; v < n; ++v)
+    for (int p = parent[static_cast<std::size_t>(v)], guard = 0; p >= 0; p = parent[static_cast<std::size_t>(p)], ++guard) {
+      BP_CHECK(guard <= n, input, "the tree has a cycle");
+      ++depth[static_cast<std::size_t>(v)];
+    }
+  std::vector<int> cost(static_cast<std::size_t>(n)), done_children(static_cast<std::size_t>(n), 0);
+  std::vector<char> complete(static_cast<std::size_t>(n), 0), taken(static_cast<std::size_t>(n), 0);
+  std::vector<int> available_from(static_cast<std::size_t>(n), 0);  // the step from which a node may be taken
+  for (int v = 0; v < n; ++v) {
+    const int c = static_cast<int>(tree.children[static_cast<std::size_t>(v)].size());
+    cost[static_cast<std::size_t>(v)] = c > 0 ? c - 1 : 0;
+    s.actions += cost[static_cast<std::size_t>(v)];
+    if (c == 0) complete[static_cast<std::size_t>(v)] = 1;
+  }
+  for (int v = 0; v < n; ++v)
+    if (complete[static_cast<std::size_t>(v)] && parent[static_cast<std::size_t>(v)] >= 0)
+      ++done_children[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+  if (complete[0]) return s;  // a single part: nothing to do
+
+  struct Robot {
+    int job = -1, left = 0, done = 0;
+  };
+  std::vector<Robot> line(static_cast<std::size_t>(robots));
+  auto ready = [&](int v, int step) {
+    return !complete[static_cast<std::size_t>(v)] && !taken[static_cast<std::size_t>(v)] &&
+           done_children[static_cast<std::size_t>(v)] == static_cast<int>(tree.children[static_cast<std::size_t>(v)].size()) &&
+           available_from[static_cast<std::size_t>(v)] <= step;
+  };
+  for (int step = 1; !complete[0]; ++step) {
+    BP_CHECK(step <= s.actions + n + 1, internal, "the line simulation does not finish");
+    // assignment: idle robots take the deepest available jobs
+    std::vector<int> jobs;
+    for (int v = 0; v < n; ++v)
+      if (ready(v, step)) jobs.push_back(v);
+    std::stable_sort(jobs.begin(), jobs.end(), [&](int a, int b) { return depth[static_cast<std::size_t>(a)] > depth[static_cast<std::size_t>(b)]; });
+    std::size_t next = 0;
+    for (Robot& r : line)
+      if (r.job < 0 && next < jobs.size()) {
+        r.job = jobs[next++];
+        r.left = cost[static_cast<std::size_t>(r.job)];
+        r.done = 0;
+        taken[static_cast<std::size_t>(r.job)] = 1;
+      }
+    // execution: one action each
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      Robot& r = line[k];
+      if (r.job < 0) continue;
+      ++r.done;
+      s.gantt.push_back({step, static_cast<int>(k), r.job, r.done, cost[static_cast<std::size_t>(r.job)]});
+      if (--r.left > 0) continue;
+      const int v = r.job;
+      complete[static_cast<std::size_t>(v)] = 1;
+      r.job = -1;
+      if (const int p = parent[static_cast<std::size_t>(v)]; p >= 0) {
+        ++done_children[static_cast<std::size_t>(p)];
+        available_from[static_cast<std::size_t>(p)] = std::max(available_from[static_cast<std::size_t>(p)], step + 1);
+      }
+    }
+    s.makespan = step;
+  }
+  return s;
+}
+
+}  // namespace blockplan
