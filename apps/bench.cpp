@@ -7,7 +7,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cmath>
+#include <fstream>
 #include <functional>
+#include <map>
+#include <sstream>
 
 #include "blockplan/blocking.hpp"
 #include "blockplan/contact.hpp"
@@ -15,6 +19,7 @@
 #include "blockplan/generate.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/verify.hpp"
+#include "cli/gnuplot.hpp"
 #include "blockplan/voxel.hpp"
 
 using namespace blockplan;
@@ -45,7 +50,23 @@ struct Row {
   double speedup;
 };
 
+std::vector<Row> all_rows;
+
+/// The process's peak resident memory so far (VmHWM), bytes.
+std::size_t peak_rss() {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  std::size_t kb = 0;
+  while (in >> key)
+    if (key == "VmHWM:") {
+      in >> kb;
+      break;
+    }
+  return kb * 1024;
+}
+
 void print(const Row& r) {
+  all_rows.push_back(r);
   std::printf("%-12s %6zu %-10s %7d %10.4f %11.4f %12zu %10.4f %8.2f\n", r.kind.c_str(), r.parts, r.stage, r.threads,
               r.seconds, 1e3 * r.seconds / r.parts, r.items, r.items ? r.seconds / (r.items / 1e6) : 0.0, r.speedup);
   std::fflush(stdout);
@@ -77,6 +98,9 @@ int main(int argc, char** argv) {
                  "parts (spread evenly) whose single-part removal sweeps the removal stages time")
       ->check(CLI::PositiveNumber);
   app.add_flag("!--no-products", products_too, "skip the paper's two products");
+  std::string csv, plot;
+  app.add_option("--csv", csv, "also write every row as CSV (with the peak memory after each assembly)");
+  app.add_option("--plot", plot, "a log-log PNG of time against parts per generated kind, with fitted exponents");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -92,6 +116,7 @@ int main(int argc, char** argv) {
       const GeneratedKind kind = parse_generated_kind(kind_name);
       for (int n : sizes) inputs.push_back({kind_name, [kind, n] { return generate({kind, n, 1}); }});
     }
+    std::map<std::string, std::size_t> peak_by_input;
     for (const auto& [label, make] : inputs) {
       Case c;
       omp_set_num_threads(threads.front());
@@ -201,7 +226,53 @@ int main(int argc, char** argv) {
         BP_CHECK(v.valid, internal, "the voxel plan of " << label << " does not verify: " << v.reason);
         return static_cast<std::size_t>(v.steps_checked);
       });
+      std::printf("%-12s %6zu %-10s peak memory so far %.1f MiB\n", label.c_str(), c.parts.size(), "memory",
+                  peak_rss() / 1048576.0);
+      peak_by_input[label + "/" + std::to_string(c.parts.size())] = peak_rss();
     }
+    if (!csv.empty()) {
+      std::ofstream out(csv);
+      BP_CHECK(out.good(), input, "cannot write " << csv);
+      out << "kind,parts,stage,threads,median_s,items,speedup,peak_rss_bytes\n";
+      for (const Row& r : all_rows)
+        out << r.kind << "," << r.parts << "," << r.stage << "," << r.threads << "," << r.seconds << "," << r.items
+            << "," << r.speedup << "," << peak_by_input[r.kind + "/" + std::to_string(r.parts)] << "\n";
+    }
+    // time against parts on log-log axes, one line per stage, first thread count; the slope of a
+    // least-squares line through (log parts, log seconds) is the fitted exponent
+    std::map<std::pair<std::string, std::string>, std::vector<std::pair<double, double>>> series;
+    for (const Row& r : all_rows)
+      if (r.threads == threads.front() && r.seconds > 0 && std::find(kinds.begin(), kinds.end(), r.kind) != kinds.end())
+        series[{r.kind, r.stage}].push_back({static_cast<double>(r.parts), r.seconds});
+    std::ostringstream data, script;
+    script << "set terminal pngcairo size 1400,480 noenhanced\nset output '$PNG'\nset multiplot layout 1,"
+           << kinds.size() << " title 'time against parts (" << threads.front() << " thread)'\n"
+           << "set logscale xy\nset grid\nset key top left font ',8'\nset xlabel 'parts'\nset ylabel 'seconds'\n";
+    int block = 0;
+    for (const std::string& kind : kinds) {
+      script << "set title '" << kind << "'\nplot ";
+      bool first = true;
+      for (const auto& [key, points] : series) {
+        if (key.first != kind || points.size() < 2) continue;
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (const auto& [x, y] : points) {
+          const double lx = std::log(x), ly = std::log(y);
+          sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+        }
+        const double m = static_cast<double>(points.size());
+        const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+        std::printf("# fitted exponent  %-12s %-14s time ~ parts^%.2f\n", kind.c_str(), key.second.c_str(), slope);
+        for (const auto& [x, y] : points) data << x << " " << y << "\n";
+        data << "\n\n";
+        script << (first ? "" : ", ") << "'$DATA' index " << block++ << " using 1:2 with linespoints title '"
+               << key.second << " (^" << std::round(slope * 100) / 100 << ")'";
+        first = false;
+      }
+      if (first) script << "1/0 notitle";
+      script << "\n";
+    }
+    script << "unset multiplot\n";
+    if (!plot.empty()) cli::plot_png(plot, data.str(), script.str());
   } catch (const Error& e) {
     std::fprintf(stderr, "blockplan-bench: %s: %s\n", category_name(e.category()), e.what());
     return exit_code(e.category());

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cli::add_verify_command(root, commands);
   cli::add_simulate_command(root, commands);
   cli::add_compare_command(root, commands);
+  cli::add_study_command(root, commands);
   try {
     try {
       root.parse(argc, argv);

@@ -6,7 +6,8 @@ cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/info.cpp', 'cli/voxe
   'cli/plan.cpp',
   'cli/verify.cpp',
   'cli/simulate.cpp',
-  'cli/compare.cpp')
+  'cli/compare.cpp',
+  'cli/study.cpp')
 
 blockplan_exe = executable('blockplan', cli_sources,
   dependencies : [blockplan_dep, cli11_dep, json_dep],

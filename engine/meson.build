@@ -38,6 +38,7 @@ engine_sources = files(
   'decompose/baselines.cpp',
   'decompose/decompose.cpp',
   'decompose/schedule.cpp',
+  'decompose/study.cpp',
   'decompose/report.cpp',
   'decompose/verify.cpp',
   'error.cpp',

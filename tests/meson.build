@@ -6,7 +6,7 @@ test_env = [
 ]
 test_main = static_library('test_main', 'test_main.cpp', dependencies : doctest_dep)
 
-foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'schedule', 'scale', 'cli']
+foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'schedule', 'study', 'scale', 'cli']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep],
     link_with : test_main,

@@ -29,6 +29,7 @@ void add_plan_command(CLI::App& root, Commands& commands);
 void add_verify_command(CLI::App& root, Commands& commands);
 void add_simulate_command(CLI::App& root, Commands& commands);
 void add_compare_command(CLI::App& root, Commands& commands);
+void add_study_command(CLI::App& root, Commands& commands);
 
 /// The ASSEMBLY positional every subcommand that reads an assembly takes.
 void add_assembly_argument(CLI::App& app, std::string& path);

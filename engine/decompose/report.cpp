@@ -177,7 +177,12 @@ std::string plan_text(const Assembly& a, const Plan& plan) {
                 a.name.c_str(), a.parts.size(), plan.steps.size(), depth, engine_name(plan.engine), plan.resolution,
                 units);
   s << line << "\ndisassembly tree (removed sets, then the remainder that keeps the base)\n";
-  std::function<void(int, const std::string&, bool)> draw = [&](int id, const std::string& indent, bool last) {
+  // a large plan shows its top levels and first joins; plan.json has all of it
+  const bool whole = plan.nodes.size() <= 60;
+  constexpr int kShownDepth = 3;
+  constexpr std::size_t kShownJoins = 40;
+  std::function<void(int, const std::string&, bool, int)> draw = [&](int id, const std::string& indent, bool last,
+                                                                     int level) {
     const TreeNode& n = plan.nodes[static_cast<std::size_t>(id)];
     s << indent << (id == 0 ? "" : last ? "└─ " : "├─ ") << "{" << short_names(a, n.parts) << "}";
     if (n.step >= 0) {
@@ -190,12 +195,21 @@ std::string plan_text(const Assembly& a, const Plan& plan) {
     }
     s << "\n";
     const std::string next = id == 0 ? "" : indent + (last ? "   " : "│  ");
-    for (std::size_t k = 0; k < n.children.size(); ++k) draw(n.children[k], next, k + 1 == n.children.size());
+    if (!whole && level >= kShownDepth && !n.children.empty()) {
+      s << next << "└─ … " << n.parts.size() << " parts further down (plan.json has the whole tree)\n";
+      return;
+    }
+    for (std::size_t k = 0; k < n.children.size(); ++k) draw(n.children[k], next, k + 1 == n.children.size(), level + 1);
   };
-  draw(0, "  ", true);
+  draw(0, "  ", true, 0);
   s << "\nassembly sequence (leaf first; the reverse of the removals)\n";
-  int k = 1;
-  for (const RemovalStep* st : assembly_sequence(plan)) {
+  std::size_t k = 1;
+  const auto joins = assembly_sequence(plan);
+  for (const RemovalStep* st : joins) {
+    if (k > kShownJoins && joins.size() > kShownJoins + 10) {
+      s << "  … " << joins.size() - kShownJoins << " more joins (plan.json has the whole sequence)\n";
+      break;
+    }
     s << "  " << k++ << ". join {" << short_names(a, st->moving) << "} onto {" << short_names(a, st->reference, 4)
       << "} along " << direction_text(-st->direction) << "\n";
   }

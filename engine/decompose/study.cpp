@@ -1,0 +1,167 @@
+#include "blockplan/study.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "blockplan/error.hpp"
+#include "blockplan/report.hpp"
+#include "blockplan/verify.hpp"
+
+namespace blockplan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// Passes every question on to an engine and keeps the sweeps it was asked, so that the exact
+/// engine can be asked the same ones.
+class RecordingEngine final : public GeometryEngine {
+ public:
+  explicit RecordingEngine(const GeometryEngine& inner) : inner_(inner) {}
+  EngineKind kind() const override { return inner_.kind(); }
+  double resolution() const override { return inner_.resolution(); }
+  void trace(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t, std::vector<RaySegment>& out) const override {
+    inner_.trace(o, d, t, out);
+  }
+  SweepHit sweep(const SweepRequest& request) const override {
+    const SweepHit hit = inner_.sweep(request);
+    std::lock_guard<std::mutex> lock(mutex_);
+    sweeps_.push_back({request, hit});
+    return hit;
+  }
+  std::vector<std::pair<SweepRequest, SweepHit>> sweeps() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return sweeps_;
+  }
+
+ private:
+  const GeometryEngine& inner_;
+  mutable std::mutex mutex_;
+  mutable std::vector<std::pair<SweepRequest, SweepHit>> sweeps_;
+};
+
+bool same_steps(const Plan& a, const Plan& b) {
+  if (a.steps.size() != b.steps.size()) return false;
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    std::vector<std::size_t> ma = a.steps[k].moving, mb = b.steps[k].moving;
+    std::sort(ma.begin(), ma.end());
+    std::sort(mb.begin(), mb.end());
+    if (ma != mb || (a.steps[k].direction - b.steps[k].direction).norm() > 1e-6) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string study_csv_header() {
+  return "resolution,voxels,memory_bytes,voxelize_s,dig_s,plan_s,mean_abs_dw,max_abs_dw,removal_agreement,plan_equal,"
+         "plan_valid,sweeps,assembly,run";
+}
+
+std::string study_csv_line(const StudyRow& r) {
+  std::ostringstream s;
+  s.precision(9);
+  s << r.resolution << "," << r.voxels << "," << r.memory_bytes << "," << r.voxelize_s << "," << r.dig_s << ","
+    << r.plan_s << "," << r.mean_abs_dw << "," << r.max_abs_dw << "," << r.removal_agreement << ","
+    << (r.plan_equal ? "true" : "false") << "," << (r.plan_valid ? "true" : "false") << "," << r.sweeps << ","
+    << r.assembly << "," << r.run;
+  return s.str();
+}
+
+std::string study_json_line(const StudyRow& r) {
+  return nlohmann::json{{"run", r.run},
+                        {"assembly", r.assembly},
+                        {"resolution", r.resolution},
+                        {"voxels", r.voxels},
+                        {"memory_bytes", r.memory_bytes},
+                        {"voxelize_s", r.voxelize_s},
+                        {"dig_s", r.dig_s},
+                        {"plan_s", r.plan_s},
+                        {"mean_abs_dw", r.mean_abs_dw},
+                        {"max_abs_dw", r.max_abs_dw},
+                        {"removal_agreement", r.removal_agreement},
+                        {"sweeps", r.sweeps},
+                        {"plan_equal", r.plan_equal},
+                        {"plan_valid", r.plan_valid}}
+      .dump();
+}
+
+StudyRow study_row_from_json(const std::string& line) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(line);
+    StudyRow r;
+    r.run = j.at("run").get<int>();
+    r.assembly = j.at("assembly").get<std::string>();
+    r.resolution = j.at("resolution").get<double>();
+    r.voxels = j.at("voxels").get<std::size_t>();
+    r.memory_bytes = j.at("memory_bytes").get<std::size_t>();
+    r.voxelize_s = j.at("voxelize_s").get<double>();
+    r.dig_s = j.at("dig_s").get<double>();
+    r.plan_s = j.at("plan_s").get<double>();
+    r.mean_abs_dw = j.at("mean_abs_dw").get<double>();
+    r.max_abs_dw = j.at("max_abs_dw").get<double>();
+    r.removal_agreement = j.at("removal_agreement").get<double>();
+    r.sweeps = j.at("sweeps").get<std::size_t>();
+    r.plan_equal = j.at("plan_equal").get<bool>();
+    r.plan_valid = j.at("plan_valid").get<bool>();
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    BP_FAIL(input, "not a study result line: " << e.what());
+  }
+}
+
+StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resolution, const PlanOptions& options,
+                   int run_index) {
+  forget_freedom_answers();  // every run pays for its cones, so that runs compare
+  StudyRow row;
+  row.run = run_index;
+  row.assembly = a.name;
+  row.resolution = resolution;
+  auto t = Clock::now();
+  VoxelOptions vo = options.voxel;
+  vo.resolution = resolution;
+  const EngineSetup voxel = make_engine(a, EngineKind::voxel, vo);
+  row.voxelize_s = since(t);
+  row.voxels = voxel.scene->voxel_count();
+  row.memory_bytes = voxel.scene->memory_bytes();
+  const auto exact = make_exact_engine(a);
+
+  // the DIG on both engines, same cones (base contacts), same directions, same shells
+  DigOptions d;
+  d.measure = options.measure;
+  d.directions = options.directions;
+  d.step = resolution;
+  d.base_only = true;
+  t = Clock::now();
+  const Dig dv = compute_dig(a, graph, *voxel.engine, d);
+  row.dig_s = since(t);
+  const Dig de = compute_dig(a, graph, *exact, d);
+  const Eigen::MatrixXd diff = (dv.w - de.w).cwiseAbs();
+  const auto n = static_cast<double>(a.parts.size());
+  row.mean_abs_dw = n > 1 ? diff.sum() / (n * (n - 1)) : 0;
+  row.max_abs_dw = diff.maxCoeff();
+
+  // the voxel plan, with every sweep it asked for put to the exact engine too
+  const RecordingEngine recording(*voxel.engine);
+  PlanOptions po = options;
+  po.engine = EngineKind::voxel;
+  t = Clock::now();
+  const Plan vp = plan_blocking_reduction(a, graph, recording, po);
+  row.plan_s = since(t);
+  const auto sweeps = recording.sweeps();
+  std::size_t agree = 0;
+  for (const auto& [request, hit] : sweeps) agree += exact->sweep(request).free() == hit.free() ? 1 : 0;
+  row.sweeps = sweeps.size();
+  row.removal_agreement = sweeps.empty() ? 1.0 : static_cast<double>(agree) / static_cast<double>(sweeps.size());
+  po.engine = EngineKind::exact;
+  const Plan ep = plan_blocking_reduction(a, graph, *exact, po);
+  row.plan_equal = same_steps(vp, ep);
+  row.plan_valid = verify_plan(a, graph, *exact, plan_steps(a, vp)).valid;
+  return row;
+}
+
+}  // namespace blockplan

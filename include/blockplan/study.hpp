@@ -1,0 +1,42 @@
+// Accuracy against resolution: one run voxelises the assembly at a resolution and measures the
+// voxel engine against the exact engine on the same directions and radii (DIG entries, the removal
+// decisions the planner makes, the plan itself). A study is a list of such runs, independent of
+// each other, so it can be split across processes and machines (--shard i/n) and merged.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "blockplan/decompose.hpp"
+
+namespace blockplan {
+
+struct StudyRow {
+  int run = 0;  ///< index in the study's list of runs
+  std::string assembly;
+  double resolution = 0;  ///< model units
+  std::size_t voxels = 0, memory_bytes = 0;
+  double voxelize_s = 0, dig_s = 0, plan_s = 0;
+  double mean_abs_dw = 0, max_abs_dw = 0;  ///< voxel DIG against the exact DIG at the same shells
+  /// The fraction of the voxel planner's sweeps (part set × direction) the exact engine decides
+  /// the same way (free or blocked).
+  double removal_agreement = 0;
+  std::size_t sweeps = 0;
+  bool plan_equal = false;  ///< the voxel plan's steps are the exact-engine plan's steps
+  bool plan_valid = false;  ///< verify (exact replay) accepts the voxel plan
+};
+
+/// The CSV header, and one row (the column order of the header).
+std::string study_csv_header();
+std::string study_csv_line(const StudyRow& row);
+
+/// One JSON object per line, for sharded runs; and back.
+std::string study_json_line(const StudyRow& row);
+StudyRow study_row_from_json(const std::string& line);
+
+/// Runs one resolution. `options` are the planner's (engine is set per plan); the voxel DIG and
+/// the exact DIG use base-only cones and `options.directions` samples, shells every `resolution`.
+StudyRow run_study(const Assembly& assembly, const LiaisonGraph& graph, double resolution, const PlanOptions& options,
+                   int run_index = 0);
+
+}  // namespace blockplan
