@@ -172,6 +172,10 @@ TEST_CASE("bad assembly.json exits 3 naming what is wrong") {
   spoil_json(duplicate, "\"name\": \"block\"", "\"name\": \"plate\"");
   expect_error("info " + duplicate.string(), 3, {"part 'plate'", "duplicate part name (parts 0 and 1)"});
 
+  const auto twice = two_parts("twice");
+  spoil_json(twice, "\"units\"", "\"gravity\": [0, 0, 1], \"units\"");  // write_assembly writes gravity too
+  expect_error("info " + twice.string(), 3, {"assembly.json", "the key \"gravity\" appears twice in one object"});
+
   const auto quaternion = two_parts("quaternion");
   spoil_json(quaternion, "1\n        ]", "2\n        ]");
   expect_error("info " + quaternion.string(), 3, {"part 'plate'", "not a unit quaternion (norm 2)"});

@@ -79,8 +79,21 @@ Pose parse_pose(const json& value, const std::string& where) {
 json read_json(const fs::path& file) {
   std::ifstream in(file);
   BP_CHECK(in.good(), input, "cannot open for reading");
+  // nlohmann keeps the last of two equal keys without a word; a file saying "units" twice is wrong
+  std::vector<std::vector<std::string>> keys;  // per open object
+  const json::parser_callback_t no_duplicates = [&keys](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    if (event == json::parse_event_t::key && !keys.empty()) {
+      const std::string key = parsed.get<std::string>();
+      BP_CHECK(std::find(keys.back().begin(), keys.back().end(), key) == keys.back().end(), input,
+               "malformed JSON: the key \"" << key << "\" appears twice in one object");
+      keys.back().push_back(key);
+    }
+    return true;
+  };
   try {
-    return json::parse(in);
+    return json::parse(in, no_duplicates);
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     const auto cut = what.find("] ");
