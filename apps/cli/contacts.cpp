@@ -44,7 +44,7 @@ int run(const ContactsOptions& o) {
     for (std::size_t j = 0; j < a.parts.size(); ++j)
       if (j != i) rest.push_back(j);
     all_others.push_back(local_freedom(constraint_normals(g, {i}, rest)));
-    base_only.push_back(i == base ? Freedom{} : local_freedom(constraint_normals(g, {i}, {base})));
+    base_only.push_back(i == base ? Freedom{} : local_freedom(constraint_normals(g, {i}, std::vector<std::size_t>{base})));
   }
   if (!o.dot.empty()) write_dot(o.dot, a, g);
   if (o.json) {

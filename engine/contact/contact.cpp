@@ -288,23 +288,54 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
   }
   for (auto& c : found)
     if (c) graph.contacts.push_back(std::move(*c));
+  index_contacts(graph);
   return graph;
 }
 
 std::vector<Eigen::Vector3d> constraint_normals(const LiaisonGraph& graph, const std::vector<std::size_t>& moving,
-                                                const std::vector<std::size_t>& reference) {
-  std::vector<char> role(graph.part_count, 0);  // 1 moving, 2 reference
-  for (std::size_t p : moving) role[p] = 1;
-  for (std::size_t p : reference)
-    if (role[p] == 0) role[p] = 2;
+                                                const std::vector<char>& is_reference) {
+  std::vector<std::size_t> sorted_moving = moving, hits;
+  std::sort(sorted_moving.begin(), sorted_moving.end());
+  auto is_moving = [&](std::size_t p) { return std::binary_search(sorted_moving.begin(), sorted_moving.end(), p); };
+  if (graph.contacts_of.size() == graph.part_count) {
+    // through the moving parts' own contacts: the cost follows their contacts, not the assembly
+    for (std::size_t s : sorted_moving)
+      for (std::size_t k : graph.contacts_of[s]) {
+        const Contact& c = graph.contacts[k];
+        const std::size_t other = c.a == s ? c.b : c.a;
+        if (!is_moving(other) && is_reference[other]) hits.push_back(k);
+      }
+    std::sort(hits.begin(), hits.end());  // contact order, as a full scan gives
+    hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+  } else {
+    for (std::size_t k = 0; k < graph.contacts.size(); ++k) {
+      const Contact& c = graph.contacts[k];
+      if ((is_moving(c.a) && !is_moving(c.b) && is_reference[c.b]) || (is_moving(c.b) && !is_moving(c.a) && is_reference[c.a]))
+        hits.push_back(k);
+    }
+  }
   std::vector<Eigen::Vector3d> out;
-  for (const Contact& c : graph.contacts) {
-    if (role[c.a] == 2 && role[c.b] == 1)
-      for (const auto& cn : c.normals) out.push_back(cn.direction);  // a is the reference
-    else if (role[c.a] == 1 && role[c.b] == 2)
-      for (const auto& cn : c.normals) out.push_back(-cn.direction);
+  for (std::size_t k : hits) {
+    const Contact& c = graph.contacts[k];
+    const bool a_is_reference = !is_moving(c.a);  // normals point from a into b
+    for (const auto& cn : c.normals) out.push_back(a_is_reference ? cn.direction : Eigen::Vector3d(-cn.direction));
   }
   return out;
+}
+
+std::vector<Eigen::Vector3d> constraint_normals(const LiaisonGraph& graph, const std::vector<std::size_t>& moving,
+                                                const std::vector<std::size_t>& reference) {
+  std::vector<char> is_reference(graph.part_count, 0);
+  for (std::size_t p : reference) is_reference[p] = 1;
+  return constraint_normals(graph, moving, is_reference);
+}
+
+void index_contacts(LiaisonGraph& graph) {
+  graph.contacts_of.assign(graph.part_count, {});
+  for (std::size_t k = 0; k < graph.contacts.size(); ++k) {
+    graph.contacts_of[graph.contacts[k].a].push_back(k);
+    graph.contacts_of[graph.contacts[k].b].push_back(k);
+  }
 }
 
 }  // namespace blockplan

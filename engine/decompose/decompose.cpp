@@ -121,8 +121,9 @@ class Planner {
     if (o_.explain) o_.explain(line);
   }
 
-  bool locked(const std::vector<std::size_t>& S, const std::vector<std::size_t>& W) const {
-    const std::vector<Eigen::Vector3d> normals = constraint_normals(graph_, S, minus(W, S));
+  bool locked(const std::vector<std::size_t>& S, const std::vector<char>& in_w) const {
+    // the reference is the rest of the node: W's flags (constraint_normals skips S itself)
+    const std::vector<Eigen::Vector3d> normals = constraint_normals(graph_, S, in_w);
     if (normals.empty()) return false;
     // Most sets that are free are free along an axis or against their mean normal: a direction that
     // meets every constraint settles it without the exact solver (the growth loop asks thousands
@@ -220,8 +221,11 @@ class Planner {
       // No group leaves: single parts, least blocked first, and the base itself last (a base
       // resting on the others, like a motor on its bracket, comes off them rather than they off it).
       std::vector<std::size_t> singles = minus(W, {base});
-      std::stable_sort(singles.begin(), singles.end(),
-                       [&](std::size_t p, std::size_t q) { return tau_of({p}) < tau_of({q}); });
+      std::vector<std::pair<double, std::size_t>> by_tau;
+      for (std::size_t p : singles) by_tau.push_back({tau_of({p}), p});
+      std::stable_sort(by_tau.begin(), by_tau.end(),
+                       [](const auto& x, const auto& y) { return x.first < y.first; });
+      for (std::size_t k = 0; k < singles.size(); ++k) singles[k] = by_tau[k].second;
       singles.push_back(base);
       say("  no group leaves: trying single parts");
       for (std::size_t p : singles)
@@ -279,38 +283,50 @@ class Planner {
     std::vector<char> in_w(a_.parts.size(), 0), assigned(a_.parts.size(), 0);
     for (std::size_t p : W) in_w[p] = 1;
     assigned[base] = 1;
-    std::vector<std::vector<std::size_t>> neighbours(a_.parts.size());
-    for (const Contact& c : graph_.contacts)
-      if (in_w[c.a] && in_w[c.b]) neighbours[c.a].push_back(c.b), neighbours[c.b].push_back(c.a);
+    // the neighbours of p in the node, through p's own contacts
+    auto neighbours = [&](std::size_t p) {
+      std::vector<std::size_t> out;
+      for (std::size_t k : graph_.contacts_of[p]) {
+        const Contact& c = graph_.contacts[k];
+        const std::size_t other = c.a == p ? c.b : c.a;
+        if (in_w[other]) out.push_back(other);
+      }
+      return out;
+    };
 
     std::vector<std::vector<std::size_t>> sets;
+    std::vector<char> evaluated(a_.parts.size(), 0);
+    std::vector<std::size_t> touched;
     for (std::size_t nucleus : nuclei) {
       if (assigned[nucleus]) continue;
       std::vector<std::size_t> S{nucleus};
       assigned[nucleus] = 1;
-      std::vector<char> evaluated(a_.parts.size(), 0);
-      evaluated[nucleus] = 1;
+      // evaluated by this nucleus; cleared after it, entry by entry (not n per nucleus)
+      for (std::size_t p : touched) evaluated[p] = 0;
+      touched.clear();
+      auto evaluate = [&](std::size_t p) { evaluated[p] = 1, touched.push_back(p); };
+      evaluate(nucleus);
       // most blocking first (how much the candidate blocks the set when enqueued), then by index
       using Entry = std::pair<double, std::size_t>;
       auto later = [](const Entry& x, const Entry& y) { return x.first != y.first ? x.first < y.first : x.second > y.second; };
       std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
       auto enqueue_neighbours = [&](std::size_t of) {
-        for (std::size_t j : neighbours[of])
+        for (std::size_t j : neighbours(of))
           if (!assigned[j] && !evaluated[j]) {
             queue.push({dig.blocks(S, j), j});
           }
       };
       enqueue_neighbours(nucleus);
-      bool is_locked = locked(S, W);
+      bool is_locked = locked(S, in_w);
       double tau = dig.tau(S);
       while (!queue.empty()) {
         const std::size_t p = queue.top().second;
         queue.pop();
         if (assigned[p] || evaluated[p]) continue;
-        evaluated[p] = 1;
+        evaluate(p);
         std::vector<std::size_t> grown = S;
         grown.push_back(p);
-        const bool grown_locked = locked(grown, W);
+        const bool grown_locked = locked(grown, in_w);
         double grown_tau = dig.tau(grown);
         bool accept;
         const char* why;
@@ -329,12 +345,12 @@ class Planner {
         if (!accept && o_.lookahead && grown_tau > tau + 1e-12 && !grown_locked) {
           // one step further: p together with one of its own free neighbours, if that pair lowers τ
           double best_tau = tau + 1e-12;
-          for (std::size_t q : neighbours[p]) {
+          for (std::size_t q : neighbours(p)) {
             if (assigned[q] || q == p || std::find(S.begin(), S.end(), q) != S.end()) continue;
             std::vector<std::size_t> pair = grown;
             pair.push_back(q);
             const double pair_tau = dig.tau(pair);
-            if (pair_tau <= best_tau && !locked(pair, W) && (partner == kNone || pair_tau < best_tau))
+            if (pair_tau <= best_tau && !locked(pair, in_w) && (partner == kNone || pair_tau < best_tau))
               best_tau = pair_tau, partner = q;
           }
           if (partner != kNone) {
@@ -352,7 +368,7 @@ class Planner {
         is_locked = false;
         tau = grown_tau;
         enqueue_neighbours(p);
-        if (partner != kNone) assigned[partner] = 1, evaluated[partner] = 1, enqueue_neighbours(partner);
+        if (partner != kNone) assigned[partner] = 1, evaluate(partner), enqueue_neighbours(partner);
         else is_locked = grown_locked;
       }
       std::sort(S.begin(), S.end());

@@ -165,7 +165,7 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
       // name the contact that forbids it: the first reference part whose normals u turns into
       out.verdict = RemovalVerdict::locked;
       for (std::size_t r : touching(graph, S, R))
-        for (const Eigen::Vector3d& n : constraint_normals(graph, S, {r}))
+        for (const Eigen::Vector3d& n : constraint_normals(graph, S, std::vector<std::size_t>{r}))
           if (out.blocking_part < 0 && n.dot(u) < -1e-6) out.blocking_part = static_cast<int>(r);
       return out;
     }

@@ -46,6 +46,13 @@ double hull_margin(std::vector<Point2>& points, const Point2& c, std::vector<Poi
   return margin;
 }
 
+/// The height of a box's lowest corner against gravity: a lower bound for anything inside it.
+double lowest_height(const Box3& box, const Eigen::Vector3d& gravity) {
+  double low = 0;
+  for (int a = 0; a < 3; ++a) low += -gravity[a] * (gravity[a] > 0 ? box.max()[a] : box.min()[a]);
+  return low;
+}
+
 }  // namespace
 
 double floor_height(const Assembly& assembly, const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity) {
@@ -54,10 +61,7 @@ double floor_height(const Assembly& assembly, const std::vector<std::size_t>& pa
   std::vector<std::pair<double, std::size_t>> bound;
   bound.reserve(parts.size());
   for (std::size_t p : parts) {
-    const Box3& box = assembly.parts[p].mass.bounds;
-    double low = 0;
-    for (int a = 0; a < 3; ++a) low += -gravity[a] * (gravity[a] > 0 ? box.max()[a] : box.min()[a]);
-    bound.emplace_back(low, p);
+    bound.emplace_back(lowest_height(assembly.parts[p].mass.bounds, gravity), p);
   }
   std::sort(bound.begin(), bound.end());
   double lowest = std::numeric_limits<double>::infinity();
@@ -85,6 +89,8 @@ Support support_on_floor(const Assembly& assembly, const std::vector<std::size_t
   const PlaneFrame frame(-gravity);
   std::vector<Point2> touching;
   for (std::size_t p : parts) {
+    // a part whose box stands clear of the floor has no vertex on it
+    if (lowest_height(assembly.parts[p].mass.bounds, gravity) > floor + tolerance) continue;
     const Vertices& v = assembly.parts[p].mesh.vertices;
     for (Eigen::Index i = 0; i < v.rows(); ++i) {
       const Eigen::Vector3d x = v.row(i).transpose();

@@ -47,10 +47,16 @@ struct LiaisonGraph {
   std::size_t part_count = 0;
   double distance_tolerance = 0;  ///< as used
   std::vector<Contact> contacts;  ///< sorted by (a, b)
+  /// For each part, the indices into `contacts` of its contacts, ascending (find_contacts fills it;
+  /// a graph built by hand gets it from index_contacts()).
+  std::vector<std::vector<std::size_t>> contacts_of;
 
   /// The contact between parts i and j (either order), or nullptr.
   const Contact* find(std::size_t i, std::size_t j) const;
 };
+
+/// Fills graph.contacts_of from graph.contacts.
+void index_contacts(LiaisonGraph& graph);
 
 /// Finds every contact. A sweep over bounding boxes inflated by the tolerance prunes the pairs; each
 /// candidate pair is sampled on one side and each sample's closest point found on the other side
@@ -67,5 +73,9 @@ std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph
 /// one. Parts in neither set are ignored.
 std::vector<Eigen::Vector3d> constraint_normals(const LiaisonGraph& graph, const std::vector<std::size_t>& moving,
                                                 const std::vector<std::size_t>& reference);
+/// The same with the reference given as one flag per part, for callers that ask about many sets
+/// within one subassembly: the cost follows the moving parts' contacts.
+std::vector<Eigen::Vector3d> constraint_normals(const LiaisonGraph& graph, const std::vector<std::size_t>& moving,
+                                                const std::vector<char>& is_reference);
 
 }  // namespace blockplan
