@@ -41,6 +41,14 @@ Box3 Assembly::bounds() const {
   return box;
 }
 
+std::string part_names(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown,
+                       const char* separator) {
+  std::string s;
+  for (std::size_t k = 0; k < parts.size() && k < shown; ++k) s += (k ? separator : "") + assembly.parts[parts[k]].name;
+  if (parts.size() > shown) s += separator + std::string("… ") + std::to_string(parts.size() - shown) + " more";
+  return s;
+}
+
 std::size_t Assembly::base_part() const {
   std::size_t base = 0;
   for (std::size_t i = 1; i < parts.size(); ++i)

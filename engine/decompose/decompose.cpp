@@ -20,14 +20,7 @@ using Clock = std::chrono::steady_clock;
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-std::string names(const Assembly& a, const std::vector<std::size_t>& parts, std::size_t shown = 8) {
-  std::ostringstream s;
-  s << "{";
-  for (std::size_t k = 0; k < parts.size() && k < shown; ++k) s << (k ? ", " : "") << a.parts[parts[k]].name;
-  if (parts.size() > shown) s << ", … " << parts.size() - shown << " more";
-  s << "}";
-  return s.str();
-}
+std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return "{" + part_names(a, parts, 8) + "}"; }
 
 std::vector<std::size_t> minus(const std::vector<std::size_t>& from, const std::vector<std::size_t>& take) {
   std::vector<std::size_t> sorted_take = take, out;

@@ -25,14 +25,6 @@ json names(const Assembly& a, const std::vector<std::size_t>& parts) {
   return j;
 }
 
-std::string short_names(const Assembly& a, const std::vector<std::size_t>& parts, std::size_t shown = 6,
-                        const char* separator = ", ") {
-  std::ostringstream s;
-  for (std::size_t k = 0; k < parts.size() && k < shown; ++k) s << (k ? separator : "") << a.parts[parts[k]].name;
-  if (parts.size() > shown) s << separator << "… " << parts.size() - shown << " more";
-  return s.str();
-}
-
 std::string direction_text(const Eigen::Vector3d& v) {
   char buf[96];
   auto clean = [](double x) { return std::abs(x) < 5e-4 ? 0.0 : x; };
@@ -143,7 +135,7 @@ void write_tree_dot(const std::filesystem::path& file, const Assembly& a, const 
       << "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
     const TreeNode& n = plan.nodes[id];
-    out << "  n" << id << " [label=\"" << short_names(a, n.parts, 8, "\\n") << "\""
+    out << "  n" << id << " [label=\"" << part_names(a, n.parts, 8, "\\n") << "\""
         << (n.leaf() ? ", style=rounded" : n.remainder ? ", style=dashed" : ", style=bold") << "];\n";
   }
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
@@ -184,7 +176,7 @@ std::string plan_text(const Assembly& a, const Plan& plan) {
   std::function<void(int, const std::string&, bool, int)> draw = [&](int id, const std::string& indent, bool last,
                                                                      int level) {
     const TreeNode& n = plan.nodes[static_cast<std::size_t>(id)];
-    s << indent << (id == 0 ? "" : last ? "└─ " : "├─ ") << "{" << short_names(a, n.parts) << "}";
+    s << indent << (id == 0 ? "" : last ? "└─ " : "├─ ") << "{" << part_names(a, n.parts) << "}";
     if (n.step >= 0) {
       const RemovalStep& st = plan.steps[static_cast<std::size_t>(n.step)];
       std::snprintf(line, sizeof line, "  out along %s, %.4g %s%s", direction_text(st.direction).c_str(), st.distance,
@@ -210,7 +202,7 @@ std::string plan_text(const Assembly& a, const Plan& plan) {
       s << "  … " << joins.size() - kShownJoins << " more joins (plan.json has the whole sequence)\n";
       break;
     }
-    s << "  " << k++ << ". join {" << short_names(a, st->moving) << "} onto {" << short_names(a, st->reference, 4)
+    s << "  " << k++ << ". join {" << part_names(a, st->moving) << "} onto {" << part_names(a, st->reference, 4)
       << "} along " << direction_text(-st->direction) << "\n";
   }
   const PlanTimings& t = plan.timings;

@@ -69,13 +69,8 @@ struct Candidate {
   bool swept = false;
 };
 
-std::string part_list(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown = 6) {
-  std::ostringstream s;
-  s << "{";
-  for (std::size_t k = 0; k < parts.size() && k < shown; ++k) s << (k ? ", " : "") << assembly.parts[parts[k]].name;
-  if (parts.size() > shown) s << ", … " << parts.size() - shown << " more";
-  s << "}";
-  return s.str();
+std::string part_list(const Assembly& assembly, const std::vector<std::size_t>& parts) {
+  return "{" + part_names(assembly, parts) + "}";
 }
 
 std::string vector_text(const Eigen::Vector3d& v) {

@@ -75,6 +75,10 @@ Assembly load_assembly(const std::filesystem::path& path, const LoadOptions& opt
 /// assemblies in memory.
 void validate_assembly(Assembly& assembly, const LoadOptions& options = {});
 
+/// The names of `parts` for messages: the first `shown`, then "… N more".
+std::string part_names(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown = 6,
+                       const char* separator = ", ");
+
 }  // namespace blockplan
 
 namespace blockplan {
