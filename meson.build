@@ -24,6 +24,8 @@ cli11_dep = dependency('CLI11')
 # PCL's pkg-config files lack VTK's include paths, so only the CMake route compiles vtk_lib_io.h
 # (shared/PLATFORM.md). Only engine sources that read meshes see PCL.
 pcl_dep = dependency('PCL', method : 'cmake', modules : ['pcl_common', 'pcl_io'])
+# Pictures (engine/render/render.cpp alone): PCL's visualizer, offscreen through VTK.
+pcl_visualization_dep = dependency('PCL', method : 'cmake', modules : ['pcl_common', 'pcl_io', 'pcl_visualization'])
 doctest_dep = dependency('doctest', method : 'cmake')
 # Header-only; triangulates polygons with holes for the generated parts (engine/mesh/prism.cpp).
 cgal_dep = dependency('CGAL', method : 'cmake')

@@ -162,13 +162,13 @@ int main(int argc, char** argv) {
       // cold: removal cones are solved afresh in every run
       stage("dig-voxel", [&] {
         forget_freedom_answers();
-        return static_cast<std::size_t>(compute_dig(a, contacts, *voxel_engine, dig).w.size());
+        return static_cast<std::size_t>(compute_dig(a, contacts, *voxel_engine, dig).entries());
       });
       const auto exact_engine = make_exact_engine(a);
       if (static_cast<int>(c.parts.size()) <= exact_limit) {
         stage("dig-exact", [&] {
           forget_freedom_answers();
-          return static_cast<std::size_t>(compute_dig(a, contacts, *exact_engine, dig).w.size());
+          return static_cast<std::size_t>(compute_dig(a, contacts, *exact_engine, dig).entries());
         });
       }
       // Removal sweeps: single parts against all the others, along each one's most-free axis and 7

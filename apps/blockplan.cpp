@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::add_simulate_command(root, commands);
   cli::add_compare_command(root, commands);
   cli::add_study_command(root, commands);
+  cli::add_render_commands(root, commands);
   try {
     try {
       root.parse(argc, argv);

@@ -6,6 +6,13 @@ mesh_io_lib = static_library('blockplan_mesh_io',
   dependencies : [eigen_dep, pcl_dep],
   pic : true)
 
+# The visualizer (and VTK's rendering) likewise, for the one file that draws pictures.
+render_lib = static_library('blockplan_render',
+  'render/render.cpp',
+  include_directories : inc,
+  dependencies : [eigen_dep, octomap_dep, pcl_visualization_dep],
+  pic : true)
+
 # CGAL likewise stays inside the one file that triangulates polygons with holes.
 prism_lib = static_library('blockplan_prism',
   'mesh/prism.cpp',
@@ -30,6 +37,7 @@ engine_sources = files(
   'assembly/overlap.cpp',
   'blocking/blocking.cpp',
   'geometry/voxel_engine.cpp',
+  'geometry/confirmed_engine.cpp',
   'removal/removal.cpp',
   'cases/case.cpp',
   'cases/fixtures.cpp',
@@ -41,6 +49,7 @@ engine_sources = files(
   'decompose/study.cpp',
   'decompose/report.cpp',
   'decompose/verify.cpp',
+  'render/plan_pictures.cpp',
   'error.cpp',
   'mesh/mesh.cpp',
   'mesh/mesh_repair.cpp',
@@ -57,7 +66,7 @@ blockplan_lib = static_library('blockplan',
   engine_sources,
   include_directories : inc,
   dependencies : engine_deps,
-  link_whole : [mesh_io_lib, prism_lib, exact_geometry_lib],
+  link_whole : [mesh_io_lib, prism_lib, exact_geometry_lib, render_lib],
   pic : true)
 
 # What apps and tests build against: our headers, OctoMap/Eigen (they appear in the public API),
@@ -65,5 +74,5 @@ blockplan_lib = static_library('blockplan',
 blockplan_dep = declare_dependency(
   include_directories : inc,
   link_with : blockplan_lib,
-  dependencies : [octomap_dep, eigen_dep, openmp_dep, pcl_dep.partial_dependency(links : true),
+  dependencies : [octomap_dep, eigen_dep, openmp_dep, pcl_visualization_dep.partial_dependency(links : true),
                   embree_dep.partial_dependency(links : true)])

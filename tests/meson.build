@@ -4,11 +4,13 @@ test_env = [
   '-DBLOCKPLAN_EXE="' + blockplan_exe.full_path() + '"',
   '-DBLOCKPLAN_SOURCE_ROOT="' + meson.project_source_root() + '"',
 ]
+# The picture tests decode PNGs with libpng (VTK depends on it; bootstrap installs it by name).
+libpng_dep = dependency('libpng')
 test_main = static_library('test_main', 'test_main.cpp', dependencies : doctest_dep)
 
-foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'schedule', 'study', 'scale', 'cli']
+foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
-    dependencies : [blockplan_dep, doctest_dep],
+    dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []),
     link_with : test_main,
     cpp_args : test_env)
   test(stage, exe, depends : blockplan_exe, timeout : 900, is_parallel : true)

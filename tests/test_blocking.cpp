@@ -125,7 +125,7 @@ TEST_CASE("the voxel DIG converges to the exact one as the resolution refines") 
     const Dig de = dig_of(*exact, r, BlockingMeasure::shell, 400, true);
     const auto voxel = setup(c, EngineKind::voxel, r);
     const Dig dv = dig_of(*voxel, r, BlockingMeasure::shell, 400, true);
-    const double mean = (dv.w - de.w).cwiseAbs().mean();
+    const double mean = (dv.dense() - de.dense()).cwiseAbs().mean();
     CAPTURE(r);
     CAPTURE(mean);
     CHECK(mean < previous);
@@ -144,7 +144,7 @@ TEST_CASE("1 and 2 threads give identical matrices, on both engines") {
     omp_set_num_threads(2);
     const Dig two = dig_of(*s, 1.0, BlockingMeasure::shell, 300);
     omp_set_num_threads(before);
-    CHECK(one.w == two.w);
+    CHECK(one.rows == two.rows);
   }
 }
 

@@ -149,7 +149,7 @@ TEST_CASE("plan and verify on the command line; a tampered step is named, a fore
 
   // send the first step's set down instead of up
   auto j = nlohmann::json::parse(test::read_text(plan));
-  CHECK(j["format"] == "blockplan-plan/1");
+  CHECK(j["format"] == "blockplan-plan/2");
   j["steps"][0]["direction"] = {0, 0, -1};
   const auto tampered = dir / "tampered.json";
   test::write_text(tampered, j.dump(2));
@@ -173,4 +173,85 @@ TEST_CASE("plan and verify on the command line; a tampered step is named, a fore
   r = test::run_cli("plan " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/sealed_box -q", "plan_sealed");
   CHECK(r.exit_code == 4);
   CHECK(r.err.find("content") != std::string::npos);
+}
+
+TEST_CASE("a brick wall's top row leaves in one layer of independent single parts") {
+  const Case c = generate({GeneratedKind::bricks, 100, 1});
+  const Plan plan = plan_and_verify(c, EngineKind::voxel);
+  const Assembly a = assembly_of(c);
+  // the root's layer: every removed set is one part, and there are many (one brick per level before)
+  const TreeNode& root = plan.nodes[0];
+  REQUIRE(root.children.size() > 10);
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  for (std::size_t k = 0; k + 1 < root.children.size(); ++k) {
+    const TreeNode& child = plan.nodes[static_cast<std::size_t>(root.children[k])];
+    REQUIRE(child.parts.size() == 1);
+    // each could leave the whole wall as it was: the layer's removals do not depend on their order
+    RemovalRequest q;
+    q.moving = child.parts;
+    for (std::size_t p = 0; p < a.parts.size(); ++p)
+      if (p != child.parts[0]) q.reference.push_back(p);
+    CAPTURE(a.parts[child.parts[0]].name);
+    CHECK(check_removal(a, graph, *exact, q).removable());
+  }
+  // checks answered by earlier verdicts (blocked, blockers still there) rather than swept again
+  CHECK(plan.validations_reused > 0);
+}
+
+TEST_CASE("step_reference is what the step leaves: its subassembly at that moment, less the moving set") {
+  const Assembly a = assembly_of(products::module_box());
+  PlanOptions o;
+  o.lookahead = true;
+  const Plan plan = plan_assembly(a, o);
+  // replay: every part starts in one subassembly; each step splits its moving set off
+  std::vector<std::size_t> sub_of(a.parts.size(), 0);
+  std::vector<std::vector<std::size_t>> subs(1);
+  for (std::size_t p = 0; p < a.parts.size(); ++p) subs[0].push_back(p);
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    std::vector<std::size_t> moving = plan.steps[k].moving;
+    std::sort(moving.begin(), moving.end());
+    const std::size_t s = sub_of[moving.front()];
+    std::vector<std::size_t> rest;
+    std::set_difference(subs[s].begin(), subs[s].end(), moving.begin(), moving.end(), std::back_inserter(rest));
+    CAPTURE(k);
+    CHECK(step_reference(plan, k) == rest);
+    CHECK(plan.steps[k].reference_size == rest.size());
+    subs[s] = rest;
+    subs.push_back(moving);
+    for (std::size_t p : moving) sub_of[p] = subs.size() - 1;
+  }
+}
+
+TEST_CASE("voxels too coarse for the lip: confirmed sweeps still give a plan verify accepts") {
+  const Case c = fixtures::lip_over_block();
+  const Assembly a = assembly_of(c);
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  PlanOptions o;
+  o.voxel.resolution = 2.0;  // the 0.8 mm overhang is invisible: the block seems free to rise
+  o.confirm_exact = false;
+  const Plan raw = plan_assembly(a, o);
+  CHECK_FALSE(verify_plan(a, graph, *exact, plan_steps(a, raw)).valid);
+  o.confirm_exact = true;
+  const Plan confirmed = plan_assembly(a, o);
+  const Verdict v = verify_plan(a, graph, *exact, plan_steps(a, confirmed));
+  CAPTURE(v.reason);
+  CHECK(v.valid);
+  CHECK(confirmed.engine == EngineKind::voxel);
+}
+
+TEST_CASE("plan.json keeps every DIG of a small assembly, none of a large one unless asked") {
+  const Assembly small = assembly_of(products::module_box());
+  const auto digs_of = [](const Assembly& a, DigRecords keep) {
+    PlanOptions o;
+    o.record_digs = keep;
+    return nlohmann::json::parse(plan_json(a, plan_assembly(a, o)))["digs"].size();
+  };
+  CHECK(digs_of(small, DigRecords::automatic) >= 2);
+  CHECK(digs_of(small, DigRecords::root) == 1);
+  CHECK(digs_of(small, DigRecords::none) == 0);
+  const Assembly large = assembly_of(generate({GeneratedKind::tower, 300, 1}));
+  CHECK(digs_of(large, DigRecords::automatic) == 0);
+  CHECK(digs_of(large, DigRecords::root) == 1);
 }

@@ -30,6 +30,7 @@ void add_verify_command(CLI::App& root, Commands& commands);
 void add_simulate_command(CLI::App& root, Commands& commands);
 void add_compare_command(CLI::App& root, Commands& commands);
 void add_study_command(CLI::App& root, Commands& commands);
+void add_render_commands(CLI::App& root, Commands& commands);  // render, render-cone
 
 /// The ASSEMBLY positional every subcommand that reads an assembly takes.
 void add_assembly_argument(CLI::App& app, std::string& path);

@@ -31,7 +31,7 @@ int run(const CompareCliOptions& o) {
   apply_threads(o.threads);
   const Assembly a = load_for_cli(o.assembly, o.load);
   const LiaisonGraph graph = find_contacts(a);
-  const EngineSetup setup = make_engine(a, parse_engine(o.engine), o.voxel);
+  const EngineSetup setup = make_engine(a, parse_engine(o.engine), o.voxel, /*confirm=*/true);
   if (setup.scene) print_warnings(setup.scene->warnings);
   const auto exact = make_exact_engine(a);
   std::vector<Row> rows;

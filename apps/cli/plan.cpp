@@ -13,7 +13,7 @@ namespace blockplan::cli {
 namespace {
 
 struct PlanCliOptions {
-  std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", out, dot;
+  std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", digs = "auto", out, dot;
   std::vector<double> weights;
   bool explain = false, quiet = false;
   LoadOptions load;
@@ -27,6 +27,7 @@ int run(PlanCliOptions o) {
   o.plan.method = parse_method(o.method);
   o.plan.engine = parse_engine(o.engine);
   o.plan.measure = parse_blocking(o.blocking);
+  o.plan.record_digs = parse_dig_records(o.digs);
   if (!o.weights.empty()) o.plan.weights = {o.weights[0], o.weights[1], o.weights[2]};
   if (o.explain) o.plan.explain = [](const std::string& line) { std::cout << line << "\n"; };
   const Plan plan = plan_assembly(a, o.plan);
@@ -49,6 +50,12 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   add_engine_option(*app, options->engine);
   app->add_option("--out,-o", options->out, "write plan.json");
   app->add_option("--dot", options->dot, "write the tree for Graphviz (dot -Tpng tree.dot -o tree.png)");
+  app->add_option("--digs", options->digs,
+                  "DIGs written into plan.json: all (every level's), root (the whole assembly's), none, or auto "
+                  "(default: all up to 200 parts, none above)")
+      ->check(CLI::IsMember({"auto", "none", "root", "all"}));
+  app->add_flag("!--no-confirm", options->plan.confirm_exact,
+                "voxel engine: take removal directions the voxels find free without sweeping them again exactly");
   app->add_flag("--explain", options->explain, "print every decision with its numbers");
   app->add_flag("--quiet,-q", options->quiet, "no summary on stdout");
   app->add_flag("--lookahead", options->plan.lookahead,

@@ -16,22 +16,46 @@ BlockingMeasure parse_blocking(const std::string& name) {
 
 const char* blocking_name(BlockingMeasure measure) { return measure == BlockingMeasure::shell ? "shell" : "swept"; }
 
-double Dig::tau(std::size_t i) const { return w.row(static_cast<Eigen::Index>(i)).sum(); }
+double Dig::w(std::size_t i, std::size_t j) const {
+  const std::vector<DigEntry>& row = rows[i];
+  const auto it = std::lower_bound(row.begin(), row.end(), j, [](const DigEntry& e, std::size_t k) { return e.part < k; });
+  return it != row.end() && it->part == j ? it->w : 0.0;
+}
 
-double Dig::tau(const std::vector<std::size_t>& set) const {
-  std::vector<char> in(static_cast<std::size_t>(w.rows()), 0);
-  for (std::size_t i : set) in[i] = 1;
-  double total = 0;
-  for (std::size_t i : set)
-    for (Eigen::Index j = 0; j < w.cols(); ++j)
-      if (!in[static_cast<std::size_t>(j)]) total += w(static_cast<Eigen::Index>(i), j);
+std::size_t Dig::entries() const {
+  std::size_t total = 0;
+  for (const auto& row : rows) total += row.size();
   return total;
 }
 
-Eigen::VectorXd blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone, const GeometryEngine& engine,
-                             const DigOptions& options) {
+Eigen::MatrixXd Dig::dense() const {
+  const auto n = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (const DigEntry& e : rows[i]) m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(e.part)) = e.w;
+  return m;
+}
+
+double Dig::tau(std::size_t i) const {
+  double total = 0;
+  for (const DigEntry& e : rows[i]) total += e.w;
+  return total;
+}
+
+double Dig::tau(const std::vector<std::size_t>& set) const {
+  std::vector<std::size_t> sorted = set;
+  std::sort(sorted.begin(), sorted.end());
+  double total = 0;
+  for (std::size_t i : set)
+    for (const DigEntry& e : rows[i])
+      if (!std::binary_search(sorted.begin(), sorted.end(), e.part)) total += e.w;
+  return total;
+}
+
+std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone,
+                                   const GeometryEngine& engine, const DigOptions& options) {
   const std::size_t n = assembly.parts.size();
-  Eigen::VectorXd row = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  std::vector<DigEntry> row;
   const std::vector<Eigen::Vector3d> directions = sample_directions(cone, options.directions);
   if (directions.empty()) return row;
   const double step = options.step > 0 ? options.step : engine.resolution();
@@ -44,20 +68,27 @@ Eigen::VectorXd blocking_row(const Assembly& assembly, std::size_t i, const Free
 
   // Directions inside part j at shell k, for the parts met so far: counts[slot[j] · (shells + 1) + k].
   // Kept per thread and reset by slot, so a row allocates nothing once the buffers have grown.
-  thread_local std::vector<int> slot, counts, met_parts;
+  // swept[j]: directions that meet j; met: j already met along this direction. Both per thread,
+  // grown once and cleared entry by entry, so a row costs what it meets, not n.
+  thread_local std::vector<int> slot, counts, met_parts, swept;
+  thread_local std::vector<char> met;
   thread_local std::vector<RaySegment> segments;
   slot.assign(n, -1);
+  swept.assign(n, 0);
+  met.assign(n, 0);
   met_parts.clear();
   counts.clear();
+  std::vector<std::size_t> swept_parts;
   const std::size_t stride = static_cast<std::size_t>(shells) + 1;
-  std::vector<int> swept(n, 0);
-  std::vector<char> met(n, 0);
   for (const Eigen::Vector3d& u : directions) {
     engine.trace(centre, u, reach, segments);
     for (const RaySegment& s : segments) {
       if (s.part == static_cast<int>(i)) continue;  // a part does not block itself
       const auto j = static_cast<std::size_t>(s.part);
-      if (!met[j]) met[j] = 1, ++swept[j];
+      if (!met[j]) {
+        met[j] = 1;
+        if (swept[j]++ == 0) swept_parts.push_back(j);
+      }
       if (options.measure != BlockingMeasure::shell) continue;
       // shells k ≥ 1 with k·step in [enter, exit)
       const int k0 = std::max(1, static_cast<int>(std::ceil(s.enter / step)));
@@ -75,13 +106,15 @@ Eigen::VectorXd blocking_row(const Assembly& assembly, std::size_t i, const Free
   }
   const double total = static_cast<double>(directions.size());
   if (options.measure == BlockingMeasure::swept) {
-    for (std::size_t j = 0; j < n; ++j) row[static_cast<Eigen::Index>(j)] = swept[j] / total;
+    for (std::size_t j : swept_parts) row.push_back({j, swept[j] / total});
   } else {
     for (std::size_t m = 0; m < met_parts.size(); ++m) {
       const int* c = counts.data() + m * stride;
-      row[met_parts[m]] = *std::max_element(c, c + stride) / total;
+      if (const int most = *std::max_element(c, c + stride); most > 0)
+        row.push_back({static_cast<std::size_t>(met_parts[m]), most / total});
     }
   }
+  std::sort(row.begin(), row.end(), [](const DigEntry& x, const DigEntry& y) { return x.part < y.part; });
   return row;
 }
 
@@ -95,7 +128,7 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
   for (std::size_t p : parts) present[p] = 1;
   const std::size_t base = options.base < n && present[options.base] ? options.base : assembly.base_part(parts);
   Dig dig;
-  dig.w = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  dig.rows.resize(n);
   dig.freedom.resize(n);
   dig.step = options.step > 0 ? options.step : engine.resolution();
   dig.directions = options.directions;
@@ -103,22 +136,21 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(parts.size()); ++k) {
     const std::size_t i = parts[static_cast<std::size_t>(k)];
-    const auto ii = static_cast<Eigen::Index>(i);
-    std::vector<std::size_t> reference;
-    if (options.base_only) {
-      if (i != base) reference.push_back(base);
-    } else {
-      for (std::size_t j : parts)
-        if (j != i) reference.push_back(j);
-    }
-    Freedom cone = local_freedom(constraint_normals(contacts, {i}, reference));
+    // the cone from contacts with the base alone, or with every other part of the subassembly
+    // (i's own flag does not count: a part has no contact with itself)
+    std::vector<std::size_t> base_only;
+    if (i != base) base_only.push_back(base);
+    Freedom cone = options.base_only ? local_freedom(constraint_normals(contacts, {i}, base_only))
+                                     : local_freedom(constraint_normals(contacts, {i}, present));
+    std::vector<DigEntry>& row = dig.rows[i];
     if (cone.type == FreedomType::locked) {
-      for (std::size_t j : reference)
-        if (contacts.find(i, j)) dig.w(ii, static_cast<Eigen::Index>(j)) = 1;
+      // the parts it touches within the subassembly (and, with base-only freedom, the base alone)
+      for (std::size_t j : contacts.neighbours(i))
+        if (present[j] && j != i && (!options.base_only || j == base)) row.push_back({j, 1.0});
+      std::sort(row.begin(), row.end(), [](const DigEntry& x, const DigEntry& y) { return x.part < y.part; });
     } else {
-      Eigen::VectorXd row = blocking_row(assembly, i, cone, engine, options);
-      for (std::size_t j = 0; j < n; ++j)
-        if (present[j]) dig.w(ii, static_cast<Eigen::Index>(j)) = row[static_cast<Eigen::Index>(j)];
+      for (const DigEntry& e : blocking_row(assembly, i, cone, engine, options))
+        if (present[e.part]) row.push_back(e);
     }
     dig.freedom[i] = std::move(cone);
   }
@@ -133,7 +165,13 @@ void write_dig_csv(const std::string& file, const Assembly& assembly, const Dig&
   out.precision(6);
   for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
     out << assembly.parts[i].name;
-    for (Eigen::Index j = 0; j < dig.w.cols(); ++j) out << "," << dig.w(static_cast<Eigen::Index>(i), j);
+    std::size_t j = 0;
+    for (const DigEntry& e : dig.rows[i]) {
+      for (; j < e.part; ++j) out << ",0";
+      out << "," << e.w;
+      ++j;
+    }
+    for (; j < assembly.parts.size(); ++j) out << ",0";
     out << "\n";
   }
   BP_CHECK(out.good(), input, "cannot write " << file);

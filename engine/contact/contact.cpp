@@ -229,6 +229,21 @@ const Contact* LiaisonGraph::find(std::size_t i, std::size_t j) const {
   return it != contacts.end() && it->a == a && it->b == b ? &*it : nullptr;
 }
 
+std::vector<std::size_t> LiaisonGraph::neighbours(std::size_t i) const {
+  std::vector<std::size_t> out;
+  auto take = [&](const Contact& c) {
+    if (c.a == i) out.push_back(c.b);
+    else if (c.b == i) out.push_back(c.a);
+  };
+  if (contacts_of.size() == part_count && i < part_count) {
+    for (std::size_t k : contacts_of[i]) take(contacts[k]);
+  } else {
+    for (const Contact& c : contacts) take(c);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& options) {
   LiaisonGraph graph;
   const std::size_t n = assembly.parts.size();

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <queue>
@@ -42,18 +43,18 @@ Eigen::Vector3d rest_pose(const Assembly& a, const LiaisonGraph& graph, const st
   return best ? best->gravity : gravity;
 }
 
-/// A level's DIG as sparse rows, shared by every node with the same base: a part's row depends only
-/// on its cone (from contacts with the base) and on the whole scene, so a remainder that keeps its
-/// parent's base reads the parent's rows and only ignores the columns of parts gone since.
-struct SparseDig {
+/// A level's DIG, shared by every node with the same base: a part's row depends only on its cone
+/// (from contacts with the base) and on the whole scene, so a remainder that keeps its parent's
+/// base reads the parent's rows and only ignores the columns of parts gone since.
+struct SharedDig {
   std::size_t base = 0;
-  std::vector<std::vector<std::pair<std::size_t, double>>> rows;  ///< by part: (blocking part, w)
+  Dig dig;
 };
 
 /// The DIG as one node sees it: columns of parts not in the node do not count.
 class LevelDig {
  public:
-  LevelDig(std::shared_ptr<const SparseDig> dig, const std::vector<std::size_t>& parts, std::size_t n)
+  LevelDig(std::shared_ptr<const SharedDig> dig, const std::vector<std::size_t>& parts, std::size_t n)
       : dig_(std::move(dig)), present_(n, 0), in_set_(n, 0) {
     for (std::size_t p : parts) present_[p] = 1;
   }
@@ -62,8 +63,8 @@ class LevelDig {
     for (std::size_t i : S) in_set_[i] = 1;
     double total = 0;
     for (std::size_t i : S)
-      for (const auto& [j, w] : dig_->rows[i])
-        if (present_[j] && !in_set_[j]) total += w;
+      for (const DigEntry& e : dig_->dig.rows[i])
+        if (present_[e.part] && !in_set_[e.part]) total += e.w;
     for (std::size_t i : S) in_set_[i] = 0;
     return total;
   }
@@ -71,14 +72,12 @@ class LevelDig {
   /// How much j blocks the set S.
   double blocks(const std::vector<std::size_t>& S, std::size_t j) const {
     double total = 0;
-    for (std::size_t i : S)
-      for (const auto& [k, w] : dig_->rows[i])
-        if (k == j) total += w;
+    for (std::size_t i : S) total += dig_->dig.w(i, j);
     return total;
   }
 
  private:
-  std::shared_ptr<const SparseDig> dig_;
+  std::shared_ptr<const SharedDig> dig_;
   std::vector<char> present_;
   mutable std::vector<char> in_set_;
 };
@@ -135,7 +134,7 @@ class Planner {
   /// The DIG of node `id`: its parent's when the base is the same, else computed afresh.
   LevelDig level_dig(int id, const std::vector<std::size_t>& W, std::size_t base) {
     const int parent = plan_.nodes[static_cast<std::size_t>(id)].parent;
-    std::shared_ptr<const SparseDig> shared;
+    std::shared_ptr<const SharedDig> shared;
     if (parent >= 0 && digs_[static_cast<std::size_t>(parent)] && digs_[static_cast<std::size_t>(parent)]->base == base) {
       shared = digs_[static_cast<std::size_t>(parent)];
       say("  DIG: the parent's rows (same base)");
@@ -147,21 +146,21 @@ class Planner {
       d.base_only = true;
       d.base = base;
       d.parts = W;
-      const Dig full = compute_dig(a_, graph_, engine_, d);
-      auto sparse = std::make_shared<SparseDig>();
-      sparse->base = base;
-      sparse->rows.resize(a_.parts.size());
-      for (std::size_t i : W)
-        for (std::size_t j : W)
-          if (const double w = full.w(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)); w > 0)
-            sparse->rows[i].push_back({j, w});
-      LevelDigRecord record;
-      record.node = id;
-      record.base = base;
-      for (std::size_t i : W)
-        for (const auto& [j, w] : sparse->rows[i]) record.entries.emplace_back(i, j, w);
-      plan_.digs_per_level.push_back(std::move(record));
-      shared = std::move(sparse);
+      auto computed = std::make_shared<SharedDig>();
+      computed->base = base;
+      computed->dig = compute_dig(a_, graph_, engine_, d);
+      const DigRecords keep = o_.record_digs != DigRecords::automatic ? o_.record_digs
+                              : a_.parts.size() <= kDigRecordsUpTo   ? DigRecords::all
+                                                                     : DigRecords::none;
+      if (keep == DigRecords::all || (keep == DigRecords::root && id == 0)) {
+        LevelDigRecord record;
+        record.node = id;
+        record.base = base;
+        for (std::size_t i : W)
+          for (const DigEntry& e : computed->dig.rows[i]) record.entries.emplace_back(i, e.part, e.w);
+        plan_.digs_per_level.push_back(std::move(record));
+      }
+      shared = std::move(computed);
       ++plan_.digs;
     }
     if (digs_.size() < plan_.nodes.size()) digs_.resize(plan_.nodes.size());
@@ -174,6 +173,9 @@ class Planner {
     const std::vector<std::size_t> W = plan_.nodes[static_cast<std::size_t>(id)].parts;
     Eigen::Vector3d g = plan_.nodes[static_cast<std::size_t>(id)].gravity;
     const std::size_t base = a_.base_part(W);
+    in_node_.assign(a_.parts.size(), 0);
+    for (std::size_t p : W) in_node_[p] = 1;
+    in_rest_ = in_node_;
     const bool reduction = o_.method == PlanMethod::blocking_reduction;
     const std::vector<std::size_t> nuclei =
         o_.method == PlanMethod::morato ? std::vector<std::size_t>{} : find_nuclei(a_, graph_, W, base, o_.weights);
@@ -211,8 +213,10 @@ class Planner {
       if (const int child = try_remove(id, S, rest, g, tau); child >= 0) children.push_back(child);
     }
     if (children.empty()) {
-      // No group leaves: single parts, least blocked first, and the base itself last (a base
-      // resting on the others, like a motor on its bracket, comes off them rather than they off it).
+      // No group leaves: single parts, least blocked first. Every one below the threshold that
+      // leaves joins the layer (each against what the earlier ones left), as a group would; when
+      // none does, the first of the others that leaves, and the base itself last (a base resting on
+      // the others, like a motor on its bracket, comes off them rather than they off it).
       std::vector<std::size_t> singles = minus(W, {base});
       std::vector<std::pair<double, std::size_t>> by_tau;
       for (std::size_t p : singles) by_tau.push_back({tau_of({p}), p});
@@ -221,11 +225,16 @@ class Planner {
       for (std::size_t k = 0; k < singles.size(); ++k) singles[k] = by_tau[k].second;
       singles.push_back(base);
       say("  no group leaves: trying single parts");
-      for (std::size_t p : singles)
-        if (const int child = try_remove(id, {p}, rest, g, tau_of({p})); child >= 0) {
-          children.push_back(child);
-          break;
+      for (std::size_t p : singles) {
+        if (!children.empty()) {
+          // a further single joins the layer only if it could leave the whole node, so that the
+          // layer's removals do not depend on each other's order (a precedence layer), and only in the
+          // pose the layer began in
+          if (p == base || (g - plan_.nodes[static_cast<std::size_t>(id)].gravity).norm() > 1e-12) break;
+          if (!removal_of({p}, minus(W, {p}), g, in_node_).removable()) continue;
         }
+        if (const int child = try_remove(id, {p}, rest, g, tau_of({p})); child >= 0) children.push_back(child);
+      }
       // Still nothing: in this pose every single removal leaves something that cannot stand (a plate
       // held up by the one post left in it). Turn the subassembly onto its other stable resting poses,
       // the smallest turn first, and try the single parts again.
@@ -379,17 +388,17 @@ class Planner {
     q.moving = S;
     q.reference = minus(rest, S);
     q.gravity = g;
-    const Removal r = check_removal(a_, graph_, engine_, q, o_.removal);
-    ++plan_.validations;
+    const Removal r = removal_of(S, q.reference, g, in_rest_);
     if (o_.explain) {
       std::ostringstream s;
       s << "  validate (τ " << tau << "): " << describe(a_, q, r);
       say(s.str());
     }
     if (!r.removable()) return -1;
+    for (std::size_t p : S) in_rest_[p] = 0;
     RemovalStep step;
     step.moving = S;
-    step.reference = q.reference;
+    step.reference_size = q.reference.size();
     step.direction = r.direction;
     step.distance = r.distance;
     step.reoriented = r.reoriented || turned_from.has_value();
@@ -411,13 +420,40 @@ class Planner {
     return step.node;
   }
 
+  /// check_removal of S from `reference` in pose g — or the earlier verdict on S in that pose, when
+  /// it was locked or blocked and every part it rested on is still there (`present`: flags of the
+  /// reference's parts, S aside). Parts leaving cannot free a direction whose first obstacle stays,
+  /// so the answer is the same and only the sweeps are saved.
+  Removal removal_of(const std::vector<std::size_t>& S, const std::vector<std::size_t>& reference,
+                     const Eigen::Vector3d& g, const std::vector<char>& present) {
+    std::vector<std::size_t> key = S;
+    std::sort(key.begin(), key.end());
+    if (const auto it = stuck_.find(key); it != stuck_.end() && (it->second.gravity - g).norm() < 1e-12 &&
+                                          std::all_of(it->second.depends_on.begin(), it->second.depends_on.end(),
+                                                      [&](std::size_t d) { return present[d] != 0; })) {
+      ++plan_.validations_reused;
+      return it->second;
+    }
+    RemovalRequest q;
+    q.moving = S;
+    q.reference = reference;
+    q.gravity = g;
+    Removal r = check_removal(a_, graph_, engine_, q, o_.removal);
+    ++plan_.validations;
+    if (r.verdict == RemovalVerdict::locked || r.verdict == RemovalVerdict::blocked) stuck_[key] = r;
+    else stuck_.erase(key);
+    return r;
+  }
+
   const Assembly& a_;
   const LiaisonGraph& graph_;
   const GeometryEngine& engine_;
   const PlanOptions& o_;
   double tol_;
   Plan plan_;
-  std::vector<std::shared_ptr<const SparseDig>> digs_;  ///< by node: the DIG its children may share
+  std::vector<std::shared_ptr<const SharedDig>> digs_;  ///< by node: the DIG its children may share
+  std::map<std::vector<std::size_t>, Removal> stuck_;   ///< by set: its last verdict, if locked or blocked
+  std::vector<char> in_node_, in_rest_;                 ///< flags of the node being split and of what is left of it
 };
 
 }  // namespace
@@ -490,13 +526,30 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options) {
   const LiaisonGraph graph = find_contacts(assembly);
   const double contacts = since(start);
   const auto engine_start = Clock::now();
-  const EngineSetup setup = make_engine(assembly, options.engine, options.voxel);
+  const EngineSetup setup = make_engine(assembly, options.engine, options.voxel, options.confirm_exact);
   const double engine = since(engine_start);
   Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
   plan.timings.contacts = contacts;
   plan.timings.engine = engine;
   plan.timings.total = since(start);
   return plan;
+}
+
+DigRecords parse_dig_records(const std::string& name) {
+  if (name == "auto") return DigRecords::automatic;
+  if (name == "none") return DigRecords::none;
+  if (name == "root") return DigRecords::root;
+  if (name == "all") return DigRecords::all;
+  BP_FAIL(usage, "unknown DIG record choice '" << name << "' (use auto, none, root or all)");
+}
+
+std::vector<std::size_t> step_reference(const Plan& plan, std::size_t k) {
+  BP_CHECK(k < plan.steps.size(), usage, "step " << k << " out of range");
+  const RemovalStep& step = plan.steps[k];
+  std::vector<std::size_t> gone = step.moving;
+  for (std::size_t e = 0; e < k; ++e)
+    if (plan.steps[e].parent == step.parent) gone.insert(gone.end(), plan.steps[e].moving.begin(), plan.steps[e].moving.end());
+  return minus(plan.nodes[static_cast<std::size_t>(step.parent)].parts, gone);
 }
 
 std::vector<const RemovalStep*> assembly_sequence(const Plan& plan) {

@@ -53,7 +53,7 @@ Eigen::Vector3d read_vector(const json& j, const std::string& what) {
 }  // namespace
 
 std::string plan_json(const Assembly& a, const Plan& plan) {
-  json out{{"format", "blockplan-plan/1"},
+  json out{{"format", "blockplan-plan/2"},
            {"assembly", a.name},
            {"units", units_name(a.units)},
            {"gravity", vec(a.gravity)},
@@ -83,7 +83,7 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
                      {"node", s.node},
                      {"parent", s.parent},
                      {"moving", names(a, s.moving)},
-                     {"reference", names(a, s.reference)},
+                     {"reference_size", s.reference_size},
                      {"direction", vec(s.direction)},
                      {"distance", s.distance},
                      {"reoriented", s.reoriented},
@@ -94,7 +94,7 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
   json sequence = json::array();
   for (const RemovalStep* s : assembly_sequence(plan))
     sequence.push_back({{"join", names(a, s->moving)},
-                        {"onto", names(a, s->reference)},
+                        {"onto", s->parent},
                         {"along", vec(-s->direction)},
                         {"step", s - plan.steps.data()}});
   out["sequence"] = sequence;
@@ -113,7 +113,7 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
     schedule.push_back({{"robots", k}, {"makespan", m}, {"speedup", m > 0 ? double(one) / m : 1.0}});
   }
   out["schedule"] = schedule;
-  out["stats"] = {{"digs", plan.digs}, {"validations", plan.validations}, {"steps", plan.steps.size()}};
+  out["stats"] = {{"digs", plan.digs}, {"validations", plan.validations}, {"validations_reused", plan.validations_reused}, {"steps", plan.steps.size()}};
   out["timings"] = {{"contacts_s", plan.timings.contacts}, {"engine_s", plan.timings.engine},
                     {"dig_s", plan.timings.dig},           {"identify_s", plan.timings.identify},
                     {"validate_s", plan.timings.validate}, {"total_s", plan.timings.total}};
@@ -202,14 +202,15 @@ std::string plan_text(const Assembly& a, const Plan& plan) {
       s << "  … " << joins.size() - kShownJoins << " more joins (plan.json has the whole sequence)\n";
       break;
     }
-    s << "  " << k++ << ". join {" << part_names(a, st->moving) << "} onto {" << part_names(a, st->reference, 4)
+    const std::vector<std::size_t> onto = step_reference(plan, static_cast<std::size_t>(st - plan.steps.data()));
+    s << "  " << k++ << ". join {" << part_names(a, st->moving) << "} onto {" << part_names(a, onto, 4)
       << "} along " << direction_text(-st->direction) << "\n";
   }
   const PlanTimings& t = plan.timings;
   std::snprintf(line, sizeof line,
-                "\ntime       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks)\n",
+                "\ntime       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks, %zu reused)\n",
                 t.total, t.contacts, plan.engine == EngineKind::voxel ? "voxels" : "BVH", t.engine, t.dig, plan.digs,
-                t.identify, t.validate, plan.validations);
+                t.identify, t.validate, plan.validations, plan.validations_reused);
   s << line;
   return s.str();
 }
@@ -222,6 +223,7 @@ std::vector<PlanStep> plan_steps(const Assembly& a, const Plan& plan) {
     p.direction = s.direction;
     p.gravity = s.gravity;
     p.reoriented = s.reoriented;
+    p.distance = s.distance;
     steps.push_back(std::move(p));
   }
   return steps;
@@ -243,8 +245,8 @@ json read_plan_json(const std::filesystem::path& file) {
   } catch (const json::parse_error& e) {
     BP_FAIL(input, "not valid JSON: " << e.what());
   }
-  BP_CHECK(j.is_object() && j.contains("format") && j["format"] == "blockplan-plan/1", input,
-           "not a blockplan plan (\"format\" must be \"blockplan-plan/1\")");
+  BP_CHECK(j.is_object() && j.contains("format") && j["format"] == "blockplan-plan/2", input,
+           "not a blockplan plan (\"format\" must be \"blockplan-plan/2\")");
   return j;
 }
 }  // namespace
@@ -306,6 +308,11 @@ std::vector<PlanStep> read_plan_steps(const std::filesystem::path& file) {
       step.gravity = read_vector(s["gravity"], at + ".gravity").normalized();
       BP_CHECK(s.contains("reoriented") && s["reoriented"].is_boolean(), input, at << ".reoriented must be true or false");
       step.reoriented = s["reoriented"].get<bool>();
+      if (s.contains("distance")) {
+        BP_CHECK(s["distance"].is_number() && s["distance"].get<double>() >= 0, input,
+                 at << ".distance must be a number ≥ 0");
+        step.distance = s["distance"].get<double>();
+      }
       steps.push_back(std::move(step));
     }
     return steps;

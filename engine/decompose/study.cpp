@@ -1,6 +1,7 @@
 #include "blockplan/study.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -140,10 +141,23 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
   const Dig dv = compute_dig(a, graph, *voxel.engine, d);
   row.dig_s = since(t);
   const Dig de = compute_dig(a, graph, *exact, d);
-  const Eigen::MatrixXd diff = (dv.w - de.w).cwiseAbs();
+  // |Δw| over the entries either engine has (every other one is 0 on both), merged row by row
+  double sum = 0, largest = 0;
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    const auto &rv = dv.rows[i], &re = de.rows[i];
+    std::size_t x = 0, y = 0;
+    while (x < rv.size() || y < re.size()) {
+      double d;
+      if (y == re.size() || (x < rv.size() && rv[x].part < re[y].part)) d = rv[x++].w;
+      else if (x == rv.size() || re[y].part < rv[x].part) d = re[y++].w;
+      else d = std::abs(rv[x++].w - re[y++].w);
+      sum += d;
+      largest = std::max(largest, d);
+    }
+  }
   const auto n = static_cast<double>(a.parts.size());
-  row.mean_abs_dw = n > 1 ? diff.sum() / (n * (n - 1)) : 0;
-  row.max_abs_dw = diff.maxCoeff();
+  row.mean_abs_dw = n > 1 ? sum / (n * (n - 1)) : 0;
+  row.max_abs_dw = largest;
 
   // the voxel plan, with every sweep it asked for put to the exact engine too
   const RecordingEngine recording(*voxel.engine);

@@ -215,7 +215,7 @@ EngineSetup::EngineSetup(EngineSetup&&) noexcept = default;
 EngineSetup& EngineSetup::operator=(EngineSetup&&) noexcept = default;
 EngineSetup::~EngineSetup() = default;
 
-EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options) {
+EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm) {
   EngineSetup setup;
   setup.kind = kind;
   if (kind == EngineKind::voxel) {
@@ -223,6 +223,11 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
     if (voxel.resolution <= 0) voxel.resolution = default_resolution(assembly);
     setup.scene = std::make_unique<VoxelScene>(voxelize(assembly, voxel));
     setup.engine = make_voxel_engine(*setup.scene, assembly);
+    if (confirm) {
+      setup.voxel = std::move(setup.engine);
+      setup.exact = make_exact_engine(assembly);
+      setup.engine = make_confirmed_engine(*setup.voxel, *setup.exact);
+    }
   } else {
     setup.engine = make_exact_engine(assembly);
   }

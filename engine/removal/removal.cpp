@@ -42,9 +42,15 @@ std::vector<std::size_t> touching(const LiaisonGraph& graph, const std::vector<s
   for (std::size_t p : S) in_s[p] = 1;
   for (std::size_t p : R) in_r[p] = 1;
   std::vector<std::size_t> out;
-  for (const Contact& c : graph.contacts) {
+  auto take = [&](const Contact& c) {
     if (in_s[c.a] && in_r[c.b]) out.push_back(c.b);
     if (in_s[c.b] && in_r[c.a]) out.push_back(c.a);
+  };
+  if (graph.contacts_of.size() == graph.part_count) {
+    for (std::size_t p : S)
+      for (std::size_t k : graph.contacts_of[p]) take(graph.contacts[k]);
+  } else {
+    for (const Contact& c : graph.contacts) take(c);
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -168,8 +174,8 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   } else {
     if (out.freedom.type == FreedomType::locked) {
       out.verdict = RemovalVerdict::locked;
-      const std::vector<std::size_t> held_by = touching(graph, S, R);
-      if (!held_by.empty()) out.blocking_part = static_cast<int>(held_by.front());
+      out.depends_on = touching(graph, S, R);
+      if (!out.depends_on.empty()) out.blocking_part = static_cast<int>(out.depends_on.front());
       return out;
     }
     // an unconstrained set goes up first
@@ -274,6 +280,13 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
       out.blocked_at = c.hit.distance;
       break;
     }
+  // The cone, so the directions, follow from S's contacts with R; each direction stays blocked
+  // while the part it met stays (what S meets first cannot get farther when R loses parts).
+  out.depends_on = touching(graph, S, R);
+  for (const Candidate& c : candidates)
+    if (c.swept && !c.hit.free() && c.hit.part >= 0) out.depends_on.push_back(static_cast<std::size_t>(c.hit.part));
+  std::sort(out.depends_on.begin(), out.depends_on.end());
+  out.depends_on.erase(std::unique(out.depends_on.begin(), out.depends_on.end()), out.depends_on.end());
   return out;
 }
 

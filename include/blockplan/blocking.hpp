@@ -38,14 +38,28 @@ struct DigOptions {
   std::vector<std::size_t> parts;
 };
 
-/// W = [w_ij] (rows: the blocked part i, columns: the blocking part j), not symmetric.
+/// One non-zero blocking fraction of a DIG row: `part` blocks the row's part by `w` (0 < w ≤ 1).
+struct DigEntry {
+  std::size_t part = 0;
+  double w = 0;
+  bool operator==(const DigEntry& other) const { return part == other.part && w == other.w; }
+};
+
+/// W = [w_ij] (rows: the blocked part i, columns: the blocking part j), not symmetric. Kept as
+/// sparse rows: a part is blocked by its neighbourhood, not by the whole assembly, so memory follows
+/// the entries (tens per part), not n² (800 MB of doubles at 10,000 parts).
 struct Dig {
-  Eigen::MatrixXd w;
-  std::vector<Freedom> freedom;  ///< the cone each row was computed over
+  std::vector<std::vector<DigEntry>> rows;  ///< by part: its non-zero w_ij, in increasing j
+  std::vector<Freedom> freedom;             ///< the cone each row was computed over
   double step = 0;
   int directions = 0;
   BlockingMeasure measure = BlockingMeasure::shell;
 
+  std::size_t size() const { return rows.size(); }
+  double w(std::size_t i, std::size_t j) const;
+  std::size_t entries() const;
+  /// The n × n matrix, for small assemblies and tests.
+  Eigen::MatrixXd dense() const;
   /// τ_i = Σ_j w_ij
   double tau(std::size_t i) const;
   /// τ_S = Σ_{i∈S} Σ_{j∉S} w_ij
@@ -58,8 +72,8 @@ struct Dig {
 Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const GeometryEngine& engine,
                 const DigOptions& options = {});
 
-/// The blocking fractions of part i alone, over the given cone (one DIG row).
-Eigen::VectorXd blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone, const GeometryEngine& engine,
+/// The blocking fractions of part i alone, over the given cone (one DIG row, every part but i).
+std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone, const GeometryEngine& engine,
                              const DigOptions& options);
 
 /// Writes the DIG as CSV: a header row of part names (first cell empty), then one row per part:

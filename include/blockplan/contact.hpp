@@ -53,6 +53,8 @@ struct LiaisonGraph {
 
   /// The contact between parts i and j (either order), or nullptr.
   const Contact* find(std::size_t i, std::size_t j) const;
+  /// The parts that touch part i, ascending.
+  std::vector<std::size_t> neighbours(std::size_t i) const;
 };
 
 /// Fills graph.contacts_of from graph.contacts.

@@ -38,6 +38,13 @@ enum class PlanMethod {
 PlanMethod parse_method(const std::string& name);  ///< "blocking-reduction" | "morato" | "belhadj"
 const char* method_name(PlanMethod method);
 
+/// Which of the DIGs a plan computes it keeps as records (plan.json's `digs`). A DIG of a large
+/// assembly is not sparse enough to print (3,000 bricks: 900,000 entries, 55 MB of JSON), so `automatic`
+/// keeps every level's up to `kDigRecordsUpTo` parts and none above.
+enum class DigRecords { automatic, none, root, all };
+constexpr std::size_t kDigRecordsUpTo = 200;
+DigRecords parse_dig_records(const std::string& name);  ///< "auto" | "none" | "root" | "all"
+
 struct PlanOptions {
   PlanMethod method = PlanMethod::blocking_reduction;
   EngineKind engine = EngineKind::voxel;
@@ -51,14 +58,22 @@ struct PlanOptions {
   /// the top one grows whole). Off: the paper's rule, one part at a time.
   bool lookahead = false;
   RemovalOptions removal;
+  /// plan_assembly, voxel engine: a removal direction the voxels find free is swept again exactly
+  /// before it is taken, so that a graze finer than the voxels cannot make a step verify rejects.
+  /// Off: the voxels alone decide (what accuracy studies measure).
+  bool confirm_exact = true;
+  DigRecords record_digs = DigRecords::automatic;
   /// Receives every decision as one line (nuclei, each growth step with τ before and after and
   /// lock changes, each validation with its outcome and blocking part); null: silent.
   std::function<void(const std::string&)> explain;
 };
 
-/// One straight-line removal: `moving` leaves `reference` (the rest of its subassembly then).
+/// One straight-line removal: `moving` leaves the rest of the subassembly `parent` (its parts less
+/// the sets its earlier steps took out: step_reference()). The reference is not stored: over a
+/// deep tree the references add up to n² part indices.
 struct RemovalStep {
-  std::vector<std::size_t> moving, reference;
+  std::vector<std::size_t> moving;
+  std::size_t reference_size = 0;  ///< parts the moving set leaves behind
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< unit
   double distance = 0;                                  ///< model units, to clear the reference's bounds
   bool reoriented = false;                              ///< the subassembly was turned over first
@@ -102,6 +117,8 @@ struct Plan {
   std::vector<LevelDigRecord> digs_per_level;
   PlanTimings timings;
   std::size_t digs = 0, validations = 0;  ///< how many DIGs and removal checks the plan took
+  /// removal checks answered by an earlier one: the same set, pose and everything it was stuck on
+  std::size_t validations_reused = 0;
 };
 
 /// The nuclei of a subassembly: its non-base parts whose fitness lies above the largest gap in the
@@ -117,6 +134,10 @@ Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph
 
 /// Finds the contacts, builds the engine and plans; the timings include both.
 Plan plan_assembly(const Assembly& assembly, const PlanOptions& options = {});
+
+/// What step `k` of the plan leaves behind: its parent's parts less the sets of the parent's
+/// earlier steps and its own, sorted.
+std::vector<std::size_t> step_reference(const Plan& plan, std::size_t k);
 
 /// The assembly sequence: the steps reversed, each a join of its moving set onto its reference
 /// (leaf-first: a subassembly is complete before it is joined).

@@ -69,6 +69,10 @@ std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const
 /// The exact engine over the assembly's meshes (kept alive by the caller).
 std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
 
+/// `fast` (kept alive by the caller) with every free sweep checked again by `exact`: the voxel
+/// engine's speed on the many blocked directions, the exact engine's word on the ones taken.
+std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact);
+
 /// An engine together with what it stands on (the voxel scene, for the voxel engine).
 struct EngineSetup {
   EngineSetup();
@@ -79,10 +83,12 @@ struct EngineSetup {
   EngineKind kind = EngineKind::voxel;
   std::unique_ptr<VoxelScene> scene;  ///< voxel engine only
   std::unique_ptr<GeometryEngine> engine;
+  std::unique_ptr<GeometryEngine> voxel, exact;  ///< what a confirmed engine stands on
 };
 
 /// Voxelises the assembly (voxel: at options.resolution, default_resolution when 0) or builds the
-/// exact engine's BVH.
-EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options);
+/// exact engine's BVH. `confirm` (voxel only): free sweeps are confirmed by the exact engine
+/// (make_confirmed_engine) — what planning uses; accuracy studies measure the voxels alone.
+EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm = false);
 
 }  // namespace blockplan

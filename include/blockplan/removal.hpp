@@ -62,6 +62,10 @@ struct Removal {
   std::vector<std::size_t> falling;  ///< unstable, unstable_before: the piece that would not stand
   double support_margin = 0;         ///< unstable, unstable_before: its margin (model units; < 0: outside)
   Freedom freedom;                   ///< S against R
+  /// locked, blocked: the parts of R the verdict rests on — S's contacts with R and every part met
+  /// along the directions tried. While all of them stay and the pose is the same, S still cannot
+  /// leave, whatever else of R goes (the planner skips such sets without sweeping again).
+  std::vector<std::size_t> depends_on;
   int directions_tried = 0;          ///< sweeps run
 
   bool removable() const { return verdict == RemovalVerdict::removable; }

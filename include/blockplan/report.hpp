@@ -1,4 +1,4 @@
-// What a plan looks like outside the program: plan.json (versioned, "format": "blockplan-plan/1"),
+// What a plan looks like outside the program: plan.json (versioned, "format": "blockplan-plan/2"),
 // tree.dot for Graphviz, a text summary; and reading the steps back for `verify`.
 #pragma once
 
@@ -30,6 +30,7 @@ struct PlanStep {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the pose the removal happens in
   bool reoriented = false;
+  double distance = 0;  ///< how far it went (model units; pictures only, verify finds its own)
 };
 
 /// The plan's tree as jobs for the assembly line.

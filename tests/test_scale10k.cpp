@@ -1,0 +1,34 @@
+// 10,000 parts: a generated brick wall written to disk, loaded, planned on the voxel engine and
+// replayed by verify, within the default memory budget (half the RAM) (its own meson test, the longest one).
+#include <doctest/doctest.h>
+#include <sys/resource.h>
+
+#include "blockplan/cases.hpp"
+#include "blockplan/generate.hpp"
+#include "blockplan/verify.hpp"
+#include "support.hpp"
+
+using namespace blockplan;
+
+TEST_CASE("a 10,000-brick wall loads, plans completely and verifies") {
+  const auto dir = test::scratch("scale10k");
+  write_case(dir, generate({GeneratedKind::bricks, 10000, 1}));
+  const Assembly a = load_assembly(dir);
+  REQUIRE(a.parts.size() >= 9000);
+  const Plan plan = plan_assembly(a, PlanOptions{});
+  CHECK(plan.steps.size() == a.parts.size() - 1);
+  const auto file = dir / "plan.json";
+  write_plan_json(file, a, plan);
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  const Verdict v = verify_plan(a, graph, *exact, read_plan_steps(file));
+  CAPTURE(v.reason);
+  CHECK(v.valid);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double peak_gib = static_cast<double>(usage.ru_maxrss) / (1024.0 * 1024.0);
+  MESSAGE("peak memory " << peak_gib << " GiB, " << plan.validations << " removal checks, " << plan.validations_reused
+                         << " reused, " << plan.digs << " DIGs");
+  CHECK(peak_gib < static_cast<double>(default_memory_budget()) / double(1ull << 30));  // half the RAM
+  CHECK(peak_gib < 3.0);  // measured 1.4 GiB (README, "Scale"): a regression guard, not the budget
+}
