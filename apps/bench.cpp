@@ -208,16 +208,18 @@ int main(int argc, char** argv) {
           return sweeps;
         });
       // The planner on each engine (contacts and voxels are the stages above), then the exact replay
-      // of the voxel plan. Cones are solved afresh in every run.
+      // of the voxel plan. The voxel planner confirms free sweeps exactly, as `blockplan plan` does.
+      // Cones are solved afresh in every run.
       Plan voxel_plan;
+      const auto confirmed = make_confirmed_engine(*voxel_engine, *exact_engine);
       for (const auto& [plan_stage, engine] :
-           {std::pair<const char*, const GeometryEngine*>{"plan-voxel", voxel_engine.get()},
+           {std::pair<const char*, const GeometryEngine*>{"plan-voxel", confirmed.get()},
             {"plan-exact", exact_engine.get()}})
         stage(plan_stage, [&, engine = engine] {
           forget_freedom_answers();
           Plan p = plan_blocking_reduction(a, contacts, *engine, PlanOptions{});
           const std::size_t steps = p.steps.size();
-          if (engine == voxel_engine.get()) voxel_plan = std::move(p);
+          if (engine == confirmed.get()) voxel_plan = std::move(p);
           return steps;
         });
       const std::vector<PlanStep> replay = plan_steps(a, voxel_plan);

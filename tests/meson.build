@@ -8,7 +8,7 @@ test_env = [
 libpng_dep = dependency('libpng')
 test_main = static_library('test_main', 'test_main.cpp', dependencies : doctest_dep)
 
-foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render']
+foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []),
     link_with : test_main,

@@ -255,3 +255,35 @@ TEST_CASE("plan.json keeps every DIG of a small assembly, none of a large one un
   CHECK(digs_of(large, DigRecords::automatic) == 0);
   CHECK(digs_of(large, DigRecords::root) == 1);
 }
+
+TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads and across runs (timings aside)") {
+  const fs::path data = fs::path(BLOCKPLAN_SOURCE_ROOT) / "data";
+  std::vector<fs::path> shipped{data / "motor_driver", data / "module_box"};
+  for (const auto& entry : fs::directory_iterator(data / "fixtures"))
+    if (entry.is_directory() && entry.path().filename() != "sealed_box") shipped.push_back(entry.path());
+  std::sort(shipped.begin() + 2, shipped.end());
+  // the file's text with its timings block cut out (a top-level member: from its key to its brace)
+  auto text_without_timings = [](const fs::path& file) {
+    std::string text = test::read_text(file);
+    const auto at = text.find("\n  \"timings\": {");
+    REQUIRE(at != std::string::npos);
+    const auto end = text.find("\n  }", at);
+    REQUIRE(end != std::string::npos);
+    text.erase(at, end + 4 - at);
+    REQUIRE(text.find("\"tree\"") != std::string::npos);
+    return text;
+  };
+  const auto dir = test::scratch("determinism");
+  for (const fs::path& assembly : shipped) {
+    CAPTURE(assembly.string());
+    std::vector<std::string> texts;
+    for (const char* threads : {"1", "2", "2"}) {
+      const fs::path out = dir / ("plan-" + std::to_string(texts.size()) + ".json");
+      const auto r = test::run_cli("plan " + assembly.string() + " -q --threads " + threads + " --out " + out.string(), "determinism");
+      REQUIRE(r.exit_code == 0);
+      texts.push_back(text_without_timings(out));
+    }
+    CHECK(texts[0] == texts[1]);  // 1 and 2 threads
+    CHECK(texts[1] == texts[2]);  // two runs
+  }
+}

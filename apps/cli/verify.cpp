@@ -23,7 +23,13 @@ int run(const VerifyCliOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const LiaisonGraph graph = find_contacts(a);
   const auto engine = make_exact_engine(a);
-  const Verdict v = verify_plan(a, graph, *engine, steps);
+  const Verdict v = [&] {
+    try {
+      return verify_plan(a, graph, *engine, steps);
+    } catch (Error& e) {
+      throw e.with_file(o.plan);  // a plan of another assembly: name the plan
+    }
+  }();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (v.valid) {
     std::printf("valid: %d steps replayed with the exact engine take %s apart completely (%.3f s)\n", v.steps_checked,

@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""Writes the bad-input catalogue (tests/bad/<case>/), one folder per class of bad input: the files,
+and case.json with the command to run ({dir}: the folder, {tmp}: a scratch directory), the exit
+code and the words its one-line error must hold. The folders are committed; this script is how they
+were made (run it from anywhere to rebuild them)."""
+import json, os, shutil, struct, subprocess, sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+def box(lo, hi):
+    (x0, y0, z0), (x1, y1, z1) = lo, hi
+    v = [(x0,y0,z0),(x1,y0,z0),(x1,y1,z0),(x0,y1,z0),(x0,y0,z1),(x1,y0,z1),(x1,y1,z1),(x0,y1,z1)]
+    t = [(0,2,1),(0,3,2),(4,5,6),(4,6,7),(0,1,5),(0,5,4),(1,2,6),(1,6,5),(2,3,7),(2,7,6),(3,0,4),(3,4,7)]
+    return v, t
+
+def stl_ascii(mesh, name="part"):
+    v, t = mesh
+    out = [f"solid {name}"]
+    for a, b, c in t:
+        out += ["  facet normal 0 0 0", "    outer loop"]
+        out += [f"      vertex {v[i][0]} {v[i][1]} {v[i][2]}" for i in (a, b, c)]
+        out += ["    endloop", "  endfacet"]
+    return "\n".join(out + [f"endsolid {name}", ""])
+
+def stl_binary(mesh):
+    v, t = mesh
+    data = bytearray(b"blockplan bad-input catalogue".ljust(80, b" "))
+    data += struct.pack("<I", len(t))
+    for a, b, c in t:
+        data += struct.pack("<3f", 0, 0, 0)
+        for i in (a, b, c):
+            data += struct.pack("<3f", *v[i])
+        data += struct.pack("<H", 0)
+    return bytes(data)
+
+def assembly(name, parts, units="mm"):
+    return {"name": name, "units": units, "gravity": [0, 0, -1],
+            "parts": [{"name": n, "mesh": f"meshes/{n}.stl",
+                       "pose": {"translation": [0, 0, 0], "rotation_xyzw": [0, 0, 0, 1]}} for n in parts]}
+
+PLATE, BLOCK = box((0, 0, 0), (40, 40, 5)), box((10, 10, 5), (30, 30, 15))
+
+def write(case, files, command, code, words, note):
+    d = HERE / case
+    shutil.rmtree(d, ignore_errors=True)
+    (d / "meshes").mkdir(parents=True)
+    for rel, content in files.items():
+        p = d / rel
+        p.parent.mkdir(parents=True, exist_ok=True)
+        if content is None:  # a directory where a file should be
+            p.mkdir(parents=True, exist_ok=True)
+            (p / ".keep").write_text("a directory, not a mesh\n")
+        elif isinstance(content, bytes):
+            p.write_bytes(content)
+        else:
+            p.write_text(content if isinstance(content, str) else json.dumps(content, indent=2) + "\n")
+    (d / "case.json").write_text(json.dumps({"what": note, "command": command, "exit": code, "words": words}, indent=2) + "\n")
+
+def two(case, block_file=None, block_mesh=BLOCK, doc=None, **kw):
+    files = {"assembly.json": doc or assembly(case, ["plate", "block"]),
+             "meshes/plate.stl": stl_ascii(PLATE, "plate")}
+    files["meshes/block.stl"] = block_file if block_file is not None or "block_missing" in kw else stl_ascii(block_mesh, "block")
+    if kw.get("block_missing"):
+        del files["meshes/block.stl"]
+    if kw.get("block_dir"):
+        files["meshes/block.stl"] = None
+    return files
+
+def main():
+    info = "info {dir}"
+    write("missing_mesh", two("missing_mesh", block_missing=True), info, 3, ["part 'block'", "mesh file not found"],
+          "a part's mesh file does not exist")
+    write("unreadable_file", two("unreadable_file", block_dir=True), info, 3, ["part 'block'", "not a regular file"],
+          "a part's mesh path is a directory, which cannot be read as a file")
+    full = stl_binary(BLOCK)
+    write("truncated_binary_stl", two("truncated_binary_stl", block_file=full[:84 + 50 * 7 + 20]), info, 3,
+          ["part 'block'", "truncated binary STL", "12 triangles"], "a binary STL that ends after 7 of its 12 triangles")
+    v, t = BLOCK
+    write("open_mesh", two("open_mesh", block_mesh=(v, t[:10])), info, 3, ["part 'block'", "open (non-watertight) mesh"],
+          "a box with one face missing")
+    write("inverted_mesh", two("inverted_mesh", block_mesh=(v, [(a, c, b) for a, b, c in t])), info, 0,
+          ["part 'block'", "inverted orientation"], "a box with every triangle wound inward: repaired (reversed) with a warning")
+    write("nan_vertex", two("nan_vertex", block_file="solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 1 0\n"
+                                                      "vertex 0 1 0\nendloop\nendfacet\nendsolid x\n"),
+          info, 3, ["part 'block'"], "a vertex coordinate that is not a number")
+    doc = assembly("degenerate_triangles", ["plate", "block"])
+    doc["parts"][1]["mesh"] = "meshes/block.ply"
+    ply = ["ply", "format ascii 1.0", "element vertex 8", "property float x", "property float y", "property float z",
+           "element face 13", "property list uchar int vertex_indices", "end_header"]
+    ply += [f"{x} {y} {z}" for x, y, z in v] + [f"3 {a} {b} {c}" for a, b, c in t] + ["3 0 1 0", ""]
+    files = {"assembly.json": doc, "meshes/plate.stl": stl_ascii(PLATE, "plate"), "meshes/block.ply": "\n".join(ply)}
+    write("degenerate_triangles", files, info, 0, ["part 'block'", "degenerate"],
+          "a box with one triangle that repeats a corner: dropped with a warning")
+    doc = assembly("duplicate_part_names", ["plate", "plate"])
+    write("duplicate_part_names", {"assembly.json": doc, "meshes/plate.stl": stl_ascii(PLATE, "plate")}, info, 3,
+          ["part 'plate'", "duplicate part name (parts 0 and 1)"], "two parts with one name")
+    write("overlapping_parts", two("overlapping_parts", block_mesh=box((10, 10, 3), (30, 30, 15))), info, 3,
+          ["part 'plate'", "'plate' and 'block' share 800 mm^3"], "the block sinks 2 mm into the plate")
+    write("vanishing_part", two("vanishing_part"), "voxelize {dir} --resolution 12 --out {tmp}", 3,
+          ["part 'plate'", "vanishes"], "a 5 mm plate at 12 mm voxels gets no voxel")
+    write("grid_beyond_key_range", two("grid_beyond_key_range"), "voxelize {dir} --resolution 0.0001 --out {tmp}", 5,
+          ["16-bit keys", "use --resolution"], "0.1 µm voxels over 40 mm need more than OctoMap's 65,536 keys per axis")
+    write("memory_beyond_budget", two("memory_beyond_budget"),
+          "voxelize {dir} --resolution 0.01 --memory-budget 1M --out {tmp}", 5, ["memory budget of 1 MiB", "use --resolution"],
+          "10 µm voxels of both parts would need far more than a 1 MiB budget")
+    files = two("malformed_json")
+    files["assembly.json"] = json.dumps(assembly("malformed_json", ["plate", "block"]), indent=2).replace('"parts"', "parts", 1)
+    write("malformed_json", files, info, 3, ["assembly.json", "malformed JSON", "line"], "an unquoted key")
+    doc = assembly("wrong_types", ["plate", "block"])
+    doc["parts"][0]["pose"]["translation"][0] = "zero"
+    write("wrong_types", two("wrong_types", doc=doc), info, 3,
+          ["part 'plate'", "parts[0].pose.translation[0]: expected a number, got string"], "a coordinate given as a string")
+    doc = assembly("unknown_units", ["plate", "block"], units="furlongs")
+    write("unknown_units", two("unknown_units", doc=doc), info, 3, ["unknown units 'furlongs'"], "units blockplan does not know")
+
+def plan_cases(blockplan):
+    """The two plan.json cases, planned by blockplan itself (the path given on the command line)."""
+    for case in ("plan_of_another_assembly", "tampered_plan_step"):
+        write(case, two(case), "", 0, [], "")
+    good = HERE / "tampered_plan_step"
+    subprocess.run([blockplan, "plan", str(good), "-q", "--out", str(good / "plan.json")], check=True)
+    plan = json.loads((good / "plan.json").read_text())
+    plan["steps"][0]["direction"] = [0, 0, -1]  # down, into the plate
+    plan["timings"] = {}
+    (good / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
+    write_case_json(good, "verify {dir} {dir}/plan.json", 1, ["step 0"], "a plan whose first step was edited to move the block down into the plate")
+    other = HERE / "plan_of_another_assembly"
+    plan = json.loads((good / "plan.json").read_text())
+    plan["assembly"] = "someone_else"
+    plan["parts"] = ["base", "lid"]
+    for step in plan["steps"]:
+        step["moving"] = ["lid"]
+    (other / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
+    write_case_json(other, "verify {dir} {dir}/plan.json", 3, ["'lid'", "not for this assembly"],
+                    "a plan of another assembly, whose parts this one does not have")
+
+def write_case_json(d, command, code, words, note):
+    (d / "case.json").write_text(json.dumps({"what": note, "command": command, "exit": code, "words": words}, indent=2) + "\n")
+
+if __name__ == "__main__":
+    main()
+    plan_cases(sys.argv[1] if len(sys.argv) > 1 else str(HERE.parents[1] / "build" / "apps" / "blockplan"))
