@@ -13,5 +13,11 @@ foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'bl
     dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []),
     link_with : test_main,
     cpp_args : test_env)
-  test(stage, exe, depends : blockplan_exe, timeout : 900, is_parallel : true)
+  # 'slow': the scale tests, left out of the sanitizer run (.ci/run), which is several times slower
+  test(stage, exe, depends : blockplan_exe, timeout : 900, is_parallel : true,
+    suite : stage.startswith('scale') ? 'slow' : 'fast')
 endforeach
+
+if get_option('fuzz')
+  subdir('fuzz')
+endif

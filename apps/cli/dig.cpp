@@ -26,6 +26,7 @@ int run(DigCliOptions o) {
   const EngineKind kind = parse_engine(o.engine);
   const double resolution = o.voxel.resolution > 0 ? o.voxel.resolution : default_resolution(a);
   o.dig.step = resolution;  // both engines sample the same radii
+  o.dig.memory_budget = o.voxel.memory_budget;
   const auto start = std::chrono::steady_clock::now();
   const LiaisonGraph contacts = find_contacts(a);
   VoxelOptions voxel = o.voxel;

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/voxel.hpp"
 
 namespace blockplan {
 
@@ -133,9 +134,8 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
   dig.step = options.step > 0 ? options.step : engine.resolution();
   dig.directions = options.directions;
   dig.measure = options.measure;
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(parts.size()); ++k) {
-    const std::size_t i = parts[static_cast<std::size_t>(k)];
+
+  auto compute_row = [&](std::size_t i) {
     // the cone from contacts with the base alone, or with every other part of the subassembly
     // (i's own flag does not count: a part has no contact with itself)
     std::vector<std::size_t> base_only;
@@ -153,6 +153,28 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
         if (present[e.part]) row.push_back(e);
     }
     dig.freedom[i] = std::move(cone);
+  };
+
+  // Blocks of rows in part order, each across threads; after each block the rows so far are
+  // projected onto all of them and checked against the budget.
+  const std::size_t budget = options.memory_budget ? options.memory_budget : default_memory_budget();
+  const std::size_t block = std::max<std::size_t>(64, parts.size() / 20);
+  std::size_t entries = 0;
+  for (std::size_t begin = 0; begin < parts.size(); begin += block) {
+    const std::size_t end = std::min(parts.size(), begin + block);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(begin); k < static_cast<std::ptrdiff_t>(end); ++k)
+      compute_row(parts[static_cast<std::size_t>(k)]);
+    for (std::size_t k = begin; k < end; ++k) entries += dig.rows[parts[k]].size();
+    const double per_row = static_cast<double>(entries * sizeof(DigEntry)) / static_cast<double>(end) +
+                           static_cast<double>(sizeof(std::vector<DigEntry>) + sizeof(Freedom));
+    const double projected = per_row * static_cast<double>(parts.size());
+    BP_CHECK(projected <= static_cast<double>(budget), limit,
+             "the DIG of " << parts.size() << " parts would need about " << bytes_text(projected) << " (" << entries
+                           << " entries in its first " << end << " rows), beyond the memory budget of "
+                           << bytes_text(static_cast<double>(budget)) << "; about "
+                           << static_cast<std::size_t>(static_cast<double>(budget) / per_row)
+                           << " parts would fit: take fewer --directions or raise --memory-budget");
   }
   return dig;
 }

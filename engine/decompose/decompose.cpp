@@ -146,6 +146,7 @@ class Planner {
       d.base_only = true;
       d.base = base;
       d.parts = W;
+      d.memory_budget = o_.voxel.memory_budget;
       auto computed = std::make_shared<SharedDig>();
       computed->base = base;
       computed->dig = compute_dig(a_, graph_, engine_, d);

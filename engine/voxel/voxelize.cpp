@@ -58,15 +58,6 @@ void check_key_range(const Assembly& assembly, double resolution) {
                             << resolution_for_key_range(far) << " or coarser");
 }
 
-std::string bytes_text(double bytes) {
-  std::ostringstream s;
-  s.precision(3);
-  if (bytes >= 1 << 30) s << bytes / (1 << 30) << " GiB";
-  else if (bytes >= 1 << 20) s << bytes / (1 << 20) << " MiB";
-  else s << bytes / 1024 << " KiB";
-  return s.str();
-}
-
 void check_memory(const Assembly& assembly, double resolution, std::size_t budget) {
   const VoxelEstimate estimate = estimate_voxels(assembly, resolution);
   if (static_cast<double>(estimate.bytes) <= static_cast<double>(budget)) return;
@@ -208,6 +199,16 @@ VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution) {
   e.voxels = static_cast<std::size_t>(std::min(voxels, 1e18));
   e.bytes = static_cast<std::size_t>(std::min(voxels * kBytesPerVoxel, 1e18));
   return e;
+}
+
+std::string bytes_text(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  if (bytes >= 1 << 30) s << bytes / (1 << 30) << " GiB";
+  else if (bytes >= 1 << 20) s << bytes / (1 << 20) << " MiB";
+  else if (bytes >= 1024) s << bytes / 1024 << " KiB";
+  else s << bytes << " B";
+  return s.str();
 }
 
 std::size_t default_memory_budget() {

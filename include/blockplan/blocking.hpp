@@ -36,6 +36,10 @@ struct DigOptions {
   /// The subassembly to compute the DIG of (the parts still there at a level of the decomposition):
   /// rows and columns of other parts stay 0. Empty: every part.
   std::vector<std::size_t> parts;
+  /// Refuse (Error limit) when the rows would take more than this many bytes; 0: half the RAM.
+  /// Judged from the rows computed so far, a block at a time in part order, so early and the same
+  /// for any thread count.
+  std::size_t memory_budget = 0;
 };
 
 /// One non-zero blocking fraction of a DIG row: `part` blocks the row's part by `w` (0 < w ≤ 1).

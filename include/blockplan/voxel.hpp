@@ -64,8 +64,10 @@ struct VoxelEstimate {
 };
 VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution);
 
-/// Half the machine's physical memory.
+/// Half the machine's physical memory: the default of every --memory-budget (voxels, the DIG).
 std::size_t default_memory_budget();
+/// "1.5 GiB", "12 MiB", "3 KiB": byte counts in messages.
+std::string bytes_text(double bytes);
 
 /// Voxelises every part (OpenMP across parts) and builds the labelled scene. Identical trees for any
 /// thread count. Throws Error(limit) when the grid exceeds OctoMap's 16-bit key range or the memory

@@ -104,6 +104,9 @@ def main():
     write("memory_beyond_budget", two("memory_beyond_budget"),
           "voxelize {dir} --resolution 0.01 --memory-budget 1M --out {tmp}", 5, ["memory budget of 1 MiB", "use --resolution"],
           "10 µm voxels of both parts would need far more than a 1 MiB budget")
+    write("dig_beyond_budget", two("dig_beyond_budget"), "dig {dir} --engine exact --memory-budget 100B", 5,
+          ["the DIG of 2 parts would need about", "beyond the memory budget", "raise --memory-budget"],
+          "the DIG's rows would not fit a 100-byte budget (exact engine: no voxels to refuse first)")
     files = two("malformed_json")
     files["assembly.json"] = json.dumps(assembly("malformed_json", ["plate", "block"]), indent=2).replace('"parts"', "parts", 1)
     write("malformed_json", files, info, 3, ["assembly.json", "malformed JSON", "line"], "an unquoted key")
