@@ -1,7 +1,7 @@
 # PCL (and through it VTK) is seen only by the translation unit that reads meshes, so the rest of
 # the engine compiles without its heavy headers and include paths.
 mesh_io_lib = static_library('blockplan_mesh_io',
-  'mesh/mesh_io.cpp',
+  'mesh/mesh_io.cpp', 'mesh/ply_read.cpp', 'mesh/stl_read.cpp', 'mesh/obj_read.cpp',
   include_directories : inc,
   dependencies : [eigen_dep, pcl_dep],
   pic : true)

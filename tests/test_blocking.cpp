@@ -68,7 +68,8 @@ Case cube_under_cup() {
 }  // namespace
 
 TEST_CASE("slab over a part: w = t/(h+t), exact engine within 2%, voxel engine within 5% at 0.5 mm") {
-  for (const auto& [t, h] : {std::pair<double, double>{4, 16}, {2, 10}, {8, 8}}) {
+  for (const auto& thickness_height : {std::pair<double, double>{4, 16}, {2, 10}, {8, 8}}) {
+    const double t = thickness_height.first, h = thickness_height.second;  // named: CAPTURE's lambda
     CAPTURE(t);
     CAPTURE(h);
     const Case c = fixtures::slab_over_part(t, h);

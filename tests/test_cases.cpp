@@ -108,7 +108,9 @@ TEST_CASE("the committed data/ is what the code generates") {
   std::vector<std::pair<fs::path, Case>> shipped;
   for (const Case& c : fixtures::all()) shipped.push_back({root / "fixtures" / c.name, c});
   for (const Case& c : products::all()) shipped.push_back({root / c.name, c});
-  for (const auto& [dir, c] : shipped) {
+  for (const auto& entry : shipped) {
+    const fs::path& dir = entry.first;  // a named variable: clang cannot capture a structured binding
+    const Case& c = entry.second;
     CAPTURE(dir);
     const Assembly on_disk = load_assembly(dir);
     const Assembly in_code = assembly_of(c);

@@ -111,7 +111,7 @@ TEST_CASE("bad files exit 3 naming the file, the part and the problem") {
   const auto garbage = two_parts("garbage");
   spoil_json(garbage, "block.stl", "block.ply");
   test::write_text(garbage / "meshes" / "block.ply", "ply\nthis is not a ply file\n");
-  expect_error("info " + garbage.string(), 3, {"part 'block'", "could not be parsed"});
+  expect_error("info " + garbage.string(), 3, {"part 'block'", "malformed PLY", "line 2"});
 }
 
 TEST_CASE("bad geometry exits 3; repairable geometry warns and loads") {

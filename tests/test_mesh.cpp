@@ -2,11 +2,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "blockplan/error.hpp"
 #include "blockplan/mesh.hpp"
+#include "blockplan/mesh_io.hpp"
 #include "blockplan/mesh_repair.hpp"
 #include "blockplan/primitives.hpp"
+#include "support.hpp"
 
 using namespace blockplan;
 using Eigen::Vector3d;
@@ -178,4 +181,59 @@ TEST_CASE("prisms with through and blind holes are closed, outward and of the cl
 TEST_CASE("prism refuses a hole that reaches neither face") {
   CHECK_THROWS_AS(make_prism(rectangle({0, 0}, {10, 10}), {{circle_polygon({5, 5}, 2, 12), 2, 4}}, 0, 6),
                   Error);
+}
+
+namespace {
+
+/// Reads `text` as a mesh file with extension `ext`, repaired, and returns its volume.
+double volume_of_file(const std::string& name, const std::string& text) {
+  const auto file = test::scratch("readers") / name;
+  std::ofstream(file, std::ios::binary) << text;
+  TriMesh mesh = read_mesh(file);
+  repair_mesh(mesh);
+  return mass_properties(mesh).volume;
+}
+
+std::string binary_ply_cube(bool big_endian) {
+  std::string s = std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                  " 1.0\nelement vertex 8\nproperty double x\nproperty double y\nproperty double z\n"
+                  "element face 6\nproperty list uchar int vertex_indices\nend_header\n";
+  auto put = [&](const void* p, int size) {
+    const auto* b = static_cast<const char*>(p);
+    for (int k = 0; k < size; ++k) s += b[big_endian ? size - 1 - k : k];
+  };
+  for (int v = 0; v < 8; ++v)
+    for (int k = 0; k < 3; ++k) {
+      const double x = 2.0 * ((v >> k) & 1);
+      put(&x, 8);
+    }
+  // quads, outward: -z, +z, -y, +y, -x, +x (vertex v has x = bit 0, y = bit 1, z = bit 2)
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    s += char(4);
+    for (int i : q) put(&i, 4);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("our mesh readers: STL, OBJ and PLY in their forms give the same cube") {
+  // a 2 mm cube: volume 8
+  CHECK(volume_of_file("cube.obj",
+                       "# comment\nv 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nv 0 0 2\nv 2 0 2\nv 2 2 2\nv 0 2 2\nvn 0 0 1\n"
+                       "f 1 4 3 2\nf 5/1 6/1 7/1 8/1\nf 1//1 2//1 6//1 5//1\nf -5/1/1 -1/1/1 -2/1/1 -6/1/1\n"
+                       "f 1 5 8 4\nf 2 3 7 6\n") == doctest::Approx(8));
+  CHECK(volume_of_file("cube_le.ply", binary_ply_cube(false)) == doctest::Approx(8));
+  CHECK(volume_of_file("cube_be.ply", binary_ply_cube(true)) == doctest::Approx(8));
+  const auto box = test::scratch("readers_stl");
+  write_mesh(box / "box.stl", make_box({0, 0, 0}, {2, 2, 2}));  // binary, through PCL
+  TriMesh binary = read_mesh(box / "box.stl");
+  repair_mesh(binary);
+  CHECK(mass_properties(binary).volume == doctest::Approx(8));
+  CHECK_THROWS_WITH_AS(volume_of_file("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n"),
+                       doctest::Contains("vertex index 3 out of range"), Error);
+  const std::string whole = binary_ply_cube(false);
+  CHECK_THROWS_WITH_AS(volume_of_file("bad.ply", whole.substr(0, whole.size() - 10)),  // cut in the last face
+                       doctest::Contains("the binary data ends in element 'face'"), Error);
 }

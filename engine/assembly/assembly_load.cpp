@@ -94,7 +94,7 @@ json read_json(const fs::path& file) {
   };
   try {
     return json::parse(in, no_duplicates);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers beyond a double (out_of_range)
     std::string what = e.what();
     const auto cut = what.find("] ");
     if (cut != std::string::npos) what = what.substr(cut + 2);

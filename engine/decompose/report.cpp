@@ -242,7 +242,7 @@ json read_plan_json(const std::filesystem::path& file) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers beyond a double (out_of_range)
     BP_FAIL(input, "not valid JSON: " << e.what());
   }
   BP_CHECK(j.is_object() && j.contains("format") && j["format"] == "blockplan-plan/2", input,

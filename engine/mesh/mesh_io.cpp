@@ -1,5 +1,9 @@
 #include "blockplan/mesh_io.hpp"
 
+#include "ply_read.hpp"
+#include "obj_read.hpp"
+#include "stl_read.hpp"
+
 #include <pcl/PolygonMesh.h>
 #include <pcl/conversions.h>
 #include <pcl/io/obj_io.h>
@@ -77,35 +81,13 @@ TriMesh read_mesh(const fs::path& path) {
       BP_CHECK(probe.good(), input, "mesh file cannot be opened for reading");
     }
     BP_CHECK(fs::file_size(path) > 0, input, "mesh file is empty");
-    if (lower_extension(path) == ".stl") check_stl_size(path);
-
-    quiet_vtk();
-    pcl::PolygonMesh polygon_mesh;
-    const int points = pcl::io::loadPolygonFile(path.string(), polygon_mesh);
-    BP_CHECK(points > 0, input, "mesh file could not be parsed, or is empty: no vertices read");
-    pcl::PointCloud<pcl::PointXYZ> cloud;
-    pcl::fromPCLPointCloud2(polygon_mesh.cloud, cloud);
-
-    TriMesh mesh;
-    mesh.vertices.resize(static_cast<Eigen::Index>(cloud.size()), 3);
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-      mesh.vertices.row(static_cast<Eigen::Index>(i)) << cloud[i].x, cloud[i].y, cloud[i].z;
-    std::size_t triangles = 0;
-    for (const auto& polygon : polygon_mesh.polygons)
-      if (polygon.vertices.size() >= 3) triangles += polygon.vertices.size() - 2;
-    mesh.triangles.resize(static_cast<Eigen::Index>(triangles), 3);
-    Eigen::Index t = 0;
-    for (const auto& polygon : polygon_mesh.polygons) {
-      const auto& v = polygon.vertices;
-      for (std::size_t k = 1; k + 1 < v.size(); ++k, ++t) {
-        for (std::uint32_t index : {v[0], v[k], v[k + 1]})
-          BP_CHECK(index < cloud.size(), input,
-                   "polygon refers to vertex " << index << " of " << cloud.size());
-        mesh.triangles.row(t) << static_cast<int>(v[0]), static_cast<int>(v[k]),
-            static_cast<int>(v[k + 1]);
-      }
+    if (lower_extension(path) == ".stl") {
+      check_stl_size(path);
+      return read_stl(path);
     }
-    return mesh;
+    if (lower_extension(path) == ".ply") return read_ply(path);
+    if (lower_extension(path) == ".obj") return read_obj(path);
+    BP_FAIL(input, "unsupported mesh format '" << path.extension().string() << "'");
   } catch (Error& e) {
     throw e.with_file(path.string());
   }

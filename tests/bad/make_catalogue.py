@@ -107,6 +107,21 @@ def main():
     write("dig_beyond_budget", two("dig_beyond_budget"), "dig {dir} --engine exact --memory-budget 100B", 5,
           ["the DIG of 2 parts would need about", "beyond the memory budget", "raise --memory-budget"],
           "the DIG's rows would not fit a 100-byte budget (exact engine: no voxels to refuse first)")
+    files = two("json_number_overflow")
+    files["assembly.json"] = json.dumps(assembly("json_number_overflow", ["plate", "block"]), indent=2).replace(
+        '"translation": [\n          0,', '"translation": [\n          1e999,', 1)
+    write("json_number_overflow", files, info, 3, ["assembly.json", "malformed JSON", "number overflow"],
+          "a number beyond a double (found by fuzz_assembly_json: it escaped as a foreign exception)")
+    ply = ["ply", "format ascii 1.0", "element vertex 8", "property float x", "property float y", "property float z",
+           "element face 12", "property list uchar int vertex_indices", "end_header"]
+    ply += [f"{x} {y} {z}" for x, y, z in v] + [f"3 {a} {b} {c}" for a, b, c in t]
+    ply[9 + 8 + 2] = "3 0"  # the third face line ends early
+    doc = assembly("ply_short_face_line", ["plate", "block"])
+    doc["parts"][1]["mesh"] = "meshes/block.ply"
+    write("ply_short_face_line", {"assembly.json": doc, "meshes/plate.stl": stl_ascii(PLATE, "plate"),
+                                  "meshes/block.ply": "\n".join(ply) + "\n"}, info, 3,
+          ["part 'block'", "malformed PLY", "line 20", "fewer numbers"],
+          "a PLY face line with fewer numbers than announced (found by fuzz_mesh: VTK's reader crashed)")
     files = two("malformed_json")
     files["assembly.json"] = json.dumps(assembly("malformed_json", ["plate", "block"]), indent=2).replace('"parts"', "parts", 1)
     write("malformed_json", files, info, 3, ["assembly.json", "malformed JSON", "line"], "an unquoted key")
