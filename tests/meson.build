@@ -14,8 +14,11 @@ foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'bl
     link_with : test_main,
     cpp_args : test_env)
   # 'slow': the scale tests, left out of the sanitizer run (.ci/run), which is several times slower
+  # scale10k checks resident memory as a user's run has it: meson's MALLOC_PERTURB_ writes every
+  # allocated byte, which makes reserved-but-unused capacity resident too (6.8 GiB against 1.3 GiB)
   test(stage, exe, depends : blockplan_exe, timeout : 900, is_parallel : true,
-    suite : stage.startswith('scale') ? 'slow' : 'fast')
+    suite : stage.startswith('scale') ? 'slow' : 'fast',
+    env : stage == 'scale10k' ? ['MALLOC_PERTURB_=0'] : [])
 endforeach
 
 if get_option('fuzz')
