@@ -49,6 +49,7 @@ engine_sources = files(
   'decompose/study.cpp',
   'decompose/report.cpp',
   'decompose/verify.cpp',
+  'decompose/subassembly_splits.cpp',
   'render/plan_pictures.cpp',
   'error.cpp',
   'mesh/mesh.cpp',

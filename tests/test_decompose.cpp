@@ -8,7 +8,9 @@
 #include "blockplan/cases.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/generate.hpp"
+#include "blockplan/subassembly_splits.hpp"
 #include "blockplan/verify.hpp"
+#include "plan_check.hpp"
 #include "support.hpp"
 
 using namespace blockplan;
@@ -23,15 +25,9 @@ Plan plan_and_verify(const Case& c, EngineKind kind, bool lookahead = false) {
   o.engine = kind;
   o.lookahead = lookahead;
   const Plan plan = plan_assembly(a, o);
-  const auto file = test::scratch("plan_" + c.name + "_" + engine_name(kind)) / "plan.json";
-  write_plan_json(file, a, plan);
-  const LiaisonGraph graph = find_contacts(a);
-  const auto exact = make_exact_engine(a);
-  const Verdict v = verify_plan(a, graph, *exact, read_plan_steps(file));
   CAPTURE(c.name);
   CAPTURE(engine_name(kind));
-  CAPTURE(v.reason);
-  CHECK(v.valid);
+  test::expect_plan_verifies(a, plan, test::scratch("plan_" + c.name + "_" + engine_name(kind)) / "plan.json");
   CHECK(plan.steps.size() == a.parts.size() - 1);  // a binary split per step, down to single parts
   return plan;
 }
@@ -205,21 +201,18 @@ TEST_CASE("step_reference is what the step leaves: its subassembly at that momen
   o.lookahead = true;
   const Plan plan = plan_assembly(a, o);
   // replay: every part starts in one subassembly; each step splits its moving set off
-  std::vector<std::size_t> sub_of(a.parts.size(), 0);
-  std::vector<std::vector<std::size_t>> subs(1);
-  for (std::size_t p = 0; p < a.parts.size(); ++p) subs[0].push_back(p);
+  SubassemblySplits subs(a.parts.size());
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     std::vector<std::size_t> moving = plan.steps[k].moving;
     std::sort(moving.begin(), moving.end());
-    const std::size_t s = sub_of[moving.front()];
+    const std::size_t s = subs.holding(moving.front());
     std::vector<std::size_t> rest;
-    std::set_difference(subs[s].begin(), subs[s].end(), moving.begin(), moving.end(), std::back_inserter(rest));
+    std::set_difference(subs.parts(s).begin(), subs.parts(s).end(), moving.begin(), moving.end(), std::back_inserter(rest));
     CAPTURE(k);
     CHECK(step_reference(plan, k) == rest);
     CHECK(plan.steps[k].reference_size == rest.size());
-    subs[s] = rest;
-    subs.push_back(moving);
-    for (std::size_t p : moving) sub_of[p] = subs.size() - 1;
+    subs.split(s, moving);
+    CHECK(subs.parts(s) == rest);
   }
 }
 

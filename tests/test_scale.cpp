@@ -4,6 +4,7 @@
 
 #include "blockplan/generate.hpp"
 #include "blockplan/verify.hpp"
+#include "plan_check.hpp"
 #include "support.hpp"
 
 using namespace blockplan;
@@ -23,11 +24,7 @@ TEST_CASE("1,000-part generated assemblies plan completely on both engines and v
       o.engine = engine;
       const Plan plan = plan_blocking_reduction(a, graph, *setup.engine, o);
       CHECK(plan.steps.size() == a.parts.size() - 1);
-      const auto file = test::scratch("scale_" + c.name + "_" + engine_name(engine)) / "plan.json";
-      write_plan_json(file, a, plan);
-      const Verdict v = verify_plan(a, graph, *exact, read_plan_steps(file));
-      CAPTURE(v.reason);
-      CHECK(v.valid);
+      test::expect_plan_verifies(a, graph, *exact, plan, test::scratch("scale_" + c.name + "_" + engine_name(engine)) / "plan.json");
     }
   }
 }

@@ -8,6 +8,7 @@
 #include "blockplan/report.hpp"
 #include "blockplan/schedule.hpp"
 #include "blockplan/verify.hpp"
+#include "plan_check.hpp"
 #include "support.hpp"
 
 using namespace blockplan;
@@ -94,12 +95,7 @@ TEST_CASE("every method's plan of every shipped assembly verifies, in the same t
       const Plan plan = plan_assembly(a, o);
       CHECK(plan.method == method_name(method));
       const auto file = test::scratch(std::string("method_") + method_name(method) + "_" + c.name) / "plan.json";
-      write_plan_json(file, a, plan);
-      const LiaisonGraph graph = find_contacts(a);
-      const auto exact = make_exact_engine(a);
-      const Verdict v = verify_plan(a, graph, *exact, read_plan_steps(file));
-      CAPTURE(v.reason);
-      CHECK(v.valid);
+      test::expect_plan_verifies(a, plan, file);
       const PlanTree tree = read_plan_tree(file);
       CHECK(simulate_line(tree.jobs, 1).makespan == static_cast<int>(a.parts.size()) - 1);  // one join per step
     }

@@ -25,12 +25,16 @@ json names(const Assembly& a, const std::vector<std::size_t>& parts) {
   return j;
 }
 
+}  // namespace
+
 std::string direction_text(const Eigen::Vector3d& v) {
   char buf[96];
   auto clean = [](double x) { return std::abs(x) < 5e-4 ? 0.0 : x; };
   std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", clean(v.x()), clean(v.y()), clean(v.z()));
   return buf;
 }
+
+namespace {
 
 int depth_of(const Plan& plan, int id) {
   int depth = 0;

@@ -6,14 +6,10 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/stability.hpp"
+#include "blockplan/subassembly_splits.hpp"
 
 namespace blockplan {
 namespace {
-
-struct Subassembly {
-  std::vector<std::size_t> parts;          ///< sorted
-  std::optional<Eigen::Vector3d> gravity;  ///< its pose; none: just put down, any pose it stands in
-};
 
 Verdict invalid(int step, const std::string& reason, int checked) { return {false, step, reason, checked}; }
 
@@ -23,14 +19,14 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
                     const std::vector<PlanStep>& steps, const RemovalOptions& options) {
   const std::size_t n = assembly.parts.size();
   const double tol = options.tolerance > 0 ? options.tolerance : graph.distance_tolerance;
-  std::vector<Subassembly> subs(1);
-  for (std::size_t p = 0; p < n; ++p) subs[0].parts.push_back(p);
-  // the assembly as given, if it stands so; otherwise it was put down in some pose first
-  if (check_standing(assembly, graph, subs[0].parts, assembly.gravity,
-                     floor_height(assembly, subs[0].parts, assembly.gravity), tol)
+  SubassemblySplits subs(n);
+  // each subassembly's pose; none: just put down, in any pose it stands in. The assembly is as
+  // given if it stands so; otherwise it was put down in some pose first.
+  std::vector<std::optional<Eigen::Vector3d>> pose(1);
+  if (check_standing(assembly, graph, subs.parts(0), assembly.gravity, floor_height(assembly, subs.parts(0), assembly.gravity),
+                     tol)
           .stable)
-    subs[0].gravity = assembly.gravity;
-  std::vector<std::size_t> sub_of(n, 0);
+    pose[0] = assembly.gravity;
   RemovalOptions replay = options;
   replay.reorient = false;  // a turn must be in the plan, not found here
   replay.check_stability = true;
@@ -47,19 +43,19 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
         return invalid(at, "step " + std::to_string(k) + " names part '" + name + "' twice", at);
       q.moving.push_back(static_cast<std::size_t>(p));
     }
-    const std::size_t s = sub_of[q.moving.front()];
+    const std::size_t s = subs.holding(q.moving.front());
     for (std::size_t p : q.moving)
-      if (sub_of[p] != s)
+      if (subs.holding(p) != s)
         return invalid(at, "step " + std::to_string(k) + " moves parts of two separate subassemblies ('" +
                                assembly.parts[q.moving.front()].name + "' and '" + assembly.parts[p].name + "')",
                        at);
     std::vector<std::size_t> moving_sorted = q.moving;
     std::sort(moving_sorted.begin(), moving_sorted.end());
-    for (std::size_t p : subs[s].parts)
+    for (std::size_t p : subs.parts(s))
       if (!std::binary_search(moving_sorted.begin(), moving_sorted.end(), p)) q.reference.push_back(p);
     if (q.reference.empty())
       return invalid(at, "step " + std::to_string(k) + " moves a whole subassembly away from nothing", at);
-    if (subs[s].gravity && (step.gravity - *subs[s].gravity).norm() > 1e-6 && !step.reoriented)
+    if (pose[s] && (step.gravity - *pose[s]).norm() > 1e-6 && !step.reoriented)
       return invalid(at, "step " + std::to_string(k) + " changes the subassembly's pose without declaring a reorientation",
                      at);
     q.gravity = step.gravity;
@@ -68,18 +64,16 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
     if (!r.removable()) return invalid(at, "step " + std::to_string(k) + ": " + describe(assembly, q, r), at);
 
     // the rest keeps the step's pose; the removed set is put down anew
-    Subassembly moved{moving_sorted, std::nullopt};
-    subs[s].parts = q.reference;
-    subs[s].gravity = step.gravity;
-    subs.push_back(std::move(moved));
-    for (std::size_t p : moving_sorted) sub_of[p] = subs.size() - 1;
+    pose[s] = step.gravity;
+    subs.split(s, moving_sorted);
+    pose.emplace_back();
   }
-  for (const Subassembly& sub : subs)
-    if (sub.parts.size() > 1) {
+  for (std::size_t sub = 0; sub < subs.count(); ++sub)
+    if (const std::vector<std::size_t>& parts = subs.parts(sub); parts.size() > 1) {
       std::ostringstream s;
       s << "the plan is incomplete: {";
-      for (std::size_t k = 0; k < sub.parts.size() && k < 6; ++k) s << (k ? ", " : "") << assembly.parts[sub.parts[k]].name;
-      s << (sub.parts.size() > 6 ? ", …" : "") << "} is never taken apart";
+      for (std::size_t k = 0; k < parts.size() && k < 6; ++k) s << (k ? ", " : "") << assembly.parts[parts[k]].name;
+      s << (parts.size() > 6 ? ", …" : "") << "} is never taken apart";
       return invalid(static_cast<int>(steps.size()), s.str(), static_cast<int>(steps.size()));
     }
   return {true, -1, "", static_cast<int>(steps.size())};

@@ -5,16 +5,10 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/freedom.hpp"
+#include "blockplan/subassembly_splits.hpp"
 
 namespace blockplan {
 namespace {
-
-std::string vector_text(const Eigen::Vector3d& v) {
-  char buf[96];
-  auto clean = [](double x) { return std::abs(x) < 5e-4 ? 0.0 : x; };
-  std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", clean(v.x()), clean(v.y()), clean(v.z()));
-  return buf;
-}
 
 /// A view direction that is not along `up`.
 Eigen::Vector3d view_for(const Eigen::Vector3d& up) {
@@ -36,10 +30,8 @@ Picture assembly_picture(const Assembly& a) {
 }
 
 std::vector<std::vector<std::size_t>> step_subassemblies(const Assembly& a, const std::vector<PlanStep>& steps) {
-  const std::size_t n = a.parts.size();
-  std::vector<std::vector<std::size_t>> subs(1), out;
-  for (std::size_t p = 0; p < n; ++p) subs[0].push_back(p);
-  std::vector<std::size_t> sub_of(n, 0);
+  SubassemblySplits subs(a.parts.size());
+  std::vector<std::vector<std::size_t>> out;
   for (std::size_t k = 0; k < steps.size(); ++k) {
     std::vector<std::size_t> moving;
     for (const std::string& name : steps[k].moving) {
@@ -49,14 +41,15 @@ std::vector<std::vector<std::size_t>> step_subassemblies(const Assembly& a, cons
       moving.push_back(static_cast<std::size_t>(p));
     }
     BP_CHECK(!moving.empty(), input, "step " << k << " moves nothing");
-    const std::size_t s = sub_of[moving.front()];
-    out.push_back(subs[s]);
     std::sort(moving.begin(), moving.end());
-    std::vector<std::size_t> rest;
-    std::set_difference(subs[s].begin(), subs[s].end(), moving.begin(), moving.end(), std::back_inserter(rest));
-    subs[s] = rest;
-    subs.push_back(moving);
-    for (std::size_t p : moving) sub_of[p] = subs.size() - 1;
+    moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
+    const std::size_t s = subs.holding(moving.front());
+    for (std::size_t p : moving)
+      BP_CHECK(subs.holding(p) == s, input,
+               "step " << k << " moves parts of two separate subassemblies ('" << a.parts[moving.front()].name << "' and '"
+                       << a.parts[p].name << "')");
+    out.push_back(subs.parts(s));
+    subs.split(s, moving);
   }
   return out;
 }
@@ -89,9 +82,9 @@ Picture step_picture(const Assembly& a, const std::vector<PlanStep>& steps,
   const std::size_t left = subassemblies[k].size() - names.size();
   picture.notes.push_back("step " + std::to_string(k + 1) + " of " + std::to_string(steps.size()) + ": {" + moving +
                           "} leaves " + std::to_string(left) + (left == 1 ? " part" : " parts") + " along " +
-                          vector_text(step.direction));
+                          direction_text(step.direction));
   if (step.reoriented)
-    picture.notes.push_back("the subassembly is turned over first: gravity now " + vector_text(step.gravity));
+    picture.notes.push_back("the subassembly is turned over first: gravity now " + direction_text(step.gravity));
   picture.up = -step.gravity;
   picture.view = view_for(picture.up);
   return picture;

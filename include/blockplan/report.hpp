@@ -21,6 +21,10 @@ void write_plan_json(const std::filesystem::path& file, const Assembly& assembly
 /// direction), the remainder beneath its parent.
 void write_tree_dot(const std::filesystem::path& file, const Assembly& assembly, const Plan& plan);
 
+/// A direction or gravity vector as people read it: "(0, 0, 1)", three significant digits, components
+/// below 5e-4 shown as 0.
+std::string direction_text(const Eigen::Vector3d& v);
+
 /// A readable summary: the tree with each removal, the assembly sequence, the timings.
 std::string plan_text(const Assembly& assembly, const Plan& plan);
 

@@ -1,0 +1,35 @@
+// Shared by the planner tests: a plan is only right if its file, read back, replays step by step
+// with the exact engine.
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+#include "blockplan/contact.hpp"
+#include "blockplan/decompose.hpp"
+#include "blockplan/verify.hpp"
+
+namespace test {
+
+/// Writes `plan` to `file` (plan.json), reads its steps back and replays them on `assembly` with
+/// `exact`; CHECKs that the replay accepts every step. Returns the verdict for further checks.
+inline blockplan::Verdict expect_plan_verifies(const blockplan::Assembly& assembly, const blockplan::LiaisonGraph& graph,
+                                               const blockplan::GeometryEngine& exact, const blockplan::Plan& plan,
+                                               const std::filesystem::path& file) {
+  blockplan::write_plan_json(file, assembly, plan);
+  const blockplan::Verdict v = blockplan::verify_plan(assembly, graph, exact, blockplan::read_plan_steps(file));
+  CAPTURE(v.reason);
+  CHECK(v.valid);
+  return v;
+}
+
+/// The same, finding the contacts and building the exact engine first.
+inline blockplan::Verdict expect_plan_verifies(const blockplan::Assembly& assembly, const blockplan::Plan& plan,
+                                               const std::filesystem::path& file) {
+  const blockplan::LiaisonGraph graph = blockplan::find_contacts(assembly);
+  const auto exact = blockplan::make_exact_engine(assembly);
+  return expect_plan_verifies(assembly, graph, *exact, plan, file);
+}
+
+}  // namespace test
