@@ -8,16 +8,18 @@ test_env = [
 libpng_dep = dependency('libpng')
 test_main = static_library('test_main', 'test_main.cpp', dependencies : doctest_dep)
 
+# The longest tests start first, so that the short ones fill the other cores beside them.
+priorities = {'scale10k' : 40, 'decompose' : 30, 'scale' : 20, 'schedule' : 10}
 foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []),
     link_with : test_main,
     cpp_args : test_env)
-  # 'slow': the scale tests, left out of the sanitizer run (.ci/run), which is several times slower
+  # 'slow': the scale tests, left out of the sanitizer run (scripts/sanitize), which is several times slower
   # scale10k checks resident memory as a user's run has it: meson's MALLOC_PERTURB_ writes every
   # allocated byte, which makes reserved-but-unused capacity resident too (6.8 GiB against 1.3 GiB)
   test(stage, exe, depends : blockplan_exe, timeout : 900, is_parallel : true,
-    suite : stage.startswith('scale') ? 'slow' : 'fast',
+    suite : stage.startswith('scale') ? 'slow' : 'fast', priority : priorities.get(stage, 0),
     env : stage == 'scale10k' ? ['MALLOC_PERTURB_=0'] : [])
 endforeach
 

@@ -8,6 +8,7 @@
 #include "blockplan/primitives.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/verify.hpp"
+#include "plan_check.hpp"
 #include "support.hpp"
 
 using namespace blockplan;
@@ -17,15 +18,13 @@ TEST_CASE("a 10,000-brick wall loads, plans completely and verifies") {
   write_case(dir, generate({GeneratedKind::bricks, 10000, 1}));
   const Assembly a = load_assembly(dir);
   REQUIRE(a.parts.size() >= 9000);
-  const Plan plan = plan_assembly(a, PlanOptions{});
-  CHECK(plan.steps.size() == a.parts.size() - 1);
-  const auto file = dir / "plan.json";
-  write_plan_json(file, a, plan);
+  // plan_assembly's steps, with the contacts found once for the plan and its replay (40 s of the run)
   const LiaisonGraph graph = find_contacts(a);
-  const auto exact = make_exact_engine(a);
-  const Verdict v = verify_plan(a, graph, *exact, read_plan_steps(file));
-  CAPTURE(v.reason);
-  CHECK(v.valid);
+  const PlanOptions options;
+  const EngineSetup setup = make_engine(a, options.engine, options.voxel, options.confirm_exact);
+  const Plan plan = plan_blocking_reduction(a, graph, *setup.engine, options);
+  CHECK(plan.steps.size() == a.parts.size() - 1);
+  test::expect_plan_verifies(a, graph, *make_exact_engine(a), plan, dir / "plan.json");
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double peak_gib = static_cast<double>(usage.ru_maxrss) / (1024.0 * 1024.0);
@@ -47,11 +46,7 @@ TEST_CASE("a part of a million triangles loads, plans and verifies") {
   REQUIRE(plan.steps.size() == 1);
   CHECK(plan.steps[0].moving == std::vector<std::size_t>{1});
   CHECK(plan.steps[0].direction.z() > 0.99);  // straight up off the plate
-  const LiaisonGraph graph = find_contacts(a);
-  const auto exact = make_exact_engine(a);
-  const Verdict v = verify_plan(a, graph, *exact, plan_steps(a, plan));
-  CAPTURE(v.reason);
-  CHECK(v.valid);
+  test::expect_plan_verifies(a, plan, dir / "plan.json");
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   MESSAGE("peak memory so far " << static_cast<double>(usage.ru_maxrss) / (1024.0 * 1024.0) << " GiB");
