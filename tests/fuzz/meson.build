@@ -1,8 +1,19 @@
-# libFuzzer targets (clang only): the engine is built with -fsanitize=fuzzer-no-link by .ci/run's
-# sanitizer build, and only these executables link libFuzzer's main.
+# libFuzzer targets (clang only): scripts/sanitize builds the engine with -fsanitize=fuzzer-no-link,
+# and only these executables link libFuzzer's main. Each is also a meson test (suite 'fuzz'): a
+# bounded run from the seed corpus that fails on any crash, leak, sanitizer report or out-of-memory.
+# New inputs go to a directory in the build tree (libFuzzer writes to the first corpus it is given),
+# so the repo's corpus is only read.
+fuzz_seconds = get_option('fuzz_seconds')
 foreach target : ['assembly_json', 'mesh']
-  executable('fuzz_' + target, 'fuzz_' + target + '.cpp',
+  exe = executable('fuzz_' + target, 'fuzz_' + target + '.cpp',
     dependencies : [blockplan_dep],
     cpp_args : ['-fsanitize=fuzzer'],
     link_args : ['-fsanitize=fuzzer'])
+  found = meson.current_build_dir() / 'found' / target
+  run_command('mkdir', '-p', found, check : true)
+  test('fuzz_' + target, exe,
+    args : ['-max_total_time=' + fuzz_seconds.to_string(), '-rss_limit_mb=4096', '-print_final_stats=1',
+            '-artifact_prefix=' + meson.current_build_dir() / 'crash-' + target + '-',
+            found, meson.current_source_dir() / 'corpus' / target],
+    suite : 'fuzz', timeout : fuzz_seconds + 300, priority : 20)
 endforeach
