@@ -18,11 +18,9 @@ foreach stage : ['mesh', 'assembly', 'voxel', 'cases', 'contact', 'freedom', 'bl
   # 'slow': the scale tests, left out of the sanitizer run (scripts/sanitize), which is several times slower
   # Tests run side by side, each with as many OpenMP threads as cores: OpenMP threads that spin
   # while they wait then take the cores from the other tests (the suite took 6 minutes instead of 3).
-  # scale10k checks resident memory as a user's run has it: meson's MALLOC_PERTURB_ writes every
-  # allocated byte, which makes reserved-but-unused capacity resident too (6.8 GiB against 1.3 GiB)
   test(stage, exe, depends : blockplan_exe, timeout : 900, is_parallel : true,
     suite : stage.startswith('scale') ? 'slow' : 'fast', priority : priorities.get(stage, 0),
-    env : ['OMP_WAIT_POLICY=PASSIVE'] + (stage == 'scale10k' ? ['MALLOC_PERTURB_=0'] : []))
+    env : ['OMP_WAIT_POLICY=PASSIVE'])
 endforeach
 
 if get_option('fuzz')

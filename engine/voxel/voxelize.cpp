@@ -103,10 +103,12 @@ std::vector<octomap::OcTreeKey> part_keys(const TriMesh& mesh, const Box3& box, 
   return keys;
 }
 
-/// An OcTree that can be built in one go from sorted voxels (octree_build.hpp).
+/// An OcTree that can be built in one go from sorted voxels (octree_build.hpp). Without ray buffers:
+/// OctoMap gives every tree a 100,000-key KeyRay per OpenMP thread (600 kB each) for insertRay and
+/// insertPointCloud, which a part's tree never uses: 12 GB reserved at 10,000 parts on two threads.
 class PartOcTree : public octomap::OcTree {
  public:
-  explicit PartOcTree(double resolution) : OcTree(resolution) {}
+  explicit PartOcTree(double resolution) : OcTree(resolution) { clearKeyRays(); }
 
   void build(const std::vector<std::uint64_t>& sorted_codes) {
     clear();
