@@ -8,7 +8,8 @@ cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/info.cpp', 'cli/voxe
   'cli/simulate.cpp',
   'cli/compare.cpp',
   'cli/study.cpp',
-  'cli/render.cpp')
+  'cli/render.cpp',
+  'cli/init.cpp')
 
 blockplan_exe = executable('blockplan', cli_sources,
   dependencies : [blockplan_dep, cli11_dep, json_dep],

@@ -24,7 +24,7 @@ prism_lib = static_library('blockplan_prism',
 # classifies cones, the convex hulls of stability) are seen only by the files that use them.
 exact_geometry_lib = static_library('blockplan_exact_geometry',
   'contact/contact.cpp', 'contact/freedom.cpp', 'geometry/exact_engine.cpp', 'geometry/exact_sweep.cpp',
-  'removal/stability.cpp',
+  'removal/stability.cpp', 'assembly/interference.cpp',
   include_directories : inc,
   dependencies : [eigen_dep, cgal_dep, embree_dep, openmp_dep],
   pic : true)
@@ -54,6 +54,7 @@ engine_sources = files(
   'error.cpp',
   'mesh/mesh.cpp',
   'mesh/mesh_repair.cpp',
+  'mesh/boundary_repair.cpp',
   'mesh/primitives.cpp',
   'voxel/column_raster.cpp',
   'voxel/label_octree.cpp',

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "support.hpp"
 
@@ -25,7 +26,7 @@ TEST_CASE("every case of the bad-input catalogue exits with its code and names t
   for (const auto& entry : fs::directory_iterator(catalogue))
     if (entry.is_directory()) cases.push_back(entry.path());
   std::sort(cases.begin(), cases.end());
-  REQUIRE(cases.size() >= 17);
+  REQUIRE(cases.size() >= 27);
   for (const fs::path& dir : cases) {
     const auto spec = nlohmann::json::parse(test::read_text(dir / "case.json"));
     const std::string name = dir.filename().string();
@@ -40,8 +41,11 @@ TEST_CASE("every case of the bad-input catalogue exits with its code and names t
     const std::string& text = code >= 2 || code == 0 ? r.err : r.out;
     for (const auto& word : spec["words"]) CHECK(text.find(word.get<std::string>()) != std::string::npos);
     if (code >= 2) {
-      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);  // one line
-      CHECK(r.err.rfind("blockplan: ", 0) == 0);
+      // one line per fault (the catalogue says how many when a case has several), each in the format
+      const auto lines = static_cast<long>(spec.value("lines", 1));
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == lines);
+      std::istringstream err(r.err);
+      for (std::string line; std::getline(err, line);) CHECK(line.rfind("blockplan: ", 0) == 0);
     }
     CHECK(r.err.find("terminate called") == std::string::npos);
     CHECK(r.err.find("Segmentation") == std::string::npos);

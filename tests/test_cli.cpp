@@ -59,7 +59,7 @@ TEST_CASE("info prints the parts and validation; --json is machine-readable") {
   r = test::run_cli("info --json " + (dir / "assembly.json").string());
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  CHECK(j["format"] == "blockplan-info/1");
+  CHECK(j["format"] == "blockplan-info/2");
   CHECK(j["parts"].size() == 2);
   CHECK(j["parts"][1]["volume"].get<double>() == doctest::Approx(4000));
   CHECK(j["parts"][0]["area"].get<double>() == doctest::Approx(2 * (1600 + 200 + 200)));

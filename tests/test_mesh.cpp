@@ -79,7 +79,7 @@ TEST_CASE("cell solid: a plate with a corner notch is closed, with the notch's v
                                         [](int i, int j, int k) { return !(i == 1 && j == 1 && k == 1); });
   TriMesh copy = plate;
   const RepairReport report = repair_mesh(copy);
-  CHECK(report.warnings().empty());
+  CHECK(report.findings().empty());
   CHECK(report.shells == 1);
   check_relative(mass_properties(plate).volume, 40 * 40 * 20 - 20 * 20 * 10);
 }
@@ -165,7 +165,7 @@ TEST_CASE("prisms with through and blind holes are closed, outward and of the cl
                                    0, 8);
   TriMesh copy = plate;
   const RepairReport r = repair_mesh(copy);
-  CHECK(r.warnings().empty());  // nothing flipped: every triangle was built facing out
+  CHECK(r.findings().empty());  // nothing flipped: every triangle was built facing out
   CHECK(r.shells == 1);
   check_relative(mass_properties(plate).volume, 1800 * 8 - disc(4) * 8 - disc(3) * 3 - disc(2.5) * 6);
   // a pin made with the same circle fits its hole: same vertices on the wall
@@ -236,4 +236,126 @@ TEST_CASE("our mesh readers: STL, OBJ and PLY in their forms give the same cube"
   const std::string whole = binary_ply_cube(false);
   CHECK_THROWS_WITH_AS(volume_of_file("bad.ply", whole.substr(0, whole.size() - 10)),  // cut in the last face
                        doctest::Contains("the binary data ends in element 'face'"), Error);
+}
+
+namespace {
+
+/// A 40 mm cube cut into n × n × n cells (12 n² surface triangles).
+TriMesh fine_cube(int n) {
+  std::vector<double> lines;
+  for (int i = 0; i <= n; ++i) lines.push_back(40.0 * i / n);
+  return make_cell_solid(lines, lines, lines, [](int, int, int) { return true; });
+}
+
+/// The mesh with every triangle's corners stored separately (as STL stores them), each coordinate
+/// moved by up to `noise`, as a CAD export's float rounding does.
+TriMesh noisy_soup(const TriMesh& mesh, double noise) {
+  TriMesh soup;
+  soup.vertices.resize(3 * mesh.triangle_count(), 3);
+  soup.triangles.resize(mesh.triangle_count(), 3);
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Index v = 3 * t + k;
+      // deterministic, different for every stored corner, within ±noise
+      const Vector3d jitter(std::sin(1.3 * v), std::cos(2.1 * v), std::sin(0.7 * v + 1));
+      soup.vertices.row(v) = (mesh.corner(t, k) + noise * jitter).transpose();
+      soup.triangles(t, k) = static_cast<int>(v);
+    }
+  return soup;
+}
+
+}  // namespace
+
+TEST_CASE("a cracked export: corners that differ by float noise are welded, and the solid is whole") {
+  const TriMesh cube = make_box({0, 0, 0}, {40, 40, 40});  // diagonal 69.3: weld distance 6.9e-5
+  TriMesh cracked = noisy_soup(cube, 2e-5);
+  const RepairReport r = repair_mesh(cracked);
+  CHECK(r.welded_vertices == 0);        // no two stored corners are equal
+  CHECK(r.near_welded_vertices == 28);  // 36 stored corners onto the 8 of the cube
+  CHECK(cracked.vertex_count() == 8);
+  CHECK(r.weld_distance == doctest::Approx(1e-6 * std::sqrt(3.0) * 40));
+  check_relative(mass_properties(cracked).volume, 64000, 1e-5);
+  REQUIRE(r.findings().size() == 1);
+  CHECK(r.findings()[0].kind == "weld");
+
+  // the weld distance never exceeds its bound (the contact tolerance): noise beyond it stays open
+  TriMesh wide = noisy_soup(cube, 1e-3);
+  RepairOptions bounded;
+  bounded.weld_max = 1e-5;  // the contact tolerance bounds the weld distance
+  TriMesh bounded_copy = noisy_soup(cube, 2e-5);
+  const RepairReport rb = repair_mesh(bounded_copy, {});
+  CHECK(rb.near_welded_vertices == 28);
+  CHECK_THROWS_AS(repair_mesh(wide, bounded), Error);
+}
+
+TEST_CASE("a T-junction (a vertex on its neighbour's edge) is split so that the edges pair") {
+  // a 2 × 2 × 1 slab whose top is two large triangles while its sides are cut at x = 1 and y = 1:
+  // the sides' top midpoints lie on the top triangles' edges
+  TriMesh slab = make_cell_solid({0, 1, 2}, {0, 1, 2}, {0, 1}, [](int, int, int) { return true; });
+  Eigen::Index kept = 0;
+  for (Eigen::Index t = 0; t < slab.triangle_count(); ++t) {
+    const bool top = slab.corner(t, 0).z() == 1 && slab.corner(t, 1).z() == 1 && slab.corner(t, 2).z() == 1;
+    if (!top) slab.triangles.row(kept++) = slab.triangles.row(t);
+  }
+  slab.triangles.conservativeResize(kept, 3);
+  auto vertex_at = [&](double x, double y, double z) {
+    for (Eigen::Index v = 0; v < slab.vertex_count(); ++v)
+      if ((slab.vertices.row(v).transpose() - Vector3d(x, y, z)).norm() == 0) return static_cast<int>(v);
+    FAIL("no vertex at (" << x << ", " << y << ", " << z << ")");
+    return -1;
+  };
+  const int a = vertex_at(0, 0, 1), b = vertex_at(2, 0, 1), c = vertex_at(2, 2, 1), d = vertex_at(0, 2, 1);
+  slab.triangles.conservativeResize(kept + 2, 3);
+  slab.triangles.row(kept) << a, b, c;
+  slab.triangles.row(kept + 1) << a, c, d;
+  const RepairReport r = repair_mesh(slab);
+  CHECK(r.tjunctions_split == 4);  // one midpoint on each of the top's four border edges
+  CHECK(r.holes_filled == 0);
+  check_relative(mass_properties(slab).volume, 4);
+  CHECK(r.findings().front().kind == "t-junction");
+}
+
+TEST_CASE("a small hole is closed with the area it lacked; a real opening is refused with its size") {
+  const TriMesh whole = fine_cube(4);  // a triangle is 50 mm², 0.52% of the surface
+  REQUIRE(whole.triangle_count() == 192);
+  TriMesh holed = whole;
+  holed.triangles.row(100) = holed.triangles.row(191);  // one triangle missing (moved over)
+  holed.triangles.conservativeResize(191, 3);
+  RepairReport r = repair_mesh(holed);
+  CHECK(r.holes_filled == 1);
+  check_relative(r.hole_area_added, 50);  // half a 10 × 10 cell
+  check_relative(mass_properties(holed).volume, 64000);
+  check_relative(mass_properties(holed).area, 9600);
+
+  // a whole cell missing (25 mm², 0.26%): a four-edge loop closed by a fan around its centroid
+  TriMesh square = fine_cube(8);
+  Eigen::Index kept = 0;
+  for (Eigen::Index t = 0; t < square.triangle_count(); ++t) {
+    const Vector3d c = (square.corner(t, 0) + square.corner(t, 1) + square.corner(t, 2)) / 3;
+    const bool in_cell = c.z() == 40 && c.x() > 10 && c.x() < 15 && c.y() > 10 && c.y() < 15;
+    if (!in_cell) square.triangles.row(kept++) = square.triangles.row(t);
+  }
+  REQUIRE(kept == 12 * 64 - 2);
+  square.triangles.conservativeResize(kept, 3);
+  r = repair_mesh(square);
+  CHECK(r.holes_filled == 1);
+  check_relative(r.hole_area_added, 25);
+  check_relative(mass_properties(square).volume, 64000);
+
+  // the whole top (16 cells, 1/6 of the surface) missing: an opening, not a hole
+  TriMesh open = whole;
+  kept = 0;
+  for (Eigen::Index t = 0; t < open.triangle_count(); ++t)
+    if (!(open.corner(t, 0).z() == 40 && open.corner(t, 1).z() == 40 && open.corner(t, 2).z() == 40))
+      open.triangles.row(kept++) = open.triangles.row(t);
+  open.triangles.conservativeResize(kept, 3);
+  RepairOptions mm;
+  mm.unit_name = "mm";
+  try {
+    repair_mesh(open, mm);
+    FAIL("an open top was accepted");
+  } catch (const Error& e) {
+    CHECK(e.message().find("open (non-watertight) mesh: 16 boundary edges in 1 opening") == 0);
+    CHECK(e.message().find("needs 1.6e+03 mm^2 to close (20% of the surface") != std::string::npos);  // of the 8000 mm² left
+  }
 }

@@ -31,6 +31,7 @@ void add_simulate_command(CLI::App& root, Commands& commands);
 void add_compare_command(CLI::App& root, Commands& commands);
 void add_study_command(CLI::App& root, Commands& commands);
 void add_render_commands(CLI::App& root, Commands& commands);  // render, render-cone
+void add_init_command(CLI::App& root, Commands& commands);
 
 /// The ASSEMBLY positional every subcommand that reads an assembly takes.
 void add_assembly_argument(CLI::App& app, std::string& path);
@@ -45,7 +46,7 @@ struct ThreadOptions {
 void add_thread_options(CLI::App& app, ThreadOptions& options);
 void apply_threads(const ThreadOptions& options);
 
-/// --overlap-tolerance F, --no-overlap-check.
+/// --overlap-tolerance F, --no-overlap-check, --interference fastened|error, --units U, --gravity X,Y,Z.
 void add_load_options(CLI::App& app, LoadOptions& options);
 
 /// --resolution R, --memory-budget SIZE (e.g. 512M, 4G).
@@ -54,8 +55,15 @@ void add_voxel_options(CLI::App& app, VoxelOptions& options);
 /// Parses a byte count with an optional K/M/G/T suffix (powers of 1024; "B"/"iB" accepted).
 std::size_t parse_size(const std::string& text);
 
-/// Loads the assembly and prints its warnings on stderr.
+/// Loads the assembly and prints its warnings on stderr; every fault of every part is printed, one
+/// line each, and the command fails with exit 3 (input).
 Assembly load_for_cli(const std::string& path, const LoadOptions& options);
+/// The same, but the faults are left in Assembly::faults for the caller to show (info) before
+/// refuse_faults() ends the command.
+Assembly load_with_faults(const std::string& path, LoadOptions options);
+void refuse_faults(const Assembly& assembly);
+/// "x,y,z" as a vector; Error(usage) naming `option` otherwise.
+Eigen::Vector3d parse_vector(const std::string& text, const char* option);
 void print_warnings(const std::vector<Warning>& warnings);
 
 /// A progress callback drawing "label done/total" on stderr, or nothing when stderr is no terminal.

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "blockplan/error.hpp"
 #include "command.hpp"
@@ -28,12 +29,34 @@ void apply_threads(const ThreadOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
 }
 
+Eigen::Vector3d parse_vector(const std::string& text, const char* option) {
+  Eigen::Vector3d v;
+  char comma1 = 0, comma2 = 0, rest = 0;
+  std::istringstream in(text);
+  BP_CHECK((in >> v.x() >> comma1 >> v.y() >> comma2 >> v.z()) && comma1 == ',' && comma2 == ',' && !(in >> rest) &&
+               v.allFinite(),
+           usage, option << " takes three numbers x,y,z, not '" << text << "'");
+  return v;
+}
+
 void add_load_options(CLI::App& app, LoadOptions& options) {
   app.add_option("--overlap-tolerance", options.overlap_tolerance,
-                 "largest common volume two parts may share, as a fraction of the smaller part")
+                 "largest common volume two parts may share, as a fraction of the smaller part, before the pair must be a fit")
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag_callback("--no-overlap-check", [&options] { options.check_overlaps = false; },
                         "skip the overlap check");
+  app.add_option_function<std::string>(
+         "--interference", [&options](const std::string& s) { options.interference = parse_interference_policy(s); },
+         "what an overlap shaped like a fit (thread, press fit) is: fastened (a joint, default) or error")
+      ->check(CLI::IsMember({"fastened", "error"}));
+  app.add_option_function<std::string>(
+         "--units", [&options](const std::string& s) { options.units = parse_units(s); },
+         "units of a directory of meshes (mm, cm, m; default mm); overrides an assembly.json's")
+      ->check(CLI::IsMember({"mm", "cm", "m"}));
+  app.add_option_function<std::string>(
+         "--gravity", [&options](const std::string& s) { options.gravity = parse_vector(s, "--gravity"); },
+         "gravity of a directory of meshes, x,y,z (default 0,0,-1; Y-up CAD exports: 0,-1,0); overrides an assembly.json's")
+      ->type_name("X,Y,Z");
 }
 
 std::size_t parse_size(const std::string& text) {
@@ -68,24 +91,45 @@ void add_voxel_options(CLI::App& app, VoxelOptions& options) {
       ->type_name("SIZE");
 }
 
+namespace {
+
+void print_finding(const char* label, const Finding& f) {
+  std::cerr << "blockplan: " << label << ": ";
+  if (!f.file.empty()) std::cerr << f.file << ": ";
+  if (!f.part.empty()) std::cerr << "part '" << f.part << "': ";
+  std::cerr << f.message << "\n";
+}
+
+}  // namespace
+
 void print_warnings(const std::vector<Warning>& warnings) {
   // a large assembly can repeat one warning for thousands of parts: show the first few
   constexpr std::size_t kShown = 10;
-  for (std::size_t k = 0; k < warnings.size() && k < kShown; ++k) {
-    const Warning& w = warnings[k];
-    std::cerr << "blockplan: warning: ";
-    if (!w.file.empty()) std::cerr << w.file << ": ";
-    if (!w.part.empty()) std::cerr << "part '" << w.part << "': ";
-    std::cerr << w.message << "\n";
-  }
+  for (std::size_t k = 0; k < warnings.size() && k < kShown; ++k) print_finding("warning", warnings[k]);
   if (warnings.size() > kShown)
     std::cerr << "blockplan: warning: " << warnings.size() - kShown
               << " more warnings not shown (`blockplan info --json` lists every validation warning)\n";
 }
 
-Assembly load_for_cli(const std::string& path, const LoadOptions& options) {
+Assembly load_with_faults(const std::string& path, LoadOptions options) {
+  options.keep_going = true;
   Assembly assembly = load_assembly(path, options);
   print_warnings(assembly.warnings);
+  return assembly;
+}
+
+void refuse_faults(const Assembly& assembly) {
+  if (assembly.faults.empty()) return;
+  // every fault on a line of its own; the last one leaves through main's error line and exit code
+  for (std::size_t k = 0; k + 1 < assembly.faults.size(); ++k)
+    print_finding(category_name(ErrorCategory::input), assembly.faults[k]);
+  const Finding& last = assembly.faults.back();
+  throw Error(ErrorCategory::input, last.message, last.file, last.part);
+}
+
+Assembly load_for_cli(const std::string& path, const LoadOptions& options) {
+  Assembly assembly = load_with_faults(path, options);
+  refuse_faults(assembly);
   return assembly;
 }
 

@@ -1,4 +1,5 @@
-// blockplan info ASSEMBLY [--json]: what the assembly holds and what validation found.
+// blockplan info ASSEMBLY [--json]: what the assembly holds and what validation found — every
+// repair, every joint and every fault of every part, before exit 3 if anything is refused.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -17,30 +18,61 @@ struct InfoOptions {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+nlohmann::json records(const std::vector<Finding>& findings) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Finding& f : findings)
+    out.push_back({{"file", f.file}, {"part", f.part}, {"kind", f.kind}, {"message", f.message}, {"numbers", f.numbers}});
+  return out;
+}
+
 void print_json(const Assembly& a) {
   nlohmann::json out;
-  out["format"] = "blockplan-info/1";
+  out["format"] = "blockplan-info/2";
   out["name"] = a.name;
   out["source"] = a.source.string();
   out["units"] = units_name(a.units);
   out["gravity"] = vec(a.gravity);
-  out["bounds"] = {{"min", vec(a.bounds().min())}, {"max", vec(a.bounds().max())}};
+  const Box3 bounds = a.bounds();
+  if (!bounds.isEmpty()) out["bounds"] = {{"min", vec(bounds.min())}, {"max", vec(bounds.max())}};
+  out["parts"] = nlohmann::json::array();
   for (const Part& p : a.parts) {
-    out["parts"].push_back({{"name", p.name},
-                            {"mesh", p.mesh_file.string()},
-                            {"vertices", p.mesh.vertex_count()},
-                            {"triangles", p.mesh.triangle_count()},
-                            {"shells", p.repair.shells},
-                            {"volume", p.mass.volume},
-                            {"area", p.mass.area},
-                            {"centroid", vec(p.mass.centroid)},
-                            {"bounds", {{"min", vec(p.mass.bounds.min())}, {"max", vec(p.mass.bounds.max())}}}});
+    nlohmann::json part = {{"name", p.name}, {"mesh", p.mesh_file.string()}};
+    if (p.mass.volume > 0)
+      part.update({{"vertices", p.mesh.vertex_count()},
+                   {"triangles", p.mesh.triangle_count()},
+                   {"shells", p.repair.shells},
+                   {"volume", p.mass.volume},
+                   {"area", p.mass.area},
+                   {"centroid", vec(p.mass.centroid)},
+                   {"bounds", {{"min", vec(p.mass.bounds.min())}, {"max", vec(p.mass.bounds.max())}}}});
+    out["parts"].push_back(part);
   }
-  out["warnings"] = nlohmann::json::array();
-  for (const Warning& w : a.warnings)
-    out["warnings"].push_back({{"file", w.file}, {"part", w.part}, {"message", w.message}});
-  out["valid"] = true;
+  out["joints"] = nlohmann::json::array();
+  for (const Joint& j : a.joints)
+    out["joints"].push_back({{"a", a.parts[j.a].name},
+                             {"b", a.parts[j.b].name},
+                             {"kind", joint_kind_name(j.kind)},
+                             {"axis", vec(j.axis)},
+                             {"point", vec(j.point)},
+                             {"volume", j.volume},
+                             {"area", j.area},
+                             {"depth", j.depth}});
+  out["warnings"] = records(a.warnings);
+  out["faults"] = records(a.faults);
+  out["valid"] = a.faults.empty();
   std::cout << out.dump(2) << "\n";
+}
+
+void print_findings(const char* label, const std::vector<Finding>& findings) {
+  // part by part: the assembly's own findings first, then each part's in part order
+  std::string current = "\x01";
+  for (const Finding& f : findings) {
+    if (f.part != current) {
+      current = f.part;
+      std::printf("  %s\n", f.part.empty() ? "(assembly)" : ("part '" + f.part + "'").c_str());
+    }
+    std::printf("    %-8s %-14s %s\n", label, f.kind.c_str(), f.message.c_str());
+  }
 }
 
 void print_text(const Assembly& a) {
@@ -48,13 +80,18 @@ void print_text(const Assembly& a) {
   const Box3 b = a.bounds();
   std::printf("assembly   %s  (%s)\n", a.name.c_str(), a.source.string().c_str());
   std::printf("units      %s    gravity (%g, %g, %g)\n", u, a.gravity.x(), a.gravity.y(), a.gravity.z());
-  std::printf("bounds     (%g, %g, %g) .. (%g, %g, %g)  diagonal %.4g %s\n", b.min().x(), b.min().y(),
-              b.min().z(), b.max().x(), b.max().y(), b.max().z(), b.diagonal().norm(), u);
+  if (!b.isEmpty())
+    std::printf("bounds     (%g, %g, %g) .. (%g, %g, %g)  diagonal %.4g %s\n", b.min().x(), b.min().y(), b.min().z(),
+                b.max().x(), b.max().y(), b.max().z(), b.diagonal().norm(), u);
   std::printf("parts      %zu\n\n", a.parts.size());
-  std::printf("  %-3s %-20s %9s %13s %12s   %-28s %s\n", "#", "name", "triangles", "volume", "area",
-              "centroid", "size");
+  std::printf("  %-3s %-20s %9s %13s %12s   %-28s %s\n", "#", "name", "triangles", "volume", "area", "centroid",
+              "size");
   for (std::size_t i = 0; i < a.parts.size(); ++i) {
     const Part& p = a.parts[i];
+    if (!(p.mass.volume > 0)) {
+      std::printf("  %-3zu %-20s %9s\n", i, p.name.c_str(), "refused");
+      continue;
+    }
     const Eigen::Vector3d c = p.mass.centroid, s = p.mass.bounds.sizes();
     char centroid[64], size[64];
     std::snprintf(centroid, sizeof centroid, "(%.4g, %.4g, %.4g)", c.x(), c.y(), c.z());
@@ -63,23 +100,40 @@ void print_text(const Assembly& a) {
                 static_cast<long>(p.mesh.triangle_count()), p.mass.volume, p.mass.area, centroid, size);
   }
   std::printf("\n  volume in %s^3, area in %s^2, lengths in %s\n", u, u, u);
-  std::printf("validation ok: closed, oriented meshes; no overlaps beyond tolerance; %zu warning%s\n",
-              a.warnings.size(), a.warnings.size() == 1 ? "" : "s");
+  if (!a.joints.empty()) {
+    std::printf("\njoints     %zu (interference fits, planned as fastened joints)\n", a.joints.size());
+    for (const Joint& j : a.joints)
+      std::printf("  %-10s %s + %s  %s (%.4g, %.4g, %.4g) through (%.4g, %.4g, %.4g)  %.4g %s^3, %.3g %s deep\n",
+                  joint_kind_name(j.kind), a.parts[j.a].name.c_str(), a.parts[j.b].name.c_str(),
+                  j.kind == JointKind::planar ? "normal" : "axis", j.axis.x(), j.axis.y(), j.axis.z(), j.point.x(),
+                  j.point.y(), j.point.z(), j.volume, u, j.depth, u);
+  }
+  if (!a.warnings.empty() || !a.faults.empty()) std::printf("\nfindings\n");
+  print_findings("refused", a.faults);
+  print_findings("repaired", a.warnings);
+  if (a.faults.empty())
+    std::printf("\nvalidation ok: closed, oriented meshes; overlaps within tolerance or fits; %zu warning%s\n",
+                a.warnings.size(), a.warnings.size() == 1 ? "" : "s");
+  else
+    std::printf("\nvalidation failed: %zu fault%s (listed above), %zu warning%s\n", a.faults.size(),
+                a.faults.size() == 1 ? "" : "s", a.warnings.size(), a.warnings.size() == 1 ? "" : "s");
+  std::fflush(stdout);
 }
 
 }  // namespace
 
 void add_info_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<InfoOptions>();
-  CLI::App* app = root.add_subcommand("info", "Load and validate an assembly; list its parts");
+  CLI::App* app = root.add_subcommand("info", "Load and validate an assembly; list its parts, joints, repairs and faults");
   add_assembly_argument(*app, options->assembly);
-  app->add_flag("--json", options->json, "machine-readable output");
+  app->add_flag("--json", options->json, "machine-readable output (\"format\": \"blockplan-info/2\")");
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
   commands.push_back({app, [options] {
                         apply_threads(options->threads);
-                        const Assembly a = load_for_cli(options->assembly, options->load);
+                        const Assembly a = load_with_faults(options->assembly, options->load);
                         options->json ? print_json(a) : print_text(a);
+                        refuse_faults(a);
                         return 0;
                       }});
 }

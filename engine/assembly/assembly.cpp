@@ -1,11 +1,14 @@
 #include "blockplan/assembly.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <sstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/interference.hpp"
+#include "validate_parts.hpp"
 #include "blockplan/overlap.hpp"
 
 namespace blockplan {
@@ -70,14 +73,54 @@ int Assembly::find_part(const std::string& name) const {
   return -1;
 }
 
+const Joint* Assembly::joint_between(std::size_t i, std::size_t j) const {
+  const std::size_t a = std::min(i, j), b = std::max(i, j);
+  const auto it = std::lower_bound(joints.begin(), joints.end(), std::make_pair(a, b),
+                                   [](const Joint& k, const std::pair<std::size_t, std::size_t>& key) {
+                                     return std::make_pair(k.a, k.b) < key;
+                                   });
+  return it != joints.end() && it->a == a && it->b == b ? &*it : nullptr;
+}
+
+InterferencePolicy parse_interference_policy(const std::string& text) {
+  if (text == "fastened") return InterferencePolicy::fastened;
+  if (text == "error") return InterferencePolicy::error;
+  BP_FAIL(usage, "unknown interference policy '" << text << "' (use fastened or error)");
+}
+
+void throw_first_fault(const Assembly& assembly) {
+  if (assembly.faults.empty()) return;
+  const Finding& f = assembly.faults.front();
+  std::string message = f.message;
+  if (assembly.faults.size() > 1)
+    message += " (and " + std::to_string(assembly.faults.size() - 1) + " more fault" +
+               (assembly.faults.size() > 2 ? "s" : "") + "; `blockplan info` lists them all)";
+  throw Error(ErrorCategory::input, message, f.file, f.part);
+}
+
 namespace {
 
 std::string file_of(const Assembly& assembly, const Part& part) {
   return part.mesh_file.empty() ? assembly.source.string() : part.mesh_file.string();
 }
 
-void check_part(Part& part, Units units, const LoadOptions& options) {
-  part.repair = repair_mesh(part.mesh, options.repair);
+/// The kind of a refusal from its message, for the JSON records (messages start with their class).
+std::string fault_kind(const std::string& message) {
+  static const std::pair<const char*, const char*> kinds[] = {
+      {"open (non-watertight)", "open-mesh"}, {"non-manifold", "non-manifold"},
+      {"non-orientable", "non-orientable"},  {"non-finite", "non-finite"},
+      {"empty mesh", "empty-mesh"},          {"coordinate ", "far-coordinate"},
+      {"encloses no volume", "no-volume"},   {"triangle ", "bad-index"}};
+  for (const auto& [prefix, kind] : kinds)
+    if (message.rfind(prefix, 0) == 0) return kind;
+  return "unreadable";
+}
+
+void check_part(Part& part, Units units, const LoadOptions& options, double weld_max) {
+  RepairOptions repair = options.repair;
+  repair.unit_name = units_name(units);
+  if (weld_max > 0 && (repair.weld_max <= 0 || weld_max < repair.weld_max)) repair.weld_max = weld_max;
+  part.repair = repair_mesh(part.mesh, repair);
   part.mass = mass_properties(part.mesh);
   const double limit = options.max_coordinate_m / metres_per_unit(units);
   const double far = part.mesh.vertices.cwiseAbs().maxCoeff();
@@ -95,69 +138,127 @@ std::string volume_text(double v, Units units) {
   return s.str();
 }
 
+std::string vector_text(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s.precision(4);
+  auto clean = [](double x) { return std::abs(x) < 1e-9 ? 0.0 : x; };  // rounding dust prints as 0
+  s << "(" << clean(v.x()) << ", " << clean(v.y()) << ", " << clean(v.z()) << ")";
+  return s.str();
+}
+
+/// The bounding-box diagonal of every part's raw mesh, for the weld bound (the contact tolerance
+/// of contact.hpp, 5e-4 of it, before any part is repaired).
+double raw_diagonal(const Assembly& assembly) {
+  Box3 box;
+  for (const Part& p : assembly.parts)
+    if (p.mesh.vertex_count() && p.mesh.vertices.allFinite()) box.extend(bounds_of(p.mesh));
+  return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+
+void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const LoadOptions& options) {
+  const std::string source = assembly.source.string();
+  std::vector<const TriMesh*> meshes;
+  std::vector<std::size_t> index_of;  // mesh list position → part
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
+    if (loaded[i]) meshes.push_back(&assembly.parts[i].mesh), index_of.push_back(i);
+  for (const Overlap& o : find_overlaps(meshes)) {
+    const std::size_t ia = index_of[o.a], ib = index_of[o.b];
+    const Part &a = assembly.parts[ia], &b = assembly.parts[ib];
+    const double fraction = o.volume / std::min(a.mass.volume, b.mass.volume);
+    std::ostringstream pair;
+    pair.precision(3);
+    pair << "'" << a.name << "' and '" << b.name << "' share " << volume_text(o.volume, assembly.units)
+         << " (" << 100.0 * fraction << "% of the smaller)";
+    const std::map<std::string, double> numbers = {{"volume", o.volume}, {"fraction", fraction}};
+    // Round parts in round holes overlap by rounding noise (~1e-14 of their volume): not worth a word.
+    if (fraction <= 1e-9) continue;
+    if (fraction <= options.overlap_tolerance) {
+      assembly.warnings.push_back({source, a.name, "overlap", "slight overlap: " + pair.str(), numbers});
+      continue;
+    }
+    const InterferenceShape shape = classify_interference(a.mesh, b.mesh, o.volume, options.fits, units_name(assembly.units));
+    if (shape.fit) {
+      Joint joint = shape.joint;
+      joint.a = ia;
+      joint.b = ib;
+      std::ostringstream what;
+      what.precision(3);
+      what << pair.str() << " as a " << joint_kind_name(joint.kind)
+           << (joint.kind == JointKind::planar ? " across the plane with normal " : " around the axis ")
+           << vector_text(joint.axis) << " through " << vector_text(joint.point) << ", " << joint.depth << " "
+           << units_name(assembly.units) << " deep";
+      std::map<std::string, double> record = numbers;
+      record["depth"] = joint.depth;
+      record["area"] = joint.area;
+      if (options.interference == InterferencePolicy::fastened) {
+        assembly.warnings.push_back({source, a.name, "joint", "fastened joint: " + what.str(), record});
+        assembly.joints.push_back(joint);
+      } else {
+        assembly.faults.push_back({source, a.name, "overlap",
+                                   "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) +
+                                       "%: " + what.str() + " (--interference error refuses fits)",
+                                   record});
+      }
+    } else {
+      assembly.faults.push_back({source, a.name, "overlap",
+                                 "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) +
+                                     "%: " + pair.str() + ", not a fit: " + shape.reason,
+                                 numbers});
+    }
+  }
+}
+
 }  // namespace
 
 void validate_assembly(Assembly& assembly, const LoadOptions& options) {
+  validate_parts(assembly, options, std::vector<char>(assembly.parts.size(), 1));
+}
+
+void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<char> loaded) {
   const std::string source = assembly.source.string();
   BP_CHECK(!assembly.parts.empty(), input, "assembly has no parts");
   std::map<std::string, std::size_t> first_index;
   for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
     const auto [it, fresh] = first_index.emplace(assembly.parts[i].name, i);
     if (!fresh)
-      throw Error(ErrorCategory::input,
-                  "duplicate part name (parts " + std::to_string(it->second) + " and " +
-                      std::to_string(i) + ")",
-                  source, assembly.parts[i].name);
+      assembly.faults.push_back({source, assembly.parts[i].name, "duplicate-name",
+                                 "duplicate part name (parts " + std::to_string(it->second) + " and " + std::to_string(i) + ")",
+                                 {}});
   }
 
+  const double weld_max = 5e-4 * raw_diagonal(assembly);
   const auto n = static_cast<std::ptrdiff_t>(assembly.parts.size());
-  std::vector<std::optional<Error>> failure(assembly.parts.size());
+  std::vector<std::optional<Finding>> failure(assembly.parts.size());
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (!loaded[static_cast<std::size_t>(i)]) continue;
     Part& part = assembly.parts[static_cast<std::size_t>(i)];
     try {
-      check_part(part, assembly.units, options);
-    } catch (Error& e) {
-      e.with_part(part.name).with_file(file_of(assembly, part));
-      failure[static_cast<std::size_t>(i)] = e;
+      check_part(part, assembly.units, options, weld_max);
+    } catch (const Error& e) {
+      failure[static_cast<std::size_t>(i)] = Finding{file_of(assembly, part), part.name, fault_kind(e.message()), e.message(), {}};
     } catch (const std::exception& e) {
-      failure[static_cast<std::size_t>(i)] =
-          Error(ErrorCategory::internal, e.what(), file_of(assembly, part), part.name);
+      throw Error(ErrorCategory::internal, e.what(), file_of(assembly, part), part.name);
     }
   }
-  for (auto& f : failure)
-    if (f) throw *f;  // the first failing part, whatever the thread count
-  for (const Part& part : assembly.parts)
-    for (const std::string& w : part.repair.warnings())
-      assembly.warnings.push_back({file_of(assembly, part), part.name, w});
-
-  if (!options.check_overlaps) return;
-  std::vector<const TriMesh*> meshes;
-  for (const Part& p : assembly.parts) meshes.push_back(&p.mesh);
-  std::ostringstream refused;
-  std::size_t refused_count = 0;
-  const Part* first_refused = nullptr;
-  for (const Overlap& o : find_overlaps(meshes)) {
-    const Part &a = assembly.parts[o.a], &b = assembly.parts[o.b];
-    const double fraction = o.volume / std::min(a.mass.volume, b.mass.volume);
-    std::ostringstream pair;
-    pair.precision(3);
-    pair << "'" << a.name << "' and '" << b.name << "' share " << volume_text(o.volume, assembly.units)
-         << " (" << 100.0 * fraction << "% of the smaller)";
-    // Round parts in round holes overlap by rounding noise (~1e-14 of their volume): not worth a word.
-    if (fraction <= 1e-9) continue;
-    if (fraction > options.overlap_tolerance) {
-      refused << (refused_count++ ? "; " : "") << pair.str();
-      if (!first_refused) first_refused = &a;
-    } else {
-      assembly.warnings.push_back({source, a.name, "slight overlap: " + pair.str()});
+  for (std::size_t i = 0; i < failure.size(); ++i) {
+    if (!failure[i]) continue;
+    assembly.faults.push_back(*failure[i]);
+    loaded[i] = 0;
+  }
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
+    if (!loaded[i]) continue;
+    for (Finding f : assembly.parts[i].repair.findings(units_name(assembly.units))) {
+      f.file = file_of(assembly, assembly.parts[i]);
+      f.part = assembly.parts[i].name;
+      assembly.warnings.push_back(std::move(f));
     }
   }
-  if (refused_count)
-    throw Error(ErrorCategory::input,
-                "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) +
-                    "%: " + refused.str(),
-                source, first_refused->name);
+  if (options.check_overlaps) check_overlaps(assembly, loaded, options);
+  std::stable_sort(assembly.faults.begin(), assembly.faults.end(), [&](const Finding& x, const Finding& y) {
+    return assembly.find_part(x.part) < assembly.find_part(y.part);
+  });
+  if (!options.keep_going) throw_first_fault(assembly);
 }
 
 }  // namespace blockplan

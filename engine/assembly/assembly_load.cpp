@@ -9,9 +9,17 @@
 #include "blockplan/assembly.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/mesh_io.hpp"
+#include "validate_parts.hpp"
 
 namespace blockplan {
 namespace fs = std::filesystem;
+
+Units parse_units(const std::string& text) {
+  if (text == "mm") return Units::mm;
+  if (text == "cm") return Units::cm;
+  if (text == "m") return Units::m;
+  BP_FAIL(usage, "unknown units '" << text << "' (use mm, cm or m)");
+}
 using nlohmann::json;
 
 namespace {
@@ -53,10 +61,11 @@ Eigen::Matrix<double, N, 1> get_numbers(const json& value, const std::string& wh
 }
 
 Units parse_units(const std::string& text, const std::string& where) {
-  if (text == "mm") return Units::mm;
-  if (text == "cm") return Units::cm;
-  if (text == "m") return Units::m;
-  BP_FAIL(input, where << ": unknown units '" << text << "' (use \"mm\", \"cm\" or \"m\")");
+  try {
+    return blockplan::parse_units(text);
+  } catch (const Error&) {
+    BP_FAIL(input, where << ": unknown units '" << text << "' (use \"mm\", \"cm\" or \"m\")");
+  }
 }
 
 Pose parse_pose(const json& value, const std::string& where) {
@@ -108,7 +117,8 @@ struct PartEntry {
   Pose pose;
 };
 
-Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entries) {
+Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entries, bool options_units_given,
+                             bool& had_units) {
   const json root = read_json(file);
   BP_CHECK(root.is_object(), input, "expected a JSON object at the top, got " << type_of(root));
   check_keys(root, {"name", "units", "gravity", "parts", "format"}, "assembly");
@@ -116,10 +126,11 @@ Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entri
   assembly.source = file;
   assembly.name = root.contains("name") ? get_string(root, "name", "assembly")
                                         : file.parent_path().filename().string();
+  had_units = root.contains("units");
   if (root.contains("units")) {
     assembly.units = parse_units(get_string(root, "units", "assembly"), "assembly.units");
-  } else {
-    assembly.warnings.push_back({file.string(), "", "no \"units\" given: assuming mm"});
+  } else if (!options_units_given) {
+    assembly.warnings.push_back({file.string(), "", "units", "no \"units\" given: assuming mm", {}});
   }
   if (root.contains("gravity")) {
     const Eigen::Vector3d g = get_numbers<3>(root.at("gravity"), "assembly.gravity");
@@ -161,11 +172,64 @@ Assembly list_mesh_directory(const fs::path& dir, std::vector<PartEntry>& entrie
   std::sort(files.begin(), files.end());
   BP_CHECK(!files.empty(), input, "directory holds no assembly.json and no .stl, .obj or .ply file");
   for (const auto& f : files) entries.push_back({f.stem().string(), f, Pose{}});
-  assembly.warnings.push_back({dir.string(), "", "directory of meshes: assuming mm and identity poses"});
   return assembly;
 }
 
+std::string vector_text(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+/// --units and --gravity: the settings of a directory of meshes, or overrides of a manifest's.
+void apply_overrides(Assembly& assembly, bool from_manifest, bool manifest_had_units, const LoadOptions& options) {
+  const std::string source = assembly.source.string();
+  if (options.units) {
+    if (from_manifest && manifest_had_units && *options.units != assembly.units)
+      assembly.warnings.push_back({source, "", "units", std::string("units ") + units_name(*options.units) +
+                                                            " given on the command line override the file's " +
+                                                            units_name(assembly.units), {}});
+    assembly.units = *options.units;
+  } else if (!from_manifest) {
+    assembly.warnings.push_back({source, "", "units", "directory of meshes: assuming mm (--units says otherwise)", {}});
+  }
+  if (options.gravity) {
+    BP_CHECK(options.gravity->allFinite() && options.gravity->norm() > 0, usage, "--gravity: the zero vector has no direction");
+    const Eigen::Vector3d g = options.gravity->normalized();
+    if (from_manifest && (g - assembly.gravity).norm() > 1e-12)
+      assembly.warnings.push_back({source, "", "gravity", "gravity " + vector_text(g) +
+                                                              " given on the command line overrides the file's " +
+                                                              vector_text(assembly.gravity), {}});
+    assembly.gravity = g;
+  }
+}
+
 }  // namespace
+
+fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Eigen::Vector3d& gravity, bool overwrite) {
+  std::error_code ec;
+  BP_CHECK(fs::is_directory(dir, ec), usage, "not a directory: " << dir.string());
+  const fs::path file = dir / "assembly.json";
+  BP_CHECK(overwrite || !fs::exists(file, ec), usage,
+           file.string() << " exists already (--force replaces it)");
+  BP_CHECK(gravity.allFinite() && gravity.norm() > 0, usage, "--gravity: the zero vector has no direction");
+  std::vector<PartEntry> entries;
+  const Assembly listed = list_mesh_directory(dir, entries);
+  nlohmann::ordered_json doc;
+  doc["name"] = listed.name;
+  doc["units"] = units_name(units);
+  const Eigen::Vector3d g = gravity.normalized();
+  doc["gravity"] = {g.x(), g.y(), g.z()};
+  doc["parts"] = nlohmann::ordered_json::array();
+  for (const PartEntry& e : entries)
+    doc["parts"].push_back({{"name", e.name},
+                            {"mesh", e.mesh_file.filename().string()},
+                            {"pose", {{"translation", {0, 0, 0}}, {"rotation_xyzw", {0, 0, 0, 1}}}}});
+  std::ofstream out(file);
+  out << doc.dump(2) << "\n";
+  BP_CHECK(out.good(), input, "cannot write " << file.string());
+  return file;
+}
 
 Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
   std::error_code ec;
@@ -173,17 +237,22 @@ Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
   std::vector<PartEntry> entries;
   Assembly assembly;
   fs::path described_by = path;
-  if (fs::is_directory(path, ec) && !fs::exists(path / "assembly.json", ec)) {
+  const bool from_manifest = !(fs::is_directory(path, ec) && !fs::exists(path / "assembly.json", ec));
+  bool had_units = false;
+  if (!from_manifest) {
     assembly = list_mesh_directory(path, entries);
   } else {
     if (fs::is_directory(path, ec)) described_by = path / "assembly.json";
     try {
-      assembly = parse_assembly_json(described_by, entries);
+      assembly = parse_assembly_json(described_by, entries, options.units.has_value(), had_units);
     } catch (Error& e) {
       throw e.with_file(described_by.string());
     }
   }
+  apply_overrides(assembly, from_manifest, had_units, options);
   // VTK's readers share global state, so meshes are read one after another; repair runs in parallel.
+  // A mesh that cannot be read is a fault of its part; the others are still read and checked.
+  std::vector<char> loaded;
   for (const PartEntry& entry : entries) {
     Part part;
     part.name = entry.name;
@@ -191,12 +260,15 @@ Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
     part.pose = entry.pose;
     try {
       part.mesh = transformed(read_mesh(entry.mesh_file), entry.pose.isometry());
-    } catch (Error& e) {
-      throw e.with_part(entry.name).with_file(entry.mesh_file.string());
+      loaded.push_back(1);
+    } catch (const Error& e) {
+      if (e.category() != ErrorCategory::input) throw;
+      assembly.faults.push_back({entry.mesh_file.string(), entry.name, "unreadable", e.message(), {}});
+      loaded.push_back(0);
     }
     assembly.parts.push_back(std::move(part));
   }
-  validate_assembly(assembly, options);
+  validate_parts(assembly, options, std::move(loaded));
   return assembly;
 }
 

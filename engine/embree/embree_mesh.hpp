@@ -24,4 +24,22 @@ inline RTCGeometry embree_triangles(RTCDevice device, const TriMesh& mesh) {
   return g;
 }
 
+/// A ray from `origin` along `direction` over [0, t_far], with no hit yet.
+inline RTCRayHit embree_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, float t_far) {
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(origin.x());
+  rh.ray.org_y = static_cast<float>(origin.y());
+  rh.ray.org_z = static_cast<float>(origin.z());
+  rh.ray.dir_x = static_cast<float>(direction.x());
+  rh.ray.dir_y = static_cast<float>(direction.y());
+  rh.ray.dir_z = static_cast<float>(direction.z());
+  rh.ray.tnear = 0;
+  rh.ray.tfar = t_far;
+  rh.ray.mask = 0xFFFFFFFF;
+  rh.ray.flags = 0;
+  rh.ray.time = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
 }  // namespace blockplan::detail

@@ -78,19 +78,7 @@ class ExactEngine final : public GeometryEngine {
     c.assembly = &assembly_;
     c.direction = direction;
     c.hits = &hits;
-    RTCRayHit rh;
-    rh.ray.org_x = static_cast<float>(origin.x());
-    rh.ray.org_y = static_cast<float>(origin.y());
-    rh.ray.org_z = static_cast<float>(origin.z());
-    rh.ray.dir_x = static_cast<float>(direction.x());
-    rh.ray.dir_y = static_cast<float>(direction.y());
-    rh.ray.dir_z = static_cast<float>(direction.z());
-    rh.ray.tnear = 0;
-    rh.ray.tfar = static_cast<float>(t_max);
-    rh.ray.mask = 0xFFFFFFFF;
-    rh.ray.flags = 0;
-    rh.ray.time = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    RTCRayHit rh = detail::embree_ray(origin, direction, static_cast<float>(t_max));
     rtcIntersect1(scene_, &c.context, &rh);
     // pair the crossings of each part into inside segments, by winding
     std::sort(hits.begin(), hits.end(), [](const Crossing& a, const Crossing& b) {

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
 
 #include "blockplan/error.hpp"
+#include "boundary_repair.hpp"
 
 namespace blockplan {
 namespace {
@@ -60,12 +62,7 @@ std::size_t weld(TriMesh& mesh) {
     if (inserted) kept.row(next++) = mesh.vertices.row(v);
     remap[static_cast<std::size_t>(v)] = it->second;
   }
-  const std::size_t merged = static_cast<std::size_t>(mesh.vertex_count() - next);
-  kept.conservativeResize(next, 3);
-  mesh.vertices = std::move(kept);
-  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
-    for (int k = 0; k < 3; ++k) mesh.triangles(t, k) = remap[static_cast<std::size_t>(mesh.triangles(t, k))];
-  return merged;
+  return detail::keep_vertices(mesh, kept, next, remap);
 }
 
 std::size_t drop_degenerate(TriMesh& mesh, double min_twice_area) {
@@ -157,16 +154,76 @@ double winding_number(const TriMesh& mesh, const std::vector<int>& tris, const E
 
 }  // namespace
 
-std::vector<std::string> RepairReport::warnings() const {
-  std::vector<std::string> out;
+std::vector<Finding> RepairReport::findings(const std::string& unit_name) const {
+  std::vector<Finding> out;
+  auto add = [&](const char* kind, std::string message, std::map<std::string, double> numbers) {
+    out.push_back({"", "", kind, std::move(message), std::move(numbers)});
+  };
+  if (near_welded_vertices) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "welded " << near_welded_vertices << " vertices that were within " << weld_distance << " " << unit_name
+      << " of another";
+    add("weld", s.str(), {{"vertices", double(near_welded_vertices)}, {"distance", weld_distance}});
+  }
+  if (tjunctions_split)
+    add("t-junction", "split " + std::to_string(tjunctions_split) + " edges at vertices lying on them (T-junctions)",
+        {{"splits", double(tjunctions_split)}});
+  if (holes_filled) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "closed " << holes_filled << " small hole" << (holes_filled == 1 ? "" : "s") << ", adding " << hole_area_added
+      << " " << unit_name << "^2 of area";
+    add("hole-filled", s.str(), {{"holes", double(holes_filled)}, {"area", hole_area_added}});
+  }
   if (degenerate_dropped)
-    out.push_back("dropped " + std::to_string(degenerate_dropped) + " degenerate triangles");
+    add("degenerate", "dropped " + std::to_string(degenerate_dropped) + " degenerate triangles",
+        {{"triangles", double(degenerate_dropped)}});
   if (flipped_triangles)
-    out.push_back("reoriented " + std::to_string(flipped_triangles) +
-                  " triangles that disagreed with their neighbours");
-  if (inverted) out.push_back("inverted orientation (normals pointing inward) repaired");
+    add("reoriented", "reoriented " + std::to_string(flipped_triangles) + " triangles that disagreed with their neighbours",
+        {{"triangles", double(flipped_triangles)}});
+  if (inverted) add("inverted", "inverted orientation (normals pointing inward) repaired", {});
   return out;
 }
+
+namespace {
+
+std::string area_text(double area, const RepairOptions& options) {
+  std::ostringstream s;
+  s.precision(3);
+  s << area << " " << (options.unit_name.empty() ? "units" : options.unit_name) << "^2";
+  return s.str();
+}
+
+double surface_area(const TriMesh& mesh) {
+  double area = 0;
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
+    area += 0.5 * (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0)).norm();
+  return area;
+}
+
+/// Closes what the export left open (T-junctions, small holes) or refuses the mesh, saying how
+/// large its largest opening is.
+void close_boundary(TriMesh& mesh, double weld_distance, const RepairOptions& options, RepairReport& report) {
+  report.tjunctions_split = detail::split_tjunctions(mesh, weld_distance);
+  const double area = surface_area(mesh);
+  const detail::HoleFilling holes = detail::fill_small_holes(mesh, options.hole_area_fraction * area);
+  if (!holes.boundary_edges) return;
+  BP_CHECK(holes.loops_closed, input,
+           "open (non-watertight) mesh: " << holes.boundary_edges << " boundary edges that do not form closed loops");
+  std::ostringstream fraction;
+  fraction.precision(3);
+  fraction << 100.0 * holes.largest_area / area << "% of the surface";
+  BP_CHECK(holes.filled == holes.loops, input,
+           "open (non-watertight) mesh: " << holes.boundary_edges << " boundary edges in " << holes.loops
+               << (holes.loops == 1 ? " opening" : " openings") << "; the largest needs "
+               << area_text(holes.largest_area, options) << " to close (" << fraction.str() << ", over the "
+               << 100.0 * options.hole_area_fraction << "% a hole may have), at " << point_text(holes.largest_at));
+  report.holes_filled = holes.filled;
+  report.hole_area_added = holes.area_added;
+}
+
+}  // namespace
 
 RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
   RepairReport report;
@@ -179,9 +236,14 @@ RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
                            << mesh.vertex_count());
   report.welded_vertices = weld(mesh);
   const double diagonal = bounds_of(mesh).diagonal().norm();
+  double weld_distance = options.weld_relative * diagonal;
+  if (options.weld_max > 0) weld_distance = std::min(weld_distance, options.weld_max);
+  report.weld_distance = weld_distance;
+  report.near_welded_vertices = detail::weld_within(mesh, weld_distance);
   const double min_twice_area = 2.0 * std::pow(options.degenerate_relative * diagonal, 2);
   report.degenerate_dropped = drop_degenerate(mesh, min_twice_area);
   BP_CHECK(mesh.triangle_count() > 0, input, "empty mesh: every triangle is degenerate");
+  close_boundary(mesh, weld_distance, options, report);
 
   const auto next = adjacency(mesh, report.degenerate_dropped);
   const auto n = static_cast<std::size_t>(mesh.triangle_count());

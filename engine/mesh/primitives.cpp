@@ -94,4 +94,41 @@ TriMesh make_cell_solid(const std::vector<double>& xs, const std::vector<double>
   return m;
 }
 
+TriMesh make_lathe(const Eigen::Vector3d& base, const Polygon2& profile, int segments) {
+  BP_CHECK(segments >= 3 && profile.size() >= 3, usage, "lathe needs segments ≥ 3 and a profile of 3 points or more");
+  std::vector<int> first(profile.size());  // the profile point's first vertex
+  std::vector<Eigen::Vector3d> points;
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const double r = profile[i].x(), z = base.z() + profile[i].y();
+    BP_CHECK(r >= 0, usage, "lathe profile point " << i << " has a negative radius");
+    first[i] = static_cast<int>(points.size());
+    if (r == 0) {
+      points.emplace_back(base.x(), base.y(), z);
+      continue;
+    }
+    for (int k = 0; k < segments; ++k) {
+      const double angle = 2 * M_PI * k / segments;
+      points.emplace_back(base.x() + r * std::cos(angle), base.y() + r * std::sin(angle), z);
+    }
+  }
+  auto at = [&](std::size_t i, int k) { return profile[i].x() == 0 ? first[i] : first[i] + k % segments; };
+  std::vector<Eigen::Vector3i> triangles;
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const std::size_t j = (i + 1) % profile.size();
+    if (profile[i].x() == 0 && profile[j].x() == 0) continue;  // along the axis
+    for (int k = 0; k < segments; ++k) {
+      if (profile[i].x() != 0) triangles.emplace_back(at(i, k), at(j, k), at(i, k + 1));
+      if (profile[j].x() != 0) triangles.emplace_back(at(j, k), at(j, k + 1), at(i, k + 1));
+    }
+  }
+  TriMesh m;
+  m.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t v = 0; v < points.size(); ++v) m.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
+  m.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t t = 0; t < triangles.size(); ++t) m.triangles.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
+  if (mass_properties(m).volume < 0)
+    for (Eigen::Index t = 0; t < m.triangle_count(); ++t) std::swap(m.triangles(t, 1), m.triangles(t, 2));
+  return m;
+}
+
 }  // namespace blockplan

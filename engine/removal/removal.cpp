@@ -189,6 +189,16 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   if (options.check_stability && falls(out, RemovalVerdict::unstable, check_standing(assembly, graph, R, g, floor, tol)))
     return out;
 
+  // A fastened joint's parts start inside each other: leaving along the fit, the layer they share is
+  // not a collision (the joint's contact normals keep every other direction locked).
+  std::vector<char> fastened_to_moving(assembly.parts.size(), 0);
+  std::vector<std::size_t> sorted_s = S;
+  std::sort(sorted_s.begin(), sorted_s.end());
+  for (const Joint& j : assembly.joints) {
+    const bool a_moves = std::binary_search(sorted_s.begin(), sorted_s.end(), j.a);
+    const bool b_moves = std::binary_search(sorted_s.begin(), sorted_s.end(), j.b);
+    if (a_moves != b_moves) fastened_to_moving[a_moves ? j.b : j.a] = 1;
+  }
   const Box3 box_s = bounds_of_parts(assembly, S), box_r = bounds_of_parts(assembly, R);
   const double lowest_s = floor_height(assembly, S, g);
   // a set may go down by as much as it stands above the floor
@@ -204,7 +214,8 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     q.moving = S;
     q.obstacle.assign(assembly.parts.size(), 0);
     for (std::size_t r : R)
-      if (sweep_meets(box_s, assembly.parts[r].mass.bounds, c.u, c.distance, tol)) q.obstacle[r] = 1;
+      if (!fastened_to_moving[r] && sweep_meets(box_s, assembly.parts[r].mass.bounds, c.u, c.distance, tol))
+        q.obstacle[r] = 1;
     q.direction = c.u;
     q.distance = c.distance;
     q.tolerance = tol;

@@ -265,7 +265,7 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
       s.precision(3);
       s << "voxel volume differs from the mesh volume by " << 100 * pv.relative_error() << "% at resolution "
         << length_text(scene.resolution, assembly);
-      scene.warnings.push_back({file, part.name, s.str()});
+      scene.warnings.push_back({file, part.name, "voxel-volume", s.str(), {{"relative_error", pv.relative_error()}}});
     }
   }
 
@@ -288,10 +288,10 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   scene.labels = std::make_unique<LabelOcTree>(scene.resolution);
   scene.labels->build(entries);
   if (scene.conflicts)
-    scene.warnings.push_back({assembly.source.string(), "",
+    scene.warnings.push_back({assembly.source.string(), "", "voxel-conflict",
                               std::to_string(scene.conflicts) +
                                   " voxels lie inside two parts (tolerated overlaps); each stays with "
-                                  "the first of them"});
+                                  "the first of them", {{"voxels", double(scene.conflicts)}}});
   return scene;
 }
 

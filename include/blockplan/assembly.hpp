@@ -4,9 +4,12 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "blockplan/finding.hpp"
+#include "blockplan/joint.hpp"
 #include "blockplan/mesh.hpp"
 #include "blockplan/mesh_repair.hpp"
 
@@ -23,9 +26,7 @@ struct Pose {
 };
 
 /// Something repaired or suspicious that does not stop the load.
-struct Warning {
-  std::string file, part, message;
-};
+using Warning = Finding;
 
 struct Part {
   std::string name;
@@ -42,7 +43,12 @@ struct Assembly {
   Units units = Units::mm;
   Eigen::Vector3d gravity{0, 0, -1};  ///< unit vector
   std::vector<Part> parts;
-  std::vector<Warning> warnings;
+  std::vector<Warning> warnings;  ///< repairs made, joints found
+  /// What refuses the assembly, every part's: filled only with LoadOptions::keep_going (otherwise
+  /// the first fault is thrown). An assembly with faults must not be planned.
+  std::vector<Finding> faults;
+  /// Pairs that interfere by design (threads, press fits), sorted by (a, b).
+  std::vector<Joint> joints;
 
   Box3 bounds() const;
   /// Index of the part called `name`, or -1.
@@ -51,31 +57,63 @@ struct Assembly {
   std::size_t base_part() const;
   /// The base of a subassembly: the largest volume among `parts` (non-empty), the first of equals.
   std::size_t base_part(const std::vector<std::size_t>& parts) const;
+  /// The joint between parts i and j (either order), or nullptr.
+  const Joint* joint_between(std::size_t i, std::size_t j) const;
 };
+
+/// What an overlap that has the shape of a fit (interference.hpp) becomes.
+enum class InterferencePolicy {
+  fastened,  ///< a fastened joint, with a warning
+  error,     ///< refused like any other overlap
+};
+InterferencePolicy parse_interference_policy(const std::string& text);  ///< "fastened" | "error"
 
 struct LoadOptions {
   RepairOptions repair;
   bool check_overlaps = true;
-  /// Largest common volume two parts may share, as a fraction of the smaller part's volume.
+  /// Largest common volume two parts may share, as a fraction of the smaller part's volume, before
+  /// the pair must be a fit (a joint) or is refused.
   double overlap_tolerance = 0.01;
+  InterferencePolicy interference = InterferencePolicy::fastened;
+  InterferenceOptions fits;
+  /// Units and gravity of a directory of meshes (which has no manifest to say them); given for an
+  /// assembly.json they override it, with a warning where they differ.
+  std::optional<Units> units;
+  std::optional<Eigen::Vector3d> gravity;
+  /// Collect every fault of every part into Assembly::faults instead of throwing at the first.
+  bool keep_going = false;
   /// Any vertex farther than this from the origin (metres, after the pose) is an error: such
   /// coordinates come from wrong units or corrupt files, not from a product.
   double max_coordinate_m = 1e4;
 };
 
+Units parse_units(const std::string& text);  ///< "mm" | "cm" | "m"; throws Error(usage) otherwise
+
 /// Loads `path`: an assembly.json, or a directory holding one, or else a directory whose .stl, .obj
-/// and .ply files are the parts (named by file stem, identity poses, units mm with a warning).
-/// Every mesh is read, repaired and checked (see validate_assembly). Throws Error(input) naming the
-/// file and part for anything that cannot be loaded or fails validation.
+/// and .ply files are the parts (named by file stem, identity poses, units mm with a warning unless
+/// options.units says them). Every mesh is read, repaired and checked (see validate_assembly), and
+/// every fault of every part found: without options.keep_going the first is thrown as Error(input)
+/// naming the file and part (its message counts the others); with it they are in `faults`.
 Assembly load_assembly(const std::filesystem::path& path, const LoadOptions& options = {});
 
 /// Completes an assembly whose parts hold their world-frame meshes: repairs and checks each mesh,
-/// computes mass properties, rejects duplicate names, far-out coordinates and overlapping parts.
-/// Repairs become warnings in `assembly.warnings`. Used by load_assembly and by code that builds
-/// assemblies in memory.
+/// computes mass properties, rejects duplicate names, far-out coordinates and overlapping parts
+/// (an overlap shaped like a fit becomes a joint, per options.interference). Repairs and joints
+/// become warnings in `assembly.warnings`; faults are thrown or collected as load_assembly says.
+/// Used by load_assembly and by code that builds assemblies in memory.
 void validate_assembly(Assembly& assembly, const LoadOptions& options = {});
 
 /// The names of `parts` for messages: the first `shown`, then "… N more".
+/// Throws the first of `assembly.faults` as Error(input), its message counting the others; nothing
+/// when there are none.
+void throw_first_fault(const Assembly& assembly);
+
+/// Writes the assembly.json that a directory of meshes implies (its parts, named by file stem, with
+/// identity poses, `units` and `gravity`) into the directory. Refuses when one exists, unless
+/// `overwrite`. Returns its path.
+std::filesystem::path write_manifest_for_directory(const std::filesystem::path& dir, Units units,
+                                                   const Eigen::Vector3d& gravity, bool overwrite);
+
 std::string part_names(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown = 6,
                        const char* separator = ", ");
 

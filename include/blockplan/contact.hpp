@@ -57,10 +57,16 @@ struct LiaisonGraph {
   std::vector<std::size_t> neighbours(std::size_t i) const;
 };
 
+/// The contact normals of a fastened joint (from part a into part b): a ring of 16 perpendicular to
+/// the axis of a thread or press fit (the fit lets the parts slide along the axis only), or the
+/// plane's normal. Their areas add up to half the joint's area (one side of the layer).
+std::vector<ContactNormal> joint_normals(const Joint& joint);
+
 /// Fills graph.contacts_of from graph.contacts.
 void index_contacts(LiaisonGraph& graph);
 
-/// Finds every contact. A sweep over bounding boxes inflated by the tolerance prunes the pairs; each
+/// Finds every contact; a pair joined by a fastened joint (assembly.joints) gets the joint's normals
+/// (joint_normals) instead of those of its surfaces. A sweep over bounding boxes inflated by the tolerance prunes the pairs; each
 /// candidate pair is sampled on one side and each sample's closest point found on the other side
 /// through an Embree BVH, so the cost follows the number of touching pairs, not n². Deterministic for
 /// any thread count.

@@ -40,6 +40,12 @@ using Polygon2 = std::vector<Eigen::Vector2d>;  ///< simple polygon, either orie
 /// same centre, radius and segments fits its hole face to face.
 Polygon2 circle_polygon(const Eigen::Vector2d& centre, double radius, int segments, double phase = 0);
 
+/// Solid of revolution about the z axis through `base`: the closed `profile` polygon, points (r, z)
+/// with r ≥ 0 (z relative to base.z), turned through a full circle in `segments` steps, the k-th at
+/// angle 2πk/segments as circle_polygon places them. Points with r = 0 lie on the axis (a pin's end);
+/// an edge may run along the axis. Outward oriented. Bolts, nuts, threads as rings of flanks.
+TriMesh make_lathe(const Eigen::Vector3d& base, const Polygon2& profile, int segments);
+
 /// Axis-aligned rectangle [lo, hi].
 Polygon2 rectangle(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
 

@@ -41,7 +41,82 @@ def assembly(name, parts, units="mm"):
 
 PLATE, BLOCK = box((0, 0, 0), (40, 40, 5)), box((10, 10, 5), (30, 30, 15))
 
-def write(case, files, command, code, words, note):
+def subdivided_box(lo, hi, n):
+    """A box whose every face is an n × n grid of quads, two triangles each, outward."""
+    verts, index, tris = [], {}, []
+    def vid(p):
+        key = tuple(round(c, 9) for c in p)
+        if key not in index:
+            index[key] = len(verts)
+            verts.append(key)
+        return index[key]
+    for axis in range(3):
+        for side in (0, 1):
+            u, w = (axis + 1) % 3, (axis + 2) % 3
+            for i in range(n):
+                for j in range(n):
+                    def corner(a, b):
+                        p = [0.0, 0.0, 0.0]
+                        p[axis] = hi[axis] if side else lo[axis]
+                        p[u] = lo[u] + (hi[u] - lo[u]) * a / n
+                        p[w] = lo[w] + (hi[w] - lo[w]) * b / n
+                        return vid(p)
+                    q = [corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)]
+                    if not side:
+                        q = q[::-1]
+                    tris += [(q[0], q[1], q[2]), (q[0], q[2], q[3])]
+    return verts, tris
+
+def t_junction_box(lo, hi):
+    """subdivided_box(lo, hi, 2) with its top face replaced by two triangles over the corners."""
+    v, t = subdivided_box(lo, hi, 2)
+    top = hi[2]
+    keep = [tri for tri in t if not all(v[i][2] == top for i in tri)]
+    c = [v.index((x, y, top)) for x, y in ((lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]), (lo[0], hi[1]))]
+    return v, keep + [(c[0], c[1], c[2]), (c[0], c[2], c[3])]
+
+def jittered(mesh, noise):
+    """Every triangle's corners stored apart, each moved by up to `noise` (float rounding in an export)."""
+    import math
+    v, t = mesh
+    out_v, out_t = [], []
+    for a, b, c in t:
+        ids = []
+        for i in (a, b, c):
+            k = len(out_v)
+            out_v.append(tuple(x + noise * math.sin(1.3 * k + 0.7 * d) for d, x in enumerate(v[i])))
+            ids.append(k)
+        out_t.append(tuple(ids))
+    return out_v, out_t
+
+def lathe(base, profile, segments):
+    """A solid of revolution about the vertical axis through base: profile (r, z) points, r > 0 or on the axis."""
+    import math
+    verts, first = [], []
+    for r, z in profile:
+        first.append(len(verts))
+        if r == 0:
+            verts.append((base[0], base[1], base[2] + z))
+        else:
+            verts += [(base[0] + r * math.cos(2 * math.pi * k / segments), base[1] + r * math.sin(2 * math.pi * k / segments),
+                       base[2] + z) for k in range(segments)]
+    at = lambda i, k: first[i] if profile[i][0] == 0 else first[i] + k % segments
+    tris = []
+    for i in range(len(profile)):
+        j = (i + 1) % len(profile)
+        if profile[i][0] == 0 and profile[j][0] == 0:
+            continue
+        for k in range(segments):
+            if profile[i][0]:
+                tris.append((at(i, k), at(j, k), at(i, k + 1)))
+            if profile[j][0]:
+                tris.append((at(j, k), at(j, k + 1), at(i, k + 1)))
+    signed = sum(verts[a][0] * (verts[b][1] * verts[c][2] - verts[b][2] * verts[c][1])
+                 - verts[a][1] * (verts[b][0] * verts[c][2] - verts[b][2] * verts[c][0])
+                 + verts[a][2] * (verts[b][0] * verts[c][1] - verts[b][1] * verts[c][0]) for a, b, c in tris)
+    return verts, tris if signed > 0 else [(a, c, b) for a, b, c in tris]
+
+def write(case, files, command, code, words, note, lines=1):
     d = HERE / case
     shutil.rmtree(d, ignore_errors=True)
     (d / "meshes").mkdir(parents=True)
@@ -55,7 +130,10 @@ def write(case, files, command, code, words, note):
             p.write_bytes(content)
         else:
             p.write_text(content if isinstance(content, str) else json.dumps(content, indent=2) + "\n")
-    (d / "case.json").write_text(json.dumps({"what": note, "command": command, "exit": code, "words": words}, indent=2) + "\n")
+    spec = {"what": note, "command": command, "exit": code, "words": words}
+    if lines != 1:
+        spec["lines"] = lines
+    (d / "case.json").write_text(json.dumps(spec, indent=2) + "\n")
 
 def two(case, block_file=None, block_mesh=BLOCK, doc=None, **kw):
     files = {"assembly.json": doc or assembly(case, ["plate", "block"]),
@@ -77,8 +155,9 @@ def main():
     write("truncated_binary_stl", two("truncated_binary_stl", block_file=full[:84 + 50 * 7 + 20]), info, 3,
           ["part 'block'", "truncated binary STL", "12 triangles"], "a binary STL that ends after 7 of its 12 triangles")
     v, t = BLOCK
-    write("open_mesh", two("open_mesh", block_mesh=(v, t[:10])), info, 3, ["part 'block'", "open (non-watertight) mesh"],
-          "a box with one face missing")
+    write("open_mesh", two("open_mesh", block_mesh=(v, t[:10])), info, 3,
+          ["part 'block'", "open (non-watertight) mesh", "4 boundary edges in 1 opening", "needs 200 mm^2 to close"],
+          "a box with one face missing: a real opening (14% of its surface), not a hole to fill")
     write("inverted_mesh", two("inverted_mesh", block_mesh=(v, [(a, c, b) for a, b, c in t])), info, 0,
           ["part 'block'", "inverted orientation"], "a box with every triangle wound inward: repaired (reversed) with a warning")
     write("nan_vertex", two("nan_vertex", block_file="solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 1 0\n"
@@ -94,7 +173,37 @@ def main():
           "a box with one triangle that repeats a corner: dropped with a warning")
     doc = assembly("duplicate_part_names", ["plate", "plate"])
     write("duplicate_part_names", {"assembly.json": doc, "meshes/plate.stl": stl_ascii(PLATE, "plate")}, info, 3,
-          ["part 'plate'", "duplicate part name (parts 0 and 1)"], "two parts with one name")
+          ["part 'plate'", "duplicate part name (parts 0 and 1)", "one part lies inside the other (placed twice"],
+          "two parts with one name (one mesh, so also one placed on the other: two faults, both reported)", lines=2)
+    write("part_inside_another", two("part_inside_another", block_mesh=box((10, 10, 1), (30, 30, 4))), info, 3,
+          ["part 'plate'", "not a fit: one part lies inside the other"], "the block lies wholly inside the plate")
+    write("faults_in_two_parts", two("faults_in_two_parts", doc=assembly("faults_in_two_parts", ["plate", "block", "lid"]))
+          | {"meshes/block.stl": stl_ascii((v, t[:10]), "block"),
+             "meshes/lid.stl": "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 1 0\n"
+                               "vertex 0 1 0\nendloop\nendfacet\nendsolid x\n"}, info, 3,
+          ["part 'block'", "open (non-watertight) mesh", "part 'lid'", "non-finite"],
+          "two broken parts: both are reported, one line each, before exit 3", lines=2)
+    fine = subdivided_box((10, 10, 5), (30, 30, 15), 4)
+    write("small_hole", two("small_hole", block_mesh=(fine[0], fine[1][:-1])), info, 0,
+          ["part 'block'", "closed 1 small hole, adding 12.5 mm^2 of area"],
+          "a finely meshed box missing one triangle (0.5% of its surface): closed with a warning")
+    write("cracked_mesh", two("cracked_mesh", block_file=stl_ascii(jittered(BLOCK, 3e-6), "block")), info, 0,
+          ["part 'block'", "welded 28 vertices that were within"],
+          "a box whose corners differ by float noise from triangle to triangle: welded with a warning")
+    write("t_junction", two("t_junction", block_mesh=t_junction_box((10, 10, 5), (30, 30, 15))), info, 0,
+          ["part 'block'", "split 4 edges at vertices lying on them (T-junctions)"],
+          "a box whose top is two triangles while its sides are cut at the middle: split with a warning")
+    bolt_doc = assembly("fastened_joint", ["plate", "bolt", "nut"])
+    write("fastened_joint", {"assembly.json": bolt_doc, "meshes/plate.stl": stl_ascii(PLATE, "plate"),
+                             "meshes/bolt.stl": stl_ascii(lathe((20, 20, 5), [(0, 0), (6, 0), (6, 3), (3.0, 3), (3.0, 20), (0, 20)], 32), "bolt"),
+                             "meshes/nut.stl": stl_ascii(lathe((20, 20, 8), [(2.8, 0), (7, 0), (7, 5), (2.8, 5)], 32), "nut")},
+          info, 0, ["part 'bolt'", "fastened joint: 'bolt' and 'nut' share", "as a press-fit around the axis (0, 0, 1)"],
+          "a pin in a nut whose bore is 0.2 mm under its radius: a fastened joint, with a warning")
+    write("fastened_joint_refused", {"assembly.json": bolt_doc, "meshes/plate.stl": stl_ascii(PLATE, "plate"),
+                                     "meshes/bolt.stl": stl_ascii(lathe((20, 20, 5), [(0, 0), (6, 0), (6, 3), (3.0, 3), (3.0, 20), (0, 20)], 32), "bolt"),
+                                     "meshes/nut.stl": stl_ascii(lathe((20, 20, 8), [(2.8, 0), (7, 0), (7, 5), (2.8, 5)], 32), "nut")},
+          "info {dir} --interference error", 3, ["part 'bolt'", "as a press-fit", "--interference error refuses fits"],
+          "the same pin and nut with --interference error: refused")
     write("overlapping_parts", two("overlapping_parts", block_mesh=box((10, 10, 3), (30, 30, 15))), info, 3,
           ["part 'plate'", "'plate' and 'block' share 800 mm^3"], "the block sinks 2 mm into the plate")
     write("vanishing_part", two("vanishing_part"), "voxelize {dir} --resolution 12 --out {tmp}", 3,
