@@ -11,6 +11,7 @@
 
 using namespace blockplan;
 using Eigen::Vector3d;
+namespace fs = std::filesystem;
 
 TEST_CASE("assembly.json: poses move the meshes into the world frame") {
   const auto dir = test::scratch("assembly_pose");
@@ -111,4 +112,58 @@ TEST_CASE("the overlap check finds a peg pushed into a block, and is exact along
   } catch (const Error& e) {
     CHECK(e.message().find("share 12 mm^3") != std::string::npos);  // 2 × 2 × 3
   }
+}
+
+namespace {
+
+fs::path real_cad(const std::string& name) { return fs::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / name; }
+
+}  // namespace
+
+TEST_CASE("real CAD: an M3 screw closed only up to float noise is welded (or its crack closed); neither: open") {
+  const Assembly a = load_assembly(real_cad("screw-in-chassis"));
+  REQUIRE(a.parts.size() == 2);
+  const Part& screw = a.parts[a.find_part("TXT-1 - Chassis-1 Demi chassis-1 MB4 vis M3 x 8-1")];
+  CHECK(screw.repair.near_welded_vertices == 1);
+  CHECK(screw.repair.weld_distance < 2e-5);  // 1e-6 of the screw's 13 mm diagonal
+  CHECK(screw.repair.holes_filled == 0);
+  // without welding the same crack is a 4-edge loop of no area, closed as a hole instead; without
+  // either the screw is refused, as it was before both existed
+  LoadOptions exact_only;
+  exact_only.repair.weld_relative = 0;
+  const Assembly unwelded = load_assembly(real_cad("screw-in-chassis"), exact_only);
+  const Part& crack = unwelded.parts[unwelded.find_part(screw.name)];
+  CHECK(crack.repair.near_welded_vertices == 0);
+  CHECK(crack.repair.holes_filled == 1);
+  CHECK(crack.repair.hole_area_added < 0.01);  // a sliver: 0.0039 mm² measured, of a 13 mm screw
+  exact_only.repair.hole_area_fraction = 0;
+  CHECK_THROWS_WITH_AS(load_assembly(real_cad("screw-in-chassis"), exact_only),
+                       doctest::Contains("open (non-watertight) mesh: 4 boundary edges"), Error);
+  // the screw sits in its tapped hole at nominal size: a press fit along the hole's axis (z)
+  REQUIRE(a.joints.size() == 1);
+  CHECK(a.joints[0].kind == JointKind::press_fit);
+  CHECK(std::abs(a.joints[0].axis.z()) > 1 - 1e-6);
+}
+
+TEST_CASE("real CAD: a bolt and nut with modelled threads are a thread joint around the bolt's axis") {
+  const Assembly a = load_assembly(real_cad("bolt-nut"));
+  REQUIRE(a.joints.size() == 1);
+  const Joint& j = a.joints[0];
+  CHECK(j.kind == JointKind::thread);
+  CHECK(std::abs(j.axis.z()) > 1 - 1e-6);  // the bolt is 50 mm along z
+  // the axis passes through the bolt's centre line (its centroid's x and y)
+  const Part& bolt = a.parts[a.find_part("PumpWithRealBoltsAndNuts - Bolt11L")];
+  CHECK((j.point.head<2>() - bolt.mass.centroid.head<2>()).norm() < 0.05);
+  CHECK(j.volume == doctest::Approx(329.3).epsilon(0.01));  // 5.09% of the nut, as measured before
+  CHECK(j.depth == doctest::Approx(0.5).epsilon(0.05));     // M16's thread depth at nominal size
+  LoadOptions strict;
+  strict.interference = InterferencePolicy::error;
+  CHECK_THROWS_WITH_AS(load_assembly(real_cad("bolt-nut"), strict), doctest::Contains("as a thread"), Error);
+}
+
+TEST_CASE("real CAD: the cube frame's 20 parts load, touching in their sockets without a joint") {
+  const Assembly a = load_assembly(real_cad("cube-frame"));
+  CHECK(a.parts.size() == 20);
+  CHECK(a.joints.empty());
+  CHECK(a.faults.empty());
 }

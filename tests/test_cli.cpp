@@ -258,3 +258,69 @@ TEST_CASE("removable answers with exit 0 or 1, says why, and reads gravity from 
   expect_error("removable " + fixtures + "table --parts leg1 --dir 0,0,0", 2, {"--dir must be a non-zero vector"});
   expect_error("removable " + fixtures + "table --parts leg1,leg1", 2, {"named twice"});
 }
+
+TEST_CASE("a directory of meshes takes --units and --gravity; init writes the manifest it implies") {
+  const auto dir = test::scratch("cli_directory");
+  // a Y-up export in centimetres: a 4 cm plate with a 2 cm block on it, stacked along y
+  write_mesh(dir / "a_plate.stl", make_box({0, 0, 0}, {4, 0.5, 4}));
+  write_mesh(dir / "b_block.stl", make_box({1, 0.5, 1}, {3, 1.5, 3}));
+  auto r = test::run_cli("info " + dir.string() + " --units cm --gravity 0,-2,0 --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["units"] == "cm");
+  CHECK(j["gravity"] == nlohmann::json({0.0, -1.0, 0.0}));
+  CHECK(r.err.find("assuming mm") == std::string::npos);
+  // without --units the directory is mm, with a warning saying how to change it
+  r = test::run_cli("info " + dir.string());
+  CHECK(r.err.find("directory of meshes: assuming mm (--units says otherwise)") != std::string::npos);
+  // removable reads the gravity: the block leaves along +y, away from the floor the plate stands on
+  r = test::run_cli("removable " + dir.string() + " --parts b_block --gravity 0,-1,0 --engine exact");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("(0, 1, 0)") != std::string::npos);
+
+  r = test::run_cli("init " + dir.string() + " --units cm --gravity 0,-1,0");
+  CHECK(r.exit_code == 0);
+  const auto manifest = nlohmann::json::parse(test::read_text(dir / "assembly.json"));
+  CHECK(manifest["units"] == "cm");
+  CHECK(manifest["gravity"] == nlohmann::json({0.0, -1.0, 0.0}));
+  REQUIRE(manifest["parts"].size() == 2);
+  CHECK(manifest["parts"][0]["name"] == "a_plate");
+  CHECK(manifest["parts"][1]["mesh"] == "b_block.stl");
+  // the manifest now speaks for the directory; init refuses to overwrite it unless --force
+  r = test::run_cli("info " + dir.string() + " --json");
+  CHECK(nlohmann::json::parse(r.out)["units"] == "cm");
+  r = test::run_cli("init " + dir.string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("exists already (--force replaces it)") != std::string::npos);
+  CHECK(test::run_cli("init " + dir.string() + " --force --units cm --gravity 0,-1,0").exit_code == 0);
+  // an override of the manifest's gravity is said
+  r = test::run_cli("info " + dir.string() + " --gravity 0,0,-1");
+  CHECK(r.err.find("overrides the file's (0, -1, 0)") != std::string::npos);
+  CHECK(test::run_cli("info " + dir.string() + " --gravity 0,0").exit_code == 2);
+  CHECK(test::run_cli("info " + dir.string() + " --gravity 0,0,0").exit_code == 2);
+}
+
+TEST_CASE("info lists every fault of every part before it exits 3, as text and as JSON records") {
+  const auto dir = two_parts("all_faults");
+  TriMesh open = make_box({10, 10, 5}, {30, 30, 15});
+  open.triangles.conservativeResize(10, 3);
+  write_mesh(mesh_of(dir, "block"), open);
+  fs::remove(mesh_of(dir, "plate"));
+  auto r = test::run_cli("info " + dir.string());
+  CHECK(r.exit_code == 3);
+  CHECK(r.out.find("part 'plate'\n    refused  unreadable") != std::string::npos);
+  CHECK(r.out.find("part 'block'\n    refused  open-mesh") != std::string::npos);
+  CHECK(r.out.find("validation failed: 2 faults") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
+  r = test::run_cli("info " + dir.string() + " --json");
+  CHECK(r.exit_code == 3);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["valid"] == false);
+  REQUIRE(j["faults"].size() == 2);
+  CHECK(j["faults"][1]["kind"] == "open-mesh");
+  CHECK(j["faults"][1]["part"] == "block");
+  // every other command refuses the same way, with the same lines
+  r = test::run_cli("plan " + dir.string());
+  CHECK(r.exit_code == 3);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
+}

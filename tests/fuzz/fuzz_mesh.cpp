@@ -1,5 +1,6 @@
-// libFuzzer target: mesh loading and repair (binary and ASCII STL, OBJ, PLY). The first byte picks
-// the file extension, the rest is the file. Any blockplan::Error is a correct answer; anything else
+// libFuzzer target: mesh loading and repair (binary and ASCII STL, OBJ, PLY), and the overlap check
+// and interference classification of the mesh against a shifted copy of itself. The first byte picks
+// the file extension (byte % 3) and the shift (byte / 3), the rest is the file. Any blockplan::Error is a correct answer; anything else
 // (a crash, a sanitizer report, another exception, a leak) is a finding.
 #include <unistd.h>
 
@@ -36,8 +37,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     part.mesh = blockplan::read_mesh(file);
     blockplan::Assembly a;
     a.name = "fuzz";
+    // A second part, the same mesh shifted along x by a fraction of its size (from the first byte), so
+    // that the overlap check and the interference classification see every degree of overlap.
+    blockplan::Part shifted = part;
+    shifted.name = "shifted";
+    if (shifted.mesh.vertex_count() > 0 && shifted.mesh.vertices.allFinite()) {
+      const double width = shifted.mesh.vertices.col(0).maxCoeff() - shifted.mesh.vertices.col(0).minCoeff();
+      shifted.mesh.vertices.col(0).array() += width * (data[0] / 3) / 85.0;
+    }
     a.parts.push_back(std::move(part));
-    blockplan::validate_assembly(a, blockplan::LoadOptions{});
+    a.parts.push_back(std::move(shifted));
+    blockplan::LoadOptions options;
+    options.keep_going = true;  // every fault collected, the classification reached past them
+    blockplan::validate_assembly(a, options);
   } catch (const blockplan::Error&) {
   }
   return 0;
