@@ -8,6 +8,7 @@
 #include "blockplan/cases.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/generate.hpp"
+#include "blockplan/primitives.hpp"
 #include "blockplan/subassembly_splits.hpp"
 #include "blockplan/verify.hpp"
 #include "plan_check.hpp"
@@ -278,5 +279,30 @@ TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads 
     }
     CHECK(texts[0] == texts[1]);  // 1 and 2 threads
     CHECK(texts[1] == texts[2]);  // two runs
+  }
+}
+
+TEST_CASE("degenerate assemblies: one part is a plan of no steps; a part touching nothing leaves first") {
+  // found by hand (issue: a single part crashed plan with a segfault, both engines)
+  const Assembly one = make_assembly("one", Units::mm, {{"cube", make_box({0, 0, 0}, {10, 10, 10})}});
+  // a cube floating 20 mm above a plate: refused before as "locked or blocked" (the stability check
+  // of the state before the removal blamed the floating cube itself)
+  const Assembly floating = make_assembly(
+      "floating", Units::mm, {{"plate", make_box({0, 0, 0}, {100, 100, 5})}, {"cube", make_box({40, 40, 25}, {60, 60, 45})}});
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(kind));
+    PlanOptions o;
+    o.engine = kind;
+    const Plan single = plan_assembly(one, o);
+    CHECK(single.steps.empty());
+    CHECK(single.nodes.size() == 1);
+    test::expect_plan_verifies(one, single, test::scratch(std::string("plan_one_") + engine_name(kind)) / "plan.json");
+
+    const Plan apart = plan_assembly(floating, o);
+    REQUIRE(apart.steps.size() == 1);
+    REQUIRE(apart.steps[0].moving.size() == 1);
+    CHECK(floating.parts[apart.steps[0].moving[0]].name == "cube");
+    test::expect_plan_verifies(floating, apart,
+                               test::scratch(std::string("plan_floating_") + engine_name(kind)) / "plan.json");
   }
 }

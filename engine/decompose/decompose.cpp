@@ -97,7 +97,8 @@ class Planner {
     for (std::size_t p = 0; p < a_.parts.size(); ++p) root.parts.push_back(p);
     root.gravity = rest_pose(a_, graph_, root.parts, a_.gravity, tol_);
     plan_.nodes.push_back(root);
-    std::deque<int> queue{0};
+    std::deque<int> queue;
+    if (!root.leaf()) queue.push_back(0);  // one part alone is a plan of no steps
     while (!queue.empty()) {
       const int id = queue.front();
       queue.pop_front();

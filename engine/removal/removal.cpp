@@ -154,7 +154,11 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   std::vector<std::size_t> W = S;
   W.insert(W.end(), R.begin(), R.end());
   const double floor = floor_height(assembly, W, g);
-  if (options.check_stability && falls(out, RemovalVerdict::unstable_before, check_standing(assembly, graph, W, g, floor, tol)))
+  // A set that touches nothing of R (a part floating free of the rest) leaves without disturbing it:
+  // whether it stood before is not R's concern, and what R does without it is checked below.
+  const bool touches_rest = !touching(graph, S, R).empty();
+  if (options.check_stability && touches_rest &&
+      falls(out, RemovalVerdict::unstable_before, check_standing(assembly, graph, W, g, floor, tol)))
     return out;
 
   out.freedom = local_freedom(constraint_normals(graph, S, R));
