@@ -282,7 +282,7 @@ TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads 
   }
 }
 
-TEST_CASE("degenerate assemblies: one part is a plan of no steps; a part touching nothing leaves first") {
+TEST_CASE("degenerate assemblies: one part is a plan of no steps; a part touching nothing leaves first; a speck is planned") {
   // found by hand (issue: a single part crashed plan with a segfault, both engines)
   const Assembly one = make_assembly("one", Units::mm, {{"cube", make_box({0, 0, 0}, {10, 10, 10})}});
   // a cube floating 20 mm above a plate: refused before as "locked or blocked" (the stability check
@@ -297,6 +297,16 @@ TEST_CASE("degenerate assemblies: one part is a plan of no steps; a part touchin
     CHECK(single.steps.empty());
     CHECK(single.nodes.size() == 1);
     test::expect_plan_verifies(one, single, test::scratch(std::string("plan_one_") + engine_name(kind)) / "plan.json");
+
+    // a 1 µm cube on a 100 mm plate: exit 5 before (the default voxel edge followed it below the key
+    // range); now planned at its neighbours' edge, the speck named
+    const Assembly speck = make_assembly("speck", Units::mm,
+                                         {{"plate", make_box({0, 0, 0}, {100, 100, 5})},
+                                          {"speck", make_box({50, 50, 5}, {50.001, 50.001, 5.001})}});
+    const Plan tiny = plan_assembly(speck, o);
+    CHECK(tiny.steps.size() == 1);
+    CHECK(tiny.warnings.size() == (kind == EngineKind::voxel ? 1u : 0u));
+    test::expect_plan_verifies(speck, tiny, test::scratch(std::string("plan_speck_") + engine_name(kind)) / "plan.json");
 
     const Plan apart = plan_assembly(floating, o);
     REQUIRE(apart.steps.size() == 1);

@@ -269,3 +269,22 @@ TEST_CASE("trees built bottom-up equal trees built by inserting every voxel and 
     CHECK(other->label() == it->label());
   }
 }
+
+TEST_CASE("a speck far below the assembly's scale does not set the default edge; it is named, not refused") {
+  // a 1 µm cube on a 100 mm plate: the edge followed it down to 0.5 µm, beyond OctoMap's key range
+  const Assembly a = make_assembly("speck", Units::mm,
+                                   {{"plate", make_box({0, 0, 0}, {100, 100, 5})},
+                                    {"speck", make_box({50, 50, 5}, {50.001, 50.001, 5.001})}});
+  CHECK(is_speck(a, a.parts[1]));
+  CHECK_FALSE(is_speck(a, a.parts[0]));
+  CHECK(default_resolution(a) == doctest::Approx(a.bounds().diagonal().norm() / 256));
+  const VoxelScene s = voxelize(a, VoxelOptions{});
+  REQUIRE(s.warnings.size() == 1);
+  CHECK(s.warnings[0].kind == "speck");
+  CHECK(s.warnings[0].part == "speck");
+  CHECK(s.parts[1].keys.empty());
+  // asked for explicitly, an edge at which a part vanishes is still an error
+  VoxelOptions coarse;
+  coarse.resolution = default_resolution(a);
+  CHECK_THROWS_WITH_AS(voxelize(a, coarse), doctest::Contains("vanishes"), Error);
+}

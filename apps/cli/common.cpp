@@ -83,7 +83,7 @@ std::size_t parse_size(const std::string& text) {
 
 void add_voxel_options(CLI::App& app, VoxelOptions& options) {
   app.add_option("--resolution,-r", options.resolution,
-                 "voxel edge in model units (default: bounding-box diagonal / 256, finer if a part is thinner than 2 voxels)")
+                 "voxel edge in model units (default: bounding-box diagonal / 256, finer if a part is thinner than 2 voxels, unless it is a speck far below the assembly's scale)")
       ->check(CLI::PositiveNumber);
   app.add_option_function<std::string>(
          "--memory-budget", [&options](const std::string& s) { options.memory_budget = parse_size(s); },

@@ -31,6 +31,7 @@ int run(PlanCliOptions o) {
   if (!o.weights.empty()) o.plan.weights = {o.weights[0], o.weights[1], o.weights[2]};
   if (o.explain) o.plan.explain = [](const std::string& line) { std::cout << line << "\n"; };
   const Plan plan = plan_assembly(a, o.plan);
+  print_warnings(plan.warnings);
   if (!o.out.empty()) write_plan_json(o.out, a, plan);
   if (!o.dot.empty()) write_tree_dot(o.dot, a, plan);
   if (o.explain) std::cout << "\n";

@@ -531,6 +531,7 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options) {
   const EngineSetup setup = make_engine(assembly, options.engine, options.voxel, options.confirm_exact);
   const double engine = since(engine_start);
   Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
+  if (setup.scene) plan.warnings = setup.scene->warnings;
   plan.timings.contacts = contacts;
   plan.timings.engine = engine;
   plan.timings.total = since(start);

@@ -220,7 +220,6 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
   setup.kind = kind;
   if (kind == EngineKind::voxel) {
     VoxelOptions voxel = options;
-    if (voxel.resolution <= 0) voxel.resolution = default_resolution(assembly);
     setup.scene = std::make_unique<VoxelScene>(voxelize(assembly, voxel));
     setup.engine = make_voxel_engine(*setup.scene, assembly);
     if (confirm) {

@@ -187,10 +187,19 @@ int VoxelScene::part_at(const Eigen::Vector3d& point) const {
   return part_at(key);
 }
 
+bool is_speck(const Assembly& assembly, const Part& part) {
+  return part.mass.bounds.sizes().minCoeff() < assembly.bounds().diagonal().norm() / 256.0 / 64.0;
+}
+
 double default_resolution(const Assembly& assembly) {
-  double resolution = assembly.bounds().diagonal().norm() / 256.0;
-  // no part thinner than two voxels, so that none vanishes (a 2 mm chip on a 1 m board)
-  for (const Part& p : assembly.parts) resolution = std::min(resolution, p.mass.bounds.sizes().minCoeff() / 2);
+  const double assembly_edge = assembly.bounds().diagonal().norm() / 256.0;
+  double resolution = assembly_edge;
+  // no part thinner than two voxels, so that none vanishes (a 2 mm chip on a 1 m board); specks
+  // (is_speck: thinner than 1/64 of the assembly's edge) do not set it
+  for (const Part& p : assembly.parts) {
+    const double thinnest = p.mass.bounds.sizes().minCoeff();
+    if (thinnest >= assembly_edge / 64.0) resolution = std::min(resolution, thinnest / 2);
+  }
   return resolution;
 }
 
@@ -253,6 +262,16 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
     const Part& part = assembly.parts[i];
     const PartVoxels& pv = scene.parts[i];
     const std::string file = part.mesh_file.empty() ? assembly.source.string() : part.mesh_file.string();
+    if (pv.keys.empty() && options.resolution <= 0 && is_speck(assembly, part)) {
+      scene.warnings.push_back({file, part.name, "speck",
+                                "far below the assembly's scale (its smallest extent is " +
+                                    length_text(part.mass.bounds.sizes().minCoeff(), assembly) + ", the assembly " +
+                                    length_text(assembly.bounds().diagonal().norm(), assembly) +
+                                    " across): no voxel at the " + length_text(scene.resolution, assembly) +
+                                    " its neighbours need; planning sweeps it exactly",
+                                {{"extent", part.mass.bounds.sizes().minCoeff()}}});
+      continue;
+    }
     if (pv.keys.empty())
       throw Error(ErrorCategory::input,
                   "vanishes at resolution " + length_text(scene.resolution, assembly) +

@@ -54,8 +54,15 @@ struct VoxelScene {
 };
 
 /// The assembly's bounding-box diagonal / 256, or half the thinnest part's smallest extent if that
-/// is finer (no part vanishes at the default).
+/// is finer (no part vanishes at the default) — except specks (is_speck), which would drive the
+/// edge down for the whole assembly: their neighbours set it.
 double default_resolution(const Assembly& assembly);
+
+/// A part far below the assembly's scale: its smallest extent under 1/64 of the assembly's own voxel
+/// edge (diagonal / 256), e.g. a 1 µm feature exported beside a 100 mm plate. At the default edge it
+/// may get no voxel; it is named in a warning, and the planner's exact confirmation of every free
+/// voxel sweep (make_confirmed_engine) answers for it.
+bool is_speck(const Assembly& assembly, const Part& part);
 
 /// What voxelising at `resolution` would take, without doing it.
 struct VoxelEstimate {
