@@ -110,7 +110,7 @@ void print_text(const Assembly& a) {
   }
   if (!a.warnings.empty() || !a.faults.empty()) std::printf("\nfindings\n");
   print_findings("refused", a.faults);
-  print_findings("repaired", a.warnings);
+  print_findings("warning", a.warnings);
   if (a.faults.empty())
     std::printf("\nvalidation ok: closed, oriented meshes; overlaps within tolerance or fits; %zu warning%s\n",
                 a.warnings.size(), a.warnings.size() == 1 ? "" : "s");

@@ -255,9 +255,13 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
     }
   }
   if (options.check_overlaps) check_overlaps(assembly, loaded, options);
-  std::stable_sort(assembly.faults.begin(), assembly.faults.end(), [&](const Finding& x, const Finding& y) {
-    return assembly.find_part(x.part) < assembly.find_part(y.part);
-  });
+  // part by part, in part order (the assembly's own faults, with no part, first)
+  auto order = [&](const Finding& f) {
+    const auto it = first_index.find(f.part);
+    return f.part.empty() || it == first_index.end() ? -1 : static_cast<std::ptrdiff_t>(it->second);
+  };
+  std::stable_sort(assembly.faults.begin(), assembly.faults.end(),
+                   [&](const Finding& x, const Finding& y) { return order(x) < order(y); });
   if (!options.keep_going) throw_first_fault(assembly);
 }
 
