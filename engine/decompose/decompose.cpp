@@ -531,7 +531,10 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options) {
   const EngineSetup setup = make_engine(assembly, options.engine, options.voxel, options.confirm_exact);
   const double engine = since(engine_start);
   Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
-  if (setup.scene) plan.warnings = setup.scene->warnings;
+  // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
+  if (setup.scene)
+    for (const Finding& w : setup.scene->warnings)
+      if (w.kind == "speck") plan.warnings.push_back(w);
   plan.timings.contacts = contacts;
   plan.timings.engine = engine;
   plan.timings.total = since(start);

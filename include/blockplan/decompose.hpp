@@ -116,7 +116,7 @@ struct Plan {
   std::vector<RemovalStep> steps;  ///< in the order they are carried out
   std::vector<LevelDigRecord> digs_per_level;
   PlanTimings timings;
-  /// What building the engine warned of (voxel: parts too small to get a voxel, volume errors).
+  /// Parts the voxel engine does not see (specks, voxel.hpp), for the user to hear of.
   std::vector<Finding> warnings;
   std::size_t digs = 0, validations = 0;  ///< how many DIGs and removal checks the plan took
   /// removal checks answered by an earlier one: the same set, pose and everything it was stuck on
