@@ -157,6 +157,8 @@ double raw_diagonal(const Assembly& assembly) {
 
 void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const LoadOptions& options) {
   const std::string source = assembly.source.string();
+  const std::string beyond =
+      "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) + "%: ";
   std::vector<const TriMesh*> meshes;
   std::vector<std::size_t> index_of;  // mesh list position → part
   for (std::size_t i = 0; i < assembly.parts.size(); ++i)
@@ -194,16 +196,11 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
         assembly.warnings.push_back({source, a.name, "joint", "fastened joint: " + what.str(), record});
         assembly.joints.push_back(joint);
       } else {
-        assembly.faults.push_back({source, a.name, "overlap",
-                                   "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) +
-                                       "%: " + what.str() + " (--interference error refuses fits)",
-                                   record});
+        assembly.faults.push_back(
+            {source, a.name, "overlap", beyond + what.str() + " (--interference error refuses fits)", record});
       }
     } else {
-      assembly.faults.push_back({source, a.name, "overlap",
-                                 "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) +
-                                     "%: " + pair.str() + ", not a fit: " + shape.reason,
-                                 numbers});
+      assembly.faults.push_back({source, a.name, "overlap", beyond + pair.str() + ", not a fit: " + shape.reason, numbers});
     }
   }
 }

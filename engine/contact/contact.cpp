@@ -219,9 +219,19 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
     for (std::size_t p : {a, b})
       if (!index[p]) index[p] = std::make_unique<SurfaceIndex>(device.get(), assembly.parts[p].mesh);
 
+  // A fastened joint's contact is the fit itself: the faces found inside the interference (thread
+  // flanks, say) would lock what the fit lets slide, so jointed pairs are not sampled.
   std::vector<std::optional<Contact>> found(pairs.size());
+  for (std::size_t k = 0, next = 0; k < pairs.size(); ++k) {
+    const auto [a, b] = pairs[k];
+    const auto& joints = assembly.joints;  // sorted by (a, b), as the pairs are
+    while (next < joints.size() && std::make_pair(joints[next].a, joints[next].b) < std::make_pair(a, b)) ++next;
+    if (next < joints.size() && joints[next].a == a && joints[next].b == b)
+      found[k] = Contact{a, b, 0.5 * joints[next].area, joint_normals(joints[next])};  // one side of the layer
+  }
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs.size()); ++k) {
+    if (found[static_cast<std::size_t>(k)]) continue;  // a joint
     const auto [a, b] = pairs[static_cast<std::size_t>(k)];
     const Part &pa = assembly.parts[a], &pb = assembly.parts[b];
     // sample the smaller part, whose facets are the finer ones near the contact
@@ -249,24 +259,6 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
         c.normals.push_back(cn);
       }
     if (!c.normals.empty()) found[static_cast<std::size_t>(k)] = std::move(c);
-  }
-  // A fastened joint's contact is the fit itself: the faces found inside the interference (thread
-  // flanks, say) would lock what the fit lets slide.
-  std::size_t next_joint = 0;
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const auto [a, b] = pairs[k];
-    while (next_joint < assembly.joints.size() &&
-           std::make_pair(assembly.joints[next_joint].a, assembly.joints[next_joint].b) < std::make_pair(a, b))
-      ++next_joint;
-    if (next_joint < assembly.joints.size() && assembly.joints[next_joint].a == a && assembly.joints[next_joint].b == b) {
-      const Joint& joint = assembly.joints[next_joint];
-      Contact c;
-      c.a = a;
-      c.b = b;
-      c.area = 0.5 * joint.area;  // the area of one side of the layer
-      c.normals = joint_normals(joint);
-      found[k] = std::move(c);
-    }
   }
   for (auto& c : found)
     if (c) graph.contacts.push_back(std::move(*c));

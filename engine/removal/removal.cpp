@@ -156,8 +156,8 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   const double floor = floor_height(assembly, W, g);
   // A set that touches nothing of R (a part floating free of the rest) leaves without disturbing it:
   // whether it stood before is not R's concern, and what R does without it is checked below.
-  const bool touches_rest = !touching(graph, S, R).empty();
-  if (options.check_stability && touches_rest &&
+  const std::vector<std::size_t> touched = touching(graph, S, R);
+  if (options.check_stability && !touched.empty() &&
       falls(out, RemovalVerdict::unstable_before, check_standing(assembly, graph, W, g, floor, tol)))
     return out;
 
@@ -169,7 +169,7 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     if (!out.freedom.allows(u, 1e-6)) {
       // name the contact that forbids it: the first reference part whose normals u turns into
       out.verdict = RemovalVerdict::locked;
-      for (std::size_t r : touching(graph, S, R))
+      for (std::size_t r : touched)
         for (const Eigen::Vector3d& n : constraint_normals(graph, S, std::vector<std::size_t>{r}))
           if (out.blocking_part < 0 && n.dot(u) < -1e-6) out.blocking_part = static_cast<int>(r);
       return out;
@@ -178,7 +178,7 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   } else {
     if (out.freedom.type == FreedomType::locked) {
       out.verdict = RemovalVerdict::locked;
-      out.depends_on = touching(graph, S, R);
+      out.depends_on = touched;
       if (!out.depends_on.empty()) out.blocking_part = static_cast<int>(out.depends_on.front());
       return out;
     }
@@ -297,7 +297,7 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     }
   // The cone, so the directions, follow from S's contacts with R; each direction stays blocked
   // while the part it met stays (what S meets first cannot get farther when R loses parts).
-  out.depends_on = touching(graph, S, R);
+  out.depends_on = touched;
   for (const Candidate& c : candidates)
     if (c.swept && !c.hit.free() && c.hit.part >= 0) out.depends_on.push_back(static_cast<std::size_t>(c.hit.part));
   std::sort(out.depends_on.begin(), out.depends_on.end());
