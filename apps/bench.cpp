@@ -11,11 +11,13 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <random>
 #include <sstream>
 
 #include "blockplan/blocking.hpp"
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/freedom.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/verify.hpp"
@@ -65,6 +67,44 @@ std::size_t peak_rss() {
   return kb * 1024;
 }
 
+/// The lock test alone: local_freedom (floating point) against local_freedom_exact (CGAL) on normal
+/// sets of growing size — a seated cap (pointed cone), a bore wall (line), a bore with a floor (ray),
+/// normals all round (locked). Cold: no remembered answers. lock_us is freedom_type (the class only,
+/// what the planner asks), float_us local_freedom with the cone's shape, exact_us the CGAL reference.
+void lock_test_table(int repeats, int exact_limit) {
+  std::printf("# lock test: medians of %d calls, microseconds per call\n", repeats);
+  std::printf("%-9s %7s %-7s %10s %10s %12s %8s\n", "set", "normals", "answer", "lock_us", "float_us", "exact_us",
+              "ratio");
+  std::mt19937 rng(1);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.2, -0.4, 1).normalized();
+  const Eigen::Vector3d b1 = axis.unitOrthogonal(), b2 = axis.cross(b1);
+  for (int count : {10, 100, 1000, 10000}) {
+    std::map<std::string, std::vector<Eigen::Vector3d>> sets;
+    for (int k = 0; k < count; ++k) {
+      const double z = 1 - u(rng) * (1 - std::cos(0.7)), a = 2 * M_PI * u(rng), r = std::sqrt(1 - z * z);
+      sets["cap"].push_back(z * axis + r * (std::cos(a) * b1 + std::sin(a) * b2));
+      const double w = 2 * M_PI * k / count;
+      sets["bore"].push_back(std::cos(w) * b1 + std::sin(w) * b2);
+      sets["all-round"].push_back(Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized());
+    }
+    sets["floored"] = sets["bore"];
+    sets["floored"].back() = axis;
+    for (const auto& [name, normals] : sets) {
+      const double fast = median_of(repeats, [&] {
+        forget_freedom_answers();
+        (void)local_freedom(normals);
+      });
+      const double lock = median_of(repeats, [&] { (void)freedom_type(normals); });
+      const double exact = count <= exact_limit ? median_of(std::min(repeats, 3), [&] { (void)local_freedom_exact(normals); }) : 0;
+      std::printf("%-9s %7d %-7s %10.1f %10.1f %12.1f %8.0f\n", name.c_str(), count,
+                  freedom_type_name(local_freedom(normals).type), 1e6 * lock, 1e6 * fast, 1e6 * exact,
+                  exact > 0 ? exact / fast : 0.0);
+    }
+  }
+}
+
 void print(const Row& r) {
   all_rows.push_back(r);
   std::printf("%-12s %6zu %-10s %7d %10.4f %11.4f %12zu %10.4f %8.2f\n", r.kind.c_str(), r.parts, r.stage, r.threads,
@@ -101,9 +141,17 @@ int main(int argc, char** argv) {
   std::string csv, plot;
   app.add_option("--csv", csv, "also write every row as CSV (with the peak memory after each assembly)");
   app.add_option("--plot", plot, "a log-log PNG of time against parts per generated kind, with fitted exponents");
+  bool lock_test = false;
+  app.add_flag("--lock-test", lock_test,
+               "time only the lock test (cone classification), floating point against exact, on normal sets of "
+               "10 to 10,000 normals (exact up to --exact-up-to)");
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (lock_test) {
+      lock_test_table(repeats, exact_limit);
+      return 0;
+    }
     std::printf("# medians of %d runs; voxel edge %g mm; speedup against %d thread(s)\n", repeats, resolution,
                 threads.front());
     std::printf("%-12s %6s %-10s %7s %10s %11s %12s %10s %8s\n", "kind", "parts", "stage", "threads", "median_s",

@@ -165,3 +165,128 @@ TEST_CASE("the most-free axis maximises the smallest u·n") {
     CHECK(worst <= f.clearance + 1e-9);
   }
 }
+
+namespace {
+
+std::vector<Vector3d> random_units(std::mt19937& rng, int count) {
+  std::normal_distribution<double> g(0, 1);
+  std::vector<Vector3d> out;
+  for (int k = 0; k < count; ++k) out.push_back(Vector3d(g(rng), g(rng), g(rng)).normalized());
+  return out;
+}
+
+/// Unit normals within `half_angle` of `axis`.
+std::vector<Vector3d> random_cap(std::mt19937& rng, const Vector3d& axis, double half_angle, int count) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const Vector3d b1 = axis.unitOrthogonal(), b2 = axis.cross(b1);
+  std::vector<Vector3d> out;
+  for (int k = 0; k < count; ++k) {
+    const double z = 1 - u(rng) * (1 - std::cos(half_angle)), a = 2 * M_PI * u(rng);
+    const double r = std::sqrt(1 - z * z);
+    out.push_back((z * axis + r * (std::cos(a) * b1 + std::sin(a) * b2)).normalized());
+  }
+  return out;
+}
+
+/// `count` normals in the plane ⊥ `plane_normal`, at angles spread evenly over [a0, a0 + spread].
+std::vector<Vector3d> planar_fan(const Vector3d& plane_normal, double a0, double spread, int count) {
+  const Vector3d b1 = plane_normal.unitOrthogonal(), b2 = plane_normal.cross(b1);
+  std::vector<Vector3d> out;
+  for (int k = 0; k < count; ++k) {
+    const double a = a0 + (count == 1 ? 0 : spread * k / (count - 1));
+    out.push_back(std::cos(a) * b1 + std::sin(a) * b2);
+  }
+  return out;
+}
+
+void check_same_cone(const std::vector<Vector3d>& normals) {
+  const Freedom fast = local_freedom(normals), exact = local_freedom_exact(normals);
+  CAPTURE(normals.size());
+  REQUIRE(freedom_type_name(fast.type) == std::string(freedom_type_name(exact.type)));
+  switch (exact.type) {
+    case FreedomType::locked: break;
+    case FreedomType::ray:
+    case FreedomType::line: CHECK((fast.axis - exact.axis).norm() < 1e-5); break;
+    case FreedomType::fan:
+      CHECK(std::abs(fast.plane_normal.dot(exact.plane_normal)) > 1 - 1e-9);
+      CHECK(fast.arc_angle == doctest::Approx(exact.arc_angle).epsilon(1e-6));
+      CHECK((fast.axis - exact.axis).norm() < 1e-5);
+      break;
+    case FreedomType::cone:
+      CHECK(fast.shape == exact.shape);
+      CHECK(fast.clearance == doctest::Approx(exact.clearance).epsilon(1e-6));
+      CHECK((fast.axis - exact.axis).norm() < 1e-5);
+      CHECK(fast.solid_angle == doctest::Approx(exact.solid_angle).epsilon(1e-6));
+      CHECK(fast.rays.size() == exact.rays.size());
+      break;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the floating-point classifier agrees with the exact one on random normal sets") {
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<int> count(1, 14);
+  std::uniform_real_distribution<double> angle(0.05, 1.5);
+  for (int trial = 0; trial < 300; ++trial) {
+    CAPTURE(trial);
+    check_same_cone(random_units(rng, count(rng)));                                      // mostly locked
+    check_same_cone(random_cap(rng, random_units(rng, 1)[0], angle(rng), count(rng)));  // pointed cones
+  }
+}
+
+TEST_CASE("the floating-point classifier agrees with the exact one on degenerate normal sets") {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 60; ++trial) {
+    CAPTURE(trial);
+    const Vector3d a = random_units(rng, 1)[0];
+    const double a0 = std::uniform_real_distribution<double>(0, 2 * M_PI)(rng);
+    // antipodal pairs, alone, with a third normal (a half-plane fan), with a second pair (a line)
+    check_same_cone({a, -a});
+    const Vector3d side = a.unitOrthogonal();
+    check_same_cone({a, -a, side});
+    check_same_cone({a, -a, side, -side});
+    check_same_cone({a, -a, side, -side, a.cross(side)});  // a ray
+    // coplanar fans: spread below, at and above π (a fan, a ray's edge case, a line, locked)
+    for (double spread : {0.0, 1.0, M_PI / 2, M_PI - 0.2, M_PI, M_PI + 0.3, 2 * M_PI * 11 / 12})
+      for (int n : {2, 3, 12}) {
+        CAPTURE(spread);
+        CAPTURE(n);
+        check_same_cone(planar_fan(a, a0, spread, n));
+        auto capped = planar_fan(a, a0, spread, n);
+        capped.push_back(a);  // plus the plane's own normal
+        check_same_cone(capped);
+      }
+    // rings (a pin in a hole), with a floor, with repeats and near-repeats
+    auto ring = planar_fan(a, a0, 2 * M_PI * 31 / 32, 32);
+    check_same_cone(ring);
+    ring.push_back(a);
+    check_same_cone(ring);
+    ring.insert(ring.end(), ring.begin(), ring.begin() + 8);
+    ring.push_back((a + Vector3d(1e-9, 0, 0)).normalized());
+    check_same_cone(ring);
+  }
+}
+
+TEST_CASE("thousands of normals from curved contacts classify as their few bounding ones do") {
+  std::mt19937 rng(11);
+  // a sphere seat: normals filling a cap, and the same cone from the cap's rim only
+  const Vector3d axis = Vector3d(0.2, -0.4, 1).normalized();
+  auto cap = random_cap(rng, axis, 0.7, 10000);
+  const Freedom f = local_freedom(cap);
+  REQUIRE(f.type == FreedomType::cone);
+  CHECK(f.shape == ConeShape::pointed);
+  // every sampled direction satisfies every normal, and the clearance is attained
+  for (const auto& d : sample_directions(f, 200)) CHECK(f.allows(d, 1e-9));
+  double at_axis = 1;
+  for (const auto& m : cap) at_axis = std::min(at_axis, m.dot(f.axis));
+  CHECK(at_axis == doctest::Approx(f.clearance).epsilon(1e-9));
+  // a bore's wall, sampled finely, with a shoulder: the ray along the bore
+  auto bore = planar_fan(axis, 0.3, 2 * M_PI * 4999 / 5000, 5000);
+  const Freedom shaft = local_freedom(bore);
+  CHECK(shaft.type == FreedomType::line);
+  bore.push_back(axis);
+  const Freedom seated = local_freedom(bore);
+  CHECK(seated.type == FreedomType::ray);
+  CHECK((seated.axis - axis).norm() < 1e-6);
+}

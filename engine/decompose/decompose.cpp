@@ -118,18 +118,7 @@ class Planner {
     // the reference is the rest of the node: W's flags (constraint_normals skips S itself)
     const std::vector<Eigen::Vector3d> normals = constraint_normals(graph_, S, in_w);
     if (normals.empty()) return false;
-    // Most sets that are free are free along an axis or against their mean normal: a direction that
-    // meets every constraint settles it without the exact solver (the growth loop asks thousands
-    // of times on large assemblies).
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const Eigen::Vector3d& n : normals) mean += n;
-    std::vector<Eigen::Vector3d> tries;
-    for (int k = 0; k < 3; ++k) tries.push_back(Eigen::Vector3d::Unit(k)), tries.push_back(-Eigen::Vector3d::Unit(k));
-    if (mean.norm() > 1e-9) tries.push_back(mean.normalized());
-    for (const Eigen::Vector3d& u : tries)
-      if (std::all_of(normals.begin(), normals.end(), [&](const Eigen::Vector3d& n) { return n.dot(u) >= -1e-9; }))
-        return false;
-    return local_freedom(normals).type == FreedomType::locked;
+    return freedom_type(normals) == FreedomType::locked;
   }
 
   /// The DIG of node `id`: its parent's when the base is the same, else computed afresh.
@@ -535,6 +524,7 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options) {
   if (setup.scene)
     for (const Finding& w : setup.scene->warnings)
       if (w.kind == "speck") plan.warnings.push_back(w);
+  if (setup.tally) plan.sweeps = setup.tally->counts();
   plan.timings.contacts = contacts;
   plan.timings.engine = engine;
   plan.timings.total = since(start);

@@ -117,10 +117,25 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
     schedule.push_back({{"robots", k}, {"makespan", m}, {"speedup", m > 0 ? double(one) / m : 1.0}});
   }
   out["schedule"] = schedule;
-  out["stats"] = {{"digs", plan.digs}, {"validations", plan.validations}, {"validations_reused", plan.validations_reused}, {"steps", plan.steps.size()}};
-  out["timings"] = {{"contacts_s", plan.timings.contacts}, {"engine_s", plan.timings.engine},
-                    {"dig_s", plan.timings.dig},           {"identify_s", plan.timings.identify},
-                    {"validate_s", plan.timings.validate}, {"total_s", plan.timings.total}};
+  out["stats"] = {{"digs", plan.digs},
+                  {"validations", plan.validations},
+                  {"validations_reused", plan.validations_reused},
+                  {"steps", plan.steps.size()}};
+  // How the sweeps were settled depends on the thread count (candidate directions are swept a batch
+  // at a time, and a batch may sweep past the first free one), so it stands with the timings.
+  const SweepCounts& c = plan.sweeps;
+  out["timings"] = {{"contacts_s", plan.timings.contacts},
+                    {"engine_s", plan.timings.engine},
+                    {"dig_s", plan.timings.dig},
+                    {"identify_s", plan.timings.identify},
+                    {"validate_s", plan.timings.validate},
+                    {"total_s", plan.timings.total},
+                    {"sweeps",
+                     {{"free_confirmed", c.free_confirmed},
+                      {"free_overturned", c.free_overturned},
+                      {"blocked_by_voxels", c.blocked_voxel},
+                      {"blocked_confirmed", c.blocked_confirmed},
+                      {"blocked_overturned", c.blocked_overturned}}}};
   return out.dump(2) + "\n";
 }
 
@@ -216,6 +231,16 @@ std::string plan_text(const Assembly& a, const Plan& plan) {
                 t.total, t.contacts, plan.engine == EngineKind::voxel ? "voxels" : "BVH", t.engine, t.dig, plan.digs,
                 t.identify, t.validate, plan.validations, plan.validations_reused);
   s << line;
+  const SweepCounts& c = plan.sweeps;
+  if (c.free_confirmed + c.free_overturned + c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned > 0) {
+    std::snprintf(line, sizeof line,
+                  "sweeps     voxels free %zu (exact: %zu free, %zu blocked); voxels blocked %zu (%zu taken, %zu near the "
+                  "start or a contact swept exactly: %zu blocked, %zu free)\n",
+                  c.free_confirmed + c.free_overturned, c.free_confirmed, c.free_overturned,
+                  c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned, c.blocked_voxel,
+                  c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_overturned);
+    s << line;
+  }
   return s.str();
 }
 

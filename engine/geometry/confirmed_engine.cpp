@@ -3,14 +3,14 @@
 namespace blockplan {
 namespace {
 
-/// The voxel engine's answers, except that a sweep it finds free is swept again by the exact
-/// engine, whose answer is taken. Voxels can miss a graze shallower than about half a voxel (a
-/// brick's underside passing over a neighbour's stud at 4 mm voxels); the exact sweep cannot. Only
-/// free answers are rechecked: they are few (most candidate directions are blocked) and they are the
-/// ones a plan is made of.
+/// The voxel engine's answers where they are sure, the exact engine's elsewhere
+/// (make_confirmed_engine says which). Free answers are few (most candidate directions are
+/// blocked) and they are the ones a plan is made of; blocked answers at a contact are the ones a
+/// fit tighter than a voxel gets wrong.
 class ConfirmedEngine final : public GeometryEngine {
  public:
-  ConfirmedEngine(const GeometryEngine& fast, const GeometryEngine& exact) : fast_(fast), exact_(exact) {}
+  ConfirmedEngine(const GeometryEngine& fast, const GeometryEngine& exact, SweepTally* tally)
+      : fast_(fast), exact_(exact), tally_(tally) {}
   EngineKind kind() const override { return fast_.kind(); }
   void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
              std::vector<RaySegment>& out) const override {
@@ -18,19 +18,37 @@ class ConfirmedEngine final : public GeometryEngine {
   }
   SweepHit sweep(const SweepRequest& request) const override {
     const SweepHit hit = fast_.sweep(request);
-    return hit.free() ? exact_.sweep(request) : hit;
+    if (hit.free()) {
+      const SweepHit sure = exact_.sweep(request);
+      count(sure.free() ? &SweepTally::free_confirmed : &SweepTally::free_overturned);
+      return sure;
+    }
+    const bool at_contact = !request.touching.empty() && request.touching[static_cast<std::size_t>(hit.part)];
+    if (hit.distance > 2 * fast_.resolution() && !at_contact) {
+      count(&SweepTally::blocked_voxel);
+      return hit;
+    }
+    const SweepHit sure = exact_.sweep(request);
+    count(sure.free() ? &SweepTally::blocked_overturned : &SweepTally::blocked_confirmed);
+    return sure;
   }
   double resolution() const override { return fast_.resolution(); }
 
  private:
+  void count(std::atomic<std::size_t> SweepTally::*counter) const {
+    if (tally_) (tally_->*counter).fetch_add(1, std::memory_order_relaxed);
+  }
+
   const GeometryEngine& fast_;
   const GeometryEngine& exact_;
+  SweepTally* tally_;
 };
 
 }  // namespace
 
-std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact) {
-  return std::make_unique<ConfirmedEngine>(fast, exact);
+std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact,
+                                                      SweepTally* tally) {
+  return std::make_unique<ConfirmedEngine>(fast, exact, tally);
 }
 
 }  // namespace blockplan

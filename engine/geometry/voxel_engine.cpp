@@ -225,7 +225,8 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
     if (confirm) {
       setup.voxel = std::move(setup.engine);
       setup.exact = make_exact_engine(assembly);
-      setup.engine = make_confirmed_engine(*setup.voxel, *setup.exact);
+      setup.tally = std::make_unique<SweepTally>();
+      setup.engine = make_confirmed_engine(*setup.voxel, *setup.exact, setup.tally.get());
     }
   } else {
     setup.engine = make_exact_engine(assembly);

@@ -212,6 +212,8 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     c.distance = R.empty() ? 0 : clearing_distance(box_s, box_r, c.u);
     c.floor_free = floor_free(c.u, c.distance, g, floor, lowest_s);
   }
+  std::vector<char> touching_flags(assembly.parts.size(), 0);
+  for (std::size_t r : touched) touching_flags[r] = 1;
   auto sweep = [&](Candidate& c) {
     if (c.swept) return;
     SweepRequest q;
@@ -223,6 +225,7 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     q.direction = c.u;
     q.distance = c.distance;
     q.tolerance = tol;
+    q.touching = touching_flags;
     c.hit = engine.sweep(q);
     c.swept = true;
   };

@@ -121,6 +121,8 @@ struct Plan {
   std::size_t digs = 0, validations = 0;  ///< how many DIGs and removal checks the plan took
   /// removal checks answered by an earlier one: the same set, pose and everything it was stuck on
   std::size_t validations_reused = 0;
+  /// plan_assembly with a confirmed voxel engine: how its sweeps were settled (voxels or exact).
+  SweepCounts sweeps;
 };
 
 /// The nuclei of a subassembly: its non-base parts whose fitness lies above the largest gap in the

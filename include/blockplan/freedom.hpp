@@ -49,7 +49,9 @@ struct Freedom {
   std::vector<Eigen::Vector3d> normals;  ///< the constraints it was computed from
 
   int dof() const;
-  /// Whether u (unit) satisfies every constraint within `tolerance`.
+  /// Whether u (unit) is in the cone: for a 3-DOF cone, u·n ≥ −tolerance for every normal; for a
+  /// ray, line or fan, u lies along the ray or line or in the fan's plane (within 1e-3) and satisfies
+  /// within `tolerance` the normals that are not balanced there.
   bool allows(const Eigen::Vector3d& u, double tolerance = 1e-9) const;
 };
 
@@ -58,11 +60,25 @@ struct FreedomOptions {
   double tolerance = 1e-5;
 };
 
-/// Classifies the cone of `normals` (unit vectors) exactly up to `tolerance`, with CGAL's exact
-/// QP/LP solver over three variables: the shortest u with n·u ≥ 1 for all n gives the most-free
-/// axis and its clearance (none: no interior); then each normal along which the cone cannot reach
-/// is balanced by the others and constrains to equality.
+/// Classifies the cone of `normals` (unit vectors; any count, any order, repeats allowed) in floating
+/// point, up to `tolerance`: the point of the normals' convex hull nearest the origin (GJK) is the
+/// most-free axis scaled by its clearance; if it lies within `tolerance` of the origin the cone has
+/// no interior, and the normals that hold the origin between them are equalities, the cone living in
+/// their orthogonal space. Linear in the number of normals per GJK step (a few tens of steps), plus
+/// a sort; 10,000 normals take well under a millisecond (README, "Benchmarks").
 Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options = {});
+
+/// Only the class of the cone (locked, ray, line, fan, cone), as local_freedom finds it, without its
+/// shape, without sorting the normals and without remembering the answer: the lock test the
+/// planner's growth loop asks thousands of times. The same normals in the same order give the same
+/// answer; a different order may differ only where the answer is within `tolerance` of changing.
+FreedomType freedom_type(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options = {});
+
+/// The same classification with CGAL's exact LP/QP solver: the shortest u with n·u ≥ 1 for all n
+/// gives the axis (none: no interior), then each normal along which the cone cannot reach is an
+/// equality. One exact program per normal: the reference for tests, and local_freedom's fallback
+/// when GJK does not converge.
+Freedom local_freedom_exact(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options = {});
 
 /// local_freedom remembers its answer per set of normals (process-wide, thread-safe, bounded);
 /// this forgets them all, for benchmarks that want cold timings.

@@ -7,6 +7,7 @@
 // runs into when it translates along a straight line (the removal stage's sweeps).
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -32,6 +33,9 @@ struct SweepRequest {
   /// collide; 0 picks default_contact_tolerance (contact.hpp), as the contact finder does. The
   /// voxel engine's tolerance is its grid.
   double tolerance = 0;
+  /// One flag per part (or empty): the parts in contact with a moving one. A voxel sweep that meets
+  /// one of these is not taken on the voxels' word (make_confirmed_engine).
+  std::vector<char> touching;
 };
 
 /// The first collision of a sweep, if any.
@@ -69,9 +73,31 @@ std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const
 /// The exact engine over the assembly's meshes (kept alive by the caller).
 std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
 
-/// `fast` (kept alive by the caller) with every free sweep checked again by `exact`: the voxel
-/// engine's speed on the many blocked directions, the exact engine's word on the ones taken.
-std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact);
+/// How a confirmed engine's sweeps were settled.
+struct SweepCounts {
+  std::size_t free_confirmed = 0, free_overturned = 0, blocked_voxel = 0, blocked_confirmed = 0, blocked_overturned = 0;
+};
+
+/// The same counts, as a confirmed engine updates them (thread-safe).
+struct SweepTally {
+  SweepCounts counts() const {
+    return {free_confirmed, free_overturned, blocked_voxel, blocked_confirmed, blocked_overturned};
+  }
+  std::atomic<std::size_t> free_confirmed{0};   ///< voxels free, exact free
+  std::atomic<std::size_t> free_overturned{0};  ///< voxels free, exact blocked (a graze the voxels missed)
+  std::atomic<std::size_t> blocked_voxel{0};    ///< voxels blocked far from the start and from any contact: kept
+  std::atomic<std::size_t> blocked_confirmed{0};   ///< voxels blocked near the start or at a contact, exact blocked
+  std::atomic<std::size_t> blocked_overturned{0};  ///< the same, but exact free (a fit tighter than a voxel)
+};
+
+/// `fast` (kept alive by the caller) with every sweep the voxels cannot be sure of swept again by
+/// `exact`, whose answer is taken: every free one (a graze shallower than half a voxel is missed),
+/// and every blocked one whose hit is within two voxel edges of the start or on a part the moving
+/// set touches (a shaft in a bore with less clearance than a voxel meets its bore at once). The
+/// voxel engine keeps its speed on the blocked directions that run into something farther away.
+/// `tally` (optional, kept alive by the caller) counts which way each sweep was settled.
+std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact,
+                                                      SweepTally* tally = nullptr);
 
 /// An engine together with what it stands on (the voxel scene, for the voxel engine).
 struct EngineSetup {
@@ -84,6 +110,7 @@ struct EngineSetup {
   std::unique_ptr<VoxelScene> scene;  ///< voxel engine only
   std::unique_ptr<GeometryEngine> engine;
   std::unique_ptr<GeometryEngine> voxel, exact;  ///< what a confirmed engine stands on
+  std::unique_ptr<SweepTally> tally;              ///< a confirmed engine's counts
 };
 
 /// Voxelises the assembly (voxel: at options.resolution, default_resolution when 0) or builds the
