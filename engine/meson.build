@@ -45,6 +45,7 @@ engine_sources = files(
   'cases/generate.cpp',
   'cases/products.cpp',
   'decompose/baselines.cpp',
+  'decompose/blocking_groups.cpp',
   'decompose/decompose.cpp',
   'decompose/schedule.cpp',
   'decompose/study.cpp',

@@ -11,7 +11,9 @@
 #include <sstream>
 
 #include "blockplan/baselines.hpp"
+#include "blockplan/blocking_groups.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/report.hpp"
 #include "blockplan/stability.hpp"
 
 namespace blockplan {
@@ -19,6 +21,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+/// Directional blocking graphs cost a sweep per part, direction and blocker: nodes larger than this
+/// that nothing else splits are reported infeasible rather than searched.
+constexpr std::size_t kBlockingGroupsUpTo = 400;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return "{" + part_names(a, parts, 8) + "}"; }
@@ -226,6 +231,27 @@ class Planner {
         }
         if (const int child = try_remove(id, {p}, rest, g, tau_of({p})); child >= 0) children.push_back(child);
       }
+      // Still nothing: parts locked alone may leave together. The closed sets of the directional
+      // blocking graphs (blocking_groups.hpp), smallest first; the first that validates, in this
+      // pose and, below, in each turned one.
+      std::optional<std::vector<BlockingGroup>> groups;
+      auto try_groups = [&](Eigen::Vector3d& pose, std::optional<Eigen::Vector3d> turned_from) {
+        if (W.size() > kBlockingGroupsUpTo) return -1;
+        if (!groups) {
+          BlockingGroupOptions bgo;
+          bgo.tolerance = tol_;
+          groups = blocking_groups(a_, graph_, engine_, W, base, bgo);  // the same in every pose
+          say("  no single part leaves: " + std::to_string(groups->size()) + " sets of the directional blocking graphs");
+        }
+        for (const BlockingGroup& group : *groups) {
+          say("  blocking graph along " + direction_text(group.direction) + ": " + names(a_, group.parts));
+          if (const int child = try_remove(id, group.parts, rest, pose, tau_of(group.parts), turned_from); child >= 0)
+            return child;
+        }
+        return -1;
+      };
+      if (children.empty())
+        if (const int child = try_groups(g, std::nullopt); child >= 0) children.push_back(child);
       // Still nothing: in this pose every single removal leaves something that cannot stand (a plate
       // held up by the one post left in it). Turn the subassembly onto its other stable resting poses,
       // the smallest turn first, and try the single parts again.
@@ -245,6 +271,10 @@ class Planner {
               g = turned;
               break;
             }
+          }
+          if (children.empty()) {
+            Eigen::Vector3d turned = pose.gravity;
+            if (const int child = try_groups(turned, g); child >= 0) children.push_back(child), g = turned;
           }
           if (!children.empty()) break;
         }
