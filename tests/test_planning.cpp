@@ -8,6 +8,7 @@
 
 #include "blockplan/blocking_groups.hpp"
 #include "blockplan/decompose.hpp"
+#include "blockplan/error.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"
@@ -162,4 +163,42 @@ TEST_CASE("the pump: a shaft in its bore, screws in countersunk holes; both engi
       if (s.moving == std::vector<std::size_t>{shaft}) shaft_out = std::abs(s.direction.y()) > 1 - 1e-6;
     CHECK(shaft_out);
   }
+}
+
+TEST_CASE("a board held by screws the export left out floats in its housing: warned once, planned; strict refuses") {
+  // an open box 40 × 40 × 40 mm with 5 mm walls and floor, a lid on it, and inside a board that
+  // touches nothing (its screws were not exported)
+  const TriMesh housing = make_prism(rectangle({-20, -20}, {20, 20}), {{rectangle({-15, -15}, {15, 15}), 5, 40}}, 0, 40);
+  const Assembly a = make_assembly("housing", Units::mm,
+                                   {{"housing", housing},
+                                    {"lid", make_box({-20, -20, 40}, {20, 20, 45})},
+                                    {"board", make_box({-10, -10, 15}, {10, 10, 17})}});
+  const auto board = static_cast<std::size_t>(a.find_part("board"));
+  PlanOptions po;
+  po.engine = EngineKind::exact;
+  const Plan plan = plan_assembly(a, po);
+  REQUIRE(plan.warnings.size() == 1);
+  CHECK(plan.warnings[0].kind == "unsupported");
+  CHECK(plan.warnings[0].part == "board");
+  CHECK(plan.warnings[0].message.find("does not reach the floor") != std::string::npos);
+  REQUIRE(plan.steps.size() == 2);
+  CHECK(plan.steps[0].moving == std::vector<std::size_t>{static_cast<std::size_t>(a.find_part("lid"))});
+  CHECK(plan.steps[1].moving == std::vector<std::size_t>{board});
+  test::expect_plan_verifies(a, plan, test::scratch("housing") / "plan.json");
+  // strict: the lid may not leave while the board floats, and the board cannot pass the lid
+  po.removal.stability = StabilityRule::strict;
+  CHECK_THROWS_WITH_AS(plan_assembly(a, po), doctest::Contains("cannot take apart"), Error);
+  // given, but the board resting on a post that is taken away: that removal makes it fall
+  const Assembly posted = make_assembly("posted", Units::mm,
+                                        {{"housing", housing},
+                                         {"post", make_box({-2, -2, 5}, {2, 2, 15})},
+                                         {"board", make_box({-10, -10, 15}, {10, 10, 17})}});
+  const LiaisonGraph graph = find_contacts(posted);
+  const auto exact = make_exact_engine(posted);
+  RemovalRequest take_post;
+  take_post.moving = {static_cast<std::size_t>(posted.find_part("post"))};
+  take_post.reference = {static_cast<std::size_t>(posted.find_part("housing")), static_cast<std::size_t>(posted.find_part("board"))};
+  take_post.gravity = posted.gravity;
+  const Removal r = check_removal(posted, graph, *exact, take_post);
+  CHECK(r.verdict == RemovalVerdict::unstable);
 }

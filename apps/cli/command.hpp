@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "blockplan/assembly.hpp"
+#include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"
 
 namespace blockplan::cli {
@@ -38,6 +39,8 @@ void add_assembly_argument(CLI::App& app, std::string& path);
 
 /// --engine voxel|exact (voxel by default).
 void add_engine_option(CLI::App& app, std::string& engine);
+/// --stability given|strict (RemovalOptions::stability).
+void add_stability_option(CLI::App& app, RemovalOptions& options);
 
 /// --threads N (0: OpenMP's default). Applied by apply_threads() before the work starts.
 struct ThreadOptions {

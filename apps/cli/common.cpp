@@ -20,6 +20,14 @@ void add_engine_option(CLI::App& app, std::string& engine) {
       ->check(CLI::IsMember({"voxel", "exact"}));
 }
 
+void add_stability_option(CLI::App& app, RemovalOptions& options) {
+  app.add_option_function<std::string>(
+         "--stability", [&options](const std::string& s) { options.stability = parse_stability_rule(s); },
+         "given (default): the assembled state stands as it is, a removal may not make fall what stood before it "
+         "or take away what held it up; strict: every piece must stand before and after each removal")
+      ->check(CLI::IsMember({"given", "strict"}));
+}
+
 void add_thread_options(CLI::App& app, ThreadOptions& options) {
   app.add_option("--threads", options.threads, "OpenMP threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);

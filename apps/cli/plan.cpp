@@ -75,6 +75,7 @@ void add_plan_command(CLI::App& root, Commands& commands) {
       ->expected(3)
       ->check(CLI::NonNegativeNumber);
   add_voxel_options(*app, options->plan.voxel);
+  add_stability_option(*app, options->plan.removal);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
   commands.push_back({app, [options] { return run(*options); }});

@@ -13,6 +13,7 @@ namespace {
 struct VerifyCliOptions {
   std::string assembly, plan;
   LoadOptions load;
+  RemovalOptions removal;
   ThreadOptions threads;
 };
 
@@ -25,7 +26,7 @@ int run(const VerifyCliOptions& o) {
   const auto engine = make_exact_engine(a);
   const Verdict v = [&] {
     try {
-      return verify_plan(a, graph, *engine, steps);
+      return verify_plan(a, graph, *engine, steps, o.removal);
     } catch (Error& e) {
       throw e.with_file(o.plan);  // a plan of another assembly: name the plan
     }
@@ -47,6 +48,7 @@ void add_verify_command(CLI::App& root, Commands& commands) {
   CLI::App* app = root.add_subcommand("verify", "Replay a plan's steps with the exact engine (exit 0: valid, 1: not)");
   add_assembly_argument(*app, options->assembly);
   app->add_option("PLAN", options->plan, "plan.json written by blockplan plan")->required();
+  add_stability_option(*app, options->removal);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
   commands.push_back({app, [options] { return run(*options); }});

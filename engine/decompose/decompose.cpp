@@ -21,9 +21,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-/// Directional blocking graphs cost a sweep per part, direction and blocker: nodes larger than this
-/// that nothing else splits are reported infeasible rather than searched.
-constexpr std::size_t kBlockingGroupsUpTo = 400;
+/// Directional blocking graphs cost a sweep per part, direction and blocker, and each set found a
+/// validation in each pose: nodes larger than this that nothing else splits are reported infeasible
+/// rather than searched, and only the smallest sets are validated.
+constexpr std::size_t kBlockingGroupsUpTo = 40;
+constexpr std::size_t kBlockingGroupsTried = 24;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return "{" + part_names(a, parts, 8) + "}"; }
@@ -36,11 +38,24 @@ std::vector<std::size_t> minus(const std::vector<std::size_t>& from, const std::
   return out;
 }
 
+/// Whether `parts` stand in pose `gravity`: every piece (strict), or the piece that holds the set's
+/// base (the assembled state as the given: pieces held by what the export left out stay put).
+bool stands(const Assembly& a, const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
+            const Eigen::Vector3d& gravity, double tol, StabilityRule rule) {
+  const double floor = floor_height(a, parts, gravity);
+  if (rule == StabilityRule::strict) return check_standing(a, graph, parts, gravity, floor, tol).stable;
+  const std::size_t base = a.base_part(parts);
+  for (const auto& piece : connected_pieces(graph, parts))
+    if (std::find(piece.begin(), piece.end(), base) != piece.end())
+      return support_on_floor(a, piece, gravity, floor, tol).stable;
+  return false;
+}
+
 /// The pose a set is put down in after its removal: as it is if it stands so, else the stable
 /// resting pose that turns it least.
 Eigen::Vector3d rest_pose(const Assembly& a, const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
-                          const Eigen::Vector3d& gravity, double tol) {
-  if (check_standing(a, graph, parts, gravity, floor_height(a, parts, gravity), tol).stable) return gravity;
+                          const Eigen::Vector3d& gravity, double tol, StabilityRule rule) {
+  if (stands(a, graph, parts, gravity, tol, rule)) return gravity;
   const std::vector<RestingPose> poses = resting_poses(a, parts, tol);
   const RestingPose* best = nullptr;
   for (const RestingPose& p : poses)
@@ -100,8 +115,9 @@ class Planner {
     plan_.resolution = engine_.resolution();
     TreeNode root;
     for (std::size_t p = 0; p < a_.parts.size(); ++p) root.parts.push_back(p);
-    root.gravity = rest_pose(a_, graph_, root.parts, a_.gravity, tol_);
+    root.gravity = rest_pose(a_, graph_, root.parts, a_.gravity, tol_, o_.removal.stability);
     plan_.nodes.push_back(root);
+    if (o_.removal.check_stability && o_.removal.stability == StabilityRule::given) warn_unsupported(root);
     std::deque<int> queue;
     if (!root.leaf()) queue.push_back(0);  // one part alone is a plan of no steps
     while (!queue.empty()) {
@@ -115,6 +131,24 @@ class Planner {
   }
 
  private:
+  /// The pieces that do not stand as assembled, each named once: the plan takes them as held where
+  /// they are (StabilityRule::given).
+  void warn_unsupported(const TreeNode& root) {
+    const double floor = floor_height(a_, root.parts, root.gravity);
+    for (const StandingCheck& f : falling_pieces(a_, graph_, root.parts, root.gravity, floor, tol_)) {
+      const Part& first = a_.parts[f.falling.front()];
+      std::ostringstream why;
+      why << names(a_, f.falling) << " does not stand as assembled ("
+          << (std::isfinite(f.support.margin) ? "its centre of mass is " + length_text(-f.support.margin, a_) +
+                                                    " outside its support"
+                                              : std::string("it does not reach the floor"))
+          << "): taken as held there (by fasteners left out of the export, glue or friction) until something is "
+             "taken from under it; --stability strict refuses such a state";
+      plan_.warnings.push_back({first.mesh_file.empty() ? a_.source.string() : first.mesh_file.string(), first.name,
+                                "unsupported", why.str(), {{"margin", f.support.margin}}});
+    }
+  }
+
   void say(const std::string& line) const {
     if (o_.explain) o_.explain(line);
   }
@@ -243,7 +277,8 @@ class Planner {
           groups = blocking_groups(a_, graph_, engine_, W, base, bgo);  // the same in every pose
           say("  no single part leaves: " + std::to_string(groups->size()) + " sets of the directional blocking graphs");
         }
-        for (const BlockingGroup& group : *groups) {
+        for (std::size_t k = 0; k < std::min(groups->size(), kBlockingGroupsTried); ++k) {
+          const BlockingGroup& group = (*groups)[k];
           say("  blocking graph along " + direction_text(group.direction) + ": " + names(a_, group.parts));
           if (const int child = try_remove(id, group.parts, rest, pose, tau_of(group.parts), turned_from); child >= 0)
             return child;
@@ -432,7 +467,7 @@ class Planner {
     child.parent = parent;
     child.step = static_cast<int>(plan_.steps.size());
     child.tau = tau;
-    child.gravity = rest_pose(a_, graph_, child.parts, r.gravity, tol_);
+    child.gravity = rest_pose(a_, graph_, child.parts, r.gravity, tol_, o_.removal.stability);
     plan_.nodes.push_back(child);
     step.node = static_cast<int>(plan_.nodes.size()) - 1;
     plan_.steps.push_back(step);

@@ -98,6 +98,14 @@ std::string support_text(double margin, const char* units) {
 
 }  // namespace
 
+StabilityRule parse_stability_rule(const std::string& name) {
+  if (name == "given") return StabilityRule::given;
+  if (name == "strict") return StabilityRule::strict;
+  BP_FAIL(usage, "unknown stability rule '" << name << "' (use given or strict)");
+}
+
+const char* stability_rule_name(StabilityRule rule) { return rule == StabilityRule::strict ? "strict" : "given"; }
+
 const char* verdict_name(RemovalVerdict verdict) {
   switch (verdict) {
     case RemovalVerdict::removable: return "removable";
@@ -157,9 +165,15 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   // A set that touches nothing of R (a part floating free of the rest) leaves without disturbing it:
   // whether it stood before is not R's concern, and what R does without it is checked below.
   const std::vector<std::size_t> touched = touching(graph, S, R);
-  if (options.check_stability && !touched.empty() &&
+  const bool strict = options.stability == StabilityRule::strict;
+  if (options.check_stability && strict && !touched.empty() &&
       falls(out, RemovalVerdict::unstable_before, check_standing(assembly, graph, W, g, floor, tol)))
     return out;
+  // what taking S out makes fall in pose `gravity` (floor at `floor_at`), by the rule chosen
+  auto standing_after = [&](const Eigen::Vector3d& gravity, double floor_at) {
+    return strict ? check_standing(assembly, graph, R, gravity, floor_at, tol)
+                  : newly_falling(assembly, graph, S, W, R, gravity, floor_at, tol);
+  };
 
   out.freedom = local_freedom(constraint_normals(graph, S, R));
   std::vector<Candidate> candidates;
@@ -190,8 +204,7 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   }
 
   // after the removal, in this pose
-  if (options.check_stability && falls(out, RemovalVerdict::unstable, check_standing(assembly, graph, R, g, floor, tol)))
-    return out;
+  if (options.check_stability && falls(out, RemovalVerdict::unstable, standing_after(g, floor))) return out;
 
   // A fastened joint's parts start inside each other: leaving along the fit, the layer they share is
   // not a collision (the joint's contact normals keep every other direction locked).
@@ -280,7 +293,7 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     for (const RestingPose* p : order) {
       const double floor_p = floor_height(assembly, W, p->gravity);
       if (!floor_free(c->u, c->distance, p->gravity, floor_p, floor_height(assembly, S, p->gravity))) continue;
-      if (options.check_stability && !check_standing(assembly, graph, R, p->gravity, floor_p, tol).stable) continue;
+      if (options.check_stability && !standing_after(p->gravity, floor_p).stable) continue;
       return accept(*c, p->gravity, true);
     }
   }

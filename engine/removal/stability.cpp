@@ -104,19 +104,52 @@ Support support_on_floor(const Assembly& assembly, const std::vector<std::size_t
   return s;
 }
 
-StandingCheck check_standing(const Assembly& assembly, const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
-                             const Eigen::Vector3d& gravity, double floor, double tolerance) {
-  StandingCheck check;
+std::vector<StandingCheck> falling_pieces(const Assembly& assembly, const LiaisonGraph& graph,
+                                          const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity,
+                                          double floor, double tolerance) {
+  std::vector<StandingCheck> out;
   for (auto& piece : connected_pieces(graph, parts)) {
     Support s = support_on_floor(assembly, piece, gravity, floor, tolerance);
-    if (!s.stable) {
-      check.stable = false;
-      check.falling = std::move(piece);
-      check.support = std::move(s);
-      return check;
-    }
+    if (!s.stable) out.push_back({false, std::move(piece), std::move(s)});
   }
-  return check;
+  return out;
+}
+
+StandingCheck check_standing(const Assembly& assembly, const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
+                             const Eigen::Vector3d& gravity, double floor, double tolerance) {
+  for (auto& piece : connected_pieces(graph, parts)) {
+    Support s = support_on_floor(assembly, piece, gravity, floor, tolerance);
+    if (!s.stable) return {false, std::move(piece), std::move(s)};
+  }
+  return {};
+}
+
+StandingCheck newly_falling(const Assembly& assembly, const LiaisonGraph& graph, const std::vector<std::size_t>& moving,
+                            const std::vector<std::size_t>& before, const std::vector<std::size_t>& after,
+                            const Eigen::Vector3d& gravity, double floor, double tolerance) {
+  std::vector<StandingCheck> falling = falling_pieces(assembly, graph, after, gravity, floor, tolerance);
+  if (falling.empty()) return {};
+  std::vector<int> piece_of(assembly.parts.size(), -1);
+  const std::vector<std::vector<std::size_t>> pieces_before = connected_pieces(graph, before);
+  for (std::size_t k = 0; k < pieces_before.size(); ++k)
+    for (std::size_t p : pieces_before[k]) piece_of[p] = static_cast<int>(k);
+  std::vector<char> is_moving(assembly.parts.size(), 0);
+  for (std::size_t p : moving) is_moving[p] = 1;
+  const double kHoldsUp = std::sin(6 * M_PI / 180);
+  for (StandingCheck& f : falling) {
+    const std::vector<std::size_t>& was = pieces_before[static_cast<std::size_t>(piece_of[f.falling.front()])];
+    if (support_on_floor(assembly, was, gravity, floor, tolerance).stable) return std::move(f);
+    for (std::size_t p : was)
+      for (std::size_t k : graph.contacts_of[p]) {
+        const Contact& c = graph.contacts[k];
+        const std::size_t other = c.a == p ? c.b : c.a;
+        if (!is_moving[other]) continue;
+        const double sense = c.b == p ? 1.0 : -1.0;  // normals point from a into b: here from moving into p
+        for (const ContactNormal& n : c.normals)
+          if (sense * n.direction.dot(-gravity) > kHoldsUp) return std::move(f);
+      }
+  }
+  return {};
 }
 
 std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts, double tolerance) {

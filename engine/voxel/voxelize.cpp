@@ -13,6 +13,7 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/voxel.hpp"
+#include "blockplan/report.hpp"
 #include "column_raster.hpp"
 #include "octree_build.hpp"
 
@@ -31,13 +32,6 @@ constexpr double kBytesPerVoxel = 64;
 
 double key_centre(int key, double resolution) {
   return (static_cast<double>(key - kKeyOffset) + 0.5) * resolution;  // as OcTree::keyToCoord
-}
-
-std::string length_text(double v, const Assembly& assembly) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v << " " << units_name(assembly.units);
-  return s.str();
 }
 
 /// Smallest resolution at which every coordinate fits the key range, a little rounded up.

@@ -23,7 +23,7 @@ namespace blockplan {
 struct BlockingGroupOptions {
   /// Directions tried: the six axes, then the node's contact normals (both senses) by contact area,
   /// near-repeats (within 3°) dropped, up to this many in all.
-  int max_directions = 32;
+  int max_directions = 14;
   /// Surfaces this close touch (sweeps), model units; 0: the liaison graph's tolerance.
   double tolerance = 0;
 };

@@ -21,10 +21,23 @@
 
 namespace blockplan {
 
+/// What a removal may do to the pieces left behind.
+enum class StabilityRule {
+  /// The assembled state is the given: a removal is refused only if it makes a piece fall that
+  /// stood before it, or takes away what held a piece up (newly_falling, stability.hpp); a
+  /// subassembly need not stand to begin with.
+  given,
+  /// Every piece must stand before and after each removal (the paper's assumption 5 read strictly).
+  strict,
+};
+StabilityRule parse_stability_rule(const std::string& name);  ///< "given" | "strict"
+const char* stability_rule_name(StabilityRule rule);
+
 struct RemovalOptions {
   int directions = 64;   ///< directions sampled from the set's freedom after its most-free axis
   bool reorient = true;  ///< turn the subassembly over when only the floor blocks
   bool check_stability = true;
+  StabilityRule stability = StabilityRule::given;
   /// Distance within which surfaces touch (sweeps, floor contact, stability margin), model units;
   /// 0: the liaison graph's.
   double tolerance = 0;

@@ -24,6 +24,8 @@ void write_tree_dot(const std::filesystem::path& file, const Assembly& assembly,
 /// A direction or gravity vector as people read it: "(0, 0, 1)", three significant digits, components
 /// below 5e-4 shown as 0.
 std::string direction_text(const Eigen::Vector3d& v);
+/// "12.5 mm": a length in model units with the assembly's unit, four significant digits.
+std::string length_text(double v, const Assembly& assembly);
 
 /// A readable summary: the tree with each removal, the assembly sequence, the timings.
 std::string plan_text(const Assembly& assembly, const Plan& plan);

@@ -47,6 +47,21 @@ struct StandingCheck {
 StandingCheck check_standing(const Assembly& assembly, const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
                              const Eigen::Vector3d& gravity, double floor, double tolerance);
 
+/// Every connected piece of `parts` that does not rest stably (empty: all stand), in the order
+/// check_standing meets them.
+std::vector<StandingCheck> falling_pieces(const Assembly& assembly, const LiaisonGraph& graph,
+                                          const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity,
+                                          double floor, double tolerance);
+
+/// The assembled state as the given: what taking `moving` out of `before` (leaving `after`) makes
+/// fall. A piece of `after` that does not stand counts only if the piece of `before` it belonged to
+/// stood, or `moving` held that piece up (a contact whose normal from `moving` into it points up by
+/// more than 6°). A piece that did not stand as assembled — held by fasteners the export left out,
+/// by glue or friction — stays as it is until something is taken from under it.
+StandingCheck newly_falling(const Assembly& assembly, const LiaisonGraph& graph, const std::vector<std::size_t>& moving,
+                            const std::vector<std::size_t>& before, const std::vector<std::size_t>& after,
+                            const Eigen::Vector3d& gravity, double floor, double tolerance);
+
 /// A stable resting pose of a rigid set: the face of its convex hull it stands on.
 struct RestingPose {
   Eigen::Vector3d gravity;  ///< in the assembly's frame: the face's outward normal
