@@ -91,7 +91,9 @@ void lock_test_table(int repeats, int exact_limit) {
     }
     sets["floored"] = sets["bore"];
     sets["floored"].back() = axis;
-    for (const auto& [name, normals] : sets) {
+    for (const auto& entry : sets) {
+      const std::string& name = entry.first;
+      const std::vector<Eigen::Vector3d>& normals = entry.second;
       const double fast = median_of(repeats, [&] {
         forget_freedom_answers();
         (void)local_freedom(normals);

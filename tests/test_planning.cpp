@@ -188,6 +188,15 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
   // strict: the lid may not leave while the board floats, and the board cannot pass the lid
   po.removal.stability = StabilityRule::strict;
   CHECK_THROWS_WITH_AS(plan_assembly(a, po), doctest::Contains("cannot take apart"), Error);
+  // the same on the command line: warned and planned, verified; --stability strict: exit 4
+  const fs::path dir = test::scratch("housing-cli");
+  write_assembly(dir, "housing", Units::mm,
+                 {{"housing", housing}, {"lid", make_box({-20, -20, 40}, {20, 20, 45})}, {"board", make_box({-10, -10, 15}, {10, 10, 17})}});
+  const auto planned = test::run_cli("plan " + dir.string() + " --out " + (dir / "plan.json").string(), "housing-plan");
+  CHECK(planned.exit_code == 0);
+  CHECK(planned.err.find("'board': {board} does not stand as assembled") != std::string::npos);
+  CHECK(test::run_cli("verify " + dir.string() + " " + (dir / "plan.json").string(), "housing-verify").exit_code == 0);
+  CHECK(test::run_cli("plan " + dir.string() + " --stability strict", "housing-strict").exit_code == 4);
   // given, but the board resting on a post that is taken away: that removal makes it fall
   const Assembly posted = make_assembly("posted", Units::mm,
                                         {{"housing", housing},

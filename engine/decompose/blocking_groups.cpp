@@ -24,7 +24,8 @@ std::vector<Eigen::Vector3d> candidate_directions(const LiaisonGraph& graph, con
   std::vector<Eigen::Vector3d> out;
   for (int k = 0; k < 3; ++k) out.push_back(Eigen::Vector3d::Unit(k)), out.push_back(-Eigen::Vector3d::Unit(k));
   const double near = std::cos(3 * M_PI / 180);
-  for (const auto& [area, d] : weighted) {
+  for (const auto& entry : weighted) {
+    const Eigen::Vector3d& d = entry.second;
     if (static_cast<int>(out.size()) >= max_directions) break;
     if (std::none_of(out.begin(), out.end(), [&](const Eigen::Vector3d& e) { return e.dot(d) > near; })) out.push_back(d);
   }
