@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -16,6 +17,8 @@
 
 #include "blockplan/blocking.hpp"
 #include "blockplan/contact.hpp"
+#include "blockplan/decompose.hpp"
+#include "blockplan/report.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/freedom.hpp"
 #include "blockplan/generate.hpp"
@@ -27,6 +30,11 @@
 using namespace blockplan;
 
 namespace {
+
+std::string fs_name(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.has_filename() ? p.filename() : p.parent_path().filename()).string();
+}
 
 double seconds_of(const std::function<void()>& work) {
   const auto start = std::chrono::steady_clock::now();
@@ -107,6 +115,51 @@ void lock_test_table(int repeats, int exact_limit) {
   }
 }
 
+/// Real assemblies from disk (directories of meshes or assembly.json): loading, contacts, and the
+/// planner end to end on each engine as `blockplan plan` runs it (voxels confirmed exactly), then
+/// `verify`. A plan that ends infeasible is timed to its exit and marked so.
+void real_assembly_table(const std::vector<std::string>& paths, int repeats) {
+  std::printf("# real assemblies: medians of %d runs, seconds, %d thread(s)\n", repeats, omp_get_max_threads());
+  std::printf("%-28s %6s %8s %9s %11s %11s %9s %s\n", "assembly", "parts", "load_s", "contacts_s", "plan_voxel_s",
+              "plan_exact_s", "verify_s", "outcome");
+  for (const std::string& path : paths) {
+    Assembly a;
+    const double load = median_of(repeats, [&] { a = load_assembly(path); });
+    LiaisonGraph graph;
+    const double contacts = median_of(repeats, [&] { graph = find_contacts(a); });
+    std::string outcome;
+    Plan last;
+    auto plan_on = [&](EngineKind engine) {
+      PlanOptions po;
+      po.engine = engine;
+      return median_of(repeats, [&] {
+        forget_freedom_answers();
+        try {
+          last = plan_assembly(a, po);
+        } catch (const Error& e) {
+          if (e.category() != ErrorCategory::infeasible) throw;
+          last = Plan{};
+        }
+      });
+    };
+    const double voxel = plan_on(EngineKind::voxel);
+    outcome += "voxel: " + (last.steps.empty() ? std::string("infeasible") : std::to_string(last.steps.size()) + " steps");
+    const double exact = plan_on(EngineKind::exact);
+    outcome += ", exact: " + (last.steps.empty() ? std::string("infeasible") : std::to_string(last.steps.size()) + " steps");
+    double verify = 0;
+    if (!last.steps.empty()) {
+      const std::vector<PlanStep> replay = plan_steps(a, last);
+      const auto engine = make_exact_engine(a);
+      Verdict v;
+      verify = median_of(repeats, [&] { v = verify_plan(a, graph, *engine, replay); });
+      outcome += v.valid ? ", " + std::to_string(v.steps_checked) + " steps verified" : ", REJECTED by verify: " + v.reason;
+    }
+    std::printf("%-28s %6zu %8.3f %9.3f %11.3f %11.3f %9.3f %s\n", fs_name(path).c_str(), a.parts.size(), load, contacts,
+                voxel, exact, verify, outcome.c_str());
+    std::fflush(stdout);
+  }
+}
+
 void print(const Row& r) {
   all_rows.push_back(r);
   std::printf("%-12s %6zu %-10s %7d %10.4f %11.4f %12zu %10.4f %8.2f\n", r.kind.c_str(), r.parts, r.stage, r.threads,
@@ -143,6 +196,11 @@ int main(int argc, char** argv) {
   std::string csv, plot;
   app.add_option("--csv", csv, "also write every row as CSV (with the peak memory after each assembly)");
   app.add_option("--plot", plot, "a log-log PNG of time against parts per generated kind, with fitted exponents");
+  std::vector<std::string> real;
+  app.add_option("--assemblies", real,
+                 "time only these assemblies from disk (directories or assembly.json): load, contacts, plan on each "
+                 "engine, verify")
+      ->delimiter(',');
   bool lock_test = false;
   app.add_flag("--lock-test", lock_test,
                "time only the lock test (cone classification), floating point against exact, on normal sets of "
@@ -152,6 +210,11 @@ int main(int argc, char** argv) {
   try {
     if (lock_test) {
       lock_test_table(repeats, exact_limit);
+      return 0;
+    }
+    if (!real.empty()) {
+      omp_set_num_threads(threads.front());
+      real_assembly_table(real, repeats);
       return 0;
     }
     std::printf("# medians of %d runs; voxel edge %g mm; speedup against %d thread(s)\n", repeats, resolution,

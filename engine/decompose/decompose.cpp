@@ -270,7 +270,12 @@ class Planner {
       // pose and, below, in each turned one.
       std::optional<std::vector<BlockingGroup>> groups;
       auto try_groups = [&](Eigen::Vector3d& pose, std::optional<Eigen::Vector3d> turned_from) {
-        if (W.size() > kBlockingGroupsUpTo) return -1;
+        if (W.size() > kBlockingGroupsUpTo) {
+          if (!groups) say("  no single part leaves; " + std::to_string(W.size()) + " parts are more than the blocking-graph "
+                           "search takes (" + std::to_string(kBlockingGroupsUpTo) + ")");
+          groups.emplace();
+          return -1;
+        }
         if (!groups) {
           BlockingGroupOptions bgo;
           bgo.tolerance = tol_;
