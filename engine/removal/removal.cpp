@@ -104,8 +104,6 @@ StabilityRule parse_stability_rule(const std::string& name) {
   BP_FAIL(usage, "unknown stability rule '" << name << "' (use given or strict)");
 }
 
-const char* stability_rule_name(StabilityRule rule) { return rule == StabilityRule::strict ? "strict" : "given"; }
-
 const char* verdict_name(RemovalVerdict verdict) {
   switch (verdict) {
     case RemovalVerdict::removable: return "removable";

@@ -139,15 +139,12 @@ StandingCheck newly_falling(const Assembly& assembly, const LiaisonGraph& graph,
   for (StandingCheck& f : falling) {
     const std::vector<std::size_t>& was = pieces_before[static_cast<std::size_t>(piece_of[f.falling.front()])];
     if (support_on_floor(assembly, was, gravity, floor, tolerance).stable) return std::move(f);
+    // held up by `moving`: a normal from a moving part into a part of the piece that stays
+    std::vector<std::size_t> staying;
     for (std::size_t p : was)
-      for (std::size_t k : graph.contacts_of[p]) {
-        const Contact& c = graph.contacts[k];
-        const std::size_t other = c.a == p ? c.b : c.a;
-        if (!is_moving[other]) continue;
-        const double sense = c.b == p ? 1.0 : -1.0;  // normals point from a into b: here from moving into p
-        for (const ContactNormal& n : c.normals)
-          if (sense * n.direction.dot(-gravity) > kHoldsUp) return std::move(f);
-      }
+      if (!is_moving[p]) staying.push_back(p);
+    for (const Eigen::Vector3d& n : constraint_normals(graph, staying, moving))
+      if (n.dot(-gravity) > kHoldsUp) return std::move(f);
   }
   return {};
 }

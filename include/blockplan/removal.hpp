@@ -31,7 +31,6 @@ enum class StabilityRule {
   strict,
 };
 StabilityRule parse_stability_rule(const std::string& name);  ///< "given" | "strict"
-const char* stability_rule_name(StabilityRule rule);
 
 struct RemovalOptions {
   int directions = 64;   ///< directions sampled from the set's freedom after its most-free axis
