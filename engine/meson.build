@@ -23,7 +23,7 @@ prism_lib = static_library('blockplan_prism',
 # Embree (contacts, the exact engine's rays and sweeps) and CGAL (the exact LP/QP solver that
 # classifies cones, the convex hulls of stability) are seen only by the files that use them.
 exact_geometry_lib = static_library('blockplan_exact_geometry',
-  'contact/contact.cpp', 'contact/freedom.cpp', 'contact/freedom_exact.cpp', 'contact/cone_shape.cpp',
+  'contact/contact.cpp', 'contact/sliding_walls.cpp', 'contact/freedom.cpp', 'contact/freedom_exact.cpp', 'contact/cone_shape.cpp',
   'contact/hull_nearest.cpp', 'geometry/exact_engine.cpp', 'geometry/exact_sweep.cpp',
   'removal/stability.cpp', 'assembly/interference.cpp',
   include_directories : inc,

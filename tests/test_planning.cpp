@@ -211,3 +211,118 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
   const Removal r = check_removal(posted, graph, *exact, take_post);
   CHECK(r.verdict == RemovalVerdict::unstable);
 }
+
+namespace {
+
+/// A 70 × 70 × 40 mm block with a 10 mm bore through it along z (`segments`-gon; wider than the
+/// shaft is long, so that contacts sample the shaft's facets), and in it a 60 mm shaft
+/// `clearance` thinner whose rings (every 2 mm) are by turns `depth` thinner still: crests and roots,
+/// its facets tilting both ways along the axis as a modelled thread's flanks near the crest do
+/// (`depth` 0.175: ±0.087, 5°; normals closer to radial than the 3° clustering angle would average out). Translating along z keeps every point of the shaft inside the bore.
+Assembly crested_shaft_in_bore(double clearance, double depth) {
+  const int segments = 32;
+  TriMesh block = make_prism(rectangle({-35, -35}, {35, 35}), {{circle_polygon({0, 0}, 5, segments), -20, 20}}, -20, 20);
+  const double r = 5 - clearance / std::cos(M_PI / segments);  // its facets `clearance` inside the bore's
+  const int rings = 31;
+  TriMesh shaft;
+  shaft.vertices.resize(rings * segments + 2, 3);
+  for (int i = 0; i < rings; ++i)
+    for (int k = 0; k < segments; ++k) {
+      const double angle = 2 * M_PI * k / segments, ring = i % 2 ? r - depth : r;
+      shaft.vertices.row(i * segments + k) << ring * std::cos(angle), ring * std::sin(angle), -20 + 2.0 * i;
+    }
+  const int bottom = rings * segments, top = bottom + 1;
+  shaft.vertices.row(bottom) << 0, 0, -20;
+  shaft.vertices.row(top) << 0, 0, 40;
+  std::vector<Eigen::Vector3i> faces;
+  for (int i = 0; i + 1 < rings; ++i)
+    for (int k = 0; k < segments; ++k) {
+      const int a = i * segments + k, b = i * segments + (k + 1) % segments, c = a + segments, d = b + segments;
+      faces.emplace_back(a, b, d);
+      faces.emplace_back(a, d, c);
+    }
+  for (int k = 0; k < segments; ++k) {
+    faces.emplace_back(bottom, (k + 1) % segments, k);
+    faces.emplace_back(top, (rings - 1) * segments + k, (rings - 1) * segments + (k + 1) % segments);
+  }
+  shaft.triangles.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) shaft.triangles.row(static_cast<Eigen::Index>(f)) = faces[f].transpose();
+  for (TriMesh* m : {&block, &shaft})
+    for (Eigen::Index k = 0; k < m->vertices.rows(); ++k) m->vertices(k, 2) += 20;  // the block on the floor
+  return make_assembly("crested shaft", Units::mm, {{"block", block}, {"shaft", shaft}});
+}
+
+}  // namespace
+
+TEST_CASE("a shaft whose facets tilt both ways along its bore (a thread's crests): the walls slide, the shaft leaves") {
+  const Assembly a = crested_shaft_in_bore(0.02, 0.175);
+  const auto shaft = static_cast<std::size_t>(a.find_part("shaft")), block = static_cast<std::size_t>(a.find_part("block"));
+  // as sampled, the normals tilt by ±0.087 along the axis, both ways: locked
+  ContactOptions raw;
+  raw.bore_band_deg = raw.flank_band_deg = 0;
+  const LiaisonGraph unstraightened = find_contacts(a, raw);
+  REQUIRE(unstraightened.find(shaft, block) != nullptr);
+  double tilt_up = 0, tilt_down = 0;
+  for (const ContactNormal& n : unstraightened.find(shaft, block)->normals)
+    tilt_up = std::max(tilt_up, n.direction.z()), tilt_down = std::min(tilt_down, n.direction.z());
+  CHECK(tilt_up > 0.05);
+  CHECK(tilt_down < -0.05);
+  CHECK(local_freedom(constraint_normals(unstraightened, {shaft}, std::vector<std::size_t>{block})).type == FreedomType::locked);
+  // the walls surround z: straightened about it, they leave the shaft the line along z
+  const LiaisonGraph graph = find_contacts(a);
+  const Contact* c = graph.find(shaft, block);
+  REQUIRE(c != nullptr);
+  CHECK(std::abs(c->slide_axis.z()) > 1 - 1e-6);
+  for (const ContactNormal& n : c->normals) CHECK(std::abs(n.direction.dot(c->slide_axis)) < 1e-12);
+  const Freedom f = local_freedom(constraint_normals(graph, {shaft}, std::vector<std::size_t>{block}));
+  CHECK(f.type == FreedomType::line);
+  CHECK(std::abs(f.axis.z()) > 1 - 1e-6);
+  // and it goes: up (down is the floor), on both engines, verified
+  for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(engine));
+    PlanOptions po;
+    po.engine = engine;
+    const Plan plan = plan_assembly(a, po);
+    REQUIRE(plan.steps.size() == 1);
+    CHECK(plan.steps[0].moving == std::vector<std::size_t>{shaft});
+    CHECK(plan.steps[0].direction.z() > 1 - 1e-6);
+    test::expect_plan_verifies(a, plan, test::scratch("crested-shaft") / "plan.json");
+  }
+}
+
+TEST_CASE("a lone part left behind is held only when asked: the removal under it otherwise fails") {
+  // a 100 mm beam (the base: the largest) on a 40 mm block standing on the floor; the block slides
+  // out sideways, leaving the beam in the air
+  const Assembly a = make_assembly("beam on block", Units::mm,
+                                   {{"beam", make_box({-50, -10, 40}, {50, 10, 60})}, {"block", make_box({-20, -20, 0}, {20, 20, 40})}});
+  const auto beam = static_cast<std::size_t>(a.find_part("beam")), block = static_cast<std::size_t>(a.find_part("block"));
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  RemovalRequest out;
+  out.moving = {block};
+  out.reference = {beam};
+  out.direction = Vector3d(0, 1, 0);
+  RemovalOptions ro;
+  const Removal refused = check_removal(a, graph, *exact, out, ro);
+  CHECK(refused.verdict == RemovalVerdict::unstable);
+  ro.hold_lone_part = true;
+  const Removal held = check_removal(a, graph, *exact, out, ro);
+  CHECK(held.removable());
+  CHECK(held.held);
+  CHECK(describe(a, out, held).find("is held meanwhile") != std::string::npos);
+  ro.stability = StabilityRule::strict;
+  CHECK(check_removal(a, graph, *exact, out, ro).verdict == RemovalVerdict::unstable);
+  // two parts on the floor side by side: the one left stands, nobody holds it
+  const Assembly side = make_assembly("side by side", Units::mm,
+                                      {{"big", make_box({0, 0, 0}, {40, 40, 40})}, {"small", make_box({40, 0, 0}, {60, 20, 20})}});
+  const LiaisonGraph side_graph = find_contacts(side);
+  const auto side_exact = make_exact_engine(side);
+  RemovalRequest away;
+  away.moving = {1};
+  away.reference = {0};
+  RemovalOptions hold;
+  hold.hold_lone_part = true;
+  const Removal free = check_removal(side, side_graph, *side_exact, away, hold);
+  CHECK(free.removable());
+  CHECK_FALSE(free.held);
+}

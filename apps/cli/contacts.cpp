@@ -6,6 +6,7 @@
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/freedom.hpp"
+#include "blockplan/report.hpp"
 #include "command.hpp"
 #include "report_text.hpp"
 
@@ -54,8 +55,9 @@ int run(const ContactsOptions& o) {
     for (const Contact& c : g.contacts) {
       nlohmann::json normals = nlohmann::json::array();
       for (const auto& n : c.normals) normals.push_back({{"direction", vec(n.direction)}, {"area", n.area}});
-      out["contacts"].push_back(
-          {{"a", a.parts[c.a].name}, {"b", a.parts[c.b].name}, {"area", c.area}, {"normals_a_to_b", normals}});
+      nlohmann::json contact{{"a", a.parts[c.a].name}, {"b", a.parts[c.b].name}, {"area", c.area}, {"normals_a_to_b", normals}};
+      if (!c.slide_axis.isZero()) contact["slide_axis"] = vec(c.slide_axis);
+      out["contacts"].push_back(contact);
     }
     for (std::size_t i = 0; i < a.parts.size(); ++i) {
       nlohmann::json p{{"name", a.parts[i].name}, {"freedom", freedom_json(all_others[i])}};
@@ -68,10 +70,10 @@ int run(const ContactsOptions& o) {
   const char* u = units_name(a.units);
   std::printf("assembly   %s, %zu parts, %zu contacts (tolerance %.3g %s)\n\n", a.name.c_str(), a.parts.size(),
               g.contacts.size(), g.distance_tolerance, u);
-  std::printf("  %-18s %-18s %12s %8s\n", "part a", "part b", "area", "normals");
+  std::printf("  %-18s %-18s %12s %8s  %s\n", "part a", "part b", "area", "normals", "slides along");
   for (const Contact& c : g.contacts)
-    std::printf("  %-18s %-18s %12.5g %8zu\n", a.parts[c.a].name.c_str(), a.parts[c.b].name.c_str(), c.area,
-                c.normals.size());
+    std::printf("  %-18s %-18s %12.5g %8zu  %s\n", a.parts[c.a].name.c_str(), a.parts[c.b].name.c_str(), c.area,
+                c.normals.size(), c.slide_axis.isZero() ? "" : direction_text(c.slide_axis).c_str());
   std::printf("\n  area in %s^2; freedom w.r.t. all other parts | w.r.t. the base '%s' only\n", u,
               a.parts[base].name.c_str());
   for (std::size_t i = 0; i < a.parts.size(); ++i)

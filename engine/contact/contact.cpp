@@ -10,6 +10,7 @@
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "../assembly/box_sweep.hpp"
+#include "sliding_walls.hpp"
 #include "../embree/embree_mesh.hpp"
 #include "../mesh/surface_samples.hpp"
 
@@ -222,12 +223,16 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
   // A fastened joint's contact is the fit itself: the faces found inside the interference (thread
   // flanks, say) would lock what the fit lets slide, so jointed pairs are not sampled.
   std::vector<std::optional<Contact>> found(pairs.size());
+  std::vector<double> band(pairs.size(), options.bore_band_deg);  // of each contact's walls
   for (std::size_t k = 0, next = 0; k < pairs.size(); ++k) {
     const auto [a, b] = pairs[k];
     const auto& joints = assembly.joints;  // sorted by (a, b), as the pairs are
     while (next < joints.size() && std::make_pair(joints[next].a, joints[next].b) < std::make_pair(a, b)) ++next;
-    if (next < joints.size() && joints[next].a == a && joints[next].b == b)
-      found[k] = Contact{a, b, 0.5 * joints[next].area, joint_normals(joints[next])};  // one side of the layer
+    if (next < joints.size() && joints[next].a == a && joints[next].b == b) {
+      const Joint& joint = joints[next];
+      found[k] = Contact{a, b, 0.5 * joint.area, joint_normals(joint),  // one side of the layer
+                         joint.kind == JointKind::planar ? Eigen::Vector3d::Zero() : joint.axis};
+    }
   }
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs.size()); ++k) {
@@ -258,10 +263,17 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
         c.area += cn.area;
         c.normals.push_back(cn);
       }
+    if (const auto slide = detail::slide_axis(c.normals, options.bore_band_deg, options.flank_band_deg)) {
+      detail::straighten_walls(c.normals, slide->axis, slide->band_deg);
+      c.slide_axis = slide->axis;
+      band[static_cast<std::size_t>(k)] = slide->band_deg;
+    }
     if (!c.normals.empty()) found[static_cast<std::size_t>(k)] = std::move(c);
   }
-  for (auto& c : found)
-    if (c) graph.contacts.push_back(std::move(*c));
+  std::vector<double> bands;
+  for (std::size_t k = 0; k < found.size(); ++k)
+    if (found[k]) graph.contacts.push_back(std::move(*found[k])), bands.push_back(band[k]);
+  detail::unify_slide_axes(graph.contacts, bands, n);
   index_contacts(graph);
   return graph;
 }

@@ -320,6 +320,24 @@ class Planner {
         }
       }
     }
+    // The last resort, by the given rule: the one part left behind is held while the other leaves
+    // (whoever joins the pair holds the first part anyway), in this pose, then in each other one.
+    if (children.empty() && o_.removal.check_stability && o_.removal.stability == StabilityRule::given && W.size() == 2) {
+      hold_lone_part_ = true;
+      std::vector<Eigen::Vector3d> poses{g};
+      for (const RestingPose& pose : resting_poses(a_, W, tol_))
+        if ((pose.gravity - g).norm() > 1e-9) poses.push_back(pose.gravity);
+      for (std::size_t k = 0; k < poses.size() && children.empty(); ++k)
+        for (std::size_t p : {W[0] == base ? W[1] : W[0], base}) {
+          Eigen::Vector3d pose = poses[k];
+          if (const int child = try_remove(id, {p}, rest, pose, tau_of({p}), k == 0 ? std::nullopt : std::optional(g));
+              child >= 0) {
+            children.push_back(child), g = pose;
+            break;
+          }
+        }
+      hold_lone_part_ = false;
+    }
     plan_.timings.validate += since(t);
     if (children.empty()) {
       std::vector<std::size_t> stuck = minus(W, {base});
@@ -463,6 +481,14 @@ class Planner {
     step.direction = r.direction;
     step.distance = r.distance;
     step.reoriented = r.reoriented || turned_from.has_value();
+    step.held = r.held;
+    if (r.held) {
+      const Part& held = a_.parts[q.reference.front()];
+      plan_.warnings.push_back({held.mesh_file.empty() ? a_.source.string() : held.mesh_file.string(), held.name,
+                                "held", "held while " + names(a_, S) +
+                                            " leaves it: alone it does not stand in that pose (--stability strict refuses such a step)",
+                                {}});
+    }
     step.gravity_before = turned_from.value_or(g);
     step.gravity = r.gravity;
     step.parent = parent;
@@ -499,7 +525,9 @@ class Planner {
     q.moving = S;
     q.reference = reference;
     q.gravity = g;
-    Removal r = check_removal(a_, graph_, engine_, q, o_.removal);
+    RemovalOptions ro = o_.removal;
+    ro.hold_lone_part = hold_lone_part_;
+    Removal r = check_removal(a_, graph_, engine_, q, ro);
     ++plan_.validations;
     if (r.verdict == RemovalVerdict::locked || r.verdict == RemovalVerdict::blocked) stuck_[key] = r;
     else stuck_.erase(key);
@@ -510,6 +538,7 @@ class Planner {
   const LiaisonGraph& graph_;
   const GeometryEngine& engine_;
   const PlanOptions& o_;
+  bool hold_lone_part_ = false;  ///< the last resort of a node: RemovalOptions::hold_lone_part
   double tol_;
   Plan plan_;
   std::vector<std::shared_ptr<const SharedDig>> digs_;  ///< by node: the DIG its children may share

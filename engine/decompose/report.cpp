@@ -98,6 +98,7 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
                      {"direction", vec(s.direction)},
                      {"distance", s.distance},
                      {"reoriented", s.reoriented},
+                     {"held", s.held},
                      {"gravity_before", vec(s.gravity_before)},
                      {"gravity", vec(s.gravity)}});
   }
@@ -205,8 +206,9 @@ std::string plan_text(const Assembly& a, const Plan& plan) {
     s << indent << (id == 0 ? "" : last ? "└─ " : "├─ ") << "{" << part_names(a, n.parts) << "}";
     if (n.step >= 0) {
       const RemovalStep& st = plan.steps[static_cast<std::size_t>(n.step)];
-      std::snprintf(line, sizeof line, "  out along %s, %.4g %s%s", direction_text(st.direction).c_str(), st.distance,
-                    units, st.reoriented ? (", after turning to rest on gravity " + direction_text(st.gravity)).c_str() : "");
+      std::snprintf(line, sizeof line, "  out along %s, %.4g %s%s%s", direction_text(st.direction).c_str(), st.distance,
+                    units, st.reoriented ? (", after turning to rest on gravity " + direction_text(st.gravity)).c_str() : "",
+                    st.held ? ", the part left held" : "");
       s << line;
     } else if (n.remainder) {
       s << "  remainder";
@@ -344,6 +346,10 @@ std::vector<PlanStep> read_plan_steps(const std::filesystem::path& file) {
       step.gravity = read_vector(s["gravity"], at + ".gravity").normalized();
       BP_CHECK(s.contains("reoriented") && s["reoriented"].is_boolean(), input, at << ".reoriented must be true or false");
       step.reoriented = s["reoriented"].get<bool>();
+      if (s.contains("held")) {
+        BP_CHECK(s["held"].is_boolean(), input, at << ".held must be true or false");
+        step.held = s["held"].get<bool>();
+      }
       if (s.contains("distance")) {
         BP_CHECK(s["distance"].is_number() && s["distance"].get<double>() >= 0, input,
                  at << ".distance must be a number ≥ 0");

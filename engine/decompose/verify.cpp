@@ -60,6 +60,7 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
                      at);
     q.gravity = step.gravity;
     q.direction = step.direction;
+    replay.hold_lone_part = step.held;  // only where the plan says so
     const Removal r = check_removal(assembly, graph, exact, q, replay);
     if (!r.removable()) return invalid(at, "step " + std::to_string(k) + ": " + describe(assembly, q, r), at);
 

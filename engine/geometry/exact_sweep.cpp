@@ -101,8 +101,13 @@ SweepHit exact_sweep(const Assembly& assembly, RTCScene scene, const SweepReques
   const Eigen::Vector3d& u = request.direction;
   const double eps = request.tolerance > 0 ? request.tolerance : default_contact_tolerance(assembly);
   Box3 obstacles;
+  std::vector<Box3> obstacle_boxes;  // each grown by the tolerance
   for (std::size_t j = 0; j < assembly.parts.size(); ++j)
-    if (request.obstacle[j]) obstacles.extend(assembly.parts[j].mass.bounds);
+    if (request.obstacle[j]) {
+      const Box3& box = assembly.parts[j].mass.bounds;
+      obstacles.extend(box);
+      obstacle_boxes.emplace_back(box.min().array() - eps, box.max().array() + eps);
+    }
   SweepHit best;
   best.distance = std::numeric_limits<double>::infinity();
   if (D <= 0 || obstacles.isEmpty()) return {};
@@ -121,17 +126,25 @@ SweepHit exact_sweep(const Assembly& assembly, RTCScene scene, const SweepReques
       Box3 swept;
       for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x + D * u));
       if (!swept.intersects(obstacles)) continue;
+      // the obstacles this prism's box meets, one by one (their union's box says little)
+      std::vector<const Box3*> near;
+      for (const Box3& box : obstacle_boxes)
+        if (swept.intersects(box)) near.push_back(&box);
+      if (near.empty()) continue;
 
       const Prism prism(a, b, c, normal, u, D);
       const Eigen::Vector3d centre = (a + b + c) / 3;
       const double radius = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
       // Sphere queries along the prism, in order, each no wider than it must be; a contact found
       // in one is exact for the whole prism, so once one is known the farther ones cannot beat it.
-      const double chunk = std::max(2 * radius, D / 8);
+      const double chunk = std::max(2 * radius, D / 64);
       const int chunks = static_cast<int>(std::ceil(D / chunk));
       QueryState state{&assembly, &request.obstacle, &prism, eps, &best};
       for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
         const Eigen::Vector3d at = centre + (k + 0.5) * chunk * u;
+        const double reach = radius + chunk / 2 + eps;
+        const Box3 ball(at.array() - reach, at.array() + reach);
+        if (std::none_of(near.begin(), near.end(), [&](const Box3* box) { return box->intersects(ball); })) continue;
         RTCPointQuery query;
         query.x = static_cast<float>(at.x());
         query.y = static_cast<float>(at.y());

@@ -168,7 +168,9 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
       falls(out, RemovalVerdict::unstable_before, check_standing(assembly, graph, W, g, floor, tol)))
     return out;
   // what taking S out makes fall in pose `gravity` (floor at `floor_at`), by the rule chosen
+  const bool lone_part_held = options.hold_lone_part && !strict && R.size() == 1;
   auto standing_after = [&](const Eigen::Vector3d& gravity, double floor_at) {
+    if (lone_part_held) return StandingCheck{};
     return strict ? check_standing(assembly, graph, R, gravity, floor_at, tol)
                   : newly_falling(assembly, graph, S, W, R, gravity, floor_at, tol);
   };
@@ -265,6 +267,8 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     out.distance = c.distance;
     out.reoriented = reoriented;
     out.gravity = gravity;
+    out.held = options.check_stability && lone_part_held &&
+               !check_standing(assembly, graph, R, gravity, floor_height(assembly, W, gravity), tol).stable;
     return out;
   };
 
@@ -330,6 +334,7 @@ std::string describe(const Assembly& assembly, const RemovalRequest& request, co
       if (removal.distance > 0) s << ", " << removal.distance << " " << units << " to clear the rest";
       else s << ", clear of the rest at once";
       if (removal.reoriented) s << ", after turning the subassembly to rest with gravity " << vector_text(removal.gravity);
+      if (removal.held) s << "; " << part_list(assembly, request.reference) << " is held meanwhile (alone it does not stand)";
       break;
     case RemovalVerdict::disconnected: s << set << " is not one connected piece, so it cannot move as one"; break;
     case RemovalVerdict::unstable_before:

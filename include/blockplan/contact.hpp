@@ -29,6 +29,12 @@ struct ContactOptions {
   /// Patches smaller than this fraction of the smaller part's surface area are ignored (edge and
   /// point touches carry no area, and so no normal).
   double min_area_fraction = 1e-4;
+  /// Walls that run along an axis let a part slide along it (a bore, a slot; sliding_walls.hpp in
+  /// the engine says why): their normals are straightened to perpendicular to it. Walls within this
+  /// angle (degrees) of parallel to an axis they surround (a thread's crests slant by its lead, up
+  /// to ~8°), and within the next one of an axis they only flank (drafts, float noise); 0: never.
+  double bore_band_deg = 10;
+  double flank_band_deg = 3;
 };
 
 struct ContactNormal {
@@ -40,6 +46,9 @@ struct Contact {
   std::size_t a = 0, b = 0;  ///< part indices, a < b
   double area = 0;           ///< total contact area, model units² (measured on the smaller part)
   std::vector<ContactNormal> normals;  ///< clusters, largest area first
+  /// Unit: the axis the contact's walls run along (a bore, a pocket, a slot; a thread or press fit's
+  /// axis), their normals straightened to perpendicular to it; zero when they run along none.
+  Eigen::Vector3d slide_axis = Eigen::Vector3d::Zero();
 };
 
 /// Parts as vertices, contacts as edges.

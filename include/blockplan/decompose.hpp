@@ -77,6 +77,7 @@ struct RemovalStep {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< unit
   double distance = 0;                                  ///< model units, to clear the reference's bounds
   bool reoriented = false;                              ///< the subassembly was turned over first
+  bool held = false;  ///< the one part left behind is held meanwhile (Removal::held)
   Eigen::Vector3d gravity_before = Eigen::Vector3d::Zero();  ///< its pose before the step
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();         ///< the pose the removal happens in
   int node = -1;    ///< the tree node of the moving set

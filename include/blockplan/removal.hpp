@@ -25,7 +25,8 @@ namespace blockplan {
 enum class StabilityRule {
   /// The assembled state is the given: a removal is refused only if it makes a piece fall that
   /// stood before it, or takes away what held a piece up (newly_falling, stability.hpp); a
-  /// subassembly need not stand to begin with.
+  /// subassembly need not stand to begin with. With RemovalOptions::hold_lone_part, a single part
+  /// left behind may be held while the last set leaves it (Removal::held).
   given,
   /// Every piece must stand before and after each removal (the paper's assumption 5 read strictly).
   strict,
@@ -37,6 +38,11 @@ struct RemovalOptions {
   bool reorient = true;  ///< turn the subassembly over when only the floor blocks
   bool check_stability = true;
   StabilityRule stability = StabilityRule::given;
+  /// StabilityRule::given: a single part left behind that does not stand alone is held while S
+  /// leaves, rather than refusing the removal. A lone part has nothing to fall apart, and whoever
+  /// joins the pair holds the first part anyway; the planner allows it only when nothing else
+  /// takes a two-part subassembly apart, `verify` wherever a plan does it.
+  bool hold_lone_part = false;
   /// Distance within which surfaces touch (sweeps, floor contact, stability margin), model units;
   /// 0: the liaison graph's.
   double tolerance = 0;
@@ -66,6 +72,9 @@ struct Removal {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< removable: the direction (unit)
   double distance = 0;                                  ///< removable: how far until S's bounds clear R's
   bool reoriented = false;                              ///< removable: the subassembly was turned first
+  /// removable, StabilityRule::given: R is one part that does not stand alone in the pose; it is
+  /// held while S leaves
+  bool held = false;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();    ///< the pose the removal happens in
   /// locked: a part of R whose contact forbids the motion; blocked: the first part of R met along
   /// the first direction tried, after `blocked_at` model units.

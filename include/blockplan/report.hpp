@@ -36,6 +36,7 @@ struct PlanStep {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the pose the removal happens in
   bool reoriented = false;
+  bool held = false;    ///< the one part left behind is held meanwhile (absent: false)
   double distance = 0;  ///< how far it went (model units; pictures only, verify finds its own)
 };
 
