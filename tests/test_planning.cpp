@@ -326,3 +326,41 @@ TEST_CASE("a lone part left behind is held only when asked: the removal under it
   CHECK(free.removable());
   CHECK_FALSE(free.held);
 }
+
+TEST_CASE("walls that only flank an axis (a cradle) are straightened within 3 degrees; the part slides both ways") {
+  // a U-shaped cradle extruded 20 mm along z, its slot 20 mm wide, and in it a 20 mm cube whose
+  // side faces lean inwards by `tilt` towards +z (the cube is the smaller part: contacts sample its
+  // faces, so theirs are the normals that tilt)
+  auto cradle_assembly = [](double tilt) {
+    const Polygon2 u_shape{Eigen::Vector2d(-10, 0), Eigen::Vector2d(30, 0),  Eigen::Vector2d(30, 30), Eigen::Vector2d(20, 30),
+                           Eigen::Vector2d(20, 10),  Eigen::Vector2d(0, 10), Eigen::Vector2d(0, 30),  Eigen::Vector2d(-10, 30)};
+    TriMesh cube = make_box({0, 10, 0}, {20, 30, 20});
+    for (Eigen::Index k = 0; k < cube.vertices.rows(); ++k)
+      if (cube.vertices(k, 2) > 19) cube.vertices(k, 0) += cube.vertices(k, 0) < 10 ? tilt * 20 : -tilt * 20;
+    return make_assembly("cradle", Units::mm, {{"cradle", make_prism(u_shape, {}, 0, 20)}, {"cube", cube}});
+  };
+  const Assembly a = cradle_assembly(2e-3);
+  const auto cube = static_cast<std::size_t>(a.find_part("cube")), cradle = static_cast<std::size_t>(a.find_part("cradle"));
+  ContactOptions raw;
+  raw.bore_band_deg = raw.flank_band_deg = 0;
+  const LiaisonGraph unstraightened = find_contacts(a, raw);
+  const LiaisonGraph graph = find_contacts(a);
+  REQUIRE(graph.find(cube, cradle) != nullptr);
+  const Contact& c = *graph.find(cube, cradle);
+  CHECK(std::abs(c.slide_axis.z()) > 1 - 1e-6);
+  for (const ContactNormal& n : c.normals) CHECK(std::abs(n.direction.z()) < 1e-12);
+  const std::vector<std::size_t> rest{cradle};
+  const Freedom before = local_freedom(constraint_normals(unstraightened, {cube}, rest));
+  const Freedom after = local_freedom(constraint_normals(graph, {cube}, rest));
+  // as modelled only −z (and up the slot) is open: going +z the narrowing faces push into the walls;
+  // straightened, the slot runs both ways
+  CHECK(before.allows(Vector3d(0, 0, -1)));
+  CHECK_FALSE(before.allows(Vector3d(0, 0, 1)));
+  CHECK(after.allows(Vector3d(0, 0, 1)));
+  CHECK(after.allows(Vector3d(0, 0, -1)));
+  CHECK_FALSE(after.allows(Vector3d(1, 0, 0)));
+  // a tilt beyond the flank band (5.7°) is a real taper: not straightened along the slot
+  const LiaisonGraph tapered = find_contacts(cradle_assembly(0.1));
+  REQUIRE(tapered.find(cube, cradle) != nullptr);
+  CHECK(std::abs(tapered.find(cube, cradle)->slide_axis.z()) < 0.5);
+}

@@ -48,14 +48,22 @@ class ExactEngine final : public GeometryEngine {
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    // rays go to the whole scene; each sweep's point queries to the parts in its way alone, so that
+    // they do not walk the moving set's own triangles
+    part_scenes_.reserve(assembly.parts.size());
     for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
       RTCGeometry g = detail::embree_triangles(device_, assembly.parts[p].mesh);
       rtcAttachGeometryByID(scene_, g, static_cast<unsigned>(p));
+      RTCScene own = rtcNewScene(device_);
+      rtcAttachGeometryByID(own, g, 0);
+      rtcCommitScene(own);
+      part_scenes_.push_back(own);
       rtcReleaseGeometry(g);
     }
     rtcCommitScene(scene_);
   }
   ~ExactEngine() override {
+    for (RTCScene own : part_scenes_) rtcReleaseScene(own);
     rtcReleaseScene(scene_);
     rtcReleaseDevice(device_);
   }
@@ -64,7 +72,7 @@ class ExactEngine final : public GeometryEngine {
   double resolution() const override { return resolution_; }
 
   SweepHit sweep(const SweepRequest& request) const override {
-    return detail::exact_sweep(assembly_, scene_, request);
+    return detail::exact_sweep(assembly_, part_scenes_, request);
   }
 
   void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
@@ -111,6 +119,7 @@ class ExactEngine final : public GeometryEngine {
   const Assembly& assembly_;
   RTCDevice device_;
   RTCScene scene_ = nullptr;
+  std::vector<RTCScene> part_scenes_;  ///< one per part, the same geometry
   double resolution_;
 };
 

@@ -75,7 +75,7 @@ struct Prism {
 
 struct QueryState {
   const Assembly* assembly;
-  const std::vector<char>* obstacle;
+  std::size_t part;  ///< the obstacle whose scene is queried
   const Prism* prism;
   double eps;
   SweepHit* best;
@@ -83,8 +83,7 @@ struct QueryState {
 
 bool visit(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
-  const unsigned part = args->geomID;
-  if (!(*s->obstacle)[part]) return false;
+  const std::size_t part = s->part;
   const TriMesh& mesh = s->assembly->parts[part].mesh;
   const auto t = static_cast<Eigen::Index>(args->primID);
   const double at = s->prism->first_contact(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), s->eps);
@@ -96,17 +95,17 @@ bool visit(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
-SweepHit exact_sweep(const Assembly& assembly, RTCScene scene, const SweepRequest& request) {
+SweepHit exact_sweep(const Assembly& assembly, const std::vector<RTCScene>& part_scenes, const SweepRequest& request) {
   const double D = request.distance;
   const Eigen::Vector3d& u = request.direction;
   const double eps = request.tolerance > 0 ? request.tolerance : default_contact_tolerance(assembly);
   Box3 obstacles;
-  std::vector<Box3> obstacle_boxes;  // each grown by the tolerance
+  std::vector<std::pair<std::size_t, Box3>> obstacle_boxes;  // each grown by the tolerance
   for (std::size_t j = 0; j < assembly.parts.size(); ++j)
     if (request.obstacle[j]) {
       const Box3& box = assembly.parts[j].mass.bounds;
       obstacles.extend(box);
-      obstacle_boxes.emplace_back(box.min().array() - eps, box.max().array() + eps);
+      obstacle_boxes.emplace_back(j, Box3(box.min().array() - eps, box.max().array() + eps));
     }
   SweepHit best;
   best.distance = std::numeric_limits<double>::infinity();
@@ -127,9 +126,9 @@ SweepHit exact_sweep(const Assembly& assembly, RTCScene scene, const SweepReques
       for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x + D * u));
       if (!swept.intersects(obstacles)) continue;
       // the obstacles this prism's box meets, one by one (their union's box says little)
-      std::vector<const Box3*> near;
-      for (const Box3& box : obstacle_boxes)
-        if (swept.intersects(box)) near.push_back(&box);
+      std::vector<const std::pair<std::size_t, Box3>*> near;
+      for (const auto& obstacle : obstacle_boxes)
+        if (swept.intersects(obstacle.second)) near.push_back(&obstacle);
       if (near.empty()) continue;
 
       const Prism prism(a, b, c, normal, u, D);
@@ -139,21 +138,24 @@ SweepHit exact_sweep(const Assembly& assembly, RTCScene scene, const SweepReques
       // in one is exact for the whole prism, so once one is known the farther ones cannot beat it.
       const double chunk = std::max(2 * radius, D / 64);
       const int chunks = static_cast<int>(std::ceil(D / chunk));
-      QueryState state{&assembly, &request.obstacle, &prism, eps, &best};
+      QueryState state{&assembly, 0, &prism, eps, &best};
       for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
         const Eigen::Vector3d at = centre + (k + 0.5) * chunk * u;
         const double reach = radius + chunk / 2 + eps;
         const Box3 ball(at.array() - reach, at.array() + reach);
-        if (std::none_of(near.begin(), near.end(), [&](const Box3* box) { return box->intersects(ball); })) continue;
         RTCPointQuery query;
         query.x = static_cast<float>(at.x());
         query.y = static_cast<float>(at.y());
         query.z = static_cast<float>(at.z());
         query.time = 0;
-        query.radius = static_cast<float>((radius + chunk / 2 + eps) * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
-        RTCPointQueryContext context;
-        rtcInitPointQueryContext(&context);
-        rtcPointQuery(scene, &query, &context, visit, &state);
+        query.radius = static_cast<float>(reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
+        for (const auto* obstacle : near) {
+          if (!obstacle->second.intersects(ball)) continue;
+          state.part = obstacle->first;
+          RTCPointQueryContext context;
+          rtcInitPointQueryContext(&context);
+          rtcPointQuery(part_scenes[obstacle->first], &query, &context, visit, &state);
+        }
       }
     }
   }

@@ -1,8 +1,9 @@
-// Internal: the exact engine's straight-line sweep over an Embree scene of every part (geometry id =
-// part index).
+// Internal: the exact engine's straight-line sweep over one Embree scene per part.
 #pragma once
 
 #include <embree3/rtcore.h>
+
+#include <vector>
 
 #include "blockplan/geometry_engine.hpp"
 
@@ -10,7 +11,8 @@ namespace blockplan::detail {
 
 /// The moving parts' front-facing triangles, each swept into a prism along the direction; an
 /// obstacle triangle collides when it reaches deeper than the tolerance into a prism. Candidate
-/// obstacle triangles come from sphere queries along each prism.
-SweepHit exact_sweep(const Assembly& assembly, RTCScene scene, const SweepRequest& request);
+/// obstacle triangles come from sphere queries along each prism, in the scenes (`part_scenes[j]`:
+/// part j's triangles alone) of the obstacles whose boxes the query meets.
+SweepHit exact_sweep(const Assembly& assembly, const std::vector<RTCScene>& part_scenes, const SweepRequest& request);
 
 }  // namespace blockplan::detail
