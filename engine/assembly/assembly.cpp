@@ -73,6 +73,10 @@ int Assembly::find_part(const std::string& name) const {
   return -1;
 }
 
+std::string Assembly::file_of(const Part& part) const {
+  return part.mesh_file.empty() ? source.string() : part.mesh_file.string();
+}
+
 const Joint* Assembly::joint_between(std::size_t i, std::size_t j) const {
   const std::size_t a = std::min(i, j), b = std::max(i, j);
   const auto it = std::lower_bound(joints.begin(), joints.end(), std::make_pair(a, b),
@@ -99,10 +103,6 @@ void throw_first_fault(const Assembly& assembly) {
 }
 
 namespace {
-
-std::string file_of(const Assembly& assembly, const Part& part) {
-  return part.mesh_file.empty() ? assembly.source.string() : part.mesh_file.string();
-}
 
 /// The kind of a refusal from its message, for the JSON records (messages start with their class).
 std::string fault_kind(const std::string& message) {
@@ -233,9 +233,9 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
     try {
       check_part(part, assembly.units, options, weld_max);
     } catch (const Error& e) {
-      failure[static_cast<std::size_t>(i)] = Finding{file_of(assembly, part), part.name, fault_kind(e.message()), e.message(), {}};
+      failure[static_cast<std::size_t>(i)] = Finding{assembly.file_of(part), part.name, fault_kind(e.message()), e.message(), {}};
     } catch (const std::exception& e) {
-      throw Error(ErrorCategory::internal, e.what(), file_of(assembly, part), part.name);
+      throw Error(ErrorCategory::internal, e.what(), assembly.file_of(part), part.name);
     }
   }
   for (std::size_t i = 0; i < failure.size(); ++i) {
@@ -246,7 +246,7 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
   for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
     if (!loaded[i]) continue;
     for (Finding f : assembly.parts[i].repair.findings(units_name(assembly.units))) {
-      f.file = file_of(assembly, assembly.parts[i]);
+      f.file = assembly.file_of(assembly.parts[i]);
       f.part = assembly.parts[i].name;
       assembly.warnings.push_back(std::move(f));
     }

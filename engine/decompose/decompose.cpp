@@ -144,7 +144,7 @@ class Planner {
                                               : std::string("it does not reach the floor"))
           << "): taken as held there (by fasteners left out of the export, glue or friction) until something is "
              "taken from under it; --stability strict refuses such a state";
-      plan_.warnings.push_back({first.mesh_file.empty() ? a_.source.string() : first.mesh_file.string(), first.name,
+      plan_.warnings.push_back({a_.file_of(first), first.name,
                                 "unsupported", why.str(), {{"margin", f.support.margin}}});
     }
   }
@@ -484,7 +484,7 @@ class Planner {
     step.held = r.held;
     if (r.held) {
       const Part& held = a_.parts[q.reference.front()];
-      plan_.warnings.push_back({held.mesh_file.empty() ? a_.source.string() : held.mesh_file.string(), held.name,
+      plan_.warnings.push_back({a_.file_of(held), held.name,
                                 "held", "held while " + names(a_, S) +
                                             " leaves it: alone it does not stand in that pose (--stability strict refuses such a step)",
                                 {}});

@@ -112,6 +112,7 @@ SweepHit exact_sweep(const Assembly& assembly, const std::vector<RTCScene>& part
   if (D <= 0 || obstacles.isEmpty()) return {};
   obstacles = Box3(obstacles.min().array() - eps, obstacles.max().array() + eps);
 
+  std::vector<const std::pair<std::size_t, Box3>*> near;  // per prism: the obstacles its box meets
   for (std::size_t s : request.moving) {
     const TriMesh& mesh = assembly.parts[s].mesh;
     for (Eigen::Index f = 0; f < mesh.triangle_count(); ++f) {
@@ -126,7 +127,7 @@ SweepHit exact_sweep(const Assembly& assembly, const std::vector<RTCScene>& part
       for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x + D * u));
       if (!swept.intersects(obstacles)) continue;
       // the obstacles this prism's box meets, one by one (their union's box says little)
-      std::vector<const std::pair<std::size_t, Box3>*> near;
+      near.clear();
       for (const auto& obstacle : obstacle_boxes)
         if (swept.intersects(obstacle.second)) near.push_back(&obstacle);
       if (near.empty()) continue;

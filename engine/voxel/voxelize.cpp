@@ -255,7 +255,7 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   for (std::size_t i = 0; i < n; ++i) {
     const Part& part = assembly.parts[i];
     const PartVoxels& pv = scene.parts[i];
-    const std::string file = part.mesh_file.empty() ? assembly.source.string() : part.mesh_file.string();
+    const std::string file = assembly.file_of(part);
     if (pv.keys.empty() && options.resolution <= 0 && is_speck(assembly, part)) {
       scene.warnings.push_back({file, part.name, "speck",
                                 "far below the assembly's scale (its smallest extent is " +

@@ -59,6 +59,8 @@ struct Assembly {
   std::size_t base_part(const std::vector<std::size_t>& parts) const;
   /// The joint between parts i and j (either order), or nullptr.
   const Joint* joint_between(std::size_t i, std::size_t j) const;
+  /// The file a finding about `part` names: its mesh file, or the assembly's source if it has none.
+  std::string file_of(const Part& part) const;
 };
 
 /// What an overlap that has the shape of a fit (interference.hpp) becomes.
