@@ -312,6 +312,23 @@ TEST_CASE("a lone part left behind is held only when asked: the removal under it
   CHECK(describe(a, out, held).find("is held meanwhile") != std::string::npos);
   ro.stability = StabilityRule::strict;
   CHECK(check_removal(a, graph, *exact, out, ro).verdict == RemovalVerdict::unstable);
+  // a plan that takes that step replays in memory as from plan.json (plan_steps dropped `held`, so
+  // every in-memory replay — compare, study, the benchmark — called such a plan invalid; found by
+  // the pipeline property test)
+  Plan plan;
+  RemovalStep step;
+  step.moving = {block};
+  step.direction = Vector3d(0, 1, 0);
+  step.distance = 40;
+  step.gravity = step.gravity_before = Vector3d(0, 0, -1);
+  step.held = true;
+  plan.steps = {step};
+  CHECK(plan_steps(a, plan)[0].held);
+  const Verdict replay = verify_plan(a, graph, *exact, plan_steps(a, plan));
+  CAPTURE(replay.reason);
+  CHECK(replay.valid);
+  plan.steps[0].held = false;
+  CHECK_FALSE(verify_plan(a, graph, *exact, plan_steps(a, plan)).valid);
   // two parts on the floor side by side: the one left stands, nobody holds it
   const Assembly side = make_assembly("side by side", Units::mm,
                                       {{"big", make_box({0, 0, 0}, {40, 40, 40})}, {"small", make_box({40, 0, 0}, {60, 20, 20})}});

@@ -261,6 +261,7 @@ std::vector<PlanStep> plan_steps(const Assembly& a, const Plan& plan) {
     p.direction = s.direction;
     p.gravity = s.gravity;
     p.reoriented = s.reoriented;
+    p.held = s.held;
     p.distance = s.distance;
     steps.push_back(std::move(p));
   }
