@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -167,21 +168,39 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
     for (auto v : hull.vertices_around_face(hull.halfedge(f))) c.push_back(eigen(hull.point(v)));
     return Eigen::Vector3d((c[1] - c[0]).cross(c[2] - c[0]));  // CGAL orients hull facets outward
   };
+  // the facet's corners in their own order, smallest first: ties between equal normals
+  auto corner_key = [&](HullMesh::Face_index f) {
+    std::vector<std::array<double, 3>> c;
+    for (auto v : hull.vertices_around_face(hull.halfedge(f))) c.push_back({hull.point(v).x(), hull.point(v).y(), hull.point(v).z()});
+    std::sort(c.begin(), c.end());
+    return c;
+  };
   // Merge hull facets into faces: flood across edges while the normal stays within 1e-4 rad of the
   // seed's (coplanar facets of one face differ only by rounding).
+  // CGAL's facet order follows where its nodes were allocated, so it differs between runs of one
+  // process: seeds go in the order of their normals, and a face's normal is summed in that order,
+  // or the poses differ in the last bit from run to run (found by the pipeline property test).
   const Eigen::Vector3d com = centre_of_mass(assembly, parts);
+  std::vector<HullMesh::Face_index> by_normal(hull.faces().begin(), hull.faces().end());
+  std::vector<Eigen::Vector3d> normal_of(hull.number_of_faces());
+  for (auto f : by_normal) normal_of[f.idx()] = face_normal(f);
+  auto before = [&](HullMesh::Face_index x, HullMesh::Face_index y) {
+    const Eigen::Vector3d& a = normal_of[x.idx()];
+    const Eigen::Vector3d& b = normal_of[y.idx()];
+    if (a != b) return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    return corner_key(x) < corner_key(y);
+  };
+  std::sort(by_normal.begin(), by_normal.end(), before);
   std::vector<char> seen(hull.number_of_faces(), 0);
-  for (auto seed : hull.faces()) {
+  for (auto seed : by_normal) {
     if (seen[seed.idx()]) continue;
     const Eigen::Vector3d n0 = face_normal(seed).normalized();
-    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
     std::vector<HullMesh::Face_index> stack{seed}, group;
     seen[seed.idx()] = 1;
     while (!stack.empty()) {
       const auto f = stack.back();
       stack.pop_back();
       group.push_back(f);
-      weighted += face_normal(f);
       for (auto h : hull.halfedges_around_face(hull.halfedge(f))) {
         const auto g = hull.face(hull.opposite(h));
         if (g == HullMesh::null_face() || seen[g.idx()]) continue;
@@ -190,6 +209,9 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
         stack.push_back(g);
       }
     }
+    std::sort(group.begin(), group.end(), before);
+    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+    for (auto f : group) weighted += normal_of[f.idx()];
     const Eigen::Vector3d n = weighted.normalized();
     const PlaneFrame frame(-n);
     std::vector<Point2> corners;
