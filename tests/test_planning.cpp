@@ -381,3 +381,33 @@ TEST_CASE("walls that only flank an axis (a cradle) are straightened within 3 de
   REQUIRE(tapered.find(cube, cradle) != nullptr);
   CHECK(std::abs(tapered.find(cube, cradle)->slide_axis.z()) < 0.5);
 }
+
+TEST_CASE("far from the origin, or with a foil finer than the default can afford: planned and verified on both engines") {
+  // both refused at the default edge before (exit 5: the key range, the memory budget); found by the
+  // pipeline property test
+  const Vector3d far(30000, -12000, 500);
+  const Assembly distant = make_assembly("far", Units::mm,
+                                         {{"plate", make_box(far, far + Vector3d(100, 100, 5))},
+                                          {"block", make_box(far + Vector3d(40, 40, 5), far + Vector3d(60, 60, 25))}});
+  const Assembly foil = make_assembly("foil", Units::mm,
+                                      {{"plate", make_box({0, 0, 0}, {1000, 1000, 10})},
+                                       {"foil", make_box({0, 0, 10}, {1000, 1000, 10.2})},
+                                       {"weight", make_box({400, 400, 10.2}, {600, 600, 60})}});
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(kind));
+    PlanOptions o;
+    o.engine = kind;
+    const Plan p = plan_assembly(distant, o);
+    REQUIRE(p.steps.size() == 1);
+    CHECK(distant.parts[p.steps[0].moving[0]].name == "block");
+    CHECK(p.steps[0].direction.isApprox(Vector3d(0, 0, 1)));
+    test::expect_plan_verifies(distant, p, test::scratch(std::string("far_") + engine_name(kind)) / "plan.json");
+
+    const Plan q = plan_assembly(foil, o);
+    REQUIRE(q.steps.size() == 2);
+    CHECK(q.steps[0].direction.isApprox(Vector3d(0, 0, 1)));  // off the plate, the weight with or before the foil
+    const bool warned = std::any_of(q.warnings.begin(), q.warnings.end(), [](const Finding& w) { return w.kind == "thin"; });
+    CHECK(warned == (kind == EngineKind::voxel));
+    test::expect_plan_verifies(foil, q, test::scratch(std::string("foil_") + engine_name(kind)) / "plan.json");
+  }
+}

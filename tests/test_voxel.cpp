@@ -181,7 +181,8 @@ TEST_CASE("refusals: beyond the key range, beyond the memory budget, a part that
   } catch (const Error& e) {
     CHECK(e.category() == ErrorCategory::limit);
     CHECK(e.message().find("16-bit keys") != std::string::npos);
-    CHECK(e.message().find("use --resolution 0.0031 or coarser") != std::string::npos);
+    // about its centre (VoxelScene::origin) the box reaches 50 mm: 0.0016 mm edges fit the keys
+    CHECK(e.message().find("the assembly reaches 50 mm from its centre; use --resolution 0.0016 or coarser") != std::string::npos);
   }
   o.resolution = 0.05;
   o.memory_budget = 64u << 20;
@@ -287,4 +288,53 @@ TEST_CASE("a speck far below the assembly's scale does not set the default edge;
   VoxelOptions coarse;
   coarse.resolution = default_resolution(a);
   CHECK_THROWS_WITH_AS(voxelize(a, coarse), doctest::Contains("vanishes"), Error);
+}
+
+TEST_CASE("an assembly far from the model's origin is voxelised about its own centre, at the edge it needs") {
+  // a CAD export in a vehicle's coordinates: 30 m out, in mm. At its default 0.55 mm edge the keys
+  // reach ±18 m, so the grid used to refuse it (found by the pipeline property test)
+  const Vector3d far(30000, -12000, 500);
+  const Assembly a = make_assembly("far", Units::mm,
+                                   {{"plate", make_box(far + Vector3d(0, 0, 0), far + Vector3d(100, 100, 5))},
+                                    {"block", make_box(far + Vector3d(40, 40, 5), far + Vector3d(60, 60, 25))}});
+  const double edge = default_resolution(a);
+  CHECK(edge == doctest::Approx(a.bounds().diagonal().norm() / 256));
+  const VoxelScene s = voxelize(a);
+  CHECK(s.resolution == edge);
+  CHECK_FALSE(s.origin.isZero());
+  // the origin is a whole number of voxels, so the voxels are those of the grid about zero
+  for (int k = 0; k < 3; ++k) CHECK(std::abs(s.origin[k] / edge - std::round(s.origin[k] / edge)) < 1e-9);
+  CHECK(s.part_at(Vector3d(far + Vector3d(50, 50, 15))) == 1);
+  CHECK(s.part_at(Vector3d(far + Vector3d(10, 10, 2.5))) == 0);
+  CHECK(s.part_at(Vector3d(far + Vector3d(10, 10, 15))) == -1);
+  CHECK(std::abs(s.parts[1].relative_error()) < 0.05);
+  // near the origin nothing moves
+  const Assembly near = make_assembly("near", Units::mm, {{"plate", make_box({0, 0, 0}, {100, 100, 5})}});
+  CHECK(voxelize(near).origin.isZero());
+}
+
+TEST_CASE("a foil thinner than the default edge can afford is named and voxelised coarsely, not refused") {
+  // a 0.2 mm foil over a 1 m plate: two voxels across it would be 0.1 mm edges, 10¹⁰ voxels (the
+  // default used to follow it there and refuse the memory; found by the pipeline property test)
+  const Assembly a = make_assembly("foil", Units::mm,
+                                   {{"plate", make_box({0, 0, 0}, {1000, 1000, 10})},
+                                    {"foil", make_box({0, 0, 10}, {1000, 1000, 10.2})}});
+  CHECK_FALSE(is_speck(a, a.parts[1]));
+  const double edge = default_resolution(a);
+  CHECK(edge == doctest::Approx(coarsest_default_resolution(a)));
+  CHECK(estimate_voxels(a, edge).voxels <= std::size_t{1} << 22);
+  CHECK(estimate_voxels(a, edge).voxels >= std::size_t{1} << 21);
+  const VoxelScene s = voxelize(a);
+  // the plate, 10 mm at a 1.345 mm edge, loses 5.8% of its volume: that is the usual warning
+  REQUIRE(s.warnings.size() == 2);
+  CHECK(s.warnings[0].kind == "voxel-volume");
+  CHECK(s.warnings[0].part == "plate");
+  CHECK(s.warnings[1].kind == "thin");
+  CHECK(s.warnings[1].part == "foil");
+  CHECK(s.warnings[1].message.find("--resolution 0.1 mm voxelises it whole") != std::string::npos);
+  CHECK(s.warnings[1].message.find("would fill more than 4194304 voxels") != std::string::npos);
+  // asked for, the foil's own edge is still refused for its memory
+  VoxelOptions fine;
+  fine.resolution = 0.1;
+  CHECK_THROWS_WITH_AS(voxelize(a, fine), doctest::Contains("beyond the memory budget"), Error);
 }

@@ -622,7 +622,7 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options) {
   // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
   if (setup.scene)
     for (const Finding& w : setup.scene->warnings)
-      if (w.kind == "speck") plan.warnings.push_back(w);
+      if (w.kind == "speck" || w.kind == "thin") plan.warnings.push_back(w);
   if (setup.tally) plan.sweeps = setup.tally->counts();
   plan.timings.contacts = contacts;
   plan.timings.engine = engine;

@@ -44,7 +44,7 @@ struct Walk {
 class VoxelEngine final : public GeometryEngine {
  public:
   VoxelEngine(const VoxelScene& scene, const Assembly& assembly)
-      : scene_(scene), assembly_(assembly), resolution_(scene.resolution) {
+      : scene_(scene), assembly_(assembly), resolution_(scene.resolution), origin_(scene.origin) {
     int lo[3] = {kKeyOffset * 2, kKeyOffset * 2, kKeyOffset * 2}, hi[3] = {-1, -1, -1};
     for (const auto& part : scene.parts)
       for (const auto& key : part.keys)
@@ -179,21 +179,22 @@ class VoxelEngine final : public GeometryEngine {
     return false;
   }
 
-  /// grid coordinates: voxel (x, y, z) spans [x, x + 1) in g = p / resolution + 32768 − origin_key
+  /// grid coordinates: voxel (x, y, z) spans [x, x + 1) in g = (p − scene origin) / resolution + 32768 − origin_key
   Eigen::Vector3d grid_point(const Eigen::Vector3d& p) const {
     Eigen::Vector3d g;
-    for (int a = 0; a < 3; ++a) g[a] = p[a] / resolution_ + kKeyOffset - origin_key_[a];
+    for (int a = 0; a < 3; ++a) g[a] = (p[a] - origin_[a]) / resolution_ + kKeyOffset - origin_key_[a];
     return g;
   }
   Eigen::Vector3d world_point(const Eigen::Vector3d& g) const {
     Eigen::Vector3d p;
-    for (int a = 0; a < 3; ++a) p[a] = (g[a] - kKeyOffset + origin_key_[a]) * resolution_;
+    for (int a = 0; a < 3; ++a) p[a] = (g[a] - kKeyOffset + origin_key_[a]) * resolution_ + origin_[a];
     return p;
   }
 
   const VoxelScene& scene_;
   const Assembly& assembly_;
   double resolution_;
+  Eigen::Vector3d origin_;  ///< VoxelScene::origin
   int origin_key_[3] = {0, 0, 0};
   int bricks_[3] = {0, 0, 0};
   std::vector<std::int32_t> index_;

@@ -30,6 +30,12 @@ constexpr int kKeyMax = 65535;
 // Calibrated against memoryUsage() on solid boxes; pruning then frees most of it.
 constexpr double kBytesPerVoxel = 64;
 
+// The default edge stops where the parts fill this many voxels (coarsest_default_resolution): a
+// 10,000-part module grid takes 56 million at its 1 mm, and no real export tried needs more than a
+// million; a thin foil would otherwise take the edge, and the memory, down with it.
+constexpr double kDefaultVoxelsLeast = 1 << 22;
+constexpr double kDefaultVoxelsPerPart = 1 << 16;
+
 double key_centre(int key, double resolution) {
   return (static_cast<double>(key - kKeyOffset) + 0.5) * resolution;  // as OcTree::keyToCoord
 }
@@ -41,15 +47,29 @@ double resolution_for_key_range(double far) {
   return std::ceil(r / scale) * scale;
 }
 
-void check_key_range(const Assembly& assembly, double resolution) {
+/// How far the assembly reaches from `origin`, the largest coordinate.
+double reach_from(const Assembly& assembly, const Eigen::Vector3d& origin) {
   const Box3 box = assembly.bounds();
-  const double far = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
-  const double reach = (kKeyOffset - 2) * resolution;  // keep a voxel of margin on either side
-  BP_CHECK(far < reach, limit,
+  return std::max((box.min() - origin).cwiseAbs().maxCoeff(), (box.max() - origin).cwiseAbs().maxCoeff());
+}
+
+/// Largest coordinate the keys take at `resolution`, a voxel of margin kept on either side.
+double key_reach(double resolution) { return (kKeyOffset - 2) * resolution; }
+
+/// VoxelScene::origin: zero where the assembly fits the keys about the model's origin, else its
+/// bounds' centre rounded to whole voxels.
+Eigen::Vector3d voxel_origin(const Assembly& assembly, double resolution) {
+  if (reach_from(assembly, Eigen::Vector3d::Zero()) < key_reach(resolution)) return Eigen::Vector3d::Zero();
+  return (assembly.bounds().center() / resolution).array().round().matrix() * resolution;
+}
+
+void check_key_range(const Assembly& assembly, double resolution, const Eigen::Vector3d& origin) {
+  const double far = reach_from(assembly, origin);
+  BP_CHECK(far < key_reach(resolution), limit,
            "at resolution " << length_text(resolution, assembly) << " OctoMap's 16-bit keys reach ±"
                             << length_text(kKeyOffset * resolution, assembly) << ", but the assembly reaches "
-                            << length_text(far, assembly) << " from the origin; use --resolution "
-                            << resolution_for_key_range(far) << " or coarser");
+                            << length_text(far, assembly) << (origin.isZero() ? " from the origin" : " from its centre")
+                            << "; use --resolution " << resolution_for_key_range(far) << " or coarser");
 }
 
 void check_memory(const Assembly& assembly, double resolution, std::size_t budget) {
@@ -65,14 +85,16 @@ void check_memory(const Assembly& assembly, double resolution, std::size_t budge
 }
 
 /// Voxel keys of one part, column by column.
-std::vector<octomap::OcTreeKey> part_keys(const TriMesh& mesh, const Box3& box, double resolution) {
+/// `origin`: VoxelScene::origin.
+std::vector<octomap::OcTreeKey> part_keys(const TriMesh& mesh, const Box3& box, double resolution,
+                                          const Eigen::Vector3d& origin) {
   const double inv = 1.0 / resolution;
   auto key_of = [&](double c) { return static_cast<int>(std::floor(c * inv)) + kKeyOffset; };
-  const int kx0 = key_of(box.min().x()), kx1 = key_of(box.max().x());
-  const int ky0 = key_of(box.min().y()), ky1 = key_of(box.max().y());
+  const int kx0 = key_of(box.min().x() - origin.x()), kx1 = key_of(box.max().x() - origin.x());
+  const int ky0 = key_of(box.min().y() - origin.y()), ky1 = key_of(box.max().y() - origin.y());
   detail::ColumnLattice lattice;
-  for (int k = kx0; k <= kx1; ++k) lattice.xs.push_back(key_centre(k, resolution));
-  for (int k = ky0; k <= ky1; ++k) lattice.ys.push_back(key_centre(k, resolution));
+  for (int k = kx0; k <= kx1; ++k) lattice.xs.push_back(key_centre(k, resolution) + origin.x());
+  for (int k = ky0; k <= ky1; ++k) lattice.ys.push_back(key_centre(k, resolution) + origin.y());
   const detail::ColumnSpans spans = detail::cut_columns(mesh, lattice);
 
   std::vector<octomap::OcTreeKey> keys;
@@ -80,7 +102,8 @@ std::vector<octomap::OcTreeKey> part_keys(const TriMesh& mesh, const Box3& box, 
     for (std::size_t i = 0; i < lattice.xs.size(); ++i) {
       const std::size_t c = lattice.index(i, j);
       for (std::size_t s = spans.begin(c); s < spans.end(c); ++s) {
-        const detail::Span span = spans.spans[s];
+        detail::Span span = spans.spans[s];
+        span.enter -= origin.z(), span.exit -= origin.z();
         // first key whose centre is ≥ enter, first key whose centre is ≥ exit (half-open span)
         int lo = static_cast<int>(std::ceil(span.enter * inv - 0.5)) + kKeyOffset;
         while (key_centre(lo, resolution) < span.enter) ++lo;
@@ -177,12 +200,43 @@ int VoxelScene::part_at(const octomap::OcTreeKey& key) const {
 
 int VoxelScene::part_at(const Eigen::Vector3d& point) const {
   octomap::OcTreeKey key;
-  if (!labels->coordToKeyChecked(point.x(), point.y(), point.z(), key)) return -1;
+  const Eigen::Vector3d p = point - origin;
+  if (!labels->coordToKeyChecked(p.x(), p.y(), p.z(), key)) return -1;
   return part_at(key);
 }
 
 bool is_speck(const Assembly& assembly, const Part& part) {
   return part.mass.bounds.sizes().minCoeff() < assembly.bounds().diagonal().norm() / 256.0 / 64.0;
+}
+
+namespace {
+
+/// The most voxels the default edge lets the parts fill.
+double default_voxel_cap(const Assembly& assembly) {
+  return std::max(kDefaultVoxelsLeast, kDefaultVoxelsPerPart * static_cast<double>(assembly.parts.size()));
+}
+
+/// The finest edge at which the assembly fits the keys about its centre (voxel_origin), with a
+/// voxel of rounding to spare.
+double finest_about_centre(const Assembly& assembly) {
+  return (assembly.bounds().sizes().maxCoeff() / 2) / (kKeyOffset - 16);
+}
+
+/// Why the default edge stops where it does, for the `thin` warning.
+std::string default_stop_text(const Assembly& assembly) {
+  if (finest_about_centre(assembly) >= coarsest_default_resolution(assembly))
+    return "finer, the assembly would not fit OctoMap's 16-bit keys";
+  std::ostringstream s;
+  s << "finer, its parts would fill more than " << static_cast<std::size_t>(default_voxel_cap(assembly)) << " voxels";
+  return s.str();
+}
+
+}  // namespace
+
+double coarsest_default_resolution(const Assembly& assembly) {
+  double volume = 0;
+  for (const Part& p : assembly.parts) volume += p.mass.volume;
+  return std::max(std::cbrt(volume / default_voxel_cap(assembly)), finest_about_centre(assembly));
 }
 
 double default_resolution(const Assembly& assembly) {
@@ -194,7 +248,7 @@ double default_resolution(const Assembly& assembly) {
     const double thinnest = p.mass.bounds.sizes().minCoeff();
     if (thinnest >= assembly_edge / 64.0) resolution = std::min(resolution, thinnest / 2);
   }
-  return resolution;
+  return std::max(resolution, coarsest_default_resolution(assembly));
 }
 
 VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution) {
@@ -230,7 +284,8 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   BP_CHECK(assembly.parts.size() <= kMaxLabelledParts, limit,
            "the labelled scene holds at most " << kMaxLabelledParts << " parts; this assembly has "
                                                << assembly.parts.size());
-  check_key_range(assembly, scene.resolution);
+  scene.origin = voxel_origin(assembly, scene.resolution);
+  check_key_range(assembly, scene.resolution, scene.origin);
   check_memory(assembly, scene.resolution,
                options.memory_budget ? options.memory_budget : default_memory_budget());
 
@@ -242,7 +297,7 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     const Part& part = assembly.parts[static_cast<std::size_t>(i)];
     PartVoxels& out = scene.parts[static_cast<std::size_t>(i)];
-    out.keys = part_keys(part.mesh, part.mass.bounds, scene.resolution);
+    out.keys = part_keys(part.mesh, part.mass.bounds, scene.resolution, scene.origin);
     out.tree = tree_of(out.keys, scene.resolution);
     out.mesh_volume = part.mass.volume;
     out.voxel_volume = static_cast<double>(out.keys.size()) * std::pow(scene.resolution, 3);
@@ -264,6 +319,17 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
                                     " across): no voxel at the " + length_text(scene.resolution, assembly) +
                                     " its neighbours need; planning sweeps it exactly",
                                 {{"extent", part.mass.bounds.sizes().minCoeff()}}});
+      continue;
+    }
+    const double thinnest = part.mass.bounds.sizes().minCoeff();
+    if (options.resolution <= 0 && thinnest < 2 * scene.resolution * (1 - 1e-9)) {
+      // the default stopped at coarsest_default_resolution above what this part needs
+      std::ostringstream s;
+      s << "thinner (" << length_text(thinnest, assembly) << ") than two voxels at the default edge "
+        << length_text(scene.resolution, assembly) << " (" << default_stop_text(assembly) << "): " << pv.keys.size()
+        << " voxels hold it, and planning sweeps it exactly; --resolution " << length_text(thinnest / 2, assembly)
+        << " voxelises it whole";
+      scene.warnings.push_back({file, part.name, "thin", s.str(), {{"extent", thinnest}}});
       continue;
     }
     if (pv.keys.empty())

@@ -40,6 +40,11 @@ struct PartVoxels {
 
 struct VoxelScene {
   double resolution = 0;
+  /// The model point at OctoMap's coordinate origin: trees hold (point − origin). Zero, unless the
+  /// assembly lies beyond the key range from the model's origin (CAD exports in a vehicle's or a
+  /// building's coordinates) but fits about its own centre: then that centre, a whole number of
+  /// voxels from zero so that voxels keep their places.
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   std::vector<PartVoxels> parts;        ///< in assembly order
   std::unique_ptr<LabelOcTree> labels;  ///< pruned; leaf label = part index + 1
   std::size_t conflicts = 0;            ///< voxels claimed by two parts (kept by the first)
@@ -55,8 +60,16 @@ struct VoxelScene {
 
 /// The assembly's bounding-box diagonal / 256, or half the thinnest part's smallest extent if that
 /// is finer (no part vanishes at the default) — except specks (is_speck), which would drive the
-/// edge down for the whole assembly: their neighbours set it.
+/// edge down for the whole assembly: their neighbours set it. Never finer than
+/// coarsest_default_resolution.
 double default_resolution(const Assembly& assembly);
+
+/// The finest edge the default may take: the parts fill at most max(2²², 2¹⁶ · parts) voxels
+/// (Σ volume / edge³; 256 MiB at a few parts, more for many) and the assembly fits OctoMap's key
+/// range about its centre. A part so thin that it needs a finer edge (a 0.2 mm foil on a 1 m frame)
+/// is voxelised as well as this edge allows and named in a warning (`thin`); the planner's exact
+/// confirmation answers for it, as for a speck. Asked for explicitly, any edge is taken or refused.
+double coarsest_default_resolution(const Assembly& assembly);
 
 /// A part far below the assembly's scale: its smallest extent under 1/64 of the assembly's own voxel
 /// edge (diagonal / 256), e.g. a 1 µm feature exported beside a 100 mm plate. At the default edge it
