@@ -66,14 +66,36 @@ TEST_CASE("A needs B: the planner takes {A, B} out together") {
   }
 }
 
-TEST_CASE("the sealed part ends 'infeasible', naming it") {
-  const Assembly a = assembly_of(fixtures::sealed_box());
-  try {
-    plan_assembly(a);
-    FAIL("planned the unplannable");
-  } catch (const Error& e) {
-    CHECK(e.category() == ErrorCategory::infeasible);
-    CHECK(std::string(e.what()).find("content") != std::string::npos);
+TEST_CASE("a sealed part ends 'infeasible', saying why each part stays: locked, blocked by whom, or what would fall") {
+  // filling the cavity: every face touches, so both parts are locked
+  const Assembly filled = assembly_of(fixtures::sealed_box());
+  // a smaller block resting on the cavity's floor: free upward by its contacts, but every way out
+  // meets the box; and the box cannot leave it, or the block would fall (it stood on the box)
+  TriMesh box = make_box({0, 0, 0}, {40, 40, 40});
+  TriMesh cavity = make_box({10, 10, 10}, {30, 30, 30});
+  cavity.triangles.col(1).swap(cavity.triangles.col(2));
+  append(box, cavity);
+  const Assembly loose = make_assembly("loose", Units::mm, {{"box", box}, {"content", make_box({12, 12, 10}, {28, 28, 20})}});
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(kind));
+    PlanOptions o;
+    o.engine = kind;
+    CHECK_THROWS_WITH_AS(plan_assembly(filled, o),
+                         "cannot take apart {box, content}: no part or group leaves it in any pose it rests in: "
+                         "{content} is locked by its contact with 'box': its contacts leave no direction free; "
+                         "{box} is locked by its contact with 'content': its contacts leave no direction free",
+                         Error);
+    try {
+      plan_assembly(loose, o);
+      FAIL("planned the unplannable");
+    } catch (const Error& e) {
+      CHECK(e.category() == ErrorCategory::infeasible);
+      const std::string m = e.what();
+      CAPTURE(m);
+      CHECK(m.find("{content} is blocked: along") != std::string::npos);
+      CHECK(m.find("it meets 'box'") != std::string::npos);
+      CHECK(m.find("removing {box} leaves {content} unable to stand (it does not reach the floor)") != std::string::npos);
+    }
   }
 }
 

@@ -26,6 +26,8 @@ constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 /// rather than searched, and only the smallest sets are validated.
 constexpr std::size_t kBlockingGroupsUpTo = 40;
 constexpr std::size_t kBlockingGroupsTried = 24;
+/// An infeasible node's message says why this many single parts stay, then counts the rest.
+constexpr std::size_t kRefusalsNamed = 4;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return "{" + part_names(a, parts, 8) + "}"; }
@@ -231,6 +233,7 @@ class Planner {
     t = Clock::now();
     std::vector<std::size_t> rest = W;
     std::vector<int> children;
+    std::vector<std::string> refusals;  // why each single part failed, for the message if nothing leaves
     for (const auto& S : sets) {
       const double tau = tau_of(S);
       if (reduction && tau > o_.f_accept) {
@@ -264,6 +267,7 @@ class Planner {
           if (!removal_of({p}, minus(W, {p}), g, in_node_).removable()) continue;
         }
         if (const int child = try_remove(id, {p}, rest, g, tau_of({p})); child >= 0) children.push_back(child);
+        else if (children.empty()) refusals.push_back(why_not_);
       }
       // Still nothing: parts locked alone may leave together. The closed sets of the directional
       // blocking graphs (blocking_groups.hpp), smallest first; the first that validates, in this
@@ -340,10 +344,15 @@ class Planner {
     }
     plan_.timings.validate += since(t);
     if (children.empty()) {
-      std::vector<std::size_t> stuck = minus(W, {base});
-      BP_FAIL(infeasible, "cannot take apart " << names(a_, W) << ": " << names(a_, stuck)
-                                               << " stay locked or blocked (no part or group can leave "
-                                               << a_.parts[base].name << ", nor it them)");
+      // why each single part stays, in the pose the node was in (what a user can act on)
+      std::ostringstream why;
+      for (std::size_t k = 0; k < refusals.size() && k < kRefusalsNamed; ++k) why << (k ? "; " : "") << refusals[k];
+      if (refusals.size() > kRefusalsNamed) why << "; and " << refusals.size() - kRefusalsNamed << " more";
+      BP_FAIL(infeasible, "cannot take apart " << names(a_, W) << ": no part or group leaves it in any pose it rests in"
+                                               << (W.size() > kBlockingGroupsUpTo
+                                                       ? " (groups were searched up to " + std::to_string(kBlockingGroupsUpTo) + " parts)"
+                                                       : std::string())
+                                               << ": " << why.str());
     }
     TreeNode remainder;
     remainder.parts = rest;
@@ -473,7 +482,10 @@ class Planner {
       s << "  validate (τ " << tau << "): " << describe(a_, q, r);
       say(s.str());
     }
-    if (!r.removable()) return -1;
+    if (!r.removable()) {
+      why_not_ = describe(a_, q, r);
+      return -1;
+    }
     for (std::size_t p : S) in_rest_[p] = 0;
     RemovalStep step;
     step.moving = S;
@@ -507,15 +519,22 @@ class Planner {
     return step.node;
   }
 
-  /// check_removal of S from `reference` in pose g — or the earlier verdict on S in that pose, when
-  /// it was locked or blocked and every part it rested on is still there (`present`: flags of the
+  /// check_removal of S from `reference` in pose g — or the earlier verdict on S, when it was
+  /// locked or blocked and every part it rested on is still there (`present`: flags of the
   /// reference's parts, S aside). Parts leaving cannot free a direction whose first obstacle stays,
-  /// so the answer is the same and only the sweeps are saved.
+  /// so the answer is the same and only the sweeps are saved. The pose does not matter unless the
+  /// set was free all round (its first direction is then straight up): its contacts give the
+  /// directions, the sweeps do not see gravity, and a turned subassembly can only add the floor
+  /// and stability to what stops it.
   Removal removal_of(const std::vector<std::size_t>& S, const std::vector<std::size_t>& reference,
                      const Eigen::Vector3d& g, const std::vector<char>& present) {
     std::vector<std::size_t> key = S;
     std::sort(key.begin(), key.end());
-    if (const auto it = stuck_.find(key); it != stuck_.end() && (it->second.gravity - g).norm() < 1e-12 &&
+    auto same_answer_in = [&](const Removal& r) {
+      const bool free_all_round = r.freedom.type == FreedomType::cone && r.freedom.shape == ConeShape::sphere;
+      return (r.gravity - g).norm() < 1e-12 || r.verdict == RemovalVerdict::locked || !free_all_round;
+    };
+    if (const auto it = stuck_.find(key); it != stuck_.end() && same_answer_in(it->second) &&
                                           std::all_of(it->second.depends_on.begin(), it->second.depends_on.end(),
                                                       [&](std::size_t d) { return present[d] != 0; })) {
       ++plan_.validations_reused;
@@ -539,6 +558,7 @@ class Planner {
   const GeometryEngine& engine_;
   const PlanOptions& o_;
   bool hold_lone_part_ = false;  ///< the last resort of a node: RemovalOptions::hold_lone_part
+  std::string why_not_;          ///< what the last refused removal ran into (describe)
   double tol_;
   Plan plan_;
   std::vector<std::shared_ptr<const SharedDig>> digs_;  ///< by node: the DIG its children may share
