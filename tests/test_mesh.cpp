@@ -359,3 +359,18 @@ TEST_CASE("a small hole is closed with the area it lacked; a real opening is ref
     CHECK(e.message().find("needs 1.6e+03 mm^2 to close (20% of the surface") != std::string::npos);  // of the 8000 mm² left
   }
 }
+
+TEST_CASE("a tiny solid far from the origin keeps its orientation: its volume is summed about itself") {
+  // a 4 µm box 2 cm out (in cm): summed about the origin, its terms of 1e-15 drowned its 1e-16 volume
+  // and repair turned it inside out ("encloses no volume"; found by the pipeline property test)
+  for (double out : {2.0, 200.0, -3000.0}) {
+    CAPTURE(out);
+    const Vector3d lo(out, -out / 2, out / 3);
+    TriMesh box = make_box(lo, lo + Vector3d(4e-6, 3.8e-6, 7.6e-6));
+    const double volume = 4e-6 * 3.8e-6 * 7.6e-6;
+    CHECK(mass_properties(box).volume == doctest::Approx(volume).epsilon(1e-6));
+    const RepairReport report = repair_mesh(box, RepairOptions{});
+    CHECK_FALSE(report.inverted);
+    CHECK(mass_properties(box).volume == doctest::Approx(volume).epsilon(1e-6));
+  }
+}

@@ -293,11 +293,15 @@ RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
   // Outward orientation: a shell nested in an odd number of others bounds a cavity and faces inward.
   std::vector<Box3> shell_box(shells.size());
   std::vector<double> shell_volume(shells.size(), 0.0);
-  for (std::size_t s = 0; s < shells.size(); ++s)
-    for (int t : shells[s]) {
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    for (int t : shells[s])
       for (int k = 0; k < 3; ++k) shell_box[s].extend(mesh.corner(t, k));
-      shell_volume[s] += mesh.corner(t, 0).dot(mesh.corner(t, 1).cross(mesh.corner(t, 2))) / 6.0;
-    }
+    // about a point of the shell: about the origin, a 4 µm box 2 cm out sums terms of 10⁻¹⁵ to its
+    // 10⁻¹⁶ volume, and its sign is noise (found by the pipeline property test)
+    const Eigen::Vector3d r = shell_box[s].center();
+    for (int t : shells[s])
+      shell_volume[s] += (mesh.corner(t, 0) - r).dot((mesh.corner(t, 1) - r).cross(mesh.corner(t, 2) - r)) / 6.0;
+  }
   std::size_t reversed = 0;
   for (std::size_t s = 0; s < shells.size(); ++s) {
     const Eigen::Vector3d probe = mesh.corner(shells[s].front(), 0);
