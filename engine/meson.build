@@ -43,6 +43,7 @@ engine_sources = files(
   'cases/case.cpp',
   'cases/fixtures.cpp',
   'cases/generate.cpp',
+  'cases/random_assembly.cpp',
   'cases/products.cpp',
   'decompose/baselines.cpp',
   'decompose/blocking_groups.cpp',

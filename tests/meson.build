@@ -9,8 +9,8 @@ libpng_dep = dependency('libpng')
 test_main = static_library('test_main', 'test_main.cpp', dependencies : doctest_dep)
 
 # The longest tests start first, so that the short ones fill the other cores beside them.
-priorities = {'scale10k' : 40, 'decompose' : 30, 'scale' : 20, 'schedule' : 10}
-foreach stage : ['mesh', 'assembly', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad']
+priorities = {'scale10k' : 40, 'decompose' : 30, 'pipeline' : 25, 'scale' : 20, 'schedule' : 10}
+foreach stage : ['mesh', 'assembly', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad', 'pipeline']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []),
     link_with : test_main,

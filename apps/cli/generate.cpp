@@ -1,8 +1,10 @@
-// blockplan generate KIND --parts N --seed S --out DIR: a large assembly with a known disassembly.
+// blockplan generate KIND --parts N --seed S --out DIR: a large assembly with a known disassembly,
+// or (KIND random) the small random assembly of the property test's seed S, to reproduce a failure.
 #include <chrono>
 #include <cstdio>
 
 #include "blockplan/generate.hpp"
+#include "blockplan/random_assembly.hpp"
 #include "command.hpp"
 
 namespace blockplan::cli {
@@ -14,7 +16,15 @@ struct GenerateOptions {
   std::uint64_t seed = 1;
 };
 
+int run_random(const GenerateOptions& o) {
+  const RandomAssembly r = random_assembly(o.seed);
+  const auto file = write_case(o.out, r.assembly);
+  std::printf("%s: %s\n", file.string().c_str(), r.assembly.description.c_str());
+  return 0;
+}
+
 int run(const GenerateOptions& o) {
+  if (o.kind == "random") return run_random(o);
   GenerateRequest request;
   request.kind = parse_generated_kind(o.kind);
   request.parts = o.parts;
@@ -35,9 +45,11 @@ int run(const GenerateOptions& o) {
 void add_generate_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<GenerateOptions>();
   CLI::App* app = root.add_subcommand("generate", "Generate a large assembly with a known disassembly");
-  app->add_option("KIND", options->kind, "module-grid, tower or bricks")
+  app->add_option("KIND", options->kind,
+                  "module-grid, tower or bricks; or random: the 1-8 part assembly of the property test's seed "
+                  "(--parts does not apply)")
       ->required()
-      ->check(CLI::IsMember({"module-grid", "tower", "bricks"}));
+      ->check(CLI::IsMember({"module-grid", "tower", "bricks", "random"}));
   app->add_option("--parts,-n", options->parts, "part count, 10..10000 (the result is within 10%)")
       ->check(CLI::Range(10, 10000));
   app->add_option("--seed,-s", options->seed, "random seed: the same seed gives the same assembly");

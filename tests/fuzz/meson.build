@@ -4,7 +4,7 @@
 # New inputs go to a directory in the build tree (libFuzzer writes to the first corpus it is given),
 # so the repo's corpus is only read.
 fuzz_seconds = get_option('fuzz_seconds')
-foreach target : ['assembly_json', 'mesh']
+foreach target : ['assembly_json', 'mesh', 'pipeline']
   exe = executable('fuzz_' + target, 'fuzz_' + target + '.cpp',
     dependencies : [blockplan_dep],
     cpp_args : ['-fsanitize=fuzzer'],

@@ -1,0 +1,145 @@
+// The invariants every assembly must keep through the whole pipeline (load, contacts, both engines,
+// the planner, verify), checked on random assemblies by the property test (test_pipeline.cpp) and the
+// pipeline fuzz target (fuzz/fuzz_pipeline.cpp). Plain C++, no doctest, so both can use it.
+//
+// 1. Nothing but blockplan::Error escapes, and no Error is `internal` or `usage` (a bug, exit 70,
+//    or a request the pipeline itself got wrong).
+// 2. A refusal of the load is `input` (exit 3) or `limit` (5), names the part, and happens only
+//    where the generator made parts overlap.
+// 3. Every plan replays under verify, step by step, with the exact engine.
+// 4. An infeasible answer (exit 4) says why: a part is locked, blocked by a named part, or its
+//    removal would leave a named piece unable to stand.
+// 5. The voxel and the exact engine agree on whether the assembly comes apart.
+// 6. One thread and two give the same plan, to the last digit.
+#pragma once
+
+#include <omp.h>
+
+#include <string>
+#include <vector>
+
+#include "blockplan/contact.hpp"
+#include "blockplan/decompose.hpp"
+#include "blockplan/error.hpp"
+#include "blockplan/random_assembly.hpp"
+#include "blockplan/report.hpp"
+#include "blockplan/verify.hpp"
+#include "blockplan/voxel.hpp"
+
+namespace test {
+
+struct PipelineOutcome {
+  std::string load = "ok";        ///< "ok" or the category of the refusal
+  std::string voxel, exact;       ///< "planned" or the category of the refusal; empty if not loaded
+  std::string message;            ///< the first refusal's message
+  std::vector<std::string> violations;
+  bool skipped = false;  ///< loaded, but above the voxel limit asked for: not planned
+  std::size_t held_steps = 0, reoriented_steps = 0;  ///< in the plans made, both engines
+  bool ok() const { return violations.empty(); }
+};
+
+namespace detail {
+
+/// plan.json without its timings, which differ between runs.
+inline std::string plan_text_without_timings(const blockplan::Assembly& a, const blockplan::Plan& plan) {
+  std::string text = blockplan::plan_json(a, plan);
+  const auto at = text.find("\n  \"timings\": {");
+  if (at != std::string::npos) text.erase(at, text.find("\n  }", at) + 4 - at);
+  return text;
+}
+
+inline bool names_a_part(const blockplan::Assembly& a, const std::string& message) {
+  for (const auto& p : a.parts)
+    if (message.find(p.name) != std::string::npos) return true;
+  return false;
+}
+
+/// An infeasible message names a part and why it stays: locked (by which contact), blocked (meeting
+/// which part), or what would not stand without it.
+inline bool gives_a_cause(const blockplan::Assembly& a, const std::string& m) {
+  auto has = [&](const char* words) { return m.find(words) != std::string::npos; };
+  if (!names_a_part(a, m)) return false;
+  if (has("is blocked") && !has("it meets '")) return false;
+  return has("is locked") || has("is blocked") || has("unable to stand") || has("into the floor") ||
+         has("not one connected piece") || has("does not stand");
+}
+
+}  // namespace detail
+
+/// Runs `random` through the pipeline and checks the invariants above; `threads` the larger thread
+/// count compared with one. `max_voxels` (0: any): an assembly whose default voxel grid holds more is
+/// only loaded (a fuzzer under the sanitizers cannot afford seconds per input; the property test runs
+/// them all).
+inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, int threads = 2, std::size_t max_voxels = 0) {
+  using namespace blockplan;
+  PipelineOutcome out;
+  auto violate = [&](const std::string& what) { out.violations.push_back(what); };
+  Assembly a;
+  try {
+    a = assembly_of(random.assembly);
+  } catch (const Error& e) {
+    out.load = category_name(e.category());
+    out.message = e.what();
+    if (e.category() != ErrorCategory::input && e.category() != ErrorCategory::limit)
+      violate(std::string("load: ") + category_name(e.category()) + " error: " + e.what());
+    if (e.part().empty()) violate(std::string("load: the refusal names no part: ") + e.what());
+    if (!random.overlaps()) violate(std::string("load: refused parts placed apart or touching: ") + e.what());
+    return out;
+  } catch (const std::exception& e) {
+    violate(std::string("load: crashed: ") + e.what());
+    return out;
+  }
+
+  if (max_voxels > 0 && estimate_voxels(a, default_resolution(a)).voxels > max_voxels) {
+    out.skipped = true;
+    return out;
+  }
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  const int threads_before = omp_get_max_threads();
+  for (const EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    std::string& outcome = kind == EngineKind::voxel ? out.voxel : out.exact;
+    const std::string engine = engine_name(kind);
+    PlanOptions options;
+    options.engine = kind;
+    std::string first_text;
+    for (const int t : {1, threads}) {
+      omp_set_num_threads(t);
+      try {
+        const Plan plan = plan_assembly(a, options);
+        const std::string text = detail::plan_text_without_timings(a, plan);
+        if (t == 1) {
+          outcome = "planned";
+          first_text = text;
+          for (const RemovalStep& step : plan.steps) out.held_steps += step.held, out.reoriented_steps += step.reoriented;
+          const Verdict v = verify_plan(a, graph, *exact, plan_steps(a, plan));
+          if (!v.valid) violate(engine + ": the plan does not verify at step " + std::to_string(v.step) + ": " + v.reason);
+        } else if (outcome != "planned") {
+          violate(engine + ": planned on " + std::to_string(t) + " threads, not on one");
+        } else if (text != first_text) {
+          violate(engine + ": the plan on " + std::to_string(t) + " threads differs from the one on one");
+        }
+      } catch (const Error& e) {
+        const std::string category = category_name(e.category());
+        if (t == 1) {
+          outcome = category;
+          if (out.message.empty()) out.message = e.what();
+        } else if (outcome != category) {
+          violate(engine + ": " + category + " on " + std::to_string(t) + " threads, " + outcome + " on one");
+        }
+        if (e.category() != ErrorCategory::infeasible && e.category() != ErrorCategory::limit)
+          violate(engine + ": " + category + " error: " + e.what());
+        if (e.category() == ErrorCategory::infeasible && !detail::gives_a_cause(a, e.what()))
+          violate(engine + ": the infeasible answer gives no cause: " + e.what());
+      } catch (const std::exception& e) {
+        violate(engine + ": crashed: " + e.what());
+      }
+    }
+  }
+  omp_set_num_threads(threads_before);
+  if (out.voxel != out.exact && out.voxel != "limit" && out.exact != "limit")
+    violate("the engines disagree: voxel " + out.voxel + ", exact " + out.exact);
+  return out;
+}
+
+}  // namespace test
