@@ -238,6 +238,15 @@ def main():
     doc["parts"][0]["pose"]["translation"][0] = "zero"
     write("wrong_types", two("wrong_types", doc=doc), info, 3,
           ["part 'plate'", "parts[0].pose.translation[0]: expected a number, got string"], "a coordinate given as a string")
+    # infeasible (exit 4): the message says why each part stays
+    outer, cavity = box((0, 0, 0), (40, 40, 40)), box((10, 10, 10), (30, 30, 30))
+    shell = (outer[0] + cavity[0], outer[1] + [(a + 8, c + 8, b + 8) for a, b, c in cavity[1]])  # the cavity faces in
+    write("sealed_part", {"assembly.json": assembly("sealed_part", ["box", "content"]),
+                          "meshes/box.stl": stl_ascii(shell, "box"),
+                          "meshes/content.stl": stl_ascii(box((12, 12, 10), (28, 28, 20)), "content")},
+          "plan {dir}", 4, ["cannot take apart {box, content}", "{content} is blocked", "it meets 'box'",
+                            "removing {box} leaves {content} unable to stand"],
+          "a block loose in a sealed cavity: blocked every way out, and the box cannot leave it without it falling")
     doc = assembly("unknown_units", ["plate", "block"], units="furlongs")
     write("unknown_units", two("unknown_units", doc=doc), info, 3, ["unknown units 'furlongs'"], "units blockplan does not know")
 
