@@ -58,6 +58,18 @@ class VoxelEngine final : public GeometryEngine {
     for (std::size_t p = scene.parts.size(); p-- > 0;)
       for (const auto& key : scene.parts[p].keys) writable_cell(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2]) =
                                                      static_cast<PartLabel>(p + 1);
+    // Each part's surface: its voxels with a face neighbour of another label. A sweep's front voxels
+    // (a neighbour along the motion outside the moving set) are all among them, so the sweep tests
+    // those only, not the interior (which was 90% of a sweep's time on parts of a million voxels).
+    surface_.resize(scene.parts.size());
+    for (std::size_t p = 0; p < scene.parts.size(); ++p)
+      for (const auto& key : scene.parts[p].keys) {
+        const int x = key[0] - lo[0], y = key[1] - lo[1], z = key[2] - lo[2];
+        const auto own = static_cast<PartLabel>(p + 1);
+        if (label(x - 1, y, z) != own || label(x + 1, y, z) != own || label(x, y - 1, z) != own ||
+            label(x, y + 1, z) != own || label(x, y, z - 1) != own || label(x, y, z + 1) != own)
+          surface_[p].push_back({x, y, z});
+      }
   }
 
   EngineKind kind() const override { return EngineKind::voxel; }
@@ -119,8 +131,8 @@ class VoxelEngine final : public GeometryEngine {
     double best = std::numeric_limits<double>::infinity();
     int best_part = -1;
     for (std::size_t s : request.moving)
-      for (const auto& key : scene_.parts[s].keys) {
-        int v[3] = {key[0] - origin_key_[0], key[1] - origin_key_[1], key[2] - origin_key_[2]};
+      for (const GridVoxel& voxel : surface_[s]) {
+        int v[3] = {voxel.x, voxel.y, voxel.z};
         bool front = false;
         for (int k = 0; k < moving_axes && !front; ++k) {
           v[axes[k]] += steps[k];
@@ -199,6 +211,10 @@ class VoxelEngine final : public GeometryEngine {
   int bricks_[3] = {0, 0, 0};
   std::vector<std::int32_t> index_;
   std::vector<PartLabel> cells_;
+  struct GridVoxel {
+    int x, y, z;  ///< grid coordinates (key − origin_key)
+  };
+  std::vector<std::vector<GridVoxel>> surface_;  ///< by part, in key order
 };
 
 }  // namespace
