@@ -3,10 +3,11 @@
 // pipeline fuzz target (fuzz/fuzz_pipeline.cpp). Plain C++, no doctest, so both can use it.
 //
 // 1. Nothing but blockplan::Error escapes, and no Error is `internal` or `usage` (a bug, exit 70,
-//    or a request the pipeline itself got wrong).
+//    or a request the pipeline itself got wrong); planning at the defaults exceeds no limit.
 // 2. A refusal of the load is `input` (exit 3) or `limit` (5), names the part, and happens only
 //    where the generator made parts overlap.
-// 3. Every plan replays under verify, step by step, with the exact engine.
+// 3. Every plan replays under verify, step by step, with the exact engine, and its plan.json reads
+//    back as the same steps.
 // 4. An infeasible answer (exit 4) says why: a part is locked, blocked by a named part, or its
 //    removal would leave a named piece unable to stand.
 // 5. The voxel and the exact engine agree on whether the assembly comes apart.
@@ -14,6 +15,9 @@
 #pragma once
 
 #include <omp.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include <string>
 #include <vector>
@@ -64,6 +68,27 @@ inline bool gives_a_cause(const blockplan::Assembly& a, const std::string& m) {
          has("not one connected piece") || has("does not stand");
 }
 
+/// The steps as `blockplan verify` sees them: plan.json written and read back.
+inline std::vector<blockplan::PlanStep> steps_through_file(const blockplan::Assembly& a, const blockplan::Plan& plan) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("blockplan-pipeline-check-" + std::to_string(getpid()) + ".json");
+  blockplan::write_plan_json(file, a, plan);
+  std::vector<blockplan::PlanStep> steps = blockplan::read_plan_steps(file);
+  std::filesystem::remove(file);
+  return steps;
+}
+
+/// Equal steps; directions up to the last bits, since reading normalises them again.
+inline bool same_steps(const std::vector<blockplan::PlanStep>& x, const std::vector<blockplan::PlanStep>& y) {
+  if (x.size() != y.size()) return false;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (x[k].moving != y[k].moving || (x[k].direction - y[k].direction).norm() > 1e-14 ||
+        (x[k].gravity - y[k].gravity).norm() > 1e-14 ||
+        x[k].reoriented != y[k].reoriented || x[k].held != y[k].held || x[k].distance != y[k].distance)
+      return false;
+  return true;
+}
+
 }  // namespace detail
 
 /// Runs `random` through the pipeline and checks the invariants above; `threads` the larger thread
@@ -112,8 +137,11 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
           outcome = "planned";
           first_text = text;
           for (const RemovalStep& step : plan.steps) out.held_steps += step.held, out.reoriented_steps += step.reoriented;
-          const Verdict v = verify_plan(a, graph, *exact, plan_steps(a, plan));
+          const std::vector<PlanStep> steps = plan_steps(a, plan);
+          const Verdict v = verify_plan(a, graph, *exact, steps);
           if (!v.valid) violate(engine + ": the plan does not verify at step " + std::to_string(v.step) + ": " + v.reason);
+          if (!detail::same_steps(steps, detail::steps_through_file(a, plan)))
+            violate(engine + ": plan.json read back gives other steps than the plan");
         } else if (outcome != "planned") {
           violate(engine + ": planned on " + std::to_string(t) + " threads, not on one");
         } else if (text != first_text) {
@@ -127,8 +155,9 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
         } else if (outcome != category) {
           violate(engine + ": " + category + " on " + std::to_string(t) + " threads, " + outcome + " on one");
         }
-        if (e.category() != ErrorCategory::infeasible && e.category() != ErrorCategory::limit)
-          violate(engine + ": " + category + " error: " + e.what());
+        // at the defaults a few small parts never exceed a limit (the default edge fits the keys
+        // and a voxel count; coarsest_default_resolution)
+        if (e.category() != ErrorCategory::infeasible) violate(engine + ": " + category + ": " + e.what());
         if (e.category() == ErrorCategory::infeasible && !detail::gives_a_cause(a, e.what()))
           violate(engine + ": the infeasible answer gives no cause: " + e.what());
       } catch (const std::exception& e) {
@@ -137,7 +166,7 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
     }
   }
   omp_set_num_threads(threads_before);
-  if (out.voxel != out.exact && out.voxel != "limit" && out.exact != "limit")
+  if (out.voxel != out.exact)
     violate("the engines disagree: voxel " + out.voxel + ", exact " + out.exact);
   return out;
 }

@@ -74,16 +74,15 @@ Solid random_solid(Choices& c, Eigen::Vector2d lo, double z0, const Eigen::Vecto
       return finish("cylinder", make_cylinder({lo.x() + r, lo.y() + r, z0}, r, d.z(), 6 + c.below(27)));
     }
     default: {
-      Solid s;
-      s.hole_centre = lo + d.head<2>() / 2;
-      s.hole_radius = std::min(d.x(), d.y()) * c.uniform(0.15, 0.4);
-      s.hole_segments = 8 + c.below(17);
-      s.hole_floor = c.chance(128) ? z0 : z0 + d.z() * c.uniform(0.2, 0.8);  // through or blind
-      const PrismHole hole{circle_polygon(s.hole_centre, s.hole_radius, s.hole_segments), s.hole_floor, z0 + d.z()};
-      Solid made = finish("holed", make_prism(rectangle(lo, lo + d.head<2>()), {hole}, z0, z0 + d.z()));
-      made.has_hole = true, made.hole_centre = s.hole_centre, made.hole_radius = s.hole_radius;
-      made.hole_segments = s.hole_segments, made.hole_floor = s.hole_floor;
-      return made;
+      const Eigen::Vector2d centre = lo + d.head<2>() / 2;
+      const double radius = std::min(d.x(), d.y()) * c.uniform(0.15, 0.4);
+      const int segments = 8 + c.below(17);
+      const double floor = c.chance(128) ? z0 : z0 + d.z() * c.uniform(0.2, 0.8);  // through or blind
+      const PrismHole hole{circle_polygon(centre, radius, segments), floor, z0 + d.z()};
+      Solid s = finish("holed", make_prism(rectangle(lo, lo + d.head<2>()), {hole}, z0, z0 + d.z()));
+      s.has_hole = true;
+      s.hole_centre = centre, s.hole_radius = radius, s.hole_segments = segments, s.hole_floor = floor;
+      return s;
     }
   }
 }
@@ -108,13 +107,35 @@ struct Builder {
   std::vector<Solid> solids;
   std::vector<RandomPart> layout;
 
-  /// Adds `s` unless its bounds run into a part other than those it was placed against; true if added.
-  bool add(Solid s, RandomPart how, int also_inside = -1) {
+  /// Adds `s` unless its bounds run into a part other than the one it was placed against (into any
+  /// part, when `clear_of_all`); true if added.
+  bool add(Solid s, RandomPart how, bool clear_of_all = false) {
     for (int k = 0; k < static_cast<int>(solids.size()); ++k)
-      if (k != how.relative_to && k != also_inside && boxes_overlap(s.box, solids[k].box)) return false;
+      if ((clear_of_all || k != how.relative_to) && boxes_overlap(s.box, solids[k].box)) return false;
     solids.push_back(std::move(s));
     layout.push_back(how);
     return true;
+  }
+
+  /// A part that touches nothing, one time in four turned about its centre by any angle about any
+  /// axis, then raised or lowered so that its lowest point is where its bottom was (on the floor, or
+  /// still floating), and kept clear of every part.
+  void add_free(Solid s, RandomPart how) {
+    if (c.chance(64)) {
+      const Eigen::Vector3d axis(c.uniform(-1, 1), c.uniform(-1, 1), c.uniform(-1, 1));
+      if (axis.norm() > 1e-3) {
+        const Eigen::Vector3d centre = s.box.center();
+        const double floor = s.box.min().z();
+        Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+        turn.translate(centre).rotate(Eigen::AngleAxisd(c.uniform(0, 2 * kPi), axis.normalized())).translate(-centre);
+        s.mesh = transformed(s.mesh, turn);
+        s.mesh.vertices.col(2).array() += floor - bounds_of(s.mesh).min().z();
+        s.box = bounds_of(s.mesh);
+        s.has_hole = false;  // no longer open at the top
+        s.shape = "tilted-" + s.shape;
+      }
+    }
+    add(std::move(s), how, true);
   }
 
   /// xy of a footprint `d` placed over box `b`: anywhere from overhanging it by most of `d` to within it.
@@ -130,7 +151,9 @@ struct Builder {
     const RandomPart rp{how, j};
     switch (how) {
       case Arrangement::on_top: add(random_solid(c, over(b, d), b.max().z(), d), rp); break;
-      case Arrangement::floating: add(random_solid(c, over(b, d), b.max().z() + size * c.log_uniform(0.01, 1), d), rp); break;
+      case Arrangement::floating:
+        add_free(random_solid(c, over(b, d), b.max().z() + size * c.log_uniform(0.01, 1), d), rp);
+        break;
       case Arrangement::interpenetrating:
         add(random_solid(c, over(b, d), b.max().z() - std::min(d.z(), b.sizes().z()) * c.uniform(0.05, 0.9), d), rp);
         break;
@@ -146,7 +169,7 @@ struct Builder {
       }
       case Arrangement::apart: {
         const double gap = size * c.log_uniform(0.01, 1);
-        add(random_solid(c, {b.max().x() + gap, b.min().y() + c.unit() * b.sizes().y()}, floor, d), rp);
+        add_free(random_solid(c, {b.max().x() + gap, b.min().y() + c.unit() * b.sizes().y()}, floor, d), rp);
         break;
       }
       case Arrangement::nested: {
