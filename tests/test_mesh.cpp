@@ -363,11 +363,14 @@ TEST_CASE("a small hole is closed with the area it lacked; a real opening is ref
 TEST_CASE("a tiny solid far from the origin keeps its orientation: its volume is summed about itself") {
   // a 4 µm box 2 cm out (in cm): summed about the origin, its terms of 1e-15 drowned its 1e-16 volume
   // and repair turned it inside out ("encloses no volume"; found by the pipeline property test)
-  for (double out : {2.0, 200.0, -3000.0}) {
+  // and a 1e-9 box 1e6 out: counted from the origin, its weld cells had indices beyond any integer
+  // (fuzz_pipeline, UBSan float-cast-overflow; the sanitized suite runs this too)
+  for (double out : {2.0, 200.0, -3000.0, 1e6}) {
     CAPTURE(out);
     const Vector3d lo(out, -out / 2, out / 3);
-    TriMesh box = make_box(lo, lo + Vector3d(4e-6, 3.8e-6, 7.6e-6));
-    const double volume = 4e-6 * 3.8e-6 * 7.6e-6;
+    const double size = out < 1e5 ? 1 : 1e-3;  // at 1e6 the coordinates' own noise is 1e-10
+    TriMesh box = make_box(lo, lo + size * Vector3d(4e-6, 3.8e-6, 7.6e-6));
+    const double volume = std::pow(size, 3) * 4e-6 * 3.8e-6 * 7.6e-6;
     CHECK(mass_properties(box).volume == doctest::Approx(volume).epsilon(1e-6));
     const RepairReport report = repair_mesh(box, RepairOptions{});
     CHECK_FALSE(report.inverted);

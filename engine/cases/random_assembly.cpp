@@ -250,7 +250,9 @@ RandomAssembly build(Choices& c, const std::string& origin) {
     const int j = c.below(static_cast<int>(b.solids.size()));
     const double host = b.solids[static_cast<std::size_t>(j)].box.sizes().maxCoeff();
     // mostly of a size with the part it meets; now and then a speck 10⁻⁴–10⁻² of it
-    const double size = host * (c.chance(24) ? c.log_uniform(1e-4, 1e-2) : c.log_uniform(0.05, 2));
+    // ... but never below 10⁻⁵ of the first part: specks on specks reached 10⁻¹⁵ cm, a few ulps of
+    // their coordinates, where no solid is representable (found by fuzz_pipeline)
+    const double size = std::max(scale * 1e-5, host * (c.chance(24) ? c.log_uniform(1e-4, 1e-2) : c.log_uniform(0.05, 2)));
     b.place(how, j, size);
   }
 

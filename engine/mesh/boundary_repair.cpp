@@ -61,10 +61,16 @@ std::size_t weld_within(TriMesh& mesh, double distance) {
   std::vector<int> remap(static_cast<std::size_t>(mesh.vertex_count()));
   Vertices kept(mesh.vertex_count(), 3);
   int next = 0;
+  // cells counted from the mesh's own corner: counted from the origin, a 10⁻⁹ m speck 1 km out has
+  // cell indices beyond any integer (found by fuzz_pipeline: UBSan's float-cast-overflow). A cell
+  // count beyond 2⁶² along an axis is capped; vertices there land in shared cells, still compared by distance.
+  const Eigen::Vector3d corner = bounds_of(mesh).min();
+  auto index = [&](double offset) {
+    return static_cast<std::int64_t>(std::min(std::floor(offset / distance), 0x1p62));
+  };
   auto cell_of = [&](const Eigen::Vector3d& p) {
-    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(p.x() / distance)),
-                                       static_cast<std::int64_t>(std::floor(p.y() / distance)),
-                                       static_cast<std::int64_t>(std::floor(p.z() / distance))};
+    const Eigen::Vector3d d = p - corner;
+    return std::array<std::int64_t, 3>{index(d.x()), index(d.y()), index(d.z())};
   };
   for (Eigen::Index v = 0; v < mesh.vertex_count(); ++v) {
     const Eigen::Vector3d p = mesh.vertices.row(v).transpose();
