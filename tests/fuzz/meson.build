@@ -2,7 +2,8 @@
 # and only these executables link libFuzzer's main. Each is also a meson test (suite 'fuzz'): a
 # bounded run from the seed corpus that fails on any crash, leak, sanitizer report or out-of-memory.
 # New inputs go to a directory in the build tree (libFuzzer writes to the first corpus it is given),
-# so the repo's corpus is only read.
+# so the repo's corpus is only read. libFuzzer's own exit code for a finding is 77, which meson counts
+# as a skip, so -error_exitcode=1 makes a finding a failure; -seed=1 makes a run repeatable.
 fuzz_seconds = get_option('fuzz_seconds')
 foreach target : ['assembly_json', 'mesh', 'pipeline']
   exe = executable('fuzz_' + target, 'fuzz_' + target + '.cpp',
@@ -13,6 +14,7 @@ foreach target : ['assembly_json', 'mesh', 'pipeline']
   run_command('mkdir', '-p', found, check : true)
   test('fuzz_' + target, exe,
     args : ['-max_total_time=' + fuzz_seconds.to_string(), '-rss_limit_mb=4096', '-print_final_stats=1',
+            '-error_exitcode=1', '-seed=1',
             '-artifact_prefix=' + meson.current_build_dir() / 'crash-' + target + '-',
             found, meson.current_source_dir() / 'corpus' / target],
     suite : 'fuzz', timeout : fuzz_seconds + 300, priority : 20)
