@@ -32,6 +32,17 @@ cgal_dep = dependency('CGAL', method : 'cmake')
 # Exact closest points (contacts) and, later, the exact engine's rays.
 embree_dep = dependency('embree', method : 'cmake')
 
+# STEP assemblies (engine/assembly/step_read.cpp alone). Debian's OCCT ships CMake files that name
+# every toolkit and its sample data; finding the dozen libraries the reader links is simpler and
+# faster. Its headers are system headers: they warn under -Wextra (deprecated std::iterator).
+occt_libraries = []
+foreach name : ['TKXDESTEP', 'TKSTEP', 'TKSTEPBase', 'TKSTEPAttr', 'TKSTEP209', 'TKXSBase', 'TKXCAF', 'TKVCAF',
+                'TKLCAF', 'TKCAF', 'TKCDF', 'TKMesh', 'TKBRep', 'TKTopAlgo', 'TKGeomBase', 'TKG3d', 'TKG2d',
+                'TKMath', 'TKernel']
+  occt_libraries += cpp.find_library(name)
+endforeach
+occt_dep = declare_dependency(compile_args : ['-isystem', '/usr/include/opencascade'], dependencies : occt_libraries)
+
 inc = include_directories('include')
 
 subdir('engine')

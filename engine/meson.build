@@ -13,6 +13,13 @@ render_lib = static_library('blockplan_render',
   dependencies : [eigen_dep, octomap_dep, pcl_visualization_dep],
   pic : true)
 
+# OpenCASCADE likewise, for the one file that reads STEP.
+step_lib = static_library('blockplan_step',
+  'assembly/step_read.cpp',
+  include_directories : inc,
+  dependencies : [eigen_dep, occt_dep],
+  pic : true)
+
 # CGAL likewise stays inside the one file that triangulates polygons with holes.
 prism_lib = static_library('blockplan_prism',
   'mesh/prism.cpp',
@@ -71,7 +78,7 @@ blockplan_lib = static_library('blockplan',
   engine_sources,
   include_directories : inc,
   dependencies : engine_deps,
-  link_whole : [mesh_io_lib, prism_lib, exact_geometry_lib, render_lib],
+  link_whole : [mesh_io_lib, step_lib, prism_lib, exact_geometry_lib, render_lib],
   pic : true)
 
 # What apps and tests build against: our headers, OctoMap/Eigen (they appear in the public API),
@@ -80,4 +87,4 @@ blockplan_dep = declare_dependency(
   include_directories : inc,
   link_with : blockplan_lib,
   dependencies : [octomap_dep, eigen_dep, openmp_dep, pcl_visualization_dep.partial_dependency(links : true),
-                  embree_dep.partial_dependency(links : true)])
+                  embree_dep.partial_dependency(links : true), occt_dep.partial_dependency(links : true)])

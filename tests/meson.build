@@ -10,9 +10,13 @@ test_main = static_library('test_main', 'test_main.cpp', dependencies : doctest_
 
 # The longest tests start first, so that the short ones fill the other cores beside them.
 priorities = {'scale10k' : 40, 'decompose' : 30, 'pipeline' : 25, 'scale' : 20, 'schedule' : 10}
-foreach stage : ['mesh', 'assembly', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad', 'pipeline']
+# The STEP tests write their files with OpenCASCADE's modelling (boxes, cylinders, booleans) too.
+occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_library('TKPrim'), cpp.find_library('TKBO'),
+                                                        cpp.find_library('TKShHealing')])
+foreach stage : ['mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad', 'pipeline']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
-    dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []),
+    dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []) +
+                   (stage == 'step' ? [occt_modelling_dep] : []),
     link_with : test_main,
     cpp_args : test_env)
   # 'slow': the scale tests, left out of the sanitizer run (scripts/sanitize), which is several times slower

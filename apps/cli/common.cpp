@@ -12,7 +12,7 @@
 namespace blockplan::cli {
 
 void add_assembly_argument(CLI::App& app, std::string& path) {
-  app.add_option("ASSEMBLY", path, "assembly.json, a directory holding one, or a directory of meshes")->required();
+  app.add_option("ASSEMBLY", path, "assembly.json, a directory holding one, a directory of meshes, or a STEP file (.step, .stp)")->required();
 }
 
 void add_engine_option(CLI::App& app, std::string& engine) {
@@ -65,6 +65,9 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
          "--gravity", [&options](const std::string& s) { options.gravity = parse_vector(s, "--gravity"); },
          "gravity of a directory of meshes, x,y,z (default 0,0,-1; Y-up CAD exports: 0,-1,0); overrides an assembly.json's")
       ->type_name("X,Y,Z");
+  app.add_option("--deflection", options.step.deflection,
+                 "STEP files: largest distance from a triangle to the true surface, mm (default: 0.1 % of each product's bounding-box diagonal)")
+      ->check(CLI::PositiveNumber);
 }
 
 std::size_t parse_size(const std::string& text) {

@@ -36,7 +36,10 @@ void print_json(const Assembly& a) {
   if (!bounds.isEmpty()) out["bounds"] = {{"min", vec(bounds.min())}, {"max", vec(bounds.max())}};
   out["parts"] = nlohmann::json::array();
   for (const Part& p : a.parts) {
-    nlohmann::json part = {{"name", p.name}, {"mesh", p.mesh_file.string()}};
+    const Eigen::Quaterniond& q = p.pose.rotation;
+    nlohmann::json part = {{"name", p.name},
+                           {"mesh", p.mesh_file.string()},
+                           {"pose", {{"translation", vec(p.pose.translation)}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}};
     if (p.mass.volume > 0)
       part.update({{"vertices", p.mesh.vertex_count()},
                    {"triangles", p.mesh.triangle_count()},
@@ -57,10 +60,40 @@ void print_json(const Assembly& a) {
                              {"volume", j.volume},
                              {"area", j.area},
                              {"depth", j.depth}});
+  if (!a.step_tree.empty()) {
+    out["step"] = {{"file_units", a.step_file_units}, {"tree", nlohmann::json::array()}};
+    for (const StepNode& node : a.step_tree) {
+      nlohmann::json item = {{"name", node.name}, {"product", node.product}, {"parent", node.parent}};
+      if (node.part >= 0) item["part"] = a.parts[static_cast<std::size_t>(node.part)].name;
+      if (!node.skipped.empty()) item["skipped"] = node.skipped;
+      out["step"]["tree"].push_back(item);
+    }
+  }
   out["warnings"] = records(a.warnings);
   out["faults"] = records(a.faults);
   out["valid"] = a.faults.empty();
   std::cout << out.dump(2) << "\n";
+}
+
+/// The STEP instance tree, indented, each solid with the part it became.
+void print_step_tree(const Assembly& a) {
+  std::vector<int> depth(a.step_tree.size(), 0);
+  std::size_t skipped = 0;
+  std::printf("\nSTEP tree  (file units %s, read as mm)\n", a.step_file_units.empty() ? "not stated" : a.step_file_units.c_str());
+  for (std::size_t i = 0; i < a.step_tree.size(); ++i) {
+    const StepNode& node = a.step_tree[i];
+    if (node.parent >= 0) depth[i] = depth[static_cast<std::size_t>(node.parent)] + 1;
+    std::string line(static_cast<std::size_t>(2 + 2 * depth[i]), ' ');
+    line += node.name;
+    if (node.name != node.product && node.name.rfind("solid_", 0) != 0) line += "  (" + node.product + ")";
+    if (node.part >= 0) line += "  -> part " + std::to_string(node.part);
+    if (!node.skipped.empty()) {
+      line += "  skipped: " + node.skipped;
+      ++skipped;
+    }
+    std::printf("%s\n", line.c_str());
+  }
+  if (skipped > 0) std::printf("  %zu shape%s skipped (no solid)\n", skipped, skipped == 1 ? "" : "s");
 }
 
 void print_findings(const char* label, const std::vector<Finding>& findings) {
@@ -100,6 +133,7 @@ void print_text(const Assembly& a) {
                 static_cast<long>(p.mesh.triangle_count()), p.mass.volume, p.mass.area, centroid, size);
   }
   std::printf("\n  volume in %s^3, area in %s^2, lengths in %s\n", u, u, u);
+  if (!a.step_tree.empty()) print_step_tree(a);
   if (!a.joints.empty()) {
     std::printf("\njoints     %zu (interference fits, planned as fastened joints)\n", a.joints.size());
     for (const Joint& j : a.joints)

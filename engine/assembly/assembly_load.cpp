@@ -204,6 +204,58 @@ void apply_overrides(Assembly& assembly, bool from_manifest, bool manifest_had_u
   }
 }
 
+Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
+  StepModel model;
+  try {
+    model = read_step(path, options.step);
+  } catch (Error& e) {
+    throw e.with_file(path.string());
+  }
+  Assembly assembly;
+  assembly.source = path;
+  assembly.name = model.name;
+  assembly.units = Units::mm;  // OpenCASCADE converts every length to mm
+  assembly.step_file_units = model.file_units;
+  const std::string source = path.string();
+  if (options.units && *options.units != Units::mm)
+    assembly.warnings.push_back({source, "", "units", std::string("--units ") + units_name(*options.units) +
+                                                          " ignored: a STEP file states its units (read as mm)", {}});
+  if (options.gravity) {
+    BP_CHECK(options.gravity->allFinite() && options.gravity->norm() > 0, usage, "--gravity: the zero vector has no direction");
+    assembly.gravity = options.gravity->normalized();
+  }
+  std::size_t skipped = 0;
+  for (const StepNode& node : model.tree) skipped += node.skipped.empty() ? 0 : 1;
+  if (skipped > 0)
+    assembly.warnings.push_back({source, "", "skipped", std::to_string(skipped) +
+                                                            " STEP shape(s) without a solid skipped (wireframes, surfaces, "
+                                                            "empty compounds; `blockplan info` lists them)", {}});
+  if (model.unreadable_entities > 0)
+    assembly.warnings.push_back({source, "", "unsupported", std::to_string(model.unreadable_entities) +
+                                                                " STEP entit" + (model.unreadable_entities == 1 ? "y" : "ies") +
+                                                                " OpenCASCADE cannot read, left out (" + model.unreadable + ")", {}});
+  std::size_t non_rigid = 0;
+  for (StepPart& p : model.parts) {
+    Part part;
+    part.name = p.name;
+    part.mesh_file = path;
+    if (p.rigid) {
+      part.pose.translation = p.placement.translation();
+      part.pose.rotation = Eigen::Quaterniond(p.placement.rotation());
+    } else {
+      ++non_rigid;
+    }
+    part.mesh = std::move(p.mesh);
+    assembly.parts.push_back(std::move(part));
+  }
+  if (non_rigid > 0)
+    assembly.warnings.push_back({source, "", "mirrored", std::to_string(non_rigid) +
+                                                             " STEP instance(s) scaled or mirrored: placed as the file says, with no pose", {}});
+  assembly.step_tree = std::move(model.tree);
+  validate_parts(assembly, options, std::vector<char>(assembly.parts.size(), 1));
+  return assembly;
+}
+
 }  // namespace
 
 fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Eigen::Vector3d& gravity, bool overwrite) {
@@ -234,6 +286,8 @@ fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Ei
 Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
   std::error_code ec;
   BP_CHECK(fs::exists(path, ec), input, "no such file or directory: " << path.string());
+  if (fs::is_regular_file(path, ec) && (is_step_file(path) || looks_like_step(path)))
+    return load_step_assembly(path, options);
   std::vector<PartEntry> entries;
   Assembly assembly;
   fs::path described_by = path;

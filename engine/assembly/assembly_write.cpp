@@ -1,4 +1,6 @@
+#include <cctype>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "blockplan/assembly.hpp"
@@ -29,6 +31,69 @@ fs::path write_assembly(const fs::path& dir, const std::string& name, Units unit
                             {"pose", {{"translation", {0, 0, 0}}, {"rotation_xyzw", {0, 0, 0, 1}}}}});
   }
   const fs::path file = dir / "assembly.json";
+  std::ofstream out(file);
+  out << doc.dump(2) << "\n";
+  BP_CHECK(out.good(), input, "cannot write " << file.string());
+  return file;
+}
+
+namespace {
+
+/// A file name from a product name: characters outside [A-Za-z0-9_.-] become '_', and a name
+/// already taken gets a number.
+std::string file_safe(const std::string& name, std::map<std::string, int>& taken) {
+  std::string out;
+  for (char c : name)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ? c : '_';
+  if (out.empty()) out = "part";
+  const int uses = ++taken[out];
+  return uses == 1 ? out : out + "_" + std::to_string(uses);
+}
+
+}  // namespace
+
+fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, const StepReadOptions& options,
+                                  const Eigen::Vector3d& gravity, bool overwrite) {
+  std::error_code ec;
+  const fs::path file = dir / "assembly.json";
+  BP_CHECK(overwrite || !fs::exists(file, ec), usage, file.string() << " exists already (--force replaces it)");
+  BP_CHECK(gravity.allFinite() && gravity.norm() > 0, usage, "--gravity: the zero vector has no direction");
+  StepModel model;
+  try {
+    model = read_step(step, options);
+  } catch (Error& e) {
+    throw e.with_file(step.string());
+  }
+  fs::create_directories(dir / "meshes", ec);
+  BP_CHECK(!ec, input, "cannot create " << (dir / "meshes").string() << ": " << ec.message());
+  std::map<std::string, int> taken;
+  std::vector<std::string> shape_files(model.shapes.size());
+  nlohmann::ordered_json doc;
+  doc["name"] = model.name;
+  doc["units"] = "mm";
+  const Eigen::Vector3d g = gravity.normalized();
+  doc["gravity"] = {g.x(), g.y(), g.z()};
+  doc["_source"] = "STEP file " + step.filename().string() + " (file units " +
+                   (model.file_units.empty() ? std::string("not stated") : model.file_units) + ", written in mm)";
+  doc["parts"] = nlohmann::ordered_json::array();
+  for (const StepPart& p : model.parts) {
+    std::string mesh;
+    if (p.rigid) {
+      if (shape_files[p.shape].empty()) {
+        shape_files[p.shape] = (fs::path("meshes") / (file_safe(model.shape_names[p.shape], taken) + ".stl")).string();
+        write_mesh(dir / shape_files[p.shape], model.shapes[p.shape]);
+      }
+      mesh = shape_files[p.shape];
+    } else {
+      mesh = (fs::path("meshes") / (file_safe(p.name, taken) + ".stl")).string();
+      write_mesh(dir / mesh, p.mesh);
+    }
+    const Eigen::Quaterniond q(p.placement.rotation());
+    const Eigen::Vector3d t = p.placement.translation();
+    doc["parts"].push_back({{"name", p.name},
+                            {"mesh", mesh},
+                            {"pose", {{"translation", {t.x(), t.y(), t.z()}}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}});
+  }
   std::ofstream out(file);
   out << doc.dump(2) << "\n";
   BP_CHECK(out.good(), input, "cannot write " << file.string());

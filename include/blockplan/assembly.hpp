@@ -12,6 +12,7 @@
 #include "blockplan/joint.hpp"
 #include "blockplan/mesh.hpp"
 #include "blockplan/mesh_repair.hpp"
+#include "blockplan/step_read.hpp"
 
 namespace blockplan {
 
@@ -39,7 +40,7 @@ struct Part {
 
 struct Assembly {
   std::string name;
-  std::filesystem::path source;  ///< the assembly.json or directory it was loaded from
+  std::filesystem::path source;  ///< the assembly.json, directory or STEP file it was loaded from
   Units units = Units::mm;
   Eigen::Vector3d gravity{0, 0, -1};  ///< unit vector
   std::vector<Part> parts;
@@ -49,6 +50,10 @@ struct Assembly {
   std::vector<Finding> faults;
   /// Pairs that interfere by design (threads, press fits), sorted by (a, b).
   std::vector<Joint> joints;
+  /// A STEP file's instance tree (StepNode::part indexes `parts`) and the length unit the file
+  /// declares; empty for meshes.
+  std::vector<StepNode> step_tree;
+  std::string step_file_units;
 
   Box3 bounds() const;
   /// Index of the part called `name`, or -1.
@@ -84,6 +89,8 @@ struct LoadOptions {
   std::optional<Eigen::Vector3d> gravity;
   /// Collect every fault of every part into Assembly::faults instead of throwing at the first.
   bool keep_going = false;
+  /// Tessellation of a STEP file's solids.
+  StepReadOptions step;
   /// Any vertex farther than this from the origin (metres, after the pose) is an error: such
   /// coordinates come from wrong units or corrupt files, not from a product.
   double max_coordinate_m = 1e4;
@@ -91,9 +98,10 @@ struct LoadOptions {
 
 Units parse_units(const std::string& text);  ///< "mm" | "cm" | "m"; throws Error(usage) otherwise
 
-/// Loads `path`: an assembly.json, or a directory holding one, or else a directory whose .stl, .obj
+/// Loads `path`: an assembly.json, or a directory holding one, or a directory whose .stl, .obj
 /// and .ply files are the parts (named by file stem, identity poses, units mm with a warning unless
-/// options.units says them). Every mesh is read, repaired and checked (see validate_assembly), and
+/// options.units says them), or a STEP file (read_step: a part per solid of each leaf instance,
+/// named by its instance path, in mm whatever the file's unit, gravity −z unless options.gravity). Every mesh is read, repaired and checked (see validate_assembly), and
 /// every fault of every part found: without options.keep_going the first is thrown as Error(input)
 /// naming the file and part (its message counts the others); with it they are in `faults`.
 Assembly load_assembly(const std::filesystem::path& path, const LoadOptions& options = {});
@@ -115,6 +123,14 @@ void throw_first_fault(const Assembly& assembly);
 /// `overwrite`. Returns its path.
 std::filesystem::path write_manifest_for_directory(const std::filesystem::path& dir, Units units,
                                                    const Eigen::Vector3d& gravity, bool overwrite);
+
+/// Writes DIR/assembly.json and DIR/meshes/<product>.stl for a STEP file: one mesh per product
+/// (and solid) in its own frame, shared by its instances, each part with its instance path as name
+/// and its composed placement as pose (a scaled or mirrored instance gets a mesh of its own, placed).
+/// Units mm, `gravity`. Refuses an existing assembly.json unless `overwrite`. Returns its path.
+std::filesystem::path write_assembly_from_step(const std::filesystem::path& step, const std::filesystem::path& dir,
+                                               const StepReadOptions& options, const Eigen::Vector3d& gravity,
+                                               bool overwrite);
 
 std::string part_names(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown = 6,
                        const char* separator = ", ");

@@ -145,8 +145,62 @@ def two(case, block_file=None, block_mesh=BLOCK, doc=None, **kw):
         files["meshes/block.stl"] = None
     return files
 
+STEP_HEAD = """ISO-10303-21;
+HEADER;
+FILE_DESCRIPTION(('{what}'),'2;1');
+FILE_NAME('model.step','2026-12-17T00:00:00',(''),(''),'','','');
+FILE_SCHEMA(('AUTOMOTIVE_DESIGN {{ 1 0 10303 214 1 1 1 1 }}'));
+ENDSEC;
+DATA;
+#1=APPLICATION_CONTEXT('automotive design');
+#2=PRODUCT_CONTEXT('',#1,'mechanical');
+#5=PRODUCT_DEFINITION_CONTEXT('part definition',#1,'design');
+"""
+STEP_TAIL = "ENDSEC;\nEND-ISO-10303-21;\n"
+
+def step_product(n, name):
+    """A product and its definition: entities #n..#n+2, the definition #n+2."""
+    return (f"#{n}=PRODUCT('{name}','{name}','',(#2));\n#{n+1}=PRODUCT_DEFINITION_FORMATION('','',#{n});\n"
+            f"#{n+2}=PRODUCT_DEFINITION('design','',#{n+1},#5);\n")
+
+STEP_WIRE = step_product(10, "wire") + """#13=PRODUCT_DEFINITION_SHAPE('','',#12);
+#20=(LENGTH_UNIT()NAMED_UNIT(*)SI_UNIT(.MILLI.,.METRE.));
+#21=(NAMED_UNIT(*)PLANE_ANGLE_UNIT()SI_UNIT($,.RADIAN.));
+#22=(NAMED_UNIT(*)SI_UNIT($,.STERADIAN.)SOLID_ANGLE_UNIT());
+#23=UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(1.E-07),#20,'distance_accuracy_value','');
+#24=(GEOMETRIC_REPRESENTATION_CONTEXT(3)GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT((#23))GLOBAL_UNIT_ASSIGNED_CONTEXT((#20,#21,#22))REPRESENTATION_CONTEXT('',''));
+#30=CARTESIAN_POINT('',(0.,0.,0.));
+#31=DIRECTION('',(1.,0.,0.));
+#32=VECTOR('',#31,1.);
+#33=LINE('',#30,#32);
+#34=GEOMETRIC_CURVE_SET('',(#33));
+#35=GEOMETRICALLY_BOUNDED_WIREFRAME_SHAPE_REPRESENTATION('',(#34),#24);
+#36=SHAPE_DEFINITION_REPRESENTATION(#13,#35);
+"""
+
+def step_cases():
+    info = "info {dir}/model.step"
+    write("step_not_step", {"model.step": stl_ascii(BLOCK, "block")}, info, 3, ["model.step", "not a STEP file"],
+          "an STL file named .step")
+    write("step_truncated", {"model.step": STEP_HEAD.format(what="cut off in its header")[:80]}, info, 3,
+          ["model.step", "unreadable STEP file"], "a STEP file that ends inside its header")
+    write("step_no_solid", {"model.step": STEP_HEAD.format(what="a product whose shape is one line") + STEP_WIRE + STEP_TAIL},
+          info, 3, ["model.step", "holds no solid"], "a STEP file whose only product is a wireframe line")
+    unknown = STEP_WIRE.replace("#34=GEOMETRIC_CURVE_SET", "#34=FREEFORM_SOLID_OF_THE_FUTURE").replace(
+        "GEOMETRICALLY_BOUNDED_WIREFRAME_SHAPE_REPRESENTATION", "ADVANCED_BREP_SHAPE_REPRESENTATION")
+    write("step_unsupported_entity", {"model.step": STEP_HEAD.format(what="a solid of a type OCCT does not know") + unknown + STEP_TAIL},
+          info, 3, ["model.step", "no solid OpenCASCADE can read", "1 unsupported entity", "#35"],
+          "a B-rep representation whose item is an entity type OpenCASCADE does not know")
+    cycle = (step_product(10, "outer") + step_product(20, "inner") +
+             "#30=NEXT_ASSEMBLY_USAGE_OCCURRENCE('1','','',#12,#22,$);\n"
+             "#31=NEXT_ASSEMBLY_USAGE_OCCURRENCE('2','','',#22,#12,$);\n")
+    write("step_instance_cycle", {"model.step": STEP_HEAD.format(what="two products, each a component of the other") + cycle + STEP_TAIL},
+          info, 3, ["model.step", "the instance tree has a cycle", "contains itself"],
+          "two assemblies, each listing the other as a component")
+
 def main():
     info = "info {dir}"
+    step_cases()
     write("missing_mesh", two("missing_mesh", block_missing=True), info, 3, ["part 'block'", "mesh file not found"],
           "a part's mesh file does not exist")
     write("unreadable_file", two("unreadable_file", block_dir=True), info, 3, ["part 'block'", "not a regular file"],
