@@ -271,7 +271,9 @@ TEST_CASE("STEP: bad files are refused in one line naming the file") {
   }
   const std::pair<const char*, const char*> cases[] = {
       {"mesh.step", "not a STEP file"}, {"cut.step", "unreadable STEP file"}, {"wires.step", "holds no solid"}};
-  for (const auto& [file, words] : cases) {
+  for (const auto& bad : cases) {  // no structured binding: clang 14 cannot capture one in CAPTURE
+    const char* file = bad.first;
+    const char* words = bad.second;
     CAPTURE(file);
     try {
       load_assembly(dir / file);
