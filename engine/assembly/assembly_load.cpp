@@ -121,6 +121,15 @@ Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entri
                              bool& had_units) {
   const json root = read_json(file);
   BP_CHECK(root.is_object(), input, "expected a JSON object at the top, got " << type_of(root));
+  if (root.contains("format") && root.at("format").is_string()) {
+    // another of blockplan's own files, given where the assembly belongs
+    const std::string format = root.at("format").get<std::string>();
+    BP_CHECK(format.rfind("blockplan-plan/", 0) != 0, input,
+             "this is a plan (\"format\": \"" << format << "\"), not an assembly: ASSEMBLY is the assembly.json, "
+                                                 "directory or STEP file it was planned for");
+    BP_CHECK(format.rfind("blockplan-", 0) != 0, input,
+             "this is blockplan output (\"format\": \"" << format << "\"), not an assembly.json");
+  }
   check_keys(root, {"name", "units", "gravity", "parts", "format"}, "assembly");
   Assembly assembly;
   assembly.source = file;
@@ -170,7 +179,23 @@ Assembly list_mesh_directory(const fs::path& dir, std::vector<PartEntry>& entrie
   for (const auto& item : fs::directory_iterator(dir))
     if (item.is_regular_file() && is_mesh_file(item.path())) files.push_back(item.path());
   std::sort(files.begin(), files.end());
-  BP_CHECK(!files.empty(), input, "directory holds no assembly.json and no .stl, .obj or .ply file");
+  if (files.empty()) {
+    // say what is there instead: a STEP file is an assembly of its own, not a part of this one
+    std::vector<std::string> others, steps;
+    for (const auto& item : fs::directory_iterator(dir))
+      if (item.is_regular_file()) (is_step_file(item.path()) ? steps : others).push_back(item.path().filename().string());
+    std::sort(steps.begin(), steps.end());
+    std::sort(others.begin(), others.end());
+    BP_CHECK(steps.empty(), input,
+             "directory holds no assembly.json and no .stl, .obj or .ply file, but STEP file"
+                 << (steps.size() == 1 ? " " : "s (") << steps.front() << (steps.size() == 1 ? "" : ", …)")
+                 << ": a STEP file is an assembly of its own; give its path (" << (dir / steps.front()).string() << ")");
+    std::string listing;
+    for (std::size_t k = 0; k < others.size() && k < 3; ++k) listing += (k ? ", " : "") + others[k];
+    if (others.size() > 3) listing += ", … " + std::to_string(others.size() - 3) + " more";
+    BP_FAIL(input, "directory holds no assembly.json and no .stl, .obj or .ply file"
+                       << (others.empty() ? std::string(" (it holds no files)") : " (it has " + listing + ")"));
+  }
   for (const auto& f : files) entries.push_back({f.stem().string(), f, Pose{}});
   return assembly;
 }
@@ -179,6 +204,13 @@ std::string vector_text(const Eigen::Vector3d& v) {
   std::ostringstream s;
   s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
   return s.str();
+}
+
+/// An ASCII STL whatever its name says: its first word is "solid".
+bool begins_like_ascii_stl(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string word;
+  return static_cast<bool>(in >> word) && word == "solid";
 }
 
 /// --units and --gravity: the settings of a directory of meshes, or overrides of a manifest's.
@@ -288,13 +320,22 @@ Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
   BP_CHECK(fs::exists(path, ec), input, "no such file or directory: " << path.string());
   if (fs::is_regular_file(path, ec) && (is_step_file(path) || looks_like_step(path)))
     return load_step_assembly(path, options);
+  if (fs::is_regular_file(path, ec) && (is_mesh_file(path) || begins_like_ascii_stl(path)))
+    throw Error(ErrorCategory::input,
+                "this is a mesh, which is one part, not an assembly: give the directory of the part meshes "
+                "(each a part), or an assembly.json that names them",
+                path.string());
   std::vector<PartEntry> entries;
   Assembly assembly;
   fs::path described_by = path;
   const bool from_manifest = !(fs::is_directory(path, ec) && !fs::exists(path / "assembly.json", ec));
   bool had_units = false;
   if (!from_manifest) {
-    assembly = list_mesh_directory(path, entries);
+    try {
+      assembly = list_mesh_directory(path, entries);
+    } catch (Error& e) {
+      throw e.with_file(path.string());
+    }
   } else {
     if (fs::is_directory(path, ec)) described_by = path / "assembly.json";
     try {

@@ -198,9 +198,23 @@ def step_cases():
           info, 3, ["model.step", "the instance tree has a cycle", "contains itself"],
           "two assemblies, each listing the other as a component")
 
+def wrong_file_cases():
+    """Files given where an assembly belongs that are something else: each is named for what it is."""
+    write("assembly_is_mesh", {"meshes/block.stl": stl_ascii(BLOCK, "block")}, "info {dir}/meshes/block.stl", 3,
+          ["block.stl", "this is a mesh, which is one part, not an assembly"], "one part's STL given as the assembly")
+    write("assembly_is_mesh_by_content", {"meshes/block.txt": stl_ascii(BLOCK, "block")}, "info {dir}/meshes/block.txt", 3,
+          ["block.txt", "this is a mesh"], "an ASCII STL under another extension, given as the assembly")
+    write("directory_of_step", {"meshes/model.step": STEP_HEAD.format(what="a wire") + STEP_WIRE + STEP_TAIL},
+          "info {dir}/meshes", 3, ["meshes", "but STEP file model.step", "give its path"],
+          "a directory holding a STEP file, given as the assembly")
+    write("directory_of_other_files", {"meshes/part.iges": "IGES is not read\n", "meshes/notes.txt": "notes\n"},
+          "info {dir}/meshes", 3, ["meshes", "no .stl, .obj or .ply file", "(it has notes.txt, part.iges)"],
+          "a directory of files blockplan does not read")
+
 def main():
     info = "info {dir}"
     step_cases()
+    wrong_file_cases()
     write("missing_mesh", two("missing_mesh", block_missing=True), info, 3, ["part 'block'", "mesh file not found"],
           "a part's mesh file does not exist")
     write("unreadable_file", two("unreadable_file", block_dir=True), info, 3, ["part 'block'", "not a regular file"],
@@ -324,6 +338,9 @@ def plan_cases(blockplan):
     (other / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
     write_case_json(other, "verify {dir} {dir}/plan.json", 3, ["'lid'", "not for this assembly"],
                     "a plan of another assembly, whose parts this one does not have")
+    write("assembly_is_plan", {"plan.json": (good / "plan.json").read_text()}, "", 0, [], "")
+    write_case_json(HERE / "assembly_is_plan", "plan {dir}/plan.json", 3,
+                    ["plan.json", "this is a plan", "not an assembly"], "a plan.json given where the assembly belongs")
 
 def write_case_json(d, command, code, words, note):
     (d / "case.json").write_text(json.dumps({"what": note, "command": command, "exit": code, "words": words}, indent=2) + "\n")
