@@ -1,4 +1,4 @@
-cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/info.cpp', 'cli/voxelize.cpp',
+cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/progress.cpp', 'cli/info.cpp', 'cli/voxelize.cpp',
   'cli/generate.cpp',
   'cli/contacts.cpp',
   'cli/dig.cpp',

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "blockplan/mesh_io.hpp"
@@ -323,4 +324,36 @@ TEST_CASE("info lists every fault of every part before it exits 3, as text and a
   r = test::run_cli("plan " + dir.string());
   CHECK(r.exit_code == 3);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
+}
+
+TEST_CASE("progress: stage lines rewritten in place on a terminal, none through a pipe, plain lines with --progress always") {
+  const std::string fixture = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/cube_notch";
+  // under a pseudo-terminal (script(1) from util-linux), which carries stderr to its stdout
+  const auto out = test::scratch("progress") / "tty.txt";
+  const std::string command = "script -qfec '" + std::string(BLOCKPLAN_EXE) + " plan " + fixture + " -q' /dev/null > " +
+                              out.string();
+  REQUIRE(std::system(command.c_str()) == 0);
+  const std::string tty = test::read_text(out);
+  for (const char* stage : {"blockplan plan: loading", "blockplan plan: contacts", "voxels 2/2 parts",
+                            "planning 2/2 parts apart", "blockplan plan: done in "})
+    CHECK(tty.find(stage) != std::string::npos);
+  CHECK(tty.find("\r\033[K") != std::string::npos);  // one line, rewritten
+  // it ends with the final figures
+  CHECK(tty.rfind(": 1 removal") != std::string::npos);
+  CHECK(tty.rfind(": 1 removal") > tty.rfind("planning 2/2"));
+  // through a pipe: no progress, and no warnings for this fixture, so stderr is empty
+  const auto piped = test::run_cli("plan " + fixture + " -q");
+  CHECK(piped.exit_code == 0);
+  CHECK(piped.err.empty());
+  // --progress always: plain lines, for logs
+  const auto logged = test::run_cli("plan " + fixture + " -q --progress always");
+  CHECK(logged.err.find('\r') == std::string::npos);
+  std::istringstream lines(logged.err);
+  int count = 0;
+  for (std::string line; std::getline(lines, line); ++count) CHECK(line.rfind("blockplan plan: ", 0) == 0);
+  CHECK(count >= 4);
+  CHECK(logged.err.find("blockplan plan: done in ") != std::string::npos);
+  const auto verify = test::run_cli("verify " + fixture + " " + (out.parent_path() / "none.json").string() + " --progress always");
+  CHECK(verify.exit_code == 3);  // no such plan: the error still comes on a line of its own
+  CHECK(verify.err.find("\nblockplan: input error") != std::string::npos);
 }

@@ -69,7 +69,5 @@ void refuse_faults(const Assembly& assembly);
 Eigen::Vector3d parse_vector(const std::string& text, const char* option);
 void print_warnings(const std::vector<Warning>& warnings);
 
-/// A progress callback drawing "label done/total" on stderr, or nothing when stderr is no terminal.
-std::function<void(std::size_t, std::size_t)> progress_line(const std::string& label);
 
 }  // namespace blockplan::cli

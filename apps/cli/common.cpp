@@ -8,6 +8,7 @@
 
 #include "blockplan/error.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 
@@ -105,6 +106,7 @@ void add_voxel_options(CLI::App& app, VoxelOptions& options) {
 namespace {
 
 void print_finding(const char* label, const Finding& f) {
+  ProgressPrinter::make_room();
   std::cerr << "blockplan: " << label << ": ";
   if (!f.file.empty()) std::cerr << f.file << ": ";
   if (!f.part.empty()) std::cerr << "part '" << f.part << "': ";
@@ -142,13 +144,6 @@ Assembly load_for_cli(const std::string& path, const LoadOptions& options) {
   Assembly assembly = load_with_faults(path, options);
   refuse_faults(assembly);
   return assembly;
-}
-
-std::function<void(std::size_t, std::size_t)> progress_line(const std::string& label) {
-  if (!isatty(STDERR_FILENO)) return {};
-  return [label](std::size_t done, std::size_t total) {
-    std::cerr << "\r" << label << " " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
-  };
 }
 
 }  // namespace blockplan::cli

@@ -8,6 +8,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/report.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -19,10 +20,13 @@ struct PlanCliOptions {
   LoadOptions load;
   PlanOptions plan;
   ThreadOptions threads;
+  ProgressOptions progress;
 };
 
 int run(PlanCliOptions o) {
   apply_threads(o.threads);
+  ProgressPrinter progress("plan", o.progress);
+  progress.report({"loading", 0, 0, ""});
   const Assembly a = load_for_cli(o.assembly, o.load);
   o.plan.method = parse_method(o.method);
   o.plan.engine = parse_engine(o.engine);
@@ -30,7 +34,9 @@ int run(PlanCliOptions o) {
   o.plan.record_digs = parse_dig_records(o.digs);
   if (!o.weights.empty()) o.plan.weights = {o.weights[0], o.weights[1], o.weights[2]};
   if (o.explain) o.plan.explain = [](const std::string& line) { std::cout << line << "\n"; };
+  o.plan.progress = progress.sink();
   const Plan plan = plan_assembly(a, o.plan);
+  progress.finish(std::to_string(plan.steps.size()) + (plan.steps.size() == 1 ? " removal" : " removals"));
   print_warnings(plan.warnings);
   if (!o.out.empty()) write_plan_json(o.out, a, plan);
   if (!o.dot.empty()) write_tree_dot(o.dot, a, plan);
@@ -78,6 +84,7 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   add_stability_option(*app, options->plan.removal);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_progress_option(*app, options->progress);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

@@ -6,6 +6,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/verify.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -15,23 +16,29 @@ struct VerifyCliOptions {
   LoadOptions load;
   RemovalOptions removal;
   ThreadOptions threads;
+  ProgressOptions progress;
 };
 
 int run(const VerifyCliOptions& o) {
   apply_threads(o.threads);
+  ProgressPrinter progress("verify", o.progress);
+  progress.report({"loading", 0, 0, ""});
   const Assembly a = load_for_cli(o.assembly, o.load);
   const std::vector<PlanStep> steps = read_plan_steps(o.plan);
   const auto start = std::chrono::steady_clock::now();
+  progress.report({"contacts", 0, 0, ""});
   const LiaisonGraph graph = find_contacts(a);
+  progress.report({"exact engine", 0, 0, ""});
   const auto engine = make_exact_engine(a);
   const Verdict v = [&] {
     try {
-      return verify_plan(a, graph, *engine, steps, o.removal);
+      return verify_plan(a, graph, *engine, steps, o.removal, progress.sink());
     } catch (Error& e) {
       throw e.with_file(o.plan);  // a plan of another assembly: name the plan
     }
   }();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.finish(v.valid ? "valid" : "invalid at step " + std::to_string(v.steps_checked));
   if (v.valid) {
     std::printf("valid: %d steps replayed with the exact engine take %s apart completely (%.3f s)\n", v.steps_checked,
                 a.name.c_str(), seconds);
@@ -51,6 +58,7 @@ void add_verify_command(CLI::App& root, Commands& commands) {
   add_stability_option(*app, options->removal);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_progress_option(*app, options->progress);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

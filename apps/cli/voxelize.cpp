@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -12,15 +13,19 @@ struct VoxelizeOptions {
   LoadOptions load;
   VoxelOptions voxel;
   ThreadOptions threads;
+  ProgressOptions progress;
 };
 
 int run(const VoxelizeOptions& o) {
   apply_threads(o.threads);
   const Assembly a = load_for_cli(o.assembly, o.load);
   VoxelOptions voxel = o.voxel;
-  voxel.progress = progress_line("voxelising parts");
+  ProgressPrinter progress("voxelize", o.progress);
+  if (const ProgressSink sink = progress.sink())
+    voxel.progress = [sink](std::size_t done, std::size_t total) { sink({"voxels", done, total, "parts"}); };
   const auto start = std::chrono::steady_clock::now();
   const VoxelScene scene = voxelize(a, voxel);
+  progress.finish(std::to_string(scene.voxel_count()) + " voxels");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   print_warnings(scene.warnings);
   const auto files = write_octrees(scene, a, o.out);
@@ -50,6 +55,7 @@ void add_voxelize_command(CLI::App& root, Commands& commands) {
   add_voxel_options(*app, options->voxel);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_progress_option(*app, options->progress);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

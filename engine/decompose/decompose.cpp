@@ -122,11 +122,20 @@ class Planner {
     if (o_.removal.check_stability && o_.removal.stability == StabilityRule::given) warn_unsupported(root);
     std::deque<int> queue;
     if (!root.leaf()) queue.push_back(0);  // one part alone is a plan of no steps
+    // progress: parts standing alone (leaves) of all n, which only grows, and ends at n
+    std::size_t apart = 0;
+    const auto report = [&] {
+      if (o_.progress) o_.progress({"planning", apart, a_.parts.size(), "parts apart"});
+    };
+    report();
     while (!queue.empty()) {
       const int id = queue.front();
       queue.pop_front();
-      for (int child : decompose(id))
+      for (int child : decompose(id)) {
         if (!plan_.nodes[static_cast<std::size_t>(child)].leaf()) queue.push_back(child);
+        else ++apart;
+      }
+      report();
     }
     plan_.timings.total = since(start);
     return std::move(plan_);
@@ -633,10 +642,22 @@ Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph
 
 Plan plan_assembly(const Assembly& assembly, const PlanOptions& options) {
   const auto start = Clock::now();
+  const auto report = [&options](const ProgressEvent& event) {
+    if (options.progress) options.progress(event);
+  };
+  const std::size_t n = assembly.parts.size();
+  report({"contacts", 0, 0, ""});
   const LiaisonGraph graph = find_contacts(assembly);
   const double contacts = since(start);
   const auto engine_start = Clock::now();
-  const EngineSetup setup = make_engine(assembly, options.engine, options.voxel, options.confirm_exact);
+  VoxelOptions voxel = options.voxel;
+  if (options.progress && options.engine == EngineKind::voxel) {
+    report({"voxels", 0, n, "parts"});
+    voxel.progress = [&report](std::size_t done, std::size_t total) { report({"voxels", done, total, "parts"}); };
+  } else {
+    report({options.engine == EngineKind::voxel ? "voxels" : "exact engine", 0, 0, ""});
+  }
+  const EngineSetup setup = make_engine(assembly, options.engine, voxel, options.confirm_exact);
   const double engine = since(engine_start);
   Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
   // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers

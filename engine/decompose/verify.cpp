@@ -16,7 +16,7 @@ Verdict invalid(int step, const std::string& reason, int checked) { return {fals
 }  // namespace
 
 Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& exact,
-                    const std::vector<PlanStep>& steps, const RemovalOptions& options) {
+                    const std::vector<PlanStep>& steps, const RemovalOptions& options, const ProgressSink& progress) {
   const std::size_t n = assembly.parts.size();
   const double tol = options.tolerance > 0 ? options.tolerance : graph.distance_tolerance;
   SubassemblySplits subs(n);
@@ -32,6 +32,7 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
   replay.check_stability = true;
 
   for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (progress) progress({"replay", k, steps.size(), "steps"});
     const PlanStep& step = steps[k];
     const int at = static_cast<int>(k);
     RemovalRequest q;
@@ -77,6 +78,7 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
       s << (parts.size() > 6 ? ", …" : "") << "} is never taken apart";
       return invalid(static_cast<int>(steps.size()), s.str(), static_cast<int>(steps.size()));
     }
+  if (progress) progress({"replay", steps.size(), steps.size(), "steps"});
   return {true, -1, "", static_cast<int>(steps.size())};
 }
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "blockplan/blocking.hpp"
+#include "blockplan/progress.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"
 
@@ -66,6 +67,9 @@ struct PlanOptions {
   /// Receives every decision as one line (nuclei, each growth step with τ before and after and
   /// lock changes, each validation with its outcome and blocking part); null: silent.
   std::function<void(const std::string&)> explain;
+  /// plan_assembly's stages (contacts, voxels with parts done, planning with parts taken apart)
+  /// as they happen; null: silent.
+  ProgressSink progress;
 };
 
 /// One straight-line removal: `moving` leaves the rest of the subassembly `parent` (its parts less

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "blockplan/progress.hpp"
 #include "blockplan/report.hpp"
 
 namespace blockplan {
@@ -23,6 +24,7 @@ struct Verdict {
 /// and of the floor (exact engine); every piece left must stand. A set just removed may be put
 /// down in any pose it stands in. At the end every subassembly must be a single part.
 Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& exact,
-                    const std::vector<PlanStep>& steps, const RemovalOptions& options = {});
+                    const std::vector<PlanStep>& steps, const RemovalOptions& options = {},
+                    const ProgressSink& progress = {});
 
 }  // namespace blockplan
