@@ -353,6 +353,13 @@ TEST_CASE("progress: stage lines rewritten in place on a terminal, none through 
   for (std::string line; std::getline(lines, line); ++count) CHECK(line.rfind("blockplan plan: ", 0) == 0);
   CHECK(count >= 4);
   CHECK(logged.err.find("blockplan plan: done in ") != std::string::npos);
+  // study used to print a line per run whatever stderr was; now it is progress like the rest
+  const auto study = test::run_cli("study " + fixture + " --resolutions 2 --csv " + (out.parent_path() / "s.csv").string());
+  CHECK(study.exit_code == 0);
+  CHECK(study.err.empty());
+  const auto compare = test::run_cli("compare " + fixture + " --engine exact --progress always");
+  CHECK(compare.err.find("blockplan compare: planning and verifying 0/3 methods") != std::string::npos);
+  CHECK(compare.err.find("blockplan compare: done in ") != std::string::npos);
   const auto verify = test::run_cli("verify " + fixture + " " + (out.parent_path() / "none.json").string() + " --progress always");
   CHECK(verify.exit_code == 3);  // no such plan: the error still comes on a line of its own
   CHECK(verify.err.find("\nblockplan: input error") != std::string::npos);

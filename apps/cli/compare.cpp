@@ -8,6 +8,7 @@
 #include "blockplan/report.hpp"
 #include "blockplan/verify.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -18,6 +19,7 @@ struct CompareCliOptions {
   LoadOptions load;
   VoxelOptions voxel;
   ThreadOptions threads;
+  ProgressOptions progress;
   bool lookahead = false;
 };
 
@@ -29,13 +31,20 @@ struct Row {
 
 int run(const CompareCliOptions& o) {
   apply_threads(o.threads);
+  ProgressPrinter progress("compare", o.progress);
+  progress.report({"loading", 0, 0, ""});
   const Assembly a = load_for_cli(o.assembly, o.load);
+  progress.report({"contacts", 0, 0, ""});
   const LiaisonGraph graph = find_contacts(a);
+  progress.report({"engines", 0, 0, ""});
   const EngineSetup setup = make_engine(a, parse_engine(o.engine), o.voxel, /*confirm=*/true);
   if (setup.scene) print_warnings(setup.scene->warnings);
   const auto exact = make_exact_engine(a);
   std::vector<Row> rows;
-  for (PlanMethod method : {PlanMethod::blocking_reduction, PlanMethod::morato, PlanMethod::belhadj}) {
+  const PlanMethod methods[] = {PlanMethod::blocking_reduction, PlanMethod::morato, PlanMethod::belhadj};
+  for (std::size_t m = 0; m < 3; ++m) {
+    const PlanMethod method = methods[m];
+    progress.report({"planning and verifying", m, 3, "methods"});
     PlanOptions po;
     po.method = method;
     po.lookahead = o.lookahead;
@@ -51,6 +60,7 @@ int run(const CompareCliOptions& o) {
       rows.push_back({method_name(method), k, m, m ? double(one) / m : 1.0, seconds});
     }
   }
+  progress.finish("3 methods planned and verified");
   std::printf("assembly   %s, %zu parts; every plan verified with the exact engine\n\n", a.name.c_str(), a.parts.size());
   std::printf("  %-20s %6s %9s %8s %9s\n", "method", "robots", "makespan", "speedup", "seconds");
   for (const Row& r : rows)
@@ -89,6 +99,7 @@ void add_compare_command(CLI::App& root, Commands& commands) {
   add_voxel_options(*app, options->voxel);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_progress_option(*app, options->progress);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

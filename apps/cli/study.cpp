@@ -11,6 +11,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/study.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 #include "gnuplot.hpp"
 
 namespace blockplan::cli {
@@ -23,6 +24,7 @@ struct StudyCliOptions {
   LoadOptions load;
   PlanOptions plan;
   ThreadOptions threads;
+  ProgressOptions progress;
 };
 
 std::pair<int, int> parse_shard(const std::string& text) {
@@ -97,8 +99,14 @@ int run(const StudyCliOptions& o) {
     BP_CHECK(!o.assembly.empty(), usage, "study needs an ASSEMBLY (or --merge FILES)");
     BP_CHECK(!o.resolutions.empty(), usage, "study needs --resolutions r1,r2,...");
     const auto [shard, shards] = parse_shard(o.shard);
+    ProgressPrinter progress("study", o.progress);
+    progress.report({"loading", 0, 0, ""});
     const Assembly a = load_for_cli(o.assembly, o.load);
+    progress.report({"contacts", 0, 0, ""});
     const LiaisonGraph graph = find_contacts(a);
+    std::size_t mine = 0, done = 0;  // this shard's runs
+    for (std::size_t k = 0; k < o.resolutions.size(); ++k)
+      if (static_cast<int>(k % static_cast<std::size_t>(shards)) == shard) ++mine;
     std::ofstream jsonl;
     if (!o.jsonl.empty()) {
       jsonl.open(o.jsonl);
@@ -106,10 +114,12 @@ int run(const StudyCliOptions& o) {
     }
     for (std::size_t k = 0; k < o.resolutions.size(); ++k) {
       if (static_cast<int>(k % static_cast<std::size_t>(shards)) != shard) continue;
-      std::cerr << "study: run " << k << ", resolution " << o.resolutions[k] << "\n";
+      progress.report({"resolutions", done, mine, "runs"});
       rows.push_back(run_study(a, graph, o.resolutions[k], o.plan, static_cast<int>(k)));
       if (jsonl.is_open()) jsonl << study_json_line(rows.back()) << "\n" << std::flush;
+      ++done;
     }
+    progress.finish(std::to_string(done) + " runs");
     if (jsonl.is_open()) return 0;  // a shard: the merge writes the table
   }
   write_csv(o.csv, rows);
@@ -134,6 +144,7 @@ void add_study_command(CLI::App& root, Commands& commands) {
   app->add_option("--directions", options->plan.directions, "DIG directions per cone")->check(CLI::Range(1, 100000));
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_progress_option(*app, options->progress);
   commands.push_back({app, [options] { return run(*options); }});
 }
 
