@@ -25,6 +25,7 @@
 #include "blockplan/removal.hpp"
 #include "blockplan/verify.hpp"
 #include "cli/gnuplot.hpp"
+#include "cli/progress.hpp"
 #include "blockplan/voxel.hpp"
 
 using namespace blockplan;
@@ -162,7 +163,7 @@ void real_assembly_table(const std::vector<std::string>& paths, int repeats) {
 
 void print(const Row& r) {
   all_rows.push_back(r);
-  std::printf("%-12s %6zu %-10s %7d %10.4f %11.4f %12zu %10.4f %8.2f\n", r.kind.c_str(), r.parts, r.stage, r.threads,
+  std::printf("%-12s %6zu %-19s %7d %10.4f %11.4f %12zu %10.4f %8.2f\n", r.kind.c_str(), r.parts, r.stage, r.threads,
               r.seconds, 1e3 * r.seconds / r.parts, r.items, r.items ? r.seconds / (r.items / 1e6) : 0.0, r.speedup);
   std::fflush(stdout);
 }
@@ -201,6 +202,10 @@ int main(int argc, char** argv) {
                  "time only these assemblies from disk (directories or assembly.json): load, contacts, plan on each "
                  "engine, verify")
       ->delimiter(',');
+  cli::ReportOptions report;
+  app.add_option("--progress", report.progress,
+                 "which assembly and stage is being timed, on stderr: auto (in place on a terminal; default), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
   bool lock_test = false;
   app.add_flag("--lock-test", lock_test,
                "time only the lock test (cone classification), floating point against exact, on normal sets of "
@@ -219,7 +224,7 @@ int main(int argc, char** argv) {
     }
     std::printf("# medians of %d runs; voxel edge %g mm; speedup against %d thread(s)\n", repeats, resolution,
                 threads.front());
-    std::printf("%-12s %6s %-10s %7s %10s %11s %12s %10s %8s\n", "kind", "parts", "stage", "threads", "median_s",
+    std::printf("%-12s %6s %-19s %7s %10s %11s %12s %10s %8s\n", "kind", "parts", "stage", "threads", "median_s",
                 "ms_per_part", "items", "s_per_M", "speedup");
     // the paper's products first, then the generated corpus
     std::vector<std::pair<std::string, std::function<Case()>>> inputs;
@@ -230,9 +235,12 @@ int main(int argc, char** argv) {
       for (int n : sizes) inputs.push_back({kind_name, [kind, n] { return generate({kind, n, 1}); }});
     }
     std::map<std::string, std::size_t> peak_by_input;
+    cli::ProgressPrinter progress("blockplan-bench", report);
+    std::size_t inputs_done = 0;
     for (const auto& [label, make] : inputs) {
       Case c;
       omp_set_num_threads(threads.front());
+      progress.report({"assemblies", inputs_done++, inputs.size(), "", label + ": generate"});
       const double generate_s = median_of(repeats, [&] { c = make(); });
       std::size_t triangles = 0;
       for (const auto& p : c.parts) triangles += static_cast<std::size_t>(p.mesh.triangle_count());
@@ -244,6 +252,7 @@ int main(int argc, char** argv) {
           work();  // still build what later stages need
           return;
         }
+        progress.report({"assemblies", inputs_done - 1, inputs.size(), "", label + " (" + std::to_string(c.parts.size()) + " parts): " + name});
         double base = 0;
         for (int t : threads) {
           omp_set_num_threads(t);
@@ -335,16 +344,29 @@ int main(int argc, char** argv) {
           if (engine == confirmed.get()) voxel_plan = std::move(p);
           return steps;
         });
+      // What progress costs the planner: the same exact plan with a printer listening (plain lines, as
+      // `--progress always` writes them, into a stream of its own); compare with plan-exact's row.
+      stage("plan-exact-progress", [&] {
+        forget_freedom_answers();
+        std::ostringstream lines;
+        cli::ReportOptions always;
+        always.progress = "always";
+        cli::ProgressPrinter listener("blockplan plan", always, lines);
+        PlanOptions po;
+        po.progress = listener.sink();
+        return plan_blocking_reduction(a, contacts, *exact_engine, po).steps.size();
+      });
       const std::vector<PlanStep> replay = plan_steps(a, voxel_plan);
       stage("verify", [&] {
         const Verdict v = verify_plan(a, contacts, *exact_engine, replay);
         BP_CHECK(v.valid, internal, "the voxel plan of " << label << " does not verify: " << v.reason);
         return static_cast<std::size_t>(v.steps_checked);
       });
-      std::printf("%-12s %6zu %-10s peak memory so far %.1f MiB\n", label.c_str(), c.parts.size(), "memory",
+      std::printf("%-12s %6zu %-19s peak memory so far %.1f MiB\n", label.c_str(), c.parts.size(), "memory",
                   peak_rss() / 1048576.0);
       peak_by_input[label + "/" + std::to_string(c.parts.size())] = peak_rss();
     }
+    progress.finish(std::to_string(inputs.size()) + " assemblies");
     if (!csv.empty()) {
       std::ofstream out(csv);
       BP_CHECK(out.good(), input, "cannot write " << csv);

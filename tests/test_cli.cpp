@@ -330,8 +330,8 @@ TEST_CASE("progress: stage lines rewritten in place on a terminal, none through 
   const std::string fixture = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/cube_notch";
   // under a pseudo-terminal (script(1) from util-linux), which carries stderr to its stdout
   const auto out = test::scratch("progress") / "tty.txt";
-  const std::string command = "script -qfec '" + std::string(BLOCKPLAN_EXE) + " plan " + fixture + " -q' /dev/null > " +
-                              out.string();
+  const std::string command = "script -qfec '" + std::string(BLOCKPLAN_EXE) + " plan " + fixture +
+                              " > /dev/null' /dev/null > " + out.string();
   REQUIRE(std::system(command.c_str()) == 0);
   const std::string tty = test::read_text(out);
   for (const char* stage : {"blockplan plan: loading", "blockplan plan: contacts", "voxels 2/2 parts",
@@ -363,4 +363,95 @@ TEST_CASE("progress: stage lines rewritten in place on a terminal, none through 
   const auto verify = test::run_cli("verify " + fixture + " " + (out.parent_path() / "none.json").string() + " --progress always");
   CHECK(verify.exit_code == 3);  // no such plan: the error still comes on a line of its own
   CHECK(verify.err.find("\nblockplan: input error") != std::string::npos);
+}
+
+TEST_CASE("--quiet: every command prints nothing but errors, and still writes the files it was asked for") {
+  // a directory of meshes without --units warns that it assumes mm: the warning --quiet must hide
+  const fs::path root = test::scratch("quiet"), dir = root / "meshes", out = root / "out";
+  fs::create_directories(dir);
+  write_mesh(dir / "a_plate.stl", make_box({0, 0, 0}, {40, 40, 5}));
+  write_mesh(dir / "b_block.stl", make_box({10, 10, 5}, {30, 30, 15}));
+  fs::create_directories(out);
+  const std::string d = dir.string(), o = out.string();
+  const auto loud = test::run_cli("info " + d);
+  REQUIRE(loud.exit_code == 0);
+  REQUIRE(loud.err.find("assuming mm") != std::string::npos);
+  REQUIRE(!loud.out.empty());
+  struct Run {
+    std::string args;
+    std::string writes;  // a file the command must still write ("" if none)
+  };
+  const Run runs[] = {
+      {"info " + d, ""},
+      {"voxelize " + d + " -o " + o + "/vox", o + "/vox/scene.ot"},
+      {"contacts " + d + " --dot " + o + "/contacts.dot", o + "/contacts.dot"},
+      {"dig " + d + " --engine exact --csv " + o + "/dig.csv", o + "/dig.csv"},
+      {"removable " + d + " --parts b_block --engine exact", ""},
+      {"plan " + d + " --engine exact --out " + o + "/plan.json", o + "/plan.json"},
+      {"verify " + d + " " + o + "/plan.json", ""},
+      {"simulate " + o + "/plan.json", ""},
+      {"compare " + d + " --engine exact --csv " + o + "/compare.csv", o + "/compare.csv"},
+      {"study " + d + " --resolutions 4", ""},
+      {"generate module-grid -n 10 -o " + o + "/grid", o + "/grid/assembly.json"},
+      {"init " + d + " --force", d + "/assembly.json"},
+  };
+  for (const Run& run : runs) {
+    for (const char* flag : {" -q", " --quiet"}) {
+      const auto r = test::run_cli(run.args + flag, "quiet");
+      CAPTURE(run.args);
+      CHECK(r.exit_code == 0);
+      CHECK(r.out.empty());
+      CHECK(r.err.empty());
+      if (!run.writes.empty()) CHECK(fs::exists(run.writes));
+    }
+    if (run.args.rfind("init", 0) == 0) fs::remove(dir / "assembly.json");
+  }
+  // errors still speak, one line, with their exit code
+  const auto missing = test::run_cli("plan " + o + "/nothing -q");
+  CHECK(missing.exit_code == 3);
+  CHECK(std::count(missing.err.begin(), missing.err.end(), '\n') == 1);
+  CHECK(missing.out.empty());
+  // `removable` still answers by its exit code
+  CHECK(test::run_cli("removable " + d + " --parts a_plate --dir 0,0,1 --engine exact -q").exit_code == 1);
+  // a CSV sent to stdout on purpose still comes
+  const auto csv = test::run_cli("study " + d + " --resolutions 4 --csv - -q");
+  CHECK(csv.out.rfind("resolution,voxels,", 0) == 0);
+  // --progress outranks --quiet
+  const auto logged = test::run_cli("plan " + d + " -q --progress always");
+  CHECK(logged.out.empty());
+  CHECK(logged.err.find("blockplan plan: done in ") != std::string::npos);
+  CHECK(logged.err.find("assuming mm") == std::string::npos);
+}
+
+TEST_CASE("progress of dig, contacts, removable, voxelize and generate: counted stages, ending with the figures") {
+  const std::string fixture = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/cube_notch";
+  const fs::path out = test::scratch("progress_more");
+  struct Run {
+    std::string args, command;
+    std::vector<std::string> stages;
+  };
+  const std::vector<Run> runs = {
+      {"dig " + fixture, "dig", {"loading", "contacts 1/1 pairs", "voxels 2/2 parts", "DIG 2/2 rows", "done in "}},
+      {"dig " + fixture + " --engine exact", "dig", {"exact engine", "DIG 2/2 rows", "non-zero entries"}},
+      {"contacts " + fixture, "contacts", {"loading", "contacts 1/1 pairs", "freedom 2/2 parts", "done in ", ": 1 contacts"}},
+      {"removable " + fixture + " --parts cube", "removable", {"voxels 2/2 parts", "sweeps", ": removable"}},
+      {"voxelize " + fixture + " -o " + (out / "vox").string(), "voxelize", {"voxels 2/2 parts", " voxels"}},
+      {"generate tower -n 10 -o " + (out / "tower").string(), "generate", {"generating", "meshes ", "/10 parts", " parts"}},
+  };
+  for (const Run& run : runs) {
+    CAPTURE(run.args);
+    const auto logged = test::run_cli(run.args + " --progress always", "progress_more");
+    REQUIRE(logged.exit_code == 0);
+    CAPTURE(logged.err);
+    for (const std::string& stage : run.stages) CHECK(logged.err.find(stage) != std::string::npos);
+    std::istringstream lines(logged.err);
+    std::string line, last;
+    while (std::getline(lines, line)) {
+      CHECK(line.rfind("blockplan " + run.command + ": ", 0) == 0);
+      last = line;
+    }
+    CHECK(last.find(": done in ") != std::string::npos);
+    // through a pipe, without --progress: nothing on stderr for this fixture
+    CHECK(test::run_cli(run.args, "progress_more").err.empty());
+  }
 }

@@ -9,6 +9,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/primitives.hpp"
+#include "blockplan/report.hpp"
 #include "blockplan/subassembly_splits.hpp"
 #include "blockplan/verify.hpp"
 #include "plan_check.hpp"
@@ -337,4 +338,56 @@ TEST_CASE("degenerate assemblies: one part is a plan of no steps; a part touchin
     test::expect_plan_verifies(floating, apart,
                                test::scratch(std::string("plan_floating_") + engine_name(kind)) / "plan.json");
   }
+}
+
+TEST_CASE("plan text: the whole tree while it fits on a screen, beyond it a summary whose numbers are the tree's") {
+  const Case c = generate({GeneratedKind::module_grid, 100, 1});
+  const Assembly a = assembly_of(c);
+  PlanOptions o;
+  o.engine = EngineKind::exact;
+  const Plan plan = plan_assembly(a, o);
+  const auto lines = [](const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); };
+  const std::string full = plan_text(a, plan, {TreeText::full, 50});
+  // every node on a line of its own, every join too
+  CHECK(lines(full) >= plan.nodes.size() + plan.steps.size());
+  CHECK(full.find("assembly sequence") != std::string::npos);
+  const std::string automatic = plan_text(a, plan, {TreeText::automatic, 50});
+  CHECK(automatic.find("assembly sequence") == std::string::npos);
+  CHECK(lines(automatic) < 30);
+  CHECK(automatic == plan_text(a, plan, {TreeText::summary, 50}));
+  // a screen tall enough for all of it gets all of it
+  CHECK(plan_text(a, plan, {TreeText::automatic, 100000}) == full);
+
+  // the summary's figures, counted here from the tree
+  std::size_t depth = 0, widest = 0, subassemblies = 0;
+  for (const TreeNode& n : plan.nodes) {
+    std::size_t d = 0;
+    for (int p = n.parent; p >= 0; p = plan.nodes[static_cast<std::size_t>(p)].parent) ++d;
+    depth = std::max(depth, d);
+    widest = std::max(widest, n.children.size());
+    subassemblies += n.parts.size() > 1;
+  }
+  CAPTURE(automatic);
+  CHECK(automatic.find("depth " + std::to_string(depth) + "; " + std::to_string(subassemblies) + " subassemblies and " +
+                       std::to_string(a.parts.size()) + " single parts") != std::string::npos);
+  CHECK(automatic.find("widest layer: " + std::to_string(widest) + " sets") != std::string::npos);
+  // the largest subassembly below the whole leads the list
+  std::size_t largest = 0;
+  for (std::size_t id = 1; id < plan.nodes.size(); ++id) largest = std::max(largest, plan.nodes[id].parts.size());
+  CHECK(automatic.find("largest subassemblies:\n    " + std::to_string(largest) + " parts") != std::string::npos);
+  // the makespans are the simulator's, in both texts
+  const JobTree jobs = job_tree(plan);
+  const std::string line = "assembly line makespan " + std::to_string(simulate_line(jobs, 1).makespan) + " on 1 robot, " +
+                           std::to_string(simulate_line(jobs, 2).makespan) + " on 2";
+  CHECK(automatic.find(line) != std::string::npos);
+  CHECK(full.find(line) != std::string::npos);
+  // the CLI: --tree full prints every line the summary leaves out
+  const auto dir = test::scratch("plan_text_grid");
+  write_case(dir, c);
+  const auto summary_run = test::run_cli("plan " + dir.string() + " --engine exact", "tree_auto");
+  const auto full_run = test::run_cli("plan " + dir.string() + " --engine exact --tree full", "tree_full");
+  REQUIRE(summary_run.exit_code == 0);
+  REQUIRE(full_run.exit_code == 0);
+  CHECK(summary_run.out.find("summary: --tree full prints all of it") != std::string::npos);
+  CHECK(lines(full_run.out) > lines(summary_run.out) + plan.steps.size());
 }

@@ -61,6 +61,8 @@ std::size_t parse_size(const std::string& text);
 /// Loads the assembly and prints its warnings on stderr; every fault of every part is printed, one
 /// line each, and the command fails with exit 3 (input).
 Assembly load_for_cli(const std::string& path, const LoadOptions& options);
+/// The same, reporting the stage on `progress`.
+Assembly load_for_cli(const std::string& path, const LoadOptions& options, class ProgressPrinter& progress);
 /// The same, but the faults are left in Assembly::faults for the caller to show (info) before
 /// refuse_faults() ends the command.
 Assembly load_with_faults(const std::string& path, LoadOptions options);
@@ -68,6 +70,8 @@ void refuse_faults(const Assembly& assembly);
 /// "x,y,z" as a vector; Error(usage) naming `option` otherwise.
 Eigen::Vector3d parse_vector(const std::string& text, const char* option);
 void print_warnings(const std::vector<Warning>& warnings);
+/// Whether print_warnings prints (default yes); --quiet turns it off for the run.
+void show_warnings(bool shown);
 
 
 }  // namespace blockplan::cli

@@ -115,7 +115,14 @@ void print_finding(const char* label, const Finding& f) {
 
 }  // namespace
 
+namespace {
+bool warnings_shown = true;  // one run, one reader: a process-wide setting like a log level
+}  // namespace
+
+void show_warnings(bool shown) { warnings_shown = shown; }
+
 void print_warnings(const std::vector<Warning>& warnings) {
+  if (!warnings_shown) return;
   // a large assembly can repeat one warning for thousands of parts: show the first few
   constexpr std::size_t kShown = 10;
   for (std::size_t k = 0; k < warnings.size() && k < kShown; ++k) print_finding("warning", warnings[k]);
@@ -144,6 +151,11 @@ Assembly load_for_cli(const std::string& path, const LoadOptions& options) {
   Assembly assembly = load_with_faults(path, options);
   refuse_faults(assembly);
   return assembly;
+}
+
+Assembly load_for_cli(const std::string& path, const LoadOptions& options, ProgressPrinter& progress) {
+  progress.report({"loading"});
+  return load_for_cli(path, options);
 }
 
 }  // namespace blockplan::cli

@@ -19,7 +19,7 @@ struct CompareCliOptions {
   LoadOptions load;
   VoxelOptions voxel;
   ThreadOptions threads;
-  ProgressOptions progress;
+  ReportOptions report;
   bool lookahead = false;
 };
 
@@ -31,12 +31,11 @@ struct Row {
 
 int run(const CompareCliOptions& o) {
   apply_threads(o.threads);
-  ProgressPrinter progress("compare", o.progress);
-  progress.report({"loading", 0, 0, ""});
-  const Assembly a = load_for_cli(o.assembly, o.load);
-  progress.report({"contacts", 0, 0, ""});
+  ProgressPrinter progress("blockplan compare", o.report);
+  const Assembly a = load_for_cli(o.assembly, o.load, progress);
+  progress.report({"contacts"});
   const LiaisonGraph graph = find_contacts(a);
-  progress.report({"engines", 0, 0, ""});
+  progress.report({"engines"});
   const EngineSetup setup = make_engine(a, parse_engine(o.engine), o.voxel, /*confirm=*/true);
   if (setup.scene) print_warnings(setup.scene->warnings);
   const auto exact = make_exact_engine(a);
@@ -61,10 +60,6 @@ int run(const CompareCliOptions& o) {
     }
   }
   progress.finish("3 methods planned and verified");
-  std::printf("assembly   %s, %zu parts; every plan verified with the exact engine\n\n", a.name.c_str(), a.parts.size());
-  std::printf("  %-20s %6s %9s %8s %9s\n", "method", "robots", "makespan", "speedup", "seconds");
-  for (const Row& r : rows)
-    std::printf("  %-20s %6d %9d %8.2f %9.3f\n", r.method.c_str(), r.robots, r.makespan, r.speedup, r.seconds);
   if (!o.csv.empty()) {
     std::ofstream out(o.csv);
     BP_CHECK(out.good(), input, "cannot write " << o.csv);
@@ -82,6 +77,11 @@ int run(const CompareCliOptions& o) {
       out << line;
     }
   }
+  if (o.report.quiet) return 0;
+  std::printf("assembly   %s, %zu parts; every plan verified with the exact engine\n\n", a.name.c_str(), a.parts.size());
+  std::printf("  %-20s %6s %9s %8s %9s\n", "method", "robots", "makespan", "speedup", "seconds");
+  for (const Row& r : rows)
+    std::printf("  %-20s %6d %9d %8.2f %9.3f\n", r.method.c_str(), r.robots, r.makespan, r.speedup, r.seconds);
   return 0;
 }
 
@@ -99,7 +99,7 @@ void add_compare_command(CLI::App& root, Commands& commands) {
   add_voxel_options(*app, options->voxel);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
-  add_progress_option(*app, options->progress);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

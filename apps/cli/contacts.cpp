@@ -8,6 +8,7 @@
 #include "blockplan/freedom.hpp"
 #include "blockplan/report.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 #include "report_text.hpp"
 
 namespace blockplan::cli {
@@ -19,6 +20,7 @@ struct ContactsOptions {
   LoadOptions load;
   ContactOptions contact;
   ThreadOptions threads;
+  ReportOptions report;
 };
 
 void write_dot(const std::string& file, const Assembly& a, const LiaisonGraph& g) {
@@ -34,9 +36,11 @@ void write_dot(const std::string& file, const Assembly& a, const LiaisonGraph& g
   out << "}\n";
 }
 
-int run(const ContactsOptions& o) {
+int run(ContactsOptions o) {
   apply_threads(o.threads);
-  const Assembly a = load_for_cli(o.assembly, o.load);
+  ProgressPrinter progress("blockplan contacts", o.report);
+  const Assembly a = load_for_cli(o.assembly, o.load, progress);
+  o.contact.progress = progress.counter("contacts", "pairs");
   const LiaisonGraph g = find_contacts(a, o.contact);
   const std::size_t base = a.base_part();
   std::vector<Freedom> all_others, base_only;
@@ -46,8 +50,11 @@ int run(const ContactsOptions& o) {
       if (j != i) rest.push_back(j);
     all_others.push_back(local_freedom(constraint_normals(g, {i}, rest)));
     base_only.push_back(i == base ? Freedom{} : local_freedom(constraint_normals(g, {i}, std::vector<std::size_t>{base})));
+    progress.report({"freedom", i + 1, a.parts.size(), "parts"});
   }
+  progress.finish(std::to_string(g.contacts.size()) + " contacts");
   if (!o.dot.empty()) write_dot(o.dot, a, g);
+  if (o.report.quiet) return 0;
   if (o.json) {
     nlohmann::json out{{"format", "blockplan-contacts/1"}, {"assembly", a.name}, {"units", units_name(a.units)},
                        {"distance_tolerance", g.distance_tolerance}, {"base", a.parts[base].name}};
@@ -98,6 +105,7 @@ void add_contacts_command(CLI::App& root, Commands& commands) {
       ->check(CLI::Range(0.01, 45.0));
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

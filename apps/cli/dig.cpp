@@ -6,6 +6,7 @@
 #include "blockplan/blocking.hpp"
 #include "blockplan/voxel.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -16,11 +17,13 @@ struct DigCliOptions {
   VoxelOptions voxel;
   DigOptions dig;
   ThreadOptions threads;
+  ReportOptions report;
 };
 
 int run(DigCliOptions o) {
   apply_threads(o.threads);
-  const Assembly a = load_for_cli(o.assembly, o.load);
+  ProgressPrinter progress("blockplan dig", o.report);
+  const Assembly a = load_for_cli(o.assembly, o.load, progress);
   o.dig.measure = parse_blocking(o.blocking);
   o.dig.base_only = o.freedom == "base";
   const EngineKind kind = parse_engine(o.engine);
@@ -28,16 +31,23 @@ int run(DigCliOptions o) {
   o.dig.step = resolution;  // both engines sample the same radii
   o.dig.memory_budget = o.voxel.memory_budget;
   const auto start = std::chrono::steady_clock::now();
-  const LiaisonGraph contacts = find_contacts(a);
+  ContactOptions contact;
+  contact.progress = progress.counter("contacts", "pairs");
+  const LiaisonGraph contacts = find_contacts(a, contact);
   VoxelOptions voxel = o.voxel;
   voxel.resolution = resolution;
+  voxel.progress = progress.counter("voxels", "parts");
+  if (kind == EngineKind::exact) progress.report({"exact engine"});
   const EngineSetup setup = make_engine(a, kind, voxel);
   if (setup.scene) print_warnings(setup.scene->warnings);
   const GeometryEngine* engine = setup.engine.get();
   const auto dig_start = std::chrono::steady_clock::now();
+  o.dig.progress = progress.counter("DIG", "rows");
   const Dig dig = compute_dig(a, contacts, *engine, o.dig);
   const auto end = std::chrono::steady_clock::now();
+  progress.finish(std::to_string(dig.entries()) + " non-zero entries");
   if (!o.csv.empty()) write_dig_csv(o.csv, a, dig);
+  if (o.report.quiet) return 0;
 
   std::printf("assembly   %s, %zu parts; engine %s, blocking %s, freedom from %s contacts\n", a.name.c_str(),
               a.parts.size(), engine_name(kind), blocking_name(dig.measure), o.dig.base_only ? "base" : "all");
@@ -87,6 +97,7 @@ void add_dig_command(CLI::App& root, Commands& commands) {
   add_voxel_options(*app, options->voxel);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

@@ -6,6 +6,7 @@
 #include "blockplan/generate.hpp"
 #include "blockplan/random_assembly.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -14,11 +15,13 @@ struct GenerateOptions {
   std::string kind, out;
   int parts = 100;
   std::uint64_t seed = 1;
+  ReportOptions report;
 };
 
 int run_random(const GenerateOptions& o) {
   const RandomAssembly r = random_assembly(o.seed);
   const auto file = write_case(o.out, r.assembly);
+  if (o.report.quiet) return 0;
   std::printf("%s: %s\n", file.string().c_str(), r.assembly.description.c_str());
   return 0;
 }
@@ -29,11 +32,15 @@ int run(const GenerateOptions& o) {
   request.kind = parse_generated_kind(o.kind);
   request.parts = o.parts;
   request.seed = o.seed;
+  ProgressPrinter progress("blockplan generate", o.report);
   const auto start = std::chrono::steady_clock::now();
+  progress.report({"generating"});
   const Case c = generate(request);
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto file = write_case(o.out, c);
+  const auto file = write_case(o.out, c, progress.sink());
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.finish(std::to_string(c.parts.size()) + " parts");
+  if (o.report.quiet) return 0;
   std::printf("%s: %zu parts (asked %d), %zu designed contacts\n", file.string().c_str(), c.parts.size(), o.parts,
               c.liaisons.size());
   std::printf("generated in %.3f s, written in %.3f s\n", build_s, total_s - build_s);
@@ -54,6 +61,7 @@ void add_generate_command(CLI::App& root, Commands& commands) {
       ->check(CLI::Range(10, 10000));
   app->add_option("--seed,-s", options->seed, "random seed: the same seed gives the same assembly");
   app->add_option("--out,-o", options->out, "output directory (assembly.json + meshes/)")->required();
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -14,6 +15,7 @@ struct InfoOptions {
   bool json = false;
   LoadOptions load;
   ThreadOptions threads;
+  ReportOptions report;  // loading is the work here: --quiet leaves the exit code to say if it is valid
 };
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -163,10 +165,11 @@ void add_info_command(CLI::App& root, Commands& commands) {
   app->add_flag("--json", options->json, "machine-readable output (\"format\": \"blockplan-info/2\")");
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] {
                         apply_threads(options->threads);
                         const Assembly a = load_with_faults(options->assembly, options->load);
-                        options->json ? print_json(a) : print_text(a);
+                        if (!options->report.quiet) options->json ? print_json(a) : print_text(a);
                         refuse_faults(a);
                         return 0;
                       }});

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -15,6 +16,7 @@ struct InitOptions {
   StepReadOptions step;
   std::string gravity = "0,0,-1";
   bool force = false;
+  ReportOptions report;
 };
 
 }  // namespace
@@ -30,20 +32,24 @@ void add_init_command(CLI::App& root, Commands& commands) {
   app->add_option("--units", options->units, "units of the meshes (mm, cm, m)")->check(CLI::IsMember({"mm", "cm", "m"}));
   app->add_option("--gravity", options->gravity, "gravity, x,y,z (Y-up CAD exports: 0,-1,0)")->type_name("X,Y,Z");
   app->add_flag("--force", options->force, "replace an existing assembly.json");
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] {
                         std::error_code ec;
+                        std::filesystem::path file;
                         if (std::filesystem::is_regular_file(options->dir, ec)) {
                           const std::filesystem::path step = options->dir;
-                          const auto file = write_assembly_from_step(
+                          ProgressPrinter progress("blockplan init", options->report);
+                          file = write_assembly_from_step(
                               step, options->out.empty() ? step.stem() : std::filesystem::path(options->out),
-                              options->step, parse_vector(options->gravity, "--gravity"), options->force);
-                          std::cout << "wrote " << file.string() << "\n";
-                          return 0;
+                              options->step, parse_vector(options->gravity, "--gravity"), options->force,
+                              progress.sink());
+                          progress.finish(file.string());
+                        } else {
+                          file = write_manifest_for_directory(options->dir, parse_units(options->units),
+                                                              parse_vector(options->gravity, "--gravity"),
+                                                              options->force);
                         }
-                        const auto file = write_manifest_for_directory(options->dir, parse_units(options->units),
-                                                                       parse_vector(options->gravity, "--gravity"),
-                                                                       options->force);
-                        std::cout << "wrote " << file.string() << "\n";
+                        if (!options->report.quiet) std::cout << "wrote " << file.string() << "\n";
                         return 0;
                       }});
 }

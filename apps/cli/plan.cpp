@@ -1,6 +1,9 @@
 // blockplan plan ASSEMBLY [--method blocking-reduction] [--engine voxel|exact] [--resolution R]
-//                [--out plan.json] [--dot tree.dot] [--explain]: the disassembly tree and the assembly
-// sequence.
+//                [--out plan.json] [--dot tree.dot] [--explain] [--tree auto|full|summary]: the
+// disassembly tree and the assembly sequence.
+#include <sys/ioctl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 
@@ -14,34 +17,44 @@ namespace blockplan::cli {
 namespace {
 
 struct PlanCliOptions {
-  std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", digs = "auto", out, dot;
+  std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", digs = "auto", out, dot,
+      tree = "auto";
   std::vector<double> weights;
-  bool explain = false, quiet = false;
+  bool explain = false;
   LoadOptions load;
   PlanOptions plan;
   ThreadOptions threads;
-  ProgressOptions progress;
+  ReportOptions report;
 };
+
+/// A screenful: the terminal's height when stdout is one, else 50 lines (a pipe or file gets the same
+/// text on every machine).
+std::size_t screen_lines() {
+  winsize size{};
+  if (isatty(STDOUT_FILENO) && ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_row > 10)
+    return static_cast<std::size_t>(size.ws_row) - 10;  // room for the plan's other lines
+  return 50;
+}
 
 int run(PlanCliOptions o) {
   apply_threads(o.threads);
-  ProgressPrinter progress("plan", o.progress);
-  progress.report({"loading", 0, 0, ""});
-  const Assembly a = load_for_cli(o.assembly, o.load);
+  ProgressPrinter progress("blockplan plan", o.report);
+  const Assembly a = load_for_cli(o.assembly, o.load, progress);
   o.plan.method = parse_method(o.method);
   o.plan.engine = parse_engine(o.engine);
   o.plan.measure = parse_blocking(o.blocking);
   o.plan.record_digs = parse_dig_records(o.digs);
   if (!o.weights.empty()) o.plan.weights = {o.weights[0], o.weights[1], o.weights[2]};
-  if (o.explain) o.plan.explain = [](const std::string& line) { std::cout << line << "\n"; };
+  if (o.explain && !o.report.quiet) o.plan.explain = [](const std::string& line) { std::cout << line << "\n"; };
   o.plan.progress = progress.sink();
   const Plan plan = plan_assembly(a, o.plan);
   progress.finish(std::to_string(plan.steps.size()) + (plan.steps.size() == 1 ? " removal" : " removals"));
   print_warnings(plan.warnings);
   if (!o.out.empty()) write_plan_json(o.out, a, plan);
   if (!o.dot.empty()) write_tree_dot(o.dot, a, plan);
+  if (o.report.quiet) return 0;
   if (o.explain) std::cout << "\n";
-  if (!o.quiet) std::cout << plan_text(a, plan);
+  std::cout << plan_text(a, plan, {parse_tree_text(o.tree), screen_lines()});
   return 0;
 }
 
@@ -64,7 +77,10 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   app->add_flag("!--no-confirm", options->plan.confirm_exact,
                 "voxel engine: take removal directions the voxels find free without sweeping them again exactly");
   app->add_flag("--explain", options->explain, "print every decision with its numbers");
-  app->add_flag("--quiet,-q", options->quiet, "no summary on stdout");
+  app->add_option("--tree", options->tree,
+                  "auto: the whole tree and sequence when they fit on a screen, a summary otherwise (default); full; "
+                  "summary")
+      ->check(CLI::IsMember({"auto", "full", "summary"}));
   app->add_flag("--lookahead", options->plan.lookahead,
                 "grow sets by a part and one of its neighbours when the part alone raises τ (not in the paper)");
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
@@ -84,7 +100,7 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   add_stability_option(*app, options->plan.removal);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
-  add_progress_option(*app, options->progress);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

@@ -5,19 +5,35 @@
 #include <cstdio>
 #include <iostream>
 
+#include "command.hpp"
+
 namespace blockplan::cli {
 
-void add_progress_option(CLI::App& app, ProgressOptions& options) {
-  app.add_option("--progress", options.mode,
-                 "stage lines on stderr: auto (rewritten in place on a terminal, none otherwise; default), "
-                 "always (plain lines, for logs), never")
+void add_report_options(CLI::App& app, ReportOptions& options) {
+  app.add_option_function<std::string>(
+         "--progress",
+         [&options](const std::string& mode) {
+           options.progress = mode;
+           options.progress_given = true;
+         },
+         "stage lines on stderr: auto (rewritten in place on a terminal, none otherwise; default), "
+         "always (plain lines, for logs), never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  app.add_flag_callback(
+      "--quiet,-q",
+      [&options] {
+        options.quiet = true;
+        show_warnings(false);
+      },
+      "errors only: no report on stdout, no warnings, no progress (unless --progress is given); files asked for are "
+      "still written");
 }
 
-ProgressPrinter::ProgressPrinter(const std::string& command, const ProgressOptions& options)
-    : command_("blockplan " + command) {
-  if (options.mode == "always") mode_ = Mode::lines;
-  else if (options.mode == "auto" && isatty(STDERR_FILENO)) mode_ = Mode::in_place;
+ProgressPrinter::ProgressPrinter(const std::string& command, const ReportOptions& options, std::ostream& out)
+    : command_(command), out_(out) {
+  if (options.quiet && !options.progress_given) return;
+  if (options.progress == "always") mode_ = Mode::lines;
+  else if (options.progress == "auto" && &out == &std::cerr && isatty(STDERR_FILENO)) mode_ = Mode::in_place;
 }
 
 ProgressPrinter* ProgressPrinter::active_ = nullptr;
@@ -29,7 +45,7 @@ ProgressPrinter::~ProgressPrinter() {
 
 void ProgressPrinter::make_room() {
   if (!active_ || !active_->line_open_) return;
-  std::cerr << "\r\033[K" << std::flush;
+  active_->out_ << "\r\033[K" << std::flush;
   active_->line_open_ = false;
   active_->last_draw_ = {};
 }
@@ -37,6 +53,11 @@ void ProgressPrinter::make_room() {
 ProgressSink ProgressPrinter::sink() {
   if (mode_ == Mode::off) return {};
   return [this](const ProgressEvent& event) { report(event); };
+}
+
+std::function<void(std::size_t, std::size_t)> ProgressPrinter::counter(const std::string& stage, const std::string& unit) {
+  if (mode_ == Mode::off) return {};
+  return [this, stage, unit](std::size_t done, std::size_t total) { report({stage, done, total, unit}); };
 }
 
 namespace {
@@ -58,36 +79,42 @@ void ProgressPrinter::report(const ProgressEvent& event) {
     stage_ = event.stage;
     stage_start_ = now;
   }
+  // a stage's first and last lines always show; between them, a line is built only when one is due
+  const bool force = new_stage || (event.total > 0 && event.done == event.total);
+  if (!force && !due(now)) return;
   std::string text = command_ + ": " + event.stage;
-  if (event.total > 0) text += " " + std::to_string(event.done) + "/" + std::to_string(event.total) + " " + event.unit;
+  if (event.total > 0) text += " " + std::to_string(event.done) + "/" + std::to_string(event.total);
+  if (event.total > 0 && !event.unit.empty()) text += " " + event.unit;
+  if (!event.detail.empty()) text += " — " + event.detail;
   text += ", " + seconds_text(std::chrono::duration<double>(now - start_).count());
   // the estimate assumes the rest of the stage goes as its start did; too early to say below 5 %
   const double stage_seconds = std::chrono::duration<double>(now - stage_start_).count();
   if (event.total > 0 && event.done * 20 >= event.total && event.done < event.total && stage_seconds > 1)
     text += " (about " + seconds_text(stage_seconds * static_cast<double>(event.total - event.done) / event.done) +
             " left)";
-  draw(text, new_stage || (event.total > 0 && event.done == event.total));
+  draw(text);
 }
 
 void ProgressPrinter::finish(const std::string& summary) {
   if (mode_ == Mode::off) return;
   draw(command_ + ": done in " + seconds_text(std::chrono::duration<double>(Clock::now() - start_).count()) +
-           (summary.empty() ? "" : ": " + summary),
-       true);
-  if (line_open_) std::cerr << "\n" << std::flush;
+       (summary.empty() ? "" : ": " + summary));
+  if (line_open_) out_ << "\n" << std::flush;
   line_open_ = false;
   if (active_ == this) active_ = nullptr;
 }
 
-void ProgressPrinter::draw(const std::string& text, bool force) {
-  const auto now = Clock::now();
+bool ProgressPrinter::due(Clock::time_point now) const {
   const auto gap = mode_ == Mode::lines ? std::chrono::milliseconds(1000) : std::chrono::milliseconds(50);
-  if (!force && now - last_draw_ < gap) return;
-  last_draw_ = now;
+  return now - last_draw_ >= gap;
+}
+
+void ProgressPrinter::draw(const std::string& text) {
+  last_draw_ = Clock::now();
   if (mode_ == Mode::lines) {
-    std::cerr << text << "\n" << std::flush;
+    out_ << text << "\n" << std::flush;
   } else {
-    std::cerr << "\r\033[K" << text << std::flush;  // back to the start of the line, clear it
+    out_ << "\r\033[K" << text << std::flush;  // back to the start of the line, clear it
     line_open_ = true;
     active_ = this;
   }

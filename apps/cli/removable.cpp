@@ -10,6 +10,7 @@
 #include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 #include "report_text.hpp"
 
 namespace blockplan::cli {
@@ -24,6 +25,7 @@ struct RemovableCliOptions {
   VoxelOptions voxel;
   RemovalOptions removal;
   ThreadOptions threads;
+  ReportOptions report;
 };
 
 nlohmann::json names(const Assembly& a, const std::vector<std::size_t>& parts) {
@@ -34,7 +36,8 @@ nlohmann::json names(const Assembly& a, const std::vector<std::size_t>& parts) {
 
 int run(RemovableCliOptions o) {
   apply_threads(o.threads);
-  const Assembly a = load_for_cli(o.assembly, o.load);
+  ProgressPrinter progress("blockplan removable", o.report);
+  const Assembly a = load_for_cli(o.assembly, o.load, progress);
   RemovalRequest request;
   std::vector<char> moving(a.parts.size(), 0);
   for (const std::string& name : o.parts) {
@@ -56,13 +59,21 @@ int run(RemovableCliOptions o) {
 
   const EngineKind kind = parse_engine(o.engine);
   const auto start = std::chrono::steady_clock::now();
-  const LiaisonGraph graph = find_contacts(a);
-  const EngineSetup setup = make_engine(a, kind, o.voxel);
+  ContactOptions contact;
+  contact.progress = progress.counter("contacts", "pairs");
+  const LiaisonGraph graph = find_contacts(a, contact);
+  VoxelOptions voxel = o.voxel;
+  voxel.progress = progress.counter("voxels", "parts");
+  if (kind == EngineKind::exact) progress.report({"exact engine"});
+  const EngineSetup setup = make_engine(a, kind, voxel);
   if (setup.scene) print_warnings(setup.scene->warnings);
   const auto check_start = std::chrono::steady_clock::now();
+  progress.report({"sweeps"});
   const Removal r = check_removal(a, graph, *setup.engine, request, o.removal);
   const auto end = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(end - check_start).count();
+  progress.finish(r.removable() ? "removable" : "not removable");
+  if (o.report.quiet) return r.removable() ? 0 : 1;
 
   if (o.json) {
     nlohmann::json out{{"format", "blockplan-removable/1"},
@@ -125,6 +136,7 @@ void add_removable_command(CLI::App& root, Commands& commands) {
   add_voxel_options(*app, options->voxel);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

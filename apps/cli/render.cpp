@@ -12,6 +12,7 @@
 #include "blockplan/voxel.hpp"
 #include "command.hpp"
 #include "gnuplot.hpp"
+#include "progress.hpp"
 #include "virtual_display.hpp"
 
 namespace blockplan::cli {
@@ -101,24 +102,31 @@ struct RenderCliOptions {
   std::string assembly, plan, out, size = "1024x768", part;
   LoadOptions load;
   ThreadOptions threads;
+  ReportOptions report;
 };
 
 int run_render(const RenderCliOptions& o) {
   apply_threads(o.threads);
   const RenderOptions size = parse_picture_size(o.size);
-  const Assembly a = load_for_cli(o.assembly, o.load);
+  ProgressPrinter progress("blockplan render", o.report);
+  const Assembly a = load_for_cli(o.assembly, o.load, progress);
   const std::vector<PlanStep> steps = read_plan_steps(o.plan);
   const PlanTree tree = read_plan_tree(o.plan);
   BP_CHECK(tree.assembly.empty() || tree.assembly == a.name, input,
            o.plan << ": the plan is for assembly '" << tree.assembly << "', not '" << a.name << "'");
   const VirtualDisplay display(size.width, size.height);
-  std::vector<std::filesystem::path> files = render_plan(a, steps, o.out, size);
+  std::vector<std::filesystem::path> files = render_plan(a, steps, o.out, size, progress.sink());
   files.push_back(std::filesystem::path(o.out) / "tree.png");
+  progress.report({"tree (Graphviz)"});
   write_tree_png(tree, files.back(), size);
   if (a.parts.size() <= kHeatmapUpTo) {
     files.push_back(std::filesystem::path(o.out) / "dig.png");
+    progress.report({"DIG heatmap"});
     write_dig_png(a, files.back(), size);
-  } else {
+  }
+  progress.finish(std::to_string(files.size()) + " pictures");
+  if (o.report.quiet) return 0;
+  if (a.parts.size() > kHeatmapUpTo) {
     std::printf("dig.png    not drawn: %zu parts (a heatmap is drawn up to %zu)\n", a.parts.size(), kHeatmapUpTo);
   }
   std::printf("pictures   %zu in %s (%dx%d): assembly, %zu steps, exploded, tree%s\n", files.size(), o.out.c_str(),
@@ -129,14 +137,20 @@ int run_render(const RenderCliOptions& o) {
 int run_render_cone(const RenderCliOptions& o) {
   apply_threads(o.threads);
   const RenderOptions size = parse_picture_size(o.size);
-  const Assembly a = load_for_cli(o.assembly, o.load);
+  ProgressPrinter progress("blockplan render-cone", o.report);
+  const Assembly a = load_for_cli(o.assembly, o.load, progress);
   const int part = a.find_part(o.part);
   BP_CHECK(part >= 0, usage, o.assembly << ": no part named '" << o.part << "'");
+  progress.report({"contacts"});
   const LiaisonGraph graph = find_contacts(a);
+  progress.report({"exact engine"});
   const auto engine = make_exact_engine(a);
+  progress.report({"cone and shells"});
   const Picture picture = cone_picture(a, graph, *engine, static_cast<std::size_t>(part));
   const VirtualDisplay display(size.width, size.height);
   render_picture(a, picture, o.out, size);
+  progress.finish(o.out);
+  if (o.report.quiet) return 0;
   for (const std::string& note : picture.notes) std::printf("%s\n", note.c_str());
   std::printf("picture    %s (%dx%d)\n", o.out.c_str(), size.width, size.height);
   return 0;
@@ -153,6 +167,7 @@ void add_render_commands(CLI::App& root, Commands& commands) {
   app->add_option("--size", options->size, "picture size in pixels, WIDTHxHEIGHT (default 1024x768)");
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run_render(*options); }});
 
   auto cone = std::make_shared<RenderCliOptions>();
@@ -163,6 +178,7 @@ void add_render_commands(CLI::App& root, Commands& commands) {
   cone_app->add_option("--size", cone->size, "picture size in pixels, WIDTHxHEIGHT (default 1024x768)");
   add_load_options(*cone_app, cone->load);
   add_thread_options(*cone_app, cone->threads);
+  add_report_options(*cone_app, cone->report);
   commands.push_back({cone_app, [cone] { return run_render_cone(*cone); }});
 }
 

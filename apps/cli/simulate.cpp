@@ -4,6 +4,7 @@
 #include "blockplan/report.hpp"
 #include "blockplan/schedule.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -12,6 +13,7 @@ struct SimulateCliOptions {
   std::string plan;
   std::vector<int> robots{1, 2, 3};
   bool gantt = false;
+  ReportOptions report;  // the simulation is instant: --quiet only checks that the plan reads
 };
 
 std::string node_label(const PlanTree& t, int node) {
@@ -24,6 +26,7 @@ std::string node_label(const PlanTree& t, int node) {
 
 int run(const SimulateCliOptions& o) {
   const PlanTree t = read_plan_tree(o.plan);
+  if (o.report.quiet) return 0;
   std::printf("line       %s, %s plan: %zu tree nodes\n\n", t.assembly.c_str(), t.method.c_str(), t.jobs.children.size());
   std::printf("  %6s %9s %8s %8s\n", "robots", "makespan", "speedup", "actions");
   const int one = simulate_line(t.jobs, 1).makespan;
@@ -51,6 +54,7 @@ void add_simulate_command(CLI::App& root, Commands& commands) {
   app->add_option("PLAN", options->plan, "plan.json written by blockplan plan")->required();
   app->add_option("--robots", options->robots, "robot counts, e.g. 1,2,3")->delimiter(',')->check(CLI::Range(1, 10000));
   app->add_flag("--gantt", options->gantt, "print which robot does which join at each step");
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

@@ -24,7 +24,7 @@ struct StudyCliOptions {
   LoadOptions load;
   PlanOptions plan;
   ThreadOptions threads;
-  ProgressOptions progress;
+  ReportOptions report;
 };
 
 std::pair<int, int> parse_shard(const std::string& text) {
@@ -99,10 +99,9 @@ int run(const StudyCliOptions& o) {
     BP_CHECK(!o.assembly.empty(), usage, "study needs an ASSEMBLY (or --merge FILES)");
     BP_CHECK(!o.resolutions.empty(), usage, "study needs --resolutions r1,r2,...");
     const auto [shard, shards] = parse_shard(o.shard);
-    ProgressPrinter progress("study", o.progress);
-    progress.report({"loading", 0, 0, ""});
-    const Assembly a = load_for_cli(o.assembly, o.load);
-    progress.report({"contacts", 0, 0, ""});
+    ProgressPrinter progress("blockplan study", o.report);
+    const Assembly a = load_for_cli(o.assembly, o.load, progress);
+    progress.report({"contacts"});
     const LiaisonGraph graph = find_contacts(a);
     std::size_t mine = 0, done = 0;  // this shard's runs
     for (std::size_t k = 0; k < o.resolutions.size(); ++k)
@@ -122,7 +121,7 @@ int run(const StudyCliOptions& o) {
     progress.finish(std::to_string(done) + " runs");
     if (jsonl.is_open()) return 0;  // a shard: the merge writes the table
   }
-  write_csv(o.csv, rows);
+  if (!(o.report.quiet && o.csv.empty())) write_csv(o.csv, rows);  // `--csv -` asks for stdout even then
   if (!o.plot.empty()) write_plot(o.plot, rows);
   return 0;
 }
@@ -144,7 +143,7 @@ void add_study_command(CLI::App& root, Commands& commands) {
   app->add_option("--directions", options->plan.directions, "DIG directions per cone")->check(CLI::Range(1, 100000));
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
-  add_progress_option(*app, options->progress);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

@@ -16,19 +16,18 @@ struct VerifyCliOptions {
   LoadOptions load;
   RemovalOptions removal;
   ThreadOptions threads;
-  ProgressOptions progress;
+  ReportOptions report;
 };
 
 int run(const VerifyCliOptions& o) {
   apply_threads(o.threads);
-  ProgressPrinter progress("verify", o.progress);
-  progress.report({"loading", 0, 0, ""});
-  const Assembly a = load_for_cli(o.assembly, o.load);
+  ProgressPrinter progress("blockplan verify", o.report);
+  const Assembly a = load_for_cli(o.assembly, o.load, progress);
   const std::vector<PlanStep> steps = read_plan_steps(o.plan);
   const auto start = std::chrono::steady_clock::now();
-  progress.report({"contacts", 0, 0, ""});
+  progress.report({"contacts"});
   const LiaisonGraph graph = find_contacts(a);
-  progress.report({"exact engine", 0, 0, ""});
+  progress.report({"exact engine"});
   const auto engine = make_exact_engine(a);
   const Verdict v = [&] {
     try {
@@ -40,11 +39,12 @@ int run(const VerifyCliOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish(v.valid ? "valid" : "invalid at step " + std::to_string(v.steps_checked));
   if (v.valid) {
-    std::printf("valid: %d steps replayed with the exact engine take %s apart completely (%.3f s)\n", v.steps_checked,
+    if (!o.report.quiet)
+      std::printf("valid: %d steps replayed with the exact engine take %s apart completely (%.3f s)\n", v.steps_checked,
                 a.name.c_str(), seconds);
     return 0;
   }
-  std::printf("invalid: %s\n", v.reason.c_str());
+  if (!o.report.quiet) std::printf("invalid: %s\n", v.reason.c_str());
   return 1;
 }
 
@@ -58,7 +58,7 @@ void add_verify_command(CLI::App& root, Commands& commands) {
   add_stability_option(*app, options->removal);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
-  add_progress_option(*app, options->progress);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

@@ -13,22 +13,22 @@ struct VoxelizeOptions {
   LoadOptions load;
   VoxelOptions voxel;
   ThreadOptions threads;
-  ProgressOptions progress;
+  ReportOptions report;
 };
 
 int run(const VoxelizeOptions& o) {
   apply_threads(o.threads);
-  const Assembly a = load_for_cli(o.assembly, o.load);
+  ProgressPrinter progress("blockplan voxelize", o.report);
+  const Assembly a = load_for_cli(o.assembly, o.load, progress);
   VoxelOptions voxel = o.voxel;
-  ProgressPrinter progress("voxelize", o.progress);
-  if (const ProgressSink sink = progress.sink())
-    voxel.progress = [sink](std::size_t done, std::size_t total) { sink({"voxels", done, total, "parts"}); };
+  voxel.progress = progress.counter("voxels", "parts");
   const auto start = std::chrono::steady_clock::now();
   const VoxelScene scene = voxelize(a, voxel);
   progress.finish(std::to_string(scene.voxel_count()) + " voxels");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   print_warnings(scene.warnings);
   const auto files = write_octrees(scene, a, o.out);
+  if (o.report.quiet) return 0;
 
   const char* u = units_name(a.units);
   std::printf("assembly   %s, %zu parts\n", a.name.c_str(), a.parts.size());
@@ -55,7 +55,7 @@ void add_voxelize_command(CLI::App& root, Commands& commands) {
   add_voxel_options(*app, options->voxel);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);
-  add_progress_option(*app, options->progress);
+  add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }
 

@@ -10,8 +10,29 @@
 namespace blockplan {
 namespace fs = std::filesystem;
 
+namespace {
+
+/// Whether `c` may stand in a file name written for a part: [A-Za-z0-9_.-].
+bool file_safe_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; }
+
+/// A file name from a product name: characters outside [A-Za-z0-9_.-] become '_', and a name
+/// already taken gets a number.
+std::string file_safe(const std::string& name, std::map<std::string, int>& taken) {
+  std::string out;
+  for (char c : name) out += file_safe_char(c) ? c : '_';
+  if (out.empty()) out = "part";
+  const int uses = ++taken[out];
+  return uses == 1 ? out : out + "_" + std::to_string(uses);
+}
+
+void report(const ProgressSink& progress, std::size_t done, std::size_t total) {
+  if (progress) progress({"meshes", done, total, "parts"});
+}
+
+}  // namespace
+
 fs::path write_assembly(const fs::path& dir, const std::string& name, Units units,
-                        const std::vector<PartMesh>& parts) {
+                        const std::vector<PartMesh>& parts, const ProgressSink& progress) {
   std::error_code ec;
   fs::create_directories(dir / "meshes", ec);
   BP_CHECK(!ec, input, "cannot create " << (dir / "meshes").string() << ": " << ec.message());
@@ -21,14 +42,13 @@ fs::path write_assembly(const fs::path& dir, const std::string& name, Units unit
   doc["gravity"] = {0, 0, -1};
   doc["parts"] = nlohmann::ordered_json::array();
   for (const PartMesh& p : parts) {
-    for (char c : p.name)
-      BP_CHECK(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.', usage,
-               "part name '" << p.name << "' is not file-safe");
+    for (char c : p.name) BP_CHECK(file_safe_char(c), usage, "part name '" << p.name << "' is not file-safe");
     const fs::path mesh = fs::path("meshes") / (p.name + ".stl");
     write_mesh(dir / mesh, p.mesh);
     doc["parts"].push_back({{"name", p.name},
                             {"mesh", mesh.string()},
                             {"pose", {{"translation", {0, 0, 0}}, {"rotation_xyzw", {0, 0, 0, 1}}}}});
+    report(progress, doc["parts"].size(), parts.size());
   }
   const fs::path file = dir / "assembly.json";
   std::ofstream out(file);
@@ -37,28 +57,14 @@ fs::path write_assembly(const fs::path& dir, const std::string& name, Units unit
   return file;
 }
 
-namespace {
-
-/// A file name from a product name: characters outside [A-Za-z0-9_.-] become '_', and a name
-/// already taken gets a number.
-std::string file_safe(const std::string& name, std::map<std::string, int>& taken) {
-  std::string out;
-  for (char c : name)
-    out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ? c : '_';
-  if (out.empty()) out = "part";
-  const int uses = ++taken[out];
-  return uses == 1 ? out : out + "_" + std::to_string(uses);
-}
-
-}  // namespace
-
 fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, const StepReadOptions& options,
-                                  const Eigen::Vector3d& gravity, bool overwrite) {
+                                  const Eigen::Vector3d& gravity, bool overwrite, const ProgressSink& progress) {
   std::error_code ec;
   const fs::path file = dir / "assembly.json";
   BP_CHECK(overwrite || !fs::exists(file, ec), usage, file.string() << " exists already (--force replaces it)");
   BP_CHECK(gravity.allFinite() && gravity.norm() > 0, usage, "--gravity: the zero vector has no direction");
   StepModel model;
+  if (progress) progress({"reading STEP"});
   try {
     model = read_step(step, options);
   } catch (Error& e) {
@@ -93,6 +99,7 @@ fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, con
     doc["parts"].push_back({{"name", p.name},
                             {"mesh", mesh},
                             {"pose", {{"translation", {t.x(), t.y(), t.z()}}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}});
+    report(progress, doc["parts"].size(), model.parts.size());
   }
   std::ofstream out(file);
   out << doc.dump(2) << "\n";

@@ -166,6 +166,7 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
     for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(begin); k < static_cast<std::ptrdiff_t>(end); ++k)
       compute_row(parts[static_cast<std::size_t>(k)]);
     for (std::size_t k = begin; k < end; ++k) entries += dig.rows[parts[k]].size();
+    if (options.progress) options.progress(end, parts.size());
     const double per_row = static_cast<double>(entries * sizeof(DigEntry)) / static_cast<double>(end) +
                            static_cast<double>(sizeof(std::vector<DigEntry>) + sizeof(Freedom));
     const double projected = per_row * static_cast<double>(parts.size());

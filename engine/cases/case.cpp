@@ -2,8 +2,8 @@
 
 namespace blockplan {
 
-std::filesystem::path write_case(const std::filesystem::path& dir, const Case& c) {
-  return write_assembly(dir, c.name, c.units, c.parts);
+std::filesystem::path write_case(const std::filesystem::path& dir, const Case& c, const ProgressSink& progress) {
+  return write_assembly(dir, c.name, c.units, c.parts, progress);
 }
 
 Assembly assembly_of(const Case& c, const LoadOptions& options) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "blockplan/contact.hpp"
@@ -234,10 +235,17 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
                          joint.kind == JointKind::planar ? Eigen::Vector3d::Zero() : joint.axis};
     }
   }
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs.size()); ++k) {
-    if (found[static_cast<std::size_t>(k)]) continue;  // a joint
-    const auto [a, b] = pairs[static_cast<std::size_t>(k)];
+  std::mutex progress_mutex;
+  std::size_t examined = 0;
+  const std::size_t report_every = std::max<std::size_t>(1, pairs.size() / 100);
+  const auto report = [&] {
+    if (!options.progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    if (++examined % report_every == 0 || examined == pairs.size()) options.progress(examined, pairs.size());
+  };
+  const auto examine = [&](std::size_t k) {
+    if (found[k]) return;  // a joint
+    const auto [a, b] = pairs[k];
     const Part &pa = assembly.parts[a], &pb = assembly.parts[b];
     // sample the smaller part, whose facets are the finer ones near the contact
     const bool sample_a = pa.mass.bounds.sizes().maxCoeff() <= pb.mass.bounds.sizes().maxCoeff();
@@ -253,7 +261,7 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
       if (n.dot(unit_normal(other.mesh, hit->triangle)) > -cos_facing) return;
       samples.push_back({sample_a ? n : Eigen::Vector3d(-n), weight});  // from a into b
     });
-    if (samples.empty()) continue;
+    if (samples.empty()) return;
     Contact c;
     c.a = a;
     c.b = b;
@@ -266,9 +274,14 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
     if (const auto slide = detail::slide_axis(c.normals, options.bore_band_deg, options.flank_band_deg)) {
       detail::straighten_walls(c.normals, slide->axis, slide->band_deg);
       c.slide_axis = slide->axis;
-      band[static_cast<std::size_t>(k)] = slide->band_deg;
+      band[k] = slide->band_deg;
     }
-    if (!c.normals.empty()) found[static_cast<std::size_t>(k)] = std::move(c);
+    if (!c.normals.empty()) found[k] = std::move(c);
+  };
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs.size()); ++k) {
+    examine(static_cast<std::size_t>(k));
+    report();
   }
   std::vector<double> bands;
   for (std::size_t k = 0; k < found.size(); ++k)

@@ -122,20 +122,15 @@ class Planner {
     if (o_.removal.check_stability && o_.removal.stability == StabilityRule::given) warn_unsupported(root);
     std::deque<int> queue;
     if (!root.leaf()) queue.push_back(0);  // one part alone is a plan of no steps
-    // progress: parts standing alone (leaves) of all n, which only grows, and ends at n
-    std::size_t apart = 0;
-    const auto report = [&] {
-      if (o_.progress) o_.progress({"planning", apart, a_.parts.size(), "parts apart"});
-    };
-    report();
+    report("");
     while (!queue.empty()) {
       const int id = queue.front();
       queue.pop_front();
       for (int child : decompose(id)) {
         if (!plan_.nodes[static_cast<std::size_t>(child)].leaf()) queue.push_back(child);
-        else ++apart;
+        else ++apart_;
       }
-      report();
+      report("");
     }
     plan_.timings.total = since(start);
     return std::move(plan_);
@@ -164,6 +159,16 @@ class Planner {
     if (o_.explain) o_.explain(line);
   }
 
+  /// Progress: parts standing alone (leaves) of all n — which only grows, and ends at n — and where
+  /// in the node being split the work is.
+  void report(const std::string& detail) const {
+    if (o_.progress) o_.progress({"planning", apart_, a_.parts.size(), "parts apart", detail});
+  }
+  std::string node_text(int id) const {
+    return "node " + std::to_string(id) + " (" + std::to_string(plan_.nodes[static_cast<std::size_t>(id)].parts.size()) +
+           " parts)";
+  }
+
   bool locked(const std::vector<std::size_t>& S, const std::vector<char>& in_w) const {
     // the reference is the rest of the node: W's flags (constraint_normals skips S itself)
     const std::vector<Eigen::Vector3d> normals = constraint_normals(graph_, S, in_w);
@@ -187,6 +192,10 @@ class Planner {
       d.base = base;
       d.parts = W;
       d.memory_budget = o_.voxel.memory_budget;
+      if (o_.progress)
+        d.progress = [this, where = node_text(id)](std::size_t done, std::size_t total) {
+          report(where + ": DIG " + std::to_string(done) + "/" + std::to_string(total) + " rows");
+        };
       auto computed = std::make_shared<SharedDig>();
       computed->base = base;
       computed->dig = compute_dig(a_, graph_, engine_, d);
@@ -231,6 +240,7 @@ class Planner {
     plan_.timings.dig += since(t);
 
     t = Clock::now();
+    if (o_.progress) report(node_text(id) + ": identification");
     const std::vector<std::vector<std::size_t>> sets =
         reduction ? grow_sets(W, base, nuclei, *dig)
         : o_.method == PlanMethod::morato ? morato_sets(a_, graph_, W, base, g)
@@ -273,7 +283,7 @@ class Planner {
           // layer's removals do not depend on each other's order (a precedence layer), and only in the
           // pose the layer began in
           if (p == base || (g - plan_.nodes[static_cast<std::size_t>(id)].gravity).norm() > 1e-12) break;
-          if (!removal_of({p}, minus(W, {p}), g, in_node_).removable()) continue;
+          if (!removal_of(id, {p}, minus(W, {p}), g, in_node_).removable()) continue;
         }
         if (const int child = try_remove(id, {p}, rest, g, tau_of({p})); child >= 0) children.push_back(child);
         else if (children.empty()) refusals.push_back(why_not_);
@@ -485,7 +495,7 @@ class Planner {
     q.moving = S;
     q.reference = minus(rest, S);
     q.gravity = g;
-    const Removal r = removal_of(S, q.reference, g, in_rest_);
+    const Removal r = removal_of(parent, S, q.reference, g, in_rest_);
     if (o_.explain) {
       std::ostringstream s;
       s << "  validate (τ " << tau << "): " << describe(a_, q, r);
@@ -535,7 +545,7 @@ class Planner {
   /// set was free all round (its first direction is then straight up): its contacts give the
   /// directions, the sweeps do not see gravity, and a turned subassembly can only add the floor
   /// and stability to what stops it.
-  Removal removal_of(const std::vector<std::size_t>& S, const std::vector<std::size_t>& reference,
+  Removal removal_of(int node, const std::vector<std::size_t>& S, const std::vector<std::size_t>& reference,
                      const Eigen::Vector3d& g, const std::vector<char>& present) {
     std::vector<std::size_t> key = S;
     std::sort(key.begin(), key.end());
@@ -555,6 +565,7 @@ class Planner {
     q.gravity = g;
     RemovalOptions ro = o_.removal;
     ro.hold_lone_part = hold_lone_part_;
+    if (o_.progress) report(node_text(node) + ": validation, " + std::to_string(plan_.validations) + " checks so far");
     Removal r = check_removal(a_, graph_, engine_, q, ro);
     ++plan_.validations;
     if (r.verdict == RemovalVerdict::locked || r.verdict == RemovalVerdict::blocked) stuck_[key] = r;
@@ -573,6 +584,7 @@ class Planner {
   std::vector<std::shared_ptr<const SharedDig>> digs_;  ///< by node: the DIG its children may share
   std::map<std::vector<std::size_t>, Removal> stuck_;   ///< by set: its last verdict, if locked or blocked
   std::vector<char> in_node_, in_rest_;                 ///< flags of the node being split and of what is left of it
+  std::size_t apart_ = 0;  ///< parts standing alone so far, for progress
 };
 
 }  // namespace
@@ -646,8 +658,12 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options) {
     if (options.progress) options.progress(event);
   };
   const std::size_t n = assembly.parts.size();
-  report({"contacts", 0, 0, ""});
-  const LiaisonGraph graph = find_contacts(assembly);
+  ContactOptions contact;
+  if (options.progress) {
+    report({"contacts"});
+    contact.progress = [&report](std::size_t done, std::size_t total) { report({"contacts", done, total, "pairs"}); };
+  }
+  const LiaisonGraph graph = find_contacts(assembly, contact);
   const double contacts = since(start);
   const auto engine_start = Clock::now();
   VoxelOptions voxel = options.voxel;

@@ -1,5 +1,6 @@
 #include "blockplan/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -42,6 +43,12 @@ std::string direction_text(const Eigen::Vector3d& v) {
 }
 
 namespace {
+
+/// The assembly line's makespan on 1, 2 and 3 robots (§IV-E).
+std::vector<int> line_makespans(const Plan& plan) {
+  const JobTree jobs = job_tree(plan);
+  return {simulate_line(jobs, 1).makespan, simulate_line(jobs, 2).makespan, simulate_line(jobs, 3).makespan};
+}
 
 int depth_of(const Plan& plan, int id) {
   int depth = 0;
@@ -118,11 +125,10 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
   }
   out["digs"] = digs;
   json schedule = json::array();
-  const JobTree jobs = job_tree(plan);
-  const int one = simulate_line(jobs, 1).makespan;
-  for (int k = 1; k <= 3; ++k) {
-    const int m = simulate_line(jobs, k).makespan;
-    schedule.push_back({{"robots", k}, {"makespan", m}, {"speedup", m > 0 ? double(one) / m : 1.0}});
+  const std::vector<int> makespans = line_makespans(plan);
+  for (std::size_t k = 0; k < makespans.size(); ++k) {
+    const int m = makespans[k];
+    schedule.push_back({{"robots", k + 1}, {"makespan", m}, {"speedup", m > 0 ? double(makespans[0]) / m : 1.0}});
   }
   out["schedule"] = schedule;
   out["stats"] = {{"digs", plan.digs},
@@ -186,22 +192,22 @@ void write_tree_dot(const std::filesystem::path& file, const Assembly& a, const 
   BP_CHECK(out.good(), input, "cannot write " << file.string());
 }
 
-std::string plan_text(const Assembly& a, const Plan& plan) {
+TreeText parse_tree_text(const std::string& name) {
+  if (name == "auto") return TreeText::automatic;
+  if (name == "full") return TreeText::full;
+  if (name == "summary") return TreeText::summary;
+  BP_FAIL(usage, "unknown tree text '" << name << "' (use auto, full or summary)");
+}
+
+namespace {
+
+/// The whole tree, each removed set with its motion, then the whole assembly sequence.
+std::string tree_and_sequence_text(const Assembly& a, const Plan& plan) {
   std::ostringstream s;
-  int depth = 0;
-  for (std::size_t id = 0; id < plan.nodes.size(); ++id) depth = std::max(depth, depth_of(plan, static_cast<int>(id)));
   const char* units = units_name(a.units);
   char line[256];
-  std::snprintf(line, sizeof line, "plan       %s, %zu parts: %zu removals, tree depth %d; %s engine at %.4g %s\n",
-                a.name.c_str(), a.parts.size(), plan.steps.size(), depth, engine_name(plan.engine), plan.resolution,
-                units);
-  s << line << "\ndisassembly tree (removed sets, then the remainder that keeps the base)\n";
-  // a large plan shows its top levels and first joins; plan.json has all of it
-  const bool whole = plan.nodes.size() <= 60;
-  constexpr int kShownDepth = 3;
-  constexpr std::size_t kShownJoins = 40;
-  std::function<void(int, const std::string&, bool, int)> draw = [&](int id, const std::string& indent, bool last,
-                                                                     int level) {
+  s << "\ndisassembly tree (removed sets, then the remainder that keeps the base)\n";
+  std::function<void(int, const std::string&, bool)> draw = [&](int id, const std::string& indent, bool last) {
     const TreeNode& n = plan.nodes[static_cast<std::size_t>(id)];
     s << indent << (id == 0 ? "" : last ? "└─ " : "├─ ") << "{" << part_names(a, n.parts) << "}";
     if (n.step >= 0) {
@@ -215,28 +221,85 @@ std::string plan_text(const Assembly& a, const Plan& plan) {
     }
     s << "\n";
     const std::string next = id == 0 ? "" : indent + (last ? "   " : "│  ");
-    if (!whole && level >= kShownDepth && !n.children.empty()) {
-      s << next << "└─ … " << n.parts.size() << " parts further down (plan.json has the whole tree)\n";
-      return;
-    }
-    for (std::size_t k = 0; k < n.children.size(); ++k) draw(n.children[k], next, k + 1 == n.children.size(), level + 1);
+    for (std::size_t k = 0; k < n.children.size(); ++k) draw(n.children[k], next, k + 1 == n.children.size());
   };
-  draw(0, "  ", true, 0);
+  draw(0, "  ", true);
   s << "\nassembly sequence (leaf first; the reverse of the removals)\n";
   std::size_t k = 1;
-  const auto joins = assembly_sequence(plan);
-  for (const RemovalStep* st : joins) {
-    if (k > kShownJoins && joins.size() > kShownJoins + 10) {
-      s << "  … " << joins.size() - kShownJoins << " more joins (plan.json has the whole sequence)\n";
-      break;
-    }
+  for (const RemovalStep* st : assembly_sequence(plan)) {
     const std::vector<std::size_t> onto = step_reference(plan, static_cast<std::size_t>(st - plan.steps.data()));
     s << "  " << k++ << ". join {" << part_names(a, st->moving) << "} onto {" << part_names(a, onto, 4)
       << "} along " << direction_text(-st->direction) << "\n";
   }
+  return s.str();
+}
+
+/// What a tree too long to read is like: its depth, its widest layers, its largest subassemblies.
+std::string tree_summary_text(const Assembly& a, const Plan& plan) {
+  std::ostringstream s;
+  std::size_t subassemblies = 0, leaves = 0, widest = 0, widest_node = 0;
+  std::vector<std::size_t> per_depth;
+  for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
+    const TreeNode& n = plan.nodes[id];
+    (n.parts.size() > 1 ? subassemblies : leaves) += 1;
+    const auto d = static_cast<std::size_t>(depth_of(plan, static_cast<int>(id)));
+    if (per_depth.size() <= d) per_depth.resize(d + 1, 0);
+    ++per_depth[d];
+    if (n.children.size() > widest) widest = n.children.size(), widest_node = id;
+  }
+  const auto busiest = static_cast<std::size_t>(std::max_element(per_depth.begin(), per_depth.end()) - per_depth.begin());
+  s << "\ndisassembly tree (summary: --tree full prints all of it; plan.json has it)\n"
+    << "  depth " << per_depth.size() - 1 << "; " << subassemblies << " subassemblies and " << leaves << " single parts in "
+    << plan.nodes.size() << " nodes\n"
+    << "  widest layer: " << widest << " sets taken from {" << part_names(a, plan.nodes[widest_node].parts, 3) << "} ("
+    << plan.nodes[widest_node].parts.size() << " parts)\n"
+    << "  most nodes at one depth: " << per_depth[busiest] << " at depth " << busiest << "\n";
+  // the largest subassemblies below the whole, largest first, ties in tree order
+  std::vector<std::size_t> order;
+  for (std::size_t id = 1; id < plan.nodes.size(); ++id)
+    if (plan.nodes[id].parts.size() > 1) order.push_back(id);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t p, std::size_t q) { return plan.nodes[p].parts.size() > plan.nodes[q].parts.size(); });
+  constexpr std::size_t kLargest = 5;
+  if (!order.empty()) s << "  largest subassemblies:\n";
+  for (std::size_t k = 0; k < order.size() && k < kLargest; ++k) {
+    const TreeNode& n = plan.nodes[order[k]];
+    s << "    " << n.parts.size() << " parts at depth " << depth_of(plan, static_cast<int>(order[k])) << ", "
+      << (n.step >= 0 ? "removed along " + direction_text(plan.steps[static_cast<std::size_t>(n.step)].direction)
+                      : std::string("the remainder"))
+      << ": {" << part_names(a, n.parts, 4) << "}\n";
+  }
+  return s.str();
+}
+
+/// Lines of a text.
+std::size_t line_count(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+}  // namespace
+
+std::string plan_text(const Assembly& a, const Plan& plan, const PlanTextOptions& options) {
+  std::ostringstream s;
+  int depth = 0;
+  for (std::size_t id = 0; id < plan.nodes.size(); ++id) depth = std::max(depth, depth_of(plan, static_cast<int>(id)));
+  char line[256];
+  std::snprintf(line, sizeof line, "plan       %s, %zu parts: %zu removals, tree depth %d; %s engine at %.4g %s\n",
+                a.name.c_str(), a.parts.size(), plan.steps.size(), depth, engine_name(plan.engine), plan.resolution,
+                units_name(a.units));
+  s << line;
+  const std::string whole = options.tree == TreeText::summary ? "" : tree_and_sequence_text(a, plan);
+  const bool fits = options.tree == TreeText::full || (options.tree == TreeText::automatic && line_count(whole) <= options.screen_lines);
+  s << (fits ? whole : tree_summary_text(a, plan));
+  const std::vector<int> makespans = line_makespans(plan);
+  s << "\nassembly line makespan " << makespans[0] << " on 1 robot";
+  for (std::size_t k = 1; k < makespans.size(); ++k) {
+    const int m = makespans[k];
+    std::snprintf(line, sizeof line, ", %d on %zu (speedup %.2f)", m, k + 1, m > 0 ? double(makespans[0]) / m : 1.0);
+    s << line;
+  }
+  s << "\n";
   const PlanTimings& t = plan.timings;
   std::snprintf(line, sizeof line,
-                "\ntime       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks, %zu reused)\n",
+                "time       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks, %zu reused)\n",
                 t.total, t.contacts, plan.engine == EngineKind::voxel ? "voxels" : "BVH", t.engine, t.dig, plan.digs,
                 t.identify, t.validate, plan.validations, plan.validations_reused);
   s << line;

@@ -155,13 +155,20 @@ Picture cone_picture(const Assembly& a, const LiaisonGraph& graph, const Geometr
 }
 
 std::vector<std::filesystem::path> render_plan(const Assembly& a, const std::vector<PlanStep>& steps,
-                                               const std::filesystem::path& dir, const RenderOptions& options) {
+                                               const std::filesystem::path& dir, const RenderOptions& options,
+                                               const ProgressSink& progress) {
+  const std::size_t pictures = steps.size() + 2;
+  const auto report = [&](std::size_t done) {
+    if (progress) progress({"pictures", done, pictures, "pictures"});
+  };
+  report(0);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   BP_CHECK(!ec, input, "cannot create " << dir.string() << ": " << ec.message());
   std::vector<std::filesystem::path> files;
   files.push_back(dir / "assembly.png");
   render_picture(a, assembly_picture(a), files.back(), options);
+  report(1);
   const auto subs = step_subassemblies(a, steps);
   const std::size_t width = std::max<std::size_t>(2, std::to_string(steps.size()).size());
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -169,9 +176,11 @@ std::vector<std::filesystem::path> render_plan(const Assembly& a, const std::vec
     number.insert(0, static_cast<std::size_t>(width) - std::min<std::size_t>(number.size(), width), '0');
     files.push_back(dir / ("step-" + number + ".png"));
     render_picture(a, step_picture(a, steps, subs, k), files.back(), options);
+    report(k + 2);
   }
   files.push_back(dir / "exploded.png");
   render_picture(a, exploded_picture(a, steps), files.back(), options);
+  report(pictures);
   return files;
 }
 

@@ -12,6 +12,7 @@
 #include "blockplan/joint.hpp"
 #include "blockplan/mesh.hpp"
 #include "blockplan/mesh_repair.hpp"
+#include "blockplan/progress.hpp"
 #include "blockplan/step_read.hpp"
 
 namespace blockplan {
@@ -128,9 +129,10 @@ std::filesystem::path write_manifest_for_directory(const std::filesystem::path& 
 /// (and solid) in its own frame, shared by its instances, each part with its instance path as name
 /// and its composed placement as pose (a scaled or mirrored instance gets a mesh of its own, placed).
 /// Units mm, `gravity`. Refuses an existing assembly.json unless `overwrite`. Returns its path.
+/// `progress` hears of the reading ("reading STEP") and of each part written ("meshes").
 std::filesystem::path write_assembly_from_step(const std::filesystem::path& step, const std::filesystem::path& dir,
                                                const StepReadOptions& options, const Eigen::Vector3d& gravity,
-                                               bool overwrite);
+                                               bool overwrite, const ProgressSink& progress = {});
 
 std::string part_names(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown = 6,
                        const char* separator = ", ");
@@ -146,9 +148,10 @@ struct PartMesh {
 };
 
 /// Writes DIR/assembly.json and DIR/meshes/<name>.stl (binary, identity poses). Names must be unique
-/// and file-safe ([A-Za-z0-9_.-]). Returns the assembly.json path.
+/// and file-safe ([A-Za-z0-9_.-]). Returns the assembly.json path. `progress` hears of each mesh
+/// written ("meshes", k of the parts).
 std::filesystem::path write_assembly(const std::filesystem::path& dir, const std::string& name, Units units,
-                                     const std::vector<PartMesh>& parts);
+                                     const std::vector<PartMesh>& parts, const ProgressSink& progress = {});
 
 /// An in-memory, validated assembly of `parts` (source is `name`).
 Assembly make_assembly(const std::string& name, Units units, const std::vector<PartMesh>& parts,

@@ -40,6 +40,8 @@ struct DigOptions {
   /// Judged from the rows computed so far, a block at a time in part order, so early and the same
   /// for any thread count.
   std::size_t memory_budget = 0;
+  /// Rows done of the rows asked for, after each block of rows (a twentieth of them, at least 64).
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 /// One non-zero blocking fraction of a DIG row: `part` blocks the row's part by `w` (0 < w ≤ 1).

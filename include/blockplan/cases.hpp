@@ -24,7 +24,7 @@ struct Case {
 };
 
 /// Writes DIR/assembly.json and DIR/meshes/*.stl.
-std::filesystem::path write_case(const std::filesystem::path& dir, const Case& c);
+std::filesystem::path write_case(const std::filesystem::path& dir, const Case& c, const ProgressSink& progress = {});
 
 /// The case as a validated in-memory assembly.
 Assembly assembly_of(const Case& c, const LoadOptions& options = {});

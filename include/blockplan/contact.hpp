@@ -6,6 +6,8 @@
 // planar contact has one normal; a pin in a faceted hole has one per facet.
 #pragma once
 
+#include <functional>
+
 #include <cstddef>
 #include <vector>
 
@@ -35,6 +37,9 @@ struct ContactOptions {
   /// to ~8°), and within the next one of an axis they only flank (drafts, float noise); 0: never.
   double bore_band_deg = 10;
   double flank_band_deg = 3;
+  /// Candidate pairs (boxes within the tolerance) examined of all of them, now and then (about a
+  /// hundred times in all) and at the end; called under a lock.
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 struct ContactNormal {

@@ -8,6 +8,7 @@
 
 #include "blockplan/contact.hpp"
 #include "blockplan/geometry_engine.hpp"
+#include "blockplan/progress.hpp"
 #include "blockplan/render.hpp"
 #include "blockplan/report.hpp"
 
@@ -43,8 +44,9 @@ Picture cone_picture(const Assembly& assembly, const LiaisonGraph& graph, const 
                      const ConePictureOptions& options = {});
 
 /// Writes assembly.png, step-NN.png (NN from 01) and exploded.png into `dir` (created); returns the
-/// files written, in that order.
+/// files written, in that order. `progress` hears of each picture ("pictures", k of steps + 2).
 std::vector<std::filesystem::path> render_plan(const Assembly& assembly, const std::vector<PlanStep>& steps,
-                                               const std::filesystem::path& dir, const RenderOptions& options = {});
+                                               const std::filesystem::path& dir, const RenderOptions& options = {},
+                                               const ProgressSink& progress = {});
 
 }  // namespace blockplan

@@ -27,8 +27,22 @@ std::string direction_text(const Eigen::Vector3d& v);
 /// "12.5 mm": a length in model units with the assembly's unit, four significant digits.
 std::string length_text(double v, const Assembly& assembly);
 
-/// A readable summary: the tree with each removal, the assembly sequence, the timings.
-std::string plan_text(const Assembly& assembly, const Plan& plan);
+/// How much of the tree a plan's text shows.
+enum class TreeText {
+  automatic,  ///< the whole tree and sequence when they fit in `screen_lines`, else the summary
+  full,       ///< the whole tree and sequence, however long
+  summary,    ///< depth, widest layer, the largest subassemblies, no sequence
+};
+TreeText parse_tree_text(const std::string& name);  ///< "auto", "full", "summary"
+
+struct PlanTextOptions {
+  TreeText tree = TreeText::automatic;
+  std::size_t screen_lines = 50;  ///< lines of tree and sequence that still count as a screenful
+};
+
+/// A readable account: the tree with each removal and the assembly sequence (or, beyond a screenful,
+/// a summary of the tree), the assembly line's makespans on 1–3 robots, the timings.
+std::string plan_text(const Assembly& assembly, const Plan& plan, const PlanTextOptions& options = {});
 
 /// One step as read from a plan.json: part names and the motion, nothing else.
 struct PlanStep {
