@@ -75,11 +75,15 @@ TEST_CASE("render draws the module box's plan: every picture at the requested si
   const fs::path plan = dir / "plan.json";
   REQUIRE(test::run_cli("plan " + assembly.string() + " --lookahead -q --out " + plan.string(), "render_plan").exit_code == 0);
   const auto r = test::run_cli("render " + assembly.string() + " " + plan.string() + " --out " + (dir / "pictures").string() +
-                                   " --size 640x480",
+                                   " --size 640x480 --progress always",
                                "render");
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("pictures") != std::string::npos);
+  // progress counts the pictures: the assembly, 11 steps, exploded; then the tree and the heatmap
+  CHECK(r.err.find("blockplan render: pictures 13/13 pictures") != std::string::npos);
+  CHECK(r.err.find("blockplan render: DIG heatmap") != std::string::npos);
+  CHECK(r.err.find("blockplan render: done in ") != std::string::npos);
 
   const Assembly a = load_assembly(assembly);
   const std::vector<PlanStep> steps = read_plan_steps(plan);
@@ -128,6 +132,16 @@ TEST_CASE("render-cone: the cube in the notch has a quarter-sphere cone; the sla
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("inside other parts (red)") != std::string::npos);
   CHECK(pixels_like(read_png(dir / "slab.png"), Rgb{220, 30, 30}) > 50);  // blocked shell points
+
+  // --quiet: the picture and nothing said
+  fs::remove(dir / "slab.png");
+  r = test::run_cli("render-cone " + (fixtures / "slab_over_part").string() + " --part cube -q --out " +
+                        (dir / "slab.png").string(),
+                    "render_cone");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.empty());
+  CHECK(r.err.empty());
+  CHECK(fs::exists(dir / "slab.png"));
 }
 
 TEST_CASE("render refuses a bad size and a plan of another assembly") {
