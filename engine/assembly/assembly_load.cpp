@@ -9,6 +9,7 @@
 #include "blockplan/assembly.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/mesh_io.hpp"
+#include "gravity_option.hpp"
 #include "validate_parts.hpp"
 
 namespace blockplan {
@@ -226,8 +227,7 @@ void apply_overrides(Assembly& assembly, bool from_manifest, bool manifest_had_u
     assembly.warnings.push_back({source, "", "units", "directory of meshes: assuming mm (--units says otherwise)", {}});
   }
   if (options.gravity) {
-    BP_CHECK(options.gravity->allFinite() && options.gravity->norm() > 0, usage, "--gravity: the zero vector has no direction");
-    const Eigen::Vector3d g = options.gravity->normalized();
+    const Eigen::Vector3d g = detail::gravity_direction(*options.gravity);
     if (from_manifest && (g - assembly.gravity).norm() > 1e-12)
       assembly.warnings.push_back({source, "", "gravity", "gravity " + vector_text(g) +
                                                               " given on the command line overrides the file's " +
@@ -253,8 +253,7 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
     assembly.warnings.push_back({source, "", "units", std::string("--units ") + units_name(*options.units) +
                                                           " ignored: a STEP file states its units (read as mm)", {}});
   if (options.gravity) {
-    BP_CHECK(options.gravity->allFinite() && options.gravity->norm() > 0, usage, "--gravity: the zero vector has no direction");
-    assembly.gravity = options.gravity->normalized();
+    assembly.gravity = detail::gravity_direction(*options.gravity);
   }
   std::size_t skipped = 0;
   for (const StepNode& node : model.tree) skipped += node.skipped.empty() ? 0 : 1;
@@ -296,13 +295,12 @@ fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Ei
   const fs::path file = dir / "assembly.json";
   BP_CHECK(overwrite || !fs::exists(file, ec), usage,
            file.string() << " exists already (--force replaces it)");
-  BP_CHECK(gravity.allFinite() && gravity.norm() > 0, usage, "--gravity: the zero vector has no direction");
+  const Eigen::Vector3d g = detail::gravity_direction(gravity);
   std::vector<PartEntry> entries;
   const Assembly listed = list_mesh_directory(dir, entries);
   nlohmann::ordered_json doc;
   doc["name"] = listed.name;
   doc["units"] = units_name(units);
-  const Eigen::Vector3d g = gravity.normalized();
   doc["gravity"] = {g.x(), g.y(), g.z()};
   doc["parts"] = nlohmann::ordered_json::array();
   for (const PartEntry& e : entries)

@@ -6,6 +6,7 @@
 #include "blockplan/assembly.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/mesh_io.hpp"
+#include "gravity_option.hpp"
 
 namespace blockplan {
 namespace fs = std::filesystem;
@@ -62,7 +63,7 @@ fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, con
   std::error_code ec;
   const fs::path file = dir / "assembly.json";
   BP_CHECK(overwrite || !fs::exists(file, ec), usage, file.string() << " exists already (--force replaces it)");
-  BP_CHECK(gravity.allFinite() && gravity.norm() > 0, usage, "--gravity: the zero vector has no direction");
+  const Eigen::Vector3d g = detail::gravity_direction(gravity);
   StepModel model;
   if (progress) progress({"reading STEP"});
   try {
@@ -77,7 +78,6 @@ fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, con
   nlohmann::ordered_json doc;
   doc["name"] = model.name;
   doc["units"] = "mm";
-  const Eigen::Vector3d g = gravity.normalized();
   doc["gravity"] = {g.x(), g.y(), g.z()};
   doc["_source"] = "STEP file " + step.filename().string() + " (file units " +
                    (model.file_units.empty() ? std::string("not stated") : model.file_units) + ", written in mm)";

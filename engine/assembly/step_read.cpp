@@ -137,8 +137,7 @@ TriMesh triangles_of(const TopoDS_Shape& solid, std::size_t& faces_without_mesh)
 
 class TreeWalk {
  public:
-  TreeWalk(const Handle(XCAFDoc_ShapeTool)& tool, const StepReadOptions& options, StepModel& model)
-      : tool_(tool), options_(options), model_(model) {}
+  TreeWalk(const StepReadOptions& options, StepModel& model) : options_(options), model_(model) {}
 
   /// `product` is a shape label (an assembly or a simple shape, never a reference), placed by
   /// `placed`; `node` is its tree node.
@@ -199,9 +198,9 @@ class TreeWalk {
     BRepBndLib::Add(shape, box);
     const double diagonal = box.IsVoid() ? 0.0 : std::sqrt(box.SquareExtent());
     const double deflection = options_.deflection > 0 ? options_.deflection : options_.relative_deflection * diagonal;
-    BP_CHECK(deflection > 0, input, "product '" << name_of(product) << "' has no extent to tessellate");
+    const std::string named = name_of(product), product_name = named.empty() ? "part" : named;
+    BP_CHECK(deflection > 0, input, "product '" << named << "' has no extent to tessellate");
     BRepMesh_IncrementalMesh mesher(shape, deflection, false, options_.angular_deflection, true);
-    const std::string product_name = name_of(product).empty() ? "part" : name_of(product);
     for (std::size_t s = 0; s < solids.size(); ++s) {
       std::size_t faces_without_mesh = 0;
       model_.shapes.push_back(triangles_of(solids[s], faces_without_mesh));
@@ -216,21 +215,21 @@ class TreeWalk {
 
   void place_solids(const TDF_Label& product, const TopLoc_Location& placed, int node) {
     const std::vector<std::size_t> shapes = shapes_of(product);
-    StepNode& leaf = model_.tree[static_cast<std::size_t>(node)];
     if (shapes.empty()) {
-      leaf.skipped = std::string("a ") + shape_type_name(XCAFDoc_ShapeTool::GetShape(product).ShapeType()) +
+      model_.tree[static_cast<std::size_t>(node)].skipped = std::string("a ") + shape_type_name(XCAFDoc_ShapeTool::GetShape(product).ShapeType()) +
                      " with no solid";
       return;
     }
     const gp_Trsf& trsf = placed.Transformation();
     const bool rigid = std::abs(trsf.ScaleFactor() - 1.0) < 1e-12 && !trsf.IsNegative();
     const Eigen::Affine3d to_assembly = affine_of(trsf);
+    const std::string product_name = model_.tree[static_cast<std::size_t>(node)].product;  // a copy: add_node grows the tree
     for (std::size_t s = 0; s < shapes.size(); ++s) {
       int at = node;
       if (shapes.size() > 1) {
         StepNode solid;
         solid.name = "solid_" + std::to_string(s + 1);
-        solid.product = model_.tree[static_cast<std::size_t>(node)].product;
+        solid.product = product_name;
         solid.parent = node;
         solid.representation_item = true;
         at = add_node(std::move(solid));
@@ -249,20 +248,23 @@ class TreeWalk {
     }
   }
 
-  Handle(XCAFDoc_ShapeTool) tool_;
   const StepReadOptions& options_;
   StepModel& model_;
   std::map<std::string, std::vector<std::size_t>> shapes_;  // by product label entry
   std::set<std::string> on_path_;
 };
 
+std::size_t root_count(const StepModel& model) {
+  return static_cast<std::size_t>(
+      std::count_if(model.tree.begin(), model.tree.end(), [](const StepNode& n) { return n.parent < 0; }));
+}
+
 /// Each part's name: the names of the nodes from below the root (the roots too when there are
 /// several) down to its solid, leaving out a representation item that is its parent's only solid.
-void name_parts(StepModel& model) {
+void name_parts(StepModel& model, std::size_t roots) {
   std::vector<int> item_parts(model.tree.size(), 0);  // per node: children that are items with a part
   for (const StepNode& node : model.tree)
     if (node.representation_item && node.part >= 0 && node.parent >= 0) ++item_parts[static_cast<std::size_t>(node.parent)];
-  const auto roots = std::count_if(model.tree.begin(), model.tree.end(), [](const StepNode& n) { return n.parent < 0; });
   for (std::size_t n = 0; n < model.tree.size(); ++n) {
     if (model.tree[n].part < 0) continue;
     std::vector<std::string> names;
@@ -392,7 +394,7 @@ StepModel read_step(const fs::path& path, const StepReadOptions& options) {
     const Handle(XCAFDoc_ShapeTool) tool = XCAFDoc_DocumentTool::ShapeTool(document->Main());
     TDF_LabelSequence roots;
     tool->GetFreeShapes(roots);
-    TreeWalk walk(tool, options, model);
+    TreeWalk walk(options, model);
     for (int k = 1; k <= roots.Length(); ++k) {
       StepNode root;
       root.product = name_of(roots.Value(k));
@@ -411,8 +413,8 @@ StepModel read_step(const fs::path& path, const StepReadOptions& options) {
   BP_CHECK(!model.parts.empty(), input,
            "STEP file holds no solid: its " << model.tree.size()
                                            << " shape(s) are wireframes, surfaces or empty compounds");
-  name_parts(model);
-  const auto roots = std::count_if(model.tree.begin(), model.tree.end(), [](const StepNode& n) { return n.parent < 0; });
+  const std::size_t roots = root_count(model);
+  name_parts(model, roots);
   model.name = roots == 1 ? model.tree.front().product : path.stem().string();
   // names are unique by construction (ordinals per product name and parent), except under two
   // roots of one name; then the later ones get a suffix
