@@ -371,10 +371,13 @@ TEST_CASE("plan text: the whole tree while it fits on a screen, beyond it a summ
   CHECK(automatic.find("depth " + std::to_string(depth) + "; " + std::to_string(subassemblies) + " subassemblies and " +
                        std::to_string(a.parts.size()) + " single parts") != std::string::npos);
   CHECK(automatic.find("widest layer: " + std::to_string(widest) + " sets") != std::string::npos);
-  // the largest subassembly below the whole leads the list
-  std::size_t largest = 0;
-  for (std::size_t id = 1; id < plan.nodes.size(); ++id) largest = std::max(largest, plan.nodes[id].parts.size());
-  CHECK(automatic.find("largest subassemblies:\n    " + std::to_string(largest) + " parts") != std::string::npos);
+  // the largest subassembly that leaves as one leads the list
+  std::size_t largest = 0, taken_out = 0;
+  for (const TreeNode& n : plan.nodes)
+    if (n.step >= 0 && n.parts.size() > 1) largest = std::max(largest, n.parts.size()), ++taken_out;
+  REQUIRE(taken_out > 0);
+  CHECK(automatic.find("largest subassemblies taken out (of " + std::to_string(taken_out) + "):\n    " +
+                       std::to_string(largest) + " parts") != std::string::npos);
   // the makespans are the simulator's, in both texts
   const JobTree jobs = job_tree(plan);
   const std::string line = "assembly line makespan " + std::to_string(simulate_line(jobs, 1).makespan) + " on 1 robot, " +

@@ -251,23 +251,24 @@ std::string tree_summary_text(const Assembly& a, const Plan& plan) {
   s << "\ndisassembly tree (summary: --tree full prints all of it; plan.json has it)\n"
     << "  depth " << per_depth.size() - 1 << "; " << subassemblies << " subassemblies and " << leaves << " single parts in "
     << plan.nodes.size() << " nodes\n"
-    << "  widest layer: " << widest << " sets taken from {" << part_names(a, plan.nodes[widest_node].parts, 3) << "} ("
+    << "  widest layer: " << widest << " sets taken from {" << part_names(a, plan.nodes[widest_node].parts, 2) << "} ("
     << plan.nodes[widest_node].parts.size() << " parts)\n"
     << "  most nodes at one depth: " << per_depth[busiest] << " at depth " << busiest << "\n";
-  // the largest subassemblies below the whole, largest first, ties in tree order
+  // the largest subassemblies that leave as one (a remainder is only what is left), largest first,
+  // ties in tree order
   std::vector<std::size_t> order;
   for (std::size_t id = 1; id < plan.nodes.size(); ++id)
-    if (plan.nodes[id].parts.size() > 1) order.push_back(id);
+    if (plan.nodes[id].parts.size() > 1 && plan.nodes[id].step >= 0) order.push_back(id);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t p, std::size_t q) { return plan.nodes[p].parts.size() > plan.nodes[q].parts.size(); });
   constexpr std::size_t kLargest = 5;
-  if (!order.empty()) s << "  largest subassemblies:\n";
+  if (order.empty()) s << "  every removal takes a single part\n";
+  else s << "  largest subassemblies taken out (of " << order.size() << "):\n";
   for (std::size_t k = 0; k < order.size() && k < kLargest; ++k) {
     const TreeNode& n = plan.nodes[order[k]];
-    s << "    " << n.parts.size() << " parts at depth " << depth_of(plan, static_cast<int>(order[k])) << ", "
-      << (n.step >= 0 ? "removed along " + direction_text(plan.steps[static_cast<std::size_t>(n.step)].direction)
-                      : std::string("the remainder"))
-      << ": {" << part_names(a, n.parts, 4) << "}\n";
+    s << "    " << n.parts.size() << " parts at depth " << depth_of(plan, static_cast<int>(order[k])) << ", along "
+      << direction_text(plan.steps[static_cast<std::size_t>(n.step)].direction) << ": {" << part_names(a, n.parts, 3)
+      << "}\n";
   }
   return s.str();
 }
