@@ -17,7 +17,7 @@
 
 #include "blockplan/blocking.hpp"
 #include "blockplan/contact.hpp"
-#include "blockplan/decompose.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/report.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/freedom.hpp"
@@ -131,12 +131,12 @@ void real_assembly_table(const std::vector<std::string>& paths, int repeats) {
     std::string outcome;
     Plan last;
     auto plan_on = [&](EngineKind engine) {
-      PlanOptions po;
-      po.engine = engine;
+      EngineOptions eo;
+      eo.kind = engine;
       return median_of(repeats, [&] {
         forget_freedom_answers();
         try {
-          last = plan_assembly(a, po);
+          last = plan_assembly(a, PlanOptions{}, eo);
         } catch (const Error& e) {
           if (e.category() != ErrorCategory::infeasible) throw;
           last = Plan{};

@@ -39,6 +39,7 @@ exact_geometry_lib = static_library('blockplan_exact_geometry',
 
 engine_sources = files(
   'assembly/assembly.cpp',
+  'assembly/text.cpp',
   'assembly/assembly_load.cpp',
   'assembly/assembly_write.cpp',
   'assembly/box_sweep.cpp',
@@ -55,6 +56,10 @@ engine_sources = files(
   'decompose/baselines.cpp',
   'decompose/blocking_groups.cpp',
   'decompose/decompose.cpp',
+  'decompose/nuclei.cpp',
+  'decompose/part_set.cpp',
+  'decompose/pipeline.cpp',
+  'decompose/plan.cpp',
   'decompose/schedule.cpp',
   'decompose/study.cpp',
   'decompose/report.cpp',

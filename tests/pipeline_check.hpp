@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "blockplan/contact.hpp"
-#include "blockplan/decompose.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/random_assembly.hpp"
 #include "blockplan/report.hpp"
@@ -126,12 +126,13 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
     std::string& outcome = kind == EngineKind::voxel ? out.voxel : out.exact;
     const std::string engine = engine_name(kind);
     PlanOptions options;
-    options.engine = kind;
+    EngineOptions options_engine;
+    options_engine.kind = kind;
     std::string first_text;
     for (const int t : {1, threads}) {
       omp_set_num_threads(t);
       try {
-        const Plan plan = plan_assembly(a, options);
+        const Plan plan = plan_assembly(a, options, options_engine);
         const std::string text = detail::plan_text_without_timings(a, plan);
         if (t == 1) {
           outcome = "planned";

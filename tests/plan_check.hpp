@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "blockplan/contact.hpp"
-#include "blockplan/decompose.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/verify.hpp"
 
 namespace test {

@@ -114,7 +114,11 @@ TEST_CASE("a locked part's row is 1 for the parts that lock it") {
   const Dig d = dig_of(*s, 1.0);
   CHECK(d.freedom[1].type == FreedomType::locked);
   CHECK(w(*s, d, "content", "box") == 1);
-  CHECK(d.tau(std::vector<std::size_t>{0, 1}) == 0);  // nothing outside the whole set
+  // τ within a subassembly counts only its parts: the box gone, nothing blocks the content
+  const std::vector<std::size_t> content{1};
+  CHECK(d.tau(content, std::vector<char>{1, 1}) == 1);
+  CHECK(d.tau(content, std::vector<char>{0, 1}) == 0);
+  CHECK(d.tau(content) == 1);
 }
 
 TEST_CASE("the voxel DIG converges to the exact one as the resolution refines") {
@@ -132,7 +136,8 @@ TEST_CASE("the voxel DIG converges to the exact one as the resolution refines") 
     CHECK(mean < previous);
     previous = mean;
   }
-  CHECK(previous <= 0.02);
+  // measured 0.0034, 0.0014, 0.00035 at 4, 2, 1 mm (2026-12-17): about 3x the last
+  CHECK(previous <= 0.001);
 }
 
 TEST_CASE("1 and 2 threads give identical matrices, on both engines") {

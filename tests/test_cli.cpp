@@ -6,9 +6,9 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
+#include "blockplan/assembly.hpp"
 #include "blockplan/mesh_io.hpp"
 #include "blockplan/primitives.hpp"
-#include "blockplan/assembly.hpp"
 #include "support.hpp"
 
 using namespace blockplan;

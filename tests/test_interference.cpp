@@ -11,6 +11,7 @@
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/interference.hpp"
 #include "blockplan/overlap.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"

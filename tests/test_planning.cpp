@@ -7,8 +7,8 @@
 #include <set>
 
 #include "blockplan/blocking_groups.hpp"
-#include "blockplan/decompose.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"
@@ -81,10 +81,10 @@ TEST_CASE("a shaft in a bore with less clearance than a voxel: the voxels alone 
     CHECK(tally.free_confirmed == 0);
     // the planner at that voxel edge and on the exact engine: one step, the shaft up, verified
     for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
-      PlanOptions po;
-      po.engine = engine;
-      po.voxel = coarse;
-      const Plan plan = plan_assembly(a, po);
+      EngineOptions po_engine;
+      po_engine.kind = engine;
+      po_engine.voxel = coarse;
+      const Plan plan = plan_assembly(a, {}, po_engine);
       REQUIRE(plan.steps.size() == 1);
       CHECK(plan.steps[0].moving == std::vector<std::size_t>{shaft});
       CHECK(std::abs(plan.steps[0].direction.dot(kBore)) > 1 - 1e-6);
@@ -127,10 +127,11 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(engine));
     PlanOptions po;
-    po.engine = engine;
+    EngineOptions po_engine;
+    po_engine.kind = engine;
     std::vector<std::string> explained;
     po.explain = [&](const std::string& line) { explained.push_back(line); };
-    const Plan plan = plan_assembly(a, po);
+    const Plan plan = plan_assembly(a, po, po_engine);
     REQUIRE_FALSE(plan.steps.empty());
     CHECK(names_of(a, plan.steps[0].moving) == top);
     CHECK(plan.steps[0].direction.z() > 1 - 1e-9);
@@ -139,9 +140,9 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
     test::expect_plan_verifies(a, plan, test::scratch("cube-frame") / "plan.json");
     po.explain = nullptr;
     omp_set_num_threads(1);
-    const std::string one = plan_json(a, plan_assembly(a, po));
+    const std::string one = plan_json(a, plan_assembly(a, po, po_engine));
     omp_set_num_threads(2);
-    const std::string two = plan_json(a, plan_assembly(a, po));
+    const std::string two = plan_json(a, plan_assembly(a, po, po_engine));
     CHECK(one.substr(0, one.find("\"timings\"")) == two.substr(0, two.find("\"timings\"")));
   }
 }
@@ -152,8 +153,9 @@ TEST_CASE("the pump: a shaft in its bore, screws in countersunk holes; both engi
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(engine));
     PlanOptions po;
-    po.engine = engine;
-    const Plan plan = plan_assembly(a, po);
+    EngineOptions po_engine;
+    po_engine.kind = engine;
+    const Plan plan = plan_assembly(a, po, po_engine);
     CHECK(plan.steps.size() == 14);
     test::expect_plan_verifies(a, plan, test::scratch("pump") / "plan.json");
     // the shaft leaves along its bore, (0, −1, 0)
@@ -175,8 +177,9 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
                                     {"board", make_box({-10, -10, 15}, {10, 10, 17})}});
   const auto board = static_cast<std::size_t>(a.find_part("board"));
   PlanOptions po;
-  po.engine = EngineKind::exact;
-  const Plan plan = plan_assembly(a, po);
+  EngineOptions po_engine;
+  po_engine.kind = EngineKind::exact;
+  const Plan plan = plan_assembly(a, po, po_engine);
   REQUIRE(plan.warnings.size() == 1);
   CHECK(plan.warnings[0].kind == "unsupported");
   CHECK(plan.warnings[0].part == "board");
@@ -187,7 +190,7 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
   test::expect_plan_verifies(a, plan, test::scratch("housing") / "plan.json");
   // strict: the lid may not leave while the board floats, and the board cannot pass the lid
   po.removal.stability = StabilityRule::strict;
-  CHECK_THROWS_WITH_AS(plan_assembly(a, po), doctest::Contains("cannot take apart"), Error);
+  CHECK_THROWS_WITH_AS(plan_assembly(a, po, po_engine), doctest::Contains("cannot take apart"), Error);
   // the same on the command line: warned and planned, verified; --stability strict: exit 4
   const fs::path dir = test::scratch("housing-cli");
   write_assembly(dir, "housing", Units::mm,
@@ -281,8 +284,9 @@ TEST_CASE("a shaft whose facets tilt both ways along its bore (a thread's crests
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(engine));
     PlanOptions po;
-    po.engine = engine;
-    const Plan plan = plan_assembly(a, po);
+    EngineOptions po_engine;
+    po_engine.kind = engine;
+    const Plan plan = plan_assembly(a, po, po_engine);
     REQUIRE(plan.steps.size() == 1);
     CHECK(plan.steps[0].moving == std::vector<std::size_t>{shaft});
     CHECK(plan.steps[0].direction.z() > 1 - 1e-6);
@@ -396,14 +400,15 @@ TEST_CASE("far from the origin, or with a foil finer than the default can afford
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(kind));
     PlanOptions o;
-    o.engine = kind;
-    const Plan p = plan_assembly(distant, o);
+    EngineOptions o_engine;
+    o_engine.kind = kind;
+    const Plan p = plan_assembly(distant, o, o_engine);
     REQUIRE(p.steps.size() == 1);
     CHECK(distant.parts[p.steps[0].moving[0]].name == "block");
     CHECK(p.steps[0].direction.isApprox(Vector3d(0, 0, 1)));
     test::expect_plan_verifies(distant, p, test::scratch(std::string("far_") + engine_name(kind)) / "plan.json");
 
-    const Plan q = plan_assembly(foil, o);
+    const Plan q = plan_assembly(foil, o, o_engine);
     REQUIRE(q.steps.size() == 2);
     CHECK(q.steps[0].direction.isApprox(Vector3d(0, 0, 1)));  // off the plate, the weight with or before the foil
     const bool warned = std::any_of(q.warnings.begin(), q.warnings.end(), [](const Finding& w) { return w.kind == "thin"; });

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "blockplan/cases.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/stability.hpp"

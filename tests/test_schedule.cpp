@@ -5,6 +5,7 @@
 
 #include "blockplan/baselines.hpp"
 #include "blockplan/cases.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/report.hpp"
 #include "blockplan/schedule.hpp"
 #include "blockplan/verify.hpp"

@@ -24,8 +24,8 @@
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/cases.hpp"
-#include "blockplan/decompose.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/step_read.hpp"
 #include "plan_check.hpp"
 #include "support.hpp"
@@ -138,8 +138,9 @@ TEST_CASE("STEP: the same product read from STEP and from STL gives the same pla
   const Assembly from_stl = load_assembly(write_assembly(dir / "stl", "notch", Units::mm, fixture.parts));
   for (const EngineKind engine : {EngineKind::exact, EngineKind::voxel}) {
     PlanOptions options;
-    options.engine = engine;
-    const Plan a = plan_assembly(from_step, options), b = plan_assembly(from_stl, options);
+    EngineOptions options_engine;
+    options_engine.kind = engine;
+    const Plan a = plan_assembly(from_step, options, options_engine), b = plan_assembly(from_stl, options, options_engine);
     REQUIRE(a.steps.size() == 1);
     REQUIRE(b.steps.size() == 1);
     CHECK(from_step.parts[a.steps[0].moving[0]].name == "cube_1");
@@ -227,8 +228,9 @@ TEST_CASE("STEP: a bolt through two plates with a nut comes apart along its axis
   CHECK(a.joints.empty());
   for (const EngineKind engine : {EngineKind::exact, EngineKind::voxel}) {
     PlanOptions options;
-    options.engine = engine;
-    const Plan plan = plan_assembly(a, options);
+    EngineOptions options_engine;
+    options_engine.kind = engine;
+    const Plan plan = plan_assembly(a, options, options_engine);
     REQUIRE(plan.steps.size() == 3);
     // nothing is threaded, so every part slides along the common axis; the bolt's head stops it
     // going down through the plates, so whichever set holds it leaves the rest upwards (in the

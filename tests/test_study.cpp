@@ -52,7 +52,11 @@ TEST_CASE("a study of the lip fixture at 2 and 1 mm: errors fall, the coarse pla
   CHECK(coarse.plan_s > 0);
   CHECK(fine.mean_abs_dw < coarse.mean_abs_dw);
   CHECK(fine.max_abs_dw <= coarse.max_abs_dw);
-  CHECK(coarse.max_abs_dw <= 1);
+  // measured (2026-12-17): mean 0.0072 and max 0.031 at 2 mm, 0.00065 and 0.0078 at 1 mm; about 3x
+  CHECK(coarse.mean_abs_dw <= 0.02);
+  CHECK(coarse.max_abs_dw <= 0.1);
+  CHECK(fine.mean_abs_dw <= 0.002);
+  CHECK(fine.max_abs_dw <= 0.025);
   // at 2 mm the voxel planner lifts the block through the lip: some sweeps disagree, the plan differs
   // from the exact engine's and verify rejects it; at 1 mm all is well
   CHECK(coarse.removal_agreement < 1);

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/report.hpp"
 #include "blockplan/verify.hpp"
 #include "command.hpp"

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "blockplan/blocking.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/voxel.hpp"
 #include "command.hpp"
 #include "progress.hpp"

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "blockplan/decompose.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/report.hpp"
 #include "command.hpp"
@@ -23,6 +23,7 @@ struct PlanCliOptions {
   bool explain = false;
   LoadOptions load;
   PlanOptions plan;
+  EngineOptions engine_options;
   ThreadOptions threads;
   ReportOptions report;
 };
@@ -41,13 +42,14 @@ int run(PlanCliOptions o) {
   ProgressPrinter progress("blockplan plan", o.report);
   const Assembly a = load_for_cli(o.assembly, o.load, progress);
   o.plan.method = parse_method(o.method);
-  o.plan.engine = parse_engine(o.engine);
+  o.engine_options.kind = parse_engine(o.engine);
+  o.plan.memory_budget = o.engine_options.voxel.memory_budget;  // one --memory-budget for voxels and DIG rows
   o.plan.measure = parse_blocking(o.blocking);
   o.plan.record_digs = parse_dig_records(o.digs);
   if (!o.weights.empty()) o.plan.weights = {o.weights[0], o.weights[1], o.weights[2]};
   if (o.explain && !o.report.quiet) o.plan.explain = [](const std::string& line) { std::cout << line << "\n"; };
   o.plan.progress = progress.sink();
-  const Plan plan = plan_assembly(a, o.plan);
+  const Plan plan = plan_assembly(a, o.plan, o.engine_options);
   progress.finish(std::to_string(plan.steps.size()) + (plan.steps.size() == 1 ? " removal" : " removals"));
   print_warnings(plan.warnings);
   if (!o.out.empty()) write_plan_json(o.out, a, plan);
@@ -74,7 +76,7 @@ void add_plan_command(CLI::App& root, Commands& commands) {
                   "DIGs written into plan.json: all (every level's), root (the whole assembly's), none, or auto "
                   "(default: all up to 200 parts, none above)")
       ->check(CLI::IsMember({"auto", "none", "root", "all"}));
-  app->add_flag("!--no-confirm", options->plan.confirm_exact,
+  app->add_flag("!--no-confirm", options->engine_options.confirm_exact,
                 "voxel engine: take removal directions the voxels find free without sweeping them again exactly");
   app->add_flag("--explain", options->explain, "print every decision with its numbers");
   app->add_option("--tree", options->tree,
@@ -96,7 +98,7 @@ void add_plan_command(CLI::App& root, Commands& commands) {
       ->delimiter(',')
       ->expected(3)
       ->check(CLI::NonNegativeNumber);
-  add_voxel_options(*app, options->plan.voxel);
+  add_voxel_options(*app, options->engine_options.voxel);
   add_stability_option(*app, options->plan.removal);
   add_load_options(*app, options->load);
   add_thread_options(*app, options->threads);

@@ -8,6 +8,7 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/removal.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/voxel.hpp"
 #include "command.hpp"
 #include "progress.hpp"

@@ -10,6 +10,7 @@
 #include "blockplan/interference.hpp"
 #include "validate_parts.hpp"
 #include "blockplan/overlap.hpp"
+#include "blockplan/text.hpp"
 
 namespace blockplan {
 
@@ -42,14 +43,6 @@ Box3 Assembly::bounds() const {
   Box3 box;
   for (const Part& p : parts) box.extend(p.mass.bounds);
   return box;
-}
-
-std::string part_names(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown,
-                       const char* separator) {
-  std::string s;
-  for (std::size_t k = 0; k < parts.size() && k < shown; ++k) s += (k ? separator : "") + assembly.parts[parts[k]].name;
-  if (parts.size() > shown) s += separator + std::string("… ") + std::to_string(parts.size() - shown) + " more";
-  return s;
 }
 
 std::size_t Assembly::base_part() const {
@@ -138,14 +131,6 @@ std::string volume_text(double v, Units units) {
   return s.str();
 }
 
-std::string vector_text(const Eigen::Vector3d& v) {
-  std::ostringstream s;
-  s.precision(4);
-  auto clean = [](double x) { return std::abs(x) < 1e-9 ? 0.0 : x; };  // rounding dust prints as 0
-  s << "(" << clean(v.x()) << ", " << clean(v.y()) << ", " << clean(v.z()) << ")";
-  return s.str();
-}
-
 /// The bounding-box diagonal of every part's raw mesh, for the weld bound (the contact tolerance
 /// of contact.hpp, 5e-4 of it, before any part is repaired).
 double raw_diagonal(const Assembly& assembly) {
@@ -187,7 +172,7 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
       what.precision(3);
       what << pair.str() << " as a " << joint_kind_name(joint.kind)
            << (joint.kind == JointKind::planar ? " across the plane with normal " : " around the axis ")
-           << vector_text(joint.axis) << " through " << vector_text(joint.point) << ", " << joint.depth << " "
+           << direction_text(joint.axis) << " through " << point_text(joint.point) << ", " << joint.depth << " "
            << units_name(assembly.units) << " deep";
       std::map<std::string, double> record = numbers;
       record["depth"] = joint.depth;

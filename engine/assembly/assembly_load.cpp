@@ -9,6 +9,7 @@
 #include "blockplan/assembly.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/mesh_io.hpp"
+#include "blockplan/text.hpp"
 #include "gravity_option.hpp"
 #include "validate_parts.hpp"
 
@@ -201,12 +202,6 @@ Assembly list_mesh_directory(const fs::path& dir, std::vector<PartEntry>& entrie
   return assembly;
 }
 
-std::string vector_text(const Eigen::Vector3d& v) {
-  std::ostringstream s;
-  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return s.str();
-}
-
 /// An ASCII STL whatever its name says: its first word is "solid".
 bool begins_like_ascii_stl(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -229,9 +224,9 @@ void apply_overrides(Assembly& assembly, bool from_manifest, bool manifest_had_u
   if (options.gravity) {
     const Eigen::Vector3d g = detail::gravity_direction(*options.gravity);
     if (from_manifest && (g - assembly.gravity).norm() > 1e-12)
-      assembly.warnings.push_back({source, "", "gravity", "gravity " + vector_text(g) +
+      assembly.warnings.push_back({source, "", "gravity", "gravity " + direction_text(g) +
                                                               " given on the command line overrides the file's " +
-                                                              vector_text(assembly.gravity), {}});
+                                                              direction_text(assembly.gravity), {}});
     assembly.gravity = g;
   }
 }

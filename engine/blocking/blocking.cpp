@@ -43,14 +43,28 @@ double Dig::tau(std::size_t i) const {
   return total;
 }
 
-double Dig::tau(const std::vector<std::size_t>& set) const {
+namespace {
+
+/// Σ_{i∈S} Σ_{j∉S, counted(j)} w_ij, summed in the order of S and of each row.
+template <class Counted>
+double tau_of(const std::vector<std::vector<DigEntry>>& rows, const std::vector<std::size_t>& set, Counted counted) {
   std::vector<std::size_t> sorted = set;
   std::sort(sorted.begin(), sorted.end());
   double total = 0;
   for (std::size_t i : set)
     for (const DigEntry& e : rows[i])
-      if (!std::binary_search(sorted.begin(), sorted.end(), e.part)) total += e.w;
+      if (counted(e.part) && !std::binary_search(sorted.begin(), sorted.end(), e.part)) total += e.w;
   return total;
+}
+
+}  // namespace
+
+double Dig::tau(const std::vector<std::size_t>& set) const {
+  return tau_of(rows, set, [](std::size_t) { return true; });
+}
+
+double Dig::tau(const std::vector<std::size_t>& set, const std::vector<char>& counted) const {
+  return tau_of(rows, set, [&counted](std::size_t j) { return counted[j] != 0; });
 }
 
 std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone,

@@ -40,32 +40,15 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-class EmbreeDevice {
- public:
-  EmbreeDevice() : device_(rtcNewDevice(nullptr)) {
-    BP_CHECK(device_, internal, "Embree device could not be created (error " << rtcGetDeviceError(nullptr) << ")");
-  }
-  ~EmbreeDevice() { rtcReleaseDevice(device_); }
-  EmbreeDevice(const EmbreeDevice&) = delete;
-  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
-  RTCDevice get() const { return device_; }
-
- private:
-  RTCDevice device_;
-};
-
 /// One part's triangles in an Embree BVH, answering "closest surface point within r".
 class SurfaceIndex {
  public:
-  SurfaceIndex(RTCDevice device, const TriMesh& mesh) : mesh_(mesh), scene_(rtcNewScene(device)) {
+  SurfaceIndex(RTCDevice device, const TriMesh& mesh) : mesh_(mesh), scene_(device) {
     RTCGeometry geometry = detail::embree_triangles(device, mesh);
-    rtcAttachGeometry(scene_, geometry);
+    rtcAttachGeometry(scene_.get(), geometry);
     rtcReleaseGeometry(geometry);
-    rtcCommitScene(scene_);
+    rtcCommitScene(scene_.get());
   }
-  ~SurfaceIndex() { rtcReleaseScene(scene_); }
-  SurfaceIndex(const SurfaceIndex&) = delete;
-  SurfaceIndex& operator=(const SurfaceIndex&) = delete;
 
   struct Hit {
     double distance;
@@ -89,7 +72,7 @@ class SurfaceIndex {
     q.radius = static_cast<float>(radius * (1 + 1e-3) + 1e-5 * (1 + p.cwiseAbs().maxCoeff()));
     RTCPointQueryContext context;
     rtcInitPointQueryContext(&context);
-    rtcPointQuery(scene_, &q, &context,
+    rtcPointQuery(scene_.get(), &q, &context,
                   [](RTCPointQueryFunctionArguments* args) -> bool {
                     auto* query = static_cast<Query*>(args->userPtr);
                     const auto t = static_cast<Eigen::Index>(args->primID);
@@ -109,7 +92,7 @@ class SurfaceIndex {
 
  private:
   const TriMesh& mesh_;
-  RTCScene scene_;
+  detail::EmbreeScene scene_;
 };
 
 Eigen::Vector3d unit_normal(const TriMesh& m, Eigen::Index t) {
@@ -215,7 +198,7 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
   const auto pairs = detail::intersecting_box_pairs(grown);
 
   // an Embree index for every part in some pair (either side may be the one queried)
-  EmbreeDevice device;
+  detail::EmbreeDevice device;
   std::vector<std::unique_ptr<SurfaceIndex>> index(n);
   for (const auto& [a, b] : pairs)
     for (std::size_t p : {a, b})

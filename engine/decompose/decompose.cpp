@@ -13,6 +13,7 @@
 #include "blockplan/baselines.hpp"
 #include "blockplan/blocking_groups.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/part_set.hpp"
 #include "blockplan/report.hpp"
 #include "blockplan/stability.hpp"
 
@@ -30,15 +31,8 @@ constexpr std::size_t kBlockingGroupsTried = 24;
 constexpr std::size_t kRefusalsNamed = 4;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return "{" + part_names(a, parts, 8) + "}"; }
-
-std::vector<std::size_t> minus(const std::vector<std::size_t>& from, const std::vector<std::size_t>& take) {
-  std::vector<std::size_t> sorted_take = take, out;
-  std::sort(sorted_take.begin(), sorted_take.end());
-  for (std::size_t p : from)
-    if (!std::binary_search(sorted_take.begin(), sorted_take.end(), p)) out.push_back(p);
-  return out;
-}
+/// A set as the planner's messages name it: up to eight parts.
+std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return part_set_text(a, parts, 8); }
 
 /// Whether `parts` stand in pose `gravity`: every piece (strict), or the piece that holds the set's
 /// base (the assembled state as the given: pieces held by what the export left out stay put).
@@ -77,19 +71,11 @@ struct SharedDig {
 class LevelDig {
  public:
   LevelDig(std::shared_ptr<const SharedDig> dig, const std::vector<std::size_t>& parts, std::size_t n)
-      : dig_(std::move(dig)), present_(n, 0), in_set_(n, 0) {
+      : dig_(std::move(dig)), present_(n, 0) {
     for (std::size_t p : parts) present_[p] = 1;
   }
   /// τ_S = Σ_{i∈S} Σ_{j in the node, j∉S} w_ij
-  double tau(const std::vector<std::size_t>& S) const {
-    for (std::size_t i : S) in_set_[i] = 1;
-    double total = 0;
-    for (std::size_t i : S)
-      for (const DigEntry& e : dig_->dig.rows[i])
-        if (present_[e.part] && !in_set_[e.part]) total += e.w;
-    for (std::size_t i : S) in_set_[i] = 0;
-    return total;
-  }
+  double tau(const std::vector<std::size_t>& S) const { return dig_->dig.tau(S, present_); }
   double tau(std::size_t i) const { return tau(std::vector<std::size_t>{i}); }
   /// How much j blocks the set S.
   double blocks(const std::vector<std::size_t>& S, std::size_t j) const {
@@ -101,14 +87,13 @@ class LevelDig {
  private:
   std::shared_ptr<const SharedDig> dig_;
   std::vector<char> present_;
-  mutable std::vector<char> in_set_;
 };
 
 class Planner {
  public:
   Planner(const Assembly& a, const LiaisonGraph& g, const GeometryEngine& e, const PlanOptions& o)
       : a_(a), graph_(g), engine_(e), o_(o),
-        tol_(o.removal.tolerance > 0 ? o.removal.tolerance : g.distance_tolerance) {}
+        tol_(removal_tolerance(o.removal, g, a)) {}
 
   Plan run() {
     const auto start = Clock::now();
@@ -191,7 +176,7 @@ class Planner {
       d.base_only = true;
       d.base = base;
       d.parts = W;
-      d.memory_budget = o_.voxel.memory_budget;
+      d.memory_budget = o_.memory_budget;
       if (o_.progress)
         d.progress = [this, where = node_text(id)](std::size_t done, std::size_t total) {
           report(where + ": DIG " + std::to_string(done) + "/" + std::to_string(total) + " rows");
@@ -269,7 +254,7 @@ class Planner {
       // leaves joins the layer (each against what the earlier ones left), as a group would; when
       // none does, the first of the others that leaves, and the base itself last (a base resting on
       // the others, like a motor on its bracket, comes off them rather than they off it).
-      std::vector<std::size_t> singles = minus(W, {base});
+      std::vector<std::size_t> singles = without(W, {base});
       std::vector<std::pair<double, std::size_t>> by_tau;
       for (std::size_t p : singles) by_tau.push_back({tau_of({p}), p});
       std::stable_sort(by_tau.begin(), by_tau.end(),
@@ -283,7 +268,7 @@ class Planner {
           // layer's removals do not depend on each other's order (a precedence layer), and only in the
           // pose the layer began in
           if (p == base || (g - plan_.nodes[static_cast<std::size_t>(id)].gravity).norm() > 1e-12) break;
-          if (!removal_of(id, {p}, minus(W, {p}), g, in_node_).removable()) continue;
+          if (!removal_of(id, {p}, without(W, {p}), g, in_node_).removable()) continue;
         }
         if (const int child = try_remove(id, {p}, rest, g, tau_of({p})); child >= 0) children.push_back(child);
         else if (children.empty()) refusals.push_back(why_not_);
@@ -325,8 +310,7 @@ class Planner {
         });
         for (const RestingPose& pose : poses) {
           if ((pose.gravity - g).norm() < 1e-9) continue;
-          say("  turning the subassembly to rest on gravity (" + std::to_string(pose.gravity.x()) + ", " +
-              std::to_string(pose.gravity.y()) + ", " + std::to_string(pose.gravity.z()) + ")");
+          say("  turning the subassembly to rest on gravity " + direction_text(pose.gravity));
           for (std::size_t p : singles) {
             Eigen::Vector3d turned = pose.gravity;
             if (const int child = try_remove(id, {p}, rest, turned, tau_of({p}), g); child >= 0) {
@@ -493,7 +477,7 @@ class Planner {
                  double tau, std::optional<Eigen::Vector3d> turned_from = std::nullopt) {
     RemovalRequest q;
     q.moving = S;
-    q.reference = minus(rest, S);
+    q.reference = without(rest, S);
     q.gravity = g;
     const Removal r = removal_of(parent, S, q.reference, g, in_rest_);
     if (o_.explain) {
@@ -605,86 +589,9 @@ const char* method_name(PlanMethod method) {
   return "?";
 }
 
-std::vector<std::size_t> find_nuclei(const Assembly& assembly, const LiaisonGraph& graph,
-                                     const std::vector<std::size_t>& parts, std::size_t base,
-                                     const FitnessWeights& weights) {
-  const std::size_t n = assembly.parts.size();
-  std::vector<char> in(n, 0);
-  for (std::size_t p : parts) in[p] = 1;
-  std::vector<double> area(n, 0), liaisons(n, 0);
-  for (const Contact& c : graph.contacts)
-    if (in[c.a] && in[c.b]) {
-      area[c.a] += c.area, area[c.b] += c.area;
-      liaisons[c.a] += 1, liaisons[c.b] += 1;
-    }
-  std::vector<std::size_t> candidates;
-  for (std::size_t p : parts)
-    if (p != base) candidates.push_back(p);
-  if (candidates.empty()) return {};
-  double max_volume = 0, max_area = 0, max_liaisons = 0;
-  for (std::size_t p : candidates) {
-    max_volume = std::max(max_volume, assembly.parts[p].mass.volume);
-    max_area = std::max(max_area, area[p]);
-    max_liaisons = std::max(max_liaisons, liaisons[p]);
-  }
-  auto normalised = [](double x, double largest) { return largest > 0 ? x / largest : 0.0; };
-  std::vector<std::pair<double, std::size_t>> scored;
-  for (std::size_t p : candidates)
-    scored.push_back({weights.volume * normalised(assembly.parts[p].mass.volume, max_volume) +
-                          weights.contact_area * normalised(area[p], max_area) +
-                          weights.liaisons * normalised(liaisons[p], max_liaisons),
-                      p});
-  std::sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) {
-    return x.first != y.first ? x.first > y.first : x.second < y.second;
-  });
-  // cut after the largest gap (the first of equal gaps); no gap at all: every candidate
-  std::size_t cut = scored.size();
-  double widest = 1e-12;
-  for (std::size_t k = 0; k + 1 < scored.size(); ++k)
-    if (scored[k].first - scored[k + 1].first > widest) widest = scored[k].first - scored[k + 1].first, cut = k + 1;
-  std::vector<std::size_t> nuclei;
-  for (std::size_t k = 0; k < cut; ++k) nuclei.push_back(scored[k].second);
-  return nuclei;
-}
-
 Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
                              const PlanOptions& options) {
   return Planner(assembly, graph, engine, options).run();
-}
-
-Plan plan_assembly(const Assembly& assembly, const PlanOptions& options) {
-  const auto start = Clock::now();
-  const auto report = [&options](const ProgressEvent& event) {
-    if (options.progress) options.progress(event);
-  };
-  const std::size_t n = assembly.parts.size();
-  ContactOptions contact;
-  if (options.progress) {
-    report({"contacts"});
-    contact.progress = [&report](std::size_t done, std::size_t total) { report({"contacts", done, total, "pairs"}); };
-  }
-  const LiaisonGraph graph = find_contacts(assembly, contact);
-  const double contacts = since(start);
-  const auto engine_start = Clock::now();
-  VoxelOptions voxel = options.voxel;
-  if (options.progress && options.engine == EngineKind::voxel) {
-    report({"voxels", 0, n, "parts"});
-    voxel.progress = [&report](std::size_t done, std::size_t total) { report({"voxels", done, total, "parts"}); };
-  } else {
-    report({options.engine == EngineKind::voxel ? "voxels" : "exact engine", 0, 0, ""});
-  }
-  const EngineSetup setup = make_engine(assembly, options.engine, voxel, options.confirm_exact);
-  const double engine = since(engine_start);
-  Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
-  // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
-  if (setup.scene)
-    for (const Finding& w : setup.scene->warnings)
-      if (w.kind == "speck" || w.kind == "thin") plan.warnings.push_back(w);
-  if (setup.tally) plan.sweeps = setup.tally->counts();
-  plan.timings.contacts = contacts;
-  plan.timings.engine = engine;
-  plan.timings.total = since(start);
-  return plan;
 }
 
 DigRecords parse_dig_records(const std::string& name) {
@@ -693,21 +600,6 @@ DigRecords parse_dig_records(const std::string& name) {
   if (name == "root") return DigRecords::root;
   if (name == "all") return DigRecords::all;
   BP_FAIL(usage, "unknown DIG record choice '" << name << "' (use auto, none, root or all)");
-}
-
-std::vector<std::size_t> step_reference(const Plan& plan, std::size_t k) {
-  BP_CHECK(k < plan.steps.size(), usage, "step " << k << " out of range");
-  const RemovalStep& step = plan.steps[k];
-  std::vector<std::size_t> gone = step.moving;
-  for (std::size_t e = 0; e < k; ++e)
-    if (plan.steps[e].parent == step.parent) gone.insert(gone.end(), plan.steps[e].moving.begin(), plan.steps[e].moving.end());
-  return minus(plan.nodes[static_cast<std::size_t>(step.parent)].parts, gone);
-}
-
-std::vector<const RemovalStep*> assembly_sequence(const Plan& plan) {
-  std::vector<const RemovalStep*> joins;
-  for (auto it = plan.steps.rbegin(); it != plan.steps.rend(); ++it) joins.push_back(&*it);
-  return joins;
 }
 
 }  // namespace blockplan

@@ -28,20 +28,6 @@ json names(const Assembly& a, const std::vector<std::size_t>& parts) {
 
 }  // namespace
 
-std::string length_text(double v, const Assembly& assembly) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v << " " << units_name(assembly.units);
-  return s.str();
-}
-
-std::string direction_text(const Eigen::Vector3d& v) {
-  char buf[96];
-  auto clean = [](double x) { return std::abs(x) < 5e-4 ? 0.0 : x; };
-  std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", clean(v.x()), clean(v.y()), clean(v.z()));
-  return buf;
-}
-
 namespace {
 
 /// The assembly line's makespan on 1, 2 and 3 robots (§IV-E).

@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/report.hpp"
 #include "blockplan/verify.hpp"
+#include "blockplan/voxel.hpp"
 
 namespace blockplan {
 namespace {
@@ -123,8 +125,9 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
   row.assembly = a.name;
   row.resolution = resolution;
   auto t = Clock::now();
-  VoxelOptions vo = options.voxel;
+  VoxelOptions vo;
   vo.resolution = resolution;
+  vo.memory_budget = options.memory_budget;
   const EngineSetup voxel = make_engine(a, EngineKind::voxel, vo);
   row.voxelize_s = since(t);
   row.voxels = voxel.scene->voxel_count();
@@ -161,18 +164,15 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
 
   // the voxel plan, with every sweep it asked for put to the exact engine too
   const RecordingEngine recording(*voxel.engine);
-  PlanOptions po = options;
-  po.engine = EngineKind::voxel;
   t = Clock::now();
-  const Plan vp = plan_blocking_reduction(a, graph, recording, po);
+  const Plan vp = plan_blocking_reduction(a, graph, recording, options);
   row.plan_s = since(t);
   const auto sweeps = recording.sweeps();
   std::size_t agree = 0;
   for (const auto& [request, hit] : sweeps) agree += exact->sweep(request).free() == hit.free() ? 1 : 0;
   row.sweeps = sweeps.size();
   row.removal_agreement = sweeps.empty() ? 1.0 : static_cast<double>(agree) / static_cast<double>(sweeps.size());
-  po.engine = EngineKind::exact;
-  const Plan ep = plan_blocking_reduction(a, graph, *exact, po);
+  const Plan ep = plan_blocking_reduction(a, graph, *exact, options);
   row.plan_equal = same_steps(vp, ep);
   row.plan_valid = verify_plan(a, graph, *exact, plan_steps(a, vp)).valid;
   return row;

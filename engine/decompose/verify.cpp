@@ -5,8 +5,10 @@
 #include <sstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/part_set.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/subassembly_splits.hpp"
+#include "blockplan/text.hpp"
 
 namespace blockplan {
 namespace {
@@ -18,7 +20,7 @@ Verdict invalid(int step, const std::string& reason, int checked) { return {fals
 Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& exact,
                     const std::vector<PlanStep>& steps, const RemovalOptions& options, const ProgressSink& progress) {
   const std::size_t n = assembly.parts.size();
-  const double tol = options.tolerance > 0 ? options.tolerance : graph.distance_tolerance;
+  const double tol = removal_tolerance(options, graph, assembly);
   SubassemblySplits subs(n);
   // each subassembly's pose; none: just put down, in any pose it stands in. The assembly is as
   // given if it stands so; otherwise it was put down in some pose first.
@@ -52,8 +54,7 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
                        at);
     std::vector<std::size_t> moving_sorted = q.moving;
     std::sort(moving_sorted.begin(), moving_sorted.end());
-    for (std::size_t p : subs.parts(s))
-      if (!std::binary_search(moving_sorted.begin(), moving_sorted.end(), p)) q.reference.push_back(p);
+    q.reference = without(subs.parts(s), q.moving);
     if (q.reference.empty())
       return invalid(at, "step " + std::to_string(k) + " moves a whole subassembly away from nothing", at);
     if (pose[s] && (step.gravity - *pose[s]).norm() > 1e-6 && !step.reoriented)
@@ -72,11 +73,9 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
   }
   for (std::size_t sub = 0; sub < subs.count(); ++sub)
     if (const std::vector<std::size_t>& parts = subs.parts(sub); parts.size() > 1) {
-      std::ostringstream s;
-      s << "the plan is incomplete: {";
-      for (std::size_t k = 0; k < parts.size() && k < 6; ++k) s << (k ? ", " : "") << assembly.parts[parts[k]].name;
-      s << (parts.size() > 6 ? ", …" : "") << "} is never taken apart";
-      return invalid(static_cast<int>(steps.size()), s.str(), static_cast<int>(steps.size()));
+      return invalid(static_cast<int>(steps.size()),
+                     "the plan is incomplete: " + part_set_text(assembly, parts) + " is never taken apart",
+                     static_cast<int>(steps.size()));
     }
   if (progress) progress({"replay", steps.size(), steps.size(), "steps"});
   return {true, -1, "", static_cast<int>(steps.size())};

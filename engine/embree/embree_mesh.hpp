@@ -1,12 +1,53 @@
-// Internal: a TriMesh as a committed Embree triangle geometry (single-precision vertices), shared by
-// the contact finder and the exact engine.
+// Internal: Embree as the contact finder and the exact engine use it — a device and scenes that
+// release themselves, and a TriMesh as a committed triangle geometry (single-precision vertices).
 #pragma once
 
 #include <embree3/rtcore.h>
 
+#include <utility>
+
+#include "blockplan/error.hpp"
 #include "blockplan/mesh.hpp"
 
 namespace blockplan::detail {
+
+/// An Embree device, released with the object.
+class EmbreeDevice {
+ public:
+  EmbreeDevice() : device_(rtcNewDevice(nullptr)) {
+    BP_CHECK(device_, internal, "Embree device could not be created (error " << rtcGetDeviceError(nullptr) << ")");
+  }
+  ~EmbreeDevice() { rtcReleaseDevice(device_); }
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+  RTCDevice get() const { return device_; }
+
+ private:
+  RTCDevice device_;
+};
+
+/// An Embree scene of `device` (which must outlive it), released with the object; movable, so that
+/// a vector can hold one per part.
+class EmbreeScene {
+ public:
+  explicit EmbreeScene(RTCDevice device) : scene_(rtcNewScene(device)) {
+    BP_CHECK(scene_, internal, "Embree scene could not be created (error " << rtcGetDeviceError(device) << ")");
+  }
+  ~EmbreeScene() {
+    if (scene_) rtcReleaseScene(scene_);
+  }
+  EmbreeScene(EmbreeScene&& other) noexcept : scene_(std::exchange(other.scene_, nullptr)) {}
+  EmbreeScene& operator=(EmbreeScene&& other) noexcept {
+    std::swap(scene_, other.scene_);
+    return *this;
+  }
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+  RTCScene get() const { return scene_; }
+
+ private:
+  RTCScene scene_;
+};
 
 /// A new, committed triangle geometry holding `mesh`; the caller attaches and releases it.
 inline RTCGeometry embree_triangles(RTCDevice device, const TriMesh& mesh) {

@@ -43,29 +43,21 @@ void collect(const RTCFilterFunctionNArguments* args) {
 class ExactEngine final : public GeometryEngine {
  public:
   explicit ExactEngine(const Assembly& assembly)
-      : assembly_(assembly), device_(rtcNewDevice(nullptr)), resolution_(default_resolution(assembly)) {
-    BP_CHECK(device_, internal, "Embree device could not be created");
-    scene_ = rtcNewScene(device_);
-    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+      : assembly_(assembly), scene_(device_.get()), resolution_(default_resolution(assembly)) {
+    rtcSetSceneFlags(scene_.get(), RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene_.get(), RTC_BUILD_QUALITY_HIGH);
     // rays go to the whole scene; each sweep's point queries to the parts in its way alone, so that
     // they do not walk the moving set's own triangles
     part_scenes_.reserve(assembly.parts.size());
     for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
-      RTCGeometry g = detail::embree_triangles(device_, assembly.parts[p].mesh);
-      rtcAttachGeometryByID(scene_, g, static_cast<unsigned>(p));
-      RTCScene own = rtcNewScene(device_);
-      rtcAttachGeometryByID(own, g, 0);
-      rtcCommitScene(own);
-      part_scenes_.push_back(own);
+      RTCGeometry g = detail::embree_triangles(device_.get(), assembly.parts[p].mesh);
+      rtcAttachGeometryByID(scene_.get(), g, static_cast<unsigned>(p));
+      detail::EmbreeScene& own = part_scenes_.emplace_back(device_.get());
+      rtcAttachGeometryByID(own.get(), g, 0);
+      rtcCommitScene(own.get());
       rtcReleaseGeometry(g);
     }
-    rtcCommitScene(scene_);
-  }
-  ~ExactEngine() override {
-    for (RTCScene own : part_scenes_) rtcReleaseScene(own);
-    rtcReleaseScene(scene_);
-    rtcReleaseDevice(device_);
+    rtcCommitScene(scene_.get());
   }
 
   EngineKind kind() const override { return EngineKind::exact; }
@@ -87,7 +79,7 @@ class ExactEngine final : public GeometryEngine {
     c.direction = direction;
     c.hits = &hits;
     RTCRayHit rh = detail::embree_ray(origin, direction, static_cast<float>(t_max));
-    rtcIntersect1(scene_, &c.context, &rh);
+    rtcIntersect1(scene_.get(), &c.context, &rh);
     // pair the crossings of each part into inside segments, by winding
     std::sort(hits.begin(), hits.end(), [](const Crossing& a, const Crossing& b) {
       return a.part != b.part ? a.part < b.part : a.t != b.t ? a.t < b.t : a.entering < b.entering;
@@ -117,9 +109,9 @@ class ExactEngine final : public GeometryEngine {
 
  private:
   const Assembly& assembly_;
-  RTCDevice device_;
-  RTCScene scene_ = nullptr;
-  std::vector<RTCScene> part_scenes_;  ///< one per part, the same geometry
+  detail::EmbreeDevice device_;  // first: the scenes are released before it
+  detail::EmbreeScene scene_;
+  std::vector<detail::EmbreeScene> part_scenes_;  ///< one per part, the same geometry
   double resolution_;
 };
 

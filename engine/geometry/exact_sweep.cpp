@@ -95,7 +95,7 @@ bool visit(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
-SweepHit exact_sweep(const Assembly& assembly, const std::vector<RTCScene>& part_scenes, const SweepRequest& request) {
+SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes, const SweepRequest& request) {
   const double D = request.distance;
   const Eigen::Vector3d& u = request.direction;
   const double eps = request.tolerance > 0 ? request.tolerance : default_contact_tolerance(assembly);
@@ -155,7 +155,7 @@ SweepHit exact_sweep(const Assembly& assembly, const std::vector<RTCScene>& part
           state.part = obstacle->first;
           RTCPointQueryContext context;
           rtcInitPointQueryContext(&context);
-          rtcPointQuery(part_scenes[obstacle->first], &query, &context, visit, &state);
+          rtcPointQuery(part_scenes[obstacle->first].get(), &query, &context, visit, &state);
         }
       }
     }

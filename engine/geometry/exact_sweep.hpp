@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "blockplan/geometry_engine.hpp"
+#include "../embree/embree_mesh.hpp"
 
 namespace blockplan::detail {
 
@@ -13,6 +14,6 @@ namespace blockplan::detail {
 /// obstacle triangle collides when it reaches deeper than the tolerance into a prism. Candidate
 /// obstacle triangles come from sphere queries along each prism, in the scenes (`part_scenes[j]`:
 /// part j's triangles alone) of the obstacles whose boxes the query meets.
-SweepHit exact_sweep(const Assembly& assembly, const std::vector<RTCScene>& part_scenes, const SweepRequest& request);
+SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes, const SweepRequest& request);
 
 }  // namespace blockplan::detail

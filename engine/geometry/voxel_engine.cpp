@@ -9,12 +9,13 @@
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"
+#include "../voxel/octomap_keys.hpp"
 
 namespace blockplan {
 namespace {
 
 constexpr int kBrick = 8;  // voxels per brick edge
-constexpr int kKeyOffset = 32768;
+using detail::kKeyOffset;
 
 /// One ray's walk through the grid, voxel by voxel (Amanatides & Woo): from grid point g along d =
 /// direction / resolution, so that t is the distance travelled in model units.
@@ -226,30 +227,6 @@ EngineKind parse_engine(const std::string& name) {
 }
 
 const char* engine_name(EngineKind kind) { return kind == EngineKind::voxel ? "voxel" : "exact"; }
-
-EngineSetup::EngineSetup() = default;
-EngineSetup::EngineSetup(EngineSetup&&) noexcept = default;
-EngineSetup& EngineSetup::operator=(EngineSetup&&) noexcept = default;
-EngineSetup::~EngineSetup() = default;
-
-EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm) {
-  EngineSetup setup;
-  setup.kind = kind;
-  if (kind == EngineKind::voxel) {
-    VoxelOptions voxel = options;
-    setup.scene = std::make_unique<VoxelScene>(voxelize(assembly, voxel));
-    setup.engine = make_voxel_engine(*setup.scene, assembly);
-    if (confirm) {
-      setup.voxel = std::move(setup.engine);
-      setup.exact = make_exact_engine(assembly);
-      setup.tally = std::make_unique<SweepTally>();
-      setup.engine = make_confirmed_engine(*setup.voxel, *setup.exact, setup.tally.get());
-    }
-  } else {
-    setup.engine = make_exact_engine(assembly);
-  }
-  return setup;
-}
 
 std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const Assembly& assembly) {
   return std::make_unique<VoxelEngine>(scene, assembly);

@@ -9,6 +9,7 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/stability.hpp"
+#include "blockplan/text.hpp"
 
 namespace blockplan {
 namespace {
@@ -75,18 +76,6 @@ struct Candidate {
   bool swept = false;
 };
 
-std::string part_list(const Assembly& assembly, const std::vector<std::size_t>& parts) {
-  return "{" + part_names(assembly, parts) + "}";
-}
-
-std::string vector_text(const Eigen::Vector3d& v) {
-  std::ostringstream s;
-  s.precision(4);
-  auto clean = [](double x) { return std::abs(x) < 5e-5 ? 0.0 : x; };
-  s << "(" << clean(v.x()) << ", " << clean(v.y()) << ", " << clean(v.z()) << ")";
-  return s.str();
-}
-
 std::string support_text(double margin, const char* units) {
   std::ostringstream s;
   s.precision(4);
@@ -146,9 +135,7 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
       seen[p] = 1;
     }
   }
-  const double tol = options.tolerance > 0 ? options.tolerance
-                     : graph.distance_tolerance > 0 ? graph.distance_tolerance
-                                                    : default_contact_tolerance(assembly);
+  const double tol = removal_tolerance(options, graph, assembly);
   const Eigen::Vector3d g = request.gravity.normalized();
   Removal out;
   out.gravity = g;
@@ -326,19 +313,19 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
 std::string describe(const Assembly& assembly, const RemovalRequest& request, const Removal& removal) {
   std::ostringstream s;
   s.precision(4);
-  const std::string set = part_list(assembly, request.moving);
+  const std::string set = part_set_text(assembly, request.moving);
   const char* units = units_name(assembly.units);
   switch (removal.verdict) {
     case RemovalVerdict::removable:
-      s << set << " leaves along " << vector_text(removal.direction);
+      s << set << " leaves along " << direction_text(removal.direction);
       if (removal.distance > 0) s << ", " << removal.distance << " " << units << " to clear the rest";
       else s << ", clear of the rest at once";
-      if (removal.reoriented) s << ", after turning the subassembly to rest with gravity " << vector_text(removal.gravity);
-      if (removal.held) s << "; " << part_list(assembly, request.reference) << " is held meanwhile (alone it does not stand)";
+      if (removal.reoriented) s << ", after turning the subassembly to rest with gravity " << direction_text(removal.gravity);
+      if (removal.held) s << "; " << part_set_text(assembly, request.reference) << " is held meanwhile (alone it does not stand)";
       break;
     case RemovalVerdict::disconnected: s << set << " is not one connected piece, so it cannot move as one"; break;
     case RemovalVerdict::unstable_before:
-      s << "the subassembly does not stand stably to begin with: " << part_list(assembly, removal.falling)
+      s << "the subassembly does not stand stably to begin with: " << part_set_text(assembly, removal.falling)
         << " would tip (" << support_text(removal.support_margin, units) << ")";
       break;
     case RemovalVerdict::locked:
@@ -349,7 +336,7 @@ std::string describe(const Assembly& assembly, const RemovalRequest& request, co
     case RemovalVerdict::blocked:
       s << set << " is blocked";
       if (removal.blocking_part >= 0)
-        s << ": along " << vector_text(removal.direction) << " it meets '" << assembly.parts[removal.blocking_part].name << "' after " << removal.blocked_at << " "
+        s << ": along " << direction_text(removal.direction) << " it meets '" << assembly.parts[removal.blocking_part].name << "' after " << removal.blocked_at << " "
           << units;
       s << " (" << removal.directions_tried << " directions tried)";
       break;
@@ -357,11 +344,16 @@ std::string describe(const Assembly& assembly, const RemovalRequest& request, co
       s << set << " is free of the rest only along directions into the floor, and no stable resting pose turns them up";
       break;
     case RemovalVerdict::unstable:
-      s << "removing " << set << " leaves " << part_list(assembly, removal.falling) << " unable to stand ("
+      s << "removing " << set << " leaves " << part_set_text(assembly, removal.falling) << " unable to stand ("
         << support_text(removal.support_margin, units) << ")";
       break;
   }
   return s.str();
+}
+
+double removal_tolerance(const RemovalOptions& options, const LiaisonGraph& graph, const Assembly& assembly) {
+  if (options.tolerance > 0) return options.tolerance;
+  return graph.distance_tolerance > 0 ? graph.distance_tolerance : default_contact_tolerance(assembly);
 }
 
 }  // namespace blockplan

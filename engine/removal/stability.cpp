@@ -163,9 +163,16 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
   if (hull.number_of_faces() < 4) return poses;  // flat: no solid to rest
 
   auto eigen = [](const Point3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };
+  // The corner a facet's cycle starts at is where CGAL put its halfedge, which differs between runs;
+  // the cross product of the same triangle from another corner differs in the last bit. So the cycle
+  // starts at its smallest corner (same orientation), and the normal is the same in every run.
   auto face_normal = [&](HullMesh::Face_index f) {
     std::vector<Eigen::Vector3d> c;
     for (auto v : hull.vertices_around_face(hull.halfedge(f))) c.push_back(eigen(hull.point(v)));
+    const auto smallest = std::min_element(c.begin(), c.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    });
+    std::rotate(c.begin(), smallest, c.end());
     return Eigen::Vector3d((c[1] - c[0]).cross(c[2] - c[0]));  // CGAL orients hull facets outward
   };
   // the facet's corners in their own order, smallest first: ties between equal normals

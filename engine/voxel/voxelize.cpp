@@ -13,17 +13,17 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/voxel.hpp"
-#include "blockplan/report.hpp"
+#include "blockplan/text.hpp"
 #include "column_raster.hpp"
+#include "octomap_keys.hpp"
 #include "octree_build.hpp"
 
 namespace blockplan {
 namespace fs = std::filesystem;
 namespace {
 
-// OctoMap 1.9.7 trees have depth 16: key k covers [k − 32768, k − 32767)·resolution.
-constexpr int kKeyOffset = 32768;
-constexpr int kKeyMax = 65535;
+using detail::kKeyMax;
+using detail::kKeyOffset;
 
 // Bytes per voxel at peak: the key (6), the part's tree before pruning (leaf 16 + a share of the
 // inner nodes and their 64-byte child arrays ≈ 12), the labelled scene (≈ 28), a span share (≈ 2).

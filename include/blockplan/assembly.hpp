@@ -134,9 +134,6 @@ std::filesystem::path write_assembly_from_step(const std::filesystem::path& step
                                                const StepReadOptions& options, const Eigen::Vector3d& gravity,
                                                bool overwrite, const ProgressSink& progress = {});
 
-std::string part_names(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown = 6,
-                       const char* separator = ", ");
-
 }  // namespace blockplan
 
 namespace blockplan {

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "blockplan/decompose.hpp"
+#include "blockplan/nuclei.hpp"
 
 namespace blockplan {
 

@@ -70,6 +70,9 @@ struct Dig {
   double tau(std::size_t i) const;
   /// τ_S = Σ_{i∈S} Σ_{j∉S} w_ij
   double tau(const std::vector<std::size_t>& set) const;
+  /// τ_S within a subassembly: Σ_{i∈S} Σ_{j∉S, counted[j]} w_ij, `counted` a flag per part (the
+  /// subassembly's parts), so that parts taken out since the rows were computed do not block.
+  double tau(const std::vector<std::size_t>& set, const std::vector<char>& counted) const;
 };
 
 /// The DIG of every part. A locked part has no removal space and so no shells: its row holds 1 for

@@ -99,23 +99,4 @@ struct SweepTally {
 std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact,
                                                       SweepTally* tally = nullptr);
 
-/// An engine together with what it stands on (the voxel scene, for the voxel engine).
-struct EngineSetup {
-  EngineSetup();
-  EngineSetup(EngineSetup&&) noexcept;
-  EngineSetup& operator=(EngineSetup&&) noexcept;
-  ~EngineSetup();
-
-  EngineKind kind = EngineKind::voxel;
-  std::unique_ptr<VoxelScene> scene;  ///< voxel engine only
-  std::unique_ptr<GeometryEngine> engine;
-  std::unique_ptr<GeometryEngine> voxel, exact;  ///< what a confirmed engine stands on
-  std::unique_ptr<SweepTally> tally;              ///< a confirmed engine's counts
-};
-
-/// Voxelises the assembly (voxel: at options.resolution, default_resolution when 0) or builds the
-/// exact engine's BVH. `confirm` (voxel only): free sweeps are confirmed by the exact engine
-/// (make_confirmed_engine) — what planning uses; accuracy studies measure the voxels alone.
-EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm = false);
-
 }  // namespace blockplan

@@ -105,4 +105,8 @@ double clearing_distance(const Box3& moving, const Box3& fixed, const Eigen::Vec
 /// One line saying what check_removal found, naming parts and directions.
 std::string describe(const Assembly& assembly, const RemovalRequest& request, const Removal& removal);
 
+/// The touching distance a removal check uses: RemovalOptions::tolerance if set, else the liaison
+/// graph's, else default_contact_tolerance (a graph built by hand may carry none).
+double removal_tolerance(const RemovalOptions& options, const LiaisonGraph& graph, const Assembly& assembly);
+
 }  // namespace blockplan

@@ -6,8 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "blockplan/decompose.hpp"
+#include "blockplan/plan.hpp"
 #include "blockplan/schedule.hpp"
+#include "blockplan/text.hpp"
 
 namespace blockplan {
 
@@ -20,12 +21,6 @@ void write_plan_json(const std::filesystem::path& file, const Assembly& assembly
 /// its parts, an arrow from each removed set to the remainder it leaves (labelled with the
 /// direction), the remainder beneath its parent.
 void write_tree_dot(const std::filesystem::path& file, const Assembly& assembly, const Plan& plan);
-
-/// A direction or gravity vector as people read it: "(0, 0, 1)", three significant digits, components
-/// below 5e-4 shown as 0.
-std::string direction_text(const Eigen::Vector3d& v);
-/// "12.5 mm": a length in model units with the assembly's unit, four significant digits.
-std::string length_text(double v, const Assembly& assembly);
 
 /// How much of the tree a plan's text shows.
 enum class TreeText {

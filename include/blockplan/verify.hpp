@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "blockplan/contact.hpp"
 #include "blockplan/progress.hpp"
+#include "blockplan/removal.hpp"
 #include "blockplan/report.hpp"
 
 namespace blockplan {

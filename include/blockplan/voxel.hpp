@@ -16,19 +16,9 @@
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/label_octree.hpp"
+#include "blockplan/voxel_options.hpp"
 
 namespace blockplan {
-
-struct VoxelOptions {
-  /// Voxel edge, model units; 0 picks default_resolution().
-  double resolution = 0;
-  /// Refuse (Error limit) when the estimated memory exceeds this many bytes; 0: half the RAM.
-  std::size_t memory_budget = 0;
-  /// Warn when a part's voxel volume differs from its mesh volume by more than this fraction.
-  double volume_warning = 0.05;
-  /// Called after each part, from one thread at a time: (parts done, parts in all).
-  std::function<void(std::size_t, std::size_t)> progress;
-};
 
 struct PartVoxels {
   std::unique_ptr<octomap::OcTree> tree;  ///< pruned; every voxel at the clamped occupied log-odds. Read-only: built without OctoMap's ray buffers, so insertRay/insertPointCloud must not be called on it

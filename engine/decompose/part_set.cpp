@@ -1,0 +1,15 @@
+#include "blockplan/part_set.hpp"
+
+#include <algorithm>
+
+namespace blockplan {
+
+std::vector<std::size_t> without(const std::vector<std::size_t>& from, const std::vector<std::size_t>& take) {
+  std::vector<std::size_t> sorted_take = take, out;
+  std::sort(sorted_take.begin(), sorted_take.end());
+  for (std::size_t p : from)
+    if (!std::binary_search(sorted_take.begin(), sorted_take.end(), p)) out.push_back(p);
+  return out;
+}
+
+}  // namespace blockplan

@@ -1,0 +1,75 @@
+#include "blockplan/pipeline.hpp"
+
+#include <chrono>
+
+#include "blockplan/contact.hpp"
+#include "blockplan/voxel.hpp"
+
+namespace blockplan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+}  // namespace
+
+EngineSetup::EngineSetup() = default;
+EngineSetup::EngineSetup(EngineSetup&&) noexcept = default;
+EngineSetup& EngineSetup::operator=(EngineSetup&&) noexcept = default;
+EngineSetup::~EngineSetup() = default;
+
+EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm) {
+  EngineSetup setup;
+  setup.kind = kind;
+  if (kind == EngineKind::voxel) {
+    VoxelOptions voxel = options;
+    setup.scene = std::make_unique<VoxelScene>(voxelize(assembly, voxel));
+    setup.engine = make_voxel_engine(*setup.scene, assembly);
+    if (confirm) {
+      setup.voxel = std::move(setup.engine);
+      setup.exact = make_exact_engine(assembly);
+      setup.tally = std::make_unique<SweepTally>();
+      setup.engine = make_confirmed_engine(*setup.voxel, *setup.exact, setup.tally.get());
+    }
+  } else {
+    setup.engine = make_exact_engine(assembly);
+  }
+  return setup;
+}
+
+Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const EngineOptions& engine_options) {
+  const auto start = Clock::now();
+  const auto report = [&options](const ProgressEvent& event) {
+    if (options.progress) options.progress(event);
+  };
+  const std::size_t n = assembly.parts.size();
+  ContactOptions contact;
+  if (options.progress) {
+    report({"contacts"});
+    contact.progress = [&report](std::size_t done, std::size_t total) { report({"contacts", done, total, "pairs"}); };
+  }
+  const LiaisonGraph graph = find_contacts(assembly, contact);
+  const double contacts = since(start);
+  const auto engine_start = Clock::now();
+  VoxelOptions voxel = engine_options.voxel;
+  if (options.progress && engine_options.kind == EngineKind::voxel) {
+    report({"voxels", 0, n, "parts"});
+    voxel.progress = [&report](std::size_t done, std::size_t total) { report({"voxels", done, total, "parts"}); };
+  } else {
+    report({engine_options.kind == EngineKind::voxel ? "voxels" : "exact engine"});
+  }
+  const EngineSetup setup = make_engine(assembly, engine_options.kind, voxel, engine_options.confirm_exact);
+  const double engine = since(engine_start);
+  Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
+  // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
+  if (setup.scene)
+    for (const Finding& w : setup.scene->warnings)
+      if (w.kind == "speck" || w.kind == "thin") plan.warnings.push_back(w);
+  if (setup.tally) plan.sweeps = setup.tally->counts();
+  plan.timings.contacts = contacts;
+  plan.timings.engine = engine;
+  plan.timings.total = since(start);
+  return plan;
+}
+
+}  // namespace blockplan

@@ -1,0 +1,47 @@
+// The pipeline as `blockplan plan` runs it: contacts, the engine (voxels, or the exact BVH), the
+// planner. Its parts are the stages' own headers; this one only puts them together.
+#pragma once
+
+#include <memory>
+
+#include "blockplan/decompose.hpp"
+#include "blockplan/geometry_engine.hpp"
+#include "blockplan/voxel_options.hpp"
+
+namespace blockplan {
+
+struct VoxelScene;
+
+/// An engine together with what it stands on (the voxel scene, for the voxel engine).
+struct EngineSetup {
+  EngineSetup();
+  EngineSetup(EngineSetup&&) noexcept;
+  EngineSetup& operator=(EngineSetup&&) noexcept;
+  ~EngineSetup();
+
+  EngineKind kind = EngineKind::voxel;
+  std::unique_ptr<VoxelScene> scene;  ///< voxel engine only
+  std::unique_ptr<GeometryEngine> engine;
+  std::unique_ptr<GeometryEngine> voxel, exact;  ///< what a confirmed engine stands on
+  std::unique_ptr<SweepTally> tally;              ///< a confirmed engine's counts
+};
+
+/// Voxelises the assembly (voxel: at options.resolution, default_resolution when 0) or builds the
+/// exact engine's BVH. `confirm` (voxel only): free sweeps are confirmed by the exact engine
+/// (make_confirmed_engine) — what planning uses; accuracy studies measure the voxels alone.
+EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm = false);
+
+/// How plan_assembly builds the engine it plans on (plan_blocking_reduction is handed one).
+struct EngineOptions {
+  EngineKind kind = EngineKind::voxel;
+  VoxelOptions voxel;  ///< resolution (0: default_resolution) and memory budget, voxel engine
+  /// Voxel engine: a removal direction the voxels find free is swept again exactly before it is
+  /// taken, so that a graze finer than the voxels cannot make a step verify rejects
+  /// (make_confirmed_engine). Off: the voxels alone decide (what accuracy studies measure).
+  bool confirm_exact = true;
+};
+
+/// Finds the contacts, builds the engine and plans; the timings include both.
+Plan plan_assembly(const Assembly& assembly, const PlanOptions& options = {}, const EngineOptions& engine = {});
+
+}  // namespace blockplan
