@@ -6,8 +6,8 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -17,16 +17,16 @@
 
 #include "blockplan/blocking.hpp"
 #include "blockplan/contact.hpp"
-#include "blockplan/pipeline.hpp"
-#include "blockplan/report.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/freedom.hpp"
 #include "blockplan/generate.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/removal.hpp"
+#include "blockplan/report.hpp"
 #include "blockplan/verify.hpp"
+#include "blockplan/voxel.hpp"
 #include "cli/gnuplot.hpp"
 #include "cli/progress.hpp"
-#include "blockplan/voxel.hpp"
 
 using namespace blockplan;
 
@@ -108,7 +108,8 @@ void lock_test_table(int repeats, int exact_limit) {
         (void)local_freedom(normals);
       });
       const double lock = median_of(repeats, [&] { (void)freedom_type(normals); });
-      const double exact = count <= exact_limit ? median_of(std::min(repeats, 3), [&] { (void)local_freedom_exact(normals); }) : 0;
+      const double exact =
+          count <= exact_limit ? median_of(std::min(repeats, 3), [&] { (void)local_freedom_exact(normals); }) : 0;
       std::printf("%-9s %7d %-7s %10.1f %10.1f %12.1f %8.0f\n", name.c_str(), count,
                   freedom_type_name(local_freedom(normals).type), 1e6 * lock, 1e6 * fast, 1e6 * exact,
                   exact > 0 ? exact / fast : 0.0);
@@ -144,19 +145,22 @@ void real_assembly_table(const std::vector<std::string>& paths, int repeats) {
       });
     };
     const double voxel = plan_on(EngineKind::voxel);
-    outcome += "voxel: " + (last.steps.empty() ? std::string("infeasible") : std::to_string(last.steps.size()) + " steps");
+    outcome +=
+        "voxel: " + (last.steps.empty() ? std::string("infeasible") : std::to_string(last.steps.size()) + " steps");
     const double exact = plan_on(EngineKind::exact);
-    outcome += ", exact: " + (last.steps.empty() ? std::string("infeasible") : std::to_string(last.steps.size()) + " steps");
+    outcome +=
+        ", exact: " + (last.steps.empty() ? std::string("infeasible") : std::to_string(last.steps.size()) + " steps");
     double verify = 0;
     if (!last.steps.empty()) {
       const std::vector<PlanStep> replay = plan_steps(a, last);
       const auto engine = make_exact_engine(a);
       Verdict v;
       verify = median_of(repeats, [&] { v = verify_plan(a, graph, *engine, replay); });
-      outcome += v.valid ? ", " + std::to_string(v.steps_checked) + " steps verified" : ", REJECTED by verify: " + v.reason;
+      outcome +=
+          v.valid ? ", " + std::to_string(v.steps_checked) + " steps verified" : ", REJECTED by verify: " + v.reason;
     }
-    std::printf("%-28s %6zu %8.3f %9.3f %11.3f %11.3f %9.3f %s\n", fs_name(path).c_str(), a.parts.size(), load, contacts,
-                voxel, exact, verify, outcome.c_str());
+    std::printf("%-28s %6zu %8.3f %9.3f %11.3f %11.3f %9.3f %s\n", fs_name(path).c_str(), a.parts.size(), load,
+                contacts, voxel, exact, verify, outcome.c_str());
     std::fflush(stdout);
   }
 }
@@ -185,10 +189,12 @@ int main(int argc, char** argv) {
   bool products_too = true;
   int directions = 256, exact_limit = 1000, removal_parts = 200;
   std::vector<std::string> only;
-  app.add_option("--stages", only,
-                 "time only these stages (validate, voxelize, contacts, dig, removal, plan, verify); inputs are still built")
+  app.add_option(
+         "--stages", only,
+         "time only these stages (validate, voxelize, contacts, dig, removal, plan, verify); inputs are still built")
       ->delimiter(',');
-  app.add_option("--directions", directions, "directions per removal cone in the DIG stages")->check(CLI::PositiveNumber);
+  app.add_option("--directions", directions, "directions per removal cone in the DIG stages")
+      ->check(CLI::PositiveNumber);
   app.add_option("--exact-up-to", exact_limit, "run the exact engine's DIG only up to this many parts");
   app.add_option("--removal-parts", removal_parts,
                  "parts (spread evenly) whose single-part removal sweeps the removal stages time")
@@ -203,8 +209,9 @@ int main(int argc, char** argv) {
                  "engine, verify")
       ->delimiter(',');
   cli::ReportOptions report;
-  app.add_option("--progress", report.progress,
-                 "which assembly and stage is being timed, on stderr: auto (in place on a terminal; default), always, never")
+  app.add_option(
+         "--progress", report.progress,
+         "which assembly and stage is being timed, on stderr: auto (in place on a terminal; default), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   bool lock_test = false;
   app.add_flag("--lock-test", lock_test,
@@ -252,7 +259,8 @@ int main(int argc, char** argv) {
           work();  // still build what later stages need
           return;
         }
-        progress.report({"assemblies", inputs_done - 1, inputs.size(), "", label + " (" + std::to_string(c.parts.size()) + " parts): " + name});
+        progress.report({"assemblies", inputs_done - 1, inputs.size(), "",
+                         label + " (" + std::to_string(c.parts.size()) + " parts): " + name});
         double base = 0;
         for (int t : threads) {
           omp_set_num_threads(t);
@@ -326,7 +334,8 @@ int main(int argc, char** argv) {
 #pragma omp parallel for schedule(dynamic, 4) reduction(+ : sweeps)
           for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(checks.size()); ++k)
             sweeps += static_cast<std::size_t>(
-                check_removal(a, contacts, *engine, checks[static_cast<std::size_t>(k)].request, sweep_only).directions_tried);
+                check_removal(a, contacts, *engine, checks[static_cast<std::size_t>(k)].request, sweep_only)
+                    .directions_tried);
           return sweeps;
         });
       // The planner on each engine (contacts and voxels are the stages above), then the exact replay

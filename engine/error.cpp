@@ -4,22 +4,32 @@ namespace blockplan {
 
 int exit_code(ErrorCategory category) {
   switch (category) {
-    case ErrorCategory::usage: return 2;
-    case ErrorCategory::input: return 3;
-    case ErrorCategory::infeasible: return 4;
-    case ErrorCategory::limit: return 5;
-    case ErrorCategory::internal: return 70;
+    case ErrorCategory::usage:
+      return 2;
+    case ErrorCategory::input:
+      return 3;
+    case ErrorCategory::infeasible:
+      return 4;
+    case ErrorCategory::limit:
+      return 5;
+    case ErrorCategory::internal:
+      return 70;
   }
   return 70;
 }
 
 const char* category_name(ErrorCategory category) {
   switch (category) {
-    case ErrorCategory::usage: return "usage error";
-    case ErrorCategory::input: return "input error";
-    case ErrorCategory::infeasible: return "infeasible";
-    case ErrorCategory::limit: return "limit exceeded";
-    case ErrorCategory::internal: return "internal error";
+    case ErrorCategory::usage:
+      return "usage error";
+    case ErrorCategory::input:
+      return "input error";
+    case ErrorCategory::infeasible:
+      return "infeasible";
+    case ErrorCategory::limit:
+      return "limit exceeded";
+    case ErrorCategory::internal:
+      return "internal error";
   }
   return "internal error";
 }
@@ -41,8 +51,7 @@ Error& Error::with_part(const std::string& part) {
   return *this;
 }
 
-std::string Error::compose(const std::string& message, const std::string& file,
-                           const std::string& part) {
+std::string Error::compose(const std::string& message, const std::string& file, const std::string& part) {
   std::string out;
   if (!file.empty()) out += file + ": ";
   if (!part.empty()) out += "part '" + part + "': ";

@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "blockplan/contact.hpp"
-#include "blockplan/pipeline.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/random_assembly.hpp"
 #include "blockplan/report.hpp"
 #include "blockplan/verify.hpp"
@@ -33,11 +33,11 @@
 namespace test {
 
 struct PipelineOutcome {
-  std::string load = "ok";        ///< "ok" or the category of the refusal
-  std::string voxel, exact;       ///< "planned" or the category of the refusal; empty if not loaded
-  std::string message;            ///< the first refusal's message
+  std::string load = "ok";   ///< "ok" or the category of the refusal
+  std::string voxel, exact;  ///< "planned" or the category of the refusal; empty if not loaded
+  std::string message;       ///< the first refusal's message
   std::vector<std::string> violations;
-  bool skipped = false;  ///< loaded, but above the voxel limit asked for: not planned
+  bool skipped = false;                              ///< loaded, but above the voxel limit asked for: not planned
   std::size_t held_steps = 0, reoriented_steps = 0;  ///< in the plans made, both engines
   bool ok() const { return violations.empty(); }
 };
@@ -83,8 +83,8 @@ inline bool same_steps(const std::vector<blockplan::PlanStep>& x, const std::vec
   if (x.size() != y.size()) return false;
   for (std::size_t k = 0; k < x.size(); ++k)
     if (x[k].moving != y[k].moving || (x[k].direction - y[k].direction).norm() > 1e-14 ||
-        (x[k].gravity - y[k].gravity).norm() > 1e-14 ||
-        x[k].reoriented != y[k].reoriented || x[k].held != y[k].held || x[k].distance != y[k].distance)
+        (x[k].gravity - y[k].gravity).norm() > 1e-14 || x[k].reoriented != y[k].reoriented || x[k].held != y[k].held ||
+        x[k].distance != y[k].distance)
       return false;
   return true;
 }
@@ -95,7 +95,8 @@ inline bool same_steps(const std::vector<blockplan::PlanStep>& x, const std::vec
 /// count compared with one. `max_voxels` (0: any): an assembly whose default voxel grid holds more is
 /// only loaded (a fuzzer under the sanitizers cannot afford seconds per input; the property test runs
 /// them all).
-inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, int threads = 2, std::size_t max_voxels = 0) {
+inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, int threads = 2,
+                                      std::size_t max_voxels = 0) {
   using namespace blockplan;
   PipelineOutcome out;
   auto violate = [&](const std::string& what) { out.violations.push_back(what); };
@@ -137,10 +138,12 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
         if (t == 1) {
           outcome = "planned";
           first_text = text;
-          for (const RemovalStep& step : plan.steps) out.held_steps += step.held, out.reoriented_steps += step.reoriented;
+          for (const RemovalStep& step : plan.steps)
+            out.held_steps += step.held, out.reoriented_steps += step.reoriented;
           const std::vector<PlanStep> steps = plan_steps(a, plan);
           const Verdict v = verify_plan(a, graph, *exact, steps);
-          if (!v.valid) violate(engine + ": the plan does not verify at step " + std::to_string(v.step) + ": " + v.reason);
+          if (!v.valid)
+            violate(engine + ": the plan does not verify at step " + std::to_string(v.step) + ": " + v.reason);
           if (!detail::same_steps(steps, detail::steps_through_file(a, plan)))
             violate(engine + ": plan.json read back gives other steps than the plan");
         } else if (outcome != "planned") {
@@ -167,8 +170,7 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
     }
   }
   omp_set_num_threads(threads_before);
-  if (out.voxel != out.exact)
-    violate("the engines disagree: voxel " + out.voxel + ", exact " + out.exact);
+  if (out.voxel != out.exact) violate("the engines disagree: voxel " + out.voxel + ", exact " + out.exact);
   return out;
 }
 

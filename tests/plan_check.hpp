@@ -14,7 +14,8 @@ namespace test {
 
 /// Writes `plan` to `file` (plan.json), reads its steps back and replays them on `assembly` with
 /// `exact`; CHECKs that the replay accepts every step. Returns the verdict for further checks.
-inline blockplan::Verdict expect_plan_verifies(const blockplan::Assembly& assembly, const blockplan::LiaisonGraph& graph,
+inline blockplan::Verdict expect_plan_verifies(const blockplan::Assembly& assembly,
+                                               const blockplan::LiaisonGraph& graph,
                                                const blockplan::GeometryEngine& exact, const blockplan::Plan& plan,
                                                const std::filesystem::path& file) {
   blockplan::write_plan_json(file, assembly, plan);

@@ -54,8 +54,7 @@ TEST_CASE("a directory of meshes in STL, OBJ and PLY loads with identity poses")
   CHECK(a.parts[1].name == "b_cyl");
   CHECK(a.parts[2].name == "c_tet");
   CHECK(a.parts[0].mass.volume == doctest::Approx(8).epsilon(1e-6));
-  CHECK(a.parts[1].mass.volume ==
-        doctest::Approx(0.5 * 24 * std::sin(2 * M_PI / 24) * 3).epsilon(1e-6));
+  CHECK(a.parts[1].mass.volume == doctest::Approx(0.5 * 24 * std::sin(2 * M_PI / 24) * 3).epsilon(1e-6));
   CHECK(a.parts[2].mass.volume == doctest::Approx(10).epsilon(1e-6));
   CHECK(a.parts[3].name == "d_bar");
   CHECK(a.parts[3].mass.volume == doctest::Approx(4.5 * 1.25 * 2).epsilon(1e-9));
@@ -66,9 +65,8 @@ TEST_CASE("a directory of meshes in STL, OBJ and PLY loads with identity poses")
 
 TEST_CASE("a directory holding assembly.json is read through it") {
   const auto dir = test::scratch("assembly_json_dir");
-  const auto file = write_assembly(dir, "pair", Units::m,
-                                   {{"lower", make_box({0, 0, 0}, {1, 1, 1})},
-                                    {"upper", make_box({0, 0, 1}, {1, 1, 2})}});
+  const auto file = write_assembly(
+      dir, "pair", Units::m, {{"lower", make_box({0, 0, 0}, {1, 1, 1})}, {"upper", make_box({0, 0, 1}, {1, 1, 2})}});
   CHECK(file == dir / "assembly.json");
   const Assembly a = load_assembly(dir);
   CHECK(a.units == Units::m);
@@ -98,8 +96,7 @@ TEST_CASE("touching parts pass the overlap check; overlapping ones are named wit
 
 TEST_CASE("a slight overlap within the tolerance is a warning, not an error") {
   const Assembly a = make_assembly(
-      "slight", Units::mm,
-      {{"a", make_box({0, 0, 0}, {10, 10, 10})}, {"b", make_box({9.95, 0, 0}, {20, 10, 10})}});
+      "slight", Units::mm, {{"a", make_box({0, 0, 0}, {10, 10, 10})}, {"b", make_box({9.95, 0, 0}, {20, 10, 10})}});
   REQUIRE(a.warnings.size() == 1);
   CHECK(a.warnings[0].message.find("slight overlap") == 0);
 }

@@ -88,7 +88,8 @@ TEST_CASE("slab over a part: w = t/(h+t), exact engine within 2%, voxel engine w
     int through = 0;
     for (const Vector3d& u : fine) {
       const Vector3d p = centre + (slab.min().z() - centre.z()) / u.z() * u;
-      through += p.x() >= slab.min().x() && p.x() <= slab.max().x() && p.y() >= slab.min().y() && p.y() <= slab.max().y();
+      through +=
+          p.x() >= slab.min().x() && p.x() <= slab.max().x() && p.y() >= slab.min().y() && p.y() <= slab.max().y();
     }
     const double swept = w(*exact, dig_of(*exact, step, BlockingMeasure::swept), "cube", "slab");
     CHECK(swept == doctest::Approx(static_cast<double>(through) / fine.size()).epsilon(0.02));
@@ -182,7 +183,8 @@ TEST_CASE("the voxel engine's grid holds exactly the labelled scene") {
 TEST_CASE("dig CLI writes the CSV: a header of names, one row per part") {
   const auto dir = test::scratch("dig_cli");
   const auto csv = dir / "dig.csv";
-  const auto r = test::run_cli("dig " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver --csv " + csv.string(), "dig");
+  const auto r =
+      test::run_cli("dig " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver --csv " + csv.string(), "dig");
   REQUIRE(r.exit_code == 0);
   const std::string text = test::read_text(csv);
   CHECK(text.find(",bottom_cover,top_cover,motor,") == 0);

@@ -41,7 +41,8 @@ bool comes_apart_upward(const Assembly& a, double resolution) {
   std::vector<int> order(a.parts.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(), [&](int p, int q) {
-    return a.parts[static_cast<std::size_t>(p)].mass.bounds.min().z() > a.parts[static_cast<std::size_t>(q)].mass.bounds.min().z();
+    return a.parts[static_cast<std::size_t>(p)].mass.bounds.min().z() >
+           a.parts[static_cast<std::size_t>(q)].mass.bounds.min().z();
   });
   std::vector<int> rank(order.size());
   for (std::size_t r = 0; r < order.size(); ++r) rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);

@@ -3,8 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/mesh_io.hpp"
@@ -134,7 +134,8 @@ TEST_CASE("bad geometry exits 3; repairable geometry warns and loads") {
 
   const auto inverted = two_parts("inverted");
   TriMesh flipped = make_box({10, 10, 5}, {30, 30, 15});
-  for (Eigen::Index t = 0; t < flipped.triangle_count(); ++t) std::swap(flipped.triangles(t, 1), flipped.triangles(t, 2));
+  for (Eigen::Index t = 0; t < flipped.triangle_count(); ++t)
+    std::swap(flipped.triangles(t, 1), flipped.triangles(t, 2));
   write_mesh(mesh_of(inverted, "block"), flipped);
   auto r = test::run_cli("info " + inverted.string());
   CHECK(r.exit_code == 0);
@@ -159,7 +160,8 @@ TEST_CASE("bad assembly.json exits 3 naming what is wrong") {
 
   const auto types = two_parts("types");
   spoil_json(types, "\"translation\": [\n          0,", "\"translation\": [\n          \"zero\",");
-  expect_error("info " + types.string(), 3, {"part 'plate'", "parts[0].pose.translation[0]: expected a number, got string"});
+  expect_error("info " + types.string(), 3,
+               {"part 'plate'", "parts[0].pose.translation[0]: expected a number, got string"});
 
   const auto units = two_parts("units");
   spoil_json(units, "\"mm\"", "\"furlongs\"");
@@ -203,7 +205,8 @@ TEST_CASE("contacts prints the liaison graph and each part's freedom; --json and
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("cone (3 DOF) of 1.571 sr") != std::string::npos);
   const auto dot = fs::path(BLOCKPLAN_TEST_TMP) / "cli" / "liaisons.dot";
-  r = test::run_cli("contacts --json --dot " + dot.string() + " " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver");
+  r = test::run_cli("contacts --json --dot " + dot.string() + " " + std::string(BLOCKPLAN_SOURCE_ROOT) +
+                    "/data/motor_driver");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["format"] == "blockplan-contacts/1");
@@ -326,12 +329,13 @@ TEST_CASE("info lists every fault of every part before it exits 3, as text and a
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
 }
 
-TEST_CASE("progress: stage lines rewritten in place on a terminal, none through a pipe, plain lines with --progress always") {
+TEST_CASE(
+    "progress: stage lines rewritten in place on a terminal, none through a pipe, plain lines with --progress always") {
   const std::string fixture = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/cube_notch";
   // under a pseudo-terminal (script(1) from util-linux), which carries stderr to its stdout
   const auto out = test::scratch("progress") / "tty.txt";
-  const std::string command = "script -qfec '" + std::string(BLOCKPLAN_EXE) + " plan " + fixture +
-                              " > /dev/null' /dev/null > " + out.string();
+  const std::string command =
+      "script -qfec '" + std::string(BLOCKPLAN_EXE) + " plan " + fixture + " > /dev/null' /dev/null > " + out.string();
   REQUIRE(std::system(command.c_str()) == 0);
   const std::string tty = test::read_text(out);
   for (const char* stage : {"blockplan plan: loading", "blockplan plan: contacts", "voxels 2/2 parts",
@@ -354,13 +358,15 @@ TEST_CASE("progress: stage lines rewritten in place on a terminal, none through 
   CHECK(count >= 4);
   CHECK(logged.err.find("blockplan plan: done in ") != std::string::npos);
   // study used to print a line per run whatever stderr was; now it is progress like the rest
-  const auto study = test::run_cli("study " + fixture + " --resolutions 2 --csv " + (out.parent_path() / "s.csv").string());
+  const auto study =
+      test::run_cli("study " + fixture + " --resolutions 2 --csv " + (out.parent_path() / "s.csv").string());
   CHECK(study.exit_code == 0);
   CHECK(study.err.empty());
   const auto compare = test::run_cli("compare " + fixture + " --engine exact --progress always");
   CHECK(compare.err.find("blockplan compare: planning and verifying 0/3 methods") != std::string::npos);
   CHECK(compare.err.find("blockplan compare: done in ") != std::string::npos);
-  const auto verify = test::run_cli("verify " + fixture + " " + (out.parent_path() / "none.json").string() + " --progress always");
+  const auto verify =
+      test::run_cli("verify " + fixture + " " + (out.parent_path() / "none.json").string() + " --progress always");
   CHECK(verify.exit_code == 3);  // no such plan: the error still comes on a line of its own
   CHECK(verify.err.find("\nblockplan: input error") != std::string::npos);
 }
@@ -433,10 +439,14 @@ TEST_CASE("progress of dig, contacts, removable, voxelize and generate: counted 
   const std::vector<Run> runs = {
       {"dig " + fixture, "dig", {"loading", "contacts 1/1 pairs", "voxels 2/2 parts", "DIG 2/2 rows", "done in "}},
       {"dig " + fixture + " --engine exact", "dig", {"exact engine", "DIG 2/2 rows", "non-zero entries"}},
-      {"contacts " + fixture, "contacts", {"loading", "contacts 1/1 pairs", "freedom 2/2 parts", "done in ", ": 1 contacts"}},
+      {"contacts " + fixture,
+       "contacts",
+       {"loading", "contacts 1/1 pairs", "freedom 2/2 parts", "done in ", ": 1 contacts"}},
       {"removable " + fixture + " --parts cube", "removable", {"voxels 2/2 parts", "sweeps", ": removable"}},
       {"voxelize " + fixture + " -o " + (out / "vox").string(), "voxelize", {"voxels 2/2 parts", " voxels"}},
-      {"generate tower -n 10 -o " + (out / "tower").string(), "generate", {"generating", "meshes ", "/10 parts", " parts"}},
+      {"generate tower -n 10 -o " + (out / "tower").string(),
+       "generate",
+       {"generating", "meshes ", "/10 parts", " parts"}},
   };
   for (const Run& run : runs) {
     CAPTURE(run.args);

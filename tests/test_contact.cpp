@@ -61,7 +61,8 @@ TEST_CASE("contact areas and normals of the fixtures in closed form") {
     const Contact& c = g.contacts[0];
     CHECK(c.area == doctest::Approx(1200).epsilon(0.01));  // floor and two walls, 20 × 20 each
     REQUIRE(c.normals.size() == 3);
-    for (const Vector3d& axis : {Vector3d(Vector3d::UnitX()), Vector3d(Vector3d::UnitY()), Vector3d(Vector3d::UnitZ())}) {
+    for (const Vector3d& axis :
+         {Vector3d(Vector3d::UnitX()), Vector3d(Vector3d::UnitY()), Vector3d(Vector3d::UnitZ())}) {
       bool found = false;
       for (const auto& n : c.normals) found = found || (n.direction - axis).norm() < 1e-9;  // plate → cube
       CHECK(found);
@@ -159,8 +160,8 @@ TEST_CASE("contacts are the same for 1 and 2 threads") {
 }
 
 TEST_CASE("a part short of its neighbour by more than the tolerance is not in contact") {
-  const Assembly a = make_assembly("gap", Units::mm,
-                                   {{"a", make_box({0, 0, 0}, {10, 10, 10})}, {"b", make_box({10.5, 0, 0}, {20, 10, 10})}});
+  const Assembly a = make_assembly(
+      "gap", Units::mm, {{"a", make_box({0, 0, 0}, {10, 10, 10})}, {"b", make_box({10.5, 0, 0}, {20, 10, 10})}});
   ContactOptions o;
   o.distance_tolerance = 0.1;
   CHECK(find_contacts(a, o).contacts.empty());

@@ -77,7 +77,8 @@ TEST_CASE("a sealed part ends 'infeasible', saying why each part stays: locked, 
   TriMesh cavity = make_box({10, 10, 10}, {30, 30, 30});
   cavity.triangles.col(1).swap(cavity.triangles.col(2));
   append(box, cavity);
-  const Assembly loose = make_assembly("loose", Units::mm, {{"box", box}, {"content", make_box({12, 12, 10}, {28, 28, 20})}});
+  const Assembly loose =
+      make_assembly("loose", Units::mm, {{"box", box}, {"content", make_box({12, 12, 10}, {28, 28, 20})}});
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(kind));
     PlanOptions o;
@@ -97,7 +98,8 @@ TEST_CASE("a sealed part ends 'infeasible', saying why each part stays: locked, 
       CAPTURE(m);
       CHECK(m.find("{content} is blocked: along") != std::string::npos);
       CHECK(m.find("it meets 'box'") != std::string::npos);
-      CHECK(m.find("removing {box} leaves {content} unable to stand (it does not reach the floor)") != std::string::npos);
+      CHECK(m.find("removing {box} leaves {content} unable to stand (it does not reach the floor)") !=
+            std::string::npos);
     }
   }
 }
@@ -189,7 +191,8 @@ TEST_CASE("plan and verify on the command line; a tampered step is named, a fore
   CHECK(r.out.find("incomplete") != std::string::npos);
 
   // a plan for another assembly
-  r = test::run_cli("verify " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/module_box " + plan.string(), "verify_foreign");
+  r = test::run_cli("verify " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/module_box " + plan.string(),
+                    "verify_foreign");
   CHECK(r.exit_code == 3);
   CHECK(r.err.find("the plan is not for this assembly") != std::string::npos);
 
@@ -234,7 +237,8 @@ TEST_CASE("step_reference is what the step leaves: its subassembly at that momen
     std::sort(moving.begin(), moving.end());
     const std::size_t s = subs.holding(moving.front());
     std::vector<std::size_t> rest;
-    std::set_difference(subs.parts(s).begin(), subs.parts(s).end(), moving.begin(), moving.end(), std::back_inserter(rest));
+    std::set_difference(subs.parts(s).begin(), subs.parts(s).end(), moving.begin(), moving.end(),
+                        std::back_inserter(rest));
     CAPTURE(k);
     CHECK(step_reference(plan, k) == rest);
     CHECK(plan.steps[k].reference_size == rest.size());
@@ -302,9 +306,9 @@ TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads 
       std::vector<std::string> texts;
       for (const char* threads : {"1", "2", "2", "2"}) {
         const fs::path out = dir / ("plan-" + std::to_string(texts.size()) + ".json");
-        const auto r = test::run_cli("plan " + assembly.string() + " -q --engine " + engine + " --threads " + threads +
-                                         " --out " + out.string(),
-                                     "determinism");
+        const auto r = test::run_cli(
+            "plan " + assembly.string() + " -q --engine " + engine + " --threads " + threads + " --out " + out.string(),
+            "determinism");
         REQUIRE(r.exit_code == 0);
         texts.push_back(text_without_timings(out));
       }
@@ -315,13 +319,15 @@ TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads 
   }
 }
 
-TEST_CASE("degenerate assemblies: one part is a plan of no steps; a part touching nothing leaves first; a speck is planned") {
+TEST_CASE(
+    "degenerate assemblies: one part is a plan of no steps; a part touching nothing leaves first; a speck is planned") {
   // found by hand (issue: a single part crashed plan with a segfault, both engines)
   const Assembly one = make_assembly("one", Units::mm, {{"cube", make_box({0, 0, 0}, {10, 10, 10})}});
   // a cube floating 20 mm above a plate: refused before as "locked or blocked" (the stability check
   // of the state before the removal blamed the floating cube itself)
-  const Assembly floating = make_assembly(
-      "floating", Units::mm, {{"plate", make_box({0, 0, 0}, {100, 100, 5})}, {"cube", make_box({40, 40, 25}, {60, 60, 45})}});
+  const Assembly floating =
+      make_assembly("floating", Units::mm,
+                    {{"plate", make_box({0, 0, 0}, {100, 100, 5})}, {"cube", make_box({40, 40, 25}, {60, 60, 45})}});
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(kind));
     PlanOptions o;
@@ -334,13 +340,14 @@ TEST_CASE("degenerate assemblies: one part is a plan of no steps; a part touchin
 
     // a 1 µm cube on a 100 mm plate: exit 5 before (the default voxel edge followed it below the key
     // range); now planned at its neighbours' edge, the speck named
-    const Assembly speck = make_assembly("speck", Units::mm,
-                                         {{"plate", make_box({0, 0, 0}, {100, 100, 5})},
-                                          {"speck", make_box({50, 50, 5}, {50.001, 50.001, 5.001})}});
+    const Assembly speck = make_assembly(
+        "speck", Units::mm,
+        {{"plate", make_box({0, 0, 0}, {100, 100, 5})}, {"speck", make_box({50, 50, 5}, {50.001, 50.001, 5.001})}});
     const Plan tiny = plan_assembly(speck, o, o_engine);
     CHECK(tiny.steps.size() == 1);
     CHECK(tiny.warnings.size() == (kind == EngineKind::voxel ? 1u : 0u));
-    test::expect_plan_verifies(speck, tiny, test::scratch(std::string("plan_speck_") + engine_name(kind)) / "plan.json");
+    test::expect_plan_verifies(speck, tiny,
+                               test::scratch(std::string("plan_speck_") + engine_name(kind)) / "plan.json");
 
     const Plan apart = plan_assembly(floating, o, o_engine);
     REQUIRE(apart.steps.size() == 1);
@@ -358,7 +365,9 @@ TEST_CASE("plan text: the whole tree while it fits on a screen, beyond it a summ
   EngineOptions o_engine;
   o_engine.kind = EngineKind::exact;
   const Plan plan = plan_assembly(a, o, o_engine);
-  const auto lines = [](const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); };
+  const auto lines = [](const std::string& s) {
+    return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+  };
   const std::string full = plan_text(a, plan, {TreeText::full, 50});
   // every node on a line of its own, every join too
   CHECK(lines(full) >= plan.nodes.size() + plan.steps.size());
@@ -392,8 +401,8 @@ TEST_CASE("plan text: the whole tree while it fits on a screen, beyond it a summ
                        std::to_string(largest) + " parts") != std::string::npos);
   // the makespans are the simulator's, in both texts
   const JobTree jobs = job_tree(plan);
-  const std::string line = "assembly line makespan " + std::to_string(simulate_line(jobs, 1).makespan) + " on 1 robot, " +
-                           std::to_string(simulate_line(jobs, 2).makespan) + " on 2";
+  const std::string line = "assembly line makespan " + std::to_string(simulate_line(jobs, 1).makespan) +
+                           " on 1 robot, " + std::to_string(simulate_line(jobs, 2).makespan) + " on 2";
   CHECK(automatic.find(line) != std::string::npos);
   CHECK(full.find(line) != std::string::npos);
   // the CLI: --tree full prints every line the summary leaves out

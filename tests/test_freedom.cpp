@@ -16,7 +16,7 @@ std::vector<Vector3d> radial(int n, double phase = 0) {
   std::vector<Vector3d> out;
   for (int k = 0; k < n; ++k) {
     const double a = phase + 2 * M_PI * (k + 0.5) / n;  // facet normals of an n-gon hole
-    out.emplace_back(-std::cos(a), -std::sin(a), 0);     // from the hole wall into the pin
+    out.emplace_back(-std::cos(a), -std::sin(a), 0);    // from the hole wall into the pin
   }
   return out;
 }
@@ -153,7 +153,8 @@ TEST_CASE("3-DOF samples are area-uniform over the cone") {
 }
 
 TEST_CASE("the most-free axis maximises the smallest u·n") {
-  const std::vector<Vector3d> n{Vector3d(1, 0, 1).normalized(), Vector3d(-1, 0, 1).normalized(), Vector3d(0, 1, 2).normalized()};
+  const std::vector<Vector3d> n{Vector3d(1, 0, 1).normalized(), Vector3d(-1, 0, 1).normalized(),
+                                Vector3d(0, 1, 2).normalized()};
   const Freedom f = local_freedom(n);
   double at_axis = 1;
   for (const auto& m : n) at_axis = std::min(at_axis, m.dot(f.axis));
@@ -204,9 +205,12 @@ void check_same_cone(const std::vector<Vector3d>& normals) {
   CAPTURE(normals.size());
   REQUIRE(std::string(freedom_type_name(fast.type)) == std::string(freedom_type_name(exact.type)));
   switch (exact.type) {
-    case FreedomType::locked: break;
+    case FreedomType::locked:
+      break;
     case FreedomType::ray:
-    case FreedomType::line: CHECK((fast.axis - exact.axis).norm() < 1e-5); break;
+    case FreedomType::line:
+      CHECK((fast.axis - exact.axis).norm() < 1e-5);
+      break;
     case FreedomType::fan:
       CHECK(std::abs(fast.plane_normal.dot(exact.plane_normal)) > 1 - 1e-9);
       CHECK(fast.arc_angle == doctest::Approx(exact.arc_angle).epsilon(1e-6));
@@ -230,7 +234,7 @@ TEST_CASE("the floating-point classifier agrees with the exact one on random nor
   std::uniform_real_distribution<double> angle(0.05, 1.5);
   for (int trial = 0; trial < 300; ++trial) {
     CAPTURE(trial);
-    check_same_cone(random_units(rng, count(rng)));                                      // mostly locked
+    check_same_cone(random_units(rng, count(rng)));                                     // mostly locked
     check_same_cone(random_cap(rng, random_units(rng, 1)[0], angle(rng), count(rng)));  // pointed cones
   }
 }

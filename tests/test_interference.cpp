@@ -67,7 +67,8 @@ TEST_CASE("a bolt threaded into a nut at nominal size is a thread around the bol
 }
 
 TEST_CASE("a pin pressed into an undersized hole is a press fit; a part pressed onto a face is planar") {
-  const TriMesh block = make_prism(rectangle({0, 0}, {30, 30}), {{circle_polygon({15, 15}, 4.0, kSegments), 0, 10}}, 0, 10);
+  const TriMesh block =
+      make_prism(rectangle({0, 0}, {30, 30}), {{circle_polygon({15, 15}, 4.0, kSegments), 0, 10}}, 0, 10);
   const TriMesh pin = make_cylinder({15, 15, -5}, 4.05, 20, kSegments);
   const InterferenceShape press = classify_interference(block, pin, overlap_volume(block, pin));
   REQUIRE_MESSAGE(press.fit, press.reason);
@@ -107,7 +108,8 @@ TEST_CASE("a fastened joint: loaded with a warning, its contact leaves the axis 
   CHECK(a.joint_between(2, 1) == &j);
   CHECK(a.joint_between(0, 1) == nullptr);
   bool warned = false;
-  for (const Finding& w : a.warnings) warned |= w.kind == "joint" && w.message.find("as a thread around the axis") != std::string::npos;
+  for (const Finding& w : a.warnings)
+    warned |= w.kind == "joint" && w.message.find("as a thread around the axis") != std::string::npos;
   CHECK(warned);
 
   const LiaisonGraph graph = find_contacts(a);
@@ -116,8 +118,10 @@ TEST_CASE("a fastened joint: loaded with a warning, its contact leaves the axis 
   CHECK(c->normals.size() == 16);
   for (const ContactNormal& n : c->normals) CHECK(std::abs(n.direction.dot(j.axis)) < 1e-12);
   // against the bolt alone the nut slides along the axis both ways; the plate below leaves only up
-  CHECK(local_freedom(constraint_normals(graph, std::vector<std::size_t>{2}, std::vector<std::size_t>{1})).type == FreedomType::line);
-  const Freedom nut_free = local_freedom(constraint_normals(graph, std::vector<std::size_t>{2}, std::vector<std::size_t>{0, 1}));
+  CHECK(local_freedom(constraint_normals(graph, std::vector<std::size_t>{2}, std::vector<std::size_t>{1})).type ==
+        FreedomType::line);
+  const Freedom nut_free =
+      local_freedom(constraint_normals(graph, std::vector<std::size_t>{2}, std::vector<std::size_t>{0, 1}));
   CHECK(nut_free.type == FreedomType::ray);
   CHECK(nut_free.axis.z() > 1 - 1e-9);
 

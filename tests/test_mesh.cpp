@@ -111,7 +111,8 @@ TEST_CASE("repair turns an inside-out mesh outward and fixes single flipped tria
   TriMesh box = make_cylinder({0, 0, 0}, 1, 2, 12);
   const double volume = mass_properties(box).volume;
   TriMesh inverted = box;
-  for (Eigen::Index t = 0; t < inverted.triangle_count(); ++t) std::swap(inverted.triangles(t, 1), inverted.triangles(t, 2));
+  for (Eigen::Index t = 0; t < inverted.triangle_count(); ++t)
+    std::swap(inverted.triangles(t, 1), inverted.triangles(t, 2));
   RepairReport r = repair_mesh(inverted);
   CHECK(r.inverted);
   check_relative(mass_properties(inverted).volume, volume);
@@ -179,8 +180,7 @@ TEST_CASE("prisms with through and blind holes are closed, outward and of the cl
 }
 
 TEST_CASE("prism refuses a hole that reaches neither face") {
-  CHECK_THROWS_AS(make_prism(rectangle({0, 0}, {10, 10}), {{circle_polygon({5, 5}, 2, 12), 2, 4}}, 0, 6),
-                  Error);
+  CHECK_THROWS_AS(make_prism(rectangle({0, 0}, {10, 10}), {{circle_polygon({5, 5}, 2, 12), 2, 4}}, 0, 6), Error);
 }
 
 namespace {
@@ -356,7 +356,8 @@ TEST_CASE("a small hole is closed with the area it lacked; a real opening is ref
     FAIL("an open top was accepted");
   } catch (const Error& e) {
     CHECK(e.message().find("open (non-watertight) mesh: 16 boundary edges in 1 opening") == 0);
-    CHECK(e.message().find("needs 1.6e+03 mm^2 to close (20% of the surface") != std::string::npos);  // of the 8000 mm² left
+    CHECK(e.message().find("needs 1.6e+03 mm^2 to close (20% of the surface") !=
+          std::string::npos);  // of the 8000 mm² left
   }
 }
 

@@ -33,14 +33,16 @@ TEST_CASE("random assemblies: every plan verifies, every refusal says why, engin
     const auto start = std::chrono::steady_clock::now();
     const test::PipelineOutcome o = test::check_pipeline(r);
     if (verbose)
-      std::cout << "seed " << seed << " " << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
-                << " s: load " << o.load << ", voxel " << o.voxel << ", exact " << o.exact << ": " << o.message << "\n  "
+      std::cout << "seed " << seed << " "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s: load "
+                << o.load << ", voxel " << o.voxel << ", exact " << o.exact << ": " << o.message << "\n  "
                 << r.assembly.description << "\n";
     ++outcomes[o.load == "ok" ? "voxel " + o.voxel + ", exact " + o.exact : "load " + o.load];
     held += o.held_steps > 0, turned += o.reoriented_steps > 0;
     if (!o.ok()) {
       ++failed;
-      for (const std::string& v : o.violations) MESSAGE("seed " << seed << ": " << v << "\n  " << r.assembly.description);
+      for (const std::string& v : o.violations)
+        MESSAGE("seed " << seed << ": " << v << "\n  " << r.assembly.description);
     }
   }
   for (const auto& [outcome, count] : outcomes) std::cout << count << " × " << outcome << "\n";

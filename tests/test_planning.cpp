@@ -31,10 +31,13 @@ fs::path real_cad(const std::string& name) { return fs::path(BLOCKPLAN_SOURCE_RO
 /// neighbours, meet as soon as the shaft moves.
 Assembly shaft_in_bore(double clearance) {
   const int segments = 48;
-  TriMesh block = make_prism(rectangle({-20, -20}, {20, 20}), {{circle_polygon({0, 0}, 5, segments), -20, 20}}, -20, 20);
+  TriMesh block =
+      make_prism(rectangle({-20, -20}, {20, 20}), {{circle_polygon({0, 0}, 5, segments), -20, 20}}, -20, 20);
   TriMesh shaft = make_cylinder({0, 0, -15}, 5 - clearance, 60, segments);
   // the bore's axis (z) onto the diagonal, the block's faces onto the floor
-  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d turn =
+      (Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()))
+          .toRotationMatrix();
   REQUIRE((turn * Vector3d::UnitZ() - kBore).norm() < 1e-12);
   for (TriMesh* m : {&block, &shaft})
     for (Eigen::Index k = 0; k < m->vertices.rows(); ++k)
@@ -56,7 +59,8 @@ TEST_CASE("a shaft in a bore with less clearance than a voxel: the voxels alone 
   for (double clearance : {0.03, 0.01}) {
     CAPTURE(clearance);
     const Assembly a = shaft_in_bore(clearance);
-    const auto shaft = static_cast<std::size_t>(a.find_part("shaft")), block = static_cast<std::size_t>(a.find_part("block"));
+    const auto shaft = static_cast<std::size_t>(a.find_part("shaft")),
+               block = static_cast<std::size_t>(a.find_part("block"));
     const LiaisonGraph graph = find_contacts(a);
     REQUIRE(graph.find(shaft, block) != nullptr);
     VoxelOptions coarse;
@@ -119,7 +123,8 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
   std::sort(top.begin(), top.end());
   REQUIRE(top.size() == 8);
   const std::vector<BlockingGroup> groups = blocking_groups(a, graph, *exact, all, a.base_part(all));
-  const auto up = std::find_if(groups.begin(), groups.end(), [](const BlockingGroup& g) { return g.direction.z() > 1 - 1e-9; });
+  const auto up =
+      std::find_if(groups.begin(), groups.end(), [](const BlockingGroup& g) { return g.direction.z() > 1 - 1e-9; });
   REQUIRE(up != groups.end());
   CHECK(names_of(a, up->parts) == top);
   // both engines plan it; the first removal is the top face, upwards; every plan verifies, and
@@ -135,8 +140,9 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
     REQUIRE_FALSE(plan.steps.empty());
     CHECK(names_of(a, plan.steps[0].moving) == top);
     CHECK(plan.steps[0].direction.z() > 1 - 1e-9);
-    CHECK(std::any_of(explained.begin(), explained.end(),
-                      [](const std::string& l) { return l.find("blocking graph along (0, 0, 1)") != std::string::npos; }));
+    CHECK(std::any_of(explained.begin(), explained.end(), [](const std::string& l) {
+      return l.find("blocking graph along (0, 0, 1)") != std::string::npos;
+    }));
     test::expect_plan_verifies(a, plan, test::scratch("cube-frame") / "plan.json");
     po.explain = nullptr;
     omp_set_num_threads(1);
@@ -170,7 +176,8 @@ TEST_CASE("the pump: a shaft in its bore, screws in countersunk holes; both engi
 TEST_CASE("a board held by screws the export left out floats in its housing: warned once, planned; strict refuses") {
   // an open box 40 × 40 × 40 mm with 5 mm walls and floor, a lid on it, and inside a board that
   // touches nothing (its screws were not exported)
-  const TriMesh housing = make_prism(rectangle({-20, -20}, {20, 20}), {{rectangle({-15, -15}, {15, 15}), 5, 40}}, 0, 40);
+  const TriMesh housing =
+      make_prism(rectangle({-20, -20}, {20, 20}), {{rectangle({-15, -15}, {15, 15}), 5, 40}}, 0, 40);
   const Assembly a = make_assembly("housing", Units::mm,
                                    {{"housing", housing},
                                     {"lid", make_box({-20, -20, 40}, {20, 20, 45})},
@@ -194,7 +201,9 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
   // the same on the command line: warned and planned, verified; --stability strict: exit 4
   const fs::path dir = test::scratch("housing-cli");
   write_assembly(dir, "housing", Units::mm,
-                 {{"housing", housing}, {"lid", make_box({-20, -20, 40}, {20, 20, 45})}, {"board", make_box({-10, -10, 15}, {10, 10, 17})}});
+                 {{"housing", housing},
+                  {"lid", make_box({-20, -20, 40}, {20, 20, 45})},
+                  {"board", make_box({-10, -10, 15}, {10, 10, 17})}});
   const auto planned = test::run_cli("plan " + dir.string() + " --out " + (dir / "plan.json").string(), "housing-plan");
   CHECK(planned.exit_code == 0);
   CHECK(planned.err.find("'board': {board} does not stand as assembled") != std::string::npos);
@@ -209,7 +218,8 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
   const auto exact = make_exact_engine(posted);
   RemovalRequest take_post;
   take_post.moving = {static_cast<std::size_t>(posted.find_part("post"))};
-  take_post.reference = {static_cast<std::size_t>(posted.find_part("housing")), static_cast<std::size_t>(posted.find_part("board"))};
+  take_post.reference = {static_cast<std::size_t>(posted.find_part("housing")),
+                         static_cast<std::size_t>(posted.find_part("board"))};
   take_post.gravity = posted.gravity;
   const Removal r = check_removal(posted, graph, *exact, take_post);
   CHECK(r.verdict == RemovalVerdict::unstable);
@@ -221,10 +231,12 @@ namespace {
 /// shaft is long, so that contacts sample the shaft's facets), and in it a 60 mm shaft
 /// `clearance` thinner whose rings (every 2 mm) are by turns `depth` thinner still: crests and roots,
 /// its facets tilting both ways along the axis as a modelled thread's flanks near the crest do
-/// (`depth` 0.175: ±0.087, 5°; normals closer to radial than the 3° clustering angle would average out). Translating along z keeps every point of the shaft inside the bore.
+/// (`depth` 0.175: ±0.087, 5°; normals closer to radial than the 3° clustering angle would average out). Translating
+/// along z keeps every point of the shaft inside the bore.
 Assembly crested_shaft_in_bore(double clearance, double depth) {
   const int segments = 32;
-  TriMesh block = make_prism(rectangle({-35, -35}, {35, 35}), {{circle_polygon({0, 0}, 5, segments), -20, 20}}, -20, 20);
+  TriMesh block =
+      make_prism(rectangle({-35, -35}, {35, 35}), {{circle_polygon({0, 0}, 5, segments), -20, 20}}, -20, 20);
   const double r = 5 - clearance / std::cos(M_PI / segments);  // its facets `clearance` inside the bore's
   const int rings = 31;
   TriMesh shaft;
@@ -249,7 +261,8 @@ Assembly crested_shaft_in_bore(double clearance, double depth) {
     faces.emplace_back(top, (rings - 1) * segments + k, (rings - 1) * segments + (k + 1) % segments);
   }
   shaft.triangles.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) shaft.triangles.row(static_cast<Eigen::Index>(f)) = faces[f].transpose();
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    shaft.triangles.row(static_cast<Eigen::Index>(f)) = faces[f].transpose();
   for (TriMesh* m : {&block, &shaft})
     for (Eigen::Index k = 0; k < m->vertices.rows(); ++k) m->vertices(k, 2) += 20;  // the block on the floor
   return make_assembly("crested shaft", Units::mm, {{"block", block}, {"shaft", shaft}});
@@ -259,7 +272,8 @@ Assembly crested_shaft_in_bore(double clearance, double depth) {
 
 TEST_CASE("a shaft whose facets tilt both ways along its bore (a thread's crests): the walls slide, the shaft leaves") {
   const Assembly a = crested_shaft_in_bore(0.02, 0.175);
-  const auto shaft = static_cast<std::size_t>(a.find_part("shaft")), block = static_cast<std::size_t>(a.find_part("block"));
+  const auto shaft = static_cast<std::size_t>(a.find_part("shaft")),
+             block = static_cast<std::size_t>(a.find_part("block"));
   // as sampled, the normals tilt by ±0.087 along the axis, both ways: locked
   ContactOptions raw;
   raw.bore_band_deg = raw.flank_band_deg = 0;
@@ -270,7 +284,8 @@ TEST_CASE("a shaft whose facets tilt both ways along its bore (a thread's crests
     tilt_up = std::max(tilt_up, n.direction.z()), tilt_down = std::min(tilt_down, n.direction.z());
   CHECK(tilt_up > 0.05);
   CHECK(tilt_down < -0.05);
-  CHECK(local_freedom(constraint_normals(unstraightened, {shaft}, std::vector<std::size_t>{block})).type == FreedomType::locked);
+  CHECK(local_freedom(constraint_normals(unstraightened, {shaft}, std::vector<std::size_t>{block})).type ==
+        FreedomType::locked);
   // the walls surround z: straightened about it, they leave the shaft the line along z
   const LiaisonGraph graph = find_contacts(a);
   const Contact* c = graph.find(shaft, block);
@@ -297,9 +312,11 @@ TEST_CASE("a shaft whose facets tilt both ways along its bore (a thread's crests
 TEST_CASE("a lone part left behind is held only when asked: the removal under it otherwise fails") {
   // a 100 mm beam (the base: the largest) on a 40 mm block standing on the floor; the block slides
   // out sideways, leaving the beam in the air
-  const Assembly a = make_assembly("beam on block", Units::mm,
-                                   {{"beam", make_box({-50, -10, 40}, {50, 10, 60})}, {"block", make_box({-20, -20, 0}, {20, 20, 40})}});
-  const auto beam = static_cast<std::size_t>(a.find_part("beam")), block = static_cast<std::size_t>(a.find_part("block"));
+  const Assembly a = make_assembly(
+      "beam on block", Units::mm,
+      {{"beam", make_box({-50, -10, 40}, {50, 10, 60})}, {"block", make_box({-20, -20, 0}, {20, 20, 40})}});
+  const auto beam = static_cast<std::size_t>(a.find_part("beam")),
+             block = static_cast<std::size_t>(a.find_part("block"));
   const LiaisonGraph graph = find_contacts(a);
   const auto exact = make_exact_engine(a);
   RemovalRequest out;
@@ -334,8 +351,9 @@ TEST_CASE("a lone part left behind is held only when asked: the removal under it
   plan.steps[0].held = false;
   CHECK_FALSE(verify_plan(a, graph, *exact, plan_steps(a, plan)).valid);
   // two parts on the floor side by side: the one left stands, nobody holds it
-  const Assembly side = make_assembly("side by side", Units::mm,
-                                      {{"big", make_box({0, 0, 0}, {40, 40, 40})}, {"small", make_box({40, 0, 0}, {60, 20, 20})}});
+  const Assembly side =
+      make_assembly("side by side", Units::mm,
+                    {{"big", make_box({0, 0, 0}, {40, 40, 40})}, {"small", make_box({40, 0, 0}, {60, 20, 20})}});
   const LiaisonGraph side_graph = find_contacts(side);
   const auto side_exact = make_exact_engine(side);
   RemovalRequest away;
@@ -353,15 +371,17 @@ TEST_CASE("walls that only flank an axis (a cradle) are straightened within 3 de
   // side faces lean inwards by `tilt` towards +z (the cube is the smaller part: contacts sample its
   // faces, so theirs are the normals that tilt)
   auto cradle_assembly = [](double tilt) {
-    const Polygon2 u_shape{Eigen::Vector2d(-10, 0), Eigen::Vector2d(30, 0),  Eigen::Vector2d(30, 30), Eigen::Vector2d(20, 30),
-                           Eigen::Vector2d(20, 10),  Eigen::Vector2d(0, 10), Eigen::Vector2d(0, 30),  Eigen::Vector2d(-10, 30)};
+    const Polygon2 u_shape{Eigen::Vector2d(-10, 0), Eigen::Vector2d(30, 0),  Eigen::Vector2d(30, 30),
+                           Eigen::Vector2d(20, 30), Eigen::Vector2d(20, 10), Eigen::Vector2d(0, 10),
+                           Eigen::Vector2d(0, 30),  Eigen::Vector2d(-10, 30)};
     TriMesh cube = make_box({0, 10, 0}, {20, 30, 20});
     for (Eigen::Index k = 0; k < cube.vertices.rows(); ++k)
       if (cube.vertices(k, 2) > 19) cube.vertices(k, 0) += cube.vertices(k, 0) < 10 ? tilt * 20 : -tilt * 20;
     return make_assembly("cradle", Units::mm, {{"cradle", make_prism(u_shape, {}, 0, 20)}, {"cube", cube}});
   };
   const Assembly a = cradle_assembly(2e-3);
-  const auto cube = static_cast<std::size_t>(a.find_part("cube")), cradle = static_cast<std::size_t>(a.find_part("cradle"));
+  const auto cube = static_cast<std::size_t>(a.find_part("cube")),
+             cradle = static_cast<std::size_t>(a.find_part("cradle"));
   ContactOptions raw;
   raw.bore_band_deg = raw.flank_band_deg = 0;
   const LiaisonGraph unstraightened = find_contacts(a, raw);
@@ -386,7 +406,8 @@ TEST_CASE("walls that only flank an axis (a cradle) are straightened within 3 de
   CHECK(std::abs(tapered.find(cube, cradle)->slide_axis.z()) < 0.5);
 }
 
-TEST_CASE("far from the origin, or with a foil finer than the default can afford: planned and verified on both engines") {
+TEST_CASE(
+    "far from the origin, or with a foil finer than the default can afford: planned and verified on both engines") {
   // both refused at the default edge before (exit 5: the key range, the memory budget); found by the
   // pipeline property test
   const Vector3d far(30000, -12000, 500);
@@ -411,7 +432,8 @@ TEST_CASE("far from the origin, or with a foil finer than the default can afford
     const Plan q = plan_assembly(foil, o, o_engine);
     REQUIRE(q.steps.size() == 2);
     CHECK(q.steps[0].direction.isApprox(Vector3d(0, 0, 1)));  // off the plate, the weight with or before the foil
-    const bool warned = std::any_of(q.warnings.begin(), q.warnings.end(), [](const Finding& w) { return w.kind == "thin"; });
+    const bool warned =
+        std::any_of(q.warnings.begin(), q.warnings.end(), [](const Finding& w) { return w.kind == "thin"; });
     CHECK(warned == (kind == EngineKind::voxel));
     test::expect_plan_verifies(foil, q, test::scratch(std::string("foil_") + engine_name(kind)) / "plan.json");
   }

@@ -64,7 +64,8 @@ std::string blocker(const Setup& s, const Removal& r) {
 Case flush_peg_upside_down() {
   Case c;
   c.name = "flush_peg";
-  c.parts.push_back({"block", make_prism(rectangle({0, 0}, {40, 40}), {{circle_polygon({20, 20}, 5, 32), 5, 20}}, 0, 20)});
+  c.parts.push_back(
+      {"block", make_prism(rectangle({0, 0}, {40, 40}), {{circle_polygon({20, 20}, 5, 32), 5, 20}}, 0, 20)});
   c.parts.push_back({"peg", make_cylinder({20, 20, 5}, 5, 15, 32)});
   return c;
 }
@@ -171,9 +172,9 @@ TEST_CASE("A alone is locked; A with B leaves upward") {
     const Removal ab = remove(*s, {"A", "B"});
     REQUIRE(ab.removable());
     CHECK((ab.direction - Vector3d::UnitZ()).norm() < 1e-9);
-    CHECK(remove(*s, {"B"}).removable());  // the cup lifts off A
-    CHECK(remove(*s, {"base", "B"}).verdict == RemovalVerdict::locked);    // A is held between them
-    CHECK(remove(*s, {"base"}).verdict == RemovalVerdict::unstable);        // A and B would float
+    CHECK(remove(*s, {"B"}).removable());                                // the cup lifts off A
+    CHECK(remove(*s, {"base", "B"}).verdict == RemovalVerdict::locked);  // A is held between them
+    CHECK(remove(*s, {"base"}).verdict == RemovalVerdict::unstable);     // A and B would float
   }
 }
 

@@ -33,7 +33,8 @@ Image read_png(const fs::path& file) {
   std::vector<unsigned char> buffer(PNG_IMAGE_SIZE(png));
   REQUIRE(png_image_finish_read(&png, nullptr, buffer.data(), 0, nullptr) != 0);
   image.width = static_cast<int>(png.width), image.height = static_cast<int>(png.height);
-  for (std::size_t k = 0; k + 2 < buffer.size(); k += 3) image.pixels.push_back({buffer[k], buffer[k + 1], buffer[k + 2]});
+  for (std::size_t k = 0; k + 2 < buffer.size(); k += 3)
+    image.pixels.push_back({buffer[k], buffer[k + 1], buffer[k + 2]});
   return image;
 }
 
@@ -73,9 +74,11 @@ TEST_CASE("render draws the module box's plan: every picture at the requested si
   const fs::path assembly = fs::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "module_box";
   const auto dir = test::scratch("render_module_box");
   const fs::path plan = dir / "plan.json";
-  REQUIRE(test::run_cli("plan " + assembly.string() + " --lookahead -q --out " + plan.string(), "render_plan").exit_code == 0);
-  const auto r = test::run_cli("render " + assembly.string() + " " + plan.string() + " --out " + (dir / "pictures").string() +
-                                   " --size 640x480 --progress always",
+  REQUIRE(
+      test::run_cli("plan " + assembly.string() + " --lookahead -q --out " + plan.string(), "render_plan").exit_code ==
+      0);
+  const auto r = test::run_cli("render " + assembly.string() + " " + plan.string() + " --out " +
+                                   (dir / "pictures").string() + " --size 640x480 --progress always",
                                "render");
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
@@ -89,7 +92,8 @@ TEST_CASE("render draws the module box's plan: every picture at the requested si
   const std::vector<PlanStep> steps = read_plan_steps(plan);
   REQUIRE(steps.size() == 11);
   std::vector<std::string> names{"assembly.png", "exploded.png", "tree.png", "dig.png"};
-  for (std::size_t k = 1; k <= steps.size(); ++k) names.push_back((k < 10 ? "step-0" : "step-") + std::to_string(k) + ".png");
+  for (std::size_t k = 1; k <= steps.size(); ++k)
+    names.push_back((k < 10 ? "step-0" : "step-") + std::to_string(k) + ".png");
   for (const std::string& name : names) {
     CAPTURE(name);
     const Image image = read_png(dir / "pictures" / name);
@@ -99,13 +103,15 @@ TEST_CASE("render draws the module box's plan: every picture at the requested si
     CHECK(not_background(image) > image.pixels.size() / 50);
   }
   // the whole assembly shows the case (the base, largest) in its colour
-  CHECK(pixels_like(read_png(dir / "pictures" / "assembly.png"), part_rgb(static_cast<std::size_t>(a.find_part("case")))) > 1000);
+  CHECK(pixels_like(read_png(dir / "pictures" / "assembly.png"),
+                    part_rgb(static_cast<std::size_t>(a.find_part("case")))) > 1000);
   // each step shows its moving set in its own colour
   for (std::size_t k = 0; k < steps.size(); ++k) {
     CAPTURE(k);
     const Image image = read_png(dir / "pictures" / names[4 + k]);
     std::size_t seen = 0;
-    for (const std::string& part : steps[k].moving) seen += pixels_like(image, part_rgb(static_cast<std::size_t>(a.find_part(part))));
+    for (const std::string& part : steps[k].moving)
+      seen += pixels_like(image, part_rgb(static_cast<std::size_t>(a.find_part(part))));
     CHECK(seen > 100);
   }
 }
@@ -125,9 +131,9 @@ TEST_CASE("render-cone: the cube in the notch has a quarter-sphere cone; the sla
   CHECK(cube.height == 400);
   CHECK(pixels_like(cube, Rgb{30, 110, 220}) > 200);  // free shell points
 
-  r = test::run_cli("render-cone " + (fixtures / "slab_over_part").string() + " --part cube --out " +
-                        (dir / "slab.png").string(),
-                    "render_cone");
+  r = test::run_cli(
+      "render-cone " + (fixtures / "slab_over_part").string() + " --part cube --out " + (dir / "slab.png").string(),
+      "render_cone");
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("inside other parts (red)") != std::string::npos);
@@ -135,9 +141,9 @@ TEST_CASE("render-cone: the cube in the notch has a quarter-sphere cone; the sla
 
   // --quiet: the picture and nothing said
   fs::remove(dir / "slab.png");
-  r = test::run_cli("render-cone " + (fixtures / "slab_over_part").string() + " --part cube -q --out " +
-                        (dir / "slab.png").string(),
-                    "render_cone");
+  r = test::run_cli(
+      "render-cone " + (fixtures / "slab_over_part").string() + " --part cube -q --out " + (dir / "slab.png").string(),
+      "render_cone");
   CHECK(r.exit_code == 0);
   CHECK(r.out.empty());
   CHECK(r.err.empty());
@@ -148,17 +154,19 @@ TEST_CASE("render refuses a bad size and a plan of another assembly") {
   unsetenv("DISPLAY");
   const fs::path fixtures = fs::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "fixtures";
   const auto dir = test::scratch("render_bad");
-  auto r = test::run_cli("render-cone " + (fixtures / "cube_notch").string() + " --part cube --size 12 --out " +
-                             (dir / "x.png").string(),
-                         "render_bad");
+  auto r = test::run_cli(
+      "render-cone " + (fixtures / "cube_notch").string() + " --part cube --size 12 --out " + (dir / "x.png").string(),
+      "render_bad");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--size must be WIDTHxHEIGHT") != std::string::npos);
-  r = test::run_cli("render-cone " + (fixtures / "cube_notch").string() + " --part nothing --out " + (dir / "x.png").string(),
-                    "render_bad");
+  r = test::run_cli(
+      "render-cone " + (fixtures / "cube_notch").string() + " --part nothing --out " + (dir / "x.png").string(),
+      "render_bad");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("no part named 'nothing'") != std::string::npos);
   const fs::path plan = dir / "plan.json";
-  REQUIRE(test::run_cli("plan " + (fixtures / "cube_notch").string() + " -q --out " + plan.string(), "render_bad").exit_code == 0);
+  REQUIRE(test::run_cli("plan " + (fixtures / "cube_notch").string() + " -q --out " + plan.string(), "render_bad")
+              .exit_code == 0);
   r = test::run_cli("render " + (fixtures / "table").string() + " " + plan.string() + " --out " + (dir / "p").string(),
                     "render_bad");
   CHECK(r.exit_code == 3);

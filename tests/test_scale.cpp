@@ -25,7 +25,8 @@ TEST_CASE("1,000-part generated assemblies plan completely on both engines and v
       EngineOptions o_engine;
       o_engine.kind = engine;
       const Plan plan = plan_blocking_reduction(a, graph, *setup.engine, o);
-      test::expect_plan_verifies(a, graph, *exact, plan, test::scratch("scale_" + c.name + "_" + engine_name(engine)) / "plan.json");
+      test::expect_plan_verifies(a, graph, *exact, plan,
+                                 test::scratch("scale_" + c.name + "_" + engine_name(engine)) / "plan.json");
     }
   }
 }

@@ -111,9 +111,9 @@ TEST_CASE("simulate and compare on the command line") {
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("makespan") != std::string::npos);
   CHECK(r.out.find("robot 2") != std::string::npos);
-  r = test::run_cli("compare " + md + " --robots 1,2,3 --csv " + (dir / "t.csv").string() + " --markdown " +
-                        (dir / "t.md").string(),
-                    "compare");
+  r = test::run_cli(
+      "compare " + md + " --robots 1,2,3 --csv " + (dir / "t.csv").string() + " --markdown " + (dir / "t.md").string(),
+      "compare");
   CHECK(r.exit_code == 0);
   const std::string csv = test::read_text(dir / "t.csv");
   CHECK(csv.find("method,robots,makespan,speedup,seconds\n") == 0);

@@ -1,5 +1,6 @@
 // STEP assemblies: files written here with OpenCASCADE (products, nested instances, placements,
 // units) read back as parts with exact names, poses and volumes, and planned like their STL twins.
+#include <doctest/doctest.h>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
@@ -16,7 +17,6 @@
 #include <XCAFApp_Application.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
-#include <doctest/doctest.h>
 
 #include <cmath>
 #include <map>
@@ -140,7 +140,8 @@ TEST_CASE("STEP: the same product read from STEP and from STL gives the same pla
     PlanOptions options;
     EngineOptions options_engine;
     options_engine.kind = engine;
-    const Plan a = plan_assembly(from_step, options, options_engine), b = plan_assembly(from_stl, options, options_engine);
+    const Plan a = plan_assembly(from_step, options, options_engine),
+               b = plan_assembly(from_stl, options, options_engine);
     REQUIRE(a.steps.size() == 1);
     REQUIRE(b.steps.size() == 1);
     CHECK(from_step.parts[a.steps[0].moving[0]].name == "cube_1");
@@ -187,7 +188,8 @@ TEST_CASE("STEP: nested, instanced sub-assemblies compose their placements and s
   }
   const Assembly a = load_assembly(dir / "rig.stp");
   REQUIRE(a.parts.size() == 5);
-  CHECK(names_of(a) == std::vector<std::string>{"base_1", "pair_1/pin_1", "pair_1/pin_2", "pair_2/pin_1", "pair_2/pin_2"});
+  CHECK(names_of(a) ==
+        std::vector<std::string>{"base_1", "pair_1/pin_1", "pair_1/pin_2", "pair_2/pin_1", "pair_2/pin_2"});
   // pin axes: (−25, 0), (−15, 0); the turned pair's at (20, −5), (20, 5)
   const Vector3d axes[] = {{-25, 0, 5}, {-15, 0, 5}, {20, -5, 5}, {20, 5, 5}};
   for (int k = 0; k < 4; ++k) {
@@ -197,7 +199,8 @@ TEST_CASE("STEP: nested, instanced sub-assemblies compose their placements and s
     CHECK(pin.mesh.triangle_count() == a.parts[1].mesh.triangle_count());
     CHECK(pin.mass.volume == doctest::Approx(a.parts[1].mass.volume).epsilon(1e-12));
   }
-  CHECK(std::abs(a.parts[3].pose.rotation.angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ())))) < 1e-12);
+  CHECK(std::abs(a.parts[3].pose.rotation.angularDistance(
+            Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ())))) < 1e-12);
   // a tessellated pin of radius 2 with the default deflection (0.1 % of its diagonal) is within
   // 0.5 % of the true cylinder's volume, and inside it
   CHECK(a.parts[1].mass.volume < M_PI * 4 * 10);
@@ -268,7 +271,8 @@ TEST_CASE("STEP: bad files are refused in one line naming the file") {
   test::write_text(dir / "cut.step", "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\n");
   {
     StepBuilder step;  // a product whose shape is a lone edge
-    step.place(step.assembly("wires"), step.part("edge", BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(1, 0, 0)).Shape()));
+    step.place(step.assembly("wires"),
+               step.part("edge", BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(1, 0, 0)).Shape()));
     step.write(dir / "wires.step");
   }
   const std::pair<const char*, const char*> cases[] = {
@@ -312,14 +316,16 @@ TEST_CASE("STEP: the CAx-IF AS1 assembly (Pro/ENGINEER, inches) reads as its 18 
   CHECK(a.find_part("ROD_ASM_1/NUT_2") >= 0);
   // instances of one product: one tessellation, so equal volumes to the last bits of the placement
   for (const auto& [product, parts] : by_product)
-    for (std::size_t p : parts) CHECK(a.parts[p].mass.volume == doctest::Approx(a.parts[parts[0]].mass.volume).epsilon(1e-9));
+    for (std::size_t p : parts)
+      CHECK(a.parts[p].mass.volume == doctest::Approx(a.parts[parts[0]].mass.volume).epsilon(1e-9));
   // the placements put the whole in the box the file's coordinates give, in inches: x −150..50,
   // y −27..60, z −75..75 (the extremes are plane faces, so the tessellation reaches them)
   const Box3 b = a.bounds();
   CHECK((b.min() - 25.4 * Vector3d(-150, -27, -75)).norm() < 1e-6);
   CHECK((b.max() - 25.4 * Vector3d(50, 60, 75)).norm() < 1e-6);
   // the construction geometry beside each part's solid is listed, not planned
-  const auto skipped = std::count_if(a.step_tree.begin(), a.step_tree.end(), [](const StepNode& n) { return !n.skipped.empty(); });
+  const auto skipped =
+      std::count_if(a.step_tree.begin(), a.step_tree.end(), [](const StepNode& n) { return !n.skipped.empty(); });
   CHECK(skipped == 18);
   const Plan plan = plan_assembly(a);
   CHECK(plan.steps.size() == 17);
@@ -335,7 +341,8 @@ TEST_CASE("STEP: info shows the instance tree; plan and verify run on the file f
   CHECK(info.out.find("    cube_1  (cube)  -> part 1") != std::string::npos);
   const auto json = test::run_cli("info --json " + (dir / "notch.step").string());
   CHECK(json.out.find("\"file_units\": \"millimetre\"") != std::string::npos);
-  const auto plan = test::run_cli("plan " + (dir / "notch.step").string() + " -q --out " + (dir / "plan.json").string());
+  const auto plan =
+      test::run_cli("plan " + (dir / "notch.step").string() + " -q --out " + (dir / "plan.json").string());
   CHECK(plan.exit_code == 0);
   CHECK(test::read_text(dir / "plan.json").find("\"cube_1\"") != std::string::npos);
   const auto verify = test::run_cli("verify " + (dir / "notch.step").string() + " " + (dir / "plan.json").string());

@@ -94,9 +94,9 @@ TEST_CASE("study on the command line: every column, shards merged equal one run,
     REQUIRE(r.exit_code == 0);
   }
   const std::string merged = (dir / "merged.csv").string();
-  r = test::run_cli("study --merge " + (dir / "part1.jsonl").string() + " " + (dir / "part0.jsonl").string() +
-                        " --csv " + merged,
-                    "study_merge");
+  r = test::run_cli(
+      "study --merge " + (dir / "part1.jsonl").string() + " " + (dir / "part0.jsonl").string() + " --csv " + merged,
+      "study_merge");
   REQUIRE(r.exit_code == 0);
   CHECK(without_timings(test::read_text(merged)) == without_timings(test::read_text(one)));
 

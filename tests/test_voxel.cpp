@@ -113,10 +113,10 @@ TEST_CASE("the labelled scene names the right part at interior points and none o
   CHECK(s.part_at(Vector3d(15, 10, 2)) == 0);
   CHECK(s.part_at(Vector3d(8, 10, 8)) == 1);
   CHECK(s.part_at(Vector3d(22, 10, 15)) == 2);
-  CHECK(s.part_at(Vector3d(22, 10, 21)) == -1);   // above the post
-  CHECK(s.part_at(Vector3d(8, 10, 13)) == -1);    // above the block
-  CHECK(s.part_at(Vector3d(-5, 0, 0)) == -1);     // outside everything
-  CHECK(s.part_at(Vector3d(1e6, 0, 0)) == -1);    // beyond the key range
+  CHECK(s.part_at(Vector3d(22, 10, 21)) == -1);  // above the post
+  CHECK(s.part_at(Vector3d(8, 10, 13)) == -1);   // above the block
+  CHECK(s.part_at(Vector3d(-5, 0, 0)) == -1);    // outside everything
+  CHECK(s.part_at(Vector3d(1e6, 0, 0)) == -1);   // beyond the key range
   // every voxel of every part reads back with its own label, after pruning
   for (std::size_t i = 0; i < s.parts.size(); ++i)
     for (const auto& key : s.parts[i].keys) REQUIRE(s.part_at(key) == static_cast<int>(i));
@@ -182,7 +182,8 @@ TEST_CASE("refusals: beyond the key range, beyond the memory budget, a part that
     CHECK(e.category() == ErrorCategory::limit);
     CHECK(e.message().find("16-bit keys") != std::string::npos);
     // about its centre (VoxelScene::origin) the box reaches 50 mm: 0.0016 mm edges fit the keys
-    CHECK(e.message().find("the assembly reaches 50 mm from its centre; use --resolution 0.0016 or coarser") != std::string::npos);
+    CHECK(e.message().find("the assembly reaches 50 mm from its centre; use --resolution 0.0016 or coarser") !=
+          std::string::npos);
   }
   o.resolution = 0.05;
   o.memory_budget = 64u << 20;
@@ -193,9 +194,9 @@ TEST_CASE("refusals: beyond the key range, beyond the memory budget, a part that
     CHECK(e.category() == ErrorCategory::limit);
     CHECK(e.message().find("beyond the memory budget of 64 MiB") != std::string::npos);
   }
-  const Assembly thin = make_assembly("thin", Units::mm,
-                                      {{"plate", make_box({0, 0, 0}, {50, 50, 10})},
-                                       {"foil", make_box({0, 0, 10}, {50, 50, 10.2})}});
+  const Assembly thin =
+      make_assembly("thin", Units::mm,
+                    {{"plate", make_box({0, 0, 0}, {50, 50, 10})}, {"foil", make_box({0, 0, 10}, {50, 50, 10.2})}});
   o = {};
   o.resolution = 1;
   try {
@@ -273,9 +274,9 @@ TEST_CASE("trees built bottom-up equal trees built by inserting every voxel and 
 
 TEST_CASE("a speck far below the assembly's scale does not set the default edge; it is named, not refused") {
   // a 1 µm cube on a 100 mm plate: the edge followed it down to 0.5 µm, beyond OctoMap's key range
-  const Assembly a = make_assembly("speck", Units::mm,
-                                   {{"plate", make_box({0, 0, 0}, {100, 100, 5})},
-                                    {"speck", make_box({50, 50, 5}, {50.001, 50.001, 5.001})}});
+  const Assembly a = make_assembly(
+      "speck", Units::mm,
+      {{"plate", make_box({0, 0, 0}, {100, 100, 5})}, {"speck", make_box({50, 50, 5}, {50.001, 50.001, 5.001})}});
   CHECK(is_speck(a, a.parts[1]));
   CHECK_FALSE(is_speck(a, a.parts[0]));
   CHECK(default_resolution(a) == doctest::Approx(a.bounds().diagonal().norm() / 256));
@@ -316,9 +317,9 @@ TEST_CASE("an assembly far from the model's origin is voxelised about its own ce
 TEST_CASE("a foil thinner than the default edge can afford is named and voxelised coarsely, not refused") {
   // a 0.2 mm foil over a 1 m plate: two voxels across it would be 0.1 mm edges, 10¹⁰ voxels (the
   // default used to follow it there and refuse the memory; found by the pipeline property test)
-  const Assembly a = make_assembly("foil", Units::mm,
-                                   {{"plate", make_box({0, 0, 0}, {1000, 1000, 10})},
-                                    {"foil", make_box({0, 0, 10}, {1000, 1000, 10.2})}});
+  const Assembly a = make_assembly(
+      "foil", Units::mm,
+      {{"plate", make_box({0, 0, 0}, {1000, 1000, 10})}, {"foil", make_box({0, 0, 10}, {1000, 1000, 10.2})}});
   CHECK_FALSE(is_speck(a, a.parts[1]));
   const double edge = default_resolution(a);
   CHECK(edge == doctest::Approx(coarsest_default_resolution(a)));

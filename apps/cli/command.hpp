@@ -73,5 +73,4 @@ void print_warnings(const std::vector<Warning>& warnings);
 /// Whether print_warnings prints (default yes); --quiet turns it off for the run.
 void show_warnings(bool shown);
 
-
 }  // namespace blockplan::cli

@@ -13,7 +13,9 @@
 namespace blockplan::cli {
 
 void add_assembly_argument(CLI::App& app, std::string& path) {
-  app.add_option("ASSEMBLY", path, "assembly.json, a directory holding one, a directory of meshes, or a STEP file (.step, .stp)")->required();
+  app.add_option("ASSEMBLY", path,
+                 "assembly.json, a directory holding one, a directory of meshes, or a STEP file (.step, .stp)")
+      ->required();
 }
 
 void add_engine_option(CLI::App& app, std::string& engine) {
@@ -30,8 +32,7 @@ void add_stability_option(CLI::App& app, RemovalOptions& options) {
 }
 
 void add_thread_options(CLI::App& app, ThreadOptions& options) {
-  app.add_option("--threads", options.threads, "OpenMP threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", options.threads, "OpenMP threads (0: all cores)")->check(CLI::NonNegativeNumber);
 }
 
 void apply_threads(const ThreadOptions& options) {
@@ -49,11 +50,12 @@ Eigen::Vector3d parse_vector(const std::string& text, const char* option) {
 }
 
 void add_load_options(CLI::App& app, LoadOptions& options) {
-  app.add_option("--overlap-tolerance", options.overlap_tolerance,
-                 "largest common volume two parts may share, as a fraction of the smaller part, before the pair must be a fit")
+  app.add_option(
+         "--overlap-tolerance", options.overlap_tolerance,
+         "largest common volume two parts may share, as a fraction of the smaller part, before the pair must be a fit")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_flag_callback("--no-overlap-check", [&options] { options.check_overlaps = false; },
-                        "skip the overlap check");
+  app.add_flag_callback(
+      "--no-overlap-check", [&options] { options.check_overlaps = false; }, "skip the overlap check");
   app.add_option_function<std::string>(
          "--interference", [&options](const std::string& s) { options.interference = parse_interference_policy(s); },
          "what an overlap shaped like a fit (thread, press fit) is: fastened (a joint, default) or error")
@@ -64,10 +66,12 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
       ->check(CLI::IsMember({"mm", "cm", "m"}));
   app.add_option_function<std::string>(
          "--gravity", [&options](const std::string& s) { options.gravity = parse_vector(s, "--gravity"); },
-         "gravity of a directory of meshes, x,y,z (default 0,0,-1; Y-up CAD exports: 0,-1,0); overrides an assembly.json's")
+         "gravity of a directory of meshes, x,y,z (default 0,0,-1; Y-up CAD exports: 0,-1,0); overrides an "
+         "assembly.json's")
       ->type_name("X,Y,Z");
   app.add_option("--deflection", options.step.deflection,
-                 "STEP files: largest distance from a triangle to the true surface, mm (default: 0.1 % of each product's bounding-box diagonal)")
+                 "STEP files: largest distance from a triangle to the true surface, mm (default: 0.1 % of each "
+                 "product's bounding-box diagonal)")
       ->check(CLI::PositiveNumber);
 }
 
@@ -95,7 +99,8 @@ std::size_t parse_size(const std::string& text) {
 
 void add_voxel_options(CLI::App& app, VoxelOptions& options) {
   app.add_option("--resolution,-r", options.resolution,
-                 "voxel edge in model units (default: bounding-box diagonal / 256, finer if a part is thinner than 2 voxels, unless it is a speck far below the assembly's scale)")
+                 "voxel edge in model units (default: bounding-box diagonal / 256, finer if a part is thinner than 2 "
+                 "voxels, unless it is a speck far below the assembly's scale)")
       ->check(CLI::PositiveNumber);
   app.add_option_function<std::string>(
          "--memory-budget", [&options](const std::string& s) { options.memory_budget = parse_size(s); },

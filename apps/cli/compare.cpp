@@ -65,7 +65,8 @@ int run(const CompareCliOptions& o) {
     std::ofstream out(o.csv);
     BP_CHECK(out.good(), input, "cannot write " << o.csv);
     out << "method,robots,makespan,speedup,seconds\n";
-    for (const Row& r : rows) out << r.method << "," << r.robots << "," << r.makespan << "," << r.speedup << "," << r.seconds << "\n";
+    for (const Row& r : rows)
+      out << r.method << "," << r.robots << "," << r.makespan << "," << r.speedup << "," << r.seconds << "\n";
   }
   if (!o.markdown.empty()) {
     std::ofstream out(o.markdown);
@@ -79,7 +80,8 @@ int run(const CompareCliOptions& o) {
     }
   }
   if (o.report.quiet) return 0;
-  std::printf("assembly   %s, %zu parts; every plan verified with the exact engine\n\n", a.name.c_str(), a.parts.size());
+  std::printf("assembly   %s, %zu parts; every plan verified with the exact engine\n\n", a.name.c_str(),
+              a.parts.size());
   std::printf("  %-20s %6s %9s %8s %9s\n", "method", "robots", "makespan", "speedup", "seconds");
   for (const Row& r : rows)
     std::printf("  %-20s %6d %9d %8.2f %9.3f\n", r.method.c_str(), r.robots, r.makespan, r.speedup, r.seconds);

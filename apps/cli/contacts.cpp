@@ -49,20 +49,25 @@ int run(ContactsOptions o) {
     for (std::size_t j = 0; j < a.parts.size(); ++j)
       if (j != i) rest.push_back(j);
     all_others.push_back(local_freedom(constraint_normals(g, {i}, rest)));
-    base_only.push_back(i == base ? Freedom{} : local_freedom(constraint_normals(g, {i}, std::vector<std::size_t>{base})));
+    base_only.push_back(i == base ? Freedom{}
+                                  : local_freedom(constraint_normals(g, {i}, std::vector<std::size_t>{base})));
     progress.report({"freedom", i + 1, a.parts.size(), "parts"});
   }
   progress.finish(std::to_string(g.contacts.size()) + " contacts");
   if (!o.dot.empty()) write_dot(o.dot, a, g);
   if (o.report.quiet) return 0;
   if (o.json) {
-    nlohmann::json out{{"format", "blockplan-contacts/1"}, {"assembly", a.name}, {"units", units_name(a.units)},
-                       {"distance_tolerance", g.distance_tolerance}, {"base", a.parts[base].name}};
+    nlohmann::json out{{"format", "blockplan-contacts/1"},
+                       {"assembly", a.name},
+                       {"units", units_name(a.units)},
+                       {"distance_tolerance", g.distance_tolerance},
+                       {"base", a.parts[base].name}};
     out["contacts"] = nlohmann::json::array();
     for (const Contact& c : g.contacts) {
       nlohmann::json normals = nlohmann::json::array();
       for (const auto& n : c.normals) normals.push_back({{"direction", vec(n.direction)}, {"area", n.area}});
-      nlohmann::json contact{{"a", a.parts[c.a].name}, {"b", a.parts[c.b].name}, {"area", c.area}, {"normals_a_to_b", normals}};
+      nlohmann::json contact{
+          {"a", a.parts[c.a].name}, {"b", a.parts[c.b].name}, {"area", c.area}, {"normals_a_to_b", normals}};
       if (!c.slide_axis.isZero()) contact["slide_axis"] = vec(c.slide_axis);
       out["contacts"].push_back(contact);
     }

@@ -61,8 +61,7 @@ int run(DigCliOptions o) {
     std::printf(" %7s\n", "tau");
     for (std::size_t i = 0; i < n; ++i) {
       std::printf("  %2zu %-13.13s", i, a.parts[i].name.c_str());
-      for (std::size_t j = 0; j < n; ++j)
-        std::printf(" %6.3f", dig.w(i, j));
+      for (std::size_t j = 0; j < n; ++j) std::printf(" %6.3f", dig.w(i, j));
       std::printf(" %7.3f  %s\n", dig.tau(i), freedom_type_name(dig.freedom[i].type));
     }
   } else {

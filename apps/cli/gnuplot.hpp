@@ -28,7 +28,8 @@ inline void plot_png(const std::filesystem::path& png, const std::string& data, 
   BP_CHECK(pipe, internal, "cannot start gnuplot (scripts/bootstrap installs it)");
   std::fputs(script.c_str(), pipe);
   const int status = pclose(pipe);
-  BP_CHECK(status == 0, internal, "gnuplot failed on " << png.string() << " (is it installed? scripts/bootstrap installs it)");
+  BP_CHECK(status == 0, internal,
+           "gnuplot failed on " << png.string() << " (is it installed? scripts/bootstrap installs it)");
 }
 
 }  // namespace blockplan::cli

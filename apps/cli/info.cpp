@@ -23,7 +23,8 @@ nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::json records(const std::vector<Finding>& findings) {
   nlohmann::json out = nlohmann::json::array();
   for (const Finding& f : findings)
-    out.push_back({{"file", f.file}, {"part", f.part}, {"kind", f.kind}, {"message", f.message}, {"numbers", f.numbers}});
+    out.push_back(
+        {{"file", f.file}, {"part", f.part}, {"kind", f.kind}, {"message", f.message}, {"numbers", f.numbers}});
   return out;
 }
 
@@ -39,9 +40,10 @@ void print_json(const Assembly& a) {
   out["parts"] = nlohmann::json::array();
   for (const Part& p : a.parts) {
     const Eigen::Quaterniond& q = p.pose.rotation;
-    nlohmann::json part = {{"name", p.name},
-                           {"mesh", p.mesh_file.string()},
-                           {"pose", {{"translation", vec(p.pose.translation)}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}};
+    nlohmann::json part = {
+        {"name", p.name},
+        {"mesh", p.mesh_file.string()},
+        {"pose", {{"translation", vec(p.pose.translation)}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}};
     if (p.mass.volume > 0)
       part.update({{"vertices", p.mesh.vertex_count()},
                    {"triangles", p.mesh.triangle_count()},
@@ -81,7 +83,8 @@ void print_json(const Assembly& a) {
 void print_step_tree(const Assembly& a) {
   std::vector<int> depth(a.step_tree.size(), 0);
   std::size_t skipped = 0;
-  std::printf("\nSTEP tree  (file units %s, read as mm)\n", a.step_file_units.empty() ? "not stated" : a.step_file_units.c_str());
+  std::printf("\nSTEP tree  (file units %s, read as mm)\n",
+              a.step_file_units.empty() ? "not stated" : a.step_file_units.c_str());
   for (std::size_t i = 0; i < a.step_tree.size(); ++i) {
     const StepNode& node = a.step_tree[i];
     if (node.parent >= 0) depth[i] = depth[static_cast<std::size_t>(node.parent)] + 1;
@@ -160,7 +163,8 @@ void print_text(const Assembly& a) {
 
 void add_info_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<InfoOptions>();
-  CLI::App* app = root.add_subcommand("info", "Load and validate an assembly; list its parts, joints, repairs and faults");
+  CLI::App* app =
+      root.add_subcommand("info", "Load and validate an assembly; list its parts, joints, repairs and faults");
   add_assembly_argument(*app, options->assembly);
   app->add_flag("--json", options->json, "machine-readable output (\"format\": \"blockplan-info/2\")");
   add_load_options(*app, options->load);

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "blockplan/pipeline.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/report.hpp"
 #include "command.hpp"
 #include "progress.hpp"
@@ -18,7 +18,7 @@ namespace {
 
 struct PlanCliOptions {
   std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", digs = "auto", out, dot,
-      tree = "auto";
+                        tree = "auto";
   std::vector<double> weights;
   bool explain = false;
   LoadOptions load;

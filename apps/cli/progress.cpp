@@ -55,7 +55,8 @@ ProgressSink ProgressPrinter::sink() {
   return [this](const ProgressEvent& event) { report(event); };
 }
 
-std::function<void(std::size_t, std::size_t)> ProgressPrinter::counter(const std::string& stage, const std::string& unit) {
+std::function<void(std::size_t, std::size_t)> ProgressPrinter::counter(const std::string& stage,
+                                                                       const std::string& unit) {
   if (mode_ == Mode::off) return {};
   return [this, stage, unit](std::size_t done, std::size_t total) { report({stage, done, total, unit}); };
 }

@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "blockplan/error.hpp"
-#include "blockplan/removal.hpp"
 #include "blockplan/pipeline.hpp"
+#include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"
 #include "command.hpp"
 #include "progress.hpp"
@@ -97,7 +97,8 @@ int run(RemovableCliOptions o) {
     }
     if (r.blocking_part >= 0) {
       out["blocking_part"] = a.parts[r.blocking_part].name;
-      if (r.verdict == RemovalVerdict::blocked) out["blocked_direction"] = vec(r.direction), out["blocked_at"] = r.blocked_at;
+      if (r.verdict == RemovalVerdict::blocked)
+        out["blocked_direction"] = vec(r.direction), out["blocked_at"] = r.blocked_at;
     }
     if (!r.falling.empty()) {
       out["falling"] = names(a, r.falling);
@@ -119,12 +120,10 @@ int run(RemovableCliOptions o) {
 
 void add_removable_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<RemovableCliOptions>();
-  CLI::App* app = root.add_subcommand(
-      "removable", "Can a set of parts leave the rest in a straight line? (exit 0: yes, 1: no)");
+  CLI::App* app =
+      root.add_subcommand("removable", "Can a set of parts leave the rest in a straight line? (exit 0: yes, 1: no)");
   add_assembly_argument(*app, options->assembly);
-  app->add_option("--parts", options->parts, "the moving set, comma-separated part names")
-      ->required()
-      ->delimiter(',');
+  app->add_option("--parts", options->parts, "the moving set, comma-separated part names")->required()->delimiter(',');
   app->add_option("--dir", options->direction, "try only this direction, x,y,z (any length)")
       ->delimiter(',')
       ->expected(3);

@@ -25,7 +25,8 @@ RenderOptions parse_picture_size(const std::string& text) {
   char x = 0, extra = 0;
   BP_CHECK(std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) == 3 && (x == 'x' || x == 'X'), usage,
            "--size must be WIDTHxHEIGHT in pixels, e.g. 1024x768 (got '" << text << "')");
-  BP_CHECK(w >= 64 && h >= 64 && w <= 8192 && h <= 8192, usage, "--size " << text << " is out of range (64..8192 each way)");
+  BP_CHECK(w >= 64 && h >= 64 && w <= 8192 && h <= 8192, usage,
+           "--size " << text << " is out of range (64..8192 each way)");
   return {w, h};
 }
 
@@ -39,7 +40,8 @@ std::string in_quotes(const std::string& s) {
 void write_tree_png(const PlanTree& tree, const std::filesystem::path& png, const RenderOptions& size) {
   std::ostringstream dot;
   dot << "digraph plan {\n  graph [dpi=96, size=\"" << size.width / 96.0 << "," << size.height / 96.0
-      << "!\", ratio=fill, pad=0, margin=0, bgcolor=white];\n  node [shape=box, fontname=\"Helvetica\", fontsize=10];\n";
+      << "!\", ratio=fill, pad=0, margin=0, bgcolor=white];\n  node [shape=box, fontname=\"Helvetica\", "
+         "fontsize=10];\n";
   for (std::size_t id = 0; id < tree.parts.size(); ++id) {
     std::string label;
     const auto& parts = tree.parts[id];
@@ -160,7 +162,8 @@ int run_render_cone(const RenderCliOptions& o) {
 
 void add_render_commands(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<RenderCliOptions>();
-  CLI::App* app = root.add_subcommand("render", "Pictures of a plan: the assembly, every step, exploded, the tree, the DIG");
+  CLI::App* app =
+      root.add_subcommand("render", "Pictures of a plan: the assembly, every step, exploded, the tree, the DIG");
   add_assembly_argument(*app, options->assembly);
   app->add_option("PLAN", options->plan, "plan.json written by blockplan plan")->required();
   app->add_option("--out,-o", options->out, "directory for the PNG files (created)")->required();
@@ -171,7 +174,8 @@ void add_render_commands(CLI::App& root, Commands& commands) {
   commands.push_back({app, [options] { return run_render(*options); }});
 
   auto cone = std::make_shared<RenderCliOptions>();
-  CLI::App* cone_app = root.add_subcommand("render-cone", "Picture of one part's removal cone and shells (paper Figs. 1-3)");
+  CLI::App* cone_app =
+      root.add_subcommand("render-cone", "Picture of one part's removal cone and shells (paper Figs. 1-3)");
   add_assembly_argument(*cone_app, cone->assembly);
   cone_app->add_option("--part", cone->part, "the part's name")->required();
   cone_app->add_option("--out,-o", cone->out, "the PNG file to write")->required();

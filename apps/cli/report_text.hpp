@@ -23,7 +23,8 @@ inline nlohmann::json freedom_json(const Freedom& f) {
 inline std::string freedom_text(const Freedom& f) {
   char buf[160];
   switch (f.type) {
-    case FreedomType::locked: return "locked (0 DOF)";
+    case FreedomType::locked:
+      return "locked (0 DOF)";
     case FreedomType::ray:
       std::snprintf(buf, sizeof buf, "ray (1 DOF) along (%.3g, %.3g, %.3g)", f.axis.x(), f.axis.y(), f.axis.z());
       return buf;
@@ -31,9 +32,8 @@ inline std::string freedom_text(const Freedom& f) {
       std::snprintf(buf, sizeof buf, "line (1 DOF) along ±(%.3g, %.3g, %.3g)", f.axis.x(), f.axis.y(), f.axis.z());
       return buf;
     case FreedomType::fan:
-      std::snprintf(buf, sizeof buf, "fan (2 DOF) of %.0f° in the plane ⊥ (%.3g, %.3g, %.3g)",
-                    f.arc_angle * 180 / M_PI, f.plane_normal.x() + 0.0, f.plane_normal.y() + 0.0,
-                    f.plane_normal.z() + 0.0);
+      std::snprintf(buf, sizeof buf, "fan (2 DOF) of %.0f° in the plane ⊥ (%.3g, %.3g, %.3g)", f.arc_angle * 180 / M_PI,
+                    f.plane_normal.x() + 0.0, f.plane_normal.y() + 0.0, f.plane_normal.z() + 0.0);
       return buf;
     case FreedomType::cone:
       std::snprintf(buf, sizeof buf, "cone (3 DOF) of %.4g sr about (%.3g, %.3g, %.3g)", f.solid_angle, f.axis.x(),

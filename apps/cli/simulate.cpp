@@ -27,7 +27,8 @@ std::string node_label(const PlanTree& t, int node) {
 int run(const SimulateCliOptions& o) {
   const PlanTree t = read_plan_tree(o.plan);
   if (o.report.quiet) return 0;
-  std::printf("line       %s, %s plan: %zu tree nodes\n\n", t.assembly.c_str(), t.method.c_str(), t.jobs.children.size());
+  std::printf("line       %s, %s plan: %zu tree nodes\n\n", t.assembly.c_str(), t.method.c_str(),
+              t.jobs.children.size());
   std::printf("  %6s %9s %8s %8s\n", "robots", "makespan", "speedup", "actions");
   const int one = simulate_line(t.jobs, 1).makespan;
   std::vector<Schedule> schedules;
@@ -50,7 +51,8 @@ int run(const SimulateCliOptions& o) {
 
 void add_simulate_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<SimulateCliOptions>();
-  CLI::App* app = root.add_subcommand("simulate", "Assembly-line simulation of a plan: makespan and speedup for k robots");
+  CLI::App* app =
+      root.add_subcommand("simulate", "Assembly-line simulation of a plan: makespan and speedup for k robots");
   app->add_option("PLAN", options->plan, "plan.json written by blockplan plan")->required();
   app->add_option("--robots", options->robots, "robot counts, e.g. 1,2,3")->delimiter(',')->check(CLI::Range(1, 10000));
   app->add_flag("--gantt", options->gantt, "print which robot does which join at each step");

@@ -11,8 +11,8 @@
 #include "blockplan/error.hpp"
 #include "blockplan/study.hpp"
 #include "command.hpp"
-#include "progress.hpp"
 #include "gnuplot.hpp"
+#include "progress.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -58,9 +58,8 @@ void write_plot(const std::string& png, const std::vector<StudyRow>& rows) {
     data << r.resolution << " " << std::max(r.mean_abs_dw, 1e-9) << " " << std::max(r.max_abs_dw, 1e-9) << " "
          << r.voxelize_s << " " << r.dig_s << " " << r.plan_s << "\n";
   // the first-order reference passes through the coarsest run's mean error
-  const StudyRow& coarse = *std::max_element(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
-    return a.resolution < b.resolution;
-  });
+  const StudyRow& coarse = *std::max_element(rows.begin(), rows.end(),
+                                             [](const auto& a, const auto& b) { return a.resolution < b.resolution; });
   std::ostringstream script;
   script.precision(9);
   script << "set terminal pngcairo size 1200,480 noenhanced\nset output '$PNG'\nset multiplot layout 1,2 title '"
@@ -130,7 +129,8 @@ int run(const StudyCliOptions& o) {
 
 void add_study_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<StudyCliOptions>();
-  CLI::App* app = root.add_subcommand("study", "Accuracy against resolution: voxel engine against exact, per resolution");
+  CLI::App* app =
+      root.add_subcommand("study", "Accuracy against resolution: voxel engine against exact, per resolution");
   app->add_option("ASSEMBLY", options->assembly, "assembly.json, a directory holding one, or a directory of meshes");
   app->add_option("--resolutions", options->resolutions, "voxel edges, model units, e.g. 4,2,1")
       ->delimiter(',')

@@ -41,7 +41,7 @@ int run(const VerifyCliOptions& o) {
   if (v.valid) {
     if (!o.report.quiet)
       std::printf("valid: %d steps replayed with the exact engine take %s apart completely (%.3f s)\n", v.steps_checked,
-                a.name.c_str(), seconds);
+                  a.name.c_str(), seconds);
     return 0;
   }
   if (!o.report.quiet) std::printf("invalid: %s\n", v.reason.c_str());

@@ -23,7 +23,8 @@ class VirtualDisplay {
     if (display && *display) return;
     int ready[2];
     BP_CHECK(pipe(ready) == 0, internal, "cannot create a pipe for Xvfb");
-    const std::string screen = std::to_string(std::max(width, 1280)) + "x" + std::to_string(std::max(height, 1024)) + "x24";
+    const std::string screen =
+        std::to_string(std::max(width, 1280)) + "x" + std::to_string(std::max(height, 1024)) + "x24";
     pid_ = fork();
     BP_CHECK(pid_ >= 0, internal, "cannot start Xvfb (fork failed)");
     if (pid_ == 0) {
@@ -42,8 +43,9 @@ class VirtualDisplay {
     close(ready[0]);
     if (number.empty()) {
       stop();
-      BP_FAIL(internal, "no display to render with and Xvfb did not start (scripts/bootstrap installs it: "
-                        "apt-get install xvfb xauth)");
+      BP_FAIL(internal,
+              "no display to render with and Xvfb did not start (scripts/bootstrap installs it: "
+              "apt-get install xvfb xauth)");
     }
     setenv("DISPLAY", (":" + number).c_str(), 1);
   }

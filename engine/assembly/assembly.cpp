@@ -8,26 +8,32 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/interference.hpp"
-#include "validate_parts.hpp"
 #include "blockplan/overlap.hpp"
 #include "blockplan/text.hpp"
+#include "validate_parts.hpp"
 
 namespace blockplan {
 
 double metres_per_unit(Units units) {
   switch (units) {
-    case Units::mm: return 1e-3;
-    case Units::cm: return 1e-2;
-    case Units::m: return 1.0;
+    case Units::mm:
+      return 1e-3;
+    case Units::cm:
+      return 1e-2;
+    case Units::m:
+      return 1.0;
   }
   return 1.0;
 }
 
 const char* units_name(Units units) {
   switch (units) {
-    case Units::mm: return "mm";
-    case Units::cm: return "cm";
-    case Units::m: return "m";
+    case Units::mm:
+      return "mm";
+    case Units::cm:
+      return "cm";
+    case Units::m:
+      return "m";
   }
   return "?";
 }
@@ -72,10 +78,9 @@ std::string Assembly::file_of(const Part& part) const {
 
 const Joint* Assembly::joint_between(std::size_t i, std::size_t j) const {
   const std::size_t a = std::min(i, j), b = std::max(i, j);
-  const auto it = std::lower_bound(joints.begin(), joints.end(), std::make_pair(a, b),
-                                   [](const Joint& k, const std::pair<std::size_t, std::size_t>& key) {
-                                     return std::make_pair(k.a, k.b) < key;
-                                   });
+  const auto it = std::lower_bound(
+      joints.begin(), joints.end(), std::make_pair(a, b),
+      [](const Joint& k, const std::pair<std::size_t, std::size_t>& key) { return std::make_pair(k.a, k.b) < key; });
   return it != joints.end() && it->a == a && it->b == b ? &*it : nullptr;
 }
 
@@ -100,10 +105,9 @@ namespace {
 /// The kind of a refusal from its message, for the JSON records (messages start with their class).
 std::string fault_kind(const std::string& message) {
   static const std::pair<const char*, const char*> kinds[] = {
-      {"open (non-watertight)", "open-mesh"}, {"non-manifold", "non-manifold"},
-      {"non-orientable", "non-orientable"},  {"non-finite", "non-finite"},
-      {"empty mesh", "empty-mesh"},          {"coordinate ", "far-coordinate"},
-      {"encloses no volume", "no-volume"},   {"triangle ", "bad-index"}};
+      {"open (non-watertight)", "open-mesh"}, {"non-manifold", "non-manifold"}, {"non-orientable", "non-orientable"},
+      {"non-finite", "non-finite"},           {"empty mesh", "empty-mesh"},     {"coordinate ", "far-coordinate"},
+      {"encloses no volume", "no-volume"},    {"triangle ", "bad-index"}};
   for (const auto& [prefix, kind] : kinds)
     if (message.rfind(prefix, 0) == 0) return kind;
   return "unreadable";
@@ -118,9 +122,8 @@ void check_part(Part& part, Units units, const LoadOptions& options, double weld
   const double limit = options.max_coordinate_m / metres_per_unit(units);
   const double far = part.mesh.vertices.cwiseAbs().maxCoeff();
   BP_CHECK(far <= limit, input,
-           "coordinate " << far << " " << units_name(units) << " is beyond ±" << limit << " "
-                         << units_name(units) << " (" << options.max_coordinate_m
-                         << " m): wrong units or a corrupt file");
+           "coordinate " << far << " " << units_name(units) << " is beyond ±" << limit << " " << units_name(units)
+                         << " (" << options.max_coordinate_m << " m): wrong units or a corrupt file");
   BP_CHECK(part.mass.volume > 0, input, "encloses no volume");
 }
 
@@ -154,8 +157,8 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
     const double fraction = o.volume / std::min(a.mass.volume, b.mass.volume);
     std::ostringstream pair;
     pair.precision(3);
-    pair << "'" << a.name << "' and '" << b.name << "' share " << volume_text(o.volume, assembly.units)
-         << " (" << 100.0 * fraction << "% of the smaller)";
+    pair << "'" << a.name << "' and '" << b.name << "' share " << volume_text(o.volume, assembly.units) << " ("
+         << 100.0 * fraction << "% of the smaller)";
     const std::map<std::string, double> numbers = {{"volume", o.volume}, {"fraction", fraction}};
     // Round parts in round holes overlap by rounding noise (~1e-14 of their volume): not worth a word.
     if (fraction <= 1e-9) continue;
@@ -163,7 +166,8 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
       assembly.warnings.push_back({source, a.name, "overlap", "slight overlap: " + pair.str(), numbers});
       continue;
     }
-    const InterferenceShape shape = classify_interference(a.mesh, b.mesh, o.volume, options.fits, units_name(assembly.units));
+    const InterferenceShape shape =
+        classify_interference(a.mesh, b.mesh, o.volume, options.fits, units_name(assembly.units));
     if (shape.fit) {
       Joint joint = shape.joint;
       joint.a = ia;
@@ -185,7 +189,8 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
             {source, a.name, "overlap", beyond + what.str() + " (--interference error refuses fits)", record});
       }
     } else {
-      assembly.faults.push_back({source, a.name, "overlap", beyond + pair.str() + ", not a fit: " + shape.reason, numbers});
+      assembly.faults.push_back(
+          {source, a.name, "overlap", beyond + pair.str() + ", not a fit: " + shape.reason, numbers});
     }
   }
 }
@@ -203,9 +208,12 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
   for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
     const auto [it, fresh] = first_index.emplace(assembly.parts[i].name, i);
     if (!fresh)
-      assembly.faults.push_back({source, assembly.parts[i].name, "duplicate-name",
-                                 "duplicate part name (parts " + std::to_string(it->second) + " and " + std::to_string(i) + ")",
-                                 {}});
+      assembly.faults.push_back(
+          {source,
+           assembly.parts[i].name,
+           "duplicate-name",
+           "duplicate part name (parts " + std::to_string(it->second) + " and " + std::to_string(i) + ")",
+           {}});
   }
 
   const double weld_max = 5e-4 * raw_diagonal(assembly);
@@ -218,7 +226,8 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
     try {
       check_part(part, assembly.units, options, weld_max);
     } catch (const Error& e) {
-      failure[static_cast<std::size_t>(i)] = Finding{assembly.file_of(part), part.name, fault_kind(e.message()), e.message(), {}};
+      failure[static_cast<std::size_t>(i)] =
+          Finding{assembly.file_of(part), part.name, fault_kind(e.message()), e.message(), {}};
     } catch (const std::exception& e) {
       throw Error(ErrorCategory::internal, e.what(), assembly.file_of(part), part.name);
     }

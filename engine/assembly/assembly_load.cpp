@@ -42,8 +42,7 @@ void check_keys(const json& object, const std::set<std::string>& known, const st
 std::string get_string(const json& object, const std::string& key, const std::string& where) {
   BP_CHECK(object.contains(key), input, where << ": missing \"" << key << "\"");
   const json& value = object.at(key);
-  BP_CHECK(value.is_string(), input,
-           where << "." << key << ": expected a string, got " << type_of(value));
+  BP_CHECK(value.is_string(), input, where << "." << key << ": expected a string, got " << type_of(value));
   return value.get<std::string>();
 }
 
@@ -74,8 +73,7 @@ Pose parse_pose(const json& value, const std::string& where) {
   BP_CHECK(value.is_object(), input, where << ": expected an object, got " << type_of(value));
   check_keys(value, {"translation", "rotation_xyzw"}, where);
   Pose pose;
-  if (value.contains("translation"))
-    pose.translation = get_numbers<3>(value.at("translation"), where + ".translation");
+  if (value.contains("translation")) pose.translation = get_numbers<3>(value.at("translation"), where + ".translation");
   if (value.contains("rotation_xyzw")) {
     const Eigen::Vector4d q = get_numbers<4>(value.at("rotation_xyzw"), where + ".rotation_xyzw");
     const double norm = q.norm();
@@ -127,7 +125,8 @@ Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entri
     // another of blockplan's own files, given where the assembly belongs
     const std::string format = root.at("format").get<std::string>();
     BP_CHECK(format.rfind("blockplan-plan/", 0) != 0, input,
-             "this is a plan (\"format\": \"" << format << "\"), not an assembly: ASSEMBLY is the assembly.json, "
+             "this is a plan (\"format\": \"" << format
+                                              << "\"), not an assembly: ASSEMBLY is the assembly.json, "
                                                  "directory or STEP file it was planned for");
     BP_CHECK(format.rfind("blockplan-", 0) != 0, input,
              "this is blockplan output (\"format\": \"" << format << "\"), not an assembly.json");
@@ -135,8 +134,7 @@ Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entri
   check_keys(root, {"name", "units", "gravity", "parts", "format"}, "assembly");
   Assembly assembly;
   assembly.source = file;
-  assembly.name = root.contains("name") ? get_string(root, "name", "assembly")
-                                        : file.parent_path().filename().string();
+  assembly.name = root.contains("name") ? get_string(root, "name", "assembly") : file.parent_path().filename().string();
   had_units = root.contains("units");
   if (root.contains("units")) {
     assembly.units = parse_units(get_string(root, "units", "assembly"), "assembly.units");
@@ -185,13 +183,15 @@ Assembly list_mesh_directory(const fs::path& dir, std::vector<PartEntry>& entrie
     // say what is there instead: a STEP file is an assembly of its own, not a part of this one
     std::vector<std::string> others, steps;
     for (const auto& item : fs::directory_iterator(dir))
-      if (item.is_regular_file()) (is_step_file(item.path()) ? steps : others).push_back(item.path().filename().string());
+      if (item.is_regular_file())
+        (is_step_file(item.path()) ? steps : others).push_back(item.path().filename().string());
     std::sort(steps.begin(), steps.end());
     std::sort(others.begin(), others.end());
     BP_CHECK(steps.empty(), input,
              "directory holds no assembly.json and no .stl, .obj or .ply file, but STEP file"
                  << (steps.size() == 1 ? " " : "s (") << steps.front() << (steps.size() == 1 ? "" : ", …)")
-                 << ": a STEP file is an assembly of its own; give its path (" << (dir / steps.front()).string() << ")");
+                 << ": a STEP file is an assembly of its own; give its path (" << (dir / steps.front()).string()
+                 << ")");
     std::string listing;
     for (std::size_t k = 0; k < others.size() && k < 3; ++k) listing += (k ? ", " : "") + others[k];
     if (others.size() > 3) listing += ", … " + std::to_string(others.size() - 3) + " more";
@@ -214,9 +214,12 @@ void apply_overrides(Assembly& assembly, bool from_manifest, bool manifest_had_u
   const std::string source = assembly.source.string();
   if (options.units) {
     if (from_manifest && manifest_had_units && *options.units != assembly.units)
-      assembly.warnings.push_back({source, "", "units", std::string("units ") + units_name(*options.units) +
-                                                            " given on the command line override the file's " +
-                                                            units_name(assembly.units), {}});
+      assembly.warnings.push_back({source,
+                                   "",
+                                   "units",
+                                   std::string("units ") + units_name(*options.units) +
+                                       " given on the command line override the file's " + units_name(assembly.units),
+                                   {}});
     assembly.units = *options.units;
   } else if (!from_manifest) {
     assembly.warnings.push_back({source, "", "units", "directory of meshes: assuming mm (--units says otherwise)", {}});
@@ -224,9 +227,12 @@ void apply_overrides(Assembly& assembly, bool from_manifest, bool manifest_had_u
   if (options.gravity) {
     const Eigen::Vector3d g = detail::gravity_direction(*options.gravity);
     if (from_manifest && (g - assembly.gravity).norm() > 1e-12)
-      assembly.warnings.push_back({source, "", "gravity", "gravity " + direction_text(g) +
-                                                              " given on the command line overrides the file's " +
-                                                              direction_text(assembly.gravity), {}});
+      assembly.warnings.push_back({source,
+                                   "",
+                                   "gravity",
+                                   "gravity " + direction_text(g) + " given on the command line overrides the file's " +
+                                       direction_text(assembly.gravity),
+                                   {}});
     assembly.gravity = g;
   }
 }
@@ -245,21 +251,33 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
   assembly.step_file_units = model.file_units;
   const std::string source = path.string();
   if (options.units && *options.units != Units::mm)
-    assembly.warnings.push_back({source, "", "units", std::string("--units ") + units_name(*options.units) +
-                                                          " ignored: a STEP file states its units (read as mm)", {}});
+    assembly.warnings.push_back(
+        {source,
+         "",
+         "units",
+         std::string("--units ") + units_name(*options.units) + " ignored: a STEP file states its units (read as mm)",
+         {}});
   if (options.gravity) {
     assembly.gravity = detail::gravity_direction(*options.gravity);
   }
   std::size_t skipped = 0;
   for (const StepNode& node : model.tree) skipped += node.skipped.empty() ? 0 : 1;
   if (skipped > 0)
-    assembly.warnings.push_back({source, "", "skipped", std::to_string(skipped) +
-                                                            " STEP shape(s) without a solid skipped (wireframes, surfaces, "
-                                                            "empty compounds; `blockplan info` lists them)", {}});
+    assembly.warnings.push_back({source,
+                                 "",
+                                 "skipped",
+                                 std::to_string(skipped) +
+                                     " STEP shape(s) without a solid skipped (wireframes, surfaces, "
+                                     "empty compounds; `blockplan info` lists them)",
+                                 {}});
   if (model.unreadable_entities > 0)
-    assembly.warnings.push_back({source, "", "unsupported", std::to_string(model.unreadable_entities) +
-                                                                " STEP entit" + (model.unreadable_entities == 1 ? "y" : "ies") +
-                                                                " OpenCASCADE cannot read, left out (" + model.unreadable + ")", {}});
+    assembly.warnings.push_back({source,
+                                 "",
+                                 "unsupported",
+                                 std::to_string(model.unreadable_entities) + " STEP entit" +
+                                     (model.unreadable_entities == 1 ? "y" : "ies") +
+                                     " OpenCASCADE cannot read, left out (" + model.unreadable + ")",
+                                 {}});
   std::size_t non_rigid = 0;
   for (StepPart& p : model.parts) {
     Part part;
@@ -275,8 +293,12 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
     assembly.parts.push_back(std::move(part));
   }
   if (non_rigid > 0)
-    assembly.warnings.push_back({source, "", "mirrored", std::to_string(non_rigid) +
-                                                             " STEP instance(s) scaled or mirrored: placed as the file says, with no pose", {}});
+    assembly.warnings.push_back(
+        {source,
+         "",
+         "mirrored",
+         std::to_string(non_rigid) + " STEP instance(s) scaled or mirrored: placed as the file says, with no pose",
+         {}});
   assembly.step_tree = std::move(model.tree);
   validate_parts(assembly, options, std::vector<char>(assembly.parts.size(), 1));
   return assembly;
@@ -284,12 +306,12 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
 
 }  // namespace
 
-fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Eigen::Vector3d& gravity, bool overwrite) {
+fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Eigen::Vector3d& gravity,
+                                      bool overwrite) {
   std::error_code ec;
   BP_CHECK(fs::is_directory(dir, ec), usage, "not a directory: " << dir.string());
   const fs::path file = dir / "assembly.json";
-  BP_CHECK(overwrite || !fs::exists(file, ec), usage,
-           file.string() << " exists already (--force replaces it)");
+  BP_CHECK(overwrite || !fs::exists(file, ec), usage, file.string() << " exists already (--force replaces it)");
   const Eigen::Vector3d g = detail::gravity_direction(gravity);
   std::vector<PartEntry> entries;
   const Assembly listed = list_mesh_directory(dir, entries);

@@ -32,8 +32,8 @@ void report(const ProgressSink& progress, std::size_t done, std::size_t total) {
 
 }  // namespace
 
-fs::path write_assembly(const fs::path& dir, const std::string& name, Units units,
-                        const std::vector<PartMesh>& parts, const ProgressSink& progress) {
+fs::path write_assembly(const fs::path& dir, const std::string& name, Units units, const std::vector<PartMesh>& parts,
+                        const ProgressSink& progress) {
   std::error_code ec;
   fs::create_directories(dir / "meshes", ec);
   BP_CHECK(!ec, input, "cannot create " << (dir / "meshes").string() << ": " << ec.message());
@@ -96,9 +96,10 @@ fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, con
     }
     const Eigen::Quaterniond q(p.placement.rotation());
     const Eigen::Vector3d t = p.placement.translation();
-    doc["parts"].push_back({{"name", p.name},
-                            {"mesh", mesh},
-                            {"pose", {{"translation", {t.x(), t.y(), t.z()}}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}});
+    doc["parts"].push_back(
+        {{"name", p.name},
+         {"mesh", mesh},
+         {"pose", {{"translation", {t.x(), t.y(), t.z()}}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}});
     report(progress, doc["parts"].size(), model.parts.size());
   }
   std::ofstream out(file);

@@ -12,9 +12,9 @@
 #include <sstream>
 #include <vector>
 
-#include "blockplan/error.hpp"
 #include "../embree/embree_mesh.hpp"
 #include "../mesh/surface_samples.hpp"
+#include "blockplan/error.hpp"
 
 namespace blockplan {
 namespace {
@@ -29,8 +29,8 @@ struct CountingContext {
 void count_crossing(const RTCFilterFunctionNArguments* args) {
   auto* c = reinterpret_cast<const CountingContext*>(args->context);
   const unsigned prim = RTCHitN_primID(args->hit, args->N, 0);
-  const Eigen::Vector3d n = (c->mesh->corner(prim, 1) - c->mesh->corner(prim, 0))
-                                .cross(c->mesh->corner(prim, 2) - c->mesh->corner(prim, 0));
+  const Eigen::Vector3d n =
+      (c->mesh->corner(prim, 1) - c->mesh->corner(prim, 0)).cross(c->mesh->corner(prim, 2) - c->mesh->corner(prim, 0));
   const double facing = n.dot(c->direction);
   if (facing != 0) c->crossings->push_back({RTCRayN_tfar(args->ray, args->N, 0), facing > 0 ? +1 : -1});
   args->valid[0] = 0;
@@ -138,9 +138,12 @@ double fit_axis(const std::vector<SurfaceSample>& samples, const Eigen::Vector3d
 
 const char* joint_kind_name(JointKind kind) {
   switch (kind) {
-    case JointKind::thread: return "thread";
-    case JointKind::press_fit: return "press-fit";
-    case JointKind::planar: return "planar";
+    case JointKind::thread:
+      return "thread";
+    case JointKind::press_fit:
+      return "press-fit";
+    case JointKind::planar:
+      return "planar";
   }
   return "?";
 }
@@ -218,8 +221,9 @@ InterferenceShape classify_interference(const TriMesh& a, const TriMesh& b, doub
     Eigen::Vector3d axis;
     const double residual = fit_axis(inside, out.joint.point, axis, out.joint.point);
     if (residual > options.axis_residual_max) {
-      out.reason = "the surfaces inside each other face neither around one axis nor across one plane (axis fit residual " +
-                   text(residual) + ")";
+      out.reason =
+          "the surfaces inside each other face neither around one axis nor across one plane (axis fit residual " +
+          text(residual) + ")";
       return out;
     }
     Eigen::Index big;

@@ -46,8 +46,7 @@ double common_volume(const TriMesh& a, const TriMesh& b, const Box3& common, con
 
 }  // namespace
 
-std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes,
-                                   const OverlapOptions& options) {
+std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes, const OverlapOptions& options) {
   const std::size_t n = meshes.size();
   std::vector<Box3> boxes(n);
   for (std::size_t i = 0; i < n; ++i) boxes[i] = bounds_of(*meshes[i]);

@@ -7,22 +7,22 @@
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <IFSelect_ReturnStatus.hxx>
+#include <Interface_Check.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
 #include <Poly_Triangulation.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <STEPControl_Reader.hxx>
+#include <Standard_Failure.hxx>
 #include <StepBasic_Product.hxx>
 #include <StepBasic_ProductDefinition.hxx>
 #include <StepBasic_ProductDefinitionFormation.hxx>
 #include <StepData_StepModel.hxx>
 #include <StepData_UndefinedEntity.hxx>
-#include <Interface_Check.hxx>
-#include <TCollection_HAsciiString.hxx>
 #include <StepRepr_NextAssemblyUsageOccurrence.hxx>
-#include <Standard_Failure.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
+#include <TCollection_HAsciiString.hxx>
 #include <TDF_Label.hxx>
 #include <TDF_LabelSequence.hxx>
 #include <TDF_Tool.hxx>
@@ -80,15 +80,24 @@ std::string entry_of(const TDF_Label& label) {
 
 const char* shape_type_name(TopAbs_ShapeEnum type) {
   switch (type) {
-    case TopAbs_COMPOUND: return "COMPOUND";
-    case TopAbs_COMPSOLID: return "COMPSOLID";
-    case TopAbs_SOLID: return "SOLID";
-    case TopAbs_SHELL: return "SHELL";
-    case TopAbs_FACE: return "FACE";
-    case TopAbs_WIRE: return "WIRE";
-    case TopAbs_EDGE: return "EDGE";
-    case TopAbs_VERTEX: return "VERTEX";
-    default: return "SHAPE";
+    case TopAbs_COMPOUND:
+      return "COMPOUND";
+    case TopAbs_COMPSOLID:
+      return "COMPSOLID";
+    case TopAbs_SOLID:
+      return "SOLID";
+    case TopAbs_SHELL:
+      return "SHELL";
+    case TopAbs_FACE:
+      return "FACE";
+    case TopAbs_WIRE:
+      return "WIRE";
+    case TopAbs_EDGE:
+      return "EDGE";
+    case TopAbs_VERTEX:
+      return "VERTEX";
+    default:
+      return "SHAPE";
   }
 }
 
@@ -129,7 +138,8 @@ TriMesh triangles_of(const TopoDS_Shape& solid, std::size_t& faces_without_mesh)
   }
   TriMesh out;
   out.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) out.vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out.vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
   out.triangles.resize(static_cast<Eigen::Index>(faces.size()), 3);
   for (std::size_t i = 0; i < faces.size(); ++i) out.triangles.row(static_cast<Eigen::Index>(i)) = faces[i].transpose();
   return out;
@@ -204,7 +214,8 @@ class TreeWalk {
     for (std::size_t s = 0; s < solids.size(); ++s) {
       std::size_t faces_without_mesh = 0;
       model_.shapes.push_back(triangles_of(solids[s], faces_without_mesh));
-      model_.shape_names.push_back(solids.size() == 1 ? product_name : product_name + "_solid_" + std::to_string(s + 1));
+      model_.shape_names.push_back(solids.size() == 1 ? product_name
+                                                      : product_name + "_solid_" + std::to_string(s + 1));
       BP_CHECK(faces_without_mesh == 0, input,
                "product '" << product_name << "': " << faces_without_mesh
                            << " face(s) could not be tessellated (a broken B-rep face)");
@@ -216,14 +227,15 @@ class TreeWalk {
   void place_solids(const TDF_Label& product, const TopLoc_Location& placed, int node) {
     const std::vector<std::size_t> shapes = shapes_of(product);
     if (shapes.empty()) {
-      model_.tree[static_cast<std::size_t>(node)].skipped = std::string("a ") + shape_type_name(XCAFDoc_ShapeTool::GetShape(product).ShapeType()) +
-                     " with no solid";
+      model_.tree[static_cast<std::size_t>(node)].skipped =
+          std::string("a ") + shape_type_name(XCAFDoc_ShapeTool::GetShape(product).ShapeType()) + " with no solid";
       return;
     }
     const gp_Trsf& trsf = placed.Transformation();
     const bool rigid = std::abs(trsf.ScaleFactor() - 1.0) < 1e-12 && !trsf.IsNegative();
     const Eigen::Affine3d to_assembly = affine_of(trsf);
-    const std::string product_name = model_.tree[static_cast<std::size_t>(node)].product;  // a copy: add_node grows the tree
+    const std::string product_name =
+        model_.tree[static_cast<std::size_t>(node)].product;  // a copy: add_node grows the tree
     for (std::size_t s = 0; s < shapes.size(); ++s) {
       int at = node;
       if (shapes.size() > 1) {
@@ -239,8 +251,8 @@ class TreeWalk {
       part.rigid = rigid;
       const TriMesh& local = model_.shapes[shapes[s]];
       part.mesh = local;
-      part.mesh.vertices = (local.vertices * to_assembly.linear().transpose()).rowwise() +
-                           to_assembly.translation().transpose();
+      part.mesh.vertices =
+          (local.vertices * to_assembly.linear().transpose()).rowwise() + to_assembly.translation().transpose();
       if (trsf.IsNegative()) part.mesh.triangles.col(1).swap(part.mesh.triangles.col(2));
       if (rigid) part.placement = Eigen::Isometry3d(to_assembly.matrix());
       model_.tree[static_cast<std::size_t>(at)].part = static_cast<int>(model_.parts.size());
@@ -264,14 +276,15 @@ std::size_t root_count(const StepModel& model) {
 void name_parts(StepModel& model, std::size_t roots) {
   std::vector<int> item_parts(model.tree.size(), 0);  // per node: children that are items with a part
   for (const StepNode& node : model.tree)
-    if (node.representation_item && node.part >= 0 && node.parent >= 0) ++item_parts[static_cast<std::size_t>(node.parent)];
+    if (node.representation_item && node.part >= 0 && node.parent >= 0)
+      ++item_parts[static_cast<std::size_t>(node.parent)];
   for (std::size_t n = 0; n < model.tree.size(); ++n) {
     if (model.tree[n].part < 0) continue;
     std::vector<std::string> names;
     for (int at = static_cast<int>(n); at >= 0; at = model.tree[static_cast<std::size_t>(at)].parent) {
       const StepNode& node = model.tree[static_cast<std::size_t>(at)];
-      const bool sole_item = node.representation_item && node.parent >= 0 &&
-                             item_parts[static_cast<std::size_t>(node.parent)] == 1;
+      const bool sole_item =
+          node.representation_item && node.parent >= 0 && item_parts[static_cast<std::size_t>(node.parent)] == 1;
       if (node.parent < 0 && roots == 1) break;
       if (!sole_item) names.push_back(node.name);
     }
@@ -282,7 +295,7 @@ void name_parts(StepModel& model, std::size_t roots) {
   }
 }
 
-std::string product_name_of(const Handle(StepBasic_ProductDefinition)& definition) {
+std::string product_name_of(const Handle(StepBasic_ProductDefinition) & definition) {
   if (definition.IsNull() || definition->Formation().IsNull() || definition->Formation()->OfProduct().IsNull() ||
       definition->Formation()->OfProduct()->Name().IsNull())
     return "?";
@@ -291,7 +304,7 @@ std::string product_name_of(const Handle(StepBasic_ProductDefinition)& definitio
 
 /// OpenCASCADE refuses a product that contains itself only by failing the whole transfer; the
 /// usage graph (NEXT_ASSEMBLY_USAGE_OCCURRENCE: assembly → component) says which product it is.
-void check_usage_cycles(const Handle(StepData_StepModel)& file) {
+void check_usage_cycles(const Handle(StepData_StepModel) & file) {
   std::map<int, std::vector<int>> components;
   std::map<int, Handle(StepBasic_ProductDefinition)> definitions;
   for (int i = 1; i <= file->NbEntities(); ++i) {
@@ -320,8 +333,9 @@ void check_usage_cycles(const Handle(StepData_StepModel)& file) {
       }
       const int child = out[next++];
       BP_CHECK(state[child] != 1, input,
-               "the instance tree has a cycle: product '" << product_name_of(definitions[child])
-                                                          << "' contains itself (through its NEXT_ASSEMBLY_USAGE_OCCURRENCEs)");
+               "the instance tree has a cycle: product '"
+                   << product_name_of(definitions[child])
+                   << "' contains itself (through its NEXT_ASSEMBLY_USAGE_OCCURRENCEs)");
       if (state[child] == 0) {
         state[child] = 1;
         stack.push_back({child, 0});
@@ -332,7 +346,7 @@ void check_usage_cycles(const Handle(StepData_StepModel)& file) {
 
 /// The entities OpenCASCADE parsed but could not make sense of (an unknown type, or one that refers
 /// to such an entity), with the first few of its complaints: what the transfer will leave out.
-std::pair<std::size_t, std::string> unreadable_entities(const Handle(StepData_StepModel)& file) {
+std::pair<std::size_t, std::string> unreadable_entities(const Handle(StepData_StepModel) & file) {
   std::size_t count = 0;
   std::string list;
   for (int i = 1; i <= file->NbEntities(); ++i) {
@@ -359,9 +373,7 @@ std::string file_length_unit(STEPControl_Reader& reader) {
 /// own, so the printers go (once, and before any reader runs).
 void silence_messenger() {
   static std::once_flag once;
-  std::call_once(once, [] {
-    Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
-  });
+  std::call_once(once, [] { Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream)); });
 }
 
 }  // namespace
@@ -371,8 +383,7 @@ StepModel read_step(const fs::path& path, const StepReadOptions& options) {
            "STEP tessellation: deflections must be positive");
   std::error_code ec;
   BP_CHECK(fs::is_regular_file(path, ec), input, "cannot open for reading");
-  BP_CHECK(looks_like_step(path), input,
-           "not a STEP file: it does not begin with the STEP header \"ISO-10303-21;\"");
+  BP_CHECK(looks_like_step(path), input, "not a STEP file: it does not begin with the STEP header \"ISO-10303-21;\"");
   silence_messenger();
   StepModel model;
   try {
@@ -384,8 +395,9 @@ StepModel read_step(const fs::path& path, const StepReadOptions& options) {
     reader.SetColorMode(false);
     reader.SetLayerMode(false);
     reader.SetPropsMode(false);
-    BP_CHECK(reader.ReadFile(path.string().c_str()) == IFSelect_RetDone, input,
-             "unreadable STEP file: OpenCASCADE could not parse it (a syntax error, a truncated file or an unknown schema)");
+    BP_CHECK(
+        reader.ReadFile(path.string().c_str()) == IFSelect_RetDone, input,
+        "unreadable STEP file: OpenCASCADE could not parse it (a syntax error, a truncated file or an unknown schema)");
     model.file_units = file_length_unit(reader.ChangeReader());
     check_usage_cycles(reader.ChangeReader().StepModel());
     std::tie(model.unreadable_entities, model.unreadable) = unreadable_entities(reader.ChangeReader().StepModel());
@@ -409,10 +421,11 @@ StepModel read_step(const fs::path& path, const StepReadOptions& options) {
   }
   BP_CHECK(!model.parts.empty() || model.unreadable_entities == 0, input,
            "STEP file holds no solid OpenCASCADE can read: " << model.unreadable_entities << " unsupported entit"
-               << (model.unreadable_entities == 1 ? "y" : "ies") << " (" << model.unreadable << ")");
-  BP_CHECK(!model.parts.empty(), input,
-           "STEP file holds no solid: its " << model.tree.size()
-                                           << " shape(s) are wireframes, surfaces or empty compounds");
+                                                             << (model.unreadable_entities == 1 ? "y" : "ies") << " ("
+                                                             << model.unreadable << ")");
+  BP_CHECK(
+      !model.parts.empty(), input,
+      "STEP file holds no solid: its " << model.tree.size() << " shape(s) are wireframes, surfaces or empty compounds");
   const std::size_t roots = root_count(model);
   name_parts(model, roots);
   model.name = roots == 1 ? model.tree.front().product : path.stem().string();

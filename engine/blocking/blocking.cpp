@@ -19,7 +19,8 @@ const char* blocking_name(BlockingMeasure measure) { return measure == BlockingM
 
 double Dig::w(std::size_t i, std::size_t j) const {
   const std::vector<DigEntry>& row = rows[i];
-  const auto it = std::lower_bound(row.begin(), row.end(), j, [](const DigEntry& e, std::size_t k) { return e.part < k; });
+  const auto it =
+      std::lower_bound(row.begin(), row.end(), j, [](const DigEntry& e, std::size_t k) { return e.part < k; });
   return it != row.end() && it->part == j ? it->w : 0.0;
 }
 

@@ -12,9 +12,8 @@ Case cube_notch() {
   Case c;
   c.name = "cube_notch";
   c.description = "a cube in the corner notch of a plate (paper Fig. 1): removal cone = the +x+y+z octant";
-  c.parts.push_back({"plate", make_cell_solid({0, 20, 40}, {0, 20, 40}, {0, 10, 30}, [](int i, int j, int k) {
-                       return !(i == 1 && j == 1 && k == 1);
-                     })});
+  c.parts.push_back({"plate", make_cell_solid({0, 20, 40}, {0, 20, 40}, {0, 10, 30},
+                                              [](int i, int j, int k) { return !(i == 1 && j == 1 && k == 1); })});
   c.parts.push_back({"cube", make_box({20, 20, 10}, {40, 40, 30})});
   c.liaisons = {{"plate", "cube"}};
   return c;
@@ -24,8 +23,8 @@ Case peg_blind_hole() {
   Case c;
   c.name = "peg_blind_hole";
   c.description = "a peg in a blind hole: 1 DOF, the +z ray";
-  c.parts.push_back({"block", make_prism(rectangle({0, 0}, {40, 40}),
-                                         {{circle_polygon({20, 20}, 5, kRound), 5, 20}}, 0, 20)});
+  c.parts.push_back(
+      {"block", make_prism(rectangle({0, 0}, {40, 40}), {{circle_polygon({20, 20}, 5, kRound), 5, 20}}, 0, 20)});
   c.parts.push_back({"peg", make_cylinder({20, 20, 5}, 5, 25, kRound)});
   c.liaisons = {{"block", "peg"}};
   return c;
@@ -35,8 +34,8 @@ Case pin_through_hole() {
   Case c;
   c.name = "pin_through_hole";
   c.description = "a pin through a plate, flush underneath: 1 DOF, the ±z line";
-  c.parts.push_back({"plate", make_prism(rectangle({0, 0}, {40, 40}),
-                                         {{circle_polygon({20, 20}, 5, kRound), 0, 10}}, 0, 10)});
+  c.parts.push_back(
+      {"plate", make_prism(rectangle({0, 0}, {40, 40}), {{circle_polygon({20, 20}, 5, kRound), 0, 10}}, 0, 10)});
   c.parts.push_back({"pin", make_cylinder({20, 20, 0}, 5, 20, kRound)});
   c.liaisons = {{"plate", "pin"}};
   return c;
@@ -82,8 +81,9 @@ Case a_needs_b() {
 Case slab_over_part(double t, double h) {
   Case c;
   c.name = "slab_over_part";
-  c.description = "a cube on a plate under a wide slab (thickness t, underside h above the cube's centroid): "
-                  "blocking fraction t/(h+t)";
+  c.description =
+      "a cube on a plate under a wide slab (thickness t, underside h above the cube's centroid): "
+      "blocking fraction t/(h+t)";
   const double top = 5, centroid_z = top + 5, slab_z = centroid_z + h;
   // the slab must cover the shell band of radius h+t: half-width ≥ sqrt((h+t)² − h²)
   const double half = std::max(50.0, std::ceil(std::sqrt((h + t) * (h + t) - h * h)) + 10);
@@ -120,8 +120,9 @@ Case table() {
 Case lip_over_block() {
   Case c;
   c.name = "lip_over_block";
-  c.description = "a block under a lip that overhangs it by 0.8 mm: straight up is blocked, tilted away is free; "
-                  "a 2 mm grid has no voxel centre under the overhang and lets it through";
+  c.description =
+      "a block under a lip that overhangs it by 0.8 mm: straight up is blocked, tilted away is free; "
+      "a 2 mm grid has no voxel centre under the overhang and lets it through";
   c.parts.push_back({"base", make_box({0, 0, 0}, {80, 40, 5})});
   c.parts.push_back({"block", make_box({10, 10, 5}, {30, 30, 25})});
   c.parts.push_back({"post", make_box({32, 10, 5}, {40, 30, 30})});
@@ -131,8 +132,8 @@ Case lip_over_block() {
 }
 
 std::vector<Case> all() {
-  return {cube_notch(), peg_blind_hole(), pin_through_hole(), block_in_slot(), sealed_box(),
-          a_needs_b(),  slab_over_part(), table(),            lip_over_block()};
+  return {cube_notch(),     peg_blind_hole(), pin_through_hole(), block_in_slot(), sealed_box(), a_needs_b(),
+          slab_over_part(), table(),          lip_over_block()};
 }
 
 }  // namespace blockplan::fixtures

@@ -111,15 +111,19 @@ Case tower(int wanted, Rng& rng) {
   std::vector<int> levels(static_cast<std::size_t>(towers), levels_total / towers);
   std::vector<int> order(static_cast<std::size_t>(towers));
   for (int k = 0; k < towers; ++k) order[static_cast<std::size_t>(k)] = k;
-  for (int k = towers - 1; k > 0; --k) std::swap(order[static_cast<std::size_t>(k)], order[static_cast<std::size_t>(rng.below(k + 1))]);
-  for (int k = 0; k < levels_total % towers; ++k) ++levels[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
+  for (int k = towers - 1; k > 0; --k)
+    std::swap(order[static_cast<std::size_t>(k)], order[static_cast<std::size_t>(rng.below(k + 1))]);
+  for (int k = 0; k < levels_total % towers; ++k)
+    ++levels[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
   const int side = static_cast<int>(std::ceil(std::sqrt(towers)));
 
   auto bottom = [&](int level) { return base_t + gap * (level + 1) + t * level; };
   auto corners = [&](double x0, double y0, int level) {
     const double inset = level % 2 ? 10 : 5;
-    return std::vector<Eigen::Vector2d>{{x0 + inset, y0 + inset}, {x0 + plate - inset, y0 + inset},
-                                        {x0 + plate - inset, y0 + plate - inset}, {x0 + inset, y0 + plate - inset}};
+    return std::vector<Eigen::Vector2d>{{x0 + inset, y0 + inset},
+                                        {x0 + plate - inset, y0 + inset},
+                                        {x0 + plate - inset, y0 + plate - inset},
+                                        {x0 + inset, y0 + plate - inset}};
   };
   std::vector<PrismHole> base_holes;
   std::vector<PartMesh> parts;
@@ -134,7 +138,8 @@ Case tower(int wanted, Rng& rng) {
       std::vector<PrismHole> holes;
       for (const auto& p : corners(x0, y0, level)) holes.push_back(round_hole(p.x(), p.y(), post_r, z, z + 2));
       if (level + 1 < n)
-        for (const auto& p : corners(x0, y0, level + 1)) holes.push_back(round_hole(p.x(), p.y(), post_r, z + t - 2, z + t));
+        for (const auto& p : corners(x0, y0, level + 1))
+          holes.push_back(round_hole(p.x(), p.y(), post_r, z + t - 2, z + t));
       else
         for (int q = 0; q < tower_pins; ++q) {
           const auto p = corners(x0, y0, level + 1)[static_cast<std::size_t>(q)];
@@ -142,7 +147,8 @@ Case tower(int wanted, Rng& rng) {
         }
       parts.push_back({"plate" + tag, make_prism(rectangle({x0, y0}, {x0 + plate, y0 + plate}), holes, z, z + t)});
       const double post_from = level == 0 ? base_t - 2 : bottom(level - 1) + t - 2;
-      const auto below = level == 0 ? std::string("base") : "plate" + std::to_string(k) + "_" + std::to_string(level - 1);
+      const auto below =
+          level == 0 ? std::string("base") : "plate" + std::to_string(k) + "_" + std::to_string(level - 1);
       int q = 0;
       for (const auto& p : corners(x0, y0, level)) {
         const std::string post = "post" + tag + "_" + std::to_string(q++);
@@ -185,7 +191,9 @@ Case bricks(int wanted, Rng& rng) {
   const int rest = wanted - 1;
   const int rows = std::clamp(static_cast<int>(std::lround(std::cbrt(rest))), 1, 12);
   const int nominal = std::clamp(static_cast<int>(std::lround(std::sqrt(rest / static_cast<double>(rows)))), 2, 64);
-  struct Wall { int length; };
+  struct Wall {
+    int length;
+  };
   std::vector<Wall> walls;
   std::vector<PartMesh> parts;
   int placed = 0;
@@ -200,7 +208,9 @@ Case bricks(int wanted, Rng& rng) {
         const double x = margin + (odd ? unit : 0) + 2 * unit * k;
         const std::string name = "brick" + std::to_string(w) + "_" + std::to_string(r) + "_" + std::to_string(k);
         parts.push_back({name, brick(x, y, base_t + course * r)});
-        auto id = [&](int row, int kk) { return "brick" + std::to_string(w) + "_" + std::to_string(row) + "_" + std::to_string(kk); };
+        auto id = [&](int row, int kk) {
+          return "brick" + std::to_string(w) + "_" + std::to_string(row) + "_" + std::to_string(kk);
+        };
         if (k > 0) b.touch(id(r, k - 1), name);
         if (r == 0) b.touch("base", name);
         else if (odd) b.touch(id(r - 1, k), name), b.touch(id(r - 1, k + 1), name);
@@ -217,7 +227,8 @@ Case bricks(int wanted, Rng& rng) {
   std::vector<double> xs{0}, ys{0};
   for (int u = 0; u < 2 * longest; ++u) xs.insert(xs.end(), {margin + unit * u + 2, margin + unit * u + 6});
   xs.push_back(2 * margin + 2 * unit * longest);
-  for (std::size_t w = 0; w < walls.size(); ++w) ys.insert(ys.end(), {margin + wall_pitch * w + 2, margin + wall_pitch * w + 6});
+  for (std::size_t w = 0; w < walls.size(); ++w)
+    ys.insert(ys.end(), {margin + wall_pitch * w + 2, margin + wall_pitch * w + 6});
   ys.push_back(2 * margin + wall_pitch * walls.size() - (wall_pitch - unit));
   b.add("base", make_cell_solid(xs, ys, {0, base_t, base_t + 2}, [&](int i, int j, int k) {
           if (k == 0) return true;
@@ -240,9 +251,12 @@ GeneratedKind parse_generated_kind(const std::string& name) {
 
 const char* generated_kind_name(GeneratedKind kind) {
   switch (kind) {
-    case GeneratedKind::module_grid: return "module-grid";
-    case GeneratedKind::tower: return "tower";
-    case GeneratedKind::bricks: return "bricks";
+    case GeneratedKind::module_grid:
+      return "module-grid";
+    case GeneratedKind::tower:
+      return "tower";
+    case GeneratedKind::bricks:
+      return "bricks";
   }
   return "?";
 }
@@ -253,9 +267,15 @@ Case generate(const GenerateRequest& request) {
   Rng rng(request.seed);
   Case c;
   switch (request.kind) {
-    case GeneratedKind::module_grid: c = module_grid(request.parts, rng); break;
-    case GeneratedKind::tower: c = tower(request.parts, rng); break;
-    case GeneratedKind::bricks: c = bricks(request.parts, rng); break;
+    case GeneratedKind::module_grid:
+      c = module_grid(request.parts, rng);
+      break;
+    case GeneratedKind::tower:
+      c = tower(request.parts, rng);
+      break;
+    case GeneratedKind::bricks:
+      c = bricks(request.parts, rng);
+      break;
   }
   c.name = std::string(generated_kind_name(request.kind)) + "-" + std::to_string(request.parts) + "-s" +
            std::to_string(request.seed);

@@ -33,15 +33,21 @@ Case motor_driver() {
                                               round_hole(back_post[0], back_post[1], post_r, lid_z, lid_z + 4)},
                                              lid_z, lid_z + 8)});
   c.parts.push_back({"motor", make_cylinder({70, 50, 15}, 20, lid_z - 15, kRound)});
-  c.parts.push_back({"motor_bracket", make_prism(rectangle({40, 25}, {100, 75}),
-                                                 {round_hole(70, 50, 20, 15, 30)}, cover_top, 30)});
+  c.parts.push_back(
+      {"motor_bracket", make_prism(rectangle({40, 25}, {100, 75}), {round_hole(70, 50, 20, 15, 30)}, cover_top, 30)});
   c.parts.push_back({"peg_front", make_cylinder({front_peg[0], front_peg[1], 5}, peg_r, 25, kRound)});
   c.parts.push_back({"peg_back", make_cylinder({back_peg[0], back_peg[1], 5}, peg_r, 25, kRound)});
   c.parts.push_back({"post_front", make_cylinder({front_post[0], front_post[1], 5}, post_r, lid_z - 1, kRound)});
   c.parts.push_back({"post_back", make_cylinder({back_post[0], back_post[1], 5}, post_r, lid_z - 1, kRound)});
-  c.liaisons = {{"bottom_cover", "motor_bracket"}, {"bottom_cover", "peg_front"}, {"bottom_cover", "peg_back"},
-                {"bottom_cover", "post_front"},    {"bottom_cover", "post_back"}, {"motor_bracket", "motor"},
-                {"motor", "top_cover"},            {"top_cover", "post_front"},   {"top_cover", "post_back"}};
+  c.liaisons = {{"bottom_cover", "motor_bracket"},
+                {"bottom_cover", "peg_front"},
+                {"bottom_cover", "peg_back"},
+                {"bottom_cover", "post_front"},
+                {"bottom_cover", "post_back"},
+                {"motor_bracket", "motor"},
+                {"motor", "top_cover"},
+                {"top_cover", "post_front"},
+                {"top_cover", "post_back"}};
   return c;
 }
 
@@ -59,14 +65,22 @@ Case module_box() {
     c.parts.push_back({side + "_chip", make_box({x0 + 15, 30, 18}, {x0 + 35, 70, 24})});
   }
   c.parts.push_back({"bridge", make_box({35, 62, 24}, {125, 68, 28})});  // spans both chips
-  c.parts.push_back({"antenna_mount",
-                     make_prism(rectangle({70, 40}, {90, 60}), {round_hole(80, 50, 4, 10, 20)}, 5, 20)});
+  c.parts.push_back(
+      {"antenna_mount", make_prism(rectangle({70, 40}, {90, 60}), {round_hole(80, 50, 4, 10, 20)}, 5, 20)});
   c.parts.push_back({"antenna_mast", make_cylinder({80, 50, 10}, 4, 65, kRound)});  // through the lid
   c.parts.push_back({"antenna_tip", make_cylinder({80, 50, 75}, 8, 4, kRound)});
-  c.liaisons = {{"case", "lid"},         {"case", "a_base"},          {"case", "b_base"},
-                {"case", "antenna_mount"}, {"a_base", "a_board"},     {"a_board", "a_chip"},
-                {"b_base", "b_board"},   {"b_board", "b_chip"},       {"a_chip", "bridge"},
-                {"b_chip", "bridge"},    {"antenna_mount", "antenna_mast"}, {"antenna_mast", "lid"},
+  c.liaisons = {{"case", "lid"},
+                {"case", "a_base"},
+                {"case", "b_base"},
+                {"case", "antenna_mount"},
+                {"a_base", "a_board"},
+                {"a_board", "a_chip"},
+                {"b_base", "b_board"},
+                {"b_board", "b_chip"},
+                {"a_chip", "bridge"},
+                {"b_chip", "bridge"},
+                {"antenna_mount", "antenna_mast"},
+                {"antenna_mast", "lid"},
                 {"antenna_mast", "antenna_tip"}};
   return c;
 }

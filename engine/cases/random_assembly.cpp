@@ -25,7 +25,7 @@ class Choices {
     word_ >>= 8, --buffered_;
     return b;
   }
-  int below(int n) { return byte() % n; }  ///< n ≤ 256
+  int below(int n) { return byte() % n; }                                              ///< n ≤ 256
   double unit() { return ((static_cast<unsigned>(byte()) << 8) | byte()) / 65536.0; }  ///< [0, 1)
   double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
   double log_uniform(double lo, double hi) { return lo * std::pow(hi / lo, unit()); }
@@ -68,7 +68,8 @@ Solid finish(std::string shape, TriMesh mesh) {
 /// across.
 Solid random_solid(Choices& c, Eigen::Vector2d lo, double z0, const Eigen::Vector3d& d) {
   switch (c.below(3)) {
-    case 0: return finish("box", make_box({lo.x(), lo.y(), z0}, {lo.x() + d.x(), lo.y() + d.y(), z0 + d.z()}));
+    case 0:
+      return finish("box", make_box({lo.x(), lo.y(), z0}, {lo.x() + d.x(), lo.y() + d.y(), z0 + d.z()}));
     case 1: {
       const double r = std::min(d.x(), d.y()) / 2;
       return finish("cylinder", make_cylinder({lo.x() + r, lo.y() + r, z0}, r, d.z(), 6 + c.below(27)));
@@ -150,7 +151,9 @@ struct Builder {
     const double floor = 0;
     const RandomPart rp{how, j};
     switch (how) {
-      case Arrangement::on_top: add(random_solid(c, over(b, d), b.max().z(), d), rp); break;
+      case Arrangement::on_top:
+        add(random_solid(c, over(b, d), b.max().z(), d), rp);
+        break;
       case Arrangement::floating:
         add_free(random_solid(c, over(b, d), b.max().z() + size * c.log_uniform(0.01, 1), d), rp);
         break;
@@ -200,8 +203,10 @@ struct Builder {
         if (!add(finish("shell", shell), {Arrangement::apart, j})) return;
         const int host = static_cast<int>(solids.size()) - 1;
         const Eigen::Vector3d inner_lo = lo + Eigen::Vector3d::Constant(wall);
-        const Eigen::Vector3d inner = c.chance(128) ? d : Eigen::Vector3d(d.cwiseProduct(Eigen::Vector3d(
-                                                              c.uniform(0.3, 0.9), c.uniform(0.3, 0.9), c.uniform(0.3, 0.9))));
+        const Eigen::Vector3d inner = c.chance(128)
+                                          ? d
+                                          : Eigen::Vector3d(d.cwiseProduct(Eigen::Vector3d(
+                                                c.uniform(0.3, 0.9), c.uniform(0.3, 0.9), c.uniform(0.3, 0.9))));
         add(finish("content", make_box(inner_lo, inner_lo + inner)), {Arrangement::sealed, host});
         break;
       }
@@ -218,7 +223,8 @@ struct Builder {
         add(std::move(copy), rp);
         break;
       }
-      case Arrangement::first: break;
+      case Arrangement::first:
+        break;
     }
   }
 };
@@ -252,7 +258,8 @@ RandomAssembly build(Choices& c, const std::string& origin) {
     // mostly of a size with the part it meets; now and then a speck 10⁻⁴–10⁻² of it
     // ... but never below 10⁻⁵ of the first part: specks on specks reached 10⁻¹⁵ cm, a few ulps of
     // their coordinates, where no solid is representable (found by fuzz_pipeline)
-    const double size = std::max(scale * 1e-5, host * (c.chance(24) ? c.log_uniform(1e-4, 1e-2) : c.log_uniform(0.05, 2)));
+    const double size =
+        std::max(scale * 1e-5, host * (c.chance(24) ? c.log_uniform(1e-4, 1e-2) : c.log_uniform(0.05, 2)));
     b.place(how, j, size);
   }
 
@@ -264,7 +271,8 @@ RandomAssembly build(Choices& c, const std::string& origin) {
     if (axis.norm() > 1e-3) pose.rotate(Eigen::AngleAxisd(c.uniform(0, 2 * kPi), axis.normalized()));
   }
   if (c.chance(128))
-    pose.pretranslate(scale * c.log_uniform(0.01, 1000) * Eigen::Vector3d(c.uniform(-1, 1), c.uniform(-1, 1), c.uniform(-1, 1)));
+    pose.pretranslate(scale * c.log_uniform(0.01, 1000) *
+                      Eigen::Vector3d(c.uniform(-1, 1), c.uniform(-1, 1), c.uniform(-1, 1)));
 
   RandomAssembly out;
   out.assembly.name = "random";
@@ -288,15 +296,24 @@ RandomAssembly build(Choices& c, const std::string& origin) {
 
 const char* arrangement_name(Arrangement arrangement) {
   switch (arrangement) {
-    case Arrangement::first: return "first";
-    case Arrangement::on_top: return "on-top-of";
-    case Arrangement::beside: return "beside";
-    case Arrangement::apart: return "apart-from";
-    case Arrangement::floating: return "floating-over";
-    case Arrangement::nested: return "nested-in";
-    case Arrangement::sealed: return "sealed-in";
-    case Arrangement::interpenetrating: return "sunk-into";
-    case Arrangement::coincident: return "coincident-with";
+    case Arrangement::first:
+      return "first";
+    case Arrangement::on_top:
+      return "on-top-of";
+    case Arrangement::beside:
+      return "beside";
+    case Arrangement::apart:
+      return "apart-from";
+    case Arrangement::floating:
+      return "floating-over";
+    case Arrangement::nested:
+      return "nested-in";
+    case Arrangement::sealed:
+      return "sealed-in";
+    case Arrangement::interpenetrating:
+      return "sunk-into";
+    case Arrangement::coincident:
+      return "coincident-with";
   }
   return "?";
 }

@@ -188,8 +188,8 @@ void shape_line(Freedom& f, const Eigen::Vector3d& line, const std::vector<Eigen
 
 }  // namespace
 
-void shape_flat_cone(Freedom& f, const std::vector<Eigen::Vector3d>& equalities, const std::vector<Eigen::Vector3d>& rest,
-                     double tol) {
+void shape_flat_cone(Freedom& f, const std::vector<Eigen::Vector3d>& equalities,
+                     const std::vector<Eigen::Vector3d>& rest, double tol) {
   f.type = FreedomType::locked;
   f.axis.setZero();
   const DirectionRank r = direction_rank(equalities);

@@ -24,8 +24,8 @@ constexpr double kBalancedReach = 1e-3;
 /// `rest` the others. Sets locked, ray, line or fan. The rest may still hold equalities the caller did
 /// not find (normals that, seen in the equalities' orthogonal space, balance each other): they are
 /// found here, so a partial equality set is enough.
-void shape_flat_cone(Freedom& f, const std::vector<Eigen::Vector3d>& equalities, const std::vector<Eigen::Vector3d>& rest,
-                     double tolerance);
+void shape_flat_cone(Freedom& f, const std::vector<Eigen::Vector3d>& equalities,
+                     const std::vector<Eigen::Vector3d>& rest, double tolerance);
 
 /// Unit normals, sorted, exact repeats removed: the same constraint from two contacts (a post's
 /// two holes have the same facet normals) counts once, and the order of the input does not matter.

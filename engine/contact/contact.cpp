@@ -8,12 +8,12 @@
 #include <mutex>
 #include <optional>
 
-#include "blockplan/contact.hpp"
-#include "blockplan/error.hpp"
 #include "../assembly/box_sweep.hpp"
-#include "sliding_walls.hpp"
 #include "../embree/embree_mesh.hpp"
 #include "../mesh/surface_samples.hpp"
+#include "blockplan/contact.hpp"
+#include "blockplan/error.hpp"
+#include "sliding_walls.hpp"
 
 namespace blockplan {
 namespace {
@@ -72,20 +72,21 @@ class SurfaceIndex {
     q.radius = static_cast<float>(radius * (1 + 1e-3) + 1e-5 * (1 + p.cwiseAbs().maxCoeff()));
     RTCPointQueryContext context;
     rtcInitPointQueryContext(&context);
-    rtcPointQuery(scene_.get(), &q, &context,
-                  [](RTCPointQueryFunctionArguments* args) -> bool {
-                    auto* query = static_cast<Query*>(args->userPtr);
-                    const auto t = static_cast<Eigen::Index>(args->primID);
-                    const Eigen::Vector3d c = closest_on_triangle(query->p, query->mesh->corner(t, 0),
-                                                                  query->mesh->corner(t, 1), query->mesh->corner(t, 2));
-                    const double d = (c - query->p).norm();
-                    if (d <= query->best && (d < query->best || static_cast<int>(t) < query->triangle || query->triangle < 0)) {
-                      query->best = d;
-                      query->triangle = static_cast<int>(t);
-                    }
-                    return false;  // keep the float search radius: it only prunes
-                  },
-                  &query);
+    rtcPointQuery(
+        scene_.get(), &q, &context,
+        [](RTCPointQueryFunctionArguments* args) -> bool {
+          auto* query = static_cast<Query*>(args->userPtr);
+          const auto t = static_cast<Eigen::Index>(args->primID);
+          const Eigen::Vector3d c = closest_on_triangle(query->p, query->mesh->corner(t, 0), query->mesh->corner(t, 1),
+                                                        query->mesh->corner(t, 2));
+          const double d = (c - query->p).norm();
+          if (d <= query->best && (d < query->best || static_cast<int>(t) < query->triangle || query->triangle < 0)) {
+            query->best = d;
+            query->triangle = static_cast<int>(t);
+          }
+          return false;  // keep the float search radius: it only prunes
+        },
+        &query);
     if (query.triangle < 0) return std::nullopt;
     return Hit{query.best, query.triangle};
   }
@@ -119,7 +120,8 @@ std::vector<ContactNormal> cluster(const std::vector<Sample>& samples, double co
     sum[k] += s.area * s.normal;
     out[k].direction = sum[k].normalized();
   }
-  std::stable_sort(out.begin(), out.end(), [](const ContactNormal& p, const ContactNormal& q) { return p.area > q.area; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const ContactNormal& p, const ContactNormal& q) { return p.area > q.area; });
   return out;
 }
 
@@ -127,7 +129,8 @@ std::vector<ContactNormal> cluster(const std::vector<Sample>& samples, double co
 
 double default_contact_tolerance(const Assembly& assembly) { return 5e-4 * assembly.bounds().diagonal().norm(); }
 
-std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph, const std::vector<std::size_t>& parts) {
+std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph,
+                                                       const std::vector<std::size_t>& parts) {
   // union–find over the parts, by position in `parts`
   std::vector<std::ptrdiff_t> slot(graph.part_count, -1);
   for (std::size_t k = 0; k < parts.size(); ++k) slot[parts[k]] = static_cast<std::ptrdiff_t>(k);
@@ -156,10 +159,9 @@ std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph
 
 const Contact* LiaisonGraph::find(std::size_t i, std::size_t j) const {
   const std::size_t a = std::min(i, j), b = std::max(i, j);
-  const auto it = std::lower_bound(contacts.begin(), contacts.end(), std::make_pair(a, b),
-                                   [](const Contact& c, const std::pair<std::size_t, std::size_t>& key) {
-                                     return std::make_pair(c.a, c.b) < key;
-                                   });
+  const auto it = std::lower_bound(
+      contacts.begin(), contacts.end(), std::make_pair(a, b),
+      [](const Contact& c, const std::pair<std::size_t, std::size_t>& key) { return std::make_pair(c.a, c.b) < key; });
   return it != contacts.end() && it->a == a && it->b == b ? &*it : nullptr;
 }
 
@@ -237,13 +239,14 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
     const Box3 region = grown[a].intersection(grown[b]);
     const SurfaceIndex& other_index = *index[sample_a ? b : a];
     std::vector<Sample> samples;
-    detail::sample_surface_in_box(sampled.mesh, region, h, [&](Eigen::Index t, const Eigen::Vector3d& p, double weight) {
-      const auto hit = other_index.closest(p, tol);
-      if (!hit) return;
-      const Eigen::Vector3d n = unit_normal(sampled.mesh, t);
-      if (n.dot(unit_normal(other.mesh, hit->triangle)) > -cos_facing) return;
-      samples.push_back({sample_a ? n : Eigen::Vector3d(-n), weight});  // from a into b
-    });
+    detail::sample_surface_in_box(sampled.mesh, region, h,
+                                  [&](Eigen::Index t, const Eigen::Vector3d& p, double weight) {
+                                    const auto hit = other_index.closest(p, tol);
+                                    if (!hit) return;
+                                    const Eigen::Vector3d n = unit_normal(sampled.mesh, t);
+                                    if (n.dot(unit_normal(other.mesh, hit->triangle)) > -cos_facing) return;
+                                    samples.push_back({sample_a ? n : Eigen::Vector3d(-n), weight});  // from a into b
+                                  });
     if (samples.empty()) return;
     Contact c;
     c.a = a;
@@ -305,7 +308,8 @@ std::vector<Eigen::Vector3d> constraint_normals(const LiaisonGraph& graph, const
   } else {
     for (std::size_t k = 0; k < graph.contacts.size(); ++k) {
       const Contact& c = graph.contacts[k];
-      if ((is_moving(c.a) && !is_moving(c.b) && is_reference[c.b]) || (is_moving(c.b) && !is_moving(c.a) && is_reference[c.a]))
+      if ((is_moving(c.a) && !is_moving(c.b) && is_reference[c.b]) ||
+          (is_moving(c.b) && !is_moving(c.a) && is_reference[c.a]))
         hits.push_back(k);
     }
   }

@@ -28,7 +28,8 @@ Eigen::Vector3d sample_spherical_triangle(const Eigen::Vector3d& a, const Eigen:
   const double area_hat = u * area;
   const double s = std::sin(area_hat - alpha), t = std::cos(area_hat - alpha);
   const double uu = t - std::cos(alpha), vv = s + std::sin(alpha) * cos_c;
-  const double q = std::clamp(((vv * t - uu * s) * std::cos(alpha) - vv) / ((vv * s + uu * t) * std::sin(alpha)), -1.0, 1.0);
+  const double q =
+      std::clamp(((vv * t - uu * s) * std::cos(alpha) - vv) / ((vv * s + uu * t) * std::sin(alpha)), -1.0, 1.0);
   const Eigen::Vector3d c_hat = q * a + std::sqrt(std::max(0.0, 1 - q * q)) * (c - c.dot(a) * a).normalized();
   const double z = 1 - v * (1 - c_hat.dot(b));
   return (z * b + std::sqrt(std::max(0.0, 1 - z * z)) * (c_hat - c_hat.dot(b) * b).normalized()).normalized();
@@ -38,22 +39,31 @@ Eigen::Vector3d sample_spherical_triangle(const Eigen::Vector3d& a, const Eigen:
 
 const char* freedom_type_name(FreedomType type) {
   switch (type) {
-    case FreedomType::locked: return "locked";
-    case FreedomType::ray: return "ray";
-    case FreedomType::line: return "line";
-    case FreedomType::fan: return "fan";
-    case FreedomType::cone: return "cone";
+    case FreedomType::locked:
+      return "locked";
+    case FreedomType::ray:
+      return "ray";
+    case FreedomType::line:
+      return "line";
+    case FreedomType::fan:
+      return "fan";
+    case FreedomType::cone:
+      return "cone";
   }
   return "?";
 }
 
 int Freedom::dof() const {
   switch (type) {
-    case FreedomType::locked: return 0;
+    case FreedomType::locked:
+      return 0;
     case FreedomType::ray:
-    case FreedomType::line: return 1;
-    case FreedomType::fan: return 2;
-    case FreedomType::cone: return 3;
+    case FreedomType::line:
+      return 1;
+    case FreedomType::fan:
+      return 2;
+    case FreedomType::cone:
+      return 3;
   }
   return 0;
 }
@@ -71,7 +81,8 @@ bool Freedom::allows(const Eigen::Vector3d& u, double tolerance) const {
   const double off = type == FreedomType::fan ? std::abs(u.dot(plane_normal)) : u.cross(axis).norm();
   if (off > detail::kBalancedReach) return false;
   for (const auto& n : normals) {
-    const double across = type == FreedomType::fan ? (n - n.dot(plane_normal) * plane_normal).norm() : std::abs(n.dot(axis));
+    const double across =
+        type == FreedomType::fan ? (n - n.dot(plane_normal) * plane_normal).norm() : std::abs(n.dot(axis));
     if (across >= detail::kBalancedReach && n.dot(u) < -tolerance) return false;
   }
   return true;
@@ -87,9 +98,8 @@ std::vector<Eigen::Vector3d> unique_unit_normals(const std::vector<Eigen::Vector
     return a.x() != b.x() ? a.x() < b.x() : a.y() != b.y() ? a.y() < b.y() : a.z() < b.z();
   };
   std::sort(out.begin(), out.end(), less);
-  out.erase(std::unique(out.begin(), out.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-              return (a - b).norm() <= 1e-12;
-            }),
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm() <= 1e-12; }),
             out.end());
   return out;
 }
@@ -180,9 +190,11 @@ std::vector<Eigen::Vector3d> sample_directions(const Freedom& f, int count) {
   std::vector<Eigen::Vector3d> out;
   if (count <= 0) return out;
   switch (f.type) {
-    case FreedomType::locked: return out;
+    case FreedomType::locked:
+      return out;
     case FreedomType::ray:
-    case FreedomType::line: return f.rays;
+    case FreedomType::line:
+      return f.rays;
     case FreedomType::fan: {
       const Eigen::Vector3d b2 = f.plane_normal.cross(f.arc_start);
       const bool full = f.arc_angle >= 2 * M_PI - 1e-12;
@@ -192,7 +204,8 @@ std::vector<Eigen::Vector3d> sample_directions(const Freedom& f, int count) {
       }
       return out;
     }
-    case FreedomType::cone: break;
+    case FreedomType::cone:
+      break;
   }
   // area-uniform: z uniform along an axis (Archimedes), azimuth by the golden ratio
   auto spiral = [&](const Eigen::Vector3d& pole, const Eigen::Vector3d& start, double z_lo, double z_hi,
@@ -206,14 +219,21 @@ std::vector<Eigen::Vector3d> sample_directions(const Freedom& f, int count) {
     }
   };
   switch (f.shape) {
-    case ConeShape::sphere: spiral(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), -1, 1, 2 * M_PI); break;
-    case ConeShape::half_space: spiral(f.axis, detail::any_perpendicular(f.axis), 0, 1, 2 * M_PI); break;
-    case ConeShape::wedge: spiral(f.plane_normal, f.arc_start, -1, 1, f.arc_angle); break;
+    case ConeShape::sphere:
+      spiral(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), -1, 1, 2 * M_PI);
+      break;
+    case ConeShape::half_space:
+      spiral(f.axis, detail::any_perpendicular(f.axis), 0, 1, 2 * M_PI);
+      break;
+    case ConeShape::wedge:
+      spiral(f.plane_normal, f.arc_start, -1, 1, f.arc_angle);
+      break;
     case ConeShape::pointed: {
       // split among the triangles (axis, corner k, corner k+1) by area, largest remainders first
       const std::size_t m = f.rays.size();
       std::vector<double> area(m);
-      for (std::size_t k = 0; k < m; ++k) area[k] = detail::spherical_triangle_area(f.axis, f.rays[k], f.rays[(k + 1) % m]);
+      for (std::size_t k = 0; k < m; ++k)
+        area[k] = detail::spherical_triangle_area(f.axis, f.rays[k], f.rays[(k + 1) % m]);
       std::vector<int> share(m);
       std::vector<std::pair<double, std::size_t>> remainder;
       int given = 0;

@@ -75,7 +75,8 @@ Freedom classify_exactly(std::vector<Eigen::Vector3d> normals, const FreedomOpti
   // No interior: the normals the cone cannot lean along (balanced by others) are equalities; the
   // cone lives in their orthogonal space.
   std::vector<Eigen::Vector3d> equalities, rest;
-  for (std::size_t i = 0; i < n.size(); ++i) (reach_along(n, i, tol) < detail::kBalancedReach ? equalities : rest).push_back(n[i]);
+  for (std::size_t i = 0; i < n.size(); ++i)
+    (reach_along(n, i, tol) < detail::kBalancedReach ? equalities : rest).push_back(n[i]);
   detail::shape_flat_cone(f, equalities, rest, tol);
   return f;
 }

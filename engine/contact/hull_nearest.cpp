@@ -32,7 +32,8 @@ SimplexNearest nearest_in_simplex(const std::vector<Eigen::Vector3d>& p, const s
       // fixed capacity: no heap, no threaded products for a 3×3 problem
       Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3> edges(3, size - 1);
       for (int k = 1; k < size; ++k) edges.col(k - 1) = p[index[static_cast<std::size_t>(face[k])]] - base;
-      Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> mu = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>::Zero(size - 1);
+      Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> mu =
+          Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>::Zero(size - 1);
       if (size > 1) {
         const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3> gram = edges.transpose() * edges;
         // a flat face (collinear triangle, coplanar tetrahedron) has no unique projection

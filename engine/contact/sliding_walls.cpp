@@ -27,17 +27,19 @@ Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> scatter_of(const std::vector<Cont
 /// the band about the last answer); `axis` itself where fewer than three normals are in the band.
 Eigen::Vector3d settle(const std::vector<ContactNormal>& normals, Eigen::Vector3d axis, double sin_band) {
   for (int round = 0; round < 2; ++round) {
-    const auto count = std::count_if(normals.begin(), normals.end(), [&](const ContactNormal& n) { return in_band(n, axis, sin_band); });
+    const auto count = std::count_if(normals.begin(), normals.end(),
+                                     [&](const ContactNormal& n) { return in_band(n, axis, sin_band); });
     if (count < 3) break;
-    axis = scatter_of(normals, [&](const ContactNormal& n) { return in_band(n, axis, sin_band); }).eigenvectors().col(0);
+    axis =
+        scatter_of(normals, [&](const ContactNormal& n) { return in_band(n, axis, sin_band); }).eigenvectors().col(0);
   }
   return axis;
 }
 
 struct Walls {
   double area = 0;
-  bool spans = false;     ///< the walls' directions span the plane across the axis
-  bool surrounds = false; ///< and leave no gap of 150° or more around it
+  bool spans = false;      ///< the walls' directions span the plane across the axis
+  bool surrounds = false;  ///< and leave no gap of 150° or more around it
 };
 
 Walls walls_about(const std::vector<ContactNormal>& normals, const Eigen::Vector3d& axis, double sin_band) {
@@ -67,7 +69,8 @@ Walls walls_about(const std::vector<ContactNormal>& normals, const Eigen::Vector
 
 }  // namespace
 
-std::optional<SlideAxis> slide_axis(const std::vector<ContactNormal>& normals, double bore_band_deg, double flank_band_deg) {
+std::optional<SlideAxis> slide_axis(const std::vector<ContactNormal>& normals, double bore_band_deg,
+                                    double flank_band_deg) {
   if (normals.size() < 2 || (bore_band_deg <= 0 && flank_band_deg <= 0)) return std::nullopt;
   double total = 0;
   for (const ContactNormal& n : normals) total += n.area;
@@ -86,9 +89,11 @@ std::optional<SlideAxis> slide_axis(const std::vector<ContactNormal>& normals, d
   for (const ContactNormal& face : normals) {  // largest area first
     if (face.area < 0.05 * total || faces++ == kLargeFaces) break;
     candidates.push_back(face.direction);
-    candidates.push_back(scatter_of(normals, [&](const ContactNormal& n) {
-                           return std::abs(n.direction.dot(face.direction)) < cos_aside;
-                         }).eigenvectors().col(0));
+    candidates.push_back(
+        scatter_of(normals,
+                   [&](const ContactNormal& n) { return std::abs(n.direction.dot(face.direction)) < cos_aside; })
+            .eigenvectors()
+            .col(0));
   }
 
   std::optional<SlideAxis> best;
@@ -100,7 +105,8 @@ std::optional<SlideAxis> slide_axis(const std::vector<ContactNormal>& normals, d
     const Walls w = walls_about(normals, axis, sin_band);
     if (!w.spans || (bore && !w.surrounds)) return;
     // a bore says more than a slot: surrounding walls win, then the most wall area
-    const bool better = !best || (w.surrounds && !best->surrounds) || (w.surrounds == best->surrounds && w.area > best_area);
+    const bool better =
+        !best || (w.surrounds && !best->surrounds) || (w.surrounds == best->surrounds && w.area > best_area);
     if (better) best_area = w.area, best = SlideAxis{axis, band_deg, w.surrounds};
   };
   for (const Eigen::Vector3d& candidate : candidates) {
@@ -163,7 +169,8 @@ void unify_slide_axes(std::vector<Contact>& contacts, const std::vector<double>&
       sum += contacts[k].area * (axis.dot(first) < 0 ? Eigen::Vector3d(-axis) : axis);
     }
     Eigen::Vector3d mean = sum.normalized();
-    if (std::any_of(group.begin(), group.end(), [&](std::size_t k) { return std::abs(contacts[k].slide_axis.dot(mean)) < cos_max; }))
+    if (std::any_of(group.begin(), group.end(),
+                    [&](std::size_t k) { return std::abs(contacts[k].slide_axis.dot(mean)) < cos_max; }))
       continue;  // a chain of small turns, not one axis
     Eigen::Index largest;
     mean.cwiseAbs().maxCoeff(&largest);

@@ -30,7 +30,8 @@ struct SlideAxis {
 /// axes (the normals' scatter eigenvectors; every large flat face, and what is left around it), one
 /// the walls surround before one they flank, then the one whose walls carry the most area; refitted
 /// to the straightest of its walls.
-std::optional<SlideAxis> slide_axis(const std::vector<ContactNormal>& normals, double bore_band_deg, double flank_band_deg);
+std::optional<SlideAxis> slide_axis(const std::vector<ContactNormal>& normals, double bore_band_deg,
+                                    double flank_band_deg);
 
 /// Projects the normals within `band_deg` of perpendicular to `axis` onto the plane across it (unit
 /// again); the others (a bolt head's seat, a pocket's floor) are left as they are.

@@ -18,7 +18,8 @@ std::vector<int> kmeans(const std::vector<Eigen::Vector3d>& points, int k, int m
   std::vector<Eigen::Vector3d> centres;
   int first = 0;
   for (int i = 1; i < m; ++i)
-    if ((points[static_cast<std::size_t>(i)] - mean).squaredNorm() < (points[static_cast<std::size_t>(first)] - mean).squaredNorm())
+    if ((points[static_cast<std::size_t>(i)] - mean).squaredNorm() <
+        (points[static_cast<std::size_t>(first)] - mean).squaredNorm())
       first = i;
   centres.push_back(points[static_cast<std::size_t>(first)]);
   std::vector<double> nearest(static_cast<std::size_t>(m), std::numeric_limits<double>::infinity());

@@ -27,7 +27,8 @@ std::vector<Eigen::Vector3d> candidate_directions(const LiaisonGraph& graph, con
   for (const auto& entry : weighted) {
     const Eigen::Vector3d& d = entry.second;
     if (static_cast<int>(out.size()) >= max_directions) break;
-    if (std::none_of(out.begin(), out.end(), [&](const Eigen::Vector3d& e) { return e.dot(d) > near; })) out.push_back(d);
+    if (std::none_of(out.begin(), out.end(), [&](const Eigen::Vector3d& e) { return e.dot(d) > near; }))
+      out.push_back(d);
   }
   return out;
 }

@@ -92,8 +92,7 @@ class LevelDig {
 class Planner {
  public:
   Planner(const Assembly& a, const LiaisonGraph& g, const GeometryEngine& e, const PlanOptions& o)
-      : a_(a), graph_(g), engine_(e), o_(o),
-        tol_(removal_tolerance(o.removal, g, a)) {}
+      : a_(a), graph_(g), engine_(e), o_(o), tol_(removal_tolerance(o.removal, g, a)) {}
 
   Plan run() {
     const auto start = Clock::now();
@@ -130,13 +129,13 @@ class Planner {
       const Part& first = a_.parts[f.falling.front()];
       std::ostringstream why;
       why << names(a_, f.falling) << " does not stand as assembled ("
-          << (std::isfinite(f.support.margin) ? "its centre of mass is " + length_text(-f.support.margin, a_) +
-                                                    " outside its support"
-                                              : std::string("it does not reach the floor"))
+          << (std::isfinite(f.support.margin)
+                  ? "its centre of mass is " + length_text(-f.support.margin, a_) + " outside its support"
+                  : std::string("it does not reach the floor"))
           << "): taken as held there (by fasteners left out of the export, glue or friction) until something is "
              "taken from under it; --stability strict refuses such a state";
-      plan_.warnings.push_back({a_.file_of(first), first.name,
-                                "unsupported", why.str(), {{"margin", f.support.margin}}});
+      plan_.warnings.push_back(
+          {a_.file_of(first), first.name, "unsupported", why.str(), {{"margin", f.support.margin}}});
     }
   }
 
@@ -150,8 +149,8 @@ class Planner {
     if (o_.progress) o_.progress({"planning", apart_, a_.parts.size(), "parts apart", detail});
   }
   std::string node_text(int id) const {
-    return "node " + std::to_string(id) + " (" + std::to_string(plan_.nodes[static_cast<std::size_t>(id)].parts.size()) +
-           " parts)";
+    return "node " + std::to_string(id) + " (" +
+           std::to_string(plan_.nodes[static_cast<std::size_t>(id)].parts.size()) + " parts)";
   }
 
   bool locked(const std::vector<std::size_t>& S, const std::vector<char>& in_w) const {
@@ -165,7 +164,8 @@ class Planner {
   LevelDig level_dig(int id, const std::vector<std::size_t>& W, std::size_t base) {
     const int parent = plan_.nodes[static_cast<std::size_t>(id)].parent;
     std::shared_ptr<const SharedDig> shared;
-    if (parent >= 0 && digs_[static_cast<std::size_t>(parent)] && digs_[static_cast<std::size_t>(parent)]->base == base) {
+    if (parent >= 0 && digs_[static_cast<std::size_t>(parent)] &&
+        digs_[static_cast<std::size_t>(parent)]->base == base) {
       shared = digs_[static_cast<std::size_t>(parent)];
       say("  DIG: the parent's rows (same base)");
     } else {
@@ -185,8 +185,8 @@ class Planner {
       computed->base = base;
       computed->dig = compute_dig(a_, graph_, engine_, d);
       const DigRecords keep = o_.record_digs != DigRecords::automatic ? o_.record_digs
-                              : a_.parts.size() <= kDigRecordsUpTo   ? DigRecords::all
-                                                                     : DigRecords::none;
+                              : a_.parts.size() <= kDigRecordsUpTo    ? DigRecords::all
+                                                                      : DigRecords::none;
       if (keep == DigRecords::all || (keep == DigRecords::root && id == 0)) {
         LevelDigRecord record;
         record.node = id;
@@ -226,10 +226,10 @@ class Planner {
 
     t = Clock::now();
     if (o_.progress) report(node_text(id) + ": identification");
-    const std::vector<std::vector<std::size_t>> sets =
-        reduction ? grow_sets(W, base, nuclei, *dig)
-        : o_.method == PlanMethod::morato ? morato_sets(a_, graph_, W, base, g)
-                                          : belhadj_sets(a_, graph_, W, base, o_.weights);
+    const std::vector<std::vector<std::size_t>> sets = reduction ? grow_sets(W, base, nuclei, *dig)
+                                                       : o_.method == PlanMethod::morato
+                                                           ? morato_sets(a_, graph_, W, base, g)
+                                                           : belhadj_sets(a_, graph_, W, base, o_.weights);
     plan_.timings.identify += since(t);
     auto tau_of = [&](const std::vector<std::size_t>& S) { return dig ? dig->tau(S) : 0.0; };
 
@@ -241,7 +241,6 @@ class Planner {
     for (const auto& S : sets) {
       const double tau = tau_of(S);
       if (reduction && tau > o_.f_accept) {
-
         std::ostringstream s;
         s << "  skip " << names(a_, S) << ": τ " << tau << " > f_accept " << o_.f_accept;
         say(s.str());
@@ -257,8 +256,7 @@ class Planner {
       std::vector<std::size_t> singles = without(W, {base});
       std::vector<std::pair<double, std::size_t>> by_tau;
       for (std::size_t p : singles) by_tau.push_back({tau_of({p}), p});
-      std::stable_sort(by_tau.begin(), by_tau.end(),
-                       [](const auto& x, const auto& y) { return x.first < y.first; });
+      std::stable_sort(by_tau.begin(), by_tau.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       for (std::size_t k = 0; k < singles.size(); ++k) singles[k] = by_tau[k].second;
       singles.push_back(base);
       say("  no group leaves: trying single parts");
@@ -279,8 +277,11 @@ class Planner {
       std::optional<std::vector<BlockingGroup>> groups;
       auto try_groups = [&](Eigen::Vector3d& pose, std::optional<Eigen::Vector3d> turned_from) {
         if (W.size() > kBlockingGroupsUpTo) {
-          if (!groups) say("  no single part leaves; " + std::to_string(W.size()) + " parts are more than the blocking-graph "
-                           "search takes (" + std::to_string(kBlockingGroupsUpTo) + ")");
+          if (!groups)
+            say("  no single part leaves; " + std::to_string(W.size()) +
+                " parts are more than the blocking-graph "
+                "search takes (" +
+                std::to_string(kBlockingGroupsUpTo) + ")");
           groups.emplace();
           return -1;
         }
@@ -288,7 +289,8 @@ class Planner {
           BlockingGroupOptions bgo;
           bgo.tolerance = tol_;
           groups = blocking_groups(a_, graph_, engine_, W, base, bgo);  // the same in every pose
-          say("  no single part leaves: " + std::to_string(groups->size()) + " sets of the directional blocking graphs");
+          say("  no single part leaves: " + std::to_string(groups->size()) +
+              " sets of the directional blocking graphs");
         }
         for (std::size_t k = 0; k < std::min(groups->size(), kBlockingGroupsTried); ++k) {
           const BlockingGroup& group = (*groups)[k];
@@ -329,7 +331,8 @@ class Planner {
     }
     // The last resort, by the given rule: the one part left behind is held while the other leaves
     // (whoever joins the pair holds the first part anyway), in this pose, then in each other one.
-    if (children.empty() && o_.removal.check_stability && o_.removal.stability == StabilityRule::given && W.size() == 2) {
+    if (children.empty() && o_.removal.check_stability && o_.removal.stability == StabilityRule::given &&
+        W.size() == 2) {
       hold_lone_part_ = true;
       std::vector<Eigen::Vector3d> poses{g};
       for (const RestingPose& pose : resting_poses(a_, W, tol_))
@@ -351,11 +354,12 @@ class Planner {
       std::ostringstream why;
       for (std::size_t k = 0; k < refusals.size() && k < kRefusalsNamed; ++k) why << (k ? "; " : "") << refusals[k];
       if (refusals.size() > kRefusalsNamed) why << "; and " << refusals.size() - kRefusalsNamed << " more";
-      BP_FAIL(infeasible, "cannot take apart " << names(a_, W) << ": no part or group leaves it in any pose it rests in"
-                                               << (W.size() > kBlockingGroupsUpTo
-                                                       ? " (groups were searched up to " + std::to_string(kBlockingGroupsUpTo) + " parts)"
-                                                       : std::string())
-                                               << ": " << why.str());
+      BP_FAIL(infeasible, "cannot take apart "
+                              << names(a_, W) << ": no part or group leaves it in any pose it rests in"
+                              << (W.size() > kBlockingGroupsUpTo ? " (groups were searched up to " +
+                                                                       std::to_string(kBlockingGroupsUpTo) + " parts)"
+                                                                 : std::string())
+                              << ": " << why.str());
     }
     TreeNode remainder;
     remainder.parts = rest;
@@ -401,7 +405,9 @@ class Planner {
       evaluate(nucleus);
       // most blocking first (how much the candidate blocks the set when enqueued), then by index
       using Entry = std::pair<double, std::size_t>;
-      auto later = [](const Entry& x, const Entry& y) { return x.first != y.first ? x.first < y.first : x.second > y.second; };
+      auto later = [](const Entry& x, const Entry& y) {
+        return x.first != y.first ? x.first < y.first : x.second > y.second;
+      };
       std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
       auto enqueue_neighbours = [&](std::size_t of) {
         for (std::size_t j : neighbours(of))
@@ -499,10 +505,13 @@ class Planner {
     step.held = r.held;
     if (r.held) {
       const Part& held = a_.parts[q.reference.front()];
-      plan_.warnings.push_back({a_.file_of(held), held.name,
-                                "held", "held while " + names(a_, S) +
-                                            " leaves it: alone it does not stand in that pose (--stability strict refuses such a step)",
-                                {}});
+      plan_.warnings.push_back(
+          {a_.file_of(held),
+           held.name,
+           "held",
+           "held while " + names(a_, S) +
+               " leaves it: alone it does not stand in that pose (--stability strict refuses such a step)",
+           {}});
     }
     step.gravity_before = turned_from.value_or(g);
     step.gravity = r.gravity;
@@ -568,7 +577,7 @@ class Planner {
   std::vector<std::shared_ptr<const SharedDig>> digs_;  ///< by node: the DIG its children may share
   std::map<std::vector<std::size_t>, Removal> stuck_;   ///< by set: its last verdict, if locked or blocked
   std::vector<char> in_node_, in_rest_;                 ///< flags of the node being split and of what is left of it
-  std::size_t apart_ = 0;  ///< parts standing alone so far, for progress
+  std::size_t apart_ = 0;                               ///< parts standing alone so far, for progress
 };
 
 }  // namespace
@@ -582,9 +591,12 @@ PlanMethod parse_method(const std::string& name) {
 
 const char* method_name(PlanMethod method) {
   switch (method) {
-    case PlanMethod::blocking_reduction: return "blocking-reduction";
-    case PlanMethod::morato: return "morato";
-    case PlanMethod::belhadj: return "belhadj";
+    case PlanMethod::blocking_reduction:
+      return "blocking-reduction";
+    case PlanMethod::morato:
+      return "morato";
+    case PlanMethod::belhadj:
+      return "belhadj";
   }
   return "?";
 }

@@ -34,9 +34,8 @@ std::vector<std::size_t> find_nuclei(const Assembly& assembly, const LiaisonGrap
                           weights.contact_area * normalised(area[p], max_area) +
                           weights.liaisons * normalised(liaisons[p], max_liaisons),
                       p});
-  std::sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) {
-    return x.first != y.first ? x.first > y.first : x.second < y.second;
-  });
+  std::sort(scored.begin(), scored.end(),
+            [](const auto& x, const auto& y) { return x.first != y.first ? x.first > y.first : x.second < y.second; });
   // cut after the largest gap (the first of equal gaps); no gap at all: every candidate
   std::size_t cut = scored.size();
   double widest = 1e-12;

@@ -10,7 +10,8 @@ std::vector<std::size_t> step_reference(const Plan& plan, std::size_t k) {
   const RemovalStep& step = plan.steps[k];
   std::vector<std::size_t> gone = step.moving;
   for (std::size_t e = 0; e < k; ++e)
-    if (plan.steps[e].parent == step.parent) gone.insert(gone.end(), plan.steps[e].moving.begin(), plan.steps[e].moving.end());
+    if (plan.steps[e].parent == step.parent)
+      gone.insert(gone.end(), plan.steps[e].moving.begin(), plan.steps[e].moving.end());
   return without(plan.nodes[static_cast<std::size_t>(step.parent)].parts, gone);
 }
 

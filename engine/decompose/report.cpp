@@ -38,7 +38,8 @@ std::vector<int> line_makespans(const Plan& plan) {
 
 int depth_of(const Plan& plan, int id) {
   int depth = 0;
-  for (int p = plan.nodes[static_cast<std::size_t>(id)].parent; p >= 0; p = plan.nodes[static_cast<std::size_t>(p)].parent)
+  for (int p = plan.nodes[static_cast<std::size_t>(id)].parent; p >= 0;
+       p = plan.nodes[static_cast<std::size_t>(p)].parent)
     ++depth;
   return depth;
 }
@@ -57,12 +58,8 @@ Eigen::Vector3d read_vector(const json& j, const std::string& what) {
 }  // namespace
 
 std::string plan_json(const Assembly& a, const Plan& plan) {
-  json out{{"format", "blockplan-plan/2"},
-           {"assembly", a.name},
-           {"units", units_name(a.units)},
-           {"gravity", vec(a.gravity)},
-           {"method", plan.method},
-           {"engine", engine_name(plan.engine)},
+  json out{{"format", "blockplan-plan/2"}, {"assembly", a.name},    {"units", units_name(a.units)},
+           {"gravity", vec(a.gravity)},    {"method", plan.method}, {"engine", engine_name(plan.engine)},
            {"resolution", plan.resolution}};
   json parts = json::array();
   for (const Part& p : a.parts) parts.push_back(p.name);
@@ -74,7 +71,9 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
               {"parts", names(a, n.parts)},
               {"parent", n.parent},
               {"children", n.children},
-              {"kind", n.parent < 0 ? "root" : n.remainder ? "remainder" : "removed"},
+              {"kind", n.parent < 0  ? "root"
+                       : n.remainder ? "remainder"
+                                     : "removed"},
               {"gravity", vec(n.gravity)}};
     if (n.step >= 0) node["step"] = n.step, node["tau"] = n.tau;
     nodes.push_back(node);
@@ -155,7 +154,10 @@ void write_tree_dot(const std::filesystem::path& file, const Assembly& a, const 
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
     const TreeNode& n = plan.nodes[id];
     out << "  n" << id << " [label=\"" << part_names(a, n.parts, 8, "\\n") << "\""
-        << (n.leaf() ? ", style=rounded" : n.remainder ? ", style=dashed" : ", style=bold") << "];\n";
+        << (n.leaf()      ? ", style=rounded"
+            : n.remainder ? ", style=dashed"
+                          : ", style=bold")
+        << "];\n";
   }
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
     const TreeNode& n = plan.nodes[id];
@@ -199,7 +201,8 @@ std::string tree_and_sequence_text(const Assembly& a, const Plan& plan) {
     if (n.step >= 0) {
       const RemovalStep& st = plan.steps[static_cast<std::size_t>(n.step)];
       std::snprintf(line, sizeof line, "  out along %s, %.4g %s%s%s", direction_text(st.direction).c_str(), st.distance,
-                    units, st.reoriented ? (", after turning to rest on gravity " + direction_text(st.gravity)).c_str() : "",
+                    units,
+                    st.reoriented ? (", after turning to rest on gravity " + direction_text(st.gravity)).c_str() : "",
                     st.held ? ", the part left held" : "");
       s << line;
     } else if (n.remainder) {
@@ -214,8 +217,8 @@ std::string tree_and_sequence_text(const Assembly& a, const Plan& plan) {
   std::size_t k = 1;
   for (const RemovalStep* st : assembly_sequence(plan)) {
     const std::vector<std::size_t> onto = step_reference(plan, static_cast<std::size_t>(st - plan.steps.data()));
-    s << "  " << k++ << ". join {" << part_names(a, st->moving) << "} onto {" << part_names(a, onto, 4)
-      << "} along " << direction_text(-st->direction) << "\n";
+    s << "  " << k++ << ". join {" << part_names(a, st->moving) << "} onto {" << part_names(a, onto, 4) << "} along "
+      << direction_text(-st->direction) << "\n";
   }
   return s.str();
 }
@@ -233,10 +236,11 @@ std::string tree_summary_text(const Assembly& a, const Plan& plan) {
     ++per_depth[d];
     if (n.children.size() > widest) widest = n.children.size(), widest_node = id;
   }
-  const auto busiest = static_cast<std::size_t>(std::max_element(per_depth.begin(), per_depth.end()) - per_depth.begin());
+  const auto busiest =
+      static_cast<std::size_t>(std::max_element(per_depth.begin(), per_depth.end()) - per_depth.begin());
   s << "\ndisassembly tree (summary: --tree full prints all of it; plan.json has it)\n"
-    << "  depth " << per_depth.size() - 1 << "; " << subassemblies << " subassemblies and " << leaves << " single parts in "
-    << plan.nodes.size() << " nodes\n"
+    << "  depth " << per_depth.size() - 1 << "; " << subassemblies << " subassemblies and " << leaves
+    << " single parts in " << plan.nodes.size() << " nodes\n"
     << "  widest layer: " << widest << " sets taken from {" << part_names(a, plan.nodes[widest_node].parts, 2) << "} ("
     << plan.nodes[widest_node].parts.size() << " parts)\n"
     << "  most nodes at one depth: " << per_depth[busiest] << " at depth " << busiest << "\n";
@@ -245,8 +249,9 @@ std::string tree_summary_text(const Assembly& a, const Plan& plan) {
   std::vector<std::size_t> order;
   for (std::size_t id = 1; id < plan.nodes.size(); ++id)
     if (plan.nodes[id].parts.size() > 1 && plan.nodes[id].step >= 0) order.push_back(id);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t p, std::size_t q) { return plan.nodes[p].parts.size() > plan.nodes[q].parts.size(); });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) {
+    return plan.nodes[p].parts.size() > plan.nodes[q].parts.size();
+  });
   constexpr std::size_t kLargest = 5;
   if (order.empty()) s << "  every removal takes a single part\n";
   else s << "  largest subassemblies taken out (of " << order.size() << "):\n";
@@ -260,7 +265,9 @@ std::string tree_summary_text(const Assembly& a, const Plan& plan) {
 }
 
 /// Lines of a text.
-std::size_t line_count(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+std::size_t line_count(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 }  // namespace
 
@@ -274,7 +281,8 @@ std::string plan_text(const Assembly& a, const Plan& plan, const PlanTextOptions
                 units_name(a.units));
   s << line;
   const std::string whole = options.tree == TreeText::summary ? "" : tree_and_sequence_text(a, plan);
-  const bool fits = options.tree == TreeText::full || (options.tree == TreeText::automatic && line_count(whole) <= options.screen_lines);
+  const bool fits = options.tree == TreeText::full ||
+                    (options.tree == TreeText::automatic && line_count(whole) <= options.screen_lines);
   s << (fits ? whole : tree_summary_text(a, plan));
   const std::vector<int> makespans = line_makespans(plan);
   s << "\nassembly line makespan " << makespans[0] << " on 1 robot";
@@ -286,18 +294,20 @@ std::string plan_text(const Assembly& a, const Plan& plan, const PlanTextOptions
   s << "\n";
   const PlanTimings& t = plan.timings;
   std::snprintf(line, sizeof line,
-                "time       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks, %zu reused)\n",
+                "time       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks, "
+                "%zu reused)\n",
                 t.total, t.contacts, plan.engine == EngineKind::voxel ? "voxels" : "BVH", t.engine, t.dig, plan.digs,
                 t.identify, t.validate, plan.validations, plan.validations_reused);
   s << line;
   const SweepCounts& c = plan.sweeps;
   if (c.free_confirmed + c.free_overturned + c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned > 0) {
-    std::snprintf(line, sizeof line,
-                  "sweeps     voxels free %zu (exact: %zu free, %zu blocked); voxels blocked %zu (%zu taken, %zu near the "
-                  "start or a contact swept exactly: %zu blocked, %zu free)\n",
-                  c.free_confirmed + c.free_overturned, c.free_confirmed, c.free_overturned,
-                  c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned, c.blocked_voxel,
-                  c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_overturned);
+    std::snprintf(
+        line, sizeof line,
+        "sweeps     voxels free %zu (exact: %zu free, %zu blocked); voxels blocked %zu (%zu taken, %zu near the "
+        "start or a contact swept exactly: %zu blocked, %zu free)\n",
+        c.free_confirmed + c.free_overturned, c.free_confirmed, c.free_overturned,
+        c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned, c.blocked_voxel,
+        c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_overturned);
     s << line;
   }
   return s.str();
@@ -343,8 +353,9 @@ json read_plan_json(const std::filesystem::path& file) {
 PlanTree read_plan_tree(const std::filesystem::path& file) {
   try {
     const json j = read_plan_json(file);
-    BP_CHECK(j.contains("tree") && j["tree"].is_object() && j["tree"].contains("nodes") && j["tree"]["nodes"].is_array(),
-             input, "no tree.nodes array");
+    BP_CHECK(
+        j.contains("tree") && j["tree"].is_object() && j["tree"].contains("nodes") && j["tree"]["nodes"].is_array(),
+        input, "no tree.nodes array");
     PlanTree t;
     t.assembly = j.value("assembly", "");
     t.method = j.value("method", "");
@@ -357,7 +368,8 @@ PlanTree read_plan_tree(const std::filesystem::path& file) {
                input, at << " needs children and parts arrays");
       std::vector<int> children;
       for (const json& c : n["children"]) {
-        BP_CHECK(c.is_number_integer() && c.get<long long>() > 0 && c.get<long long>() < static_cast<long long>(nodes.size()),
+        BP_CHECK(c.is_number_integer() && c.get<long long>() > 0 &&
+                     c.get<long long>() < static_cast<long long>(nodes.size()),
                  input, at << ".children must hold node ids of this tree");
         children.push_back(c.get<int>());
       }
@@ -395,7 +407,8 @@ std::vector<PlanStep> read_plan_steps(const std::filesystem::path& file) {
       BP_CHECK(s.contains("direction") && s.contains("gravity"), input, at << " needs direction and gravity");
       step.direction = read_vector(s["direction"], at + ".direction").normalized();
       step.gravity = read_vector(s["gravity"], at + ".gravity").normalized();
-      BP_CHECK(s.contains("reoriented") && s["reoriented"].is_boolean(), input, at << ".reoriented must be true or false");
+      BP_CHECK(s.contains("reoriented") && s["reoriented"].is_boolean(), input,
+               at << ".reoriented must be true or false");
       step.reoriented = s["reoriented"].get<bool>();
       if (s.contains("held")) {
         BP_CHECK(s["held"].is_boolean(), input, at << ".held must be true or false");

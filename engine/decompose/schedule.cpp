@@ -20,7 +20,8 @@ Schedule simulate_line(const JobTree& tree, int robots) {
     }
   // depth by walking up (nodes are few and the tree is acyclic: each node has one parent)
   for (int v = 0; v < n; ++v)
-    for (int p = parent[static_cast<std::size_t>(v)], guard = 0; p >= 0; p = parent[static_cast<std::size_t>(p)], ++guard) {
+    for (int p = parent[static_cast<std::size_t>(v)], guard = 0; p >= 0;
+         p = parent[static_cast<std::size_t>(p)], ++guard) {
       BP_CHECK(guard <= n, input, "the tree has a cycle");
       ++depth[static_cast<std::size_t>(v)];
     }
@@ -44,7 +45,8 @@ Schedule simulate_line(const JobTree& tree, int robots) {
   std::vector<Robot> line(static_cast<std::size_t>(robots));
   auto ready = [&](int v, int step) {
     return !complete[static_cast<std::size_t>(v)] && !taken[static_cast<std::size_t>(v)] &&
-           done_children[static_cast<std::size_t>(v)] == static_cast<int>(tree.children[static_cast<std::size_t>(v)].size()) &&
+           done_children[static_cast<std::size_t>(v)] ==
+               static_cast<int>(tree.children[static_cast<std::size_t>(v)].size()) &&
            available_from[static_cast<std::size_t>(v)] <= step;
   };
   for (int step = 1; !complete[0]; ++step) {
@@ -53,7 +55,9 @@ Schedule simulate_line(const JobTree& tree, int robots) {
     std::vector<int> jobs;
     for (int v = 0; v < n; ++v)
       if (ready(v, step)) jobs.push_back(v);
-    std::stable_sort(jobs.begin(), jobs.end(), [&](int a, int b) { return depth[static_cast<std::size_t>(a)] > depth[static_cast<std::size_t>(b)]; });
+    std::stable_sort(jobs.begin(), jobs.end(), [&](int a, int b) {
+      return depth[static_cast<std::size_t>(a)] > depth[static_cast<std::size_t>(b)];
+    });
     std::size_t next = 0;
     for (Robot& r : line)
       if (r.job < 0 && next < jobs.size()) {

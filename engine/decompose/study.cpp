@@ -1,7 +1,7 @@
 #include "blockplan/study.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -26,7 +26,8 @@ class RecordingEngine final : public GeometryEngine {
   explicit RecordingEngine(const GeometryEngine& inner) : inner_(inner) {}
   EngineKind kind() const override { return inner_.kind(); }
   double resolution() const override { return inner_.resolution(); }
-  void trace(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t, std::vector<RaySegment>& out) const override {
+  void trace(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t,
+             std::vector<RaySegment>& out) const override {
     inner_.trace(o, d, t, out);
   }
   SweepHit sweep(const SweepRequest& request) const override {

@@ -25,8 +25,8 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
   // each subassembly's pose; none: just put down, in any pose it stands in. The assembly is as
   // given if it stands so; otherwise it was put down in some pose first.
   std::vector<std::optional<Eigen::Vector3d>> pose(1);
-  if (check_standing(assembly, graph, subs.parts(0), assembly.gravity, floor_height(assembly, subs.parts(0), assembly.gravity),
-                     tol)
+  if (check_standing(assembly, graph, subs.parts(0), assembly.gravity,
+                     floor_height(assembly, subs.parts(0), assembly.gravity), tol)
           .stable)
     pose[0] = assembly.gravity;
   RemovalOptions replay = options;
@@ -41,7 +41,8 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
     for (const std::string& name : step.moving) {
       const int p = assembly.find_part(name);
       BP_CHECK(p >= 0, input,
-               "step " << k << " moves part '" << name << "', which " << assembly.name << " does not have: the plan is not for this assembly");
+               "step " << k << " moves part '" << name << "', which " << assembly.name
+                       << " does not have: the plan is not for this assembly");
       if (std::find(q.moving.begin(), q.moving.end(), static_cast<std::size_t>(p)) != q.moving.end())
         return invalid(at, "step " + std::to_string(k) + " names part '" + name + "' twice", at);
       q.moving.push_back(static_cast<std::size_t>(p));
@@ -49,8 +50,9 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
     const std::size_t s = subs.holding(q.moving.front());
     for (std::size_t p : q.moving)
       if (subs.holding(p) != s)
-        return invalid(at, "step " + std::to_string(k) + " moves parts of two separate subassemblies ('" +
-                               assembly.parts[q.moving.front()].name + "' and '" + assembly.parts[p].name + "')",
+        return invalid(at,
+                       "step " + std::to_string(k) + " moves parts of two separate subassemblies ('" +
+                           assembly.parts[q.moving.front()].name + "' and '" + assembly.parts[p].name + "')",
                        at);
     std::vector<std::size_t> moving_sorted = q.moving;
     std::sort(moving_sorted.begin(), moving_sorted.end());
@@ -58,8 +60,8 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
     if (q.reference.empty())
       return invalid(at, "step " + std::to_string(k) + " moves a whole subassembly away from nothing", at);
     if (pose[s] && (step.gravity - *pose[s]).norm() > 1e-6 && !step.reoriented)
-      return invalid(at, "step " + std::to_string(k) + " changes the subassembly's pose without declaring a reorientation",
-                     at);
+      return invalid(
+          at, "step " + std::to_string(k) + " changes the subassembly's pose without declaring a reorientation", at);
     q.gravity = step.gravity;
     q.direction = step.direction;
     replay.hold_lone_part = step.held;  // only where the plan says so

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../embree/embree_mesh.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"  // default_resolution: both engines space shells alike
-#include "../embree/embree_mesh.hpp"
 #include "exact_sweep.hpp"
 
 namespace blockplan {
@@ -33,7 +33,8 @@ void collect(const RTCFilterFunctionNArguments* args) {
   const unsigned part = RTCHitN_geomID(args->hit, args->N, 0);
   const unsigned prim = RTCHitN_primID(args->hit, args->N, 0);
   const TriMesh& mesh = c->assembly->parts[part].mesh;
-  const Eigen::Vector3d n = (mesh.corner(prim, 1) - mesh.corner(prim, 0)).cross(mesh.corner(prim, 2) - mesh.corner(prim, 0));
+  const Eigen::Vector3d n =
+      (mesh.corner(prim, 1) - mesh.corner(prim, 0)).cross(mesh.corner(prim, 2) - mesh.corner(prim, 0));
   const double facing = n.dot(c->direction);
   if (facing != 0)
     c->hits->push_back({RTCRayN_tfar(args->ray, args->N, 0), static_cast<int>(part), facing < 0 ? +1 : -1});

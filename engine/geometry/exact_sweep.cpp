@@ -95,7 +95,8 @@ bool visit(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
-SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes, const SweepRequest& request) {
+SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes,
+                     const SweepRequest& request) {
   const double D = request.distance;
   const Eigen::Vector3d& u = request.direction;
   const double eps = request.tolerance > 0 ? request.tolerance : default_contact_tolerance(assembly);

@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "blockplan/geometry_engine.hpp"
 #include "../embree/embree_mesh.hpp"
+#include "blockplan/geometry_engine.hpp"
 
 namespace blockplan::detail {
 
@@ -14,6 +14,7 @@ namespace blockplan::detail {
 /// obstacle triangle collides when it reaches deeper than the tolerance into a prism. Candidate
 /// obstacle triangles come from sphere queries along each prism, in the scenes (`part_scenes[j]`:
 /// part j's triangles alone) of the obstacles whose boxes the query meets.
-SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes, const SweepRequest& request);
+SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes,
+                     const SweepRequest& request);
 
 }  // namespace blockplan::detail

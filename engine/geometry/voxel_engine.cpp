@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <limits>
 
+#include "../voxel/octomap_keys.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"
-#include "../voxel/octomap_keys.hpp"
 
 namespace blockplan {
 namespace {
@@ -29,8 +29,9 @@ struct Walk {
       v[a] = static_cast<int>(std::floor(g[a]));
       step[a] = d[a] > 0 ? 1 : -1;
       t_delta[a] = d[a] != 0 ? std::abs(1.0 / d[a]) : std::numeric_limits<double>::infinity();
-      t_next[a] = d[a] > 0 ? (v[a] + 1 - g[a]) / d[a] : d[a] < 0 ? (g[a] - v[a]) / -d[a]
-                                                              : std::numeric_limits<double>::infinity();
+      t_next[a] = d[a] > 0   ? (v[a] + 1 - g[a]) / d[a]
+                  : d[a] < 0 ? (g[a] - v[a]) / -d[a]
+                             : std::numeric_limits<double>::infinity();
     }
   }
   /// Into the next voxel (t stops at t_max).
@@ -57,8 +58,8 @@ class VoxelEngine final : public GeometryEngine {
     index_.assign(static_cast<std::size_t>(bricks_[0]) * bricks_[1] * bricks_[2], -1);
     // fill in part order: a voxel claimed twice keeps the first part, as the labelled scene does
     for (std::size_t p = scene.parts.size(); p-- > 0;)
-      for (const auto& key : scene.parts[p].keys) writable_cell(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2]) =
-                                                     static_cast<PartLabel>(p + 1);
+      for (const auto& key : scene.parts[p].keys)
+        writable_cell(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2]) = static_cast<PartLabel>(p + 1);
     // Each part's surface: its voxels with a face neighbour of another label. A sweep's front voxels
     // (a neighbour along the motion outside the moving set) are all among them, so the sweep tests
     // those only, not the interior (which was 90% of a sweep's time on parts of a million voxels).
@@ -111,7 +112,8 @@ class VoxelEngine final : public GeometryEngine {
   /// A ray from the centre of every front voxel of the moving parts, marched through the grid; the
   /// nearest obstacle voxel met wins. A front voxel has a face the motion advances (a neighbour one
   /// step along some axis the direction has a component on) outside the moving parts: the voxel
-  /// form of a front-facing triangle, which the leading axis alone would miss on tilted motions. Rays stop at the obstacles' bounds and at the best hit so far.
+  /// form of a front-facing triangle, which the leading axis alone would miss on tilted motions. Rays stop at the
+  /// obstacles' bounds and at the best hit so far.
   SweepHit sweep(const SweepRequest& request) const override {
     const Eigen::Vector3d& u = request.direction;
     Box3 obstacles;
@@ -179,8 +181,8 @@ class VoxelEngine final : public GeometryEngine {
       b = static_cast<std::int32_t>(cells_.size() / (kBrick * kBrick * kBrick));
       cells_.resize(cells_.size() + kBrick * kBrick * kBrick, kNoPart);
     }
-    return cells_[static_cast<std::size_t>(b) * kBrick * kBrick * kBrick + ((z % kBrick) * kBrick + (y % kBrick)) * kBrick +
-                  (x % kBrick)];
+    return cells_[static_cast<std::size_t>(b) * kBrick * kBrick * kBrick +
+                  ((z % kBrick) * kBrick + (y % kBrick)) * kBrick + (x % kBrick)];
   }
 
   /// Past the grid and moving away from it on some axis: nothing more to meet.

@@ -28,7 +28,9 @@ struct BoundaryEdge {
 std::vector<BoundaryEdge> boundary_edges(const TriMesh& mesh) {
   struct Use {
     int lo, hi, triangle, slot;
-    bool operator<(const Use& o) const { return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : triangle < o.triangle; }
+    bool operator<(const Use& o) const {
+      return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : triangle < o.triangle;
+    }
   };
   std::vector<Use> uses;
   uses.reserve(static_cast<std::size_t>(mesh.triangle_count()) * 3);
@@ -44,7 +46,8 @@ std::vector<BoundaryEdge> boundary_edges(const TriMesh& mesh) {
     while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
     if (j - i == 1) {
       const Use& u = uses[i];
-      out.push_back({mesh.triangles(u.triangle, u.slot), mesh.triangles(u.triangle, (u.slot + 1) % 3), u.triangle, u.slot});
+      out.push_back(
+          {mesh.triangles(u.triangle, u.slot), mesh.triangles(u.triangle, (u.slot + 1) % 3), u.triangle, u.slot});
     }
     i = j;
   }
@@ -114,8 +117,9 @@ std::size_t split_tjunctions(TriMesh& mesh, double distance) {
     for (const BoundaryEdge& e : boundary) on_boundary.push_back(e.from), on_boundary.push_back(e.to);
     std::sort(on_boundary.begin(), on_boundary.end());
     on_boundary.erase(std::unique(on_boundary.begin(), on_boundary.end()), on_boundary.end());
-    std::sort(on_boundary.begin(), on_boundary.end(),
-              [&](int a, int b) { return mesh.vertices(a, 0) != mesh.vertices(b, 0) ? mesh.vertices(a, 0) < mesh.vertices(b, 0) : a < b; });
+    std::sort(on_boundary.begin(), on_boundary.end(), [&](int a, int b) {
+      return mesh.vertices(a, 0) != mesh.vertices(b, 0) ? mesh.vertices(a, 0) < mesh.vertices(b, 0) : a < b;
+    });
     std::vector<double> xs;
     for (int v : on_boundary) xs.push_back(mesh.vertices(v, 0));
 
@@ -200,7 +204,7 @@ HoleFilling fill_small_holes(TriMesh& mesh, double max_area) {
       used[static_cast<std::size_t>(next)] = 1;
       loop.push_back(next);
       at = boundary[static_cast<std::size_t>(next)].from == at ? boundary[static_cast<std::size_t>(next)].to
-                                                                : boundary[static_cast<std::size_t>(next)].from;
+                                                               : boundary[static_cast<std::size_t>(next)].from;
     }
     loops.push_back(std::move(loop));
   }
@@ -218,7 +222,9 @@ HoleFilling fill_small_holes(TriMesh& mesh, double max_area) {
     Closing& c = closings[l];
     const auto& loop = loops[l];
     c.centroid.setZero();
-    for (int k : loop) c.centroid += vertex(mesh, boundary[static_cast<std::size_t>(k)].from) + vertex(mesh, boundary[static_cast<std::size_t>(k)].to);
+    for (int k : loop)
+      c.centroid += vertex(mesh, boundary[static_cast<std::size_t>(k)].from) +
+                    vertex(mesh, boundary[static_cast<std::size_t>(k)].to);
     c.centroid /= 2.0 * static_cast<double>(loop.size());
     if (loop.size() == 3) {
       // the one triangle that closes it, facing against the majority of the edges' owners
@@ -229,7 +235,8 @@ HoleFilling fill_small_holes(TriMesh& mesh, double max_area) {
           if (v != e.from && v != e.to) third = v;
       if (third >= 0) {
         c.triangles.emplace_back(e.to, e.from, third);
-        c.area = 0.5 * (vertex(mesh, e.from) - vertex(mesh, e.to)).cross(vertex(mesh, third) - vertex(mesh, e.to)).norm();
+        c.area =
+            0.5 * (vertex(mesh, e.from) - vertex(mesh, e.to)).cross(vertex(mesh, third) - vertex(mesh, e.to)).norm();
       }
     }
     if (c.triangles.empty())

@@ -24,13 +24,13 @@ std::size_t weld_within(TriMesh& mesh, double distance);
 std::size_t split_tjunctions(TriMesh& mesh, double distance);
 
 struct HoleFilling {
-  std::size_t boundary_edges = 0;  ///< edges used by one triangle, before filling
-  std::size_t loops = 0;           ///< the loops they form
-  std::size_t filled = 0;          ///< loops closed (all of them, or none)
-  double area_added = 0;           ///< area of the triangles added, model units²
-  double largest_area = 0;         ///< area needed to close the largest loop, model units²
+  std::size_t boundary_edges = 0;                        ///< edges used by one triangle, before filling
+  std::size_t loops = 0;                                 ///< the loops they form
+  std::size_t filled = 0;                                ///< loops closed (all of them, or none)
+  double area_added = 0;                                 ///< area of the triangles added, model units²
+  double largest_area = 0;                               ///< area needed to close the largest loop, model units²
   Eigen::Vector3d largest_at = Eigen::Vector3d::Zero();  ///< a vertex of that loop
-  bool loops_closed = true;        ///< false: the boundary does not decompose into loops
+  bool loops_closed = true;                              ///< false: the boundary does not decompose into loops
 };
 
 /// Closes every boundary loop when each needs at most `max_area` to close: a loop of three edges

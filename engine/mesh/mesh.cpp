@@ -47,8 +47,7 @@ void append(TriMesh& mesh, const TriMesh& other) {
   mesh.vertices.conservativeResize(v0 + other.vertex_count(), 3);
   mesh.vertices.bottomRows(other.vertex_count()) = other.vertices;
   mesh.triangles.conservativeResize(t0 + other.triangle_count(), 3);
-  mesh.triangles.bottomRows(other.triangle_count()) =
-      other.triangles.array() + static_cast<int>(v0);
+  mesh.triangles.bottomRows(other.triangle_count()) = other.triangles.array() + static_cast<int>(v0);
 }
 
 }  // namespace blockplan

@@ -1,7 +1,7 @@
 #include "blockplan/mesh_io.hpp"
 
-#include "ply_read.hpp"
 #include "obj_read.hpp"
+#include "ply_read.hpp"
 #include "stl_read.hpp"
 
 #include <pcl/PolygonMesh.h>
@@ -53,13 +53,11 @@ void check_stl_size(const fs::path& path) {
   }
   const bool ascii = got >= 5 && std::string(header.data(), 5) == "solid";
   if (ascii) return;
-  if (got < 84)
-    BP_FAIL(input, "truncated binary STL: " << size << " bytes, shorter than the 84-byte header");
+  if (got < 84) BP_FAIL(input, "truncated binary STL: " << size << " bytes, shorter than the 84-byte header");
   std::uint32_t count = 0;
   std::copy_n(header.data() + 80, 4, reinterpret_cast<char*>(&count));
-  BP_FAIL(input, "truncated binary STL: header announces " << count << " triangles ("
-                                                           << 84 + 50ull * count << " bytes), file has "
-                                                           << size << " bytes");
+  BP_FAIL(input, "truncated binary STL: header announces " << count << " triangles (" << 84 + 50ull * count
+                                                           << " bytes), file has " << size << " bytes");
 }
 
 }  // namespace

@@ -47,8 +47,7 @@ std::string point_text(const Eigen::Vector3d& p) {
 
 void check_finite(const TriMesh& mesh) {
   for (Eigen::Index v = 0; v < mesh.vertex_count(); ++v)
-    BP_CHECK(mesh.vertices.row(v).allFinite(), input,
-             "non-finite coordinate (NaN or infinity) at vertex " << v);
+    BP_CHECK(mesh.vertices.row(v).allFinite(), input, "non-finite coordinate (NaN or infinity) at vertex " << v);
 }
 
 std::size_t weld(TriMesh& mesh) {
@@ -80,9 +79,9 @@ std::size_t drop_degenerate(TriMesh& mesh, double min_twice_area) {
 }
 
 struct EdgeUse {
-  int lo, hi;      // vertex indices, lo < hi
+  int lo, hi;  // vertex indices, lo < hi
   int triangle;
-  bool forward;    // the triangle traverses lo→hi
+  bool forward;  // the triangle traverses lo→hi
   bool operator<(const EdgeUse& o) const {
     return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : triangle < o.triangle;
   }
@@ -125,14 +124,13 @@ std::vector<std::vector<Neighbour>> adjacency(const TriMesh& mesh, std::size_t d
   auto midpoint = [&](const EdgeUse* e) {
     return point_text(0.5 * (mesh.vertices.row(e->lo) + mesh.vertices.row(e->hi)).transpose());
   };
-  const std::string after =
-      dropped ? " (after dropping " + std::to_string(dropped) + " degenerate triangles)" : "";
+  const std::string after = dropped ? " (after dropping " + std::to_string(dropped) + " degenerate triangles)" : "";
   BP_CHECK(nonmanifold_edges == 0, input,
            "non-manifold mesh: " << nonmanifold_edges << " edges shared by three or more triangles, "
                                  << "first at " << midpoint(first_nonmanifold) << after);
-  BP_CHECK(open_edges == 0, input,
-           "open (non-watertight) mesh: " << open_edges << " boundary edges, first at "
-                                          << midpoint(first_open) << after);
+  BP_CHECK(
+      open_edges == 0, input,
+      "open (non-watertight) mesh: " << open_edges << " boundary edges, first at " << midpoint(first_open) << after);
   return next;
 }
 
@@ -142,8 +140,7 @@ void flip(TriMesh& mesh, Eigen::Index t) { std::swap(mesh.triangles(t, 1), mesh.
 double winding_number(const TriMesh& mesh, const std::vector<int>& tris, const Eigen::Vector3d& p) {
   double total = 0;
   for (int t : tris) {
-    const Eigen::Vector3d a = mesh.corner(t, 0) - p, b = mesh.corner(t, 1) - p,
-                          c = mesh.corner(t, 2) - p;
+    const Eigen::Vector3d a = mesh.corner(t, 0) - p, b = mesh.corner(t, 1) - p, c = mesh.corner(t, 2) - p;
     const double la = a.norm(), lb = b.norm(), lc = c.norm();
     const double num = a.dot(b.cross(c));
     const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
@@ -180,7 +177,8 @@ std::vector<Finding> RepairReport::findings(const std::string& unit_name) const 
     add("degenerate", "dropped " + std::to_string(degenerate_dropped) + " degenerate triangles",
         {{"triangles", double(degenerate_dropped)}});
   if (flipped_triangles)
-    add("reoriented", "reoriented " + std::to_string(flipped_triangles) + " triangles that disagreed with their neighbours",
+    add("reoriented",
+        "reoriented " + std::to_string(flipped_triangles) + " triangles that disagreed with their neighbours",
         {{"triangles", double(flipped_triangles)}});
   if (inverted) add("inverted", "inverted orientation (normals pointing inward) repaired", {});
   return out;
@@ -216,9 +214,10 @@ void close_boundary(TriMesh& mesh, double weld_distance, const RepairOptions& op
   fraction << 100.0 * holes.largest_area / area << "% of the surface";
   BP_CHECK(holes.filled == holes.loops, input,
            "open (non-watertight) mesh: " << holes.boundary_edges << " boundary edges in " << holes.loops
-               << (holes.loops == 1 ? " opening" : " openings") << "; the largest needs "
-               << area_text(holes.largest_area, options) << " to close (" << fraction.str() << ", over the "
-               << 100.0 * options.hole_area_fraction << "% a hole may have), at " << point_text(holes.largest_at));
+                                          << (holes.loops == 1 ? " opening" : " openings") << "; the largest needs "
+                                          << area_text(holes.largest_area, options) << " to close (" << fraction.str()
+                                          << ", over the " << 100.0 * options.hole_area_fraction
+                                          << "% a hole may have), at " << point_text(holes.largest_at));
   report.holes_filled = holes.filled;
   report.hole_area_added = holes.area_added;
 }
@@ -232,8 +231,7 @@ RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
   for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
     for (int k = 0; k < 3; ++k)
       BP_CHECK(mesh.triangles(t, k) >= 0 && mesh.triangles(t, k) < mesh.vertex_count(), input,
-               "triangle " << t << " refers to vertex " << mesh.triangles(t, k) << " of "
-                           << mesh.vertex_count());
+               "triangle " << t << " refers to vertex " << mesh.triangles(t, k) << " of " << mesh.vertex_count());
   report.welded_vertices = weld(mesh);
   const double diagonal = bounds_of(mesh).diagonal().norm();
   double weld_distance = options.weld_relative * diagonal;
@@ -270,8 +268,7 @@ RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
           members.push_back(nb.triangle);
         } else {
           BP_CHECK(flipped[static_cast<std::size_t>(nb.triangle)] == want, input,
-                   "non-orientable surface (like a Moebius strip) near "
-                       << point_text(mesh.corner(nb.triangle, 0)));
+                   "non-orientable surface (like a Moebius strip) near " << point_text(mesh.corner(nb.triangle, 0)));
         }
       }
     }
@@ -307,9 +304,7 @@ RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
     const Eigen::Vector3d probe = mesh.corner(shells[s].front(), 0);
     int depth = 0;
     for (std::size_t o = 0; o < shells.size(); ++o)
-      if (o != s && shell_box[o].contains(probe) &&
-          std::abs(winding_number(mesh, shells[o], probe)) > 0.5)
-        ++depth;
+      if (o != s && shell_box[o].contains(probe) && std::abs(winding_number(mesh, shells[o], probe)) > 0.5) ++depth;
     const bool want_positive = depth % 2 == 0;
     if ((shell_volume[s] > 0) != want_positive) {
       for (int t : shells[s]) flip(mesh, t);

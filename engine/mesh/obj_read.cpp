@@ -29,7 +29,8 @@ TriMesh read_obj(const std::filesystem::path& path) {
         char* end = nullptr;
         BP_CHECK(words >> word, input, "OBJ line " << number << ": a vertex needs three coordinates");
         xyz.push_back(std::strtod(word.c_str(), &end));
-        BP_CHECK(end && *end == '\0', input, "OBJ line " << number << ": '" << word.substr(0, 40) << "' is not a coordinate");
+        BP_CHECK(end && *end == '\0', input,
+                 "OBJ line " << number << ": '" << word.substr(0, 40) << "' is not a coordinate");
       }
     } else if (key == "f") {
       std::vector<std::size_t> corners;
@@ -42,7 +43,8 @@ TriMesh read_obj(const std::filesystem::path& path) {
         const long long vertices = static_cast<long long>(xyz.size() / 3);
         const long long resolved = index < 0 ? vertices + index : index - 1;  // 1-based; negative: from the end
         BP_CHECK(index != 0 && resolved >= 0 && resolved < vertices, input,
-                 "OBJ line " << number << ": vertex index " << index << " out of range (" << vertices << " vertices so far)");
+                 "OBJ line " << number << ": vertex index " << index << " out of range (" << vertices
+                             << " vertices so far)");
         corners.push_back(static_cast<std::size_t>(resolved));
       }
       BP_CHECK(corners.size() >= 3, input, "OBJ line " << number << ": a face needs three corners");

@@ -68,8 +68,8 @@ double decode(const unsigned char* p, const Type& t, bool big) {
       std::uint64_t v = 0;
       for (int k = 0; k < t.size; ++k) v |= static_cast<std::uint64_t>(b[k]) << (8 * k);
       const int bits = 8 * t.size;
-      const std::int64_t s = bits == 64 ? static_cast<std::int64_t>(v)
-                                        : static_cast<std::int64_t>(v << (64 - bits)) >> (64 - bits);
+      const std::int64_t s =
+          bits == 64 ? static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v << (64 - bits)) >> (64 - bits);
       return static_cast<double>(s);
     }
   }
@@ -145,7 +145,7 @@ TriMesh read_ply(const std::filesystem::path& path) {
   }
   BP_CHECK(!format.empty(), input, "malformed PLY: no format line");
 
-  std::vector<double> xyz;                  // vertices, 3 per vertex
+  std::vector<double> xyz;                      // vertices, 3 per vertex
   std::vector<std::vector<std::size_t>> faces;  // vertex indices per face
   std::uint64_t vertex_count = 0;
   for (const Element& e : elements)
@@ -178,7 +178,8 @@ TriMesh read_ply(const std::filesystem::path& path) {
     for (std::uint64_t k = 0; k < e.count; ++k) {
       std::istringstream words;
       if (ascii) {
-        BP_CHECK(next_line(), input, "malformed PLY: the file ends in element '" << e.name << "' " << k << " of " << e.count);
+        BP_CHECK(next_line(), input,
+                 "malformed PLY: the file ends in element '" << e.name << "' " << k << " of " << e.count);
         words.str(line);
       }
       double point[3] = {0, 0, 0};
@@ -211,8 +212,11 @@ TriMesh read_ply(const std::filesystem::path& path) {
         for (std::uint64_t i = 0; i < static_cast<std::uint64_t>(count); ++i) items.push_back(value(p.item));
         if (r == 3) {
           for (double index : items)
-            BP_CHECK(index >= 0 && index < static_cast<double>(vertex_count) && index == static_cast<double>(static_cast<std::uint64_t>(index)),
-                     input, "malformed PLY: face " << k << ": vertex index " << index << " out of range (" << vertex_count << " vertices)");
+            BP_CHECK(index >= 0 && index < static_cast<double>(vertex_count) &&
+                         index == static_cast<double>(static_cast<std::uint64_t>(index)),
+                     input,
+                     "malformed PLY: face " << k << ": vertex index " << index << " out of range (" << vertex_count
+                                            << " vertices)");
           faces.emplace_back(items.begin(), items.end());
         }
       }

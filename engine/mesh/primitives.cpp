@@ -8,8 +8,7 @@
 namespace blockplan {
 
 TriMesh make_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  return make_cell_solid({lo.x(), hi.x()}, {lo.y(), hi.y()}, {lo.z(), hi.z()},
-                         [](int, int, int) { return true; });
+  return make_cell_solid({lo.x(), hi.x()}, {lo.y(), hi.y()}, {lo.z(), hi.z()}, [](int, int, int) { return true; });
 }
 
 TriMesh make_cylinder(const Eigen::Vector3d& base, double radius, double height, int segments) {
@@ -44,15 +43,12 @@ TriMesh make_tetrahedron(const Eigen::Vector3d& a, const Eigen::Vector3d& b, con
   m.vertices << a.transpose(), b.transpose(), c.transpose(), d.transpose();
   const bool positive = (b - a).cross(c - a).dot(d - a) > 0;
   m.triangles.resize(4, 3);
-  if (positive)
-    m.triangles << 0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 2;
-  else
-    m.triangles << 0, 1, 2, 0, 3, 1, 1, 3, 2, 0, 2, 3;
+  if (positive) m.triangles << 0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 2;
+  else m.triangles << 0, 1, 2, 0, 3, 1, 1, 3, 2, 0, 2, 3;
   return m;
 }
 
-TriMesh make_cell_solid(const std::vector<double>& xs, const std::vector<double>& ys,
-                        const std::vector<double>& zs,
+TriMesh make_cell_solid(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& zs,
                         const std::function<bool(int, int, int)>& filled) {
   const int nx = static_cast<int>(xs.size()) - 1, ny = static_cast<int>(ys.size()) - 1,
             nz = static_cast<int>(zs.size()) - 1;
@@ -64,8 +60,9 @@ TriMesh make_cell_solid(const std::vector<double>& xs, const std::vector<double>
   std::vector<Eigen::Vector3d> points;
   auto vertex = [&](int i, int j, int k) {
     auto [it, fresh] = index.emplace(std::array<int, 3>{i, j, k}, static_cast<int>(points.size()));
-    if (fresh) points.emplace_back(xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)],
-                                   zs[static_cast<std::size_t>(k)]);
+    if (fresh)
+      points.emplace_back(xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)],
+                          zs[static_cast<std::size_t>(k)]);
     return it->second;
   };
   std::vector<std::array<int, 3>> tris;
@@ -78,12 +75,18 @@ TriMesh make_cell_solid(const std::vector<double>& xs, const std::vector<double>
     for (int j = 0; j < ny; ++j)
       for (int k = 0; k < nz; ++k) {
         if (!cell(i, j, k)) continue;
-        if (!cell(i - 1, j, k)) quad(vertex(i, j, k), vertex(i, j, k + 1), vertex(i, j + 1, k + 1), vertex(i, j + 1, k));
-        if (!cell(i + 1, j, k)) quad(vertex(i + 1, j, k), vertex(i + 1, j + 1, k), vertex(i + 1, j + 1, k + 1), vertex(i + 1, j, k + 1));
-        if (!cell(i, j - 1, k)) quad(vertex(i, j, k), vertex(i + 1, j, k), vertex(i + 1, j, k + 1), vertex(i, j, k + 1));
-        if (!cell(i, j + 1, k)) quad(vertex(i, j + 1, k), vertex(i, j + 1, k + 1), vertex(i + 1, j + 1, k + 1), vertex(i + 1, j + 1, k));
-        if (!cell(i, j, k - 1)) quad(vertex(i, j, k), vertex(i, j + 1, k), vertex(i + 1, j + 1, k), vertex(i + 1, j, k));
-        if (!cell(i, j, k + 1)) quad(vertex(i, j, k + 1), vertex(i + 1, j, k + 1), vertex(i + 1, j + 1, k + 1), vertex(i, j + 1, k + 1));
+        if (!cell(i - 1, j, k))
+          quad(vertex(i, j, k), vertex(i, j, k + 1), vertex(i, j + 1, k + 1), vertex(i, j + 1, k));
+        if (!cell(i + 1, j, k))
+          quad(vertex(i + 1, j, k), vertex(i + 1, j + 1, k), vertex(i + 1, j + 1, k + 1), vertex(i + 1, j, k + 1));
+        if (!cell(i, j - 1, k))
+          quad(vertex(i, j, k), vertex(i + 1, j, k), vertex(i + 1, j, k + 1), vertex(i, j, k + 1));
+        if (!cell(i, j + 1, k))
+          quad(vertex(i, j + 1, k), vertex(i, j + 1, k + 1), vertex(i + 1, j + 1, k + 1), vertex(i + 1, j + 1, k));
+        if (!cell(i, j, k - 1))
+          quad(vertex(i, j, k), vertex(i, j + 1, k), vertex(i + 1, j + 1, k), vertex(i + 1, j, k));
+        if (!cell(i, j, k + 1))
+          quad(vertex(i, j, k + 1), vertex(i + 1, j, k + 1), vertex(i + 1, j + 1, k + 1), vertex(i, j + 1, k + 1));
       }
   TriMesh m;
   m.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
@@ -125,7 +128,8 @@ TriMesh make_lathe(const Eigen::Vector3d& base, const Polygon2& profile, int seg
   m.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
   for (std::size_t v = 0; v < points.size(); ++v) m.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
   m.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (std::size_t t = 0; t < triangles.size(); ++t) m.triangles.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    m.triangles.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
   if (mass_properties(m).volume < 0)
     for (Eigen::Index t = 0; t < m.triangle_count(); ++t) std::swap(m.triangles(t, 1), m.triangles(t, 2));
   return m;

@@ -83,13 +83,17 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<const Polygon2*>& 
       h->info() = first_index[p] + static_cast<int>(i);
       handles.push_back(h);
     }
-    for (std::size_t i = 0; i < handles.size(); ++i) cdt.insert_constraint(handles[i], handles[(i + 1) % handles.size()]);
+    for (std::size_t i = 0; i < handles.size(); ++i)
+      cdt.insert_constraint(handles[i], handles[(i + 1) % handles.size()]);
   }
-  BP_CHECK(cdt.number_of_vertices() == [&] {
-    std::size_t n = 0;
-    for (auto* p : polygons) n += p->size();
-    return n;
-  }(), usage, "prism polygons share points or cross each other");
+  BP_CHECK(
+      cdt.number_of_vertices() ==
+          [&] {
+            std::size_t n = 0;
+            for (auto* p : polygons) n += p->size();
+            return n;
+          }(),
+      usage, "prism polygons share points or cross each other");
   mark_nesting(cdt);
   std::vector<std::array<int, 3>> out;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
@@ -170,7 +174,8 @@ TriMesh make_prism(const Polygon2& outer_in, const std::vector<PrismHole>& holes
   m.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
   for (std::size_t v = 0; v < points.size(); ++v) m.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
   m.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
-  for (std::size_t t = 0; t < tris.size(); ++t) m.triangles.row(static_cast<Eigen::Index>(t)) << tris[t][0], tris[t][1], tris[t][2];
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    m.triangles.row(static_cast<Eigen::Index>(t)) << tris[t][0], tris[t][1], tris[t][2];
   return m;
 }
 

@@ -47,7 +47,8 @@ TriMesh read_stl(const std::filesystem::path& path) {
           char* end = nullptr;
           BP_CHECK(in >> number, input, "ASCII STL ends inside a vertex");
           const double v = std::strtod(number.c_str(), &end);
-          BP_CHECK(end && *end == '\0', input, "ASCII STL: '" << number << "' is not a coordinate (vertex " << xyz.size() / 3 << ")");
+          BP_CHECK(end && *end == '\0', input,
+                   "ASCII STL: '" << number << "' is not a coordinate (vertex " << xyz.size() / 3 << ")");
           xyz.push_back(v);
         }
       } else if (word == "endsolid") {

@@ -95,13 +95,20 @@ StabilityRule parse_stability_rule(const std::string& name) {
 
 const char* verdict_name(RemovalVerdict verdict) {
   switch (verdict) {
-    case RemovalVerdict::removable: return "removable";
-    case RemovalVerdict::disconnected: return "disconnected";
-    case RemovalVerdict::unstable_before: return "unstable-before";
-    case RemovalVerdict::locked: return "locked";
-    case RemovalVerdict::blocked: return "blocked";
-    case RemovalVerdict::floor: return "floor";
-    case RemovalVerdict::unstable: return "unstable";
+    case RemovalVerdict::removable:
+      return "removable";
+    case RemovalVerdict::disconnected:
+      return "disconnected";
+    case RemovalVerdict::unstable_before:
+      return "unstable-before";
+    case RemovalVerdict::locked:
+      return "locked";
+    case RemovalVerdict::blocked:
+      return "blocked";
+    case RemovalVerdict::floor:
+      return "floor";
+    case RemovalVerdict::unstable:
+      return "unstable";
   }
   return "?";
 }
@@ -267,7 +274,8 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   std::vector<char> turned(candidates.size(), 0);
   std::vector<RestingPose> poses;
   bool poses_known = false;
-  while (Candidate* c = first_free([&](const Candidate& c) { return !c.floor_free && !turned[&c - candidates.data()]; })) {
+  while (Candidate* c =
+             first_free([&](const Candidate& c) { return !c.floor_free && !turned[&c - candidates.data()]; })) {
     floor_only = true;
     turned[c - candidates.data()] = 1;
     if (!options.reorient) break;
@@ -320,24 +328,29 @@ std::string describe(const Assembly& assembly, const RemovalRequest& request, co
       s << set << " leaves along " << direction_text(removal.direction);
       if (removal.distance > 0) s << ", " << removal.distance << " " << units << " to clear the rest";
       else s << ", clear of the rest at once";
-      if (removal.reoriented) s << ", after turning the subassembly to rest with gravity " << direction_text(removal.gravity);
-      if (removal.held) s << "; " << part_set_text(assembly, request.reference) << " is held meanwhile (alone it does not stand)";
+      if (removal.reoriented)
+        s << ", after turning the subassembly to rest with gravity " << direction_text(removal.gravity);
+      if (removal.held)
+        s << "; " << part_set_text(assembly, request.reference) << " is held meanwhile (alone it does not stand)";
       break;
-    case RemovalVerdict::disconnected: s << set << " is not one connected piece, so it cannot move as one"; break;
+    case RemovalVerdict::disconnected:
+      s << set << " is not one connected piece, so it cannot move as one";
+      break;
     case RemovalVerdict::unstable_before:
       s << "the subassembly does not stand stably to begin with: " << part_set_text(assembly, removal.falling)
         << " would tip (" << support_text(removal.support_margin, units) << ")";
       break;
     case RemovalVerdict::locked:
       s << set << " is locked";
-      if (removal.blocking_part >= 0) s << " by its contact with '" << assembly.parts[removal.blocking_part].name << "'";
+      if (removal.blocking_part >= 0)
+        s << " by its contact with '" << assembly.parts[removal.blocking_part].name << "'";
       s << (request.direction ? ": that direction pushes into it" : ": its contacts leave no direction free");
       break;
     case RemovalVerdict::blocked:
       s << set << " is blocked";
       if (removal.blocking_part >= 0)
-        s << ": along " << direction_text(removal.direction) << " it meets '" << assembly.parts[removal.blocking_part].name << "' after " << removal.blocked_at << " "
-          << units;
+        s << ": along " << direction_text(removal.direction) << " it meets '"
+          << assembly.parts[removal.blocking_part].name << "' after " << removal.blocked_at << " " << units;
       s << " (" << removal.directions_tried << " directions tried)";
       break;
     case RemovalVerdict::floor:

@@ -83,8 +83,8 @@ Eigen::Vector3d centre_of_mass(const Assembly& assembly, const std::vector<std::
   return moment / mass;
 }
 
-Support support_on_floor(const Assembly& assembly, const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity,
-                         double floor, double tolerance) {
+Support support_on_floor(const Assembly& assembly, const std::vector<std::size_t>& parts,
+                         const Eigen::Vector3d& gravity, double floor, double tolerance) {
   Support s;
   s.centre_of_mass = centre_of_mass(assembly, parts);
   const PlaneFrame frame(-gravity);
@@ -150,7 +150,8 @@ StandingCheck newly_falling(const Assembly& assembly, const LiaisonGraph& graph,
   return {};
 }
 
-std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts, double tolerance) {
+std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,
+                                       double tolerance) {
   std::vector<Point3> points;
   for (std::size_t p : parts) {
     const Vertices& v = assembly.parts[p].mesh.vertices;
@@ -178,7 +179,8 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
   // the facet's corners in their own order, smallest first: ties between equal normals
   auto corner_key = [&](HullMesh::Face_index f) {
     std::vector<std::array<double, 3>> c;
-    for (auto v : hull.vertices_around_face(hull.halfedge(f))) c.push_back({hull.point(v).x(), hull.point(v).y(), hull.point(v).z()});
+    for (auto v : hull.vertices_around_face(hull.halfedge(f)))
+      c.push_back({hull.point(v).x(), hull.point(v).y(), hull.point(v).z()});
     std::sort(c.begin(), c.end());
     return c;
   };

@@ -37,7 +37,8 @@ std::vector<std::vector<std::size_t>> step_subassemblies(const Assembly& a, cons
     for (const std::string& name : steps[k].moving) {
       const int p = a.find_part(name);
       BP_CHECK(p >= 0, input,
-               "step " << k << " moves part '" << name << "', which " << a.name << " does not have: the plan is not for this assembly");
+               "step " << k << " moves part '" << name << "', which " << a.name
+                       << " does not have: the plan is not for this assembly");
       moving.push_back(static_cast<std::size_t>(p));
     }
     BP_CHECK(!moving.empty(), input, "step " << k << " moves nothing");
@@ -46,8 +47,8 @@ std::vector<std::vector<std::size_t>> step_subassemblies(const Assembly& a, cons
     const std::size_t s = subs.holding(moving.front());
     for (std::size_t p : moving)
       BP_CHECK(subs.holding(p) == s, input,
-               "step " << k << " moves parts of two separate subassemblies ('" << a.parts[moving.front()].name << "' and '"
-                       << a.parts[p].name << "')");
+               "step " << k << " moves parts of two separate subassemblies ('" << a.parts[moving.front()].name
+                       << "' and '" << a.parts[p].name << "')");
     out.push_back(subs.parts(s));
     subs.split(s, moving);
   }
@@ -95,10 +96,12 @@ Picture exploded_picture(const Assembly& a, const std::vector<PlanStep>& steps) 
   picture.parts.assign(a.parts.size(), PartStyle{});
   for (const PlanStep& step : steps) {
     double radius = 0;
-    for (const std::string& name : step.moving) radius = std::max(radius, part_radius(a.parts[static_cast<std::size_t>(a.find_part(name))]));
+    for (const std::string& name : step.moving)
+      radius = std::max(radius, part_radius(a.parts[static_cast<std::size_t>(a.find_part(name))]));
     // as far as the step went, and at least the set's own size, so that neighbours separate
     const Eigen::Vector3d shift = step.direction.normalized() * std::max(step.distance, radius);
-    for (const std::string& name : step.moving) picture.parts[static_cast<std::size_t>(a.find_part(name))].offset += shift;
+    for (const std::string& name : step.moving)
+      picture.parts[static_cast<std::size_t>(a.find_part(name))].offset += shift;
   }
   picture.notes.push_back(a.name + ", exploded along the plan's " + std::to_string(steps.size()) + " removals");
   picture.up = -a.gravity;
@@ -119,9 +122,9 @@ Picture cone_picture(const Assembly& a, const LiaisonGraph& graph, const Geometr
   const Part& me = a.parts[part];
   const Eigen::Vector3d centre = me.mass.centroid;
   const double r = part_radius(me);
-  picture.notes.push_back(me.name + ": " + freedom_type_name(cone.type) + " (" + std::to_string(cone.dof()) +
-                          " DOF" + (cone.type == FreedomType::cone ? ", " + std::to_string(cone.solid_angle).substr(0, 5) + " sr" : "") +
-                          ")");
+  picture.notes.push_back(
+      me.name + ": " + freedom_type_name(cone.type) + " (" + std::to_string(cone.dof()) + " DOF" +
+      (cone.type == FreedomType::cone ? ", " + std::to_string(cone.solid_angle).substr(0, 5) + " sr" : "") + ")");
   if (cone.type == FreedomType::locked) {
     picture.notes.push_back("locked: its contacts leave no removal direction, so it has no shells");
     return picture;

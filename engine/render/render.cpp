@@ -125,12 +125,17 @@ void render_picture(const Assembly& a, const Picture& picture, const std::filesy
     viewer.setShapeRenderingProperties(pcl::visualization::PCL_VISUALIZER_LINE_WIDTH, 4, line);
     pcl::ModelCoefficients cone;
     const Eigen::Vector3d back = -along / length * head;
-    cone.values = {static_cast<float>(r.to.x()), static_cast<float>(r.to.y()), static_cast<float>(r.to.z()),
-                   static_cast<float>(back.x()), static_cast<float>(back.y()), static_cast<float>(back.z()), 20.0f};
+    cone.values = {static_cast<float>(r.to.x()),
+                   static_cast<float>(r.to.y()),
+                   static_cast<float>(r.to.z()),
+                   static_cast<float>(back.x()),
+                   static_cast<float>(back.y()),
+                   static_cast<float>(back.z()),
+                   20.0f};
     const std::string tip = "arrowhead" + std::to_string(id++);
     viewer.addCone(cone, tip);
-    viewer.setShapeRenderingProperties(pcl::visualization::PCL_VISUALIZER_COLOR, r.colour.r / 255.0,
-                                       r.colour.g / 255.0, r.colour.b / 255.0, tip);
+    viewer.setShapeRenderingProperties(pcl::visualization::PCL_VISUALIZER_COLOR, r.colour.r / 255.0, r.colour.g / 255.0,
+                                       r.colour.b / 255.0, tip);
   }
   for (const Segment& s : picture.lines) {
     const std::string line = "line" + std::to_string(id++);
@@ -168,8 +173,8 @@ void render_picture(const Assembly& a, const Picture& picture, const std::filesy
       const std::size_t p = shown[k];
       const bool dimmed = !picture.parts.empty() && picture.parts[p].dimmed;
       const Rgb c = dimmed ? dim(part_rgb(p)) : part_rgb(p);
-      viewer.addText(a.parts[p].name, options.width - 14 * small, ly, small, c.r / 255.0, c.g / 255.0,
-                     c.b / 255.0, "legend" + std::to_string(id++));
+      viewer.addText(a.parts[p].name, options.width - 14 * small, ly, small, c.r / 255.0, c.g / 255.0, c.b / 255.0,
+                     "legend" + std::to_string(id++));
       ly -= small + 3;
     }
     if (shown.size() > 40)

@@ -63,8 +63,7 @@ void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans&
       const Eigen::Vector3d p = mesh.corner(t, k);
       v[k] = Eigen::Vector3d(p[u], p[w], p[h]);  // (u, v, w) of the header: the column runs along z here
     }
-    const double area2 = (v[1].x() - v[0].x()) * (v[2].y() - v[0].y()) -
-                         (v[1].y() - v[0].y()) * (v[2].x() - v[0].x());
+    const double area2 = (v[1].x() - v[0].x()) * (v[2].y() - v[0].y()) - (v[1].y() - v[0].y()) * (v[2].x() - v[0].x());
     if (area2 == 0) continue;  // vertical in projection: no line crosses its interior
     const int sign = area2 < 0 ? +1 : -1;
     if (area2 < 0) std::swap(v[1], v[2]);  // counter-clockwise in projection for the tests below
@@ -79,15 +78,13 @@ void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans&
       for (std::size_t i = i0; i < i1; ++i) {
         const P2 q{lattice.xs[i], lattice.ys[j]};
         // w[k] is the edge opposite corner k: its barycentric weight, scaled by the area.
-        const double w[3] = {edge_function(p[1], p[2], q), edge_function(p[2], p[0], q),
-                             edge_function(p[0], p[1], q)};
+        const double w[3] = {edge_function(p[1], p[2], q), edge_function(p[2], p[0], q), edge_function(p[0], p[1], q)};
         bool inside = true;
         for (int k = 0; k < 3 && inside; ++k) inside = w[k] > 0 || (w[k] == 0 && owns[k]);
         if (!inside) continue;
         const double sum = w[0] + w[1] + w[2];
         // A horizontal face keeps its exact height, so faces shared by two parts cut alike.
-        const double z = horizontal ? v[0].z()
-                                    : (w[0] * v[0].z() + w[1] * v[1].z() + w[2] * v[2].z()) / sum;
+        const double z = horizontal ? v[0].z() : (w[0] * v[0].z() + w[1] * v[1].z() + w[2] * v[2].z()) / sum;
         crossings.push_back({static_cast<std::uint32_t>(lattice.index(i, j)), z, sign});
       }
     }
@@ -120,8 +117,7 @@ void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans&
         const double exit = x->z;
         if (out.first[column] < out.spans.size() && out.spans.back().exit == enter)
           out.spans.back().exit = exit;  // touching shells of one part: one span
-        else if (exit > enter)
-          out.spans.push_back({enter, exit});
+        else if (exit > enter) out.spans.push_back({enter, exit});
       }
     }
   }

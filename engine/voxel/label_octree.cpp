@@ -2,7 +2,6 @@
 
 #include "octree_build.hpp"
 
-
 namespace blockplan {
 
 void LabelNode::updateOccupancyChildren() {

@@ -1,5 +1,5 @@
-#include <octomap/ColorOcTree.h>
 #include <fcntl.h>
+#include <octomap/ColorOcTree.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "blockplan/error.hpp"
-#include "blockplan/voxel.hpp"
 #include "blockplan/text.hpp"
+#include "blockplan/voxel.hpp"
 #include "column_raster.hpp"
 #include "octomap_keys.hpp"
 #include "octree_build.hpp"
@@ -173,7 +173,8 @@ class QuietStderr {
 
 std::string file_safe(const std::string& name) {
   std::string out;
-  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  for (char c : name)
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
   if (out.empty() || out[0] == '.') out = "_" + out;
   return out;
 }
@@ -286,8 +287,7 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
                                                << assembly.parts.size());
   scene.origin = voxel_origin(assembly, scene.resolution);
   check_key_range(assembly, scene.resolution, scene.origin);
-  check_memory(assembly, scene.resolution,
-               options.memory_budget ? options.memory_budget : default_memory_budget());
+  check_memory(assembly, scene.resolution, options.memory_budget ? options.memory_budget : default_memory_budget());
 
   const std::size_t n = assembly.parts.size();
   scene.parts.resize(n);
@@ -312,7 +312,9 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
     const PartVoxels& pv = scene.parts[i];
     const std::string file = assembly.file_of(part);
     if (pv.keys.empty() && options.resolution <= 0 && is_speck(assembly, part)) {
-      scene.warnings.push_back({file, part.name, "speck",
+      scene.warnings.push_back({file,
+                                part.name,
+                                "speck",
                                 "far below the assembly's scale (its smallest extent is " +
                                     length_text(part.mass.bounds.sizes().minCoeff(), assembly) + ", the assembly " +
                                     length_text(assembly.bounds().diagonal().norm(), assembly) +
@@ -367,10 +369,13 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   scene.labels = std::make_unique<LabelOcTree>(scene.resolution);
   scene.labels->build(entries);
   if (scene.conflicts)
-    scene.warnings.push_back({assembly.source.string(), "", "voxel-conflict",
+    scene.warnings.push_back({assembly.source.string(),
+                              "",
+                              "voxel-conflict",
                               std::to_string(scene.conflicts) +
                                   " voxels lie inside two parts (tolerated overlaps); each stays with "
-                                  "the first of them", {{"voxels", double(scene.conflicts)}}});
+                                  "the first of them",
+                              {{"voxels", double(scene.conflicts)}}});
   return scene;
 }
 
@@ -380,12 +385,24 @@ std::array<std::uint8_t, 3> part_colour(std::size_t index) {
   const double c = v * s, x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1)), m = v - c;
   double r = 0, g = 0, b = 0;
   switch (static_cast<int>(hue)) {
-    case 0: r = c, g = x; break;
-    case 1: r = x, g = c; break;
-    case 2: g = c, b = x; break;
-    case 3: g = x, b = c; break;
-    case 4: r = x, b = c; break;
-    default: r = c, b = x; break;
+    case 0:
+      r = c, g = x;
+      break;
+    case 1:
+      r = x, g = c;
+      break;
+    case 2:
+      g = c, b = x;
+      break;
+    case 3:
+      g = x, b = c;
+      break;
+    case 4:
+      r = x, b = c;
+      break;
+    default:
+      r = c, b = x;
+      break;
   }
   auto byte = [&](double u) { return static_cast<std::uint8_t>(std::lround(255 * (u + m))); };
   return {byte(r), byte(g), byte(b)};

@@ -22,8 +22,8 @@ double metres_per_unit(Units units);
 const char* units_name(Units units);
 
 struct Pose {
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();          ///< model units
-  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();   ///< unit quaternion
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();         ///< model units
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  ///< unit quaternion
   Eigen::Isometry3d isometry() const;
 };
 
@@ -102,9 +102,10 @@ Units parse_units(const std::string& text);  ///< "mm" | "cm" | "m"; throws Erro
 /// Loads `path`: an assembly.json, or a directory holding one, or a directory whose .stl, .obj
 /// and .ply files are the parts (named by file stem, identity poses, units mm with a warning unless
 /// options.units says them), or a STEP file (read_step: a part per solid of each leaf instance,
-/// named by its instance path, in mm whatever the file's unit, gravity −z unless options.gravity). Every mesh is read, repaired and checked (see validate_assembly), and
-/// every fault of every part found: without options.keep_going the first is thrown as Error(input)
-/// naming the file and part (its message counts the others); with it they are in `faults`.
+/// named by its instance path, in mm whatever the file's unit, gravity −z unless options.gravity). Every mesh is read,
+/// repaired and checked (see validate_assembly), and every fault of every part found: without options.keep_going the
+/// first is thrown as Error(input) naming the file and part (its message counts the others); with it they are in
+/// `faults`.
 Assembly load_assembly(const std::filesystem::path& path, const LoadOptions& options = {});
 
 /// Completes an assembly whose parts hold their world-frame meshes: repairs and checks each mesh,

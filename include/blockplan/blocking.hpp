@@ -82,8 +82,8 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
                 const DigOptions& options = {});
 
 /// The blocking fractions of part i alone, over the given cone (one DIG row, every part but i).
-std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone, const GeometryEngine& engine,
-                             const DigOptions& options);
+std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone,
+                                   const GeometryEngine& engine, const DigOptions& options);
 
 /// Writes the DIG as CSV: a header row of part names (first cell empty), then one row per part:
 /// its name, then w_i1..w_in.

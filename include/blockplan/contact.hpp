@@ -48,8 +48,8 @@ struct ContactNormal {
 };
 
 struct Contact {
-  std::size_t a = 0, b = 0;  ///< part indices, a < b
-  double area = 0;           ///< total contact area, model units² (measured on the smaller part)
+  std::size_t a = 0, b = 0;            ///< part indices, a < b
+  double area = 0;                     ///< total contact area, model units² (measured on the smaller part)
   std::vector<ContactNormal> normals;  ///< clusters, largest area first
   /// Unit: the axis the contact's walls run along (a bore, a pocket, a slot; a thread or press fit's
   /// axis), their normals straightened to perpendicular to it; zero when they run along none.
@@ -80,15 +80,15 @@ std::vector<ContactNormal> joint_normals(const Joint& joint);
 void index_contacts(LiaisonGraph& graph);
 
 /// Finds every contact; a pair joined by a fastened joint (assembly.joints) gets the joint's normals
-/// (joint_normals) instead of those of its surfaces. A sweep over bounding boxes inflated by the tolerance prunes the pairs; each
-/// candidate pair is sampled on one side and each sample's closest point found on the other side
-/// through an Embree BVH, so the cost follows the number of touching pairs, not n². Deterministic for
-/// any thread count.
+/// (joint_normals) instead of those of its surfaces. A sweep over bounding boxes inflated by the tolerance prunes the
+/// pairs; each candidate pair is sampled on one side and each sample's closest point found on the other side through an
+/// Embree BVH, so the cost follows the number of touching pairs, not n². Deterministic for any thread count.
 LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& options = {});
 
 /// The connected pieces of `parts` (the contacts among them as edges): each piece sorted, pieces
 /// ordered by their first part.
-std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph, const std::vector<std::size_t>& parts);
+std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph,
+                                                       const std::vector<std::size_t>& parts);
 
 /// Contact normals constraining the parts of `moving` against the parts of `reference`: for every
 /// contact between a part of each, its normals oriented from the reference part into the moving

@@ -44,8 +44,8 @@ DigRecords parse_dig_records(const std::string& name);  ///< "auto" | "none" | "
 struct PlanOptions {
   PlanMethod method = PlanMethod::blocking_reduction;
   BlockingMeasure measure = BlockingMeasure::shell;
-  int directions = 128;     ///< DIG samples per cone
-  double f_accept = 0.85;   ///< largest τ_S of a set worth validating
+  int directions = 128;    ///< DIG samples per cone
+  double f_accept = 0.85;  ///< largest τ_S of a set worth validating
   FitnessWeights weights;
   /// Not in the paper: when adding a neighbour p would raise τ, try p together with one of its own
   /// free neighbours, and accept the pair if it lowers τ (a stack whose middle part is blocked by

@@ -37,8 +37,7 @@ class Error : public std::runtime_error {
   Error& with_part(const std::string& part);
 
  private:
-  static std::string compose(const std::string& message, const std::string& file,
-                             const std::string& part);
+  static std::string compose(const std::string& message, const std::string& file, const std::string& part);
   ErrorCategory category_;
   std::string message_;
   std::string file_;
@@ -49,13 +48,13 @@ class Error : public std::runtime_error {
 
 /// BP_CHECK(condition, category, streamed message): throws blockplan::Error when condition is false.
 /// Example: BP_CHECK(n > 0, input, "mesh has no triangles");
-#define BP_CHECK(condition, category, message)                                           \
-  do {                                                                                   \
-    if (!(condition)) {                                                                  \
-      std::ostringstream bp_check_stream_;                                               \
-      bp_check_stream_ << message;                                                       \
+#define BP_CHECK(condition, category, message)                                                \
+  do {                                                                                        \
+    if (!(condition)) {                                                                       \
+      std::ostringstream bp_check_stream_;                                                    \
+      bp_check_stream_ << message;                                                            \
       throw ::blockplan::Error(::blockplan::ErrorCategory::category, bp_check_stream_.str()); \
-    }                                                                                    \
+    }                                                                                         \
   } while (false)
 
 #define BP_FAIL(category, message) BP_CHECK(false, category, message)

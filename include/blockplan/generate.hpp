@@ -22,8 +22,8 @@ const char* generated_kind_name(GeneratedKind kind);
 
 struct GenerateRequest {
   GeneratedKind kind = GeneratedKind::module_grid;
-  int parts = 100;          ///< wanted part count, 10..10,000; the result is within ±10%
-  std::uint64_t seed = 1;   ///< same seed, same assembly, on any machine
+  int parts = 100;         ///< wanted part count, 10..10,000; the result is within ±10%
+  std::uint64_t seed = 1;  ///< same seed, same assembly, on any machine
 };
 
 /// Builds the assembly in memory (no files). Throws Error(usage) for a part count out of range.

@@ -83,9 +83,9 @@ struct SweepTally {
   SweepCounts counts() const {
     return {free_confirmed, free_overturned, blocked_voxel, blocked_confirmed, blocked_overturned};
   }
-  std::atomic<std::size_t> free_confirmed{0};   ///< voxels free, exact free
-  std::atomic<std::size_t> free_overturned{0};  ///< voxels free, exact blocked (a graze the voxels missed)
-  std::atomic<std::size_t> blocked_voxel{0};    ///< voxels blocked far from the start and from any contact: kept
+  std::atomic<std::size_t> free_confirmed{0};      ///< voxels free, exact free
+  std::atomic<std::size_t> free_overturned{0};     ///< voxels free, exact blocked (a graze the voxels missed)
+  std::atomic<std::size_t> blocked_voxel{0};       ///< voxels blocked far from the start and from any contact: kept
   std::atomic<std::size_t> blocked_confirmed{0};   ///< voxels blocked near the start or at a contact, exact blocked
   std::atomic<std::size_t> blocked_overturned{0};  ///< the same, but exact free (a fit tighter than a voxel)
 };

@@ -9,9 +9,9 @@
 namespace blockplan {
 
 struct InterferenceShape {
-  bool fit = false;     ///< the layer is a fit: `joint` holds its kind, axis, volume, area, depth
-  Joint joint;          ///< a and b left for the caller
-  std::string reason;   ///< when not a fit: why, for the refusal message
+  bool fit = false;            ///< the layer is a fit: `joint` holds its kind, axis, volume, area, depth
+  Joint joint;                 ///< a and b left for the caller
+  std::string reason;          ///< when not a fit: why, for the refusal message
   double volume_fraction = 0;  ///< common volume / the smaller part's volume
 };
 
@@ -24,6 +24,7 @@ struct InterferenceShape {
 /// - otherwise not a fit, with the reason (one part inside the other, a thick overlap, no axis or
 ///   plane).
 InterferenceShape classify_interference(const TriMesh& a, const TriMesh& b, double volume,
-                                        const InterferenceOptions& options = {}, const std::string& unit_name = "units");
+                                        const InterferenceOptions& options = {},
+                                        const std::string& unit_name = "units");
 
 }  // namespace blockplan

@@ -25,9 +25,9 @@ struct Joint {
   /// normal, from part a into part b.
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< on the axis or plane: the layer's centroid
-  double volume = 0;  ///< common volume, model units³
-  double area = 0;    ///< surface of each part inside the other, summed, model units²
-  double depth = 0;   ///< mean thickness of the shared layer: 2 · volume / area, model units
+  double volume = 0;                                ///< common volume, model units³
+  double area = 0;                                  ///< surface of each part inside the other, summed, model units²
+  double depth = 0;  ///< mean thickness of the shared layer: 2 · volume / area, model units
 };
 
 /// Thresholds of the classification (README, "Interference fits").

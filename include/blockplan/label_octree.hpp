@@ -13,7 +13,7 @@
 
 namespace blockplan {
 
-using PartLabel = std::uint16_t;       ///< part index + 1; 0 means "no part"
+using PartLabel = std::uint16_t;  ///< part index + 1; 0 means "no part"
 constexpr PartLabel kNoPart = 0;
 constexpr PartLabel kMixedLabel = 0xFFFF;  ///< an inner node over children of different parts
 constexpr std::size_t kMaxLabelledParts = 0xFFFE;

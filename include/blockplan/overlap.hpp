@@ -19,10 +19,9 @@ struct Overlap {
 };
 
 /// Every pair of closed, outward-oriented meshes whose solids share volume, with the common volume:
-/// exact along the thinnest axis of the pair's common bounding box, sampled across it on a lattice. Parts that merely touch (coincident faces)
-/// share none. Bounding boxes prune the pairs (sort and sweep), so the cost follows the number of
-/// pairs whose boxes overlap in volume, not n². Sorted by (a, b); deterministic for any thread count.
-std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes,
-                                   const OverlapOptions& options = {});
+/// exact along the thinnest axis of the pair's common bounding box, sampled across it on a lattice. Parts that merely
+/// touch (coincident faces) share none. Bounding boxes prune the pairs (sort and sweep), so the cost follows the number
+/// of pairs whose boxes overlap in volume, not n². Sorted by (a, b); deterministic for any thread count.
+std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes, const OverlapOptions& options = {});
 
 }  // namespace blockplan

@@ -23,7 +23,7 @@ struct EngineSetup {
   std::unique_ptr<VoxelScene> scene;  ///< voxel engine only
   std::unique_ptr<GeometryEngine> engine;
   std::unique_ptr<GeometryEngine> voxel, exact;  ///< what a confirmed engine stands on
-  std::unique_ptr<SweepTally> tally;              ///< a confirmed engine's counts
+  std::unique_ptr<SweepTally> tally;             ///< a confirmed engine's counts
 };
 
 /// Voxelises the assembly (voxel: at options.resolution, default_resolution when 0) or builds the

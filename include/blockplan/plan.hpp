@@ -18,15 +18,15 @@ namespace blockplan {
 /// deep tree the references add up to n² part indices.
 struct RemovalStep {
   std::vector<std::size_t> moving;
-  std::size_t reference_size = 0;  ///< parts the moving set leaves behind
+  std::size_t reference_size = 0;                       ///< parts the moving set leaves behind
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< unit
   double distance = 0;                                  ///< model units, to clear the reference's bounds
   bool reoriented = false;                              ///< the subassembly was turned over first
-  bool held = false;  ///< the one part left behind is held meanwhile (Removal::held)
+  bool held = false;                                    ///< the one part left behind is held meanwhile (Removal::held)
   Eigen::Vector3d gravity_before = Eigen::Vector3d::Zero();  ///< its pose before the step
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();         ///< the pose the removal happens in
-  int node = -1;    ///< the tree node of the moving set
-  int parent = -1;  ///< the tree node it leaves
+  int node = -1;                                             ///< the tree node of the moving set
+  int parent = -1;                                           ///< the tree node it leaves
 };
 
 struct TreeNode {
@@ -37,7 +37,7 @@ struct TreeNode {
   int step = -1;           ///< the step that removed this set; −1 for the root and remainders
   bool remainder = false;  ///< what stayed with the base at its parent
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the pose it is taken apart in
-  double tau = 0;          ///< τ_S within its parent when accepted (removed sets)
+  double tau = 0;                                     ///< τ_S within its parent when accepted (removed sets)
   /// A leaf: one part.
   bool leaf() const { return parts.size() == 1; }
 };
@@ -57,7 +57,7 @@ struct PlanTimings {
 struct Plan {
   std::string method = "blocking-reduction";
   EngineKind engine = EngineKind::voxel;
-  double resolution = 0;  ///< voxel edge (voxel engine) or shell spacing (exact), model units
+  double resolution = 0;           ///< voxel edge (voxel engine) or shell spacing (exact), model units
   std::vector<TreeNode> nodes;     ///< nodes[0] is the whole assembly
   std::vector<RemovalStep> steps;  ///< in the order they are carried out
   std::vector<LevelDigRecord> digs_per_level;

@@ -32,16 +32,16 @@ Picture step_picture(const Assembly& assembly, const std::vector<PlanStep>& step
 Picture exploded_picture(const Assembly& assembly, const std::vector<PlanStep>& steps);
 
 struct ConePictureOptions {
-  int rays = 48;         ///< cone directions drawn as lines
+  int rays = 48;           ///< cone directions drawn as lines
   int shell_points = 600;  ///< directions sampled on each shell
-  int shells = 4;        ///< shells from the part's size out to three times it
+  int shells = 4;          ///< shells from the part's size out to three times it
 };
 
 /// Part `part` with its removal cone against every other part (rays from the centroid) and shells
 /// over the cone: a shell point blue where it is free, red where it lies inside another part; the
 /// other parts dimmed. `engine` answers the shells (the exact engine for the paper's figures).
-Picture cone_picture(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine, std::size_t part,
-                     const ConePictureOptions& options = {});
+Picture cone_picture(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
+                     std::size_t part, const ConePictureOptions& options = {});
 
 /// Writes assembly.png, step-NN.png (NN from 01) and exploded.png into `dir` (created); returns the
 /// files written, in that order. `progress` hears of each picture ("pictures", k of steps + 2).

@@ -25,8 +25,7 @@ TriMesh make_tetrahedron(const Eigen::Vector3d& a, const Eigen::Vector3d& b, con
 /// as one closed mesh whose faces all lie on the grid planes (so neighbouring solids built on the same
 /// planes meet face to face). Notches, slots, blind square holes and frames are a few cells each.
 /// The filled cells must not meet only along an edge or a corner (that is non-manifold).
-TriMesh make_cell_solid(const std::vector<double>& xs, const std::vector<double>& ys,
-                        const std::vector<double>& zs,
+TriMesh make_cell_solid(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& zs,
                         const std::function<bool(int i, int j, int k)>& filled);
 
 }  // namespace blockplan

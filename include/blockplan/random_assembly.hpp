@@ -38,7 +38,7 @@ struct RandomPart {
 };
 
 struct RandomAssembly {
-  Case assembly;                  ///< the parts (named by shape and index), units, a description
+  Case assembly;                   ///< the parts (named by shape and index), units, a description
   std::vector<RandomPart> layout;  ///< one per part, in order
   /// True when some pair was placed to overlap (interpenetrating, coincident): the load may refuse.
   bool overlaps() const;

@@ -75,7 +75,7 @@ struct Removal {
   /// removable, StabilityRule::given: R is one part that does not stand alone in the pose; it is
   /// held while S leaves
   bool held = false;
-  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();    ///< the pose the removal happens in
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the pose the removal happens in
   /// locked: a part of R whose contact forbids the motion; blocked: the first part of R met along
   /// the first direction tried, after `blocked_at` model units.
   int blocking_part = -1;
@@ -87,7 +87,7 @@ struct Removal {
   /// along the directions tried. While all of them stay and the pose is the same, S still cannot
   /// leave, whatever else of R goes (the planner skips such sets without sweeping again).
   std::vector<std::size_t> depends_on;
-  int directions_tried = 0;          ///< sweeps run
+  int directions_tried = 0;  ///< sweeps run
 
   bool removable() const { return verdict == RemovalVerdict::removable; }
 };

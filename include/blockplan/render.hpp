@@ -28,8 +28,8 @@ constexpr Rgb kBackground{255, 255, 255};
 
 struct PartStyle {
   bool shown = true;
-  bool dimmed = false;                                 ///< pale and translucent: context, not the subject
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();    ///< translation, model units (exploded views)
+  bool dimmed = false;                               ///< pale and translucent: context, not the subject
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< translation, model units (exploded views)
 };
 
 struct Arrow {

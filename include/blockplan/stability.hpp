@@ -34,8 +34,8 @@ struct Support {
 
 /// How the rigid piece `parts` rests on a floor at height `floor`: its floor contact points are the
 /// vertices within `tolerance` of the floor; stable when the margin exceeds `tolerance`.
-Support support_on_floor(const Assembly& assembly, const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity,
-                         double floor, double tolerance);
+Support support_on_floor(const Assembly& assembly, const std::vector<std::size_t>& parts,
+                         const Eigen::Vector3d& gravity, double floor, double tolerance);
 
 struct StandingCheck {
   bool stable = true;
@@ -71,6 +71,7 @@ struct RestingPose {
 /// Every stable resting pose of `parts` taken as one rigid body: the faces of the convex hull of
 /// their vertices (coplanar hull facets merged) whose polygon holds the centre of mass's projection
 /// by more than `tolerance`. Ordered by the gravity vector (deterministic).
-std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts, double tolerance);
+std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,
+                                       double tolerance);
 
 }  // namespace blockplan

@@ -42,7 +42,7 @@ struct StepPart {
   /// The instance path below the root, '/'-separated ("L_BRACKET_ASSEMBLY_ASM_1/BOLT_2"): each
   /// instance named by its product and its ordinal among its parent's instances of that product.
   std::string name;
-  std::size_t shape = 0;   ///< index in StepModel::shapes: instances of one product share it
+  std::size_t shape = 0;  ///< index in StepModel::shapes: instances of one product share it
   Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();  ///< shape frame → assembly frame, mm
   /// False when the composed location scales or mirrors: `placement` is then identity and `mesh`
   /// holds the transformed shape (a pose, being rigid, cannot say it).
@@ -51,11 +51,11 @@ struct StepPart {
 };
 
 struct StepModel {
-  std::string name;           ///< the root product's name (the file stem when it has none)
-  std::string file_units;     ///< the length unit the file declares ("MM", "INCH"); lengths here are mm
+  std::string name;        ///< the root product's name (the file stem when it has none)
+  std::string file_units;  ///< the length unit the file declares ("MM", "INCH"); lengths here are mm
   std::vector<StepNode> tree;
   std::vector<StepPart> parts;
-  std::vector<TriMesh> shapes;         ///< one tessellation per (product, solid), in its own frame, mm
+  std::vector<TriMesh> shapes;           ///< one tessellation per (product, solid), in its own frame, mm
   std::vector<std::string> shape_names;  ///< the product (and solid) each shape is, for file names
   /// Entities OpenCASCADE could not read (an unknown type, or a reference to one), left out of the
   /// transfer, and the first few with its complaint ("#18: Entity has illegal type; …").
@@ -71,7 +71,8 @@ bool looks_like_step(const std::filesystem::path& path);
 
 /// Reads and tessellates `path`. Throws Error(input) naming the file for: a file that cannot be
 /// read or is not STEP, a file whose instance tree cannot be transferred or has a cycle, and a file
-/// with no solid (naming the unsupported entity types when there are any). Leaves without a solid are kept in `tree` with the reason they were skipped.
+/// with no solid (naming the unsupported entity types when there are any). Leaves without a solid are kept in `tree`
+/// with the reason they were skipped.
 StepModel read_step(const std::filesystem::path& path, const StepReadOptions& options = {});
 
 }  // namespace blockplan

@@ -21,10 +21,12 @@
 namespace blockplan {
 
 struct PartVoxels {
-  std::unique_ptr<octomap::OcTree> tree;  ///< pruned; every voxel at the clamped occupied log-odds. Read-only: built without OctoMap's ray buffers, so insertRay/insertPointCloud must not be called on it
-  std::vector<octomap::OcTreeKey> keys;   ///< every voxel, column by column (y, then x, then z)
-  double mesh_volume = 0;                 ///< model units³
-  double voxel_volume = 0;                ///< keys.size() · resolution³
+  std::unique_ptr<octomap::OcTree>
+      tree;  ///< pruned; every voxel at the clamped occupied log-odds. Read-only: built without OctoMap's ray buffers,
+             ///< so insertRay/insertPointCloud must not be called on it
+  std::vector<octomap::OcTreeKey> keys;  ///< every voxel, column by column (y, then x, then z)
+  double mesh_volume = 0;                ///< model units³
+  double voxel_volume = 0;               ///< keys.size() · resolution³
   double relative_error() const { return (voxel_volume - mesh_volume) / mesh_volume; }
 };
 

@@ -1,7 +1,7 @@
 // libFuzzer target: mesh loading and repair (binary and ASCII STL, OBJ, PLY), and the overlap check
 // and interference classification of the mesh against a shifted copy of itself. The first byte picks
-// the file extension (byte % 3) and the shift (byte / 3), the rest is the file. Any blockplan::Error is a correct answer; anything else
-// (a crash, a sanitizer report, another exception, a leak) is a finding.
+// the file extension (byte % 3) and the shift (byte / 3), the rest is the file. Any blockplan::Error is a correct
+// answer; anything else (a crash, a sanitizer report, another exception, a leak) is a finding.
 #include <unistd.h>
 
 #include <cstdint>
