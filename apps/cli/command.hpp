@@ -13,6 +13,8 @@
 
 namespace blockplan::cli {
 
+class ProgressPrinter;  // progress.hpp
+
 /// A subcommand: its CLI11 parser and what runs when it was chosen (returns the exit code).
 struct Command {
   CLI::App* app = nullptr;
@@ -62,7 +64,7 @@ std::size_t parse_size(const std::string& text);
 /// line each, and the command fails with exit 3 (input).
 Assembly load_for_cli(const std::string& path, const LoadOptions& options);
 /// The same, reporting the stage on `progress`.
-Assembly load_for_cli(const std::string& path, const LoadOptions& options, class ProgressPrinter& progress);
+Assembly load_for_cli(const std::string& path, const LoadOptions& options, ProgressPrinter& progress);
 /// The same, but the faults are left in Assembly::faults for the caller to show (info) before
 /// refuse_faults() ends the command.
 Assembly load_with_faults(const std::string& path, LoadOptions options);

@@ -118,10 +118,8 @@ void print_finding(const char* label, const Finding& f) {
   std::cerr << f.message << "\n";
 }
 
-}  // namespace
-
-namespace {
 bool warnings_shown = true;  // one run, one reader: a process-wide setting like a log level
+
 }  // namespace
 
 void show_warnings(bool shown) { warnings_shown = shown; }

@@ -16,11 +16,13 @@
 #include "blockplan/part_set.hpp"
 #include "blockplan/report.hpp"
 #include "blockplan/stability.hpp"
+#include "elapsed.hpp"
 
 namespace blockplan {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using detail::Clock;
+using detail::since;
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 /// Directional blocking graphs cost a sweep per part, direction and blocker, and each set found a
 /// validation in each pose: nodes larger than this that nothing else splits are reported infeasible
@@ -29,7 +31,6 @@ constexpr std::size_t kBlockingGroupsUpTo = 40;
 constexpr std::size_t kBlockingGroupsTried = 24;
 /// An infeasible node's message says why this many single parts stay, then counts the rest.
 constexpr std::size_t kRefusalsNamed = 4;
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 /// A set as the planner's messages name it: up to eight parts.
 std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return part_set_text(a, parts, 8); }
@@ -279,9 +280,7 @@ class Planner {
         if (W.size() > kBlockingGroupsUpTo) {
           if (!groups)
             say("  no single part leaves; " + std::to_string(W.size()) +
-                " parts are more than the blocking-graph "
-                "search takes (" +
-                std::to_string(kBlockingGroupsUpTo) + ")");
+                " parts are more than the blocking-graph search takes (" + std::to_string(kBlockingGroupsUpTo) + ")");
           groups.emplace();
           return -1;
         }

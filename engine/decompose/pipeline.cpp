@@ -1,17 +1,13 @@
 #include "blockplan/pipeline.hpp"
 
-#include <chrono>
-
 #include "blockplan/contact.hpp"
 #include "blockplan/voxel.hpp"
+#include "elapsed.hpp"
 
 namespace blockplan {
-namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-}  // namespace
+using detail::Clock;
+using detail::since;
 
 EngineSetup::EngineSetup() = default;
 EngineSetup::EngineSetup(EngineSetup&&) noexcept = default;

@@ -12,12 +12,13 @@
 #include "blockplan/report.hpp"
 #include "blockplan/verify.hpp"
 #include "blockplan/voxel.hpp"
+#include "elapsed.hpp"
 
 namespace blockplan {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using detail::Clock;
+using detail::since;
 
 /// Passes every question on to an engine and keeps the sweeps it was asked, so that the exact
 /// engine can be asked the same ones.
