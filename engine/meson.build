@@ -45,6 +45,7 @@ engine_sources = files(
   'assembly/box_sweep.cpp',
   'assembly/overlap.cpp',
   'blocking/blocking.cpp',
+  'check/sampled_sweep.cpp',
   'geometry/voxel_engine.cpp',
   'geometry/confirmed_engine.cpp',
   'removal/removal.cpp',

@@ -6,6 +6,7 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/part_set.hpp"
+#include "blockplan/sampled_sweep.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/subassembly_splits.hpp"
 #include "blockplan/text.hpp"
@@ -67,6 +68,22 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
     replay.hold_lone_part = step.held;  // only where the plan says so
     const Removal r = check_removal(assembly, graph, exact, q, replay);
     if (!r.removable()) return invalid(at, "step " + std::to_string(k) + ": " + describe(assembly, q, r), at);
+    // a second opinion on the geometry that shares no code with check_removal's sweeps
+    SampledSweepRequest second;
+    second.moving = q.moving;
+    second.reference = q.reference;
+    second.direction = r.direction;
+    second.gravity = r.gravity;
+    second.tolerance = tol;
+    if (const SampledSweepResult s = sampled_sweep(assembly, second); !s.free)
+      return invalid(at,
+                     "step " + std::to_string(k) + ": " + part_set_text(assembly, q.moving) + " along " +
+                         direction_text(r.direction) +
+                         (s.floor ? std::string(" goes below the floor")
+                                  : " meets '" + assembly.parts[static_cast<std::size_t>(s.blocking_part)].name +
+                                        "' after " + length_text(s.blocked_at, assembly)) +
+                         " (the sampled sweep, an independent check; check_removal found the way free)",
+                     at);
 
     // the rest keeps the step's pose; the removed set is put down anew
     pose[s] = step.gravity;

@@ -1,5 +1,6 @@
 // Replaying a plan independently: every step checked with the exact engine, trusting nothing in
-// the plan but the steps themselves.
+// the plan but the steps themselves, and every step's geometry checked a second time by the
+// sampled sweep (sampled_sweep.hpp), which shares no code with the engines' sweeps.
 #pragma once
 
 #include <string>
@@ -24,7 +25,9 @@ struct Verdict {
 /// (which, when it differs from the pose the subassembly was left in, must be declared a
 /// reorientation); the set must leave the rest of it along the step's direction, free of the rest
 /// and of the floor (exact engine); every piece left must stand. A set just removed may be put
-/// down in any pose it stands in. At the end every subassembly must be a single part.
+/// down in any pose it stands in. At the end every subassembly must be a single part. A step that
+/// check_removal accepts but the sampled sweep finds running into the rest or the floor is invalid,
+/// its reason naming the sampled sweep.
 Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& exact,
                     const std::vector<PlanStep>& steps, const RemovalOptions& options = {},
                     const ProgressSink& progress = {});

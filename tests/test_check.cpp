@@ -1,0 +1,206 @@
+// The sampled sweep, verify's second opinion: analytic distances, what each kind of ray catches,
+// agreement with the exact engine's sweeps on every fixture and product, and verify using it to
+// refuse a step an engine let through.
+#include <doctest/doctest.h>
+#include <omp.h>
+
+#include <cmath>
+
+#include "blockplan/cases.hpp"
+#include "blockplan/mesh.hpp"
+#include "blockplan/pipeline.hpp"
+#include "blockplan/primitives.hpp"
+#include "blockplan/removal.hpp"
+#include "blockplan/sampled_sweep.hpp"
+#include "blockplan/verify.hpp"
+#include "support.hpp"
+
+using namespace blockplan;
+using Eigen::Vector3d;
+
+namespace {
+
+SampledSweepResult sweep(const Assembly& a, const std::vector<std::size_t>& moving, const Vector3d& direction,
+                         double tolerance, double spacing = 0) {
+  SampledSweepRequest q;
+  q.moving = moving;
+  for (std::size_t p = 0; p < a.parts.size(); ++p)
+    if (std::find(moving.begin(), moving.end(), p) == moving.end()) q.reference.push_back(p);
+  q.direction = direction;
+  q.gravity = a.gravity;
+  q.tolerance = tolerance;
+  q.spacing = spacing;
+  return sampled_sweep(a, q);
+}
+
+/// An engine that sees nothing in the way: every sweep free (what a broken engine would answer).
+class BlindEngine : public GeometryEngine {
+ public:
+  explicit BlindEngine(const GeometryEngine& inner) : inner_(inner) {}
+  EngineKind kind() const override { return inner_.kind(); }
+  void trace(const Vector3d& origin, const Vector3d& direction, double t_max,
+             std::vector<RaySegment>& out) const override {
+    inner_.trace(origin, direction, t_max, out);
+  }
+  SweepHit sweep(const SweepRequest&) const override { return {}; }
+  double resolution() const override { return inner_.resolution(); }
+
+ private:
+  const GeometryEngine& inner_;
+};
+
+}  // namespace
+
+TEST_CASE("a gap of g: blocked after g + ε, by either kind of ray; sideways and upward free") {
+  // a 10 mm cube under a block 20 mm above it, on a plate
+  const Assembly a = make_assembly("gap", Units::mm,
+                                   {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
+                                    {"cube", make_box({0, 0, 0}, {10, 10, 10})},
+                                    {"block", make_box({-5, -5, 30}, {15, 15, 40})}});
+  const double eps = 0.05;
+  const SampledSweepResult up = sweep(a, {1}, {0, 0, 1}, eps);
+  CHECK_FALSE(up.free);
+  CHECK(up.blocking_part == 2);
+  CHECK(up.blocked_at == doctest::Approx(20 + eps).epsilon(1e-12));
+  CHECK(up.rays > 100);
+  // sliding along the plate it touches
+  const SampledSweepResult side = sweep(a, {1}, {1, 0, 0}, eps);
+  CHECK(side.free);
+  CHECK_FALSE(side.floor);
+  // down: into the plate at once (ε deep)
+  const SampledSweepResult down = sweep(a, {1}, {0, 0, -1}, eps);
+  CHECK_FALSE(down.free);
+  CHECK(down.blocking_part == 0);
+  CHECK(down.blocked_at == doctest::Approx(eps).epsilon(1e-9));
+  // the block leaves upward; the cube with the block on top of it too
+  CHECK(sweep(a, {2}, {0, 0, 1}, eps).free);
+  CHECK(sweep(a, {1, 2}, {0, 0, 1}, eps).free);
+  // the same answer on one thread
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const SampledSweepResult one = sweep(a, {1}, {0, 0, 1}, eps);
+  omp_set_num_threads(threads);
+  CHECK(one.blocked_at == up.blocked_at);
+  CHECK(one.blocking_part == up.blocking_part);
+  CHECK(one.rays == up.rays);
+}
+
+TEST_CASE("a pin thinner than the sample spacing in a plate's way: the pin's own samples find it") {
+  // the plate's samples are 4 mm apart; the pin is 0.5 mm across, standing in the plate's path
+  const Assembly a = make_assembly("pin", Units::mm,
+                                   {{"floor", make_box({-50, -50, -5}, {150, 50, 0})},
+                                    {"plate", make_box({0, -20, 0}, {40, 20, 10})},
+                                    {"pin", make_box({80.1, 1.3, 0}, {80.6, 1.8, 30})}});
+  const SampledSweepResult r = sweep(a, {1}, {1, 0, 0}, 0.01, 4);
+  CHECK_FALSE(r.free);
+  CHECK(r.blocking_part == 2);
+  CHECK(r.blocked_at == doctest::Approx(40.1 + 0.01).epsilon(1e-9));
+  // and the pin, moving, meets the plate
+  const SampledSweepResult back = sweep(a, {2}, {-1, 0, 0}, 0.01, 4);
+  CHECK_FALSE(back.free);
+  CHECK(back.blocking_part == 1);
+}
+
+TEST_CASE("the floor: free of the rest but below the lowest point; a fastened pair does not collide") {
+  // a cube on the floor under an arch (one part of three blocks), leaving along the arch's opening
+  TriMesh arch = make_box({0, 0, 0}, {5, 10, 19.99});
+  append(arch, make_box({25, 0, 0}, {30, 10, 19.99}));
+  append(arch, make_box({0, 0, 20}, {30, 10, 25}));
+  const Assembly a = make_assembly("floor", Units::mm, {{"arch", arch}, {"cube", make_box({10, 0, 0}, {20, 10, 10})}});
+  const SampledSweepResult down_out = sweep(a, {1}, Vector3d(0, 1, -0.2), 0.01);
+  CHECK_FALSE(down_out.free);
+  CHECK(down_out.floor);
+  CHECK(down_out.blocking_part == -1);
+  CHECK(sweep(a, {1}, Vector3d(0, 1, 0.2), 0.01).free);
+  CHECK(sweep(a, {1}, Vector3d(0, 1, 0), 0.01).free);
+  CHECK(sweep(a, {1}, Vector3d(0, 0, 1), 0.01).blocking_part == 0);  // up into the arch's top
+
+  // a pin pressed 0.2 mm deep into a block's face, then pushed sideways: blocked, unless the pair is a joint
+  Assembly pressed =
+      make_assembly("pressed", Units::mm,
+                    {{"block", make_box({0, 0, 0}, {20, 20, 10})}, {"pin", make_box({8, 8, 9.8}, {12, 12, 30})}});
+  Joint fit;  // the loader takes a layer this thin for a slight overlap, not a fit: the joint by hand
+  fit.a = 0, fit.b = 1, fit.kind = JointKind::planar, fit.axis = {0, 0, 1};
+  pressed.joints = {fit};
+  CHECK(sweep(pressed, {1}, {1, 0, 0}, 0.01).free);
+  CHECK(sweep(pressed, {1}, {0, 0, 1}, 0.01).free);
+  pressed.joints.clear();
+  const SampledSweepResult sideways = sweep(pressed, {1}, {1, 0, 0}, 0.01);
+  CHECK_FALSE(sideways.free);
+  CHECK(sideways.blocking_part == 0);
+  CHECK(sweep(pressed, {1}, {0, 0, 1}, 0.01).free);  // along the fit: it only leaves the block
+}
+
+TEST_CASE("the sampled sweep agrees with the exact engine on every fixture and product, every part, 26 directions") {
+  std::vector<Case> cases = fixtures::all();
+  cases.push_back(products::motor_driver());
+  cases.push_back(products::module_box());
+  std::size_t compared = 0, disagreements = 0;
+  for (const Case& c : cases) {
+    const Assembly a = assembly_of(c);
+    const LiaisonGraph graph = find_contacts(a);
+    const auto exact = make_exact_engine(a);
+    const double tol = graph.distance_tolerance;
+    for (std::size_t p = 0; p < a.parts.size(); ++p)
+      for (int x = -1; x <= 1; ++x)
+        for (int y = -1; y <= 1; ++y)
+          for (int z = -1; z <= 1; ++z) {
+            if (!x && !y && !z) continue;
+            const Vector3d u = Vector3d(x, y, z).normalized();
+            SweepRequest q;
+            q.moving = {p};
+            q.obstacle.assign(a.parts.size(), 1);
+            q.obstacle[p] = 0;
+            q.direction = u;
+            q.tolerance = tol;
+            Box3 rest;
+            for (std::size_t r = 0; r < a.parts.size(); ++r)
+              if (r != p) rest.extend(a.parts[r].mass.bounds);
+            q.distance = clearing_distance(a.parts[p].mass.bounds, rest, u);
+            const SweepHit hit = exact->sweep(q);
+            const SampledSweepResult s = sweep(a, {p}, u, tol);
+            const bool sampled_blocked = !s.free && !s.floor;
+            ++compared;
+            if (sampled_blocked != !hit.free()) {
+              ++disagreements;
+              MESSAGE(c.name << ": " << a.parts[p].name << " along (" << x << ", " << y << ", " << z << "): exact "
+                             << (hit.free() ? "free" : "blocked by " + a.parts[hit.part].name) << ", sampled "
+                             << (sampled_blocked ? "blocked by " + a.parts[s.blocking_part].name : "free"));
+            }
+          }
+  }
+  MESSAGE(compared << " sweeps compared");
+  CHECK(compared > 1000);
+  CHECK(disagreements == 0);
+}
+
+TEST_CASE("verify refuses a step an engine let through: the sampled sweep sees the block above") {
+  const Assembly a = make_assembly("gap", Units::mm,
+                                   {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
+                                    {"cube", make_box({0, 0, 0}, {10, 10, 10})},
+                                    {"block", make_box({-5, -5, 30}, {15, 15, 40})}});
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  const BlindEngine blind(*exact);
+  // the cube first, upward, through the block; then the block, then the plate is alone
+  std::vector<PlanStep> steps(2);
+  steps[0].moving = {"cube"};
+  steps[0].direction = {0, 0, 1};
+  steps[0].gravity = a.gravity;
+  steps[1].moving = {"block"};
+  steps[1].direction = {0, 0, 1};
+  steps[1].gravity = a.gravity;
+  const Verdict fooled = verify_plan(a, graph, blind, steps);
+  CHECK_FALSE(fooled.valid);
+  CHECK(fooled.step == 0);
+  CHECK(fooled.reason.find("meets 'block'") != std::string::npos);
+  CHECK(fooled.reason.find("sampled sweep") != std::string::npos);
+  // the honest engine refuses it itself
+  const Verdict honest = verify_plan(a, graph, *exact, steps);
+  CHECK_FALSE(honest.valid);
+  CHECK(honest.reason.find("sampled sweep") == std::string::npos);
+  // the other order verifies under both
+  std::swap(steps[0], steps[1]);
+  CHECK(verify_plan(a, graph, blind, steps).valid);
+  CHECK(verify_plan(a, graph, *exact, steps).valid);
+}
