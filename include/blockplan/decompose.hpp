@@ -56,6 +56,12 @@ struct PlanOptions {
   /// half the RAM.
   std::size_t memory_budget = 0;
   DigRecords record_digs = DigRecords::automatic;
+  /// Savings that do not change the plan (the tests hold them to that): a node that keeps its
+  /// parent's base reads the parent's DIG rows instead of computing its own; a set found locked or
+  /// blocked is not checked again while everything its verdict rested on stays. Off: slower, the
+  /// same plan (validations and DIG counts aside).
+  bool reuse_digs = true;
+  bool reuse_verdicts = true;
   /// Receives every decision as one line (nuclei, each growth step with τ before and after and
   /// lock changes, each validation with its outcome and blocking part); null: silent.
   std::function<void(const std::string&)> explain;

@@ -1,0 +1,191 @@
+#include "layer.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "blockplan/part_set.hpp"
+#include "blockplan/stability.hpp"
+#include "blockplan/text.hpp"
+
+namespace blockplan::detail {
+namespace {
+
+std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return part_set_text(a, parts, 8); }
+
+void say(const LayerContext& ctx, const std::string& line) {
+  if (ctx.explain) ctx.explain(line);
+}
+
+/// One removal tried: accepted (with the reference it leaves), or refused with the reason.
+struct Attempt {
+  std::optional<LayerRemoval> removal;
+  std::vector<std::size_t> reference;
+  std::string refusal;  ///< describe(): what it ran into
+};
+
+/// S leaving what is left of the layer, in `pose`.
+Attempt attempt(LayerContext& ctx, const NodeState& node, const Layer& layer, const std::vector<std::size_t>& S,
+                const Eigen::Vector3d& pose, std::optional<Eigen::Vector3d> turned_from = std::nullopt,
+                bool hold_lone_part = false) {
+  RemovalQuery q;
+  q.node = node.id;
+  q.moving = S;
+  q.reference = without(layer.rest, S);
+  q.gravity = pose;
+  q.hold_lone_part = hold_lone_part;
+  const Removal r = ctx.cache.check(q);
+  Attempt out;
+  const double tau = ctx.tau(S);
+  if (ctx.explain || !r.removable()) {
+    RemovalRequest request;
+    request.moving = S;
+    request.reference = q.reference;
+    request.gravity = pose;
+    const std::string what = describe(ctx.assembly, request, r);
+    if (ctx.explain) {
+      std::ostringstream s;
+      s << "  validate (τ " << tau << "): " << what;
+      say(ctx, s.str());
+    }
+    if (!r.removable()) {
+      out.refusal = what;
+      return out;
+    }
+  }
+  LayerRemoval removal;
+  removal.moving = S;
+  removal.reference_size = q.reference.size();
+  removal.held_part = r.held ? static_cast<int>(q.reference.front()) : -1;
+  removal.tau = tau;
+  removal.removal = r;
+  removal.gravity_before = turned_from.value_or(pose);
+  removal.turned = turned_from.has_value();
+  out.removal = std::move(removal);
+  out.reference = std::move(q.reference);
+  return out;
+}
+
+/// The layer with the accepted removal added: its reference is what is left, its pose the pose now.
+Layer accepted(Layer layer, Attempt attempt) {
+  layer.rest = std::move(attempt.reference);
+  layer.gravity = attempt.removal->removal.gravity;
+  layer.removals.push_back(std::move(*attempt.removal));
+  return layer;
+}
+
+}  // namespace
+
+Layer empty_layer(const NodeState& node) {
+  Layer layer;
+  layer.rest = node.parts;
+  layer.gravity = node.gravity;
+  return layer;
+}
+
+Layer candidate_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::vector<std::size_t>>& sets,
+                      Layer layer) {
+  const bool reduction = ctx.options.method == PlanMethod::blocking_reduction;
+  for (const auto& S : sets) {
+    if (const double tau = ctx.tau(S); reduction && tau > ctx.options.f_accept) {
+      std::ostringstream s;
+      s << "  skip " << names(ctx.assembly, S) << ": τ " << tau << " > f_accept " << ctx.options.f_accept;
+      say(ctx, s.str());
+      continue;
+    }
+    if (Attempt a = attempt(ctx, node, layer, S, layer.gravity); a.removal)
+      layer = accepted(std::move(layer), std::move(a));
+  }
+  return layer;
+}
+
+std::vector<std::size_t> singles_order(const LayerContext& ctx, const NodeState& node) {
+  std::vector<std::pair<double, std::size_t>> by_tau;
+  for (std::size_t p : without(node.parts, {node.base})) by_tau.push_back({ctx.tau({p}), p});
+  std::stable_sort(by_tau.begin(), by_tau.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::size_t> singles;
+  for (const auto& entry : by_tau) singles.push_back(entry.second);
+  singles.push_back(node.base);
+  return singles;
+}
+
+Layer singles_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& singles, Layer layer) {
+  say(ctx, "  no group leaves: trying single parts");
+  for (std::size_t p : singles) {
+    if (!layer.empty()) {
+      // a further single joins the layer only if it could leave the whole node, so that the
+      // layer's removals do not depend on each other's order (a precedence layer), and only in the
+      // pose the layer began in
+      if (p == node.base || (layer.gravity - node.gravity).norm() > 1e-12) break;
+      RemovalQuery whole;
+      whole.node = node.id;
+      whole.moving = {p};
+      whole.reference = without(node.parts, {p});
+      whole.gravity = layer.gravity;
+      if (!ctx.cache.check(whole).removable()) continue;
+    }
+    Attempt a = attempt(ctx, node, layer, {p}, layer.gravity);
+    if (a.removal) layer = accepted(std::move(layer), std::move(a));
+    else if (layer.empty()) layer.refusals.push_back(std::move(a.refusal));
+  }
+  return layer;
+}
+
+std::vector<BlockingGroup> node_blocking_groups(const LayerContext& ctx, const NodeState& node) {
+  if (node.parts.size() > kBlockingGroupsUpTo) {
+    say(ctx, "  no single part leaves; " + std::to_string(node.parts.size()) +
+                 " parts are more than the blocking-graph search takes (" + std::to_string(kBlockingGroupsUpTo) + ")");
+    return {};
+  }
+  BlockingGroupOptions options;
+  options.tolerance = ctx.tolerance;
+  std::vector<BlockingGroup> groups =
+      blocking_groups(ctx.assembly, ctx.graph, ctx.engine, node.parts, node.base, options);
+  say(ctx, "  no single part leaves: " + std::to_string(groups.size()) + " sets of the directional blocking graphs");
+  return groups;
+}
+
+Layer group_layer(LayerContext& ctx, const NodeState& node, const std::vector<BlockingGroup>& groups, Layer layer,
+                  const Eigen::Vector3d& pose, std::optional<Eigen::Vector3d> turned_from) {
+  for (std::size_t k = 0; k < std::min(groups.size(), kBlockingGroupsTried); ++k) {
+    const BlockingGroup& group = groups[k];
+    say(ctx, "  blocking graph along " + direction_text(group.direction) + ": " + names(ctx.assembly, group.parts));
+    if (Attempt a = attempt(ctx, node, layer, group.parts, pose, turned_from); a.removal)
+      return accepted(std::move(layer), std::move(a));
+  }
+  return layer;
+}
+
+Layer turned_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& singles,
+                   const std::vector<BlockingGroup>& groups, Layer layer) {
+  // in this pose every single removal leaves something that cannot stand (a plate held up by the one
+  // post left in it): turn the node onto its other stable resting poses and try again
+  const Eigen::Vector3d g = layer.gravity;
+  std::vector<RestingPose> poses = resting_poses(ctx.assembly, node.parts, ctx.tolerance);
+  std::stable_sort(poses.begin(), poses.end(),
+                   [&](const RestingPose& x, const RestingPose& y) { return x.gravity.dot(g) > y.gravity.dot(g); });
+  for (const RestingPose& pose : poses) {
+    if ((pose.gravity - g).norm() < 1e-9) continue;
+    say(ctx, "  turning the subassembly to rest on gravity " + direction_text(pose.gravity));
+    for (std::size_t p : singles)
+      if (Attempt a = attempt(ctx, node, layer, {p}, pose.gravity, g); a.removal)
+        return accepted(std::move(layer), std::move(a));
+    if (Layer turned = group_layer(ctx, node, groups, layer, pose.gravity, g); !turned.empty()) return turned;
+  }
+  return layer;
+}
+
+Layer held_part_layer(LayerContext& ctx, const NodeState& node, Layer layer) {
+  const Eigen::Vector3d g = layer.gravity;
+  std::vector<Eigen::Vector3d> poses{g};
+  for (const RestingPose& pose : resting_poses(ctx.assembly, node.parts, ctx.tolerance))
+    if ((pose.gravity - g).norm() > 1e-9) poses.push_back(pose.gravity);
+  const std::size_t other = node.parts[0] == node.base ? node.parts[1] : node.parts[0];
+  for (std::size_t k = 0; k < poses.size(); ++k)
+    for (std::size_t p : {other, node.base})
+      if (Attempt a = attempt(ctx, node, layer, {p}, poses[k], k == 0 ? std::nullopt : std::optional(g), true);
+          a.removal)
+        return accepted(std::move(layer), std::move(a));
+  return layer;
+}
+
+}  // namespace blockplan::detail

@@ -1,0 +1,98 @@
+// A node's precedence layer (paper §III-E, §III-F): the sets that leave the node, in order, each
+// validated against what the earlier ones left. The stages below each take the layer as it stands
+// and give it back with what they added; the planner (decompose.cpp) runs them in turn until one
+// adds something:
+//   1. the candidate sets of the method (τ_S ≤ f_accept for blocking reduction), in their order;
+//   2. single parts, least blocked first (those that could leave the whole node join one another);
+//   3. the closed sets of the directional blocking graphs, smallest first;
+//   4. each stable resting pose of the node, the smallest turn first: single parts, then 3.;
+//   5. a two-part node by the given rule: the part left behind held while the other leaves.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "blockplan/blocking_groups.hpp"
+#include "blockplan/decompose.hpp"
+#include "removal_cache.hpp"
+
+namespace blockplan::detail {
+
+/// The node being split.
+struct NodeState {
+  int id = -1;
+  std::vector<std::size_t> parts;  ///< W, sorted
+  std::size_t base = 0;
+  Eigen::Vector3d gravity{0, 0, -1};  ///< the pose it is split in
+};
+
+/// One set accepted into the layer.
+struct LayerRemoval {
+  std::vector<std::size_t> moving;
+  std::size_t reference_size = 0;  ///< parts it left behind
+  int held_part = -1;              ///< Removal::held: the one part left, held meanwhile
+  double tau = 0;                  ///< τ_S within the node
+  Removal removal;
+  Eigen::Vector3d gravity_before{0, 0, -1};  ///< the pose before (differs from removal.gravity when turned)
+  bool turned = false;                       ///< the node was turned onto another resting pose first
+};
+
+struct Layer {
+  std::vector<LayerRemoval> removals;  ///< in the order they are carried out
+  std::vector<std::size_t> rest;       ///< the node less the sets out, sorted
+  Eigen::Vector3d gravity{0, 0, -1};   ///< the pose now
+  /// Why each single part failed in the node's own pose (stage 2), for the message if nothing leaves.
+  std::vector<std::string> refusals;
+  bool empty() const { return removals.empty(); }
+};
+
+/// What every stage reads. The cache remembers verdicts across nodes.
+struct LayerContext {
+  const Assembly& assembly;
+  const LiaisonGraph& graph;
+  const GeometryEngine& engine;
+  const PlanOptions& options;
+  double tolerance;  ///< removal_tolerance
+  RemovalCache& cache;
+  std::function<double(const std::vector<std::size_t>&)> tau;  ///< τ_S within the node; 0 without a DIG
+  std::function<void(const std::string&)> explain;             ///< null: silent
+};
+
+/// The layer before anything leaves: the whole node, in its pose.
+Layer empty_layer(const NodeState& node);
+
+/// Stage 1: `sets` in order, each validated against what is left; for blocking reduction, sets with
+/// τ_S above f_accept are skipped unvalidated.
+Layer candidate_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::vector<std::size_t>>& sets,
+                      Layer layer);
+
+/// The parts stage 2 and 4 try, in order: all but the base by τ (stable), then the base.
+std::vector<std::size_t> singles_order(const LayerContext& ctx, const NodeState& node);
+
+/// Stage 2: the first single part that leaves, then every further one that could leave the whole
+/// node (so that the layer's removals do not depend on each other's order), in the node's pose.
+Layer singles_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& singles, Layer layer);
+
+/// The directional blocking graphs' sets of the node (stage 3), or none for a node of more than
+/// kBlockingGroupsUpTo parts (each costs a sweep per part, direction and blocker).
+std::vector<BlockingGroup> node_blocking_groups(const LayerContext& ctx, const NodeState& node);
+constexpr std::size_t kBlockingGroupsUpTo = 40;
+constexpr std::size_t kBlockingGroupsTried = 24;  ///< the smallest this many are validated
+
+/// Stage 3: the first of `groups` that leaves in `pose`; `turned_from`: the pose before a turn.
+Layer group_layer(LayerContext& ctx, const NodeState& node, const std::vector<BlockingGroup>& groups, Layer layer,
+                  const Eigen::Vector3d& pose, std::optional<Eigen::Vector3d> turned_from);
+
+/// Stage 4: in each other resting pose of the node, the smallest turn first, the first single part
+/// that leaves, else the first group.
+Layer turned_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& singles,
+                   const std::vector<BlockingGroup>& groups, Layer layer);
+
+/// Stage 5 (StabilityRule::given, two parts): one part leaves while the other is held, in the
+/// node's pose, then in each other resting pose.
+Layer held_part_layer(LayerContext& ctx, const NodeState& node, Layer layer);
+
+}  // namespace blockplan::detail

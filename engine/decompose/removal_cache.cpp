@@ -1,0 +1,38 @@
+#include "removal_cache.hpp"
+
+#include <algorithm>
+
+namespace blockplan::detail {
+
+Removal RemovalCache::check(const RemovalQuery& q) {
+  std::vector<std::size_t> key = q.moving;
+  std::sort(key.begin(), key.end());
+  if (reuse_) {
+    auto same_answer_in = [&](const Removal& r) {
+      const bool free_all_round = r.freedom.type == FreedomType::cone && r.freedom.shape == ConeShape::sphere;
+      return (r.gravity - q.gravity).norm() < 1e-12 || r.verdict == RemovalVerdict::locked || !free_all_round;
+    };
+    auto still_there = [&](std::size_t d) { return std::binary_search(q.reference.begin(), q.reference.end(), d); };
+    if (const auto it = stuck_.find(key);
+        it != stuck_.end() && same_answer_in(it->second) &&
+        std::all_of(it->second.depends_on.begin(), it->second.depends_on.end(), still_there)) {
+      ++reused_;
+      return it->second;
+    }
+  }
+  RemovalRequest request;
+  request.moving = q.moving;
+  request.reference = q.reference;
+  request.gravity = q.gravity;
+  RemovalOptions options = options_;
+  options.hold_lone_part = q.hold_lone_part;
+  if (before_check_) before_check_(checks_, q.node);
+  Removal r = check_removal(assembly_, graph_, engine_, request, options);
+  ++checks_;
+  if (!reuse_) return r;
+  if (r.verdict == RemovalVerdict::locked || r.verdict == RemovalVerdict::blocked) stuck_[key] = r;
+  else stuck_.erase(key);
+  return r;
+}
+
+}  // namespace blockplan::detail

@@ -1,0 +1,58 @@
+// The planner's removal checks, with the verdicts worth remembering: a set that was locked or
+// blocked stays so while every part its verdict rests on stays (Removal::depends_on), so asking
+// again costs a lookup instead of the sweeps.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <vector>
+
+#include "blockplan/removal.hpp"
+
+namespace blockplan::detail {
+
+struct RemovalQuery {
+  int node = -1;                       ///< the tree node asking (progress only)
+  std::vector<std::size_t> moving;     ///< S
+  std::vector<std::size_t> reference;  ///< R, sorted
+  Eigen::Vector3d gravity{0, 0, -1};
+  bool hold_lone_part = false;  ///< RemovalOptions::hold_lone_part for this check
+};
+
+class RemovalCache {
+ public:
+  /// `reuse`: answer from remembered verdicts (PlanOptions::reuse_verdicts); `before_check`: called
+  /// with the checks run so far and the asking node before each new one (progress).
+  RemovalCache(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
+               const RemovalOptions& options, bool reuse, std::function<void(std::size_t, int)> before_check = {})
+      : assembly_(assembly),
+        graph_(graph),
+        engine_(engine),
+        options_(options),
+        reuse_(reuse),
+        before_check_(std::move(before_check)) {}
+
+  /// check_removal, or the remembered verdict on the same set when it was locked or blocked and
+  /// every part it rested on is still in the reference. Parts leaving cannot free a direction whose
+  /// first obstacle stays, so the answer is the same. The pose does not matter unless the set was
+  /// free all round (its first direction is then straight up): its contacts give the directions,
+  /// the sweeps do not see gravity, and a turned subassembly can only add the floor and stability
+  /// to what stops it.
+  Removal check(const RemovalQuery& query);
+
+  std::size_t checks() const { return checks_; }  ///< check_removal calls
+  std::size_t reused() const { return reused_; }  ///< answers remembered
+
+ private:
+  const Assembly& assembly_;
+  const LiaisonGraph& graph_;
+  const GeometryEngine& engine_;
+  const RemovalOptions& options_;
+  bool reuse_;
+  std::function<void(std::size_t, int)> before_check_;
+  std::map<std::vector<std::size_t>, Removal> stuck_;  ///< by set: its last verdict, if locked or blocked
+  std::size_t checks_ = 0, reused_ = 0;
+};
+
+}  // namespace blockplan::detail

@@ -1,0 +1,322 @@
+// The planner's decision points, each on a case built so the decision is known: the nuclei gap cut,
+// each growth rule alone, the f_accept skip, the singles layer's order independence, and the two
+// savings (DIG rows of the parent, remembered verdicts) against doing the work again.
+#include <doctest/doctest.h>
+
+#include <memory>
+
+#include "blockplan/cases.hpp"
+#include "blockplan/pipeline.hpp"
+#include "blockplan/primitives.hpp"
+#include "blockplan/removal.hpp"
+#include "growth.hpp"
+#include "layer.hpp"
+#include "node_dig.hpp"
+#include "removal_cache.hpp"
+
+using namespace blockplan;
+using Eigen::Vector3d;
+
+namespace {
+
+/// n boxes in a row, 2 mm apart (none touches: the contacts below are the graph's, by hand); box k
+/// has edge sizes[k] mm.
+Assembly boxes(const std::vector<double>& sizes) {
+  std::vector<PartMesh> parts;
+  double x = 0;
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    parts.push_back({"p" + std::to_string(k), make_box({x, 0, 0}, {x + sizes[k], sizes[k], sizes[k]})});
+    x += sizes[k] + 2;
+  }
+  return make_assembly("boxes", Units::mm, parts);
+}
+
+/// A contact from part a into part b (a < b not required) with the given normals, area 1 each.
+void touch(LiaisonGraph& g, std::size_t a, std::size_t b, std::vector<Vector3d> normals, double area = 1) {
+  Contact c;
+  c.a = std::min(a, b), c.b = std::max(a, b);
+  for (const Vector3d& n : normals) c.normals.push_back({a < b ? n : Vector3d(-n), area});
+  c.area = area * static_cast<double>(normals.size());
+  g.contacts.push_back(c);
+}
+
+LiaisonGraph graph_of(std::size_t n, std::vector<Contact> contacts = {}) {
+  LiaisonGraph g;
+  g.part_count = n;
+  g.distance_tolerance = 0.01;
+  g.contacts = std::move(contacts);
+  return g;
+}
+
+void finish(LiaisonGraph& g) {
+  std::sort(g.contacts.begin(), g.contacts.end(),
+            [](const Contact& x, const Contact& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  index_contacts(g);
+}
+
+/// A DIG by hand: entries (i, j, w_ij).
+std::shared_ptr<const Dig> dig_of(std::size_t n, std::vector<std::tuple<std::size_t, std::size_t, double>> entries) {
+  auto d = std::make_shared<Dig>();
+  d->rows.resize(n);
+  std::sort(entries.begin(), entries.end());
+  for (const auto& [i, j, w] : entries) d->rows[i].push_back({j, w});
+  return d;
+}
+
+std::vector<std::vector<std::size_t>> grow(const Assembly& a, const LiaisonGraph& g, std::shared_ptr<const Dig> dig,
+                                           std::size_t base, std::vector<std::size_t> nuclei, bool lookahead = false) {
+  std::vector<std::size_t> parts;
+  for (std::size_t p = 0; p < a.parts.size(); ++p) parts.push_back(p);
+  const detail::NodeDig node_dig(std::move(dig), parts, a.parts.size());
+  detail::GrowthRequest r;
+  r.assembly = &a;
+  r.graph = &g;
+  r.parts = parts;
+  r.base = base;
+  r.nuclei = std::move(nuclei);
+  r.dig = &node_dig;
+  r.lookahead = lookahead;
+  return detail::grow_sets(r);
+}
+
+using Sets = std::vector<std::vector<std::size_t>>;
+
+// The six axis directions, for locking a part by its contacts.
+const Vector3d X{1, 0, 0}, Y{0, 1, 0}, Z{0, 0, 1};
+
+}  // namespace
+
+TEST_CASE(
+    "nuclei: the parts above the largest gap of the fitness scores; equal gaps cut at the first; no gap keeps all") {
+  FitnessWeights volume_only;
+  volume_only.contact_area = volume_only.liaisons = 0;
+  {
+    const Assembly a = boxes({20, 8, 7.6, 4, 3});  // p0 is the base
+    LiaisonGraph g = graph_of(5);
+    finish(g);
+    // scores: 1, 0.857, 0.125, 0.053 → the largest gap lies after the second
+    CHECK(find_nuclei(a, g, {0, 1, 2, 3, 4}, 0, volume_only) == std::vector<std::size_t>{1, 2});
+    // without p2, the gap after p1 is the largest
+    CHECK(find_nuclei(a, g, {0, 1, 3, 4}, 0, volume_only) == std::vector<std::size_t>{1});
+  }
+  {
+    // contact areas 4, 3, 2, 1 (with the base): scores 1, 0.75, 0.5, 0.25, gaps equal → cut after the first
+    FitnessWeights area_only;
+    area_only.volume = area_only.liaisons = 0;
+    const Assembly a = boxes({20, 5, 5, 5, 5});
+    LiaisonGraph g = graph_of(5);
+    for (std::size_t k = 1; k <= 4; ++k) touch(g, k, 0, {Z}, 5.0 - static_cast<double>(k));
+    finish(g);
+    CHECK(find_nuclei(a, g, {0, 1, 2, 3, 4}, 0, area_only) == std::vector<std::size_t>{1});
+  }
+  {
+    // equal scores: every candidate, by index
+    const Assembly a = boxes({20, 5, 5, 5});
+    LiaisonGraph g = graph_of(4);
+    finish(g);
+    CHECK(find_nuclei(a, g, {0, 1, 2, 3}, 0, volume_only) == std::vector<std::size_t>{1, 2, 3});
+  }
+  {
+    // liaisons only: p3 touches three parts, the others one each → p3 alone
+    FitnessWeights liaisons_only;
+    liaisons_only.volume = liaisons_only.contact_area = 0;
+    const Assembly a = boxes({20, 5, 5, 5});
+    LiaisonGraph g = graph_of(4);
+    touch(g, 3, 0, {Z});
+    touch(g, 3, 1, {X});
+    touch(g, 3, 2, {Y});
+    finish(g);
+    CHECK(find_nuclei(a, g, {0, 1, 2, 3}, 0, liaisons_only) == std::vector<std::size_t>{3});
+  }
+}
+
+TEST_CASE("growth: τ not rising accepts, τ rising rejects") {
+  // p1 (nucleus) is blocked by its neighbour p2 (w = 0.5); p2 by nothing, or by p3 (w = 0.9)
+  const Assembly a = boxes({20, 5, 5, 5});
+  LiaisonGraph g = graph_of(4);
+  touch(g, 0, 1, {Z});
+  touch(g, 1, 2, {Z});
+  touch(g, 0, 2, {Z});
+  finish(g);
+  CHECK(grow(a, g, dig_of(4, {{1, 2, 0.5}}), 0, {1}) == Sets{{1, 2}});            // τ 0.5 → 0
+  CHECK(grow(a, g, dig_of(4, {{1, 2, 0.5}, {2, 3, 0.9}}), 0, {1}) == Sets{{1}});  // τ 0.5 → 0.9
+  // equal τ joins (does not rise)
+  CHECK(grow(a, g, dig_of(4, {{1, 2, 0.5}, {2, 3, 0.5}}), 0, {1}) == Sets{{1, 2}});
+  // a part taken by an earlier nucleus is not grown into again, and is no nucleus of its own
+  CHECK(grow(a, g, dig_of(4, {{1, 2, 0.5}}), 0, {1, 2}) == Sets{{1, 2}});
+}
+
+TEST_CASE("growth: a part that frees a locked set joins even if τ rises; one that would lock a free set never does") {
+  const Assembly a = boxes({20, 5, 5, 5});
+  {
+    // p1 is locked: the base holds it on five sides and p2 on the sixth; with p2 it may go along +y
+    LiaisonGraph g = graph_of(4);
+    touch(g, 0, 1, {Z, -Z, X, -X, Y});
+    touch(g, 2, 1, {-Y});
+    finish(g);
+    // p2 is blocked by p3 (τ rises from 0 to 0.9) and still joins
+    CHECK(grow(a, g, dig_of(4, {{2, 3, 0.9}}), 0, {1}) == Sets{{1, 2}});
+  }
+  {
+    // p1 is free (+z); p2 is held by the base on every side but one, which p1 covers: together locked
+    LiaisonGraph g = graph_of(4);
+    touch(g, 0, 1, {Z});
+    touch(g, 0, 2, {-Z, X, -X, Y, -Y});
+    touch(g, 1, 2, {-Z});
+    finish(g);
+    // p2 blocks p1 (w = 0.8): τ would fall from 0.8 to 0, but the set would be locked
+    CHECK(grow(a, g, dig_of(4, {{1, 2, 0.8}}), 0, {1}) == Sets{{1}});
+  }
+}
+
+TEST_CASE("growth: with lookahead a rejected neighbour joins with its own neighbour when the pair lowers τ") {
+  // p1 blocked by p2 (0.5); p2 blocked by p3 (0.9): p2 alone raises τ to 0.9, p2 with p3 lowers it to 0
+  const Assembly a = boxes({20, 5, 5, 5});
+  LiaisonGraph g = graph_of(4);
+  touch(g, 0, 1, {Z});
+  touch(g, 1, 2, {Z});
+  touch(g, 2, 3, {Z});
+  finish(g);
+  const auto dig = dig_of(4, {{1, 2, 0.5}, {2, 3, 0.9}});
+  CHECK(grow(a, g, dig, 0, {1}, false) == Sets{{1}});
+  CHECK(grow(a, g, dig, 0, {1}, true) == Sets{{1, 2, 3}});
+}
+
+TEST_CASE("growth: the queue takes the most blocking neighbour first") {
+  // p1 is blocked by p2 (0.3) and by p3 (0.6); p2 and p3 block each other (0.7) so only the first to
+  // join keeps τ from rising: p3, the more blocking
+  const Assembly a = boxes({20, 5, 5, 5});
+  LiaisonGraph g = graph_of(4);
+  touch(g, 0, 1, {Z});
+  touch(g, 1, 2, {Z});
+  touch(g, 1, 3, {Z});
+  finish(g);
+  const auto dig = dig_of(4, {{1, 2, 0.3}, {1, 3, 0.6}, {3, 2, 0.7}, {2, 3, 0.7}});
+  // {1} τ 0.9; + p3: τ = 0.3 + 0.7 = 1.0 > 0.9, rejected; + p2: τ = 0.6 + 0.7 = 1.3, rejected
+  CHECK(grow(a, g, dig, 0, {1}) == Sets{{1}});
+  // with p3's row lighter, p3 joins first (τ 0.9 → 0.3 + 0.2), and then p2 (τ → 0)
+  const auto lighter = dig_of(4, {{1, 2, 0.3}, {1, 3, 0.6}, {3, 2, 0.2}, {2, 3, 0.7}});
+  CHECK(grow(a, g, lighter, 0, {1}) == Sets{{1, 2, 3}});
+  // with p2 the more blocking, p2 comes first and raises τ (0.9 → 0.3 + 0.7): it stays out for good,
+  // and p3 then joins (τ → 0.6 + 0.2): the order decides the set
+  const auto p2_first = dig_of(4, {{1, 2, 0.6}, {1, 3, 0.3}, {3, 2, 0.2}, {2, 3, 0.7}});
+  CHECK(grow(a, g, p2_first, 0, {1}) == Sets{{1, 3}});
+}
+
+namespace {
+
+/// A plate with a cube on it, a cube on that cube, and a cube beside: the stack's lower cube leaves
+/// only after the upper one.
+struct Stack {
+  Assembly assembly = make_assembly("stack", Units::mm,
+                                    {{"plate", make_box({0, 0, -5}, {60, 60, 0})},
+                                     {"lower", make_box({5, 5, 0}, {15, 15, 10})},
+                                     {"upper", make_box({5, 5, 10}, {15, 15, 20})},
+                                     {"beside", make_box({40, 40, 0}, {50, 50, 10})}});
+  LiaisonGraph graph = find_contacts(assembly);
+  std::unique_ptr<GeometryEngine> engine = make_exact_engine(assembly);
+  PlanOptions options;
+  detail::RemovalCache cache{assembly, graph, *engine, options.removal, true};
+  double tau_value = 0;
+  detail::LayerContext ctx() {
+    return {assembly,
+            graph,
+            *engine,
+            options,
+            removal_tolerance(options.removal, graph, assembly),
+            cache,
+            [this](const std::vector<std::size_t>&) { return tau_value; },
+            {}};
+  }
+  detail::NodeState node() const {
+    detail::NodeState n;
+    n.id = 0;
+    n.parts = {0, 1, 2, 3};
+    n.base = 0;
+    n.gravity = assembly.gravity;
+    return n;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("f_accept: a set with τ above it is skipped unvalidated; at it, validated") {
+  Stack s;
+  s.options.f_accept = 0.85;
+  s.tau_value = 0.851;
+  auto ctx = s.ctx();
+  const detail::Layer skipped = detail::candidate_layer(ctx, s.node(), {{2}}, detail::empty_layer(s.node()));
+  CHECK(skipped.empty());
+  CHECK(s.cache.checks() == 0);
+  s.tau_value = 0.85;
+  const detail::Layer taken = detail::candidate_layer(ctx, s.node(), {{2}}, detail::empty_layer(s.node()));
+  REQUIRE(taken.removals.size() == 1);
+  CHECK(s.cache.checks() == 1);
+  CHECK(taken.rest == std::vector<std::size_t>{0, 1, 3});
+  // other methods validate whatever τ
+  s.options.method = PlanMethod::belhadj;
+  s.tau_value = 2;
+  CHECK(detail::candidate_layer(ctx, s.node(), {{3}}, detail::empty_layer(s.node())).removals.size() == 1);
+}
+
+TEST_CASE("the singles layer: only parts that could leave the whole node join, so its order does not matter") {
+  Stack s;
+  auto ctx = s.ctx();
+  const std::vector<std::size_t> singles = detail::singles_order(ctx, s.node());
+  CHECK(singles.back() == 0);  // the base last
+  const detail::Layer layer = detail::singles_layer(ctx, s.node(), singles, detail::empty_layer(s.node()));
+  // the lower cube could follow the upper one, but not leave the whole node: it waits for the next level
+  std::vector<std::size_t> out;
+  for (const auto& r : layer.removals) out.push_back(r.moving.front());
+  std::sort(out.begin(), out.end());
+  CHECK(out == std::vector<std::size_t>{2, 3});
+  CHECK(layer.rest == std::vector<std::size_t>{0, 1});
+  // each member leaves the node without the others having gone, in any order
+  for (const auto& r : layer.removals) {
+    RemovalRequest q;
+    q.moving = r.moving;
+    q.reference = {0, 1, 2, 3};
+    q.reference.erase(std::find(q.reference.begin(), q.reference.end(), r.moving.front()));
+    q.gravity = s.assembly.gravity;
+    CHECK(check_removal(s.assembly, s.graph, *s.engine, q).removable());
+  }
+}
+
+TEST_CASE("the savings change nothing: parent DIG rows and remembered verdicts against recomputing them") {
+  std::vector<Case> cases{products::motor_driver(), products::module_box()};
+  for (const Case& c : fixtures::all())
+    if (c.name != "sealed_box") cases.push_back(c);
+  for (const Case& c : cases) {
+    CAPTURE(c.name);
+    const Assembly a = assembly_of(c);
+    auto plan = [&](bool digs, bool verdicts) {
+      PlanOptions o;
+      o.reuse_digs = digs;
+      o.reuse_verdicts = verdicts;
+      EngineOptions e;
+      e.kind = EngineKind::exact;
+      return plan_assembly(a, o, e);
+    };
+    const Plan both = plan(true, true), no_digs = plan(false, true), no_verdicts = plan(true, false);
+    for (const Plan* other : {&no_digs, &no_verdicts}) {
+      REQUIRE(other->steps.size() == both.steps.size());
+      for (std::size_t k = 0; k < both.steps.size(); ++k) {
+        CHECK(other->steps[k].moving == both.steps[k].moving);
+        CHECK((other->steps[k].direction - both.steps[k].direction).norm() == 0);
+        CHECK(other->steps[k].parent == both.steps[k].parent);
+      }
+      REQUIRE(other->nodes.size() == both.nodes.size());
+      for (std::size_t k = 0; k < both.nodes.size(); ++k) {
+        CHECK(other->nodes[k].parts == both.nodes[k].parts);
+        CHECK(other->nodes[k].tau == both.nodes[k].tau);
+      }
+    }
+    // every DIG computed afresh: one per node split; every verdict checked again: one check each
+    std::size_t splits = 0;
+    for (const TreeNode& n : both.nodes) splits += !n.leaf() && !n.children.empty();
+    CHECK(no_digs.digs == splits);
+    CHECK(both.digs <= no_digs.digs);
+    CHECK(no_verdicts.validations_reused == 0);
+    CHECK(no_verdicts.validations == both.validations + both.validations_reused);
+  }
+}
