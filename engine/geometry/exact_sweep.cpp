@@ -4,6 +4,12 @@
 // into one of those prisms. "Reaches into" means deeper than the tolerance ε: each prism is shrunk
 // by ε on every face before the obstacle triangle is clipped against it, so faces that touch at the
 // start, or slide along each other, or overlap by less than ε, do not collide.
+//
+// The same test runs the other way too: each obstacle triangle facing against the motion sweeps a
+// prism back along −u, and a moving triangle deeper than ε inside it collides. A prism narrower
+// than 2ε is empty once shrunk, so a moving part whose triangles are all that narrow (a pin a few ε
+// across, a thin shield going edge first) sweeps nothing of its own; the obstacle's prisms still
+// meet it. The sampled sweep of `verify` found such pins going through blocks in random assemblies.
 #include "exact_sweep.hpp"
 
 #include <algorithm>
@@ -75,7 +81,8 @@ struct Prism {
 
 struct QueryState {
   const Assembly* assembly;
-  std::size_t part;  ///< the obstacle whose scene is queried
+  std::size_t part;  ///< the part whose scene is queried
+  int obstacle;      ///< the obstacle a contact is charged to (the queried part, or the prism's own)
   const Prism* prism;
   double eps;
   SweepHit* best;
@@ -83,14 +90,46 @@ struct QueryState {
 
 bool visit(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
-  const std::size_t part = s->part;
-  const TriMesh& mesh = s->assembly->parts[part].mesh;
+  const TriMesh& mesh = s->assembly->parts[s->part].mesh;
   const auto t = static_cast<Eigen::Index>(args->primID);
   const double at = s->prism->first_contact(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), s->eps);
   SweepHit& best = *s->best;
-  if (at < best.distance || (at == best.distance && static_cast<int>(part) < best.part))
-    best = {static_cast<int>(part), at};
+  if (at < best.distance || (at == best.distance && s->obstacle < best.part)) best = {s->obstacle, at};
   return false;
+}
+
+/// Sphere queries along the prism of triangle (a, b, c) swept along `dir` over [0, D], in order,
+/// each no wider than it must be, into the scenes of the `near` parts; a contact found in one is
+/// exact for the whole prism, so once one is known the farther ones cannot beat it. `obstacle`:
+/// the part a contact is charged to, or −1 for the part whose triangle it is.
+void query_prism(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes, const Prism& prism,
+                 const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                 const Eigen::Vector3d& dir, double D, double eps,
+                 const std::vector<const std::pair<std::size_t, Box3>*>& near, int obstacle, SweepHit& best) {
+  const Eigen::Vector3d centre = (a + b + c) / 3;
+  const double radius = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
+  const double chunk = std::max(2 * radius, D / 64);
+  const int chunks = static_cast<int>(std::ceil(D / chunk));
+  QueryState state{&assembly, 0, obstacle, &prism, eps, &best};
+  for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
+    const Eigen::Vector3d at = centre + (k + 0.5) * chunk * dir;
+    const double reach = radius + chunk / 2 + eps;
+    const Box3 ball(at.array() - reach, at.array() + reach);
+    RTCPointQuery query;
+    query.x = static_cast<float>(at.x());
+    query.y = static_cast<float>(at.y());
+    query.z = static_cast<float>(at.z());
+    query.time = 0;
+    query.radius = static_cast<float>(reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
+    for (const auto* part : near) {
+      if (!part->second.intersects(ball)) continue;
+      state.part = part->first;
+      if (obstacle < 0) state.obstacle = static_cast<int>(part->first);
+      RTCPointQueryContext context;
+      rtcInitPointQueryContext(&context);
+      rtcPointQuery(part_scenes[part->first].get(), &query, &context, visit, &state);
+    }
+  }
 }
 
 }  // namespace
@@ -133,32 +172,40 @@ SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& p
         if (swept.intersects(obstacle.second)) near.push_back(&obstacle);
       if (near.empty()) continue;
 
-      const Prism prism(a, b, c, normal, u, D);
-      const Eigen::Vector3d centre = (a + b + c) / 3;
-      const double radius = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
-      // Sphere queries along the prism, in order, each no wider than it must be; a contact found
-      // in one is exact for the whole prism, so once one is known the farther ones cannot beat it.
-      const double chunk = std::max(2 * radius, D / 64);
-      const int chunks = static_cast<int>(std::ceil(D / chunk));
-      QueryState state{&assembly, 0, &prism, eps, &best};
-      for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
-        const Eigen::Vector3d at = centre + (k + 0.5) * chunk * u;
-        const double reach = radius + chunk / 2 + eps;
-        const Box3 ball(at.array() - reach, at.array() + reach);
-        RTCPointQuery query;
-        query.x = static_cast<float>(at.x());
-        query.y = static_cast<float>(at.y());
-        query.z = static_cast<float>(at.z());
-        query.time = 0;
-        query.radius = static_cast<float>(reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
-        for (const auto* obstacle : near) {
-          if (!obstacle->second.intersects(ball)) continue;
-          state.part = obstacle->first;
-          RTCPointQueryContext context;
-          rtcInitPointQueryContext(&context);
-          rtcPointQuery(part_scenes[obstacle->first].get(), &query, &context, visit, &state);
-        }
-      }
+      query_prism(assembly, part_scenes, Prism(a, b, c, normal, u, D), a, b, c, u, D, eps, near, -1, best);
+    }
+  }
+
+  // the other way: the obstacles' faces turned against the motion, swept back onto the moving set
+  Box3 moving_box;
+  std::vector<std::pair<std::size_t, Box3>> moving_boxes;  // each grown by the tolerance
+  for (std::size_t s : request.moving) {
+    const Box3& box = assembly.parts[s].mass.bounds;
+    moving_box.extend(box);
+    moving_boxes.emplace_back(s, Box3(box.min().array() - eps, box.max().array() + eps));
+  }
+  moving_box = Box3(moving_box.min().array() - eps, moving_box.max().array() + eps);
+  for (const auto& [j, grown] : obstacle_boxes) {
+    Box3 reach(grown.min() - D * u, grown.max() - D * u);
+    reach.extend(grown);
+    if (!reach.intersects(moving_box)) continue;
+    const TriMesh& mesh = assembly.parts[j].mesh;
+    for (Eigen::Index f = 0; f < mesh.triangle_count(); ++f) {
+      const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
+      Box3 swept;
+      for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x - D * u));
+      if (!swept.intersects(moving_box)) continue;
+      const Eigen::Vector3d n = (b - a).cross(c - a);
+      const double length = n.norm();
+      if (length == 0) continue;
+      const Eigen::Vector3d normal = n / length;
+      if (-normal.dot(u) * D <= 2 * eps) continue;
+      near.clear();
+      for (const auto& part : moving_boxes)
+        if (swept.intersects(part.second)) near.push_back(&part);
+      if (near.empty()) continue;
+      query_prism(assembly, part_scenes, Prism(a, b, c, normal, -u, D), a, b, c, -u, D, eps, near, static_cast<int>(j),
+                  best);
     }
   }
   if (best.part < 0) return {};
