@@ -13,7 +13,8 @@
 namespace test {
 
 /// Writes `plan` to `file` (plan.json), reads its steps back and replays them on `assembly` with
-/// `exact`; CHECKs that the replay accepts every step. Returns the verdict for further checks.
+/// `exact`; CHECKs that the replay accepts every step and that the sampled sweep agrees with each.
+/// Returns the verdict for further checks.
 inline blockplan::Verdict expect_plan_verifies(const blockplan::Assembly& assembly,
                                                const blockplan::LiaisonGraph& graph,
                                                const blockplan::GeometryEngine& exact, const blockplan::Plan& plan,
@@ -22,6 +23,8 @@ inline blockplan::Verdict expect_plan_verifies(const blockplan::Assembly& assemb
   const blockplan::Verdict v = blockplan::verify_plan(assembly, graph, exact, blockplan::read_plan_steps(file));
   CAPTURE(v.reason);
   CHECK(v.valid);
+  for (const std::string& line : v.disagreements) MESSAGE("second opinion: " << line);
+  CHECK(v.disagreements.empty());  // the sampled sweep agrees with every step
   return v;
 }
 

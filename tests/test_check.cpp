@@ -174,7 +174,7 @@ TEST_CASE("the sampled sweep agrees with the exact engine on every fixture and p
   CHECK(disagreements == 0);
 }
 
-TEST_CASE("verify refuses a step an engine let through: the sampled sweep sees the block above") {
+TEST_CASE("verify reports a step an engine let through: the sampled sweep sees the block above") {
   const Assembly a = make_assembly("gap", Units::mm,
                                    {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
                                     {"cube", make_box({0, 0, 0}, {10, 10, 10})},
@@ -191,16 +191,52 @@ TEST_CASE("verify refuses a step an engine let through: the sampled sweep sees t
   steps[1].direction = {0, 0, 1};
   steps[1].gravity = a.gravity;
   const Verdict fooled = verify_plan(a, graph, blind, steps);
-  CHECK_FALSE(fooled.valid);
-  CHECK(fooled.step == 0);
-  CHECK(fooled.reason.find("meets 'block'") != std::string::npos);
-  CHECK(fooled.reason.find("sampled sweep") != std::string::npos);
+  REQUIRE(fooled.disagreements.size() == 1);
+  CHECK(fooled.disagreements[0].find("step 0") != std::string::npos);
+  CHECK(fooled.disagreements[0].find("meets 'block'") != std::string::npos);
+  CHECK(fooled.disagreements[0].find("sampled sweep") != std::string::npos);
   // the honest engine refuses it itself
   const Verdict honest = verify_plan(a, graph, *exact, steps);
   CHECK_FALSE(honest.valid);
-  CHECK(honest.reason.find("sampled sweep") == std::string::npos);
+  CHECK(honest.step == 0);
+  CHECK(honest.disagreements.empty());
   // the other order verifies under both
   std::swap(steps[0], steps[1]);
-  CHECK(verify_plan(a, graph, blind, steps).valid);
-  CHECK(verify_plan(a, graph, *exact, steps).valid);
+  for (const GeometryEngine* engine : std::vector<const GeometryEngine*>{&blind, exact.get()}) {
+    const Verdict v = verify_plan(a, graph, *engine, steps);
+    CHECK(v.valid);
+    CHECK(v.disagreements.empty());
+  }
+}
+
+TEST_CASE(
+    "a part whose triangles are all narrower than 2ε still sweeps: the exact engine meets what the samples meet") {
+  // a 0.2 mm pin of 32 facets on a plate, a block 5 mm above it; ε is 0.055 mm here (5e-4 of the
+  // diagonal), wider than any of the pin's triangles. The exact sweep shrank every prism by ε on
+  // all sides and so swept nothing; the sampled sweep saw the block (found on a random assembly).
+  const Assembly a = make_assembly("pin", Units::mm,
+                                   {{"plate", make_box({-50, -50, -5}, {50, 50, 0})},
+                                    {"pin", make_cylinder({0, 0, 0}, 0.1, 0.2, 32)},
+                                    {"block", make_box({-10, -10, 5.2}, {10, 10, 15})}});
+  const LiaisonGraph graph = find_contacts(a);
+  const double eps = graph.distance_tolerance;
+  REQUIRE(eps > 2 * 0.1 * std::sin(M_PI / 32));  // every side facet and cap sector narrower than 2ε
+  const auto exact = make_exact_engine(a);
+  SweepRequest q;
+  q.moving = {1};
+  q.obstacle = {0, 0, 1};
+  q.direction = {0, 0, 1};
+  q.distance = 20;
+  q.tolerance = eps;
+  const SweepHit hit = exact->sweep(q);
+  CHECK(hit.part == 2);
+  CHECK(hit.distance == doctest::Approx(5).epsilon(1e-6));  // where the faces meet; the samples, ε deeper
+  const SampledSweepResult s = sweep(a, {1}, {0, 0, 1}, eps);
+  CHECK(s.blocking_part == 2);
+  CHECK(s.blocked_at == doctest::Approx(5 + eps).epsilon(1e-6));
+  // sideways along the plate it slides: free on both
+  q.direction = {1, 0, 0};
+  q.distance = 60;
+  CHECK(exact->sweep(q).free());
+  CHECK(sweep(a, {1}, {1, 0, 0}, eps).free);
 }

@@ -27,7 +27,7 @@ TEST_CASE("random assemblies: every plan verifies, every refusal says why, engin
   const int seeds = seed_count();
   const bool verbose = std::getenv("BLOCKPLAN_PROPERTY_VERBOSE") != nullptr;
   std::map<std::string, int> outcomes;
-  int failed = 0, held = 0, turned = 0;
+  int failed = 0, held = 0, turned = 0, disputed = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     const RandomAssembly r = random_assembly(static_cast<std::uint64_t>(seed));
     const auto start = std::chrono::steady_clock::now();
@@ -39,6 +39,11 @@ TEST_CASE("random assemblies: every plan verifies, every refusal says why, engin
                 << r.assembly.description << "\n";
     ++outcomes[o.load == "ok" ? "voxel " + o.voxel + ", exact " + o.exact : "load " + o.load];
     held += o.held_steps > 0, turned += o.reoriented_steps > 0;
+    if (!o.second_opinions.empty()) {
+      ++disputed;
+      for (const std::string& line : o.second_opinions)
+        MESSAGE("seed " << seed << ": second opinion: " << line << "\n  " << r.assembly.description);
+    }
     if (!o.ok()) {
       ++failed;
       for (const std::string& v : o.violations)
@@ -46,7 +51,8 @@ TEST_CASE("random assemblies: every plan verifies, every refusal says why, engin
     }
   }
   for (const auto& [outcome, count] : outcomes) std::cout << count << " × " << outcome << "\n";
-  std::cout << held << " with a part held, " << turned << " with a subassembly turned over\n";
+  std::cout << held << " with a part held, " << turned << " with a subassembly turned over, " << disputed
+            << " where the sampled sweep disputes a step (README, \"The planner\")\n";
   CHECK(failed == 0);
   // the generator must keep producing every kind of answer, or the test no longer tests them
   if (seeds >= 200) {

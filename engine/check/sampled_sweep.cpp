@@ -195,6 +195,12 @@ double sample_count(const Assembly& a, const std::vector<std::size_t>& parts, do
   return area / (spacing * spacing);
 }
 
+/// A part that fits in a cube of edge 2ε: every point of it lies within ε of its surface, so nothing
+/// can be ε deep inside it, nor it ε deep inside anything; the engines' sweeps may pass through it.
+bool below_tolerance(const Part& part, double eps) {
+  return (part.mass.bounds.max() - part.mass.bounds.min()).maxCoeff() < 2 * eps;
+}
+
 /// Outward unit normal of triangle t of part p (the mesh's winding, turned if the part is inside out).
 Eigen::Vector3d outward(const Assembly& a, std::size_t p, Eigen::Index t) {
   const TriMesh& m = a.parts[p].mesh;
@@ -265,7 +271,7 @@ SampledSweepResult sampled_sweep(const Assembly& assembly, const SampledSweepReq
   // the parts of R that S can meet: not fastened to S, in the footprint, reaching ahead of S's back
   std::vector<std::size_t> near;
   for (std::size_t r : request.reference) {
-    if (moving[r]) continue;
+    if (moving[r] || below_tolerance(assembly.parts[r], eps)) continue;
     bool fastened = false;
     for (std::size_t s : request.moving) fastened = fastened || assembly.joint_between(r, s) != nullptr;
     if (fastened) continue;
@@ -297,7 +303,8 @@ SampledSweepResult sampled_sweep(const Assembly& assembly, const SampledSweepReq
     }
   };
   for (std::size_t r : near) bin(r, r_faces, -1);
-  for (std::size_t s : request.moving) bin(s, s_faces, +1);
+  for (std::size_t s : request.moving)
+    if (!below_tolerance(assembly.parts[s], eps)) bin(s, s_faces, +1);
 
   // the rays: each sample moved ε inside its own part
   struct Ray {
@@ -336,7 +343,8 @@ SampledSweepResult sampled_sweep(const Assembly& assembly, const SampledSweepReq
     }
   };
   if (!near.empty()) {
-    for (std::size_t s : request.moving) add_samples(s, true);
+    for (std::size_t s : request.moving)
+      if (!below_tolerance(assembly.parts[s], eps)) add_samples(s, true);
     for (std::size_t r : near) add_samples(r, false);
   }
   out.rays = rays.size();

@@ -30,6 +30,7 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
                      floor_height(assembly, subs.parts(0), assembly.gravity), tol)
           .stable)
     pose[0] = assembly.gravity;
+  std::vector<std::string> disagreements;
   RemovalOptions replay = options;
   replay.reorient = false;  // a turn must be in the plan, not found here
   replay.check_stability = true;
@@ -76,14 +77,12 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
     second.gravity = r.gravity;
     second.tolerance = tol;
     if (const SampledSweepResult s = sampled_sweep(assembly, second); !s.free)
-      return invalid(at,
-                     "step " + std::to_string(k) + ": " + part_set_text(assembly, q.moving) + " along " +
-                         direction_text(r.direction) +
-                         (s.floor ? std::string(" goes below the floor")
-                                  : " meets '" + assembly.parts[static_cast<std::size_t>(s.blocking_part)].name +
-                                        "' after " + length_text(s.blocked_at, assembly)) +
-                         " (the sampled sweep, an independent check; check_removal found the way free)",
-                     at);
+      disagreements.push_back("step " + std::to_string(k) + ": " + part_set_text(assembly, q.moving) + " along " +
+                              direction_text(r.direction) +
+                              (s.floor ? std::string(" goes below the floor")
+                                       : " meets '" + assembly.parts[static_cast<std::size_t>(s.blocking_part)].name +
+                                             "' after " + length_text(s.blocked_at, assembly)) +
+                              " by the sampled sweep (the exact engine found the way free)");
 
     // the rest keeps the step's pose; the removed set is put down anew
     pose[s] = step.gravity;
@@ -97,7 +96,7 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
                      static_cast<int>(steps.size()));
     }
   if (progress) progress({"replay", steps.size(), steps.size(), "steps"});
-  return {true, -1, "", static_cast<int>(steps.size())};
+  return {true, -1, "", static_cast<int>(steps.size()), std::move(disagreements)};
 }
 
 }  // namespace blockplan

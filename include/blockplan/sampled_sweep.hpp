@@ -38,8 +38,9 @@ struct SampledSweepResult {
 
 /// Whether S translates along the direction, from where it is until its bounds clear R's, without
 /// entering R deeper than ε or going deeper than ε below the floor (the lowest point of S ∪ R along
-/// gravity). Pairs joined by a fastened joint (assembly.joints) do not collide. Deterministic for
-/// any thread count.
+/// gravity). Pairs joined by a fastened joint (assembly.joints) do not collide, nor does a part that
+/// fits in a cube of edge 2ε (below the tolerance: no point of it is ε deep). Deterministic for any
+/// thread count.
 SampledSweepResult sampled_sweep(const Assembly& assembly, const SampledSweepRequest& request);
 
 }  // namespace blockplan
