@@ -269,12 +269,13 @@ SampledSweepResult sampled_sweep(const Assembly& assembly, const SampledSweepReq
   out.spacing = spacing;
 
   // the parts of R that S can meet: not fastened to S, in the footprint, reaching ahead of S's back
+  std::vector<char> fastened_to_s(assembly.parts.size(), 0);
+  for (const Joint& j : assembly.joints)
+    if (moving[j.a] != moving[j.b]) fastened_to_s[moving[j.a] ? j.b : j.a] = 1;
   std::vector<std::size_t> near;
   for (std::size_t r : request.reference) {
     if (moving[r] || below_tolerance(assembly.parts[r], eps)) continue;
-    bool fastened = false;
-    for (std::size_t s : request.moving) fastened = fastened || assembly.joint_between(r, s) != nullptr;
-    if (fastened) continue;
+    if (fastened_to_s[r]) continue;
     const Box3& b = assembly.parts[r].mass.bounds;
     double bx0 = kInfinity, by0 = kInfinity, bx1 = -kInfinity, by1 = -kInfinity, bz1 = -kInfinity;
     for (int k = 0; k < 8; ++k) {
