@@ -13,13 +13,13 @@ priorities = {'scale10k' : 40, 'decompose' : 30, 'pipeline' : 25, 'scale' : 20, 
 # The STEP tests write their files with OpenCASCADE's modelling (boxes, cylinders, booleans) too.
 occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_library('TKPrim'), cpp.find_library('TKBO'),
                                                         cpp.find_library('TKShHealing')])
-foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad', 'pipeline']
+foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'paper', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad', 'pipeline']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []) +
                    (stage == 'step' ? [occt_modelling_dep] : []),
     link_with : test_main,
     # the planner's stages are tested at their own headers, inside the engine
-    include_directories : stage == 'stages' ? [include_directories('../engine/decompose')] : [],
+    include_directories : stage in ['stages', 'paper'] ? [include_directories('../engine/decompose')] : [],
     cpp_args : test_env)
   # 'slow': the scale tests, left out of the sanitizer run (scripts/sanitize), which is several times slower
   # Tests run side by side, each with as many OpenMP threads as cores: OpenMP threads that spin

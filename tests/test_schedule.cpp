@@ -117,7 +117,16 @@ TEST_CASE("simulate and compare on the command line") {
   CHECK(r.exit_code == 0);
   const std::string csv = test::read_text(dir / "t.csv");
   CHECK(csv.find("method,robots,makespan,speedup,seconds\n") == 0);
-  CHECK(std::count(csv.begin(), csv.end(), '\n') == 10);
-  for (const char* m : {"blocking-reduction,2,", "morato,3,", "belhadj,1,"}) CHECK(csv.find(m) != std::string::npos);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 13);  // four methods × three robot counts
+  for (const char* m : {"blocking-reduction,2,", "blocking-reduction-paper-strict,3,", "morato,3,", "belhadj,1,"})
+    CHECK(csv.find(m) != std::string::npos);
+  // the paper-strict rows are the strict plan's line
+  r = test::run_cli("plan " + md + " -q --paper-strict --out " + (dir / "strict.json").string(), "compare_strict");
+  REQUIRE(r.exit_code == 0);
+  const PlanTree strict = read_plan_tree(dir / "strict.json");
+  CHECK(strict.method == kPaperStrictMethod);
+  for (int k = 1; k <= 3; ++k)
+    CHECK(csv.find("blocking-reduction-paper-strict," + std::to_string(k) + "," +
+                   std::to_string(simulate_line(strict.jobs, k).makespan) + ",") != std::string::npos);
   CHECK(test::read_text(dir / "t.md").find("| method | robots | makespan | speedup | seconds |") == 0);
 }

@@ -3,86 +3,23 @@
 // savings (DIG rows of the parent, remembered verdicts) against doing the work again.
 #include <doctest/doctest.h>
 
-#include <memory>
-
 #include "blockplan/cases.hpp"
-#include "blockplan/pipeline.hpp"
-#include "blockplan/primitives.hpp"
-#include "blockplan/removal.hpp"
-#include "growth.hpp"
-#include "layer.hpp"
-#include "node_dig.hpp"
-#include "removal_cache.hpp"
+#include "stage_fixtures.hpp"
 
 using namespace blockplan;
-using Eigen::Vector3d;
+using namespace test;
 
 namespace {
 
-/// n boxes in a row, 2 mm apart (none touches: the contacts below are the graph's, by hand); box k
-/// has edge sizes[k] mm.
-Assembly boxes(const std::vector<double>& sizes) {
-  std::vector<PartMesh> parts;
-  double x = 0;
-  for (std::size_t k = 0; k < sizes.size(); ++k) {
-    parts.push_back({"p" + std::to_string(k), make_box({x, 0, 0}, {x + sizes[k], sizes[k], sizes[k]})});
-    x += sizes[k] + 2;
-  }
-  return make_assembly("boxes", Units::mm, parts);
+/// A plate with a cube on it, a cube on that cube, and a cube beside: the stack's lower cube leaves
+/// only after the upper one.
+Assembly stack() {
+  return make_assembly("stack", Units::mm,
+                       {{"plate", make_box({0, 0, -5}, {60, 60, 0})},
+                        {"lower", make_box({5, 5, 0}, {15, 15, 10})},
+                        {"upper", make_box({5, 5, 10}, {15, 15, 20})},
+                        {"beside", make_box({40, 40, 0}, {50, 50, 10})}});
 }
-
-/// A contact from part a into part b (a < b not required) with the given normals, area 1 each.
-void touch(LiaisonGraph& g, std::size_t a, std::size_t b, std::vector<Vector3d> normals, double area = 1) {
-  Contact c;
-  c.a = std::min(a, b), c.b = std::max(a, b);
-  for (const Vector3d& n : normals) c.normals.push_back({a < b ? n : Vector3d(-n), area});
-  c.area = area * static_cast<double>(normals.size());
-  g.contacts.push_back(c);
-}
-
-LiaisonGraph graph_of(std::size_t n, std::vector<Contact> contacts = {}) {
-  LiaisonGraph g;
-  g.part_count = n;
-  g.distance_tolerance = 0.01;
-  g.contacts = std::move(contacts);
-  return g;
-}
-
-void finish(LiaisonGraph& g) {
-  std::sort(g.contacts.begin(), g.contacts.end(),
-            [](const Contact& x, const Contact& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
-  index_contacts(g);
-}
-
-/// A DIG by hand: entries (i, j, w_ij).
-std::shared_ptr<const Dig> dig_of(std::size_t n, std::vector<std::tuple<std::size_t, std::size_t, double>> entries) {
-  auto d = std::make_shared<Dig>();
-  d->rows.resize(n);
-  std::sort(entries.begin(), entries.end());
-  for (const auto& [i, j, w] : entries) d->rows[i].push_back({j, w});
-  return d;
-}
-
-std::vector<std::vector<std::size_t>> grow(const Assembly& a, const LiaisonGraph& g, std::shared_ptr<const Dig> dig,
-                                           std::size_t base, std::vector<std::size_t> nuclei, bool lookahead = false) {
-  std::vector<std::size_t> parts;
-  for (std::size_t p = 0; p < a.parts.size(); ++p) parts.push_back(p);
-  const detail::NodeDig node_dig(std::move(dig), parts, a.parts.size());
-  detail::GrowthRequest r;
-  r.assembly = &a;
-  r.graph = &g;
-  r.parts = parts;
-  r.base = base;
-  r.nuclei = std::move(nuclei);
-  r.dig = &node_dig;
-  r.lookahead = lookahead;
-  return detail::grow_sets(r);
-}
-
-using Sets = std::vector<std::vector<std::size_t>>;
-
-// The six axis directions, for locking a part by its contacts.
-const Vector3d X{1, 0, 0}, Y{0, 1, 0}, Z{0, 0, 1};
 
 }  // namespace
 
@@ -178,8 +115,8 @@ TEST_CASE("growth: with lookahead a rejected neighbour joins with its own neighb
   touch(g, 2, 3, {Z});
   finish(g);
   const auto dig = dig_of(4, {{1, 2, 0.5}, {2, 3, 0.9}});
-  CHECK(grow(a, g, dig, 0, {1}, false) == Sets{{1}});
-  CHECK(grow(a, g, dig, 0, {1}, true) == Sets{{1, 2, 3}});
+  CHECK(grow(a, g, dig, 0, {1}) == Sets{{1}});
+  CHECK(grow(a, g, dig, 0, {1}, {/*lookahead=*/true}) == Sets{{1, 2, 3}});
 }
 
 TEST_CASE("growth: the queue takes the most blocking neighbour first") {
@@ -203,45 +140,8 @@ TEST_CASE("growth: the queue takes the most blocking neighbour first") {
   CHECK(grow(a, g, p2_first, 0, {1}) == Sets{{1, 3}});
 }
 
-namespace {
-
-/// A plate with a cube on it, a cube on that cube, and a cube beside: the stack's lower cube leaves
-/// only after the upper one.
-struct Stack {
-  Assembly assembly = make_assembly("stack", Units::mm,
-                                    {{"plate", make_box({0, 0, -5}, {60, 60, 0})},
-                                     {"lower", make_box({5, 5, 0}, {15, 15, 10})},
-                                     {"upper", make_box({5, 5, 10}, {15, 15, 20})},
-                                     {"beside", make_box({40, 40, 0}, {50, 50, 10})}});
-  LiaisonGraph graph = find_contacts(assembly);
-  std::unique_ptr<GeometryEngine> engine = make_exact_engine(assembly);
-  PlanOptions options;
-  detail::RemovalCache cache{assembly, graph, *engine, options.removal, true};
-  double tau_value = 0;
-  detail::LayerContext ctx() {
-    return {assembly,
-            graph,
-            *engine,
-            options,
-            removal_tolerance(options.removal, graph, assembly),
-            cache,
-            [this](const std::vector<std::size_t>&) { return tau_value; },
-            {}};
-  }
-  detail::NodeState node() const {
-    detail::NodeState n;
-    n.id = 0;
-    n.parts = {0, 1, 2, 3};
-    n.base = 0;
-    n.gravity = assembly.gravity;
-    return n;
-  }
-};
-
-}  // namespace
-
 TEST_CASE("f_accept: a set with τ above it is skipped unvalidated; at it, validated") {
-  Stack s;
+  LayerBench s(stack());
   s.options.f_accept = 0.85;
   s.tau_value = 0.851;
   auto ctx = s.ctx();
@@ -260,7 +160,7 @@ TEST_CASE("f_accept: a set with τ above it is skipped unvalidated; at it, valid
 }
 
 TEST_CASE("the singles layer: only parts that could leave the whole node join, so its order does not matter") {
-  Stack s;
+  LayerBench s(stack());
   auto ctx = s.ctx();
   const std::vector<std::size_t> singles = detail::singles_order(ctx, s.node());
   CHECK(singles.back() == 0);  // the base last

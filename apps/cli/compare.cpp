@@ -1,8 +1,11 @@
 // blockplan compare ASSEMBLY --robots 1,2,3 [--csv FILE] [--markdown FILE]: the paper's table
-// (Tables II–III) for all three methods, each plan verified with the exact engine first.
+// (Tables II–III) for all three methods and the paper-strict blocking reduction, each plan
+// verified with the exact engine first.
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <optional>
 
 #include "blockplan/error.hpp"
 #include "blockplan/pipeline.hpp"
@@ -41,32 +44,57 @@ int run(const CompareCliOptions& o) {
   if (setup.scene) print_warnings(setup.scene->warnings);
   const auto exact = make_exact_engine(a);
   std::vector<Row> rows;
-  const PlanMethod methods[] = {PlanMethod::blocking_reduction, PlanMethod::morato, PlanMethod::belhadj};
-  for (std::size_t m = 0; m < 3; ++m) {
-    const PlanMethod method = methods[m];
-    progress.report({"planning and verifying", m, 3, "methods"});
+  std::vector<std::string> failures;  ///< a method with no plan: why, one line each
+  struct Method {
+    PlanMethod method;
+    bool paper_strict;
+  };
+  const Method methods[] = {{PlanMethod::blocking_reduction, false},
+                            {PlanMethod::blocking_reduction, true},
+                            {PlanMethod::morato, false},
+                            {PlanMethod::belhadj, false}};
+  const std::size_t count = std::size(methods);
+  for (std::size_t m = 0; m < count; ++m) {
+    progress.report({"planning and verifying", m, count, "methods"});
     PlanOptions po;
-    po.method = method;
-    po.lookahead = o.lookahead;
+    po.method = methods[m].method;
+    po.paper_strict = methods[m].paper_strict;
+    po.lookahead = o.lookahead && !po.paper_strict;  // the paper's rule alone
+    const std::string name = po.paper_strict ? kPaperStrictMethod : method_name(po.method);
     const auto start = std::chrono::steady_clock::now();
-    const Plan plan = plan_blocking_reduction(a, graph, *setup.engine, po);
+    std::optional<Plan> plan;
+    try {
+      plan = plan_blocking_reduction(a, graph, *setup.engine, po);
+    } catch (const Error& e) {
+      // the paper's rules may have no answer where the planner's extensions do: a row without a plan
+      if (e.category() != ErrorCategory::infeasible || !po.paper_strict) throw;
+      failures.push_back(name + ": " + e.message());
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const Verdict v = verify_plan(a, graph, *exact, plan_steps(a, plan));
-    BP_CHECK(v.valid, internal, "the " << method_name(method) << " plan does not verify: " << v.reason);
-    const JobTree jobs = job_tree(plan);
+    if (!plan) {
+      for (int k : o.robots) rows.push_back({name, k, -1, 0, seconds});
+      continue;
+    }
+    RemovalOptions rules;
+    if (po.paper_strict) rules.stability = StabilityRule::strict;
+    const Verdict v = verify_plan(a, graph, *exact, plan_steps(a, *plan), rules);
+    BP_CHECK(v.valid, internal, "the " << name << " plan does not verify: " << v.reason);
+    const JobTree jobs = job_tree(*plan);
     const int one = simulate_line(jobs, 1).makespan;
     for (int k : o.robots) {
-      const int m = simulate_line(jobs, k).makespan;
-      rows.push_back({method_name(method), k, m, m ? double(one) / m : 1.0, seconds});
+      const int makespan = simulate_line(jobs, k).makespan;
+      rows.push_back({name, k, makespan, makespan ? double(one) / makespan : 1.0, seconds});
     }
   }
-  progress.finish("3 methods planned and verified");
+  progress.finish(std::to_string(count - failures.size()) + " of " + std::to_string(count) +
+                  " methods planned and verified");
   if (!o.csv.empty()) {
     std::ofstream out(o.csv);
     BP_CHECK(out.good(), input, "cannot write " << o.csv);
     out << "method,robots,makespan,speedup,seconds\n";
     for (const Row& r : rows)
-      out << r.method << "," << r.robots << "," << r.makespan << "," << r.speedup << "," << r.seconds << "\n";
+      if (r.makespan < 0) out << r.method << "," << r.robots << ",,," << r.seconds << "\n";  // no plan
+      else out << r.method << "," << r.robots << "," << r.makespan << "," << r.speedup << "," << r.seconds << "\n";
   }
   if (!o.markdown.empty()) {
     std::ofstream out(o.markdown);
@@ -74,17 +102,23 @@ int run(const CompareCliOptions& o) {
     out << "| method | robots | makespan | speedup | seconds |\n|---|---|---|---|---|\n";
     char line[160];
     for (const Row& r : rows) {
-      std::snprintf(line, sizeof line, "| %s | %d | %d | %.2f | %.3f |\n", r.method.c_str(), r.robots, r.makespan,
-                    r.speedup, r.seconds);
+      if (r.makespan < 0)
+        std::snprintf(line, sizeof line, "| %s | %d | no plan | | %.3f |\n", r.method.c_str(), r.robots, r.seconds);
+      else
+        std::snprintf(line, sizeof line, "| %s | %d | %d | %.2f | %.3f |\n", r.method.c_str(), r.robots, r.makespan,
+                      r.speedup, r.seconds);
       out << line;
     }
   }
   if (o.report.quiet) return 0;
   std::printf("assembly   %s, %zu parts; every plan verified with the exact engine\n\n", a.name.c_str(),
               a.parts.size());
-  std::printf("  %-20s %6s %9s %8s %9s\n", "method", "robots", "makespan", "speedup", "seconds");
+  std::printf("  %-32s %6s %9s %8s %9s\n", "method", "robots", "makespan", "speedup", "seconds");
   for (const Row& r : rows)
-    std::printf("  %-20s %6d %9d %8.2f %9.3f\n", r.method.c_str(), r.robots, r.makespan, r.speedup, r.seconds);
+    if (r.makespan < 0)
+      std::printf("  %-32s %6d %9s %8s %9.3f\n", r.method.c_str(), r.robots, "no plan", "", r.seconds);
+    else std::printf("  %-32s %6d %9d %8.2f %9.3f\n", r.method.c_str(), r.robots, r.makespan, r.speedup, r.seconds);
+  for (const std::string& f : failures) std::printf("\n  no plan: %s\n", f.c_str());
   return 0;
 }
 
@@ -92,12 +126,13 @@ int run(const CompareCliOptions& o) {
 
 void add_compare_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<CompareCliOptions>();
-  CLI::App* app = root.add_subcommand("compare", "The paper's comparison: blocking reduction, Morato and Belhadj");
+  CLI::App* app = root.add_subcommand(
+      "compare", "The paper's comparison: blocking reduction (default and --paper-strict), Morato and Belhadj");
   add_assembly_argument(*app, options->assembly);
   app->add_option("--robots", options->robots, "robot counts, e.g. 1,2,3")->delimiter(',')->check(CLI::Range(1, 10000));
   app->add_option("--csv", options->csv, "write method,robots,makespan,speedup,seconds");
   app->add_option("--markdown", options->markdown, "write the same as a markdown table");
-  app->add_flag("--lookahead", options->lookahead, "blocking reduction with --lookahead");
+  app->add_flag("--lookahead", options->lookahead, "the default blocking reduction with --lookahead");
   add_engine_option(*app, options->engine);
   add_voxel_options(*app, options->voxel);
   add_load_options(*app, options->load);

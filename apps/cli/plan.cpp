@@ -85,6 +85,10 @@ void add_plan_command(CLI::App& root, Commands& commands) {
       ->check(CLI::IsMember({"auto", "full", "summary"}));
   app->add_flag("--lookahead", options->plan.lookahead,
                 "grow sets by a part and one of its neighbours when the part alone raises τ (not in the paper)");
+  app->add_flag("--paper-strict", options->plan.paper_strict,
+                "the paper's Algorithm 2 and validation as written, none of the planner's extensions; exit 4 where "
+                "they give no answer (docs/PAPER.md)")
+      ->excludes("--lookahead");
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
       ->check(CLI::IsMember({"shell", "swept"}));
   app->add_option("--directions", options->plan.directions, "DIG directions per removal cone")

@@ -56,6 +56,20 @@ Eigen::Vector3d rest_pose(const Assembly& a, const LiaisonGraph& graph, const st
   return best ? best->gravity : gravity;
 }
 
+/// The options a plan runs with: PlanOptions::paper_strict sets what the paper fixes (every piece
+/// standing, nothing held, each level's own DIG and checks) and refuses what it cannot combine with.
+PlanOptions effective_options(PlanOptions o) {
+  if (!o.paper_strict) return o;
+  BP_CHECK(o.method == PlanMethod::blocking_reduction, usage,
+           "--paper-strict is the paper's blocking reduction; it does not apply to --method " << method_name(o.method));
+  BP_CHECK(!o.lookahead, usage, "--paper-strict grows sets by the paper's rule alone; it excludes --lookahead");
+  o.removal.check_stability = true;
+  o.removal.stability = StabilityRule::strict;
+  o.removal.hold_lone_part = false;
+  o.reuse_digs = o.reuse_verdicts = false;
+  return o;
+}
+
 /// A DIG computed at a node, for the nodes below that keep its base (PlanOptions::reuse_digs).
 struct NodeDigSource {
   std::size_t base = 0;
@@ -71,16 +85,16 @@ class Planner {
       : a_(a),
         graph_(g),
         engine_(e),
-        o_(o),
-        tol_(removal_tolerance(o.removal, g, a)),
-        cache_(a, g, e, o.removal, o.reuse_verdicts, [this](std::size_t checks, int node) {
+        o_(effective_options(o)),
+        tol_(removal_tolerance(o_.removal, g, a)),
+        cache_(a, g, e, o_.removal, o_.reuse_verdicts, [this](std::size_t checks, int node) {
           if (o_.progress) report(node_text(node) + ": validation, " + std::to_string(checks) + " checks so far");
         }) {}
 
   Plan run() {
     const auto start = Clock::now();
     plan_.engine = engine_.kind();
-    plan_.method = method_name(o_.method);
+    plan_.method = o_.paper_strict ? std::string(kPaperStrictMethod) : std::string(method_name(o_.method));
     plan_.resolution = engine_.resolution();
     TreeNode root;
     for (std::size_t p = 0; p < a_.parts.size(); ++p) root.parts.push_back(p);
@@ -239,7 +253,9 @@ class Planner {
                              [&](const std::vector<std::size_t>& S) { return dig ? dig->tau(S) : 0.0; },
                              o_.explain};
     Layer layer = detail::candidate_layer(ctx, node, sets, detail::empty_layer(node));
-    if (layer.empty()) {
+    if (layer.empty() && o_.paper_strict) {
+      layer = detail::first_single_layer(ctx, node, detail::singles_order(ctx, node), std::move(layer));
+    } else if (layer.empty()) {
       const std::vector<std::size_t> singles = detail::singles_order(ctx, node);
       layer = detail::singles_layer(ctx, node, singles, std::move(layer));
       if (layer.empty()) {
@@ -265,6 +281,12 @@ class Planner {
     std::ostringstream why;
     for (std::size_t k = 0; k < refusals.size() && k < kRefusalsNamed; ++k) why << (k ? "; " : "") << refusals[k];
     if (refusals.size() > kRefusalsNamed) why << "; and " << refusals.size() - kRefusalsNamed << " more";
+    if (o_.paper_strict)
+      BP_FAIL(infeasible, "cannot take apart node "
+                              << node.id << " " << names(a_, node.parts)
+                              << " by the paper's rules (--paper-strict): no candidate set and no "
+                                 "single part but the base leaves it: "
+                              << why.str());
     BP_FAIL(infeasible, "cannot take apart "
                             << names(a_, node.parts) << ": no part or group leaves it in any pose it rests in"
                             << (node.parts.size() > detail::kBlockingGroupsUpTo
@@ -327,7 +349,7 @@ class Planner {
   const Assembly& a_;
   const LiaisonGraph& graph_;
   const GeometryEngine& engine_;
-  const PlanOptions& o_;
+  const PlanOptions o_;  ///< effective_options
   double tol_;
   detail::RemovalCache cache_;       ///< verdicts remembered across nodes
   Plan plan_;                        ///< what the planner builds

@@ -42,18 +42,16 @@ std::vector<std::vector<std::size_t>> grow_sets(const GrowthRequest& r) {
   };
 
   std::vector<std::vector<std::size_t>> sets;
+  // "parts that have neither been evaluated nor assigned to another subassembly": a part evaluated
+  // for one nucleus is not evaluated for a later one
   std::vector<char> evaluated(a.parts.size(), 0);
-  std::vector<std::size_t> touched;
   for (std::size_t nucleus : r.nuclei) {
     if (assigned[nucleus]) continue;
     std::vector<std::size_t> S{nucleus};
     assigned[nucleus] = 1;
-    // evaluated by this nucleus; cleared after it, entry by entry (not n per nucleus)
-    for (std::size_t p : touched) evaluated[p] = 0;
-    touched.clear();
-    auto evaluate = [&](std::size_t p) { evaluated[p] = 1, touched.push_back(p); };
-    evaluate(nucleus);
-    // most blocking first (how much the candidate blocks the set when enqueued), then by index
+    evaluated[nucleus] = 1;
+    // "sorted by the degree to which each blocks the nucleus part": w_nj, fixed when enqueued; then by
+    // index
     using Entry = std::pair<double, std::size_t>;
     auto later = [](const Entry& x, const Entry& y) {
       return x.first != y.first ? x.first < y.first : x.second > y.second;
@@ -61,7 +59,7 @@ std::vector<std::vector<std::size_t>> grow_sets(const GrowthRequest& r) {
     std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
     auto enqueue_neighbours = [&](std::size_t of) {
       for (std::size_t j : neighbours(of))
-        if (!assigned[j] && !evaluated[j]) queue.push({dig.blocks(S, j), j});
+        if (!assigned[j] && !evaluated[j]) queue.push({dig.w(nucleus, j), j});
     };
     enqueue_neighbours(nucleus);
     bool is_locked = locked(graph, S, in_w);
@@ -70,7 +68,7 @@ std::vector<std::vector<std::size_t>> grow_sets(const GrowthRequest& r) {
       const std::size_t p = queue.top().second;
       queue.pop();
       if (assigned[p] || evaluated[p]) continue;
-      evaluate(p);
+      evaluated[p] = 1;
       std::vector<std::size_t> grown = S;
       grown.push_back(p);
       const bool grown_locked = locked(graph, grown, in_w);
@@ -115,7 +113,7 @@ std::vector<std::vector<std::size_t>> grow_sets(const GrowthRequest& r) {
       is_locked = false;
       tau = grown_tau;
       enqueue_neighbours(p);
-      if (partner != kNone) assigned[partner] = 1, evaluate(partner), enqueue_neighbours(partner);
+      if (partner != kNone) assigned[partner] = evaluated[partner] = 1, enqueue_neighbours(partner);
       else is_locked = grown_locked;
     }
     std::sort(S.begin(), S.end());

@@ -1,5 +1,5 @@
 // Subassembly identification by blocking reduction (paper §III-D, Alg. 2): each nucleus grows
-// through a queue of its neighbours, most blocking first.
+// through a queue of its neighbours, those blocking the nucleus most first.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +27,8 @@ struct GrowthRequest {
 
 /// One set per nucleus not taken by an earlier one, sorted, in nucleus order. A neighbour joins
 /// when it frees a locked set, never when it would lock a free one, else when τ_S does not rise.
+/// The queue is keyed by how much each candidate blocks the nucleus part, w_nj, once; a part
+/// evaluated for one nucleus is not evaluated for a later one (docs/PAPER.md, §III-D).
 std::vector<std::vector<std::size_t>> grow_sets(const GrowthRequest& request);
 
 }  // namespace blockplan::detail

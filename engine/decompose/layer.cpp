@@ -65,6 +65,30 @@ Attempt attempt(LayerContext& ctx, const NodeState& node, const Layer& layer, co
   return out;
 }
 
+/// The stable resting poses of `parts` other than `g`, the smallest turn from it first.
+std::vector<Eigen::Vector3d> other_poses(const LayerContext& ctx, const std::vector<std::size_t>& parts,
+                                         const Eigen::Vector3d& g) {
+  std::vector<RestingPose> poses = resting_poses(ctx.assembly, parts, ctx.tolerance);
+  std::stable_sort(poses.begin(), poses.end(),
+                   [&](const RestingPose& x, const RestingPose& y) { return x.gravity.dot(g) > y.gravity.dot(g); });
+  std::vector<Eigen::Vector3d> out;
+  for (const RestingPose& pose : poses)
+    if ((pose.gravity - g).norm() >= 1e-9) out.push_back(pose.gravity);
+  return out;
+}
+
+/// PlanOptions::paper_strict: S leaving in the pose the layer is in, else in the first other stable
+/// resting pose of what is left that lets it (the smallest turn first): the paper requires "a
+/// stably-supported pose to exist for each step". The refusal is the one in the layer's pose.
+Attempt attempt_in_some_pose(LayerContext& ctx, const NodeState& node, const Layer& layer,
+                             const std::vector<std::size_t>& S) {
+  Attempt here = attempt(ctx, node, layer, S, layer.gravity);
+  if (here.removal) return here;
+  for (const Eigen::Vector3d& pose : other_poses(ctx, layer.rest, layer.gravity))
+    if (Attempt turned = attempt(ctx, node, layer, S, pose, layer.gravity); turned.removal) return turned;
+  return here;
+}
+
 /// The layer with the accepted removal added: its reference is what is left, its pose the pose now.
 Layer accepted(Layer layer, Attempt attempt) {
   layer.rest = std::move(attempt.reference);
@@ -85,14 +109,30 @@ Layer empty_layer(const NodeState& node) {
 Layer candidate_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::vector<std::size_t>>& sets,
                       Layer layer) {
   const bool reduction = ctx.options.method == PlanMethod::blocking_reduction;
-  for (const auto& S : sets) {
+  std::vector<const std::vector<std::size_t>*> order;
+  for (const auto& S : sets) order.push_back(&S);
+  if (reduction) {
+    // the paper's "removal actions with the freest part access first"; equal τ in nucleus order
+    std::vector<double> tau;
+    for (const auto* S : order) tau.push_back(ctx.tau(*S));
+    std::vector<std::size_t> by_tau(order.size());
+    for (std::size_t k = 0; k < by_tau.size(); ++k) by_tau[k] = k;
+    std::stable_sort(by_tau.begin(), by_tau.end(), [&](std::size_t x, std::size_t y) { return tau[x] < tau[y]; });
+    std::vector<const std::vector<std::size_t>*> sorted;
+    for (std::size_t k : by_tau) sorted.push_back(order[k]);
+    order = std::move(sorted);
+  }
+  for (const auto* set : order) {
+    const std::vector<std::size_t>& S = *set;
     if (const double tau = ctx.tau(S); reduction && tau > ctx.options.f_accept) {
       std::ostringstream s;
       s << "  skip " << names(ctx.assembly, S) << ": τ " << tau << " > f_accept " << ctx.options.f_accept;
       say(ctx, s.str());
       continue;
     }
-    if (Attempt a = attempt(ctx, node, layer, S, layer.gravity); a.removal)
+    if (Attempt a = ctx.options.paper_strict ? attempt_in_some_pose(ctx, node, layer, S)
+                                             : attempt(ctx, node, layer, S, layer.gravity);
+        a.removal)
       layer = accepted(std::move(layer), std::move(a));
   }
   return layer;
@@ -130,6 +170,18 @@ Layer singles_layer(LayerContext& ctx, const NodeState& node, const std::vector<
   return layer;
 }
 
+Layer first_single_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& singles,
+                         Layer layer) {
+  say(ctx, "  no set leaves: trying single parts (one, the freest that leaves in some stable pose)");
+  for (std::size_t p : singles) {
+    if (p == node.base) continue;
+    Attempt a = attempt_in_some_pose(ctx, node, layer, {p});
+    if (a.removal) return accepted(std::move(layer), std::move(a));
+    layer.refusals.push_back(std::move(a.refusal));
+  }
+  return layer;
+}
+
 std::vector<BlockingGroup> node_blocking_groups(const LayerContext& ctx, const NodeState& node) {
   if (node.parts.size() > kBlockingGroupsUpTo) {
     say(ctx, "  no single part leaves; " + std::to_string(node.parts.size()) +
@@ -160,16 +212,12 @@ Layer turned_layer(LayerContext& ctx, const NodeState& node, const std::vector<s
   // in this pose every single removal leaves something that cannot stand (a plate held up by the one
   // post left in it): turn the node onto its other stable resting poses and try again
   const Eigen::Vector3d g = layer.gravity;
-  std::vector<RestingPose> poses = resting_poses(ctx.assembly, node.parts, ctx.tolerance);
-  std::stable_sort(poses.begin(), poses.end(),
-                   [&](const RestingPose& x, const RestingPose& y) { return x.gravity.dot(g) > y.gravity.dot(g); });
-  for (const RestingPose& pose : poses) {
-    if ((pose.gravity - g).norm() < 1e-9) continue;
-    say(ctx, "  turning the subassembly to rest on gravity " + direction_text(pose.gravity));
+  for (const Eigen::Vector3d& pose : other_poses(ctx, node.parts, g)) {
+    say(ctx, "  turning the subassembly to rest on gravity " + direction_text(pose));
     for (std::size_t p : singles)
-      if (Attempt a = attempt(ctx, node, layer, {p}, pose.gravity, g); a.removal)
+      if (Attempt a = attempt(ctx, node, layer, {p}, pose, g); a.removal)
         return accepted(std::move(layer), std::move(a));
-    if (Layer turned = group_layer(ctx, node, groups, layer, pose.gravity, g); !turned.empty()) return turned;
+    if (Layer turned = group_layer(ctx, node, groups, layer, pose, g); !turned.empty()) return turned;
   }
   return layer;
 }

@@ -2,11 +2,14 @@
 // validated against what the earlier ones left. The stages below each take the layer as it stands
 // and give it back with what they added; the planner (decompose.cpp) runs them in turn until one
 // adds something:
-//   1. the candidate sets of the method (τ_S ≤ f_accept for blocking reduction), in their order;
+//   1. the candidate sets of the method: for blocking reduction those with τ_S ≤ f_accept, the
+//      freest (lowest τ_S) first; the baselines' in their order;
 //   2. single parts, least blocked first (those that could leave the whole node join one another);
 //   3. the closed sets of the directional blocking graphs, smallest first;
 //   4. each stable resting pose of the node, the smallest turn first: single parts, then 3.;
 //   5. a two-part node by the given rule: the part left behind held while the other leaves.
+// PlanOptions::paper_strict runs 1, each set in some stable pose, and instead of 2 the paper's
+// fallback: one single part, the freest that leaves; nothing after.
 #pragma once
 
 #include <cstddef>
@@ -64,8 +67,9 @@ struct LayerContext {
 /// The layer before anything leaves: the whole node, in its pose.
 Layer empty_layer(const NodeState& node);
 
-/// Stage 1: `sets` in order, each validated against what is left; for blocking reduction, sets with
-/// τ_S above f_accept are skipped unvalidated.
+/// Stage 1: `sets`, each validated against what is left; for blocking reduction in rising τ_S (equal
+/// τ in the order given), sets with τ_S above f_accept skipped unvalidated; for the baselines in
+/// the order given.
 Layer candidate_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::vector<std::size_t>>& sets,
                       Layer layer);
 
@@ -75,6 +79,11 @@ std::vector<std::size_t> singles_order(const LayerContext& ctx, const NodeState&
 /// Stage 2: the first single part that leaves, then every further one that could leave the whole
 /// node (so that the layer's removals do not depend on each other's order), in the node's pose.
 Layer singles_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& singles, Layer layer);
+
+/// Stage 2 of PlanOptions::paper_strict (the paper's fallback to single-part removal): the first of
+/// `singles` but the base that leaves, alone in the layer.
+Layer first_single_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& singles,
+                         Layer layer);
 
 /// The directional blocking graphs' sets of the node (stage 3), or none for a node of more than
 /// kBlockingGroupsUpTo parts (each costs a sweep per part, direction and blocker).

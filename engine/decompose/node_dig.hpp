@@ -21,12 +21,8 @@ class NodeDig {
   /// τ_S = Σ_{i∈S} Σ_{j in the node, j∉S} w_ij
   double tau(const std::vector<std::size_t>& set) const { return dig_->tau(set, present_); }
   double tau(std::size_t i) const { return tau(std::vector<std::size_t>{i}); }
-  /// How much part j blocks the set: Σ_{i∈S} w_ij.
-  double blocks(const std::vector<std::size_t>& set, std::size_t j) const {
-    double total = 0;
-    for (std::size_t i : set) total += dig_->w(i, j);
-    return total;
-  }
+  /// How much part j blocks part i: w_ij.
+  double w(std::size_t i, std::size_t j) const { return dig_->w(i, j); }
 
  private:
   std::shared_ptr<const Dig> dig_;

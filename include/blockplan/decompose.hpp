@@ -5,11 +5,12 @@
 // other parts whose fitness (Belhadj: volume, contact area, liaison count, each normalised by its
 // largest value) lies above the largest gap of the sorted scores; the DIG of the node is computed
 // with each part's freedom from its contacts with the base only. Each nucleus grows through a queue
-// of its neighbours, most blocking first: an addition that frees a locked set is accepted, one that
+// of its neighbours, those blocking the nucleus most first (a part evaluated for one nucleus is not
+// evaluated for another): an addition that frees a locked set is accepted, one that
 // locks it rejected, any other accepted iff τ_S does not rise. Sets with τ_S ≤ f_accept are
-// validated in turn (removal.hpp); those that leave form the node's precedence layer, the rest and
-// the parts left over stay with the base as the remainder. Every removed set (re-rested on the
-// floor) and the remainder are decomposed again. Only when no group leaves does a single part go.
+// validated in turn, the freest (lowest τ_S) first (removal.hpp); those that leave form the node's precedence layer,
+// the rest and the parts left over stay with the base as the remainder. Every removed set (re-rested on the floor) and
+// the remainder are decomposed again. Only when no group leaves does a single part go.
 #pragma once
 
 #include <cstddef>
@@ -33,6 +34,8 @@ enum class PlanMethod {
 };
 PlanMethod parse_method(const std::string& name);  ///< "blocking-reduction" | "morato" | "belhadj"
 const char* method_name(PlanMethod method);
+/// Plan::method of a PlanOptions::paper_strict plan.
+constexpr const char* kPaperStrictMethod = "blocking-reduction-paper-strict";
 
 /// Which of the DIGs a plan computes it keeps as records (plan.json's `digs`). A DIG of a large
 /// assembly is not sparse enough to print (3,000 bricks: 900,000 entries, 55 MB of JSON), so `automatic`
@@ -51,6 +54,14 @@ struct PlanOptions {
   /// free neighbours, and accept the pair if it lowers τ (a stack whose middle part is blocked by
   /// the top one grows whole). Off: the paper's rule, one part at a time.
   bool lookahead = false;
+  /// The paper's Algorithm 2 and §III-E/F as written (docs/PAPER.md): each set validated in some
+  /// stable resting pose, every piece standing before and after each removal
+  /// (StabilityRule::strict), and when no set leaves, one single non-base part, freest first. None
+  /// of the planner's extensions (the singles layer, the base leaving, directional-blocking-graph
+  /// sets, turning a subassembly over only when nothing else leaves, a held last part, lookahead,
+  /// the DIG-row and verdict savings): where the paper's rules give no answer the plan fails
+  /// (Error infeasible) naming the subassembly. Blocking reduction only.
+  bool paper_strict = false;
   RemovalOptions removal;
   /// Refuse (Error limit) a DIG whose rows would take more than this many bytes (DigOptions); 0:
   /// half the RAM.
