@@ -84,8 +84,10 @@ Attempt attempt_in_some_pose(LayerContext& ctx, const NodeState& node, const Lay
                              const std::vector<std::size_t>& S) {
   Attempt here = attempt(ctx, node, layer, S, layer.gravity);
   if (here.removal) return here;
-  for (const Eigen::Vector3d& pose : other_poses(ctx, layer.rest, layer.gravity))
+  for (const Eigen::Vector3d& pose : other_poses(ctx, layer.rest, layer.gravity)) {
+    say(ctx, "  turned to rest on gravity " + direction_text(pose) + ":");
     if (Attempt turned = attempt(ctx, node, layer, S, pose, layer.gravity); turned.removal) return turned;
+  }
   return here;
 }
 
