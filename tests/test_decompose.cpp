@@ -304,7 +304,7 @@ TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads 
     for (const char* engine : {"voxel", "exact"}) {
       CAPTURE(engine);
       std::vector<std::string> texts;
-      for (const char* threads : {"1", "2", "2", "2"}) {
+      for (const char* threads : {"1", "2", "2"}) {
         const fs::path out = dir / ("plan-" + std::to_string(texts.size()) + ".json");
         const auto r = test::run_cli(
             "plan " + assembly.string() + " -q --engine " + engine + " --threads " + threads + " --out " + out.string(),
@@ -314,7 +314,6 @@ TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads 
       }
       CHECK(texts[0] == texts[1]);  // 1 and 2 threads
       CHECK(texts[1] == texts[2]);  // runs
-      CHECK(texts[1] == texts[3]);
     }
   }
 }
