@@ -46,7 +46,6 @@ engine_sources = files(
   'assembly/overlap.cpp',
   'blocking/blocking.cpp',
   'check/sampled_sweep.cpp',
-  'check/wall_depth.cpp',
   'geometry/voxel_engine.cpp',
   'geometry/confirmed_engine.cpp',
   'removal/removal.cpp',

@@ -51,30 +51,6 @@ class BlindEngine : public GeometryEngine {
 
 }  // namespace
 
-TEST_CASE("a plate thinner than 2ε slides over a bump it touches; a bump in its way is still met") {
-  // ε = 0.5 mm; the plate is 0.4 mm thick, 0.3 mm above a base; a 4 mm bump rises from the base to
-  // the plate's underside (h = 0: touching) or 2 mm above it (h = 2: in the way)
-  const double eps = 0.5;
-  for (const double h : {0.0, 2.0}) {
-    CAPTURE(h);
-    const Assembly a = make_assembly("thin", Units::mm,
-                                     {{"base", make_box({0, 0, -5}, {60, 20, -0.3})},
-                                      {"bump", make_box({30, 0, -0.3}, {34, 20, h})},
-                                      {"plate", make_box({0, 0, 0}, {20, 20, 0.4})}});
-    const SampledSweepResult r = sweep(a, {2}, {1, 0, 0}, eps);
-    if (h == 0) {
-      // a plate sample moved ε down lies 0.1 mm under the plate, level with the bump's side: counted,
-      // it met the bump after 10 mm
-      CHECK(r.free);
-    } else {
-      // the bump's own samples meet the plate's end
-      CHECK_FALSE(r.free);
-      CHECK(r.blocking_part == 1);
-      CHECK(r.blocked_at == doctest::Approx(10 + eps).epsilon(1e-9));
-    }
-  }
-}
-
 TEST_CASE("a gap of g: blocked after g + ε, by either kind of ray; sideways and upward free") {
   // a 10 mm cube under a block 20 mm above it, on a plate
   const Assembly a = make_assembly("gap", Units::mm,

@@ -11,7 +11,6 @@
 #include <limits>
 
 #include "blockplan/error.hpp"
-#include "wall_depth.hpp"
 
 namespace blockplan {
 namespace {
@@ -320,16 +319,13 @@ SampledSweepResult sampled_sweep(const Assembly& assembly, const SampledSweepReq
   auto add_samples = [&](std::size_t part, bool from_s) {
     const TriMesh& m = assembly.parts[part].mesh;
     const std::vector<std::uint8_t> features = feature_flags(m);
-    const detail::WallDepth walls(m, eps);
     for (Eigen::Index t = 0; t < m.triangle_count(); ++t) {
       const Eigen::Vector3d n = outward(assembly, part, t);
       if (n.isZero()) continue;
       const std::uint8_t flags = features[static_cast<std::size_t>(t)];
       auto cast = [&](const Eigen::Vector3d& p) {
         if (flags && near_feature(m, t, flags, p, eps)) return;
-        const Eigen::Vector3d q = p - eps * n;
-        if (!walls.deep(q)) return;  // within ε of another face (a wall or tooth thinner than 2ε)
-        const Eigen::Vector3d f = frame(q);
+        const Eigen::Vector3d f = frame(p - eps * n);
         if (f.x() >= x0 && f.x() <= x1 && f.y() >= y0 && f.y() <= y1)
           rays.push_back({f, static_cast<int>(part), from_s});
       };

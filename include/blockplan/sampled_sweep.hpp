@@ -39,10 +39,8 @@ struct SampledSweepResult {
 /// Whether S translates along the direction, from where it is until its bounds clear R's, without
 /// entering R deeper than ε or going deeper than ε below the floor (the lowest point of S ∪ R along
 /// gravity). Pairs joined by a fastened joint (assembly.joints) do not collide, nor does a part that
-/// fits in a cube of edge 2ε (below the tolerance: no point of it is ε deep). A sample whose moved
-/// point lies within ε of another face of its part (a wall, fin or thread tooth thinner than 2ε) is
-/// not cast: it is not ε deep, and the other side's samples still meet such a feature. Deterministic
-/// for any thread count.
+/// fits in a cube of edge 2ε (below the tolerance: no point of it is ε deep). Deterministic for any
+/// thread count.
 SampledSweepResult sampled_sweep(const Assembly& assembly, const SampledSweepRequest& request);
 
 }  // namespace blockplan
