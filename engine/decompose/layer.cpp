@@ -111,22 +111,15 @@ Layer empty_layer(const NodeState& node) {
 Layer candidate_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::vector<std::size_t>>& sets,
                       Layer layer) {
   const bool reduction = ctx.options.method == PlanMethod::blocking_reduction;
-  std::vector<const std::vector<std::size_t>*> order;
-  for (const auto& S : sets) order.push_back(&S);
-  if (reduction) {
-    // the paper's "removal actions with the freest part access first"; equal τ in nucleus order
-    std::vector<double> tau;
-    for (const auto* S : order) tau.push_back(ctx.tau(*S));
-    std::vector<std::size_t> by_tau(order.size());
-    for (std::size_t k = 0; k < by_tau.size(); ++k) by_tau[k] = k;
-    std::stable_sort(by_tau.begin(), by_tau.end(), [&](std::size_t x, std::size_t y) { return tau[x] < tau[y]; });
-    std::vector<const std::vector<std::size_t>*> sorted;
-    for (std::size_t k : by_tau) sorted.push_back(order[k]);
-    order = std::move(sorted);
-  }
-  for (const auto* set : order) {
+  // each set with its τ_S, computed once; blocking reduction takes the paper's "removal actions with
+  // the freest part access first" (equal τ in nucleus order), the baselines their own order
+  std::vector<std::pair<double, const std::vector<std::size_t>*>> order;
+  for (const auto& S : sets) order.push_back({ctx.tau(S), &S});
+  if (reduction)
+    std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [tau, set] : order) {
     const std::vector<std::size_t>& S = *set;
-    if (const double tau = ctx.tau(S); reduction && tau > ctx.options.f_accept) {
+    if (reduction && tau > ctx.options.f_accept) {
       std::ostringstream s;
       s << "  skip " << names(ctx.assembly, S) << ": τ " << tau << " > f_accept " << ctx.options.f_accept;
       say(ctx, s.str());
