@@ -13,7 +13,7 @@ priorities = {'scale10k' : 40, 'decompose' : 30, 'pipeline' : 25, 'scale' : 20, 
 # The STEP tests write their files with OpenCASCADE's modelling (boxes, cylinders, booleans) too.
 occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_library('TKPrim'), cpp.find_library('TKBO'),
                                                         cpp.find_library('TKShHealing')])
-foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'paper', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad', 'pipeline']
+foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'paper', 'makespan', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad', 'pipeline']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []) +
                    (stage == 'step' ? [occt_modelling_dep] : []),

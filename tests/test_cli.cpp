@@ -363,7 +363,7 @@ TEST_CASE(
   CHECK(study.exit_code == 0);
   CHECK(study.err.empty());
   const auto compare = test::run_cli("compare " + fixture + " --engine exact --progress always");
-  CHECK(compare.err.find("blockplan compare: planning and verifying 0/4 methods") != std::string::npos);
+  CHECK(compare.err.find("blockplan compare: planning and verifying 0/5 methods") != std::string::npos);
   CHECK(compare.err.find("blockplan compare: done in ") != std::string::npos);
   const auto verify =
       test::run_cli("verify " + fixture + " " + (out.parent_path() / "none.json").string() + " --progress always");

@@ -117,8 +117,10 @@ TEST_CASE("simulate and compare on the command line") {
   CHECK(r.exit_code == 0);
   const std::string csv = test::read_text(dir / "t.csv");
   CHECK(csv.find("method,robots,makespan,speedup,seconds\n") == 0);
-  CHECK(std::count(csv.begin(), csv.end(), '\n') == 13);  // four methods × three robot counts
-  for (const char* m : {"blocking-reduction,2,", "blocking-reduction-paper-strict,3,", "morato,3,", "belhadj,1,"})
+  // five methods and the lower bound × three robot counts
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 19);
+  for (const char* m : {"blocking-reduction,2,", "blocking-reduction-paper-strict,3,", "morato,3,", "belhadj,1,",
+                        "makespan,2,", "lower-bound,3,"})
     CHECK(csv.find(m) != std::string::npos);
   // the paper-strict rows are the strict plan's line
   r = test::run_cli("plan " + md + " -q --paper-strict --out " + (dir / "strict.json").string(), "compare_strict");

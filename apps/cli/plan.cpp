@@ -18,7 +18,7 @@ namespace {
 
 struct PlanCliOptions {
   std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", digs = "auto", out, dot,
-                        tree = "auto";
+                        tree = "auto", objective = "paper";
   std::vector<double> weights;
   bool explain = false;
   LoadOptions load;
@@ -42,6 +42,7 @@ int run(PlanCliOptions o) {
   ProgressPrinter progress("blockplan plan", o.report);
   const Assembly a = load_for_cli(o.assembly, o.load, progress);
   o.plan.method = parse_method(o.method);
+  o.plan.objective = parse_objective(o.objective);
   o.engine_options.kind = parse_engine(o.engine);
   o.plan.memory_budget = o.engine_options.voxel.memory_budget;  // one --memory-budget for voxels and DIG rows
   o.plan.measure = parse_blocking(o.blocking);
@@ -89,6 +90,19 @@ void add_plan_command(CLI::App& root, Commands& commands) {
                 "the paper's Algorithm 2 and validation as written, none of the planner's extensions; exit 4 where "
                 "they give no answer (docs/PAPER.md)")
       ->excludes("--lookahead");
+  app->add_option("--objective", options->objective,
+                  "paper (default): each layer by the method's rule; makespan: the layer whose subtree the assembly "
+                  "line finishes soonest, among every method's candidates (not in the paper)")
+      ->check(CLI::IsMember({"paper", "makespan"}))
+      ->excludes("--paper-strict");
+  app->add_option("--robots", options->plan.makespan.robots, "--objective makespan: robots on the line (default 3)")
+      ->check(CLI::Range(1, 10000));
+  app->add_option("--width", options->plan.makespan.width,
+                  "--objective makespan: candidate layers expanded per subassembly (default 4)")
+      ->check(CLI::Range(1, 1000));
+  app->add_flag("--exhaustive", options->plan.makespan.exhaustive,
+                "--objective makespan: try every two-way split of every subassembly, for the true optimum (up to 16 "
+                "parts)");
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
       ->check(CLI::IsMember({"shell", "swept"}));
   app->add_option("--directions", options->plan.directions, "DIG directions per removal cone")

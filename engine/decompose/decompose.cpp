@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -14,6 +15,9 @@
 #include "elapsed.hpp"
 #include "growth.hpp"
 #include "layer.hpp"
+#include "layer_options.hpp"
+#include "makespan_exhaustive.hpp"
+#include "makespan_search.hpp"
 #include "node_dig.hpp"
 #include "removal_cache.hpp"
 
@@ -59,6 +63,19 @@ Eigen::Vector3d rest_pose(const Assembly& a, const LiaisonGraph& graph, const st
 /// The options a plan runs with: PlanOptions::paper_strict sets what the paper fixes (every piece
 /// standing, nothing held, each level's own DIG and checks) and refuses what it cannot combine with.
 PlanOptions effective_options(PlanOptions o) {
+  if (o.objective == PlanObjective::makespan) {
+    BP_CHECK(!o.paper_strict, usage,
+             "--objective makespan chooses among layers the paper does not make; it excludes "
+             "--paper-strict");
+    BP_CHECK(o.method == PlanMethod::blocking_reduction, usage,
+             "--objective makespan takes every method's sets itself; it does not combine with --method "
+                 << method_name(o.method));
+    BP_CHECK(o.makespan.robots >= 1, usage, "--robots must be at least 1, not " << o.makespan.robots);
+    BP_CHECK(o.makespan.width >= 1, usage, "--width must be at least 1, not " << o.makespan.width);
+  } else {
+    BP_CHECK(!o.makespan.exhaustive, usage,
+             "--exhaustive is a search of the makespan objective (--objective makespan)");
+  }
   if (!o.paper_strict) return o;
   BP_CHECK(o.method == PlanMethod::blocking_reduction, usage,
            "--paper-strict is the paper's blocking reduction; it does not apply to --method " << method_name(o.method));
@@ -70,16 +87,18 @@ PlanOptions effective_options(PlanOptions o) {
   return o;
 }
 
-/// A DIG computed at a node, for the nodes below that keep its base (PlanOptions::reuse_digs).
+/// A DIG computed at a node, for the nodes within it that keep its base (PlanOptions::reuse_digs).
+/// In one tree those are the nodes below that keep the parent's base; the makespan search also
+/// reaches a node from several parents.
 struct NodeDigSource {
-  std::size_t base = 0;
+  std::vector<std::size_t> parts;  ///< the node it was computed at, sorted
   std::shared_ptr<const Dig> dig;
 };
 
 /// The tree, node by node in breadth-first order: each node's DIG, its candidate sets by the
 /// method, its precedence layer (layer.hpp), recorded as children and steps. What it keeps between
 /// nodes is what it builds (the plan) and what it remembers to save work (DIGs, verdicts).
-class Planner {
+class Planner : private detail::SplitSource {
  public:
   Planner(const Assembly& a, const LiaisonGraph& g, const GeometryEngine& e, const PlanOptions& o)
       : a_(a),
@@ -89,12 +108,23 @@ class Planner {
         tol_(removal_tolerance(o_.removal, g, a)),
         cache_(a, g, e, o_.removal, o_.reuse_verdicts, [this](std::size_t checks, int node) {
           if (o_.progress) report(node_text(node) + ": validation, " + std::to_string(checks) + " checks so far");
-        }) {}
+        }) {
+    auto set_names = [this](const std::vector<std::size_t>& parts) { return names(a_, parts); };
+    detail::SplitSource& source = *this;
+    if (o_.objective == PlanObjective::makespan) cache_.remember_answers();
+    if (o_.objective == PlanObjective::makespan && o_.makespan.exhaustive)
+      exhaustive_.emplace(source, o_.makespan.robots, o_.explain, set_names);
+    else if (o_.objective == PlanObjective::makespan)
+      search_.emplace(source, o_.makespan, a_.parts.size(), o_.explain, set_names);
+  }
 
   Plan run() {
     const auto start = Clock::now();
     plan_.engine = engine_.kind();
-    plan_.method = o_.paper_strict ? std::string(kPaperStrictMethod) : std::string(method_name(o_.method));
+    plan_.method = o_.paper_strict ? std::string(kPaperStrictMethod)
+                   : exhaustive_   ? std::string(kMakespanExhaustiveMethod)
+                   : search_       ? std::string(kMakespanMethod)
+                                   : std::string(method_name(o_.method));
     plan_.resolution = engine_.resolution();
     TreeNode root;
     for (std::size_t p = 0; p < a_.parts.size(); ++p) root.parts.push_back(p);
@@ -152,15 +182,19 @@ class Planner {
            std::to_string(plan_.nodes[static_cast<std::size_t>(id)].parts.size()) + " parts)";
   }
 
-  /// The DIG of the node: its parent's when the base is the same, else computed afresh.
+  /// The DIG of the node: the rows of an earlier node with the same base that holds it (in one
+  /// tree: its parent's), else computed afresh.
   NodeDig node_dig(const NodeState& node) {
-    const int parent = plan_.nodes[static_cast<std::size_t>(node.id)].parent;
-    NodeDigSource source;
-    if (o_.reuse_digs && parent >= 0 && digs_[static_cast<std::size_t>(parent)].dig &&
-        digs_[static_cast<std::size_t>(parent)].base == node.base) {
-      source = digs_[static_cast<std::size_t>(parent)];
-      say("  DIG: the parent's rows (same base)");
-    } else {
+    std::vector<NodeDigSource>& known = digs_[node.base];
+    const NodeDigSource* source = nullptr;
+    if (o_.reuse_digs)
+      for (const NodeDigSource& k : known)
+        if (std::includes(k.parts.begin(), k.parts.end(), node.parts.begin(), node.parts.end())) {
+          source = &k;
+          say("  DIG: the rows of " + names(a_, k.parts) + " (same base)");
+          break;
+        }
+    if (!source) {
       DigOptions d;
       d.measure = o_.measure;
       d.directions = o_.directions;
@@ -177,25 +211,36 @@ class Planner {
       const DigRecords keep = o_.record_digs != DigRecords::automatic ? o_.record_digs
                               : a_.parts.size() <= kDigRecordsUpTo    ? DigRecords::all
                                                                       : DigRecords::none;
-      if (keep == DigRecords::all || (keep == DigRecords::root && node.id == 0)) {
+      if (keep == DigRecords::all || (keep == DigRecords::root && node.parts.size() == a_.parts.size())) {
         LevelDigRecord record;
         record.node = node.id;
         record.base = node.base;
         for (std::size_t i : node.parts)
           for (const DigEntry& e : computed->rows[i]) record.entries.emplace_back(i, e.part, e.w);
-        plan_.digs_per_level.push_back(std::move(record));
+        // the searches compute DIGs for nodes the plan may not keep: recorded once the node is in it
+        if (node.id >= 0) plan_.digs_per_level.push_back(std::move(record));
+        else unplaced_digs_.emplace(node.parts, std::move(record));
       }
-      source = {node.base, std::move(computed)};
+      known.push_back({node.parts, std::move(computed)});
+      source = &known.back();
       ++plan_.digs;
     }
-    if (digs_.size() < plan_.nodes.size()) digs_.resize(plan_.nodes.size());
-    digs_[static_cast<std::size_t>(node.id)] = source;
-    return NodeDig(source.dig, node.parts, a_.parts.size());
+    return NodeDig(source->dig, node.parts, a_.parts.size());
+  }
+
+  /// A DIG the search computed for `node`, into the plan now that the node is in it.
+  void place_dig(const NodeState& node) {
+    auto it = unplaced_digs_.find(node.parts);
+    if (it == unplaced_digs_.end()) return;
+    it->second.node = node.id;
+    plan_.digs_per_level.push_back(std::move(it->second));
+    unplaced_digs_.erase(it);
   }
 
   /// The method's candidate sets for the node (stage 1 of layer.hpp).
   std::vector<std::vector<std::size_t>> candidate_sets(const NodeState& node, const std::vector<std::size_t>& nuclei,
-                                                       const NodeDig* dig) const {
+                                                       const NodeDig* dig,
+                                                       const std::function<void(const std::string&)>& explain) const {
     switch (o_.method) {
       case PlanMethod::blocking_reduction: {
         detail::GrowthRequest grow;
@@ -206,7 +251,7 @@ class Planner {
         grow.nuclei = nuclei;
         grow.dig = dig;
         grow.lookahead = o_.lookahead;
-        grow.explain = o_.explain;
+        grow.explain = explain;
         return detail::grow_sets(grow);
       }
       case PlanMethod::morato:
@@ -217,41 +262,39 @@ class Planner {
     return {};
   }
 
-  /// Splits node `id` into its precedence layer and remainder; returns the new children.
-  std::vector<int> decompose(int id) {
-    NodeState node;
-    node.id = id;
-    node.parts = plan_.nodes[static_cast<std::size_t>(id)].parts;
-    node.gravity = plan_.nodes[static_cast<std::size_t>(id)].gravity;
-    node.base = a_.base_part(node.parts);
+  /// What the default planner's stages make of a node: its nuclei, DIG and layer (empty when
+  /// nothing leaves; its refusals say why).
+  struct PaperLayer {
+    std::vector<std::size_t> nuclei;
+    std::optional<NodeDig> dig;
+    Layer layer;
+  };
+
+  /// The default planner's layer of `node` (layer.hpp's stages), telling `explain` each decision.
+  PaperLayer paper_layer(const NodeState& node, const std::function<void(const std::string&)>& explain) {
+    PaperLayer out;
     const bool reduction = o_.method == PlanMethod::blocking_reduction;
-    const std::vector<std::size_t> nuclei = o_.method == PlanMethod::morato
-                                                ? std::vector<std::size_t>{}
-                                                : find_nuclei(a_, graph_, node.parts, node.base, o_.weights);
-    std::ostringstream head;
-    head << "node " << id << " " << names(a_, node.parts) << ": base " << a_.parts[node.base].name;
-    if (!nuclei.empty()) head << ", nuclei " << names(a_, nuclei);
-    say(head.str());
+    out.nuclei = o_.method == PlanMethod::morato ? std::vector<std::size_t>{}
+                                                 : find_nuclei(a_, graph_, node.parts, node.base, o_.weights);
+    if (explain) {
+      std::ostringstream head;
+      head << "node " << node.id << " " << names(a_, node.parts) << ": base " << a_.parts[node.base].name;
+      if (!out.nuclei.empty()) head << ", nuclei " << names(a_, out.nuclei);
+      explain(head.str());
+    }
 
     auto t = Clock::now();
-    std::optional<NodeDig> dig;
-    if (reduction) dig = node_dig(node);
+    if (reduction) out.dig = node_dig(node);
     plan_.timings.dig += since(t);
 
     t = Clock::now();
-    if (o_.progress) report(node_text(id) + ": identification");
-    const std::vector<std::vector<std::size_t>> sets = candidate_sets(node, nuclei, dig ? &*dig : nullptr);
+    if (o_.progress) report(node_text(node.id) + ": identification");
+    const std::vector<std::vector<std::size_t>> sets =
+        candidate_sets(node, out.nuclei, out.dig ? &*out.dig : nullptr, explain);
     plan_.timings.identify += since(t);
 
     t = Clock::now();
-    detail::LayerContext ctx{a_,
-                             graph_,
-                             engine_,
-                             o_,
-                             tol_,
-                             cache_,
-                             [&](const std::vector<std::size_t>& S) { return dig ? dig->tau(S) : 0.0; },
-                             o_.explain};
+    detail::LayerContext ctx = context(out.dig ? &*out.dig : nullptr, explain);
     Layer layer = detail::candidate_layer(ctx, node, sets, detail::empty_layer(node));
     if (layer.empty() && o_.paper_strict) {
       layer = detail::first_single_layer(ctx, node, detail::singles_order(ctx, node), std::move(layer));
@@ -271,8 +314,99 @@ class Planner {
         node.parts.size() == 2)
       layer = detail::held_part_layer(ctx, node, std::move(layer));
     plan_.timings.validate += since(t);
-    if (layer.empty()) fail(node, layer);
-    return record(node, layer);
+    out.layer = std::move(layer);
+    return out;
+  }
+
+  /// What the layer stages read at a node with DIG `dig` (none: τ 0).
+  detail::LayerContext context(const NodeDig* dig, std::function<void(const std::string&)> explain) {
+    return detail::LayerContext{a_,
+                                graph_,
+                                engine_,
+                                o_,
+                                tol_,
+                                cache_,
+                                [dig](const std::vector<std::size_t>& S) { return dig ? dig->tau(S) : 0.0; },
+                                std::move(explain)};
+  }
+
+  /// Splits node `id` into its precedence layer and remainder; returns the new children.
+  std::vector<int> decompose(int id) {
+    const TreeNode& tree_node = plan_.nodes[static_cast<std::size_t>(id)];
+    NodeState n = node(tree_node.parts, tree_node.gravity);
+    n.id = id;
+    Layer layer;
+    if (exhaustive_ || search_) {
+      layer = exhaustive_ ? exhaustive_->layer(n) : search_->layer(n);
+      place_dig(n);
+    } else {
+      layer = paper_layer(n, o_.explain).layer;
+    }
+    if (layer.empty()) fail(n, layer);
+    return record(n, layer);
+  }
+
+  // detail::SplitSource, for the makespan searches
+  NodeState node(std::vector<std::size_t> parts, const Eigen::Vector3d& gravity) const override {
+    NodeState n;
+    n.parts = std::move(parts);
+    n.gravity = gravity;
+    n.base = a_.base_part(n.parts);
+    return n;
+  }
+
+  std::vector<detail::LayerOption> options(const NodeState& n, detail::OptionStage stage) override {
+    if (o_.progress)
+      report("makespan search: " + std::to_string(n.parts.size()) + " parts, " +
+             std::to_string(search_ ? search_->counts().nodes : 0) + " subassemblies solved");
+    detail::OptionInputs in;
+    std::optional<NodeDig> dig;
+    if (stage == detail::OptionStage::methods) {
+      PaperLayer paper = paper_layer(n, nullptr);
+      dig = std::move(paper.dig);
+      in.nuclei = std::move(paper.nuclei);
+      in.paper = std::move(paper.layer);
+    } else {
+      const auto t = Clock::now();
+      dig = node_dig(n);
+      plan_.timings.dig += since(t);
+    }
+    in.dig = dig ? &*dig : nullptr;
+    const auto t = Clock::now();
+    detail::LayerContext ctx = context(in.dig, nullptr);
+    std::vector<detail::LayerOption> out = detail::layer_options(ctx, n, in, stage);
+    plan_.timings.validate += since(t);
+    return out;
+  }
+
+  [[noreturn]] void no_layer(const NodeState& n) override { fail(n, paper_layer(n, nullptr).layer); }
+
+  std::optional<Layer> split(const NodeState& n, const std::vector<std::size_t>& moving) override {
+    auto t = Clock::now();
+    const NodeDig dig = node_dig(n);
+    plan_.timings.dig += since(t);
+    t = Clock::now();
+    detail::LayerContext ctx = context(&dig, nullptr);
+    Layer layer = detail::lone_set_layer(ctx, n, moving);
+    plan_.timings.validate += since(t);
+    if (layer.empty()) return std::nullopt;
+    return layer;
+  }
+
+  std::vector<NodeState> children(const NodeState&, const Layer& layer) const override {
+    std::vector<NodeState> out;
+    for (const detail::LayerRemoval& removal : layer.removals) {
+      std::vector<std::size_t> parts = removal.moving;
+      std::sort(parts.begin(), parts.end());
+      const Eigen::Vector3d pose = rest_pose(a_, graph_, parts, removal.removal.gravity, tol_, o_.removal.stability);
+      out.push_back(node(std::move(parts), pose));
+    }
+    out.push_back(node(layer.rest, layer.gravity));
+    return out;
+  }
+
+  std::size_t pieces(const std::vector<std::size_t>& parts) const override {
+    return connected_pieces(graph_, parts).size();
   }
 
   [[noreturn]] void fail(const NodeState& node, const Layer& layer) const {
@@ -298,6 +432,7 @@ class Planner {
 
   /// The layer into the plan: a child and a step per removal, in order, then the remainder.
   std::vector<int> record(const NodeState& node, const Layer& layer) {
+    const std::vector<NodeState> nodes = this->children(node, layer);  // each set in the pose it is put down in
     std::vector<int> children;
     for (const detail::LayerRemoval& removal : layer.removals) {
       const Removal& r = removal.removal;
@@ -322,12 +457,11 @@ class Planner {
       step.gravity = r.gravity;
       step.parent = node.id;
       TreeNode child;
-      child.parts = removal.moving;
-      std::sort(child.parts.begin(), child.parts.end());
+      child.parts = nodes[children.size()].parts;
       child.parent = node.id;
       child.step = static_cast<int>(plan_.steps.size());
       child.tau = removal.tau;
-      child.gravity = rest_pose(a_, graph_, child.parts, r.gravity, tol_, o_.removal.stability);
+      child.gravity = nodes[children.size()].gravity;
       plan_.nodes.push_back(child);
       step.node = static_cast<int>(plan_.nodes.size()) - 1;
       plan_.steps.push_back(step);
@@ -351,13 +485,22 @@ class Planner {
   const GeometryEngine& engine_;
   const PlanOptions o_;  ///< effective_options
   double tol_;
-  detail::RemovalCache cache_;       ///< verdicts remembered across nodes
-  Plan plan_;                        ///< what the planner builds
-  std::vector<NodeDigSource> digs_;  ///< by node: the DIG its children may share
-  std::size_t apart_ = 0;            ///< parts standing alone so far, for progress
+  detail::RemovalCache cache_;                                        ///< verdicts remembered across nodes
+  Plan plan_;                                                         ///< what the planner builds
+  std::map<std::size_t, std::vector<NodeDigSource>> digs_;            ///< by base: the DIGs computed with it
+  std::map<std::vector<std::size_t>, LevelDigRecord> unplaced_digs_;  ///< the searches' DIGs, by node parts
+  std::optional<detail::MakespanSearch> search_;                      ///< PlanObjective::makespan
+  std::optional<detail::ExhaustiveSearch> exhaustive_;                ///< MakespanOptions::exhaustive
+  std::size_t apart_ = 0;                                             ///< parts standing alone so far, for progress
 };
 
 }  // namespace
+
+PlanObjective parse_objective(const std::string& name) {
+  if (name == "paper") return PlanObjective::paper;
+  if (name == "makespan") return PlanObjective::makespan;
+  BP_FAIL(usage, "unknown objective '" << name << "' (use paper or makespan)");
+}
 
 PlanMethod parse_method(const std::string& name) {
   if (name == "blocking-reduction") return PlanMethod::blocking_reduction;

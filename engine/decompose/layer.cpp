@@ -111,15 +111,15 @@ Layer empty_layer(const NodeState& node) {
 Layer candidate_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::vector<std::size_t>>& sets,
                       Layer layer) {
   const bool reduction = ctx.options.method == PlanMethod::blocking_reduction;
+  if (!reduction) return ordered_layer(ctx, node, sets, std::move(layer));
   // each set with its τ_S, computed once; blocking reduction takes the paper's "removal actions with
   // the freest part access first" (equal τ in nucleus order), the baselines their own order
   std::vector<std::pair<double, const std::vector<std::size_t>*>> order;
   for (const auto& S : sets) order.push_back({ctx.tau(S), &S});
-  if (reduction)
-    std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   for (const auto& [tau, set] : order) {
     const std::vector<std::size_t>& S = *set;
-    if (reduction && tau > ctx.options.f_accept) {
+    if (tau > ctx.options.f_accept) {
       std::ostringstream s;
       s << "  skip " << names(ctx.assembly, S) << ": τ " << tau << " > f_accept " << ctx.options.f_accept;
       say(ctx, s.str());
@@ -130,6 +130,29 @@ Layer candidate_layer(LayerContext& ctx, const NodeState& node, const std::vecto
         a.removal)
       layer = accepted(std::move(layer), std::move(a));
   }
+  return layer;
+}
+
+Layer ordered_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::vector<std::size_t>>& sets,
+                    Layer layer) {
+  for (const auto& S : sets)
+    if (Attempt a = attempt(ctx, node, layer, S, layer.gravity); a.removal)
+      layer = accepted(std::move(layer), std::move(a));
+  return layer;
+}
+
+Layer lone_set_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& S) {
+  Layer layer = empty_layer(node);
+  if (Attempt a = attempt_in_some_pose(ctx, node, layer, S); a.removal) return accepted(std::move(layer), std::move(a));
+  if (node.parts.size() != 2 || !ctx.options.removal.check_stability ||
+      ctx.options.removal.stability != StabilityRule::given)
+    return layer;
+  std::vector<Eigen::Vector3d> poses{node.gravity};
+  for (const Eigen::Vector3d& pose : other_poses(ctx, node.parts, node.gravity)) poses.push_back(pose);
+  for (std::size_t k = 0; k < poses.size(); ++k)
+    if (Attempt a = attempt(ctx, node, layer, S, poses[k], k == 0 ? std::nullopt : std::optional(node.gravity), true);
+        a.removal)
+      return accepted(std::move(layer), std::move(a));
   return layer;
 }
 

@@ -73,6 +73,16 @@ Layer empty_layer(const NodeState& node);
 Layer candidate_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::vector<std::size_t>>& sets,
                       Layer layer);
 
+/// `sets`, each validated against what is left, in the order given, none skipped for its τ (the
+/// baselines' stage 1, and the makespan objective's other candidates).
+Layer ordered_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::vector<std::size_t>>& sets,
+                    Layer layer);
+
+/// `S` alone leaving the whole node: in the node's pose, else in each other stable resting pose (the
+/// smallest turn first), else, for a two-part node by the given rule, with the other part held
+/// (MakespanOptions::exhaustive's splits: every way a set may leave).
+Layer lone_set_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& S);
+
 /// The parts stage 2 and 4 try, in order: all but the base by τ (stable), then the base.
 std::vector<std::size_t> singles_order(const LayerContext& ctx, const NodeState& node);
 

@@ -5,6 +5,22 @@
 namespace blockplan::detail {
 
 Removal RemovalCache::check(const RemovalQuery& q) {
+  AnswerKey answer_key;
+  if (answers_on_) {
+    std::vector<std::uint64_t> bits((assembly_.parts.size() + 63) / 64, 0);
+    for (std::size_t p : q.reference) bits[p / 64] |= std::uint64_t{1} << (p % 64);
+    answer_key = {q.moving, std::move(bits), {q.gravity.x(), q.gravity.y(), q.gravity.z()}, q.hold_lone_part};
+    if (const auto it = answers_.find(answer_key); it != answers_.end()) {
+      ++reused_;
+      return it->second;
+    }
+  }
+  const Removal r = check_uncached(q);
+  if (answers_on_) answers_.emplace(std::move(answer_key), r);
+  return r;
+}
+
+Removal RemovalCache::check_uncached(const RemovalQuery& q) {
   std::vector<std::size_t> key = q.moving;
   std::sort(key.begin(), key.end());
   if (reuse_) {

@@ -3,9 +3,12 @@
 // again costs a lookup instead of the sweeps.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "blockplan/removal.hpp"
@@ -41,10 +44,16 @@ class RemovalCache {
   /// to what stops it.
   Removal check(const RemovalQuery& query);
 
+  /// Also answer a query asked before (the same set, reference, pose and hold rule) with its answer,
+  /// whatever it was: the makespan search validates a set in the same place from several options.
+  void remember_answers() { answers_on_ = true; }
+
   std::size_t checks() const { return checks_; }  ///< check_removal calls
   std::size_t reused() const { return reused_; }  ///< answers remembered
 
  private:
+  Removal check_uncached(const RemovalQuery& query);
+
   const Assembly& assembly_;
   const LiaisonGraph& graph_;
   const GeometryEngine& engine_;
@@ -52,6 +61,10 @@ class RemovalCache {
   bool reuse_;
   std::function<void(std::size_t, int)> before_check_;
   std::map<std::vector<std::size_t>, Removal> stuck_;  ///< by set: its last verdict, if locked or blocked
+  /// remember_answers(): by set (as given), reference (one bit per part), pose and hold rule
+  using AnswerKey = std::tuple<std::vector<std::size_t>, std::vector<std::uint64_t>, std::array<double, 3>, bool>;
+  std::map<AnswerKey, Removal> answers_;
+  bool answers_on_ = false;
   std::size_t checks_ = 0, reused_ = 0;
 };
 

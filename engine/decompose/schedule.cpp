@@ -86,4 +86,48 @@ Schedule simulate_line(const JobTree& tree, int robots) {
   return s;
 }
 
+int critical_path(const JobTree& tree) {
+  const std::size_t n = tree.children.size();
+  if (n == 0) return 0;
+  // children have higher indices than their parents in a plan's tree, but a hand-made one need not:
+  // an explicit post-order
+  std::vector<int> longest(n, 0);
+  std::vector<std::pair<int, bool>> stack{{0, false}};
+  std::vector<char> seen(n, 0);
+  while (!stack.empty()) {
+    auto [v, expanded] = stack.back();
+    stack.pop_back();
+    const auto& kids = tree.children[static_cast<std::size_t>(v)];
+    if (!expanded) {
+      BP_CHECK(!seen[static_cast<std::size_t>(v)], input, "the tree is malformed at node " << v);
+      seen[static_cast<std::size_t>(v)] = 1;
+      stack.push_back({v, true});
+      for (int c : kids) {
+        BP_CHECK(c >= 0 && static_cast<std::size_t>(c) < n, input, "the tree is malformed at node " << c);
+        stack.push_back({c, false});
+      }
+      continue;
+    }
+    int below = 0;
+    for (int c : kids) below = std::max(below, longest[static_cast<std::size_t>(c)]);
+    longest[static_cast<std::size_t>(v)] = below + (kids.empty() ? 0 : static_cast<int>(kids.size()) - 1);
+  }
+  return longest[0];
+}
+
+int makespan_lower_bound(std::size_t parts, int robots) {
+  BP_CHECK(robots >= 1, usage, "the line needs at least one robot, not " << robots);
+  if (parts <= 1) return 0;
+  const auto joins = static_cast<long long>(parts) - 1;
+  int log2_parts = 0;
+  while ((std::size_t{1} << log2_parts) < parts) ++log2_parts;
+  // the smallest T whose steps hold every join, less what the last steps cannot use: j steps before
+  // the end at most 2^j jobs run
+  for (long long T = log2_parts;; ++T) {
+    long long room = 0;
+    for (long long j = 0; j < T; ++j) room += j < 62 ? std::min<long long>(robots, 1LL << j) : robots;
+    if (room >= joins) return static_cast<int>(T);
+  }
+}
+
 }  // namespace blockplan

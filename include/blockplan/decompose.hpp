@@ -37,6 +37,37 @@ const char* method_name(PlanMethod method);
 /// Plan::method of a PlanOptions::paper_strict plan.
 constexpr const char* kPaperStrictMethod = "blocking-reduction-paper-strict";
 
+/// What the planner chooses a node's layer by.
+enum class PlanObjective {
+  paper,     ///< the method's own rule (for blocking reduction the paper's Algorithm 2)
+  makespan,  ///< the layer whose subtree the line finishes soonest (MakespanOptions)
+};
+PlanObjective parse_objective(const std::string& name);  ///< "paper" | "makespan"
+/// Plan::method of PlanObjective::makespan plans, searched and exhaustive.
+constexpr const char* kMakespanMethod = "makespan";
+constexpr const char* kMakespanExhaustiveMethod = "makespan-exhaustive";
+/// MakespanOptions::exhaustive takes apart subassemblies of up to this many parts (every connected
+/// subset of a node is checked: 2^(m−1) candidate sets).
+constexpr std::size_t kExhaustiveUpTo = 16;
+
+/// PlanObjective::makespan (not in the paper). At each node, the candidate layers of every method
+/// are validated as usual: first those that split the node evenly (a two-means split of its parts
+/// closed under what blocks it, the pieces of the node without its base), then the paper's default
+/// layer, lookahead growth, Morato's clusters and Belhadj's nuclei, with merges and single sets of
+/// each; a node of up to 8 parts still short of its bound then tries two-way splits. The subtree
+/// each option leads to, its nodes solved the same way, is scored by the line simulation on
+/// `robots` robots (makespan, then critical path). Options go best estimate first (the layer's
+/// joins plus the longest chain its children must have); one that cannot beat the best found, by
+/// that estimate or the node's lower bound (makespan_lower_bound), is not expanded.
+struct MakespanOptions {
+  int robots = 3;  ///< the line the plan is for
+  int width = 4;   ///< candidate layers expanded per node (more: slower, possibly shorter)
+  /// Instead of the candidates, every way to split each node in two (any connected set that leaves,
+  /// the base's too, in any stable pose), every subtree kept that could still be best: the true
+  /// optimum over such trees. Assemblies of up to kExhaustiveUpTo parts.
+  bool exhaustive = false;
+};
+
 /// Which of the DIGs a plan computes it keeps as records (plan.json's `digs`). A DIG of a large
 /// assembly is not sparse enough to print (3,000 bricks: 900,000 entries, 55 MB of JSON), so `automatic`
 /// keeps every level's up to `kDigRecordsUpTo` parts and none above.
@@ -62,6 +93,8 @@ struct PlanOptions {
   /// the DIG-row and verdict savings): where the paper's rules give no answer the plan fails
   /// (Error infeasible) naming the subassembly. Blocking reduction only.
   bool paper_strict = false;
+  PlanObjective objective = PlanObjective::paper;
+  MakespanOptions makespan;  ///< PlanObjective::makespan; blocking reduction only, not with paper_strict
   RemovalOptions removal;
   /// Refuse (Error limit) a DIG whose rows would take more than this many bytes (DigOptions); 0:
   /// half the RAM.

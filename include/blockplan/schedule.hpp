@@ -37,4 +37,15 @@ struct Schedule {
 /// lower node index first; robots take jobs in index order.
 Schedule simulate_line(const JobTree& tree, int robots);
 
+/// The longest chain of joins from a leaf to the root: Σ (c − 1) over the nodes on the path. No
+/// line, however many robots, finishes the tree sooner.
+int critical_path(const JobTree& tree);
+
+/// No tree of `parts` parts finishes sooner on `robots` robots: every tree has parts − 1 joins, and
+/// j steps before the end at most 2^j jobs can run (the jobs running then are unordered, and the
+/// joins above each of them, c − 1 for a node of c children, fit in the j steps left; c ≤ 2^(c − 1)),
+/// so the last steps leave robots idle: the smallest T ≥ ⌈log2 parts⌉ with
+/// Σ_{j<T} min(robots, 2^j) ≥ parts − 1. On 3 robots: about ⌈(parts + 2) / 3⌉.
+int makespan_lower_bound(std::size_t parts, int robots);
+
 }  // namespace blockplan

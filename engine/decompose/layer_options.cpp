@@ -1,0 +1,132 @@
+#include "layer_options.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "blockplan/baselines.hpp"
+#include "blockplan/part_set.hpp"
+#include "growth.hpp"
+
+namespace blockplan::detail {
+namespace {
+
+using Sets = std::vector<std::vector<std::size_t>>;
+
+class Options {
+ public:
+  Options(LayerContext& ctx, const NodeState& node) : ctx_(ctx), node_(node) {}
+
+  void add(const std::string& source, Layer layer) {
+    if (layer.empty()) return;
+    if (!seen_.insert(taken_sets(layer)).second) return;
+    out_.push_back({source, std::move(layer)});
+  }
+  void add_sets(const std::string& source, const Sets& sets) {
+    // generators often propose the same sets (a module's pieces, clusters and nuclei): validated once
+    if (sets.empty() || !proposed_.insert(sets).second) return;
+    add(source, ordered_layer(ctx_, node_, sets, empty_layer(node_)));
+  }
+  /// `S` alone, with each part it runs into (not the base) added, until it leaves or kClosureSteps.
+  void add_closed(const std::string& source, std::vector<std::size_t> S) {
+    for (int step = 0; step <= kClosureSteps; ++step) {
+      RemovalQuery q;
+      q.node = node_.id;
+      q.moving = S;
+      q.reference = without(node_.parts, S);
+      q.gravity = node_.gravity;
+      if (q.reference.empty()) return;
+      const Removal r = ctx_.cache.check(q);
+      if (r.removable()) return add_sets(source, {S});
+      const bool stuck = r.verdict == RemovalVerdict::blocked || r.verdict == RemovalVerdict::locked;
+      if (!stuck || r.blocking_part < 0 || static_cast<std::size_t>(r.blocking_part) == node_.base) return;
+      S.insert(std::upper_bound(S.begin(), S.end(), static_cast<std::size_t>(r.blocking_part)),
+               static_cast<std::size_t>(r.blocking_part));
+    }
+  }
+  std::vector<LayerOption> take() { return std::move(out_); }
+  const std::vector<LayerOption>& so_far() const { return out_; }
+
+ private:
+  LayerContext& ctx_;
+  const NodeState& node_;
+  std::set<Sets> seen_;      ///< the sets of the layers kept
+  std::set<Sets> proposed_;  ///< the sets validated, as proposed
+  std::vector<LayerOption> out_;
+};
+
+Sets largest_first(Sets sets) {
+  std::stable_sort(sets.begin(), sets.end(), [](const auto& x, const auto& y) { return x.size() > y.size(); });
+  return sets;
+}
+
+}  // namespace
+
+Sets taken_sets(const Layer& layer) {
+  Sets out;
+  for (const LayerRemoval& r : layer.removals) {
+    std::vector<std::size_t> m = r.moving;
+    std::sort(m.begin(), m.end());
+    out.push_back(std::move(m));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<LayerOption> layer_options(LayerContext& ctx, const NodeState& node, const OptionInputs& in,
+                                       OptionStage stage) {
+  const Assembly& a = ctx.assembly;
+  Options options(ctx, node);
+  const std::vector<std::size_t> others = without(node.parts, {node.base});
+  if (stage == OptionStage::even) {
+    if (others.size() >= 2) {
+      std::vector<Eigen::Vector3d> centroids;
+      for (std::size_t p : others) centroids.push_back(a.parts[p].mass.centroid);
+      const std::vector<int> cluster = kmeans(centroids, 2);
+      for (int c = 0; c < 2; ++c) {
+        std::vector<std::size_t> members;
+        for (std::size_t i = 0; i < others.size(); ++i)
+          if (cluster[i] == c) members.push_back(others[i]);
+        if (members.empty() || members.size() == others.size()) continue;
+        options.add_closed("halves", largest_first(connected_pieces(ctx.graph, members)).front());
+      }
+    }
+    options.add_sets("pieces", largest_first(connected_pieces(ctx.graph, others)));
+  } else {
+    options.add("paper", in.paper);
+    if (in.dig && !in.nuclei.empty()) {
+      GrowthRequest grow;
+      grow.assembly = &a;
+      grow.graph = &ctx.graph;
+      grow.parts = node.parts;
+      grow.base = node.base;
+      grow.nuclei = in.nuclei;
+      grow.dig = in.dig;
+      grow.lookahead = !ctx.options.lookahead;
+      options.add(grow.lookahead ? "lookahead" : "no-lookahead",
+                  candidate_layer(ctx, node, grow_sets(grow), empty_layer(node)));
+    }
+    options.add_sets("morato", morato_sets(a, ctx.graph, node.parts, node.base, node.gravity));
+    options.add_sets("belhadj", belhadj_sets(a, ctx.graph, node.parts, node.base, ctx.options.weights));
+  }
+  // merged and largest from the options so far: copies, since adding grows the list
+  const std::vector<LayerOption> found = options.so_far();
+  for (const LayerOption& o : found) {
+    if (o.layer.removals.size() < 2) continue;
+    std::vector<std::size_t> all;
+    const std::vector<std::size_t>* biggest = nullptr;
+    for (const LayerRemoval& r : o.layer.removals) {
+      all.insert(all.end(), r.moving.begin(), r.moving.end());
+      if (!biggest || r.moving.size() > biggest->size()) biggest = &r.moving;
+    }
+    std::sort(all.begin(), all.end());
+    if (connected_pieces(ctx.graph, all).size() == 1) options.add_sets("merged " + o.source, {all});
+    if (biggest->size() >= 2) {
+      std::vector<std::size_t> S = *biggest;
+      std::sort(S.begin(), S.end());
+      options.add_sets("largest " + o.source, {S});
+    }
+  }
+  return options.take();
+}
+
+}  // namespace blockplan::detail

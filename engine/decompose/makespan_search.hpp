@@ -1,0 +1,102 @@
+// The makespan objective (PlanObjective::makespan, decompose.hpp): which layer each node is split
+// into, chosen by how soon the line of MakespanOptions::robots robots finishes the subtree it leads
+// to (schedule.hpp). The planner supplies the ways to split a node (SplitSource); the search solves
+// nodes depth first, remembering each node's choice by its parts and pose, so a subassembly reached
+// by two routes is solved once.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "blockplan/decompose.hpp"
+#include "blockplan/schedule.hpp"
+#include "layer_options.hpp"
+
+namespace blockplan::detail {
+
+/// What the search asks of the planner.
+class SplitSource {
+ public:
+  virtual ~SplitSource() = default;
+  /// The node of `parts` (sorted) in pose `gravity`, its base chosen as the planner does; id −1.
+  virtual NodeState node(std::vector<std::size_t> parts, const Eigen::Vector3d& gravity) const = 0;
+  /// The distinct non-empty layers the stage's generators give (layer_options.hpp).
+  virtual std::vector<LayerOption> options(const NodeState& node, OptionStage stage) = 0;
+  /// Throws Error(infeasible) as the default planner does: no option takes `node` apart.
+  [[noreturn]] virtual void no_layer(const NodeState& node) = 0;
+  /// MakespanOptions::exhaustive: `moving` leaving the rest of `node`, as a one-removal layer, or
+  /// nothing when it cannot.
+  virtual std::optional<Layer> split(const NodeState& node, const std::vector<std::size_t>& moving) = 0;
+  /// The nodes a layer gives: each removed set in the pose it is put down in, then the remainder.
+  virtual std::vector<NodeState> children(const NodeState& node, const Layer& layer) const = 0;
+  /// How many connected pieces `parts` form in the liaison graph.
+  virtual std::size_t pieces(const std::vector<std::size_t>& parts) const = 0;
+  bool connected(const std::vector<std::size_t>& parts) const { return pieces(parts) == 1; }
+};
+
+/// A node's identity to the searches: its parts and pose (the base follows from the parts).
+using NodeKey = std::pair<std::vector<std::size_t>, std::array<double, 3>>;
+NodeKey key_of(const NodeState& node);
+
+/// The tree below a node of the searches as the line sees it: node 0 the given one, children by
+/// `layer_of` (one-part nodes are leaves).
+JobTree subtree_jobs(const NodeKey& root,
+                     const std::function<const std::vector<NodeKey>*(const NodeKey&)>& children_of);
+
+/// Nodes of up to this many parts, still short of their bound after the generators' options, try
+/// two-way splits (every connected subset, the base's too, leaving in any stable pose: what the
+/// exhaustive search tries), the most promising first, at most kSplitsValidated of them validated.
+constexpr std::size_t kSplitsUpTo = 8;
+constexpr int kSplitsValidated = 16;
+
+struct SearchCounts {
+  std::size_t nodes = 0;     ///< nodes solved
+  std::size_t expanded = 0;  ///< options whose subtrees were solved and scored
+  std::size_t pruned = 0;    ///< options whose lower bound could not beat the best found
+};
+
+class MakespanSearch {
+ public:
+  /// `parts`: the assembly's, for the search's budget (after 8 × parts expansions each node takes
+  /// its best-estimate option alone, so that no product makes the search exponential).
+  MakespanSearch(SplitSource& source, const MakespanOptions& options, std::size_t parts,
+                 std::function<void(const std::string&)> explain,
+                 std::function<std::string(const std::vector<std::size_t>&)> names);
+
+  /// The layer chosen for `node` (solving it and everything below it first). A node of one part
+  /// has none.
+  const Layer& layer(const NodeState& node);
+  const SearchCounts& counts() const { return counts_; }
+
+ private:
+  using Key = NodeKey;
+  struct Solved {
+    Layer layer;
+    std::vector<Key> children;
+    int makespan = 0, critical = 0;  ///< of the subtree on the line's robots
+  };
+  const Solved& solve(const NodeState& node);
+  /// No subtree of a node of `parts` has a shorter critical path: ⌈log2 parts⌉, and pieces − 1.
+  int critical_path_bound(const std::vector<std::size_t>& parts) const;
+  /// A node whose children are solved, scored on the line: makespan, critical path.
+  std::pair<int, int> score(const std::vector<Key>& children) const;
+  void say(const std::string& line) const {
+    if (explain_) explain_(line);
+  }
+
+  SplitSource& source_;
+  MakespanOptions options_;
+  std::function<void(const std::string&)> explain_;
+  std::function<std::string(const std::vector<std::size_t>&)> names_;
+  std::map<Key, Solved> solved_;
+  SearchCounts counts_;
+  std::size_t budget_;
+  Layer leaf_;
+};
+
+}  // namespace blockplan::detail

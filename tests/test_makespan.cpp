@@ -1,0 +1,285 @@
+// The makespan objective (PlanObjective::makespan): trees whose optimal makespans are known by hand
+// or by the exhaustive search, the lower bound the line cannot beat, the paper's products and a
+// generated module grid; every plan verified, the same plan for any thread count.
+#include <doctest/doctest.h>
+
+#include <omp.h>
+
+#include <random>
+
+#include "blockplan/cases.hpp"
+#include "blockplan/error.hpp"
+#include "blockplan/generate.hpp"
+#include "blockplan/pipeline.hpp"
+#include "blockplan/primitives.hpp"
+#include "blockplan/report.hpp"
+#include "blockplan/schedule.hpp"
+#include "plan_check.hpp"
+#include "support.hpp"
+
+using namespace blockplan;
+
+namespace {
+
+EngineOptions exact_engine() {
+  EngineOptions e;
+  e.kind = EngineKind::exact;
+  return e;
+}
+
+PlanOptions makespan_options(int robots, bool exhaustive = false) {
+  PlanOptions o;
+  o.objective = PlanObjective::makespan;
+  o.makespan.robots = robots;
+  o.makespan.exhaustive = exhaustive;
+  return o;
+}
+
+int makespan_of(const Plan& plan, int robots) { return simulate_line(job_tree(plan), robots).makespan; }
+
+/// Plans `a` for `robots` robots, checks the plan verifies, returns its makespan there.
+int planned_makespan(const Assembly& a, int robots, bool exhaustive, const std::string& tag) {
+  const Plan plan = plan_assembly(a, makespan_options(robots, exhaustive), exact_engine());
+  CHECK(plan.method == (exhaustive ? kMakespanExhaustiveMethod : kMakespanMethod));
+  test::expect_plan_verifies(a, plan, test::scratch("makespan_" + tag) / "plan.json");
+  return makespan_of(plan, robots);
+}
+
+/// A 40 × 40 × 5 mm base slab with `cubes` 10 mm cubes stacked on it: each part rests on the one below.
+Assembly tower(int cubes) {
+  std::vector<PartMesh> parts{{"base", make_box({0, 0, 0}, {40, 40, 5})}};
+  for (int k = 0; k < cubes; ++k)
+    parts.push_back({"cube" + std::to_string(k), make_box({15, 15, 5.0 + 10 * k}, {25, 25, 15.0 + 10 * k})});
+  return make_assembly("tower", Units::mm, parts);
+}
+
+/// A base plate with stacks of 10 mm cubes standing apart on it, `heights[k]` cubes in stack k.
+Assembly stacks(const std::vector<int>& heights) {
+  const double width = 20.0 * static_cast<double>(heights.size()) + 10;
+  std::vector<PartMesh> parts{{"base", make_box({0, 0, 0}, {width, 30, 5})}};
+  for (std::size_t s = 0; s < heights.size(); ++s)
+    for (int k = 0; k < heights[s]; ++k) {
+      const double x = 10 + 20.0 * static_cast<double>(s), z = 5.0 + 10 * k;
+      parts.push_back({"s" + std::to_string(s) + "c" + std::to_string(k), make_box({x, 10, z}, {x + 10, 20, z + 10})});
+    }
+  return make_assembly("stacks", Units::mm, parts);
+}
+
+/// A random binary in-tree of `leaves` leaves: each node splits its leaves at a random point.
+JobTree random_binary_tree(int leaves, std::mt19937& rng) {
+  JobTree t;
+  std::vector<std::pair<int, int>> todo{{0, leaves}};  // node, its leaves
+  t.children.emplace_back();
+  for (std::size_t k = 0; k < todo.size(); ++k) {
+    const auto [v, n] = todo[k];
+    if (n == 1) continue;
+    const int left = std::uniform_int_distribution<int>(1, n - 1)(rng);
+    for (int part : {left, n - left}) {
+      const int id = static_cast<int>(t.children.size());
+      t.children.emplace_back();
+      t.children[static_cast<std::size_t>(v)].push_back(id);
+      todo.push_back({id, part});
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("the lower bound: joins per robot, and the last steps that cannot use every robot") {
+  CHECK(makespan_lower_bound(1, 3) == 0);
+  CHECK(makespan_lower_bound(2, 3) == 1);
+  CHECK(makespan_lower_bound(12, 1) == 11);
+  CHECK(makespan_lower_bound(12, 2) == 6);   // 1 + 2 + 2 + 2 + 2 + 2 = 11 joins in 6 steps
+  CHECK(makespan_lower_bound(12, 3) == 5);   // 1 + 2 + 3 + 3 + 3 = 12 ≥ 11
+  CHECK(makespan_lower_bound(8, 3) == 4);    // 1 + 2 + 3 = 6 < 7
+  CHECK(makespan_lower_bound(98, 3) == 34);  // ⌈97 / 3⌉ = 33, but the last two steps leave 3 robot-steps idle
+  CHECK(makespan_lower_bound(1000, 3) == 334);
+  CHECK(makespan_lower_bound(1000, 1000) == 10);  // ⌈log2 1000⌉
+  CHECK_THROWS_AS(makespan_lower_bound(5, 0), Error);
+  // no tree beats it, and on binary trees the line (deepest first: Hu's rule, optimal for in-trees)
+  // finishes when the joins at or below each depth allow: the premise of the exhaustive search
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int leaves = std::uniform_int_distribution<int>(2, 40)(rng);
+    const JobTree t = random_binary_tree(leaves, rng);
+    std::vector<int> depth(t.children.size(), 0), at_depth;
+    for (std::size_t v = 0; v < t.children.size(); ++v)
+      for (int c : t.children[v]) depth[static_cast<std::size_t>(c)] = depth[v] + 1;
+    for (std::size_t v = 0; v < t.children.size(); ++v)
+      if (!t.children[v].empty()) {
+        if (at_depth.size() <= static_cast<std::size_t>(depth[v]))
+          at_depth.resize(static_cast<std::size_t>(depth[v]) + 1);
+        ++at_depth[static_cast<std::size_t>(depth[v])];
+      }
+    for (int robots : {1, 2, 3, 5}) {
+      CAPTURE(trial);
+      CAPTURE(robots);
+      const int makespan = simulate_line(t, robots).makespan;
+      CHECK(makespan >= makespan_lower_bound(static_cast<std::size_t>(leaves), robots));
+      CHECK(makespan >= critical_path(t));
+      int hu = 0, below = 0;
+      for (std::size_t d = at_depth.size(); d-- > 0;) {
+        below += at_depth[d];
+        hu = std::max(hu, static_cast<int>(d) + (below + robots - 1) / robots);
+      }
+      CHECK(makespan == hu);
+    }
+  }
+}
+
+TEST_CASE("critical path: the longest chain of joins") {
+  JobTree star;  // one node of 5 children: 4 joins in a row
+  star.children = {{1, 2, 3, 4, 5}, {}, {}, {}, {}, {}};
+  CHECK(critical_path(star) == 4);
+  std::mt19937 rng(3);
+  CHECK(critical_path(random_binary_tree(1, rng)) == 0);
+}
+
+TEST_CASE("a balanced stack: the objective splits the tower in halves and meets the bound") {
+  // 8 parts: 7 joins; the tree of halves has 1, 2 and 4 joins at its depths: 4 steps on 2 robots
+  // and on 3 (the 4 deepest take two steps), as the bound says
+  const Assembly a = tower(7);
+  for (int robots : {2, 3}) {
+    CAPTURE(robots);
+    CHECK(planned_makespan(a, robots, false, "tower_" + std::to_string(robots)) == 4);
+    CHECK(planned_makespan(a, robots, true, "tower_x" + std::to_string(robots)) == 4);
+    CHECK(makespan_lower_bound(a.parts.size(), robots) == 4);
+  }
+  // the paper's rule takes the cubes off one or two at a time
+  const Plan paper = plan_assembly(a, {}, exact_engine());
+  CHECK(makespan_of(paper, 2) > 4);
+}
+
+TEST_CASE("a star: six cubes on a plate, taken apart as two halves of a table turned over") {
+  // no two cubes touch, so in the plate's pose each cube joins the base in turn (6 steps); turned
+  // over, the plate stands on the cubes like a table, and lifting it with three of them leaves three
+  // standing: halves built side by side, the bound's 3 steps on 3 robots
+  const Assembly a = stacks({1, 1, 1, 1, 1, 1});
+  CHECK(makespan_lower_bound(a.parts.size(), 3) == 3);
+  CHECK(planned_makespan(a, 3, false, "star_3") == 3);
+  CHECK(planned_makespan(a, 3, true, "star_x3") == 3);
+  CHECK(planned_makespan(a, 1, false, "star_1") == 6);  // one robot: every join in turn
+  const Plan paper = plan_assembly(a, {}, exact_engine());
+  CHECK(makespan_of(paper, 3) == 6);
+}
+
+TEST_CASE("two stacks on a plate: 4 on 2 robots, 3 on 3, as the bound says") {
+  const Assembly a = stacks({3, 3});
+  for (int robots : {2, 3}) {
+    CAPTURE(robots);
+    const int bound = makespan_lower_bound(a.parts.size(), robots);
+    CHECK(bound == (robots == 2 ? 4 : 3));
+    CHECK(planned_makespan(a, robots, true, "stacks_x" + std::to_string(robots)) == bound);
+    CHECK(planned_makespan(a, robots, false, "stacks_" + std::to_string(robots)) == bound);
+  }
+}
+
+TEST_CASE("the search finds the exhaustive optimum on every fixture") {
+  for (const Case& c : fixtures::all()) {
+    if (c.name == "sealed_box") continue;  // nothing leaves it
+    CAPTURE(c.name);
+    const Assembly a = assembly_of(c);
+    for (int robots : {2, 3}) {
+      CAPTURE(robots);
+      const int optimum = planned_makespan(a, robots, true, c.name + "_x" + std::to_string(robots));
+      CHECK(planned_makespan(a, robots, false, c.name + "_" + std::to_string(robots)) == optimum);
+      CHECK(optimum >= makespan_lower_bound(a.parts.size(), robots));
+    }
+  }
+}
+
+TEST_CASE("the paper's products: the optimum of our reconstructions, found by the search") {
+  // the paper: Module Box 11 / 7 / 6 (blocking reduction), 11 / 7 / 5 (Belhadj); Motor Driver 4 on
+  // 2 and 3 robots. Our reconstructions admit the lower bound, and the exhaustive search shows it
+  // is the optimum: Module Box 6 on 2 robots, 5 on 3; Motor Driver 4 and 4
+  struct Expect {
+    Case product;
+    int two, three;
+  };
+  for (const Expect& e : {Expect{products::module_box(), 6, 5}, Expect{products::motor_driver(), 4, 4}}) {
+    CAPTURE(e.product.name);
+    const Assembly a = assembly_of(e.product);
+    CHECK(planned_makespan(a, 2, false, e.product.name + "_2") == e.two);
+    CHECK(planned_makespan(a, 3, false, e.product.name + "_3") == e.three);
+    CHECK(planned_makespan(a, 2, true, e.product.name + "_x2") == e.two);
+    CHECK(planned_makespan(a, 3, true, e.product.name + "_x3") == e.three);
+    CHECK(makespan_lower_bound(a.parts.size(), 2) == e.two);
+    CHECK(makespan_lower_bound(a.parts.size(), 3) == e.three);
+  }
+}
+
+TEST_CASE("a 100-part module grid: the bound on 3 robots, below every method of the paper, for any thread count") {
+  GenerateRequest request;
+  request.parts = 100;
+  const Assembly a = assembly_of(generate(request));
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  omp_set_num_threads(2);
+  const Plan plan = plan_blocking_reduction(a, graph, *exact, makespan_options(3));
+  test::expect_plan_verifies(a, graph, *exact, plan, test::scratch("makespan_grid") / "plan.json");
+  const int makespan = makespan_of(plan, 3);
+  CHECK(makespan == makespan_lower_bound(a.parts.size(), 3));
+  for (PlanMethod method : {PlanMethod::blocking_reduction, PlanMethod::morato, PlanMethod::belhadj}) {
+    CAPTURE(method_name(method));
+    PlanOptions o;
+    o.method = method;
+    CHECK(makespan < makespan_of(plan_blocking_reduction(a, graph, *exact, o), 3));
+  }
+  // the same plan on one thread as on two
+  omp_set_num_threads(1);
+  const Plan one = plan_blocking_reduction(a, graph, *exact, makespan_options(3));
+  omp_set_num_threads(2);
+  REQUIRE(one.steps.size() == plan.steps.size());
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    CAPTURE(k);
+    CHECK(one.steps[k].moving == plan.steps[k].moving);
+    CHECK((one.steps[k].direction - plan.steps[k].direction).norm() == 0);
+  }
+}
+
+TEST_CASE("makespan on the command line: explain names the winner, compare has the family and the bound") {
+  const std::string md = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver";
+  const auto dir = test::scratch("makespan_cli");
+  auto r = test::run_cli(
+      "plan " + md + " --engine exact --objective makespan --robots 2 --explain --out " + (dir / "plan.json").string(),
+      "makespan_explain");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("makespan {") != std::string::npos);
+  CHECK(r.out.find(" finishes in 4 on 2 robots (bound 4)") != std::string::npos);
+  CHECK(read_plan_tree(dir / "plan.json").method == kMakespanMethod);
+  r = test::run_cli(
+      "plan " + md + " --engine exact --objective makespan --exhaustive --explain -o " + (dir / "x.json").string(),
+      "makespan_exhaustive");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("exhaustive: ") != std::string::npos);
+  r = test::run_cli("compare " + md + " --engine exact --robots 1,2,3 --csv " + (dir / "c.csv").string(),
+                    "makespan_compare");
+  REQUIRE(r.exit_code == 0);
+  const std::string csv = test::read_text(dir / "c.csv");
+  for (const char* row :
+       {"makespan,1,7,", "makespan,2,4,", "makespan,3,4,", "lower-bound,1,7,", "lower-bound,2,4,", "lower-bound,3,4,"})
+    CHECK(csv.find(row) != std::string::npos);
+}
+
+TEST_CASE("makespan usage errors") {
+  const std::string md = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver";
+  for (const char* args : {" --objective makespan --paper-strict", " --objective makespan --method morato",
+                           " --exhaustive", " --objective fastest", " --objective makespan --robots 0"}) {
+    CAPTURE(args);
+    const auto r = test::run_cli("plan " + md + " -q --engine exact" + args, "makespan_usage");
+    CHECK(r.exit_code == 2);
+  }
+  // the exhaustive search stops above kExhaustiveUpTo parts, saying so
+  GenerateRequest request;
+  request.parts = 20;
+  const Assembly a = assembly_of(generate(request));
+  REQUIRE(a.parts.size() > kExhaustiveUpTo);
+  try {
+    plan_assembly(a, makespan_options(2, true), exact_engine());
+    FAIL("expected a limit error");
+  } catch (const Error& e) {
+    CHECK(e.category() == ErrorCategory::limit);
+    CHECK(std::string(e.what()).find("up to 16 parts") != std::string::npos);
+  }
+}
