@@ -23,6 +23,7 @@
 #include "blockplan/pipeline.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/report.hpp"
+#include "blockplan/schedule.hpp"
 #include "blockplan/verify.hpp"
 #include "blockplan/voxel.hpp"
 #include "cli/gnuplot.hpp"
@@ -187,7 +188,7 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "runs per measurement; the median is printed")->check(CLI::PositiveNumber);
   app.add_option("--resolution", resolution, "voxel edge, mm")->check(CLI::PositiveNumber);
   bool products_too = true;
-  int directions = 256, exact_limit = 1000, removal_parts = 200;
+  int directions = 256, exact_limit = 1000, removal_parts = 200, makespan_limit = 1000;
   std::vector<std::string> only;
   app.add_option(
          "--stages", only,
@@ -196,6 +197,7 @@ int main(int argc, char** argv) {
   app.add_option("--directions", directions, "directions per removal cone in the DIG stages")
       ->check(CLI::PositiveNumber);
   app.add_option("--exact-up-to", exact_limit, "run the exact engine's DIG only up to this many parts");
+  app.add_option("--makespan-up-to", makespan_limit, "time the makespan objective only up to this many parts");
   app.add_option("--removal-parts", removal_parts,
                  "parts (spread evenly) whose single-part removal sweeps the removal stages time")
       ->check(CLI::PositiveNumber);
@@ -253,11 +255,12 @@ int main(int argc, char** argv) {
       for (const auto& p : c.parts) triangles += static_cast<std::size_t>(p.mesh.triangle_count());
       print({label, c.parts.size(), "generate", 1, generate_s, triangles, 1.0});
       Assembly a;
+      // returns the median at the first thread count (0 when the stage is not timed)
       auto stage = [&](const char* name, const std::function<std::size_t()>& work) {
         const std::string family = std::string(name).substr(0, std::string(name).find('-'));
         if (!only.empty() && std::find(only.begin(), only.end(), family) == only.end()) {
           work();  // still build what later stages need
-          return;
+          return 0.0;
         }
         progress.report({"assemblies", inputs_done - 1, inputs.size(), "",
                          label + " (" + std::to_string(c.parts.size()) + " parts): " + name});
@@ -269,6 +272,7 @@ int main(int argc, char** argv) {
           if (base == 0) base = s;
           print({label, c.parts.size(), name, t, s, items, base / s});
         }
+        return base;
       };
       stage("validate", [&] {
         a = assembly_of(c);
@@ -343,16 +347,43 @@ int main(int argc, char** argv) {
       // Cones are solved afresh in every run.
       Plan voxel_plan;
       const auto confirmed = make_confirmed_engine(*voxel_engine, *exact_engine);
+      std::map<std::string, double> plan_seconds;
+      std::map<std::string, int> plan_makespan;  // on 3 robots
       for (const auto& [plan_stage, engine] :
            {std::pair<const char*, const GeometryEngine*>{"plan-voxel", confirmed.get()},
             {"plan-exact", exact_engine.get()}})
-        stage(plan_stage, [&, engine = engine] {
+        plan_seconds[plan_stage] = stage(plan_stage, [&, engine = engine] {
           forget_freedom_answers();
           Plan p = plan_blocking_reduction(a, contacts, *engine, PlanOptions{});
           const std::size_t steps = p.steps.size();
+          plan_makespan[plan_stage] = simulate_line(job_tree(p), 3).makespan;
           if (engine == confirmed.get()) voxel_plan = std::move(p);
           return steps;
         });
+      // The makespan objective (plan --objective makespan --robots 3) beside the paper's, as a ratio
+      if (c.parts.size() <= static_cast<std::size_t>(makespan_limit)) {
+        for (const auto& [plan_stage, engine] :
+             {std::pair<const char*, const GeometryEngine*>{"plan-makespan-voxel", confirmed.get()},
+              {"plan-makespan-exact", exact_engine.get()}})
+          plan_seconds[plan_stage] = stage(plan_stage, [&, engine = engine] {
+            forget_freedom_answers();
+            PlanOptions po;
+            po.objective = PlanObjective::makespan;
+            po.makespan.robots = 3;
+            const Plan p = plan_blocking_reduction(a, contacts, *engine, po);
+            plan_makespan[plan_stage] = simulate_line(job_tree(p), 3).makespan;
+            return p.steps.size();
+          });
+        for (const char* e : {"voxel", "exact"}) {
+          const std::string paper = std::string("plan-") + e, makespan = std::string("plan-makespan-") + e;
+          if (plan_seconds[paper] > 0 && plan_seconds[makespan] > 0)
+            std::printf(
+                "%-12s %6zu %-19s %s: %.2fx the paper objective's time; makespan on 3 robots %d (paper %d, "
+                "bound %d)\n",
+                label.c_str(), c.parts.size(), "makespan/paper", e, plan_seconds[makespan] / plan_seconds[paper],
+                plan_makespan[makespan], plan_makespan[paper], makespan_lower_bound(c.parts.size(), 3));
+        }
+      }
       // What progress costs the planner: the same exact plan with a printer listening (plain lines, as
       // `--progress always` writes them, into a stream of its own); compare with plan-exact's row.
       stage("plan-exact-progress", [&] {

@@ -2,10 +2,12 @@
 #include <doctest/doctest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "blockplan/blocking.hpp"
 #include "blockplan/cases.hpp"
+#include "blockplan/error.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/voxel.hpp"
 #include "support.hpp"
@@ -153,6 +155,42 @@ TEST_CASE("1 and 2 threads give identical matrices, on both engines") {
     omp_set_num_threads(before);
     CHECK(one.rows == two.rows);
   }
+}
+
+TEST_CASE("rows asked for alone equal the same rows of the whole DIG; a row depends only on its cone") {
+  const Case c = products::module_box();
+  const auto s = setup(c, EngineKind::exact, 1.0);
+  DigOptions o;
+  o.base_only = true;
+  o.directions = 300;
+  o.base = s->assembly.base_part();
+  const Dig all = compute_dig(s->assembly, s->contacts, *s->engine, o);
+  o.rows = {1, 4, 7};
+  const Dig some = compute_dig(s->assembly, s->contacts, *s->engine, o);
+  for (std::size_t i = 0; i < s->assembly.parts.size(); ++i) {
+    CAPTURE(i);
+    const bool asked = i == 1 || i == 4 || i == 7;
+    CHECK(some.rows[i] == (asked ? all.rows[i] : std::vector<DigEntry>{}));
+  }
+  // a part touching neither base has the same (sphere-cone) row whichever base the DIG takes
+  const std::size_t other_base = 1;
+  const auto far_from = [&](std::size_t i, std::size_t b) {
+    const std::vector<std::size_t> n = s->contacts.neighbours(b);
+    return i != b && std::find(n.begin(), n.end(), i) == n.end();
+  };
+  o.rows.clear();
+  o.base = other_base;
+  const Dig moved = compute_dig(s->assembly, s->contacts, *s->engine, o);
+  int compared = 0;
+  for (std::size_t i = 0; i < s->assembly.parts.size(); ++i)
+    if (far_from(i, s->assembly.base_part()) && far_from(i, other_base)) {
+      CAPTURE(i);
+      CHECK(moved.rows[i] == all.rows[i]);
+      ++compared;
+    }
+  CHECK(compared > 0);
+  o.rows = {s->assembly.parts.size()};
+  CHECK_THROWS_AS(compute_dig(s->assembly, s->contacts, *s->engine, o), Error);
 }
 
 TEST_CASE("the voxel engine's grid holds exactly the labelled scene") {

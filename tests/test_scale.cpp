@@ -4,6 +4,8 @@
 
 #include "blockplan/generate.hpp"
 #include "blockplan/pipeline.hpp"
+#include "blockplan/report.hpp"
+#include "blockplan/schedule.hpp"
 #include "blockplan/verify.hpp"
 #include "plan_check.hpp"
 #include "support.hpp"
@@ -28,5 +30,21 @@ TEST_CASE("1,000-part generated assemblies plan completely on both engines and v
       test::expect_plan_verifies(a, graph, *exact, plan,
                                  test::scratch("scale_" + c.name + "_" + engine_name(engine)) / "plan.json");
     }
+  }
+}
+
+TEST_CASE("a 1,000-part module grid: the makespan objective meets the lower bound on 2 and 3 robots") {
+  const Assembly a = assembly_of(generate({GeneratedKind::module_grid, 1000, 1}));
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  for (int robots : {2, 3}) {
+    CAPTURE(robots);
+    PlanOptions o;
+    o.objective = PlanObjective::makespan;
+    o.makespan.robots = robots;
+    const Plan plan = plan_blocking_reduction(a, graph, *exact, o);
+    test::expect_plan_verifies(a, graph, *exact, plan,
+                               test::scratch("scale_makespan_" + std::to_string(robots)) / "plan.json");
+    CHECK(simulate_line(job_tree(plan), robots).makespan == makespan_lower_bound(a.parts.size(), robots));
   }
 }

@@ -173,20 +173,23 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
   // Blocks of rows in part order, each across threads; after each block the rows so far are
   // projected onto all of them and checked against the budget.
   const std::size_t budget = options.memory_budget ? options.memory_budget : default_memory_budget();
-  const std::size_t block = std::max<std::size_t>(64, parts.size() / 20);
+  const std::vector<std::size_t>& rows = options.rows.empty() ? parts : options.rows;
+  for (std::size_t i : rows)
+    BP_CHECK(i < n && present[i], usage, "DIG row " << i << " asked for outside its subassembly");
+  const std::size_t block = std::max<std::size_t>(64, rows.size() / 20);
   std::size_t entries = 0;
-  for (std::size_t begin = 0; begin < parts.size(); begin += block) {
-    const std::size_t end = std::min(parts.size(), begin + block);
+  for (std::size_t begin = 0; begin < rows.size(); begin += block) {
+    const std::size_t end = std::min(rows.size(), begin + block);
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(begin); k < static_cast<std::ptrdiff_t>(end); ++k)
-      compute_row(parts[static_cast<std::size_t>(k)]);
-    for (std::size_t k = begin; k < end; ++k) entries += dig.rows[parts[k]].size();
-    if (options.progress) options.progress(end, parts.size());
+      compute_row(rows[static_cast<std::size_t>(k)]);
+    for (std::size_t k = begin; k < end; ++k) entries += dig.rows[rows[k]].size();
+    if (options.progress) options.progress(end, rows.size());
     const double per_row = static_cast<double>(entries * sizeof(DigEntry)) / static_cast<double>(end) +
                            static_cast<double>(sizeof(std::vector<DigEntry>) + sizeof(Freedom));
-    const double projected = per_row * static_cast<double>(parts.size());
+    const double projected = per_row * static_cast<double>(rows.size());
     BP_CHECK(projected <= static_cast<double>(budget), limit,
-             "the DIG of " << parts.size() << " parts would need about " << bytes_text(projected) << " (" << entries
+             "the DIG of " << rows.size() << " parts would need about " << bytes_text(projected) << " (" << entries
                            << " entries in its first " << end << " rows), beyond the memory budget of "
                            << bytes_text(static_cast<double>(budget)) << "; about "
                            << static_cast<std::size_t>(static_cast<double>(budget) / per_row)

@@ -185,6 +185,7 @@ class Planner : private detail::SplitSource {
   /// The DIG of the node: the rows of an earlier node with the same base that holds it (in one
   /// tree: its parent's), else computed afresh.
   NodeDig node_dig(const NodeState& node) {
+    if ((search_ || exhaustive_) && o_.reuse_digs) return searched_dig(node);
     std::vector<NodeDigSource>& known = digs_[node.base];
     const NodeDigSource* source = nullptr;
     if (o_.reuse_digs)
@@ -226,6 +227,55 @@ class Planner : private detail::SplitSource {
       ++plan_.digs;
     }
     return NodeDig(source->dig, node.parts, a_.parts.size());
+  }
+
+  /// The searches' DIG of a node, from rows kept by part and the base whose contacts shape its cone
+  /// (kNoBase: it touches none, its cone is the whole sphere). A row depends on nothing else
+  /// (node_dig.hpp), so the halves of a node, each with a base of its own, share every row but those
+  /// of the parts touching a base; rows have every part's columns, each node counting its own.
+  NodeDig searched_dig(const NodeState& node) {
+    constexpr std::size_t kNoBase = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> at_base = graph_.neighbours(node.base);
+    std::sort(at_base.begin(), at_base.end());
+    auto cone_key = [&](std::size_t i) {
+      return std::binary_search(at_base.begin(), at_base.end(), i) ? node.base : kNoBase;
+    };
+    auto dig = std::make_shared<Dig>();
+    dig->rows.resize(a_.parts.size());
+    std::vector<std::size_t> missing;
+    for (std::size_t i : node.parts)
+      if (auto it = rows_.find({i, cone_key(i)}); it != rows_.end()) dig->rows[i] = it->second;
+      else missing.push_back(i);
+    if (!missing.empty()) {
+      DigOptions d;
+      d.measure = o_.measure;
+      d.directions = o_.directions;
+      d.step = engine_.resolution();
+      d.base_only = true;
+      d.base = node.base;
+      d.rows = missing;  // columns: every part
+      d.memory_budget = o_.memory_budget;
+      Dig computed = compute_dig(a_, graph_, engine_, d);
+      for (std::size_t i : missing) {
+        dig->rows[i] = computed.rows[i];
+        rows_.emplace(std::make_pair(i, cone_key(i)), std::move(computed.rows[i]));
+      }
+      ++plan_.digs;
+      const DigRecords keep = o_.record_digs != DigRecords::automatic ? o_.record_digs
+                              : a_.parts.size() <= kDigRecordsUpTo    ? DigRecords::all
+                                                                      : DigRecords::none;
+      if (keep == DigRecords::all || (keep == DigRecords::root && node.parts.size() == a_.parts.size())) {
+        LevelDigRecord record;
+        record.node = node.id;
+        record.base = node.base;
+        for (std::size_t i : node.parts)
+          for (const DigEntry& e : dig->rows[i])
+            if (std::binary_search(node.parts.begin(), node.parts.end(), e.part))
+              record.entries.emplace_back(i, e.part, e.w);
+        unplaced_digs_.emplace(node.parts, std::move(record));
+      }
+    }
+    return NodeDig(std::move(dig), node.parts, a_.parts.size());
   }
 
   /// A DIG the search computed for `node`, into the plan now that the node is in it.
@@ -485,13 +535,14 @@ class Planner : private detail::SplitSource {
   const GeometryEngine& engine_;
   const PlanOptions o_;  ///< effective_options
   double tol_;
-  detail::RemovalCache cache_;                                        ///< verdicts remembered across nodes
-  Plan plan_;                                                         ///< what the planner builds
-  std::map<std::size_t, std::vector<NodeDigSource>> digs_;            ///< by base: the DIGs computed with it
-  std::map<std::vector<std::size_t>, LevelDigRecord> unplaced_digs_;  ///< the searches' DIGs, by node parts
-  std::optional<detail::MakespanSearch> search_;                      ///< PlanObjective::makespan
-  std::optional<detail::ExhaustiveSearch> exhaustive_;                ///< MakespanOptions::exhaustive
-  std::size_t apart_ = 0;                                             ///< parts standing alone so far, for progress
+  detail::RemovalCache cache_;                                                 ///< verdicts remembered across nodes
+  Plan plan_;                                                                  ///< what the planner builds
+  std::map<std::size_t, std::vector<NodeDigSource>> digs_;                     ///< by base: the DIGs computed with it
+  std::map<std::vector<std::size_t>, LevelDigRecord> unplaced_digs_;           ///< the searches' DIGs, by node parts
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<DigEntry>> rows_;  ///< searched_dig's, by part and base
+  std::optional<detail::MakespanSearch> search_;                               ///< PlanObjective::makespan
+  std::optional<detail::ExhaustiveSearch> exhaustive_;                         ///< MakespanOptions::exhaustive
+  std::size_t apart_ = 0;  ///< parts standing alone so far, for progress
 };
 
 }  // namespace

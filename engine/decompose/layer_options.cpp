@@ -27,6 +27,8 @@ class Options {
     add(source, ordered_layer(ctx_, node_, sets, empty_layer(node_)));
   }
   /// `S` alone, with each part it runs into (not the base) added, until it leaves or kClosureSteps.
+  /// The closing probes sweep the most-free axis only (a set of hundreds of parts blocked in every
+  /// direction would sweep them all); the closed set is then validated as any other.
   void add_closed(const std::string& source, std::vector<std::size_t> S) {
     for (int step = 0; step <= kClosureSteps; ++step) {
       RemovalQuery q;
@@ -34,9 +36,10 @@ class Options {
       q.moving = S;
       q.reference = without(node_.parts, S);
       q.gravity = node_.gravity;
+      q.directions = 0;
       if (q.reference.empty()) return;
       const Removal r = ctx_.cache.check(q);
-      if (r.removable()) return add_sets(source, {S});
+      if (r.removable() || step == kClosureSteps) return add_sets(source, {S});
       const bool stuck = r.verdict == RemovalVerdict::blocked || r.verdict == RemovalVerdict::locked;
       if (!stuck || r.blocking_part < 0 || static_cast<std::size_t>(r.blocking_part) == node_.base) return;
       S.insert(std::upper_bound(S.begin(), S.end(), static_cast<std::size_t>(r.blocking_part)),

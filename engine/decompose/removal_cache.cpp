@@ -5,6 +5,18 @@
 namespace blockplan::detail {
 
 Removal RemovalCache::check(const RemovalQuery& q) {
+  if (q.directions >= 0) {
+    RemovalRequest request;
+    request.moving = q.moving;
+    request.reference = q.reference;
+    request.gravity = q.gravity;
+    RemovalOptions options = options_;
+    options.hold_lone_part = q.hold_lone_part;
+    options.directions = q.directions;
+    if (before_check_) before_check_(checks_, q.node);
+    ++checks_;
+    return check_removal(assembly_, graph_, engine_, request, options);
+  }
   AnswerKey answer_key;
   if (answers_on_) {
     std::vector<std::uint64_t> bits((assembly_.parts.size() + 63) / 64, 0);

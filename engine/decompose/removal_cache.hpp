@@ -21,6 +21,9 @@ struct RemovalQuery {
   std::vector<std::size_t> reference;  ///< R, sorted
   Eigen::Vector3d gravity{0, 0, -1};
   bool hold_lone_part = false;  ///< RemovalOptions::hold_lone_part for this check
+  /// ≥ 0: a probe with this many directions after the most-free axis instead of
+  /// RemovalOptions::directions (its verdict is not remembered: a blocked probe is not a verdict)
+  int directions = -1;
 };
 
 class RemovalCache {

@@ -36,6 +36,8 @@ struct DigOptions {
   /// The subassembly to compute the DIG of (the parts still there at a level of the decomposition):
   /// rows and columns of other parts stay 0. Empty: every part.
   std::vector<std::size_t> parts;
+  /// Compute only these rows (each in `parts`; the others stay empty). Empty: every row of `parts`.
+  std::vector<std::size_t> rows;
   /// Refuse (Error limit) when the rows would take more than this many bytes; 0: half the RAM.
   /// Judged from the rows computed so far, a block at a time in part order, so early and the same
   /// for any thread count.
