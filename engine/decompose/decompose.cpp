@@ -178,8 +178,33 @@ class Planner : private detail::SplitSource {
     if (o_.progress) o_.progress({"planning", apart_, a_.parts.size(), "parts apart", detail});
   }
   std::string node_text(int id) const {
+    if (id < 0) return "makespan search";  // a subassembly not in the tree (yet)
     return "node " + std::to_string(id) + " (" +
            std::to_string(plan_.nodes[static_cast<std::size_t>(id)].parts.size()) + " parts)";
+  }
+
+  /// How the node's DIG rows are computed: freedom from its base's contacts alone.
+  DigOptions dig_options(const NodeState& node) const {
+    DigOptions d;
+    d.measure = o_.measure;
+    d.directions = o_.directions;
+    d.step = engine_.resolution();
+    d.base_only = true;
+    d.base = node.base;
+    d.memory_budget = o_.memory_budget;
+    if (o_.progress)
+      d.progress = [this, where = node_text(node.id)](std::size_t done, std::size_t total) {
+        report(where + ": DIG " + std::to_string(done) + "/" + std::to_string(total) + " rows");
+      };
+    return d;
+  }
+
+  /// Whether plan.json keeps the DIG computed at `node` (PlanOptions::record_digs).
+  bool keeps_dig_record(const NodeState& node) const {
+    const DigRecords keep = o_.record_digs != DigRecords::automatic ? o_.record_digs
+                            : a_.parts.size() <= kDigRecordsUpTo    ? DigRecords::all
+                                                                    : DigRecords::none;
+    return keep == DigRecords::all || (keep == DigRecords::root && node.parts.size() == a_.parts.size());
   }
 
   /// The DIG of the node: the rows of an earlier node with the same base that holds it (in one
@@ -196,23 +221,10 @@ class Planner : private detail::SplitSource {
           break;
         }
     if (!source) {
-      DigOptions d;
-      d.measure = o_.measure;
-      d.directions = o_.directions;
-      d.step = engine_.resolution();
-      d.base_only = true;
-      d.base = node.base;
+      DigOptions d = dig_options(node);
       d.parts = node.parts;
-      d.memory_budget = o_.memory_budget;
-      if (o_.progress)
-        d.progress = [this, where = node_text(node.id)](std::size_t done, std::size_t total) {
-          report(where + ": DIG " + std::to_string(done) + "/" + std::to_string(total) + " rows");
-        };
       auto computed = std::make_shared<Dig>(compute_dig(a_, graph_, engine_, d));
-      const DigRecords keep = o_.record_digs != DigRecords::automatic ? o_.record_digs
-                              : a_.parts.size() <= kDigRecordsUpTo    ? DigRecords::all
-                                                                      : DigRecords::none;
-      if (keep == DigRecords::all || (keep == DigRecords::root && node.parts.size() == a_.parts.size())) {
+      if (keeps_dig_record(node)) {
         LevelDigRecord record;
         record.node = node.id;
         record.base = node.base;
@@ -247,24 +259,15 @@ class Planner : private detail::SplitSource {
       if (auto it = rows_.find({i, cone_key(i)}); it != rows_.end()) dig->rows[i] = it->second;
       else missing.push_back(i);
     if (!missing.empty()) {
-      DigOptions d;
-      d.measure = o_.measure;
-      d.directions = o_.directions;
-      d.step = engine_.resolution();
-      d.base_only = true;
-      d.base = node.base;
+      DigOptions d = dig_options(node);
       d.rows = missing;  // columns: every part
-      d.memory_budget = o_.memory_budget;
       Dig computed = compute_dig(a_, graph_, engine_, d);
       for (std::size_t i : missing) {
         dig->rows[i] = computed.rows[i];
         rows_.emplace(std::make_pair(i, cone_key(i)), std::move(computed.rows[i]));
       }
       ++plan_.digs;
-      const DigRecords keep = o_.record_digs != DigRecords::automatic ? o_.record_digs
-                              : a_.parts.size() <= kDigRecordsUpTo    ? DigRecords::all
-                                                                      : DigRecords::none;
-      if (keep == DigRecords::all || (keep == DigRecords::root && node.parts.size() == a_.parts.size())) {
+      if (keeps_dig_record(node)) {
         LevelDigRecord record;
         record.node = node.id;
         record.base = node.base;

@@ -4,19 +4,21 @@
 
 namespace blockplan::detail {
 
+Removal RemovalCache::run(const RemovalQuery& q) {
+  RemovalRequest request;
+  request.moving = q.moving;
+  request.reference = q.reference;
+  request.gravity = q.gravity;
+  RemovalOptions options = options_;
+  options.hold_lone_part = q.hold_lone_part;
+  if (q.directions >= 0) options.directions = q.directions;
+  if (before_check_) before_check_(checks_, q.node);
+  ++checks_;
+  return check_removal(assembly_, graph_, engine_, request, options);
+}
+
 Removal RemovalCache::check(const RemovalQuery& q) {
-  if (q.directions >= 0) {
-    RemovalRequest request;
-    request.moving = q.moving;
-    request.reference = q.reference;
-    request.gravity = q.gravity;
-    RemovalOptions options = options_;
-    options.hold_lone_part = q.hold_lone_part;
-    options.directions = q.directions;
-    if (before_check_) before_check_(checks_, q.node);
-    ++checks_;
-    return check_removal(assembly_, graph_, engine_, request, options);
-  }
+  if (q.directions >= 0) return run(q);  // a probe: neither looked up nor remembered
   AnswerKey answer_key;
   if (answers_on_) {
     std::vector<std::uint64_t> bits((assembly_.parts.size() + 63) / 64, 0);
@@ -48,15 +50,7 @@ Removal RemovalCache::check_uncached(const RemovalQuery& q) {
       return it->second;
     }
   }
-  RemovalRequest request;
-  request.moving = q.moving;
-  request.reference = q.reference;
-  request.gravity = q.gravity;
-  RemovalOptions options = options_;
-  options.hold_lone_part = q.hold_lone_part;
-  if (before_check_) before_check_(checks_, q.node);
-  Removal r = check_removal(assembly_, graph_, engine_, request, options);
-  ++checks_;
+  Removal r = run(q);
   if (!reuse_) return r;
   if (r.verdict == RemovalVerdict::locked || r.verdict == RemovalVerdict::blocked) stuck_[key] = r;
   else stuck_.erase(key);

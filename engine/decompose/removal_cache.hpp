@@ -56,6 +56,7 @@ class RemovalCache {
 
  private:
   Removal check_uncached(const RemovalQuery& query);
+  Removal run(const RemovalQuery& query);  ///< check_removal, counted
 
   const Assembly& assembly_;
   const LiaisonGraph& graph_;
