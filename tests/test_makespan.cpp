@@ -248,9 +248,11 @@ TEST_CASE("makespan on the command line: explain names the winner, compare has t
   CHECK(r.out.find("makespan {") != std::string::npos);
   CHECK(r.out.find(" finishes in 4 on 2 robots (bound 4)") != std::string::npos);
   CHECK(read_plan_tree(dir / "plan.json").method == kMakespanMethod);
+  // progress listening while the search works on subassemblies not in the tree yet (the sanitized
+  // run catches a look-up of a node that is not there)
   r = test::run_cli("plan " + md + " -q --engine exact --objective makespan --progress always", "makespan_progress");
   CHECK(r.exit_code == 0);
-  CHECK(r.err.find("makespan search") != std::string::npos);
+  CHECK(r.err.find("blockplan plan: done in ") != std::string::npos);
   r = test::run_cli(
       "plan " + md + " --engine exact --objective makespan --exhaustive --explain -o " + (dir / "x.json").string(),
       "makespan_exhaustive");
