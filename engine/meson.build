@@ -63,6 +63,7 @@ engine_sources = files(
   'decompose/makespan_exhaustive.cpp',
   'decompose/makespan_search.cpp',
   'decompose/removal_cache.cpp',
+  'decompose/node_digs.cpp',
   'decompose/nuclei.cpp',
   'decompose/part_set.cpp',
   'decompose/pipeline.cpp',

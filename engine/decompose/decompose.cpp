@@ -3,7 +3,6 @@
 #include <cmath>
 #include <deque>
 #include <map>
-#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -19,6 +18,7 @@
 #include "makespan_exhaustive.hpp"
 #include "makespan_search.hpp"
 #include "node_dig.hpp"
+#include "node_digs.hpp"
 #include "removal_cache.hpp"
 
 namespace blockplan {
@@ -87,14 +87,6 @@ PlanOptions effective_options(PlanOptions o) {
   return o;
 }
 
-/// A DIG computed at a node, for the nodes within it that keep its base (PlanOptions::reuse_digs).
-/// In one tree those are the nodes below that keep the parent's base; the makespan search also
-/// reaches a node from several parents.
-struct NodeDigSource {
-  std::vector<std::size_t> parts;  ///< the node it was computed at, sorted
-  std::shared_ptr<const Dig> dig;
-};
-
 /// The tree, node by node in breadth-first order: each node's DIG, its candidate sets by the
 /// method, its precedence layer (layer.hpp), recorded as children and steps. What it keeps between
 /// nodes is what it builds (the plan) and what it remembers to save work (DIGs, verdicts).
@@ -106,8 +98,16 @@ class Planner : private detail::SplitSource {
         engine_(e),
         o_(effective_options(o)),
         tol_(removal_tolerance(o_.removal, g, a)),
-        cache_(a, g, e, o_.removal, o_.reuse_verdicts, [this](std::size_t checks, int node) {
-          if (o_.progress) report(node_text(node) + ": validation, " + std::to_string(checks) + " checks so far");
+        cache_(a, g, e, o_.removal, o_.reuse_verdicts,
+               [this](std::size_t checks, int node) {
+                 if (o_.progress)
+                   report(node_text(node) + ": validation, " + std::to_string(checks) + " checks so far");
+               }),
+        digs_(a, g, e, o_, o_.explain, [this](const NodeState& node) -> std::function<void(std::size_t, std::size_t)> {
+          if (!o_.progress) return {};
+          return [this, where = node_text(node.id)](std::size_t done, std::size_t total) {
+            report(where + ": DIG " + std::to_string(done) + "/" + std::to_string(total) + " rows");
+          };
         }) {
     auto set_names = [this](const std::vector<std::size_t>& parts) { return names(a_, parts); };
     detail::SplitSource& source = *this;
@@ -143,6 +143,8 @@ class Planner : private detail::SplitSource {
       }
       report("");
     }
+    plan_.digs_per_level = digs_.take_records();
+    plan_.digs = digs_.computed();
     plan_.validations = cache_.checks();
     plan_.validations_reused = cache_.reused();
     plan_.timings.total = since(start);
@@ -168,6 +170,8 @@ class Planner : private detail::SplitSource {
     }
   }
 
+  bool searching() const { return search_ || exhaustive_; }
+
   void say(const std::string& line) const {
     if (o_.explain) o_.explain(line);
   }
@@ -181,113 +185,6 @@ class Planner : private detail::SplitSource {
     if (id < 0) return "makespan search";  // a subassembly not in the tree (yet)
     return "node " + std::to_string(id) + " (" +
            std::to_string(plan_.nodes[static_cast<std::size_t>(id)].parts.size()) + " parts)";
-  }
-
-  /// How the node's DIG rows are computed: freedom from its base's contacts alone.
-  DigOptions dig_options(const NodeState& node) const {
-    DigOptions d;
-    d.measure = o_.measure;
-    d.directions = o_.directions;
-    d.step = engine_.resolution();
-    d.base_only = true;
-    d.base = node.base;
-    d.memory_budget = o_.memory_budget;
-    if (o_.progress)
-      d.progress = [this, where = node_text(node.id)](std::size_t done, std::size_t total) {
-        report(where + ": DIG " + std::to_string(done) + "/" + std::to_string(total) + " rows");
-      };
-    return d;
-  }
-
-  /// Whether plan.json keeps the DIG computed at `node` (PlanOptions::record_digs).
-  bool keeps_dig_record(const NodeState& node) const {
-    const DigRecords keep = o_.record_digs != DigRecords::automatic ? o_.record_digs
-                            : a_.parts.size() <= kDigRecordsUpTo    ? DigRecords::all
-                                                                    : DigRecords::none;
-    return keep == DigRecords::all || (keep == DigRecords::root && node.parts.size() == a_.parts.size());
-  }
-
-  /// The DIG of the node: the rows of an earlier node with the same base that holds it (in one
-  /// tree: its parent's), else computed afresh.
-  NodeDig node_dig(const NodeState& node) {
-    if ((search_ || exhaustive_) && o_.reuse_digs) return searched_dig(node);
-    std::vector<NodeDigSource>& known = digs_[node.base];
-    const NodeDigSource* source = nullptr;
-    if (o_.reuse_digs)
-      for (const NodeDigSource& k : known)
-        if (std::includes(k.parts.begin(), k.parts.end(), node.parts.begin(), node.parts.end())) {
-          source = &k;
-          say("  DIG: the rows of " + names(a_, k.parts) + " (same base)");
-          break;
-        }
-    if (!source) {
-      DigOptions d = dig_options(node);
-      d.parts = node.parts;
-      auto computed = std::make_shared<Dig>(compute_dig(a_, graph_, engine_, d));
-      if (keeps_dig_record(node)) {
-        LevelDigRecord record;
-        record.node = node.id;
-        record.base = node.base;
-        for (std::size_t i : node.parts)
-          for (const DigEntry& e : computed->rows[i]) record.entries.emplace_back(i, e.part, e.w);
-        // the searches compute DIGs for nodes the plan may not keep: recorded once the node is in it
-        if (node.id >= 0) plan_.digs_per_level.push_back(std::move(record));
-        else unplaced_digs_.emplace(node.parts, std::move(record));
-      }
-      known.push_back({node.parts, std::move(computed)});
-      source = &known.back();
-      ++plan_.digs;
-    }
-    return NodeDig(source->dig, node.parts, a_.parts.size());
-  }
-
-  /// The searches' DIG of a node, from rows kept by part and the base whose contacts shape its cone
-  /// (kNoBase: it touches none, its cone is the whole sphere). A row depends on nothing else
-  /// (node_dig.hpp), so the halves of a node, each with a base of its own, share every row but those
-  /// of the parts touching a base; rows have every part's columns, each node counting its own.
-  NodeDig searched_dig(const NodeState& node) {
-    constexpr std::size_t kNoBase = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> at_base = graph_.neighbours(node.base);
-    std::sort(at_base.begin(), at_base.end());
-    auto cone_key = [&](std::size_t i) {
-      return std::binary_search(at_base.begin(), at_base.end(), i) ? node.base : kNoBase;
-    };
-    auto dig = std::make_shared<Dig>();
-    dig->rows.resize(a_.parts.size());
-    std::vector<std::size_t> missing;
-    for (std::size_t i : node.parts)
-      if (auto it = rows_.find({i, cone_key(i)}); it != rows_.end()) dig->rows[i] = it->second;
-      else missing.push_back(i);
-    if (!missing.empty()) {
-      DigOptions d = dig_options(node);
-      d.rows = missing;  // columns: every part
-      Dig computed = compute_dig(a_, graph_, engine_, d);
-      for (std::size_t i : missing) {
-        dig->rows[i] = computed.rows[i];
-        rows_.emplace(std::make_pair(i, cone_key(i)), std::move(computed.rows[i]));
-      }
-      ++plan_.digs;
-      if (keeps_dig_record(node)) {
-        LevelDigRecord record;
-        record.node = node.id;
-        record.base = node.base;
-        for (std::size_t i : node.parts)
-          for (const DigEntry& e : dig->rows[i])
-            if (std::binary_search(node.parts.begin(), node.parts.end(), e.part))
-              record.entries.emplace_back(i, e.part, e.w);
-        unplaced_digs_.emplace(node.parts, std::move(record));
-      }
-    }
-    return NodeDig(std::move(dig), node.parts, a_.parts.size());
-  }
-
-  /// A DIG the search computed for `node`, into the plan now that the node is in it.
-  void place_dig(const NodeState& node) {
-    auto it = unplaced_digs_.find(node.parts);
-    if (it == unplaced_digs_.end()) return;
-    it->second.node = node.id;
-    plan_.digs_per_level.push_back(std::move(it->second));
-    unplaced_digs_.erase(it);
   }
 
   /// The method's candidate sets for the node (stage 1 of layer.hpp).
@@ -337,7 +234,7 @@ class Planner : private detail::SplitSource {
     }
 
     auto t = Clock::now();
-    if (reduction) out.dig = node_dig(node);
+    if (reduction) out.dig = digs_.of(node, searching());
     plan_.timings.dig += since(t);
 
     t = Clock::now();
@@ -391,7 +288,7 @@ class Planner : private detail::SplitSource {
     Layer layer;
     if (exhaustive_ || search_) {
       layer = exhaustive_ ? exhaustive_->layer(n) : search_->layer(n);
-      place_dig(n);
+      digs_.place(n);
     } else {
       layer = paper_layer(n, o_.explain).layer;
     }
@@ -421,7 +318,7 @@ class Planner : private detail::SplitSource {
       in.paper = std::move(paper.layer);
     } else {
       const auto t = Clock::now();
-      dig = node_dig(n);
+      dig = digs_.of(n, searching());
       plan_.timings.dig += since(t);
     }
     in.dig = dig ? &*dig : nullptr;
@@ -436,7 +333,7 @@ class Planner : private detail::SplitSource {
 
   std::optional<Layer> split(const NodeState& n, const std::vector<std::size_t>& moving) override {
     auto t = Clock::now();
-    const NodeDig dig = node_dig(n);
+    const NodeDig dig = digs_.of(n, searching());
     plan_.timings.dig += since(t);
     t = Clock::now();
     detail::LayerContext ctx = context(&dig, nullptr);
@@ -538,14 +435,12 @@ class Planner : private detail::SplitSource {
   const GeometryEngine& engine_;
   const PlanOptions o_;  ///< effective_options
   double tol_;
-  detail::RemovalCache cache_;                                                 ///< verdicts remembered across nodes
-  Plan plan_;                                                                  ///< what the planner builds
-  std::map<std::size_t, std::vector<NodeDigSource>> digs_;                     ///< by base: the DIGs computed with it
-  std::map<std::vector<std::size_t>, LevelDigRecord> unplaced_digs_;           ///< the searches' DIGs, by node parts
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<DigEntry>> rows_;  ///< searched_dig's, by part and base
-  std::optional<detail::MakespanSearch> search_;                               ///< PlanObjective::makespan
-  std::optional<detail::ExhaustiveSearch> exhaustive_;                         ///< MakespanOptions::exhaustive
-  std::size_t apart_ = 0;  ///< parts standing alone so far, for progress
+  detail::RemovalCache cache_;                          ///< verdicts remembered across nodes
+  Plan plan_;                                           ///< what the planner builds
+  detail::NodeDigs digs_;                               ///< every node's DIG, shared where the rows are the same
+  std::optional<detail::MakespanSearch> search_;        ///< PlanObjective::makespan
+  std::optional<detail::ExhaustiveSearch> exhaustive_;  ///< MakespanOptions::exhaustive
+  std::size_t apart_ = 0;                               ///< parts standing alone so far, for progress
 };
 
 }  // namespace
