@@ -29,8 +29,6 @@ class ExhaustiveSearch {
   /// limit above kExhaustiveUpTo parts, infeasible when no tree of two-way splits exists); later
   /// calls ask for nodes of that tree.
   const Layer& layer(const NodeState& node);
-  std::size_t nodes() const { return nodes_.size(); }
-  std::size_t splits() const { return splits_; }
 
  private:
   struct Entry {

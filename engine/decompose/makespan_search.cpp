@@ -32,14 +32,6 @@ void append_subtree(JobTree& jobs, int at, const NodeKey& key,
 
 NodeKey key_of(const NodeState& node) { return {node.parts, {node.gravity.x(), node.gravity.y(), node.gravity.z()}}; }
 
-JobTree subtree_jobs(const NodeKey& root,
-                     const std::function<const std::vector<NodeKey>*(const NodeKey&)>& children_of) {
-  JobTree jobs;
-  jobs.children.emplace_back();
-  append_subtree(jobs, 0, root, children_of);
-  return jobs;
-}
-
 MakespanSearch::MakespanSearch(SplitSource& source, const MakespanOptions& options, std::size_t parts,
                                std::function<void(const std::string&)> explain,
                                std::function<std::string(const std::vector<std::size_t>&)> names)

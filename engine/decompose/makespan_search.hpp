@@ -43,11 +43,6 @@ class SplitSource {
 using NodeKey = std::pair<std::vector<std::size_t>, std::array<double, 3>>;
 NodeKey key_of(const NodeState& node);
 
-/// The tree below a node of the searches as the line sees it: node 0 the given one, children by
-/// `layer_of` (one-part nodes are leaves).
-JobTree subtree_jobs(const NodeKey& root,
-                     const std::function<const std::vector<NodeKey>*(const NodeKey&)>& children_of);
-
 /// Nodes of up to this many parts, still short of their bound after the generators' options, try
 /// two-way splits (every connected subset, the base's too, leaving in any stable pose: what the
 /// exhaustive search tries), the most promising first, at most kSplitsValidated of them validated.

@@ -123,10 +123,11 @@ int makespan_lower_bound(std::size_t parts, int robots) {
   while ((std::size_t{1} << log2_parts) < parts) ++log2_parts;
   // the smallest T whose steps hold every join, less what the last steps cannot use: j steps before
   // the end at most 2^j jobs run
-  for (long long T = log2_parts;; ++T) {
-    long long room = 0;
-    for (long long j = 0; j < T; ++j) room += j < 62 ? std::min<long long>(robots, 1LL << j) : robots;
-    if (room >= joins) return static_cast<int>(T);
+  long long room = 0;  // joins that fit in T steps
+  for (long long T = 1;; ++T) {
+    const long long j = T - 1;
+    room += j < 62 ? std::min<long long>(robots, 1LL << j) : robots;
+    if (T >= log2_parts && room >= joins) return static_cast<int>(T);
   }
 }
 
