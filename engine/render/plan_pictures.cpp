@@ -91,15 +91,21 @@ Picture step_picture(const Assembly& a, const std::vector<PlanStep>& steps,
   return picture;
 }
 
+Eigen::Vector3d removal_shift(const Assembly& a, const PlanStep& step) {
+  double radius = 0;
+  for (const std::string& name : step.moving) {
+    const int p = a.find_part(name);
+    BP_CHECK(p >= 0, input, "the plan moves part '" << name << "', which assembly '" << a.name << "' does not have");
+    radius = std::max(radius, part_radius(a.parts[static_cast<std::size_t>(p)]));
+  }
+  return step.direction.normalized() * std::max(step.distance, radius);
+}
+
 Picture exploded_picture(const Assembly& a, const std::vector<PlanStep>& steps) {
   Picture picture;
   picture.parts.assign(a.parts.size(), PartStyle{});
   for (const PlanStep& step : steps) {
-    double radius = 0;
-    for (const std::string& name : step.moving)
-      radius = std::max(radius, part_radius(a.parts[static_cast<std::size_t>(a.find_part(name))]));
-    // as far as the step went, and at least the set's own size, so that neighbours separate
-    const Eigen::Vector3d shift = step.direction.normalized() * std::max(step.distance, radius);
+    const Eigen::Vector3d shift = removal_shift(a, step);
     for (const std::string& name : step.moving)
       picture.parts[static_cast<std::size_t>(a.find_part(name))].offset += shift;
   }

@@ -27,8 +27,13 @@ std::vector<std::vector<std::size_t>> step_subassemblies(const Assembly& assembl
 Picture step_picture(const Assembly& assembly, const std::vector<PlanStep>& steps,
                      const std::vector<std::vector<std::size_t>>& subassemblies, std::size_t k);
 
-/// Every part shifted along the removal paths of the steps that moved it (each step's direction
-/// times its distance, added up).
+/// How far a step's set is shown to move, model units: its direction times its distance, and at
+/// least the set's own size (half the largest part diagonal among it), so that a set already clear
+/// of the rest (distance 0) is still seen to leave. Error(input) for a part the assembly lacks.
+Eigen::Vector3d removal_shift(const Assembly& assembly, const PlanStep& step);
+
+/// Every part shifted along the removal paths of the steps that moved it (removal_shift of each
+/// step that moved it, added up).
 Picture exploded_picture(const Assembly& assembly, const std::vector<PlanStep>& steps);
 
 struct ConePictureOptions {
