@@ -43,6 +43,9 @@ foreach name : ['TKXDESTEP', 'TKSTEP', 'TKSTEPBase', 'TKSTEPAttr', 'TKSTEP209', 
 endforeach
 occt_dep = declare_dependency(compile_args : ['-isystem', '/usr/include/opencascade'], dependencies : occt_libraries)
 
+# glTF export (engine/gltf alone): Debian's header-only tinygltf, over nlohmann_json.
+cpp.has_header('tiny_gltf.h', required : true)
+
 inc = include_directories('include')
 
 subdir('engine')
