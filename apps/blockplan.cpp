@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::add_compare_command(root, commands);
   cli::add_study_command(root, commands);
   cli::add_render_commands(root, commands);
+  cli::add_animate_commands(root, commands);
   cli::add_init_command(root, commands);
   try {
     try {

@@ -9,7 +9,28 @@ cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/progress.cpp', 'cli/
   'cli/compare.cpp',
   'cli/study.cpp',
   'cli/render.cpp',
+  'cli/animate.cpp',
+  'cli/viewer_page.cpp',
   'cli/init.cpp')
+
+# The viewer page (blockplan view): three.js from npm (scripts/bootstrap runs npm ci in apps/viewer),
+# bundled with our script by esbuild into one classic script, inlined into page.html, and compiled
+# into the executable, so that the page it writes needs no network and no files beside it.
+if not import('fs').exists('viewer/node_modules/three/package.json')
+  error('apps/viewer/node_modules has no three.js: run scripts/bootstrap (it runs npm ci in apps/viewer)')
+endif
+esbuild = find_program('esbuild')
+viewer_bundle = custom_target('viewer-bundle',
+  input : 'viewer/viewer.js',
+  output : 'viewer.bundle.js',
+  command : [esbuild, '@INPUT@', '--bundle', '--format=iife', '--minify', '--target=es2020', '--log-level=warning',
+             '--outfile=@OUTPUT@'],
+  depend_files : files('viewer/package-lock.json'))
+viewer_page_cpp = custom_target('viewer-page',
+  input : ['viewer/page.html', viewer_bundle],
+  output : 'viewer_page_html.cpp',
+  command : [find_program('python3'), files('viewer/embed.py'), '@INPUT@', '@OUTPUT@'])
+cli_sources += viewer_page_cpp
 
 blockplan_exe = executable('blockplan', cli_sources,
   dependencies : [blockplan_dep, cli11_dep, json_dep],

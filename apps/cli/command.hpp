@@ -33,7 +33,8 @@ void add_verify_command(CLI::App& root, Commands& commands);
 void add_simulate_command(CLI::App& root, Commands& commands);
 void add_compare_command(CLI::App& root, Commands& commands);
 void add_study_command(CLI::App& root, Commands& commands);
-void add_render_commands(CLI::App& root, Commands& commands);  // render, render-cone
+void add_render_commands(CLI::App& root, Commands& commands);   // render, render-cone
+void add_animate_commands(CLI::App& root, Commands& commands);  // export (glTF), view (HTML)
 void add_init_command(CLI::App& root, Commands& commands);
 
 /// The ASSEMBLY positional every subcommand that reads an assembly takes.
