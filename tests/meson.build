@@ -13,13 +13,15 @@ priorities = {'scale10k' : 40, 'decompose' : 30, 'pipeline' : 25, 'scale' : 20, 
 # The STEP tests write their files with OpenCASCADE's modelling (boxes, cylinders, booleans) too.
 occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_library('TKPrim'), cpp.find_library('TKBO'),
                                                         cpp.find_library('TKShHealing')])
-foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'paper', 'makespan', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'bad', 'pipeline']
+# the planner's stages are tested at their own headers, inside the engine; the glTF test reads files
+# back with the engine's tinygltf
+private_headers = {'stages' : '../engine/decompose', 'paper' : '../engine/decompose', 'gltf' : '../engine/gltf'}
+foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'paper', 'makespan', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'gltf', 'bad', 'pipeline']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []) +
                    (stage == 'step' ? [occt_modelling_dep] : []),
     link_with : test_main,
-    # the planner's stages are tested at their own headers, inside the engine
-    include_directories : stage in ['stages', 'paper'] ? [include_directories('../engine/decompose')] : [],
+    include_directories : stage in private_headers ? [include_directories(private_headers[stage])] : [],
     cpp_args : test_env)
   # 'slow': the scale tests, left out of the sanitizer run (scripts/sanitize), which is several times slower
   # Tests run side by side, each with as many OpenMP threads as cores: OpenMP threads that spin
@@ -28,6 +30,13 @@ foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 
     suite : stage.startswith('scale') ? 'slow' : 'fast', priority : priorities.get(stage, 0),
     env : ['OMP_WAIT_POLICY=PASSIVE'])
 endforeach
+
+# The viewer page in headless Chromium (tests/test_viewer.mjs; playwright-core and three.js come from
+# apps/viewer/node_modules, Chromium from Debian). Suite 'browser': the sanitized run leaves it out, as
+# the page is the same whatever the build.
+test('viewer', find_program('node'),
+  args : [files('test_viewer.mjs'), blockplan_exe.full_path(), meson.project_source_root(), meson.current_build_dir() / 'tmp'],
+  depends : blockplan_exe, timeout : 900, is_parallel : true, suite : 'browser', priority : 15)
 
 if get_option('fuzz')
   subdir('fuzz')

@@ -338,6 +338,15 @@ def plan_cases(blockplan):
     (other / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
     write_case_json(other, "verify {dir} {dir}/plan.json", 3, ["'lid'", "not for this assembly"],
                     "a plan of another assembly, whose parts this one does not have")
+    write("plan_step_not_in_tree", two("plan_step_not_in_tree"), "", 0, [], "")
+    broken = HERE / "plan_step_not_in_tree"
+    plan = json.loads((good / "plan.json").read_text())
+    plan["assembly"] = "plan_step_not_in_tree"
+    plan["steps"][0]["moving"] = ["plate", "block"]  # the whole assembly: no set of the tree leaves that way
+    (broken / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
+    write_case_json(broken, "export {dir} {dir}/plan.json --gltf {dir}/plan.glb", 3,
+                    ["plan.json", "step 0", "no subassembly of the plan's tree"],
+                    "a plan whose step moves a set that is no node of its tree (export, view)")
     write("assembly_is_plan", {"plan.json": (good / "plan.json").read_text()}, "", 0, [], "")
     write_case_json(HERE / "assembly_is_plan", "plan {dir}/plan.json", 3,
                     ["plan.json", "this is a plan", "not an assembly"], "a plan.json given where the assembly belongs")
