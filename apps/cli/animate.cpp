@@ -14,6 +14,8 @@
 namespace blockplan::cli {
 namespace {
 
+std::string count(std::size_t n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); }
+
 struct AnimateCliOptions {
   std::string assembly, plan, out;
   MotionOptions motion;
@@ -60,11 +62,10 @@ int run_export(const AnimateCliOptions& o) {
   write_file(o.out, a.gltf.glb);
   progress.finish(o.out);
   if (!o.report.quiet)
-    std::printf(
-        "glTF       %s: %zu parts (%zu shapes), %zu nodes, %zu steps in %.0f s of animation (%zu channels), "
-        "%.1f MB\n",
-        o.out.c_str(), a.assembly.parts.size(), a.gltf.geometries, a.gltf.nodes, a.steps.size(), a.motion.duration,
-        a.gltf.channels, a.gltf.glb.size() / 1e6);
+    std::printf("glTF       %s: %s (%s), %s, %s in %.0f s of animation (%s), %.1f MB\n", o.out.c_str(),
+                count(a.assembly.parts.size(), "part").c_str(), count(a.gltf.geometries, "shape").c_str(),
+                count(a.gltf.nodes, "node").c_str(), count(a.steps.size(), "step").c_str(), a.motion.duration,
+                count(a.gltf.channels, "channel").c_str(), a.gltf.glb.size() / 1e6);
   return 0;
 }
 
@@ -75,8 +76,8 @@ int run_view(const AnimateCliOptions& o) {
   write_file(o.out, viewer_page(a.assembly, a.tree, a.steps, a.motion, a.gltf));
   progress.finish(o.out);
   if (!o.report.quiet)
-    std::printf("viewer     %s: %zu parts, %zu steps; open it in a browser (it needs no network)\n", o.out.c_str(),
-                a.assembly.parts.size(), a.steps.size());
+    std::printf("viewer     %s: %s, %s; open it in a browser (it needs no network)\n", o.out.c_str(),
+                count(a.assembly.parts.size(), "part").c_str(), count(a.steps.size(), "step").c_str());
   return 0;
 }
 

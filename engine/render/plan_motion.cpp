@@ -5,16 +5,10 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/plan_pictures.hpp"
+#include "blockplan/text.hpp"
 
 namespace blockplan {
 namespace {
-
-std::string set_text(const std::vector<std::string>& names) {
-  std::string s = "{";
-  for (std::size_t k = 0; k < names.size() && k < 4; ++k) s += (k ? ", " : "") + names[k];
-  if (names.size() > 4) s += ", … " + std::to_string(names.size() - 4) + " more";
-  return s + "}";
-}
 
 class MotionBuilder {
  public:
@@ -72,8 +66,8 @@ class MotionBuilder {
     step_of_.assign(m_.nodes.size(), -1);
   }
 
-  /// Step k's node: the tree node whose parts are the step's moving set.
-  int node_of_step(const PlanStep& step, std::size_t k) const {
+  /// The parts step k moves, sorted.
+  std::vector<std::size_t> moving(const PlanStep& step, std::size_t k) const {
     std::vector<std::size_t> parts;
     for (const std::string& name : step.moving) {
       const int p = a_.find_part(name);
@@ -82,9 +76,16 @@ class MotionBuilder {
       parts.push_back(static_cast<std::size_t>(p));
     }
     std::sort(parts.begin(), parts.end());
+    return parts;
+  }
+
+  /// Step k's node: the tree node whose parts are the step's moving set.
+  int node_of_step(const PlanStep& step, std::size_t k) const {
+    const std::vector<std::size_t> parts = moving(step, k);
     const auto found = node_of_set_.find(parts);
-    BP_CHECK(found != node_of_set_.end() && m_.nodes[found->second].parent >= 0, input,
-             "step " << k << " moves " << set_text(step.moving) << ", which is no subassembly of the plan's tree");
+    BP_CHECK(
+        found != node_of_set_.end() && m_.nodes[found->second].parent >= 0, input,
+        "step " << k << " moves " << part_set_text(a_, parts, 4) << ", which is no subassembly of the plan's tree");
     return found->second;
   }
 
@@ -96,10 +97,11 @@ class MotionBuilder {
       MotionStep s;
       s.node = node_of_step(steps[k], k);
       s.subassembly = m_.nodes[s.node].parent;
-      BP_CHECK(!gone[s.node], input, "step " << k << " moves " << set_text(steps[k].moving) << " a second time");
+      BP_CHECK(!gone[s.node], input,
+               "step " << k << " moves " << part_set_text(a_, moving(steps[k], k), 4) << " a second time");
       const int leaves_at = step_of_[s.subassembly];
       BP_CHECK(leaves_at < static_cast<int>(k), input,
-               "step " << k << " takes " << set_text(steps[k].moving) << " out of subassembly "
+               "step " << k << " takes " << part_set_text(a_, moving(steps[k], k), 4) << " out of subassembly "
                        << m_.nodes[s.subassembly].tree_node << " before that subassembly leaves (step " << leaves_at
                        << ")");
       s.start = t;
