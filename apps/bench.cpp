@@ -192,7 +192,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   app.add_option(
          "--stages", only,
-         "time only these stages (validate, voxelize, contacts, dig, removal, plan, verify); inputs are still built")
+         "time only these stages (validate, voxelize, contacts, engine, dig, removal, plan, verify); inputs are still "
+         "built")
       ->delimiter(',');
   app.add_option("--directions", directions, "directions per removal cone in the DIG stages")
       ->check(CLI::PositiveNumber);
@@ -255,6 +256,7 @@ int main(int argc, char** argv) {
       for (const auto& p : c.parts) triangles += static_cast<std::size_t>(p.mesh.triangle_count());
       print({label, c.parts.size(), "generate", 1, generate_s, triangles, 1.0});
       Assembly a;
+      std::map<std::string, std::map<int, double>> seconds_by;  // stage → threads → median
       // returns the median at the first thread count (0 when the stage is not timed)
       auto stage = [&](const char* name, const std::function<std::size_t()>& work) {
         const std::string family = std::string(name).substr(0, std::string(name).find('-'));
@@ -270,6 +272,7 @@ int main(int argc, char** argv) {
           std::size_t items = 0;
           const double s = median_of(repeats, [&] { items = work(); });
           if (base == 0) base = s;
+          seconds_by[name][t] = s;
           print({label, c.parts.size(), name, t, s, items, base / s});
         }
         return base;
@@ -291,14 +294,25 @@ int main(int argc, char** argv) {
       dig.step = resolution;
       dig.base_only = true;  // the decomposer's setting: mostly 3-DOF cones
       dig.directions = directions;
-      const VoxelScene scene = voxelize(a, o);
-      const auto voxel_engine = make_voxel_engine(scene, a);
+      // each engine's set-up as the planner gets it: the voxel scene and the engine's own index over
+      // it; the exact engine's BVH
+      VoxelScene scene;
+      std::unique_ptr<GeometryEngine> voxel_engine, exact_engine;
+      stage("engine-voxel", [&] {
+        voxel_engine.reset();
+        scene = voxelize(a, o);
+        voxel_engine = make_voxel_engine(scene, a);
+        return scene.voxel_count();
+      });
+      stage("engine-exact", [&] {
+        exact_engine = make_exact_engine(a);
+        return triangles;
+      });
       // cold: removal cones are solved afresh in every run
       stage("dig-voxel", [&] {
         forget_freedom_answers();
         return static_cast<std::size_t>(compute_dig(a, contacts, *voxel_engine, dig).entries());
       });
-      const auto exact_engine = make_exact_engine(a);
       if (static_cast<int>(c.parts.size()) <= exact_limit) {
         stage("dig-exact", [&] {
           forget_freedom_answers();
@@ -402,6 +416,34 @@ int main(int argc, char** argv) {
         BP_CHECK(v.valid, internal, "the voxel plan of " << label << " does not verify: " << v.reason);
         return static_cast<std::size_t>(v.steps_checked);
       });
+      // The voxel engine against the exact one, stage by stage, at each thread count: exact seconds over
+      // voxel seconds (above 1: the voxels are faster), so that a regression shows as a number.
+      // "planning" is what `blockplan plan` spends on either: the engine's set-up and the planner.
+      for (int t : threads) {
+        auto of = [&](const std::string& name) {
+          const auto stage_times = seconds_by.find(name);
+          if (stage_times == seconds_by.end()) return 0.0;
+          const auto at = stage_times->second.find(t);
+          return at == stage_times->second.end() ? 0.0 : at->second;
+        };
+        std::string line;
+        char item[96];
+        for (const char* pair : {"engine", "dig", "removal", "plan", "plan-makespan"}) {
+          const double voxel = of(std::string(pair) + "-voxel"), exact = of(std::string(pair) + "-exact");
+          if (voxel <= 0 || exact <= 0) continue;
+          std::snprintf(item, sizeof item, "%s%s %.2fx", line.empty() ? "" : ", ", pair, exact / voxel);
+          line += item;
+        }
+        const double voxel = of("engine-voxel") + of("plan-voxel"), exact = of("engine-exact") + of("plan-exact");
+        if (of("plan-voxel") > 0 && of("plan-exact") > 0) {
+          std::snprintf(item, sizeof item, "%splanning %.2fx (%.3f s against %.3f s)", line.empty() ? "" : ", ",
+                        exact / voxel, voxel, exact);
+          line += item;
+        }
+        if (!line.empty())
+          std::printf("%-12s %6zu %-19s %d thread%s: %s\n", label.c_str(), c.parts.size(), "exact/voxel", t,
+                      t == 1 ? "" : "s", line.c_str());
+      }
       std::printf("%-12s %6zu %-19s peak memory so far %.1f MiB\n", label.c_str(), c.parts.size(), "memory",
                   peak_rss() / 1048576.0);
       peak_by_input[label + "/" + std::to_string(c.parts.size())] = peak_rss();
