@@ -1,5 +1,6 @@
 // The page `blockplan view` writes, in headless Chromium (Debian's, driven by playwright-core from
-// apps/viewer/node_modules): for each assembly, plan it, write the page, open it from disk, and check
+// apps/viewer/node_modules): for each assembly, plan it, export its glTF and pass it through Khronos'
+// validator (no error, no warning), write the page, open it from disk, and check
 // that it loads without console errors, draws the assembly (pixels on a screenshot of the canvas) at
 // step 0, jumps to the last step when that step is clicked in the list (the picture changes, the
 // list and the slider follow), and plays. Prints the frame rate it saw (not asserted: performance is
@@ -16,6 +17,7 @@ import zlib from 'node:zlib';
 const [exe, root, tmp, ...only] = process.argv.slice(2);
 const require = createRequire(path.join(root, 'apps/viewer/package.json'));
 const { chromium } = require('playwright-core');
+const gltfValidator = require('gltf-validator');  // Khronos' reference validator
 const background = [0xf3, 0xf3, 0xf1];  // the viewer's scene background (apps/viewer/viewer.js)
 
 // name → how to get the assembly (a path, or a generator run into tmp)
@@ -94,6 +96,13 @@ async function runCase(browser, name, spec) {
   blockplan('plan', assembly, '--out', plan, '--digs', 'none', '-q');
   blockplan('view', assembly, plan, '--out', html, '-q');
   const steps = JSON.parse(fs.readFileSync(plan, 'utf8')).steps.length;
+
+  // the glTF file as any tool reads it: Khronos' validator finds no error and no warning
+  const glb = path.join(dir, 'plan.glb');
+  blockplan('export', assembly, plan, '--gltf', glb, '-q');
+  const report = await gltfValidator.validateBytes(new Uint8Array(fs.readFileSync(glb)));
+  const issues = report.issues.messages.filter((m) => m.severity <= 1).map((m) => `${m.code} at ${m.pointer}: ${m.message}`);
+  check(report.issues.numErrors === 0 && report.issues.numWarnings === 0, 'glTF validator: ' + issues.slice(0, 5).join('; '));
 
   const page = await browser.newPage({ viewport: { width: 1100, height: 720 } });
   const problems = [];
