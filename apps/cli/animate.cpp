@@ -35,9 +35,7 @@ Animated animate(const AnimateCliOptions& o, ProgressPrinter& progress) {
   Animated out;
   out.assembly = load_for_cli(o.assembly, o.load, progress);
   out.steps = read_plan_steps(o.plan);
-  out.tree = read_plan_tree(o.plan);
-  BP_CHECK(out.tree.assembly.empty() || out.tree.assembly == out.assembly.name, input,
-           o.plan << ": the plan is for assembly '" << out.tree.assembly << "', not '" << out.assembly.name << "'");
+  out.tree = read_plan_tree_of(o.plan, out.assembly);
   progress.report({"motion"});
   try {
     out.motion = plan_motion(out.assembly, out.steps, out.tree, o.motion);

@@ -9,6 +9,7 @@
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/removal.hpp"
+#include "blockplan/report.hpp"
 #include "blockplan/voxel.hpp"
 
 namespace blockplan::cli {
@@ -70,6 +71,9 @@ Assembly load_for_cli(const std::string& path, const LoadOptions& options, Progr
 /// refuse_faults() ends the command.
 Assembly load_with_faults(const std::string& path, LoadOptions options);
 void refuse_faults(const Assembly& assembly);
+/// The tree of plan.json `plan`, which must be a plan of `assembly` (Error(input) naming the plan
+/// otherwise; a plan that names no assembly is taken).
+PlanTree read_plan_tree_of(const std::string& plan, const Assembly& assembly);
 /// "x,y,z" as a vector; Error(usage) naming `option` otherwise.
 Eigen::Vector3d parse_vector(const std::string& text, const char* option);
 void print_warnings(const std::vector<Warning>& warnings);

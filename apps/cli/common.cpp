@@ -150,6 +150,13 @@ void refuse_faults(const Assembly& assembly) {
   throw Error(ErrorCategory::input, last.message, last.file, last.part);
 }
 
+PlanTree read_plan_tree_of(const std::string& plan, const Assembly& assembly) {
+  PlanTree tree = read_plan_tree(plan);
+  BP_CHECK(tree.assembly.empty() || tree.assembly == assembly.name, input,
+           plan << ": the plan is for assembly '" << tree.assembly << "', not '" << assembly.name << "'");
+  return tree;
+}
+
 Assembly load_for_cli(const std::string& path, const LoadOptions& options) {
   Assembly assembly = load_with_faults(path, options);
   refuse_faults(assembly);

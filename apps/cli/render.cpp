@@ -113,9 +113,7 @@ int run_render(const RenderCliOptions& o) {
   ProgressPrinter progress("blockplan render", o.report);
   const Assembly a = load_for_cli(o.assembly, o.load, progress);
   const std::vector<PlanStep> steps = read_plan_steps(o.plan);
-  const PlanTree tree = read_plan_tree(o.plan);
-  BP_CHECK(tree.assembly.empty() || tree.assembly == a.name, input,
-           o.plan << ": the plan is for assembly '" << tree.assembly << "', not '" << a.name << "'");
+  const PlanTree tree = read_plan_tree_of(o.plan, a);
   const VirtualDisplay display(size.width, size.height);
   std::vector<std::filesystem::path> files = render_plan(a, steps, o.out, size, progress.sink());
   files.push_back(std::filesystem::path(o.out) / "tree.png");

@@ -24,8 +24,6 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
 void replace_once(std::string& page, const std::string& placeholder, const std::string& with) {
   const std::size_t at = page.find(placeholder);
   BP_CHECK(at != std::string::npos, internal, "the viewer page has no " << placeholder);
@@ -36,7 +34,6 @@ void replace_once(std::string& page, const std::string& placeholder, const std::
 
 std::string viewer_page(const Assembly& a, const PlanTree& tree, const std::vector<PlanStep>& steps,
                         const PlanMotion& motion, const GltfExport& gltf) {
-  const double metres = metres_per_unit(a.units);
   nlohmann::json data;
   data["assembly"] = a.name;
   data["units"] = units_name(a.units);
@@ -47,8 +44,6 @@ std::string viewer_page(const Assembly& a, const PlanTree& tree, const std::vect
   out_steps = nlohmann::json::array();
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const MotionStep& m = motion.steps[k];
-    Box3 box;
-    for (const std::string& name : steps[k].moving) box.extend(a.parts[a.find_part(name)].mass.bounds);
     out_steps.push_back({{"moving", steps[k].moving},
                          {"node", m.node + 1},  // glTF node index (node 0 is the scene root)
                          {"subassembly", m.subassembly + 1},
@@ -57,11 +52,7 @@ std::string viewer_page(const Assembly& a, const PlanTree& tree, const std::vect
                          {"end", m.end},
                          {"turned", m.turned},
                          {"held", steps[k].held},
-                         {"direction", vec(steps[k].direction)},
-                         {"direction_text", direction_text(steps[k].direction)},
-                         {"gravity", vec(steps[k].gravity)},
-                         {"shift", vec(m.shift * metres)},
-                         {"centre", vec(box.center() * metres)}});
+                         {"direction_text", direction_text(steps[k].direction)}});
   }
   std::vector<int> leaves_in(motion.nodes.size(), -1);
   for (std::size_t k = 0; k < motion.steps.size(); ++k) leaves_in[motion.steps[k].node] = static_cast<int>(k);
@@ -69,9 +60,7 @@ std::string viewer_page(const Assembly& a, const PlanTree& tree, const std::vect
   out_tree = nlohmann::json::array();
   for (std::size_t i = 0; i < motion.nodes.size(); ++i) {
     const MotionNode& n = motion.nodes[i];
-    std::vector<int> children;
-    for (int c : n.children) children.push_back(c);
-    out_tree.push_back({{"name", n.name}, {"part", n.part >= 0}, {"children", children}, {"step", leaves_in[i]}});
+    out_tree.push_back({{"name", n.name}, {"part", n.part >= 0}, {"children", n.children}, {"step", leaves_in[i]}});
   }
   // "</" would end the script element the data sits in; "<\/" is the same JSON string
   std::string json = data.dump();

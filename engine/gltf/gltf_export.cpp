@@ -212,9 +212,7 @@ GltfExport export_gltf(const Assembly& a, const PlanMotion& motion) {
     const Eigen::Isometry3d rest = rest_of(n);
     const Eigen::Quaterniond first = n.keys.front().rotation;
     for (const MotionKey& k : n.keys) {
-      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-      t.translate(k.translation).rotate(k.rotation);
-      t = t * rest;
+      const Eigen::Isometry3d t = k.isometry() * rest;
       times.push_back(static_cast<float>(k.time));
       const Eigen::Vector3d x = t.translation() * w.metres();
       translations.insert(translations.end(), {float(x.x()), float(x.y()), float(x.z())});

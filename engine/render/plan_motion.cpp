@@ -90,12 +90,16 @@ class MotionBuilder {
   }
 
   void play(const std::vector<PlanStep>& steps, const MotionOptions& options) {
-    for (std::size_t k = 0; k < steps.size(); ++k) step_of_[node_of_step(steps[k], k)] = static_cast<int>(k);
+    std::vector<int> node_of(steps.size());
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      node_of[k] = node_of_step(steps[k], k);
+      step_of_[node_of[k]] = static_cast<int>(k);
+    }
     std::vector<char> gone(m_.nodes.size(), 0);
     double t = 0;
     for (std::size_t k = 0; k < steps.size(); ++k) {
       MotionStep s;
-      s.node = node_of_step(steps[k], k);
+      s.node = node_of[k];
       s.subassembly = m_.nodes[s.node].parent;
       BP_CHECK(!gone[s.node], input,
                "step " << k << " moves " << part_set_text(a_, moving(steps[k], k), 4) << " a second time");
@@ -211,21 +215,25 @@ PlanMotion plan_motion(const Assembly& assembly, const std::vector<PlanStep>& st
   return builder.take();
 }
 
-Eigen::Isometry3d motion_transform(const MotionNode& node, double time) {
+Eigen::Isometry3d MotionKey::isometry() const {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  if (node.keys.empty()) return out;
+  out.translate(translation).rotate(rotation);
+  return out;
+}
+
+Eigen::Isometry3d motion_transform(const MotionNode& node, double time) {
+  if (node.keys.empty()) return Eigen::Isometry3d::Identity();
   const auto after = std::upper_bound(node.keys.begin(), node.keys.end(), time,
                                       [](double t, const MotionKey& k) { return t < k.time; });
-  if (after == node.keys.begin() || after == node.keys.end()) {
-    const MotionKey& k = after == node.keys.begin() ? node.keys.front() : node.keys.back();
-    out.translate(k.translation).rotate(k.rotation);
-    return out;
-  }
+  if (after == node.keys.begin()) return node.keys.front().isometry();
+  if (after == node.keys.end()) return node.keys.back().isometry();
   const MotionKey& k0 = *(after - 1);
   const MotionKey& k1 = *after;
   const double f = (time - k0.time) / (k1.time - k0.time);
-  out.translate(k0.translation + f * (k1.translation - k0.translation)).rotate(k0.rotation.slerp(f, k1.rotation));
-  return out;
+  MotionKey between;
+  between.translation = k0.translation + f * (k1.translation - k0.translation);
+  between.rotation = k0.rotation.slerp(f, k1.rotation);
+  return between.isometry();
 }
 
 }  // namespace blockplan

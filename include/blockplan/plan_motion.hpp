@@ -31,6 +31,7 @@ struct MotionKey {
   double time = 0;
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Isometry3d isometry() const;
 };
 
 struct MotionNode {
