@@ -7,12 +7,22 @@ project('blockplan', 'cpp',
     'buildtype=debugoptimized',
     'warning_level=2',
     'b_ndebug=if-release',
+    # Unity builds (sources concatenated, 8 to a translation unit): every source repeats Eigen's,
+    # OctoMap's, CLI11's and nlohmann's headers, and CLI11 2.1 compiles its validators in each one.
+    # A clean build takes half the time. -Dunity=off builds file by file.
+    'unity=on',
+    'unity_size=8',
   ])
 
 cpp = meson.get_compiler('cpp')
 # OctoMap's headers print progress on stderr unless told not to (they key it on NDEBUG, which
 # debugoptimized builds leave undefined so that our asserts stay on).
 add_project_arguments('-DOCTOMAP_NODEBUGOUT', language : 'cpp')
+# Line tables only (-g1): backtraces, perf and sanitizer reports keep file:line, and the build takes a
+# third less time than with full debug information (-Ddebug_info=full, for gdb's variables).
+if get_option('debug') and get_option('debug_info') == 'lines'
+  add_project_arguments(cpp.get_id() == 'clang' ? '-gline-tables-only' : '-g1', language : 'cpp')
+endif
 
 # Libraries fixed by the user, plus the well-kept ones that do a job better than our own code would
 # (README, "Dependencies").

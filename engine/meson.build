@@ -27,12 +27,22 @@ prism_lib = static_library('blockplan_prism',
   dependencies : [eigen_dep, cgal_dep],
   pic : true)
 
+# tinygltf's implementation (TINYGLTF_IMPLEMENTATION) alone in its translation unit, also in unity builds.
+gltf_lib = static_library('blockplan_tinygltf',
+  'gltf/tinygltf.cpp',
+  include_directories : inc,
+  dependencies : [json_dep],
+  pic : true)
+
 # Embree (contacts, the exact engine's rays and sweeps) and CGAL (the exact LP/QP solver that
 # classifies cones, the convex hulls of stability) are seen only by the files that use them.
+# Compiled file by file even in unity builds: as one unit GCC optimises the contact search worse,
+# and planning the 1,000-part module grid took 12.3 s instead of 8.4 s.
 exact_geometry_lib = static_library('blockplan_exact_geometry',
   'contact/contact.cpp', 'contact/sliding_walls.cpp', 'contact/freedom.cpp', 'contact/freedom_exact.cpp', 'contact/cone_shape.cpp',
   'contact/hull_nearest.cpp', 'geometry/exact_engine.cpp', 'geometry/exact_sweep.cpp',
   'removal/stability.cpp', 'assembly/interference.cpp',
+  override_options : ['unity=off'],
   include_directories : inc,
   dependencies : [eigen_dep, cgal_dep, embree_dep, openmp_dep],
   pic : true)
@@ -76,7 +86,6 @@ engine_sources = files(
   'render/plan_pictures.cpp',
   'render/plan_motion.cpp',
   'gltf/gltf_export.cpp',
-  'gltf/tinygltf.cpp',
   'error.cpp',
   'mesh/mesh.cpp',
   'mesh/mesh_repair.cpp',
@@ -94,7 +103,7 @@ blockplan_lib = static_library('blockplan',
   engine_sources,
   include_directories : inc,
   dependencies : engine_deps,
-  link_whole : [mesh_io_lib, step_lib, prism_lib, exact_geometry_lib, render_lib],
+  link_whole : [mesh_io_lib, step_lib, prism_lib, exact_geometry_lib, render_lib, gltf_lib],
   pic : true)
 
 # What apps and tests build against: our headers, OctoMap/Eigen (they appear in the public API),

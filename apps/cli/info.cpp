@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "progress.hpp"
+#include "report_text.hpp"
 
 namespace blockplan::cli {
 namespace {
@@ -17,8 +18,6 @@ struct InfoOptions {
   ThreadOptions threads;
   ReportOptions report;  // loading is the work here: --quiet leaves the exit code to say if it is valid
 };
-
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 nlohmann::json records(const std::vector<Finding>& findings) {
   nlohmann::json out = nlohmann::json::array();

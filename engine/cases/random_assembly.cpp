@@ -103,7 +103,7 @@ bool boxes_overlap(const Box3& a, const Box3& b) {
   return true;
 }
 
-struct Builder {
+struct RandomAssemblyBuilder {
   Choices& c;
   std::vector<Solid> solids;
   std::vector<RandomPart> layout;
@@ -248,7 +248,7 @@ RandomAssembly build(Choices& c, const std::string& origin) {
   const double scale = c.log_uniform(0.1, 1000) * mm;       // the first part: 0.1 mm to 1 m across
   const int wanted = 1 + c.below(8);
 
-  Builder b{c, {}, {}};
+  RandomAssemblyBuilder b{c, {}, {}};
   const Eigen::Vector3d d0 = extents(c, scale);
   b.add(random_solid(c, {0, 0}, 0, d0), {Arrangement::first, -1});
   for (int attempt = 0; attempt < 2 * wanted && static_cast<int>(b.solids.size()) < wanted; ++attempt) {

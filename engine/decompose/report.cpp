@@ -20,7 +20,7 @@ json vec(const Eigen::Vector3d& v) {
   return {clean(v.x()), clean(v.y()), clean(v.z())};
 }
 
-json names(const Assembly& a, const std::vector<std::size_t>& parts) {
+json names_json(const Assembly& a, const std::vector<std::size_t>& parts) {
   json j = json::array();
   for (std::size_t p : parts) j.push_back(a.parts[p].name);
   return j;
@@ -68,7 +68,7 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
     const TreeNode& n = plan.nodes[id];
     json node{{"id", id},
-              {"parts", names(a, n.parts)},
+              {"parts", names_json(a, n.parts)},
               {"parent", n.parent},
               {"children", n.children},
               {"kind", n.parent < 0  ? "root"
@@ -85,7 +85,7 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
     steps.push_back({{"index", k},
                      {"node", s.node},
                      {"parent", s.parent},
-                     {"moving", names(a, s.moving)},
+                     {"moving", names_json(a, s.moving)},
                      {"reference_size", s.reference_size},
                      {"direction", vec(s.direction)},
                      {"distance", s.distance},
@@ -97,7 +97,7 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
   out["steps"] = steps;
   json sequence = json::array();
   for (const RemovalStep* s : assembly_sequence(plan))
-    sequence.push_back({{"join", names(a, s->moving)},
+    sequence.push_back({{"join", names_json(a, s->moving)},
                         {"onto", s->parent},
                         {"along", vec(-s->direction)},
                         {"step", s - plan.steps.data()}});

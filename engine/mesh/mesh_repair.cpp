@@ -38,7 +38,7 @@ CoordKey key_of(const Eigen::Vector3d& p) {
   return k;
 }
 
-std::string point_text(const Eigen::Vector3d& p) {
+std::string exact_point_text(const Eigen::Vector3d& p) {
   std::ostringstream s;
   s.precision(6);
   s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
@@ -122,7 +122,7 @@ std::vector<std::vector<Neighbour>> adjacency(const TriMesh& mesh, std::size_t d
     i = j;
   }
   auto midpoint = [&](const EdgeUse* e) {
-    return point_text(0.5 * (mesh.vertices.row(e->lo) + mesh.vertices.row(e->hi)).transpose());
+    return exact_point_text(0.5 * (mesh.vertices.row(e->lo) + mesh.vertices.row(e->hi)).transpose());
   };
   const std::string after = dropped ? " (after dropping " + std::to_string(dropped) + " degenerate triangles)" : "";
   BP_CHECK(nonmanifold_edges == 0, input,
@@ -217,7 +217,7 @@ void close_boundary(TriMesh& mesh, double weld_distance, const RepairOptions& op
                                           << (holes.loops == 1 ? " opening" : " openings") << "; the largest needs "
                                           << area_text(holes.largest_area, options) << " to close (" << fraction.str()
                                           << ", over the " << 100.0 * options.hole_area_fraction
-                                          << "% a hole may have), at " << point_text(holes.largest_at));
+                                          << "% a hole may have), at " << exact_point_text(holes.largest_at));
   report.holes_filled = holes.filled;
   report.hole_area_added = holes.area_added;
 }
@@ -267,8 +267,9 @@ RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
           flipped[static_cast<std::size_t>(nb.triangle)] = want;
           members.push_back(nb.triangle);
         } else {
-          BP_CHECK(flipped[static_cast<std::size_t>(nb.triangle)] == want, input,
-                   "non-orientable surface (like a Moebius strip) near " << point_text(mesh.corner(nb.triangle, 0)));
+          BP_CHECK(
+              flipped[static_cast<std::size_t>(nb.triangle)] == want, input,
+              "non-orientable surface (like a Moebius strip) near " << exact_point_text(mesh.corner(nb.triangle, 0)));
         }
       }
     }
