@@ -298,9 +298,11 @@ int main(int argc, char** argv) {
       // it; the exact engine's BVH
       VoxelScene scene;
       std::unique_ptr<GeometryEngine> voxel_engine, exact_engine;
+      VoxelOptions planner_voxels = o;
+      planner_voxels.octrees = false;  // as make_engine voxelises
       stage("engine-voxel", [&] {
         voxel_engine.reset();
-        scene = voxelize(a, o);
+        scene = voxelize(a, planner_voxels);
         voxel_engine = make_voxel_engine(scene, a);
         return scene.voxel_count();
       });

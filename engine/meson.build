@@ -92,6 +92,7 @@ engine_sources = files(
   'mesh/boundary_repair.cpp',
   'mesh/primitives.cpp',
   'voxel/column_raster.cpp',
+  'voxel/label_grid.cpp',
   'voxel/label_octree.cpp',
   'voxel/octree_build.cpp',
   'voxel/voxelize.cpp',

@@ -272,6 +272,53 @@ TEST_CASE("trees built bottom-up equal trees built by inserting every voxel and 
   }
 }
 
+TEST_CASE("the label grid holds the labelled octree's labels, overlaps included, with or without the octrees") {
+  // two boxes sharing one layer of 20 × 20 voxel centres (x = 19.75; a tolerated overlap of 0.7 %):
+  // the first part keeps them
+  const Assembly a = make_assembly("overlap", Units::mm,
+                                   {{"first", make_box({-40, 0, 0}, {20, 10, 10})},
+                                    {"second", make_box({19.6, 0, 0}, {60, 10, 10})},
+                                    {"apart", make_cylinder({70, 5, 0}, 4, 9, 24)}});
+  VoxelOptions o;
+  o.resolution = 0.5;
+  const VoxelScene with = voxelize(a, o);
+  o.octrees = false;
+  const VoxelScene without = voxelize(a, o);
+  CHECK(with.conflicts == 400);
+  CHECK(without.conflicts == 400);
+  REQUIRE(with.labels);
+  CHECK_FALSE(without.labels);
+  for (const PartVoxels& part : without.parts) CHECK_FALSE(part.tree);
+  CHECK(without.memory_bytes() < with.memory_bytes());
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < with.parts.size(); ++i) {
+    REQUIRE(with.parts[i].keys == without.parts[i].keys);
+    for (const auto& key : with.parts[i].keys)
+      for (int a = 0; a < 3; ++a)
+        for (int step : {-1, 0, 1}) {  // the voxel and its face neighbours, some empty
+          octomap::OcTreeKey k = key;
+          k[a] = static_cast<octomap::key_type>(k[a] + step);
+          const PartLabel want = with.labels->label_at(k);
+          REQUIRE(with.grid.label_at(k) == want);
+          REQUIRE(without.grid.label_at(k) == want);
+          ++checked;
+        }
+  }
+  CHECK(checked == 9 * with.voxel_count());
+  CHECK(without.part_at(Vector3d(19.75, 5.25, 5.25)) == 0);  // shared: the first part's
+  CHECK(without.part_at(Vector3d(20.25, 5.25, 5.25)) == 1);
+  CHECK(without.part_at(Vector3d(65.25, 5.25, 5.25)) == -1);
+  CHECK(without.part_at(Vector3d(70.25, 5.25, 5.25)) == 2);
+  // the octree files are the same whether the scene held its trees or not
+  const auto files = write_octrees(with, a, test::scratch("voxel_grid_with"));
+  const auto rebuilt = write_octrees(without, a, test::scratch("voxel_grid_without"));
+  REQUIRE(files.size() == rebuilt.size());
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    CAPTURE(files[f]);
+    CHECK(test::read_text(files[f]) == test::read_text(rebuilt[f]));
+  }
+}
+
 TEST_CASE("a speck far below the assembly's scale does not set the default edge; it is named, not refused") {
   // a 1 µm cube on a 100 mm plate: the edge followed it down to 0.5 µm, beyond OctoMap's key range
   const Assembly a = make_assembly(

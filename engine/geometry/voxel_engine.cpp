@@ -1,6 +1,5 @@
-// The voxel engine: the labelled scene flattened into a blocked label grid (8³ bricks, allocated
-// only where some part is), traversed by 3D DDA (Amanatides & Woo). A lookup is an index
-// computation instead of a 16-level tree descent; the grid holds exactly the scene's labels (tested).
+// The voxel engine: rays and sweeps traversed by 3D DDA (Amanatides & Woo) through the scene's label
+// grid (label_grid.hpp), which holds exactly the labelled octree's labels (tested).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,7 +13,6 @@
 namespace blockplan {
 namespace {
 
-constexpr int kBrick = 8;  // voxels per brick edge
 using detail::kKeyOffset;
 
 /// One ray's walk through the grid, voxel by voxel (Amanatides & Woo): from grid point g along d =
@@ -46,27 +44,15 @@ struct Walk {
 class VoxelEngine final : public GeometryEngine {
  public:
   VoxelEngine(const VoxelScene& scene, const Assembly& assembly)
-      : scene_(scene), assembly_(assembly), resolution_(scene.resolution), origin_(scene.origin) {
-    int lo[3] = {kKeyOffset * 2, kKeyOffset * 2, kKeyOffset * 2}, hi[3] = {-1, -1, -1};
-    for (const auto& part : scene.parts)
-      for (const auto& key : part.keys)
-        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], int(key[a])), hi[a] = std::max(hi[a], int(key[a]));
-    for (int a = 0; a < 3; ++a) {
-      origin_key_[a] = lo[a];
-      bricks_[a] = hi[a] >= lo[a] ? (hi[a] - lo[a]) / kBrick + 1 : 0;
-    }
-    index_.assign(static_cast<std::size_t>(bricks_[0]) * bricks_[1] * bricks_[2], -1);
-    // fill in part order: a voxel claimed twice keeps the first part, as the labelled scene does
-    for (std::size_t p = scene.parts.size(); p-- > 0;)
-      for (const auto& key : scene.parts[p].keys)
-        writable_cell(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2]) = static_cast<PartLabel>(p + 1);
+      : assembly_(assembly), grid_(scene.grid), resolution_(scene.resolution), origin_(scene.origin) {
+    for (int a = 0; a < 3; ++a) origin_key_[a] = grid_.origin_key(a), extent_[a] = grid_.bricks(a) * LabelGrid::kBrick;
     // Each part's surface: its voxels with a face neighbour of another label. A sweep's front voxels
     // (a neighbour along the motion outside the moving set) are all among them, so the sweep tests
     // those only, not the interior (which was 90% of a sweep's time on parts of a million voxels).
     surface_.resize(scene.parts.size());
     for (std::size_t p = 0; p < scene.parts.size(); ++p)
       for (const auto& key : scene.parts[p].keys) {
-        const int x = key[0] - lo[0], y = key[1] - lo[1], z = key[2] - lo[2];
+        const int x = key[0] - origin_key_[0], y = key[1] - origin_key_[1], z = key[2] - origin_key_[2];
         const auto own = static_cast<PartLabel>(p + 1);
         if (label(x - 1, y, z) != own || label(x + 1, y, z) != own || label(x, y - 1, z) != own ||
             label(x, y + 1, z) != own || label(x, y, z - 1) != own || label(x, y, z + 1) != own)
@@ -77,20 +63,12 @@ class VoxelEngine final : public GeometryEngine {
   EngineKind kind() const override { return EngineKind::voxel; }
   double resolution() const override { return resolution_; }
 
-  PartLabel label(int x, int y, int z) const {
-    if (x < 0 || y < 0 || z < 0) return kNoPart;
-    const int bx = x / kBrick, by = y / kBrick, bz = z / kBrick;
-    if (bx >= bricks_[0] || by >= bricks_[1] || bz >= bricks_[2]) return kNoPart;
-    const std::int32_t b = index_[(static_cast<std::size_t>(bz) * bricks_[1] + by) * bricks_[0] + bx];
-    if (b < 0) return kNoPart;
-    return cells_[static_cast<std::size_t>(b) * kBrick * kBrick * kBrick +
-                  ((z % kBrick) * kBrick + (y % kBrick)) * kBrick + (x % kBrick)];
-  }
+  PartLabel label(int x, int y, int z) const { return grid_.label(x, y, z); }
 
   void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
              std::vector<RaySegment>& out) const override {
     out.clear();
-    if (index_.empty()) return;
+    if (grid_.empty()) return;
     Walk w(grid_point(origin), direction / resolution_);
     // Rays start inside or near the grid; march until t_max or until the ray has left the grid
     int current = -1;
@@ -119,7 +97,7 @@ class VoxelEngine final : public GeometryEngine {
     Box3 obstacles;
     for (std::size_t j = 0; j < assembly_.parts.size(); ++j)
       if (request.obstacle[j]) obstacles.extend(assembly_.parts[j].mass.bounds);
-    if (request.distance <= 0 || obstacles.isEmpty() || index_.empty()) return {};
+    if (request.distance <= 0 || obstacles.isEmpty() || grid_.empty()) return {};
     obstacles = Box3(obstacles.min().array() - resolution_, obstacles.max().array() + resolution_);
     thread_local std::vector<char> moving;
     moving.assign(assembly_.parts.size() + 1, 0);
@@ -174,22 +152,10 @@ class VoxelEngine final : public GeometryEngine {
   }
 
  private:
-  PartLabel& writable_cell(int x, int y, int z) {
-    const int bx = x / kBrick, by = y / kBrick, bz = z / kBrick;
-    std::int32_t& b = index_[(static_cast<std::size_t>(bz) * bricks_[1] + by) * bricks_[0] + bx];
-    if (b < 0) {
-      b = static_cast<std::int32_t>(cells_.size() / (kBrick * kBrick * kBrick));
-      cells_.resize(cells_.size() + kBrick * kBrick * kBrick, kNoPart);
-    }
-    return cells_[static_cast<std::size_t>(b) * kBrick * kBrick * kBrick +
-                  ((z % kBrick) * kBrick + (y % kBrick)) * kBrick + (x % kBrick)];
-  }
-
   /// Past the grid and moving away from it on some axis: nothing more to meet.
   bool outside_for_good(const int v[3], const int step[3]) const {
     for (int a = 0; a < 3; ++a) {
-      const int n = bricks_[a] * kBrick;
-      if ((v[a] < 0 && step[a] < 0) || (v[a] >= n && step[a] > 0)) return true;
+      if ((v[a] < 0 && step[a] < 0) || (v[a] >= extent_[a] && step[a] > 0)) return true;
     }
     return false;
   }
@@ -206,14 +172,12 @@ class VoxelEngine final : public GeometryEngine {
     return p;
   }
 
-  const VoxelScene& scene_;
   const Assembly& assembly_;
+  const LabelGrid& grid_;
   double resolution_;
   Eigen::Vector3d origin_;  ///< VoxelScene::origin
   int origin_key_[3] = {0, 0, 0};
-  int bricks_[3] = {0, 0, 0};
-  std::vector<std::int32_t> index_;
-  std::vector<PartLabel> cells_;
+  int extent_[3] = {0, 0, 0};  ///< the grid's size in voxels
   struct GridVoxel {
     int x, y, z;  ///< grid coordinates (key − origin_key)
   };

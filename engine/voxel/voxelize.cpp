@@ -151,6 +151,23 @@ std::unique_ptr<octomap::OcTree> tree_of(const std::vector<octomap::OcTreeKey>& 
   return tree;
 }
 
+/// The labelled scene octree: every voxel tagged with its part, sorted stably by position, so that
+/// of two parts claiming a voxel the lower-numbered one comes first and keeps it.
+std::unique_ptr<LabelOcTree> labelled_tree(const VoxelScene& scene) {
+  std::vector<std::uint64_t> entries;
+  entries.reserve(scene.voxel_count());
+  for (std::size_t i = 0; i < scene.parts.size(); ++i)
+    for (const auto& key : scene.parts[i].keys) entries.push_back(detail::morton_code(key) << 16 | (i + 1));
+  detail::radix_sort_codes(entries, 16);
+  std::size_t kept = 0;
+  for (std::size_t e = 0; e < entries.size(); ++e)
+    if (!kept || (entries[kept - 1] >> 16) != (entries[e] >> 16)) entries[kept++] = entries[e];
+  entries.resize(kept);
+  auto tree = std::make_unique<LabelOcTree>(scene.resolution);
+  tree->build(entries);
+  return tree;
+}
+
 /// Debian's liboctomap was built with its debug output on, so its writers print " done." on stderr.
 /// Silence file descriptor 2 while they run; the CLI's own diagnostics stay untouched.
 class QuietStderr {
@@ -188,21 +205,25 @@ std::size_t VoxelScene::voxel_count() const {
 }
 
 std::size_t VoxelScene::memory_bytes() const {
-  std::size_t bytes = labels ? labels->memoryUsage() : 0;
+  std::size_t bytes = grid.memory_bytes() + (labels ? labels->memoryUsage() : 0);
   for (const auto& p : parts)
     bytes += (p.tree ? p.tree->memoryUsage() : 0) + p.keys.capacity() * sizeof(octomap::OcTreeKey);
   return bytes;
 }
 
 int VoxelScene::part_at(const octomap::OcTreeKey& key) const {
-  const PartLabel label = labels->label_at(key);
-  return label == kNoPart || label == kMixedLabel ? -1 : static_cast<int>(label) - 1;
+  const PartLabel label = grid.label_at(key);
+  return label == kNoPart ? -1 : static_cast<int>(label) - 1;
 }
 
 int VoxelScene::part_at(const Eigen::Vector3d& point) const {
+  const Eigen::Vector3d p = (point - origin) * (1.0 / resolution);  // as OcTree::coordToKeyChecked
   octomap::OcTreeKey key;
-  const Eigen::Vector3d p = point - origin;
-  if (!labels->coordToKeyChecked(p.x(), p.y(), p.z(), key)) return -1;
+  for (int a = 0; a < 3; ++a) {
+    const double k = std::floor(p[a]) + kKeyOffset;
+    if (!(k >= 0 && k <= kKeyMax)) return -1;
+    key[a] = static_cast<octomap::key_type>(k);
+  }
   return part_at(key);
 }
 
@@ -298,7 +319,7 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
     const Part& part = assembly.parts[static_cast<std::size_t>(i)];
     PartVoxels& out = scene.parts[static_cast<std::size_t>(i)];
     out.keys = part_keys(part.mesh, part.mass.bounds, scene.resolution, scene.origin);
-    out.tree = tree_of(out.keys, scene.resolution);
+    if (options.octrees) out.tree = tree_of(out.keys, scene.resolution);
     out.mesh_volume = part.mass.volume;
     out.voxel_volume = static_cast<double>(out.keys.size()) * std::pow(scene.resolution, 3);
     if (options.progress) {
@@ -350,24 +371,13 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
     }
   }
 
-  // Every voxel tagged with its part, sorted stably by position: of two parts claiming a voxel (a
-  // tolerated overlap) the lower-numbered one comes first and keeps it, whatever the thread count.
-  std::vector<std::uint64_t> entries;
-  entries.reserve(scene.voxel_count());
-  for (std::size_t i = 0; i < n; ++i)
-    for (const auto& key : scene.parts[i].keys) entries.push_back(detail::morton_code(key) << 16 | (i + 1));
-  detail::radix_sort_codes(entries, 16);
-  std::size_t kept = 0;
-  for (std::size_t e = 0; e < entries.size(); ++e) {
-    if (kept && (entries[kept - 1] >> 16) == (entries[e] >> 16)) {
-      ++scene.conflicts;
-      continue;
-    }
-    entries[kept++] = entries[e];
-  }
-  entries.resize(kept);
-  scene.labels = std::make_unique<LabelOcTree>(scene.resolution);
-  scene.labels->build(entries);
+  // Of two parts claiming a voxel (a tolerated overlap) the lower-numbered one keeps it, in the grid
+  // and in the octree alike, whatever the thread count.
+  std::vector<const std::vector<octomap::OcTreeKey>*> keys_by_part;
+  for (const PartVoxels& part : scene.parts) keys_by_part.push_back(&part.keys);
+  scene.grid = LabelGrid(keys_by_part);
+  scene.conflicts = scene.grid.conflicts();
+  if (options.octrees) scene.labels = labelled_tree(scene);
   if (scene.conflicts)
     scene.warnings.push_back({assembly.source.string(),
                               "",
@@ -420,10 +430,13 @@ std::vector<fs::path> write_octrees(const VoxelScene& scene, const Assembly& ass
     if (stem == "scene" || !used.insert(stem).second) stem += "_" + std::to_string(i);
     used.insert(stem);
     const fs::path file = dir / (stem + ".bt");
+    std::unique_ptr<octomap::OcTree> built;
+    const octomap::OcTree* tree = scene.parts[i].tree.get();
+    if (!tree) built = tree_of(scene.parts[i].keys, scene.resolution), tree = built.get();
     bool ok = false;
     {
       QuietStderr quiet;
-      ok = scene.parts[i].tree->writeBinaryConst(file.string());
+      ok = tree->writeBinaryConst(file.string());
     }
     BP_CHECK(ok, input, "cannot write " << file.string());
     written.push_back(file);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "blockplan/assembly.hpp"
+#include "blockplan/label_grid.hpp"
 #include "blockplan/label_octree.hpp"
 #include "blockplan/voxel_options.hpp"
 
@@ -22,8 +23,8 @@ namespace blockplan {
 
 struct PartVoxels {
   std::unique_ptr<octomap::OcTree>
-      tree;  ///< pruned; every voxel at the clamped occupied log-odds. Read-only: built without OctoMap's ray buffers,
-             ///< so insertRay/insertPointCloud must not be called on it
+      tree;  ///< pruned; every voxel at the clamped occupied log-odds; null unless VoxelOptions::octrees. Read-only:
+             ///< built without OctoMap's ray buffers, so insertRay/insertPointCloud must not be called on it
   std::vector<octomap::OcTreeKey> keys;  ///< every voxel, column by column (y, then x, then z)
   double mesh_volume = 0;                ///< model units³
   double voxel_volume = 0;               ///< keys.size() · resolution³
@@ -38,12 +39,13 @@ struct VoxelScene {
   /// voxels from zero so that voxels keep their places.
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   std::vector<PartVoxels> parts;        ///< in assembly order
-  std::unique_ptr<LabelOcTree> labels;  ///< pruned; leaf label = part index + 1
+  LabelGrid grid;                       ///< label = part index + 1, what the voxel engine queries
+  std::unique_ptr<LabelOcTree> labels;  ///< the same labels as an octree, pruned; null unless VoxelOptions::octrees
   std::size_t conflicts = 0;            ///< voxels claimed by two parts (kept by the first)
   std::vector<Warning> warnings;
 
   std::size_t voxel_count() const;
-  std::size_t memory_bytes() const;  ///< octrees and key lists as held now
+  std::size_t memory_bytes() const;  ///< octrees, key lists and the grid as held now
 
   /// Index of the part filling the voxel at `key` or containing `point` (model units), else -1.
   int part_at(const octomap::OcTreeKey& key) const;
@@ -87,8 +89,9 @@ std::string bytes_text(double bytes);
 /// gets no voxel at all. Parts losing more than volume_warning of their volume become warnings.
 VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options = {});
 
-/// Writes DIR/<part>.bt (one OcTree per part) and DIR/scene.ot (a ColorOcTree coloured by part),
-/// both readable by octovis. Part names are made file-safe. Returns the files written.
+/// Writes DIR/<part>.bt (one OcTree per part, built here if the scene holds none) and DIR/scene.ot
+/// (a ColorOcTree coloured by part), both readable by octovis. Part names are made file-safe. Returns the files
+/// written.
 std::vector<std::filesystem::path> write_octrees(const VoxelScene& scene, const Assembly& assembly,
                                                  const std::filesystem::path& dir);
 

@@ -14,6 +14,10 @@ struct VoxelOptions {
   std::size_t memory_budget = 0;
   /// Warn when a part's voxel volume differs from its mesh volume by more than this fraction.
   double volume_warning = 0.05;
+  /// Also build each part's OcTree and the labelled scene OcTree (PartVoxels::tree, VoxelScene::labels:
+  /// octovis files, tree queries). The planner's engine reads the keys and the label grid alone and
+  /// leaves them off: at 1,000 parts they were half of the voxel set-up's time.
+  bool octrees = true;
   /// Called after each part, from one thread at a time: (parts done, parts in all).
   std::function<void(std::size_t, std::size_t)> progress;
 };
