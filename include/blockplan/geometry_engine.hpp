@@ -68,7 +68,8 @@ class GeometryEngine {
 struct VoxelScene;
 struct VoxelOptions;
 
-/// The voxel engine over a voxelised assembly (kept alive by the caller).
+/// The voxel engine over a voxelised assembly. The caller keeps the scene alive and in place (not
+/// moved from): the engine queries its label grid.
 std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const Assembly& assembly);
 /// The exact engine over the assembly's meshes (kept alive by the caller).
 std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
