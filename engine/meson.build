@@ -56,7 +56,7 @@ engine_sources = files(
   'assembly/overlap.cpp',
   'blocking/blocking.cpp',
   'check/sampled_sweep.cpp',
-  'geometry/voxel_engine.cpp',
+  'geometry/axis_runs.cpp', 'geometry/voxel_engine.cpp',
   'geometry/confirmed_engine.cpp',
   'removal/removal.cpp',
   'cases/case.cpp',

@@ -218,6 +218,41 @@ TEST_CASE("the voxel engine's grid holds exactly the labelled scene") {
   CHECK(checked > 1000);
 }
 
+TEST_CASE("tilted rays step over empty bricks and still see every voxel they cross") {
+  // Points sampled densely along each ray must lie in the part of the segment that covers them
+  // (points within 1e-6 of a segment's end are skipped: there the voxel is a tie).
+  const Assembly a = assembly_of(products::module_box());
+  VoxelOptions o;
+  o.resolution = 1.5;
+  const VoxelScene scene = voxelize(a, o);
+  const auto engine = make_voxel_engine(scene, a);
+  std::vector<RaySegment> segments;
+  int checked = 0, inside = 0;
+  const Vector3d centre = a.bounds().center();
+  for (int k = 0; k < 40; ++k) {
+    // directions spread over the sphere (a golden-angle spiral), from outside the grid and from within
+    const double z = 1 - (k + 0.5) / 20.0, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2.399963 * k;
+    const Vector3d u(r * std::cos(phi), r * std::sin(phi), z);
+    for (const Vector3d& origin : {Vector3d(centre - 150 * u), Vector3d(centre + Vector3d(3.1, -2.7, 1.3))}) {
+      engine->trace(origin, u, 300, segments);
+      for (double t = 0.013; t < 300; t += 0.37) {
+        bool tie = false;
+        int from_ray = -1;
+        for (const auto& s : segments) {
+          if (std::abs(t - s.enter) < 1e-6 || std::abs(t - s.exit) < 1e-6) tie = true;
+          if (t >= s.enter && t < s.exit) from_ray = s.part;
+        }
+        if (tie) continue;
+        CHECK(from_ray == scene.part_at(Vector3d(origin + t * u)));
+        ++checked;
+        if (from_ray >= 0) ++inside;
+      }
+    }
+  }
+  CHECK(checked > 50000);
+  CHECK(inside > 5000);
+}
+
 TEST_CASE("dig CLI writes the CSV: a header of names, one row per part") {
   const auto dir = test::scratch("dig_cli");
   const auto csv = dir / "dig.csv";

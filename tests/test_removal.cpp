@@ -238,6 +238,44 @@ TEST_CASE("voxel and exact engines agree on every fixture at the default resolut
   }
 }
 
+TEST_CASE("voxel sweeps along an axis (run to run) meet what voxel-by-voxel walks meet") {
+  // The same request along an axis and tilted by 1e-9 (which walks voxel by voxel; over these
+  // lengths the tilt moves no ray out of its column): the same obstacle at the same distance.
+  for (const Case& c : {products::module_box(), products::motor_driver(), fixtures::lip_over_block()}) {
+    const auto s = setup(c, EngineKind::voxel, c.name == "lip_over_block" ? 0.5 : 1.5);
+    const GeometryEngine& engine = *s->engine.engine;
+    const std::size_t n = s->assembly.parts.size();
+    std::vector<std::vector<std::size_t>> sets;
+    for (std::size_t p = 0; p < n; ++p) sets.push_back({p});
+    for (std::size_t p = 0; p + 1 < n; ++p) sets.push_back({p, p + 1});
+    int hits = 0, free = 0;
+    for (const auto& set : sets)
+      for (int a = 0; a < 3; ++a)
+        for (double sign : {1.0, -1.0}) {
+          SweepRequest q;
+          q.moving = set;
+          q.obstacle.assign(n, 1);
+          for (std::size_t m : set) q.obstacle[m] = 0;
+          q.distance = s->assembly.bounds().diagonal().norm();
+          q.direction = sign * Vector3d::Unit(a);
+          const SweepHit along = engine.sweep(q);
+          q.direction = (q.direction + Vector3d(1e-9, 1e-9, 1e-9)).normalized();
+          const SweepHit walked = engine.sweep(q);
+          CAPTURE(c.name);
+          CAPTURE(set.front());
+          CAPTURE(a);
+          CAPTURE(sign);
+          CHECK(along.free() == walked.free());
+          CHECK(along.distance == doctest::Approx(walked.distance).epsilon(1e-9));
+          // obstacles at one distance: the lowest index (the tilt decides the walk's ties)
+          if (along.part != walked.part) CHECK(along.part < walked.part);
+          (along.free() ? free : hits)++;
+        }
+    CHECK(hits > 0);
+    CHECK(free > 0);
+  }
+}
+
 TEST_CASE("tight clearance: a grid coarser than the overhang decides wrongly, the exact engine right") {
   const Vector3d up = Vector3d::UnitZ();
   const auto exact = setup(fixtures::lip_over_block(), EngineKind::exact);

@@ -1,11 +1,14 @@
 // The voxel engine: rays and sweeps traversed by 3D DDA (Amanatides & Woo) through the scene's label
-// grid (label_grid.hpp), which holds exactly the labelled octree's labels (tested).
+// grid (label_grid.hpp), which holds exactly the labelled octree's labels (tested). Empty 8³ bricks
+// are crossed in one step; sweeps along an axis step from run to run of the grid's columns
+// (axis_runs.hpp) instead of from voxel to voxel.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
 #include "../voxel/octomap_keys.hpp"
+#include "axis_runs.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"
@@ -39,6 +42,44 @@ struct Walk {
     v[axis] += step[axis];
     t_next[axis] += t_delta[axis];
   }
+
+  /// Into the first voxel past the current one's brick (an aligned block of `brick` voxels a side),
+  /// in one step instead of one per voxel: the voxels skipped are the ones advance() would visit.
+  /// Each axis takes the crossings that come before the brick is left; the leaving axis crosses on
+  /// into the next brick (t stops at t_max).
+  void skip_brick(int brick, double t_max) {
+    double leave[3];  // when the ray crosses the brick's far face along each axis
+    for (int a = 0; a < 3; ++a) {
+      if (t_delta[a] == std::numeric_limits<double>::infinity()) {
+        leave[a] = t_delta[a];
+        continue;
+      }
+      const int first = floor_div(v[a], brick) * brick;                          // the brick's first voxel on this axis
+      const int inside = step[a] > 0 ? first + brick - 1 - v[a] : v[a] - first;  // crossings left within
+      leave[a] = t_next[a] + inside * t_delta[a];
+    }
+    const int out = leave[0] < leave[1] ? (leave[0] < leave[2] ? 0 : 2) : (leave[1] < leave[2] ? 1 : 2);
+    const double t_out = leave[out];
+    for (int a = 0; a < 3; ++a) {
+      if (t_delta[a] == std::numeric_limits<double>::infinity()) continue;
+      // crossings of this axis before t_out (the leaving axis: up to and including it)
+      int k = 0;
+      if (a == out) {
+        const int first = floor_div(v[a], brick) * brick;
+        k = (step[a] > 0 ? first + brick - 1 - v[a] : v[a] - first) + 1;
+      } else if (t_next[a] < t_out) {
+        k = static_cast<int>(std::ceil((t_out - t_next[a]) / t_delta[a]));
+        while (k > 0 && t_next[a] + (k - 1) * t_delta[a] >= t_out) --k;
+        while (t_next[a] + k * t_delta[a] < t_out) ++k;
+      }
+      v[a] += k * step[a];
+      t_next[a] += k * t_delta[a];
+    }
+    t = std::min(t_out, t_max);
+  }
+
+ private:
+  static int floor_div(int x, int d) { return x >= 0 ? x / d : -((-x + d - 1) / d); }
 };
 
 class VoxelEngine final : public GeometryEngine {
@@ -50,14 +91,20 @@ class VoxelEngine final : public GeometryEngine {
     // (a neighbour along the motion outside the moving set) are all among them, so the sweep tests
     // those only, not the interior (which was 90% of a sweep's time on parts of a million voxels).
     surface_.resize(scene.parts.size());
-    for (std::size_t p = 0; p < scene.parts.size(); ++p)
-      for (const auto& key : scene.parts[p].keys) {
-        const int x = key[0] - origin_key_[0], y = key[1] - origin_key_[1], z = key[2] - origin_key_[2];
-        const auto own = static_cast<PartLabel>(p + 1);
-        if (label(x - 1, y, z) != own || label(x + 1, y, z) != own || label(x, y - 1, z) != own ||
-            label(x, y + 1, z) != own || label(x, y, z - 1) != own || label(x, y, z + 1) != own)
-          surface_[p].push_back({x, y, z});
-      }
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(scene.parts.size()); ++p) {
+      surface_[static_cast<std::size_t>(p)] =
+          surface_of(scene.parts[static_cast<std::size_t>(p)].keys, static_cast<PartLabel>(p + 1));
+    }
+    // Runs along each axis, for sweeps along it, unless the column index that building them takes
+    // (10 bytes a column) would outweigh the grid (a sparse scene, parts far apart): those sweeps
+    // walk voxel by voxel instead.
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int a = 0; a < 3; ++a) {
+      const double columns = static_cast<double>(extent_[(a + 1) % 3]) * extent_[(a + 2) % 3];
+      if (columns * 10 <= static_cast<double>(grid_.memory_bytes()) + (16 << 20))
+        runs_[a] = detail::AxisRuns(grid_, a, scene.parts.size());
+    }
   }
 
   EngineKind kind() const override { return EngineKind::voxel; }
@@ -74,14 +121,16 @@ class VoxelEngine final : public GeometryEngine {
     int current = -1;
     double enter = 0;
     while (w.t < t_max) {
-      const PartLabel l = label(w.v[0], w.v[1], w.v[2]);
-      const int part = l == kNoPart ? -1 : static_cast<int>(l) - 1;
+      const int l = grid_.probe(w.v[0], w.v[1], w.v[2]);
+      const bool empty = l == LabelGrid::kEmptyBrick;
+      const int part = l == LabelGrid::kEmptyBrick || l == kNoPart ? -1 : l - 1;
       if (part != current) {
         if (current >= 0) out.push_back({current, enter, w.t});
         current = part;
         enter = w.t;
       }
-      w.advance(t_max);
+      if (empty) w.skip_brick(LabelGrid::kBrick, t_max);
+      else w.advance(t_max);
       if (outside_for_good(w.v, w.step)) break;
     }
     if (current >= 0) out.push_back({current, enter, std::min(w.t, t_max)});
@@ -91,7 +140,8 @@ class VoxelEngine final : public GeometryEngine {
   /// nearest obstacle voxel met wins. A front voxel has a face the motion advances (a neighbour one
   /// step along some axis the direction has a component on) outside the moving parts: the voxel
   /// form of a front-facing triangle, which the leading axis alone would miss on tilted motions. Rays stop at the
-  /// obstacles' bounds and at the best hit so far.
+  /// obstacles' bounds and at the best hit so far. Along an axis, the same rays run on the axis's runs
+  /// (axis_sweep).
   SweepHit sweep(const SweepRequest& request) const override {
     const Eigen::Vector3d& u = request.direction;
     Box3 obstacles;
@@ -107,8 +157,10 @@ class VoxelEngine final : public GeometryEngine {
     int axes[3], steps[3], moving_axes = 0;
     for (int a = 0; a < 3; ++a)
       if (std::abs(u[a]) > 1e-12) axes[moving_axes] = a, steps[moving_axes++] = u[a] > 0 ? 1 : -1;
-    const Eigen::Vector3d d = u / resolution_;
     const double reach = request.distance + resolution_;  // Walk's t is a distance, model units
+    if (moving_axes == 1 && !runs_[axes[0]].empty())
+      return axis_sweep(request, moving, runs_[axes[0]], steps[0], reach);
+    const Eigen::Vector3d d = u / resolution_;
     double best = std::numeric_limits<double>::infinity();
     int best_part = -1;
     for (std::size_t s : request.moving)
@@ -137,13 +189,20 @@ class VoxelEngine final : public GeometryEngine {
         if (t0 > t1) continue;
         const double limit = t1;
         Walk w(g, d);
-        while (w.t < limit) {
-          const PartLabel l = label(w.v[0], w.v[1], w.v[2]);
-          if (l != kNoPart && request.obstacle[l - 1]) {
-            if (w.t < best || (w.t == best && l - 1 < best_part)) best = w.t, best_part = l - 1;
-            break;
+        // on to the best hit so far, inclusive: of obstacles met at the same distance the lowest
+        // index wins, whichever ray meets it (t is not clamped, so that it passes `best`)
+        constexpr double kOn = std::numeric_limits<double>::infinity();
+        while (w.t < limit || w.t == best) {
+          const int l = grid_.probe(w.v[0], w.v[1], w.v[2]);
+          if (l == LabelGrid::kEmptyBrick) {
+            w.skip_brick(LabelGrid::kBrick, kOn);
+          } else {
+            if (l != kNoPart && request.obstacle[l - 1]) {
+              if (w.t < best || (w.t == best && l - 1 < best_part)) best = w.t, best_part = l - 1;
+              break;
+            }
+            w.advance(kOn);
           }
-          w.advance(limit);
           if (outside_for_good(w.v, w.step)) break;
         }
       }
@@ -172,16 +231,64 @@ class VoxelEngine final : public GeometryEngine {
     return p;
   }
 
+  struct GridVoxel {
+    std::uint16_t x, y, z;  ///< grid coordinates (key − origin_key), 16 bits as keys are
+  };
+
+  /// sweep() along an axis, on its runs: the same rays (one from each front voxel, entering the
+  /// voxels ahead of it at (m − ½) voxel edges for m = 1, 2, ...), but each steps from run to run of
+  /// its column. `moving` flags labels; `reach` as in sweep().
+  SweepHit axis_sweep(const SweepRequest& request, const std::vector<char>& moving, const detail::AxisRuns& axis,
+                      int step, double reach) const {
+    const auto& runs = axis.runs();
+    // nearest hit in voxels ahead (ties to the lower part), only those entered before `reach`
+    const auto most = static_cast<std::int64_t>(std::ceil(reach / resolution_ + 0.5));
+    std::int64_t best = std::numeric_limits<std::int64_t>::max();
+    int best_part = -1;
+    using Run = detail::AxisRuns::Run;
+    for (std::size_t s : request.moving)
+      for (const std::uint32_t own : axis.part_runs(s)) {
+        const Run& run = runs[own];
+        if (step > 0 ? run.column_last : run.column_first) continue;  // nothing ahead in its column
+        const int front = step > 0 ? run.last : run.begin;            // its last voxel along the motion
+        const Run* ahead = &run + step;
+        if (moving[ahead->label] && (step > 0 ? ahead->begin == run.last + 1 : ahead->last + 1 == run.begin))
+          continue;  // the voxel ahead moves too: not a front voxel
+        for (;; ahead += step) {
+          if (request.obstacle[ahead->label - 1]) {
+            const std::int64_t m = step > 0 ? ahead->begin - front : front - ahead->last;
+            const int part = ahead->label - 1;
+            if (m < most && (m < best || (m == best && part < best_part))) best = m, best_part = part;
+            break;
+          }
+          if (step > 0 ? ahead->column_last : ahead->column_first) break;
+        }
+      }
+    if (best_part < 0) return {};
+    return {best_part, std::max(0.0, static_cast<double>(best - 1) * resolution_)};
+  }
+
+  /// The part's voxels (`keys`, labelled `own`) with a face neighbour of another label.
+  std::vector<GridVoxel> surface_of(const std::vector<octomap::OcTreeKey>& keys, PartLabel own) const {
+    std::vector<GridVoxel> surface;
+    for (const auto& key : keys) {
+      const int x = key[0] - origin_key_[0], y = key[1] - origin_key_[1], z = key[2] - origin_key_[2];
+      if (label(x - 1, y, z) != own || label(x + 1, y, z) != own || label(x, y - 1, z) != own ||
+          label(x, y + 1, z) != own || label(x, y, z - 1) != own || label(x, y, z + 1) != own)
+        surface.push_back(
+            {static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::uint16_t>(z)});
+    }
+    return surface;
+  }
+
   const Assembly& assembly_;
   const LabelGrid& grid_;
   double resolution_;
   Eigen::Vector3d origin_;  ///< VoxelScene::origin
   int origin_key_[3] = {0, 0, 0};
   int extent_[3] = {0, 0, 0};  ///< the grid's size in voxels
-  struct GridVoxel {
-    int x, y, z;  ///< grid coordinates (key − origin_key)
-  };
-  std::vector<std::vector<GridVoxel>> surface_;  ///< by part, in key order
+  std::vector<std::vector<GridVoxel>> surface_;
+  detail::AxisRuns runs_[3];  ///< per axis; empty where its columns would outweigh the grid  ///< by part, in key order
 };
 
 }  // namespace

@@ -56,6 +56,9 @@ void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans&
   thread_local std::vector<Crossing> crossings, sorted;
   thread_local std::vector<std::uint32_t> start, next;
   crossings.clear();
+  // a closed surface crosses each column it covers at least twice: grow once for that (a 1 m
+  // base plate at 1 mm is 1.6 million crossings, and doubling up to them copied them all)
+  crossings.reserve(2 * lattice.column_count());
   const int u = (lattice.axis + 1) % 3, w = (lattice.axis + 2) % 3, h = lattice.axis;
   for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) {
     Eigen::Vector3d v[3];

@@ -16,19 +16,24 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<octomap::OcTreeKey>*>& 
     bricks_[a] = hi[a] >= lo[a] ? (hi[a] - lo[a]) / kBrick + 1 : 0;
   }
   index_.assign(static_cast<std::size_t>(bricks_[0]) * bricks_[1] * bricks_[2], -1);
+  auto brick_of = [&](const octomap::OcTreeKey& key) -> std::int32_t& {
+    return index_[brick_at(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2])];
+  };
+  // The bricks any part reaches, numbered in grid order and allocated at once: growing the cells
+  // brick by brick copied and page-faulted them about twice over, and grid order keeps the bricks a
+  // ray crosses near one another in memory.
+  for (const auto* keys : keys_by_part)
+    for (const auto& key : *keys) brick_of(key) = 0;
+  std::int32_t allocated = 0;
+  for (std::int32_t& b : index_)
+    if (b == 0) b = allocated++;
+  cells_.assign(static_cast<std::size_t>(allocated) * kBrickCells, kNoPart);
   // in part order, so that a voxel claimed twice keeps the first part
   for (std::size_t p = 0; p < keys_by_part.size(); ++p) {
     const auto label = static_cast<PartLabel>(p + 1);
     for (const auto& key : *keys_by_part[p]) {
-      const int x = key[0] - lo[0], y = key[1] - lo[1], z = key[2] - lo[2];
-      std::int32_t& b =
-          index_[(static_cast<std::size_t>(z / kBrick) * bricks_[1] + y / kBrick) * bricks_[0] + x / kBrick];
-      if (b < 0) {
-        b = static_cast<std::int32_t>(cells_.size() / kBrickCells);
-        cells_.resize(cells_.size() + kBrickCells, kNoPart);
-      }
-      PartLabel& cell = cells_[static_cast<std::size_t>(b) * kBrickCells +
-                               ((z % kBrick) * kBrick + (y % kBrick)) * kBrick + (x % kBrick)];
+      PartLabel& cell = cells_[static_cast<std::size_t>(brick_of(key)) * kBrickCells +
+                               cell_in_brick(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2])];
       if (cell == kNoPart) cell = label;
       else ++conflicts_;
     }

@@ -97,25 +97,33 @@ std::vector<octomap::OcTreeKey> part_keys(const TriMesh& mesh, const Box3& box, 
   for (int k = ky0; k <= ky1; ++k) lattice.ys.push_back(key_centre(k, resolution) + origin.y());
   const detail::ColumnSpans spans = detail::cut_columns(mesh, lattice);
 
+  // Each span's z keys, [lo, hi): first key whose centre is ≥ enter, first whose centre is ≥ exit.
+  // Counted before they are written, so that the keys are allocated once: growing the vector
+  // doubling by doubling copied and page-faulted about twice the keys' memory (perf, 2026-12-18).
+  thread_local std::vector<std::pair<int, int>> runs;
+  runs.resize(spans.spans.size());
+  std::size_t count = 0;
+  for (std::size_t s = 0; s < spans.spans.size(); ++s) {
+    const double enter = spans.spans[s].enter - origin.z(), exit = spans.spans[s].exit - origin.z();
+    int lo = static_cast<int>(std::ceil(enter * inv - 0.5)) + kKeyOffset;
+    while (key_centre(lo, resolution) < enter) ++lo;
+    while (key_centre(lo - 1, resolution) >= enter) --lo;
+    int hi = static_cast<int>(std::ceil(exit * inv - 0.5)) + kKeyOffset;
+    while (key_centre(hi, resolution) < exit) ++hi;
+    while (key_centre(hi - 1, resolution) >= exit) --hi;
+    runs[s] = {std::max(lo, 0), std::min(hi, kKeyMax + 1)};
+    count += static_cast<std::size_t>(std::max(0, runs[s].second - runs[s].first));
+  }
   std::vector<octomap::OcTreeKey> keys;
+  keys.reserve(count);
   for (std::size_t j = 0; j < lattice.ys.size(); ++j)
     for (std::size_t i = 0; i < lattice.xs.size(); ++i) {
       const std::size_t c = lattice.index(i, j);
-      for (std::size_t s = spans.begin(c); s < spans.end(c); ++s) {
-        detail::Span span = spans.spans[s];
-        span.enter -= origin.z(), span.exit -= origin.z();
-        // first key whose centre is ≥ enter, first key whose centre is ≥ exit (half-open span)
-        int lo = static_cast<int>(std::ceil(span.enter * inv - 0.5)) + kKeyOffset;
-        while (key_centre(lo, resolution) < span.enter) ++lo;
-        while (key_centre(lo - 1, resolution) >= span.enter) --lo;
-        int hi = static_cast<int>(std::ceil(span.exit * inv - 0.5)) + kKeyOffset;
-        while (key_centre(hi, resolution) < span.exit) ++hi;
-        while (key_centre(hi - 1, resolution) >= span.exit) --hi;
-        for (int kz = std::max(lo, 0); kz < std::min(hi, kKeyMax + 1); ++kz)
+      for (std::size_t s = spans.begin(c); s < spans.end(c); ++s)
+        for (int kz = runs[s].first; kz < runs[s].second; ++kz)
           keys.emplace_back(static_cast<octomap::key_type>(kx0 + static_cast<int>(i)),
                             static_cast<octomap::key_type>(ky0 + static_cast<int>(j)),
                             static_cast<octomap::key_type>(kz));
-      }
     }
   return keys;
 }

@@ -27,13 +27,28 @@ class LabelGrid {
 
   /// Label at grid coordinates (key − origin_key()); kNoPart outside the grid.
   PartLabel label(int x, int y, int z) const {
-    if (x < 0 || y < 0 || z < 0) return kNoPart;
-    const int bx = x / kBrick, by = y / kBrick, bz = z / kBrick;
-    if (bx >= bricks_[0] || by >= bricks_[1] || bz >= bricks_[2]) return kNoPart;
+    const int l = probe(x, y, z);
+    return l == kEmptyBrick ? kNoPart : static_cast<PartLabel>(l);
+  }
+  /// The label at grid coordinates (x, y, z), or kEmptyBrick where no part is in its whole brick
+  /// (and outside the grid): what a ray walk asks, so that it can step over the brick.
+  static constexpr int kEmptyBrick = -1;
+  int probe(int x, int y, int z) const {
+    if (x < 0 || y < 0 || z < 0) return kEmptyBrick;
+    if (x / kBrick >= bricks_[0] || y / kBrick >= bricks_[1] || z / kBrick >= bricks_[2]) return kEmptyBrick;
+    const std::int32_t b = index_[brick_at(x, y, z)];
+    if (b < 0) return kEmptyBrick;
+    return cells_[static_cast<std::size_t>(b) * kBrickCells + cell_in_brick(x, y, z)];
+  }
+  /// The 512 labels of brick (bx, by, bz), voxel (x, y, z) of it at cell_in_brick(x, y, z), or null
+  /// where no part is.
+  const PartLabel* brick_cells(int bx, int by, int bz) const {
     const std::int32_t b = index_[(static_cast<std::size_t>(bz) * bricks_[1] + by) * bricks_[0] + bx];
-    if (b < 0) return kNoPart;
-    return cells_[static_cast<std::size_t>(b) * kBrickCells + ((z % kBrick) * kBrick + (y % kBrick)) * kBrick +
-                  (x % kBrick)];
+    return b < 0 ? nullptr : cells_.data() + static_cast<std::size_t>(b) * kBrickCells;
+  }
+  /// the voxel's place among its brick's labels (coordinates taken modulo kBrick)
+  static int cell_in_brick(int x, int y, int z) {
+    return ((z % kBrick) * kBrick + (y % kBrick)) * kBrick + (x % kBrick);
   }
   PartLabel label_at(const octomap::OcTreeKey& key) const {
     return label(key[0] - origin_key_[0], key[1] - origin_key_[1], key[2] - origin_key_[2]);
@@ -49,6 +64,11 @@ class LabelGrid {
 
  private:
   static constexpr int kBrickCells = kBrick * kBrick * kBrick;
+
+  /// index_ entry of the brick holding grid voxel (x, y, z) (inside the grid)
+  std::size_t brick_at(int x, int y, int z) const {
+    return (static_cast<std::size_t>(z / kBrick) * bricks_[1] + y / kBrick) * bricks_[0] + x / kBrick;
+  }
 
   int origin_key_[3] = {0, 0, 0};
   int bricks_[3] = {0, 0, 0};
