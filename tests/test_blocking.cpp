@@ -193,64 +193,58 @@ TEST_CASE("rows asked for alone equal the same rows of the whole DIG; a row depe
   CHECK_THROWS_AS(compute_dig(s->assembly, s->contacts, *s->engine, o), Error);
 }
 
-TEST_CASE("the voxel engine's grid holds exactly the labelled scene") {
-  const Assembly a = assembly_of(products::module_box());
-  VoxelOptions o;
-  o.resolution = 1.5;
-  const VoxelScene scene = voxelize(a, o);
-  const auto engine = make_voxel_engine(scene, a);
-  // trace axis-parallel rays through voxel centres and compare every crossing with the tree
-  std::vector<RaySegment> segments;
-  int checked = 0;
-  for (double x = 2.25; x < 160; x += 7.5)
-    for (double y = 2.25; y < 100; y += 7.5) {
-      const Vector3d origin(x, y, -10);
-      engine->trace(origin, Vector3d::UnitZ(), 100, segments);
-      for (double t = 0.75; t < 100; t += 1.5) {
-        const Vector3d p = origin + t * Vector3d::UnitZ();
-        int from_ray = -1;
-        for (const auto& s : segments)
-          if (t >= s.enter && t < s.exit) from_ray = s.part;
-        CHECK(from_ray == scene.part_at(p));
-        ++checked;
-      }
-    }
-  CHECK(checked > 1000);
-}
-
-TEST_CASE("tilted rays step over empty bricks and still see every voxel they cross") {
-  // Points sampled densely along each ray must lie in the part of the segment that covers them
-  // (points within 1e-6 of a segment's end are skipped: there the voxel is a tie).
+TEST_CASE("the voxel engine's rays see exactly the labelled scene") {
   const Assembly a = assembly_of(products::module_box());
   VoxelOptions o;
   o.resolution = 1.5;
   const VoxelScene scene = voxelize(a, o);
   const auto engine = make_voxel_engine(scene, a);
   std::vector<RaySegment> segments;
-  int checked = 0, inside = 0;
-  const Vector3d centre = a.bounds().center();
-  for (int k = 0; k < 40; ++k) {
-    // directions spread over the sphere (a golden-angle spiral), from outside the grid and from within
-    const double z = 1 - (k + 0.5) / 20.0, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2.399963 * k;
-    const Vector3d u(r * std::cos(phi), r * std::sin(phi), z);
-    for (const Vector3d& origin : {Vector3d(centre - 150 * u), Vector3d(centre + Vector3d(3.1, -2.7, 1.3))}) {
-      engine->trace(origin, u, 300, segments);
-      for (double t = 0.013; t < 300; t += 0.37) {
-        bool tie = false;
-        int from_ray = -1;
-        for (const auto& s : segments) {
-          if (std::abs(t - s.enter) < 1e-6 || std::abs(t - s.exit) < 1e-6) tie = true;
-          if (t >= s.enter && t < s.exit) from_ray = s.part;
+  SUBCASE("axis-parallel rays through voxel centres, every crossing against the tree") {
+    int checked = 0;
+    for (double x = 2.25; x < 160; x += 7.5)
+      for (double y = 2.25; y < 100; y += 7.5) {
+        const Vector3d origin(x, y, -10);
+        engine->trace(origin, Vector3d::UnitZ(), 100, segments);
+        for (double t = 0.75; t < 100; t += 1.5) {
+          const Vector3d p = origin + t * Vector3d::UnitZ();
+          int from_ray = -1;
+          for (const auto& s : segments)
+            if (t >= s.enter && t < s.exit) from_ray = s.part;
+          CHECK(from_ray == scene.part_at(p));
+          ++checked;
         }
-        if (tie) continue;
-        CHECK(from_ray == scene.part_at(Vector3d(origin + t * u)));
-        ++checked;
-        if (from_ray >= 0) ++inside;
+      }
+    CHECK(checked > 1000);
+  }
+  SUBCASE("tilted rays step over empty bricks and still see every voxel they cross") {
+    // Points sampled densely along each ray must lie in the part of the segment that covers them
+    // (points within 1e-6 of a segment's end are skipped: there the voxel is a tie).
+    int checked = 0, inside = 0;
+    const Vector3d centre = a.bounds().center();
+    for (int k = 0; k < 40; ++k) {
+      // directions spread over the sphere (a golden-angle spiral), from outside the grid and from within
+      const double z = 1 - (k + 0.5) / 20.0, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2.399963 * k;
+      const Vector3d u(r * std::cos(phi), r * std::sin(phi), z);
+      for (const Vector3d& origin : {Vector3d(centre - 150 * u), Vector3d(centre + Vector3d(3.1, -2.7, 1.3))}) {
+        engine->trace(origin, u, 300, segments);
+        for (double t = 0.013; t < 300; t += 0.37) {
+          bool tie = false;
+          int from_ray = -1;
+          for (const auto& s : segments) {
+            if (std::abs(t - s.enter) < 1e-6 || std::abs(t - s.exit) < 1e-6) tie = true;
+            if (t >= s.enter && t < s.exit) from_ray = s.part;
+          }
+          if (tie) continue;
+          CHECK(from_ray == scene.part_at(Vector3d(origin + t * u)));
+          ++checked;
+          if (from_ray >= 0) ++inside;
+        }
       }
     }
+    CHECK(checked > 50000);
+    CHECK(inside > 5000);
   }
-  CHECK(checked > 50000);
-  CHECK(inside > 5000);
 }
 
 TEST_CASE("dig CLI writes the CSV: a header of names, one row per part") {
