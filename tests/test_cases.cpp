@@ -37,7 +37,7 @@ bool comes_apart_upward(const Assembly& a, double resolution) {
   VoxelOptions o;
   o.resolution = resolution;
   const VoxelScene s = voxelize(a, o);
-  REQUIRE(s.conflicts == 0);
+  REQUIRE(s.conflicts() == 0);
   std::vector<int> order(a.parts.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(), [&](int p, int q) {

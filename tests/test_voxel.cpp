@@ -99,7 +99,7 @@ TEST_CASE("touching parts share no voxel, and their voxels partition the occupie
       CHECK(seen.insert(key).second);
       ++total;
     }
-  CHECK(s.conflicts == 0);
+  CHECK(s.conflicts() == 0);
   // the union is a 20 × 8 × 9 block of voxel centres, each inside exactly one part
   CHECK(total == 20 * 8 * 9);
   CHECK(s.parts[0].keys.size() + s.parts[1].keys.size() == 20 * 8 * 6);
@@ -284,8 +284,8 @@ TEST_CASE("the label grid holds the labelled octree's labels, overlaps included,
   const VoxelScene with = voxelize(a, o);
   o.octrees = false;
   const VoxelScene without = voxelize(a, o);
-  CHECK(with.conflicts == 400);
-  CHECK(without.conflicts == 400);
+  CHECK(with.conflicts() == 400);
+  CHECK(without.conflicts() == 400);
   REQUIRE(with.labels);
   CHECK_FALSE(without.labels);
   for (const PartVoxels& part : without.parts) CHECK_FALSE(part.tree);

@@ -6,9 +6,9 @@
 namespace blockplan::detail {
 namespace {
 
-struct Crossing {
-  std::uint32_t column;
+struct Crossing {  // 16 bytes: a 1 m plate at 1 mm is 1.6 million of them, held twice while sorted
   double z;
+  std::uint32_t column;
   int sign;  // +1 entering the solid going up (downward-facing triangle), -1 leaving
   bool operator<(const Crossing& o) const {
     return column != o.column ? column < o.column : z != o.z ? z < o.z : sign < o.sign;
@@ -42,6 +42,15 @@ bool owns_edge(const P2& a, const P2& b) {
   return dy > 0 || (dy == 0 && dx < 0);
 }
 
+// Scratch kept per thread: callers cut many small lattices, and fresh large vectors each time
+// cost more in page faults than the cutting itself. As large as the largest lattice cut, so a batch
+// gives it back when done (release_cut_scratch).
+struct Scratch {
+  std::vector<Crossing> crossings, sorted;
+  std::vector<std::uint32_t> start, next;
+};
+thread_local Scratch scratch;
+
 }  // namespace
 
 ColumnSpans cut_columns(const TriMesh& mesh, const ColumnLattice& lattice) {
@@ -50,11 +59,10 @@ ColumnSpans cut_columns(const TriMesh& mesh, const ColumnLattice& lattice) {
   return out;
 }
 
+void release_cut_scratch() { scratch = Scratch(); }
+
 void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans& out) {
-  // Scratch kept per thread: callers cut many small lattices, and fresh large vectors each time
-  // cost more in page faults than the cutting itself.
-  thread_local std::vector<Crossing> crossings, sorted;
-  thread_local std::vector<std::uint32_t> start, next;
+  auto& [crossings, sorted, start, next] = scratch;
   crossings.clear();
   // a closed surface crosses each column it covers at least twice: grow once for that (a 1 m
   // base plate at 1 mm is 1.6 million crossings, and doubling up to them copied them all)
@@ -88,7 +96,7 @@ void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans&
         const double sum = w[0] + w[1] + w[2];
         // A horizontal face keeps its exact height, so faces shared by two parts cut alike.
         const double z = horizontal ? v[0].z() : (w[0] * v[0].z() + w[1] * v[1].z() + w[2] * v[2].z()) / sum;
-        crossings.push_back({static_cast<std::uint32_t>(lattice.index(i, j)), z, sign});
+        crossings.push_back({z, static_cast<std::uint32_t>(lattice.index(i, j)), sign});
       }
     }
   }

@@ -44,5 +44,8 @@ struct ColumnSpans {
 ColumnSpans cut_columns(const TriMesh& mesh, const ColumnLattice& lattice);
 /// The same into `out`, reusing its storage.
 void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans& out);
+/// Frees the calling thread's scratch, which cut_columns keeps between calls (as large as the
+/// largest lattice the thread cut: 80 MB after a 1 m plate at 1 mm).
+void release_cut_scratch();
 
 }  // namespace blockplan::detail

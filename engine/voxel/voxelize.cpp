@@ -100,8 +100,7 @@ std::vector<octomap::OcTreeKey> part_keys(const TriMesh& mesh, const Box3& box, 
   // Each span's z keys, [lo, hi): first key whose centre is ≥ enter, first whose centre is ≥ exit.
   // Counted before they are written, so that the keys are allocated once: growing the vector
   // doubling by doubling copied and page-faulted about twice the keys' memory (perf, 2026-12-18).
-  thread_local std::vector<std::pair<int, int>> runs;
-  runs.resize(spans.spans.size());
+  std::vector<std::pair<int, int>> runs(spans.spans.size());
   std::size_t count = 0;
   for (std::size_t s = 0; s < spans.spans.size(); ++s) {
     const double enter = spans.spans[s].enter - origin.z(), exit = spans.spans[s].exit - origin.z();
@@ -322,18 +321,22 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   scene.parts.resize(n);
   std::size_t done = 0;
   std::mutex progress_mutex;
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
-    const Part& part = assembly.parts[static_cast<std::size_t>(i)];
-    PartVoxels& out = scene.parts[static_cast<std::size_t>(i)];
-    out.keys = part_keys(part.mesh, part.mass.bounds, scene.resolution, scene.origin);
-    if (options.octrees) out.tree = tree_of(out.keys, scene.resolution);
-    out.mesh_volume = part.mass.volume;
-    out.voxel_volume = static_cast<double>(out.keys.size()) * std::pow(scene.resolution, 3);
-    if (options.progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      options.progress(++done, n);
+#pragma omp parallel
+  {
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+      const Part& part = assembly.parts[static_cast<std::size_t>(i)];
+      PartVoxels& out = scene.parts[static_cast<std::size_t>(i)];
+      out.keys = part_keys(part.mesh, part.mass.bounds, scene.resolution, scene.origin);
+      if (options.octrees) out.tree = tree_of(out.keys, scene.resolution);
+      out.mesh_volume = part.mass.volume;
+      out.voxel_volume = static_cast<double>(out.keys.size()) * std::pow(scene.resolution, 3);
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(++done, n);
+      }
     }
+    detail::release_cut_scratch();  // not held on through planning
   }
 
   for (std::size_t i = 0; i < n; ++i) {
@@ -384,16 +387,15 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   std::vector<const std::vector<octomap::OcTreeKey>*> keys_by_part;
   for (const PartVoxels& part : scene.parts) keys_by_part.push_back(&part.keys);
   scene.grid = LabelGrid(keys_by_part);
-  scene.conflicts = scene.grid.conflicts();
   if (options.octrees) scene.labels = labelled_tree(scene);
-  if (scene.conflicts)
+  if (scene.conflicts())
     scene.warnings.push_back({assembly.source.string(),
                               "",
                               "voxel-conflict",
-                              std::to_string(scene.conflicts) +
+                              std::to_string(scene.conflicts()) +
                                   " voxels lie inside two parts (tolerated overlaps); each stays with "
                                   "the first of them",
-                              {{"voxels", double(scene.conflicts)}}});
+                              {{"voxels", double(scene.conflicts())}}});
   return scene;
 }
 

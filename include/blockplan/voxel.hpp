@@ -41,9 +41,9 @@ struct VoxelScene {
   std::vector<PartVoxels> parts;        ///< in assembly order
   LabelGrid grid;                       ///< label = part index + 1, what the voxel engine queries
   std::unique_ptr<LabelOcTree> labels;  ///< the same labels as an octree, pruned; null unless VoxelOptions::octrees
-  std::size_t conflicts = 0;            ///< voxels claimed by two parts (kept by the first)
   std::vector<Warning> warnings;
 
+  std::size_t conflicts() const { return grid.conflicts(); }  ///< voxels claimed by two parts (kept by the first)
   std::size_t voxel_count() const;
   std::size_t memory_bytes() const;  ///< octrees, key lists and the grid as held now
 
