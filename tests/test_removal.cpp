@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <limits>
 
 #include "blockplan/cases.hpp"
 #include "blockplan/pipeline.hpp"
@@ -267,6 +268,9 @@ TEST_CASE("voxel sweeps along an axis (run to run) meet what voxel-by-voxel walk
           CAPTURE(sign);
           CHECK(along.free() == walked.free());
           CHECK(along.distance == doctest::Approx(walked.distance).epsilon(1e-9));
+          q.distance = std::numeric_limits<double>::infinity();  // no bound: the same first obstacle
+          q.direction = sign * Vector3d::Unit(a);
+          CHECK(engine.sweep(q).part == along.part);
           // obstacles at one distance: the lowest index (the tilt decides the walk's ties)
           if (along.part != walked.part) CHECK(along.part < walked.part);
           (along.free() ? free : hits)++;

@@ -242,7 +242,10 @@ class VoxelEngine final : public GeometryEngine {
                       int step, double reach) const {
     const auto& runs = axis.runs();
     // nearest hit in voxels ahead (ties to the lower part), only those entered before `reach`
-    const auto most = static_cast<std::int64_t>(std::ceil(reach / resolution_ + 0.5));
+    // (an unbounded reach, or one beyond the key range, bounds nothing)
+    const double voxels_ahead = std::ceil(reach / resolution_ + 0.5);
+    const std::int64_t most =
+        voxels_ahead < 1e9 ? static_cast<std::int64_t>(voxels_ahead) : std::numeric_limits<std::int64_t>::max();
     std::int64_t best = std::numeric_limits<std::int64_t>::max();
     int best_part = -1;
     using Run = detail::AxisRuns::Run;
