@@ -300,6 +300,7 @@ int main(int argc, char** argv) {
       std::unique_ptr<GeometryEngine> voxel_engine, exact_engine;
       VoxelOptions planner_voxels = o;
       planner_voxels.octrees = false;  // as make_engine voxelises
+      planner_voxels.keep_keys = false;
       stage("engine-voxel", [&] {
         voxel_engine.reset();
         scene = voxelize(a, planner_voxels);

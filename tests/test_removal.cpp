@@ -280,6 +280,43 @@ TEST_CASE("voxel sweeps along an axis (run to run) meet what voxel-by-voxel walk
   }
 }
 
+TEST_CASE("the voxel engine reads the grid alone: a scene without its keys sweeps as one with them") {
+  // tilted directions walk from the parts' surface voxels, which the engine finds in the grid
+  for (const Case& c : {products::motor_driver(), fixtures::cube_notch(), fixtures::lip_over_block()}) {
+    const Assembly a = assembly_of(c);
+    VoxelOptions o;
+    o.octrees = false;
+    const VoxelScene keyed = voxelize(a, o);
+    o.keep_keys = false;  // as make_engine voxelises
+    const VoxelScene keyless = voxelize(a, o);
+    REQUIRE(keyless.parts.front().keys.empty());
+    const auto with = make_voxel_engine(keyed, a), without = make_voxel_engine(keyless, a);
+    std::vector<Vector3d> directions;
+    for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
+    for (double x : {-1.0, 1.0})
+      for (double y : {-1.0, 1.0})
+        for (double z : {-1.0, 1.0}) directions.push_back(Vector3d(x, 0.5 * y, 0.25 * z).normalized());
+    int hits = 0;
+    for (std::size_t p = 0; p < a.parts.size(); ++p)
+      for (const Vector3d& u : directions) {
+        SweepRequest q;
+        q.moving = {p};
+        q.obstacle.assign(a.parts.size(), 1);
+        q.obstacle[p] = 0;
+        q.distance = a.bounds().diagonal().norm();
+        q.direction = u;
+        const SweepHit h = with->sweep(q), k = without->sweep(q);
+        CAPTURE(c.name);
+        CAPTURE(p);
+        CAPTURE(u.transpose());
+        CHECK(k.part == h.part);
+        CHECK(k.distance == h.distance);
+        hits += !h.free();
+      }
+    CHECK(hits > 0);
+  }
+}
+
 TEST_CASE("tight clearance: a grid coarser than the overhang decides wrongly, the exact engine right") {
   const Vector3d up = Vector3d::UnitZ();
   const auto exact = setup(fixtures::lip_over_block(), EngineKind::exact);

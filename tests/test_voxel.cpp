@@ -272,7 +272,8 @@ TEST_CASE("trees built bottom-up equal trees built by inserting every voxel and 
   }
 }
 
-TEST_CASE("the label grid holds the labelled octree's labels, overlaps included, with or without the octrees") {
+TEST_CASE(
+    "the label grid holds the labelled octree's labels, overlaps included, with or without the octrees and keys") {
   // two boxes sharing one layer of 20 × 20 voxel centres (x = 19.75; a tolerated overlap of 0.7 %):
   // the first part keeps them
   const Assembly a = make_assembly("overlap", Units::mm,
@@ -284,6 +285,16 @@ TEST_CASE("the label grid holds the labelled octree's labels, overlaps included,
   const VoxelScene with = voxelize(a, o);
   o.octrees = false;
   const VoxelScene without = voxelize(a, o);
+  o.keep_keys = false;  // as the planner voxelises
+  const VoxelScene keyless = voxelize(a, o);
+  CHECK(keyless.conflicts() == 400);
+  CHECK(keyless.voxel_count() == with.voxel_count());
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    CHECK(keyless.parts[i].keys.empty());
+    CHECK(keyless.parts[i].voxel_count == with.parts[i].keys.size());
+  }
+  CHECK(keyless.memory_bytes() < without.memory_bytes());
+  CHECK_THROWS_AS(write_octrees(keyless, a, test::scratch("voxel_grid_keyless")), Error);
   CHECK(with.conflicts() == 400);
   CHECK(without.conflicts() == 400);
   REQUIRE(with.labels);
@@ -301,6 +312,7 @@ TEST_CASE("the label grid holds the labelled octree's labels, overlaps included,
           const PartLabel want = with.labels->label_at(k);
           REQUIRE(with.grid.label_at(k) == want);
           REQUIRE(without.grid.label_at(k) == want);
+          REQUIRE(keyless.grid.label_at(k) == want);
           ++checked;
         }
   }

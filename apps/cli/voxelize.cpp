@@ -36,7 +36,7 @@ int run(const VoxelizeOptions& o) {
   std::printf("  %-3s %-20s %10s %13s %13s %9s\n", "#", "name", "voxels", "voxel vol", "mesh vol", "error");
   for (std::size_t i = 0; i < a.parts.size(); ++i) {
     const PartVoxels& p = scene.parts[i];
-    std::printf("  %-3zu %-20s %10zu %13.6g %13.6g %+8.2f%%\n", i, a.parts[i].name.c_str(), p.keys.size(),
+    std::printf("  %-3zu %-20s %10zu %13.6g %13.6g %+8.2f%%\n", i, a.parts[i].name.c_str(), p.voxel_count,
                 p.voxel_volume, p.mesh_volume, 100 * p.relative_error());
   }
   std::printf("\nvoxels     %zu in %.3f s; octrees hold %.1f MiB\n", scene.voxel_count(), seconds,

@@ -19,7 +19,8 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
   setup.kind = kind;
   if (kind == EngineKind::voxel) {
     VoxelOptions voxel = options;
-    voxel.octrees = false;  // the engine reads the keys and the label grid
+    voxel.octrees = false;  // the engine reads the label grid alone
+    voxel.keep_keys = false;
     setup.scene = std::make_unique<VoxelScene>(voxelize(assembly, voxel));
     setup.engine = make_voxel_engine(*setup.scene, assembly);
     if (confirm) {

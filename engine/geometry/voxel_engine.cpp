@@ -90,11 +90,12 @@ class VoxelEngine final : public GeometryEngine {
     // Each part's surface: its voxels with a face neighbour of another label. A sweep's front voxels
     // (a neighbour along the motion outside the moving set) are all among them, so the sweep tests
     // those only, not the interior (which was 90% of a sweep's time on parts of a million voxels).
+    // Read off the grid, so that the scene need not keep the parts' keys (VoxelOptions::keep_keys).
     surface_.resize(scene.parts.size());
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(scene.parts.size()); ++p) {
-      surface_[static_cast<std::size_t>(p)] =
-          surface_of(scene.parts[static_cast<std::size_t>(p)].keys, static_cast<PartLabel>(p + 1));
+      const auto part = static_cast<std::size_t>(p);
+      surface_[part] = surface_of(assembly.parts[part].mass.bounds, static_cast<PartLabel>(p + 1));
     }
     // Runs along each axis, for sweeps along it, unless the column index that building them takes
     // (10 bytes a column) would outweigh the grid (a sparse scene, parts far apart): those sweeps
@@ -271,16 +272,34 @@ class VoxelEngine final : public GeometryEngine {
     return {best_part, std::max(0.0, static_cast<double>(best - 1) * resolution_)};
   }
 
-  /// The part's voxels (`keys`, labelled `own`) with a face neighbour of another label.
-  std::vector<GridVoxel> surface_of(const std::vector<octomap::OcTreeKey>& keys, PartLabel own) const {
-    std::vector<GridVoxel> surface;
-    for (const auto& key : keys) {
-      const int x = key[0] - origin_key_[0], y = key[1] - origin_key_[1], z = key[2] - origin_key_[2];
-      if (label(x - 1, y, z) != own || label(x + 1, y, z) != own || label(x, y - 1, z) != own ||
-          label(x, y + 1, z) != own || label(x, y, z - 1) != own || label(x, y, z + 1) != own)
-        surface.push_back(
-            {static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::uint16_t>(z)});
+  /// The voxels labelled `own` with a face neighbour of another label, brick by brick within
+  /// `bounds` (the part's, model units; its voxel centres lie inside it, a voxel of margin kept).
+  std::vector<GridVoxel> surface_of(const Box3& bounds, PartLabel own) const {
+    constexpr int B = LabelGrid::kBrick;
+    int lo[3], hi[3];
+    const Eigen::Vector3d g0 = grid_point(bounds.min()), g1 = grid_point(bounds.max());
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = static_cast<int>(std::max(0.0, std::floor(g0[a]) - 1));
+      hi[a] = static_cast<int>(std::min(extent_[a] - 1.0, std::floor(g1[a]) + 1));
+      if (lo[a] > hi[a]) return {};
     }
+    std::vector<GridVoxel> surface;
+    for (int bz = lo[2] / B; bz <= hi[2] / B; ++bz)
+      for (int by = lo[1] / B; by <= hi[1] / B; ++by)
+        for (int bx = lo[0] / B; bx <= hi[0] / B; ++bx) {
+          const PartLabel* cells = grid_.brick_cells(bx, by, bz);
+          if (!cells) continue;
+          for (int z = std::max(lo[2], bz * B); z <= std::min(hi[2], bz * B + B - 1); ++z)
+            for (int y = std::max(lo[1], by * B); y <= std::min(hi[1], by * B + B - 1); ++y)
+              for (int x = std::max(lo[0], bx * B); x <= std::min(hi[0], bx * B + B - 1); ++x) {
+                if (cells[LabelGrid::cell_in_brick(x, y, z)] != own) continue;
+                if (label(x - 1, y, z) != own || label(x + 1, y, z) != own || label(x, y - 1, z) != own ||
+                    label(x, y + 1, z) != own || label(x, y, z - 1) != own || label(x, y, z + 1) != own)
+                  surface.push_back(
+                      {static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::uint16_t>(z)});
+              }
+        }
+    surface.shrink_to_fit();  // held through planning: a third of it was growth slack
     return surface;
   }
 

@@ -207,7 +207,7 @@ std::string file_safe(const std::string& name) {
 
 std::size_t VoxelScene::voxel_count() const {
   std::size_t n = 0;
-  for (const auto& p : parts) n += p.keys.size();
+  for (const auto& p : parts) n += p.voxel_count;
   return n;
 }
 
@@ -329,8 +329,9 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
       PartVoxels& out = scene.parts[static_cast<std::size_t>(i)];
       out.keys = part_keys(part.mesh, part.mass.bounds, scene.resolution, scene.origin);
       if (options.octrees) out.tree = tree_of(out.keys, scene.resolution);
+      out.voxel_count = out.keys.size();
       out.mesh_volume = part.mass.volume;
-      out.voxel_volume = static_cast<double>(out.keys.size()) * std::pow(scene.resolution, 3);
+      out.voxel_volume = static_cast<double>(out.voxel_count) * std::pow(scene.resolution, 3);
       if (options.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
         options.progress(++done, n);
@@ -343,7 +344,7 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
     const Part& part = assembly.parts[i];
     const PartVoxels& pv = scene.parts[i];
     const std::string file = assembly.file_of(part);
-    if (pv.keys.empty() && options.resolution <= 0 && is_speck(assembly, part)) {
+    if (pv.voxel_count == 0 && options.resolution <= 0 && is_speck(assembly, part)) {
       scene.warnings.push_back({file,
                                 part.name,
                                 "speck",
@@ -360,13 +361,13 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
       // the default stopped at coarsest_default_resolution above what this part needs
       std::ostringstream s;
       s << "thinner (" << length_text(thinnest, assembly) << ") than two voxels at the default edge "
-        << length_text(scene.resolution, assembly) << " (" << default_stop_text(assembly) << "): " << pv.keys.size()
+        << length_text(scene.resolution, assembly) << " (" << default_stop_text(assembly) << "): " << pv.voxel_count
         << " voxels hold it, and planning sweeps it exactly; --resolution " << length_text(thinnest / 2, assembly)
         << " voxelises it whole";
       scene.warnings.push_back({file, part.name, "thin", s.str(), {{"extent", thinnest}}});
       continue;
     }
-    if (pv.keys.empty())
+    if (pv.voxel_count == 0)
       throw Error(ErrorCategory::input,
                   "vanishes at resolution " + length_text(scene.resolution, assembly) +
                       ": no voxel centre lies inside it (its smallest extent is " +
@@ -388,6 +389,9 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   for (const PartVoxels& part : scene.parts) keys_by_part.push_back(&part.keys);
   scene.grid = LabelGrid(keys_by_part);
   if (options.octrees) scene.labels = labelled_tree(scene);
+  if (!options.keep_keys)
+    for (PartVoxels& part : scene.parts)
+      std::vector<octomap::OcTreeKey>().swap(part.keys);  // `= {}` keeps the capacity
   if (scene.conflicts())
     scene.warnings.push_back({assembly.source.string(),
                               "",
@@ -440,6 +444,8 @@ std::vector<fs::path> write_octrees(const VoxelScene& scene, const Assembly& ass
     if (stem == "scene" || !used.insert(stem).second) stem += "_" + std::to_string(i);
     used.insert(stem);
     const fs::path file = dir / (stem + ".bt");
+    BP_CHECK(scene.parts[i].keys.size() == scene.parts[i].voxel_count, internal,
+             "write_octrees needs the parts' keys; this scene was voxelised without VoxelOptions::keep_keys");
     std::unique_ptr<octomap::OcTree> built;
     const octomap::OcTree* tree = scene.parts[i].tree.get();
     if (!tree) built = tree_of(scene.parts[i].keys, scene.resolution), tree = built.get();

@@ -25,9 +25,11 @@ struct PartVoxels {
   std::unique_ptr<octomap::OcTree>
       tree;  ///< pruned; every voxel at the clamped occupied log-odds; null unless VoxelOptions::octrees. Read-only:
              ///< built without OctoMap's ray buffers, so insertRay/insertPointCloud must not be called on it
-  std::vector<octomap::OcTreeKey> keys;  ///< every voxel, column by column (y, then x, then z)
-  double mesh_volume = 0;                ///< model units³
-  double voxel_volume = 0;               ///< keys.size() · resolution³
+  std::vector<octomap::OcTreeKey>
+      keys;  ///< every voxel, column by column (y, then x, then z); empty unless VoxelOptions::keep_keys
+  std::size_t voxel_count = 0;  ///< the part's voxels (keys.size() where they are kept)
+  double mesh_volume = 0;       ///< model units³
+  double voxel_volume = 0;      ///< voxel_count · resolution³
   double relative_error() const { return (voxel_volume - mesh_volume) / mesh_volume; }
 };
 
@@ -90,7 +92,8 @@ std::string bytes_text(double bytes);
 VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options = {});
 
 /// Writes DIR/<part>.bt (one OcTree per part, built here if the scene holds none) and DIR/scene.ot
-/// (a ColorOcTree coloured by part), both readable by octovis. Part names are made file-safe. Returns the files
+/// (a ColorOcTree coloured by part), both readable by octovis, from the parts' keys (a scene voxelised
+/// without VoxelOptions::keep_keys is refused). Part names are made file-safe. Returns the files
 /// written.
 std::vector<std::filesystem::path> write_octrees(const VoxelScene& scene, const Assembly& assembly,
                                                  const std::filesystem::path& dir);

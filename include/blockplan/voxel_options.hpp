@@ -16,8 +16,12 @@ struct VoxelOptions {
   double volume_warning = 0.05;
   /// Also build each part's OcTree and the labelled scene OcTree (PartVoxels::tree, VoxelScene::labels:
   /// octovis files, tree queries). The planner's engine reads the keys and the label grid alone and
-  /// leaves them off: at 1,000 parts they were half of the voxel set-up's time.
+  /// leaves them off, and the keys too (keep_keys): at 1,000 parts they were half of the voxel set-up's time.
   bool octrees = true;
+  /// Keep each part's keys (PartVoxels::keys) once the grid and the octrees hold them: octovis
+  /// export and tests read them. The planner's engine reads the label grid alone and drops them
+  /// (6 bytes a voxel: 34 MB of the 1,000-part module grid's scene).
+  bool keep_keys = true;
   /// Called after each part, from one thread at a time: (parts done, parts in all).
   std::function<void(std::size_t, std::size_t)> progress;
 };
