@@ -331,6 +331,63 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("bricks of up to four labels are packed, busier ones held whole; both answer as the octree does") {
+  // 1.5 mm cubes 2 mm apart at 0.5 mm: a 4 mm brick meets eight of them (held whole); a plate
+  // beside them fills bricks of one or two labels (packed), some voxels on its edge beside an
+  // empty one in their pair of codes
+  std::vector<PartMesh> parts;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) {
+        const Vector3d low(2.0 * i, 2.0 * j, 2.0 * k);
+        parts.push_back({"cube" + std::to_string(parts.size()), make_box(low, low + Vector3d(1.5, 1.5, 1.5))});
+      }
+  parts.push_back({"plate", make_box({10.7, 0, 0}, {30, 20, 3.1})});  // from an odd voxel column, x = 21
+  const Assembly a = make_assembly("bricks", Units::mm, parts);
+  VoxelOptions o;
+  o.resolution = 0.5;
+  const VoxelScene s = voxelize(a, o);
+  const LabelGrid& grid = s.grid;
+  CHECK(grid.packed_bricks() > 0);
+  CHECK(grid.allocated_bricks() > grid.packed_bricks());
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < s.parts.size(); ++i)
+    for (const auto& key : s.parts[i].keys)
+      for (int axis = 0; axis < 3; ++axis)
+        for (int step : {-1, 0, 1}) {
+          octomap::OcTreeKey k = key;
+          k[axis] = static_cast<octomap::key_type>(k[axis] + step);
+          REQUIRE(grid.label_at(k) == s.labels->label_at(k));
+          ++checked;
+        }
+  CHECK(checked == 9 * s.voxel_count());
+  // every brick's labels, as the engine reads them whole, against voxel lookups
+  constexpr int B = LabelGrid::kBrick;
+  PartLabel scratch[LabelGrid::kBrickCells];
+  std::size_t bricks = 0;
+  for (int bz = 0; bz < grid.bricks(2); ++bz)
+    for (int by = 0; by < grid.bricks(1); ++by)
+      for (int bx = 0; bx < grid.bricks(0); ++bx) {
+        const PartLabel* cells = grid.brick_labels(bx, by, bz, scratch);
+        std::set<PartLabel> held;
+        for (int z = bz * B; z < bz * B + B; ++z)
+          for (int y = by * B; y < by * B + B; ++y)
+            for (int x = bx * B; x < bx * B + B; ++x) {
+              const PartLabel l = grid.label(x, y, z);
+              REQUIRE((cells ? cells[LabelGrid::cell_in_brick(x, y, z)] : kNoPart) == l);
+              REQUIRE((grid.probe(x, y, z) == LabelGrid::kEmptyBrick) == !cells);
+              held.insert(l);
+            }
+        for (PartLabel l = 1; l <= s.parts.size(); ++l)
+          if (held.count(l)) REQUIRE(grid.brick_may_hold(bx, by, bz, l));
+        if (cells && held.size() <= 4)  // packed: its palette is searched
+          for (PartLabel l = 1; l <= s.parts.size(); ++l)
+            REQUIRE(grid.brick_may_hold(bx, by, bz, l) == held.count(l) > 0);
+        bricks += cells != nullptr;
+      }
+  CHECK(bricks == grid.allocated_bricks());
+}
+
 TEST_CASE("a speck far below the assembly's scale does not set the default edge; it is named, not refused") {
   // a 1 µm cube on a 100 mm plate: the edge followed it down to 0.5 µm, beyond OctoMap's key range
   const Assembly a = make_assembly(

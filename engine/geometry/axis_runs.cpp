@@ -19,6 +19,7 @@ AxisRuns::AxisRuns(const LabelGrid& grid, int axis, std::size_t parts) : part_ru
   // (the label of each column's latest run and where it ended) joins them, alike in both passes.
   std::vector<PartLabel> last_label(columns);
   std::vector<std::int32_t> last_end(columns);
+  PartLabel scratch[LabelGrid::kBrickCells];
   auto pass = [&](auto&& emit, auto&& extend) {
     std::fill(last_label.begin(), last_label.end(), kNoPart);
     std::fill(last_end.begin(), last_end.end(), -1);
@@ -26,7 +27,7 @@ AxisRuns::AxisRuns(const LabelGrid& grid, int axis, std::size_t parts) : part_ru
     for (brick[axis] = 0; brick[axis] < grid.bricks(axis); ++brick[axis])
       for (brick[w] = 0; brick[w] < grid.bricks(w); ++brick[w])
         for (brick[u] = 0; brick[u] < grid.bricks(u); ++brick[u]) {
-          const PartLabel* cells = grid.brick_cells(brick[0], brick[1], brick[2]);
+          const PartLabel* cells = grid.brick_labels(brick[0], brick[1], brick[2], scratch);
           if (!cells) continue;
           const int base = brick[axis] * B;
           for (int iw = 0; iw < B; ++iw)

@@ -98,13 +98,14 @@ class VoxelEngine final : public GeometryEngine {
       surface_[part] = surface_of(assembly.parts[part].mass.bounds, static_cast<PartLabel>(p + 1));
     }
     // Runs along each axis, for sweeps along it, unless the column index that building them takes
-    // (10 bytes a column) would outweigh the grid (a sparse scene, parts far apart): those sweeps
-    // walk voxel by voxel instead.
+    // (10 bytes a column) would outweigh the allocated bricks' voxels at 2 bytes each (a sparse
+    // scene, parts far apart): those sweeps walk voxel by voxel instead.
+    const double voxel_bytes =
+        static_cast<double>(grid_.allocated_bricks()) * LabelGrid::kBrickCells * sizeof(PartLabel);
 #pragma omp parallel for schedule(dynamic, 1)
     for (int a = 0; a < 3; ++a) {
       const double columns = static_cast<double>(extent_[(a + 1) % 3]) * extent_[(a + 2) % 3];
-      if (columns * 10 <= static_cast<double>(grid_.memory_bytes()) + (16 << 20))
-        runs_[a] = detail::AxisRuns(grid_, a, scene.parts.size());
+      if (columns * 10 <= voxel_bytes + (16 << 20)) runs_[a] = detail::AxisRuns(grid_, a, scene.parts.size());
     }
   }
 
@@ -284,11 +285,12 @@ class VoxelEngine final : public GeometryEngine {
       if (lo[a] > hi[a]) return {};
     }
     std::vector<GridVoxel> surface;
+    PartLabel scratch[LabelGrid::kBrickCells];
     for (int bz = lo[2] / B; bz <= hi[2] / B; ++bz)
       for (int by = lo[1] / B; by <= hi[1] / B; ++by)
         for (int bx = lo[0] / B; bx <= hi[0] / B; ++bx) {
-          const PartLabel* cells = grid_.brick_cells(bx, by, bz);
-          if (!cells) continue;
+          if (!grid_.brick_may_hold(bx, by, bz, own)) continue;
+          const PartLabel* cells = grid_.brick_labels(bx, by, bz, scratch);
           for (int z = std::max(lo[2], bz * B); z <= std::min(hi[2], bz * B + B - 1); ++z)
             for (int y = std::max(lo[1], by * B); y <= std::min(hi[1], by * B + B - 1); ++y)
               for (int x = std::max(lo[0], bx * B); x <= std::min(hi[0], bx * B + B - 1); ++x) {
