@@ -49,14 +49,15 @@ struct Walk {
   /// into the next brick (t stops at t_max).
   void skip_brick(int brick, double t_max) {
     double leave[3];  // when the ray crosses the brick's far face along each axis
+    int inside[3];    // crossings of each axis left within the brick
     for (int a = 0; a < 3; ++a) {
       if (t_delta[a] == std::numeric_limits<double>::infinity()) {
         leave[a] = t_delta[a];
         continue;
       }
-      const int first = floor_div(v[a], brick) * brick;                          // the brick's first voxel on this axis
-      const int inside = step[a] > 0 ? first + brick - 1 - v[a] : v[a] - first;  // crossings left within
-      leave[a] = t_next[a] + inside * t_delta[a];
+      const int first = floor_div(v[a], brick) * brick;  // the brick's first voxel on this axis
+      inside[a] = step[a] > 0 ? first + brick - 1 - v[a] : v[a] - first;
+      leave[a] = t_next[a] + inside[a] * t_delta[a];
     }
     const int out = leave[0] < leave[1] ? (leave[0] < leave[2] ? 0 : 2) : (leave[1] < leave[2] ? 1 : 2);
     const double t_out = leave[out];
@@ -65,8 +66,7 @@ struct Walk {
       // crossings of this axis before t_out (the leaving axis: up to and including it)
       int k = 0;
       if (a == out) {
-        const int first = floor_div(v[a], brick) * brick;
-        k = (step[a] > 0 ? first + brick - 1 - v[a] : v[a] - first) + 1;
+        k = inside[a] + 1;
       } else if (t_next[a] < t_out) {
         k = static_cast<int>(std::ceil((t_out - t_next[a]) / t_delta[a]));
         while (k > 0 && t_next[a] + (k - 1) * t_delta[a] >= t_out) --k;
@@ -99,7 +99,9 @@ class VoxelEngine final : public GeometryEngine {
     }
     // Runs along each axis, for sweeps along it, unless the column index that building them takes
     // (10 bytes a column) would outweigh the allocated bricks' voxels at 2 bytes each (a sparse
-    // scene, parts far apart): those sweeps walk voxel by voxel instead.
+    // scene, parts far apart): those sweeps walk voxel by voxel instead. Built here, not on the
+    // first sweep along each axis: planning sweeps along all three, and here the axes build in
+    // parallel (tried lazily, 2026-12-18: the same planning time, and benchmarks would hide the cost).
     const double voxel_bytes =
         static_cast<double>(grid_.allocated_bricks()) * LabelGrid::kBrickCells * sizeof(PartLabel);
 #pragma omp parallel for schedule(dynamic, 1)
@@ -312,7 +314,7 @@ class VoxelEngine final : public GeometryEngine {
   int origin_key_[3] = {0, 0, 0};
   int extent_[3] = {0, 0, 0};  ///< the grid's size in voxels
   std::vector<std::vector<GridVoxel>> surface_;
-  detail::AxisRuns runs_[3];  ///< per axis; empty where its columns would outweigh the grid  ///< by part, in key order
+  detail::AxisRuns runs_[3];  ///< per axis; empty where its columns would outweigh the grid
 };
 
 }  // namespace
