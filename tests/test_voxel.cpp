@@ -380,7 +380,7 @@ TEST_CASE("bricks of up to four labels are packed, busier ones held whole; both 
             }
         for (PartLabel l = 1; l <= s.parts.size(); ++l)
           if (held.count(l)) REQUIRE(grid.brick_may_hold(bx, by, bz, l));
-        if (cells && held.size() <= 4)  // packed: its palette is searched
+        if (cells && held.size() - held.count(kNoPart) <= 3)  // packed: its palette is searched
           for (PartLabel l = 1; l <= s.parts.size(); ++l)
             REQUIRE(grid.brick_may_hold(bx, by, bz, l) == held.count(l) > 0);
         bricks += cells != nullptr;

@@ -28,74 +28,64 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<octomap::OcTreeKey>*>& 
   std::int32_t allocated = 0;
   for (std::int32_t& b : index_)
     if (b == 0) b = allocated++;
-  std::vector<PartLabel> cells(static_cast<std::size_t>(allocated) * kBrickCells, kNoPart);
+
+  // Each brick's labels in part order, air first, up to four: which bricks pack is known before any
+  // is filled, so the bricks are written once, packed or whole, with no 1 KB-a-brick draft beside
+  // the parts' keys (at 10,000 parts that draft was a quarter of the set-up's peak).
+  struct Palette {
+    PartLabel labels[4] = {kNoPart, kNoPart, kNoPart, kNoPart};
+    std::uint8_t used = 1;  // air, whether or not the brick has any
+  };
+  std::vector<Palette> palettes(static_cast<std::size_t>(allocated));
+  for (std::size_t p = 0; p < keys_by_part.size(); ++p) {
+    const auto label = static_cast<PartLabel>(p + 1);
+    std::int32_t last = -1;  // a part's keys come column by column: most repeat the brick before
+    for (const auto& key : *keys_by_part[p]) {
+      const std::int32_t b = brick_of(key);
+      if (b == last) continue;
+      last = b;
+      Palette& palette = palettes[static_cast<std::size_t>(b)];
+      if (palette.used > 4 || palette.labels[palette.used - 1] == label) continue;  // held whole, or seen
+      if (palette.used < 4) palette.labels[palette.used] = label;
+      ++palette.used;  // 5: more than four labels
+    }
+  }
+  std::int32_t packed = 0, whole = 0;
+  for (std::int32_t& b : index_) {
+    if (b == kNoBrick) continue;
+    b = palettes[static_cast<std::size_t>(b)].used <= 4 ? kNoBrick - 1 - packed++ : whole++;
+  }
+  packed_.resize(static_cast<std::size_t>(packed));  // all codes 0: air
+  full_.assign(static_cast<std::size_t>(whole) * kBrickCells, kNoPart);
+  for (std::size_t b = 0, k = 0; b < palettes.size(); ++b) {
+    if (palettes[b].used > 4) continue;
+    PackedBrick& brick = packed_[k++];
+    std::copy(std::begin(palettes[b].labels), std::end(palettes[b].labels), brick.palette);
+    std::fill(std::begin(brick.codes), std::end(brick.codes), 0);
+  }
   // in part order, so that a voxel claimed twice keeps the first part
   for (std::size_t p = 0; p < keys_by_part.size(); ++p) {
     const auto label = static_cast<PartLabel>(p + 1);
     for (const auto& key : *keys_by_part[p]) {
-      PartLabel& cell = cells[static_cast<std::size_t>(brick_of(key)) * kBrickCells +
-                              cell_in_brick(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2])];
-      if (cell == kNoPart) cell = label;
-      else ++conflicts_;
-    }
-  }
-  pack(cells);
-}
-
-namespace {
-
-/// The brick's distinct labels in the order they first occur, if at most four.
-bool palette_of(const PartLabel* cells, PartLabel palette[4], int& used) {
-  used = 0;
-  for (int c = 0; c < LabelGrid::kBrickCells; ++c) {
-    if (c > 0 && cells[c] == cells[c - 1]) continue;  // most voxels continue their neighbour's label
-    int k = 0;
-    while (k < used && palette[k] != cells[c]) ++k;
-    if (k == used) {
-      if (used == 4) return false;
-      palette[used++] = cells[c];
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
-void LabelGrid::pack(const std::vector<PartLabel>& cells) {
-  const std::size_t allocated = cells.size() / kBrickCells;
-  std::vector<char> packable(allocated);
-  std::size_t packed = 0;
-  for (std::size_t b = 0; b < allocated; ++b) {
-    PartLabel palette[4];
-    int used = 0;
-    packable[b] = palette_of(cells.data() + b * kBrickCells, palette, used);
-    packed += packable[b] ? 1 : 0;
-  }
-  packed_.resize(packed);
-  full_.resize((allocated - packed) * kBrickCells);
-  std::int32_t next_packed = 0, next_full = 0;
-  for (std::int32_t& entry : index_) {
-    if (entry == kNoBrick) continue;
-    const PartLabel* labels = cells.data() + static_cast<std::size_t>(entry) * kBrickCells;
-    if (!packable[static_cast<std::size_t>(entry)]) {
-      std::copy(labels, labels + kBrickCells, full_.begin() + static_cast<std::ptrdiff_t>(next_full) * kBrickCells);
-      entry = next_full++;
-      continue;
-    }
-    PackedBrick& brick = packed_[static_cast<std::size_t>(next_packed)];
-    int used = 0;
-    palette_of(labels, brick.palette, used);
-    std::fill(brick.palette + used, brick.palette + 4, kNoPart);
-    std::fill(std::begin(brick.codes), std::end(brick.codes), 0);
-    std::uint64_t code = 0;
-    for (int c = 0; c < kBrickCells; ++c) {
-      if (brick.palette[code] != labels[c]) {
-        code = 0;
-        while (brick.palette[code] != labels[c]) ++code;
+      const std::int32_t b = brick_of(key);
+      const int cell = cell_in_brick(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2]);
+      if (b >= 0) {
+        PartLabel& l = full_[static_cast<std::size_t>(b) * kBrickCells + cell];
+        if (l == kNoPart) l = label;
+        else ++conflicts_;
+        continue;
       }
-      brick.codes[c >> 5] |= code << ((c & 31) * 2);
+      PackedBrick& brick = packed_[static_cast<std::size_t>(kNoBrick - 1 - b)];
+      std::uint64_t& word = brick.codes[cell >> 5];
+      const int shift = (cell & 31) * 2;
+      if ((word >> shift) & 3) {
+        ++conflicts_;
+        continue;
+      }
+      std::uint64_t code = 1;
+      while (brick.palette[code] != label) ++code;
+      word |= code << shift;
     }
-    entry = kNoBrick - 1 - next_packed++;
   }
 }
 

@@ -1,8 +1,8 @@
 // The labelled scene as a blocked grid: which part fills each voxel, found by index arithmetic.
 //
 // The grid spans the box of all parts' keys. It is cut into bricks of 8³ voxels; a brick holds its
-// labels only where some part is, so empty space costs 4 bytes a brick. A brick of at most four
-// labels (no part counting as one) holds two bits a voxel and its four labels, 136 bytes; only
+// labels only where some part is, so empty space costs 4 bytes a brick. A brick of air and at most
+// three parts holds two bits a voxel and its four labels, 136 bytes; only
 // busier bricks hold all 512 labels (1 KB). At 1 mm, 21,966 of the 1,000-part module grid's 22,062
 // bricks are of the first kind: the grid takes a seventh of the memory, and a ray's bricks stay in cache.
 // This is what the voxel engine queries (a lookup is two array reads and a shift instead of a
@@ -52,7 +52,7 @@ class LabelGrid {
   /// part is.
   const PartLabel* brick_labels(int bx, int by, int bz, PartLabel* scratch) const;
   /// False where brick (bx, by, bz) holds no voxel labelled `label` (true where it may: a brick of
-  /// more than four labels is not searched).
+  /// more than three parts is not searched).
   bool brick_may_hold(int bx, int by, int bz, PartLabel label) const;
   /// the voxel's place among its brick's labels (coordinates taken modulo kBrick)
   static int cell_in_brick(int x, int y, int z) {
@@ -66,7 +66,7 @@ class LabelGrid {
   int origin_key(int axis) const { return origin_key_[axis]; }  ///< key of grid coordinate 0
   int bricks(int axis) const { return bricks_[axis]; }          ///< bricks along the axis
   std::size_t allocated_bricks() const { return full_.size() / kBrickCells + packed_.size(); }
-  std::size_t packed_bricks() const { return packed_.size(); }  ///< of allocated_bricks(), those of ≤ 4 labels
+  std::size_t packed_bricks() const { return packed_.size(); }  ///< of allocated_bricks(), those of ≤ 3 parts
   std::size_t conflicts() const { return conflicts_; }
   std::size_t memory_bytes() const {
     return index_.capacity() * sizeof(std::int32_t) + full_.capacity() * sizeof(PartLabel) +
@@ -76,7 +76,8 @@ class LabelGrid {
  private:
   static constexpr std::int32_t kNoBrick = -1;
 
-  /// A brick of at most four labels: voxel c's label is palette[code c], two bits a code.
+  /// A brick of air and at most three parts: voxel c's label is palette[code c], two bits a code,
+  /// code 0 air.
   struct PackedBrick {
     PartLabel palette[4];
     std::uint64_t codes[kBrickCells / 32];
@@ -87,17 +88,14 @@ class LabelGrid {
   std::size_t brick_at(int x, int y, int z) const {
     return (static_cast<std::size_t>(z / kBrick) * bricks_[1] + y / kBrick) * bricks_[0] + x / kBrick;
   }
-  /// Packs what can be packed of the 512-label bricks `cells` (index_ numbering them) into packed_,
-  /// the rest into full_.
-  void pack(const std::vector<PartLabel>& cells);
 
   int origin_key_[3] = {0, 0, 0};
   int bricks_[3] = {0, 0, 0};
   /// per brick, z-major: kNoBrick (empty); b ≥ 0, its labels at full_[512 b ..]; b < kNoBrick, its
   /// place in packed_ as kNoBrick − 1 − b
   std::vector<std::int32_t> index_;
-  std::vector<PartLabel> full_;      ///< 512 labels per brick of more than four, z-major within it
-  std::vector<PackedBrick> packed_;  ///< bricks of at most four labels, in grid order
+  std::vector<PartLabel> full_;      ///< 512 labels per brick of more than three parts, z-major within it
+  std::vector<PackedBrick> packed_;  ///< bricks of at most three parts, in grid order
   std::size_t conflicts_ = 0;
 };
 
