@@ -33,14 +33,30 @@ struct RunResult {
   std::string out, err;
 };
 
-/// Runs the blockplan executable with `args` (a shell word list), capturing both streams.
+/// True when a child's stderr shows LeakSanitizer's own tracer crashing during the exit-time leak
+/// scan (google/sanitizers#1353): a fault of the sanitizer runtime under load, not a finding about
+/// the program, which had already finished. Seen in 2 of 15 instrumented CI runs.
+inline bool leak_scanner_crashed(const std::string& err) {
+  return err.find("Tracer caught signal") != std::string::npos &&
+         err.find("LeakSanitizer has encountered a fatal error") != std::string::npos;
+}
+
+/// Runs the blockplan executable with `args` (a shell word list), capturing both streams. A run
+/// whose only fault is the leak scanner's crash is run again (twice at most), so that the flake
+/// neither fails a test nor switches off the leak check; any other outcome is returned as it is.
 inline RunResult run_cli(const std::string& args, const std::string& tag = "run") {
   const auto dir = std::filesystem::path(BLOCKPLAN_TEST_TMP) / "cli";
   std::filesystem::create_directories(dir);
   const auto out = dir / (tag + ".out"), err = dir / (tag + ".err");
   const std::string command = std::string(BLOCKPLAN_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
+  RunResult result;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const int status = std::system(command.c_str());
+    result = {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
+    if (!leak_scanner_crashed(result.err)) break;
+    MESSAGE("LeakSanitizer's tracer crashed after `blockplan " << args << "`; running it again");
+  }
+  return result;
 }
 
 }  // namespace test
