@@ -105,6 +105,42 @@ TEST_CASE("touching parts share no voxel, and their voxels partition the occupie
   CHECK(s.parts[0].keys.size() + s.parts[1].keys.size() == 20 * 8 * 6);
 }
 
+TEST_CASE("a plate wider than one band of the column cutter gets exactly the voxels whose centres it holds") {
+  // 700 × 700 voxel columns, turned about z so that band edges cut its triangles: the cutter works
+  // in bands of 2^18 columns, and a row lost or cut twice at a band's edge shows as a voxel missing
+  // or doubled against the point-in-box test of every voxel centre
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(0.3, Vector3d::UnitZ()).toRotationMatrix();
+  pose.translation() = Vector3d(0.37, -0.21, 0.13);
+  const Vector3d half(350, 350, 1.5);
+  const Assembly a = single(transformed(make_box(-half, half), pose));
+  VoxelOptions o;
+  o.resolution = 1.0;
+  o.octrees = false;
+  const VoxelScene s = voxelize(a, o);
+  REQUIRE(s.origin.isZero());
+  std::set<std::tuple<int, int, int>> keys;
+  for (const auto& key : s.parts[0].keys) keys.insert({key[0], key[1], key[2]});
+  CHECK(keys.size() == s.parts[0].keys.size());  // none twice
+  const Box3 box = a.parts[0].mass.bounds;
+  std::size_t inside = 0, missing = 0;
+  auto key_of = [](double c) { return static_cast<int>(std::floor(c)) + 32768; };
+  for (int kx = key_of(box.min().x()); kx <= key_of(box.max().x()); ++kx)
+    for (int ky = key_of(box.min().y()); ky <= key_of(box.max().y()); ++ky)
+      for (int kz = key_of(box.min().z()); kz <= key_of(box.max().z()); ++kz) {
+        const Vector3d centre(kx - 32768 + 0.5, ky - 32768 + 0.5, kz - 32768 + 0.5);
+        const Vector3d local = pose.inverse() * centre;
+        if ((local.cwiseAbs().array() < half.array()).all()) {
+          ++inside;
+          missing += keys.count({kx, ky, kz}) == 0;
+        }
+      }
+  CHECK(missing == 0);
+  CHECK(inside == keys.size());
+  CHECK(s.parts[0].voxel_count == inside);
+  CHECK(inside > 700 * 700 * 3 * 99 / 100);
+}
+
 TEST_CASE("the labelled scene names the right part at interior points and none outside") {
   const Assembly a = three_parts();
   VoxelOptions o;

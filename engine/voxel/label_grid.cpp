@@ -7,84 +7,96 @@
 
 namespace blockplan {
 
-LabelGrid::LabelGrid(const std::vector<const std::vector<octomap::OcTreeKey>*>& keys_by_part) {
+LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_part) {
   int lo[3] = {detail::kKeyMax + 1, detail::kKeyMax + 1, detail::kKeyMax + 1}, hi[3] = {-1, -1, -1};
-  for (const auto* keys : keys_by_part)
-    for (const auto& key : *keys)
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], int(key[a])), hi[a] = std::max(hi[a], int(key[a]));
+  for (const auto* runs : runs_by_part)
+    for (const ColumnRun& r : *runs) {
+      const int first[3] = {r.x, r.y, r.z_begin}, last[3] = {r.x, r.y, r.z_end - 1};
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], first[a]), hi[a] = std::max(hi[a], last[a]);
+    }
   for (int a = 0; a < 3; ++a) {
     origin_key_[a] = hi[a] >= lo[a] ? lo[a] : 0;
     bricks_[a] = hi[a] >= lo[a] ? (hi[a] - lo[a]) / kBrick + 1 : 0;
   }
   index_.assign(static_cast<std::size_t>(bricks_[0]) * bricks_[1] * bricks_[2], kNoBrick);
-  auto brick_of = [&](const octomap::OcTreeKey& key) -> std::int32_t& {
-    return index_[brick_at(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2])];
+  // f(index_ entry, z begin, z end) for each brick the run passes through, from the bottom up,
+  // with the part of the run inside it (grid coordinates)
+  auto for_each_brick = [&](const ColumnRun& r, auto&& f) {
+    const int x = r.x - lo[0], y = r.y - lo[1], z_end = r.z_end - lo[2];
+    for (int z = r.z_begin - lo[2]; z < z_end;) {
+      const int z_stop = std::min(z_end, (z / kBrick + 1) * kBrick);
+      f(index_[brick_at(x, y, z)], z, z_stop);
+      z = z_stop;
+    }
   };
   // The bricks any part reaches, numbered in grid order and allocated at once: growing the cells
   // brick by brick copied and page-faulted them about twice over, and grid order keeps the bricks a
   // ray crosses near one another in memory.
-  for (const auto* keys : keys_by_part)
-    for (const auto& key : *keys) brick_of(key) = 0;
+  for (const auto* runs : runs_by_part)
+    for (const ColumnRun& r : *runs) for_each_brick(r, [](std::int32_t& b, int, int) { b = 0; });
   std::int32_t allocated = 0;
   for (std::int32_t& b : index_)
     if (b == 0) b = allocated++;
 
   // Each brick's labels in part order, air first, up to four: which bricks pack is known before any
-  // is filled, so the bricks are written once, packed or whole, with no 1 KB-a-brick draft beside
-  // the parts' keys (at 10,000 parts that draft was a quarter of the set-up's peak).
+  // is filled, so the bricks are written once, packed or whole, with no 1 KB-a-brick draft.
   struct Palette {
     PartLabel labels[4] = {kNoPart, kNoPart, kNoPart, kNoPart};
     std::uint8_t used = 1;  // air, whether or not the brick has any
   };
   std::vector<Palette> palettes(static_cast<std::size_t>(allocated));
-  for (std::size_t p = 0; p < keys_by_part.size(); ++p) {
+  for (std::size_t p = 0; p < runs_by_part.size(); ++p) {
     const auto label = static_cast<PartLabel>(p + 1);
-    std::int32_t last = -1;  // a part's keys come column by column: most repeat the brick before
-    for (const auto& key : *keys_by_part[p]) {
-      const std::int32_t b = brick_of(key);
-      if (b == last) continue;
-      last = b;
-      Palette& palette = palettes[static_cast<std::size_t>(b)];
-      if (palette.used > 4 || palette.labels[palette.used - 1] == label) continue;  // held whole, or seen
-      if (palette.used < 4) palette.labels[palette.used] = label;
-      ++palette.used;  // 5: more than four labels
-    }
+    for (const ColumnRun& r : *runs_by_part[p])
+      for_each_brick(r, [&](std::int32_t b, int, int) {
+        Palette& palette = palettes[static_cast<std::size_t>(b)];
+        if (palette.used > 4 || palette.labels[palette.used - 1] == label) return;  // held whole, or seen
+        if (palette.used < 4) palette.labels[palette.used] = label;
+        ++palette.used;  // 5: more than four labels
+      });
   }
-  std::int32_t packed = 0, whole = 0;
+  packed_.reserve(static_cast<std::size_t>(
+      std::count_if(palettes.begin(), palettes.end(), [](const Palette& p) { return p.used <= 4; })));
+  std::int32_t whole = 0;
   for (std::int32_t& b : index_) {
     if (b == kNoBrick) continue;
-    b = palettes[static_cast<std::size_t>(b)].used <= 4 ? kNoBrick - 1 - packed++ : whole++;
+    const Palette& palette = palettes[static_cast<std::size_t>(b)];
+    if (palette.used > 4) {
+      b = whole++;
+      continue;
+    }
+    b = kNoBrick - 1 - static_cast<std::int32_t>(packed_.size());
+    packed_.emplace_back();  // all codes 0: air
+    std::copy(std::begin(palette.labels), std::end(palette.labels), packed_.back().palette);
   }
-  packed_.resize(static_cast<std::size_t>(packed));  // all codes 0: air
   full_.assign(static_cast<std::size_t>(whole) * kBrickCells, kNoPart);
-  for (std::size_t b = 0, k = 0; b < palettes.size(); ++b) {
-    if (palettes[b].used > 4) continue;
-    PackedBrick& brick = packed_[k++];
-    std::copy(std::begin(palettes[b].labels), std::end(palettes[b].labels), brick.palette);
-    std::fill(std::begin(brick.codes), std::end(brick.codes), 0);
-  }
+
   // in part order, so that a voxel claimed twice keeps the first part
-  for (std::size_t p = 0; p < keys_by_part.size(); ++p) {
+  for (std::size_t p = 0; p < runs_by_part.size(); ++p) {
     const auto label = static_cast<PartLabel>(p + 1);
-    for (const auto& key : *keys_by_part[p]) {
-      const std::int32_t b = brick_of(key);
-      const int cell = cell_in_brick(key[0] - lo[0], key[1] - lo[1], key[2] - lo[2]);
-      if (b >= 0) {
-        PartLabel& l = full_[static_cast<std::size_t>(b) * kBrickCells + cell];
-        if (l == kNoPart) l = label;
-        else ++conflicts_;
-        continue;
-      }
-      PackedBrick& brick = packed_[static_cast<std::size_t>(kNoBrick - 1 - b)];
-      std::uint64_t& word = brick.codes[cell >> 5];
-      const int shift = (cell & 31) * 2;
-      if ((word >> shift) & 3) {
-        ++conflicts_;
-        continue;
-      }
-      std::uint64_t code = 1;
-      while (brick.palette[code] != label) ++code;
-      word |= code << shift;
+    for (const ColumnRun& r : *runs_by_part[p]) {
+      const int x = r.x - lo[0], y = r.y - lo[1];
+      for_each_brick(r, [&](std::int32_t b, int z_begin, int z_end) {
+        if (b >= 0) {
+          PartLabel* cells = full_.data() + static_cast<std::size_t>(b) * kBrickCells;
+          for (int z = z_begin; z < z_end; ++z) {
+            PartLabel& l = cells[cell_in_brick(x, y, z)];
+            if (l == kNoPart) l = label;
+            else ++conflicts_;
+          }
+          return;
+        }
+        PackedBrick& brick = packed_[static_cast<std::size_t>(kNoBrick - 1 - b)];
+        std::uint64_t code = 1;
+        while (brick.palette[code] != label) ++code;
+        for (int z = z_begin; z < z_end; ++z) {
+          const int cell = cell_in_brick(x, y, z);
+          std::uint64_t& word = brick.codes[cell >> 5];
+          const int shift = (cell & 31) * 2;
+          if ((word >> shift) & 3) ++conflicts_;
+          else word |= code << shift;
+        }
+      });
     }
   }
 }

@@ -25,9 +25,9 @@ namespace {
 using detail::kKeyMax;
 using detail::kKeyOffset;
 
-// Bytes per voxel at peak: the key (6), the part's tree before pruning (leaf 16 + a share of the
-// inner nodes and their 64-byte child arrays ≈ 12), the labelled scene (≈ 28), a span share (≈ 2).
-// Calibrated against memoryUsage() on solid boxes; pruning then frees most of it.
+// Bytes per voxel at peak, where keys and trees are kept (`voxelize`, export): the key (6), the part's tree before
+// pruning (leaf 16 + a share of the inner nodes and their 64-byte child arrays ≈ 12), the labelled scene (≈ 28), a span
+// share (≈ 2). Calibrated against memoryUsage() on solid boxes; pruning then frees most of it.
 constexpr double kBytesPerVoxel = 64;
 
 // The default edge stops where the parts fill this many voxels (coarsest_default_resolution): a
@@ -84,47 +84,76 @@ void check_memory(const Assembly& assembly, double resolution, std::size_t budge
                                              << " or coarser, or raise --memory-budget");
 }
 
-/// Voxel keys of one part, column by column.
+// Columns cut at once: the cutter's scratch is about 100 bytes a column (crossings held twice while
+// sorted, the spans, the column index), and a 2.2 m base plate at 1 mm is 4 million columns, whose
+// 400 MB of scratch was half the 10,000-part module grid's peak. Cut in bands of rows instead, a
+// 26 MB scratch at most; a band passes over every triangle, which costs nothing next to the cutting
+// on parts this wide.
+constexpr std::size_t kColumnsPerBand = std::size_t{1} << 18;
+
+/// The part's voxels as runs along z, column by column (y, then x, then z upward).
 /// `origin`: VoxelScene::origin.
-std::vector<octomap::OcTreeKey> part_keys(const TriMesh& mesh, const Box3& box, double resolution,
-                                          const Eigen::Vector3d& origin) {
+std::vector<ColumnRun> part_runs(const TriMesh& mesh, const Box3& box, double resolution,
+                                 const Eigen::Vector3d& origin) {
   const double inv = 1.0 / resolution;
   auto key_of = [&](double c) { return static_cast<int>(std::floor(c * inv)) + kKeyOffset; };
   const int kx0 = key_of(box.min().x() - origin.x()), kx1 = key_of(box.max().x() - origin.x());
   const int ky0 = key_of(box.min().y() - origin.y()), ky1 = key_of(box.max().y() - origin.y());
-  detail::ColumnLattice lattice;
-  for (int k = kx0; k <= kx1; ++k) lattice.xs.push_back(key_centre(k, resolution) + origin.x());
-  for (int k = ky0; k <= ky1; ++k) lattice.ys.push_back(key_centre(k, resolution) + origin.y());
-  const detail::ColumnSpans spans = detail::cut_columns(mesh, lattice);
-
-  // Each span's z keys, [lo, hi): first key whose centre is ≥ enter, first whose centre is ≥ exit.
-  // Counted before they are written, so that the keys are allocated once: growing the vector
-  // doubling by doubling copied and page-faulted about twice the keys' memory (perf, 2026-12-18).
-  std::vector<std::pair<int, int>> runs(spans.spans.size());
-  std::size_t count = 0;
-  for (std::size_t s = 0; s < spans.spans.size(); ++s) {
-    const double enter = spans.spans[s].enter - origin.z(), exit = spans.spans[s].exit - origin.z();
-    int lo = static_cast<int>(std::ceil(enter * inv - 0.5)) + kKeyOffset;
-    while (key_centre(lo, resolution) < enter) ++lo;
-    while (key_centre(lo - 1, resolution) >= enter) --lo;
-    int hi = static_cast<int>(std::ceil(exit * inv - 0.5)) + kKeyOffset;
-    while (key_centre(hi, resolution) < exit) ++hi;
-    while (key_centre(hi - 1, resolution) >= exit) --hi;
-    runs[s] = {std::max(lo, 0), std::min(hi, kKeyMax + 1)};
-    count += static_cast<std::size_t>(std::max(0, runs[s].second - runs[s].first));
+  // First key whose centre is ≥ z (model units): a span [enter, exit) holds the keys [lo, hi).
+  auto first_key_at_or_above = [&](double z) {
+    const double c = z - origin.z();
+    int k = static_cast<int>(std::ceil(c * inv - 0.5)) + kKeyOffset;
+    while (key_centre(k, resolution) < c) ++k;
+    while (key_centre(k - 1, resolution) >= c) --k;
+    return std::clamp(k, 0, kKeyMax);  // check_key_range keeps every part two keys inside
+  };
+  detail::ColumnLattice band;
+  for (int k = kx0; k <= kx1; ++k) band.xs.push_back(key_centre(k, resolution) + origin.x());
+  const int rows_per_band = static_cast<int>(std::max<std::size_t>(1, kColumnsPerBand / band.xs.size()));
+  std::vector<ColumnRun> runs;
+  detail::ColumnSpans spans;
+  for (int band_y0 = ky0; band_y0 <= ky1; band_y0 += rows_per_band) {
+    const int band_y1 = std::min(ky1, band_y0 + rows_per_band - 1);
+    band.ys.clear();
+    for (int k = band_y0; k <= band_y1; ++k) band.ys.push_back(key_centre(k, resolution) + origin.y());
+    detail::cut_columns(mesh, band, spans);
+    for (std::size_t j = 0; j < band.ys.size(); ++j)
+      for (std::size_t i = 0; i < band.xs.size(); ++i) {
+        const std::size_t c = band.index(i, j);
+        for (std::size_t s = spans.begin(c); s < spans.end(c); ++s) {
+          const int lo = first_key_at_or_above(spans.spans[s].enter), hi = first_key_at_or_above(spans.spans[s].exit);
+          if (lo < hi)
+            runs.push_back({static_cast<std::uint16_t>(kx0 + static_cast<int>(i)),
+                            static_cast<std::uint16_t>(band_y0 + static_cast<int>(j)), static_cast<std::uint16_t>(lo),
+                            static_cast<std::uint16_t>(hi)});
+        }
+      }
   }
+  runs.shrink_to_fit();  // held until the grid is built, beside every other part's
+  return runs;
+}
+
+std::size_t voxel_count_of(const std::vector<ColumnRun>& runs) {
+  std::size_t n = 0;
+  for (const ColumnRun& r : runs) n += static_cast<std::size_t>(r.z_end - r.z_begin);
+  return n;
+}
+
+/// Every voxel's key, in the runs' order.
+std::vector<octomap::OcTreeKey> keys_of(const std::vector<ColumnRun>& runs) {
   std::vector<octomap::OcTreeKey> keys;
-  keys.reserve(count);
-  for (std::size_t j = 0; j < lattice.ys.size(); ++j)
-    for (std::size_t i = 0; i < lattice.xs.size(); ++i) {
-      const std::size_t c = lattice.index(i, j);
-      for (std::size_t s = spans.begin(c); s < spans.end(c); ++s)
-        for (int kz = runs[s].first; kz < runs[s].second; ++kz)
-          keys.emplace_back(static_cast<octomap::key_type>(kx0 + static_cast<int>(i)),
-                            static_cast<octomap::key_type>(ky0 + static_cast<int>(j)),
-                            static_cast<octomap::key_type>(kz));
-    }
+  keys.reserve(voxel_count_of(runs));
+  for (const ColumnRun& r : runs)
+    for (int z = r.z_begin; z < r.z_end; ++z) keys.emplace_back(r.x, r.y, static_cast<octomap::key_type>(z));
   return keys;
+}
+
+/// f(Morton code) of every voxel of the runs.
+template <class F>
+void for_each_code(const std::vector<ColumnRun>& runs, F&& f) {
+  for (const ColumnRun& r : runs)
+    for (int z = r.z_begin; z < r.z_end; ++z)
+      f(detail::morton_code(octomap::OcTreeKey(r.x, r.y, static_cast<octomap::key_type>(z))));
 }
 
 /// An OcTree that can be built in one go from sorted voxels (octree_build.hpp). Without ray buffers:
@@ -149,9 +178,7 @@ class PartOcTree : public octomap::OcTree {
   }
 };
 
-std::unique_ptr<octomap::OcTree> tree_of(const std::vector<octomap::OcTreeKey>& keys, double resolution) {
-  std::vector<std::uint64_t> codes(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i) codes[i] = detail::morton_code(keys[i]);
+std::unique_ptr<octomap::OcTree> tree_of(std::vector<std::uint64_t> codes, double resolution) {
   detail::radix_sort_codes(codes, 0);
   auto tree = std::make_unique<PartOcTree>(resolution);
   tree->build(codes);
@@ -160,11 +187,11 @@ std::unique_ptr<octomap::OcTree> tree_of(const std::vector<octomap::OcTreeKey>& 
 
 /// The labelled scene octree: every voxel tagged with its part, sorted stably by position, so that
 /// of two parts claiming a voxel the lower-numbered one comes first and keeps it.
-std::unique_ptr<LabelOcTree> labelled_tree(const VoxelScene& scene) {
+std::unique_ptr<LabelOcTree> labelled_tree(const VoxelScene& scene, const std::vector<std::vector<ColumnRun>>& runs) {
   std::vector<std::uint64_t> entries;
   entries.reserve(scene.voxel_count());
-  for (std::size_t i = 0; i < scene.parts.size(); ++i)
-    for (const auto& key : scene.parts[i].keys) entries.push_back(detail::morton_code(key) << 16 | (i + 1));
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    for_each_code(runs[i], [&](std::uint64_t code) { entries.push_back(code << 16 | (i + 1)); });
   detail::radix_sort_codes(entries, 16);
   std::size_t kept = 0;
   for (std::size_t e = 0; e < entries.size(); ++e)
@@ -319,6 +346,7 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
 
   const std::size_t n = assembly.parts.size();
   scene.parts.resize(n);
+  std::vector<std::vector<ColumnRun>> runs(n);  // until the grid is built from them
   std::size_t done = 0;
   std::mutex progress_mutex;
 #pragma omp parallel
@@ -327,9 +355,16 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
     for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
       const Part& part = assembly.parts[static_cast<std::size_t>(i)];
       PartVoxels& out = scene.parts[static_cast<std::size_t>(i)];
-      out.keys = part_keys(part.mesh, part.mass.bounds, scene.resolution, scene.origin);
-      if (options.octrees) out.tree = tree_of(out.keys, scene.resolution);
-      out.voxel_count = out.keys.size();
+      runs[static_cast<std::size_t>(i)] = part_runs(part.mesh, part.mass.bounds, scene.resolution, scene.origin);
+      const auto& own = runs[static_cast<std::size_t>(i)];
+      if (options.keep_keys) out.keys = keys_of(own);
+      if (options.octrees) {
+        std::vector<std::uint64_t> codes;
+        codes.reserve(voxel_count_of(own));
+        for_each_code(own, [&](std::uint64_t code) { codes.push_back(code); });
+        out.tree = tree_of(std::move(codes), scene.resolution);
+      }
+      out.voxel_count = voxel_count_of(own);
       out.mesh_volume = part.mass.volume;
       out.voxel_volume = static_cast<double>(out.voxel_count) * std::pow(scene.resolution, 3);
       if (options.progress) {
@@ -385,13 +420,10 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
 
   // Of two parts claiming a voxel (a tolerated overlap) the lower-numbered one keeps it, in the grid
   // and in the octree alike, whatever the thread count.
-  std::vector<const std::vector<octomap::OcTreeKey>*> keys_by_part;
-  for (const PartVoxels& part : scene.parts) keys_by_part.push_back(&part.keys);
-  scene.grid = LabelGrid(keys_by_part);
-  if (options.octrees) scene.labels = labelled_tree(scene);
-  if (!options.keep_keys)
-    for (PartVoxels& part : scene.parts)
-      std::vector<octomap::OcTreeKey>().swap(part.keys);  // `= {}` keeps the capacity
+  std::vector<const std::vector<ColumnRun>*> runs_by_part;
+  for (const auto& part_runs : runs) runs_by_part.push_back(&part_runs);
+  scene.grid = LabelGrid(runs_by_part);
+  if (options.octrees) scene.labels = labelled_tree(scene, runs);
   if (scene.conflicts())
     scene.warnings.push_back({assembly.source.string(),
                               "",
@@ -448,7 +480,12 @@ std::vector<fs::path> write_octrees(const VoxelScene& scene, const Assembly& ass
              "write_octrees needs the parts' keys; this scene was voxelised without VoxelOptions::keep_keys");
     std::unique_ptr<octomap::OcTree> built;
     const octomap::OcTree* tree = scene.parts[i].tree.get();
-    if (!tree) built = tree_of(scene.parts[i].keys, scene.resolution), tree = built.get();
+    if (!tree) {
+      std::vector<std::uint64_t> codes;
+      codes.reserve(scene.parts[i].keys.size());
+      for (const auto& key : scene.parts[i].keys) codes.push_back(detail::morton_code(key));
+      built = tree_of(std::move(codes), scene.resolution), tree = built.get();
+    }
     bool ok = false;
     {
       QuietStderr quiet;

@@ -6,7 +6,7 @@
 // busier bricks hold all 512 labels (1 KB). At 1 mm, 21,966 of the 1,000-part module grid's 22,062
 // bricks are of the first kind: the grid takes a seventh of the memory, and a ray's bricks stay in cache.
 // This is what the voxel engine queries (a lookup is two array reads and a shift instead of a
-// 16-level tree descent) and what the voxeliser fills directly from the parts' keys, without
+// 16-level tree descent) and what the voxeliser fills directly from the parts' column runs, without
 // sorting them.
 #pragma once
 
@@ -20,15 +20,22 @@
 
 namespace blockplan {
 
+/// One part's voxels in one column of keys: (x, y, z) for z in [z_begin, z_end), z_begin < z_end.
+/// What the voxeliser produces and the grid is built from: 8 bytes a run, where keys took 6 a voxel.
+struct ColumnRun {
+  std::uint16_t x, y, z_begin, z_end;
+  bool operator==(const ColumnRun& o) const { return x == o.x && y == o.y && z_begin == o.z_begin && z_end == o.z_end; }
+};
+
 class LabelGrid {
  public:
   static constexpr int kBrick = 8;  ///< voxels per brick edge
   static constexpr int kBrickCells = kBrick * kBrick * kBrick;
 
   LabelGrid() = default;
-  /// The grid over `keys_by_part[p]` (label p + 1). A voxel two parts claim stays with the
-  /// lower-numbered one, as in the labelled octree; `conflicts` counts the claims refused.
-  explicit LabelGrid(const std::vector<const std::vector<octomap::OcTreeKey>*>& keys_by_part);
+  /// The grid over the voxels of `runs_by_part[p]` (label p + 1). A voxel two parts claim stays
+  /// with the lower-numbered one, as in the labelled octree; `conflicts` counts the claims refused.
+  explicit LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_part);
 
   /// Label at grid coordinates (key − origin_key()); kNoPart outside the grid.
   PartLabel label(int x, int y, int z) const {
