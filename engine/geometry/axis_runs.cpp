@@ -60,25 +60,43 @@ AxisRuns::AxisRuns(const LabelGrid& grid, int axis, std::size_t parts) : part_ru
   std::vector<std::uint32_t> next(first.begin(), first.end() - 1);  // where column c's next run goes
   pass(
       [&](std::size_t column, int begin, int end, PartLabel label) {
-        runs_[next[column]++] = {static_cast<std::uint16_t>(begin), static_cast<std::uint16_t>(end - 1), label, false,
-                                 false};
+        runs_[next[column]++] = {static_cast<std::uint16_t>(begin), static_cast<std::uint16_t>(end - 1), label};
       },
       [&](std::size_t column, int end) { runs_[next[column] - 1].last = static_cast<std::uint16_t>(end - 1); });
 
-  std::vector<std::size_t> count(parts, 0);
+  column_last_.assign((runs_.size() + 63) / 64, 0);
   for (std::size_t c = 0; c < columns; ++c) {
     if (first[c] == first[c + 1]) continue;
-    runs_[first[c]].column_first = true;
-    runs_[first[c + 1] - 1].column_last = true;
+    const std::size_t k = first[c + 1] - 1;
+    column_last_[k / 64] |= std::uint64_t{1} << (k % 64);
   }
-  for (const Run& r : runs_) ++count[r.label - 1];
-  for (std::size_t p = 0; p < parts; ++p) part_runs_[p].reserve(count[p]);
-  for (std::uint32_t k = 0; k < runs_.size(); ++k) part_runs_[runs_[k].label - 1].push_back(k);
+  // each part's gaps, sized first so that each list is allocated once
+  std::vector<std::uint32_t> previous(parts, 0);
+  std::vector<std::size_t> bytes(parts, 0);
+  auto gap_bytes = [](std::uint32_t gap) {
+    std::size_t n = 1;
+    while (gap >>= 7) ++n;
+    return n;
+  };
+  for (std::uint32_t k = 0; k < runs_.size(); ++k) {
+    const std::size_t p = runs_[k].label - 1u;
+    bytes[p] += gap_bytes(k - previous[p]);
+    previous[p] = k;
+  }
+  for (std::size_t p = 0; p < parts; ++p) part_runs_[p].reserve(bytes[p]);
+  std::fill(previous.begin(), previous.end(), 0);
+  for (std::uint32_t k = 0; k < runs_.size(); ++k) {
+    const std::size_t p = runs_[k].label - 1u;
+    std::uint32_t gap = k - previous[p];
+    previous[p] = k;
+    for (; gap >= 0x80; gap >>= 7) part_runs_[p].push_back(static_cast<std::uint8_t>(gap | 0x80));
+    part_runs_[p].push_back(static_cast<std::uint8_t>(gap));
+  }
 }
 
 std::size_t AxisRuns::memory_bytes() const {
-  std::size_t bytes = runs_.capacity() * sizeof(Run);
-  for (const auto& p : part_runs_) bytes += p.capacity() * sizeof(std::uint32_t);
+  std::size_t bytes = runs_.capacity() * sizeof(Run) + column_last_.capacity() * sizeof(std::uint64_t);
+  for (const auto& p : part_runs_) bytes += p.capacity();
   return bytes;
 }
 

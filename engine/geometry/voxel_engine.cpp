@@ -168,48 +168,49 @@ class VoxelEngine final : public GeometryEngine {
     double best = std::numeric_limits<double>::infinity();
     int best_part = -1;
     for (std::size_t s : request.moving)
-      for (const GridVoxel& voxel : surface_[s]) {
-        int v[3] = {voxel.x, voxel.y, voxel.z};
-        bool front = false;
-        for (int k = 0; k < moving_axes && !front; ++k) {
-          v[axes[k]] += steps[k];
-          front = !moving[label(v[0], v[1], v[2])];
-          v[axes[k]] -= steps[k];
-        }
-        if (!front) continue;
-        const Eigen::Vector3d g(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5);
-        // the stretch of the ray inside the obstacles' bounds
-        const Eigen::Vector3d start = world_point(g);
-        double t0 = 0, t1 = std::min(reach, best);
-        for (int a = 0; a < 3 && t0 <= t1; ++a) {
-          if (u[a] == 0) {
-            if (start[a] < obstacles.min()[a] || start[a] > obstacles.max()[a]) t1 = -1;
-            continue;
+      for (const SurfaceRow& row : surface_[s])
+        for (int x = row.x_begin; x < row.x_end; ++x) {
+          int v[3] = {x, row.y, row.z};
+          bool front = false;
+          for (int k = 0; k < moving_axes && !front; ++k) {
+            v[axes[k]] += steps[k];
+            front = !moving[label(v[0], v[1], v[2])];
+            v[axes[k]] -= steps[k];
           }
-          double lo = (obstacles.min()[a] - start[a]) / u[a], hi = (obstacles.max()[a] - start[a]) / u[a];
-          if (lo > hi) std::swap(lo, hi);
-          t0 = std::max(t0, lo), t1 = std::min(t1, hi);
-        }
-        if (t0 > t1) continue;
-        const double limit = t1;
-        Walk w(g, d);
-        // on to the best hit so far, inclusive: of obstacles met at the same distance the lowest
-        // index wins, whichever ray meets it (t is not clamped, so that it passes `best`)
-        constexpr double kOn = std::numeric_limits<double>::infinity();
-        while (w.t < limit || w.t == best) {
-          const int l = grid_.probe(w.v[0], w.v[1], w.v[2]);
-          if (l == LabelGrid::kEmptyBrick) {
-            w.skip_brick(LabelGrid::kBrick, kOn);
-          } else {
-            if (l != kNoPart && request.obstacle[l - 1]) {
-              if (w.t < best || (w.t == best && l - 1 < best_part)) best = w.t, best_part = l - 1;
-              break;
+          if (!front) continue;
+          const Eigen::Vector3d g(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5);
+          // the stretch of the ray inside the obstacles' bounds
+          const Eigen::Vector3d start = world_point(g);
+          double t0 = 0, t1 = std::min(reach, best);
+          for (int a = 0; a < 3 && t0 <= t1; ++a) {
+            if (u[a] == 0) {
+              if (start[a] < obstacles.min()[a] || start[a] > obstacles.max()[a]) t1 = -1;
+              continue;
             }
-            w.advance(kOn);
+            double lo = (obstacles.min()[a] - start[a]) / u[a], hi = (obstacles.max()[a] - start[a]) / u[a];
+            if (lo > hi) std::swap(lo, hi);
+            t0 = std::max(t0, lo), t1 = std::min(t1, hi);
           }
-          if (outside_for_good(w.v, w.step)) break;
+          if (t0 > t1) continue;
+          const double limit = t1;
+          Walk w(g, d);
+          // on to the best hit so far, inclusive: of obstacles met at the same distance the lowest
+          // index wins, whichever ray meets it (t is not clamped, so that it passes `best`)
+          constexpr double kOn = std::numeric_limits<double>::infinity();
+          while (w.t < limit || w.t == best) {
+            const int l = grid_.probe(w.v[0], w.v[1], w.v[2]);
+            if (l == LabelGrid::kEmptyBrick) {
+              w.skip_brick(LabelGrid::kBrick, kOn);
+            } else {
+              if (l != kNoPart && request.obstacle[l - 1]) {
+                if (w.t < best || (w.t == best && l - 1 < best_part)) best = w.t, best_part = l - 1;
+                break;
+              }
+              w.advance(kOn);
+            }
+            if (outside_for_good(w.v, w.step)) break;
+          }
         }
-      }
     if (best_part < 0) return {};
     return {best_part, std::max(0.0, best - 0.5 * resolution_)};
   }
@@ -235,8 +236,11 @@ class VoxelEngine final : public GeometryEngine {
     return p;
   }
 
-  struct GridVoxel {
-    std::uint16_t x, y, z;  ///< grid coordinates (key − origin_key), 16 bits as keys are
+  /// Surface voxels [x_begin, x_end) of the row (y, z), grid coordinates (key − origin_key, 16 bits
+  /// as keys are): 8 bytes a row, where a voxel each took 6. At 10,000 parts the module grid's
+  /// thin parts are nearly all surface, and their 33 million surface voxels took 200 MB.
+  struct SurfaceRow {
+    std::uint16_t x_begin, x_end, y, z;
   };
 
   /// sweep() along an axis, on its runs: the same rays (one from each front voxel, entering the
@@ -254,30 +258,35 @@ class VoxelEngine final : public GeometryEngine {
     int best_part = -1;
     using Run = detail::AxisRuns::Run;
     for (std::size_t s : request.moving)
-      for (const std::uint32_t own : axis.part_runs(s)) {
+      axis.for_each_run_of(s, [&](std::uint32_t own) {
+        // the end of its column along the motion: nothing lies beyond run k
+        auto column_end = [&](std::size_t k) { return step > 0 ? axis.column_last(k) : axis.column_first(k); };
+        if (column_end(own)) return;
         const Run& run = runs[own];
-        if (step > 0 ? run.column_last : run.column_first) continue;  // nothing ahead in its column
-        const int front = step > 0 ? run.last : run.begin;            // its last voxel along the motion
-        const Run* ahead = &run + step;
-        if (moving[ahead->label] && (step > 0 ? ahead->begin == run.last + 1 : ahead->last + 1 == run.begin))
-          continue;  // the voxel ahead moves too: not a front voxel
-        for (;; ahead += step) {
-          if (request.obstacle[ahead->label - 1]) {
-            const std::int64_t m = step > 0 ? ahead->begin - front : front - ahead->last;
-            const int part = ahead->label - 1;
+        const int front = step > 0 ? run.last : run.begin;                       // its last voxel along the motion
+        auto next = [step](std::size_t k) { return step > 0 ? k + 1 : k - 1; };  // k is not its column's end
+        std::size_t k = next(own);
+        if (moving[runs[k].label] && (step > 0 ? runs[k].begin == run.last + 1 : runs[k].last + 1 == run.begin))
+          return;  // the voxel ahead moves too: not a front voxel
+        for (;; k = next(k)) {
+          const Run& ahead = runs[k];
+          if (request.obstacle[ahead.label - 1]) {
+            const std::int64_t m = step > 0 ? ahead.begin - front : front - ahead.last;
+            const int part = ahead.label - 1;
             if (m < most && (m < best || (m == best && part < best_part))) best = m, best_part = part;
             break;
           }
-          if (step > 0 ? ahead->column_last : ahead->column_first) break;
+          if (column_end(k)) break;
         }
-      }
+      });
     if (best_part < 0) return {};
     return {best_part, std::max(0.0, static_cast<double>(best - 1) * resolution_)};
   }
 
-  /// The voxels labelled `own` with a face neighbour of another label, brick by brick within
-  /// `bounds` (the part's, model units; its voxel centres lie inside it, a voxel of margin kept).
-  std::vector<GridVoxel> surface_of(const Box3& bounds, PartLabel own) const {
+  /// The voxels labelled `own` with a face neighbour of another label, row by row within `bounds`
+  /// (the part's, model units; its voxel centres lie inside it, a voxel of margin kept), each row of
+  /// bricks decoded once.
+  std::vector<SurfaceRow> surface_of(const Box3& bounds, PartLabel own) const {
     constexpr int B = LabelGrid::kBrick;
     int lo[3], hi[3];
     const Eigen::Vector3d g0 = grid_point(bounds.min()), g1 = grid_point(bounds.max());
@@ -286,24 +295,40 @@ class VoxelEngine final : public GeometryEngine {
       hi[a] = static_cast<int>(std::min(extent_[a] - 1.0, std::floor(g1[a]) + 1));
       if (lo[a] > hi[a]) return {};
     }
-    std::vector<GridVoxel> surface;
-    PartLabel scratch[LabelGrid::kBrickCells];
+    const int bx0 = lo[0] / B, bx1 = hi[0] / B;
+    thread_local std::vector<PartLabel> scratch;  // the decoded packed bricks of one row of bricks
+    thread_local std::vector<const PartLabel*> row_bricks;
+    scratch.resize(static_cast<std::size_t>(bx1 - bx0 + 1) * LabelGrid::kBrickCells);
+    row_bricks.resize(static_cast<std::size_t>(bx1 - bx0 + 1));
+    std::vector<SurfaceRow> surface;
     for (int bz = lo[2] / B; bz <= hi[2] / B; ++bz)
-      for (int by = lo[1] / B; by <= hi[1] / B; ++by)
-        for (int bx = lo[0] / B; bx <= hi[0] / B; ++bx) {
-          if (!grid_.brick_may_hold(bx, by, bz, own)) continue;
-          const PartLabel* cells = grid_.brick_labels(bx, by, bz, scratch);
-          for (int z = std::max(lo[2], bz * B); z <= std::min(hi[2], bz * B + B - 1); ++z)
-            for (int y = std::max(lo[1], by * B); y <= std::min(hi[1], by * B + B - 1); ++y)
-              for (int x = std::max(lo[0], bx * B); x <= std::min(hi[0], bx * B + B - 1); ++x) {
-                if (cells[LabelGrid::cell_in_brick(x, y, z)] != own) continue;
-                if (label(x - 1, y, z) != own || label(x + 1, y, z) != own || label(x, y - 1, z) != own ||
-                    label(x, y + 1, z) != own || label(x, y, z - 1) != own || label(x, y, z + 1) != own)
-                  surface.push_back(
-                      {static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::uint16_t>(z)});
-              }
+      for (int by = lo[1] / B; by <= hi[1] / B; ++by) {
+        bool any = false;
+        for (int bx = bx0; bx <= bx1; ++bx) {
+          const auto k = static_cast<std::size_t>(bx - bx0);
+          row_bricks[k] = grid_.brick_may_hold(bx, by, bz, own)
+                              ? grid_.brick_labels(bx, by, bz, scratch.data() + k * LabelGrid::kBrickCells)
+                              : nullptr;
+          any = any || row_bricks[k];
         }
-    surface.shrink_to_fit();  // held through planning: a third of it was growth slack
+        if (!any) continue;
+        auto on_surface = [&](int x, int y, int z) {
+          const PartLabel* cells = row_bricks[static_cast<std::size_t>(x / B - bx0)];
+          if (!cells || cells[LabelGrid::cell_in_brick(x, y, z)] != own) return false;
+          return label(x - 1, y, z) != own || label(x + 1, y, z) != own || label(x, y - 1, z) != own ||
+                 label(x, y + 1, z) != own || label(x, y, z - 1) != own || label(x, y, z + 1) != own;
+        };
+        for (int z = std::max(lo[2], bz * B); z <= std::min(hi[2], bz * B + B - 1); ++z)
+          for (int y = std::max(lo[1], by * B); y <= std::min(hi[1], by * B + B - 1); ++y)
+            for (int x = lo[0]; x <= hi[0]; ++x) {
+              if (!on_surface(x, y, z)) continue;
+              const int begin = x;
+              while (x + 1 <= hi[0] && on_surface(x + 1, y, z)) ++x;
+              surface.push_back({static_cast<std::uint16_t>(begin), static_cast<std::uint16_t>(x + 1),
+                                 static_cast<std::uint16_t>(y), static_cast<std::uint16_t>(z)});
+            }
+      }
+    surface.shrink_to_fit();  // held through planning
     return surface;
   }
 
@@ -313,7 +338,7 @@ class VoxelEngine final : public GeometryEngine {
   Eigen::Vector3d origin_;  ///< VoxelScene::origin
   int origin_key_[3] = {0, 0, 0};
   int extent_[3] = {0, 0, 0};  ///< the grid's size in voxels
-  std::vector<std::vector<GridVoxel>> surface_;
+  std::vector<std::vector<SurfaceRow>> surface_;
   detail::AxisRuns runs_[3];  ///< per axis; empty where its columns would outweigh the grid
 };
 
