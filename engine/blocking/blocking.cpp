@@ -180,7 +180,7 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
   std::size_t entries = 0;
   for (std::size_t begin = 0; begin < rows.size(); begin += block) {
     const std::size_t end = std::min(rows.size(), begin + block);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (end - begin > 1)
     for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(begin); k < static_cast<std::ptrdiff_t>(end); ++k)
       compute_row(rows[static_cast<std::size_t>(k)]);
     for (std::size_t k = begin; k < end; ++k) entries += dig.rows[rows[k]].size();

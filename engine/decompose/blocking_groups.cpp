@@ -95,7 +95,7 @@ std::vector<BlockingGroup> blocking_groups(const Assembly& assembly, const Liais
   for (const Eigen::Vector3d& d : candidate_directions(graph, in_node, options.max_directions)) {
     // blocked_by[i]: the parts that stop part i moving alone along d
     std::vector<std::vector<int>> blocked_by(n);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (n > 1)
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii), p = parts[i];
       std::vector<char> blocker(n, 0);
