@@ -246,8 +246,8 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     for (std::size_t begin = 0; begin < queue.size();) {
       const std::size_t end = std::min(queue.size(), begin == 0 ? 1 : begin + batch);  // the axis alone first
       for (std::size_t k = begin; k < end; ++k) out.directions_tried += queue[k]->swept ? 0 : 1;
-      // a team only for a batch (the axis alone is swept on this thread: waking a team for one
-      // sweep cost a scheduler slice whenever the machine was busy)
+        // a team only for a batch (the axis alone is swept on this thread: waking a team for one
+        // sweep cost a scheduler slice whenever the machine was busy)
 #pragma omp parallel for schedule(dynamic, 1) if (end - begin > 1)
       for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(begin); k < static_cast<std::ptrdiff_t>(end); ++k)
         sweep(*queue[static_cast<std::size_t>(k)]);
