@@ -164,55 +164,7 @@ class VoxelEngine final : public GeometryEngine {
     const double reach = request.distance + resolution_;  // Walk's t is a distance, model units
     if (moving_axes == 1 && !runs_[axes[0]].empty())
       return axis_sweep(request, moving, runs_[axes[0]], steps[0], reach);
-    const Eigen::Vector3d d = u / resolution_;
-    double best = std::numeric_limits<double>::infinity();
-    int best_part = -1;
-    for (std::size_t s : request.moving)
-      for (const SurfaceRow& row : surface_[s])
-        for (int x = row.x_begin; x < row.x_end; ++x) {
-          int v[3] = {x, row.y, row.z};
-          bool front = false;
-          for (int k = 0; k < moving_axes && !front; ++k) {
-            v[axes[k]] += steps[k];
-            front = !moving[label(v[0], v[1], v[2])];
-            v[axes[k]] -= steps[k];
-          }
-          if (!front) continue;
-          const Eigen::Vector3d g(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5);
-          // the stretch of the ray inside the obstacles' bounds
-          const Eigen::Vector3d start = world_point(g);
-          double t0 = 0, t1 = std::min(reach, best);
-          for (int a = 0; a < 3 && t0 <= t1; ++a) {
-            if (u[a] == 0) {
-              if (start[a] < obstacles.min()[a] || start[a] > obstacles.max()[a]) t1 = -1;
-              continue;
-            }
-            double lo = (obstacles.min()[a] - start[a]) / u[a], hi = (obstacles.max()[a] - start[a]) / u[a];
-            if (lo > hi) std::swap(lo, hi);
-            t0 = std::max(t0, lo), t1 = std::min(t1, hi);
-          }
-          if (t0 > t1) continue;
-          const double limit = t1;
-          Walk w(g, d);
-          // on to the best hit so far, inclusive: of obstacles met at the same distance the lowest
-          // index wins, whichever ray meets it (t is not clamped, so that it passes `best`)
-          constexpr double kOn = std::numeric_limits<double>::infinity();
-          while (w.t < limit || w.t == best) {
-            const int l = grid_.probe(w.v[0], w.v[1], w.v[2]);
-            if (l == LabelGrid::kEmptyBrick) {
-              w.skip_brick(LabelGrid::kBrick, kOn);
-            } else {
-              if (l != kNoPart && request.obstacle[l - 1]) {
-                if (w.t < best || (w.t == best && l - 1 < best_part)) best = w.t, best_part = l - 1;
-                break;
-              }
-              w.advance(kOn);
-            }
-            if (outside_for_good(w.v, w.step)) break;
-          }
-        }
-    if (best_part < 0) return {};
-    return {best_part, std::max(0.0, best - 0.5 * resolution_)};
+    return tilted_sweep(request, moving, axes, steps, moving_axes, obstacles, reach);
   }
 
  private:
@@ -242,6 +194,72 @@ class VoxelEngine final : public GeometryEngine {
   struct SurfaceRow {
     std::uint16_t x_begin, x_end, y, z;
   };
+
+  /// sweep() along a direction off the axes: a ray from the centre of each front voxel. Every ray
+  /// starts at a voxel centre, so every ray crosses the same voxels relative to its start at the
+  /// same distances: the walk (Amanatides & Woo) is made once per sweep, and each ray looks up the
+  /// grid at its start plus each step. On the 1,000-part module grid a ray went 14 voxels on
+  /// average, most of them through air inside occupied bricks, where the walk's own arithmetic
+  /// was a third of the time.
+  SweepHit tilted_sweep(const SweepRequest& request, const std::vector<char>& moving, const int axes[3],
+                        const int steps[3], int moving_axes, const Box3& obstacles, double reach) const {
+    const Eigen::Vector3d& u = request.direction;
+    struct Step {
+      int offset[3];  ///< the voxel entered, from the ray's first
+      double t;       ///< where it is entered, model units
+    };
+    thread_local std::vector<Step> path;
+    path.clear();
+    Walk walk(Eigen::Vector3d(0.5, 0.5, 0.5), u / resolution_);
+    path.push_back({{0, 0, 0}, 0.0});
+    auto step_of = [&](std::size_t k) -> const Step& {
+      while (path.size() <= k) {
+        walk.advance(std::numeric_limits<double>::infinity());
+        path.push_back({{walk.v[0], walk.v[1], walk.v[2]}, walk.t});
+      }
+      return path[k];
+    };
+    double best = std::numeric_limits<double>::infinity();
+    int best_part = -1;
+    for (std::size_t s : request.moving)
+      for (const SurfaceRow& row : surface_[s])
+        for (int x = row.x_begin; x < row.x_end; ++x) {
+          int v[3] = {x, row.y, row.z};
+          bool front = false;
+          for (int k = 0; k < moving_axes && !front; ++k) {
+            v[axes[k]] += steps[k];
+            front = !moving[label(v[0], v[1], v[2])];
+            v[axes[k]] -= steps[k];
+          }
+          if (!front) continue;
+          // the stretch of the ray inside the obstacles' bounds
+          const Eigen::Vector3d start = world_point(Eigen::Vector3d(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5));
+          double t0 = 0, t1 = std::min(reach, best);
+          for (int a = 0; a < 3 && t0 <= t1; ++a) {
+            if (u[a] == 0) {
+              if (start[a] < obstacles.min()[a] || start[a] > obstacles.max()[a]) t1 = -1;
+              continue;
+            }
+            double lo = (obstacles.min()[a] - start[a]) / u[a], hi = (obstacles.max()[a] - start[a]) / u[a];
+            if (lo > hi) std::swap(lo, hi);
+            t0 = std::max(t0, lo), t1 = std::min(t1, hi);
+          }
+          if (t0 > t1) continue;
+          // on to the best hit so far, inclusive: of obstacles met at the same distance the lowest
+          // index wins, whichever ray meets it
+          for (std::size_t k = 0;; ++k) {
+            const Step& at = step_of(k);
+            if (at.t >= t1 && at.t != best) break;
+            const int l = grid_.probe(v[0] + at.offset[0], v[1] + at.offset[1], v[2] + at.offset[2]);
+            if (l > 0 && request.obstacle[static_cast<std::size_t>(l - 1)]) {
+              if (at.t < best || (at.t == best && l - 1 < best_part)) best = at.t, best_part = l - 1;
+              break;
+            }
+          }
+        }
+    if (best_part < 0) return {};
+    return {best_part, std::max(0.0, best - 0.5 * resolution_)};
+  }
 
   /// sweep() along an axis, on its runs: the same rays (one from each front voxel, entering the
   /// voxels ahead of it at (m − ½) voxel edges for m = 1, 2, ...), but each steps from run to run of
