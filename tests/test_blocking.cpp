@@ -193,6 +193,37 @@ TEST_CASE("rows asked for alone equal the same rows of the whole DIG; a row depe
   CHECK_THROWS_AS(compute_dig(s->assembly, s->contacts, *s->engine, o), Error);
 }
 
+/// Tilted rays through the scene, from outside the grid and from within: points sampled densely
+/// along each must lie in the part of the segment that covers them (points within 1e-6 of a
+/// segment's end are skipped: there the voxel is a tie). Returns the points checked, and those in a part.
+std::pair<int, int> check_tilted_rays(const Assembly& a, const VoxelScene& scene, const GeometryEngine& engine,
+                                      double length) {
+  std::vector<RaySegment> segments;
+  int checked = 0, inside = 0;
+  const Vector3d centre = a.bounds().center();
+  for (int k = 0; k < 40; ++k) {
+    // directions spread over the sphere (a golden-angle spiral)
+    const double z = 1 - (k + 0.5) / 20.0, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2.399963 * k;
+    const Vector3d u(r * std::cos(phi), r * std::sin(phi), z);
+    for (const Vector3d& origin : {Vector3d(centre - length / 2 * u), Vector3d(centre + Vector3d(3.1, -2.7, 1.3))}) {
+      engine.trace(origin, u, length, segments);
+      for (double t = 0.013; t < length; t += 0.37) {
+        bool tie = false;
+        int from_ray = -1;
+        for (const auto& s : segments) {
+          if (std::abs(t - s.enter) < 1e-6 || std::abs(t - s.exit) < 1e-6) tie = true;
+          if (t >= s.enter && t < s.exit) from_ray = s.part;
+        }
+        if (tie) continue;
+        CHECK(from_ray == scene.part_at(Vector3d(origin + t * u)));
+        ++checked;
+        if (from_ray >= 0) ++inside;
+      }
+    }
+  }
+  return {checked, inside};
+}
+
 TEST_CASE("the voxel engine's rays see exactly the labelled scene") {
   const Assembly a = assembly_of(products::module_box());
   VoxelOptions o;
@@ -218,33 +249,27 @@ TEST_CASE("the voxel engine's rays see exactly the labelled scene") {
     CHECK(checked > 1000);
   }
   SUBCASE("tilted rays step over empty bricks and still see every voxel they cross") {
-    // Points sampled densely along each ray must lie in the part of the segment that covers them
-    // (points within 1e-6 of a segment's end are skipped: there the voxel is a tie).
-    int checked = 0, inside = 0;
-    const Vector3d centre = a.bounds().center();
-    for (int k = 0; k < 40; ++k) {
-      // directions spread over the sphere (a golden-angle spiral), from outside the grid and from within
-      const double z = 1 - (k + 0.5) / 20.0, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2.399963 * k;
-      const Vector3d u(r * std::cos(phi), r * std::sin(phi), z);
-      for (const Vector3d& origin : {Vector3d(centre - 150 * u), Vector3d(centre + Vector3d(3.1, -2.7, 1.3))}) {
-        engine->trace(origin, u, 300, segments);
-        for (double t = 0.013; t < 300; t += 0.37) {
-          bool tie = false;
-          int from_ray = -1;
-          for (const auto& s : segments) {
-            if (std::abs(t - s.enter) < 1e-6 || std::abs(t - s.exit) < 1e-6) tie = true;
-            if (t >= s.enter && t < s.exit) from_ray = s.part;
-          }
-          if (tie) continue;
-          CHECK(from_ray == scene.part_at(Vector3d(origin + t * u)));
-          ++checked;
-          if (from_ray >= 0) ++inside;
-        }
-      }
-    }
+    const auto [checked, inside] = check_tilted_rays(a, scene, *engine, 300);
     CHECK(checked > 50000);
     CHECK(inside > 5000);
   }
+}
+
+TEST_CASE("rays step over bricks one part fills alone and still see every voxel they cross") {
+  // two solid blocks, one on the other, and a thin plate on top reaching past them: most bricks of
+  // the blocks are interior (filled by one part), the rest hold boundaries
+  const Assembly a = make_assembly("solid", Units::mm,
+                                   {{"lower", make_box({0, 0, 0}, {40, 30, 20})},
+                                    {"upper", make_box({0, 0, 20}, {40, 30, 37})},
+                                    {"plate", make_box({-5, 5.2, 37}, {45, 25.1, 37.9})}});
+  VoxelOptions o;
+  o.resolution = 0.5;
+  const VoxelScene scene = voxelize(a, o);
+  REQUIRE(scene.grid.uniform_bricks() > 100);
+  const auto engine = make_voxel_engine(scene, a);
+  const auto [checked, inside] = check_tilted_rays(a, scene, *engine, 120);
+  CHECK(checked > 10000);
+  CHECK(inside > 5000);
 }
 
 TEST_CASE("dig CLI writes the CSV: a header of names, one row per part") {

@@ -367,7 +367,10 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("bricks of up to four labels are packed, busier ones held whole; both answer as the octree does") {
+TEST_CASE(
+    "bricks of one part alone hold no labels, of up to four are packed, busier ones held whole; all answer as the "
+    "octree "
+    "does") {
   // 1.5 mm cubes 2 mm apart at 0.5 mm: a 4 mm brick meets eight of them (held whole); a plate
   // beside them fills bricks of one or two labels (packed), some voxels on its edge beside an
   // empty one in their pair of codes
@@ -379,13 +382,15 @@ TEST_CASE("bricks of up to four labels are packed, busier ones held whole; both 
         parts.push_back({"cube" + std::to_string(parts.size()), make_box(low, low + Vector3d(1.5, 1.5, 1.5))});
       }
   parts.push_back({"plate", make_box({10.7, 0, 0}, {30, 20, 3.1})});  // from an odd voxel column, x = 21
+  parts.push_back({"block", make_box({32, 0, 0}, {42, 10, 10})});     // 20 voxels across: whole bricks of it alone
   const Assembly a = make_assembly("bricks", Units::mm, parts);
   VoxelOptions o;
   o.resolution = 0.5;
   const VoxelScene s = voxelize(a, o);
   const LabelGrid& grid = s.grid;
   CHECK(grid.packed_bricks() > 0);
-  CHECK(grid.allocated_bricks() > grid.packed_bricks());
+  CHECK(grid.uniform_bricks() > 0);
+  CHECK(grid.allocated_bricks() > grid.packed_bricks() + grid.uniform_bricks());
   std::size_t checked = 0;
   for (std::size_t i = 0; i < s.parts.size(); ++i)
     for (const auto& key : s.parts[i].keys)
@@ -400,7 +405,7 @@ TEST_CASE("bricks of up to four labels are packed, busier ones held whole; both 
   // every brick's labels, as the engine reads them whole, against voxel lookups
   constexpr int B = LabelGrid::kBrick;
   PartLabel scratch[LabelGrid::kBrickCells];
-  std::size_t bricks = 0;
+  std::size_t bricks = 0, whole_bricks = 0;
   for (int bz = 0; bz < grid.bricks(2); ++bz)
     for (int by = 0; by < grid.bricks(1); ++by)
       for (int bx = 0; bx < grid.bricks(0); ++bx) {
@@ -414,6 +419,11 @@ TEST_CASE("bricks of up to four labels are packed, busier ones held whole; both 
               REQUIRE((grid.probe(x, y, z) == LabelGrid::kEmptyBrick) == !cells);
               held.insert(l);
             }
+        // a walk steps over the brick whole exactly where one part fills it
+        const int probed = grid.walk_probe(bx * B, by * B, bz * B);
+        REQUIRE((probed != LabelGrid::kEmptyBrick && (probed & LabelGrid::kWholeBrick)) ==
+                (held.size() == 1 && !held.count(kNoPart)));
+        whole_bricks += held.size() == 1 && !held.count(kNoPart);
         for (PartLabel l = 1; l <= s.parts.size(); ++l)
           if (held.count(l)) REQUIRE(grid.brick_may_hold(bx, by, bz, l));
         if (cells && held.size() - held.count(kNoPart) <= 3)  // packed: its palette is searched
@@ -422,6 +432,7 @@ TEST_CASE("bricks of up to four labels are packed, busier ones held whole; both 
         bricks += cells != nullptr;
       }
   CHECK(bricks == grid.allocated_bricks());
+  CHECK(whole_bricks == grid.uniform_bricks());
 }
 
 TEST_CASE("a speck far below the assembly's scale does not set the default edge; it is named, not refused") {

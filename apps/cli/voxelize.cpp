@@ -41,6 +41,11 @@ int run(const VoxelizeOptions& o) {
   }
   std::printf("\nvoxels     %zu in %.3f s; octrees hold %.1f MiB\n", scene.voxel_count(), seconds,
               scene.memory_bytes() / 1048576.0);
+  const LabelGrid& grid = scene.grid;
+  const std::size_t packed = grid.packed_bricks(), uniform = grid.uniform_bricks();
+  std::printf("grid       %zu bricks of %d³ hold parts: %zu filled by one part, %zu packed, %zu whole; %.1f MiB\n",
+              grid.allocated_bricks(), LabelGrid::kBrick, uniform, packed, grid.allocated_bricks() - uniform - packed,
+              grid.memory_bytes() / 1048576.0);
   std::printf("wrote      %zu part octrees (.bt) and scene.ot to %s\n", files.size() - 1, o.out.c_str());
   return 0;
 }

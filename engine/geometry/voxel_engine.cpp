@@ -1,7 +1,7 @@
 // The voxel engine: rays and sweeps traversed by 3D DDA (Amanatides & Woo) through the scene's label
-// grid (label_grid.hpp), which holds exactly the labelled octree's labels (tested). Empty 8³ bricks
-// are crossed in one step; sweeps along an axis step from run to run of the grid's columns
-// (axis_runs.hpp) instead of from voxel to voxel.
+// grid (label_grid.hpp), which holds exactly the labelled octree's labels (tested). Empty 8³ bricks,
+// and bricks one part fills alone, are crossed in one step; sweeps along an axis step from run to run
+// of the grid's columns (axis_runs.hpp) instead of from voxel to voxel.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -125,15 +125,16 @@ class VoxelEngine final : public GeometryEngine {
     int current = -1;
     double enter = 0;
     while (w.t < t_max) {
-      const int l = grid_.probe(w.v[0], w.v[1], w.v[2]);
-      const bool empty = l == LabelGrid::kEmptyBrick;
-      const int part = l == LabelGrid::kEmptyBrick || l == kNoPart ? -1 : l - 1;
+      const int probed = grid_.walk_probe(w.v[0], w.v[1], w.v[2]);
+      const bool whole_brick = probed == LabelGrid::kEmptyBrick || (probed & LabelGrid::kWholeBrick);
+      const int l = probed == LabelGrid::kEmptyBrick ? kNoPart : probed & ~LabelGrid::kWholeBrick;
+      const int part = l == kNoPart ? -1 : l - 1;
       if (part != current) {
         if (current >= 0) out.push_back({current, enter, w.t});
         current = part;
         enter = w.t;
       }
-      if (empty) w.skip_brick(LabelGrid::kBrick, t_max);
+      if (whole_brick) w.skip_brick(LabelGrid::kBrick, t_max);
       else w.advance(t_max);
       if (outside_for_good(w.v, w.step)) break;
     }

@@ -33,9 +33,9 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_p
   // brick by brick copied and page-faulted them about twice over, and grid order keeps the bricks a
   // ray crosses near one another in memory.
   for (const auto* runs : runs_by_part)
-    for (const ColumnRun& r : *runs) for_each_brick(r, [](std::int32_t& b, int, int) { b = 0; });
-  std::int32_t allocated = 0;
-  for (std::int32_t& b : index_)
+    for (const ColumnRun& r : *runs) for_each_brick(r, [](std::uint32_t& b, int, int) { b = 0; });
+  std::uint32_t allocated = 0;
+  for (std::uint32_t& b : index_)
     if (b == 0) b = allocated++;
 
   // Each brick's labels in part order, air first, up to four: which bricks pack is known before any
@@ -48,7 +48,7 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_p
   for (std::size_t p = 0; p < runs_by_part.size(); ++p) {
     const auto label = static_cast<PartLabel>(p + 1);
     for (const ColumnRun& r : *runs_by_part[p])
-      for_each_brick(r, [&](std::int32_t b, int, int) {
+      for_each_brick(r, [&](std::uint32_t b, int, int) {
         Palette& palette = palettes[static_cast<std::size_t>(b)];
         if (palette.used > 4 || palette.labels[palette.used - 1] == label) return;  // held whole, or seen
         if (palette.used < 4) palette.labels[palette.used] = label;
@@ -57,15 +57,15 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_p
   }
   packed_.reserve(static_cast<std::size_t>(
       std::count_if(palettes.begin(), palettes.end(), [](const Palette& p) { return p.used <= 4; })));
-  std::int32_t whole = 0;
-  for (std::int32_t& b : index_) {
+  std::uint32_t whole = 0;
+  for (std::uint32_t& b : index_) {
     if (b == kNoBrick) continue;
     const Palette& palette = palettes[static_cast<std::size_t>(b)];
     if (palette.used > 4) {
-      b = whole++;
+      b = entry(kFull, whole++);
       continue;
     }
-    b = kNoBrick - 1 - static_cast<std::int32_t>(packed_.size());
+    b = entry(kPacked, static_cast<std::uint32_t>(packed_.size()));
     packed_.emplace_back();  // all codes 0: air
     std::copy(std::begin(palette.labels), std::end(palette.labels), packed_.back().palette);
   }
@@ -76,9 +76,9 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_p
     const auto label = static_cast<PartLabel>(p + 1);
     for (const ColumnRun& r : *runs_by_part[p]) {
       const int x = r.x - lo[0], y = r.y - lo[1];
-      for_each_brick(r, [&](std::int32_t b, int z_begin, int z_end) {
-        if (b >= 0) {
-          PartLabel* cells = full_.data() + static_cast<std::size_t>(b) * kBrickCells;
+      for_each_brick(r, [&](std::uint32_t b, int z_begin, int z_end) {
+        if (b >> kTagShift == kFull) {
+          PartLabel* cells = full_.data() + static_cast<std::size_t>(b & kPayload) * kBrickCells;
           for (int z = z_begin; z < z_end; ++z) {
             PartLabel& l = cells[cell_in_brick(x, y, z)];
             if (l == kNoPart) l = label;
@@ -86,7 +86,7 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_p
           }
           return;
         }
-        PackedBrick& brick = packed_[static_cast<std::size_t>(kNoBrick - 1 - b)];
+        PackedBrick& brick = packed_[b & kPayload];
         std::uint64_t code = 1;
         while (brick.palette[code] != label) ++code;
         for (int z = z_begin; z < z_end; ++z) {
@@ -99,13 +99,38 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_p
       });
     }
   }
+  // A brick one part fills alone needs no labels: its index entry names the part (a walk steps over
+  // it whole). Solid parts' interiors are mostly such bricks; the packed bricks left keep grid order.
+  std::size_t kept = 0;
+  for (std::uint32_t& b : index_) {
+    if (b >> kTagShift != kPacked) continue;
+    const PackedBrick& brick = packed_[b & kPayload];
+    const bool filled = std::all_of(std::begin(brick.codes), std::end(brick.codes),
+                                    [](std::uint64_t w) { return w == 0x5555555555555555u; });  // every code 1
+    if (filled) {
+      b = entry(kUniform, brick.palette[1]);
+      ++uniform_bricks_;
+    } else {
+      packed_[kept] = brick;
+      b = entry(kPacked, static_cast<std::uint32_t>(kept++));
+    }
+  }
+  packed_.resize(kept);
+  packed_.shrink_to_fit();
 }
 
 const PartLabel* LabelGrid::brick_labels(int bx, int by, int bz, PartLabel* scratch) const {
-  const std::int32_t b = index_[brick_at(bx * kBrick, by * kBrick, bz * kBrick)];
-  if (b == kNoBrick) return nullptr;
-  if (b >= 0) return full_.data() + static_cast<std::size_t>(b) * kBrickCells;
-  const PackedBrick& brick = packed_[static_cast<std::size_t>(kNoBrick - 1 - b)];
+  const std::uint32_t b = index_[brick_at(bx * kBrick, by * kBrick, bz * kBrick)];
+  switch (b >> kTagShift) {
+    case kFull:
+      return full_.data() + static_cast<std::size_t>(b & kPayload) * kBrickCells;
+    case kUniform:
+      std::fill(scratch, scratch + kBrickCells, static_cast<PartLabel>(b & kPayload));
+      return scratch;
+    case kEmpty:
+      return nullptr;
+  }
+  const PackedBrick& brick = packed_[b & kPayload];
   // two voxels a lookup: the labels of each 4-bit pair of codes, low voxel in the low half
   std::uint32_t pairs[16];
   for (int n = 0; n < 16; ++n)
@@ -118,10 +143,16 @@ const PartLabel* LabelGrid::brick_labels(int bx, int by, int bz, PartLabel* scra
 }
 
 bool LabelGrid::brick_may_hold(int bx, int by, int bz, PartLabel label) const {
-  const std::int32_t b = index_[brick_at(bx * kBrick, by * kBrick, bz * kBrick)];
-  if (b == kNoBrick) return false;
-  if (b >= 0) return true;
-  const PackedBrick& brick = packed_[static_cast<std::size_t>(kNoBrick - 1 - b)];
+  const std::uint32_t b = index_[brick_at(bx * kBrick, by * kBrick, bz * kBrick)];
+  switch (b >> kTagShift) {
+    case kFull:
+      return true;
+    case kUniform:
+      return (b & kPayload) == label;
+    case kEmpty:
+      return false;
+  }
+  const PackedBrick& brick = packed_[b & kPayload];
   return std::find(std::begin(brick.palette), std::end(brick.palette), label) != std::end(brick.palette);
 }
 

@@ -1,8 +1,9 @@
 // The labelled scene as a blocked grid: which part fills each voxel, found by index arithmetic.
 //
 // The grid spans the box of all parts' keys. It is cut into bricks of 8³ voxels; a brick holds its
-// labels only where some part is, so empty space costs 4 bytes a brick. A brick of air and at most
-// three parts holds two bits a voxel and its four labels, 136 bytes; only
+// labels only where some part is, so empty space costs 4 bytes a brick, and so does a brick one part
+// fills alone (a solid part's interior). A brick of air and at most three parts holds two bits a
+// voxel and its four labels, 136 bytes; only
 // busier bricks hold all 512 labels (1 KB). At 1 mm, 21,966 of the 1,000-part module grid's 22,062
 // bricks are of the first kind: the grid takes a seventh of the memory, and a ray's bricks stay in cache.
 // This is what the voxel engine queries (a lookup is two array reads and a shift instead of a
@@ -46,13 +47,27 @@ class LabelGrid {
   /// (and outside the grid): what a ray walk asks, so that it can step over the brick.
   static constexpr int kEmptyBrick = -1;
   int probe(int x, int y, int z) const {
+    const int l = walk_probe(x, y, z);
+    return l == kEmptyBrick ? l : l & kLabelBits;
+  }
+  /// probe(), with kWholeBrick added where the voxel's whole brick holds its label alone (one part's
+  /// interior): a walk steps over such a brick as over an empty one, since it meets no boundary there.
+  static constexpr int kWholeBrick = 1 << 16;
+  int walk_probe(int x, int y, int z) const {
     if (x < 0 || y < 0 || z < 0) return kEmptyBrick;
     if (x / kBrick >= bricks_[0] || y / kBrick >= bricks_[1] || z / kBrick >= bricks_[2]) return kEmptyBrick;
-    const std::int32_t b = index_[brick_at(x, y, z)];
-    if (b == kNoBrick) return kEmptyBrick;
-    const int cell = cell_in_brick(x, y, z);
-    if (b >= 0) return full_[static_cast<std::size_t>(b) * kBrickCells + cell];
-    return packed_[static_cast<std::size_t>(kNoBrick - 1 - b)].label(cell);
+    const std::uint32_t e = index_[brick_at(x, y, z)];
+    const std::uint32_t payload = e & kPayload;
+    switch (e >> kTagShift) {
+      case kFull:
+        return full_[static_cast<std::size_t>(payload) * kBrickCells + cell_in_brick(x, y, z)];
+      case kPacked:
+        return packed_[payload].label(cell_in_brick(x, y, z));
+      case kUniform:
+        return static_cast<int>(payload) | kWholeBrick;
+      default:
+        return kEmptyBrick;
+    }
   }
   /// The 512 labels of brick (bx, by, bz), voxel (x, y, z) of it at cell_in_brick(x, y, z): the
   /// grid's own where it holds them all, else written into `scratch` (512 labels); null where no
@@ -72,16 +87,25 @@ class LabelGrid {
   bool empty() const { return index_.empty(); }
   int origin_key(int axis) const { return origin_key_[axis]; }  ///< key of grid coordinate 0
   int bricks(int axis) const { return bricks_[axis]; }          ///< bricks along the axis
-  std::size_t allocated_bricks() const { return full_.size() / kBrickCells + packed_.size(); }
-  std::size_t packed_bricks() const { return packed_.size(); }  ///< of allocated_bricks(), those of ≤ 3 parts
+  std::size_t allocated_bricks() const { return full_.size() / kBrickCells + packed_.size() + uniform_bricks_; }
+  std::size_t packed_bricks() const { return packed_.size(); }  ///< of allocated_bricks(), those of 2 or 3 labels
+  /// of allocated_bricks(), those filled by one part alone: no labels stored, 4 bytes a brick
+  std::size_t uniform_bricks() const { return uniform_bricks_; }
   std::size_t conflicts() const { return conflicts_; }
   std::size_t memory_bytes() const {
-    return index_.capacity() * sizeof(std::int32_t) + full_.capacity() * sizeof(PartLabel) +
+    return index_.capacity() * sizeof(std::uint32_t) + full_.capacity() * sizeof(PartLabel) +
            packed_.capacity() * sizeof(PackedBrick);
   }
 
  private:
-  static constexpr std::int32_t kNoBrick = -1;
+  static constexpr int kLabelBits = 0xffff;
+  /// An index_ entry: its kind in the top two bits, the rest its place in full_ or packed_, or
+  /// (kUniform) the label filling it.
+  enum Tag : std::uint32_t { kFull = 0, kPacked = 1, kUniform = 2, kEmpty = 3 };
+  static constexpr int kTagShift = 30;
+  static constexpr std::uint32_t kPayload = (1u << kTagShift) - 1;
+  static constexpr std::uint32_t kNoBrick = 0xffffffffu;  ///< tag kEmpty
+  static std::uint32_t entry(Tag tag, std::uint32_t payload) { return tag << kTagShift | payload; }
 
   /// A brick of air and at most three parts: voxel c's label is palette[code c], two bits a code,
   /// code 0 air.
@@ -98,11 +122,11 @@ class LabelGrid {
 
   int origin_key_[3] = {0, 0, 0};
   int bricks_[3] = {0, 0, 0};
-  /// per brick, z-major: kNoBrick (empty); b ≥ 0, its labels at full_[512 b ..]; b < kNoBrick, its
-  /// place in packed_ as kNoBrick − 1 − b
-  std::vector<std::int32_t> index_;
+  /// per brick, z-major (see entry())
+  std::vector<std::uint32_t> index_;
   std::vector<PartLabel> full_;      ///< 512 labels per brick of more than three parts, z-major within it
-  std::vector<PackedBrick> packed_;  ///< bricks of at most three parts, in grid order
+  std::vector<PackedBrick> packed_;  ///< bricks of air and parts, or of two or three parts, in grid order
+  std::size_t uniform_bricks_ = 0;
   std::size_t conflicts_ = 0;
 };
 
