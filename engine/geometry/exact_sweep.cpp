@@ -52,6 +52,16 @@ struct Prism {
   /// prism, or +∞ if it never does: the triangle clipped to the shrunk prism, then the smallest
   /// advance over the clipped polygon's corners (a linear function is least at a corner).
   double first_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r, double eps) const {
+    // Most triangles a query finds lie wholly outside one plane (nothing to clip) or wholly inside
+    // all five (nothing clipped): decided from the fifteen signs alone.
+    bool inside = true;
+    for (const Plane& plane : planes) {
+      const double limit = plane.d - eps;
+      const double fp = plane.n.dot(p) - limit, fq = plane.n.dot(q) - limit, fr = plane.n.dot(r) - limit;
+      if (fp > 0 && fq > 0 && fr > 0) return std::numeric_limits<double>::infinity();
+      inside = inside && fp <= 0 && fq <= 0 && fr <= 0;
+    }
+    if (inside) return std::max(0.0, std::min({normal.dot(p - a), normal.dot(q - a), normal.dot(r - a)}) / rate);
     // Sutherland–Hodgman: a triangle clipped by five planes has at most eight corners
     std::array<Eigen::Vector3d, 8> buffer[2];
     int count = 3;
