@@ -40,7 +40,15 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-/// One part's triangles in an Embree BVH, answering "closest surface point within r".
+double distance_to(const TriMesh& mesh, Eigen::Index t, const Eigen::Vector3d& p) {
+  return (closest_on_triangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)) - p).norm();
+}
+
+Eigen::Vector3d unit_normal(const TriMesh& m, Eigen::Index t) {
+  return (m.corner(t, 1) - m.corner(t, 0)).cross(m.corner(t, 2) - m.corner(t, 0)).normalized();
+}
+
+/// One part's triangles in an Embree BVH, answering "which triangles lie within r".
 class SurfaceIndex {
  public:
   SurfaceIndex(RTCDevice device, const TriMesh& mesh) : mesh_(mesh), scene_(device) {
@@ -53,17 +61,82 @@ class SurfaceIndex {
   struct Hit {
     double distance;
     int triangle;
+    const Eigen::Vector3d* normal = nullptr;  ///< the triangle's unit normal, where known
   };
 
-  /// The closest point of the surface within `radius` of p (distances in double precision; the
-  /// float BVH only prunes, with a margin).
+  /// The closest point of the surface within `radius` of p (ties to the lowest index).
   std::optional<Hit> closest(const Eigen::Vector3d& p, double radius) const {
     struct Query {
       const TriMesh* mesh;
       Eigen::Vector3d p;
-      double best;
-      int triangle;
-    } query{&mesh_, p, radius, -1};
+      Hit best;
+    } query{&mesh_, p, {radius, -1}};
+    ask(p, radius, &query, [](RTCPointQueryFunctionArguments* args) -> bool {
+      auto* query = static_cast<Query*>(args->userPtr);
+      const auto t = static_cast<int>(args->primID);
+      const double d = distance_to(*query->mesh, t, query->p);
+      Hit& best = query->best;
+      if (d <= best.distance && (d < best.distance || t < best.triangle || best.triangle < 0)) best = {d, t};
+      return false;  // keep the float search radius: it only prunes
+    });
+    if (query.best.triangle < 0) return std::nullopt;
+    return query.best;
+  }
+
+  /// A triangle near a point, with its plane: |normal · x − offset| bounds x's distance to it from below.
+  struct Near {
+    int triangle;
+    Eigen::Vector3d normal;  ///< unit
+    double offset;
+    Box3 box;  ///< the triangle's
+  };
+
+  /// The triangles within `radius` of p (distances in double precision; the float BVH only
+  /// prunes, with a margin), in index order, into `out`; or more than `most` of them, some.
+  void near(const Eigen::Vector3d& p, double radius, std::size_t most, std::vector<Near>& out) const {
+    out.clear();
+    struct Query {
+      const TriMesh* mesh;
+      Eigen::Vector3d p;
+      double radius;
+      std::size_t most;
+      std::vector<Near>* out;
+    } query{&mesh_, p, radius, most, &out};
+    ask(p, radius, &query, [](RTCPointQueryFunctionArguments* args) -> bool {
+      auto* query = static_cast<Query*>(args->userPtr);
+      const auto t = static_cast<Eigen::Index>(args->primID);
+      if (distance_to(*query->mesh, t, query->p) > query->radius) return false;
+      const Eigen::Vector3d n = unit_normal(*query->mesh, t);
+      Box3 box;
+      for (int k = 0; k < 3; ++k) box.extend(query->mesh->corner(t, k));
+      query->out->push_back({static_cast<int>(t), n, n.dot(query->mesh->corner(t, 0)), box});
+      if (query->out->size() <= query->most) return false;
+      args->query->radius = 0;  // enough: the query ends
+      return true;
+    });
+    std::sort(out.begin(), out.end(), [](const Near& x, const Near& y) { return x.triangle < y.triangle; });
+  }
+
+  /// The closest point of the surface within `radius` of p among `triangles` (ties to the lowest
+  /// index), which must hold every triangle within `radius` of p. A triangle whose plane or box
+  /// lies farther than the best so far is not looked at closer (most of them, on a planar contact).
+  std::optional<Hit> closest_among(const std::vector<Near>& triangles, const Eigen::Vector3d& p, double radius) const {
+    Hit best{radius, -1};
+    const double slack = 1e-12 * (1 + p.cwiseAbs().maxCoeff());  // the planes' rounding
+    for (const Near& n : triangles) {                            // in index order: the first of equals stays
+      if (std::abs(n.normal.dot(p) - n.offset) > best.distance + slack) continue;
+      if (n.box.squaredExteriorDistance(p) > (best.distance + slack) * (best.distance + slack)) continue;
+      const double d = distance_to(mesh_, n.triangle, p);
+      if (d < best.distance || (d == best.distance && best.triangle < 0)) best = {d, n.triangle, &n.normal};
+    }
+    if (best.triangle < 0) return std::nullopt;
+    return best;
+  }
+
+ private:
+  /// Embree's point query about p reaching `radius` (widened for the float BVH): visit(args) for
+  /// each triangle it does not rule out, args->userPtr = state.
+  void ask(const Eigen::Vector3d& p, double radius, void* state, RTCPointQueryFunction visit) const {
     RTCPointQuery q;
     q.x = static_cast<float>(p.x());
     q.y = static_cast<float>(p.y());
@@ -72,33 +145,17 @@ class SurfaceIndex {
     q.radius = static_cast<float>(radius * (1 + 1e-3) + 1e-5 * (1 + p.cwiseAbs().maxCoeff()));
     RTCPointQueryContext context;
     rtcInitPointQueryContext(&context);
-    rtcPointQuery(
-        scene_.get(), &q, &context,
-        [](RTCPointQueryFunctionArguments* args) -> bool {
-          auto* query = static_cast<Query*>(args->userPtr);
-          const auto t = static_cast<Eigen::Index>(args->primID);
-          const Eigen::Vector3d c = closest_on_triangle(query->p, query->mesh->corner(t, 0), query->mesh->corner(t, 1),
-                                                        query->mesh->corner(t, 2));
-          const double d = (c - query->p).norm();
-          if (d <= query->best && (d < query->best || static_cast<int>(t) < query->triangle || query->triangle < 0)) {
-            query->best = d;
-            query->triangle = static_cast<int>(t);
-          }
-          return false;  // keep the float search radius: it only prunes
-        },
-        &query);
-    if (query.triangle < 0) return std::nullopt;
-    return Hit{query.best, query.triangle};
+    rtcPointQuery(scene_.get(), &q, &context, visit, state);
   }
 
- private:
   const TriMesh& mesh_;
   detail::EmbreeScene scene_;
 };
 
-Eigen::Vector3d unit_normal(const TriMesh& m, Eigen::Index t) {
-  return (m.corner(t, 1) - m.corner(t, 0)).cross(m.corner(t, 2) - m.corner(t, 0)).normalized();
-}
+/// A sampled triangle of at least kListFrom samples has the triangles near it listed once; up to
+/// kBruteForce of them, its samples look through them all rather than query the BVH each.
+constexpr int kListFrom = 8;
+constexpr std::size_t kBruteForce = 32;
 
 struct Sample {
   Eigen::Vector3d normal;  // part a's outward normal at the sample
@@ -238,15 +295,38 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
     const double h = sampled.mass.bounds.sizes().maxCoeff() / options.samples_across;
     const Box3 region = grown[a].intersection(grown[b]);
     const SurfaceIndex& other_index = *index[sample_a ? b : a];
-    std::vector<Sample> samples;
-    detail::sample_surface_in_box(sampled.mesh, region, h,
-                                  [&](Eigen::Index t, const Eigen::Vector3d& p, double weight) {
-                                    const auto hit = other_index.closest(p, tol);
-                                    if (!hit) return;
-                                    const Eigen::Vector3d n = unit_normal(sampled.mesh, t);
-                                    if (n.dot(unit_normal(other.mesh, hit->triangle)) > -cos_facing) return;
-                                    samples.push_back({sample_a ? n : Eigen::Vector3d(-n), weight});  // from a into b
-                                  });
+    thread_local std::vector<Sample> samples;  // kept: its pages were a fifth of the time, faulted pair by pair
+    samples.clear();
+    // The other part's triangles within reach of a sampled triangle of many samples, found once
+    // for all of them: most triangles sampled lie near none (the region is two grown boxes'
+    // overlap), and most others near a few, which each sample then looks through itself. A
+    // triangle of few samples, or near many triangles, has its samples query the BVH one by one.
+    std::vector<SurfaceIndex::Near> near;
+    bool listed = false;          // `near` holds the current triangle's neighbours
+    Eigen::Index normal_of = -1;  // the sampled triangle whose unit normal `normal` is
+    Eigen::Vector3d normal;
+    auto within_reach = [&](Eigen::Index t, int sample_count) {
+      listed = false;
+      if (sample_count < kListFrom) return true;
+      const TriMesh& m = sampled.mesh;
+      const Eigen::Vector3d centre = (m.corner(t, 0) + m.corner(t, 1) + m.corner(t, 2)) / 3;
+      double radius = 0;
+      for (int k = 0; k < 3; ++k) radius = std::max(radius, (m.corner(t, k) - centre).norm());
+      // (margins for the rounding of samples and centre)
+      other_index.near(centre, radius * (1 + 1e-9) + tol + 1e-12 * (1 + centre.cwiseAbs().maxCoeff()), kBruteForce,
+                       near);
+      listed = near.size() <= kBruteForce;
+      return !near.empty();
+    };
+    detail::sample_surface_in_box(
+        sampled.mesh, region, h, within_reach, [&](Eigen::Index t, const Eigen::Vector3d& p, double weight) {
+          const auto hit = listed ? other_index.closest_among(near, p, tol) : other_index.closest(p, tol);
+          if (!hit) return;
+          if (t != normal_of) normal = unit_normal(sampled.mesh, t), normal_of = t;
+          const Eigen::Vector3d& n = normal;
+          if (n.dot(hit->normal ? *hit->normal : unit_normal(other.mesh, hit->triangle)) > -cos_facing) return;
+          samples.push_back({sample_a ? n : Eigen::Vector3d(-n), weight});  // from a into b
+        });
     if (samples.empty()) return;
     Contact c;
     c.a = a;

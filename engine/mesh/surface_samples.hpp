@@ -9,13 +9,14 @@
 
 namespace blockplan::detail {
 
-/// Stratified samples on the triangles of `mesh` that meet `box`. The area-preserving map
+/// Stratified samples on the triangles of `mesh` that meet `box` and that keep(t, samples) accepts
+/// (asked once per triangle, with how many samples it would get, before any is made). The area-preserving map
 /// (λ, v) = (√u, v) ↦ a + λ(1 − v)(b − a) + λv(c − a) from the unit square onto a triangle, with a
 /// the corner opposite the longest edge, is cut into n_u × n_v equal-area cells (n_u from the
 /// triangle's height, n_v from its longest edge, each about h across, at most 256), so thin facets
 /// are not oversampled and the weights over a triangle add up to its area exactly.
-template <class Visit>
-void sample_surface_in_box(const TriMesh& mesh, const Box3& box, double h, const Visit& visit) {
+template <class Keep, class Visit>
+void sample_surface_in_box(const TriMesh& mesh, const Box3& box, double h, const Keep& keep, const Visit& visit) {
   for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) {
     Eigen::Vector3d corner[3] = {mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)};
     Box3 tri_box;
@@ -32,6 +33,7 @@ void sample_surface_in_box(const TriMesh& mesh, const Box3& box, double h, const
     if (area == 0) continue;
     const int n_u = std::clamp(static_cast<int>(std::ceil(2 * area / longest / h)), 1, 256);
     const int n_v = std::clamp(static_cast<int>(std::ceil(longest / h)), 1, 256);
+    if (!keep(t, n_u * n_v)) continue;
     const double weight = area / (static_cast<double>(n_u) * n_v);
     // cull rows and columns with the box's shadow in the triangle's coordinates (s, t),
     // p = a + s(b − a) + t(c − a): here s = λ(1 − v), t = λv
@@ -59,6 +61,12 @@ void sample_surface_in_box(const TriMesh& mesh, const Box3& box, double h, const
       }
     }
   }
+}
+
+template <class Visit>
+void sample_surface_in_box(const TriMesh& mesh, const Box3& box, double h, const Visit& visit) {
+  sample_surface_in_box(
+      mesh, box, h, [](Eigen::Index, int) { return true; }, visit);
 }
 
 }  // namespace blockplan::detail
