@@ -276,14 +276,14 @@ class VoxelEngine final : public GeometryEngine {
     std::int64_t best = std::numeric_limits<std::int64_t>::max();
     int best_part = -1;
     using Run = detail::AxisRuns::Run;
+    // the end of its column along the motion: nothing lies beyond run k
+    auto column_end = [&](std::size_t k) { return step > 0 ? axis.column_last(k) : axis.column_first(k); };
+    auto next = [step](std::size_t k) { return step > 0 ? k + 1 : k - 1; };  // k is not its column's end
     for (std::size_t s : request.moving)
       axis.for_each_run_of(s, [&](std::uint32_t own) {
-        // the end of its column along the motion: nothing lies beyond run k
-        auto column_end = [&](std::size_t k) { return step > 0 ? axis.column_last(k) : axis.column_first(k); };
         if (column_end(own)) return;
         const Run& run = runs[own];
-        const int front = step > 0 ? run.last : run.begin;                       // its last voxel along the motion
-        auto next = [step](std::size_t k) { return step > 0 ? k + 1 : k - 1; };  // k is not its column's end
+        const int front = step > 0 ? run.last : run.begin;  // its last voxel along the motion
         std::size_t k = next(own);
         if (moving[runs[k].label] && (step > 0 ? runs[k].begin == run.last + 1 : runs[k].last + 1 == run.begin))
           return;  // the voxel ahead moves too: not a front voxel

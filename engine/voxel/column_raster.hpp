@@ -44,8 +44,9 @@ struct ColumnSpans {
 ColumnSpans cut_columns(const TriMesh& mesh, const ColumnLattice& lattice);
 /// The same into `out`, reusing its storage.
 void cut_columns(const TriMesh& mesh, const ColumnLattice& lattice, ColumnSpans& out);
-/// Frees the calling thread's scratch, which cut_columns keeps between calls (as large as the
-/// largest lattice the thread cut: 80 MB after a 1 m plate at 1 mm).
+/// Frees the calling thread's scratch, which cut_columns keeps between calls (about 100 bytes a
+/// column of the largest lattice the thread cut: the voxeliser cuts in bands of 2^18 columns, so
+/// about 26 MB at most there; the overlap check's lattices are bounded by its columns across).
 void release_cut_scratch();
 
 }  // namespace blockplan::detail

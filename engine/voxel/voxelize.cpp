@@ -358,13 +358,13 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
       runs[static_cast<std::size_t>(i)] = part_runs(part.mesh, part.mass.bounds, scene.resolution, scene.origin);
       const auto& own = runs[static_cast<std::size_t>(i)];
       if (options.keep_keys) out.keys = keys_of(own);
+      out.voxel_count = voxel_count_of(own);
       if (options.octrees) {
         std::vector<std::uint64_t> codes;
-        codes.reserve(voxel_count_of(own));
+        codes.reserve(out.voxel_count);
         for_each_code(own, [&](std::uint64_t code) { codes.push_back(code); });
         out.tree = tree_of(std::move(codes), scene.resolution);
       }
-      out.voxel_count = voxel_count_of(own);
       out.mesh_volume = part.mass.volume;
       out.voxel_volume = static_cast<double>(out.voxel_count) * std::pow(scene.resolution, 3);
       if (options.progress) {
