@@ -214,29 +214,34 @@ TEST_CASE(
   // a 0.2 mm pin of 32 facets on a plate, a block 5 mm above it; ε is 0.055 mm here (5e-4 of the
   // diagonal), wider than any of the pin's triangles. The exact sweep shrank every prism by ε on
   // all sides and so swept nothing; the sampled sweep saw the block (found on a random assembly).
-  const Assembly a = make_assembly("pin", Units::mm,
-                                   {{"plate", make_box({-50, -50, -5}, {50, 50, 0})},
-                                    {"pin", make_cylinder({0, 0, 0}, 0.1, 0.2, 32)},
-                                    {"block", make_box({-10, -10, 5.2}, {10, 10, 15})}});
-  const LiaisonGraph graph = find_contacts(a);
-  const double eps = graph.distance_tolerance;
-  REQUIRE(eps > 2 * 0.1 * std::sin(M_PI / 32));  // every side facet and cap sector narrower than 2ε
-  const auto exact = make_exact_engine(a);
-  SweepRequest q;
-  q.moving = {1};
-  q.obstacle = {0, 0, 1};
-  q.direction = {0, 0, 1};
-  q.distance = 20;
-  q.tolerance = eps;
-  const SweepHit hit = exact->sweep(q);
-  CHECK(hit.part == 2);
-  CHECK(hit.distance == doctest::Approx(5).epsilon(1e-6));  // where the faces meet; the samples, ε deeper
-  const SampledSweepResult s = sweep(a, {1}, {0, 0, 1}, eps);
-  CHECK(s.blocking_part == 2);
-  CHECK(s.blocked_at == doctest::Approx(5 + eps).epsilon(1e-6));
-  // sideways along the plate it slides: free on both
-  q.direction = {1, 0, 0};
-  q.distance = 60;
-  CHECK(exact->sweep(q).free());
-  CHECK(sweep(a, {1}, {1, 0, 0}, eps).free);
+  // The pin under the block's centre, where the block's bottom triangles meet (its triangles are
+  // clipped by those triangles' prisms), and 5 mm off it, inside one of them (decided unclipped).
+  for (const Vector3d& at : {Vector3d(0, 0, 0), Vector3d(5, 0, 0)}) {
+    CAPTURE(at.x());
+    const Assembly a = make_assembly("pin", Units::mm,
+                                     {{"plate", make_box({-50, -50, -5}, {50, 50, 0})},
+                                      {"pin", make_cylinder(at, 0.1, 0.2, 32)},
+                                      {"block", make_box({-10, -10, 5.2}, {10, 10, 15})}});
+    const LiaisonGraph graph = find_contacts(a);
+    const double eps = graph.distance_tolerance;
+    REQUIRE(eps > 2 * 0.1 * std::sin(M_PI / 32));  // every side facet and cap sector narrower than 2ε
+    const auto exact = make_exact_engine(a);
+    SweepRequest q;
+    q.moving = {1};
+    q.obstacle = {0, 0, 1};
+    q.direction = {0, 0, 1};
+    q.distance = 20;
+    q.tolerance = eps;
+    const SweepHit hit = exact->sweep(q);
+    CHECK(hit.part == 2);
+    CHECK(hit.distance == doctest::Approx(5).epsilon(1e-6));  // where the faces meet; the samples, ε deeper
+    const SampledSweepResult s = sweep(a, {1}, {0, 0, 1}, eps);
+    CHECK(s.blocking_part == 2);
+    CHECK(s.blocked_at == doctest::Approx(5 + eps).epsilon(1e-6));
+    // sideways along the plate it slides: free on both
+    q.direction = {1, 0, 0};
+    q.distance = 60;
+    CHECK(exact->sweep(q).free());
+    CHECK(sweep(a, {1}, {1, 0, 0}, eps).free);
+  }
 }
