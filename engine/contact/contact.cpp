@@ -285,7 +285,9 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
     std::lock_guard<std::mutex> lock(progress_mutex);
     if (++examined % report_every == 0 || examined == pairs.size()) options.progress(examined, pairs.size());
   };
-  const auto examine = [&](std::size_t k) {
+  // `samples`: the calling thread's buffer, kept from pair to pair (a fresh one a pair faulted its
+  // pages in: a fifth of the time) and given back when the pairs are done
+  const auto examine = [&](std::size_t k, std::vector<Sample>& samples) {
     if (found[k]) return;  // a joint
     const auto [a, b] = pairs[k];
     const Part &pa = assembly.parts[a], &pb = assembly.parts[b];
@@ -295,7 +297,6 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
     const double h = sampled.mass.bounds.sizes().maxCoeff() / options.samples_across;
     const Box3 region = grown[a].intersection(grown[b]);
     const SurfaceIndex& other_index = *index[sample_a ? b : a];
-    thread_local std::vector<Sample> samples;  // kept: its pages were a fifth of the time, faulted pair by pair
     samples.clear();
     // The other part's triangles within reach of a sampled triangle of many samples, found once
     // for all of them: most triangles sampled lie near none (the region is two grown boxes'
@@ -344,10 +345,14 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
     }
     if (!c.normals.empty()) found[k] = std::move(c);
   };
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs.size()); ++k) {
-    examine(static_cast<std::size_t>(k));
-    report();
+#pragma omp parallel
+  {
+    std::vector<Sample> samples;
+#pragma omp for schedule(dynamic, 4)
+    for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs.size()); ++k) {
+      examine(static_cast<std::size_t>(k), samples);
+      report();
+    }
   }
   std::vector<double> bands;
   for (std::size_t k = 0; k < found.size(); ++k)
