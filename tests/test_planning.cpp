@@ -366,6 +366,78 @@ TEST_CASE("a lone part left behind is held only when asked: the removal under it
   CHECK_FALSE(free.held);
 }
 
+TEST_CASE(
+    "the rc-car's front bumper: the board is held while the bumper leaves it; the bumper's bowed bars keep it whole") {
+  // what the rc-car's plan comes down to: the RC board stands only with the bumper, the bumper only
+  // with the board; the bumper (two supports, two bars through slots in both) slides off the board
+  // as one while the board is held. No part or group of the bumper then leaves in a straight line:
+  // its bars are bowed (3 mm over their length) through the supports' slots.
+  const Assembly a = load_assembly(real_cad("front-bumper"));
+  REQUIRE(a.parts.size() == 5);
+  const auto board = static_cast<std::size_t>(a.find_part("TXT-1 - C3 platine RC-1"));
+  std::vector<std::string> bumper;
+  for (const Part& p : a.parts)
+    if (p.name != a.parts[board].name) bumper.push_back(p.name);
+  std::sort(bumper.begin(), bumper.end());
+  std::string cage = "cannot take apart {";
+  for (std::size_t k = 0; k < bumper.size(); ++k) cage += (k ? ", " : "") + bumper[k];
+  cage += "}: no part or group leaves it in any pose it rests in";
+  for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(engine));
+    PlanOptions po;
+    std::vector<std::string> explained;
+    po.explain = [&](const std::string& line) { explained.push_back(line); };
+    EngineOptions po_engine;
+    po_engine.kind = engine;
+    try {
+      plan_assembly(a, po, po_engine);
+      FAIL("planned the bumper apart");
+    } catch (const Error& e) {
+      CHECK(e.category() == ErrorCategory::infeasible);
+      const std::string m = e.what();
+      CAPTURE(m);
+      CHECK(m.rfind(cage, 0) == 0);  // the bumper alone, the board gone from it
+    }
+    // the board went first, held: nothing else leaves the five
+    const auto held = std::find_if(explained.begin(), explained.end(), [](const std::string& l) {
+      return l.find("{TXT-1 - C3 platine RC-1} is held meanwhile (alone it does not stand)") != std::string::npos;
+    });
+    CHECK(held != explained.end());
+  }
+  // the held step, replayed: it passes as held (the plan then stops: the bumper is never taken
+  // apart), and fails unheld
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  RemovalRequest off;
+  for (std::size_t p = 0; p < a.parts.size(); ++p)
+    if (p != board) off.moving.push_back(p);
+  off.reference = {board};
+  off.gravity = a.gravity;
+  RemovalOptions ro;
+  CHECK(check_removal(a, graph, *exact, off, ro).verdict == RemovalVerdict::unstable);
+  ro.hold_lone_part = true;
+  const Removal r = check_removal(a, graph, *exact, off, ro);
+  REQUIRE(r.removable());
+  CHECK(r.held);
+  Plan plan;
+  RemovalStep step;
+  step.moving = off.moving;
+  step.direction = r.direction;
+  step.distance = r.distance;
+  step.gravity = step.gravity_before = a.gravity;
+  step.held = true;
+  plan.steps = {step};
+  const Verdict replay = verify_plan(a, graph, *exact, plan_steps(a, plan));
+  CAPTURE(replay.reason);
+  CHECK(replay.steps_checked == 1);
+  CHECK(replay.reason.rfind("the plan is incomplete", 0) == 0);
+  plan.steps[0].held = false;
+  const Verdict unheld = verify_plan(a, graph, *exact, plan_steps(a, plan));
+  CAPTURE(unheld.reason);
+  CHECK(unheld.step == 0);
+  CHECK(unheld.reason.find("unable to stand") != std::string::npos);
+}
+
 TEST_CASE("walls that only flank an axis (a cradle) are straightened within 3 degrees; the part slides both ways") {
   // a U-shaped cradle extruded 20 mm along z, its slot 20 mm wide, and in it a 20 mm cube whose
   // side faces lean inwards by `tilt` towards +z (the cube is the smaller part: contacts sample its

@@ -182,6 +182,30 @@ TEST_CASE("the singles layer: only parts that could leave the whole node join, s
   }
 }
 
+TEST_CASE("the last resort holds the one part left behind in a node of any size: the rest leaves it together") {
+  // a bracket (a post, two arms out to x = 60 mm, the lower one 5 mm off the floor; the base: the
+  // largest) holds a prop between its arms, and a block on the floor stands against both: the prop
+  // and the block slide off along +x together. Alone the bracket tips over its post.
+  const TriMesh bracket = make_cell_solid({0, 10, 40, 60}, {0, 20}, {0, 5, 10, 40, 50},
+                                          [](int i, int, int k) { return i == 0 || k == 1 || k == 3; });
+  LayerBench s(make_assembly("bracket", Units::mm,
+                             {{"bracket", bracket},
+                              {"prop", make_box({40, 0, 10}, {60, 20, 40})},
+                              {"block", make_box({60, 0, 0}, {80, 20, 40})}}));
+  REQUIRE(s.node().base == 0);
+  RemovalRequest both;
+  both.moving = {1, 2};
+  both.reference = {0};
+  both.gravity = s.assembly.gravity;
+  CHECK(check_removal(s.assembly, s.graph, *s.engine, both).verdict == RemovalVerdict::unstable);
+  auto ctx = s.ctx();
+  const detail::Layer layer = detail::held_part_layer(ctx, s.node(), detail::empty_layer(s.node()));
+  REQUIRE(layer.removals.size() == 1);
+  CHECK(layer.removals[0].moving == std::vector<std::size_t>{1, 2});
+  CHECK(layer.removals[0].held_part == 0);  // the base, tried first
+  CHECK(layer.rest == std::vector<std::size_t>{0});
+}
+
 TEST_CASE("the savings change nothing: parent DIG rows and remembered verdicts against recomputing them") {
   std::vector<Case> cases{products::motor_driver(), products::module_box()};
   for (const Case& c : fixtures::all())

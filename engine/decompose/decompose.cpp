@@ -257,10 +257,9 @@ class Planner : private detail::SplitSource {
         if (layer.empty()) layer = detail::turned_layer(ctx, node, singles, groups, std::move(layer));
       }
     }
-    // the last resort, by the given rule: the one part left behind is held while the other leaves
-    // (whoever joins the pair holds the first part anyway)
-    if (layer.empty() && o_.removal.check_stability && o_.removal.stability == StabilityRule::given &&
-        node.parts.size() == 2)
+    // the last resort, by the given rule: one part left behind is held while the rest leaves
+    // (whoever joins the rest onto it holds it anyway)
+    if (layer.empty() && o_.removal.check_stability && o_.removal.stability == StabilityRule::given)
       layer = detail::held_part_layer(ctx, node, std::move(layer));
     plan_.timings.validate += since(t);
     out.layer = std::move(layer);

@@ -144,7 +144,7 @@ Layer ordered_layer(LayerContext& ctx, const NodeState& node, const std::vector<
 Layer lone_set_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& S) {
   Layer layer = empty_layer(node);
   if (Attempt a = attempt_in_some_pose(ctx, node, layer, S); a.removal) return accepted(std::move(layer), std::move(a));
-  if (node.parts.size() != 2 || !ctx.options.removal.check_stability ||
+  if (without(node.parts, S).size() != 1 || !ctx.options.removal.check_stability ||
       ctx.options.removal.stability != StabilityRule::given)
     return layer;
   std::vector<Eigen::Vector3d> poses{node.gravity};
@@ -245,10 +245,18 @@ Layer held_part_layer(LayerContext& ctx, const NodeState& node, Layer layer) {
   std::vector<Eigen::Vector3d> poses{g};
   for (const RestingPose& pose : resting_poses(ctx.assembly, node.parts, ctx.tolerance))
     if ((pose.gravity - g).norm() > 1e-9) poses.push_back(pose.gravity);
-  const std::size_t other = node.parts[0] == node.base ? node.parts[1] : node.parts[0];
+  // the part to hold: the base first (what the rest is joined onto), then the others, the freest
+  // rest first (equal τ in part order)
+  std::vector<std::pair<double, std::size_t>> by_tau;
+  if (node.parts.size() <= kHeldPartsUpTo)
+    for (std::size_t p : without(node.parts, {node.base})) by_tau.push_back({ctx.tau(without(node.parts, {p})), p});
+  std::stable_sort(by_tau.begin(), by_tau.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::size_t> held{node.base};
+  for (const auto& entry : by_tau) held.push_back(entry.second);
   for (std::size_t k = 0; k < poses.size(); ++k)
-    for (std::size_t p : {other, node.base})
-      if (Attempt a = attempt(ctx, node, layer, {p}, poses[k], k == 0 ? std::nullopt : std::optional(g), true);
+    for (std::size_t p : held)
+      if (Attempt a = attempt(ctx, node, layer, without(node.parts, {p}), poses[k],
+                              k == 0 ? std::nullopt : std::optional(g), true);
           a.removal)
         return accepted(std::move(layer), std::move(a));
   return layer;

@@ -7,7 +7,7 @@
 //   2. single parts, least blocked first (those that could leave the whole node join one another);
 //   3. the closed sets of the directional blocking graphs, smallest first;
 //   4. each stable resting pose of the node, the smallest turn first: single parts, then 3.;
-//   5. a two-part node by the given rule: the part left behind held while the other leaves.
+//   5. by the given rule: one part left behind, held, while the rest of the node leaves it.
 // PlanOptions::paper_strict runs 1, each set in some stable pose, and instead of 2 the paper's
 // fallback: one single part, the freest that leaves; nothing after.
 #pragma once
@@ -79,7 +79,7 @@ Layer ordered_layer(LayerContext& ctx, const NodeState& node, const std::vector<
                     Layer layer);
 
 /// `S` alone leaving the whole node: in the node's pose, else in each other stable resting pose (the
-/// smallest turn first), else, for a two-part node by the given rule, with the other part held
+/// smallest turn first), else, when it leaves one part behind, by the given rule with that part held
 /// (MakespanOptions::exhaustive's splits: every way a set may leave).
 Layer lone_set_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& S);
 
@@ -110,8 +110,10 @@ Layer group_layer(LayerContext& ctx, const NodeState& node, const std::vector<Bl
 Layer turned_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& singles,
                    const std::vector<BlockingGroup>& groups, Layer layer);
 
-/// Stage 5 (StabilityRule::given, two parts): one part leaves while the other is held, in the
-/// node's pose, then in each other resting pose.
+/// Stage 5 (StabilityRule::given): all parts but one leave while that one is held (the base first,
+/// then the others, the freest rest first; in nodes of more than kHeldPartsUpTo parts the base
+/// alone), in the node's pose, then in each other resting pose.
 Layer held_part_layer(LayerContext& ctx, const NodeState& node, Layer layer);
+constexpr std::size_t kHeldPartsUpTo = 40;  ///< beyond, each try sweeps nearly the whole node
 
 }  // namespace blockplan::detail

@@ -40,8 +40,8 @@ struct RemovalOptions {
   StabilityRule stability = StabilityRule::given;
   /// StabilityRule::given: a single part left behind that does not stand alone is held while S
   /// leaves, rather than refusing the removal. A lone part has nothing to fall apart, and whoever
-  /// joins the pair holds the first part anyway; the planner allows it only when nothing else
-  /// takes a two-part subassembly apart, `verify` wherever a plan does it.
+  /// joins S onto it holds it anyway; the planner allows it only when nothing else takes the
+  /// subassembly apart, `verify` wherever a plan does it.
   bool hold_lone_part = false;
   /// Distance within which surfaces touch (sweeps, floor contact, stability margin), model units;
   /// 0: the liaison graph's.
