@@ -245,3 +245,28 @@ TEST_CASE(
     CHECK(sweep(a, {1}, {1, 0, 0}, eps).free);
   }
 }
+
+TEST_CASE("a block coming down onto such a pin meets it, whatever else its prism's queries find first") {
+  // the pin is an obstacle now: its prisms back along the motion are empty once shrunk, so only
+  // the prism of the block's bottom (one triangle) meets it. Its queries find a decoy pin first (a
+  // lower index, the same triangles in the same order), inside the triangle's box but not under
+  // it; each triangle is tested once per prism, and the pin's must not pass for the decoy's.
+  // Missed, the block would land on the plate, 0.2 mm lower.
+  const TriMesh block = make_prism({{-10, -10}, {10, -10}, {10, 10}}, {}, 5.2, 15);
+  const Assembly a = make_assembly("pins", Units::mm,
+                                   {{"plate", make_box({-50, -50, -5}, {50, 50, 0})},
+                                    {"decoy", make_cylinder({-5, 5, 0}, 0.1, 0.2, 32)},
+                                    {"pin", make_cylinder({5, -5, 0}, 0.1, 0.2, 32)},
+                                    {"block", block}});
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  SweepRequest q;
+  q.moving = {3};
+  q.obstacle = {1, 1, 1, 0};
+  q.direction = {0, 0, -1};
+  q.distance = 20;
+  q.tolerance = graph.distance_tolerance;
+  const SweepHit hit = exact->sweep(q);
+  CHECK(hit.part == 2);
+  CHECK(hit.distance == doctest::Approx(5).epsilon(1e-6));
+}

@@ -49,11 +49,14 @@ class ExactEngine final : public GeometryEngine {
     rtcSetSceneBuildQuality(scene_.get(), RTC_BUILD_QUALITY_HIGH);
     // rays go to the whole scene; each sweep's point queries to the parts in its way alone, so that
     // they do not walk the moving set's own triangles
-    part_scenes_.reserve(assembly.parts.size());
+    part_scenes_.parts.reserve(assembly.parts.size());
+    part_scenes_.first_triangle.push_back(0);
     for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
       RTCGeometry g = detail::embree_triangles(device_.get(), assembly.parts[p].mesh);
       rtcAttachGeometryByID(scene_.get(), g, static_cast<unsigned>(p));
-      detail::EmbreeScene& own = part_scenes_.emplace_back(device_.get());
+      part_scenes_.first_triangle.push_back(part_scenes_.first_triangle.back() +
+                                            static_cast<std::size_t>(assembly.parts[p].mesh.triangle_count()));
+      detail::EmbreeScene& own = part_scenes_.parts.emplace_back(device_.get());
       rtcAttachGeometryByID(own.get(), g, 0);
       rtcCommitScene(own.get());
       rtcReleaseGeometry(g);
@@ -112,7 +115,7 @@ class ExactEngine final : public GeometryEngine {
   const Assembly& assembly_;
   detail::EmbreeDevice device_;  // first: the scenes are released before it
   detail::EmbreeScene scene_;
-  std::vector<detail::EmbreeScene> part_scenes_;  ///< one per part, the same geometry
+  detail::SweepScenes part_scenes_;  ///< one scene per part, the same geometry
   double resolution_;
 };
 

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "blockplan/contact.hpp"
@@ -89,6 +90,22 @@ struct Prism {
   }
 };
 
+/// Which triangles a prism has been tested against: the balls along it overlap, and half of what
+/// they found on the threaded pump had been tested already. A stamp per triangle of the assembly
+/// (numbered part after part) and per thread, 4 bytes a triangle; a prism's stamp is new, so no
+/// clearing between prisms.
+struct Tested {
+  std::vector<std::uint32_t> stamps;
+  std::uint32_t current = 0;
+  /// A new prism over `triangles` triangles in all.
+  void next(std::size_t triangles) {
+    if (stamps.size() < triangles) stamps.resize(triangles, 0);
+    if (++current == 0) std::fill(stamps.begin(), stamps.end(), 0), current = 1;
+  }
+  /// True the first time triangle `t` is seen for this prism.
+  bool first_time(std::size_t t) { return stamps[t] != current ? (stamps[t] = current, true) : false; }
+};
+
 struct QueryState {
   const Assembly* assembly;
   std::size_t part;  ///< the part whose scene is queried
@@ -96,10 +113,13 @@ struct QueryState {
   const Prism* prism;
   double eps;
   SweepHit* best;
+  Tested* tested;
+  std::size_t first_triangle;  ///< the part's first in Tested's numbering
 };
 
 bool visit(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
+  if (!s->tested->first_time(s->first_triangle + args->primID)) return false;
   const TriMesh& mesh = s->assembly->parts[s->part].mesh;
   const auto t = static_cast<Eigen::Index>(args->primID);
   const double at = s->prism->first_contact(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), s->eps);
@@ -112,15 +132,16 @@ bool visit(RTCPointQueryFunctionArguments* args) {
 /// each no wider than it must be, into the scenes of the `near` parts; a contact found in one is
 /// exact for the whole prism, so once one is known the farther ones cannot beat it. `obstacle`:
 /// the part a contact is charged to, or −1 for the part whose triangle it is.
-void query_prism(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes, const Prism& prism,
-                 const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                 const Eigen::Vector3d& dir, double D, double eps,
+void query_prism(const Assembly& assembly, const SweepScenes& scenes, const Prism& prism, const Eigen::Vector3d& a,
+                 const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& dir, double D, double eps,
                  const std::vector<const std::pair<std::size_t, Box3>*>& near, int obstacle, SweepHit& best) {
   const Eigen::Vector3d centre = (a + b + c) / 3;
   const double radius = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
   const double chunk = std::max(2 * radius, D / 64);
   const int chunks = static_cast<int>(std::ceil(D / chunk));
-  QueryState state{&assembly, 0, obstacle, &prism, eps, &best};
+  thread_local Tested tested;
+  tested.next(scenes.first_triangle.back());
+  QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, 0};
   for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
     const Eigen::Vector3d at = centre + (k + 0.5) * chunk * dir;
     const double reach = radius + chunk / 2 + eps;
@@ -134,18 +155,18 @@ void query_prism(const Assembly& assembly, const std::vector<EmbreeScene>& part_
     for (const auto* part : near) {
       if (!part->second.intersects(ball)) continue;
       state.part = part->first;
+      state.first_triangle = scenes.first_triangle[part->first];
       if (obstacle < 0) state.obstacle = static_cast<int>(part->first);
       RTCPointQueryContext context;
       rtcInitPointQueryContext(&context);
-      rtcPointQuery(part_scenes[part->first].get(), &query, &context, visit, &state);
+      rtcPointQuery(scenes.parts[part->first].get(), &query, &context, visit, &state);
     }
   }
 }
 
 }  // namespace
 
-SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes,
-                     const SweepRequest& request) {
+SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request) {
   const double D = request.distance;
   const Eigen::Vector3d& u = request.direction;
   const double eps = request.tolerance > 0 ? request.tolerance : default_contact_tolerance(assembly);
@@ -182,7 +203,7 @@ SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& p
         if (swept.intersects(obstacle.second)) near.push_back(&obstacle);
       if (near.empty()) continue;
 
-      query_prism(assembly, part_scenes, Prism(a, b, c, normal, u, D), a, b, c, u, D, eps, near, -1, best);
+      query_prism(assembly, scenes, Prism(a, b, c, normal, u, D), a, b, c, u, D, eps, near, -1, best);
     }
   }
 
@@ -214,7 +235,7 @@ SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& p
       for (const auto& part : moving_boxes)
         if (swept.intersects(part.second)) near.push_back(&part);
       if (near.empty()) continue;
-      query_prism(assembly, part_scenes, Prism(a, b, c, normal, -u, D), a, b, c, -u, D, eps, near, static_cast<int>(j),
+      query_prism(assembly, scenes, Prism(a, b, c, normal, -u, D), a, b, c, -u, D, eps, near, static_cast<int>(j),
                   best);
     }
   }

@@ -10,11 +10,18 @@
 
 namespace blockplan::detail {
 
+/// What sweeps query: one Embree scene per part (`parts[j]`: part j's triangles alone), and the
+/// parts' triangles numbered part after part (part j's from `first_triangle[j]`; one entry more
+/// than parts, the last the total).
+struct SweepScenes {
+  std::vector<EmbreeScene> parts;
+  std::vector<std::size_t> first_triangle;
+};
+
 /// The moving parts' front-facing triangles, each swept into a prism along the direction; an
 /// obstacle triangle collides when it reaches deeper than the tolerance into a prism. Candidate
-/// obstacle triangles come from sphere queries along each prism, in the scenes (`part_scenes[j]`:
-/// part j's triangles alone) of the obstacles whose boxes the query meets.
-SweepHit exact_sweep(const Assembly& assembly, const std::vector<EmbreeScene>& part_scenes,
-                     const SweepRequest& request);
+/// obstacle triangles come from sphere queries along each prism, in the scenes of the obstacles
+/// whose boxes the query meets.
+SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request);
 
 }  // namespace blockplan::detail
