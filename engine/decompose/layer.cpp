@@ -144,7 +144,7 @@ Layer ordered_layer(LayerContext& ctx, const NodeState& node, const std::vector<
 Layer lone_set_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& S) {
   Layer layer = empty_layer(node);
   if (Attempt a = attempt_in_some_pose(ctx, node, layer, S); a.removal) return accepted(std::move(layer), std::move(a));
-  if (without(node.parts, S).size() != 1 || !ctx.options.removal.check_stability ||
+  if (node.parts.size() != 2 || !ctx.options.removal.check_stability ||
       ctx.options.removal.stability != StabilityRule::given)
     return layer;
   std::vector<Eigen::Vector3d> poses{node.gravity};

@@ -79,8 +79,10 @@ Layer ordered_layer(LayerContext& ctx, const NodeState& node, const std::vector<
                     Layer layer);
 
 /// `S` alone leaving the whole node: in the node's pose, else in each other stable resting pose (the
-/// smallest turn first), else, when it leaves one part behind, by the given rule with that part held
-/// (MakespanOptions::exhaustive's splits: every way a set may leave).
+/// smallest turn first), else, for a two-part node by the given rule, with the other part held
+/// (MakespanOptions::exhaustive's splits: every way a set may leave; held_part_layer holds a part in
+/// nodes of any size, but only where nothing else splits them, which a search over splits would
+/// have to establish first).
 Layer lone_set_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& S);
 
 /// The parts stage 2 and 4 try, in order: all but the base by τ (stable), then the base.
