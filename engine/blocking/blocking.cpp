@@ -82,8 +82,11 @@ std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, cons
   for (int c = 0; c < 8; ++c) reach = std::max(reach, (box.corner(static_cast<Box3::CornerType>(c)) - centre).norm());
   const int shells = static_cast<int>(std::ceil(reach / step));
 
-  // Directions inside part j at shell k, for the parts met so far: counts[slot[j] · (shells + 1) + k].
-  // Kept per thread and reset by slot, so a row allocates nothing once the buffers have grown.
+  // Directions inside part j at shell k, for the parts met so far, as differences: a segment over
+  // shells k0..k1 adds one at counts[slot[j] · (shells + 2) + k0] and takes one away after k1, so
+  // it costs two additions however many shells it spans (a part's interior spans hundreds); the
+  // counts are their running sums. Kept per thread and reset by slot, so a row allocates nothing
+  // once the buffers have grown.
   // swept[j]: directions that meet j; met: j already met along this direction. Both per thread,
   // grown once and cleared entry by entry, so a row costs what it meets, not n.
   thread_local std::vector<int> slot, counts, met_parts, swept;
@@ -95,7 +98,7 @@ std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, cons
   met_parts.clear();
   counts.clear();
   std::vector<std::size_t> swept_parts;
-  const std::size_t stride = static_cast<std::size_t>(shells) + 1;
+  const std::size_t stride = static_cast<std::size_t>(shells) + 2;
   for (const Eigen::Vector3d& u : directions) {
     engine.trace(centre, u, reach, segments);
     for (const RaySegment& s : segments) {
@@ -116,7 +119,8 @@ std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, cons
         counts.resize(counts.size() + stride, 0);
       }
       int* c = counts.data() + static_cast<std::size_t>(slot[j]) * stride;
-      for (int k = k0; k <= k1; ++k) ++c[k];
+      ++c[k0];
+      --c[k1 + 1];
     }
     for (const RaySegment& s : segments) met[static_cast<std::size_t>(s.part)] = 0;
   }
@@ -126,8 +130,9 @@ std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, cons
   } else {
     for (std::size_t m = 0; m < met_parts.size(); ++m) {
       const int* c = counts.data() + m * stride;
-      if (const int most = *std::max_element(c, c + stride); most > 0)
-        row.push_back({static_cast<std::size_t>(met_parts[m]), most / total});
+      int inside = 0, most = 0;
+      for (std::size_t k = 0; k < stride; ++k) most = std::max(most, inside += c[k]);
+      if (most > 0) row.push_back({static_cast<std::size_t>(met_parts[m]), most / total});
     }
   }
   std::sort(row.begin(), row.end(), [](const DigEntry& x, const DigEntry& y) { return x.part < y.part; });
