@@ -85,10 +85,6 @@ class InsideTest {
   RTCScene scene_ = nullptr;
 };
 
-Eigen::Vector3d unit_normal(const TriMesh& m, Eigen::Index t) {
-  return (m.corner(t, 1) - m.corner(t, 0)).cross(m.corner(t, 2) - m.corner(t, 0)).normalized();
-}
-
 std::string text(double v) {
   std::ostringstream s;
   s.precision(3);
@@ -187,11 +183,11 @@ InterferenceShape classify_interference(const TriMesh& a, const TriMesh& b, doub
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(points.size()); ++k) {
       const auto& [t, p] = points[static_cast<std::size_t>(k)];
-      in[static_cast<std::size_t>(k)] = other.inside(p - inset * unit_normal(surface, t));
+      in[static_cast<std::size_t>(k)] = other.inside(p - inset * surface.unit_normal(t));
     }
     for (std::size_t k = 0; k < points.size(); ++k) {
       if (!in[k]) continue;
-      const Eigen::Vector3d n = (side == 0 ? 1.0 : -1.0) * unit_normal(surface, points[k].first);
+      const Eigen::Vector3d n = (side == 0 ? 1.0 : -1.0) * surface.unit_normal(points[k].first);
       inside.push_back({points[k].second, n, weights[k]});
       scatter += weights[k] * n * n.transpose();
       normal_sum += weights[k] * n;

@@ -44,10 +44,6 @@ double distance_to(const TriMesh& mesh, Eigen::Index t, const Eigen::Vector3d& p
   return (closest_on_triangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)) - p).norm();
 }
 
-Eigen::Vector3d unit_normal(const TriMesh& m, Eigen::Index t) {
-  return (m.corner(t, 1) - m.corner(t, 0)).cross(m.corner(t, 2) - m.corner(t, 0)).normalized();
-}
-
 /// One part's triangles in an Embree BVH, answering "which triangles lie within r".
 class SurfaceIndex {
  public:
@@ -106,7 +102,7 @@ class SurfaceIndex {
       auto* query = static_cast<Query*>(args->userPtr);
       const auto t = static_cast<Eigen::Index>(args->primID);
       if (distance_to(*query->mesh, t, query->p) > query->radius) return false;
-      const Eigen::Vector3d n = unit_normal(*query->mesh, t);
+      const Eigen::Vector3d n = query->mesh->unit_normal(t);
       Box3 box;
       for (int k = 0; k < 3; ++k) box.extend(query->mesh->corner(t, k));
       query->out->push_back({static_cast<int>(t), n, n.dot(query->mesh->corner(t, 0)), box});
@@ -323,9 +319,9 @@ LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& optio
         sampled.mesh, region, h, within_reach, [&](Eigen::Index t, const Eigen::Vector3d& p, double weight) {
           const auto hit = listed ? other_index.closest_among(near, p, tol) : other_index.closest(p, tol);
           if (!hit) return;
-          if (t != normal_of) normal = unit_normal(sampled.mesh, t), normal_of = t;
+          if (t != normal_of) normal = sampled.mesh.unit_normal(t), normal_of = t;
           const Eigen::Vector3d& n = normal;
-          if (n.dot(hit->normal ? *hit->normal : unit_normal(other.mesh, hit->triangle)) > -cos_facing) return;
+          if (n.dot(hit->normal ? *hit->normal : other.mesh.unit_normal(hit->triangle)) > -cos_facing) return;
           samples.push_back({sample_a ? n : Eigen::Vector3d(-n), weight});  // from a into b
         });
     if (samples.empty()) return;

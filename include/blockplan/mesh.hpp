@@ -23,6 +23,10 @@ struct TriMesh {
   Eigen::Vector3d corner(Eigen::Index triangle, int k) const {
     return vertices.row(triangles(triangle, k)).transpose();
   }
+  /// The triangle's unit normal, outward on a closed mesh (its corners counter-clockwise).
+  Eigen::Vector3d unit_normal(Eigen::Index triangle) const {
+    return (corner(triangle, 1) - corner(triangle, 0)).cross(corner(triangle, 2) - corner(triangle, 0)).normalized();
+  }
 };
 
 struct MassProperties {
