@@ -65,6 +65,17 @@ Attempt attempt(LayerContext& ctx, const NodeState& node, const Layer& layer, co
   return out;
 }
 
+/// `parts` by rising key(p), equal keys in the order given.
+template <class Key>
+std::vector<std::size_t> by_rising(const std::vector<std::size_t>& parts, const Key& key) {
+  std::vector<std::pair<double, std::size_t>> keyed;
+  for (std::size_t p : parts) keyed.push_back({key(p), p});
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::size_t> out;
+  for (const auto& entry : keyed) out.push_back(entry.second);
+  return out;
+}
+
 /// The stable resting poses of `parts` other than `g`, the smallest turn from it first.
 std::vector<Eigen::Vector3d> other_poses(const LayerContext& ctx, const std::vector<std::size_t>& parts,
                                          const Eigen::Vector3d& g) {
@@ -157,11 +168,8 @@ Layer lone_set_layer(LayerContext& ctx, const NodeState& node, const std::vector
 }
 
 std::vector<std::size_t> singles_order(const LayerContext& ctx, const NodeState& node) {
-  std::vector<std::pair<double, std::size_t>> by_tau;
-  for (std::size_t p : without(node.parts, {node.base})) by_tau.push_back({ctx.tau({p}), p});
-  std::stable_sort(by_tau.begin(), by_tau.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  std::vector<std::size_t> singles;
-  for (const auto& entry : by_tau) singles.push_back(entry.second);
+  std::vector<std::size_t> singles =
+      by_rising(without(node.parts, {node.base}), [&](std::size_t p) { return ctx.tau({p}); });
   singles.push_back(node.base);
   return singles;
 }
@@ -247,12 +255,11 @@ Layer held_part_layer(LayerContext& ctx, const NodeState& node, Layer layer) {
     if ((pose.gravity - g).norm() > 1e-9) poses.push_back(pose.gravity);
   // the part to hold: the base first (what the rest is joined onto), then the others, the freest
   // rest first (equal τ in part order)
-  std::vector<std::pair<double, std::size_t>> by_tau;
-  if (node.parts.size() <= kHeldPartsUpTo)
-    for (std::size_t p : without(node.parts, {node.base})) by_tau.push_back({ctx.tau(without(node.parts, {p})), p});
-  std::stable_sort(by_tau.begin(), by_tau.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   std::vector<std::size_t> held{node.base};
-  for (const auto& entry : by_tau) held.push_back(entry.second);
+  if (node.parts.size() <= kHeldPartsUpTo)
+    for (std::size_t p :
+         by_rising(without(node.parts, {node.base}), [&](std::size_t q) { return ctx.tau(without(node.parts, {q})); }))
+      held.push_back(p);
   for (std::size_t k = 0; k < poses.size(); ++k)
     for (std::size_t p : held)
       if (Attempt a = attempt(ctx, node, layer, without(node.parts, {p}), poses[k],
