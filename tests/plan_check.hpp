@@ -6,7 +6,10 @@
 
 #include <filesystem>
 
+#include <string>
+
 #include "blockplan/contact.hpp"
+#include "blockplan/error.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/verify.hpp"
 
@@ -34,6 +37,20 @@ inline blockplan::Verdict expect_plan_verifies(const blockplan::Assembly& assemb
   const blockplan::LiaisonGraph graph = blockplan::find_contacts(assembly);
   const auto exact = blockplan::make_exact_engine(assembly);
   return expect_plan_verifies(assembly, graph, *exact, plan, file);
+}
+
+/// Plans `assembly`, which has no disassembly: CHECKs that planning ends in an `infeasible` error
+/// and returns its message (FAILs if a plan comes out).
+inline std::string infeasible_reason(const blockplan::Assembly& assembly, const blockplan::PlanOptions& options,
+                                     const blockplan::EngineOptions& engine) {
+  try {
+    blockplan::plan_assembly(assembly, options, engine);
+  } catch (const blockplan::Error& e) {
+    CHECK(e.category() == blockplan::ErrorCategory::infeasible);
+    return e.what();
+  }
+  FAIL("planned what cannot be taken apart");
+  return {};
 }
 
 }  // namespace test

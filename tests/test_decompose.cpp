@@ -89,18 +89,11 @@ TEST_CASE("a sealed part ends 'infeasible', saying why each part stays: locked, 
                          "{content} is locked by its contact with 'box': its contacts leave no direction free; "
                          "{box} is locked by its contact with 'content': its contacts leave no direction free",
                          Error);
-    try {
-      plan_assembly(loose, o, o_engine);
-      FAIL("planned the unplannable");
-    } catch (const Error& e) {
-      CHECK(e.category() == ErrorCategory::infeasible);
-      const std::string m = e.what();
-      CAPTURE(m);
-      CHECK(m.find("{content} is blocked: along") != std::string::npos);
-      CHECK(m.find("it meets 'box'") != std::string::npos);
-      CHECK(m.find("removing {box} leaves {content} unable to stand (it does not reach the floor)") !=
-            std::string::npos);
-    }
+    const std::string m = test::infeasible_reason(loose, o, o_engine);
+    CAPTURE(m);
+    CHECK(m.find("{content} is blocked: along") != std::string::npos);
+    CHECK(m.find("it meets 'box'") != std::string::npos);
+    CHECK(m.find("removing {box} leaves {content} unable to stand (it does not reach the floor)") != std::string::npos);
   }
 }
 

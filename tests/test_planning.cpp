@@ -389,15 +389,9 @@ TEST_CASE(
     po.explain = [&](const std::string& line) { explained.push_back(line); };
     EngineOptions po_engine;
     po_engine.kind = engine;
-    try {
-      plan_assembly(a, po, po_engine);
-      FAIL("planned the bumper apart");
-    } catch (const Error& e) {
-      CHECK(e.category() == ErrorCategory::infeasible);
-      const std::string m = e.what();
-      CAPTURE(m);
-      CHECK(m.rfind(cage, 0) == 0);  // the bumper alone, the board gone from it
-    }
+    const std::string m = test::infeasible_reason(a, po, po_engine);
+    CAPTURE(m);
+    CHECK(m.rfind(cage, 0) == 0);  // the bumper alone, the board gone from it
     // the board went first, held: nothing else leaves the five
     const auto held = std::find_if(explained.begin(), explained.end(), [](const std::string& l) {
       return l.find("{TXT-1 - C3 platine RC-1} is held meanwhile (alone it does not stand)") != std::string::npos;
