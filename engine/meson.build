@@ -54,6 +54,7 @@ engine_sources = files(
   'assembly/assembly_write.cpp',
   'assembly/box_sweep.cpp',
   'assembly/overlap.cpp',
+  'assembly/rigid_groups.cpp',
   'blocking/blocking.cpp',
   'check/sampled_sweep.cpp',
   'geometry/axis_runs.cpp', 'geometry/voxel_engine.cpp',

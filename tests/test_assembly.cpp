@@ -164,3 +164,97 @@ TEST_CASE("real CAD: the cube frame's 20 parts load, touching in their sockets w
   CHECK(a.joints.empty());
   CHECK(a.faults.empty());
 }
+
+TEST_CASE("rigid groups: their parts become one, which may overlap within, with their mass and joints") {
+  // left and right are one unit; top is pressed 0.2 mm into right (a planar fit, 2% of either), and
+  // left overlaps right's neighbour `inner` by 20%: a fault between two parts, nothing within one
+  LoadOptions options;
+  options.rigid = {{"pair", {"left", "r*", "inner"}, "--rigid"}};
+  const Assembly a = make_assembly("rigid", Units::mm,
+                                   {{"left", make_box({0, 0, 0}, {10, 10, 10})},
+                                    {"top", make_box({20, 0, 9.8}, {30, 10, 20})},
+                                    {"right", make_box({20, 0, 0}, {30, 10, 10})},
+                                    {"inner", make_box({8, 0, 0}, {18, 10, 10})}},
+                                   options);
+  REQUIRE(a.parts.size() == 2);
+  const Part& pair = a.parts[0];  // where its first part was
+  CHECK(pair.name == "pair");
+  CHECK(pair.members == std::vector<std::string>{"left", "right", "inner"});
+  CHECK(pair.mesh.triangle_count() == 36);
+  CHECK(pair.mass.volume == doctest::Approx(3000));  // summed: the 200 mm³ left and inner share count twice
+  CHECK((pair.mass.centroid - Vector3d((5 + 25 + 13) / 3.0, 5, 5)).norm() < 1e-9);
+  CHECK(pair.repair.shells == 3);
+  CHECK(a.parts[1].name == "top");
+  CHECK(a.parts[1].members.empty());
+  // the fit between top and right is now between top and the pair, its normal still from a into b
+  REQUIRE(a.joints.size() == 1);
+  CHECK(a.joints[0].a == 0);
+  CHECK(a.joints[0].b == 1);
+  CHECK(a.joints[0].kind == JointKind::planar);
+  CHECK(a.joints[0].axis.z() > 0.99);  // from the pair (below) up into top
+  for (const Warning& w : a.warnings) CHECK(w.message.find("'left' and 'inner'") == std::string::npos);
+
+  // without the group the same parts are refused: left and inner overlap by 20%
+  CHECK_THROWS_AS(
+      make_assembly("unjoined", Units::mm,
+                    {{"left", make_box({0, 0, 0}, {10, 10, 10})}, {"inner", make_box({8, 0, 0}, {18, 10, 10})}}),
+      Error);
+}
+
+TEST_CASE("rigid groups: a group given twice counts once; clashes are refused naming the group") {
+  const std::vector<PartMesh> parts = {{"a", make_box({0, 0, 0}, {1, 1, 1})},
+                                       {"b", make_box({1, 0, 0}, {2, 1, 1})},
+                                       {"c", make_box({2, 0, 0}, {3, 1, 1})},
+                                       {"d", make_box({3, 0, 0}, {4, 1, 1})}};
+  LoadOptions twice;
+  twice.rigid = {{"g", {"a", "b"}, "assembly.json"}, {"g", {"b", "[ab]"}, "plan.json"}};
+  const Assembly a = make_assembly("twice", Units::mm, parts, twice);
+  REQUIRE(a.parts.size() == 3);
+  CHECK(a.parts[0].members == std::vector<std::string>{"a", "b"});
+
+  auto refusal = [&](std::vector<RigidGroup> groups) {
+    LoadOptions options;
+    options.rigid = std::move(groups);
+    try {
+      make_assembly("clash", Units::mm, parts, options);
+    } catch (const Error& e) {
+      return std::make_pair(e.category(), std::string(e.what()));
+    }
+    FAIL("joined what should be refused");
+    return std::make_pair(ErrorCategory::internal, std::string());
+  };
+  const auto [kind, other_parts] = refusal({{"g", {"a", "b"}, "assembly.json"}, {"g", {"c", "d"}, "plan.json"}});
+  CHECK(kind == ErrorCategory::input);
+  CHECK(other_parts.find("plan.json") != std::string::npos);
+  CHECK(other_parts.find("rigid group 'g': a group of that name, with other parts, is also given by assembly.json") !=
+        std::string::npos);
+  const auto [cli, named_like] = refusal({{"c", {"a", "b"}, "--rigid"}});
+  CHECK(cli == ErrorCategory::usage);
+  CHECK(named_like.find("rigid group 'c': it is named like a part it does not hold") != std::string::npos);
+  CHECK(refusal({{"g", {"a", "e*"}, "--rigid"}}).second.find("no part matches 'e*'") != std::string::npos);
+  CHECK(refusal({{"g", {"a", "a"}, "--rigid"}}).second.find("holds one part only ('a')") != std::string::npos);
+
+  CHECK(parse_rigid_group("front bumper=x,y*").members == std::vector<std::string>{"x", "y*"});
+  CHECK(parse_rigid_group("front bumper=x,y*").name == "front bumper");
+  CHECK_THROWS_AS(parse_rigid_group("x,y"), Error);
+  CHECK_THROWS_AS(parse_rigid_group("=x,y"), Error);
+  CHECK_THROWS_AS(parse_rigid_group("g=x,,y"), Error);
+}
+
+TEST_CASE("rigid groups: assembly.json lists them, a pattern naming many") {
+  const auto dir = test::scratch("assembly_rigid_json");
+  write_mesh(dir / "base.stl", make_box({0, 0, 0}, {10, 10, 2}));
+  write_mesh(dir / "bar1.stl", make_box({0, 0, 2}, {10, 1, 3}));
+  write_mesh(dir / "bar2.stl", make_box({0, 9, 2}, {10, 10, 3}));
+  test::write_text(dir / "assembly.json", R"({
+    "name": "bars", "units": "mm",
+    "parts": [{"name": "base", "mesh": "base.stl"}, {"name": "bar1", "mesh": "bar1.stl"},
+              {"name": "bar2", "mesh": "bar2.stl"}],
+    "rigid": [{"name": "frame", "parts": ["bar?"]}]})");
+  const Assembly a = load_assembly(dir);
+  REQUIRE(a.parts.size() == 2);
+  CHECK(a.parts[1].name == "frame");
+  CHECK(a.parts[1].members == std::vector<std::string>{"bar1", "bar2"});
+  CHECK(a.parts[1].mass.volume == doctest::Approx(20));
+  CHECK(a.file_of(a.parts[1]) == (dir / "assembly.json").string());  // no mesh file of its own
+}

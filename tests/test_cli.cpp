@@ -465,3 +465,33 @@ TEST_CASE("progress of dig, contacts, removable, voxelize and generate: counted 
     CHECK(test::run_cli(run.args, "progress_more").err.empty());
   }
 }
+
+TEST_CASE("--rigid: the parts it names are planned as one; verify, export and info join them from the plan") {
+  const std::string bumper = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/real-cad/front-bumper";
+  const auto dir = test::scratch("cli_rigid");
+  const std::string plan = (dir / "plan.json").string();
+  // as exported, the bowed bars keep the bumper from coming apart: exit 4
+  CHECK(test::run_cli("plan " + bumper + " -q").exit_code == 4);
+  const std::string group = " --rigid 'front bumper=*G3 support*,*bumper1-1,*bumper1-2'";
+  auto r = test::run_cli("plan " + bumper + group + " --out " + plan);
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("2 parts: 1 removal") != std::string::npos);
+  // the plan carries the group: replayed and animated without repeating --rigid
+  r = test::run_cli("verify " + bumper + " " + plan);
+  CAPTURE(r.out);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("valid: 1 steps") == 0);
+  CHECK(test::run_cli("export " + bumper + " " + plan + " --gltf " + (dir / "plan.glb").string() + " -q").exit_code ==
+        0);
+  // given again (the same group) it counts once; another group of that name refuses the plan
+  CHECK(test::run_cli("verify " + bumper + " " + plan + " -q" + group).exit_code == 0);
+  r = test::run_cli("verify " + bumper + " " + plan + " --rigid 'front bumper=*G3 support*'");
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find(plan + ": rigid group 'front bumper': a group of that name, with other parts, is also given by "
+                          "--rigid") != std::string::npos);
+  r = test::run_cli("info " + bumper + group);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("rigid      1 group, each planned as one part") != std::string::npos);
+  CHECK(r.out.find("front bumper: 4 parts") != std::string::npos);
+}

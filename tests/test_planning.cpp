@@ -432,6 +432,36 @@ TEST_CASE(
   CHECK(unheld.reason.find("unable to stand") != std::string::npos);
 }
 
+TEST_CASE("the rc-car's front bumper joined as one rigid part: the board is held while it leaves; the plan verifies") {
+  // the user's way out of the bowed bars: the four bumper parts, named by a pattern, as one part
+  LoadOptions options;
+  options.rigid = {{"front bumper", {"*Pare-chocs avant-1*"}, "--rigid"}};
+  const Assembly a = load_assembly(real_cad("front-bumper"), options);
+  REQUIRE(a.parts.size() == 2);
+  const auto bumper = static_cast<std::size_t>(a.find_part("front bumper"));
+  CHECK(a.parts[bumper].members.size() == 4);
+  for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(engine));
+    EngineOptions eo;
+    eo.kind = engine;
+    const Plan plan = plan_assembly(a, {}, eo);
+    REQUIRE(plan.steps.size() == 1);
+    CHECK(plan.steps[0].held);
+    const auto file = test::scratch("front_bumper_rigid") / (std::string(engine_name(engine)) + ".json");
+    test::expect_plan_verifies(a, plan, file);
+    // the plan says which parts it took as one, and loading with what it says gives its parts
+    const std::vector<RigidGroup> said = read_plan_rigid_groups(file);
+    REQUIRE(said.size() == 1);
+    CHECK(said[0].name == "front bumper");
+    CHECK(said[0].members == a.parts[bumper].members);
+    LoadOptions again;
+    again.rigid = said;
+    const Assembly b = load_assembly(real_cad("front-bumper"), again);
+    REQUIRE(b.parts.size() == a.parts.size());
+    for (std::size_t p = 0; p < a.parts.size(); ++p) CHECK(b.parts[p].name == a.parts[p].name);
+  }
+}
+
 TEST_CASE("walls that only flank an axis (a cradle) are straightened within 3 degrees; the part slides both ways") {
   // a U-shaped cradle extruded 20 mm along z, its slot 20 mm wide, and in it a 20 mm cube whose
   // side faces lean inwards by `tilt` towards +z (the cube is the smaller part: contacts sample its

@@ -33,7 +33,7 @@ struct Animated {
 
 Animated animate(const AnimateCliOptions& o, ProgressPrinter& progress) {
   Animated out;
-  out.assembly = load_for_cli(o.assembly, o.load, progress);
+  out.assembly = load_for_plan(o.assembly, o.plan, o.load, progress);
   out.steps = read_plan_steps(o.plan);
   out.tree = read_plan_tree_of(o.plan, out.assembly);
   progress.report({"motion"});

@@ -53,7 +53,8 @@ struct ThreadOptions {
 void add_thread_options(CLI::App& app, ThreadOptions& options);
 void apply_threads(const ThreadOptions& options);
 
-/// --overlap-tolerance F, --no-overlap-check, --interference fastened|error, --units U, --gravity X,Y,Z.
+/// --overlap-tolerance F, --no-overlap-check, --interference fastened|error, --units U, --gravity X,Y,Z,
+/// --rigid NAME=PARTS (repeatable), --deflection D.
 void add_load_options(CLI::App& app, LoadOptions& options);
 
 /// --resolution R, --memory-budget SIZE (e.g. 512M, 4G).
@@ -67,6 +68,10 @@ std::size_t parse_size(const std::string& text);
 Assembly load_for_cli(const std::string& path, const LoadOptions& options);
 /// The same, reporting the stage on `progress`.
 Assembly load_for_cli(const std::string& path, const LoadOptions& options, ProgressPrinter& progress);
+/// The same for an assembly a plan was made for: the plan's rigid groups are joined too, so that a
+/// plan made with --rigid is replayed without repeating it.
+Assembly load_for_plan(const std::string& path, const std::string& plan, LoadOptions options,
+                       ProgressPrinter& progress);
 /// The same, but the faults are left in Assembly::faults for the caller to show (info) before
 /// refuse_faults() ends the command.
 Assembly load_with_faults(const std::string& path, LoadOptions options);

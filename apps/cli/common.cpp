@@ -69,6 +69,14 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
          "gravity of a directory of meshes, x,y,z (default 0,0,-1; Y-up CAD exports: 0,-1,0); overrides an "
          "assembly.json's")
       ->type_name("X,Y,Z");
+  app.add_option_function<std::vector<std::string>>(
+         "--rigid",
+         [&options](const std::vector<std::string>& groups) {
+           for (const std::string& g : groups) options.rigid.push_back(parse_rigid_group(g));
+         },
+         "parts to plan as one, never taken apart (a weldment, a bought-in unit, parts that only come apart "
+         "by bending): NAME=PART,PART,... where a part may be a pattern (*, ?, [...]); repeat for more groups")
+      ->type_name("NAME=PARTS");
   app.add_option("--deflection", options.step.deflection,
                  "STEP files: largest distance from a triangle to the true surface, mm (default: 0.1 % of each "
                  "product's bounding-box diagonal)")
@@ -165,6 +173,14 @@ Assembly load_for_cli(const std::string& path, const LoadOptions& options) {
 
 Assembly load_for_cli(const std::string& path, const LoadOptions& options, ProgressPrinter& progress) {
   progress.report({"loading"});
+  return load_for_cli(path, options);
+}
+
+Assembly load_for_plan(const std::string& path, const std::string& plan, LoadOptions options,
+                       ProgressPrinter& progress) {
+  progress.report({"loading"});
+  const std::vector<RigidGroup> groups = read_plan_rigid_groups(plan);
+  options.rigid.insert(options.rigid.end(), groups.begin(), groups.end());
   return load_for_cli(path, options);
 }
 

@@ -51,6 +51,7 @@ void print_json(const Assembly& a) {
                    {"area", p.mass.area},
                    {"centroid", vec(p.mass.centroid)},
                    {"bounds", {{"min", vec(p.mass.bounds.min())}, {"max", vec(p.mass.bounds.max())}}}});
+    if (!p.members.empty()) part["members"] = p.members;
     out["parts"].push_back(part);
   }
   out["joints"] = nlohmann::json::array();
@@ -138,6 +139,16 @@ void print_text(const Assembly& a) {
   }
   std::printf("\n  volume in %s^3, area in %s^2, lengths in %s\n", u, u, u);
   if (!a.step_tree.empty()) print_step_tree(a);
+  std::size_t groups = 0;
+  for (const Part& p : a.parts) groups += p.members.empty() ? 0 : 1;
+  if (groups > 0) {
+    std::printf("\nrigid      %zu group%s, each planned as one part\n", groups, groups == 1 ? "" : "s");
+    for (std::size_t i = 0; i < a.parts.size(); ++i) {
+      if (a.parts[i].members.empty()) continue;
+      std::printf("  %-3zu %s: %zu parts\n", i, a.parts[i].name.c_str(), a.parts[i].members.size());
+      for (const std::string& m : a.parts[i].members) std::printf("        %s\n", m.c_str());
+    }
+  }
   if (!a.joints.empty()) {
     std::printf("\njoints     %zu (interference fits, planned as fastened joints)\n", a.joints.size());
     for (const Joint& j : a.joints)

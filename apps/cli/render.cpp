@@ -111,7 +111,7 @@ int run_render(const RenderCliOptions& o) {
   apply_threads(o.threads);
   const RenderOptions size = parse_picture_size(o.size);
   ProgressPrinter progress("blockplan render", o.report);
-  const Assembly a = load_for_cli(o.assembly, o.load, progress);
+  const Assembly a = load_for_plan(o.assembly, o.plan, o.load, progress);
   const std::vector<PlanStep> steps = read_plan_steps(o.plan);
   const PlanTree tree = read_plan_tree_of(o.plan, a);
   const VirtualDisplay display(size.width, size.height);

@@ -22,7 +22,7 @@ struct VerifyCliOptions {
 int run(const VerifyCliOptions& o) {
   apply_threads(o.threads);
   ProgressPrinter progress("blockplan verify", o.report);
-  const Assembly a = load_for_cli(o.assembly, o.load, progress);
+  const Assembly a = load_for_plan(o.assembly, o.plan, o.load, progress);
   const std::vector<PlanStep> steps = read_plan_steps(o.plan);
   const auto start = std::chrono::steady_clock::now();
   progress.report({"contacts"});

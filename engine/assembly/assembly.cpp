@@ -10,6 +10,7 @@
 #include "blockplan/interference.hpp"
 #include "blockplan/overlap.hpp"
 #include "blockplan/text.hpp"
+#include "rigid_join.hpp"
 #include "validate_parts.hpp"
 
 namespace blockplan {
@@ -143,7 +144,8 @@ double raw_diagonal(const Assembly& assembly) {
   return box.isEmpty() ? 0.0 : box.diagonal().norm();
 }
 
-void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const LoadOptions& options) {
+void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const LoadOptions& options,
+                    const std::vector<int>& group_of) {
   const std::string source = assembly.source.string();
   const std::string beyond =
       "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) + "%: ";
@@ -153,6 +155,7 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
     if (loaded[i]) meshes.push_back(&assembly.parts[i].mesh), index_of.push_back(i);
   for (const Overlap& o : find_overlaps(meshes)) {
     const std::size_t ia = index_of[o.a], ib = index_of[o.b];
+    if (group_of[ia] >= 0 && group_of[ia] == group_of[ib]) continue;  // one part once joined
     const Part &a = assembly.parts[ia], &b = assembly.parts[ib];
     const double fraction = o.volume / std::min(a.mass.volume, b.mass.volume);
     std::ostringstream pair;
@@ -198,10 +201,11 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
 }  // namespace
 
 void validate_assembly(Assembly& assembly, const LoadOptions& options) {
-  validate_parts(assembly, options, std::vector<char>(assembly.parts.size(), 1));
+  validate_parts(assembly, options, std::vector<char>(assembly.parts.size(), 1), options.rigid);
 }
 
-void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<char> loaded) {
+void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<char> loaded,
+                    std::vector<RigidGroup> groups) {
   const std::string source = assembly.source.string();
   BP_CHECK(!assembly.parts.empty(), input, "assembly has no parts");
   std::map<std::string, std::size_t> first_index;
@@ -215,6 +219,7 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
            "duplicate part name (parts " + std::to_string(it->second) + " and " + std::to_string(i) + ")",
            {}});
   }
+  const std::vector<int> group_of = detail::resolve_rigid_groups(assembly, groups);
 
   const double weld_max = 5e-4 * raw_diagonal(assembly);
   const auto n = static_cast<std::ptrdiff_t>(assembly.parts.size());
@@ -245,7 +250,7 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
       assembly.warnings.push_back(std::move(f));
     }
   }
-  if (options.check_overlaps) check_overlaps(assembly, loaded, options);
+  if (options.check_overlaps) check_overlaps(assembly, loaded, options, group_of);
   // part by part, in part order (the assembly's own faults, with no part, first)
   auto order = [&](const Finding& f) {
     const auto it = first_index.find(f.part);
@@ -254,6 +259,9 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
   std::stable_sort(assembly.faults.begin(), assembly.faults.end(),
                    [&](const Finding& x, const Finding& y) { return order(x) < order(y); });
   if (!options.keep_going) throw_first_fault(assembly);
+  // joined once every part has passed: an assembly with faults is not planned, and `info` lists
+  // the faults by the parts' own names
+  if (assembly.faults.empty()) detail::join_rigid_groups(assembly, groups, group_of);
 }
 
 }  // namespace blockplan

@@ -117,8 +117,34 @@ struct PartEntry {
   Pose pose;
 };
 
-Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entries, bool options_units_given,
-                             bool& had_units) {
+/// "rigid": [{"name": "...", "parts": ["name or pattern", ...]}, ...]
+std::vector<RigidGroup> parse_rigid_groups(const json& list, const fs::path& file) {
+  BP_CHECK(list.is_array(), input, "assembly.rigid: expected an array of groups, got " << type_of(list));
+  std::vector<RigidGroup> groups;
+  for (std::size_t g = 0; g < list.size(); ++g) {
+    const std::string where = "rigid[" + std::to_string(g) + "]";
+    const json& item = list[g];
+    BP_CHECK(item.is_object(), input, where << ": expected an object {\"name\", \"parts\"}, got " << type_of(item));
+    check_keys(item, {"name", "parts"}, where);
+    RigidGroup group;
+    group.origin = file.string();
+    group.name = get_string(item, "name", where);
+    BP_CHECK(!group.name.empty(), input, where << ".name: empty");
+    BP_CHECK(item.contains("parts") && item.at("parts").is_array(), input,
+             where << ".parts: expected an array of part names or patterns");
+    for (std::size_t k = 0; k < item.at("parts").size(); ++k) {
+      const json& member = item.at("parts")[k];
+      BP_CHECK(member.is_string() && !member.get<std::string>().empty(), input,
+               where << ".parts[" << k << "]: expected a part name or pattern, got " << member.dump());
+      group.members.push_back(member.get<std::string>());
+    }
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
+Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entries, std::vector<RigidGroup>& groups,
+                             bool options_units_given, bool& had_units) {
   const json root = read_json(file);
   BP_CHECK(root.is_object(), input, "expected a JSON object at the top, got " << type_of(root));
   if (root.contains("format") && root.at("format").is_string()) {
@@ -131,7 +157,7 @@ Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entri
     BP_CHECK(format.rfind("blockplan-", 0) != 0, input,
              "this is blockplan output (\"format\": \"" << format << "\"), not an assembly.json");
   }
-  check_keys(root, {"name", "units", "gravity", "parts", "format"}, "assembly");
+  check_keys(root, {"name", "units", "gravity", "parts", "rigid", "format"}, "assembly");
   Assembly assembly;
   assembly.source = file;
   assembly.name = root.contains("name") ? get_string(root, "name", "assembly") : file.parent_path().filename().string();
@@ -167,6 +193,7 @@ Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entri
     }
     entries.push_back(std::move(entry));
   }
+  if (root.contains("rigid")) groups = parse_rigid_groups(root.at("rigid"), file);
   return assembly;
 }
 
@@ -300,7 +327,7 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
          std::to_string(non_rigid) + " STEP instance(s) scaled or mirrored: placed as the file says, with no pose",
          {}});
   assembly.step_tree = std::move(model.tree);
-  validate_parts(assembly, options, std::vector<char>(assembly.parts.size(), 1));
+  validate_parts(assembly, options, std::vector<char>(assembly.parts.size(), 1), options.rigid);
   return assembly;
 }
 
@@ -341,6 +368,7 @@ Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
                 "(each a part), or an assembly.json that names them",
                 path.string());
   std::vector<PartEntry> entries;
+  std::vector<RigidGroup> groups;  // the manifest's, then the options'
   Assembly assembly;
   fs::path described_by = path;
   const bool from_manifest = !(fs::is_directory(path, ec) && !fs::exists(path / "assembly.json", ec));
@@ -354,7 +382,7 @@ Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
   } else {
     if (fs::is_directory(path, ec)) described_by = path / "assembly.json";
     try {
-      assembly = parse_assembly_json(described_by, entries, options.units.has_value(), had_units);
+      assembly = parse_assembly_json(described_by, entries, groups, options.units.has_value(), had_units);
     } catch (Error& e) {
       throw e.with_file(described_by.string());
     }
@@ -378,7 +406,8 @@ Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
     }
     assembly.parts.push_back(std::move(part));
   }
-  validate_parts(assembly, options, std::move(loaded));
+  groups.insert(groups.end(), options.rigid.begin(), options.rigid.end());
+  validate_parts(assembly, options, std::move(loaded), std::move(groups));
   return assembly;
 }
 

@@ -64,6 +64,11 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
   json parts = json::array();
   for (const Part& p : a.parts) parts.push_back(p.name);
   out["parts"] = parts;
+  // the groups the plan took as one part each, so that verify, animate and render join them too
+  json rigid = json::array();
+  for (const Part& p : a.parts)
+    if (!p.members.empty()) rigid.push_back({{"name", p.name}, {"parts", p.members}});
+  if (!rigid.empty()) out["rigid"] = rigid;
   json nodes = json::array();
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
     const TreeNode& n = plan.nodes[id];
@@ -383,6 +388,31 @@ PlanTree read_plan_tree(const std::filesystem::path& file) {
     }
     BP_CHECK(!t.jobs.children.empty(), input, "the tree has no nodes");
     return t;
+  } catch (Error& e) {
+    throw e.with_file(file.string());
+  }
+}
+
+std::vector<RigidGroup> read_plan_rigid_groups(const std::filesystem::path& file) {
+  try {
+    const json j = read_plan_json(file);
+    std::vector<RigidGroup> groups;
+    if (!j.contains("rigid")) return groups;
+    BP_CHECK(j["rigid"].is_array(), input, "\"rigid\" must be an array of groups");
+    for (std::size_t k = 0; k < j["rigid"].size(); ++k) {
+      const json& g = j["rigid"][k];
+      const std::string at = "rigid[" + std::to_string(k) + "]";
+      BP_CHECK(
+          g.is_object() && g.contains("name") && g["name"].is_string() && g.contains("parts") && g["parts"].is_array(),
+          input, at << " needs a name and a parts array");
+      RigidGroup group{g["name"].get<std::string>(), {}, file.string()};
+      for (const json& name : g["parts"]) {
+        BP_CHECK(name.is_string(), input, at << ".parts must hold part names");
+        group.members.push_back(name.get<std::string>());
+      }
+      groups.push_back(std::move(group));
+    }
+    return groups;
   } catch (Error& e) {
     throw e.with_file(file.string());
   }

@@ -13,6 +13,7 @@
 #include "blockplan/mesh.hpp"
 #include "blockplan/mesh_repair.hpp"
 #include "blockplan/progress.hpp"
+#include "blockplan/rigid_group.hpp"
 #include "blockplan/step_read.hpp"
 
 namespace blockplan {
@@ -37,6 +38,10 @@ struct Part {
   TriMesh mesh;         ///< world frame (pose applied), repaired: closed and outward oriented
   MassProperties mass;  ///< of `mesh`, world frame
   RepairReport repair;
+  /// The parts a rigid group (rigid_group.hpp) joined into this one, by name, in assembly order;
+  /// empty for a part of its own. A joined part's mesh is theirs side by side, its `mesh_file`
+  /// empty and its pose the identity; its members' repairs were reported under their own names.
+  std::vector<std::string> members;
 };
 
 struct Assembly {
@@ -95,6 +100,8 @@ struct LoadOptions {
   /// Any vertex farther than this from the origin (metres, after the pose) is an error: such
   /// coordinates come from wrong units or corrupt files, not from a product.
   double max_coordinate_m = 1e4;
+  /// Groups of parts to plan as one part each, beside those an assembly.json's "rigid" lists.
+  std::vector<RigidGroup> rigid;
 };
 
 Units parse_units(const std::string& text);  ///< "mm" | "cm" | "m"; throws Error(usage) otherwise

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "blockplan/plan.hpp"
+#include "blockplan/rigid_group.hpp"
 #include "blockplan/schedule.hpp"
 #include "blockplan/text.hpp"
 
@@ -63,6 +64,10 @@ PlanTree read_plan_tree(const std::filesystem::path& file);
 
 /// The plan's steps as verify reads them (what read_plan_steps gives back from plan.json).
 std::vector<PlanStep> plan_steps(const Assembly& assembly, const Plan& plan);
+
+/// The rigid groups the plan in `file` was made with (plan.json "rigid"; none in plans without it),
+/// to load its assembly as the planner did. Error(input) naming the file when malformed.
+std::vector<RigidGroup> read_plan_rigid_groups(const std::filesystem::path& file);
 
 /// Reads the steps of `file`. Throws Error(input) naming the file for malformed JSON, a wrong
 /// format version or missing fields.

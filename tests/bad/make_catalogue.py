@@ -211,9 +211,32 @@ def wrong_file_cases():
           "info {dir}/meshes", 3, ["meshes", "no .stl, .obj or .ply file", "(it has notes.txt, part.iges)"],
           "a directory of files blockplan does not read")
 
+def rigid_cases():
+    """Rigid groups (--rigid, assembly.json "rigid") that cannot be joined as given."""
+    doc = assembly("rigid_unknown_part", ["plate", "block"])
+    doc["rigid"] = [{"name": "cover", "parts": ["block", "lid"]}]
+    write("rigid_unknown_part", two("rigid_unknown_part", doc=doc), "info {dir}", 3,
+          ["assembly.json", "rigid group 'cover'", "no part is called 'lid'"],
+          "a rigid group in assembly.json naming a part the assembly does not have")
+    doc = assembly("rigid_not_a_list", ["plate", "block"])
+    doc["rigid"] = {"name": "cover", "parts": ["plate", "block"]}
+    write("rigid_not_a_list", two("rigid_not_a_list", doc=doc), "info {dir}", 3,
+          ["assembly.json", "assembly.rigid: expected an array of groups, got object"],
+          "assembly.json's rigid groups given as one object instead of a list")
+    doc = assembly("rigid_part_in_two_groups", ["plate", "block"])
+    doc["rigid"] = [{"name": "a", "parts": ["plate", "block"]}, {"name": "b", "parts": ["*"]}]
+    write("rigid_part_in_two_groups", two("rigid_part_in_two_groups", doc=doc), "info {dir}", 3,
+          ["rigid group 'b'", "'plate' is also in rigid group 'a'"], "one part in two rigid groups (one by a pattern)")
+    write("rigid_one_part", two("rigid_one_part"), "info {dir} --rigid 'cover=b*'", 2,
+          ["--rigid", "rigid group 'cover'", "one part only ('block')"],
+          "a --rigid group whose pattern matches a single part: a group joins two or more")
+    write("rigid_without_name", two("rigid_without_name"), "plan {dir} --rigid plate,block", 2,
+          ["--rigid takes NAME=PART,PART", "not 'plate,block'"], "--rigid without the group's name")
+
 def main():
     info = "info {dir}"
     step_cases()
+    rigid_cases()
     wrong_file_cases()
     write("missing_mesh", two("missing_mesh", block_missing=True), info, 3, ["part 'block'", "mesh file not found"],
           "a part's mesh file does not exist")
