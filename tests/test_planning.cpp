@@ -83,6 +83,24 @@ TEST_CASE("a shaft in a bore with less clearance than a voxel: the voxels alone 
     CHECK(settled.removable());
     CHECK(tally.blocked_overturned == 1);
     CHECK(tally.free_confirmed == 0);
+    // the same sweep in two halves: the voxels' look, left unsettled that close to the start, then
+    // the exact sweep that settles it; a look the voxels settle themselves costs no exact sweep
+    SweepRequest q;
+    q.moving = {shaft};
+    q.obstacle.assign(a.parts.size(), 0);
+    q.obstacle[block] = 1;
+    q.touching = q.obstacle;
+    q.direction = kBore;
+    q.distance = 30;
+    q.tolerance = graph.distance_tolerance;
+    const GeometryEngine::Look look = confirmed->first_look(q);
+    CHECK_FALSE(look.settled);
+    CHECK_FALSE(look.hit.free());
+    CHECK(confirmed->settle(q, look.hit).free());
+    CHECK(tally.blocked_overturned == 2);
+    const GeometryEngine::Look exact_look = exact->first_look(q);
+    CHECK(exact_look.settled);
+    CHECK(exact_look.hit.free());
     // the planner at that voxel edge and on the exact engine: one step, the shaft up, verified
     for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
       EngineOptions po_engine;
@@ -127,6 +145,21 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
       std::find_if(groups.begin(), groups.end(), [](const BlockingGroup& g) { return g.direction.z() > 1 - 1e-9; });
   REQUIRE(up != groups.end());
   CHECK(names_of(a, up->parts) == top);
+  // on the confirmed engine the groups come from the voxels' first looks alone, not one exact sweep
+  // (they are proposals: each is checked before a plan takes it), and the top face is found alike
+  {
+    const EngineSetup voxels = make_engine(a, EngineKind::voxel, {});
+    SweepTally tally;
+    const auto confirmed = make_confirmed_engine(*voxels.engine, *exact, &tally);
+    const std::vector<BlockingGroup> looked = blocking_groups(a, graph, *confirmed, all, a.base_part(all));
+    const auto lifted =
+        std::find_if(looked.begin(), looked.end(), [](const BlockingGroup& g) { return g.direction.z() > 1 - 1e-9; });
+    REQUIRE(lifted != looked.end());
+    CHECK(names_of(a, lifted->parts) == top);
+    const SweepCounts counts = tally.counts();
+    CHECK(counts.blocked_voxel > 0);
+    CHECK(counts.free_confirmed + counts.free_overturned + counts.blocked_confirmed + counts.blocked_overturned == 0);
+  }
   // both engines plan it; the first removal is the top face, upwards; every plan verifies, and
   // the plan does not depend on the thread count
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {

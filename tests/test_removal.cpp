@@ -360,3 +360,32 @@ TEST_CASE("the products: the top covers leave upward, inner parts are held") {
     CHECK(remove(*mb, {"lid"}).verdict != RemovalVerdict::removable);  // the antenna passes through it
   }
 }
+
+TEST_CASE("the confirmed engine sweeps exactly only the first free direction of a batch, whatever the threads") {
+  // a block on a plate under a roof 40 mm above it: straight up meets the roof far from the start
+  // (the voxels' answer stands), while the tilted directions of the block's cone pass beside it.
+  // Of each batch of directions only the first free one is read, so only it is swept exactly.
+  const Assembly a = make_assembly("roofed", Units::mm,
+                                   {{"plate", make_box({-60, -60, -5}, {70, 70, 0})},
+                                    {"block", make_box({0, 0, 0}, {10, 10, 10})},
+                                    {"roof", make_box({0, 0, 50}, {10, 10, 52})}});
+  const LiaisonGraph graph = find_contacts(a);
+  RemovalRequest off;
+  off.moving = {1};
+  off.reference = {0, 2};
+  RemovalOptions options;
+  options.check_stability = false;  // the roof floats: only the sweeps matter here
+  for (int threads : {1, 2}) {
+    CAPTURE(threads);
+    omp_set_num_threads(threads);
+    const EngineSetup confirmed = make_engine(a, EngineKind::voxel, {}, true);
+    const Removal r = check_removal(a, graph, *confirmed.engine, off, options);
+    REQUIRE(r.removable());
+    CHECK(r.direction.z() < 0.99);  // not straight up: the roof is there
+    const SweepCounts counts = confirmed.tally->counts();
+    CHECK(counts.blocked_voxel >= 1);  // straight up, at the roof
+    CHECK(counts.free_confirmed == 1);
+    CHECK(counts.free_overturned == 0);
+  }
+  omp_set_num_threads(2);
+}

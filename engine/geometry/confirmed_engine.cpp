@@ -17,24 +17,29 @@ class ConfirmedEngine final : public GeometryEngine {
     fast_.trace(origin, direction, t_max, out);
   }
   SweepHit sweep(const SweepRequest& request) const override {
+    const Look look = first_look(request);
+    return look.settled ? look.hit : settle(request, look.hit);
+  }
+  /// The voxels' answer, settled where it is blocked far from the start and from any contact.
+  Look first_look(const SweepRequest& request) const override {
     const SweepHit hit = fast_.sweep(request);
-    if (hit.free()) {
-      const SweepHit sure = exact_.sweep(request);
-      count(sure.free() ? &SweepTally::free_confirmed : &SweepTally::free_overturned);
-      return sure;
-    }
-    const bool at_contact = !request.touching.empty() && request.touching[static_cast<std::size_t>(hit.part)];
-    if (hit.distance > 2 * fast_.resolution() && !at_contact) {
-      count(&SweepTally::blocked_voxel);
-      return hit;
-    }
+    if (hit.free() || !far_and_clear(request, hit)) return {hit, false};
+    count(&SweepTally::blocked_voxel);
+    return {hit, true};
+  }
+  SweepHit settle(const SweepRequest& request, const SweepHit& first) const override {
     const SweepHit sure = exact_.sweep(request);
-    count(sure.free() ? &SweepTally::blocked_overturned : &SweepTally::blocked_confirmed);
+    if (first.free()) count(sure.free() ? &SweepTally::free_confirmed : &SweepTally::free_overturned);
+    else count(sure.free() ? &SweepTally::blocked_overturned : &SweepTally::blocked_confirmed);
     return sure;
   }
   double resolution() const override { return fast_.resolution(); }
 
  private:
+  bool far_and_clear(const SweepRequest& request, const SweepHit& hit) const {
+    const bool at_contact = !request.touching.empty() && request.touching[static_cast<std::size_t>(hit.part)];
+    return hit.distance > 2 * fast_.resolution() && !at_contact;
+  }
   void count(std::atomic<std::size_t> SweepTally::*counter) const {
     if (tally_) (tally_->*counter).fetch_add(1, std::memory_order_relaxed);
   }

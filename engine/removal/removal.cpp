@@ -74,6 +74,7 @@ struct Candidate {
   bool floor_free = true;  ///< in the request's pose
   SweepHit hit;
   bool swept = false;
+  bool settled = false;  ///< `hit` is the engine's final answer (GeometryEngine::first_look)
 };
 
 std::string support_text(double margin, const char* units) {
@@ -221,8 +222,7 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   }
   std::vector<char> touching_flags(assembly.parts.size(), 0);
   for (std::size_t r : touched) touching_flags[r] = 1;
-  auto sweep = [&](Candidate& c) {
-    if (c.swept) return;
+  auto request_for = [&](const Candidate& c) {
     SweepRequest q;
     q.moving = S;
     q.obstacle.assign(assembly.parts.size(), 0);
@@ -233,11 +233,23 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     q.distance = c.distance;
     q.tolerance = tol;
     q.touching = touching_flags;
-    c.hit = engine.sweep(q);
+    return q;
+  };
+  auto look = [&](Candidate& c) {
+    if (c.swept) return;
+    const GeometryEngine::Look first = engine.first_look(request_for(c));
+    c.hit = first.hit;
+    c.settled = first.settled;
     c.swept = true;
   };
+  auto settle = [&](Candidate& c) {
+    c.hit = engine.settle(request_for(c), c.hit);
+    c.settled = true;
+  };
   // Sweep the candidates `pick` accepts, in order, a batch at a time across threads; the first
-  // free one in order wins, so the answer does not depend on the thread count.
+  // free one in order wins, so the answer does not depend on the thread count. Of a batch's first
+  // looks, only those up to the first free one are settled (the confirmed engine's exact sweeps):
+  // the rest are never read unless it is overturned.
   auto first_free = [&](auto pick) -> Candidate* {
     std::vector<Candidate*> queue;
     for (Candidate& c : candidates)
@@ -250,9 +262,22 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
         // sweep cost a scheduler slice whenever the machine was busy)
 #pragma omp parallel for schedule(dynamic, 1) if (end - begin > 1)
       for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(begin); k < static_cast<std::ptrdiff_t>(end); ++k)
-        sweep(*queue[static_cast<std::size_t>(k)]);
-      for (std::size_t k = begin; k < end; ++k)
-        if (queue[k]->hit.free()) return queue[k];
+        look(*queue[static_cast<std::size_t>(k)]);
+      for (std::size_t k = begin; k < end;) {
+        // what the answer reads: every unsettled look up to the first free one, settled together
+        std::vector<Candidate*> needed;
+        std::size_t stop = k;
+        while (stop < end) {
+          Candidate* c = queue[stop++];
+          if (!c->settled) needed.push_back(c);
+          if (c->hit.free()) break;
+        }
+#pragma omp parallel for schedule(dynamic, 1) if (needed.size() > 1)
+        for (std::ptrdiff_t m = 0; m < static_cast<std::ptrdiff_t>(needed.size()); ++m)
+          settle(*needed[static_cast<std::size_t>(m)]);
+        for (; k < stop; ++k)
+          if (queue[k]->hit.free()) return queue[k];
+      }
       begin = end;
     }
     return nullptr;

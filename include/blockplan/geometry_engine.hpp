@@ -60,6 +60,21 @@ class GeometryEngine {
   /// Sweeps the moving parts and reports the first obstacle they would pass into. Touching at the
   /// start, and sliding along a touching face, is not a collision. Thread-safe.
   virtual SweepHit sweep(const SweepRequest& request) const = 0;
+  /// sweep() in two halves, for a caller that sweeps many directions and reads only the first free
+  /// one: first_look() answers at once where it can (`settled`) and leaves the rest to settle(),
+  /// which gives what sweep() would. An engine that settles some answers by a second, costlier
+  /// sweep (the confirmed engine's exact one) then spends it only on the answers read. By default
+  /// every first look is sweep()'s, settled.
+  struct Look {
+    SweepHit hit;
+    bool settled = true;
+  };
+  virtual Look first_look(const SweepRequest& request) const { return {sweep(request), true}; }
+  /// sweep(request), given its unsettled first look.
+  virtual SweepHit settle(const SweepRequest& request, const SweepHit& first) const {
+    (void)request;
+    return first;
+  }
   /// The length scale below which the engine cannot tell things apart (voxel edge; for the exact
   /// engine a small fraction of the model).
   virtual double resolution() const = 0;
