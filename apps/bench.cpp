@@ -121,13 +121,13 @@ void lock_test_table(int repeats, int exact_limit) {
 /// Real assemblies from disk (directories of meshes or assembly.json): loading, contacts, and the
 /// planner end to end on each engine as `blockplan plan` runs it (voxels confirmed exactly), then
 /// `verify`. A plan that ends infeasible is timed to its exit and marked so.
-void real_assembly_table(const std::vector<std::string>& paths, int repeats) {
+void real_assembly_table(const std::vector<std::string>& paths, int repeats, const LoadOptions& load_options) {
   std::printf("# real assemblies: medians of %d runs, seconds, %d thread(s)\n", repeats, omp_get_max_threads());
-  std::printf("%-28s %6s %8s %9s %11s %11s %9s %s\n", "assembly", "parts", "load_s", "contacts_s", "plan_voxel_s",
-              "plan_exact_s", "verify_s", "outcome");
+  std::printf("%-28s %6s %8s %9s %11s %11s %11s %9s %s\n", "assembly", "parts", "load_s", "contacts_s", "plan_voxel_s",
+              "plan_exact_s", "exact/voxel", "verify_s", "outcome");
   for (const std::string& path : paths) {
     Assembly a;
-    const double load = median_of(repeats, [&] { a = load_assembly(path); });
+    const double load = median_of(repeats, [&] { a = load_assembly(path, load_options); });
     LiaisonGraph graph;
     const double contacts = median_of(repeats, [&] { graph = find_contacts(a); });
     std::string outcome;
@@ -160,8 +160,8 @@ void real_assembly_table(const std::vector<std::string>& paths, int repeats) {
       outcome +=
           v.valid ? ", " + std::to_string(v.steps_checked) + " steps verified" : ", REJECTED by verify: " + v.reason;
     }
-    std::printf("%-28s %6zu %8.3f %9.3f %11.3f %11.3f %9.3f %s\n", fs_name(path).c_str(), a.parts.size(), load,
-                contacts, voxel, exact, verify, outcome.c_str());
+    std::printf("%-28s %6zu %8.3f %9.3f %11.3f %11.3f %11.2f %9.3f %s\n", fs_name(path).c_str(), a.parts.size(), load,
+                contacts, voxel, exact, voxel > 0 ? exact / voxel : 0.0, verify, outcome.c_str());
     std::fflush(stdout);
   }
 }
@@ -211,6 +211,15 @@ int main(int argc, char** argv) {
                  "time only these assemblies from disk (directories or assembly.json): load, contacts, plan on each "
                  "engine, verify")
       ->delimiter(',');
+  LoadOptions load_options;
+  app.add_option_function<std::vector<std::string>>(
+         "--rigid",
+         [&load_options](const std::vector<std::string>& groups) {
+           for (const std::string& g : groups) load_options.rigid.push_back(parse_rigid_group(g));
+         },
+         "--assemblies: parts to plan as one, NAME=PART,PART,... (patterns allowed), as blockplan's --rigid; "
+         "repeat for more groups")
+      ->type_name("NAME=PARTS");
   cli::ReportOptions report;
   app.add_option(
          "--progress", report.progress,
@@ -229,7 +238,7 @@ int main(int argc, char** argv) {
     }
     if (!real.empty()) {
       omp_set_num_threads(threads.front());
-      real_assembly_table(real, repeats);
+      real_assembly_table(real, repeats, load_options);
       return 0;
     }
     std::printf("# medians of %d runs; voxel edge %g mm; speedup against %d thread(s)\n", repeats, resolution,
