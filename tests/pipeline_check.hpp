@@ -96,15 +96,15 @@ inline bool same_steps(const std::vector<blockplan::PlanStep>& x, const std::vec
 /// Runs `random` through the pipeline and checks the invariants above; `threads` the larger thread
 /// count compared with one. `max_voxels` (0: any): an assembly whose default voxel grid holds more is
 /// only loaded (a fuzzer under the sanitizers cannot afford seconds per input; the property test runs
-/// them all).
+/// them all). `load`: how the assembly is loaded (rigid groups).
 inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, int threads = 2,
-                                      std::size_t max_voxels = 0) {
+                                      std::size_t max_voxels = 0, const blockplan::LoadOptions& load = {}) {
   using namespace blockplan;
   PipelineOutcome out;
   auto violate = [&](const std::string& what) { out.violations.push_back(what); };
   Assembly a;
   try {
-    a = assembly_of(random.assembly);
+    a = assembly_of(random.assembly, load);
   } catch (const Error& e) {
     out.load = category_name(e.category());
     out.message = e.what();

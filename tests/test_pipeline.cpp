@@ -5,6 +5,7 @@
 // prints each seed's outcome, time and first refusal.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -60,6 +61,39 @@ TEST_CASE("random assemblies: every plan verifies, every refusal says why, engin
     CHECK(outcomes["load input error"] >= seeds / 10);
     CHECK(outcomes["voxel infeasible, exact infeasible"] >= seeds / 20);
     CHECK(turned >= 1);  // held steps are rarer; test_planning replays one in memory
+  }
+}
+
+TEST_CASE("random assemblies with their first two parts joined rigid: the same invariants hold") {
+  // the joined part may overlap within (the first two parts are often placed into each other),
+  // touch nothing of its own, carry joints: every plan still verifies on both engines and thread counts
+  const int seeds = std::min(seed_count(), 100);
+  int failed = 0, planned = 0, rescued = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const RandomAssembly r = random_assembly(static_cast<std::uint64_t>(seed));
+    if (r.assembly.parts.size() < 3) continue;
+    LoadOptions load;
+    load.rigid = {{"joined", {r.assembly.parts[0].name, r.assembly.parts[1].name}, "--rigid"}};
+    const test::PipelineOutcome o = test::check_pipeline(r, 2, 0, load);
+    planned += o.voxel == "planned";
+    if (o.load == "ok" && r.overlaps()) {  // loaded joined: was it refused apart (an overlap within)?
+      try {
+        assembly_of(r.assembly);
+      } catch (const Error&) {
+        ++rescued;
+      }
+    }
+    if (!o.ok()) {
+      ++failed;
+      for (const std::string& v : o.violations)
+        MESSAGE("seed " << seed << " (joined): " << v << "\n  " << r.assembly.description);
+    }
+  }
+  std::cout << "joined: " << planned << " planned, " << rescued << " refused apart and loaded joined\n";
+  CHECK(failed == 0);
+  if (seeds >= 100) {
+    CHECK(planned >= seeds / 4);
+    CHECK(rescued >= 1);
   }
 }
 
