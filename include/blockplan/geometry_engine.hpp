@@ -89,7 +89,9 @@ std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const
 /// The exact engine over the assembly's meshes (kept alive by the caller).
 std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
 
-/// How a confirmed engine's sweeps were settled.
+/// How a confirmed engine's sweeps were settled. A first look left unsettled (the blocking graph's
+/// free and near ones, GeometryEngine::first_look) is in none of the counts; one blocked far from
+/// the start and any contact is settled as it is looked at (blocked_voxel), whoever asked.
 struct SweepCounts {
   std::size_t free_confirmed = 0, free_overturned = 0, blocked_voxel = 0, blocked_confirmed = 0, blocked_overturned = 0;
 };
