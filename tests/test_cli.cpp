@@ -494,4 +494,19 @@ TEST_CASE("--rigid: the parts it names are planned as one; verify, export and in
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("rigid      1 group, each planned as one part") != std::string::npos);
   CHECK(r.out.find("front bumper: 4 parts") != std::string::npos);
+  // init writes the group into the manifest, its patterns resolved; plan then needs no --rigid
+  const auto copy = dir / "meshes";
+  fs::create_directories(copy);
+  for (const auto& f : fs::directory_iterator(bumper)) fs::copy_file(f.path(), copy / f.path().filename());
+  r = test::run_cli("init " + copy.string() + " --rigid 'front bumper=*nope*'");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("rigid group 'front bumper': no part matches '*nope*'") != std::string::npos);
+  CHECK_FALSE(fs::exists(copy / "assembly.json"));  // refused before anything is written
+  REQUIRE(test::run_cli("init " + copy.string() + group + " -q").exit_code == 0);
+  const auto manifest = nlohmann::json::parse(test::read_text(copy / "assembly.json"));
+  REQUIRE(manifest.contains("rigid"));
+  CHECK(manifest["rigid"][0]["name"] == "front bumper");
+  CHECK(manifest["rigid"][0]["parts"].size() == 4);
+  CHECK(manifest["rigid"][0]["parts"][0] == "TXT-1 - Chassis-1 Pare-chocs avant-1 G3 support avant-1");
+  CHECK(test::run_cli("plan " + copy.string() + " -q").exit_code == 0);
 }

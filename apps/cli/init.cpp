@@ -1,4 +1,4 @@
-// blockplan init DIR [--units U] [--gravity X,Y,Z] [--force]: the assembly.json a directory of
+// blockplan init DIR [--units U] [--gravity X,Y,Z] [--rigid NAME=PARTS] [--force]: the assembly.json a directory of
 // meshes implies, written beside them for the user to edit (names, poses, units, gravity).
 // blockplan init MODEL.step [--out DIR]: the same for a STEP file, with a mesh per product.
 #include <iostream>
@@ -16,6 +16,7 @@ struct InitOptions {
   StepReadOptions step;
   std::string gravity = "0,0,-1";
   bool force = false;
+  std::vector<RigidGroup> rigid;
   ReportOptions report;
 };
 
@@ -37,25 +38,34 @@ void add_init_command(CLI::App& root, Commands& commands) {
       ->check(CLI::IsMember({"mm", "cm", "m"}));
   app->add_option("--gravity", options->gravity, "gravity, x,y,z (Y-up CAD exports: 0,-1,0)")->type_name("X,Y,Z");
   app->add_flag("--force", options->force, "replace an existing assembly.json");
+  app->add_option_function<std::vector<std::string>>(
+         "--rigid",
+         [options](const std::vector<std::string>& groups) {
+           for (const std::string& g : groups) options->rigid.push_back(parse_rigid_group(g));
+         },
+         "groups of parts to plan as one, written as the manifest's \"rigid\" list, patterns resolved: "
+         "NAME=PART,PART,...; repeat for more groups")
+      ->type_name("NAME=PARTS");
   add_report_options(*app, options->report);
-  commands.push_back(
-      {app, [options] {
-         std::error_code ec;
-         std::filesystem::path file;
-         if (std::filesystem::is_regular_file(options->dir, ec)) {
-           const std::filesystem::path step = options->dir;
-           ProgressPrinter progress("blockplan init", options->report);
-           file = write_assembly_from_step(
-               step, options->out.empty() ? step.stem() : std::filesystem::path(options->out), options->step,
-               parse_vector(options->gravity, "--gravity"), options->force, progress.sink());
-           progress.finish(file.string());
-         } else {
-           file = write_manifest_for_directory(options->dir, parse_units(options->units),
-                                               parse_vector(options->gravity, "--gravity"), options->force);
-         }
-         if (!options->report.quiet) std::cout << "wrote " << file.string() << "\n";
-         return 0;
-       }});
+  commands.push_back({app, [options] {
+                        std::error_code ec;
+                        std::filesystem::path file;
+                        if (std::filesystem::is_regular_file(options->dir, ec)) {
+                          const std::filesystem::path step = options->dir;
+                          ProgressPrinter progress("blockplan init", options->report);
+                          file = write_assembly_from_step(
+                              step, options->out.empty() ? step.stem() : std::filesystem::path(options->out),
+                              options->step, parse_vector(options->gravity, "--gravity"), options->force,
+                              progress.sink(), options->rigid);
+                          progress.finish(file.string());
+                        } else {
+                          file = write_manifest_for_directory(options->dir, parse_units(options->units),
+                                                              parse_vector(options->gravity, "--gravity"),
+                                                              options->force, options->rigid);
+                        }
+                        if (!options->report.quiet) std::cout << "wrote " << file.string() << "\n";
+                        return 0;
+                      }});
 }
 
 }  // namespace blockplan::cli

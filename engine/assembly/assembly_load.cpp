@@ -11,6 +11,7 @@
 #include "blockplan/mesh_io.hpp"
 #include "blockplan/text.hpp"
 #include "gravity_option.hpp"
+#include "rigid_join.hpp"
 #include "validate_parts.hpp"
 
 namespace blockplan {
@@ -333,8 +334,8 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
 
 }  // namespace
 
-fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Eigen::Vector3d& gravity,
-                                      bool overwrite) {
+fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Eigen::Vector3d& gravity, bool overwrite,
+                                      const std::vector<RigidGroup>& rigid) {
   std::error_code ec;
   BP_CHECK(fs::is_directory(dir, ec), usage, "not a directory: " << dir.string());
   const fs::path file = dir / "assembly.json";
@@ -351,6 +352,11 @@ fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Ei
     doc["parts"].push_back({{"name", e.name},
                             {"mesh", e.mesh_file.filename().string()},
                             {"pose", {{"translation", {0, 0, 0}}, {"rotation_xyzw", {0, 0, 0, 1}}}}});
+  if (!rigid.empty()) {
+    std::vector<std::string> names;
+    for (const PartEntry& e : entries) names.push_back(e.name);
+    doc["rigid"] = detail::rigid_groups_json(names, rigid);
+  }
   std::ofstream out(file);
   out << doc.dump(2) << "\n";
   BP_CHECK(out.good(), input, "cannot write " << file.string());

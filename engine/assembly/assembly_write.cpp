@@ -7,6 +7,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/mesh_io.hpp"
 #include "gravity_option.hpp"
+#include "rigid_join.hpp"
 
 namespace blockplan {
 namespace fs = std::filesystem;
@@ -59,7 +60,8 @@ fs::path write_assembly(const fs::path& dir, const std::string& name, Units unit
 }
 
 fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, const StepReadOptions& options,
-                                  const Eigen::Vector3d& gravity, bool overwrite, const ProgressSink& progress) {
+                                  const Eigen::Vector3d& gravity, bool overwrite, const ProgressSink& progress,
+                                  const std::vector<RigidGroup>& rigid) {
   std::error_code ec;
   const fs::path file = dir / "assembly.json";
   BP_CHECK(overwrite || !fs::exists(file, ec), usage, file.string() << " exists already (--force replaces it)");
@@ -71,6 +73,10 @@ fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, con
   } catch (Error& e) {
     throw e.with_file(step.string());
   }
+  // groups resolved before anything is written: a mistyped part leaves no half-made directory
+  std::vector<std::string> names;
+  for (const StepPart& p : model.parts) names.push_back(p.name);
+  const nlohmann::ordered_json rigid_list = detail::rigid_groups_json(names, rigid);
   fs::create_directories(dir / "meshes", ec);
   BP_CHECK(!ec, input, "cannot create " << (dir / "meshes").string() << ": " << ec.message());
   std::map<std::string, int> taken;
@@ -102,6 +108,7 @@ fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, con
          {"pose", {{"translation", {t.x(), t.y(), t.z()}}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}});
     report(progress, doc["parts"].size(), model.parts.size());
   }
+  if (!rigid_list.empty()) doc["rigid"] = rigid_list;
   std::ofstream out(file);
   out << doc.dump(2) << "\n";
   BP_CHECK(out.good(), input, "cannot write " << file.string());

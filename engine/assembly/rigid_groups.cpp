@@ -143,5 +143,19 @@ void join_rigid_groups(Assembly& assembly, const std::vector<RigidGroup>& groups
     if (node.part >= 0) node.part = static_cast<int>(new_index[static_cast<std::size_t>(node.part)]);
 }
 
+nlohmann::ordered_json rigid_groups_json(const std::vector<std::string>& names, std::vector<RigidGroup> groups) {
+  Assembly named;
+  for (const std::string& name : names) named.parts.emplace_back().name = name;
+  const std::vector<int> group_of = resolve_rigid_groups(named, groups);
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    nlohmann::ordered_json members = nlohmann::ordered_json::array();
+    for (std::size_t p = 0; p < names.size(); ++p)
+      if (group_of[p] == static_cast<int>(g)) members.push_back(names[p]);
+    list.push_back({{"name", groups[g].name}, {"parts", members}});
+  }
+  return list;
+}
+
 }  // namespace detail
 }  // namespace blockplan

@@ -3,6 +3,8 @@
 // as they like: they are one part) and joins them once every part has passed.
 #pragma once
 
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "blockplan/assembly.hpp"
@@ -23,5 +25,9 @@ std::vector<int> resolve_rigid_groups(const Assembly& assembly, std::vector<Rigi
 /// part. Joints between a group and one other part keep the largest; STEP tree nodes follow their
 /// parts.
 void join_rigid_groups(Assembly& assembly, const std::vector<RigidGroup>& groups, const std::vector<int>& group_of);
+
+/// The "rigid" list of an assembly.json written for parts called `names` (`init`): each group's
+/// members resolved to those names (patterns expanded), refused as resolve_rigid_groups refuses.
+nlohmann::ordered_json rigid_groups_json(const std::vector<std::string>& names, std::vector<RigidGroup> groups);
 
 }  // namespace blockplan::detail

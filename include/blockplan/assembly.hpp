@@ -128,19 +128,23 @@ void validate_assembly(Assembly& assembly, const LoadOptions& options = {});
 void throw_first_fault(const Assembly& assembly);
 
 /// Writes the assembly.json that a directory of meshes implies (its parts, named by file stem, with
-/// identity poses, `units` and `gravity`) into the directory. Refuses when one exists, unless
-/// `overwrite`. Returns its path.
+/// identity poses, `units` and `gravity`) into the directory, with `rigid` as its "rigid" list
+/// (patterns resolved to the names they match; refused as loading refuses them). Refuses when one
+/// exists, unless `overwrite`. Returns its path.
 std::filesystem::path write_manifest_for_directory(const std::filesystem::path& dir, Units units,
-                                                   const Eigen::Vector3d& gravity, bool overwrite);
+                                                   const Eigen::Vector3d& gravity, bool overwrite,
+                                                   const std::vector<RigidGroup>& rigid = {});
 
 /// Writes DIR/assembly.json and DIR/meshes/<product>.stl for a STEP file: one mesh per product
 /// (and solid) in its own frame, shared by its instances, each part with its instance path as name
 /// and its composed placement as pose (a scaled or mirrored instance gets a mesh of its own, placed).
 /// Units mm, `gravity`. Refuses an existing assembly.json unless `overwrite`. Returns its path.
-/// `progress` hears of the reading ("reading STEP") and of each part written ("meshes").
+/// `progress` hears of the reading ("reading STEP") and of each part written ("meshes"). `rigid`:
+/// as write_manifest_for_directory, resolved before anything is written.
 std::filesystem::path write_assembly_from_step(const std::filesystem::path& step, const std::filesystem::path& dir,
                                                const StepReadOptions& options, const Eigen::Vector3d& gravity,
-                                               bool overwrite, const ProgressSink& progress = {});
+                                               bool overwrite, const ProgressSink& progress = {},
+                                               const std::vector<RigidGroup>& rigid = {});
 
 }  // namespace blockplan
 
