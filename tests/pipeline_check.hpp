@@ -80,13 +80,16 @@ inline std::vector<blockplan::PlanStep> steps_through_file(const blockplan::Asse
   return steps;
 }
 
-/// Equal steps; directions up to the last bits, since reading normalises them again.
+/// Equal steps; directions as plan.json holds them: it writes components below 1e-12 as 0 (so that
+/// equal plans print equal) and reading normalises again, so a direction may move by up to about
+/// 1e-12 (fuzz_pipeline found a step along (−0.711, 1.1e-13, 0.703), read back 1.1e-13 away).
 inline bool same_steps(const std::vector<blockplan::PlanStep>& x, const std::vector<blockplan::PlanStep>& y) {
+  constexpr double kWritten = 2e-12;  // √3 components of at most 1e-12 each, and the renormalisation
   if (x.size() != y.size()) return false;
   for (std::size_t k = 0; k < x.size(); ++k)
-    if (x[k].moving != y[k].moving || (x[k].direction - y[k].direction).norm() > 1e-14 ||
-        (x[k].gravity - y[k].gravity).norm() > 1e-14 || x[k].reoriented != y[k].reoriented || x[k].held != y[k].held ||
-        x[k].distance != y[k].distance)
+    if (x[k].moving != y[k].moving || (x[k].direction - y[k].direction).norm() > kWritten ||
+        (x[k].gravity - y[k].gravity).norm() > kWritten || x[k].reoriented != y[k].reoriented ||
+        x[k].held != y[k].held || x[k].distance != y[k].distance)
       return false;
   return true;
 }
