@@ -26,6 +26,7 @@
 #include "blockplan/schedule.hpp"
 #include "blockplan/verify.hpp"
 #include "blockplan/voxel.hpp"
+#include "cli/command.hpp"
 #include "cli/gnuplot.hpp"
 #include "cli/progress.hpp"
 
@@ -212,14 +213,7 @@ int main(int argc, char** argv) {
                  "engine, verify")
       ->delimiter(',');
   LoadOptions load_options;
-  app.add_option_function<std::vector<std::string>>(
-         "--rigid",
-         [&load_options](const std::vector<std::string>& groups) {
-           for (const std::string& g : groups) load_options.rigid.push_back(parse_rigid_group(g));
-         },
-         "--assemblies: parts to plan as one, NAME=PART,PART,... (patterns allowed), as blockplan's --rigid; "
-         "repeat for more groups")
-      ->type_name("NAME=PARTS");
+  cli::add_rigid_option(app, load_options.rigid, "--assemblies: parts to plan as one, as blockplan's --rigid");
   cli::ReportOptions report;
   app.add_option(
          "--progress", report.progress,

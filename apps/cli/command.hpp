@@ -53,6 +53,9 @@ struct ThreadOptions {
 void add_thread_options(CLI::App& app, ThreadOptions& options);
 void apply_threads(const ThreadOptions& options);
 
+/// --rigid NAME=PART,PART,... (repeatable) into `groups`; `what` says what the groups are for.
+void add_rigid_option(CLI::App& app, std::vector<RigidGroup>& groups, const std::string& what);
+
 /// --overlap-tolerance F, --no-overlap-check, --interference fastened|error, --units U, --gravity X,Y,Z,
 /// --rigid NAME=PARTS (repeatable), --deflection D.
 void add_load_options(CLI::App& app, LoadOptions& options);

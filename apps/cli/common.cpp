@@ -49,6 +49,16 @@ Eigen::Vector3d parse_vector(const std::string& text, const char* option) {
   return v;
 }
 
+void add_rigid_option(CLI::App& app, std::vector<RigidGroup>& groups, const std::string& what) {
+  app.add_option_function<std::vector<std::string>>(
+         "--rigid",
+         [&groups](const std::vector<std::string>& texts) {
+           for (const std::string& text : texts) groups.push_back(parse_rigid_group(text));
+         },
+         what + ": NAME=PART,PART,... where a part may be a pattern (*, ?, [...]); repeat for more groups")
+      ->type_name("NAME=PARTS");
+}
+
 void add_load_options(CLI::App& app, LoadOptions& options) {
   app.add_option(
          "--overlap-tolerance", options.overlap_tolerance,
@@ -69,14 +79,9 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
          "gravity of a directory of meshes, x,y,z (default 0,0,-1; Y-up CAD exports: 0,-1,0); overrides an "
          "assembly.json's")
       ->type_name("X,Y,Z");
-  app.add_option_function<std::vector<std::string>>(
-         "--rigid",
-         [&options](const std::vector<std::string>& groups) {
-           for (const std::string& g : groups) options.rigid.push_back(parse_rigid_group(g));
-         },
-         "parts to plan as one, never taken apart (a weldment, a bought-in unit, parts that only come apart "
-         "by bending): NAME=PART,PART,... where a part may be a pattern (*, ?, [...]); repeat for more groups")
-      ->type_name("NAME=PARTS");
+  add_rigid_option(app, options.rigid,
+                   "parts to plan as one, never taken apart (a weldment, a bought-in unit, parts that only come "
+                   "apart by bending)");
   app.add_option("--deflection", options.step.deflection,
                  "STEP files: largest distance from a triangle to the true surface, mm (default: 0.1 % of each "
                  "product's bounding-box diagonal)")

@@ -38,14 +38,8 @@ void add_init_command(CLI::App& root, Commands& commands) {
       ->check(CLI::IsMember({"mm", "cm", "m"}));
   app->add_option("--gravity", options->gravity, "gravity, x,y,z (Y-up CAD exports: 0,-1,0)")->type_name("X,Y,Z");
   app->add_flag("--force", options->force, "replace an existing assembly.json");
-  app->add_option_function<std::vector<std::string>>(
-         "--rigid",
-         [options](const std::vector<std::string>& groups) {
-           for (const std::string& g : groups) options->rigid.push_back(parse_rigid_group(g));
-         },
-         "groups of parts to plan as one, written as the manifest's \"rigid\" list, patterns resolved: "
-         "NAME=PART,PART,...; repeat for more groups")
-      ->type_name("NAME=PARTS");
+  add_rigid_option(*app, options->rigid,
+                   "groups of parts to plan as one, written as the manifest's \"rigid\" list, patterns resolved");
   add_report_options(*app, options->report);
   commands.push_back({app, [options] {
                         std::error_code ec;
