@@ -492,6 +492,17 @@ TEST_CASE("the rc-car's front bumper joined as one rigid part: the board is held
     const Assembly b = load_assembly(real_cad("front-bumper"), again);
     REQUIRE(b.parts.size() == a.parts.size());
     for (std::size_t p = 0; p < a.parts.size(); ++p) CHECK(b.parts[p].name == a.parts[p].name);
+    // a plan whose groups are malformed is refused as an assembly.json's would be, naming the plan
+    std::string text = test::read_text(file);
+    text.replace(text.find("\"rigid\""), 7, "\"rigid\": [{\"name\": \"x\", \"members\": []}], \"_was\"");
+    test::write_text(file, text);
+    try {
+      read_plan_rigid_groups(file);
+      FAIL("read malformed rigid groups");
+    } catch (const Error& e) {
+      CHECK(e.file() == file.string());
+      CHECK(e.message().find("rigid[0]: unknown key 'members'") != std::string::npos);
+    }
   }
 }
 

@@ -118,32 +118,6 @@ struct PartEntry {
   Pose pose;
 };
 
-/// "rigid": [{"name": "...", "parts": ["name or pattern", ...]}, ...]
-std::vector<RigidGroup> parse_rigid_groups(const json& list, const fs::path& file) {
-  BP_CHECK(list.is_array(), input, "assembly.rigid: expected an array of groups, got " << type_of(list));
-  std::vector<RigidGroup> groups;
-  for (std::size_t g = 0; g < list.size(); ++g) {
-    const std::string where = "rigid[" + std::to_string(g) + "]";
-    const json& item = list[g];
-    BP_CHECK(item.is_object(), input, where << ": expected an object {\"name\", \"parts\"}, got " << type_of(item));
-    check_keys(item, {"name", "parts"}, where);
-    RigidGroup group;
-    group.origin = file.string();
-    group.name = get_string(item, "name", where);
-    BP_CHECK(!group.name.empty(), input, where << ".name: empty");
-    BP_CHECK(item.contains("parts") && item.at("parts").is_array(), input,
-             where << ".parts: expected an array of part names or patterns");
-    for (std::size_t k = 0; k < item.at("parts").size(); ++k) {
-      const json& member = item.at("parts")[k];
-      BP_CHECK(member.is_string() && !member.get<std::string>().empty(), input,
-               where << ".parts[" << k << "]: expected a part name or pattern, got " << member.dump());
-      group.members.push_back(member.get<std::string>());
-    }
-    groups.push_back(std::move(group));
-  }
-  return groups;
-}
-
 Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entries, std::vector<RigidGroup>& groups,
                              bool options_units_given, bool& had_units) {
   const json root = read_json(file);
@@ -194,7 +168,7 @@ Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entri
     }
     entries.push_back(std::move(entry));
   }
-  if (root.contains("rigid")) groups = parse_rigid_groups(root.at("rigid"), file);
+  if (root.contains("rigid")) groups = detail::parse_rigid_groups(root.at("rigid"), file.string(), "assembly.rigid");
   return assembly;
 }
 
@@ -333,6 +307,35 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
 }
 
 }  // namespace
+
+namespace detail {
+
+std::vector<RigidGroup> parse_rigid_groups(const json& list, const std::string& origin, const std::string& label) {
+  BP_CHECK(list.is_array(), input, label << ": expected an array of groups, got " << type_of(list));
+  std::vector<RigidGroup> groups;
+  for (std::size_t g = 0; g < list.size(); ++g) {
+    const std::string where = "rigid[" + std::to_string(g) + "]";
+    const json& item = list[g];
+    BP_CHECK(item.is_object(), input, where << ": expected an object {\"name\", \"parts\"}, got " << type_of(item));
+    check_keys(item, {"name", "parts"}, where);
+    RigidGroup group;
+    group.origin = origin;
+    group.name = get_string(item, "name", where);
+    BP_CHECK(!group.name.empty(), input, where << ".name: empty");
+    BP_CHECK(item.contains("parts") && item.at("parts").is_array(), input,
+             where << ".parts: expected an array of part names or patterns");
+    for (std::size_t k = 0; k < item.at("parts").size(); ++k) {
+      const json& member = item.at("parts")[k];
+      BP_CHECK(member.is_string() && !member.get<std::string>().empty(), input,
+               where << ".parts[" << k << "]: expected a part name or pattern, got " << member.dump());
+      group.members.push_back(member.get<std::string>());
+    }
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
+}  // namespace detail
 
 fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Eigen::Vector3d& gravity, bool overwrite,
                                       const std::vector<RigidGroup>& rigid) {

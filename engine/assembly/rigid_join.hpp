@@ -26,6 +26,12 @@ std::vector<int> resolve_rigid_groups(const Assembly& assembly, std::vector<Rigi
 /// parts.
 void join_rigid_groups(Assembly& assembly, const std::vector<RigidGroup>& groups, const std::vector<int>& group_of);
 
+/// A "rigid" list as assembly.json and plan.json hold it, [{"name": "...", "parts": ["name or
+/// pattern", ...]}, ...], each group's origin `origin`; Error(input) naming `label` (the list's place,
+/// "assembly.rigid") and the item where it is malformed. Unknown keys starting with '_' are the user's.
+std::vector<RigidGroup> parse_rigid_groups(const nlohmann::json& list, const std::string& origin,
+                                           const std::string& label);
+
 /// The "rigid" list of an assembly.json written for parts called `names` (`init`): each group's
 /// members resolved to those names (patterns expanded), refused as resolve_rigid_groups refuses.
 nlohmann::ordered_json rigid_groups_json(const std::vector<std::string>& names, std::vector<RigidGroup> groups);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../assembly/rigid_join.hpp"
 #include "blockplan/error.hpp"
 
 namespace blockplan {
@@ -396,23 +397,8 @@ PlanTree read_plan_tree(const std::filesystem::path& file) {
 std::vector<RigidGroup> read_plan_rigid_groups(const std::filesystem::path& file) {
   try {
     const json j = read_plan_json(file);
-    std::vector<RigidGroup> groups;
-    if (!j.contains("rigid")) return groups;
-    BP_CHECK(j["rigid"].is_array(), input, "\"rigid\" must be an array of groups");
-    for (std::size_t k = 0; k < j["rigid"].size(); ++k) {
-      const json& g = j["rigid"][k];
-      const std::string at = "rigid[" + std::to_string(k) + "]";
-      BP_CHECK(
-          g.is_object() && g.contains("name") && g["name"].is_string() && g.contains("parts") && g["parts"].is_array(),
-          input, at << " needs a name and a parts array");
-      RigidGroup group{g["name"].get<std::string>(), {}, file.string()};
-      for (const json& name : g["parts"]) {
-        BP_CHECK(name.is_string(), input, at << ".parts must hold part names");
-        group.members.push_back(name.get<std::string>());
-      }
-      groups.push_back(std::move(group));
-    }
-    return groups;
+    if (!j.contains("rigid")) return {};
+    return detail::parse_rigid_groups(j["rigid"], file.string(), "rigid");
   } catch (Error& e) {
     throw e.with_file(file.string());
   }
