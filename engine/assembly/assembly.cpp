@@ -219,7 +219,9 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
            "duplicate part name (parts " + std::to_string(it->second) + " and " + std::to_string(i) + ")",
            {}});
   }
-  const std::vector<int> group_of = detail::resolve_rigid_groups(assembly, groups);
+  std::vector<std::string> names;
+  for (const Part& p : assembly.parts) names.push_back(p.name);
+  const std::vector<int> group_of = detail::resolve_rigid_groups(names, groups);
 
   const double weld_max = 5e-4 * raw_diagonal(assembly);
   const auto n = static_cast<std::ptrdiff_t>(assembly.parts.size());

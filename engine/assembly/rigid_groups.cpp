@@ -41,14 +41,20 @@ bool is_pattern(const std::string& member) { return member.find_first_of("*?[") 
   throw Error(ErrorCategory::input, text, group.origin);
 }
 
-std::vector<std::size_t> parts_of(const Assembly& assembly, const RigidGroup& group) {
+/// The index of the first part called `name`, or -1.
+int index_of(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+std::vector<std::size_t> parts_of(const std::vector<std::string>& names, const RigidGroup& group) {
   std::vector<std::size_t> parts;
   for (const std::string& member : group.members) {
     const std::size_t before = parts.size();
     if (is_pattern(member)) {
-      for (std::size_t p = 0; p < assembly.parts.size(); ++p)
-        if (fnmatch(member.c_str(), assembly.parts[p].name.c_str(), 0) == 0) parts.push_back(p);
-    } else if (const int p = assembly.find_part(member); p >= 0) {
+      for (std::size_t p = 0; p < names.size(); ++p)
+        if (fnmatch(member.c_str(), names[p].c_str(), 0) == 0) parts.push_back(p);
+    } else if (const int p = index_of(names, member); p >= 0) {
       parts.push_back(static_cast<std::size_t>(p));
     }
     if (parts.size() == before)
@@ -57,30 +63,30 @@ std::vector<std::size_t> parts_of(const Assembly& assembly, const RigidGroup& gr
   std::sort(parts.begin(), parts.end());
   parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
   if (parts.size() < 2)
-    refuse(group, "it holds one part only ('" + assembly.parts[parts.front()].name + "'); a group joins two or more");
+    refuse(group, "it holds one part only ('" + names[parts.front()] + "'); a group joins two or more");
   return parts;
 }
 
 }  // namespace
 
-std::vector<int> resolve_rigid_groups(const Assembly& assembly, std::vector<RigidGroup>& groups) {
-  std::vector<int> group_of(assembly.parts.size(), -1);
+std::vector<int> resolve_rigid_groups(const std::vector<std::string>& names, std::vector<RigidGroup>& groups) {
+  std::vector<int> group_of(names.size(), -1);
   std::vector<RigidGroup> kept;
   std::vector<std::vector<std::size_t>> kept_parts;
   for (const RigidGroup& group : groups) {
-    const std::vector<std::size_t> parts = parts_of(assembly, group);
+    const std::vector<std::size_t> parts = parts_of(names, group);
     const auto same_name =
         std::find_if(kept.begin(), kept.end(), [&](const RigidGroup& g) { return g.name == group.name; });
     if (same_name != kept.end()) {
       if (kept_parts[static_cast<std::size_t>(same_name - kept.begin())] == parts) continue;  // said twice
       refuse(group, "a group of that name, with other parts, is also given by " + same_name->origin);
     }
-    const int named_like = assembly.find_part(group.name);
+    const int named_like = index_of(names, group.name);
     if (named_like >= 0 && !std::binary_search(parts.begin(), parts.end(), static_cast<std::size_t>(named_like)))
       refuse(group, "it is named like a part it does not hold");
     for (std::size_t p : parts)
       if (group_of[p] >= 0)
-        refuse(group, "part '" + assembly.parts[p].name + "' is also in rigid group '" +
+        refuse(group, "part '" + names[p] + "' is also in rigid group '" +
                           kept[static_cast<std::size_t>(group_of[p])].name + "'");
     for (std::size_t p : parts) group_of[p] = static_cast<int>(kept.size());
     kept.push_back(group);
@@ -129,9 +135,8 @@ void join_rigid_groups(Assembly& assembly, const std::vector<RigidGroup>& groups
   for (Joint joint : assembly.joints) {
     const std::size_t a = new_index[joint.a], b = new_index[joint.b];
     if (a == b) continue;  // within a group: one part now
-    if (a > b) {           // the pair's order turned: the planar normal runs from part a into part b
-      if (joint.kind == JointKind::planar) joint.axis = -joint.axis;
-    }
+    // the pair's order turned: the planar normal runs from part a into part b
+    if (a > b && joint.kind == JointKind::planar) joint.axis = -joint.axis;
     joint.a = std::min(a, b);
     joint.b = std::max(a, b);
     const auto [it, fresh] = joints.emplace(std::make_pair(joint.a, joint.b), joint);
@@ -144,9 +149,7 @@ void join_rigid_groups(Assembly& assembly, const std::vector<RigidGroup>& groups
 }
 
 nlohmann::ordered_json rigid_groups_json(const std::vector<std::string>& names, std::vector<RigidGroup> groups) {
-  Assembly named;
-  for (const std::string& name : names) named.parts.emplace_back().name = name;
-  const std::vector<int> group_of = resolve_rigid_groups(named, groups);
+  const std::vector<int> group_of = resolve_rigid_groups(names, groups);
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (std::size_t g = 0; g < groups.size(); ++g) {
     nlohmann::ordered_json members = nlohmann::ordered_json::array();

@@ -12,12 +12,12 @@
 
 namespace blockplan::detail {
 
-/// Each part's group, an index into `groups` (-1: in none). A group given twice with the same name
-/// and the same parts (by an assembly.json and again by the plan made from it) counts once: the
-/// repeat is dropped from `groups`. Throws Error naming the group's origin (usage for `--rigid`,
-/// input for a file) where a member names no part, a group holds fewer than two parts, a part is in
-/// two groups, two groups share a name, or a group is named like a part it does not hold.
-std::vector<int> resolve_rigid_groups(const Assembly& assembly, std::vector<RigidGroup>& groups);
+/// Each part's group, an index into `groups` (-1: in none), the parts called `names` in order. A group given twice with
+/// the same name and the same parts (by an assembly.json and again by the plan made from it) counts once: the repeat is
+/// dropped from `groups`. Throws Error naming the group's origin (usage for `--rigid`, input for a file) where a member
+/// names no part, a group holds fewer than two parts, a part is in two groups, two groups share a name, or a group is
+/// named like a part it does not hold.
+std::vector<int> resolve_rigid_groups(const std::vector<std::string>& names, std::vector<RigidGroup>& groups);
 
 /// Replaces the parts of each group by one part named by the group: their meshes side by side (each
 /// closed, so the union is too; inside rules count winding, so members that overlap are simply
