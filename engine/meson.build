@@ -57,7 +57,7 @@ engine_sources = files(
   'assembly/rigid_groups.cpp',
   'blocking/blocking.cpp',
   'check/sampled_sweep.cpp',
-  'geometry/axis_runs.cpp', 'geometry/voxel_engine.cpp',
+  'geometry/axis_runs.cpp', 'geometry/geometry_engine.cpp', 'geometry/voxel_engine.cpp',
   'geometry/confirmed_engine.cpp',
   'removal/removal.cpp',
   'cases/case.cpp',

@@ -156,9 +156,11 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
         std::find_if(looked.begin(), looked.end(), [](const BlockingGroup& g) { return g.direction.z() > 1 - 1e-9; });
     REQUIRE(lifted != looked.end());
     CHECK(names_of(a, lifted->parts) == top);
+    // the voxels' obstacles_met() alone: nothing settled, nothing swept exactly
     const SweepCounts counts = tally.counts();
-    CHECK(counts.blocked_voxel > 0);
-    CHECK(counts.free_confirmed + counts.free_overturned + counts.blocked_confirmed + counts.blocked_overturned == 0);
+    CHECK(counts.blocked_voxel + counts.free_confirmed + counts.free_overturned + counts.blocked_confirmed +
+              counts.blocked_overturned ==
+          0);
   }
   // both engines plan it; the first removal is the top face, upwards; every plan verifies, and
   // the plan does not depend on the thread count

@@ -34,6 +34,17 @@ std::unique_ptr<Setup> setup(const Case& c, EngineKind kind, double resolution =
   return s;
 }
 
+/// Part p alone along u, every other part an obstacle, far enough to clear the assembly.
+SweepRequest part_alone_along(const Assembly& a, std::size_t p, const Vector3d& u) {
+  SweepRequest q;
+  q.moving = {p};
+  q.obstacle.assign(a.parts.size(), 1);
+  q.obstacle[p] = 0;
+  q.distance = a.bounds().diagonal().norm();
+  q.direction = u;
+  return q;
+}
+
 std::vector<std::size_t> indices(const Assembly& a, const std::vector<std::string>& names) {
   std::vector<std::size_t> out;
   for (const auto& n : names) {
@@ -299,12 +310,7 @@ TEST_CASE("the voxel engine reads the grid alone: a scene without its keys sweep
     int hits = 0;
     for (std::size_t p = 0; p < a.parts.size(); ++p)
       for (const Vector3d& u : directions) {
-        SweepRequest q;
-        q.moving = {p};
-        q.obstacle.assign(a.parts.size(), 1);
-        q.obstacle[p] = 0;
-        q.distance = a.bounds().diagonal().norm();
-        q.direction = u;
+        const SweepRequest q = part_alone_along(a, p, u);
         const SweepHit h = with->sweep(q), k = without->sweep(q);
         CAPTURE(c.name);
         CAPTURE(p);
@@ -388,4 +394,50 @@ TEST_CASE("the confirmed engine sweeps exactly only the first free direction of 
     CHECK(counts.free_overturned == 0);
   }
   omp_set_num_threads(2);
+}
+
+TEST_CASE("every obstacle met, in one pass: what the first looks find one after another, on every engine") {
+  // a row along x with a gap between each (A, B, C), D beside the row and E behind D: along +x A
+  // meets B and C behind it, along +y D and E, along −x nothing
+  const Assembly row = make_assembly("row", Units::mm,
+                                     {{"A", make_box({0, 0, 0}, {10, 10, 10})},
+                                      {"B", make_box({15, 2, 2}, {20, 8, 8})},
+                                      {"C", make_box({30, 0, 0}, {35, 10, 10})},
+                                      {"D", make_box({0, 20, 0}, {10, 25, 10})},
+                                      {"E", make_box({4, 40, 4}, {6, 45, 6})}});
+  const auto request = part_alone_along;
+  for (EngineKind kind : {EngineKind::exact, EngineKind::voxel}) {
+    VoxelOptions o;
+    o.resolution = 0.5;
+    const EngineSetup e = make_engine(row, kind, o);
+    CAPTURE(engine_name(kind));
+    CHECK(e.engine->obstacles_met(request(row, 0, Vector3d::UnitX())) == std::vector<std::size_t>{1, 2});
+    CHECK(e.engine->obstacles_met(request(row, 0, Vector3d::UnitY())) == std::vector<std::size_t>{3, 4});
+    CHECK(e.engine->obstacles_met(request(row, 0, -Vector3d::UnitX())).empty());
+    const Vector3d tilted = Vector3d(1, 0.05, 0.02).normalized();
+    CHECK(e.engine->obstacles_met(request(row, 0, tilted)) == std::vector<std::size_t>{1, 2});
+  }
+  // on real parts, every part and direction: the one pass gives the sets the repeated looks give
+  std::vector<Vector3d> directions;
+  for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
+  directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
+  directions.push_back(Vector3d(-0.3, 1, -0.7).normalized());
+  for (const Case& c : {products::module_box(), products::motor_driver(), fixtures::lip_over_block()})
+    for (EngineKind kind : {EngineKind::exact, EngineKind::voxel}) {
+      const auto s = setup(c, kind);
+      const GeometryEngine& engine = *s->engine.engine;
+      std::size_t several = 0;
+      for (std::size_t p = 0; p < s->assembly.parts.size(); ++p)
+        for (const Vector3d& u : directions) {
+          const SweepRequest q = request(s->assembly, p, u);
+          const std::vector<std::size_t> met = engine.obstacles_met(q);
+          CAPTURE(c.name);
+          CAPTURE(engine_name(kind));
+          CAPTURE(p);
+          CAPTURE(u.transpose());
+          CHECK(met == engine.GeometryEngine::obstacles_met(q));
+          several += met.size() > 1;
+        }
+      CHECK(several > 0);
+    }
 }

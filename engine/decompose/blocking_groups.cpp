@@ -116,16 +116,11 @@ std::vector<BlockingGroup> blocking_groups(const Assembly& assembly, const Liais
       q.direction = d;
       q.distance = clearing_distance(assembly.parts[p].mass.bounds, node_box, d);
       q.tolerance = tol;
-      // every part met, not only the first: sweep again without each one found. The engine's first
-      // look is enough (the voxels alone, on the confirmed engine): a group is a proposal, and its
-      // removal is checked like any other before the plan takes it. Settling each look exactly, as
-      // sweep() does, was 23 s of the rc-car's 28 s of voxel planning (two threads; the same plan).
-      for (std::size_t round = 0; round < n; ++round) {
-        const SweepHit hit = engine.first_look(q).hit;
-        if (hit.free()) break;
-        blocker[static_cast<std::size_t>(local[static_cast<std::size_t>(hit.part)])] = 1;
-        q.obstacle[static_cast<std::size_t>(hit.part)] = 0;
-      }
+      // every part met, not only the first. The engine's first look is enough (the voxels alone, on
+      // the confirmed engine): a group is a proposal, and its removal is checked like any other
+      // before the plan takes it. Settling each look exactly, as sweep() does, was 23 s of the
+      // rc-car's 28 s of voxel planning (two threads; the same plan).
+      for (std::size_t part : engine.obstacles_met(q)) blocker[static_cast<std::size_t>(local[part])] = 1;
       for (std::size_t k = 0; k < n; ++k)
         if (blocker[k]) blocked_by[i].push_back(static_cast<int>(k));
     }

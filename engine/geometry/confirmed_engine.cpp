@@ -33,6 +33,10 @@ class ConfirmedEngine final : public GeometryEngine {
     else count(sure.free() ? &SweepTally::blocked_overturned : &SweepTally::blocked_confirmed);
     return sure;
   }
+  /// The voxels' answer alone: the blocking graph's sets are proposals, each removal is checked.
+  std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
+    return fast_.obstacles_met(request);
+  }
   double resolution() const override { return fast_.resolution(); }
 
  private:

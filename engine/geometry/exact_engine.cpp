@@ -70,6 +70,9 @@ class ExactEngine final : public GeometryEngine {
   SweepHit sweep(const SweepRequest& request) const override {
     return detail::exact_sweep(assembly_, part_scenes_, request);
   }
+  std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
+    return detail::exact_obstacles_met(assembly_, part_scenes_, request);
+  }
 
   void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
              std::vector<RaySegment>& out) const override {

@@ -115,14 +115,22 @@ struct QueryState {
   SweepHit* best;
   Tested* tested;
   std::size_t first_triangle;  ///< the part's first in Tested's numbering
+  /// obstacles_met(): a flag per part, set on the first contact with it; its other triangles are
+  /// then skipped. Null: the sweep's first contact, in `best`.
+  std::vector<char>* met;
 };
 
 bool visit(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
+  if (s->met && (*s->met)[static_cast<std::size_t>(s->obstacle)]) return false;
   if (!s->tested->first_time(s->first_triangle + args->primID)) return false;
   const TriMesh& mesh = s->assembly->parts[s->part].mesh;
   const auto t = static_cast<Eigen::Index>(args->primID);
   const double at = s->prism->first_contact(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), s->eps);
+  if (s->met) {
+    if (at < std::numeric_limits<double>::infinity()) (*s->met)[static_cast<std::size_t>(s->obstacle)] = 1;
+    return false;
+  }
   SweepHit& best = *s->best;
   if (at < best.distance || (at == best.distance && s->obstacle < best.part)) best = {s->obstacle, at};
   return false;
@@ -130,18 +138,20 @@ bool visit(RTCPointQueryFunctionArguments* args) {
 
 /// Sphere queries along the prism of triangle (a, b, c) swept along `dir` over [0, D], in order,
 /// each no wider than it must be, into the scenes of the `near` parts; a contact found in one is
-/// exact for the whole prism, so once one is known the farther ones cannot beat it. `obstacle`:
-/// the part a contact is charged to, or −1 for the part whose triangle it is.
+/// exact for the whole prism, so once one is known the farther ones cannot beat it (unless every
+/// obstacle met is wanted: `met`, QueryState). `obstacle`: the part a contact is charged to, or −1
+/// for the part whose triangle it is.
 void query_prism(const Assembly& assembly, const SweepScenes& scenes, const Prism& prism, const Eigen::Vector3d& a,
                  const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& dir, double D, double eps,
-                 const std::vector<const std::pair<std::size_t, Box3>*>& near, int obstacle, SweepHit& best) {
+                 const std::vector<const std::pair<std::size_t, Box3>*>& near, int obstacle, SweepHit& best,
+                 std::vector<char>* met) {
   const Eigen::Vector3d centre = (a + b + c) / 3;
   const double radius = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
   const double chunk = std::max(2 * radius, D / 64);
   const int chunks = static_cast<int>(std::ceil(D / chunk));
   thread_local Tested tested;
   tested.next(scenes.first_triangle.back());
-  QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, 0};
+  QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, 0, met};
   for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
     const Eigen::Vector3d at = centre + (k + 0.5) * chunk * dir;
     const double reach = radius + chunk / 2 + eps;
@@ -154,6 +164,7 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, const Pris
     query.radius = static_cast<float>(reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
     for (const auto* part : near) {
       if (!part->second.intersects(ball)) continue;
+      if (met && (*met)[obstacle < 0 ? part->first : static_cast<std::size_t>(obstacle)]) continue;
       state.part = part->first;
       state.first_triangle = scenes.first_triangle[part->first];
       if (obstacle < 0) state.obstacle = static_cast<int>(part->first);
@@ -164,9 +175,9 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, const Pris
   }
 }
 
-}  // namespace
-
-SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request) {
+/// The first contact of the sweep, or with `met` (one flag per part) every obstacle it meets.
+SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request,
+                      std::vector<char>* met) {
   const double D = request.distance;
   const Eigen::Vector3d& u = request.direction;
   const double eps = request.tolerance > 0 ? request.tolerance : default_contact_tolerance(assembly);
@@ -203,7 +214,7 @@ SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const 
         if (swept.intersects(obstacle.second)) near.push_back(&obstacle);
       if (near.empty()) continue;
 
-      query_prism(assembly, scenes, Prism(a, b, c, normal, u, D), a, b, c, u, D, eps, near, -1, best);
+      query_prism(assembly, scenes, Prism(a, b, c, normal, u, D), a, b, c, u, D, eps, near, -1, best, met);
     }
   }
 
@@ -217,6 +228,7 @@ SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const 
   }
   moving_box = Box3(moving_box.min().array() - eps, moving_box.max().array() + eps);
   for (const auto& [j, grown] : obstacle_boxes) {
+    if (met && (*met)[j]) continue;
     Box3 reach(grown.min() - D * u, grown.max() - D * u);
     reach.extend(grown);
     if (!reach.intersects(moving_box)) continue;
@@ -235,12 +247,29 @@ SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const 
       for (const auto& part : moving_boxes)
         if (swept.intersects(part.second)) near.push_back(&part);
       if (near.empty()) continue;
-      query_prism(assembly, scenes, Prism(a, b, c, normal, -u, D), a, b, c, -u, D, eps, near, static_cast<int>(j),
-                  best);
+      query_prism(assembly, scenes, Prism(a, b, c, normal, -u, D), a, b, c, -u, D, eps, near, static_cast<int>(j), best,
+                  met);
+      if (met && (*met)[j]) break;
     }
   }
   if (best.part < 0) return {};
   return best;
+}
+
+}  // namespace
+
+SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request) {
+  return sweep_prisms(assembly, scenes, request, nullptr);
+}
+
+std::vector<std::size_t> exact_obstacles_met(const Assembly& assembly, const SweepScenes& scenes,
+                                             const SweepRequest& request) {
+  std::vector<char> met(assembly.parts.size(), 0);
+  sweep_prisms(assembly, scenes, request, &met);
+  std::vector<std::size_t> out;
+  for (std::size_t j = 0; j < met.size(); ++j)
+    if (met[j]) out.push_back(j);
+  return out;
 }
 
 }  // namespace blockplan::detail

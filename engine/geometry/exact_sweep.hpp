@@ -23,5 +23,9 @@ struct SweepScenes {
 /// obstacle triangles come from sphere queries along each prism, in the scenes of the obstacles
 /// whose boxes the query meets.
 SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request);
+/// The same test, every obstacle part that collides (rising): one pass, each part's triangles
+/// skipped once it is known to collide.
+std::vector<std::size_t> exact_obstacles_met(const Assembly& assembly, const SweepScenes& scenes,
+                                             const SweepRequest& request);
 
 }  // namespace blockplan::detail

@@ -147,7 +147,22 @@ class VoxelEngine final : public GeometryEngine {
   /// form of a front-facing triangle, which the leading axis alone would miss on tilted motions. Rays stop at the
   /// obstacles' bounds and at the best hit so far. Along an axis, the same rays run on the axis's runs
   /// (axis_sweep).
-  SweepHit sweep(const SweepRequest& request) const override {
+  SweepHit sweep(const SweepRequest& request) const override { return march(request, nullptr); }
+
+  /// The same rays, each marched on past every obstacle it meets to the sweep's reach.
+  std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
+    thread_local std::vector<char> met;
+    met.assign(assembly_.parts.size(), 0);
+    march(request, &met);
+    std::vector<std::size_t> out;
+    for (std::size_t j = 0; j < met.size(); ++j)
+      if (met[j]) out.push_back(j);
+    return out;
+  }
+
+ private:
+  /// sweep(), or with `met` (a flag per part) every obstacle met.
+  SweepHit march(const SweepRequest& request, std::vector<char>* met) const {
     const Eigen::Vector3d& u = request.direction;
     Box3 obstacles;
     for (std::size_t j = 0; j < assembly_.parts.size(); ++j)
@@ -164,11 +179,10 @@ class VoxelEngine final : public GeometryEngine {
       if (std::abs(u[a]) > 1e-12) axes[moving_axes] = a, steps[moving_axes++] = u[a] > 0 ? 1 : -1;
     const double reach = request.distance + resolution_;  // Walk's t is a distance, model units
     if (moving_axes == 1 && !runs_[axes[0]].empty())
-      return axis_sweep(request, moving, runs_[axes[0]], steps[0], reach);
-    return tilted_sweep(request, moving, axes, steps, moving_axes, obstacles, reach);
+      return axis_sweep(request, moving, runs_[axes[0]], steps[0], reach, met);
+    return tilted_sweep(request, moving, axes, steps, moving_axes, obstacles, reach, met);
   }
 
- private:
   /// Past the grid and moving away from it on some axis: nothing more to meet.
   bool outside_for_good(const int v[3], const int step[3]) const {
     for (int a = 0; a < 3; ++a) {
@@ -203,7 +217,8 @@ class VoxelEngine final : public GeometryEngine {
   /// average, most of them through air inside occupied bricks, where the walk's own arithmetic
   /// was a third of the time.
   SweepHit tilted_sweep(const SweepRequest& request, const std::vector<char>& moving, const int axes[3],
-                        const int steps[3], int moving_axes, const Box3& obstacles, double reach) const {
+                        const int steps[3], int moving_axes, const Box3& obstacles, double reach,
+                        std::vector<char>* met) const {
     const Eigen::Vector3d& u = request.direction;
     struct Step {
       int offset[3];  ///< the voxel entered, from the ray's first
@@ -253,6 +268,10 @@ class VoxelEngine final : public GeometryEngine {
             if (at.t >= t1 && at.t != best) break;
             const int l = grid_.probe(v[0] + at.offset[0], v[1] + at.offset[1], v[2] + at.offset[2]);
             if (l > 0 && request.obstacle[static_cast<std::size_t>(l - 1)]) {
+              if (met) {
+                (*met)[static_cast<std::size_t>(l - 1)] = 1;
+                continue;
+              }
               if (at.t < best || (at.t == best && l - 1 < best_part)) best = at.t, best_part = l - 1;
               break;
             }
@@ -266,7 +285,7 @@ class VoxelEngine final : public GeometryEngine {
   /// voxels ahead of it at (m − ½) voxel edges for m = 1, 2, ...), but each steps from run to run of
   /// its column. `moving` flags labels; `reach` as in sweep().
   SweepHit axis_sweep(const SweepRequest& request, const std::vector<char>& moving, const detail::AxisRuns& axis,
-                      int step, double reach) const {
+                      int step, double reach, std::vector<char>* met) const {
     const auto& runs = axis.runs();
     // nearest hit in voxels ahead (ties to the lower part), only those entered before `reach`
     // (an unbounded reach, or one beyond the key range, bounds nothing)
@@ -292,6 +311,12 @@ class VoxelEngine final : public GeometryEngine {
           if (request.obstacle[ahead.label - 1]) {
             const std::int64_t m = step > 0 ? ahead.begin - front : front - ahead.last;
             const int part = ahead.label - 1;
+            if (met) {
+              if (m >= most) break;
+              (*met)[static_cast<std::size_t>(part)] = 1;
+              if (column_end(k)) break;
+              continue;
+            }
             if (m < most && (m < best || (m == best && part < best_part))) best = m, best_part = part;
             break;
           }
@@ -362,14 +387,6 @@ class VoxelEngine final : public GeometryEngine {
 };
 
 }  // namespace
-
-EngineKind parse_engine(const std::string& name) {
-  if (name == "voxel") return EngineKind::voxel;
-  if (name == "exact") return EngineKind::exact;
-  BP_FAIL(usage, "unknown engine '" << name << "' (use voxel or exact)");
-}
-
-const char* engine_name(EngineKind kind) { return kind == EngineKind::voxel ? "voxel" : "exact"; }
 
 std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const Assembly& assembly) {
   return std::make_unique<VoxelEngine>(scene, assembly);

@@ -75,6 +75,10 @@ class GeometryEngine {
     (void)request;
     return first;
   }
+  /// Every obstacle the sweep meets within its distance, not only the first: part indices, rising.
+  /// The blocking graph asks this for every part and direction. By default: first looks, again
+  /// without each part met, until one is free (the engines answer it in one pass). Thread-safe.
+  virtual std::vector<std::size_t> obstacles_met(const SweepRequest& request) const;
   /// The length scale below which the engine cannot tell things apart (voxel edge; for the exact
   /// engine a small fraction of the model).
   virtual double resolution() const = 0;
@@ -89,9 +93,9 @@ std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const
 /// The exact engine over the assembly's meshes (kept alive by the caller).
 std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
 
-/// How a confirmed engine's sweeps were settled. A first look left unsettled (the blocking graph's
-/// free and near ones, GeometryEngine::first_look) is in none of the counts; one blocked far from
-/// the start and any contact is settled as it is looked at (blocked_voxel), whoever asked.
+/// How a confirmed engine's sweeps were settled. A first look left unsettled (GeometryEngine::
+/// first_look) is in none of the counts, nor are the blocking graph's obstacles_met(); one blocked
+/// far from the start and any contact is settled as it is looked at (blocked_voxel).
 struct SweepCounts {
   std::size_t free_confirmed = 0, free_overturned = 0, blocked_voxel = 0, blocked_confirmed = 0, blocked_overturned = 0;
 };

@@ -1,0 +1,31 @@
+// What every engine shares: the engine names, and the default answer to obstacles_met().
+#include "blockplan/geometry_engine.hpp"
+
+#include <algorithm>
+
+#include "blockplan/error.hpp"
+
+namespace blockplan {
+
+EngineKind parse_engine(const std::string& name) {
+  if (name == "voxel") return EngineKind::voxel;
+  if (name == "exact") return EngineKind::exact;
+  BP_FAIL(usage, "unknown engine '" << name << "' (use voxel or exact)");
+}
+
+const char* engine_name(EngineKind kind) { return kind == EngineKind::voxel ? "voxel" : "exact"; }
+
+std::vector<std::size_t> GeometryEngine::obstacles_met(const SweepRequest& request) const {
+  SweepRequest rest = request;
+  std::vector<std::size_t> met;
+  for (;;) {
+    const SweepHit hit = first_look(rest).hit;
+    if (hit.free()) break;
+    met.push_back(static_cast<std::size_t>(hit.part));
+    rest.obstacle[static_cast<std::size_t>(hit.part)] = 0;
+  }
+  std::sort(met.begin(), met.end());
+  return met;
+}
+
+}  // namespace blockplan
