@@ -56,6 +56,16 @@ class ExactEngine final : public GeometryEngine {
       rtcAttachGeometryByID(scene_.get(), g, static_cast<unsigned>(p));
       part_scenes_.first_triangle.push_back(part_scenes_.first_triangle.back() +
                                             static_cast<std::size_t>(assembly.parts[p].mesh.triangle_count()));
+      const TriMesh& mesh = assembly.parts[p].mesh;
+      for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) {
+        Box3 box;
+        for (int k = 0; k < 3; ++k) box.extend(mesh.corner(t, k));
+        Eigen::AlignedBox3f& rounded = part_scenes_.triangle_boxes.emplace_back();
+        for (int axis = 0; axis < 3; ++axis) {
+          rounded.min()[axis] = std::nextafter(static_cast<float>(box.min()[axis]), -INFINITY);
+          rounded.max()[axis] = std::nextafter(static_cast<float>(box.max()[axis]), INFINITY);
+        }
+      }
       detail::EmbreeScene& own = part_scenes_.parts.emplace_back(device_.get());
       rtcAttachGeometryByID(own.get(), g, 0);
       rtcCommitScene(own.get());

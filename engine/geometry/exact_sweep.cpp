@@ -114,7 +114,9 @@ struct QueryState {
   double eps;
   SweepHit* best;
   Tested* tested;
-  std::size_t first_triangle;  ///< the part's first in Tested's numbering
+  const std::vector<Eigen::AlignedBox3f>* triangle_boxes;  ///< SweepScenes'
+  Box3 reach;                                              ///< the box of the stretch of prism the current query covers
+  std::size_t first_triangle;                              ///< the part's first in Tested's numbering
   /// obstacles_met(): a flag per part, set on the first contact with it; its other triangles are
   /// then skipped. Null: the sweep's first contact, in `best`.
   std::vector<char>* met;
@@ -123,6 +125,12 @@ struct QueryState {
 bool visit(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
   if (s->met && (*s->met)[static_cast<std::size_t>(s->obstacle)]) return false;
+  // A ball holds the stretch of prism it queries loosely (a tenth of its volume for a triangle
+  // about as long as wide): a triangle whose box misses the stretch's box cannot reach into it
+  // there. It is not stamped, so the query of the stretch it does reach into tests it.
+  const Eigen::AlignedBox3f& box = (*s->triangle_boxes)[s->first_triangle + args->primID];
+  for (int axis = 0; axis < 3; ++axis)
+    if (box.min()[axis] > s->reach.max()[axis] || box.max()[axis] < s->reach.min()[axis]) return false;
   if (!s->tested->first_time(s->first_triangle + args->primID)) return false;
   const TriMesh& mesh = s->assembly->parts[s->part].mesh;
   const auto t = static_cast<Eigen::Index>(args->primID);
@@ -151,11 +159,19 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, const Pris
   const int chunks = static_cast<int>(std::ceil(D / chunk));
   thread_local Tested tested;
   tested.next(scenes.first_triangle.back());
-  QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, 0, met};
+  QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, &scenes.triangle_boxes, Box3(), 0, met};
+  Box3 face;
+  for (const Eigen::Vector3d& x : {a, b, c}) face.extend(x);
   for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
     const Eigen::Vector3d at = centre + (k + 0.5) * chunk * dir;
     const double reach = radius + chunk / 2 + eps;
-    const Box3 ball(at.array() - reach, at.array() + reach);
+    // the face advanced over [k, k + 1] chunks (the last one ends at D), grown by ε and by what
+    // rounding the prism's planes might cost
+    const Eigen::Vector3d from = k * chunk * dir, to = std::min((k + 1) * chunk, D) * dir;
+    const double margin = eps + 1e-9 * (1 + at.cwiseAbs().maxCoeff() + reach);
+    state.reach = Box3(face.min() + from.cwiseMin(to), face.max() + from.cwiseMax(to));
+    state.reach = Box3(state.reach.min().array() - margin, state.reach.max().array() + margin);
+    const Box3& ball = state.reach;
     RTCPointQuery query;
     query.x = static_cast<float>(at.x());
     query.y = static_cast<float>(at.y());

@@ -3,6 +3,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "../embree/embree_mesh.hpp"
@@ -16,6 +17,8 @@ namespace blockplan::detail {
 struct SweepScenes {
   std::vector<EmbreeScene> parts;
   std::vector<std::size_t> first_triangle;
+  /// Each triangle's box, in the same numbering, rounded outwards to single precision.
+  std::vector<Eigen::AlignedBox3f> triangle_boxes;
 };
 
 /// The moving parts' front-facing triangles, each swept into a prism along the direction; an
