@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -20,11 +21,31 @@ Box3 bounds_of_parts(const Assembly& assembly, const std::vector<std::size_t>& p
   return box;
 }
 
-/// Whether box `moving`, translated by t·u for some 0 < t ≤ D, overlaps `fixed` grown by `margin`.
-bool sweep_meets(const Box3& moving, const Box3& fixed, const Eigen::Vector3d& u, double D, double margin) {
+/// The boxes of the parts a set's sweeps may meet, as the offsets at which its box would overlap
+/// each (grown by a margin), side by side: a removal check tests them all for every direction, and
+/// read from the parts themselves they were a fifth of a 10,000-part plan (cache misses, the boxes
+/// scattered among the meshes).
+struct SweptBoxes {
+  std::vector<std::size_t> parts;
+  std::vector<std::array<double, 6>> offsets;  ///< per part: lo x, y, z, hi x, y, z
+
+  SweptBoxes(const Assembly& assembly, const Box3& moving, const std::vector<std::size_t>& fixed, double margin) {
+    for (std::size_t r : fixed) {
+      const Box3& box = assembly.parts[r].mass.bounds;
+      std::array<double, 6>& o = offsets.emplace_back();
+      for (int a = 0; a < 3; ++a)
+        o[a] = box.min()[a] - margin - moving.max()[a], o[3 + a] = box.max()[a] + margin - moving.min()[a];
+      parts.push_back(r);
+    }
+  }
+};
+
+/// Whether box `moving`, translated by t·u for some 0 < t ≤ D, overlaps a fixed box grown by a
+/// margin, given as the offsets of SweptBoxes.
+bool sweep_meets(const std::array<double, 6>& offsets, const Eigen::Vector3d& u, double D) {
   double t0 = 0, t1 = D;
   for (int a = 0; a < 3; ++a) {
-    const double lo = fixed.min()[a] - margin - moving.max()[a], hi = fixed.max()[a] + margin - moving.min()[a];
+    const double lo = offsets[a], hi = offsets[3 + a];
     if (u[a] == 0) {
       if (lo >= 0 || hi <= 0) return false;
       continue;
@@ -222,13 +243,16 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
   }
   std::vector<char> touching_flags(assembly.parts.size(), 0);
   for (std::size_t r : touched) touching_flags[r] = 1;
+  std::vector<std::size_t> unfastened;
+  for (std::size_t r : R)
+    if (!fastened_to_moving[r]) unfastened.push_back(r);
+  const SweptBoxes swept_boxes(assembly, box_s, unfastened, tol);
   auto request_for = [&](const Candidate& c) {
     SweepRequest q;
     q.moving = S;
     q.obstacle.assign(assembly.parts.size(), 0);
-    for (std::size_t r : R)
-      if (!fastened_to_moving[r] && sweep_meets(box_s, assembly.parts[r].mass.bounds, c.u, c.distance, tol))
-        q.obstacle[r] = 1;
+    for (std::size_t k = 0; k < swept_boxes.parts.size(); ++k)
+      if (sweep_meets(swept_boxes.offsets[k], c.u, c.distance)) q.obstacle[swept_boxes.parts[k]] = 1;
     q.direction = c.u;
     q.distance = c.distance;
     q.tolerance = tol;

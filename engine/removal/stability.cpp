@@ -58,18 +58,21 @@ double lowest_height(const Box3& box, const Eigen::Vector3d& gravity) {
 
 double floor_height(const Assembly& assembly, const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity) {
   // Each part's bounding box bounds its lowest vertex from below (exactly, when gravity runs along an
-  // axis): scan vertices only of parts whose box reaches below the lowest vertex found so far.
-  std::vector<std::pair<double, std::size_t>> bound;
-  bound.reserve(parts.size());
-  for (std::size_t p : parts) {
-    bound.emplace_back(lowest_height(assembly.parts[p].mass.bounds, gravity), p);
+  // axis): scan vertices only of parts whose box reaches below the lowest vertex found so far, the
+  // lowest box first. Not sorted: at 10,000 parts the sort, once per removal check, was 8 % of a plan.
+  thread_local std::vector<double> bound;
+  bound.clear();
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    bound.push_back(lowest_height(assembly.parts[parts[k]].mass.bounds, gravity));
+    if (bound[k] < bound[first]) first = k;
   }
-  std::sort(bound.begin(), bound.end());
+  auto lowest_vertex = [&](std::size_t k) { return (-assembly.parts[parts[k]].mesh.vertices * gravity).minCoeff(); };
   double lowest = std::numeric_limits<double>::infinity();
-  for (const auto& [low, p] : bound) {
-    if (low >= lowest) break;
-    lowest = std::min(lowest, (-assembly.parts[p].mesh.vertices * gravity).minCoeff());
-  }
+  if (parts.empty()) return lowest;
+  lowest = lowest_vertex(first);
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    if (bound[k] < lowest) lowest = std::min(lowest, lowest_vertex(k));
   return lowest;
 }
 
