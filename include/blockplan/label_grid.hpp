@@ -11,11 +11,12 @@
 // sorting them.
 #pragma once
 
-#include <octomap/OcTreeKey.h>
-
+// first: OcTreeKey.h uses uint16_t, size_t and std::vector without including their headers
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include <octomap/OcTreeKey.h>
 
 #include "blockplan/label_octree.hpp"
 
