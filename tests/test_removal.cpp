@@ -441,3 +441,31 @@ TEST_CASE("every obstacle met, in one pass: what the first looks find one after 
       CHECK(several > 0);
     }
 }
+
+TEST_CASE("a ring slid up its axis meets the next ring, however thin its cap's triangles") {
+  // Two spacers on one axis, as on the rc-car's axles: caps tessellated into 250 slivers 0.09 mm
+  // wide against ε = 0.2 mm. Each prism shrunk by ε on every side kept nothing, and the lower
+  // spacer slid through the upper one.
+  const Polygon2 outer = circle_polygon({0, 0}, 5.25, 250), hole = circle_polygon({0, 0}, 3.5, 250);
+  const Assembly rings = make_assembly(
+      "rings", Units::mm,
+      {{"lower", make_prism(outer, {{hole, 0, 10}}, 0, 10)}, {"upper", make_prism(outer, {{hole, 80, 90}}, 80, 90)}});
+  const EngineSetup exact = make_engine(rings, EngineKind::exact, {});
+  for (const Vector3d& u : {Vector3d(0, 0, 1), Vector3d(1.4e-5, 1.2e-6, 1).normalized()}) {
+    SweepRequest q = part_alone_along(rings, 0, u);
+    q.distance = 100;
+    q.tolerance = 0.2;
+    const SweepHit hit = exact.engine->sweep(q);
+    CAPTURE(u.transpose());
+    CHECK(hit.part == 1);
+    CHECK(hit.distance == doctest::Approx(70).epsilon(0.01));
+  }
+  // sliding along a wall beside it is still no collision: a ring moved past a block it touches
+  const Assembly beside = make_assembly(
+      "beside", Units::mm,
+      {{"ring", make_prism(outer, {{hole, 0, 10}}, 0, 10)}, {"block", make_box({5.25, -5, 0}, {15, 5, 40})}});
+  const EngineSetup along = make_engine(beside, EngineKind::exact, {});
+  SweepRequest q = part_alone_along(beside, 0, Vector3d::UnitZ());
+  q.tolerance = 0.2;
+  CHECK(along.engine->sweep(q).free());
+}

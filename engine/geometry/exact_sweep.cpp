@@ -32,11 +32,18 @@ struct Plane {
 struct Prism {
   std::array<Plane, 5> planes;
   Eigen::Vector3d a, normal;  ///< a corner and the unit face normal
+  Eigen::Vector3d u;          ///< the direction it is swept in
   double rate;                ///< normal·u > 0: how fast the face advances
+  double quarter_inradius;    ///< of the triangle, model units
+  /// side k (from corner k to k + 1) is shared with another triangle of the face being swept, not
+  /// the swept region's silhouette
+  std::array<bool, 3> inner{false, false, false};
 
   Prism(const Eigen::Vector3d& a_, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& normal_,
-        const Eigen::Vector3d& u, double D)
-      : a(a_), normal(normal_), rate(normal_.dot(u)) {
+        const Eigen::Vector3d& u_, double D)
+      : a(a_), normal(normal_), u(u_), rate(normal_.dot(u_)) {
+    const double perimeter = (b - a).norm() + (c - b).norm() + (a - c).norm();
+    quarter_inradius = perimeter > 0 ? 0.25 * (b - a).cross(c - a).norm() / perimeter : 0;
     planes[0] = {-normal, -normal.dot(a)};
     planes[1] = {normal, normal.dot(a + D * u)};
     const Eigen::Vector3d corner[3] = {a, b, c};
@@ -52,12 +59,24 @@ struct Prism {
   /// How far the face had advanced when the triangle (p, q, r) first reached deeper than ε into the
   /// prism, or +∞ if it never does: the triangle clipped to the shrunk prism, then the smallest
   /// advance over the clipped polygon's corners (a linear function is least at a corner).
+  ///
+  /// The sides give way by ε to surfaces that run along the motion (a wall slid along, the corners
+  /// of a shaft's polygon poking past its bore's at the seams between the bore face's triangles).
+  /// A triangle that faces the motion head-on (within 8°) is met face to face, not slid along: for
+  /// it the sides shared with the next triangle of the swept face give way by at most a quarter of
+  /// the prism's inradius (the silhouette's still by ε), since a face tessellated into slivers
+  /// narrower than 2ε (a spacer's annulus) kept no prism at all, and a spacer slid up its axle
+  /// through the next one (the rc-car, found by verify's sampled sweep).
   double first_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r, double eps) const {
+    const Eigen::Vector3d facing = (q - p).cross(r - p);
+    const double seam = facing.dot(u) <= -0.99 * facing.norm() ? std::min(eps, quarter_inradius) : eps;
+    const double shrink[5] = {eps, eps, inner[0] ? seam : eps, inner[1] ? seam : eps, inner[2] ? seam : eps};
     // Most triangles a query finds lie wholly outside one plane (nothing to clip) or wholly inside
     // all five (nothing clipped): decided from the fifteen signs alone.
     bool inside = true;
-    for (const Plane& plane : planes) {
-      const double limit = plane.d - eps;
+    for (int i = 0; i < 5; ++i) {
+      const Plane& plane = planes[i];
+      const double limit = plane.d - shrink[i];
       const double fp = plane.n.dot(p) - limit, fq = plane.n.dot(q) - limit, fr = plane.n.dot(r) - limit;
       if (fp > 0 && fq > 0 && fr > 0) return std::numeric_limits<double>::infinity();
       inside = inside && fp <= 0 && fq <= 0 && fr <= 0;
@@ -68,11 +87,12 @@ struct Prism {
     int count = 3;
     buffer[0][0] = p, buffer[0][1] = q, buffer[0][2] = r;
     int from = 0;
-    for (const Plane& plane : planes) {
+    for (int i = 0; i < 5; ++i) {
+      const Plane& plane = planes[i];
       const auto& in = buffer[from];
       auto& out = buffer[1 - from];
       int kept = 0;
-      const double limit = plane.d - eps;
+      const double limit = plane.d - shrink[i];
       for (int k = 0; k < count; ++k) {
         const Eigen::Vector3d& x = in[k];
         const Eigen::Vector3d& y = in[(k + 1) % count];
@@ -210,6 +230,22 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
   if (D <= 0 || obstacles.isEmpty()) return {};
   obstacles = Box3(obstacles.min().array() - eps, obstacles.max().array() + eps);
 
+  // whether triangle t of `part` sweeps a prism along `dir`: back faces sweep through the solid's
+  // own start, and a prism thinner than 2ε is empty once shrunk
+  auto sweeps = [&](const TriMesh& mesh, Eigen::Index t, const Eigen::Vector3d& dir) {
+    const Eigen::Vector3d n = (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0));
+    const double length = n.norm();
+    return length > 0 && n.dot(dir) / length * D > 2 * eps;
+  };
+  auto prism_of = [&](std::size_t part, Eigen::Index f, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                      const Eigen::Vector3d& c, const Eigen::Vector3d& normal, const Eigen::Vector3d& dir) {
+    Prism prism(a, b, c, normal, dir, D);
+    const TriMesh& mesh = assembly.parts[part].mesh;
+    const auto& around = scenes.neighbours[scenes.first_triangle[part] + static_cast<std::size_t>(f)];
+    for (int k = 0; k < 3; ++k) prism.inner[k] = around[k] >= 0 && sweeps(mesh, around[k], dir);
+    return prism;
+  };
+
   std::vector<const std::pair<std::size_t, Box3>*> near;  // per prism: the obstacles its box meets
   for (std::size_t s : request.moving) {
     const TriMesh& mesh = assembly.parts[s].mesh;
@@ -230,7 +266,7 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
         if (swept.intersects(obstacle.second)) near.push_back(&obstacle);
       if (near.empty()) continue;
 
-      query_prism(assembly, scenes, Prism(a, b, c, normal, u, D), a, b, c, u, D, eps, near, -1, best, met);
+      query_prism(assembly, scenes, prism_of(s, f, a, b, c, normal, u), a, b, c, u, D, eps, near, -1, best, met);
     }
   }
 
@@ -263,8 +299,8 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
       for (const auto& part : moving_boxes)
         if (swept.intersects(part.second)) near.push_back(&part);
       if (near.empty()) continue;
-      query_prism(assembly, scenes, Prism(a, b, c, normal, -u, D), a, b, c, -u, D, eps, near, static_cast<int>(j), best,
-                  met);
+      query_prism(assembly, scenes, prism_of(j, f, a, b, c, normal, -u), a, b, c, -u, D, eps, near, static_cast<int>(j),
+                  best, met);
       if (met && (*met)[j]) break;
     }
   }

@@ -4,6 +4,8 @@
 #include <embree3/rtcore.h>
 
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "../embree/embree_mesh.hpp"
@@ -19,6 +21,9 @@ struct SweepScenes {
   std::vector<std::size_t> first_triangle;
   /// Each triangle's box, in the same numbering, rounded outwards to single precision.
   std::vector<Eigen::AlignedBox3f> triangle_boxes;
+  /// Each triangle's neighbours in its part (local indices): across the side from corner k to
+  /// k + 1, or −1 where that side is not shared by exactly two triangles.
+  std::vector<std::array<std::int32_t, 3>> neighbours;
 };
 
 /// The moving parts' front-facing triangles, each swept into a prism along the direction; an
