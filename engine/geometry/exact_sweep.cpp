@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include "blockplan/contact.hpp"
 
@@ -230,19 +231,24 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
   if (D <= 0 || obstacles.isEmpty()) return {};
   obstacles = Box3(obstacles.min().array() - eps, obstacles.max().array() + eps);
 
-  // whether triangle t of `part` sweeps a prism along `dir`: back faces sweep through the solid's
-  // own start, and a prism thinner than 2ε is empty once shrunk
-  auto sweeps = [&](const TriMesh& mesh, Eigen::Index t, const Eigen::Vector3d& dir) {
-    const Eigen::Vector3d n = (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0));
+  // triangle t's unit normal if it sweeps a prism along `dir`: back faces sweep through the
+  // solid's own start, and a prism thinner than 2ε is empty once shrunk
+  auto sweeping_normal = [&](const TriMesh& mesh, Eigen::Index t,
+                             const Eigen::Vector3d& dir) -> std::optional<Eigen::Vector3d> {
+    const Eigen::Vector3d a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
+    const Eigen::Vector3d n = (b - a).cross(c - a);
     const double length = n.norm();
-    return length > 0 && n.dot(dir) / length * D > 2 * eps;
+    if (length == 0) return std::nullopt;
+    const Eigen::Vector3d normal = n / length;
+    if (normal.dot(dir) * D <= 2 * eps) return std::nullopt;
+    return normal;
   };
   auto prism_of = [&](std::size_t part, Eigen::Index f, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                       const Eigen::Vector3d& c, const Eigen::Vector3d& normal, const Eigen::Vector3d& dir) {
     Prism prism(a, b, c, normal, dir, D);
     const TriMesh& mesh = assembly.parts[part].mesh;
     const auto& around = scenes.neighbours[scenes.first_triangle[part] + static_cast<std::size_t>(f)];
-    for (int k = 0; k < 3; ++k) prism.inner[k] = around[k] >= 0 && sweeps(mesh, around[k], dir);
+    for (int k = 0; k < 3; ++k) prism.inner[k] = around[k] >= 0 && sweeping_normal(mesh, around[k], dir);
     return prism;
   };
 
@@ -250,13 +256,9 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
   for (std::size_t s : request.moving) {
     const TriMesh& mesh = assembly.parts[s].mesh;
     for (Eigen::Index f = 0; f < mesh.triangle_count(); ++f) {
+      const std::optional<Eigen::Vector3d> normal = sweeping_normal(mesh, f, u);
+      if (!normal) continue;
       const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
-      const Eigen::Vector3d n = (b - a).cross(c - a);
-      const double length = n.norm();
-      if (length == 0) continue;
-      const Eigen::Vector3d normal = n / length;
-      // back faces sweep through the solid's own start; a prism thinner than 2ε is empty once shrunk
-      if (normal.dot(u) * D <= 2 * eps) continue;
       Box3 swept;
       for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x + D * u));
       if (!swept.intersects(obstacles)) continue;
@@ -266,7 +268,7 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
         if (swept.intersects(obstacle.second)) near.push_back(&obstacle);
       if (near.empty()) continue;
 
-      query_prism(assembly, scenes, prism_of(s, f, a, b, c, normal, u), a, b, c, u, D, eps, near, -1, best, met);
+      query_prism(assembly, scenes, prism_of(s, f, a, b, c, *normal, u), a, b, c, u, D, eps, near, -1, best, met);
     }
   }
 
@@ -290,17 +292,14 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
       Box3 swept;
       for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x - D * u));
       if (!swept.intersects(moving_box)) continue;
-      const Eigen::Vector3d n = (b - a).cross(c - a);
-      const double length = n.norm();
-      if (length == 0) continue;
-      const Eigen::Vector3d normal = n / length;
-      if (-normal.dot(u) * D <= 2 * eps) continue;
+      const std::optional<Eigen::Vector3d> normal = sweeping_normal(mesh, f, -u);
+      if (!normal) continue;
       near.clear();
       for (const auto& part : moving_boxes)
         if (swept.intersects(part.second)) near.push_back(&part);
       if (near.empty()) continue;
-      query_prism(assembly, scenes, prism_of(j, f, a, b, c, normal, -u), a, b, c, -u, D, eps, near, static_cast<int>(j),
-                  best, met);
+      query_prism(assembly, scenes, prism_of(j, f, a, b, c, *normal, -u), a, b, c, -u, D, eps, near,
+                  static_cast<int>(j), best, met);
       if (met && (*met)[j]) break;
     }
   }
