@@ -3,8 +3,10 @@
 #include <omp.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
+#include "blockplan/assembly.hpp"
 #include "blockplan/cases.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/primitives.hpp"
@@ -440,6 +442,82 @@ TEST_CASE("every obstacle met, in one pass: what the first looks find one after 
         }
       CHECK(several > 0);
     }
+}
+
+TEST_CASE("an exact sweep told how near to look finds the first contact nearer than that, or none") {
+  // the first contact comes from the last prism swept: a plate far ahead of a box's whole front,
+  // a fin nearer ahead of one edge of it, at each edge in turn (whichever of the front face's
+  // triangles is swept first, the nearer contact is found after the farther one); the fin is
+  // thinner than 2ε, so that its own faces swept back find nothing
+  for (const Vector3d& edge : {Vector3d(1, 1, 5), Vector3d(1, 9, 5), Vector3d(1, 5, 1), Vector3d(1, 5, 9)}) {
+    const Vector3d fin = edge + Vector3d(14, 0, 0);
+    const Assembly a = make_assembly("fin before plate", Units::mm,
+                                     {{"box", make_box({0, 0, 0}, {10, 10, 10})},
+                                      {"plate", make_box({30, -5, -5}, {31, 15, 15})},
+                                      {"fin", make_box(fin - Vector3d(0, 0.05, 0.5), fin + Vector3d(2, 0.05, 0.5))}});
+    const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+    SweepRequest q = part_alone_along(a, 0, Vector3d::UnitX());
+    q.tolerance = 0.2;
+    CAPTURE(edge.transpose());
+    const SweepHit first = exact.engine->sweep(q);
+    CHECK(first.part == 2);
+    CHECK(first.distance == doctest::Approx(5));
+    for (const double within : {6.0, 25.0}) {
+      const SweepHit near = exact.engine->sweep_within(q, within);
+      CHECK(near.part == 2);
+      CHECK(near.distance == first.distance);
+    }
+    CHECK(exact.engine->sweep_within(q, 4).free());
+  }
+  // the same when only the obstacles' faces, swept back, can find it: a blade thinner than 2ε going
+  // edge first sweeps no prism of its own (the plate is swept back before the pin)
+  const Assembly blade = make_assembly("blade", Units::mm,
+                                       {{"blade", make_box({0, 0, 0}, {10, 0.3, 10})},
+                                        {"plate", make_box({30, -5, -5}, {31, 15, 15})},
+                                        {"pin", make_box({15, -1, 4}, {17, 1.3, 6})}});
+  const EngineSetup edge = make_engine(blade, EngineKind::exact, {});
+  SweepRequest q = part_alone_along(blade, 0, Vector3d::UnitX());
+  q.tolerance = 0.2;
+  const SweepHit first = edge.engine->sweep(q);
+  CHECK(first.part == 2);
+  CHECK(first.distance == doctest::Approx(5));
+  for (const double within : {5.5, 6.0, 25.0}) {
+    const SweepHit near = edge.engine->sweep_within(q, within);
+    CHECK(near.part == 2);
+    CHECK(near.distance == first.distance);
+  }
+  CHECK(edge.engine->sweep_within(q, 4.5).free());
+  // on real parts, every part and direction, bounds below, at, just past and well past the first
+  // contact: what the whole sweep finds, if nearer than the bound
+  std::vector<Vector3d> directions;
+  for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
+  directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
+  directions.push_back(Vector3d(-0.3, 1, -0.7).normalized());
+  const Assembly pump = load_assembly(std::filesystem::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / "pump");
+  for (const Assembly& a : {assembly_of(products::motor_driver()), assembly_of(fixtures::lip_over_block()), pump}) {
+    const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+    std::size_t nearer = 0;
+    for (std::size_t p = 0; p < a.parts.size(); ++p)
+      for (const Vector3d& u : directions) {
+        const SweepRequest q = part_alone_along(a, p, u);
+        const SweepHit whole = exact.engine->sweep(q);
+        CAPTURE(a.name);
+        CAPTURE(p);
+        CAPTURE(u.transpose());
+        const double d = whole.free() ? q.distance : whole.distance;
+        for (const double within :
+             {0.5 * d, d, std::nextafter(d, 2 * d + 1), 1.5 * d + 1, std::numeric_limits<double>::infinity()}) {
+          const SweepHit near = exact.engine->sweep_within(q, within);
+          const SweepHit expected = whole.distance < within ? whole : SweepHit{};
+          CAPTURE(within);
+          CHECK(near.part == expected.part);
+          CHECK(near.distance == expected.distance);
+          CHECK(near.part == exact.engine->GeometryEngine::sweep_within(q, within).part);
+          nearer += !near.free() && within < std::numeric_limits<double>::infinity();
+        }
+      }
+    CHECK(nearer > 0);
+  }
 }
 
 TEST_CASE("a ring slid up its axis meets the next ring, however thin its cap's triangles") {

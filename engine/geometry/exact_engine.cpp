@@ -82,6 +82,9 @@ class ExactEngine final : public GeometryEngine {
   SweepHit sweep(const SweepRequest& request) const override {
     return detail::exact_sweep(assembly_, part_scenes_, request);
   }
+  SweepHit sweep_within(const SweepRequest& request, double within) const override {
+    return detail::exact_sweep(assembly_, part_scenes_, request, within);
+  }
   std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
     return detail::exact_obstacles_met(assembly_, part_scenes_, request);
   }

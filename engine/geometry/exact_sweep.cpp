@@ -212,8 +212,9 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, const Pris
   }
 }
 
-/// The first contact of the sweep, or with `met` (one flag per part) every obstacle it meets.
-SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request,
+/// The first contact of the sweep nearer than `within`, or with `met` (one flag per part) every
+/// obstacle it meets.
+SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request, double within,
                       std::vector<char>* met) {
   const double D = request.distance;
   const Eigen::Vector3d& u = request.direction;
@@ -227,9 +228,14 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
       obstacle_boxes.emplace_back(j, Box3(box.min().array() - eps, box.max().array() + eps));
     }
   SweepHit best;
-  best.distance = std::numeric_limits<double>::infinity();
+  best.distance = within;
   if (D <= 0 || obstacles.isEmpty()) return {};
   obstacles = Box3(obstacles.min().array() - eps, obstacles.max().array() + eps);
+  // A contact at distance t lies within ε of the face advanced by at most t: once the best so far
+  // is nearer than D, only the stretch up to it can beat it (or tie it, with a lower part), and
+  // the prisms whose start is farther from every obstacle than that are passed by.
+  const double slack = 1e-9 * (1 + D + obstacles.min().cwiseAbs().cwiseMax(obstacles.max().cwiseAbs()).maxCoeff());
+  auto stretch = [&] { return std::min(D, best.distance + slack); };
 
   // triangle t's unit normal if it sweeps a prism along `dir`: back faces sweep through the
   // solid's own start, and a prism thinner than 2ε is empty once shrunk
@@ -259,8 +265,10 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
       const std::optional<Eigen::Vector3d> normal = sweeping_normal(mesh, f, u);
       if (!normal) continue;
       const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
+      const double t = stretch();
       Box3 swept;
-      for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x + D * u));
+      for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x + t * u));
+      swept = Box3(swept.min().array() - slack, swept.max().array() + slack);
       if (!swept.intersects(obstacles)) continue;
       // the obstacles this prism's box meets, one by one (their union's box says little)
       near.clear();
@@ -283,14 +291,17 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
   moving_box = Box3(moving_box.min().array() - eps, moving_box.max().array() + eps);
   for (const auto& [j, grown] : obstacle_boxes) {
     if (met && (*met)[j]) continue;
-    Box3 reach(grown.min() - D * u, grown.max() - D * u);
+    const double t_part = stretch() + slack;
+    Box3 reach(grown.min() - t_part * u, grown.max() - t_part * u);
     reach.extend(grown);
     if (!reach.intersects(moving_box)) continue;
     const TriMesh& mesh = assembly.parts[j].mesh;
     for (Eigen::Index f = 0; f < mesh.triangle_count(); ++f) {
       const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
+      const double t = stretch();
       Box3 swept;
-      for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x - D * u));
+      for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x - t * u));
+      swept = Box3(swept.min().array() - slack, swept.max().array() + slack);
       if (!swept.intersects(moving_box)) continue;
       const std::optional<Eigen::Vector3d> normal = sweeping_normal(mesh, f, -u);
       if (!normal) continue;
@@ -309,14 +320,14 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
 
 }  // namespace
 
-SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request) {
-  return sweep_prisms(assembly, scenes, request, nullptr);
+SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request, double within) {
+  return sweep_prisms(assembly, scenes, request, within, nullptr);
 }
 
 std::vector<std::size_t> exact_obstacles_met(const Assembly& assembly, const SweepScenes& scenes,
                                              const SweepRequest& request) {
   std::vector<char> met(assembly.parts.size(), 0);
-  sweep_prisms(assembly, scenes, request, &met);
+  sweep_prisms(assembly, scenes, request, std::numeric_limits<double>::infinity(), &met);
   std::vector<std::size_t> out;
   for (std::size_t j = 0; j < met.size(); ++j)
     if (met[j]) out.push_back(j);

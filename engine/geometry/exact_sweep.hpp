@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "../embree/embree_mesh.hpp"
@@ -30,7 +31,11 @@ struct SweepScenes {
 /// obstacle triangle collides when it reaches deeper than the tolerance into a prism. Candidate
 /// obstacle triangles come from sphere queries along each prism, in the scenes of the obstacles
 /// whose boxes the query meets.
-SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request);
+///
+/// Only contacts nearer than `within` (model units) are looked for: a sweep told where the first
+/// contact must lie skips the rest, and answers free if there is none that near.
+SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request,
+                     double within = std::numeric_limits<double>::infinity());
 /// The same test, every obstacle part that collides (rising): one pass, each part's triangles
 /// skipped once it is known to collide.
 std::vector<std::size_t> exact_obstacles_met(const Assembly& assembly, const SweepScenes& scenes,

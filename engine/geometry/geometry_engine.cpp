@@ -1,4 +1,5 @@
-// What every engine shares: the engine names, and the default answer to obstacles_met().
+// What every engine shares: the engine names, and the default answers to sweep_within() and
+// obstacles_met().
 #include "blockplan/geometry_engine.hpp"
 
 #include <algorithm>
@@ -14,6 +15,11 @@ EngineKind parse_engine(const std::string& name) {
 }
 
 const char* engine_name(EngineKind kind) { return kind == EngineKind::voxel ? "voxel" : "exact"; }
+
+SweepHit GeometryEngine::sweep_within(const SweepRequest& request, double within) const {
+  const SweepHit hit = sweep(request);
+  return hit.distance < within ? hit : SweepHit{};
+}
 
 std::vector<std::size_t> GeometryEngine::obstacles_met(const SweepRequest& request) const {
   SweepRequest rest = request;

@@ -75,6 +75,10 @@ class GeometryEngine {
     (void)request;
     return first;
   }
+  /// sweep(request) if its first contact is nearer than `within` (model units), else free: a caller
+  /// that knows about where the first contact lies (the confirmed engine, from the voxels) has the
+  /// rest skipped. By default the whole sweep, its answer kept only if nearer. Thread-safe.
+  virtual SweepHit sweep_within(const SweepRequest& request, double within) const;
   /// Every obstacle the sweep meets within its distance, not only the first: part indices, rising.
   /// The blocking graph asks this for every part and direction. By default: first looks, again
   /// without each part met, until one is free (the engines answer it in one pass). Thread-safe.
