@@ -444,6 +444,42 @@ TEST_CASE("every obstacle met, in one pass: what the first looks find one after 
     }
 }
 
+TEST_CASE("resting poses do not depend on how the hull's flat faces were triangulated") {
+  // CGAL triangulates a flat face of the hull one way or another depending on where its nodes were
+  // allocated (so on the thread): pump-threaded's plan changed gravity in the last bit from run to
+  // run. Listing the same box's corners in another order makes it choose other diagonals.
+  const Eigen::Matrix3d tilt =
+      (Eigen::AngleAxisd(0.3, Vector3d::UnitZ()) * Eigen::AngleAxisd(0.7, Vector3d(1, 2, 0).normalized())).matrix();
+  int compared = 0;
+  for (const Vector3d& size : {Vector3d(10, 10, 10), Vector3d(30, 7, 3.3), Vector3d(1.7, 2.9, 0.31)}) {
+    TriMesh box = make_box(Vector3d::Zero(), size);
+    for (Eigen::Index v = 0; v < box.vertex_count(); ++v)
+      box.vertices.row(v) = (tilt * box.vertices.row(v).transpose() + Vector3d(3, -2, 40)).transpose();
+    std::vector<RestingPose> first;
+    for (int shift = 0; shift < static_cast<int>(box.vertex_count()); ++shift) {
+      TriMesh turned = box;
+      const auto n = static_cast<int>(box.vertex_count());
+      for (int v = 0; v < n; ++v) turned.vertices.row((v + shift) % n) = box.vertices.row(n - 1 - v);
+      for (Eigen::Index t = 0; t < box.triangle_count(); ++t)
+        for (int k = 0; k < 3; ++k) turned.triangles(t, k) = (n - 1 - box.triangles(t, k) + shift) % n;
+      const std::vector<RestingPose> poses =
+          resting_poses(make_assembly("box", Units::mm, {{"box", turned}}), {0}, 1e-6);
+      REQUIRE(poses.size() == 6);
+      if (first.empty()) first = poses;
+      CAPTURE(size.transpose());
+      CAPTURE(shift);
+      for (std::size_t i = 0; i < poses.size(); ++i) {
+        CHECK(poses[i].gravity.x() == first[i].gravity.x());  // bit for bit
+        CHECK(poses[i].gravity.y() == first[i].gravity.y());
+        CHECK(poses[i].gravity.z() == first[i].gravity.z());
+        CHECK(poses[i].support.margin == first[i].support.margin);
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared == 3 * 8 * 6);
+}
+
 TEST_CASE("an exact sweep told how near to look finds the first contact nearer than that, or none") {
   // the first contact comes from the last prism swept: a plate far ahead of a box's whole front,
   // a fin nearer ahead of one edge of it, at each edge in turn (whichever of the front face's

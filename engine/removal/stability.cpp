@@ -153,6 +153,36 @@ StandingCheck newly_falling(const Assembly& assembly, const LiaisonGraph& graph,
   return {};
 }
 
+namespace {
+
+/// The unit normal of a face of the hull made of coplanar facets, from its boundary alone: the sum
+/// of (p − c) × (q − c) over its boundary edges p → q (c its smallest corner), taken in sorted order.
+/// The facets' own area vectors sum to the same up to rounding, but CGAL triangulates a planar face
+/// differently from run to run (its containers follow where nodes were allocated, which depends on
+/// the threads): a quad's two diagonals gave gravities differing in the last bit, and plans with them.
+Eigen::Vector3d boundary_normal(const HullMesh& hull, const std::vector<HullMesh::Face_index>& group) {
+  std::vector<char> in_group(hull.number_of_faces(), 0);
+  for (auto f : group) in_group[f.idx()] = 1;
+  using Corner = std::array<double, 3>;
+  auto corner = [&](HullMesh::Vertex_index v) {
+    return Corner{hull.point(v).x(), hull.point(v).y(), hull.point(v).z()};
+  };
+  std::vector<std::pair<Corner, Corner>> edges;
+  for (auto f : group)
+    for (auto h : hull.halfedges_around_face(hull.halfedge(f))) {
+      const auto across = hull.face(hull.opposite(h));
+      if (across != HullMesh::null_face() && in_group[across.idx()]) continue;
+      edges.emplace_back(corner(hull.source(h)), corner(hull.target(h)));
+    }
+  std::sort(edges.begin(), edges.end());
+  const Eigen::Vector3d c(edges.front().first.data());
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& [p, q] : edges) sum += (Eigen::Vector3d(p.data()) - c).cross(Eigen::Vector3d(q.data()) - c);
+  return sum.normalized();
+}
+
+}  // namespace
+
 std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,
                                        double tolerance) {
   std::vector<Point3> points;
@@ -190,8 +220,9 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
   // Merge hull facets into faces: flood across edges while the normal stays within 1e-4 rad of the
   // seed's (coplanar facets of one face differ only by rounding).
   // CGAL's facet order follows where its nodes were allocated, so it differs between runs of one
-  // process: seeds go in the order of their normals, and a face's normal is summed in that order,
-  // or the poses differ in the last bit from run to run (found by the pipeline property test).
+  // process: seeds go in the order of their normals, and a face's normal comes from its boundary
+  // (boundary_normal), or the poses differ in the last bit from run to run (found by the pipeline
+  // property test, and on pump-threaded).
   const Eigen::Vector3d com = centre_of_mass(assembly, parts);
   std::vector<HullMesh::Face_index> by_normal(hull.faces().begin(), hull.faces().end());
   std::vector<Eigen::Vector3d> normal_of(hull.number_of_faces());
@@ -221,10 +252,7 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
         stack.push_back(g);
       }
     }
-    std::sort(group.begin(), group.end(), before);
-    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
-    for (auto f : group) weighted += normal_of[f.idx()];
-    const Eigen::Vector3d n = weighted.normalized();
+    const Eigen::Vector3d n = boundary_normal(hull, group);
     const PlaneFrame frame(-n);
     std::vector<Point2> corners;
     double offset = -std::numeric_limits<double>::infinity();
