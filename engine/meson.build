@@ -59,6 +59,7 @@ engine_sources = files(
   'check/sampled_sweep.cpp',
   'geometry/axis_runs.cpp', 'geometry/geometry_engine.cpp', 'geometry/voxel_engine.cpp',
   'geometry/confirmed_engine.cpp',
+  'geometry/remembering_engine.cpp',
   'removal/removal.cpp',
   'cases/case.cpp',
   'cases/fixtures.cpp',

@@ -214,8 +214,12 @@ TEST_CASE("a brick wall's top row leaves in one layer of independent single part
     CAPTURE(a.parts[child.parts[0]].name);
     CHECK(check_removal(a, graph, *exact, q).removable());
   }
-  // checks answered by earlier verdicts (blocked, blockers still there) rather than swept again
+  // checks answered by earlier verdicts (blocked, blockers still there) rather than swept again,
+  // and sweeps of other checks answered as the same sweep was before (the bricks a set meets are
+  // the same against many references)
   CHECK(plan.validations_reused > 0);
+  CHECK(plan.sweeps_remembered > 0);
+  CHECK(plan_json(a, plan).find("\"sweeps_remembered\"") != std::string::npos);
 }
 
 TEST_CASE("step_reference is what the step leaves: its subassembly at that moment, less the moving set") {

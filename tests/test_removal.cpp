@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 #include <omp.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -442,6 +443,79 @@ TEST_CASE("every obstacle met, in one pass: what the first looks find one after 
         }
       CHECK(several > 0);
     }
+}
+
+TEST_CASE("a sweep asked again is answered as before, and only the same sweep") {
+  std::vector<Vector3d> directions;
+  for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
+  directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
+  std::size_t confirmations = 0;
+  for (const Case& c : {products::motor_driver(), fixtures::lip_over_block()}) {
+    const Assembly a = assembly_of(c);
+    const EngineSetup confirmed = make_engine(a, EngineKind::voxel, {}, true);
+    const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+    for (const GeometryEngine* inner : {confirmed.engine.get(), exact.engine.get()}) {
+      const bool voxels = inner->kind() == EngineKind::voxel;
+      std::atomic<std::size_t> remembered{0};
+      const auto memo = make_remembering_engine(*inner, 1 << 20, &remembered);
+      std::size_t asked = 0, settled_again = 0;
+      for (int round = 0; round < 2; ++round)
+        for (std::size_t p = 0; p < a.parts.size(); ++p)
+          for (const Vector3d& u : directions) {
+            const SweepRequest q = part_alone_along(a, p, u);
+            const SweepHit expected = inner->sweep(q);
+            // the removal check's way: a first look, settled if it is not
+            const GeometryEngine::Look look = memo->first_look(q);
+            const SweepHit got = look.settled ? look.hit : memo->settle(q, look.hit);
+            CAPTURE(c.name);
+            CAPTURE(voxels);
+            CAPTURE(round);
+            CAPTURE(p);
+            CAPTURE(u.transpose());
+            CHECK(got.part == expected.part);
+            CHECK(got.distance == expected.distance);
+            CHECK(memo->sweep(q).distance == expected.distance);
+            asked += round == 0;
+            settled_again += round == 1 && !look.settled;
+          }
+      // exact: each first look kept, then given again to sweep() and to the second round's look and
+      // sweep(); voxels: only the exact confirmations (settle) kept, and given again in round two
+      CHECK(remembered == (voxels ? settled_again : 3 * asked));
+      if (voxels) confirmations += settled_again;
+    }
+    // not the same sweep: another tolerance, one obstacle fewer, another distance
+    std::atomic<std::size_t> remembered{0};
+    const auto memo = make_remembering_engine(*exact.engine, 1 << 20, &remembered);
+    const SweepRequest q = part_alone_along(a, 0, Vector3d::UnitZ());
+    (void)memo->sweep(q);
+    SweepRequest other = q;
+    other.tolerance = 1e-3;
+    (void)memo->sweep(other);
+    other = q;
+    other.obstacle[1] = 0;
+    (void)memo->sweep(other);
+    other = q;
+    other.distance = std::nextafter(q.distance, 0.0);
+    (void)memo->sweep(other);
+    CHECK(remembered == 0);
+    // `touching` changes no answer
+    other = q;
+    other.touching.assign(a.parts.size(), 1);
+    (void)memo->sweep(other);
+    CHECK(remembered == 1);
+  }
+  CHECK(confirmations > 0);
+  // full, it keeps what it has and sweeps the rest
+  const Assembly a = assembly_of(fixtures::lip_over_block());
+  const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+  std::atomic<std::size_t> remembered{0};
+  const auto memo = make_remembering_engine(*exact.engine, 200, &remembered);  // room for one key
+  const SweepRequest up = part_alone_along(a, 0, Vector3d::UnitZ()), down = part_alone_along(a, 0, -Vector3d::UnitZ());
+  for (int k = 0; k < 2; ++k) {
+    CHECK(memo->sweep(up).part == exact.engine->sweep(up).part);
+    CHECK(memo->sweep(down).part == exact.engine->sweep(down).part);
+  }
+  CHECK(remembered == 1);
 }
 
 TEST_CASE("resting poses do not depend on how the hull's flat faces were triangulated") {

@@ -146,6 +146,7 @@ class Planner : private detail::SplitSource {
     plan_.digs = digs_.computed();
     plan_.validations = cache_.checks();
     plan_.validations_reused = cache_.reused();
+    plan_.sweeps_remembered = cache_.sweeps_remembered();
     plan_.timings.total = since(start);
     return std::move(plan_);
   }

@@ -14,7 +14,7 @@ Removal RemovalCache::run(const RemovalQuery& q) {
   if (q.directions >= 0) options.directions = q.directions;
   if (before_check_) before_check_(checks_, q.node);
   ++checks_;
-  return check_removal(assembly_, graph_, engine_, request, options);
+  return check_removal(assembly_, graph_, *engine_, request, options);
 }
 
 Removal RemovalCache::check(const RemovalQuery& q) {

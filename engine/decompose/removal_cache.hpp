@@ -4,13 +4,16 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <tuple>
 #include <vector>
 
+#include "blockplan/geometry_engine.hpp"
 #include "blockplan/removal.hpp"
 
 namespace blockplan::detail {
@@ -34,7 +37,7 @@ class RemovalCache {
                const RemovalOptions& options, bool reuse, std::function<void(std::size_t, int)> before_check = {})
       : assembly_(assembly),
         graph_(graph),
-        engine_(engine),
+        engine_(make_remembering_engine(engine, kRememberedSweeps, &sweeps_remembered_)),
         options_(options),
         reuse_(reuse),
         before_check_(std::move(before_check)) {}
@@ -53,6 +56,8 @@ class RemovalCache {
 
   std::size_t checks() const { return checks_; }  ///< check_removal calls
   std::size_t reused() const { return reused_; }  ///< answers remembered
+  /// sweeps of those checks answered as asked before (make_remembering_engine)
+  std::size_t sweeps_remembered() const { return sweeps_remembered_; }
 
  private:
   Removal check_uncached(const RemovalQuery& query);
@@ -60,7 +65,11 @@ class RemovalCache {
 
   const Assembly& assembly_;
   const LiaisonGraph& graph_;
-  const GeometryEngine& engine_;
+  /// Sweeps' answers are kept in at most 16 MB (the 10,000-part module grid's exact plan, whose
+  /// sweeps list hundreds of obstacles, fills it; a real export's plan takes well under 1 MB).
+  static constexpr std::size_t kRememberedSweeps = std::size_t{16} << 20;
+  std::atomic<std::size_t> sweeps_remembered_{0};  ///< before engine_, which counts into it
+  std::unique_ptr<GeometryEngine> engine_;
   const RemovalOptions& options_;
   bool reuse_;
   std::function<void(std::size_t, int)> before_check_;

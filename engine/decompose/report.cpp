@@ -135,6 +135,7 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
                     {"identify_s", plan.timings.identify},
                     {"validate_s", plan.timings.validate},
                     {"total_s", plan.timings.total},
+                    {"sweeps_remembered", plan.sweeps_remembered},
                     {"sweeps",
                      {{"free_confirmed", c.free_confirmed},
                       {"free_overturned", c.free_overturned},
@@ -301,9 +302,9 @@ std::string plan_text(const Assembly& a, const Plan& plan, const PlanTextOptions
   const PlanTimings& t = plan.timings;
   std::snprintf(line, sizeof line,
                 "time       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks, "
-                "%zu reused)\n",
+                "%zu reused, %zu sweeps as asked before)\n",
                 t.total, t.contacts, plan.engine == EngineKind::voxel ? "voxels" : "BVH", t.engine, t.dig, plan.digs,
-                t.identify, t.validate, plan.validations, plan.validations_reused);
+                t.identify, t.validate, plan.validations, plan.validations_reused, plan.sweeps_remembered);
   s << line;
   const SweepCounts& c = plan.sweeps;
   if (c.free_confirmed + c.free_overturned + c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned > 0) {

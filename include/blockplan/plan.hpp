@@ -69,6 +69,10 @@ struct Plan {
   std::size_t validations_reused = 0;
   /// plan_assembly with a confirmed voxel engine: how its sweeps were settled (voxels or exact).
   SweepCounts sweeps;
+  /// sweeps of the removal checks answered as the same sweep was before (make_remembering_engine);
+  /// like `sweeps`, it depends on the thread count (a batch of directions may sweep past the first
+  /// free one)
+  std::size_t sweeps_remembered = 0;
 };
 
 /// What step `k` of the plan leaves behind: its parent's parts less the sets of the parent's
