@@ -237,7 +237,7 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
   std::vector<char> seen(hull.number_of_faces(), 0);
   for (auto seed : by_normal) {
     if (seen[seed.idx()]) continue;
-    const Eigen::Vector3d n0 = face_normal(seed).normalized();
+    const Eigen::Vector3d n0 = normal_of[seed.idx()].normalized();
     std::vector<HullMesh::Face_index> stack{seed}, group;
     seen[seed.idx()] = 1;
     while (!stack.empty()) {
@@ -247,7 +247,7 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
       for (auto h : hull.halfedges_around_face(hull.halfedge(f))) {
         const auto g = hull.face(hull.opposite(h));
         if (g == HullMesh::null_face() || seen[g.idx()]) continue;
-        if (face_normal(g).normalized().dot(n0) < std::cos(1e-4)) continue;
+        if (normal_of[g.idx()].normalized().dot(n0) < std::cos(1e-4)) continue;
         seen[g.idx()] = 1;
         stack.push_back(g);
       }
