@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "blockplan/blocking.hpp"
 #include "blockplan/cases.hpp"
@@ -139,7 +140,8 @@ TEST_CASE("the voxel DIG converges to the exact one as the resolution refines") 
     CHECK(mean < previous);
     previous = mean;
   }
-  // measured 0.0034, 0.0014, 0.00035 at 4, 2, 1 mm (2026-12-17): about 3x the last
+  // measured 0.0034, 0.0014, 0.00035 at 4, 2, 1 mm (2026-12-17); 0.0029 at 4 mm since the pegs and
+  // posts, slender there, are traced on their meshes (2026-12-21): about 3x the last
   CHECK(previous <= 0.001);
 }
 
@@ -270,6 +272,101 @@ TEST_CASE("rays step over bricks one part fills alone and still see every voxel 
   const auto [checked, inside] = check_tilted_rays(a, scene, *engine, 120);
   CHECK(checked > 10000);
   CHECK(inside > 5000);
+}
+
+namespace {
+
+/// A cube on a plate with three round pins 1.4 mm across standing round it: at a 1 mm edge a pin is
+/// one or two voxels wide, and whether a ray from the cube meets it is decided by voxel centres.
+Assembly cube_among_pins() {
+  return make_assembly("pins", Units::mm,
+                       {{"plate", make_box({-30, -30, -4}, {30, 30, 0})},
+                        {"cube", make_box({-5, -5, 0}, {5, 5, 10})},
+                        {"pin1", make_cylinder({8.3, 0.4, 0}, 0.7, 25, 12)},
+                        {"pin2", make_cylinder({-2.1, 9.6, 0}, 0.7, 18, 12)},
+                        {"pin3", make_cylinder({-7.7, -8.2, 0}, 0.7, 30, 12)}});
+}
+
+}  // namespace
+
+TEST_CASE("slender parts: a mean cross-section under cells x cells voxels") {
+  const Assembly a = cube_among_pins();
+  CHECK(slender_parts(a, 1.0, 3) == std::vector<char>{0, 0, 1, 1, 1});
+  CHECK(slender_parts(a, 1.0, 0) == std::vector<char>(5, 0));
+  // a pin's mean cross-section is 1.47 mm² (12-gon of radius 0.7): slender below 3 × 0.405 mm
+  CHECK(slender_parts(a, 0.41, 3) == std::vector<char>{0, 0, 1, 1, 1});
+  CHECK(slender_parts(a, 0.40, 3) == std::vector<char>(5, 0));
+  // the cube's 100 mm² slender only at a 3.34 mm edge; the plate's 240 mm² at 5.17 mm
+  CHECK(slender_parts(a, 3.4, 3) == std::vector<char>{0, 1, 1, 1, 1});
+  CHECK(slender_parts(a, 5.2, 3) == std::vector<char>{1, 1, 1, 1, 1});
+  VoxelOptions o;
+  o.resolution = 1;
+  CHECK(voxelize(a, o).slender_count() == 3);
+  o.slender_cells = 0;
+  CHECK(voxelize(a, o).slender_count() == 0);
+}
+
+TEST_CASE("rays cross slender parts on their meshes: their segments and DIG entries are the exact engine's") {
+  const Assembly a = cube_among_pins();
+  const LiaisonGraph contacts = find_contacts(a);
+  VoxelOptions o;
+  o.resolution = 1;
+  const VoxelScene scene = voxelize(a, o);
+  o.slender_cells = 0;
+  const VoxelScene voxels_only = voxelize(a, o);
+  REQUIRE(scene.slender_count() == 3);
+  const auto voxel = make_voxel_engine(scene, a), pure = make_voxel_engine(voxels_only, a);
+  const auto exact = make_exact_engine(a);
+
+  SUBCASE("segments: the pins' from the meshes, bit for bit; the others' from the voxels") {
+    auto of = [](const std::vector<RaySegment>& segments, bool pins) {
+      std::vector<std::tuple<int, double, double>> out;
+      for (const RaySegment& s : segments)
+        if ((s.part >= 2) == pins) out.emplace_back(s.part, s.enter, s.exit);
+      return out;
+    };
+    std::vector<RaySegment> v, p, e;
+    int pin_segments = 0, rays = 0;
+    for (const Vector3d& u : sample_directions(local_freedom({Vector3d::UnitZ()}), 400))
+      for (const Vector3d& origin : {Vector3d(0, 0, 5), Vector3d(1.3, -2.2, 7.9), Vector3d(-20, 3, 0.5)}) {
+        voxel->trace(origin, u, 60, v);
+        pure->trace(origin, u, 60, p);
+        exact->trace(origin, u, 60, e);
+        CHECK(of(v, true) == of(e, true));
+        CHECK(of(v, false) == of(p, false));
+        CHECK(std::is_sorted(v.begin(), v.end(), [](const RaySegment& x, const RaySegment& y) {
+          return x.enter != y.enter ? x.enter < y.enter : x.part < y.part;
+        }));
+        pin_segments += static_cast<int>(of(e, true).size());
+        ++rays;
+      }
+    CHECK(rays == 1200);
+    CHECK(pin_segments > 40);  // 56 of the 1,200 rays cross a pin
+  }
+
+  SUBCASE("the DIG: every entry of a pin as blocker equals the exact engine's; on voxels alone some did not") {
+    DigOptions d;
+    d.step = 1;
+    d.directions = 2000;
+    d.base_only = true;  // the cube free to rise, its rays passing the pins
+    const Dig dv = compute_dig(a, contacts, *voxel, d), dp = compute_dig(a, contacts, *pure, d),
+              de = compute_dig(a, contacts, *exact, d);
+    double voxels_off = 0;
+    int entries = 0;
+    for (std::size_t i = 0; i < a.parts.size(); ++i)
+      for (std::size_t j = 2; j < a.parts.size(); ++j) {
+        CAPTURE(i);
+        CAPTURE(j);
+        CHECK(dv.w(i, j) == de.w(i, j));
+        voxels_off = std::max(voxels_off, std::abs(dp.w(i, j) - de.w(i, j)));
+        entries += de.w(i, j) > 0;
+      }
+    // the cube's rays do meet the pins: 18 of its 2,000 directions at the busiest shell; on voxels
+    // alone an entry was 9 directions off
+    CHECK(de.w(1, 2) > 0.005);
+    CHECK(entries >= 3);
+    CHECK(voxels_off > 0.002);
+  }
 }
 
 TEST_CASE("dig CLI writes the CSV: a header of names, one row per part") {

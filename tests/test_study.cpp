@@ -2,10 +2,12 @@
 // sharding and merging (by hand and through GNU parallel), the plot.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "blockplan/cases.hpp"
 #include "blockplan/study.hpp"
+#include "blockplan/voxel.hpp"
 #include "support.hpp"
 
 using namespace blockplan;
@@ -66,9 +68,24 @@ TEST_CASE("a study of the lip fixture at 2 and 1 mm: errors fall, the coarse pla
   CHECK(fine.plan_equal);
   CHECK(fine.plan_valid);
   CHECK(fine.sweeps > 0);
+  auto slender = [&a](double r) {
+    const auto flags = slender_parts(a, r, VoxelOptions{}.slender_cells);
+    return static_cast<std::size_t>(std::count(flags.begin(), flags.end(), 1));
+  };
+  CHECK(coarse.slender == slender(2.0));
+  CHECK(fine.slender == slender(1.0));
   // a row survives its JSON line
   const StudyRow back = study_row_from_json(study_json_line(coarse));
   CHECK(study_csv_line(back) == study_csv_line(coarse));
+}
+
+TEST_CASE("a study counts the parts too slender for its edge: the motor driver's pegs and posts at 4 mm") {
+  const Assembly a = assembly_of(products::motor_driver());
+  const LiaisonGraph graph = find_contacts(a);
+  const StudyRow coarse = run_study(a, graph, 4.0, {}), fine = run_study(a, graph, 1.0, {}, 1);
+  CHECK(coarse.slender == 4);  // two pegs (8 mm across) and two posts (12 mm): under 3 × 4 mm
+  CHECK(fine.slender == 0);
+  CHECK(fine.mean_abs_dw < coarse.mean_abs_dw);
 }
 
 TEST_CASE("study on the command line: every column, shards merged equal one run, a PNG") {
@@ -80,7 +97,7 @@ TEST_CASE("study on the command line: every column, shards merged equal one run,
   const auto rows = csv_cells(test::read_text(one));
   REQUIRE(rows.size() == 4);
   for (const char* column : {"resolution", "voxels", "memory_bytes", "voxelize_s", "dig_s", "plan_s", "mean_abs_dw",
-                             "max_abs_dw", "removal_agreement", "plan_equal", "plan_valid"})
+                             "max_abs_dw", "removal_agreement", "plan_equal", "plan_valid", "slender"})
     CHECK(std::find(rows[0].begin(), rows[0].end(), column) != rows[0].end());
   const std::string image = test::read_text(png);
   CHECK(image.size() > 5000);

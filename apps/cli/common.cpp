@@ -119,6 +119,10 @@ void add_voxel_options(CLI::App& app, VoxelOptions& options) {
          "--memory-budget", [&options](const std::string& s) { options.memory_budget = parse_size(s); },
          "refuse to voxelise beyond this much memory (default: half the RAM), e.g. 2G")
       ->type_name("SIZE");
+  app.add_option("--slender-cells", options.slender_cells,
+                 "rays cross parts whose mean cross-section is under N x N voxels (screws, pins) on their meshes, "
+                 "not on the voxels (default 3; 0: every ray on the voxels)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 namespace {

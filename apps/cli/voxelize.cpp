@@ -36,8 +36,8 @@ int run(const VoxelizeOptions& o) {
   std::printf("  %-3s %-20s %10s %13s %13s %9s\n", "#", "name", "voxels", "voxel vol", "mesh vol", "error");
   for (std::size_t i = 0; i < a.parts.size(); ++i) {
     const PartVoxels& p = scene.parts[i];
-    std::printf("  %-3zu %-20s %10zu %13.6g %13.6g %+8.2f%%\n", i, a.parts[i].name.c_str(), p.voxel_count,
-                p.voxel_volume, p.mesh_volume, 100 * p.relative_error());
+    std::printf("  %-3zu %-20s %10zu %13.6g %13.6g %+8.2f%%%s\n", i, a.parts[i].name.c_str(), p.voxel_count,
+                p.voxel_volume, p.mesh_volume, 100 * p.relative_error(), scene.slender[i] ? "  slender" : "");
   }
   std::printf("\nvoxels     %zu in %.3f s; octrees hold %.1f MiB\n", scene.voxel_count(), seconds,
               scene.memory_bytes() / 1048576.0);
@@ -46,6 +46,10 @@ int run(const VoxelizeOptions& o) {
   std::printf("grid       %zu bricks of %d³ hold parts: %zu filled by one part, %zu packed, %zu whole; %.1f MiB\n",
               grid.allocated_bricks(), LabelGrid::kBrick, uniform, packed, grid.allocated_bricks() - uniform - packed,
               grid.memory_bytes() / 1048576.0);
+  if (scene.slender_count())
+    std::printf(
+        "slender    %zu parts under %g x %g voxels across: the voxel engine's rays cross them on their meshes\n",
+        scene.slender_count(), o.voxel.slender_cells, o.voxel.slender_cells);
   std::printf("wrote      %zu part octrees (.bt) and scene.ot to %s\n", files.size() - 1, o.out.c_str());
   return 0;
 }

@@ -61,6 +61,9 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const E
   Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
   // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
   if (setup.scene)
+    for (std::size_t p = 0; p < setup.scene->slender.size(); ++p)
+      if (setup.scene->slender[p]) plan.slender.push_back(p);
+  if (setup.scene)
     for (const Finding& w : setup.scene->warnings)
       if (w.kind == "speck" || w.kind == "thin") plan.warnings.push_back(w);
   if (setup.tally) plan.sweeps = setup.tally->counts();

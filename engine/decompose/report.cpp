@@ -65,6 +65,11 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
   json parts = json::array();
   for (const Part& p : a.parts) parts.push_back(p.name);
   out["parts"] = parts;
+  if (!plan.slender.empty()) {
+    json slender = json::array();
+    for (std::size_t p : plan.slender) slender.push_back(a.parts[p].name);
+    out["slender"] = slender;
+  }
   // the groups the plan took as one part each, so that verify, animate and render join them too
   json rigid = json::array();
   for (const Part& p : a.parts)
@@ -283,10 +288,15 @@ std::string plan_text(const Assembly& a, const Plan& plan, const PlanTextOptions
   int depth = 0;
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) depth = std::max(depth, depth_of(plan, static_cast<int>(id)));
   char line[256];
-  std::snprintf(line, sizeof line, "plan       %s, %zu parts: %zu removals, tree depth %d; %s engine at %.4g %s\n",
+  std::snprintf(line, sizeof line, "plan       %s, %zu parts: %zu removals, tree depth %d; %s engine at %.4g %s",
                 a.name.c_str(), a.parts.size(), plan.steps.size(), depth, engine_name(plan.engine), plan.resolution,
                 units_name(a.units));
   s << line;
+  if (!plan.slender.empty())
+    s << " (" << plan.slender.size()
+      << (plan.slender.size() == 1 ? " part too slender for it, traced on its mesh)"
+                                   : " parts too slender for it, traced on their meshes)");
+  s << "\n";
   const std::string whole = options.tree == TreeText::summary ? "" : tree_and_sequence_text(a, plan);
   const bool fits = options.tree == TreeText::full ||
                     (options.tree == TreeText::automatic && line_count(whole) <= options.screen_lines);

@@ -63,7 +63,7 @@ bool same_steps(const Plan& a, const Plan& b) {
 
 std::string study_csv_header() {
   return "resolution,voxels,memory_bytes,voxelize_s,dig_s,plan_s,mean_abs_dw,max_abs_dw,removal_agreement,plan_equal,"
-         "plan_valid,sweeps,assembly,run";
+         "plan_valid,sweeps,slender,assembly,run";
 }
 
 std::string study_csv_line(const StudyRow& r) {
@@ -72,7 +72,7 @@ std::string study_csv_line(const StudyRow& r) {
   s << r.resolution << "," << r.voxels << "," << r.memory_bytes << "," << r.voxelize_s << "," << r.dig_s << ","
     << r.plan_s << "," << r.mean_abs_dw << "," << r.max_abs_dw << "," << r.removal_agreement << ","
     << (r.plan_equal ? "true" : "false") << "," << (r.plan_valid ? "true" : "false") << "," << r.sweeps << ","
-    << r.assembly << "," << r.run;
+    << r.slender << "," << r.assembly << "," << r.run;
   return s.str();
 }
 
@@ -89,6 +89,7 @@ std::string study_json_line(const StudyRow& r) {
                         {"max_abs_dw", r.max_abs_dw},
                         {"removal_agreement", r.removal_agreement},
                         {"sweeps", r.sweeps},
+                        {"slender", r.slender},
                         {"plan_equal", r.plan_equal},
                         {"plan_valid", r.plan_valid}}
       .dump();
@@ -111,6 +112,7 @@ StudyRow study_row_from_json(const std::string& line) {
     r.max_abs_dw = j.at("max_abs_dw").get<double>();
     r.removal_agreement = j.at("removal_agreement").get<double>();
     r.sweeps = j.at("sweeps").get<std::size_t>();
+    r.slender = j.value("slender", std::size_t{0});  // lines written before the column: none counted
     r.plan_equal = j.at("plan_equal").get<bool>();
     r.plan_valid = j.at("plan_valid").get<bool>();
     return r;
@@ -134,6 +136,7 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
   row.voxelize_s = since(t);
   row.voxels = voxel.scene->voxel_count();
   row.memory_bytes = voxel.scene->memory_bytes();
+  row.slender = voxel.scene->slender_count();
   const auto exact = make_exact_engine(a);
 
   // the DIG on both engines, same cones (base contacts), same directions, same shells

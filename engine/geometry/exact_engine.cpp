@@ -1,6 +1,5 @@
-// The exact engine: every part's triangles in one Embree scene (geometry id = part index). A ray
-// collects every crossing through a context filter that records each hit and rejects it, so the
-// traversal goes on to the next; crossings are then paired per part into inside segments.
+// The exact engine: every part's triangles in one Embree scene (geometry id = part index); a ray's
+// inside segments come from every crossing of it (embree_trace.hpp).
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <cstdint>
 
 #include "../embree/embree_mesh.hpp"
+#include "../embree/embree_trace.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"  // default_resolution: both engines space shells alike
@@ -15,32 +15,6 @@
 
 namespace blockplan {
 namespace {
-
-struct Crossing {
-  float t;
-  int part;
-  int entering;  // +1 entering the part, −1 leaving
-};
-
-struct CollectingContext {
-  RTCIntersectContext context;  // first member: Embree passes this pointer back to the filter
-  const Assembly* assembly;
-  Eigen::Vector3d direction;
-  std::vector<Crossing>* hits;
-};
-
-void collect(const RTCFilterFunctionNArguments* args) {
-  auto* c = reinterpret_cast<const CollectingContext*>(args->context);
-  const unsigned part = RTCHitN_geomID(args->hit, args->N, 0);
-  const unsigned prim = RTCHitN_primID(args->hit, args->N, 0);
-  const TriMesh& mesh = c->assembly->parts[part].mesh;
-  const Eigen::Vector3d n =
-      (mesh.corner(prim, 1) - mesh.corner(prim, 0)).cross(mesh.corner(prim, 2) - mesh.corner(prim, 0));
-  const double facing = n.dot(c->direction);
-  if (facing != 0)
-    c->hits->push_back({RTCRayN_tfar(args->ray, args->N, 0), static_cast<int>(part), facing < 0 ? +1 : -1});
-  args->valid[0] = 0;  // reject: keep traversing
-}
 
 class ExactEngine final : public GeometryEngine {
  public:
@@ -92,41 +66,8 @@ class ExactEngine final : public GeometryEngine {
   void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
              std::vector<RaySegment>& out) const override {
     out.clear();
-    thread_local std::vector<Crossing> hits;
-    hits.clear();
-    CollectingContext c;
-    rtcInitIntersectContext(&c.context);
-    c.context.filter = collect;
-    c.assembly = &assembly_;
-    c.direction = direction;
-    c.hits = &hits;
-    RTCRayHit rh = detail::embree_ray(origin, direction, static_cast<float>(t_max));
-    rtcIntersect1(scene_.get(), &c.context, &rh);
-    // pair the crossings of each part into inside segments, by winding
-    std::sort(hits.begin(), hits.end(), [](const Crossing& a, const Crossing& b) {
-      return a.part != b.part ? a.part < b.part : a.t != b.t ? a.t < b.t : a.entering < b.entering;
-    });
-    for (std::size_t k = 0; k < hits.size();) {
-      const int part = hits[k].part;
-      // a ray whose first crossing of a part leaves it started inside: inside from t = 0
-      int depth = hits[k].entering < 0 ? 1 : 0;
-      double enter = 0;
-      const std::size_t first = k;
-      for (; k < hits.size() && hits[k].part == part; ++k) {
-        // an edge or vertex hit twice reports the same crossing twice: count it once
-        if (k > first && hits[k - 1].entering == hits[k].entering &&
-            std::abs(hits[k - 1].t - hits[k].t) <= 1e-5f * (1 + std::abs(hits[k].t)))
-          continue;
-        const int before = depth;
-        depth += hits[k].entering;
-        if (before <= 0 && depth > 0) enter = hits[k].t;
-        if (before > 0 && depth <= 0 && hits[k].t > enter) out.push_back({part, enter, hits[k].t});
-      }
-      if (depth > 0 && t_max > enter) out.push_back({part, enter, t_max});  // still inside at t_max
-    }
-    std::sort(out.begin(), out.end(), [](const RaySegment& a, const RaySegment& b) {
-      return a.enter != b.enter ? a.enter < b.enter : a.part < b.part;
-    });
+    detail::trace_mesh_segments(scene_.get(), assembly_, origin, direction, t_max, out);
+    detail::sort_segments(out);
   }
 
  private:

@@ -1,12 +1,15 @@
 // The voxel engine: rays and sweeps traversed by 3D DDA (Amanatides & Woo) through the scene's label
 // grid (label_grid.hpp), which holds exactly the labelled octree's labels (tested). Empty 8³ bricks,
 // and bricks one part fills alone, are crossed in one step; sweeps along an axis step from run to run
-// of the grid's columns (axis_runs.hpp) instead of from voxel to voxel.
+// of the grid's columns (axis_runs.hpp) instead of from voxel to voxel. Rays cross the parts too
+// slender for the grid (VoxelScene::slender) on their meshes instead (embree_trace.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
+#include "../embree/embree_mesh.hpp"
+#include "../embree/embree_trace.hpp"
 #include "../voxel/octomap_keys.hpp"
 #include "axis_runs.hpp"
 #include "blockplan/error.hpp"
@@ -87,6 +90,20 @@ class VoxelEngine final : public GeometryEngine {
   VoxelEngine(const VoxelScene& scene, const Assembly& assembly)
       : assembly_(assembly), grid_(scene.grid), resolution_(scene.resolution), origin_(scene.origin) {
     for (int a = 0; a < 3; ++a) origin_key_[a] = grid_.origin_key(a), extent_[a] = grid_.bricks(a) * LabelGrid::kBrick;
+    if (scene.slender.size() == scene.parts.size() && scene.slender_count() > 0) {
+      slender_ = scene.slender;
+      device_ = std::make_unique<detail::EmbreeDevice>();
+      slender_scene_ = std::make_unique<detail::EmbreeScene>(device_->get());
+      // the exact engine's flags, so that a slender part's segments are the exact engine's to the bit
+      rtcSetSceneFlags(slender_scene_->get(), RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
+      for (std::size_t p = 0; p < slender_.size(); ++p) {
+        if (!slender_[p]) continue;
+        RTCGeometry g = detail::embree_triangles(device_->get(), assembly.parts[p].mesh);
+        rtcAttachGeometryByID(slender_scene_->get(), g, static_cast<unsigned>(p));
+        rtcReleaseGeometry(g);
+      }
+      rtcCommitScene(slender_scene_->get());
+    }
     // Each part's surface: its voxels with a face neighbour of another label. A sweep's front voxels
     // (a neighbour along the motion outside the moving set) are all among them, so the sweep tests
     // those only, not the interior (which was 90% of a sweep's time on parts of a million voxels).
@@ -128,7 +145,7 @@ class VoxelEngine final : public GeometryEngine {
       const int probed = grid_.walk_probe(w.v[0], w.v[1], w.v[2]);
       const bool whole_brick = probed == LabelGrid::kEmptyBrick || (probed & LabelGrid::kWholeBrick);
       const int l = probed == LabelGrid::kEmptyBrick ? kNoPart : probed & ~LabelGrid::kWholeBrick;
-      const int part = l == kNoPart ? -1 : l - 1;
+      const int part = l == kNoPart || (!slender_.empty() && slender_[l - 1]) ? -1 : l - 1;
       if (part != current) {
         if (current >= 0) out.push_back({current, enter, w.t});
         current = part;
@@ -139,6 +156,10 @@ class VoxelEngine final : public GeometryEngine {
       if (outside_for_good(w.v, w.step)) break;
     }
     if (current >= 0) out.push_back({current, enter, std::min(w.t, t_max)});
+    if (slender_scene_) {
+      detail::trace_mesh_segments(slender_scene_->get(), assembly_, origin, direction, t_max, out);
+      detail::sort_segments(out);
+    }
   }
 
   /// A ray from the centre of every front voxel of the moving parts, marched through the grid; the
@@ -383,7 +404,10 @@ class VoxelEngine final : public GeometryEngine {
   int origin_key_[3] = {0, 0, 0};
   int extent_[3] = {0, 0, 0};  ///< the grid's size in voxels
   std::vector<std::vector<SurfaceRow>> surface_;
-  detail::AxisRuns runs_[3];  ///< per axis; empty where its columns would outweigh the grid
+  detail::AxisRuns runs_[3];                            ///< per axis; empty where its columns would outweigh the grid
+  std::vector<char> slender_;                           ///< VoxelScene::slender, or empty when no part is slender
+  std::unique_ptr<detail::EmbreeDevice> device_;        // before the scene: released after it
+  std::unique_ptr<detail::EmbreeScene> slender_scene_;  ///< the slender parts, geometry id = part index
 };
 
 }  // namespace

@@ -332,6 +332,21 @@ std::size_t default_memory_budget() {
   return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) / 2;
 }
 
+std::vector<char> slender_parts(const Assembly& assembly, double resolution, double cells) {
+  std::vector<char> slender(assembly.parts.size(), 0);
+  const double least = cells * resolution;
+  for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
+    const MassProperties& m = assembly.parts[p].mass;
+    const double longest = m.bounds.isEmpty() ? 0 : m.bounds.sizes().maxCoeff();
+    slender[p] = longest > 0 && std::abs(m.volume) < least * least * longest;
+  }
+  return slender;
+}
+
+std::size_t VoxelScene::slender_count() const {
+  return static_cast<std::size_t>(std::count(slender.begin(), slender.end(), 1));
+}
+
 VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   VoxelScene scene;
   scene.resolution = options.resolution > 0 ? options.resolution : default_resolution(assembly);
@@ -423,6 +438,7 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   std::vector<const std::vector<ColumnRun>*> runs_by_part;
   for (const auto& part_runs : runs) runs_by_part.push_back(&part_runs);
   scene.grid = LabelGrid(runs_by_part);
+  scene.slender = slender_parts(assembly, scene.resolution, options.slender_cells);
   if (options.octrees) scene.labels = labelled_tree(scene, runs);
   if (scene.conflicts())
     scene.warnings.push_back({assembly.source.string(),

@@ -62,6 +62,8 @@ struct Plan {
   std::vector<RemovalStep> steps;  ///< in the order they are carried out
   std::vector<LevelDigRecord> digs_per_level;
   PlanTimings timings;
+  /// Parts whose rays the voxel engine traced on their meshes (VoxelScene::slender), by index.
+  std::vector<std::size_t> slender;
   /// Parts the voxel engine does not see (specks, voxel.hpp), for the user to hear of.
   std::vector<Finding> warnings;
   std::size_t digs = 0, validations = 0;  ///< how many DIGs and removal checks the plan took

@@ -22,6 +22,8 @@ struct StudyRow {
   /// the same way (free or blocked).
   double removal_agreement = 0;
   std::size_t sweeps = 0;
+  /// Parts slender at this edge (slender_parts), whose rays the voxel engine crossed on their meshes.
+  std::size_t slender = 0;
   bool plan_equal = false;  ///< the voxel plan's steps are the exact-engine plan's steps
   bool plan_valid = false;  ///< verify (exact replay) accepts the voxel plan
 };

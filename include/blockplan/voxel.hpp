@@ -44,6 +44,10 @@ struct VoxelScene {
   LabelGrid grid;                       ///< label = part index + 1, what the voxel engine queries
   std::unique_ptr<LabelOcTree> labels;  ///< the same labels as an octree, pruned; null unless VoxelOptions::octrees
   std::vector<Warning> warnings;
+  /// One flag per part: slender for the grid (slender_parts at VoxelOptions::slender_cells), so the
+  /// voxel engine traces rays through it on its mesh. Its voxels are in the grid all the same.
+  std::vector<char> slender;
+  std::size_t slender_count() const;
 
   std::size_t conflicts() const { return grid.conflicts(); }  ///< voxels claimed by two parts (kept by the first)
   std::size_t voxel_count() const;
@@ -72,6 +76,13 @@ double coarsest_default_resolution(const Assembly& assembly);
 /// may get no voxel; it is named in a warning, and the planner's exact confirmation of every free
 /// voxel sweep (make_confirmed_engine) answers for it.
 bool is_speck(const Assembly& assembly, const Part& part);
+
+/// Parts a grid of edge `resolution` (model units) cannot resolve along a ray: slender ones, whose
+/// mean cross-section — volume over the longest side of the bounding box, model units² — is under
+/// (cells · resolution)²: screws, pins and axles at an edge the rest of the assembly sets. A ray
+/// crosses them in one or two voxels, so whether it meets one at a given distance is a coin toss
+/// at the voxel's scale. One flag per part; cells = 0 flags none.
+std::vector<char> slender_parts(const Assembly& assembly, double resolution, double cells);
 
 /// What voxelising at `resolution` would take, without doing it.
 struct VoxelEstimate {

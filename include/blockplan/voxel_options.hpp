@@ -22,6 +22,11 @@ struct VoxelOptions {
   /// export and tests read them. The planner's engine reads the label grid alone and drops them
   /// (6 bytes a voxel: 34 MB of the 1,000-part module grid's scene).
   bool keep_keys = true;
+  /// Parts slender for the grid (slender_parts: a mean cross-section under slender_cells² voxels)
+  /// have the voxel engine's rays traced on their meshes; 0: every ray on the voxels alone. Measured
+  /// on the rc-car at its 2.06 mm edge: the DIG entries of its M3 screws and 4.4 mm axles were off
+  /// by up to 34 of 128 directions on voxels, with 40 % of its parts under 3 × 3 voxels.
+  double slender_cells = 3;
   /// Called after each part, from one thread at a time: (parts done, parts in all).
   std::function<void(std::size_t, std::size_t)> progress;
 };
