@@ -78,6 +78,30 @@ TEST_CASE("voxelize writes the octrees and reports voxel-volume error per part")
   CHECK(r.out.find("+0.00%") != std::string::npos);
 }
 
+TEST_CASE("parts too slender for the edge: plan names them, plan.json lists them, voxelize marks them") {
+  // at 4 mm the motor driver's pegs (8 mm across) and posts (12 mm) are under 3 x 3 voxels
+  const std::string motor = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver";
+  const auto dir = test::scratch("cli_slender");
+  auto r = test::run_cli("plan " + motor + " -r 4 --out " + (dir / "plan.json").string(), "slender_plan");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("voxel engine at 4 mm (4 parts too slender for it, traced on their meshes)") != std::string::npos);
+  const auto j = nlohmann::json::parse(test::read_text(dir / "plan.json"));
+  CHECK(j.at("slender") == nlohmann::json({"peg_front", "peg_back", "post_front", "post_back"}));
+  r = test::run_cli("plan " + motor + " -r 4 --slender-cells 0 --out " + (dir / "voxels.json").string(), "slender_off");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("too slender") == std::string::npos);
+  CHECK_FALSE(nlohmann::json::parse(test::read_text(dir / "voxels.json")).contains("slender"));
+  r = test::run_cli("voxelize " + motor + " -r 4 --out " + (dir / "octrees").string(), "slender_voxelize");
+  REQUIRE(r.exit_code == 0);
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') > 8);
+  CHECK(r.out.find("slender    4 parts under 3 x 3 voxels across") != std::string::npos);
+  std::size_t marked = 0;
+  for (std::size_t at = r.out.find("%  slender"); at != std::string::npos; at = r.out.find("%  slender", at + 1))
+    ++marked;
+  CHECK(marked == 4);
+  CHECK(test::run_cli("plan " + motor + " --slender-cells -1", "slender_bad").exit_code == 2);
+}
+
 TEST_CASE("usage errors exit 2") {
   expect_error("", 2, {});
   expect_error("info", 2, {"ASSEMBLY"});
