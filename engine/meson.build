@@ -34,13 +34,13 @@ gltf_lib = static_library('blockplan_tinygltf',
   dependencies : [json_dep],
   pic : true)
 
-# Embree (contacts, the exact engine's rays and sweeps) and CGAL (the exact LP/QP solver that
+# Embree (contacts, the exact engine's rays and sweeps, the voxel engine's rays on meshes) and CGAL (the exact LP/QP solver that
 # classifies cones, the convex hulls of stability) are seen only by the files that use them.
 # Compiled file by file even in unity builds: as one unit GCC optimises the contact search worse,
 # and planning the 1,000-part module grid took 12.3 s instead of 8.4 s.
 exact_geometry_lib = static_library('blockplan_exact_geometry',
   'contact/contact.cpp', 'contact/sliding_walls.cpp', 'contact/freedom.cpp', 'contact/freedom_exact.cpp', 'contact/cone_shape.cpp',
-  'contact/hull_nearest.cpp', 'geometry/exact_engine.cpp', 'geometry/exact_sweep.cpp',
+  'contact/hull_nearest.cpp', 'geometry/exact_engine.cpp', 'geometry/exact_sweep.cpp', 'geometry/mesh_rays.cpp',
   'removal/stability.cpp', 'assembly/interference.cpp',
   override_options : ['unity=off'],
   include_directories : inc,

@@ -344,6 +344,36 @@ TEST_CASE("rays cross slender parts on their meshes: their segments and DIG entr
     CHECK(pin_segments > 40);  // 56 of the 1,200 rays cross a pin
   }
 
+  SUBCASE("from a pin, the parts near it on their meshes too; the cube, 2.6 mm away, on voxels") {
+    std::vector<RaySegment> v, p, e;
+    auto of = [](const std::vector<RaySegment>& segments, std::initializer_list<int> parts) {
+      std::vector<std::tuple<int, double, double>> out;
+      for (const RaySegment& s : segments)
+        if (std::find(parts.begin(), parts.end(), s.part) != parts.end()) out.emplace_back(s.part, s.enter, s.exit);
+      return out;
+    };
+    int plate_segments = 0, cube_segments = 0;
+    std::vector<Vector3d> round = sample_directions(local_freedom({Vector3d::UnitZ()}), 200);
+    for (const Vector3d& u : sample_directions(local_freedom({-Vector3d::UnitZ()}), 200)) round.push_back(u);
+    for (std::size_t pin = 2; pin < 5; ++pin)
+      for (const Vector3d& u : round) {
+        // the pin's centroid, and a point just within a voxel of its box
+        const Box3& box = a.parts[pin].mass.bounds;
+        for (const Vector3d& origin :
+             {a.parts[pin].mass.centroid, Vector3d(box.max().x() + 0.9, box.center().y(), 3)}) {
+          voxel->trace(origin, u, 60, v);
+          pure->trace(origin, u, 60, p);
+          exact->trace(origin, u, 60, e);
+          CHECK(of(v, {0, 2, 3, 4}) == of(e, {0, 2, 3, 4}));
+          CHECK(of(v, {1}) == of(p, {1}));
+          plate_segments += static_cast<int>(of(e, {0}).size());
+          cube_segments += static_cast<int>(of(p, {1}).size());
+        }
+      }
+    CHECK(plate_segments > 100);
+    CHECK(cube_segments > 100);
+  }
+
   SUBCASE("the DIG: every entry of a pin as blocker equals the exact engine's; on voxels alone some did not") {
     DigOptions d;
     d.step = 1;
@@ -367,6 +397,35 @@ TEST_CASE("rays cross slender parts on their meshes: their segments and DIG entr
     CHECK(entries >= 3);
     CHECK(voxels_off > 0.002);
   }
+}
+
+TEST_CASE("a pin in a bore: its row is the exact engine's, the wall of its hole no longer a voxel off") {
+  // a 1.4 mm pin through a bore of its own radius in a block on a plate: at 1 mm the bore is about
+  // one voxel, and the pin's rays (from its axis) meet its wall within the first voxel
+  const Assembly a = make_assembly(
+      "bore", Units::mm,
+      {{"plate", make_box({-30, -30, -4}, {30, 30, 0})},
+       {"block", make_prism(rectangle({-10, -10}, {10, 10}), {{circle_polygon({0.3, 0.2}, 0.7, 12), 0, 10}}, 0, 10)},
+       {"pin", make_cylinder({0.3, 0.2, 0}, 0.7, 16, 12)}});
+  const LiaisonGraph contacts = find_contacts(a);
+  VoxelOptions o;
+  o.resolution = 1;
+  const VoxelScene scene = voxelize(a, o);
+  REQUIRE(scene.slender == std::vector<char>{0, 0, 1});
+  o.slender_cells = 0;
+  const VoxelScene voxels_only = voxelize(a, o);
+  const auto voxel = make_voxel_engine(scene, a), pure = make_voxel_engine(voxels_only, a);
+  const auto exact = make_exact_engine(a);
+  DigOptions d;
+  d.step = 1;
+  d.directions = 2000;
+  d.base_only = true;
+  const Dig dv = compute_dig(a, contacts, *voxel, d), dp = compute_dig(a, contacts, *pure, d),
+            de = compute_dig(a, contacts, *exact, d);
+  CHECK(de.w(2, 1) > 0.2);  // the block holds the pin's sides
+  CHECK(dv.w(2, 1) == de.w(2, 1));
+  CHECK(dv.w(2, 0) == de.w(2, 0));
+  CHECK(std::abs(dp.w(2, 1) - de.w(2, 1)) > 0.01);  // on voxels alone: 38 of 2,000 directions off
 }
 
 TEST_CASE("dig CLI writes the CSV: a header of names, one row per part") {

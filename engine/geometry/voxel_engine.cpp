@@ -2,19 +2,19 @@
 // grid (label_grid.hpp), which holds exactly the labelled octree's labels (tested). Empty 8³ bricks,
 // and bricks one part fills alone, are crossed in one step; sweeps along an axis step from run to run
 // of the grid's columns (axis_runs.hpp) instead of from voxel to voxel. Rays cross the parts too
-// slender for the grid (VoxelScene::slender) on their meshes instead (embree_trace.hpp).
+// slender for the grid (VoxelScene::slender), and from a slender part the parts near it, on their
+// meshes instead (mesh_rays.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-#include "../embree/embree_mesh.hpp"
-#include "../embree/embree_trace.hpp"
 #include "../voxel/octomap_keys.hpp"
 #include "axis_runs.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"
+#include "mesh_rays.hpp"
 
 namespace blockplan {
 namespace {
@@ -90,20 +90,7 @@ class VoxelEngine final : public GeometryEngine {
   VoxelEngine(const VoxelScene& scene, const Assembly& assembly)
       : assembly_(assembly), grid_(scene.grid), resolution_(scene.resolution), origin_(scene.origin) {
     for (int a = 0; a < 3; ++a) origin_key_[a] = grid_.origin_key(a), extent_[a] = grid_.bricks(a) * LabelGrid::kBrick;
-    if (scene.slender.size() == scene.parts.size() && scene.slender_count() > 0) {
-      slender_ = scene.slender;
-      device_ = std::make_unique<detail::EmbreeDevice>();
-      slender_scene_ = std::make_unique<detail::EmbreeScene>(device_->get());
-      // the exact engine's flags, so that a slender part's segments are the exact engine's to the bit
-      rtcSetSceneFlags(slender_scene_->get(), RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
-      for (std::size_t p = 0; p < slender_.size(); ++p) {
-        if (!slender_[p]) continue;
-        RTCGeometry g = detail::embree_triangles(device_->get(), assembly.parts[p].mesh);
-        rtcAttachGeometryByID(slender_scene_->get(), g, static_cast<unsigned>(p));
-        rtcReleaseGeometry(g);
-      }
-      rtcCommitScene(slender_scene_->get());
-    }
+    mesh_rays_ = detail::MeshRays::make(assembly, scene.slender, resolution_);
     // Each part's surface: its voxels with a face neighbour of another label. A sweep's front voxels
     // (a neighbour along the motion outside the moving set) are all among them, so the sweep tests
     // those only, not the interior (which was 90% of a sweep's time on parts of a million voxels).
@@ -137,6 +124,8 @@ class VoxelEngine final : public GeometryEngine {
              std::vector<RaySegment>& out) const override {
     out.clear();
     if (grid_.empty()) return;
+    const int mesh_set = mesh_rays_ ? mesh_rays_->set_for(origin) : -1;
+    const std::vector<char>* on_meshes = mesh_rays_ ? &mesh_rays_->parts(mesh_set) : nullptr;
     Walk w(grid_point(origin), direction / resolution_);
     // Rays start inside or near the grid; march until t_max or until the ray has left the grid
     int current = -1;
@@ -145,7 +134,7 @@ class VoxelEngine final : public GeometryEngine {
       const int probed = grid_.walk_probe(w.v[0], w.v[1], w.v[2]);
       const bool whole_brick = probed == LabelGrid::kEmptyBrick || (probed & LabelGrid::kWholeBrick);
       const int l = probed == LabelGrid::kEmptyBrick ? kNoPart : probed & ~LabelGrid::kWholeBrick;
-      const int part = l == kNoPart || (!slender_.empty() && slender_[l - 1]) ? -1 : l - 1;
+      const int part = l == kNoPart || (on_meshes && (*on_meshes)[l - 1]) ? -1 : l - 1;
       if (part != current) {
         if (current >= 0) out.push_back({current, enter, w.t});
         current = part;
@@ -156,10 +145,7 @@ class VoxelEngine final : public GeometryEngine {
       if (outside_for_good(w.v, w.step)) break;
     }
     if (current >= 0) out.push_back({current, enter, std::min(w.t, t_max)});
-    if (slender_scene_) {
-      detail::trace_mesh_segments(slender_scene_->get(), assembly_, origin, direction, t_max, out);
-      detail::sort_segments(out);
-    }
+    if (mesh_rays_) mesh_rays_->trace(mesh_set, origin, direction, t_max, out);
   }
 
   /// A ray from the centre of every front voxel of the moving parts, marched through the grid; the
@@ -404,10 +390,8 @@ class VoxelEngine final : public GeometryEngine {
   int origin_key_[3] = {0, 0, 0};
   int extent_[3] = {0, 0, 0};  ///< the grid's size in voxels
   std::vector<std::vector<SurfaceRow>> surface_;
-  detail::AxisRuns runs_[3];                            ///< per axis; empty where its columns would outweigh the grid
-  std::vector<char> slender_;                           ///< VoxelScene::slender, or empty when no part is slender
-  std::unique_ptr<detail::EmbreeDevice> device_;        // before the scene: released after it
-  std::unique_ptr<detail::EmbreeScene> slender_scene_;  ///< the slender parts, geometry id = part index
+  detail::AxisRuns runs_[3];                     ///< per axis; empty where its columns would outweigh the grid
+  std::unique_ptr<detail::MeshRays> mesh_rays_;  ///< null when no part is slender
 };
 
 }  // namespace
