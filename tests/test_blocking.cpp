@@ -344,34 +344,34 @@ TEST_CASE("rays cross slender parts on their meshes: their segments and DIG entr
     CHECK(pin_segments > 40);  // 56 of the 1,200 rays cross a pin
   }
 
-  SUBCASE("from a pin, the parts near it on their meshes too; the cube, 2.6 mm away, on voxels") {
-    std::vector<RaySegment> v, p, e;
-    auto of = [](const std::vector<RaySegment>& segments, std::initializer_list<int> parts) {
+  SUBCASE("from a pin, every part on its mesh: the exact engine's segments, with or without its help") {
+    const auto helped = make_voxel_engine(scene, a, exact.get());
+    std::vector<RaySegment> v, h, e, p;
+    auto of = [](const std::vector<RaySegment>& segments) {
       std::vector<std::tuple<int, double, double>> out;
-      for (const RaySegment& s : segments)
-        if (std::find(parts.begin(), parts.end(), s.part) != parts.end()) out.emplace_back(s.part, s.enter, s.exit);
+      for (const RaySegment& s : segments) out.emplace_back(s.part, s.enter, s.exit);
       return out;
     };
-    int plate_segments = 0, cube_segments = 0;
     std::vector<Vector3d> round = sample_directions(local_freedom({Vector3d::UnitZ()}), 200);
     for (const Vector3d& u : sample_directions(local_freedom({-Vector3d::UnitZ()}), 200)) round.push_back(u);
-    for (std::size_t pin = 2; pin < 5; ++pin)
-      for (const Vector3d& u : round) {
-        // the pin's centroid, and a point just within a voxel of its box
-        const Box3& box = a.parts[pin].mass.bounds;
-        for (const Vector3d& origin :
-             {a.parts[pin].mass.centroid, Vector3d(box.max().x() + 0.9, box.center().y(), 3)}) {
+    int plate_segments = 0, differing = 0;
+    for (std::size_t pin = 2; pin < 5; ++pin) {
+      // the pin's centroid, and a point just within a voxel of its box
+      const Box3& box = a.parts[pin].mass.bounds;
+      for (const Vector3d& origin : {a.parts[pin].mass.centroid, Vector3d(box.max().x() + 0.9, box.center().y(), 3)})
+        for (const Vector3d& u : round) {
           voxel->trace(origin, u, 60, v);
-          pure->trace(origin, u, 60, p);
+          helped->trace(origin, u, 60, h);
           exact->trace(origin, u, 60, e);
-          CHECK(of(v, {0, 2, 3, 4}) == of(e, {0, 2, 3, 4}));
-          CHECK(of(v, {1}) == of(p, {1}));
-          plate_segments += static_cast<int>(of(e, {0}).size());
-          cube_segments += static_cast<int>(of(p, {1}).size());
+          pure->trace(origin, u, 60, p);
+          CHECK(of(v) == of(e));
+          CHECK(of(h) == of(e));
+          for (const RaySegment& s : e) plate_segments += s.part == 0;
+          differing += of(p) != of(e);
         }
-      }
-    CHECK(plate_segments > 100);
-    CHECK(cube_segments > 100);
+    }
+    CHECK(plate_segments > 500);  // 924
+    CHECK(differing > 1000);      // on voxels alone 1,965 of the 2,400 rays differ somewhere
   }
 
   SUBCASE("the DIG: every entry of a pin as blocker equals the exact engine's; on voxels alone some did not") {
@@ -397,6 +397,40 @@ TEST_CASE("rays cross slender parts on their meshes: their segments and DIG entr
     CHECK(entries >= 3);
     CHECK(voxels_off > 0.002);
   }
+}
+
+TEST_CASE("an engine made where another was answers for its own slender parts, not the other's") {
+  // 0.9 mm past a pin's box: within a voxel of it at 1 mm, not at 0.45 mm (the pins slender at both)
+  const Assembly a = cube_among_pins();
+  const Box3& box = a.parts[2].mass.bounds;
+  const Vector3d origin(box.max().x() + 0.9, box.center().y(), 3);
+  const Vector3d u = Vector3d(-1, 0.05, 0.2).normalized();  // back through the pin and the cube
+  const auto exact = make_exact_engine(a);
+  std::vector<RaySegment> e, first, second, voxels_alone;
+  exact->trace(origin, u, 60, e);
+  VoxelOptions o;
+  o.resolution = 1;
+  {
+    const VoxelScene scene = voxelize(a, o);
+    make_voxel_engine(scene, a)->trace(origin, u, 60, first);
+  }
+  o.resolution = 0.45;
+  const VoxelScene scene = voxelize(a, o);
+  REQUIRE(scene.slender_count() == 3);
+  make_voxel_engine(scene, a)->trace(origin, u, 60, second);
+  o.slender_cells = 0;
+  const VoxelScene voxels_only = voxelize(a, o);
+  make_voxel_engine(voxels_only, a)->trace(origin, u, 60, voxels_alone);
+  auto cube = [](const std::vector<RaySegment>& segments) {
+    std::vector<std::pair<double, double>> out;
+    for (const RaySegment& s : segments)
+      if (s.part == 1) out.emplace_back(s.enter, s.exit);
+    return out;
+  };
+  REQUIRE(cube(e).size() == 1);
+  CHECK(cube(first) == cube(e));              // at 1 mm the ray starts at a pin: all on meshes
+  CHECK(cube(second) == cube(voxels_alone));  // at 0.45 mm it does not: the cube on voxels
+  CHECK(cube(second) != cube(e));
 }
 
 TEST_CASE("a pin in a bore: its row is the exact engine's, the wall of its hole no longer a voxel off") {

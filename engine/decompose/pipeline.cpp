@@ -22,12 +22,14 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
     voxel.octrees = false;  // the engine reads the label grid alone
     voxel.keep_keys = false;
     setup.scene = std::make_unique<VoxelScene>(voxelize(assembly, voxel));
-    setup.engine = make_voxel_engine(*setup.scene, assembly);
     if (confirm) {
-      setup.voxel = std::move(setup.engine);
+      // first, so that the voxel engine traces its rays from slender parts through it
       setup.exact = make_exact_engine(assembly);
+      setup.voxel = make_voxel_engine(*setup.scene, assembly, setup.exact.get());
       setup.tally = std::make_unique<SweepTally>();
       setup.engine = make_confirmed_engine(*setup.voxel, *setup.exact, setup.tally.get());
+    } else {
+      setup.engine = make_voxel_engine(*setup.scene, assembly);
     }
   } else {
     setup.engine = make_exact_engine(assembly);

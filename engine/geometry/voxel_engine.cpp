@@ -2,8 +2,8 @@
 // grid (label_grid.hpp), which holds exactly the labelled octree's labels (tested). Empty 8³ bricks,
 // and bricks one part fills alone, are crossed in one step; sweeps along an axis step from run to run
 // of the grid's columns (axis_runs.hpp) instead of from voxel to voxel. Rays cross the parts too
-// slender for the grid (VoxelScene::slender), and from a slender part the parts near it, on their
-// meshes instead (mesh_rays.hpp).
+// slender for the grid (VoxelScene::slender) on their meshes instead, and a ray from a slender part
+// every part (mesh_rays.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -87,10 +87,10 @@ struct Walk {
 
 class VoxelEngine final : public GeometryEngine {
  public:
-  VoxelEngine(const VoxelScene& scene, const Assembly& assembly)
+  VoxelEngine(const VoxelScene& scene, const Assembly& assembly, const GeometryEngine* exact)
       : assembly_(assembly), grid_(scene.grid), resolution_(scene.resolution), origin_(scene.origin) {
     for (int a = 0; a < 3; ++a) origin_key_[a] = grid_.origin_key(a), extent_[a] = grid_.bricks(a) * LabelGrid::kBrick;
-    mesh_rays_ = detail::MeshRays::make(assembly, scene.slender, resolution_);
+    mesh_rays_ = detail::MeshRays::make(assembly, scene.slender, resolution_, exact);
     // Each part's surface: its voxels with a face neighbour of another label. A sweep's front voxels
     // (a neighbour along the motion outside the moving set) are all among them, so the sweep tests
     // those only, not the interior (which was 90% of a sweep's time on parts of a million voxels).
@@ -122,10 +122,11 @@ class VoxelEngine final : public GeometryEngine {
 
   void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
              std::vector<RaySegment>& out) const override {
+    if (mesh_rays_ && mesh_rays_->starts_at_slender(origin))
+      return mesh_rays_->trace_all(origin, direction, t_max, out);
     out.clear();
     if (grid_.empty()) return;
-    const int mesh_set = mesh_rays_ ? mesh_rays_->set_for(origin) : -1;
-    const std::vector<char>* on_meshes = mesh_rays_ ? &mesh_rays_->parts(mesh_set) : nullptr;
+    const std::vector<char>* on_meshes = mesh_rays_ ? &mesh_rays_->slender() : nullptr;
     Walk w(grid_point(origin), direction / resolution_);
     // Rays start inside or near the grid; march until t_max or until the ray has left the grid
     int current = -1;
@@ -145,7 +146,7 @@ class VoxelEngine final : public GeometryEngine {
       if (outside_for_good(w.v, w.step)) break;
     }
     if (current >= 0) out.push_back({current, enter, std::min(w.t, t_max)});
-    if (mesh_rays_) mesh_rays_->trace(mesh_set, origin, direction, t_max, out);
+    if (mesh_rays_) mesh_rays_->add_slender(origin, direction, t_max, out);
   }
 
   /// A ray from the centre of every front voxel of the moving parts, marched through the grid; the
@@ -396,8 +397,9 @@ class VoxelEngine final : public GeometryEngine {
 
 }  // namespace
 
-std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const Assembly& assembly) {
-  return std::make_unique<VoxelEngine>(scene, assembly);
+std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const Assembly& assembly,
+                                                  const GeometryEngine* exact) {
+  return std::make_unique<VoxelEngine>(scene, assembly, exact);
 }
 
 }  // namespace blockplan

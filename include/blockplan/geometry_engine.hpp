@@ -92,8 +92,11 @@ struct VoxelScene;
 struct VoxelOptions;
 
 /// The voxel engine over a voxelised assembly. The caller keeps the scene alive and in place (not
-/// moved from): the engine queries its label grid.
-std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const Assembly& assembly);
+/// moved from): the engine queries its label grid. Rays cross the scene's slender parts on their
+/// meshes, and rays from a slender part every part (mesh_rays.hpp): through `exact` if given (kept
+/// alive by the caller; the confirmed engine's exact engine), else through a scene built here.
+std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const Assembly& assembly,
+                                                  const GeometryEngine* exact = nullptr);
 /// The exact engine over the assembly's meshes (kept alive by the caller).
 std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
 

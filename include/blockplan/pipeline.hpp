@@ -22,7 +22,7 @@ struct EngineSetup {
   EngineKind kind = EngineKind::voxel;
   std::unique_ptr<VoxelScene> scene;  ///< voxel engine only
   std::unique_ptr<GeometryEngine> engine;
-  std::unique_ptr<GeometryEngine> voxel, exact;  ///< what a confirmed engine stands on
+  std::unique_ptr<GeometryEngine> exact, voxel;  ///< what a confirmed engine stands on (the voxels on exact)
   std::unique_ptr<SweepTally> tally;             ///< a confirmed engine's counts
 };
 
