@@ -61,13 +61,13 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const E
   const EngineSetup setup = make_engine(assembly, engine_options.kind, voxel, engine_options.confirm_exact);
   const double engine = since(engine_start);
   Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
-  // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
-  if (setup.scene)
+  if (setup.scene) {
     for (std::size_t p = 0; p < setup.scene->slender.size(); ++p)
       if (setup.scene->slender[p]) plan.slender.push_back(p);
-  if (setup.scene)
+    // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
     for (const Finding& w : setup.scene->warnings)
       if (w.kind == "speck" || w.kind == "thin") plan.warnings.push_back(w);
+  }
   if (setup.tally) plan.sweeps = setup.tally->counts();
   plan.timings.contacts = contacts;
   plan.timings.engine = engine;
