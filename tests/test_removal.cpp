@@ -129,6 +129,62 @@ TEST_CASE("support polygons and resting poses") {
   CHECK_FALSE(support_on_floor(sheared, {0}, Vector3d(0, 0, -1), 0, 1e-3).stable);
 }
 
+TEST_CASE("resting poses of a turned part, however finely it is divided") {
+  // An n-sided prism of radius r stands on either end with the n-gon's inradius r·cos(π/n) as its
+  // margin, and lies on each side face, a strip 2r·sin(π/n) wide: margin r·sin(π/n). The end
+  // faces' centre vertices are on the hull without being corners of it.
+  const double r = 3, length = 20;
+  for (int sides : {64, 20000}) {
+    CAPTURE(sides);
+    const Assembly a = make_assembly("turned", Units::mm, {{"shaft", make_cylinder({10, -4, 1}, r, length, sides)}});
+    const double end_margin = r * std::cos(M_PI / sides), side_margin = r * std::sin(M_PI / sides);
+    const double tolerance = 1e-3;  // above the 20,000-gon's side margin (4.7e-4 mm), below the 64-gon's
+    const auto poses = resting_poses(a, {0}, tolerance);
+    const std::size_t lying = side_margin > tolerance ? static_cast<std::size_t>(sides) : 0;
+    REQUIRE(poses.size() == 2 + lying);
+    std::size_t on_ends = 0;
+    for (const RestingPose& p : poses) {
+      CHECK(p.gravity.norm() == doctest::Approx(1));
+      // it stands on the face gravity points to: no vertex further down than the support
+      CHECK((a.parts[0].mesh.vertices * p.gravity).maxCoeff() <= p.gravity.dot(p.support.polygon.front()) + 1e-9);
+      if (std::abs(p.gravity.z()) > 0.5) {
+        ++on_ends;
+        CHECK(std::abs(p.gravity.z()) == doctest::Approx(1));
+        CHECK(p.support.margin == doctest::Approx(end_margin).epsilon(1e-9));
+        CHECK(p.support.polygon.size() == static_cast<std::size_t>(sides));
+      } else {
+        CHECK(std::abs(p.gravity.z()) < 1e-12);
+        CHECK(p.support.margin == doctest::Approx(side_margin).epsilon(1e-6));
+        CHECK(p.support.polygon.size() == 4);
+      }
+    }
+    CHECK(on_ends == 2);
+  }
+}
+
+TEST_CASE("resting poses: a vertex on a hull face, collinear with its edge to within rounding") {
+  // Found by the pipeline property test (seed 89): p lies in the bottom face a–b–c, inside it by a
+  // cross product of 4.6e-24 m² from its edge a–b, so the sliver a–p–b on the hull has a cross
+  // product of exactly zero in doubles. Two tetrahedra meeting at p rest as the one they make.
+  const double z = -0.0014563322662098576;
+  const Vector3d a(-0.0064323886806702344, 0.0042212883696808095, z),
+      b(-0.0044726049413251036, 0.0075217705706060985, z);
+  const Vector3d p(-0.0055503603038252435, 0.0057067170422652027, z), c(-0.009, 0.009, z);
+  const Vector3d apex = (a + b + c) / 3 + Vector3d(0, 0, 0.004);
+  const Assembly halves = make_assembly(
+      "halves", Units::m, {{"left", make_tetrahedron(a, p, c, apex)}, {"right", make_tetrahedron(p, b, c, apex)}});
+  const Assembly whole = make_assembly("whole", Units::m, {{"tetrahedron", make_tetrahedron(a, b, c, apex)}});
+  const auto expected = resting_poses(whole, {0}, 1e-7);
+  const auto poses = resting_poses(halves, {0, 1}, 1e-7);
+  REQUIRE_FALSE(expected.empty());
+  REQUIRE(poses.size() == expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    CHECK((poses[k].gravity - expected[k].gravity).norm() < 1e-12);
+    CHECK(poses[k].support.polygon.size() == expected[k].support.polygon.size());
+    CHECK(poses[k].support.margin == doctest::Approx(expected[k].support.margin).epsilon(1e-9));
+  }
+}
+
 TEST_CASE("blind peg: only along its axis, on both engines") {
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(kind));

@@ -1,8 +1,10 @@
 // Support polygons and resting poses, with CGAL's convex hulls (seen only here).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_3.h>
 #include <CGAL/convex_hull_2.h>
-#include <CGAL/convex_hull_3.h>
+#include <CGAL/convex_hull_3_to_face_graph.h>
+#include <CGAL/spatial_sort.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -160,6 +162,7 @@ namespace {
 /// The facets' own area vectors sum to the same up to rounding, but CGAL triangulates a planar face
 /// differently from run to run (its containers follow where nodes were allocated, which depends on
 /// the threads): a quad's two diagonals gave gravities differing in the last bit, and plans with them.
+/// Zero for a face whose corners are collinear to within rounding (see resting_poses).
 Eigen::Vector3d boundary_normal(const HullMesh& hull, const std::vector<HullMesh::Face_index>& group) {
   std::vector<char> in_group(hull.number_of_faces(), 0);
   for (auto f : group) in_group[f.idx()] = 1;
@@ -181,6 +184,72 @@ Eigen::Vector3d boundary_normal(const HullMesh& hull, const std::vector<HullMesh
   return sum.normalized();
 }
 
+/// The convex hull of `points` as a closed mesh, outward facing; false when they span no solid.
+/// Taken from a triangulation of the points rather than from `convex_hull_3`: its quickhull is
+/// quadratic on rings of points, which is what a finely divided turned part is (a 20,000-sided
+/// shaft: 120 s, its triangulation 0.15 s). Points on a hull face that are not corners of it stay
+/// on the mesh; resting_poses merges the faces by normal anyway.
+bool triangulated_hull(std::vector<Point3> points, HullMesh& hull) {
+  if (points.size() < 4) return false;
+  // Inserted in input order, the shaft took 32 s: each point of its second ring sees a fan of
+  // facets back to the first. Along a space-filling curve (a fixed-seed shuffle: deterministic),
+  // each new point sees a few.
+  CGAL::spatial_sort(points.begin(), points.end());
+  const CGAL::Triangulation_3<Kernel> triangulation(points.begin(), points.end());
+  if (triangulation.dimension() < 3) return false;
+  CGAL::convex_hull_3_to_face_graph(triangulation, hull);
+  return true;
+}
+
+/// `points` less those strictly inside the hull of their extremes along the 26 directions of a
+/// cube's faces, edges and corners (Akl and Toussaint's throw-away), which cannot be corners of the
+/// whole hull. A triangulation has to insert every point it is given, and most of a set's vertices
+/// are inside: over the rc-car's plan this keeps 351,000 of 2.4 million.
+std::vector<Point3> drop_inner_points(const std::vector<Point3>& points) {
+  std::vector<Point3> extremes;
+  double scale = 0;
+  for (const Point3& p : points) scale = std::max({scale, std::abs(p.x()), std::abs(p.y()), std::abs(p.z())});
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        std::size_t best = 0;
+        double reach = -std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          const double r = dx * points[i].x() + dy * points[i].y() + dz * points[i].z();
+          if (r > reach) reach = r, best = i;
+        }
+        extremes.push_back(points[best]);
+      }
+  HullMesh inner;
+  if (!triangulated_hull(extremes, inner)) return points;
+  struct Plane {
+    Eigen::Vector3d normal;
+    double offset;
+  };
+  std::vector<Plane> planes;
+  for (auto f : inner.faces()) {
+    std::vector<Eigen::Vector3d> c;
+    for (auto v : inner.vertices_around_face(inner.halfedge(f)))
+      c.emplace_back(inner.point(v).x(), inner.point(v).y(), inner.point(v).z());
+    const Eigen::Vector3d n = (c[1] - c[0]).cross(c[2] - c[0]).normalized();
+    // inside by more than rounding can move a point: 1e-9 of the coordinates' size
+    planes.push_back({n, n.dot(c[0]) - 1e-9 * scale});
+  }
+  std::vector<Point3> kept;
+  for (const Point3& p : points) {
+    const Eigen::Vector3d x(p.x(), p.y(), p.z());
+    if (std::any_of(planes.begin(), planes.end(), [&](const Plane& q) { return q.normal.dot(x) >= q.offset; }))
+      kept.push_back(p);
+  }
+  return kept;
+}
+
+/// The convex hull of `points` (see triangulated_hull), from the points that can be its corners.
+bool solid_hull(const std::vector<Point3>& points, HullMesh& hull) {
+  return triangulated_hull(drop_inner_points(points), hull);
+}
+
 }  // namespace
 
 std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,
@@ -191,10 +260,8 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
     for (Eigen::Index i = 0; i < v.rows(); ++i) points.emplace_back(v(i, 0), v(i, 1), v(i, 2));
   }
   std::vector<RestingPose> poses;
-  if (points.size() < 4) return poses;
   HullMesh hull;
-  CGAL::convex_hull_3(points.begin(), points.end(), hull);
-  if (hull.number_of_faces() < 4) return poses;  // flat: no solid to rest
+  if (!solid_hull(points, hull)) return poses;  // flat: no solid to rest
 
   auto eigen = [](const Point3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };
   // The corner a facet's cycle starts at is where CGAL put its halfedge, which differs between runs;
@@ -234,6 +301,15 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
     return corner_key(x) < corner_key(y);
   };
   std::sort(by_normal.begin(), by_normal.end(), before);
+  // Exactly coplanar neighbours belong together whatever their rounded normals say: a point exactly
+  // on a hull face or edge stays on the triangulated hull (triangulated_hull) and can make slivers
+  // whose cross products are all rounding (the pipeline property test found one of 1e-24 m² in
+  // coordinates of 1e-3 m), which the normals alone would cut out of their face.
+  auto coplanar_across = [&](HullMesh::Halfedge_index h) {
+    const auto across = hull.opposite(h);
+    return CGAL::coplanar(hull.point(hull.source(h)), hull.point(hull.target(h)), hull.point(hull.target(hull.next(h))),
+                          hull.point(hull.target(hull.next(across))));
+  };
   std::vector<char> seen(hull.number_of_faces(), 0);
   for (auto seed : by_normal) {
     if (seen[seed.idx()]) continue;
@@ -247,12 +323,15 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
       for (auto h : hull.halfedges_around_face(hull.halfedge(f))) {
         const auto g = hull.face(hull.opposite(h));
         if (g == HullMesh::null_face() || seen[g.idx()]) continue;
-        if (normal_of[g.idx()].normalized().dot(n0) < std::cos(1e-4)) continue;
+        if (normal_of[g.idx()].normalized().dot(n0) < std::cos(1e-4) && !coplanar_across(h)) continue;
         seen[g.idx()] = 1;
         stack.push_back(g);
       }
     }
     const Eigen::Vector3d n = boundary_normal(hull, group);
+    // a face whose corners are collinear to within rounding has no area to stand on, and no
+    // direction to give a frame
+    if (n.isZero(0)) continue;
     const PlaneFrame frame(-n);
     std::vector<Point2> corners;
     double offset = -std::numeric_limits<double>::infinity();
