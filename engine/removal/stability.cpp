@@ -232,8 +232,11 @@ std::vector<Point3> drop_inner_points(const std::vector<Point3>& points) {
     std::vector<Eigen::Vector3d> c;
     for (auto v : inner.vertices_around_face(inner.halfedge(f)))
       c.emplace_back(inner.point(v).x(), inner.point(v).y(), inner.point(v).z());
-    const Eigen::Vector3d n = (c[1] - c[0]).cross(c[2] - c[0]).normalized();
-    // inside by more than rounding can move a point: 1e-9 of the coordinates' size
+    const Eigen::Vector3d u = c[1] - c[0], w = c[2] - c[0], area = u.cross(w);
+    // A sliver's normal is rounding, and a wrong plane would drop a corner: keep every point. Else
+    // the normal is good to 1e-10 rad, and inside by 1e-9 of the coordinates' size is inside.
+    if (!(area.norm() >= 1e-6 * u.norm() * w.norm())) return points;
+    const Eigen::Vector3d n = area.normalized();
     planes.push_back({n, n.dot(c[0]) - 1e-9 * scale});
   }
   std::vector<Point3> kept;
