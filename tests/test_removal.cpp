@@ -166,14 +166,16 @@ TEST_CASE("resting poses: a vertex on a hull face, collinear with its edge to wi
   // Found by the pipeline property test (seed 89): p lies in the bottom face a–b–c, inside it by a
   // cross product of 4.6e-24 m² from its edge a–b, so the sliver a–p–b on the hull has a cross
   // product of exactly zero in doubles. Two tetrahedra meeting at p rest as the one they make.
+  // c is placed so that the extremes along the 26 directions are c, b and the apex alone: their
+  // hull is flat, so no point is thrown away before the triangulation and p reaches it.
   const double z = -0.0014563322662098576;
   const Vector3d a(-0.0064323886806702344, 0.0042212883696808095, z),
       b(-0.0044726049413251036, 0.0075217705706060985, z);
-  const Vector3d p(-0.0055503603038252435, 0.0057067170422652027, z), c(-0.009, 0.009, z);
+  const Vector3d p(-0.0055503603038252435, 0.0057067170422652027, z), c(-0.02, -0.01, z);
   const Vector3d apex = (a + b + c) / 3 + Vector3d(0, 0, 0.004);
   const Assembly halves = make_assembly(
-      "halves", Units::m, {{"left", make_tetrahedron(a, p, c, apex)}, {"right", make_tetrahedron(p, b, c, apex)}});
-  const Assembly whole = make_assembly("whole", Units::m, {{"tetrahedron", make_tetrahedron(a, b, c, apex)}});
+      "halves", Units::m, {{"left", make_tetrahedron(c, a, p, apex)}, {"right", make_tetrahedron(c, p, b, apex)}});
+  const Assembly whole = make_assembly("whole", Units::m, {{"tetrahedron", make_tetrahedron(c, a, b, apex)}});
   const auto expected = resting_poses(whole, {0}, 1e-7);
   const auto poses = resting_poses(halves, {0, 1}, 1e-7);
   REQUIRE_FALSE(expected.empty());

@@ -201,10 +201,11 @@ bool triangulated_hull(std::vector<Point3> points, HullMesh& hull) {
   return true;
 }
 
-/// `points` less those strictly inside the hull of their extremes along the 26 directions of a
-/// cube's faces, edges and corners (Akl and Toussaint's throw-away), which cannot be corners of the
-/// whole hull. A triangulation has to insert every point it is given, and most of a set's vertices
-/// are inside: over the rc-car's plan this keeps 351,000 of 2.4 million.
+/// `points` less those inside or on the hull of their extremes along the 26 directions of a cube's
+/// faces, edges and corners (Akl and Toussaint's throw-away) other than its corners: none of them is
+/// a corner of the whole hull. A triangulation has to insert every point it is given, and keeps
+/// those on a hull face as corners of facets: over the rc-car's plan this keeps 351,000 of 2.4
+/// million points; a wall of bricks, whose faces hold every brick's corners, keeps the wall's.
 std::vector<Point3> drop_inner_points(const std::vector<Point3>& points) {
   std::vector<Point3> extremes;
   double scale = 0;
@@ -223,27 +224,47 @@ std::vector<Point3> drop_inner_points(const std::vector<Point3>& points) {
       }
   HullMesh inner;
   if (!triangulated_hull(extremes, inner)) return points;
-  struct Plane {
-    Eigen::Vector3d normal;
+  struct Facet {
+    Eigen::Vector3d normal;  // outward, unit
     double offset;
+    std::array<Point3, 3> corners;
   };
-  std::vector<Plane> planes;
+  std::vector<Facet> facets;
   for (auto f : inner.faces()) {
-    std::vector<Eigen::Vector3d> c;
+    std::array<Point3, 3> c;
+    std::size_t k = 0;
     for (auto v : inner.vertices_around_face(inner.halfedge(f)))
-      c.emplace_back(inner.point(v).x(), inner.point(v).y(), inner.point(v).z());
-    const Eigen::Vector3d u = c[1] - c[0], w = c[2] - c[0], area = u.cross(w);
+      if (k < 3) c[k++] = inner.point(v);
+    auto eigen = [](const Point3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };
+    const Eigen::Vector3d u = eigen(c[1]) - eigen(c[0]), w = eigen(c[2]) - eigen(c[0]), area = u.cross(w);
     // A sliver's normal is rounding, and a wrong plane would drop a corner: keep every point. Else
-    // the normal is good to 1e-10 rad, and inside by 1e-9 of the coordinates' size is inside.
+    // the normal is good to 1e-10 rad, and 1e-9 of the coordinates' size is beyond its rounding.
     if (!(area.norm() >= 1e-6 * u.norm() * w.norm())) return points;
     const Eigen::Vector3d n = area.normalized();
-    planes.push_back({n, n.dot(c[0]) - 1e-9 * scale});
+    facets.push_back({n, n.dot(eigen(c[0])), c});
   }
+  std::sort(extremes.begin(), extremes.end());
+  const double margin = 1e-9 * scale;
   std::vector<Point3> kept;
   for (const Point3& p : points) {
     const Eigen::Vector3d x(p.x(), p.y(), p.z());
-    if (std::any_of(planes.begin(), planes.end(), [&](const Plane& q) { return q.normal.dot(x) >= q.offset; }))
-      kept.push_back(p);
+    bool outside = false, near = false;
+    for (const Facet& q : facets) {
+      const double height = q.normal.dot(x) - q.offset;
+      if (height > margin) {
+        outside = true;
+        break;
+      }
+      near = near || height >= -margin;
+    }
+    // within rounding of a facet's plane, the exact predicate decides; a corner of the extremes'
+    // hull stays (it may be a corner of the whole)
+    if (!outside && near)
+      outside = std::binary_search(extremes.begin(), extremes.end(), p) ||
+                std::any_of(facets.begin(), facets.end(), [&](const Facet& q) {
+                  return CGAL::orientation(q.corners[0], q.corners[1], q.corners[2], p) == CGAL::POSITIVE;
+                });
+    if (outside) kept.push_back(p);
   }
   return kept;
 }
@@ -279,11 +300,14 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
     std::rotate(c.begin(), smallest, c.end());
     return Eigen::Vector3d((c[1] - c[0]).cross(c[2] - c[0]));  // CGAL orients hull facets outward
   };
-  // the facet's corners in their own order, smallest first: ties between equal normals
+  // the facet's three corners, sorted: ties between equal normals (computed once: a flat face of a
+  // triangulated hull is many facets of one normal, and the sort compares them often)
+  using Corners = std::array<std::array<double, 3>, 3>;
   auto corner_key = [&](HullMesh::Face_index f) {
-    std::vector<std::array<double, 3>> c;
+    Corners c{};
+    std::size_t k = 0;
     for (auto v : hull.vertices_around_face(hull.halfedge(f)))
-      c.push_back({hull.point(v).x(), hull.point(v).y(), hull.point(v).z()});
+      if (k < 3) c[k++] = {hull.point(v).x(), hull.point(v).y(), hull.point(v).z()};
     std::sort(c.begin(), c.end());
     return c;
   };
@@ -296,12 +320,13 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
   const Eigen::Vector3d com = centre_of_mass(assembly, parts);
   std::vector<HullMesh::Face_index> by_normal(hull.faces().begin(), hull.faces().end());
   std::vector<Eigen::Vector3d> normal_of(hull.number_of_faces());
-  for (auto f : by_normal) normal_of[f.idx()] = face_normal(f);
+  std::vector<Corners> corners_of(hull.number_of_faces());
+  for (auto f : by_normal) normal_of[f.idx()] = face_normal(f), corners_of[f.idx()] = corner_key(f);
   auto before = [&](HullMesh::Face_index x, HullMesh::Face_index y) {
     const Eigen::Vector3d& a = normal_of[x.idx()];
     const Eigen::Vector3d& b = normal_of[y.idx()];
     if (a != b) return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-    return corner_key(x) < corner_key(y);
+    return corners_of[x.idx()] < corners_of[y.idx()];
   };
   std::sort(by_normal.begin(), by_normal.end(), before);
   // Exactly coplanar neighbours belong together whatever their rounded normals say: a point exactly
