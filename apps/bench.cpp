@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -24,6 +25,7 @@
 #include "blockplan/removal.hpp"
 #include "blockplan/report.hpp"
 #include "blockplan/schedule.hpp"
+#include "blockplan/stability.hpp"
 #include "blockplan/verify.hpp"
 #include "blockplan/voxel.hpp"
 #include "cli/command.hpp"
@@ -193,7 +195,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   app.add_option(
          "--stages", only,
-         "time only these stages (validate, voxelize, contacts, engine, dig, removal, plan, verify); inputs are still "
+         "time only these stages (validate, voxelize, contacts, poses, engine, dig, removal, plan, verify); inputs are "
+         "still "
          "built")
       ->delimiter(',');
   app.add_option("--directions", directions, "directions per removal cone in the DIG stages")
@@ -291,6 +294,16 @@ int main(int argc, char** argv) {
       stage("contacts", [&] {
         contacts = find_contacts(a);
         return contacts.contacts.size();
+      });
+      // the stable poses of the whole assembly as one body: the convex hull of every vertex, as the
+      // planner takes one whenever it turns a set over (items = vertices)
+      stage("poses", [&] {
+        std::vector<std::size_t> every(a.parts.size());
+        std::iota(every.begin(), every.end(), std::size_t{0});
+        (void)resting_poses(a, every, default_contact_tolerance(a));
+        std::size_t vertices = 0;
+        for (const Part& part : a.parts) vertices += static_cast<std::size_t>(part.mesh.vertices.rows());
+        return vertices;
       });
       // the DIG at the same shell spacing on both engines (directions per cone: --directions)
       DigOptions dig;
