@@ -76,6 +76,12 @@ TEST_CASE("voxelize writes the octrees and reports voxel-volume error per part")
   CHECK(fs::exists(out / "scene.ot"));
   CHECK(r.out.find("8000") != std::string::npos);  // the plate's 40·40·5 voxels
   CHECK(r.out.find("+0.00%") != std::string::npos);
+  // the bounds centre (20, 20, 7.5) is a voxel boundary or centre already at 1 mm; at 1.2 mm the grid
+  // moves to make it one, and says so, since the .bt files hold coordinates relative to it
+  CHECK(r.out.find("origin     (0, 0, 0) mm") != std::string::npos);
+  const auto moved = test::run_cli("voxelize " + dir.string() + " --resolution 1.2 --out " + out.string());
+  CHECK(moved.exit_code == 0);
+  CHECK(moved.out.find("origin     (0.2, 0.2, -0.3) mm") != std::string::npos);
 }
 
 TEST_CASE("parts too slender for the edge: plan names them, plan.json lists them, voxelize marks them") {

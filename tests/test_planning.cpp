@@ -164,6 +164,7 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
   }
   // both engines plan it; the first removal is the top face, upwards; every plan verifies, and
   // the plan does not depend on the thread count
+  std::vector<std::vector<RemovalStep>> steps_of;
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(engine));
     PlanOptions po;
@@ -179,12 +180,22 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
       return l.find("blocking graph along (0, 0, 1)") != std::string::npos;
     }));
     test::expect_plan_verifies(a, plan, test::scratch("cube-frame") / "plan.json");
+    steps_of.push_back(plan.steps);
     po.explain = nullptr;
     omp_set_num_threads(1);
     const std::string one = plan_json(a, plan_assembly(a, po, po_engine));
     omp_set_num_threads(2);
     const std::string two = plan_json(a, plan_assembly(a, po, po_engine));
     CHECK(one.substr(0, one.find("\"timings\"")) == two.substr(0, two.find("\"timings\"")));
+  }
+  // and the voxel plan is the exact one, step for step: the beams F and G are mirror images about
+  // the frame's mid-plane, and on a grid laid about the model's origin their voxels were not, so
+  // their blocking fractions came out a direction apart and the voxel plan took G before F
+  REQUIRE(steps_of[0].size() == steps_of[1].size());
+  for (std::size_t k = 0; k < steps_of[0].size(); ++k) {
+    CAPTURE(k);
+    CHECK(names_of(a, steps_of[0][k].moving) == names_of(a, steps_of[1][k].moving));
+    CHECK((steps_of[0][k].direction - steps_of[1][k].direction).norm() < 1e-9);
   }
 }
 

@@ -25,6 +25,15 @@ double volume_error(const Assembly& a, double resolution) {
   return std::abs(voxelize(a, o).parts[0].relative_error());
 }
 
+/// `shape` (within ±reach) beside two cubes at ±(reach + 10) that hold the assembly's bounds centre
+/// at zero, so that the grid stays where it is about the model's origin while the shape is moved
+/// across it (the grid is laid about the bounds centre, VoxelScene::origin).
+Assembly beside_anchors(const TriMesh& shape, double reach = 30) {
+  const Vector3d far = Vector3d::Constant(reach + 10), near = Vector3d::Constant(reach + 8);
+  return make_assembly("anchored", Units::mm,
+                       {{"shape", shape}, {"low", make_box(-far, -near)}, {"high", make_box(near, far)}});
+}
+
 TriMesh rotated_box() {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = Eigen::AngleAxisd(0.5, Vector3d(1, 1, 0.3).normalized()).toRotationMatrix();
@@ -63,7 +72,7 @@ TEST_CASE("voxel volume converges to the mesh volume, error roughly halving with
       for (int k = 0; k < 8; ++k) {  // sub-voxel shifts along a skew diagonal
         Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
         shift.translation() = r * (k / 8.0) * Vector3d(1.0, 0.618, 0.382);
-        const double e = volume_error(single(transformed(shape, shift)), r);
+        const double e = volume_error(beside_anchors(transformed(shape, shift)), r);
         CHECK(e <= 0.5 * m.area * r / m.volume);
         w = std::max(w, e);
       }
@@ -113,7 +122,7 @@ TEST_CASE("a plate wider than one band of the column cutter gets exactly the vox
   pose.linear() = Eigen::AngleAxisd(0.3, Vector3d::UnitZ()).toRotationMatrix();
   pose.translation() = Vector3d(0.37, -0.21, 0.13);
   const Vector3d half(350, 350, 1.5);
-  const Assembly a = single(transformed(make_box(-half, half), pose));
+  const Assembly a = beside_anchors(transformed(make_box(-half, half), pose), 500);
   VoxelOptions o;
   o.resolution = 1.0;
   o.octrees = false;
@@ -466,15 +475,47 @@ TEST_CASE("an assembly far from the model's origin is voxelised about its own ce
   const VoxelScene s = voxelize(a);
   CHECK(s.resolution == edge);
   CHECK_FALSE(s.origin.isZero());
-  // the origin is a whole number of voxels, so the voxels are those of the grid about zero
-  for (int k = 0; k < 3; ++k) CHECK(std::abs(s.origin[k] / edge - std::round(s.origin[k] / edge)) < 1e-9);
+  // about its centre, which is a voxel boundary or centre of the grid
+  const Vector3d centre = a.bounds().center();
+  for (int k = 0; k < 3; ++k) {
+    const double halves = (centre[k] - s.origin[k]) / (edge / 2);
+    CHECK(std::abs(halves - std::round(halves)) < 1e-6);
+    CHECK(std::abs(centre[k] - s.origin[k]) <= edge);
+  }
   CHECK(s.part_at(Vector3d(far + Vector3d(50, 50, 15))) == 1);
   CHECK(s.part_at(Vector3d(far + Vector3d(10, 10, 2.5))) == 0);
   CHECK(s.part_at(Vector3d(far + Vector3d(10, 10, 15))) == -1);
   CHECK(std::abs(s.parts[1].relative_error()) < 0.05);
-  // near the origin nothing moves
+  // near the origin the grid moves by a quarter voxel at most
   const Assembly near = make_assembly("near", Units::mm, {{"plate", make_box({0, 0, 0}, {100, 100, 5})}});
-  CHECK(voxelize(near).origin.isZero());
+  const VoxelScene n = voxelize(near);
+  CHECK(n.origin.cwiseAbs().maxCoeff() <= n.resolution / 4 + 1e-12);
+}
+
+TEST_CASE("mirror-image parts get mirror-image voxels, wherever the assembly's mid-plane lies") {
+  // a left and a right block mirrored about x = 10.3, 1 mm voxels. About the model's origin the
+  // left one, x in [2.2, 5.7], held 4 voxel centres across and the right one, [14.9, 18.4], 3; the
+  // grid now has the mid-plane on a voxel boundary or centre, so each holds what the other does
+  const double mid = 10.3;
+  auto mirrored = [mid](const Vector3d& p) { return Vector3d(2 * mid - p.x(), p.y(), p.z()); };
+  const Vector3d lo(2.2, 0.35, 1.45), hi(5.7, 7.15, 9.9);
+  const Assembly a = make_assembly("mirrored", Units::mm,
+                                   {{"left", make_box(lo, hi)}, {"right", make_box(mirrored(hi), mirrored(lo))}});
+  VoxelOptions o;
+  o.resolution = 1.0;
+  o.keep_keys = true;
+  const VoxelScene s = voxelize(a, o);
+  REQUIRE(s.parts[0].voxel_count > 0);
+  CHECK(s.parts[0].voxel_count == s.parts[1].voxel_count);
+  std::size_t matched = 0;
+  for (const auto& key : s.parts[0].keys) {
+    const Vector3d centre = s.origin + Vector3d(key[0] - 32768 + 0.5, key[1] - 32768 + 0.5, key[2] - 32768 + 0.5);
+    matched += s.part_at(mirrored(centre)) == 1;
+  }
+  CHECK(matched == s.parts[0].keys.size());
+  // since the grid is its own mirror image: x ↦ 2·mid − x takes voxel centres onto voxel centres
+  const double halves = (mid - s.origin.x()) / 0.5;
+  CHECK(std::abs(halves - std::round(halves)) < 1e-9);
 }
 
 TEST_CASE("a foil thinner than the default edge can afford is named and voxelised coarsely, not refused") {

@@ -32,7 +32,10 @@ int run(const VoxelizeOptions& o) {
 
   const char* u = units_name(a.units);
   std::printf("assembly   %s, %zu parts\n", a.name.c_str(), a.parts.size());
-  std::printf("resolution %.6g %s\n\n", scene.resolution, u);
+  std::printf("resolution %.6g %s\n", scene.resolution, u);
+  // the .bt files and scene.ot hold model coordinates minus this (+ 0.0: no "-0")
+  std::printf("origin     (%.6g, %.6g, %.6g) %s: the octrees' coordinates are relative to it\n\n",
+              scene.origin.x() + 0.0, scene.origin.y() + 0.0, scene.origin.z() + 0.0, u);
   std::printf("  %-3s %-20s %10s %13s %13s %9s\n", "#", "name", "voxels", "voxel vol", "mesh vol", "error");
   for (std::size_t i = 0; i < a.parts.size(); ++i) {
     const PartVoxels& p = scene.parts[i];

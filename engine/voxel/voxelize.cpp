@@ -56,11 +56,19 @@ double reach_from(const Assembly& assembly, const Eigen::Vector3d& origin) {
 /// Largest coordinate the keys take at `resolution`, a voxel of margin kept on either side.
 double key_reach(double resolution) { return (kKeyOffset - 2) * resolution; }
 
-/// VoxelScene::origin: zero where the assembly fits the keys about the model's origin, else its
-/// bounds' centre rounded to whole voxels.
+/// VoxelScene::origin: the grid moved by under a quarter voxel so that the assembly's bounds centre
+/// falls on a voxel boundary or a voxel centre, so that the grid is its own mirror image about the
+/// assembly's three mid-planes. CAD products are mostly symmetric about those planes, and a left part
+/// and its mirrored right part then get mirrored voxels: the same blocking fractions, where a grid
+/// laid about the model's origin gave them τ a direction apart and the voxel plan took them in the
+/// other order than the exact one (cube-frame, pump-threaded). An assembly beyond the key range from
+/// there is moved a further whole number of voxels, to about its centre.
 Eigen::Vector3d voxel_origin(const Assembly& assembly, double resolution) {
-  if (reach_from(assembly, Eigen::Vector3d::Zero()) < key_reach(resolution)) return Eigen::Vector3d::Zero();
-  return (assembly.bounds().center() / resolution).array().round().matrix() * resolution;
+  const Eigen::Vector3d centre = assembly.bounds().center();
+  const double half = resolution / 2;
+  const Eigen::Vector3d nudge = centre - (centre / half).array().round().matrix() * half;
+  if (reach_from(assembly, nudge) < key_reach(resolution)) return nudge;
+  return nudge + (centre / resolution).array().round().matrix() * resolution;
 }
 
 void check_key_range(const Assembly& assembly, double resolution, const Eigen::Vector3d& origin) {
@@ -68,7 +76,8 @@ void check_key_range(const Assembly& assembly, double resolution, const Eigen::V
   BP_CHECK(far < key_reach(resolution), limit,
            "at resolution " << length_text(resolution, assembly) << " OctoMap's 16-bit keys reach ±"
                             << length_text(kKeyOffset * resolution, assembly) << ", but the assembly reaches "
-                            << length_text(far, assembly) << (origin.isZero() ? " from the origin" : " from its centre")
+                            << length_text(far, assembly)
+                            << (origin.cwiseAbs().maxCoeff() < resolution ? " from the origin" : " from its centre")
                             << "; use --resolution " << resolution_for_key_range(far) << " or coarser");
 }
 

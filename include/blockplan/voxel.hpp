@@ -35,10 +35,11 @@ struct PartVoxels {
 
 struct VoxelScene {
   double resolution = 0;
-  /// The model point at OctoMap's coordinate origin: trees hold (point − origin). Zero, unless the
-  /// assembly lies beyond the key range from the model's origin (CAD exports in a vehicle's or a
-  /// building's coordinates) but fits about its own centre: then that centre, a whole number of
-  /// voxels from zero so that voxels keep their places.
+  /// The model point at OctoMap's coordinate origin: trees hold (point − origin). Within a quarter
+  /// voxel of zero, placed so that the assembly's bounds centre is a voxel boundary or centre (the
+  /// grid is then symmetric about the assembly's mid-planes, as mirrored parts are); a whole number
+  /// of voxels further, to about that centre, where the assembly lies beyond the key range from zero
+  /// (CAD exports in a vehicle's or a building's coordinates).
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   std::vector<PartVoxels> parts;        ///< in assembly order
   LabelGrid grid;                       ///< label = part index + 1, what the voxel engine queries
