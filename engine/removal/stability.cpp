@@ -157,6 +157,8 @@ StandingCheck newly_falling(const Assembly& assembly, const LiaisonGraph& graph,
 
 namespace {
 
+Eigen::Vector3d to_eigen(const Point3& p) { return {p.x(), p.y(), p.z()}; }
+
 /// The unit normal of a face of the hull made of coplanar facets, from its boundary alone: the sum
 /// of (p − c) × (q − c) over its boundary edges p → q (c its smallest corner), taken in sorted order.
 /// The facets' own area vectors sum to the same up to rounding, but CGAL triangulates a planar face
@@ -207,21 +209,27 @@ bool triangulated_hull(std::vector<Point3> points, HullMesh& hull) {
 /// those on a hull face as corners of facets: over the rc-car's plan this keeps 351,000 of 2.4
 /// million points; a wall of bricks, whose faces hold every brick's corners, keeps the wall's.
 std::vector<Point3> drop_inner_points(const std::vector<Point3>& points) {
-  std::vector<Point3> extremes;
-  double scale = 0;
-  for (const Point3& p : points) scale = std::max({scale, std::abs(p.x()), std::abs(p.y()), std::abs(p.z())});
+  // the 26 directions, and for each the first point reaching farthest along it, in one pass
+  std::array<std::array<int, 3>, 26> directions;
+  std::size_t d = 0;
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        if (dx == 0 && dy == 0 && dz == 0) continue;
-        std::size_t best = 0;
-        double reach = -std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < points.size(); ++i) {
-          const double r = dx * points[i].x() + dy * points[i].y() + dz * points[i].z();
-          if (r > reach) reach = r, best = i;
-        }
-        extremes.push_back(points[best]);
-      }
+      for (int dz = -1; dz <= 1; ++dz)
+        if (dx != 0 || dy != 0 || dz != 0) directions[d++] = {dx, dy, dz};
+  std::array<std::size_t, 26> best{};
+  std::array<double, 26> reach;
+  reach.fill(-std::numeric_limits<double>::infinity());
+  double scale = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point3& p = points[i];
+    scale = std::max({scale, std::abs(p.x()), std::abs(p.y()), std::abs(p.z())});
+    for (std::size_t k = 0; k < directions.size(); ++k) {
+      const auto& [dx, dy, dz] = directions[k];
+      if (const double r = dx * p.x() + dy * p.y() + dz * p.z(); r > reach[k]) reach[k] = r, best[k] = i;
+    }
+  }
+  std::vector<Point3> extremes;
+  for (std::size_t i : best) extremes.push_back(points[i]);
   HullMesh inner;
   if (!triangulated_hull(extremes, inner)) return points;
   struct Facet {
@@ -235,19 +243,18 @@ std::vector<Point3> drop_inner_points(const std::vector<Point3>& points) {
     std::size_t k = 0;
     for (auto v : inner.vertices_around_face(inner.halfedge(f)))
       if (k < 3) c[k++] = inner.point(v);
-    auto eigen = [](const Point3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };
-    const Eigen::Vector3d u = eigen(c[1]) - eigen(c[0]), w = eigen(c[2]) - eigen(c[0]), area = u.cross(w);
+    const Eigen::Vector3d u = to_eigen(c[1]) - to_eigen(c[0]), w = to_eigen(c[2]) - to_eigen(c[0]), area = u.cross(w);
     // A sliver's normal is rounding, and a wrong plane would drop a corner: keep every point. Else
     // the normal is good to 1e-10 rad, and 1e-9 of the coordinates' size is beyond its rounding.
     if (!(area.norm() >= 1e-6 * u.norm() * w.norm())) return points;
     const Eigen::Vector3d n = area.normalized();
-    facets.push_back({n, n.dot(eigen(c[0])), c});
+    facets.push_back({n, n.dot(to_eigen(c[0])), c});
   }
   std::sort(extremes.begin(), extremes.end());
   const double margin = 1e-9 * scale;
   std::vector<Point3> kept;
   for (const Point3& p : points) {
-    const Eigen::Vector3d x(p.x(), p.y(), p.z());
+    const Eigen::Vector3d x = to_eigen(p);
     bool outside = false, near = false;
     for (const Facet& q : facets) {
       const double height = q.normal.dot(x) - q.offset;
@@ -287,13 +294,12 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
   HullMesh hull;
   if (!solid_hull(points, hull)) return poses;  // flat: no solid to rest
 
-  auto eigen = [](const Point3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };
   // The corner a facet's cycle starts at is where CGAL put its halfedge, which differs between runs;
   // the cross product of the same triangle from another corner differs in the last bit. So the cycle
   // starts at its smallest corner (same orientation), and the normal is the same in every run.
   auto face_normal = [&](HullMesh::Face_index f) {
     std::vector<Eigen::Vector3d> c;
-    for (auto v : hull.vertices_around_face(hull.halfedge(f))) c.push_back(eigen(hull.point(v)));
+    for (auto v : hull.vertices_around_face(hull.halfedge(f))) c.push_back(to_eigen(hull.point(v)));
     const auto smallest = std::min_element(c.begin(), c.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
       return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
     });
@@ -365,8 +371,8 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
     double offset = -std::numeric_limits<double>::infinity();
     for (auto f : group)
       for (auto v : hull.vertices_around_face(hull.halfedge(f))) {
-        corners.push_back(frame.project(eigen(hull.point(v))));
-        offset = std::max(offset, n.dot(eigen(hull.point(v))));
+        corners.push_back(frame.project(to_eigen(hull.point(v))));
+        offset = std::max(offset, n.dot(to_eigen(hull.point(v))));
       }
     std::vector<Point2> polygon;
     const double margin = hull_margin(corners, frame.project(com), polygon);
