@@ -222,6 +222,31 @@ TEST_CASE("a brick wall's top row leaves in one layer of independent single part
   CHECK(plan_json(a, plan).find("\"sweeps_remembered\"") != std::string::npos);
 }
 
+TEST_CASE("with every part's rays on its mesh, the voxel plan is the exact plan where copies tie") {
+  // The wall's bricks and the grid's modules are translated copies that tie in the exact τ; at the
+  // default edge each copy sits differently on the grid, the voxel τ breaks the tie, and the voxel
+  // plan's order parts from the exact one (step 3 on this wall, 11 on this grid). With every part
+  // slender for the grid (--slender-cells past any part) the DIG's rays cross every part on its
+  // mesh while sweeps stay on the voxels (and free ones are confirmed exactly): the same plan.
+  for (GeneratedKind kind : {GeneratedKind::bricks, GeneratedKind::module_grid}) {
+    const Case c = generate({kind, 100, 1});
+    const Assembly a = assembly_of(c);
+    CAPTURE(c.name);
+    EngineOptions on_meshes;
+    on_meshes.voxel.slender_cells = 1e5;
+    EngineOptions exact;
+    exact.kind = EngineKind::exact;
+    const Plan voxel_plan = plan_assembly(a, {}, on_meshes), exact_plan = plan_assembly(a, {}, exact);
+    test::expect_plan_verifies(a, voxel_plan, test::scratch("rays_on_meshes_" + c.name) / "plan.json");
+    REQUIRE(voxel_plan.steps.size() == exact_plan.steps.size());
+    for (std::size_t k = 0; k < voxel_plan.steps.size(); ++k) {
+      CAPTURE(k);
+      CHECK(voxel_plan.steps[k].moving == exact_plan.steps[k].moving);
+      CHECK((voxel_plan.steps[k].direction - exact_plan.steps[k].direction).norm() < 1e-9);
+    }
+  }
+}
+
 TEST_CASE("step_reference is what the step leaves: its subassembly at that moment, less the moving set") {
   const Assembly a = assembly_of(products::module_box());
   PlanOptions o;
