@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "blockplan/cases.hpp"
+#include "blockplan/generate.hpp"
 #include "blockplan/study.hpp"
 #include "blockplan/voxel.hpp"
 #include "support.hpp"
@@ -63,9 +64,11 @@ TEST_CASE("a study of the lip fixture at 2 and 1 mm: errors fall, the coarse pla
   // from the exact engine's and verify rejects it; at 1 mm all is well
   CHECK(coarse.removal_agreement < 1);
   CHECK_FALSE(coarse.plan_equal);
+  CHECK(coarse.tree_equal);  // the same sets leave: it is the block's direction that is wrong
   CHECK_FALSE(coarse.plan_valid);
   CHECK(fine.removal_agreement == 1);
   CHECK(fine.plan_equal);
+  CHECK(fine.tree_equal);
   CHECK(fine.plan_valid);
   CHECK(fine.sweeps > 0);
   auto slender = [&a](double r) {
@@ -88,6 +91,19 @@ TEST_CASE("a study counts the parts too slender for its edge: the motor driver's
   CHECK(fine.mean_abs_dw < coarse.mean_abs_dw);
 }
 
+TEST_CASE("a study tells a plan that differs only in the order within a layer: the brick wall's copies") {
+  // The wall's bricks are translated copies that tie in the exact τ, each on the grid at its own
+  // sub-voxel offset, so the voxel τ breaks the ties: at the default edge the voxel plan takes the
+  // top row's bricks in another order (from its third step), in the same layers.
+  const Assembly a = assembly_of(generate({GeneratedKind::bricks, 100, 1}));
+  const LiaisonGraph graph = find_contacts(a);
+  const StudyRow row = run_study(a, graph, default_resolution(a), {});
+  CHECK_FALSE(row.plan_equal);
+  CHECK(row.tree_equal);
+  CHECK(row.plan_valid);
+  CHECK(study_row_from_json(study_json_line(row)).tree_equal);
+}
+
 TEST_CASE("study on the command line: every column, shards merged equal one run, a PNG") {
   const std::string lip = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/lip_over_block";
   const auto dir = test::scratch("cli_study");
@@ -97,7 +113,7 @@ TEST_CASE("study on the command line: every column, shards merged equal one run,
   const auto rows = csv_cells(test::read_text(one));
   REQUIRE(rows.size() == 4);
   for (const char* column : {"resolution", "voxels", "memory_bytes", "voxelize_s", "dig_s", "plan_s", "mean_abs_dw",
-                             "max_abs_dw", "removal_agreement", "plan_equal", "plan_valid", "slender"})
+                             "max_abs_dw", "removal_agreement", "plan_equal", "tree_equal", "plan_valid", "slender"})
     CHECK(std::find(rows[0].begin(), rows[0].end(), column) != rows[0].end());
   const std::string image = test::read_text(png);
   CHECK(image.size() > 5000);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -59,11 +60,29 @@ bool same_steps(const Plan& a, const Plan& b) {
   return true;
 }
 
+/// Each node of the plan's tree by its parts (unique within a tree: siblings are disjoint, and a
+/// child has fewer parts than its parent): whether it is a remainder, and its children's parts,
+/// sorted, so that the order of the removals within a layer does not count.
+using TreeByParts = std::map<std::vector<std::size_t>, std::pair<bool, std::vector<std::vector<std::size_t>>>>;
+
+TreeByParts tree_by_parts(const Plan& plan) {
+  TreeByParts out;
+  for (const TreeNode& node : plan.nodes) {
+    std::vector<std::vector<std::size_t>> children;
+    for (int c : node.children) children.push_back(plan.nodes[static_cast<std::size_t>(c)].parts);
+    std::sort(children.begin(), children.end());
+    out[node.parts] = {node.remainder, std::move(children)};
+  }
+  return out;
+}
+
+bool same_tree(const Plan& a, const Plan& b) { return tree_by_parts(a) == tree_by_parts(b); }
+
 }  // namespace
 
 std::string study_csv_header() {
   return "resolution,voxels,memory_bytes,voxelize_s,dig_s,plan_s,mean_abs_dw,max_abs_dw,removal_agreement,plan_equal,"
-         "plan_valid,sweeps,slender,assembly,run";
+         "tree_equal,plan_valid,sweeps,slender,assembly,run";
 }
 
 std::string study_csv_line(const StudyRow& r) {
@@ -71,8 +90,8 @@ std::string study_csv_line(const StudyRow& r) {
   s.precision(9);
   s << r.resolution << "," << r.voxels << "," << r.memory_bytes << "," << r.voxelize_s << "," << r.dig_s << ","
     << r.plan_s << "," << r.mean_abs_dw << "," << r.max_abs_dw << "," << r.removal_agreement << ","
-    << (r.plan_equal ? "true" : "false") << "," << (r.plan_valid ? "true" : "false") << "," << r.sweeps << ","
-    << r.slender << "," << r.assembly << "," << r.run;
+    << (r.plan_equal ? "true" : "false") << "," << (r.tree_equal ? "true" : "false") << ","
+    << (r.plan_valid ? "true" : "false") << "," << r.sweeps << "," << r.slender << "," << r.assembly << "," << r.run;
   return s.str();
 }
 
@@ -91,6 +110,7 @@ std::string study_json_line(const StudyRow& r) {
                         {"sweeps", r.sweeps},
                         {"slender", r.slender},
                         {"plan_equal", r.plan_equal},
+                        {"tree_equal", r.tree_equal},
                         {"plan_valid", r.plan_valid}}
       .dump();
 }
@@ -114,6 +134,7 @@ StudyRow study_row_from_json(const std::string& line) {
     r.sweeps = j.at("sweeps").get<std::size_t>();
     r.slender = j.value("slender", std::size_t{0});  // lines written before the column: none counted
     r.plan_equal = j.at("plan_equal").get<bool>();
+    r.tree_equal = j.at("tree_equal").get<bool>();
     r.plan_valid = j.at("plan_valid").get<bool>();
     return r;
   } catch (const nlohmann::json::exception& e) {
@@ -179,6 +200,7 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
   row.removal_agreement = sweeps.empty() ? 1.0 : static_cast<double>(agree) / static_cast<double>(sweeps.size());
   const Plan ep = plan_blocking_reduction(a, graph, *exact, options);
   row.plan_equal = same_steps(vp, ep);
+  row.tree_equal = same_tree(vp, ep);
   row.plan_valid = verify_plan(a, graph, *exact, plan_steps(a, vp)).valid;
   return row;
 }

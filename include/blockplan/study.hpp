@@ -25,6 +25,10 @@ struct StudyRow {
   /// Parts slender at this edge (slender_parts), whose rays the voxel engine crossed on their meshes.
   std::size_t slender = 0;
   bool plan_equal = false;  ///< the voxel plan's steps are the exact-engine plan's steps
+  /// The voxel plan's tree is the exact plan's with each node's children taken as a set: the same
+  /// subassemblies split into the same layers, whatever the order of removals within a layer (which
+  /// the voxel τ decides where parts tie exactly, translated copies).
+  bool tree_equal = false;
   bool plan_valid = false;  ///< verify (exact replay) accepts the voxel plan
 };
 
