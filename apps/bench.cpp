@@ -193,11 +193,9 @@ int main(int argc, char** argv) {
   bool products_too = true;
   int directions = 256, exact_limit = 1000, removal_parts = 200, makespan_limit = 1000;
   std::vector<std::string> only;
-  app.add_option(
-         "--stages", only,
-         "time only these stages (validate, voxelize, contacts, poses, engine, dig, removal, plan, verify); inputs are "
-         "still "
-         "built")
+  app.add_option("--stages", only,
+                 "time only these stages (validate, voxelize, contacts, poses, engine, dig, removal, plan, verify); "
+                 "inputs are still built")
       ->delimiter(',');
   app.add_option("--directions", directions, "directions per removal cone in the DIG stages")
       ->check(CLI::PositiveNumber);

@@ -1,9 +1,9 @@
 // Solid voxelisation of an assembly into OctoMap trees: one OcTree per part and one labelled scene
 // tree that says which part fills each voxel.
 //
-// Voxels are OctoMap's own grid cells (centres at (key − 32768 + ½)·resolution). A voxel belongs to a
-// part when its centre lies inside the part's closed mesh; the centres of two touching parts never
-// coincide with both, so the part voxels partition the occupied space.
+// Voxels are OctoMap's own grid cells (centres at VoxelScene::origin + (key − 32768 + ½)·resolution).
+// A voxel belongs to a part when its centre lies inside the part's closed mesh; the centres of two
+// touching parts never coincide with both, so the part voxels partition the occupied space.
 #pragma once
 
 #include <octomap/OcTree.h>
