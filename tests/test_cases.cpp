@@ -139,6 +139,18 @@ TEST_CASE("generator: part counts within 10%, valid, touching parts share no vox
     }
 }
 
+TEST_CASE("generator: frames are lattices of cube cells sharing beams, every part locked alone") {
+  // blocks at the (nx+1)(ny+1)(nz+1) nodes, a beam on every cell edge: the lattice nearest the count
+  for (auto [wanted, parts] : {std::pair{20, 20}, {81, 81}, {150, 152}, {500, 497}}) {
+    CAPTURE(wanted);
+    const Case c = generate({GeneratedKind::frame, wanted, 1});
+    CHECK(c.parts.size() == static_cast<std::size_t>(parts));
+    check_valid(c);
+    CHECK_FALSE(comes_apart_upward(assembly_of(c), 1.0));  // nothing leaves alone: only groups do
+  }
+  CHECK(generate({GeneratedKind::frame, 81, 1}).liaisons.size() == 2 * 54);  // each beam in two blocks
+}
+
 TEST_CASE("generator: 10,000 parts within 10%") {
   for (GeneratedKind kind : {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks}) {
     CAPTURE(generated_kind_name(kind));

@@ -131,7 +131,8 @@ TEST_CASE("the designed contacts of every fixture and generated assembly are fou
     const Assembly a = assembly_of(c);
     CHECK(same_liaisons(found_liaisons(a, find_contacts(a)), designed_liaisons(c)));
   }
-  for (GeneratedKind kind : {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks}) {
+  for (GeneratedKind kind :
+       {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks, GeneratedKind::frame}) {
     const std::string kind_name = generated_kind_name(kind);
     CAPTURE(kind_name);
     const Case c = generate({kind, 300, 5});

@@ -53,10 +53,11 @@ void add_generate_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<GenerateOptions>();
   CLI::App* app = root.add_subcommand("generate", "Generate a large assembly with a known disassembly");
   app->add_option("KIND", options->kind,
-                  "module-grid, tower or bricks; or random: the 1-8 part assembly of the property test's seed "
+                  "module-grid, tower, bricks or frame (cube cells sharing beams); or random: the 1-8 part assembly of "
+                  "the property test's seed "
                   "(--parts does not apply)")
       ->required()
-      ->check(CLI::IsMember({"module-grid", "tower", "bricks", "random"}));
+      ->check(CLI::IsMember({"module-grid", "tower", "bricks", "frame", "random"}));
   app->add_option("--parts,-n", options->parts, "part count, 10..10000 (the result is within 10%)")
       ->check(CLI::Range(10, 10000));
   app->add_option("--seed,-s", options->seed, "random seed: the same seed gives the same assembly");

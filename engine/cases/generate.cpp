@@ -1,6 +1,7 @@
 #include "blockplan/generate.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -240,13 +241,102 @@ Case bricks(int wanted, Rng& rng) {
   return b.c;
 }
 
+// ---------------------------------------------------------------------------------------------
+// frame: a lattice of cubic cells on a 100 mm pitch, as the real-CAD cube frame is built. A 24 mm
+// corner block sits at every lattice node; a 10 × 10 mm beam runs along every cell edge, its ends
+// 4 mm deep in square sockets of the two blocks it joins, so neighbouring cells share their beams.
+// Every part is locked alone (a beam by its sockets, a block by the beams in its sockets), and only
+// sets lift off: the top layer of blocks with its beams slides up off the posts below it.
+
+/// Part count of a frame of nx × ny × nz cells: its blocks and its beams along x, y and z.
+int frame_parts(int nx, int ny, int nz) {
+  return (nx + 1) * (ny + 1) * (nz + 1) + nx * (ny + 1) * (nz + 1) + (nx + 1) * ny * (nz + 1) +
+         (nx + 1) * (ny + 1) * nz;
+}
+
+/// The cells nearest `wanted` parts, as cubic as they come (a lattice's counts are far apart at
+/// the small end: 20, 32, 44, 51, 56, …).
+std::array<int, 3> frame_cells(int wanted) {
+  std::array<int, 3> best{1, 1, 1};
+  auto worse = [&](const std::array<int, 3>& x, const std::array<int, 3>& y) {
+    const int dx = std::abs(frame_parts(x[0], x[1], x[2]) - wanted),
+              dy = std::abs(frame_parts(y[0], y[1], y[2]) - wanted);
+    return dx != dy ? dx > dy : x[0] - x[2] > y[0] - y[2];
+  };
+  for (int nz = 1; nz <= 14; ++nz)
+    for (int ny = nz; ny <= 14; ++ny)
+      for (int nx = ny; nx <= 14; ++nx)
+        if (worse(best, {nx, ny, nz})) best = {nx, ny, nz};
+  return best;
+}
+
+/// A corner block at `node` with a socket on each face that a beam enters (faces by axis and sense).
+TriMesh corner_block(const Eigen::Vector3d& node, const std::array<std::array<bool, 2>, 3>& socket) {
+  std::array<std::vector<double>, 3> splits;
+  for (int k = 0; k < 3; ++k)
+    for (double at : {-12.0, -8.0, -5.0, 5.0, 8.0, 12.0}) splits[static_cast<std::size_t>(k)].push_back(node[k] + at);
+  return make_cell_solid(splits[0], splits[1], splits[2], [&](int i, int j, int k) {
+    const std::array<int, 3> cell{i, j, k};
+    for (int axis = 0; axis < 3; ++axis) {
+      const int a = cell[static_cast<std::size_t>(axis)];
+      const bool end = a == 0 || a == 4;
+      const bool centred =
+          cell[static_cast<std::size_t>((axis + 1) % 3)] == 2 && cell[static_cast<std::size_t>((axis + 2) % 3)] == 2;
+      if (end && centred && socket[static_cast<std::size_t>(axis)][a == 4]) return false;
+    }
+    return true;
+  });
+}
+
+Case frame(int wanted) {
+  Builder b;
+  const double pitch = 100, depth = 4;
+  const std::array<int, 3> cells = frame_cells(wanted);
+  auto node_name = [](int i, int j, int k) {
+    return "block" + std::to_string(i) + "_" + std::to_string(j) + "_" + std::to_string(k);
+  };
+  auto centre = [&](int i, int j, int k) { return Eigen::Vector3d(12 + pitch * i, 12 + pitch * j, 12 + pitch * k); };
+  // blocks first, the bottom corner at the origin first: the frame's corners have the fewest sockets,
+  // so it is the largest part and the base
+  for (int k = 0; k <= cells[2]; ++k)
+    for (int j = 0; j <= cells[1]; ++j)
+      for (int i = 0; i <= cells[0]; ++i) {
+        const std::array<int, 3> at{i, j, k};
+        std::array<std::array<bool, 2>, 3> socket{};
+        for (int axis = 0; axis < 3; ++axis)
+          socket[static_cast<std::size_t>(axis)] = {
+              at[static_cast<std::size_t>(axis)] > 0,
+              at[static_cast<std::size_t>(axis)] < cells[static_cast<std::size_t>(axis)]};
+        b.add(node_name(i, j, k), corner_block(centre(i, j, k), socket));
+      }
+  const char* axes = "xyz";
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k <= cells[2] - (axis == 2); ++k)
+      for (int j = 0; j <= cells[1] - (axis == 1); ++j)
+        for (int i = 0; i <= cells[0] - (axis == 0); ++i) {
+          const Eigen::Vector3d from = centre(i, j, k);
+          Eigen::Vector3d lo = from - Eigen::Vector3d::Constant(5), hi = from + Eigen::Vector3d::Constant(5);
+          lo[axis] = from[axis] + 12 - depth;
+          hi[axis] = from[axis] + pitch - 12 + depth;
+          const std::string name =
+              std::string("beam_") + axes[axis] + std::to_string(i) + "_" + std::to_string(j) + "_" + std::to_string(k);
+          b.add(name, make_box(lo, hi));
+          std::array<int, 3> to{i, j, k};
+          ++to[static_cast<std::size_t>(axis)];
+          b.touch(node_name(i, j, k), name);
+          b.touch(node_name(to[0], to[1], to[2]), name);
+        }
+  return b.c;
+}
+
 }  // namespace
 
 GeneratedKind parse_generated_kind(const std::string& name) {
   if (name == "module-grid") return GeneratedKind::module_grid;
   if (name == "tower") return GeneratedKind::tower;
   if (name == "bricks") return GeneratedKind::bricks;
-  BP_FAIL(usage, "unknown kind '" << name << "' (use module-grid, tower or bricks)");
+  if (name == "frame") return GeneratedKind::frame;
+  BP_FAIL(usage, "unknown kind '" << name << "' (use module-grid, tower, bricks or frame)");
 }
 
 const char* generated_kind_name(GeneratedKind kind) {
@@ -257,6 +347,8 @@ const char* generated_kind_name(GeneratedKind kind) {
       return "tower";
     case GeneratedKind::bricks:
       return "bricks";
+    case GeneratedKind::frame:
+      return "frame";
   }
   return "?";
 }
@@ -275,6 +367,9 @@ Case generate(const GenerateRequest& request) {
       break;
     case GeneratedKind::bricks:
       c = bricks(request.parts, rng);
+      break;
+    case GeneratedKind::frame:
+      c = frame(request.parts);  // a lattice: the seed has nothing to choose
       break;
   }
   c.name = std::string(generated_kind_name(request.kind)) + "-" + std::to_string(request.parts) + "-s" +

@@ -15,14 +15,18 @@ enum class GeneratedKind {
                 ///< spanning neighbouring modules, antennas on some
   tower,        ///< towers of plates on posts whose ends sit in blind holes: deep precedence stacks
   bricks,       ///< running-bond brick walls, studs in recesses: most single bricks are locked
+  frame,        ///< a lattice of cube cells, beams in the sockets of corner blocks, neighbouring cells
+                ///< sharing beams: every part is locked alone, layers lift off as groups
 };
 
-GeneratedKind parse_generated_kind(const std::string& name);  ///< "module-grid" | "tower" | "bricks"
+GeneratedKind parse_generated_kind(const std::string& name);  ///< "module-grid" | "tower" | "bricks" | "frame"
 const char* generated_kind_name(GeneratedKind kind);
 
 struct GenerateRequest {
   GeneratedKind kind = GeneratedKind::module_grid;
-  int parts = 100;         ///< wanted part count, 10..10,000; the result is within ±10%
+  /// wanted part count, 10..10,000; the result is within ±10%, except for a frame: the lattice
+  /// nearest it (20 parts at the least; 20, 32, 44, 51, 56, 70, 81, … in the small sizes)
+  int parts = 100;
   std::uint64_t seed = 1;  ///< same seed, same assembly, on any machine
 };
 
