@@ -16,11 +16,10 @@ void say(const LayerContext& ctx, const std::string& line) {
   if (ctx.explain) ctx.explain(line);
 }
 
-/// One removal tried: accepted (with the reference it leaves), or refused with the reason.
+/// One removal tried: accepted (with the reference it leaves), or refused (empty).
 struct Attempt {
   std::optional<LayerRemoval> removal;
   std::vector<std::size_t> reference;
-  std::string refusal;  ///< describe(): what it ran into
 };
 
 /// S leaving what is left of the layer, in `pose`.
@@ -36,22 +35,16 @@ Attempt attempt(LayerContext& ctx, const NodeState& node, const Layer& layer, co
   const Removal r = ctx.cache.check(q);
   Attempt out;
   const double tau = ctx.tau(S);
-  if (ctx.explain || !r.removable()) {
+  if (ctx.explain) {
     RemovalRequest request;
     request.moving = S;
     request.reference = q.reference;
     request.gravity = pose;
-    const std::string what = describe(ctx.assembly, request, r);
-    if (ctx.explain) {
-      std::ostringstream s;
-      s << "  validate (τ " << tau << "): " << what;
-      say(ctx, s.str());
-    }
-    if (!r.removable()) {
-      out.refusal = what;
-      return out;
-    }
+    std::ostringstream s;
+    s << "  validate (τ " << tau << "): " << describe(ctx.assembly, request, r);
+    say(ctx, s.str());
   }
+  if (!r.removable()) return out;
   LayerRemoval removal;
   removal.moving = S;
   removal.reference_size = q.reference.size();
@@ -90,7 +83,7 @@ std::vector<Eigen::Vector3d> other_poses(const LayerContext& ctx, const std::vec
 
 /// PlanOptions::paper_strict: S leaving in the pose the layer is in, else in the first other stable
 /// resting pose of what is left that lets it (the smallest turn first): the paper requires "a
-/// stably-supported pose to exist for each step". The refusal is the one in the layer's pose.
+/// stably-supported pose to exist for each step".
 Attempt attempt_in_some_pose(LayerContext& ctx, const NodeState& node, const Layer& layer,
                              const std::vector<std::size_t>& S) {
   Attempt here = attempt(ctx, node, layer, S, layer.gravity);
@@ -191,7 +184,6 @@ Layer singles_layer(LayerContext& ctx, const NodeState& node, const std::vector<
     }
     Attempt a = attempt(ctx, node, layer, {p}, layer.gravity);
     if (a.removal) layer = accepted(std::move(layer), std::move(a));
-    else if (layer.empty()) layer.refusals.push_back(std::move(a.refusal));
   }
   return layer;
 }
@@ -203,17 +195,11 @@ Layer first_single_layer(LayerContext& ctx, const NodeState& node, const std::ve
     if (p == node.base) continue;
     Attempt a = attempt_in_some_pose(ctx, node, layer, {p});
     if (a.removal) return accepted(std::move(layer), std::move(a));
-    layer.refusals.push_back(std::move(a.refusal));
   }
   return layer;
 }
 
 std::vector<BlockingGroup> node_blocking_groups(const LayerContext& ctx, const NodeState& node) {
-  if (node.parts.size() > kBlockingGroupsUpTo) {
-    say(ctx, "  no single part leaves; " + std::to_string(node.parts.size()) +
-                 " parts are more than the blocking-graph search takes (" + std::to_string(kBlockingGroupsUpTo) + ")");
-    return {};
-  }
   BlockingGroupOptions options;
   options.tolerance = ctx.tolerance;
   std::vector<BlockingGroup> groups =

@@ -47,8 +47,6 @@ struct Layer {
   std::vector<LayerRemoval> removals;  ///< in the order they are carried out
   std::vector<std::size_t> rest;       ///< the node less the sets out, sorted
   Eigen::Vector3d gravity{0, 0, -1};   ///< the pose now
-  /// Why each single part failed in the node's own pose (stage 2), for the message if nothing leaves.
-  std::vector<std::string> refusals;
   bool empty() const { return removals.empty(); }
 };
 
@@ -97,10 +95,10 @@ Layer singles_layer(LayerContext& ctx, const NodeState& node, const std::vector<
 Layer first_single_layer(LayerContext& ctx, const NodeState& node, const std::vector<std::size_t>& singles,
                          Layer layer);
 
-/// The directional blocking graphs' sets of the node (stage 3), or none for a node of more than
-/// kBlockingGroupsUpTo parts (each costs a sweep per part, direction and blocker).
+/// The directional blocking graphs' sets of the node (stage 3), at any node size: one sweep per
+/// part and direction (each recording every part it meets), computed once per node and shared by
+/// its stages (the node's pose and its turned poses).
 std::vector<BlockingGroup> node_blocking_groups(const LayerContext& ctx, const NodeState& node);
-constexpr std::size_t kBlockingGroupsUpTo = 40;
 constexpr std::size_t kBlockingGroupsTried = 24;  ///< the smallest this many are validated
 
 /// Stage 3: the first of `groups` that leaves in `pose`; `turned_from`: the pose before a turn.
