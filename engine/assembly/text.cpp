@@ -1,5 +1,6 @@
 #include "blockplan/text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -28,6 +29,23 @@ std::string point_text(const Eigen::Vector3d& p) {
   return s.str();
 }
 
+std::string common_name_prefix(const std::vector<std::string>& names) {
+  if (names.size() < 2) return {};
+  std::size_t length = names.front().size();
+  for (const std::string& name : names) {
+    length = std::min(length, name.size());
+    length = static_cast<std::size_t>(
+        std::mismatch(name.begin(), name.begin() + static_cast<std::ptrdiff_t>(length), names.front().begin()).first -
+        name.begin());
+  }
+  // cut after the last space, short of a whole name
+  for (const std::string& name : names)
+    if (length == name.size()) --length;
+  const std::size_t space = names.front().rfind(' ', length == 0 ? 0 : length - 1);
+  if (length == 0 || space == std::string::npos || space + 1 > length) return {};
+  return names.front().substr(0, space + 1);
+}
+
 std::string part_names(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown,
                        const char* separator) {
   std::string s;
@@ -36,8 +54,18 @@ std::string part_names(const Assembly& assembly, const std::vector<std::size_t>&
   return s;
 }
 
+std::string name_set_text(const std::vector<std::string>& names, std::size_t shown) {
+  const std::string prefix = common_name_prefix(names);
+  std::string s = prefix + "{";
+  for (std::size_t k = 0; k < names.size() && k < shown; ++k) s += (k ? ", " : "") + names[k].substr(prefix.size());
+  if (names.size() > shown) s += ", … " + std::to_string(names.size() - shown) + " more";
+  return s + "}";
+}
+
 std::string part_set_text(const Assembly& assembly, const std::vector<std::size_t>& parts, std::size_t shown) {
-  return "{" + part_names(assembly, parts, shown) + "}";
+  std::vector<std::string> names;
+  for (std::size_t p : parts) names.push_back(assembly.parts[p].name);
+  return name_set_text(names, shown);
 }
 
 }  // namespace blockplan
