@@ -1,5 +1,6 @@
 // blockplan: one executable, one subcommand per job (apps/cli/*.cpp).
 #include <iostream>
+#include <sstream>
 
 #include "blockplan/error.hpp"
 #include "cli/command.hpp"
@@ -34,7 +35,10 @@ int main(int argc, char** argv) {
     for (const auto& command : commands)
       if (command.app->parsed()) return command.run();
   } catch (const Error& e) {
-    std::cerr << "blockplan: " << category_name(e.category()) << ": " << e.what() << "\n";
+    // one line per fault (a StuckError names each stuck unit on a line of its own)
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);)
+      std::cerr << "blockplan: " << category_name(e.category()) << ": " << line << "\n";
     return exit_code(e.category());
   } catch (const std::bad_alloc&) {
     std::cerr << "blockplan: " << category_name(ErrorCategory::limit)

@@ -8,17 +8,20 @@
 //    where the generator made parts overlap.
 // 3. Every plan replays under verify, step by step, with the exact engine, and its plan.json reads
 //    back as the same steps.
-// 4. An infeasible answer (exit 4) says why: a part is locked, blocked by a named part, or its
-//    removal would leave a named piece unable to stand.
-// 5. The voxel and the exact engine agree on whether the assembly comes apart.
+// 4. Where nothing separates some parts, the plan joins them (StuckRule::join) and still verifies
+//    on the assembly so joined; no joined unit comes apart: no connected set of it leaves the rest
+//    of it by the exact engine, in any pose it rests in. Refused instead (StuckRule::fail), the
+//    answer (exit 4) says why: a part is locked, blocked by a named part, or its removal would
+//    leave a named piece unsupported.
+// 5. The voxel and the exact engine agree on whether the assembly comes apart, and on what they join.
 // 6. One thread and two give the same plan, to the last digit.
 #pragma once
 
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
-
 #include <string>
 #include <vector>
 
@@ -26,7 +29,10 @@
 #include "blockplan/error.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/random_assembly.hpp"
+#include "blockplan/removal.hpp"
 #include "blockplan/report.hpp"
+#include "blockplan/stability.hpp"
+#include "blockplan/text.hpp"
 #include "blockplan/verify.hpp"
 #include "blockplan/voxel.hpp"
 
@@ -41,6 +47,7 @@ struct PipelineOutcome {
   std::size_t held_steps = 0, reoriented_steps = 0;  ///< in the plans made, both engines
   /// verify's second opinion (Verdict::disagreements), "engine: step …"; reported, not a violation
   std::vector<std::string> second_opinions;
+  std::vector<std::string> joined;  ///< "engine: unit name" for each unit a plan joined
   bool ok() const { return violations.empty(); }
 };
 
@@ -65,9 +72,47 @@ inline bool names_a_part(const blockplan::Assembly& a, const std::string& messag
 inline bool gives_a_cause(const blockplan::Assembly& a, const std::string& m) {
   auto has = [&](const char* words) { return m.find(words) != std::string::npos; };
   if (!names_a_part(a, m)) return false;
-  if (has("is blocked") && !has("it meets '")) return false;
-  return has("is locked") || has("is blocked") || has("unable to stand") || has("into the floor") ||
-         has("not one connected piece") || has("does not stand");
+  if (has("is blocked along") && !has("tried directions, first by '")) return false;
+  return has("is locked") || has("is blocked along") || has("unsupported") || has("into the floor") ||
+         has("alone or in a group");
+}
+
+/// The part sets of `plan`'s joined units that come apart after all: a connected proper subset that
+/// leaves the rest of its unit by the exact engine (held where one part is left), in the given
+/// gravity or any stable resting pose of the unit. Empty: every unit is truly stuck.
+inline std::vector<std::string> separable_units(const blockplan::Assembly& given, const blockplan::Plan& plan) {
+  using namespace blockplan;
+  std::vector<std::string> out;
+  if (plan.joined.empty()) return out;
+  const LiaisonGraph graph = find_contacts(given);
+  const auto exact = make_exact_engine(given);
+  for (const JoinedUnit& u : plan.joined) {
+    // the unit's parts as loaded: a rigid group among them by its members
+    std::vector<std::size_t> unit;
+    for (std::size_t p = 0; p < given.parts.size(); ++p) {
+      const Part& part = given.parts[p];
+      const std::string& first = part.members.empty() ? part.name : part.members.front();
+      if (std::find(u.parts.begin(), u.parts.end(), first) != u.parts.end()) unit.push_back(p);
+    }
+    std::vector<Eigen::Vector3d> poses{given.gravity};
+    for (const RestingPose& pose : resting_poses(given, unit, graph.distance_tolerance)) poses.push_back(pose.gravity);
+    RemovalOptions rules;
+    rules.hold_lone_part = true;
+    for (std::size_t mask = 1; mask + 1 < (std::size_t{1} << unit.size()); ++mask) {
+      RemovalRequest q;
+      for (std::size_t k = 0; k < unit.size(); ++k) (mask >> k & 1 ? q.moving : q.reference).push_back(unit[k]);
+      if (connected_pieces(graph, q.moving).size() != 1) continue;
+      for (const Eigen::Vector3d& g : poses) {
+        q.gravity = g;
+        if (check_removal(given, graph, *exact, q, rules).removable()) {
+          out.push_back(u.name + ": " + part_set_text(given, q.moving) + " leaves it along gravity " +
+                        direction_text(g));
+          break;
+        }
+      }
+    }
+  }
+  return out;
 }
 
 /// The steps as `blockplan verify` sees them: plan.json written and read back.
@@ -139,20 +184,39 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
       omp_set_num_threads(t);
       try {
         const Plan plan = plan_assembly(a, options, options_engine);
-        const std::string text = detail::plan_text_without_timings(a, plan);
+        const Assembly& planned = planned_assembly(plan, a);
+        const std::string text = detail::plan_text_without_timings(planned, plan);
         if (t == 1) {
-          outcome = "planned";
+          outcome = plan.joined.empty() ? "planned" : "planned, joined";
           first_text = text;
           for (const RemovalStep& step : plan.steps)
             out.held_steps += step.held, out.reoriented_steps += step.reoriented;
-          const std::vector<PlanStep> steps = plan_steps(a, plan);
-          const Verdict v = verify_plan(a, graph, *exact, steps);
+          const std::vector<PlanStep> steps = plan_steps(planned, plan);
+          const LiaisonGraph planned_graph = plan.assembly ? find_contacts(planned) : LiaisonGraph{};
+          const auto planned_exact = plan.assembly ? make_exact_engine(planned) : nullptr;
+          const Verdict v = plan.assembly ? verify_plan(planned, planned_graph, *planned_exact, steps)
+                                          : verify_plan(a, graph, *exact, steps);
           if (!v.valid)
             violate(engine + ": the plan does not verify at step " + std::to_string(v.step) + ": " + v.reason);
           for (const std::string& line : v.disagreements) out.second_opinions.push_back(engine + ": " + line);
-          if (!detail::same_steps(steps, detail::steps_through_file(a, plan)))
+          if (!detail::same_steps(steps, detail::steps_through_file(planned, plan)))
             violate(engine + ": plan.json read back gives other steps than the plan");
-        } else if (outcome != "planned") {
+          for (const std::string& wrong : detail::separable_units(a, plan))
+            violate(engine + ": a joined unit comes apart: " + wrong);
+          if (!plan.joined.empty()) {
+            for (const JoinedUnit& u : plan.joined) out.joined.push_back(engine + ": " + u.name);
+            // refused instead, the answer says why
+            PlanOptions refuse = options;
+            refuse.stuck = StuckRule::fail;
+            try {
+              plan_assembly(a, refuse, options_engine);
+              violate(engine + ": joined units, but planned without them with --stuck fail");
+            } catch (const StuckError& e) {
+              if (!detail::gives_a_cause(a, e.what()))
+                violate(engine + ": the stuck answer gives no cause: " + e.what());
+            }
+          }
+        } else if (outcome.rfind("planned", 0) != 0) {
           violate(engine + ": planned on " + std::to_string(t) + " threads, not on one");
         } else if (text != first_text) {
           violate(engine + ": the plan on " + std::to_string(t) + " threads differs from the one on one");
@@ -177,6 +241,10 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
   }
   omp_set_num_threads(threads_before);
   if (out.voxel != out.exact) violate("the engines disagree: voxel " + out.voxel + ", exact " + out.exact);
+  std::vector<std::string> by_voxel, by_exact;
+  for (const std::string& j : out.joined)
+    (j.rfind("voxel: ", 0) == 0 ? by_voxel : by_exact).push_back(j.substr(j.find(' ') + 1));
+  if (by_voxel != by_exact) violate("the engines join different units");
   return out;
 }
 

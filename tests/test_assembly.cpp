@@ -7,6 +7,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/mesh_io.hpp"
 #include "blockplan/primitives.hpp"
+#include "blockplan/text.hpp"
 #include "support.hpp"
 
 using namespace blockplan;
@@ -257,4 +258,13 @@ TEST_CASE("rigid groups: assembly.json lists them, a pattern naming many") {
   CHECK(a.parts[1].members == std::vector<std::string>{"bar1", "bar2"});
   CHECK(a.parts[1].mass.volume == doctest::Approx(20));
   CHECK(a.file_of(a.parts[1]) == (dir / "assembly.json").string());  // no mesh file of its own
+}
+
+TEST_CASE("a set of parts prints the prefix its names share once, cut at a space") {
+  CHECK(common_name_prefix({"PumpAssembly - Screw1-1", "PumpAssembly - Screw2-1"}) == "PumpAssembly - ");
+  CHECK(name_set_text({"PumpAssembly - Screw1-1", "PumpAssembly - Screw2-1"}) == "PumpAssembly - {Screw1-1, Screw2-1}");
+  CHECK(name_set_text({"box", "content"}) == "{box, content}");
+  CHECK(name_set_text({"Box", "Box 2"}) == "{Box, Box 2}");  // no name is left empty
+  CHECK(name_set_text({"a b c", "a b d", "a x"}, 2) == "a {b c, b d, … 1 more}");
+  CHECK(name_set_text({"lone part"}) == "{lone part}");
 }

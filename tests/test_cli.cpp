@@ -500,8 +500,8 @@ TEST_CASE("--rigid: the parts it names are planned as one; verify, export and in
   const std::string bumper = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/real-cad/front-bumper";
   const auto dir = test::scratch("cli_rigid");
   const std::string plan = (dir / "plan.json").string();
-  // as exported, the bowed bars keep the bumper from coming apart: exit 4
-  CHECK(test::run_cli("plan " + bumper + " -q").exit_code == 4);
+  // as exported, the bowed bars keep the bumper from coming apart: exit 4 where stuck units are refused
+  CHECK(test::run_cli("plan " + bumper + " -q --stuck fail").exit_code == 4);
   const std::string group = " --rigid 'front bumper=*G3 support*,*bumper1-1,*bumper1-2'";
   auto r = test::run_cli("plan " + bumper + group + " --out " + plan);
   CAPTURE(r.err);
@@ -539,4 +539,85 @@ TEST_CASE("--rigid: the parts it names are planned as one; verify, export and in
   CHECK(manifest["rigid"][0]["parts"].size() == 4);
   CHECK(manifest["rigid"][0]["parts"][0] == "TXT-1 - Chassis-1 Pare-chocs avant-1 G3 support avant-1");
   CHECK(test::run_cli("plan " + copy.string() + " -q").exit_code == 0);
+}
+
+TEST_CASE("plan names the units nothing separates first, plans them as one part; verify and simulate say so") {
+  const std::string fixture = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/sealed_box_on_plate";
+  const auto dir = test::scratch("cli_stuck");
+  const std::string plan = (dir / "plan.json").string();
+  auto r = test::run_cli("plan " + fixture + " --out " + plan, "stuck_plan");
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::istringstream out(r.out);
+  std::string heading, unit, rigid;
+  std::getline(out, heading), std::getline(out, unit), std::getline(out, rigid);
+  CHECK(heading == "1 unit could not be taken apart by straight-line motion and is planned as one part:");
+  CHECK(unit.rfind("  {box, cube}: 'cube' is blocked along all ", 0) == 0);
+  CHECK(unit.size() < 200);
+  CHECK(rigid == "    --rigid 'box+cube=box,cube'");
+  CHECK(r.out.find("plan       sealed_box_on_plate, 3 parts: 2 removals") != std::string::npos);
+  const auto j = nlohmann::json::parse(test::read_text(plan));
+  REQUIRE(j.contains("joined"));
+  CHECK(j["joined"][0]["name"] == "box+cube");
+  CHECK(j["joined"][0]["parts"] == nlohmann::json::array({"box", "cube"}));
+  CHECK(j["joined"][0]["why"] == "interlocked");
+  CHECK(j["rigid"][0]["name"] == "box+cube");
+  // verify reloads the assembly with the unit joined, replays the plan and says so
+  r = test::run_cli("verify " + fixture + " " + plan, "stuck_verify");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.rfind("valid: 2 steps", 0) == 0);
+  CHECK(r.err.find("blockplan: note: 1 unit the planner joined (nothing separates its parts) is one part here: "
+                   "'box+cube' (2 parts)") != std::string::npos);
+  r = test::run_cli("simulate " + plan, "stuck_simulate");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("joined     1 unit the planner joined") != std::string::npos);
+  CHECK(test::run_cli("export " + fixture + " " + plan + " --gltf " + (dir / "plan.glb").string(), "stuck_export")
+            .err.find("'box+cube' (2 parts)") != std::string::npos);
+  // the --rigid line, pasted, gives the same plan
+  const std::string pasted = (dir / "pasted.json").string();
+  REQUIRE(
+      test::run_cli("plan " + fixture + " --rigid 'box+cube=box,cube' -q --out " + pasted, "stuck_pasted").exit_code ==
+      0);
+  auto steps = [](const std::string& file) { return nlohmann::json::parse(test::read_text(file))["steps"].dump(); };
+  CHECK(steps(pasted) == steps(plan));
+  // refused: exit 4, a line for the core and one for what to do, each under 200 characters
+  for (const std::string flags : {" --stuck fail", " --paper-strict"}) {
+    CAPTURE(flags);
+    r = test::run_cli("plan " + fixture + flags, "stuck_fail");
+    CHECK(r.exit_code == 4);
+    // the paper's strict stability: the cube does not stand without the box around it
+    CHECK(r.err.find(flags == " --stuck fail" ? "{box, cube}: 'cube' is blocked along all"
+                                              : "by the paper's rules (--paper-strict), {box, cube}: removing 'box' "
+                                                "leaves 'cube' unsupported") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
+    std::istringstream lines(r.err);
+    for (std::string line; std::getline(lines, line);) CHECK(line.size() < 200);
+  }
+}
+
+TEST_CASE("a Y-up export is warned of with the gravity to pass; --gravity auto chooses it and says so") {
+  // a plate on four legs, exported Y-up: the legs point along −y. Read Z-up it rests on the plate's
+  // thin edge and tips over; under (0, −1, 0) it stands on its four legs
+  std::vector<PartMesh> parts{{"plate", make_box({0, 40, 0}, {100, 43, 100})}};
+  for (auto [x, z] : {std::pair{10.0, 10.0}, {90.0, 10.0}, {10.0, 90.0}, {90.0, 90.0}}) {
+    TriMesh leg = make_box({x - 4, 0, z - 4}, {x + 4, 40, z + 4});
+    parts.push_back({"leg" + std::to_string(parts.size()), leg});
+  }
+  const auto dir = test::scratch("cli_y_up");
+  write_assembly(dir, "table_y_up", Units::mm, parts);
+  auto r = test::run_cli("info " + dir.string(), "y_up_info");
+  CHECK(r.exit_code == 0);
+  CAPTURE(r.err);
+  CHECK(r.err.find("under gravity (0, 0, -1) it does not stand (1 part on the floor); under (0, -1, 0) it stands on "
+                   "4 parts, ") != std::string::npos);
+  CHECK(r.err.find("of its footprint: a Y-up export? pass --gravity 0,-1,0 (or --gravity auto)") != std::string::npos);
+  r = test::run_cli("plan " + dir.string() + " --gravity auto", "y_up_auto");
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("a Y-up export?") == std::string::npos);
+  CHECK(r.out.find("gravity    (0, -1, 0), chosen by --gravity auto: it stands on 4 parts, ") != std::string::npos);
+  // given the right gravity, or standing upright, nothing is said
+  CHECK(test::run_cli("info " + dir.string() + " --gravity 0,-1,0", "y_up_given").err.find("Y-up") ==
+        std::string::npos);
+  const std::string md = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver";
+  CHECK(test::run_cli("info " + md, "upright").err.find("--gravity") == std::string::npos);
 }

@@ -6,11 +6,14 @@
 #include <nlohmann/json.hpp>
 
 #include "blockplan/cases.hpp"
+#include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/primitives.hpp"
+#include "blockplan/removal.hpp"
 #include "blockplan/report.hpp"
+#include "blockplan/stability.hpp"
 #include "blockplan/subassembly_splits.hpp"
 #include "blockplan/verify.hpp"
 #include "plan_check.hpp"
@@ -68,7 +71,7 @@ TEST_CASE("A needs B: the planner takes {A, B} out together") {
   }
 }
 
-TEST_CASE("a sealed part ends 'infeasible', saying why each part stays: locked, blocked by whom, or what would fall") {
+TEST_CASE("a sealed part: joined with its box by default; --stuck fail names the two in one short line") {
   // filling the cavity: every face touches, so both parts are locked
   const Assembly filled = assembly_of(fixtures::sealed_box());
   // a smaller block resting on the cavity's floor: free upward by its contacts, but every way out
@@ -84,16 +87,84 @@ TEST_CASE("a sealed part ends 'infeasible', saying why each part stays: locked, 
     PlanOptions o;
     EngineOptions o_engine;
     o_engine.kind = kind;
-    CHECK_THROWS_WITH_AS(plan_assembly(filled, o, o_engine),
-                         "cannot take apart {box, content}: no part or group leaves it in any pose it rests in: "
-                         "{content} is locked by its contact with 'box': its contacts leave no direction free; "
-                         "{box} is locked by its contact with 'content': its contacts leave no direction free",
-                         Error);
+    const std::string locked = test::infeasible_reason(filled, o, o_engine);
+    CHECK(locked.rfind("{box, content}: 'content' is locked by its contact with 'box': no direction is free\n", 0) ==
+          0);
     const std::string m = test::infeasible_reason(loose, o, o_engine);
     CAPTURE(m);
-    CHECK(m.find("{content} is blocked: along") != std::string::npos);
-    CHECK(m.find("it meets 'box'") != std::string::npos);
-    CHECK(m.find("removing {box} leaves {content} unable to stand (it does not reach the floor)") != std::string::npos);
+    CHECK(m.rfind("{box, content}: 'content' is blocked along all ", 0) == 0);
+    CHECK(m.find("tried directions, first by 'box' after 10 mm\n") != std::string::npos);
+    // one line a core, and one that says what to do
+    CHECK(std::count(m.begin(), m.end(), '\n') == 1);
+    CHECK(m.find("--stuck join (the default) plans each as one part") != std::string::npos);
+    // joined: the whole assembly is one part, a plan of no steps
+    for (const Assembly* a : {&filled, &loose}) {
+      const Plan plan = plan_assembly(*a, o, o_engine);
+      CHECK(test::joined_units(plan) == std::vector<std::vector<std::string>>{{"box", "content"}});
+      CHECK(plan.steps.empty());
+      REQUIRE(plan.assembly);
+      REQUIRE(plan.assembly->parts.size() == 1);
+      CHECK(plan.assembly->parts[0].name == "box+content");
+      CHECK(plan.assembly->parts[0].members == std::vector<std::string>{"box", "content"});
+    }
+  }
+}
+
+TEST_CASE(
+    "a cube sealed in a box on a plate, a lid on top: exactly {box, cube} joined; the lid and the plate planned") {
+  const Case c = fixtures::sealed_box_on_plate();
+  const Assembly a = assembly_of(c);
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(kind));
+    PlanOptions o;
+    EngineOptions o_engine;
+    o_engine.kind = kind;
+    CHECK(test::stuck_cores(a, o, o_engine) == std::vector<std::vector<std::string>>{{"box", "cube"}});
+    const Plan plan = plan_and_verify(c, kind);
+    CHECK(test::joined_units(plan) == std::vector<std::vector<std::string>>{{"box", "cube"}});
+    REQUIRE(plan.joined.size() == 1);
+    CHECK(plan.joined[0].name == "box+cube");
+    CHECK(plan.joined[0].why == "interlocked");
+    CHECK(plan.joined[0].evidence.rfind("'cube' is blocked along all ", 0) == 0);
+    const Assembly& joined = planned_assembly(plan, a);
+    REQUIRE(joined.parts.size() == 3);
+    // the lid lifts off the joined box, which leaves the plate with it first
+    REQUIRE(plan.steps.size() == 2);
+    CHECK(has_node(joined, plan, {"box+cube", "lid"}));
+    CHECK(joined.parts[plan.steps[1].moving.front()].name == "lid");
+    // the core is no wrong "stuck": the exact engine finds neither part a way out of the other, in
+    // any of the 65 directions it tries or any stable pose
+    const LiaisonGraph graph = find_contacts(a);
+    const auto exact = make_exact_engine(a);
+    const auto box = static_cast<std::size_t>(a.find_part("box")), cube = static_cast<std::size_t>(a.find_part("cube"));
+    for (auto [moving, reference] : {std::pair{box, cube}, std::pair{cube, box}}) {
+      RemovalRequest q;
+      q.moving = {moving};
+      q.reference = {reference};
+      RemovalOptions ro;
+      ro.hold_lone_part = true;
+      for (const RestingPose& pose : resting_poses(a, {box, cube}, graph.distance_tolerance)) {
+        q.gravity = pose.gravity;
+        CHECK_FALSE(check_removal(a, graph, *exact, q, ro).removable());
+      }
+    }
+  }
+}
+
+TEST_CASE("a frame of 81 parts, every part locked alone: blocking-graph groups at any size take it apart") {
+  // 27 blocks and 54 beams in 2 × 2 × 2 cells: no part leaves alone, and only the closed sets of the
+  // whole frame's blocking graphs (81 parts: any node size is searched) take it apart
+  const Case c = generate({GeneratedKind::frame, 81, 1});
+  REQUIRE(c.parts.size() == 81);
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(kind));
+    const Plan plan = plan_and_verify(c, kind);
+    CHECK(plan.joined.empty());
+    // the first step: a face of the frame (9 blocks, their 12 beams) slides off the beams that join
+    // it to the rest, along an axis
+    REQUIRE(!plan.steps.empty());
+    CHECK(plan.steps.front().moving.size() == 21);
+    CHECK(plan.steps.front().direction.cwiseAbs().maxCoeff() == doctest::Approx(1));
   }
 }
 
@@ -189,7 +260,8 @@ TEST_CASE("plan and verify on the command line; a tampered step is named, a fore
   CHECK(r.exit_code == 3);
   CHECK(r.err.find("the plan is not for this assembly") != std::string::npos);
 
-  r = test::run_cli("plan " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/sealed_box -q", "plan_sealed");
+  r = test::run_cli("plan " + std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/sealed_box -q --stuck fail",
+                    "plan_sealed");
   CHECK(r.exit_code == 4);
   CHECK(r.err.find("content") != std::string::npos);
 }

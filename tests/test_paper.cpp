@@ -4,7 +4,9 @@
 // under the paper's stability rule; where the paper's rules have no answer, exit 4 naming the
 // subassembly.
 #include <doctest/doctest.h>
+
 #include <omp.h>
+#include <sstream>
 
 #include <cctype>
 #include <nlohmann/json.hpp>
@@ -178,15 +180,19 @@ TEST_CASE("where the paper's rules have no answer: exit 4 naming the subassembly
   const std::string frame = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/real-cad/cube-frame";
   const auto r = run_cli("plan " + frame + " --paper-strict --engine exact -q", "paper_frame");
   CHECK(r.exit_code == 4);
-  CHECK(r.err.find("cannot take apart node 0 {") != std::string::npos);
-  CHECK(r.err.find("--paper-strict") != std::string::npos);
-  CHECK(r.err.find("is locked by its contact with") != std::string::npos);
+  // one short line for the stuck core the paper's rules leave (strict implies --stuck fail), one
+  // that counts them
+  CHECK(r.err.rfind("blockplan: infeasible: by the paper's rules (--paper-strict), {", 0) == 0);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
+  std::istringstream lines(r.err);
+  for (std::string line; std::getline(lines, line);) CHECK(line.size() < 200);
   // compare gives the strict method a row without a plan, and says why; the others plan (the default
   // by the blocking-graph sets)
   const auto csv = scratch("paper_compare") / "frame.csv";
   const auto c = run_cli("compare " + frame + " --engine exact --robots 2 --csv " + csv.string(), "paper_compare");
   CHECK(c.exit_code == 0);
-  CHECK(c.out.find("no plan: blocking-reduction-paper-strict: cannot take apart node 0 {") != std::string::npos);
+  CHECK(c.out.find("no plan: blocking-reduction-paper-strict: by the paper's rules (--paper-strict), {") !=
+        std::string::npos);
   const std::string rows = read_text(csv);
   CHECK(rows.find("blocking-reduction-paper-strict,2,,,") != std::string::npos);
   for (const std::string m : {"\nblocking-reduction,2,", "\nmorato,2,", "\nbelhadj,2,"}) {

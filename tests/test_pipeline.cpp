@@ -59,7 +59,7 @@ TEST_CASE("random assemblies: every plan verifies, every refusal says why, engin
   if (seeds >= 200) {
     CHECK(outcomes["voxel planned, exact planned"] >= seeds / 2);
     CHECK(outcomes["load input error"] >= seeds / 10);
-    CHECK(outcomes["voxel infeasible, exact infeasible"] >= seeds / 20);
+    CHECK(outcomes["voxel planned, joined, exact planned, joined"] >= seeds / 20);
     CHECK(turned >= 1);  // held steps are rarer; test_planning replays one in memory
   }
 }
@@ -75,7 +75,7 @@ TEST_CASE("random assemblies with their first two parts joined rigid: the same i
     LoadOptions load;
     load.rigid = {{"joined", {r.assembly.parts[0].name, r.assembly.parts[1].name}, "--rigid"}};
     const test::PipelineOutcome o = test::check_pipeline(r, 2, 0, load);
-    planned += o.voxel == "planned";
+    planned += o.voxel.rfind("planned", 0) == 0;
     if (o.load == "ok" && r.overlaps()) {  // loaded joined: was it refused apart (an overlap within)?
       try {
         assembly_of(r.assembly);

@@ -243,7 +243,9 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
   test::expect_plan_verifies(a, plan, test::scratch("housing") / "plan.json");
   // strict: the lid may not leave while the board floats, and the board cannot pass the lid
   po.removal.stability = StabilityRule::strict;
-  CHECK_THROWS_WITH_AS(plan_assembly(a, po, po_engine), doctest::Contains("cannot take apart"), Error);
+  po.stuck = StuckRule::fail;
+  CHECK_THROWS_WITH_AS(plan_assembly(a, po, po_engine),
+                       doctest::Contains("{housing, lid, board}: 'board' is blocked along all"), StuckError);
   // the same on the command line: warned and planned, verified; --stability strict: exit 4
   const fs::path dir = test::scratch("housing-cli");
   write_assembly(dir, "housing", Units::mm,
@@ -254,7 +256,7 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
   CHECK(planned.exit_code == 0);
   CHECK(planned.err.find("'board': {board} does not stand as assembled") != std::string::npos);
   CHECK(test::run_cli("verify " + dir.string() + " " + (dir / "plan.json").string(), "housing-verify").exit_code == 0);
-  CHECK(test::run_cli("plan " + dir.string() + " --stability strict", "housing-strict").exit_code == 4);
+  CHECK(test::run_cli("plan " + dir.string() + " --stability strict --stuck fail", "housing-strict").exit_code == 4);
   // given, but the board resting on a post that is taken away: that removal makes it fall
   const Assembly posted = make_assembly("posted", Units::mm,
                                         {{"housing", housing},
@@ -425,9 +427,6 @@ TEST_CASE(
   for (const Part& p : a.parts)
     if (p.name != a.parts[board].name) bumper.push_back(p.name);
   std::sort(bumper.begin(), bumper.end());
-  std::string cage = "cannot take apart {";
-  for (std::size_t k = 0; k < bumper.size(); ++k) cage += (k ? ", " : "") + bumper[k];
-  cage += "}: no part or group leaves it in any pose it rests in";
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(engine));
     PlanOptions po;
@@ -435,14 +434,25 @@ TEST_CASE(
     po.explain = [&](const std::string& line) { explained.push_back(line); };
     EngineOptions po_engine;
     po_engine.kind = engine;
-    const std::string m = test::infeasible_reason(a, po, po_engine);
-    CAPTURE(m);
-    CHECK(m.rfind(cage, 0) == 0);  // the bumper alone, the board gone from it
+    // the bumper alone, the board gone from it: one stuck core, its four parts
+    CHECK(test::stuck_cores(a, po, po_engine) == std::vector<std::vector<std::string>>{bumper});
     // the board went first, held: nothing else leaves the five
     const auto held = std::find_if(explained.begin(), explained.end(), [](const std::string& l) {
       return l.find("{TXT-1 - C3 platine RC-1} is held meanwhile (alone it does not stand)") != std::string::npos;
     });
     CHECK(held != explained.end());
+    // by default the bumper is joined into one part and the plan is complete: the board, held, off
+    // the bumper
+    po.explain = nullptr;
+    const Plan joined = plan_assembly(a, po, po_engine);
+    CHECK(test::joined_units(joined) == std::vector<std::vector<std::string>>{bumper});
+    REQUIRE(joined.joined.size() == 1);
+    CHECK(joined.joined[0].name == "TXT-1 - Chassis-1 Pare-chocs avant-1");
+    CHECK(joined.joined[0].why == "interlocked");
+    REQUIRE(joined.steps.size() == 1);
+    CHECK(joined.steps[0].held);
+    test::expect_plan_verifies(a, joined,
+                               test::scratch("bumper-joined-" + std::string(engine_name(engine))) / "plan.json");
   }
   // the held step, replayed: it passes as held (the plan then stops: the bumper is never taken
   // apart), and fails unheld

@@ -98,7 +98,8 @@ TEST_CASE("every method's plan of every shipped assembly verifies, in the same t
       const auto file = test::scratch(std::string("method_") + method_name(method) + "_" + c.name) / "plan.json";
       test::expect_plan_verifies(a, plan, file);
       const PlanTree tree = read_plan_tree(file);
-      CHECK(simulate_line(tree.jobs, 1).makespan == static_cast<int>(a.parts.size()) - 1);  // one join per step
+      // one join per step, a joined unit one part
+      CHECK(simulate_line(tree.jobs, 1).makespan == static_cast<int>(planned_assembly(plan, a).parts.size()) - 1);
     }
 }
 

@@ -4,7 +4,9 @@
 #include <doctest/doctest.h>
 
 #include "blockplan/cases.hpp"
+#include "blockplan/part_set.hpp"
 #include "stage_fixtures.hpp"
+#include "stuck_cores.hpp"
 
 using namespace blockplan;
 using namespace test;
@@ -243,4 +245,33 @@ TEST_CASE("the savings change nothing: parent DIG rows and remembered verdicts a
     CHECK(no_verdicts.validations_reused == 0);
     CHECK(no_verdicts.validations == both.validations + both.validations_reused);
   }
+}
+
+TEST_CASE(
+    "stuck cores: stuck pairs are the cores, those sharing a part one unit; else the node less what it needs not") {
+  // a chain 0 - 1 - 2 - 3 - 4 of touching parts; which sets are stuck is the test's to say
+  LiaisonGraph chain;
+  chain.part_count = 5;
+  for (std::size_t k = 0; k + 1 < 5; ++k) chain.contacts.push_back({k, k + 1, 1.0, {}, Eigen::Vector3d::Zero()});
+  index_contacts(chain);
+  const std::vector<std::size_t> node{0, 1, 2, 3, 4};
+  using Sets = std::vector<std::vector<std::size_t>>;
+  auto stuck_if = [](Sets stuck_sets) {
+    return [stuck_sets](const std::vector<std::size_t>& parts) {
+      return std::find(stuck_sets.begin(), stuck_sets.end(), parts) != stuck_sets.end();
+    };
+  };
+  // two stuck pairs apart: two units; two sharing part 1: one
+  CHECK(detail::stuck_units(node, chain, stuck_if({{0, 1}, {3, 4}, node})) == Sets{{0, 1}, {3, 4}});
+  CHECK(detail::stuck_units(node, chain, stuck_if({{0, 1}, {1, 2}, node})) == Sets{{0, 1, 2}});
+  // no stuck pair: the node less each part it stays stuck without; what is left needs every part
+  const std::vector<std::size_t> need{1, 3, 4};
+  const detail::StuckTest holds_need = [&](const std::vector<std::size_t>& p) {
+    return std::includes(p.begin(), p.end(), need.begin(), need.end());
+  };
+  const Sets core = detail::stuck_units(node, chain, holds_need);
+  REQUIRE(core == Sets{need});
+  for (std::size_t p : core.front()) CHECK_FALSE(holds_need(without(core.front(), {p})));  // minimal
+  // a node that is not stuck after all has no core
+  CHECK(detail::stuck_units(node, chain, stuck_if({})).empty());
 }

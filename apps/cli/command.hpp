@@ -75,6 +75,9 @@ Assembly load_for_cli(const std::string& path, const LoadOptions& options, Progr
 /// plan made with --rigid is replayed without repeating it.
 Assembly load_for_plan(const std::string& path, const std::string& plan, LoadOptions options,
                        ProgressPrinter& progress);
+/// What the plan.json `plan` joined ("1 unit the planner joined … is one part here: 'box+cube' (2
+/// parts)"), empty when it joined nothing. load_for_plan prints it on stderr, as a note.
+std::string joined_note(const std::string& plan);
 /// The same, but the faults are left in Assembly::faults for the caller to show (info) before
 /// refuse_faults() ends the command.
 Assembly load_with_faults(const std::string& path, LoadOptions options);

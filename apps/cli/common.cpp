@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/stability.hpp"
 #include "command.hpp"
 #include "progress.hpp"
 
@@ -75,10 +76,14 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
          "units of a directory of meshes (mm, cm, m; default mm); overrides an assembly.json's")
       ->check(CLI::IsMember({"mm", "cm", "m"}));
   app.add_option_function<std::string>(
-         "--gravity", [&options](const std::string& s) { options.gravity = parse_vector(s, "--gravity"); },
-         "gravity of a directory of meshes, x,y,z (default 0,0,-1; Y-up CAD exports: 0,-1,0); overrides an "
-         "assembly.json's")
-      ->type_name("X,Y,Z");
+         "--gravity",
+         [&options](const std::string& s) {
+           options.gravity_auto = s == "auto";
+           if (!options.gravity_auto) options.gravity = parse_vector(s, "--gravity");
+         },
+         "gravity of a directory of meshes, x,y,z (default 0,0,-1; Y-up CAD exports: 0,-1,0), or auto: the axis "
+         "under which the whole assembly rests most stably; overrides an assembly.json's")
+      ->type_name("X,Y,Z|auto");
   add_rigid_option(app, options.rigid,
                    "parts to plan as one, never taken apart (a weldment, a bought-in unit, parts that only come "
                    "apart by bending)");
@@ -151,9 +156,35 @@ void print_warnings(const std::vector<Warning>& warnings) {
               << " more warnings not shown (`blockplan info --json` lists every validation warning)\n";
 }
 
+namespace {
+
+/// --gravity auto (the assembly's own gravity unless it rests poorly there, else most_stable_rest),
+/// or a warning where the own gravity gives it a poor base and another axis a broad one (a Y-up
+/// export read as Z-up).
+void settle_gravity(Assembly& assembly, const LoadOptions& options) {
+  if (!assembly.faults.empty() || assembly.parts.empty()) return;
+  const double tolerance = default_contact_tolerance(assembly);
+  const std::vector<AxisRest> rests = axis_rests(assembly, tolerance);
+  if (options.gravity_auto) {
+    // the assembly's own gravity where it stands on a broad enough base, else the best axis
+    const AxisRest own = own_rest(assembly, tolerance);
+    const AxisRest& best = poor_rest(own) ? most_stable_rest(rests) : own;
+    assembly.gravity = best.gravity;
+    assembly.gravity_chosen = rest_text(best);
+    return;
+  }
+  const std::string hint = gravity_hint(assembly, rests, tolerance);
+  // first: a repaired export can carry a hundred repair warnings, of which only the first are shown
+  if (!hint.empty())
+    assembly.warnings.insert(assembly.warnings.begin(), {assembly.source.string(), "", "gravity", hint, {}});
+}
+
+}  // namespace
+
 Assembly load_with_faults(const std::string& path, LoadOptions options) {
   options.keep_going = true;
   Assembly assembly = load_assembly(path, options);
+  settle_gravity(assembly, options);
   print_warnings(assembly.warnings);
   return assembly;
 }
@@ -185,12 +216,29 @@ Assembly load_for_cli(const std::string& path, const LoadOptions& options, Progr
   return load_for_cli(path, options);
 }
 
+std::string joined_note(const std::string& plan) {
+  const std::vector<JoinedUnit> units = read_plan_joined(plan);
+  if (units.empty()) return {};
+  std::string names;
+  for (std::size_t k = 0; k < units.size() && k < 3; ++k)
+    names += (k ? ", '" : "'") + units[k].name + "' (" + std::to_string(units[k].parts.size()) + " parts)";
+  if (units.size() > 3) names += ", … " + std::to_string(units.size() - 3) + " more";
+  return std::to_string(units.size()) + (units.size() == 1 ? " unit" : " units") +
+         " the planner joined (nothing separates its parts) " + (units.size() == 1 ? "is" : "are") +
+         " one part here: " + names;
+}
+
 Assembly load_for_plan(const std::string& path, const std::string& plan, LoadOptions options,
                        ProgressPrinter& progress) {
   progress.report({"loading"});
   const std::vector<RigidGroup> groups = read_plan_rigid_groups(plan);
   options.rigid.insert(options.rigid.end(), groups.begin(), groups.end());
-  return load_for_cli(path, options);
+  Assembly assembly = load_for_cli(path, options);
+  if (const std::string note = joined_note(plan); !note.empty() && warnings_shown) {
+    ProgressPrinter::make_room();
+    std::cerr << "blockplan: note: " << note << "\n";
+  }
+  return assembly;
 }
 
 }  // namespace blockplan::cli

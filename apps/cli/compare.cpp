@@ -84,7 +84,7 @@ int run(const CompareCliOptions& o) {
       } catch (const Error& e) {
         // the paper's rules may have no answer where the planner's extensions do: a row without a plan
         if (e.category() != ErrorCategory::infeasible || !po.paper_strict) throw;
-        failures.push_back(name + ": " + e.message());
+        failures.push_back(name + ": " + e.message().substr(0, e.message().find('\n')));  // its first core
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::vector<int> reported = line ? std::vector<int>{line} : o.robots;

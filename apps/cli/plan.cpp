@@ -18,7 +18,7 @@ namespace {
 
 struct PlanCliOptions {
   std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", digs = "auto", out, dot,
-                        tree = "auto", objective = "paper";
+                        tree = "auto", objective = "paper", stuck = "join";
   std::vector<double> weights;
   bool explain = false;
   LoadOptions load;
@@ -43,6 +43,7 @@ int run(PlanCliOptions o) {
   const Assembly a = load_for_cli(o.assembly, o.load, progress);
   o.plan.method = parse_method(o.method);
   o.plan.objective = parse_objective(o.objective);
+  o.plan.stuck = parse_stuck_rule(o.stuck);
   o.engine_options.kind = parse_engine(o.engine);
   o.plan.memory_budget = o.engine_options.voxel.memory_budget;  // one --memory-budget for voxels and DIG rows
   o.plan.measure = parse_blocking(o.blocking);
@@ -51,13 +52,14 @@ int run(PlanCliOptions o) {
   if (o.explain && !o.report.quiet) o.plan.explain = [](const std::string& line) { std::cout << line << "\n"; };
   o.plan.progress = progress.sink();
   const Plan plan = plan_assembly(a, o.plan, o.engine_options);
+  const Assembly& planned = planned_assembly(plan, a);  // with the stuck units joined
   progress.finish(std::to_string(plan.steps.size()) + (plan.steps.size() == 1 ? " removal" : " removals"));
   print_warnings(plan.warnings);
-  if (!o.out.empty()) write_plan_json(o.out, a, plan);
-  if (!o.dot.empty()) write_tree_dot(o.dot, a, plan);
+  if (!o.out.empty()) write_plan_json(o.out, planned, plan);
+  if (!o.dot.empty()) write_tree_dot(o.dot, planned, plan);
   if (o.report.quiet) return 0;
   if (o.explain) std::cout << "\n";
-  std::cout << plan_text(a, plan, {parse_tree_text(o.tree), screen_lines()});
+  std::cout << plan_text(planned, plan, {parse_tree_text(o.tree), screen_lines()});
   return 0;
 }
 
@@ -90,6 +92,10 @@ void add_plan_command(CLI::App& root, Commands& commands) {
                 "the paper's Algorithm 2 and validation as written, none of the planner's extensions; exit 4 where "
                 "they give no answer (docs/PAPER.md)")
       ->excludes("--lookahead");
+  app->add_option("--stuck", options->stuck,
+                  "where nothing separates some parts by straight-line motion: join (default) plans each such unit as "
+                  "one part, as --rigid would, and names it first in the report; fail exits 4 naming them")
+      ->check(CLI::IsMember({"join", "fail"}));
   app->add_option("--objective", options->objective,
                   "paper (default): each layer by the method's rule; makespan: the layer whose subtree the assembly "
                   "line finishes soonest, among every method's candidates (not in the paper)")

@@ -27,8 +27,9 @@ std::string node_label(const PlanTree& t, int node) {
 int run(const SimulateCliOptions& o) {
   const PlanTree t = read_plan_tree(o.plan);
   if (o.report.quiet) return 0;
-  std::printf("line       %s, %s plan: %zu tree nodes\n\n", t.assembly.c_str(), t.method.c_str(),
-              t.jobs.children.size());
+  std::printf("line       %s, %s plan: %zu tree nodes\n", t.assembly.c_str(), t.method.c_str(), t.jobs.children.size());
+  if (const std::string note = joined_note(o.plan); !note.empty()) std::printf("joined     %s\n", note.c_str());
+  std::printf("\n");
   std::printf("  %6s %9s %8s %8s\n", "robots", "makespan", "speedup", "actions");
   const int one = simulate_line(t.jobs, 1).makespan;
   std::vector<Schedule> schedules;

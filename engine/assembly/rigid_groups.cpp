@@ -122,7 +122,8 @@ void join_rigid_groups(Assembly& assembly, const std::vector<RigidGroup>& groups
     new_index[p] = static_cast<std::size_t>(place);
     append(joined.mesh, part.mesh);
     joined.repair.shells += part.repair.shells;
-    joined.members.push_back(part.name);
+    if (part.members.empty()) joined.members.push_back(part.name);
+    else joined.members.insert(joined.members.end(), part.members.begin(), part.members.end());
   }
   for (std::ptrdiff_t place : place_of_group) {
     Part& joined = parts[static_cast<std::size_t>(place)];
@@ -161,4 +162,26 @@ nlohmann::ordered_json rigid_groups_json(const std::vector<std::string>& names, 
 }
 
 }  // namespace detail
+
+Assembly join_parts(const Assembly& assembly, const std::vector<std::vector<std::size_t>>& units,
+                    const std::vector<std::string>& names) {
+  Assembly joined = assembly;
+  std::vector<RigidGroup> groups;
+  std::vector<int> group_of(assembly.parts.size(), -1);
+  for (std::size_t u = 0; u < units.size(); ++u) {
+    BP_CHECK(units[u].size() >= 2, internal, "a joined unit of " << units[u].size() << " part");
+    RigidGroup group;
+    group.name = names[u];
+    group.origin = "the planner";
+    for (std::size_t p : units[u]) {
+      BP_CHECK(p < assembly.parts.size() && group_of[p] < 0, internal, "part " << p << " in two joined units");
+      group_of[p] = static_cast<int>(u);
+      group.members.push_back(assembly.parts[p].name);
+    }
+    groups.push_back(std::move(group));
+  }
+  detail::join_rigid_groups(joined, groups, group_of);
+  return joined;
+}
+
 }  // namespace blockplan

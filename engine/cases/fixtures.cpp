@@ -66,6 +66,24 @@ Case sealed_box() {
   return c;
 }
 
+Case sealed_box_on_plate() {
+  Case c;
+  c.name = "sealed_box_on_plate";
+  c.description =
+      "a hollow box on a plate, a cube sealed in its cavity, a lid on top: the lid and the plate come off, the box "
+      "and the cube do not come apart";
+  c.parts.push_back({"plate", make_box({-20, -20, 0}, {80, 80, 10})});
+  TriMesh box = make_box({10, 10, 10}, {50, 50, 50});
+  TriMesh cavity = make_box({20, 20, 20}, {40, 40, 40});
+  cavity.triangles.col(1).swap(cavity.triangles.col(2));  // a cavity's faces point into it
+  append(box, cavity);
+  c.parts.push_back({"box", box});
+  c.parts.push_back({"cube", make_box({24, 24, 20}, {36, 36, 32})});  // loose on the cavity's floor
+  c.parts.push_back({"lid", make_box({10, 10, 50}, {50, 50, 55})});
+  c.liaisons = {{"plate", "box"}, {"box", "cube"}, {"box", "lid"}};
+  return c;
+}
+
 Case a_needs_b() {
   Case c;
   c.name = "a_needs_b";
@@ -132,8 +150,8 @@ Case lip_over_block() {
 }
 
 std::vector<Case> all() {
-  return {cube_notch(),     peg_blind_hole(), pin_through_hole(), block_in_slot(), sealed_box(), a_needs_b(),
-          slab_over_part(), table(),          lip_over_block()};
+  return {cube_notch(),     peg_blind_hole(), pin_through_hole(), block_in_slot(),      sealed_box(), a_needs_b(),
+          slab_over_part(), table(),          lip_over_block(),   sealed_box_on_plate()};
 }
 
 }  // namespace blockplan::fixtures

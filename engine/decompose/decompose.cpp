@@ -19,6 +19,7 @@
 #include "node_dig.hpp"
 #include "node_digs.hpp"
 #include "removal_cache.hpp"
+#include "stuck_cores.hpp"
 
 namespace blockplan {
 namespace {
@@ -28,8 +29,6 @@ using detail::Layer;
 using detail::NodeDig;
 using detail::NodeState;
 using detail::since;
-/// An infeasible node's message says why this many single parts stay, then counts the rest.
-constexpr std::size_t kRefusalsNamed = 4;
 
 /// A set as the planner's messages name it: up to eight parts.
 std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return part_set_text(a, parts, 8); }
@@ -76,6 +75,7 @@ PlanOptions effective_options(PlanOptions o) {
              "--exhaustive is a search of the makespan objective (--objective makespan)");
   }
   if (!o.paper_strict) return o;
+  o.stuck = StuckRule::fail;
   BP_CHECK(o.method == PlanMethod::blocking_reduction, usage,
            "--paper-strict is the paper's blocking reduction; it does not apply to --method " << method_name(o.method));
   BP_CHECK(!o.lookahead, usage, "--paper-strict grows sets by the paper's rule alone; it excludes --lookahead");
@@ -142,6 +142,7 @@ class Planner : private detail::SplitSource {
       }
       report("");
     }
+    if (!stuck_.empty()) throw_stuck();
     plan_.digs_per_level = digs_.take_records();
     plan_.digs = digs_.computed();
     plan_.validations = cache_.checks();
@@ -213,7 +214,7 @@ class Planner : private detail::SplitSource {
   }
 
   /// What the default planner's stages make of a node: its nuclei, DIG and layer (empty when
-  /// nothing leaves; its refusals say why).
+  /// nothing leaves).
   struct PaperLayer {
     std::vector<std::size_t> nuclei;
     std::optional<NodeDig> dig;
@@ -291,7 +292,11 @@ class Planner : private detail::SplitSource {
     } else {
       layer = paper_layer(n, o_.explain).layer;
     }
-    if (layer.empty()) fail(n, layer);
+    if (layer.empty()) {
+      // the rest of the tree is planned all the same, so that every stuck core is named at once
+      note_stuck(n);
+      return {};
+    }
     return record(n, layer);
   }
 
@@ -328,7 +333,10 @@ class Planner : private detail::SplitSource {
     return out;
   }
 
-  [[noreturn]] void no_layer(const NodeState& n) override { fail(n, paper_layer(n, nullptr).layer); }
+  [[noreturn]] void no_layer(const NodeState& n) override {
+    note_stuck(n);
+    throw_stuck();
+  }
 
   std::optional<Layer> split(const NodeState& n, const std::vector<std::size_t>& moving) override {
     auto t = Clock::now();
@@ -358,25 +366,44 @@ class Planner : private detail::SplitSource {
     return connected_pieces(graph_, parts).size();
   }
 
-  [[noreturn]] void fail(const NodeState& node, const Layer& layer) const {
-    // why each single part stays, in the pose the node was in (what a user can act on)
-    const std::vector<std::string>& refusals = layer.refusals;
-    std::ostringstream why;
-    for (std::size_t k = 0; k < refusals.size() && k < kRefusalsNamed; ++k) why << (k ? "; " : "") << refusals[k];
-    if (refusals.size() > kRefusalsNamed) why << "; and " << refusals.size() - kRefusalsNamed << " more";
-    if (o_.paper_strict)
-      BP_FAIL(infeasible, "cannot take apart node "
-                              << node.id << " " << names(a_, node.parts)
-                              << " by the paper's rules (--paper-strict): no candidate set and no "
-                                 "single part but the base leaves it: "
-                              << why.str());
-    BP_FAIL(infeasible, "cannot take apart "
-                            << names(a_, node.parts) << ": no part or group leaves it in any pose it rests in"
-                            << (node.parts.size() > detail::kBlockingGroupsUpTo
-                                    ? " (groups were searched up to " + std::to_string(detail::kBlockingGroupsUpTo) +
-                                          " parts)"
-                                    : std::string())
-                            << ": " << why.str());
+  /// The stuck cores of `n`, a node no stage splits: each tested with the stages themselves, alone
+  /// in the node's pose (stuck_cores.hpp).
+  void note_stuck(const NodeState& n) {
+    say("node " + std::to_string(n.id) + " " + names(a_, n.parts) + ": nothing leaves it; looking for its stuck cores");
+    auto stuck_alone = [&](const std::vector<std::size_t>& parts) {
+      return paper_layer(node(parts, n.gravity), nullptr).layer.empty();
+    };
+    for (std::vector<std::size_t>& unit : detail::stuck_units(n.parts, graph_, stuck_alone)) {
+      std::vector<Removal> verdicts;
+      for (std::size_t p : unit) {
+        detail::RemovalQuery q;
+        q.node = n.id;
+        q.moving = {p};
+        q.reference = without(unit, {p});
+        q.gravity = n.gravity;
+        verdicts.push_back(cache_.check(q));
+      }
+      StuckCore core;
+      core.evidence = detail::stuck_evidence(a_, unit, verdicts, core.why);
+      core.parts = std::move(unit);
+      say("  stuck core " + detail::stuck_line(a_, core.parts, core.evidence));
+      stuck_.push_back(std::move(core));
+    }
+  }
+
+  /// StuckError with one line per core found (under 200 characters each).
+  [[noreturn]] void throw_stuck() const {
+    BP_CHECK(!stuck_.empty(), infeasible,
+             "no tree the makespan search tries takes the assembly apart: try the makespan objective without "
+             "--exhaustive, or the paper's");
+    std::ostringstream message;
+    for (const StuckCore& core : stuck_)
+      message << (o_.paper_strict ? "by the paper's rules (--paper-strict), " : "")
+              << detail::stuck_line(a_, core.parts, core.evidence) << "\n";
+    message << stuck_.size() << (stuck_.size() == 1 ? " unit does" : " units do")
+            << " not come apart by straight-line motion"
+            << (o_.paper_strict ? "" : ": --stuck join (the default) plans each as one part, as --rigid would");
+    throw StuckError(message.str(), stuck_);
   }
 
   /// The layer into the plan: a child and a step per removal, in order, then the remainder.
@@ -440,6 +467,7 @@ class Planner : private detail::SplitSource {
   std::optional<detail::MakespanSearch> search_;        ///< PlanObjective::makespan
   std::optional<detail::ExhaustiveSearch> exhaustive_;  ///< MakespanOptions::exhaustive
   std::size_t apart_ = 0;                               ///< parts standing alone so far, for progress
+  std::vector<StuckCore> stuck_;                        ///< the cores of the nodes nothing splits
 };
 
 }  // namespace
@@ -473,6 +501,14 @@ Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph
                              const PlanOptions& options) {
   return Planner(assembly, graph, engine, options).run();
 }
+
+StuckRule parse_stuck_rule(const std::string& name) {
+  if (name == "join") return StuckRule::join;
+  if (name == "fail") return StuckRule::fail;
+  BP_FAIL(usage, "unknown stuck rule '" << name << "' (use join or fail)");
+}
+
+const char* stuck_rule_name(StuckRule rule) { return rule == StuckRule::join ? "join" : "fail"; }
 
 DigRecords parse_dig_records(const std::string& name) {
   if (name == "auto") return DigRecords::automatic;

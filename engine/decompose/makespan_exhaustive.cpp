@@ -116,6 +116,16 @@ void ExhaustiveSearch::choose(const NodeKey& key, int entry) {
   choose(s.rest, e.rest);
 }
 
+void ExhaustiveSearch::no_tree() {
+  // the smallest subassembly that no split takes apart holds the knot: its stuck cores, as the
+  // planner finds them
+  const NodeKey* smallest = nullptr;
+  for (const auto& [key, solved] : nodes_)
+    if (solved.front.empty() && (!smallest || key.first.size() < smallest->first.size())) smallest = &key;
+  if (smallest)
+    source_.no_layer(source_.node(smallest->first, {smallest->second[0], smallest->second[1], smallest->second[2]}));
+}
+
 const Layer& ExhaustiveSearch::layer(const NodeState& node) {
   if (node.parts.size() <= 1) return leaf_;
   if (!searched_) {
@@ -125,6 +135,7 @@ const Layer& ExhaustiveSearch::layer(const NodeState& node) {
                                                            << "each subassembly is checked), not "
                                                            << node.parts.size());
     const Node& root = solve(node);
+    if (root.front.empty()) no_tree();
     BP_CHECK(!root.front.empty(), infeasible,
              "no tree of two-way splits takes apart " << names_(node.parts)
                                                       << ": try the makespan objective without --exhaustive");

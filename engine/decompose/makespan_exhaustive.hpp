@@ -26,7 +26,7 @@ class ExhaustiveSearch {
                    std::function<std::string(const std::vector<std::size_t>&)> names);
 
   /// The layer of `node` in the optimal tree. The first call is the root (it runs the search; Error
-  /// limit above kExhaustiveUpTo parts, infeasible when no tree of two-way splits exists); later
+  /// limit above kExhaustiveUpTo parts, StuckError when no tree of two-way splits exists); later
   /// calls ask for nodes of that tree.
   const Layer& layer(const NodeState& node);
 
@@ -47,6 +47,8 @@ class ExhaustiveSearch {
   const Node& solve(const NodeState& node);
   JobTree jobs(const NodeKey& key, int entry) const;
   void choose(const NodeKey& key, int entry);
+  /// No tree exists: the stuck cores of the smallest subassembly without one (SplitSource::no_layer).
+  void no_tree();
 
   SplitSource& source_;
   int robots_;

@@ -1,8 +1,11 @@
 #include "blockplan/pipeline.hpp"
 
+#include <algorithm>
+
 #include "blockplan/contact.hpp"
 #include "blockplan/voxel.hpp"
 #include "elapsed.hpp"
+#include "stuck_cores.hpp"
 
 namespace blockplan {
 
@@ -37,7 +40,10 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
   return setup;
 }
 
-Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const EngineOptions& engine_options) {
+namespace {
+
+/// Contacts, engine, planner: one plan of `assembly` as it is.
+Plan plan_once(const Assembly& assembly, const PlanOptions& options, const EngineOptions& engine_options) {
   const auto start = Clock::now();
   const auto report = [&options](const ProgressEvent& event) {
     if (options.progress) options.progress(event);
@@ -73,6 +79,74 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const E
   plan.timings.engine = engine;
   plan.timings.total = since(start);
   return plan;
+}
+
+/// The units joined so far, as parts of the given assembly, with what was found on each.
+struct Joins {
+  std::vector<std::vector<std::size_t>> units;  ///< sorted part indices of the given assembly
+  std::vector<StuckCore> found;                 ///< why and evidence of each unit
+  std::vector<std::string> names;
+
+  /// Adds the cores of a plan of `joined` (this far joined from `given`): a core holding a unit
+  /// found before takes it in.
+  void add(const Assembly& given, const Assembly& joined, const std::vector<StuckCore>& cores) {
+    // each part of the joined assembly as parts of the given one
+    std::vector<std::vector<std::size_t>> given_parts(joined.parts.size());
+    for (std::size_t p = 0; p < joined.parts.size(); ++p) {
+      const auto unit = std::find(names.begin(), names.end(), joined.parts[p].name);
+      if (unit != names.end()) given_parts[p] = units[static_cast<std::size_t>(unit - names.begin())];
+      else given_parts[p] = {static_cast<std::size_t>(given.find_part(joined.parts[p].name))};
+    }
+    for (const StuckCore& core : cores) {
+      std::vector<std::size_t> unit;
+      for (std::size_t p : core.parts) {
+        unit.insert(unit.end(), given_parts[p].begin(), given_parts[p].end());
+        const auto before = std::find(names.begin(), names.end(), joined.parts[p].name);
+        if (before == names.end()) continue;
+        const std::size_t k = static_cast<std::size_t>(before - names.begin());
+        units.erase(units.begin() + static_cast<std::ptrdiff_t>(k));
+        found.erase(found.begin() + static_cast<std::ptrdiff_t>(k));
+        names.erase(names.begin() + static_cast<std::ptrdiff_t>(k));
+      }
+      std::sort(unit.begin(), unit.end());
+      names.push_back(detail::unit_name(given, unit, names));
+      units.push_back(std::move(unit));
+      found.push_back(core);
+    }
+  }
+
+  std::vector<JoinedUnit> records(const Assembly& given) const {
+    std::vector<JoinedUnit> out;
+    for (std::size_t k = 0; k < units.size(); ++k)
+      out.push_back({names[k], detail::loaded_names(given, units[k]), found[k].why, found[k].evidence});
+    return out;
+  }
+};
+
+}  // namespace
+
+Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const EngineOptions& engine_options) {
+  const auto start = Clock::now();
+  Joins joins;
+  std::shared_ptr<const Assembly> joined;
+  for (std::size_t round = 0;; ++round) {
+    const Assembly& planned = joined ? *joined : assembly;
+    try {
+      Plan plan = plan_once(planned, options, engine_options);
+      plan.joined = joins.records(assembly);
+      plan.assembly = joined;
+      plan.timings.total = since(start);
+      return plan;
+    } catch (const StuckError& e) {
+      // each round joins at least two parts into one, so the rounds end
+      if (options.stuck == StuckRule::fail || options.paper_strict || round >= kJoinRoundsUpTo) throw;
+      joins.add(assembly, planned, e.cores());
+      joined = std::make_shared<const Assembly>(join_parts(assembly, joins.units, joins.names));
+      if (options.progress)
+        options.progress(
+            {"planning", 0, 0, "", std::to_string(joins.units.size()) + " stuck units joined, planning again"});
+    }
+  }
 }
 
 }  // namespace blockplan

@@ -9,6 +9,7 @@
 
 #include "../assembly/rigid_join.hpp"
 #include "blockplan/error.hpp"
+#include "stuck_cores.hpp"
 
 namespace blockplan {
 namespace {
@@ -75,6 +76,13 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
   for (const Part& p : a.parts)
     if (!p.members.empty()) rigid.push_back({{"name", p.name}, {"parts", p.members}});
   if (!rigid.empty()) out["rigid"] = rigid;
+  // which of them the planner joined, and why: verify and the pictures say so
+  if (!plan.joined.empty()) {
+    json joined = json::array();
+    for (const JoinedUnit& u : plan.joined)
+      joined.push_back({{"name", u.name}, {"parts", u.parts}, {"why", u.why}, {"evidence", u.evidence}});
+    out["joined"] = joined;
+  }
   json nodes = json::array();
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
     const TreeNode& n = plan.nodes[id];
@@ -283,13 +291,33 @@ std::size_t line_count(const std::string& text) {
 
 }  // namespace
 
+std::string joined_text(const Assembly& a, const Plan& plan) {
+  if (plan.joined.empty()) return {};
+  std::ostringstream s;
+  const std::size_t n = plan.joined.size();
+  s << n << (n == 1 ? " unit" : " units") << " could not be taken apart by straight-line motion and "
+    << (n == 1 ? "is" : "are") << " planned as one part" << (n == 1 ? ":\n" : " each:\n");
+  const std::vector<std::size_t> all_parts = [&] {
+    std::vector<std::size_t> v(a.parts.size());
+    for (std::size_t p = 0; p < v.size(); ++p) v[p] = p;
+    return v;
+  }();
+  const std::vector<std::string> loaded = detail::loaded_names(a, all_parts);
+  for (const JoinedUnit& u : plan.joined)
+    s << "  " << detail::stuck_line(u.parts, u.evidence) << "\n    "
+      << detail::rigid_option_text(u.name, u.parts, loaded) << "\n";
+  return s.str();
+}
+
 std::string plan_text(const Assembly& a, const Plan& plan, const PlanTextOptions& options) {
   std::ostringstream s;
+  s << joined_text(a, plan);
   int depth = 0;
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) depth = std::max(depth, depth_of(plan, static_cast<int>(id)));
   char line[256];
-  std::snprintf(line, sizeof line, "plan       %s, %zu parts: %zu removals, tree depth %d; %s engine at %.4g %s",
-                a.name.c_str(), a.parts.size(), plan.steps.size(), depth, engine_name(plan.engine), plan.resolution,
+  std::snprintf(line, sizeof line, "plan       %s, %zu part%s: %zu removal%s, tree depth %d; %s engine at %.4g %s",
+                a.name.c_str(), a.parts.size(), a.parts.size() == 1 ? "" : "s", plan.steps.size(),
+                plan.steps.size() == 1 ? "" : "s", depth, engine_name(plan.engine), plan.resolution,
                 units_name(a.units));
   s << line;
   if (!plan.slender.empty())
@@ -297,6 +325,8 @@ std::string plan_text(const Assembly& a, const Plan& plan, const PlanTextOptions
       << (plan.slender.size() == 1 ? " part too slender for it, traced on its mesh)"
                                    : " parts too slender for it, traced on their meshes)");
   s << "\n";
+  if (!a.gravity_chosen.empty())
+    s << "gravity    " << direction_text(a.gravity) << ", chosen by --gravity auto: " << a.gravity_chosen << "\n";
   const std::string whole = options.tree == TreeText::summary ? "" : tree_and_sequence_text(a, plan);
   const bool fits = options.tree == TreeText::full ||
                     (options.tree == TreeText::automatic && line_count(whole) <= options.screen_lines);
@@ -410,6 +440,32 @@ std::vector<RigidGroup> read_plan_rigid_groups(const std::filesystem::path& file
     const json j = read_plan_json(file);
     if (!j.contains("rigid")) return {};
     return detail::parse_rigid_groups(j["rigid"], file.string(), "rigid");
+  } catch (Error& e) {
+    throw e.with_file(file.string());
+  }
+}
+
+std::vector<JoinedUnit> read_plan_joined(const std::filesystem::path& file) {
+  try {
+    const json j = read_plan_json(file);
+    std::vector<JoinedUnit> out;
+    if (!j.contains("joined")) return out;
+    BP_CHECK(j["joined"].is_array(), input, "\"joined\" must be a list");
+    for (std::size_t k = 0; k < j["joined"].size(); ++k) {
+      const json& u = j["joined"][k];
+      const std::string at = "joined[" + std::to_string(k) + "]";
+      BP_CHECK(u.is_object() && u.contains("name") && u["name"].is_string() && u.contains("parts") &&
+                   u["parts"].is_array() && u.value("why", json()).is_string() &&
+                   u.value("evidence", json()).is_string(),
+               input, at << " must have a name, parts, why and evidence");
+      JoinedUnit unit{u["name"].get<std::string>(), {}, u["why"].get<std::string>(), u["evidence"].get<std::string>()};
+      for (const json& p : u["parts"]) {
+        BP_CHECK(p.is_string(), input, at << ".parts must hold part names");
+        unit.parts.push_back(p.get<std::string>());
+      }
+      out.push_back(std::move(unit));
+    }
+    return out;
   } catch (Error& e) {
     throw e.with_file(file.string());
   }

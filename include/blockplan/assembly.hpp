@@ -60,6 +60,9 @@ struct Assembly {
   /// declares; empty for meshes.
   std::vector<StepNode> step_tree;
   std::string step_file_units;
+  /// LoadOptions::gravity_auto: how the chosen gravity rests the assembly ("it stands on 4 parts,
+  /// 62% of its footprint"), for the report; empty when gravity was given or assumed.
+  std::string gravity_chosen;
 
   Box3 bounds() const;
   /// Index of the part called `name`, or -1.
@@ -93,6 +96,10 @@ struct LoadOptions {
   /// assembly.json they override it, with a warning where they differ.
   std::optional<Units> units;
   std::optional<Eigen::Vector3d> gravity;
+  /// `--gravity auto`: the axis-aligned gravity under which the whole assembly rests most stably
+  /// (most_stable_rest, stability.hpp), chosen by the caller once the assembly is loaded (the CLI
+  /// does); load_assembly itself keeps the assembly's own gravity.
+  bool gravity_auto = false;
   /// Collect every fault of every part into Assembly::faults instead of throwing at the first.
   bool keep_going = false;
   /// Tessellation of a STEP file's solids.
@@ -122,7 +129,12 @@ Assembly load_assembly(const std::filesystem::path& path, const LoadOptions& opt
 /// Used by load_assembly and by code that builds assemblies in memory.
 void validate_assembly(Assembly& assembly, const LoadOptions& options = {});
 
-/// The names of `parts` for messages: the first `shown`, then "… N more".
+/// `assembly` with each of `units` (disjoint sets of two or more part indices) joined into one part
+/// called `names[k]`, as a rigid group's parts are joined on loading (rigid_group.hpp): at its first
+/// part's place, its meshes side by side; a part that is itself joined brings its members.
+Assembly join_parts(const Assembly& assembly, const std::vector<std::vector<std::size_t>>& units,
+                    const std::vector<std::string>& names);
+
 /// Throws the first of `assembly.faults` as Error(input), its message counting the others; nothing
 /// when there are none.
 void throw_first_fault(const Assembly& assembly);

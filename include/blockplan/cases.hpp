@@ -42,6 +42,10 @@ Case pin_through_hole();
 Case block_in_slot();
 /// A block filling the sealed cavity of a box: 0 DOF, no disassembly exists.
 Case sealed_box();
+/// A hollow box (40 mm, a 20 mm cavity) on a plate, a 12 mm cube loose in its sealed cavity, a lid
+/// on the box: the lid lifts off, the box with the cube leaves the plate, and nothing separates the
+/// box and the cube (the one stuck core).
+Case sealed_box_on_plate();
 /// Paper Fig. 7: part A enclosed by cup B on a base. A alone is locked; {A, B} leaves upward.
 Case a_needs_b();
 /// A 10 mm cube on a plate, a wide slab of thickness t whose underside is h above the cube's

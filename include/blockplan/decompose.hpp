@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "blockplan/blocking.hpp"
+#include "blockplan/error.hpp"
 #include "blockplan/nuclei.hpp"
 #include "blockplan/plan.hpp"
 #include "blockplan/progress.hpp"
@@ -75,6 +76,36 @@ enum class DigRecords { automatic, none, root, all };
 constexpr std::size_t kDigRecordsUpTo = 200;
 DigRecords parse_dig_records(const std::string& name);  ///< "auto" | "none" | "root" | "all"
 
+/// What the planner does with a subassembly that no stage takes apart (layer.hpp's stages, every
+/// pose, held steps): it finds the node's minimal stuck cores (stuck_cores.hpp).
+enum class StuckRule {
+  join,  ///< plan each core as one part, as --rigid would, and plan again: a complete plan
+  fail,  ///< Error(infeasible), one line per core (StuckError)
+};
+StuckRule parse_stuck_rule(const std::string& name);  ///< "join" | "fail"
+const char* stuck_rule_name(StuckRule rule);
+
+/// Parts of a node that nothing the planner tries separates, once the rest of the node has left:
+/// a stuck pair of touching parts, or the union of such pairs sharing parts; where no pair is
+/// stuck, the node less every part whose absence leaves it stuck (stuck_cores.hpp).
+struct StuckCore {
+  std::vector<std::size_t> parts;  ///< sorted, indices into the assembly planned
+  std::string why;                 ///< as JoinedUnit::why
+  std::string evidence;            ///< as JoinedUnit::evidence
+};
+
+/// Error(infeasible) of a plan that met stuck cores: the message has one line per core (under 200
+/// characters each), and the cores themselves are here for plan_assembly to join.
+class StuckError : public Error {
+ public:
+  StuckError(const std::string& message, std::vector<StuckCore> cores)
+      : Error(ErrorCategory::infeasible, message), cores_(std::move(cores)) {}
+  const std::vector<StuckCore>& cores() const { return cores_; }
+
+ private:
+  std::vector<StuckCore> cores_;
+};
+
 struct PlanOptions {
   PlanMethod method = PlanMethod::blocking_reduction;
   BlockingMeasure measure = BlockingMeasure::shell;
@@ -94,6 +125,9 @@ struct PlanOptions {
   /// (Error infeasible) naming the subassembly. Blocking reduction only.
   bool paper_strict = false;
   PlanObjective objective = PlanObjective::paper;
+  /// plan_blocking_reduction always throws StuckError at stuck cores; plan_assembly joins them
+  /// (StuckRule::join) and plans again. paper_strict implies StuckRule::fail.
+  StuckRule stuck = StuckRule::join;
   MakespanOptions makespan;  ///< PlanObjective::makespan; blocking reduction only, not with paper_strict
   RemovalOptions removal;
   /// Refuse (Error limit) a DIG whose rows would take more than this many bytes (DigOptions); 0:
@@ -114,8 +148,8 @@ struct PlanOptions {
   ProgressSink progress;
 };
 
-/// Plans with the given contacts and engine. Throws Error(infeasible) naming the parts that stay
-/// locked when a subassembly cannot be taken apart at all.
+/// Plans with the given contacts and engine. Throws StuckError naming the stuck cores when a
+/// subassembly cannot be taken apart at all (after planning every other node it can).
 Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
                              const PlanOptions& options = {});
 

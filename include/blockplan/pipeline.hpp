@@ -41,7 +41,12 @@ struct EngineOptions {
   bool confirm_exact = true;
 };
 
-/// Finds the contacts, builds the engine and plans; the timings include both.
+/// Finds the contacts, builds the engine and plans; the timings include both. Where a subassembly
+/// does not come apart (StuckError), PlanOptions::stuck says what follows: StuckRule::join joins
+/// its stuck cores into one part each and plans the assembly so joined again, from its contacts
+/// on, so that the plan is the one `--rigid` would give (Plan::joined, Plan::assembly); up to
+/// kJoinRoundsUpTo rounds, each joining at least two parts. StuckRule::fail throws the StuckError.
 Plan plan_assembly(const Assembly& assembly, const PlanOptions& options = {}, const EngineOptions& engine = {});
+constexpr std::size_t kJoinRoundsUpTo = 16;
 
 }  // namespace blockplan

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -50,6 +51,17 @@ struct LevelDigRecord {
   std::vector<std::tuple<std::size_t, std::size_t, double>> entries;
 };
 
+/// Parts the planner joined into one because nothing it tries separates them (PlanOptions::stuck):
+/// planned, swept and drawn as one part, exactly as `--rigid` joins a group.
+struct JoinedUnit {
+  std::string name;                ///< the joined part's name in the plan
+  std::vector<std::string> parts;  ///< its parts as loaded (a rigid group's members in its place)
+  /// "interlocked": every part of it runs into the rest of it along every tried direction, or has
+  /// none; "unsupported": what would leave it makes the rest fall; "floor": free only into the floor
+  std::string why;
+  std::string evidence;  ///< a few words: which part meets which, how soon
+};
+
 struct PlanTimings {
   double contacts = 0, engine = 0, dig = 0, identify = 0, validate = 0, total = 0;  ///< seconds
 };
@@ -75,7 +87,16 @@ struct Plan {
   /// like `sweeps`, it depends on the thread count (a batch of directions may sweep past the first
   /// free one)
   std::size_t sweeps_remembered = 0;
+  /// The units joined because nothing separates them (PlanOptions::stuck), and the assembly with
+  /// them joined, which the plan's part indices refer to; empty and null when none was.
+  std::vector<JoinedUnit> joined;
+  std::shared_ptr<const Assembly> assembly;
 };
+
+/// The assembly `plan` is a plan of: Plan::assembly when it joined units, else `given`.
+inline const Assembly& planned_assembly(const Plan& plan, const Assembly& given) {
+  return plan.assembly ? *plan.assembly : given;
+}
 
 /// What step `k` of the plan leaves behind: its parent's parts less the sets of the parent's
 /// earlier steps and its own, sorted.

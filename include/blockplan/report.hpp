@@ -36,8 +36,13 @@ struct PlanTextOptions {
   std::size_t screen_lines = 50;  ///< lines of tree and sequence that still count as a screenful
 };
 
-/// A readable account: the tree with each removal and the assembly sequence (or, beyond a screenful,
-/// a summary of the tree), the assembly line's makespans on 1–3 robots, the timings.
+/// The units the plan joined (Plan::joined), as the report's first lines: how many, then for each
+/// its parts and why, and the `--rigid` option that joins it on loading. Empty when none.
+std::string joined_text(const Assembly& assembly, const Plan& plan);
+
+/// A readable account: the joined units first (joined_text), the tree with each removal and the
+/// assembly sequence (or, beyond a screenful, a summary of the tree), the assembly line's makespans
+/// on 1–3 robots, the timings.
 std::string plan_text(const Assembly& assembly, const Plan& plan, const PlanTextOptions& options = {});
 
 /// One step as read from a plan.json: part names and the motion, nothing else.
@@ -68,6 +73,9 @@ std::vector<PlanStep> plan_steps(const Assembly& assembly, const Plan& plan);
 /// The rigid groups the plan in `file` was made with (plan.json "rigid"; none in plans without it),
 /// to load its assembly as the planner did. Error(input) naming the file when malformed.
 std::vector<RigidGroup> read_plan_rigid_groups(const std::filesystem::path& file);
+/// The units the plan in `file` joined because nothing separated them (plan.json "joined"; none in
+/// plans without it). Error(input) naming the file when malformed.
+std::vector<JoinedUnit> read_plan_joined(const std::filesystem::path& file);
 
 /// Reads the steps of `file`. Throws Error(input) naming the file for malformed JSON, a wrong
 /// format version or missing fields.

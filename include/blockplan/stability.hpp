@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "blockplan/assembly.hpp"
@@ -73,5 +74,39 @@ struct RestingPose {
 /// by more than `tolerance`. Ordered by the gravity vector (deterministic).
 std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,
                                        double tolerance);
+
+/// How the whole assembly, taken as one rigid body, rests under one axis-aligned gravity: what
+/// tells a Y-up CAD export (standing on a few small parts, or not at all) from its upright pose.
+struct AxisRest {
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  Support support;
+  double footprint_fraction = 0;   ///< the support polygon's area over the bounds' area across gravity
+  std::size_t parts_on_floor = 0;  ///< parts with a vertex on the floor
+  double centre_height = 0;        ///< of the centre of mass over the floor (model units)
+};
+
+/// The six axis-aligned rests of every part of `assembly`, in the order −z, −y, −x, +z, +y, +x: the
+/// up axes CAD systems export with first (Z-up, Y-up).
+std::vector<AxisRest> axis_rests(const Assembly& assembly, double tolerance);
+
+/// The rest `--gravity auto` takes: the first of `rests` (axis_rests' order) that stands on at least
+/// a third of its footprint, so that a table stays on its legs; where none does, the most stable:
+/// a stable one first, then the largest footprint_fraction (to within 1%), then the lowest centre
+/// of mass, the first of equals.
+const AxisRest& most_stable_rest(const std::vector<AxisRest>& rests);
+
+/// How the whole assembly rests under its own gravity (Assembly::gravity, axis-aligned or not).
+AxisRest own_rest(const Assembly& assembly, double tolerance);
+/// A poor rest: it does not stand, or stands on under a tenth of its footprint (a few dowels).
+bool poor_rest(const AxisRest& rest);
+
+/// How the assembly rests under its own gravity, for a warning: when it does not stand, or stands
+/// on under a tenth of its footprint, while the rest --gravity auto would take (most_stable_rest of
+/// `rests`) stands on at least a third of it and three times as much, the sentence that says so and
+/// which --gravity to pass; empty otherwise.
+std::string gravity_hint(const Assembly& assembly, const std::vector<AxisRest>& rests, double tolerance);
+
+/// "on 4 parts, 62% of its footprint" (or "it does not stand").
+std::string rest_text(const AxisRest& rest);
 
 }  // namespace blockplan
