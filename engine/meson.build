@@ -55,6 +55,7 @@ engine_sources = files(
   'assembly/box_sweep.cpp',
   'assembly/overlap.cpp',
   'assembly/rigid_groups.cpp',
+  'assembly/step_isolated.cpp',
   'blocking/blocking.cpp',
   'check/sampled_sweep.cpp',
   'geometry/axis_runs.cpp', 'geometry/geometry_engine.cpp', 'geometry/voxel_engine.cpp',

@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
 
 #include "blockplan/assembly.hpp"
@@ -373,4 +374,59 @@ TEST_CASE("STEP: a 1,000-part file of instanced rows reads with every placement 
   std::set<std::string> names;
   for (const Part& p : a.parts) names.insert(p.name);
   CHECK(names.size() == 1000);
+}
+
+TEST_CASE("STEP: damaged copies of AS1 end in exit 0 or 3 with one line, never a crash") {
+  // as a file damaged in a mail gateway or a half-finished download: 5 to 300 bytes replaced by
+  // STEP punctuation and digits. OpenCASCADE dereferences what such entities leave null (most of
+  // these crashed blockplan with a segmentation fault when it read STEP in its own process)
+  const fs::path as1 = fs::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / "as1" / "as1_pe_203.stp";
+  const std::string original = test::read_text(as1);
+  const std::string alphabet = "0123456789(),#=;.E-";
+  const fs::path dir = test::scratch("step_damaged");
+  std::mt19937_64 rng(203);
+  int refused = 0;
+  for (int copy = 0; copy < 20; ++copy) {
+    std::string bytes = original;
+    const std::size_t changes = 5 + rng() % 296;
+    for (std::size_t k = 0; k < changes; ++k) bytes[rng() % bytes.size()] = alphabet[rng() % alphabet.size()];
+    const fs::path file = dir / ("damaged" + std::to_string(copy) + ".stp");
+    test::write_text(file, bytes);
+    const auto r = test::run_cli("info " + file.string() + " -q", "step_damaged");
+    CAPTURE(copy);
+    CAPTURE(r.err);
+    CHECK((r.exit_code == 0 || r.exit_code == 3));
+    if (r.exit_code == 3) {
+      ++refused;
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+      CHECK(r.err.rfind("blockplan: input error: " + file.string() + ": ", 0) == 0);
+    }
+  }
+  CHECK(refused >= 10);  // the damage is real: most copies are refused
+  // a reader that takes too long or needs too much memory is stopped, and says so
+  StepReadOptions hurried;
+  hurried.time_limit_s = 0.01;
+  CHECK_THROWS_WITH_AS(read_step(as1, hurried), doctest::Contains("OpenCASCADE took more than 0.01 s"), Error);
+  StepReadOptions starved;
+  starved.memory_limit = std::size_t{48} << 20;
+  try {
+    read_step(as1, starved);
+  } catch (const Error& e) {
+    CHECK((e.category() == ErrorCategory::input || e.category() == ErrorCategory::limit));
+  }
+  // the child's answer is the model read in this process, to the byte
+  StepReadOptions here;
+  here.isolate = false;
+  const StepModel own = read_step(as1, here), isolated = read_step(as1);
+  CHECK(own.name == isolated.name);
+  CHECK(own.file_units == isolated.file_units);
+  CHECK(own.tree.size() == isolated.tree.size());
+  CHECK(own.shapes.size() == isolated.shapes.size());
+  REQUIRE(own.parts.size() == isolated.parts.size());
+  for (std::size_t k = 0; k < own.parts.size(); ++k) {
+    CHECK(own.parts[k].name == isolated.parts[k].name);
+    CHECK(own.parts[k].placement.matrix() == isolated.parts[k].placement.matrix());
+    CHECK(own.parts[k].mesh.vertices == isolated.parts[k].mesh.vertices);
+    CHECK(own.parts[k].mesh.triangles == isolated.parts[k].mesh.triangles);
+  }
 }

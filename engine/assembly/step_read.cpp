@@ -43,6 +43,7 @@
 #include <tuple>
 
 #include "blockplan/error.hpp"
+#include "step_isolated.hpp"
 
 namespace blockplan {
 namespace fs = std::filesystem;
@@ -384,6 +385,7 @@ StepModel read_step(const fs::path& path, const StepReadOptions& options) {
   std::error_code ec;
   BP_CHECK(fs::is_regular_file(path, ec), input, "cannot open for reading");
   BP_CHECK(looks_like_step(path), input, "not a STEP file: it does not begin with the STEP header \"ISO-10303-21;\"");
+  if (options.isolate) return detail::read_step_isolated(path, options);
   silence_messenger();
   StepModel model;
   try {

@@ -21,6 +21,13 @@ struct StepReadOptions {
   /// (OpenCASCADE's default, 0.5: a full circle in at least 13 segments, finer where the linear
   /// deflection asks for more).
   double angular_deflection = 0.5;
+  /// Read in a child process, so that OpenCASCADE failing on a damaged file (it dereferences what a
+  /// corrupt entity left null) ends in Error(input), never in a crash of blockplan; the child gets
+  /// `time_limit_s` seconds and `memory_limit` bytes of address space (0: half the RAM; none in
+  /// sanitizer builds, whose shadow memory needs the whole space). Off: read in this process.
+  bool isolate = true;
+  double time_limit_s = 900;
+  std::size_t memory_limit = 0;
 };
 
 /// One node of the STEP instance tree as read: an instance of a sub-assembly, of a part, or a solid
@@ -70,9 +77,10 @@ bool is_step_file(const std::filesystem::path& path);
 bool looks_like_step(const std::filesystem::path& path);
 
 /// Reads and tessellates `path`. Throws Error(input) naming the file for: a file that cannot be
-/// read or is not STEP, a file whose instance tree cannot be transferred or has a cycle, and a file
-/// with no solid (naming the unsupported entity types when there are any). Leaves without a solid are kept in `tree`
-/// with the reason they were skipped.
+/// read or is not STEP, a file whose instance tree cannot be transferred or has a cycle, a file
+/// with no solid (naming the unsupported entity types when there are any), and a file on which
+/// OpenCASCADE crashed, ran out of time or of memory (StepReadOptions::isolate). Leaves without a
+/// solid are kept in `tree` with the reason they were skipped.
 StepModel read_step(const std::filesystem::path& path, const StepReadOptions& options = {});
 
 }  // namespace blockplan

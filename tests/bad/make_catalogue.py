@@ -194,6 +194,18 @@ def step_cases():
     cycle = (step_product(10, "outer") + step_product(20, "inner") +
              "#30=NEXT_ASSEMBLY_USAGE_OCCURRENCE('1','','',#12,#22,$);\n"
              "#31=NEXT_ASSEMBLY_USAGE_OCCURRENCE('2','','',#22,#12,$);\n")
+    # AS1 damaged as a mail gateway damages files: 5 to 300 bytes replaced by STEP punctuation and
+    # digits (random.Random(1)); OpenCASCADE dereferences a null direction left by a damaged entity
+    import random
+    as1 = bytearray((HERE.parent.parent / "data" / "real-cad" / "as1" / "as1_pe_203.stp").read_bytes())
+    r = random.Random(1)
+    for _ in range(r.randint(5, 300)):
+        as1[r.randrange(len(as1))] = b"0123456789(),#=;.E-"[r.randrange(19)]
+    write("step_damaged", {"model.step": bytes(as1)}, info, 3,
+          ["model.step: OpenCASCADE crashed reading the STEP file (SIGSEGV): the file is damaged, or holds an entity "
+           "it cannot read"],
+          "AS1 with bytes replaced by STEP punctuation and digits: OpenCASCADE dereferences what a damaged entity "
+          "left null; the child process that read it dies, blockplan does not")
     write("step_instance_cycle", {"model.step": STEP_HEAD.format(what="two products, each a component of the other") + cycle + STEP_TAIL},
           info, 3, ["model.step", "the instance tree has a cycle", "contains itself"],
           "two assemblies, each listing the other as a component")
@@ -335,9 +347,12 @@ def main():
     write("sealed_part", {"assembly.json": assembly("sealed_part", ["box", "content"]),
                           "meshes/box.stl": stl_ascii(shell, "box"),
                           "meshes/content.stl": stl_ascii(box((12, 12, 10), (28, 28, 20)), "content")},
-          "plan {dir}", 4, ["cannot take apart {box, content}", "{content} is blocked", "it meets 'box'",
-                            "removing {box} leaves {content} unable to stand"],
-          "a block loose in a sealed cavity: blocked every way out, and the box cannot leave it without it falling")
+          "plan {dir} --stuck fail", 4, ["{box, content}: 'content' is blocked along all",
+                                          "tried directions, first by 'box' after",
+                                          "1 unit does not come apart by straight-line motion",
+                                          "--stuck join (the default) plans each as one part"],
+          "a block loose in a sealed cavity, stuck cores refused: blocked every way out; one short line for the core, "
+          "one that says what --stuck join does", lines=2)
     doc = assembly("unknown_units", ["plate", "block"], units="furlongs")
     write("unknown_units", two("unknown_units", doc=doc), info, 3, ["unknown units 'furlongs'"], "units blockplan does not know")
 

@@ -5,7 +5,7 @@
 # so the repo's corpus is only read. libFuzzer's own exit code for a finding is 77, which meson counts
 # as a skip, so -error_exitcode=1 makes a finding a failure; -seed=1 makes a run repeatable.
 fuzz_seconds = get_option('fuzz_seconds')
-foreach target : ['assembly_json', 'mesh', 'pipeline']
+foreach target : ['assembly_json', 'mesh', 'pipeline', 'step']
   exe = executable('fuzz_' + target, 'fuzz_' + target + '.cpp',
     dependencies : [blockplan_dep],
     cpp_args : ['-fsanitize=fuzzer'],
