@@ -141,10 +141,11 @@ TEST_CASE("generator: part counts within 10%, valid, touching parts share no vox
 
 TEST_CASE("generator: frames are lattices of cube cells sharing beams, every part locked alone") {
   // blocks at the (nx+1)(ny+1)(nz+1) nodes, a beam on every cell edge: the lattice nearest the count
-  for (auto [wanted, parts] : {std::pair{20, 20}, {81, 81}, {150, 152}, {500, 497}}) {
+  for (const std::pair<int, int>& size : {std::pair{20, 20}, {81, 81}, {150, 152}, {500, 497}}) {
+    const int wanted = size.first;  // a structured binding cannot be captured (clang 14, C++17)
     CAPTURE(wanted);
     const Case c = generate({GeneratedKind::frame, wanted, 1});
-    CHECK(c.parts.size() == static_cast<std::size_t>(parts));
+    CHECK(c.parts.size() == static_cast<std::size_t>(size.second));
     check_valid(c);
     CHECK_FALSE(comes_apart_upward(assembly_of(c), 1.0));  // nothing leaves alone: only groups do
   }
