@@ -77,44 +77,6 @@ inline bool gives_a_cause(const blockplan::Assembly& a, const std::string& m) {
          has("alone or in a group");
 }
 
-/// The part sets of `plan`'s joined units that come apart after all: a connected proper subset that
-/// leaves the rest of its unit by the exact engine (held where one part is left), in the given
-/// gravity or any stable resting pose of the unit. Empty: every unit is truly stuck.
-inline std::vector<std::string> separable_units(const blockplan::Assembly& given, const blockplan::Plan& plan) {
-  using namespace blockplan;
-  std::vector<std::string> out;
-  if (plan.joined.empty()) return out;
-  const LiaisonGraph graph = find_contacts(given);
-  const auto exact = make_exact_engine(given);
-  for (const JoinedUnit& u : plan.joined) {
-    // the unit's parts as loaded: a rigid group among them by its members
-    std::vector<std::size_t> unit;
-    for (std::size_t p = 0; p < given.parts.size(); ++p) {
-      const Part& part = given.parts[p];
-      const std::string& first = part.members.empty() ? part.name : part.members.front();
-      if (std::find(u.parts.begin(), u.parts.end(), first) != u.parts.end()) unit.push_back(p);
-    }
-    std::vector<Eigen::Vector3d> poses{given.gravity};
-    for (const RestingPose& pose : resting_poses(given, unit, graph.distance_tolerance)) poses.push_back(pose.gravity);
-    RemovalOptions rules;
-    rules.hold_lone_part = true;
-    for (std::size_t mask = 1; mask + 1 < (std::size_t{1} << unit.size()); ++mask) {
-      RemovalRequest q;
-      for (std::size_t k = 0; k < unit.size(); ++k) (mask >> k & 1 ? q.moving : q.reference).push_back(unit[k]);
-      if (connected_pieces(graph, q.moving).size() != 1) continue;
-      for (const Eigen::Vector3d& g : poses) {
-        q.gravity = g;
-        if (check_removal(given, graph, *exact, q, rules).removable()) {
-          out.push_back(u.name + ": " + part_set_text(given, q.moving) + " leaves it along gravity " +
-                        direction_text(g));
-          break;
-        }
-      }
-    }
-  }
-  return out;
-}
-
 /// The steps as `blockplan verify` sees them: plan.json written and read back.
 inline std::vector<blockplan::PlanStep> steps_through_file(const blockplan::Assembly& a, const blockplan::Plan& plan) {
   const std::filesystem::path file =
@@ -201,8 +163,8 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
           for (const std::string& line : v.disagreements) out.second_opinions.push_back(engine + ": " + line);
           if (!detail::same_steps(steps, detail::steps_through_file(planned, plan)))
             violate(engine + ": plan.json read back gives other steps than the plan");
-          for (const std::string& wrong : detail::separable_units(a, plan))
-            violate(engine + ": a joined unit comes apart: " + wrong);
+          for (const std::string& wrong : separable_units(a, graph, *exact, plan.joined))
+            violate(engine + ": " + wrong);
           if (!plan.joined.empty()) {
             for (const JoinedUnit& u : plan.joined) out.joined.push_back(engine + ": " + u.name);
             // refused instead, the answer says why

@@ -1,5 +1,6 @@
 // blockplan verify ASSEMBLY plan.json: replays every step with the exact engine. Exit 0: valid;
 // 1: invalid (the first invalid step is named); 3: the plan does not belong to the assembly.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -29,6 +30,23 @@ int run(const VerifyCliOptions& o) {
   const LiaisonGraph graph = find_contacts(a);
   progress.report({"exact engine"});
   const auto engine = make_exact_engine(a);
+  // a unit the planner joined must be stuck: one that hides a separable part makes the plan
+  // invalid, however well its steps replay
+  if (const std::vector<JoinedUnit> joined = read_plan_joined(o.plan); !joined.empty()) {
+    progress.report({"joined units"});
+    LoadOptions apart = o.load;
+    for (const RigidGroup& g : read_plan_rigid_groups(o.plan))
+      if (std::none_of(joined.begin(), joined.end(), [&](const JoinedUnit& u) { return u.name == g.name; }))
+        apart.rigid.push_back(g);
+    const Assembly whole = load_assembly(o.assembly, apart);
+    const LiaisonGraph whole_graph = find_contacts(whole);
+    const std::vector<std::string> wrong = separable_units(whole, whole_graph, *make_exact_engine(whole), joined);
+    if (!wrong.empty()) {
+      progress.finish("invalid: a joined unit comes apart");
+      if (!o.report.quiet) std::printf("invalid: %s\n", wrong.front().c_str());
+      return 1;
+    }
+  }
   const Verdict v = [&] {
     try {
       return verify_plan(a, graph, *engine, steps, o.removal, progress.sink());

@@ -99,4 +99,70 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
   return {true, -1, "", static_cast<int>(steps.size()), std::move(disagreements)};
 }
 
+namespace {
+
+/// The parts of `assembly` a unit's loaded names make up: a rigid group by its members.
+std::vector<std::size_t> unit_parts(const Assembly& assembly, const JoinedUnit& unit) {
+  std::vector<std::size_t> out;
+  for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
+    const Part& part = assembly.parts[p];
+    const std::string& first = part.members.empty() ? part.name : part.members.front();
+    if (std::find(unit.parts.begin(), unit.parts.end(), first) != unit.parts.end()) out.push_back(p);
+  }
+  return out;
+}
+
+/// The sets tried leaving a unit: every connected proper subset, or each single part of a large one.
+std::vector<std::vector<std::size_t>> leaving_sets(const LiaisonGraph& graph, const std::vector<std::size_t>& unit) {
+  std::vector<std::vector<std::size_t>> out;
+  if (unit.size() > kSeparableUpTo) {
+    for (std::size_t p : unit) out.push_back({p});
+    return out;
+  }
+  for (std::size_t mask = 1; mask + 1 < (std::size_t{1} << unit.size()); ++mask) {
+    std::vector<std::size_t> S;
+    for (std::size_t k = 0; k < unit.size(); ++k)
+      if (mask >> k & 1) S.push_back(unit[k]);
+    if (connected_pieces(graph, S).size() == 1) out.push_back(std::move(S));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> separable_units(const Assembly& assembly, const LiaisonGraph& graph,
+                                         const GeometryEngine& exact, const std::vector<JoinedUnit>& units) {
+  std::vector<std::string> out;
+  for (const JoinedUnit& u : units) {
+    const std::vector<std::size_t> unit = unit_parts(assembly, u);
+    if (unit.size() < 2) {
+      out.push_back("joined unit '" + u.name + "' does not name two parts of " + assembly.name);
+      continue;
+    }
+    std::vector<Eigen::Vector3d> poses{assembly.gravity};
+    for (const RestingPose& pose : resting_poses(assembly, unit, removal_tolerance({}, graph, assembly)))
+      poses.push_back(pose.gravity);
+    RemovalOptions rules;
+    rules.hold_lone_part = true;
+    bool separable = false;
+    for (const std::vector<std::size_t>& S : leaving_sets(graph, unit)) {
+      RemovalRequest q;
+      q.moving = S;
+      q.reference = without(unit, S);
+      for (const Eigen::Vector3d& g : poses) {
+        q.gravity = g;
+        const Removal r = check_removal(assembly, graph, exact, q, rules);
+        if (!r.removable()) continue;
+        out.push_back("joined unit '" + u.name + "' hides a separable part: " + part_set_text(assembly, S) +
+                      " leaves the rest of it along " + direction_text(r.direction) + " (gravity " + direction_text(g) +
+                      ")");
+        separable = true;
+        break;
+      }
+      if (separable) break;
+    }
+  }
+  return out;
+}
+
 }  // namespace blockplan

@@ -36,4 +36,14 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
                     const std::vector<PlanStep>& steps, const RemovalOptions& options = {},
                     const ProgressSink& progress = {});
 
+/// The units a plan joined because nothing separated them (Plan::joined, plan.json "joined"), checked
+/// on `assembly` loaded without them: a connected proper subset of a unit that leaves the rest of it
+/// (exact engine, the one part left held where one is) in the assembly's gravity or any stable
+/// resting pose of the unit hides a separable part. One line for each such unit, naming the set and
+/// the pose; empty when every unit is stuck. Units of more than kSeparableUpTo parts are checked
+/// part by part (each part leaving the rest).
+std::vector<std::string> separable_units(const Assembly& assembly, const LiaisonGraph& graph,
+                                         const GeometryEngine& exact, const std::vector<JoinedUnit>& units);
+constexpr std::size_t kSeparableUpTo = 12;
+
 }  // namespace blockplan

@@ -3,7 +3,7 @@
 and case.json with the command to run ({dir}: the folder, {tmp}: a scratch directory), the exit
 code and the words its one-line error must hold. The folders are committed; this script is how they
 were made (run it from anywhere to rebuild them)."""
-import json, os, shutil, struct, subprocess, sys
+import json, os, shutil, struct, subprocess, sys, tempfile
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -389,9 +389,75 @@ def plan_cases(blockplan):
     write_case_json(HERE / "assembly_is_plan", "plan {dir}/plan.json", 3,
                     ["plan.json", "this is a plan", "not an assembly"], "a plan.json given where the assembly belongs")
 
+def tampered_cases(blockplan):
+    """Wrong plan.json files, each made from blockplan's own plan of the motor driver (data/), each
+    rejected by verify naming the step and the reason. The assembly is data/motor_driver itself."""
+    product = json.loads((HERE.parents[1] / "data" / "motor_driver" / "assembly.json").read_text())
+    for part in product["parts"]:
+        part["mesh"] = "../../../data/motor_driver/" + part["mesh"]
+    def case(name, plan, code, words, note, raw=None):
+        d = HERE / name
+        shutil.rmtree(d, ignore_errors=True)
+        d.mkdir(parents=True)
+        (d / "assembly.json").write_text(json.dumps(product, indent=2) + "\n")
+        (d / "plan.json").write_text(raw if raw is not None else json.dumps(plan, indent=2) + "\n")
+        write_case_json(d, "verify {dir} {dir}/plan.json", code, words, note)
+    # planned on a copy outside the catalogue, its meshes by absolute path
+    scratch = Path(tempfile.mkdtemp(prefix="blockplan-catalogue-"))
+    here_product = json.loads(json.dumps(product))
+    for part in here_product["parts"]:
+        part["mesh"] = str((HERE / "x" / part["mesh"]).resolve())
+    (scratch / "assembly.json").write_text(json.dumps(here_product, indent=2) + "\n")
+    def planned(*flags):
+        out = scratch / "plan.json"
+        subprocess.run([blockplan, "plan", str(scratch), "-q", "--out", str(out), *flags], check=True)
+        plan = json.loads(out.read_text())
+        plan["timings"] = {}
+        return plan
+    good = planned()
+    # the steps, as blockplan plans them today: 0 the cover with the motor and posts, 1 the motor on
+    # its bracket off the cover, ...
+    assert good["steps"][1]["moving"] == ["motor", "motor_bracket"], good["steps"][1]["moving"]
+    p = json.loads(json.dumps(good))
+    p["steps"][1]["direction"] = [-0.5773502691896258] * 3
+    case("tampered_step_through_a_part", p, 1, ["invalid: step 1:", "it meets 'post_front'"],
+         "step 1 turned to run the motor and its bracket through a post of the cover")
+    p = json.loads(json.dumps(good))
+    p["steps"][0]["direction"] = [-x for x in p["steps"][0]["direction"]]
+    case("tampered_direction_reversed", p, 1, ["invalid: step 0:", "that direction pushes into it"],
+         "step 0's direction reversed: the cover pushed into the bottom cover")
+    p = json.loads(json.dumps(good))
+    p["steps"].pop()
+    case("tampered_step_dropped", p, 1, ["invalid: the plan is incomplete:", "is never taken apart"],
+         "the last step dropped: two parts are never taken apart")
+    p = json.loads(json.dumps(good))
+    p["steps"][0], p["steps"][1] = p["steps"][1], p["steps"][0]
+    case("tampered_steps_swapped", p, 1, ["invalid: step 0:", "{motor, motor_bracket} is locked"],
+         "the first two steps swapped: the motor cannot leave before the cover over it")
+    p = json.loads(json.dumps(good))
+    p["steps"][0]["moving"] = p["steps"][0]["moving"] + p["steps"][0]["moving"][:1]
+    case("tampered_part_named_twice", p, 1, ["invalid: step 0 names part 'top_cover' twice"],
+         "a part named twice in one step")
+    p = json.loads(json.dumps(good))
+    p["steps"][2]["moving"] = ["flux_capacitor"]
+    case("tampered_unknown_part", p, 3, ["plan.json", "step 2 moves part 'flux_capacitor'", "not for this assembly"],
+         "a step moving a part the assembly does not have")
+    text = json.dumps(good, indent=2)
+    case("plan_truncated", None, 3, ["plan.json", "not valid JSON"], "a plan.json cut off halfway (a full disk)",
+         raw=text[: len(text) // 2])
+    p = planned("--rigid", "motor+bracket=motor,motor_bracket")
+    p["joined"] = [{"name": "motor+bracket", "parts": ["motor", "motor_bracket"], "why": "interlocked",
+                    "evidence": "'motor' is locked by its contact with 'motor_bracket': no direction is free"}]
+    case("tampered_joined_unit", p, 1,
+         ["invalid: joined unit 'motor+bracket' hides a separable part:", "leaves the rest of it along"],
+         "a plan that claims the motor and its bracket do not come apart, which they do")
+    shutil.rmtree(scratch)
+
 def write_case_json(d, command, code, words, note):
     (d / "case.json").write_text(json.dumps({"what": note, "command": command, "exit": code, "words": words}, indent=2) + "\n")
 
 if __name__ == "__main__":
     main()
-    plan_cases(sys.argv[1] if len(sys.argv) > 1 else str(HERE.parents[1] / "build" / "apps" / "blockplan"))
+    blockplan = sys.argv[1] if len(sys.argv) > 1 else str(HERE.parents[1] / "build" / "apps" / "blockplan")
+    plan_cases(blockplan)
+    tampered_cases(blockplan)
