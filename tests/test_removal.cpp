@@ -715,3 +715,31 @@ TEST_CASE("a ring slid up its axis meets the next ring, however thin its cap's t
   q.tolerance = 0.2;
   CHECK(along.engine->sweep(q).free());
 }
+
+TEST_CASE("a pin in a tilted 64-sided hole leaves along the hole's axis, not along a facet's noise") {
+  // the hole's walls are 64 flats; the contact's slide axis is fitted to them, and the direction the
+  // pin leaves along is that axis (a sampled direction within 1° of it is snapped onto it before it
+  // is swept), so a bolt does not dig into its hole's flats as it goes
+  const Eigen::Isometry3d tilt(Eigen::AngleAxisd(12 * M_PI / 180, Vector3d(1, 0.3, 0).normalized()));
+  const TriMesh plate = make_prism(rectangle({-20, -20}, {20, 20}), {{circle_polygon({0, 0}, 5, 64), 0, 10}}, 0, 10);
+  const TriMesh pin = make_cylinder({0, 0, -5}, 5, 25, 64);
+  const Assembly a =
+      make_assembly("tilted_pin", Units::mm, {{"plate", transformed(plate, tilt)}, {"pin", transformed(pin, tilt)}});
+  const LiaisonGraph graph = find_contacts(a);
+  REQUIRE(graph.contacts.size() == 1);
+  const Vector3d axis = graph.contacts[0].slide_axis;
+  REQUIRE_FALSE(axis.isZero());
+  CHECK(std::abs(axis.dot(tilt.linear() * Vector3d::UnitZ())) > std::cos(1e-6));
+  for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+    CAPTURE(engine_name(kind));
+    const EngineSetup engine = make_engine(a, kind, {}, /*confirm=*/true);
+    RemovalRequest q;
+    q.moving = {static_cast<std::size_t>(a.find_part("pin"))};
+    q.reference = {static_cast<std::size_t>(a.find_part("plate"))};
+    RemovalOptions o;
+    o.check_stability = false;  // tilted, the plate does not stand; the direction is the point
+    const Removal r = check_removal(a, graph, *engine.engine, q, o);
+    REQUIRE(r.removable());
+    CHECK(std::acos(std::min(1.0, std::abs(r.direction.dot(axis)))) < 1e-6);
+  }
+}

@@ -88,6 +88,44 @@ bool falls(Removal& out, RemovalVerdict verdict, StandingCheck check) {
   return true;
 }
 
+/// A direction within this angle of the slide axis of the moving set's contacts (a bolt in its
+/// hole, a shaft in its bore) leaves along the axis itself: the axis is what the walls were fitted
+/// to, where the sampled directions carry the facets' noise (a 64-sided hole's flats put a bolt's
+/// direction 0.04° off its axis, and its thread crests then dig into the flats as it goes).
+constexpr double kSlideSnapDeg = 1.0;
+
+/// The slide axes of the contacts between `S` and `R`, each once.
+std::vector<Eigen::Vector3d> slide_axes(const LiaisonGraph& graph, const std::vector<std::size_t>& S,
+                                        const std::vector<std::size_t>& R) {
+  std::vector<char> in_r(graph.part_count, 0);
+  for (std::size_t r : R) in_r[r] = 1;
+  std::vector<Eigen::Vector3d> axes;
+  for (std::size_t p : S)
+    for (std::size_t k : graph.contacts_of[p]) {
+      const Contact& c = graph.contacts[k];
+      const std::size_t other = c.a == p ? c.b : c.a;
+      if (!in_r[other] || c.slide_axis.isZero()) continue;
+      if (std::none_of(axes.begin(), axes.end(),
+                       [&](const Eigen::Vector3d& a) { return (a - c.slide_axis).norm() < 1e-12; }))
+        axes.push_back(c.slide_axis);
+    }
+  return axes;
+}
+
+/// `u` on the slide axis (either sense) it is within kSlideSnapDeg of, where the set's freedom
+/// allows the axis; else `u`.
+Eigen::Vector3d snapped_to_slide(const Eigen::Vector3d& u, const std::vector<Eigen::Vector3d>& axes,
+                                 const Freedom& freedom) {
+  const double near = std::cos(kSlideSnapDeg * M_PI / 180);
+  for (const Eigen::Vector3d& axis : axes) {
+    const double along = u.dot(axis);
+    if (std::abs(along) < near) continue;
+    const Eigen::Vector3d v = along > 0 ? axis : Eigen::Vector3d(-axis);
+    if (freedom.allows(v, 1e-6)) return v;
+  }
+  return u;
+}
+
 struct Candidate {
   explicit Candidate(const Eigen::Vector3d& direction) : u(direction) {}
   Eigen::Vector3d u;
@@ -214,9 +252,15 @@ Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const
     }
     // an unconstrained set goes up first
     const bool sphere = out.freedom.type == FreedomType::cone && out.freedom.shape == ConeShape::sphere;
-    candidates.emplace_back(sphere ? Eigen::Vector3d(-g) : out.freedom.axis);
-    for (const Eigen::Vector3d& u : sample_directions(out.freedom, options.directions))
-      if ((u - candidates.front().u).norm() > 1e-9) candidates.emplace_back(u);
+    const std::vector<Eigen::Vector3d> axes = slide_axes(graph, S, R);
+    std::vector<Eigen::Vector3d> directions{sphere ? Eigen::Vector3d(-g) : out.freedom.axis};
+    for (const Eigen::Vector3d& u : sample_directions(out.freedom, options.directions)) directions.push_back(u);
+    for (const Eigen::Vector3d& d : directions) {
+      const Eigen::Vector3d u = snapped_to_slide(d, axes, out.freedom);
+      if (std::none_of(candidates.begin(), candidates.end(),
+                       [&](const Candidate& c) { return (u - c.u).norm() <= 1e-9; }))
+        candidates.emplace_back(u);
+    }
   }
 
   // after the removal, in this pose
