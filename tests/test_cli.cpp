@@ -621,3 +621,19 @@ TEST_CASE("a Y-up export is warned of with the gravity to pass; --gravity auto c
   const std::string md = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver";
   CHECK(test::run_cli("info " + md, "upright").err.find("--gravity") == std::string::npos);
 }
+
+TEST_CASE("compare joins what nothing separates, as plan does, and every method plans the rest") {
+  const std::string bumper = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/real-cad/front-bumper";
+  const auto r = test::run_cli("compare " + bumper + " --robots 2", "compare_stuck");
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("assembly   front-bumper, 2 parts; every plan verified") != std::string::npos);
+  CHECK(r.out.find("joined     'TXT-1 - Chassis-1 Pare-chocs avant-1' (4 parts): nothing separates them") !=
+        std::string::npos);
+  for (const char* method : {"\n  blocking-reduction  ", "\n  morato  ", "\n  belhadj  ", "\n  makespan  "}) {
+    CAPTURE(method);
+    const auto at = r.out.find(method);
+    REQUIRE(at != std::string::npos);
+    CHECK(r.out.substr(at, r.out.find('\n', at + 1) - at).find("no plan") == std::string::npos);
+  }
+}

@@ -2,6 +2,7 @@
 // (Tables II–III) for all three methods, the paper-strict blocking reduction and the makespan
 // objective (one plan per robot count), each plan verified with the exact engine first, and the
 // lower bound no tree beats.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -37,10 +38,33 @@ struct Row {
   double speedup, seconds;
 };
 
+/// The table for `a`, whose parts named in `joined` are stuck units compare joined.
+int compare(const Assembly& a, const CompareCliOptions& o, ProgressPrinter& progress,
+            const std::vector<std::string>& joined);
+
 int run(const CompareCliOptions& o) {
   apply_threads(o.threads);
   ProgressPrinter progress("blockplan compare", o.report);
-  const Assembly a = load_for_cli(o.assembly, o.load, progress);
+  Assembly a = load_for_cli(o.assembly, o.load, progress);
+  // parts nothing separates are joined first, as `plan` joins them, so that every method plans the
+  // same parts
+  std::vector<std::string> joined;
+  for (std::size_t round = 0;; ++round) {
+    try {
+      return compare(a, o, progress, joined);
+    } catch (const StuckError& e) {
+      if (round >= kJoinRoundsUpTo) throw;
+      std::vector<std::string> before;
+      for (const Part& p : a.parts) before.push_back(p.name);
+      a = join_stuck_cores(a, e.cores());
+      for (const Part& p : a.parts)
+        if (std::find(before.begin(), before.end(), p.name) == before.end()) joined.push_back(p.name);
+    }
+  }
+}
+
+int compare(const Assembly& a, const CompareCliOptions& o, ProgressPrinter& progress,
+            const std::vector<std::string>& joined) {
   progress.report({"contacts"});
   const LiaisonGraph graph = find_contacts(a);
   progress.report({"engines"});
@@ -139,8 +163,13 @@ int run(const CompareCliOptions& o) {
     }
   }
   if (o.report.quiet) return 0;
-  std::printf("assembly   %s, %zu parts; every plan verified with the exact engine\n\n", a.name.c_str(),
-              a.parts.size());
+  std::printf("assembly   %s, %zu parts; every plan verified with the exact engine\n", a.name.c_str(), a.parts.size());
+  for (const Part& p : a.parts)
+    if (!p.members.empty() &&
+        std::none_of(o.load.rigid.begin(), o.load.rigid.end(), [&](const RigidGroup& g) { return g.name == p.name; }))
+      std::printf("joined     '%s' (%zu parts): nothing separates them, so every method plans them as one part\n",
+                  p.name.c_str(), p.members.size());
+  std::printf("\n");
   std::printf("  %-32s %6s %9s %8s %9s\n", "method", "robots", "makespan", "speedup", "seconds");
   for (const Row& r : rows)
     if (r.makespan < 0)

@@ -149,4 +149,14 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const E
   }
 }
 
+Assembly join_stuck_cores(const Assembly& assembly, const std::vector<StuckCore>& cores) {
+  std::vector<std::vector<std::size_t>> units;
+  std::vector<std::string> names;
+  for (const StuckCore& core : cores) {
+    names.push_back(detail::unit_name(assembly, core.parts, names));
+    units.push_back(core.parts);
+  }
+  return join_parts(assembly, units, names);
+}
+
 }  // namespace blockplan

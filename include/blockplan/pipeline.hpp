@@ -49,4 +49,8 @@ struct EngineOptions {
 Plan plan_assembly(const Assembly& assembly, const PlanOptions& options = {}, const EngineOptions& engine = {});
 constexpr std::size_t kJoinRoundsUpTo = 16;
 
+/// `assembly` with `cores` (a StuckError's, from planning `assembly`) joined into one part each,
+/// named as plan_assembly names them: for callers that plan one assembly several ways (`compare`).
+Assembly join_stuck_cores(const Assembly& assembly, const std::vector<StuckCore>& cores);
+
 }  // namespace blockplan
