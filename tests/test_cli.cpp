@@ -615,6 +615,9 @@ TEST_CASE("a Y-up export is warned of with the gravity to pass; --gravity auto c
   CHECK(r.exit_code == 0);
   CHECK(r.err.find("a Y-up export?") == std::string::npos);
   CHECK(r.out.find("gravity    (0, -1, 0), chosen by --gravity auto: it stands on 4 parts, ") != std::string::npos);
+  // a gravity the user gives is taken as given, even the poor one
+  CHECK(test::run_cli("info " + dir.string() + " --gravity 0,0,-1", "y_up_explicit").err.find("Y-up") ==
+        std::string::npos);
   // given the right gravity, or standing upright, nothing is said
   CHECK(test::run_cli("info " + dir.string() + " --gravity 0,-1,0", "y_up_given").err.find("Y-up") ==
         std::string::npos);

@@ -159,10 +159,11 @@ void print_warnings(const std::vector<Warning>& warnings) {
 namespace {
 
 /// --gravity auto (the assembly's own gravity unless it rests poorly there, else most_stable_rest),
-/// or a warning where the own gravity gives it a poor base and another axis a broad one (a Y-up
-/// export read as Z-up).
+/// or, where no --gravity was given, a warning when the own gravity gives it a poor base and another
+/// axis a broad one (a Y-up export read as Z-up).
 void settle_gravity(Assembly& assembly, const LoadOptions& options) {
-  if (!assembly.faults.empty() || assembly.parts.empty()) return;
+  // a gravity given on the command line is the user's word: nothing to guess, nothing to warn of
+  if (!assembly.faults.empty() || assembly.parts.empty() || options.gravity) return;
   const double tolerance = default_contact_tolerance(assembly);
   const std::vector<AxisRest> rests = axis_rests(assembly, tolerance);
   if (options.gravity_auto) {

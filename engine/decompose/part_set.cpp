@@ -1,8 +1,15 @@
 #include "blockplan/part_set.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 namespace blockplan {
+
+std::vector<std::size_t> all_parts(std::size_t count) {
+  std::vector<std::size_t> out(count);
+  std::iota(out.begin(), out.end(), std::size_t{0});
+  return out;
+}
 
 std::vector<std::size_t> without(const std::vector<std::size_t>& from, const std::vector<std::size_t>& take) {
   std::vector<std::size_t> sorted_take = take, out;

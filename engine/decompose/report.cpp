@@ -9,6 +9,7 @@
 
 #include "../assembly/rigid_join.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/part_set.hpp"
 #include "stuck_cores.hpp"
 
 namespace blockplan {
@@ -297,12 +298,7 @@ std::string joined_text(const Assembly& a, const Plan& plan) {
   const std::size_t n = plan.joined.size();
   s << n << (n == 1 ? " unit" : " units") << " could not be taken apart by straight-line motion and "
     << (n == 1 ? "is" : "are") << " planned as one part" << (n == 1 ? ":\n" : " each:\n");
-  const std::vector<std::size_t> all_parts = [&] {
-    std::vector<std::size_t> v(a.parts.size());
-    for (std::size_t p = 0; p < v.size(); ++p) v[p] = p;
-    return v;
-  }();
-  const std::vector<std::string> loaded = detail::loaded_names(a, all_parts);
+  const std::vector<std::string> loaded = detail::loaded_names(a, all_parts(a.parts.size()));
   for (const JoinedUnit& u : plan.joined)
     s << "  " << detail::stuck_line(u.parts, u.evidence) << "\n    "
       << detail::rigid_option_text(u.name, u.parts, loaded) << "\n";

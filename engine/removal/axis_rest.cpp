@@ -2,6 +2,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "blockplan/part_set.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/text.hpp"
 
@@ -48,8 +49,7 @@ AxisRest rest_under(const Assembly& assembly, const std::vector<std::size_t>& al
 }  // namespace
 
 std::vector<AxisRest> axis_rests(const Assembly& assembly, double tolerance) {
-  std::vector<std::size_t> all(assembly.parts.size());
-  for (std::size_t p = 0; p < all.size(); ++p) all[p] = p;
+  const std::vector<std::size_t> all = all_parts(assembly.parts.size());
   std::vector<AxisRest> out;
   // the ways CAD systems export first (Z-up, Y-up), then the rest
   for (double sense : {-1.0, 1.0})
@@ -86,9 +86,7 @@ std::string rest_text(const AxisRest& rest) {
 }
 
 AxisRest own_rest(const Assembly& assembly, double tolerance) {
-  std::vector<std::size_t> all(assembly.parts.size());
-  for (std::size_t p = 0; p < all.size(); ++p) all[p] = p;
-  return rest_under(assembly, all, assembly.gravity, tolerance);
+  return rest_under(assembly, all_parts(assembly.parts.size()), assembly.gravity, tolerance);
 }
 
 bool poor_rest(const AxisRest& rest) { return !rest.support.stable || rest.footprint_fraction < 0.1; }
