@@ -27,8 +27,10 @@ inline blockplan::Verdict expect_plan_verifies(const blockplan::Assembly& assemb
   const blockplan::Verdict v = blockplan::verify_plan(assembly, graph, exact, blockplan::read_plan_steps(file));
   CAPTURE(v.reason);
   CHECK(v.valid);
-  for (const std::string& line : v.disagreements) MESSAGE("second opinion: " << line);
-  CHECK(v.disagreements.empty());  // the sampled sweep agrees with every step
+  for (const std::string& line : v.settled) MESSAGE("settled: " << line);
+  for (const std::string& line : v.collisions) MESSAGE("collision: " << line);
+  CHECK(v.settled.empty());  // the sampled sweep agrees with every step
+  CHECK(v.collisions.empty());
   return v;
 }
 

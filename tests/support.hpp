@@ -11,6 +11,11 @@
 namespace test {
 
 /// A fresh directory under the build tree's tmp, removed first if a previous run left it.
+/// A small real-CAD case shipped with the tests (data/real-cad/NAME).
+inline std::filesystem::path real_cad(const std::string& name) {
+  return std::filesystem::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / name;
+}
+
 inline std::filesystem::path scratch(const std::string& name) {
   const auto dir = std::filesystem::path(BLOCKPLAN_TEST_TMP) / name;
   std::filesystem::remove_all(dir);

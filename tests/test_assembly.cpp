@@ -112,11 +112,7 @@ TEST_CASE("the overlap check finds a peg pushed into a block, and is exact along
   }
 }
 
-namespace {
-
-fs::path real_cad(const std::string& name) { return fs::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / name; }
-
-}  // namespace
+using test::real_cad;
 
 TEST_CASE("real CAD: an M3 screw closed only up to float noise is welded (or its crack closed); neither: open") {
   const Assembly a = load_assembly(real_cad("screw-in-chassis"));

@@ -1,6 +1,6 @@
-// The sampled sweep, verify's second opinion: analytic distances, what each kind of ray catches,
-// agreement with the exact engine's sweeps on every fixture and product, and verify using it to
-// refuse a step an engine let through.
+// The sampled sweep, verify's second opinion, and the penetration sweep that settles where it and
+// the exact engine disagree: analytic distances, what each kind of ray catches, agreement with the
+// exact engine's sweeps on every fixture and product, and verify refusing a step an engine let through.
 #include <doctest/doctest.h>
 #include <omp.h>
 
@@ -8,6 +8,7 @@
 
 #include "blockplan/cases.hpp"
 #include "blockplan/mesh.hpp"
+#include "blockplan/penetration_sweep.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/removal.hpp"
@@ -174,7 +175,8 @@ TEST_CASE("the sampled sweep agrees with the exact engine on every fixture and p
   CHECK(disagreements == 0);
 }
 
-TEST_CASE("verify reports a step an engine let through: the sampled sweep sees the block above") {
+TEST_CASE(
+    "verify refuses a step an engine let through: the sampled sweep sees the block, the penetration sweep decides") {
   const Assembly a = make_assembly("gap", Units::mm,
                                    {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
                                     {"cube", make_box({0, 0, 0}, {10, 10, 10})},
@@ -191,22 +193,181 @@ TEST_CASE("verify reports a step an engine let through: the sampled sweep sees t
   steps[1].direction = {0, 0, 1};
   steps[1].gravity = a.gravity;
   const Verdict fooled = verify_plan(a, graph, blind, steps);
-  REQUIRE(fooled.disagreements.size() == 1);
-  CHECK(fooled.disagreements[0].find("step 0") != std::string::npos);
-  CHECK(fooled.disagreements[0].find("meets 'block'") != std::string::npos);
-  CHECK(fooled.disagreements[0].find("sampled sweep") != std::string::npos);
+  CHECK(fooled.settled.empty());
+  REQUIRE(fooled.collisions.size() == 1);
+  CHECK(fooled.collisions[0].find("step 0") != std::string::npos);
+  CHECK(fooled.collisions[0].find("meets 'block' after 20.0") != std::string::npos);  // 20 mm + ε
+  CHECK(fooled.collisions[0].find("penetration sweep") != std::string::npos);
   // the honest engine refuses it itself
   const Verdict honest = verify_plan(a, graph, *exact, steps);
   CHECK_FALSE(honest.valid);
   CHECK(honest.step == 0);
-  CHECK(honest.disagreements.empty());
+  CHECK(honest.collisions.empty());
   // the other order verifies under both
   std::swap(steps[0], steps[1]);
   for (const GeometryEngine* engine : std::vector<const GeometryEngine*>{&blind, exact.get()}) {
     const Verdict v = verify_plan(a, graph, *engine, steps);
     CHECK(v.valid);
-    CHECK(v.disagreements.empty());
+    CHECK(v.settled.empty());
+    CHECK(v.collisions.empty());
   }
+}
+
+namespace {
+
+/// A plate thinner than 2ε on a block, sliding off it over a second block 0.3ε lower: nothing
+/// touches on the way. The sampled sweep's samples on the plate's top, moved ε inside, come out
+/// under its bottom, inside the first block, and meet the second block's side: a false "blocked".
+Assembly thin_plate(double eps) {
+  return make_assembly("thin plate", Units::mm,
+                       {{"high block", make_box({0, 0, -10}, {20, 20, 0})},
+                        {"low block", make_box({20, 0, -10}, {60, 20, -0.3 * eps})},
+                        {"plate", make_box({2, 2, 0}, {18, 18, 0.5 * eps})}});
+}
+
+}  // namespace
+
+TEST_CASE("a wall thinner than 2ε fools the sampled sweep; the penetration sweep settles it free") {
+  const double eps = 0.1;
+  const Assembly a = thin_plate(eps);
+  const SampledSweepResult fooled = sweep(a, {2}, {1, 0, 0}, eps);
+  REQUIRE_FALSE(fooled.free);
+  CHECK(fooled.blocking_part == 1);
+  CHECK(fooled.blocked_at >= 2 + eps);  // the low block's side, ε on, from the sample nearest the front
+  CHECK(fooled.blocked_at <= 2 + eps + fooled.spacing);
+  PenetrationRequest q;
+  q.moving = {2};
+  q.reference = {0, 1};
+  q.direction = {1, 0, 0};
+  q.gravity = a.gravity;
+  q.tolerance = eps;
+  const PenetrationResult settled = penetration_sweep(a, q);
+  CHECK(settled.free);
+  CHECK(settled.deepest < 1e-9);  // it only slides on the high block's top
+  CHECK(settled.points > 100);
+  // pressed 2ε into the low block's level it collides, with the low block, where it reaches it
+  q.direction = Vector3d(1, 0, -0.05).normalized();
+  const PenetrationResult dipped = penetration_sweep(a, q);
+  CHECK_FALSE(dipped.free);
+  CHECK(dipped.blocking_part == 0);  // into the high block first: the plate's bottom goes down at once
+  q.direction = {0, 0, -1};
+  const PenetrationResult down = penetration_sweep(a, q);
+  CHECK_FALSE(down.free);
+  CHECK(down.blocking_part == 0);
+  CHECK(down.blocked_at == doctest::Approx(eps).epsilon(1e-6));
+  // verify, given the exact engine's plan of it, prints the settled verdict
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  std::vector<PlanStep> steps(2);
+  steps[0].moving = {"plate"};
+  steps[0].direction = {1, 0, 0};
+  steps[0].gravity = a.gravity;
+  steps[1].moving = {"low block"};
+  steps[1].direction = {1, 0, 0};
+  steps[1].gravity = a.gravity;
+  RemovalOptions options;
+  options.tolerance = eps;
+  const Verdict v = verify_plan(a, graph, *exact, steps, options);
+  CHECK(v.valid);
+  CHECK(v.collisions.empty());
+  REQUIRE(v.settled.size() == 1);
+  CHECK(v.settled[0].find("step 0: {plate}") != std::string::npos);
+  CHECK(v.settled[0].find("free by the penetration sweep") != std::string::npos);
+}
+
+TEST_CASE("the penetration sweep: a gap of g is blocked after g + ε, a fit deepened by less than ε is free") {
+  const Assembly a = make_assembly("gap", Units::mm,
+                                   {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
+                                    {"cube", make_box({0, 0, 0}, {10, 10, 10})},
+                                    {"block", make_box({-5, -5, 30}, {15, 15, 40})}});
+  const double eps = 0.05;
+  PenetrationRequest q;
+  q.moving = {1};
+  q.reference = {0, 2};
+  q.spacing = 0.2;
+  q.direction = {0, 0, 1};
+  q.gravity = a.gravity;
+  q.tolerance = eps;
+  const PenetrationResult up = penetration_sweep(a, q);
+  CHECK_FALSE(up.free);
+  CHECK(up.blocking_part == 2);
+  CHECK(up.blocked_at == doctest::Approx(20 + eps).epsilon(1e-6));
+  CHECK(up.deepest >= eps);
+  q.direction = {1, 0, 0};
+  CHECK(penetration_sweep(a, q).free);
+  // the same answer on one thread
+  q.direction = {0, 0, 1};
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const PenetrationResult one = penetration_sweep(a, q);
+  omp_set_num_threads(threads);
+  CHECK(one.blocked_at == up.blocked_at);
+  CHECK(one.points == up.points);
+
+  // a pin 0.2 mm deep in a block (a modelling overlap), leaving along a line that deepens it by
+  // less than ε (free) and by more (blocked)
+  const Assembly pressed =
+      make_assembly("pressed", Units::mm,
+                    {{"block", make_box({0, 0, 0}, {20, 20, 10})}, {"pin", make_box({8, 8, 9.8}, {12, 12, 30})}});
+  PenetrationRequest p;
+  p.moving = {1};
+  p.reference = {0};
+  p.tolerance = 0.05;
+  p.spacing = 0.1;
+  p.direction = Vector3d(0, 0, 1);
+  const PenetrationResult out = penetration_sweep(pressed, p);
+  CHECK(out.free);
+  CHECK(out.deepest < 1e-9);
+  p.direction = Vector3d(1, 0, 0);  // sideways: the pin's buried end ploughs through the block
+  const PenetrationResult plough = penetration_sweep(pressed, p);
+  CHECK_FALSE(plough.free);
+  CHECK(plough.blocking_part == 0);
+  // the block's top, ahead of the pin, is inside it once the pin has gone ε: by the points nearest its front
+  CHECK(plough.blocked_at >= 0.05 - 1e-9);
+  CHECK(plough.blocked_at <= 0.1);
+}
+
+TEST_CASE("a threaded bolt leaving its plain hole along the axis: no collision by any check (real CAD)") {
+  // pump-threaded's Bolt10 and Ext-Shaft: the thread crests poke 0.009 mm through the 64-sided
+  // hole's flats from the start. The sampled sweep used to find a collision after 16.26 mm: a
+  // sample on a sliver of the shaft's face, a hair from the hole's rim of a neighbouring
+  // triangle, taken for ε deep.
+  const Assembly a = load_assembly(test::real_cad("bolt-in-shaft"));
+  const LiaisonGraph graph = find_contacts(a);
+  const int bolt = a.find_part("PumpWithRealBoltsAndNuts - Bolt10"),
+            shaft = a.find_part("PumpWithRealBoltsAndNuts - Ext-Shaft");
+  REQUIRE(bolt >= 0);
+  REQUIRE(shaft >= 0);
+  const auto exact = make_exact_engine(a);
+  RemovalRequest r;
+  r.moving = {static_cast<std::size_t>(bolt)};
+  r.reference = {static_cast<std::size_t>(shaft)};
+  r.gravity = a.gravity;
+  RemovalOptions options;
+  options.check_stability = false;  // the shaft alone does not stand; the sweep is what is tested
+  const Removal removal = check_removal(a, graph, *exact, r, options);
+  CAPTURE(verdict_name(removal.verdict));
+  REQUIRE(removal.removable());
+  const double eps = graph.distance_tolerance;
+  SampledSweepRequest s;
+  s.moving = r.moving;
+  s.reference = r.reference;
+  s.direction = removal.direction;
+  s.gravity = removal.gravity;
+  s.tolerance = eps;
+  CHECK(sampled_sweep(a, s).free);
+  PenetrationRequest p;
+  p.moving = r.moving;
+  p.reference = r.reference;
+  p.direction = removal.direction;
+  p.gravity = removal.gravity;
+  p.tolerance = eps;
+  const PenetrationResult settled = penetration_sweep(a, p);
+  CHECK(settled.free);
+  // the deepest points, where a crest of the thread crosses a flat of the hole, well under ε
+  CHECK(settled.deepest > 0.005);
+  CHECK(settled.deepest < 0.05);
+  CHECK(settled.deepest < eps);
 }
 
 TEST_CASE(

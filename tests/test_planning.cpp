@@ -18,12 +18,11 @@
 using namespace blockplan;
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
+using test::real_cad;
 
 namespace {
 
 const Vector3d kBore = Vector3d(1, -1, 0).normalized();
-
-fs::path real_cad(const std::string& name) { return fs::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / name; }
 
 /// A 40 mm block lying on the floor with a 10 mm bore through it (40 mm long) along the diagonal
 /// (1, −1, 0)/√2 (kBore), and a 60 mm shaft `clearance` thinner in radius in it, touching it all round: it

@@ -57,8 +57,10 @@ int run(const VerifyCliOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish(v.valid ? "valid" : "invalid at step " + std::to_string(v.steps_checked));
   if (!o.report.quiet)
-    for (const std::string& line : v.disagreements)
-      std::fprintf(stderr, "blockplan: warning: %s: second opinion: %s\n", o.plan.c_str(), line.c_str());
+    for (const std::string& line : v.settled) std::printf("settled: %s\n", line.c_str());
+  if (!o.report.quiet)
+    for (const std::string& line : v.collisions)
+      std::fprintf(stderr, "blockplan: warning: %s: %s\n", o.plan.c_str(), line.c_str());
   if (v.valid) {
     if (!o.report.quiet)
       std::printf("valid: %d steps replayed with the exact engine take %s apart completely (%.3f s)\n", v.steps_checked,

@@ -6,6 +6,7 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/part_set.hpp"
+#include "blockplan/penetration_sweep.hpp"
 #include "blockplan/sampled_sweep.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/subassembly_splits.hpp"
@@ -14,7 +15,40 @@
 namespace blockplan {
 namespace {
 
-Verdict invalid(int step, const std::string& reason, int checked) { return {false, step, reason, checked}; }
+Verdict invalid(int step, const std::string& reason, int checked) { return {false, step, reason, checked, {}, {}}; }
+
+/// The step swept again by the sampled sweep, which shares no code with check_removal's; where it
+/// finds a collision the exact engine did not, the penetration sweep measures it. A line in the
+/// verdict's `settled` if the step is free after all, in `collisions` if it is not.
+void second_opinion(const Assembly& assembly, const std::vector<std::size_t>& moving,
+                    const std::vector<std::size_t>& reference, const Removal& r, double tol, int step, Verdict& v) {
+  SampledSweepRequest second;
+  second.moving = moving;
+  second.reference = reference;
+  second.direction = r.direction;
+  second.gravity = r.gravity;
+  second.tolerance = tol;
+  if (sampled_sweep(assembly, second).free) return;
+  PenetrationRequest third;
+  third.moving = moving;
+  third.reference = reference;
+  third.direction = r.direction;
+  third.gravity = r.gravity;
+  third.tolerance = tol;
+  const PenetrationResult p = penetration_sweep(assembly, third);
+  const std::string what =
+      "step " + std::to_string(step) + ": " + part_set_text(assembly, moving) + " along " + direction_text(r.direction);
+  if (p.free)
+    v.settled.push_back(what + " is free by the penetration sweep (deepest " + length_text(p.deepest, assembly) +
+                        " beyond the start, under the " + length_text(tol, assembly) + " tolerance)");
+  else if (p.floor)
+    v.collisions.push_back(what + " goes below the floor by the penetration sweep (the exact engine found it free)");
+  else
+    v.collisions.push_back(what + " meets '" + assembly.parts[static_cast<std::size_t>(p.blocking_part)].name +
+                           "' after " + length_text(p.blocked_at, assembly) + ", deeper than the " +
+                           length_text(tol, assembly) +
+                           " tolerance, by the penetration sweep (the exact engine found the way free)");
+}
 
 }  // namespace
 
@@ -30,7 +64,7 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
                      floor_height(assembly, subs.parts(0), assembly.gravity), tol)
           .stable)
     pose[0] = assembly.gravity;
-  std::vector<std::string> disagreements;
+  Verdict opinions;  // the second opinions gathered on the way
   RemovalOptions replay = options;
   replay.reorient = false;  // a turn must be in the plan, not found here
   replay.check_stability = true;
@@ -69,20 +103,7 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
     replay.hold_lone_part = step.held;  // only where the plan says so
     const Removal r = check_removal(assembly, graph, exact, q, replay);
     if (!r.removable()) return invalid(at, "step " + std::to_string(k) + ": " + describe(assembly, q, r), at);
-    // a second opinion on the geometry that shares no code with check_removal's sweeps
-    SampledSweepRequest second;
-    second.moving = q.moving;
-    second.reference = q.reference;
-    second.direction = r.direction;
-    second.gravity = r.gravity;
-    second.tolerance = tol;
-    if (const SampledSweepResult s = sampled_sweep(assembly, second); !s.free)
-      disagreements.push_back("step " + std::to_string(k) + ": " + part_set_text(assembly, q.moving) + " along " +
-                              direction_text(r.direction) +
-                              (s.floor ? std::string(" goes below the floor")
-                                       : " meets '" + assembly.parts[static_cast<std::size_t>(s.blocking_part)].name +
-                                             "' after " + length_text(s.blocked_at, assembly)) +
-                              " by the sampled sweep (the exact engine found the way free)");
+    second_opinion(assembly, q.moving, q.reference, r, tol, at, opinions);
 
     // the rest keeps the step's pose; the removed set is put down anew
     pose[s] = step.gravity;
@@ -96,7 +117,8 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
                      static_cast<int>(steps.size()));
     }
   if (progress) progress({"replay", steps.size(), steps.size(), "steps"});
-  return {true, -1, "", static_cast<int>(steps.size()), std::move(disagreements)};
+  opinions.steps_checked = static_cast<int>(steps.size());
+  return opinions;
 }
 
 namespace {

@@ -18,11 +18,14 @@ struct Verdict {
   int step = -1;       ///< the first invalid step (0-based), or −1
   std::string reason;  ///< why it is invalid, one line
   int steps_checked = 0;
-  /// Steps check_removal accepted but the sampled sweep finds running into the rest or the floor,
-  /// one line each. Reported beside the verdict, not part of it: both are approximations at the scale
-  /// of the tolerance ε, and where they disagree a person should look (on the fixtures, products,
-  /// real CAD and generated assemblies of the suite there is none).
-  std::vector<std::string> disagreements;
+  /// Steps check_removal accepted and the sampled sweep found running into the rest, which the
+  /// penetration sweep then measured as free: one line each, with how deep the deepest point went.
+  /// Each is a place where the sampled sweep was wrong (penetration_sweep.hpp says where it can be).
+  std::vector<std::string> settled;
+  /// The same, where the penetration sweep finds the collision too: the exact engine missed it.
+  /// Reported beside the verdict, which stays the exact engine's. On the fixtures, products, real
+  /// CAD and generated assemblies of the suite there is neither kind.
+  std::vector<std::string> collisions;
 };
 
 /// Replays `steps` on `assembly` from its assembled state: each step's moving set must be part of
@@ -31,7 +34,8 @@ struct Verdict {
 /// reorientation); the set must leave the rest of it along the step's direction, free of the rest
 /// and of the floor (exact engine); every piece left must stand. A set just removed may be put
 /// down in any pose it stands in. At the end every subassembly must be a single part. Every step
-/// check_removal accepts is swept again by the sampled sweep (Verdict::disagreements).
+/// check_removal accepts is swept again by the sampled sweep, and where the two disagree the
+/// penetration sweep measures the step (Verdict::settled, Verdict::collisions).
 Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& exact,
                     const std::vector<PlanStep>& steps, const RemovalOptions& options = {},
                     const ProgressSink& progress = {});

@@ -1,0 +1,408 @@
+// The penetration sweep (penetration_sweep.hpp). A surface point carried along the line is inside a
+// part between the crossings of that line with the part's surface: in the frame whose third axis is
+// the direction, the crossings are the part's triangles over the point's (x, y), entering where
+// they face back against the motion and leaving where they face along it. Inside, its depth is its
+// distance to the part's surface, found among the triangles binned near it. Depth changes no faster
+// than the point moves, so from a position at depth d the next one that can reach the limit L lies
+// L − d further on: the walk steps by that and cannot step over a collision.
+#include "blockplan/penetration_sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include "blockplan/error.hpp"
+#include "footprint.hpp"
+
+namespace blockplan {
+namespace {
+
+using detail::FlatTriangle;
+using detail::Footprint;
+using detail::FootprintGrid;
+using detail::Frame;
+using detail::kInfinity;
+
+constexpr double kDeepestStart = 8;         ///< in ε: deeper starts count as this deep
+constexpr double kShortestStep = 1.0 / 64;  ///< in ε
+constexpr std::size_t kMaxPoints = 1000000;
+constexpr double kEdgeSlack = 1e-9;  ///< barycentric
+
+/// Distance from p to the triangle (a, b, c): the nearest point by the triangle's Voronoi regions.
+double triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return ap.norm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return bp.norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + (d1 / (d1 - d3)) * ab)).norm();
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return cp.norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + (d2 / (d2 - d6)) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (p - (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b))).norm();
+  const double denom = 1 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+/// The winding number of a closed mesh about p (1 inside, 0 outside), by the solid angles of its
+/// triangles (Van Oosterom and Strackee): unlike a line's crossings, it is not thrown by a crack
+/// between two triangles, which real exports carry in float noise.
+double winding_number(const TriMesh& m, const Eigen::Vector3d& p, double orientation) {
+  double total = 0;
+  for (Eigen::Index t = 0; t < m.triangle_count(); ++t) {
+    const Eigen::Vector3d a = m.corner(t, 0) - p, b = m.corner(t, 1) - p, c = m.corner(t, 2) - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double det = a.dot(b.cross(c));
+    const double div = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    total += 2 * std::atan2(det, div);
+  }
+  return orientation * total / (4 * M_PI);
+}
+
+/// One part's triangles that lie in a region, binned in cubes, for distances up to a bound.
+class TriangleCells {
+ public:
+  TriangleCells(const TriMesh& mesh, const Box3& region, double cell) : mesh_(mesh), cell_(cell) {
+    for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) {
+      Box3 box;
+      for (int k = 0; k < 3; ++k) box.extend(mesh.corner(t, k));
+      box = box.intersection(region);
+      if (box.isEmpty()) continue;
+      const Eigen::Array3i lo = cell_of(box.min()), hi = cell_of(box.max());
+      for (int i = lo.x(); i <= hi.x(); ++i)
+        for (int j = lo.y(); j <= hi.y(); ++j)
+          for (int k = lo.z(); k <= hi.z(); ++k) cells_[key(i, j, k)].push_back(static_cast<std::uint32_t>(t));
+    }
+  }
+  /// The distance from p to the part's surface and the triangle that far, or (`bound`, −1) if
+  /// nothing is nearer.
+  std::pair<double, int> nearest_within(const Eigen::Vector3d& p, double bound) const {
+    std::pair<double, int> best{bound, -1};
+    const Eigen::Array3i lo = cell_of(p.array() - bound), hi = cell_of(p.array() + bound);
+    for (int i = lo.x(); i <= hi.x(); ++i)
+      for (int j = lo.y(); j <= hi.y(); ++j)
+        for (int k = lo.z(); k <= hi.z(); ++k) {
+          const auto it = cells_.find(key(i, j, k));
+          if (it == cells_.end()) continue;
+          for (std::uint32_t t : it->second)
+            if (const double d = distance_to(p, static_cast<int>(t)); d < best.first) best = {d, static_cast<int>(t)};
+        }
+    return best;
+  }
+  double distance_to(const Eigen::Vector3d& p, int t) const {
+    return triangle_distance(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
+  }
+
+ private:
+  Eigen::Array3i cell_of(const Eigen::Vector3d& x) const { return (x.array() / cell_).floor().cast<int>(); }
+  static std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k) {
+    constexpr std::int64_t span = 1 << 20;
+    return ((i & (span - 1)) * span + (j & (span - 1))) * span + (k & (span - 1));
+  }
+  const TriMesh& mesh_;
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<std::uint32_t>> cells_;
+};
+
+struct SurfacePoint {
+  Eigen::Vector3d at;
+  int part;
+};
+
+/// A part's surface as points no farther than about `spacing` apart: its vertices, points along
+/// each edge (once), and points over each triangle's face, or over the pieces of them given.
+class SurfacePoints {
+ public:
+  SurfacePoints(const TriMesh& mesh, int part) : mesh_(mesh), part_(part) {}
+  /// The triangles' pieces the face points are taken from, instead of the whole triangles.
+  void keep_pieces(std::vector<std::vector<Eigen::Vector3d>> pieces) { pieces_ = std::move(pieces), clipped_ = true; }
+  double area() const;
+  double edge_length() const;
+  template <class Keep>
+  void sample(double spacing, Keep&& keep, std::vector<SurfacePoint>& out) const;
+
+ private:
+  std::vector<std::pair<int, int>> edges() const;
+  const TriMesh& mesh_;
+  int part_;
+  bool clipped_ = false;
+  std::vector<std::vector<Eigen::Vector3d>> pieces_;
+};
+
+std::vector<std::pair<int, int>> SurfacePoints::edges() const {
+  std::vector<std::pair<int, int>> out;
+  for (Eigen::Index t = 0; t < mesh_.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh_.triangles(t, k), w = mesh_.triangles(t, (k + 1) % 3);
+      out.emplace_back(std::min(v, w), std::max(v, w));
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+double SurfacePoints::area() const {
+  double total = 0;
+  if (!clipped_) {
+    for (Eigen::Index t = 0; t < mesh_.triangle_count(); ++t)
+      total += 0.5 * (mesh_.corner(t, 1) - mesh_.corner(t, 0)).cross(mesh_.corner(t, 2) - mesh_.corner(t, 0)).norm();
+    return total;
+  }
+  for (const auto& piece : pieces_)
+    for (std::size_t k = 1; k + 1 < piece.size(); ++k)
+      total += 0.5 * (piece[k] - piece[0]).cross(piece[k + 1] - piece[0]).norm();
+  return total;
+}
+
+double SurfacePoints::edge_length() const {
+  double total = 0;
+  for (const auto& [v, w] : edges()) total += (mesh_.vertices.row(v) - mesh_.vertices.row(w)).norm();
+  return total;
+}
+
+template <class Keep>
+void SurfacePoints::sample(double spacing, Keep&& keep, std::vector<SurfacePoint>& out) const {
+  auto add = [&](const Eigen::Vector3d& x) {
+    if (keep(x)) out.push_back({x, part_});
+  };
+  for (Eigen::Index v = 0; v < mesh_.vertex_count(); ++v) add(mesh_.vertices.row(v).transpose());
+  for (const auto& [v, w] : edges()) {
+    const Eigen::Vector3d a = mesh_.vertices.row(v).transpose(), b = mesh_.vertices.row(w).transpose();
+    const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing));
+    for (int k = 1; k < pieces; ++k) add(a + (static_cast<double>(k) / pieces) * (b - a));
+  }
+  if (!clipped_) {
+    for (Eigen::Index t = 0; t < mesh_.triangle_count(); ++t)
+      detail::sample_triangle(mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2), spacing, add);
+    return;
+  }
+  for (const auto& piece : pieces_)
+    for (std::size_t k = 1; k + 1 < piece.size(); ++k)
+      detail::sample_triangle(piece[0], piece[k], piece[k + 1], spacing, add);
+}
+
+/// A collision found: how far the set had gone, with which part.
+struct Hit {
+  double at = kInfinity;
+  int part = -1;
+  bool before(const Hit& o) const { return at < o.at || (at == o.at && part < o.part); }
+};
+
+/// One side of the test: points carried a distance `travel` along `sign`·u against the parts whose
+/// triangles are in `crossings` and `cells`.
+struct Side {
+  const Assembly& assembly;
+  const Frame& frame;
+  const FootprintGrid& crossings;
+  const std::unordered_map<int, TriangleCells>& cells;
+  double sign, travel, eps;
+
+  /// Where the point goes deeper than ε beyond its start, if anywhere; `deepest` gets the most it
+  /// went deeper by.
+  Hit carry(const Eigen::Vector3d& p, double& deepest) const {
+    const Eigen::Vector3d f = frame(p);
+    std::vector<std::pair<int, std::pair<double, double>>> met;  // (part, (z, facing))
+    // a crossing missed on an edge would turn the line inside out; one counted twice does no harm
+    crossings.over(
+        f.x(), f.y(),
+        [&](const FlatTriangle& t, double z) {
+          met.push_back({t.part, {z, t.facing}});
+        },
+        kEdgeSlack);
+    std::sort(met.begin(), met.end());
+    Hit first;
+    for (std::size_t i = 0; i < met.size();) {
+      std::size_t j = i;
+      while (j < met.size() && met[j].first == met[i].first) ++j;
+      const Hit h = carry_into(p, f.z(), met, i, j, deepest);
+      if (h.before(first)) first = h;
+      i = j;
+    }
+    return first;
+  }
+
+  Eigen::Vector3d at(const Eigen::Vector3d& p, double t) const { return p + sign * t * frame.u; }
+  const TriMesh& mesh(int part) const { return assembly.parts[static_cast<std::size_t>(part)].mesh; }
+  double orientation(int part) const { return assembly.parts[static_cast<std::size_t>(part)].mass.volume < 0 ? -1 : 1; }
+
+  /// How far past t the point stays nearer than `limit` to one triangle (no farther than `to`):
+  /// its depth stays under the limit as long, since depth is at most the distance to any of the
+  /// part's triangles. Distance to a triangle along a line is convex, so the stretch is one
+  /// interval, found by doubling and halving. What makes a point sliding along a face cost a few
+  /// steps per triangle it passes rather than one per ε.
+  double staying_near(const TriangleCells& near, int triangle, const Eigen::Vector3d& p, double t, double to,
+                      double limit) const {
+    auto inside = [&](double s) { return near.distance_to(at(p, s), triangle) < limit; };
+    double lo = t, step = limit - near.distance_to(at(p, t), triangle);
+    if (step <= 0) return t;
+    double hi = t + step;
+    while (hi < to && inside(hi)) lo = hi, step *= 2, hi = t + step;
+    if (hi >= to && inside(to)) return to + kShortestStep * eps;  // past the end
+    for (int k = 0; k < 40 && hi - lo > kShortestStep * eps; ++k) (inside(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    return lo;
+  }
+
+  /// The same, against the one part whose crossings are met[i, j), sorted by height.
+  Hit carry_into(const Eigen::Vector3d& p, double z, const std::vector<std::pair<int, std::pair<double, double>>>& met,
+                 std::size_t i, std::size_t j, double& deepest) const {
+    const int part = met[i].first;
+    const TriangleCells& near = cells.at(part);
+    for (std::size_t k = i; k < j; ++k) {
+      // the line is inside the part from the crossing before k (or from afar) up to k, if k leaves it
+      if (met[k].second.second <= 0) continue;
+      const double below = k > i ? met[k - 1].second.first : -kInfinity, above = met[k].second.first;
+      double from = sign * (below - z), to = sign * (above - z);  // as travel
+      if (from > to) std::swap(from, to);
+      from = std::max(from, 0.0), to = std::min(to, travel);
+      if (from > to) continue;
+      bool from_start = from == 0;
+      double start = from_start ? near.nearest_within(p, kDeepestStart * eps).first : 0;
+      double limit = start + eps;
+      for (double t = from; t <= to;) {
+        const auto [d, triangle] = near.nearest_within(at(p, t), limit);
+        deepest = std::max(deepest, d - start);
+        if (d >= limit) {
+          // deep inside by the line's crossings; a crack in the mesh can fake that, the winding cannot
+          if (winding_number(mesh(part), at(p, t), orientation(part)) <= 0.5) break;  // the stretch is false
+          // and the point may have been inside from the start, by a crack the line missed
+          if (!from_start && winding_number(mesh(part), p, orientation(part)) > 0.5) {
+            from_start = true, start = near.nearest_within(p, kDeepestStart * eps).first, limit = start + eps;
+            continue;
+          }
+          return {t, part};
+        }
+        t = std::max(t + std::max(limit - d, kShortestStep * eps), staying_near(near, triangle, p, t, to, limit));
+      }
+    }
+    return {};
+  }
+};
+
+}  // namespace
+
+PenetrationResult penetration_sweep(const Assembly& assembly, const PenetrationRequest& request) {
+  BP_CHECK(request.tolerance > 0, usage, "the penetration sweep needs a positive tolerance");
+  BP_CHECK(request.direction.norm() > 0, usage, "the penetration sweep needs a direction");
+  BP_CHECK(!request.moving.empty(), usage, "the penetration sweep needs a moving set");
+  const double eps = request.tolerance;
+  const Frame frame(request.direction);
+  const Eigen::Vector3d& u = frame.u;
+  PenetrationResult out;
+
+  const Box3 box_s = detail::vertex_bounds(assembly, request.moving);
+  const double travel =
+      request.reference.empty() ? 0 : detail::clearing(box_s, detail::vertex_bounds(assembly, request.reference), u);
+  const Footprint foot =
+      detail::footprint_of(assembly, request.moving, frame, eps + 1e-9 * (1 + box_s.diagonal().norm()));
+  const std::vector<std::size_t> near =
+      detail::obstacles_near(assembly, request.moving, request.reference, frame, foot, eps);
+  std::vector<std::size_t> moving;
+  for (std::size_t s : request.moving)
+    if (!detail::below_tolerance(assembly.parts[s], eps)) moving.push_back(s);
+
+  // the points: S's all, R's those over the footprint and ahead of S's back
+  std::vector<SurfacePoints> s_surfaces, r_surfaces;
+  for (std::size_t p : moving) s_surfaces.emplace_back(assembly.parts[p].mesh, static_cast<int>(p));
+  for (std::size_t p : near) {
+    SurfacePoints& surface = r_surfaces.emplace_back(assembly.parts[p].mesh, static_cast<int>(p));
+    const TriMesh& m = assembly.parts[p].mesh;
+    std::vector<std::vector<Eigen::Vector3d>> pieces;
+    for (Eigen::Index t = 0; t < m.triangle_count(); ++t)
+      if (auto piece = detail::clip_to_footprint(frame, {m.corner(t, 0), m.corner(t, 1), m.corner(t, 2)}, foot);
+          piece.size() >= 3)
+        pieces.push_back(std::move(piece));
+    surface.keep_pieces(std::move(pieces));
+  }
+  double spacing = request.spacing > 0 ? request.spacing : eps / 2;
+  if (request.spacing <= 0) {
+    double area = 0, length = 0;
+    for (const auto* side : {&s_surfaces, &r_surfaces})
+      for (const SurfacePoints& surface : *side) area += surface.area(), length += surface.edge_length();
+    while (area / (spacing * spacing) + length / spacing > kMaxPoints) spacing *= 1.25;
+  }
+  std::vector<SurfacePoint> s_points, r_points;
+  for (const SurfacePoints& surface : s_surfaces)
+    surface.sample(
+        spacing, [](const Eigen::Vector3d&) { return true; }, s_points);
+  for (const SurfacePoints& surface : r_surfaces)
+    surface.sample(
+        spacing,
+        [&](const Eigen::Vector3d& x) {
+          const Eigen::Vector3d f = frame(x);
+          return foot.over(f.x(), f.y()) && f.z() >= foot.z0;
+        },
+        r_points);
+  out.points = s_points.size() + r_points.size();
+
+  // each side's obstacles: crossings over the footprint, and triangles near the points' paths
+  const double reach = (kDeepestStart + 1) * eps;
+  Box3 swept = box_s;
+  swept.extend(Box3(box_s.min() + travel * u, box_s.max() + travel * u));
+  Box3 r_region(swept.min().array() - reach, swept.max().array() + reach);
+  Box3 s_region(box_s.min().array() - reach, box_s.max().array() + reach);
+  auto cell_for = [&](const Box3& region) { return std::max(2 * eps, region.diagonal().maxCoeff() / 64); };
+  const double across = std::max(spacing, std::max(foot.x1 - foot.x0, foot.y1 - foot.y0) / 256);
+  FootprintGrid r_crossings(foot, across), s_crossings(foot, across);
+  std::unordered_map<int, TriangleCells> r_cells, s_cells;
+  auto bin = [&](std::size_t part, FootprintGrid& grid, std::unordered_map<int, TriangleCells>& cells,
+                 const Box3& region) {
+    const TriMesh& m = assembly.parts[part].mesh;
+    for (Eigen::Index t = 0; t < m.triangle_count(); ++t) {
+      const double along = detail::outward(assembly, part, t).dot(u);
+      if (std::abs(along) > 1e-12) grid.insert({frame, m, t, static_cast<int>(part), along});
+    }
+    cells.emplace(static_cast<int>(part), TriangleCells(m, region, cell_for(region)));
+  };
+  for (std::size_t r : near) bin(r, r_crossings, r_cells, r_region);
+  for (std::size_t s : moving) bin(s, s_crossings, s_cells, s_region);
+  const Side s_into_r{assembly, frame, r_crossings, r_cells, +1, travel, eps};
+  const Side r_into_s{assembly, frame, s_crossings, s_cells, -1, travel, eps};
+
+  // the first collision over all points, reduced in a fixed order: any thread count, same answer
+  Hit best;
+  double deepest = 0;
+  const std::size_t total = s_points.size() + r_points.size();
+#pragma omp parallel
+  {
+    Hit mine;
+    double my_deepest = 0;
+#pragma omp for schedule(dynamic, 256) nowait
+    for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(total); ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      Hit h;
+      if (i < s_points.size()) {
+        h = s_into_r.carry(s_points[i].at, my_deepest);
+      } else {
+        const SurfacePoint& r = r_points[i - s_points.size()];
+        h = r_into_s.carry(r.at, my_deepest);
+        if (h.part >= 0) h.part = r.part;  // the part of R is the point's
+      }
+      if (h.before(mine)) mine = h;
+    }
+#pragma omp critical
+    {
+      if (mine.before(best)) best = mine;
+      deepest = std::max(deepest, my_deepest);
+    }
+  }
+  out.deepest = deepest;
+  if (best.part >= 0) {
+    out.free = false;
+    out.blocked_at = best.at;
+    out.blocking_part = best.part;
+    return out;
+  }
+  if (detail::below_floor(assembly, request.moving, request.reference, request.gravity, u, travel, eps))
+    out.free = false, out.floor = true;
+  return out;
+}
+
+}  // namespace blockplan
