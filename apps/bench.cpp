@@ -500,8 +500,10 @@ int main(int argc, char** argv) {
         std::printf("# fitted exponent  %-12s %-14s time ~ parts^%.2f\n", kind.c_str(), key.second.c_str(), slope);
         for (const auto& [x, y] : points) data << x << " " << y << "\n";
         data << "\n\n";
-        script << (first ? "" : ", ") << "'$DATA' index " << block++ << " using 1:2 with linespoints title '"
-               << key.second << " (^" << std::round(slope * 100) / 100 << ")'";
+        std::ostringstream title;
+        title << key.second << " (^" << std::round(slope * 100) / 100 << ")";
+        script << (first ? "" : ", ") << "'$DATA' index " << block++ << " using 1:2 with linespoints title "
+               << cli::gnuplot_quoted(title.str());
         first = false;
       }
       if (first) script << "1/0 notitle";

@@ -49,6 +49,8 @@ exact_geometry_lib = static_library('blockplan_exact_geometry',
 
 engine_sources = files(
   'assembly/assembly.cpp',
+  'assembly/file_write.cpp',
+  'assembly/names.cpp',
   'assembly/text.cpp',
   'assembly/assembly_load.cpp',
   'assembly/assembly_write.cpp',

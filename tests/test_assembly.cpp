@@ -5,7 +5,9 @@
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/file_write.hpp"
 #include "blockplan/mesh_io.hpp"
+#include "blockplan/names.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/text.hpp"
 #include "support.hpp"
@@ -263,4 +265,31 @@ TEST_CASE("a set of parts prints the prefix its names share once, cut at a space
   CHECK(name_set_text({"Box", "Box 2"}) == "{Box, Box 2}");  // no name is left empty
   CHECK(name_set_text({"a b c", "a b d", "a x"}, 2) == "a {b c, b d, … 1 more}");
   CHECK(name_set_text({"lone part"}) == "{lone part}");
+}
+
+TEST_CASE("names: UTF-8 kept as it is, anything else read as Latin-1; output files appear whole") {
+  CHECK(valid_utf8("Bague \xc3\xa9tanch\xc3\xa9it\xc3\xa9"));
+  CHECK(valid_utf8("Ring o'clock $HOME 100% \"x\""));
+  CHECK_FALSE(valid_utf8("Bague \xe9tanch\xe9it\xe9"));  // Latin-1
+  CHECK_FALSE(valid_utf8("\xc0\xaf"));                   // an overlong '/'
+  CHECK_FALSE(valid_utf8("\xed\xa0\x80"));               // a surrogate
+  CHECK_FALSE(valid_utf8("\xe2\x82"));                   // cut short
+  CHECK(utf8_name("Bague \xe9tanch\xe9it\xe9") == "Bague \xc3\xa9tanch\xc3\xa9it\xc3\xa9");
+  CHECK(utf8_name("d\xe2\x80\x99\xc3\xa9tanch\xc3\xa9it\xc3\xa9") == "d\xe2\x80\x99\xc3\xa9tanch\xc3\xa9it\xc3\xa9");
+  CHECK(csv_field("plain") == "plain");
+  CHECK(csv_field("a,b \"c\"") == "\"a,b \"\"c\"\"\"");
+  CHECK(dot_escaped("say \"hi\" \\") == "say \\\"hi\\\" \\\\");
+
+  const fs::path dir = test::scratch("atomic");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_file_atomically(dir / "plan.json", "{}\n");
+  CHECK(test::read_text(dir / "plan.json") == "{}\n");
+  write_file_atomically(dir / "plan.json", "{\"a\": 1}\n");  // replaced whole
+  CHECK(test::read_text(dir / "plan.json") == "{\"a\": 1}\n");
+  CHECK_THROWS_WITH_AS(write_file_atomically(dir / "missing" / "plan.json", "{}"), doctest::Contains("cannot write"),
+                       Error);
+  std::size_t files = 0;
+  for (const auto& item : fs::directory_iterator(dir)) files += item.is_regular_file();
+  CHECK(files == 1);  // no temporary left behind
 }

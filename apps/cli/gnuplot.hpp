@@ -11,9 +11,17 @@
 
 namespace blockplan::cli {
 
-/// Writes `data` to <png>.dat and runs `script` (which reads the data file as "$DATA" and writes
-/// to "$PNG", both substituted here) through gnuplot. Throws Error(internal) when gnuplot is
-/// missing or fails.
+/// Text as a gnuplot single-quoted string: a quote inside is doubled, nothing else is special
+/// there (names with apostrophes, `%`, `$` or backslashes are labels, not syntax).
+inline std::string gnuplot_quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "'";
+}
+
+/// Writes `data` to <png>.dat and runs `script` (which reads the data file as '$DATA' and writes
+/// to '$PNG', both substituted here, quoted: a path may hold an apostrophe) through gnuplot. Throws Error(internal)
+/// when gnuplot is missing or fails.
 inline void plot_png(const std::filesystem::path& png, const std::string& data, std::string script) {
   const std::filesystem::path dat = png.string() + ".dat";
   {
@@ -21,7 +29,8 @@ inline void plot_png(const std::filesystem::path& png, const std::string& data, 
     BP_CHECK(out.good(), input, "cannot write " << dat.string());
     out << data;
   }
-  for (const auto& [key, value] : {std::pair<std::string, std::string>{"$DATA", dat.string()}, {"$PNG", png.string()}})
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"'$DATA'", gnuplot_quoted(dat.string())},
+                                   {"'$PNG'", gnuplot_quoted(png.string())}})
     for (std::size_t at = script.find(key); at != std::string::npos; at = script.find(key, at + value.size()))
       script.replace(at, key.size(), value);
   FILE* pipe = popen("gnuplot 2>&1", "w");

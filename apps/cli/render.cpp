@@ -81,16 +81,20 @@ void write_dig_png(const Assembly& a, const std::filesystem::path& png, const Re
   }
   std::ostringstream script;
   script << "set terminal pngcairo size " << size.width << "," << size.height << " noenhanced\nset output '$PNG'\n"
-         << "set title 'DIG of " << a.name << ": w_ij, row i blocked by column j (freedom from base contacts)'\n"
+         << "set title "
+         << gnuplot_quoted("DIG of " + a.name + ": w_ij, row i blocked by column j (freedom from base contacts)")
+         << "\n"
          << "set palette defined (0 'white', 0.25 '#fde0a0', 0.6 '#f08030', 1 '#900000')\nset cbrange [0:1]\n"
          << "set cblabel 'w_ij'\nset yrange [] reverse\nset xlabel 'blocking part j'\nset ylabel 'blocked part i'\n"
          << "set size ratio -1\nunset key\n";
   const bool labelled = a.parts.size() <= 40;
   if (labelled) {
     script << "set xtics rotate by 60 right font ',8' (";
-    for (std::size_t k = 0; k < a.parts.size(); ++k) script << (k ? ", " : "") << "'" << a.parts[k].name << "' " << k;
+    for (std::size_t k = 0; k < a.parts.size(); ++k)
+      script << (k ? ", " : "") << gnuplot_quoted(a.parts[k].name) << " " << k;
     script << ")\nset ytics font ',8' (";
-    for (std::size_t k = 0; k < a.parts.size(); ++k) script << (k ? ", " : "") << "'" << a.parts[k].name << "' " << k;
+    for (std::size_t k = 0; k < a.parts.size(); ++k)
+      script << (k ? ", " : "") << gnuplot_quoted(a.parts[k].name) << " " << k;
     script << ")\n";
   }
   script << "plot '$DATA' matrix with image";

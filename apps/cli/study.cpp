@@ -62,8 +62,8 @@ void write_plot(const std::string& png, const std::vector<StudyRow>& rows) {
                                              [](const auto& a, const auto& b) { return a.resolution < b.resolution; });
   std::ostringstream script;
   script.precision(9);
-  script << "set terminal pngcairo size 1200,480 noenhanced\nset output '$PNG'\nset multiplot layout 1,2 title '"
-         << rows.front().assembly << ": voxel engine against the exact engine'\n"
+  script << "set terminal pngcairo size 1200,480 noenhanced\nset output '$PNG'\nset multiplot layout 1,2 title "
+         << gnuplot_quoted(rows.front().assembly + ": voxel engine against the exact engine") << "\n"
          << "set logscale xy\nset grid\nset key top left\nset xlabel 'voxel edge (model units)'\n"
          << "set ylabel '|w_voxel - w_exact|'\n"
          << "plot '$DATA' using 1:2 with linespoints title 'mean', '' using 1:3 with linespoints title 'max', "
@@ -134,7 +134,7 @@ void add_study_command(CLI::App& root, Commands& commands) {
   app->add_option("ASSEMBLY", options->assembly, "assembly.json, a directory holding one, or a directory of meshes");
   app->add_option("--resolutions", options->resolutions, "voxel edges, model units, e.g. 4,2,1")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive("length in model units"));
   app->add_option("--csv", options->csv, "write the table here (default: stdout)");
   app->add_option("--plot", options->plot, "write error and time against resolution as a PNG");
   app->add_option("--shard", options->shard, "run every n-th run from the i-th, as i/n (default 0/1: all)");

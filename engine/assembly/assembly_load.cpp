@@ -8,7 +8,9 @@
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/file_write.hpp"
 #include "blockplan/mesh_io.hpp"
+#include "blockplan/names.hpp"
 #include "blockplan/text.hpp"
 #include "gravity_option.hpp"
 #include "rigid_join.hpp"
@@ -135,7 +137,8 @@ Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entri
   check_keys(root, {"name", "units", "gravity", "parts", "rigid", "format"}, "assembly");
   Assembly assembly;
   assembly.source = file;
-  assembly.name = root.contains("name") ? get_string(root, "name", "assembly") : file.parent_path().filename().string();
+  assembly.name =
+      root.contains("name") ? get_string(root, "name", "assembly") : utf8_name(file.parent_path().filename().string());
   had_units = root.contains("units");
   if (root.contains("units")) {
     assembly.units = parse_units(get_string(root, "units", "assembly"), "assembly.units");
@@ -177,6 +180,7 @@ Assembly list_mesh_directory(const fs::path& dir, std::vector<PartEntry>& entrie
   assembly.source = dir;
   assembly.name = fs::absolute(dir).lexically_normal().filename().string();
   if (assembly.name.empty()) assembly.name = fs::absolute(dir).parent_path().filename().string();
+  assembly.name = utf8_name(assembly.name);
   std::vector<fs::path> files;
   for (const auto& item : fs::directory_iterator(dir))
     if (item.is_regular_file() && is_mesh_file(item.path())) files.push_back(item.path());
@@ -200,7 +204,12 @@ Assembly list_mesh_directory(const fs::path& dir, std::vector<PartEntry>& entrie
     BP_FAIL(input, "directory holds no assembly.json and no .stl, .obj or .ply file"
                        << (others.empty() ? std::string(" (it holds no files)") : " (it has " + listing + ")"));
   }
-  for (const auto& f : files) entries.push_back({f.stem().string(), f, Pose{}});
+  for (const auto& f : files) {
+    const std::string stem = f.stem().string(), name = utf8_name(stem);
+    if (name != stem)
+      assembly.warnings.push_back({f.string(), name, "name", "file name is not UTF-8: read as Latin-1", {}});
+    entries.push_back({name, f, Pose{}});
+  }
   return assembly;
 }
 
@@ -248,7 +257,7 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
   }
   Assembly assembly;
   assembly.source = path;
-  assembly.name = model.name;
+  assembly.name = utf8_name(model.name);
   assembly.units = Units::mm;  // OpenCASCADE converts every length to mm
   assembly.step_file_units = model.file_units;
   const std::string source = path.string();
@@ -283,7 +292,7 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
   std::size_t non_rigid = 0;
   for (StepPart& p : model.parts) {
     Part part;
-    part.name = p.name;
+    part.name = utf8_name(p.name);
     part.mesh_file = path;
     if (p.rigid) {
       part.pose.translation = p.placement.translation();
@@ -360,9 +369,7 @@ fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Ei
     for (const PartEntry& e : entries) names.push_back(e.name);
     doc["rigid"] = detail::rigid_groups_json(names, rigid);
   }
-  std::ofstream out(file);
-  out << doc.dump(2) << "\n";
-  BP_CHECK(out.good(), input, "cannot write " << file.string());
+  write_file_atomically(file, doc.dump(2) + "\n");
   return file;
 }
 

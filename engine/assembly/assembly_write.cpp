@@ -5,6 +5,7 @@
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/file_write.hpp"
 #include "blockplan/mesh_io.hpp"
 #include "gravity_option.hpp"
 #include "rigid_join.hpp"
@@ -53,9 +54,7 @@ fs::path write_assembly(const fs::path& dir, const std::string& name, Units unit
     report(progress, doc["parts"].size(), parts.size());
   }
   const fs::path file = dir / "assembly.json";
-  std::ofstream out(file);
-  out << doc.dump(2) << "\n";
-  BP_CHECK(out.good(), input, "cannot write " << file.string());
+  write_file_atomically(file, doc.dump(2) + "\n");
   return file;
 }
 
@@ -109,9 +108,7 @@ fs::path write_assembly_from_step(const fs::path& step, const fs::path& dir, con
     report(progress, doc["parts"].size(), model.parts.size());
   }
   if (!rigid_list.empty()) doc["rigid"] = rigid_list;
-  std::ofstream out(file);
-  out << doc.dump(2) << "\n";
-  BP_CHECK(out.good(), input, "cannot write " << file.string());
+  write_file_atomically(file, doc.dump(2) + "\n");
   return file;
 }
 

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/file_write.hpp"
 #include "blockplan/voxel.hpp"
 
 namespace blockplan {
@@ -204,13 +206,12 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
 }
 
 void write_dig_csv(const std::string& file, const Assembly& assembly, const Dig& dig) {
-  std::ofstream out(file);
-  BP_CHECK(out.good(), input, "cannot write " << file);
-  for (const Part& p : assembly.parts) out << "," << p.name;
+  std::ostringstream out;
+  for (const Part& p : assembly.parts) out << "," << csv_field(p.name);
   out << "\n";
   out.precision(6);
   for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
-    out << assembly.parts[i].name;
+    out << csv_field(assembly.parts[i].name);
     std::size_t j = 0;
     for (const DigEntry& e : dig.rows[i]) {
       for (; j < e.part; ++j) out << ",0";
@@ -220,7 +221,7 @@ void write_dig_csv(const std::string& file, const Assembly& assembly, const Dig&
     for (; j < assembly.parts.size(); ++j) out << ",0";
     out << "\n";
   }
-  BP_CHECK(out.good(), input, "cannot write " << file);
+  write_file_atomically(file, out.str());
 }
 
 }  // namespace blockplan

@@ -9,6 +9,7 @@
 
 #include "../assembly/rigid_join.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/file_write.hpp"
 #include "blockplan/part_set.hpp"
 #include "stuck_cores.hpp"
 
@@ -160,21 +161,28 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
 }
 
 void write_plan_json(const std::filesystem::path& file, const Assembly& assembly, const Plan& plan) {
-  std::ofstream out(file);
-  BP_CHECK(out.good(), input, "cannot write " << file.string());
-  out << plan_json(assembly, plan);
-  BP_CHECK(out.good(), input, "cannot write " << file.string());
+  write_file_atomically(file, plan_json(assembly, plan));
 }
 
+namespace {
+
+/// A DOT label of names separated by \x1f (a byte no name holds): escaped, one name a line.
+std::string dot_lines(const std::string& names) {
+  std::string out;
+  for (char c : dot_escaped(names)) out += c == '\x1f' ? std::string("\\n") : std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
 void write_tree_dot(const std::filesystem::path& file, const Assembly& a, const Plan& plan) {
-  std::ofstream out(file);
-  BP_CHECK(out.good(), input, "cannot write " << file.string());
-  out << "digraph \"" << a.name << "\" {\n"
+  std::ostringstream out;
+  out << "digraph \"" << dot_escaped(a.name) << "\" {\n"
       << "  rankdir=TB;\n  node [shape=box, fontname=\"Helvetica\", fontsize=10];\n"
       << "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
     const TreeNode& n = plan.nodes[id];
-    out << "  n" << id << " [label=\"" << part_names(a, n.parts, 8, "\\n") << "\""
+    out << "  n" << id << " [label=\"" << dot_lines(part_names(a, n.parts, 8, "\x1f")) << "\""
         << (n.leaf()      ? ", style=rounded"
             : n.remainder ? ", style=dashed"
                           : ", style=bold")
@@ -198,7 +206,7 @@ void write_tree_dot(const std::filesystem::path& file, const Assembly& a, const 
     out << " }\n";
   }
   out << "}\n";
-  BP_CHECK(out.good(), input, "cannot write " << file.string());
+  write_file_atomically(file, out.str());
 }
 
 TreeText parse_tree_text(const std::string& name) {
