@@ -29,8 +29,11 @@ int main(int argc, char** argv) {
     try {
       root.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      const int code = root.exit(e);  // prints help or the parse error
-      return code == 0 ? 0 : exit_code(ErrorCategory::usage);
+      if (e.get_exit_code() == 0) return root.exit(e);  // --help, --version
+      // one line, prefixed like every other error
+      std::cerr << "blockplan: " << category_name(ErrorCategory::usage) << ": " << e.what()
+                << " (blockplan COMMAND --help lists the options)\n";
+      return exit_code(ErrorCategory::usage);
     }
     for (const auto& command : commands)
       if (command.app->parsed()) return command.run();

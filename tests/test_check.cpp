@@ -176,7 +176,8 @@ TEST_CASE("the sampled sweep agrees with the exact engine on every fixture and p
 }
 
 TEST_CASE(
-    "verify refuses a step an engine let through: the sampled sweep sees the block, the penetration sweep decides") {
+    "verify reports a step an engine let through: the sampled sweep sees the block, the penetration sweep measures "
+    "it") {
   const Assembly a = make_assembly("gap", Units::mm,
                                    {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
                                     {"cube", make_box({0, 0, 0}, {10, 10, 10})},
@@ -222,7 +223,7 @@ Assembly thin_plate(double eps) {
   return make_assembly("thin plate", Units::mm,
                        {{"high block", make_box({0, 0, -10}, {20, 20, 0})},
                         {"low block", make_box({20, 0, -10}, {60, 20, -0.3 * eps})},
-                        {"plate", make_box({2, 2, 0}, {18, 18, 0.5 * eps})}});
+                        {"plate", make_box({2, 2, 0}, {8, 8, 0.5 * eps})}});
 }
 
 }  // namespace
@@ -233,8 +234,8 @@ TEST_CASE("a wall thinner than 2ε fools the sampled sweep; the penetration swee
   const SampledSweepResult fooled = sweep(a, {2}, {1, 0, 0}, eps);
   REQUIRE_FALSE(fooled.free);
   CHECK(fooled.blocking_part == 1);
-  CHECK(fooled.blocked_at >= 2 + eps);  // the low block's side, ε on, from the sample nearest the front
-  CHECK(fooled.blocked_at <= 2 + eps + fooled.spacing);
+  CHECK(fooled.blocked_at >= 12 + eps);  // the low block's side, ε on, from the sample nearest the front
+  CHECK(fooled.blocked_at <= 12 + eps + fooled.spacing);
   PenetrationRequest q;
   q.moving = {2};
   q.reference = {0, 1};

@@ -114,6 +114,49 @@ TEST_CASE("usage errors exit 2") {
   expect_error("frobnicate x", 2, {});
   expect_error("voxelize x --resolution -1 --out y", 2, {"resolution"});
   expect_error("voxelize x --memory-budget 12Q --out y", 2, {"12Q"});
+  // a number option that is not one says so in a line of its own, prefixed like every error
+  const std::string dir = two_parts("bad_resolution").string();
+  for (const std::string bad : {"-1", "0", "abc", "nan"}) {
+    const auto r = test::run_cli("plan " + dir + " -r " + bad, "bad_resolution");
+    CAPTURE(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind(
+              "blockplan: usage error: --resolution: must be a positive length in model units (got '" + bad + "')",
+              0) == 0);
+    CHECK(r.err.size() < 200);  // not the largest double in 309 digits
+  }
+  const auto unknown = test::run_cli("plan " + dir + " --bogus", "bad_option");
+  CHECK(unknown.exit_code == 2);
+  CHECK(unknown.err.rfind("blockplan: usage error: ", 0) == 0);
+  CHECK(unknown.err.find("--bogus") != std::string::npos);
+}
+
+TEST_CASE("names are data: a Latin-1 file name and an apostrophe survive plan, plan.json, verify and render") {
+  // a part file named in Latin-1 by an old CAD system, and a name with an apostrophe
+  const fs::path dir = test::scratch("cli_names");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_mesh(dir / std::string("Bague \xe9tanch\xe9it\xe9.stl"), make_box({0, 0, 0}, {40, 40, 5}));
+  write_mesh(dir / "Ring o'clock.stl", make_box({10, 10, 5}, {30, 30, 15}));
+  const fs::path plan = dir.parent_path() / "cli_names.plan.json";
+  fs::remove(plan);
+  const auto r = test::run_cli("plan '" + dir.string() + "' -o " + plan.string(), "names_plan");
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.find("file name is not UTF-8: read as Latin-1") != std::string::npos);
+  const std::string json = test::read_text(plan);
+  CHECK(json.find("Bague \xc3\xa9tanch\xc3\xa9it\xc3\xa9") != std::string::npos);  // "Bague étanchéité", UTF-8
+  CHECK(json.find("Ring o'clock") != std::string::npos);
+  const auto v = test::run_cli("verify '" + dir.string() + "' " + plan.string(), "names_verify");
+  CAPTURE(v.err);
+  CHECK(v.exit_code == 0);
+  const fs::path pictures = dir.parent_path() / "cli_names_pictures";
+  fs::remove_all(pictures);
+  const auto picture =
+      test::run_cli("render '" + dir.string() + "' " + plan.string() + " -o " + pictures.string(), "names_render");
+  CAPTURE(picture.err);
+  CHECK(picture.exit_code == 0);
+  CHECK(fs::exists(pictures / "dig.png"));
 }
 
 TEST_CASE("bad files exit 3 naming the file, the part and the problem") {

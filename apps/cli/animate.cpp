@@ -83,10 +83,10 @@ void add_common(CLI::App& app, AnimateCliOptions& o) {
   add_assembly_argument(app, o.assembly);
   app.add_option("PLAN", o.plan, "plan.json written by blockplan plan")->required();
   app.add_option("--seconds-per-step", o.motion.seconds_per_move, "how long each removal takes (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("number of seconds"));
   app.add_option("--seconds-per-turn", o.motion.seconds_per_turn,
                  "how long turning a subassembly over takes (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("number of seconds"));
   add_load_options(app, o.load);
   add_report_options(app, o.report);
 }

@@ -66,6 +66,10 @@ void add_voxel_options(CLI::App& app, VoxelOptions& options);
 /// Parses a byte count with an optional K/M/G/T suffix (powers of 1024; "B"/"iB" accepted).
 std::size_t parse_size(const std::string& text);
 
+/// A check for an option that takes a positive number: "must be a positive WHAT (got '-1')", in
+/// place of CLI11's range message (which prints the largest double in 309 digits).
+CLI::Validator positive(const std::string& what);
+
 /// Loads the assembly and prints its warnings on stderr; every fault of every part is printed, one
 /// line each, and the command fails with exit 3 (input).
 Assembly load_for_cli(const std::string& path, const LoadOptions& options);

@@ -3,6 +3,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -90,7 +91,7 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
   app.add_option("--deflection", options.step.deflection,
                  "STEP files: largest distance from a triangle to the true surface, mm (default: 0.1 % of each "
                  "product's bounding-box diagonal)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("length in mm"));
 }
 
 std::size_t parse_size(const std::string& text) {
@@ -115,11 +116,23 @@ std::size_t parse_size(const std::string& text) {
   return static_cast<std::size_t>(value * scale);
 }
 
+CLI::Validator positive(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(value) || value <= 0)
+          return "must be a positive " + what + " (got '" + text + "')";
+        return "";
+      },
+      "> 0");
+}
+
 void add_voxel_options(CLI::App& app, VoxelOptions& options) {
   app.add_option("--resolution,-r", options.resolution,
                  "voxel edge in model units (default: bounding-box diagonal / 256, finer if a part is thinner than 2 "
                  "voxels, unless it is a speck far below the assembly's scale)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("length in model units"));
   app.add_option_function<std::string>(
          "--memory-budget", [&options](const std::string& s) { options.memory_budget = parse_size(s); },
          "refuse to voxelise beyond this much memory (default: half the RAM), e.g. 2G")

@@ -104,7 +104,7 @@ void add_contacts_command(CLI::App& root, Commands& commands) {
   app->add_option("--dot", options->dot, "write the liaison graph for Graphviz");
   app->add_option("--contact-tolerance", options->contact.distance_tolerance,
                   "largest surface distance that counts as touching, model units (default: 5e-4 of the diagonal)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("length in model units"));
   app->add_option("--cluster-angle", options->contact.cluster_angle_deg,
                   "normals within this many degrees form one cluster")
       ->check(CLI::Range(0.01, 45.0));

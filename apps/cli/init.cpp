@@ -33,7 +33,7 @@ void add_init_command(CLI::App& root, Commands& commands) {
   app->add_option("--deflection", options->step.deflection,
                   "STEP: largest distance from a triangle to the true surface, mm (default: 0.1 % of each product's "
                   "bounding-box diagonal)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("length in mm"));
   app->add_option("--units", options->units, "units of the meshes (mm, cm, m)")
       ->check(CLI::IsMember({"mm", "cm", "m"}));
   app->add_option("--gravity", options->gravity, "gravity, x,y,z (Y-up CAD exports: 0,-1,0)")->type_name("X,Y,Z");

@@ -36,26 +36,49 @@ void quiet_vtk() {
   std::call_once(once, [] { vtkObject::GlobalWarningDisplayOff(); });
 }
 
-/// VTK reads a short binary STL without complaint, as fewer triangles or garbage: check the size.
-void check_stl_size(const fs::path& path) {
+/// Whether the bytes read as text: no NUL, and few control characters other than white space.
+bool looks_like_text(const std::string& head) {
+  std::size_t odd = 0;
+  for (char ch : head) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == 0) return false;
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t' && c != '\f' && c != '\v') ++odd;
+  }
+  return odd * 20 <= head.size();
+}
+
+/// What the first bytes of a text file say, for a message: its first line, cut short.
+std::string first_line(const std::string& head) {
+  std::string line = head.substr(0, head.find_first_of("\r\n"));
+  if (line.size() > 40) line = line.substr(0, 40) + "…";
+  return line;
+}
+
+/// Binary or ASCII, decided by the size the binary header's triangle count implies (SolidWorks
+/// begins binary headers with "solid" too), then by whether the file is text at all. VTK reads a
+/// short binary STL without complaint, as fewer triangles or garbage: the size is checked here.
+void check_stl_kind(const fs::path& path) {
   const auto size = fs::file_size(path);
   std::ifstream in(path, std::ios::binary);
-  std::array<char, 84> header{};
-  in.read(header.data(), header.size());
-  const auto got = static_cast<std::uintmax_t>(in.gcount());
-  if (got >= 84) {
-    std::uint32_t count = 0;
-    std::copy_n(header.data() + 80, 4, reinterpret_cast<char*>(&count));
+  std::string head(1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  std::uint32_t count = 0;
+  if (head.size() >= 84) {
+    std::copy_n(head.data() + 80, 4, reinterpret_cast<char*>(&count));
     if (size == 84 + 50ull * count) {  // a well-formed binary STL
       BP_CHECK(count > 0, input, "empty mesh: binary STL with no triangles");
       return;
     }
   }
-  const bool ascii = got >= 5 && std::string(header.data(), 5) == "solid";
-  if (ascii) return;
-  if (got < 84) BP_FAIL(input, "truncated binary STL: " << size << " bytes, shorter than the 84-byte header");
-  std::uint32_t count = 0;
-  std::copy_n(header.data() + 80, 4, reinterpret_cast<char*>(&count));
+  if (looks_like_text(head)) {
+    const std::size_t start = head.find_first_not_of(" \t\r\n");
+    BP_CHECK(start != std::string::npos && head.compare(start, 5, "solid") == 0, input,
+             "not an STL file: text that does not begin with 'solid' (it begins '"
+                 << first_line(head.substr(start == std::string::npos ? 0 : start)) << "')");
+    return;  // ASCII STL: the reader says what is wrong inside
+  }
+  if (head.size() < 84) BP_FAIL(input, "truncated binary STL: " << size << " bytes, shorter than the 84-byte header");
   BP_FAIL(input, "truncated binary STL: header announces " << count << " triangles (" << 84 + 50ull * count
                                                            << " bytes), file has " << size << " bytes");
 }
@@ -80,7 +103,7 @@ TriMesh read_mesh(const fs::path& path) {
     }
     BP_CHECK(fs::file_size(path) > 0, input, "mesh file is empty");
     if (lower_extension(path) == ".stl") {
-      check_stl_size(path);
+      check_stl_kind(path);
       return read_stl(path);
     }
     if (lower_extension(path) == ".ply") return read_ply(path);

@@ -257,6 +257,13 @@ def main():
     full = stl_binary(BLOCK)
     write("truncated_binary_stl", two("truncated_binary_stl", block_file=full[:84 + 50 * 7 + 20]), info, 3,
           ["part 'block'", "truncated binary STL", "12 triangles"], "a binary STL that ends after 7 of its 12 triangles")
+    solidworks = b"solid block, written by SolidWorks".ljust(80, b" ") + full[80:]
+    write("truncated_binary_stl_solid_header", two("truncated_binary_stl_solid_header",
+                                                   block_file=solidworks[:84 + 50 * 7 + 20]), info, 3,
+          ["part 'block'", "truncated binary STL", "12 triangles"],
+          "a binary STL whose 80-byte header begins with 'solid' (as SolidWorks writes them), cut short")
+    write("text_not_stl", two("text_not_stl", block_file="Part list\nblock: 20 x 20 x 20 mm\n"), info, 3,
+          ["part 'block'", "not an STL file", "it begins 'Part list'"], "a text file named .stl that is not an STL")
     v, t = BLOCK
     write("open_mesh", two("open_mesh", block_mesh=(v, t[:10])), info, 3,
           ["part 'block'", "open (non-watertight) mesh", "4 boundary edges in 1 opening", "needs 200 mm^2 to close"],
