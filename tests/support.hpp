@@ -46,14 +46,17 @@ inline bool leak_scanner_crashed(const std::string& err) {
          err.find("LeakSanitizer has encountered a fatal error") != std::string::npos;
 }
 
-/// Runs the blockplan executable with `args` (a shell word list), capturing both streams. A run
-/// whose only fault is the leak scanner's crash is run again (twice at most), so that the flake
-/// neither fails a test nor switches off the leak check; any other outcome is returned as it is.
-inline RunResult run_cli(const std::string& args, const std::string& tag = "run") {
+/// Runs the blockplan executable with `args` (a shell word list), capturing both streams, in `cwd`
+/// if one is given. A run whose only fault is the leak scanner's crash is run again (twice at
+/// most), so that the flake neither fails a test nor switches off the leak check; any other
+/// outcome is returned as it is.
+inline RunResult run_cli(const std::string& args, const std::string& tag = "run",
+                         const std::filesystem::path& cwd = {}) {
   const auto dir = std::filesystem::path(BLOCKPLAN_TEST_TMP) / "cli";
   std::filesystem::create_directories(dir);
   const auto out = dir / (tag + ".out"), err = dir / (tag + ".err");
-  const std::string command = std::string(BLOCKPLAN_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const std::string command = (cwd.empty() ? std::string() : "cd '" + cwd.string() + "' && ") +
+                              std::string(BLOCKPLAN_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
   RunResult result;
   for (int attempt = 0; attempt < 3; ++attempt) {
     const int status = std::system(command.c_str());

@@ -131,6 +131,24 @@ TEST_CASE("usage errors exit 2") {
   CHECK(unknown.err.find("--bogus") != std::string::npos);
 }
 
+TEST_CASE("plan writes <assembly name>.plan.json where it runs unless told otherwise, and says where") {
+  const fs::path dir = two_parts("default_out"), here = test::scratch("cli_default_out_cwd");
+  fs::remove_all(here);
+  fs::create_directories(here);
+  const auto r = test::run_cli("plan " + dir.string(), "default_out", here);
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const fs::path written = here / "default_out.plan.json";  // the assembly's name
+  REQUIRE(fs::exists(written));
+  CHECK(nlohmann::json::parse(test::read_text(written))["assembly"] == "default_out");
+  CHECK(r.out.find("written    default_out.plan.json") != std::string::npos);
+  CHECK(test::run_cli("verify " + dir.string() + " " + written.string(), "default_out_verify").exit_code == 0);
+  // -o - : the plan on stdout, nothing else there
+  const auto piped = test::run_cli("plan " + dir.string() + " -o -", "default_out_stdout", here);
+  REQUIRE(piped.exit_code == 0);
+  CHECK(nlohmann::json::parse(piped.out)["assembly"] == "default_out");
+}
+
 TEST_CASE("names are data: a Latin-1 file name and an apostrophe survive plan, plan.json, verify and render") {
   // a part file named in Latin-1 by an old CAD system, and a name with an apostrophe
   const fs::path dir = test::scratch("cli_names");

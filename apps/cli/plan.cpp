@@ -1,9 +1,10 @@
 // blockplan plan ASSEMBLY [--method blocking-reduction] [--engine voxel|exact] [--resolution R]
-//                [--out plan.json] [--dot tree.dot] [--explain] [--tree auto|full|summary]: the
+//                [--out FILE|-] [--dot tree.dot] [--explain] [--tree auto|full|summary]: the
 // disassembly tree and the assembly sequence.
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 
@@ -37,6 +38,15 @@ std::size_t screen_lines() {
   return 50;
 }
 
+/// Where plan.json goes when -o is not given: <assembly name>.plan.json in the current directory,
+/// the name kept to what every file system takes.
+std::string default_plan_file(const std::string& name) {
+  std::string safe;
+  for (char c : name) safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  if (safe.empty() || safe.front() == '.') safe = "assembly" + safe;
+  return safe + ".plan.json";
+}
+
 int run(PlanCliOptions o) {
   apply_threads(o.threads);
   ProgressPrinter progress("blockplan plan", o.report);
@@ -55,11 +65,17 @@ int run(PlanCliOptions o) {
   const Assembly& planned = planned_assembly(plan, a);  // with the stuck units joined
   progress.finish(std::to_string(plan.steps.size()) + (plan.steps.size() == 1 ? " removal" : " removals"));
   print_warnings(plan.warnings);
-  if (!o.out.empty()) write_plan_json(o.out, planned, plan);
   if (!o.dot.empty()) write_tree_dot(o.dot, planned, plan);
+  if (o.out == "-") {  // plan.json is the output: no report beside it on stdout
+    std::cout << plan_json(planned, plan);
+    return 0;
+  }
+  const std::string out = o.out.empty() ? default_plan_file(planned.name) : o.out;
+  write_plan_json(out, planned, plan);
   if (o.report.quiet) return 0;
   if (o.explain) std::cout << "\n";
   std::cout << plan_text(planned, plan, {parse_tree_text(o.tree), screen_lines()});
+  std::cout << "written    " << out << " (blockplan verify, view, render and export read it)\n";
   return 0;
 }
 
@@ -73,7 +89,9 @@ void add_plan_command(CLI::App& root, Commands& commands) {
                   "blocking-reduction (the paper's, default), morato (k-means) or belhadj (contact fitness)")
       ->check(CLI::IsMember({"blocking-reduction", "morato", "belhadj"}));
   add_engine_option(*app, options->engine);
-  app->add_option("--out,-o", options->out, "write plan.json");
+  app->add_option("--out,-o", options->out,
+                  "where to write plan.json (default: <assembly name>.plan.json in the current directory; - for "
+                  "stdout, without the report)");
   app->add_option("--dot", options->dot, "write the tree for Graphviz (dot -Tpng tree.dot -o tree.png)");
   app->add_option("--digs", options->digs,
                   "DIGs written into plan.json: all (every level's), root (the whole assembly's), none, or auto "
