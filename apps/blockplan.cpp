@@ -4,6 +4,7 @@
 
 #include "blockplan/error.hpp"
 #include "cli/command.hpp"
+#include "cli/examples.hpp"
 
 int main(int argc, char** argv) {
   using namespace blockplan;
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   cli::add_render_commands(root, commands);
   cli::add_animate_commands(root, commands);
   cli::add_init_command(root, commands);
+  cli::add_examples(root);
   try {
     try {
       root.parse(argc, argv);

@@ -3,7 +3,7 @@ cli_sources = files('blockplan.cpp', 'cli/common.cpp', 'cli/progress.cpp', 'cli/
   'cli/contacts.cpp',
   'cli/dig.cpp',
   'cli/removable.cpp',
-  'cli/plan.cpp',
+  'cli/plan.cpp', 'cli/examples.cpp',
   'cli/verify.cpp',
   'cli/simulate.cpp',
   'cli/compare.cpp',

@@ -108,6 +108,19 @@ TEST_CASE("parts too slender for the edge: plan names them, plan.json lists them
   CHECK(test::run_cli("plan " + motor + " --slender-cells -1", "slender_bad").exit_code == 2);
 }
 
+TEST_CASE("every command's --help ends with examples of it") {
+  for (const std::string command :
+       {"info", "voxelize", "generate", "contacts", "dig", "removable", "plan", "verify", "simulate", "compare",
+        "study", "render", "render-cone", "export", "view", "init"}) {
+    CAPTURE(command);
+    const auto r = test::run_cli(command + " --help", "help");
+    CHECK(r.exit_code == 0);
+    const std::size_t at = r.out.rfind("\nExamples:\n");
+    REQUIRE(at != std::string::npos);
+    CHECK(r.out.find("\n  blockplan " + command + " ", at) != std::string::npos);
+  }
+}
+
 TEST_CASE("usage errors exit 2") {
   expect_error("", 2, {});
   expect_error("info", 2, {"ASSEMBLY"});
