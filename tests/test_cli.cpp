@@ -162,6 +162,23 @@ TEST_CASE("plan writes <assembly name>.plan.json where it runs unless told other
   CHECK(nlohmann::json::parse(piped.out)["assembly"] == "default_out");
 }
 
+TEST_CASE("a resolution a message suggests passes every check") {
+  // too fine for OctoMap's keys, and the key range's own bound too fine for the memory budget
+  const std::string pump = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/real-cad/pump";
+  for (const std::string asked : {"1e-4", "0.3"}) {
+    CAPTURE(asked);
+    const auto refused = test::run_cli("plan " + pump + " -r " + asked + " --memory-budget 16M -o -", "suggest");
+    CAPTURE(refused.err);
+    REQUIRE(refused.exit_code == 5);
+    const std::size_t at = refused.err.find("use --resolution ");
+    REQUIRE(at != std::string::npos);
+    const std::string suggested = refused.err.substr(at + 17, refused.err.find(' ', at + 17) - at - 17);
+    const auto planned = test::run_cli("plan " + pump + " -r " + suggested + " --memory-budget 16M -o -", "suggested");
+    CAPTURE(planned.err);
+    CHECK(planned.exit_code == 0);
+  }
+}
+
 TEST_CASE("names are data: a Latin-1 file name and an apostrophe survive plan, plan.json, verify and render") {
   // a part file named in Latin-1 by an old CAD system, and a name with an apostrophe
   const fs::path dir = test::scratch("cli_names");

@@ -220,15 +220,22 @@ TEST_CASE("refusals: beyond the key range, beyond the memory budget, a part that
   const Assembly big = single(make_box({0, 0, 0}, {100, 100, 100}));
   VoxelOptions o;
   o.resolution = 0.001;  // 100 mm needs 100,000 keys per axis
+  o.memory_budget = 64u << 20;
   try {
     voxelize(big, o);
     FAIL("no key range error");
   } catch (const Error& e) {
     CHECK(e.category() == ErrorCategory::limit);
     CHECK(e.message().find("16-bit keys") != std::string::npos);
-    // about its centre (VoxelScene::origin) the box reaches 50 mm: 0.0016 mm edges fit the keys
-    CHECK(e.message().find("the assembly reaches 50 mm from its centre; use --resolution 0.0016 or coarser") !=
-          std::string::npos);
+    // about its centre (VoxelScene::origin) the box reaches 50 mm: 0.0016 mm edges would fit the
+    // keys, but not the 64 MiB: what is suggested fits both
+    const std::string said = "the assembly reaches 50 mm from its centre; use --resolution ";
+    const std::size_t at = e.message().find(said);
+    REQUIRE(at != std::string::npos);
+    VoxelOptions suggested = o;
+    suggested.resolution = std::stod(e.message().substr(at + said.size()));
+    CHECK(suggested.resolution > 0.0016);
+    CHECK_NOTHROW(voxelize(big, suggested));
   }
   o.resolution = 0.05;
   o.memory_budget = 64u << 20;

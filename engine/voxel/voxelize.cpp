@@ -71,26 +71,37 @@ Eigen::Vector3d voxel_origin(const Assembly& assembly, double resolution) {
   return nudge + (centre / resolution).array().round().matrix() * resolution;
 }
 
-void check_key_range(const Assembly& assembly, double resolution, const Eigen::Vector3d& origin) {
+/// The finest resolution at or above `from` (rounded to two significant digits) that fits the
+/// memory budget: what a message suggests must pass every check.
+double fitting_resolution(const Assembly& assembly, double from, std::size_t budget) {
+  double r = from;
+  for (int k = 0; k < 200 && static_cast<double>(estimate_voxels(assembly, r).bytes) > static_cast<double>(budget); ++k)
+    r *= std::max(1.01, std::cbrt(static_cast<double>(estimate_voxels(assembly, r).bytes) / budget) * 1.01);
+  const double scale = std::pow(10.0, std::floor(std::log10(r)) - 1);
+  return std::ceil(r / scale) * scale;
+}
+
+void check_key_range(const Assembly& assembly, double resolution, const Eigen::Vector3d& origin, std::size_t budget) {
   const double far = reach_from(assembly, origin);
-  BP_CHECK(far < key_reach(resolution), limit,
-           "at resolution " << length_text(resolution, assembly) << " OctoMap's 16-bit keys reach ±"
-                            << length_text(kKeyOffset * resolution, assembly) << ", but the assembly reaches "
-                            << length_text(far, assembly)
-                            << (origin.cwiseAbs().maxCoeff() < resolution ? " from the origin" : " from its centre")
-                            << "; use --resolution " << resolution_for_key_range(far) << " or coarser");
+  BP_CHECK(
+      far < key_reach(resolution), limit,
+      "at resolution " << length_text(resolution, assembly) << " OctoMap's 16-bit keys reach ±"
+                       << length_text(kKeyOffset * resolution, assembly) << ", but the assembly reaches "
+                       << length_text(far, assembly)
+                       << (origin.cwiseAbs().maxCoeff() < resolution ? " from the origin" : " from its centre")
+                       << "; use --resolution "
+                       << length_text(fitting_resolution(assembly, resolution_for_key_range(far), budget), assembly)
+                       << " or coarser");
 }
 
 void check_memory(const Assembly& assembly, double resolution, std::size_t budget) {
   const VoxelEstimate estimate = estimate_voxels(assembly, resolution);
   if (static_cast<double>(estimate.bytes) <= static_cast<double>(budget)) return;
-  // memory scales with resolution⁻³
-  const double fits = resolution * std::cbrt(static_cast<double>(estimate.bytes) / budget) * 1.01;
-  BP_FAIL(limit, "voxelising at resolution " << length_text(resolution, assembly) << " needs about "
-                                             << bytes_text(estimate.bytes) << " (" << estimate.voxels
-                                             << " voxels), beyond the memory budget of " << bytes_text(budget)
-                                             << "; use --resolution " << length_text(fits, assembly)
-                                             << " or coarser, or raise --memory-budget");
+  BP_FAIL(limit, "voxelising at resolution "
+                     << length_text(resolution, assembly) << " needs about " << bytes_text(estimate.bytes) << " ("
+                     << estimate.voxels << " voxels), beyond the memory budget of " << bytes_text(budget)
+                     << "; use --resolution " << length_text(fitting_resolution(assembly, resolution, budget), assembly)
+                     << " or coarser, or raise --memory-budget");
 }
 
 // Columns cut at once: the cutter's scratch is about 100 bytes a column (crossings held twice while
@@ -365,8 +376,9 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
            "the labelled scene holds at most " << kMaxLabelledParts << " parts; this assembly has "
                                                << assembly.parts.size());
   scene.origin = voxel_origin(assembly, scene.resolution);
-  check_key_range(assembly, scene.resolution, scene.origin);
-  check_memory(assembly, scene.resolution, options.memory_budget ? options.memory_budget : default_memory_budget());
+  const std::size_t budget = options.memory_budget ? options.memory_budget : default_memory_budget();
+  check_key_range(assembly, scene.resolution, scene.origin, budget);
+  check_memory(assembly, scene.resolution, budget);
 
   const std::size_t n = assembly.parts.size();
   scene.parts.resize(n);
