@@ -5,12 +5,20 @@
 #include <array>
 #include <cmath>
 
+#include "blockplan/error.hpp"
+
 namespace blockplan::detail {
 namespace {
 
 constexpr int kMaxCells = 128;  ///< per side of the grid
 
 }  // namespace
+
+void check_request(const LineCheckRequest& request, const char* check) {
+  BP_CHECK(request.tolerance > 0, usage, check << " needs a positive tolerance");
+  BP_CHECK(request.direction.norm() > 0, usage, check << " needs a direction");
+  BP_CHECK(!request.moving.empty(), usage, check << " needs a moving set");
+}
 
 Frame::Frame(const Eigen::Vector3d& direction) : u(direction.normalized()) {
   const Eigen::Vector3d helper = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();

@@ -12,10 +12,15 @@
 #include <vector>
 
 #include "blockplan/assembly.hpp"
+#include "blockplan/line_check.hpp"
 
 namespace blockplan::detail {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// Throws Error(usage) unless the request has a positive tolerance, a direction and a moving set;
+/// `check` names the check in the message ("the sampled sweep").
+void check_request(const LineCheckRequest& request, const char* check);
 
 /// Coordinates across (x, y) and along (z) the direction.
 struct Frame {

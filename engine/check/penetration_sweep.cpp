@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "blockplan/error.hpp"
 #include "footprint.hpp"
 
 namespace blockplan {
@@ -121,7 +120,7 @@ struct SurfacePoint {
 /// each edge (once), and points over each triangle's face, or over the pieces of them given.
 class SurfacePoints {
  public:
-  SurfacePoints(const TriMesh& mesh, int part) : mesh_(mesh), part_(part) {}
+  SurfacePoints(const TriMesh& mesh, int part) : mesh_(mesh), part_(part), edges_(edges_of(mesh)) {}
   /// The triangles' pieces the face points are taken from, instead of the whole triangles.
   void keep_pieces(std::vector<std::vector<Eigen::Vector3d>> pieces) { pieces_ = std::move(pieces), clipped_ = true; }
   double area() const;
@@ -130,18 +129,19 @@ class SurfacePoints {
   void sample(double spacing, Keep&& keep, std::vector<SurfacePoint>& out) const;
 
  private:
-  std::vector<std::pair<int, int>> edges() const;
+  static std::vector<std::pair<int, int>> edges_of(const TriMesh& mesh);
   const TriMesh& mesh_;
   int part_;
+  std::vector<std::pair<int, int>> edges_;  ///< each once, as vertex pairs
   bool clipped_ = false;
   std::vector<std::vector<Eigen::Vector3d>> pieces_;
 };
 
-std::vector<std::pair<int, int>> SurfacePoints::edges() const {
+std::vector<std::pair<int, int>> SurfacePoints::edges_of(const TriMesh& mesh) {
   std::vector<std::pair<int, int>> out;
-  for (Eigen::Index t = 0; t < mesh_.triangle_count(); ++t)
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
     for (int k = 0; k < 3; ++k) {
-      const int v = mesh_.triangles(t, k), w = mesh_.triangles(t, (k + 1) % 3);
+      const int v = mesh.triangles(t, k), w = mesh.triangles(t, (k + 1) % 3);
       out.emplace_back(std::min(v, w), std::max(v, w));
     }
   std::sort(out.begin(), out.end());
@@ -164,7 +164,7 @@ double SurfacePoints::area() const {
 
 double SurfacePoints::edge_length() const {
   double total = 0;
-  for (const auto& [v, w] : edges()) total += (mesh_.vertices.row(v) - mesh_.vertices.row(w)).norm();
+  for (const auto& [v, w] : edges_) total += (mesh_.vertices.row(v) - mesh_.vertices.row(w)).norm();
   return total;
 }
 
@@ -174,7 +174,7 @@ void SurfacePoints::sample(double spacing, Keep&& keep, std::vector<SurfacePoint
     if (keep(x)) out.push_back({x, part_});
   };
   for (Eigen::Index v = 0; v < mesh_.vertex_count(); ++v) add(mesh_.vertices.row(v).transpose());
-  for (const auto& [v, w] : edges()) {
+  for (const auto& [v, w] : edges_) {
     const Eigen::Vector3d a = mesh_.vertices.row(v).transpose(), b = mesh_.vertices.row(w).transpose();
     const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing));
     for (int k = 1; k < pieces; ++k) add(a + (static_cast<double>(k) / pieces) * (b - a));
@@ -289,9 +289,7 @@ struct Side {
 }  // namespace
 
 PenetrationResult penetration_sweep(const Assembly& assembly, const PenetrationRequest& request) {
-  BP_CHECK(request.tolerance > 0, usage, "the penetration sweep needs a positive tolerance");
-  BP_CHECK(request.direction.norm() > 0, usage, "the penetration sweep needs a direction");
-  BP_CHECK(!request.moving.empty(), usage, "the penetration sweep needs a moving set");
+  detail::check_request(request, "the penetration sweep");
   const double eps = request.tolerance;
   const Frame frame(request.direction);
   const Eigen::Vector3d& u = frame.u;

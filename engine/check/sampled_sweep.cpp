@@ -10,7 +10,6 @@
 #include <cmath>
 #include <limits>
 
-#include "blockplan/error.hpp"
 #include "feature_edges.hpp"
 #include "footprint.hpp"
 
@@ -36,9 +35,7 @@ double sample_count(const Assembly& a, const std::vector<std::size_t>& parts, do
 }  // namespace
 
 SampledSweepResult sampled_sweep(const Assembly& assembly, const SampledSweepRequest& request) {
-  BP_CHECK(request.tolerance > 0, usage, "the sampled sweep needs a positive tolerance");
-  BP_CHECK(request.direction.norm() > 0, usage, "the sampled sweep needs a direction");
-  BP_CHECK(!request.moving.empty(), usage, "the sampled sweep needs a moving set");
+  detail::check_request(request, "the sampled sweep");
   const double eps = request.tolerance;
   const Frame frame(request.direction);
   const Eigen::Vector3d& u = frame.u;

@@ -22,20 +22,14 @@ Verdict invalid(int step, const std::string& reason, int checked) { return {fals
 /// verdict's `settled` if the step is free after all, in `collisions` if it is not.
 void second_opinion(const Assembly& assembly, const std::vector<std::size_t>& moving,
                     const std::vector<std::size_t>& reference, const Removal& r, double tol, int step, Verdict& v) {
-  SampledSweepRequest second;
-  second.moving = moving;
-  second.reference = reference;
-  second.direction = r.direction;
-  second.gravity = r.gravity;
-  second.tolerance = tol;
-  if (sampled_sweep(assembly, second).free) return;
-  PenetrationRequest third;
-  third.moving = moving;
-  third.reference = reference;
-  third.direction = r.direction;
-  third.gravity = r.gravity;
-  third.tolerance = tol;
-  const PenetrationResult p = penetration_sweep(assembly, third);
+  LineCheckRequest line;
+  line.moving = moving;
+  line.reference = reference;
+  line.direction = r.direction;
+  line.gravity = r.gravity;
+  line.tolerance = tol;
+  if (sampled_sweep(assembly, line).free) return;
+  const PenetrationResult p = penetration_sweep(assembly, line);
   const std::string what =
       "step " + std::to_string(step) + ": " + part_set_text(assembly, moving) + " along " + direction_text(r.direction);
   if (p.free)

@@ -19,19 +19,13 @@
 #include <vector>
 
 #include "blockplan/assembly.hpp"
+#include "blockplan/line_check.hpp"
 
 namespace blockplan {
 
-struct PenetrationRequest {
-  std::vector<std::size_t> moving;     ///< S
-  std::vector<std::size_t> reference;  ///< R: the rest of the subassembly
-  Eigen::Vector3d direction{0, 0, 1};  ///< need not be unit
-  Eigen::Vector3d gravity{0, 0, -1};   ///< the subassembly's pose (unit), for the floor
-  double tolerance = 0;                ///< ε, model units; must be > 0
-  /// Spacing of the points along edges, model units; 0: ε/2. The deepest point of an edge lies
-  /// within half of it of a sample, so depths are measured to within spacing/2.
-  double spacing = 0;
-};
+/// spacing: of the points along edges and over faces; 0: ε/2. The deepest point of an edge lies
+/// within half of it of a sample, so depths are measured to within spacing/2.
+using PenetrationRequest = LineCheckRequest;
 
 struct PenetrationResult {
   bool free = true;        ///< no point goes deeper than ε beyond its start, nor S below the floor

@@ -12,20 +12,13 @@
 #include <vector>
 
 #include "blockplan/assembly.hpp"
+#include "blockplan/line_check.hpp"
 
 namespace blockplan {
 
-struct SampledSweepRequest {
-  std::vector<std::size_t> moving;     ///< S
-  std::vector<std::size_t> reference;  ///< R: the rest of the subassembly
-  Eigen::Vector3d direction{0, 0, 1};  ///< need not be unit
-  Eigen::Vector3d gravity{0, 0, -1};   ///< the subassembly's pose (unit), for the floor
-  /// ε, model units: surfaces that overlap by less than this touch; must be > 0.
-  double tolerance = 0;
-  /// Sample spacing, model units; 0: S's bounding-box diagonal / 48, coarsened so that a large set
-  /// casts at most about 200,000 rays.
-  double spacing = 0;
-};
+/// spacing 0: S's bounding-box diagonal / 48, coarsened so that a large set casts at most about
+/// 200,000 rays.
+using SampledSweepRequest = LineCheckRequest;
 
 struct SampledSweepResult {
   bool free = true;        ///< meets neither the rest nor the floor
