@@ -323,9 +323,102 @@ TEST_CASE("the penetration sweep: a gap of g is blocked after g + ε, a fit deep
   const PenetrationResult plough = penetration_sweep(pressed, p);
   CHECK_FALSE(plough.free);
   CHECK(plough.blocking_part == 0);
-  // the block's top, ahead of the pin, is inside it once the pin has gone ε: by the points nearest its front
-  CHECK(plough.blocked_at >= 0.05 - 1e-9);
-  CHECK(plough.blocked_at <= 0.1);
+  // The new overlap is the buried end's slab, as wide as the pin has gone: no point lies ε inside
+  // it (ε inside the pin, ε clear of the pin's start) before 2ε. The block's top, ahead of the pin,
+  // has a sample between ε and ε + spacing ahead, inside the pin by ε once the pin has gone 2ε +
+  // spacing at most.
+  CHECK(plough.blocked_at >= 2 * p.tolerance - 1e-9);
+  CHECK(plough.blocked_at <= 2 * p.tolerance + p.spacing + 1e-9);
+}
+
+TEST_CASE("a tab modelled into a block's side: free while drawing it out shrinks the overlap, blocked once it grows") {
+  // The tab's end lies 2 mm inside the block's side and overlaps the block's bottom 1.5 mm (a
+  // thousand times ε, 0.8 % of the tab: a modelling overlap validation lets through). Drawn
+  // out and down, what they share only shrinks, though the block's bottom sinks deeper inside the
+  // tab (a point 0.5 mm in at the start, 1 mm at half a millimetre down): no collision. Drawn out
+  // and up, the tab's top digs into the block.
+  const Assembly a =
+      make_assembly("tab", Units::mm,
+                    {{"block", make_box({0, 0, 5}, {20, 20, 10})}, {"tab", make_box({18, 8, 4.5}, {200, 12, 6.5})}});
+  const double eps = 0.05;
+  PenetrationRequest q;
+  q.moving = {1};
+  q.reference = {0};
+  q.spacing = 0.1;
+  q.gravity = a.gravity;
+  q.tolerance = eps;
+  q.direction = Vector3d(1, 0, -1).normalized();
+  q.gravity = -q.direction;  // the floor is not what is tested
+  const PenetrationResult down = penetration_sweep(a, q);
+  CHECK(down.free);
+  CHECK(down.deepest < 1e-9);
+  q.direction = Vector3d(1, 0, 1).normalized();
+  q.gravity = -q.direction;
+  const PenetrationResult up = penetration_sweep(a, q);
+  CHECK_FALSE(up.free);
+  CHECK(up.blocking_part == 0);
+  // The new overlap is a slab on the tab's top as thick as the tab has risen. The top's points at
+  // the buried end lie 1.5 mm deep in the block from the start and leave the tab's start pose as
+  // it rises: ε clear of it after it rose ε (found to within the walk's shortest step, ε/64).
+  CHECK(up.blocked_at / std::sqrt(2.0) >= eps - 1e-9);
+  CHECK(up.blocked_at / std::sqrt(2.0) <= eps * (1 + 1.0 / 32));
+  // the exact engine decides both the same way
+  const auto exact = make_exact_engine(a);
+  SweepRequest s;
+  s.moving = {1};
+  s.obstacle = {1, 0};
+  s.tolerance = eps;
+  s.distance = 40;
+  s.direction = Vector3d(1, 0, -1).normalized();
+  CHECK(exact->sweep(s).free());
+  s.direction = Vector3d(1, 0, 1).normalized();
+  const SweepHit hit = exact->sweep(s);
+  CHECK(hit.part == 0);
+  CHECK(hit.distance <= up.blocked_at);
+}
+
+TEST_CASE("the rc-car's shock-absorber support drawn out of the battery box it is modelled into: free (real CAD)") {
+  // The support's end lies 1 mm inside the box's wall (62.7 mm³ shared); both are shells curved
+  // round the same axis. Drawn out along the rc-car plan's step (0, −1, −1)/√2, the box's surface
+  // sinks deeper inside the support while what they share shrinks: the penetration sweep used to
+  // call it a collision after 0.18 mm that the exact engine had not seen.
+  const Assembly a = load_assembly(test::real_cad("tab-in-box"));
+  const int support = a.find_part("TXT-1 - Chassis-1 Demi chassis-2 G2 support amortisseur-1"),
+            box = a.find_part("TXT-1 - C2 boitier batterie-1");
+  REQUIRE(support >= 0);
+  REQUIRE(box >= 0);
+  const LiaisonGraph graph = find_contacts(a);
+  const double eps = graph.distance_tolerance;
+  const Vector3d u = Vector3d(0, -1, -1).normalized();
+  PenetrationRequest q;
+  q.moving = {static_cast<std::size_t>(support)};
+  q.reference = {static_cast<std::size_t>(box)};
+  q.direction = u;
+  q.gravity = -u;  // drawn upwards: the floor is not what is tested
+  q.tolerance = eps;
+  const PenetrationResult out = penetration_sweep(a, q);
+  CHECK(out.free);
+  CHECK(out.deepest < eps);
+  const auto exact = make_exact_engine(a);
+  SweepRequest s;
+  s.moving = q.moving;
+  s.obstacle.assign(a.parts.size(), 0);
+  s.obstacle[static_cast<std::size_t>(box)] = 1;
+  s.tolerance = eps;
+  s.direction = u;
+  s.distance = 200;
+  CHECK(exact->sweep(s).free());
+  // and verify, replaying it, finds no collision
+  std::vector<PlanStep> steps(1);
+  steps[0].moving = {a.parts[static_cast<std::size_t>(support)].name};
+  steps[0].direction = u;
+  steps[0].gravity = -u;
+  steps[0].held = true;  // the box alone does not stand that way up
+  RemovalOptions options;
+  const Verdict v = verify_plan(a, graph, *exact, steps, options);
+  CAPTURE(v.reason);
+  CHECK(v.valid);
+  CHECK(v.collisions.empty());
 }
 
 TEST_CASE("a threaded bolt leaving its plain hole along the axis: no collision by any check (real CAD)") {

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <unordered_map>
 
 #include "footprint.hpp"
@@ -203,6 +205,9 @@ struct Side {
   const Frame& frame;
   const FootprintGrid& crossings;
   const std::unordered_map<int, TriangleCells>& cells;
+  /// S's (the same as `crossings` and `cells` on the side carried into S)
+  const FootprintGrid& s_crossings;
+  const std::unordered_map<int, TriangleCells>& s_cells;
   double sign, travel, eps;
 
   /// Where the point goes deeper than ε beyond its start, if anywhere; `deepest` gets the most it
@@ -219,10 +224,11 @@ struct Side {
         kEdgeSlack);
     std::sort(met.begin(), met.end());
     Hit first;
+    std::optional<double> r_clear;  // clearance(), once found for R's point
     for (std::size_t i = 0; i < met.size();) {
       std::size_t j = i;
       while (j < met.size() && met[j].first == met[i].first) ++j;
-      const Hit h = carry_into(p, f.z(), met, i, j, deepest);
+      const Hit h = carry_into(p, f.z(), met, i, j, deepest, r_clear);
       if (h.before(first)) first = h;
       i = j;
     }
@@ -230,8 +236,38 @@ struct Side {
   }
 
   Eigen::Vector3d at(const Eigen::Vector3d& p, double t) const { return p + sign * t * frame.u; }
+
+  /// How far x lies outside S's start pose (negative: inside), up to `bound` either way. The
+  /// overlap a motion makes lies outside it: a point within ε of it is no collision, however deep
+  /// it lies inside the other side, since there the pair overlapped at the start.
+  double outside_start(const Eigen::Vector3d& x, double bound) const {
+    const Eigen::Vector3d f = frame(x);
+    std::map<int, std::pair<double, double>> above;  // per part of S: its lowest crossing above x, and its facing
+    s_crossings.over(
+        f.x(), f.y(),
+        [&](const FlatTriangle& t, double z) {
+          if (z <= f.z()) return;
+          const auto [it, fresh] = above.try_emplace(t.part, z, t.facing);
+          if (!fresh && z < it->second.first) it->second = {z, t.facing};
+        },
+        kEdgeSlack);
+    double nearest = bound;
+    for (const auto& [part, near] : s_cells) nearest = std::min(nearest, near.nearest_within(x, nearest).first);
+    // inside a part when the crossing above leaves it, and the winding agrees (a crack can fake a crossing)
+    for (const auto& [part, crossing] : above)
+      if (crossing.second > 0 && winding_number(mesh(part), x, orientation(part)) > 0.5) return -nearest;
+    return nearest;
+  }
   const TriMesh& mesh(int part) const { return assembly.parts[static_cast<std::size_t>(part)].mesh; }
   double orientation(int part) const { return assembly.parts[static_cast<std::size_t>(part)].mass.volume < 0 ? -1 : 1; }
+
+  /// How far the point carried by t lies outside S's start, up to 8ε; R's points do not move
+  /// against S's start, so theirs is found once, in `fixed`.
+  double clearance(const Eigen::Vector3d& p, double t, std::optional<double>& fixed) const {
+    if (sign > 0) return outside_start(at(p, t), kDeepestStart * eps);
+    if (!fixed) fixed = outside_start(p, kDeepestStart * eps);
+    return *fixed;
+  }
 
   /// How far past t the point stays nearer than `limit` to one triangle (no farther than `to`):
   /// its depth stays under the limit as long, since depth is at most the distance to any of the
@@ -252,7 +288,7 @@ struct Side {
 
   /// The same, against the one part whose crossings are met[i, j), sorted by height.
   Hit carry_into(const Eigen::Vector3d& p, double z, const std::vector<std::pair<int, std::pair<double, double>>>& met,
-                 std::size_t i, std::size_t j, double& deepest) const {
+                 std::size_t i, std::size_t j, double& deepest, std::optional<double>& r_clear) const {
     const int part = met[i].first;
     const TriangleCells& near = cells.at(part);
     for (std::size_t k = i; k < j; ++k) {
@@ -268,7 +304,9 @@ struct Side {
       double limit = start + eps;
       for (double t = from; t <= to;) {
         const auto [d, triangle] = near.nearest_within(at(p, t), limit);
-        deepest = std::max(deepest, d - start);
+        // how far outside S's start (asked only of a point deeper than at the start)
+        const double clear = d > start ? clearance(p, t, r_clear) : kInfinity;
+        deepest = std::max(deepest, std::min(d - start, clear));
         if (d >= limit) {
           // deep inside by the line's crossings; a crack in the mesh can fake that, the winding cannot
           if (winding_number(mesh(part), at(p, t), orientation(part)) <= 0.5) break;  // the stretch is false
@@ -277,7 +315,12 @@ struct Side {
             from_start = true, start = near.nearest_within(p, kDeepestStart * eps).first, limit = start + eps;
             continue;
           }
-          return {t, part};
+          if (clear >= eps) return {t, part};
+          // deep, but within what the pair overlapped at the start: S's point carried on until it
+          // leaves S's start by ε; R's point, fixed, never leaves it
+          if (sign < 0) return {};
+          t += std::max(eps - clear, kShortestStep * eps);
+          continue;
         }
         t = std::max(t + std::max(limit - d, kShortestStep * eps), staying_near(near, triangle, p, t, to, limit));
       }
@@ -361,8 +404,8 @@ PenetrationResult penetration_sweep(const Assembly& assembly, const PenetrationR
   };
   for (std::size_t r : near) bin(r, r_crossings, r_cells, r_region);
   for (std::size_t s : moving) bin(s, s_crossings, s_cells, s_region);
-  const Side s_into_r{assembly, frame, r_crossings, r_cells, +1, travel, eps};
-  const Side r_into_s{assembly, frame, s_crossings, s_cells, -1, travel, eps};
+  const Side s_into_r{assembly, frame, r_crossings, r_cells, s_crossings, s_cells, +1, travel, eps};
+  const Side r_into_s{assembly, frame, s_crossings, s_cells, s_crossings, s_cells, -1, travel, eps};
 
   // the first collision over all points, reduced in a fixed order: any thread count, same answer
   Hit best;

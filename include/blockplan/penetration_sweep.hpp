@@ -2,17 +2,23 @@
 //
 // The rule every sweep of blockplan decides by (the exact engine, the voxel engine's confirmation,
 // the sampled sweep of `verify`): a set S moving along a straight line collides with a part P when,
-// somewhere on the way, a point of one lies deeper than ε (the contact tolerance) inside the other,
-// beyond how deep it lay there at the start. Surfaces that touch, slide along each other, or overlap
-// by less than ε do not collide, and neither does a modelling overlap that the motion does not
-// deepen by ε. The exact engine applies it to triangles swept into prisms shrunk by ε; the sampled
-// sweep to points sampled ε inside each surface (it is wrong only where a wall is thinner than 2ε or
-// a feature narrower than its sample spacing).
+// somewhere on the way, S and P overlap by more than ε (the contact tolerance) where they did not
+// overlap at the start: a point of one lies deeper than ε inside the other, beyond how deep it lay
+// there at the start, and ε clear of S's start pose. Surfaces that touch, slide along each other,
+// or overlap by less than ε do not collide, and neither does a modelling overlap that the motion
+// does not deepen by ε, nor one that it only shrinks (a tab modelled into the part it is drawn out
+// of, where P's surface sinks deeper inside S as S leaves). The exact engine applies it to
+// triangles swept into prisms shrunk by ε (the prisms lie outside S's start); the sampled sweep to
+// points sampled ε inside each surface (it is wrong only where a wall is thinner than 2ε or a
+// feature narrower than its sample spacing).
 //
 // The penetration sweep measures it: the surface points of either side (every vertex, and points
 // along every edge), each carried along the line against the other side, and at each position the
-// point's true depth inside the part it is in (its distance to that part's surface). It is slow, and
-// `verify` runs it only to settle a step where the sampled sweep and the exact engine disagree.
+// point's true depth inside the part it is in (its distance to that part's surface) and, once it
+// lies deeper than at the start, how far it is outside S's start pose. A point of P measures the
+// new overlap's thickness by the smaller of the two, so a layer between ε and 2ε thick that only P's
+// points reach can pass. It is slow, and `verify` runs it only to settle a step where the sampled
+// sweep and the exact engine disagree.
 #pragma once
 
 #include <cstddef>
@@ -32,8 +38,9 @@ struct PenetrationResult {
   int blocking_part = -1;  ///< the part of R it collides with first (the lowest index among equals)
   double blocked_at = 0;   ///< how far S had gone then, model units
   bool floor = false;      ///< free of R, but S goes below the floor before its bounds clear R's
-  /// The deepest penetration beyond the start found on the way, model units (≥ ε when blocked: a
-  /// blocked point's depth is measured only as far as ε beyond its start).
+  /// The deepest new overlap found on the way (a point's depth beyond its start, or how far it is
+  /// outside S's start if that is less), model units (≥ ε when blocked: a blocked point's depth is
+  /// measured only as far as ε beyond its start).
   double deepest = 0;
   std::size_t points = 0;  ///< surface points carried, both ways
 };
