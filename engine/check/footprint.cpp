@@ -137,13 +137,32 @@ double clearing(const Box3& moving, const Box3& fixed, const Eigen::Vector3d& u)
 }
 
 Box3 vertex_bounds(const Assembly& a, const std::vector<std::size_t>& parts) {
+  // the parts' bounds as found at load (verify asks this of the whole rest at every step: a pass
+  // over every vertex made a 10,000-part replay quadratic); the vertices where they were not found
   Box3 box;
   for (std::size_t p : parts) {
-    const auto& v = a.parts[p].mesh.vertices;
+    const Part& part = a.parts[p];
+    if (!part.mass.bounds.isEmpty() || part.mesh.vertex_count() == 0) {
+      box.extend(part.mass.bounds);
+      continue;
+    }
+    const auto& v = part.mesh.vertices;
     for (Eigen::Index i = 0; i < v.rows(); ++i) box.extend(Eigen::Vector3d(v.row(i).transpose()));
   }
   return box;
 }
+
+namespace {
+
+/// How far along g the part's lowest point lies: at most as far as its bounds' corner that way, so
+/// the vertices are asked only when that could beat `beat`.
+double lowest_along(const Part& part, const Eigen::Vector3d& g, double beat) {
+  const Box3& box = part.mass.bounds;
+  if (!box.isEmpty() && box.center().dot(g) + 0.5 * box.sizes().dot(g.cwiseAbs()) <= beat) return beat;
+  return part.mesh.vertex_count() ? std::max(beat, (part.mesh.vertices * g).maxCoeff()) : beat;
+}
+
+}  // namespace
 
 std::vector<std::size_t> obstacles_near(const Assembly& a, const std::vector<std::size_t>& moving,
                                         const std::vector<std::size_t>& reference, const Frame& frame,
@@ -172,9 +191,9 @@ bool below_floor(const Assembly& a, const std::vector<std::size_t>& moving, cons
   // S may go down by as much as it stands above the lowest point of S ∪ R
   const Eigen::Vector3d g = gravity.normalized();
   double lowest_s = -kInfinity;
-  for (std::size_t p : moving) lowest_s = std::max(lowest_s, (a.parts[p].mesh.vertices * g).maxCoeff());
+  for (std::size_t p : moving) lowest_s = lowest_along(a.parts[p], g, lowest_s);
   double floor = lowest_s;
-  for (std::size_t r : reference) floor = std::max(floor, (a.parts[r].mesh.vertices * g).maxCoeff());
+  for (std::size_t r : reference) floor = lowest_along(a.parts[r], g, floor);
   return lowest_s + travel * g.dot(u) > floor + eps;
 }
 
