@@ -16,7 +16,12 @@ occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_libra
 # the planner's stages are tested at their own headers, inside the engine; the glTF test reads files
 # back with the engine's tinygltf
 private_headers = {'stages' : '../engine/decompose', 'paper' : '../engine/decompose', 'gltf' : '../engine/gltf'}
-foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'paper', 'makespan', 'decompose', 'planning', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'gltf', 'bad', 'pipeline']
+# The tests that exercise memory (the parsers, the voxeliser, the sweeps and the planner's core):
+# suite 'memory', which scripts/sanitize runs under ASan + UBSan; the native pass runs every suite.
+memory_stages = ['mesh', 'assembly', 'step', 'bad', 'interference', 'voxel', 'contact', 'removal', 'check',
+                 'decompose', 'gltf', 'pipeline']
+memory_targets = [blockplan_exe]
+foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'paper', 'makespan', 'decompose', 'planning', 'determinism', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'gltf', 'bad', 'pipeline']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []) +
                    (stage == 'step' ? [occt_modelling_dep] : []),
@@ -27,8 +32,11 @@ foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 
   # Tests run side by side, each with as many OpenMP threads as cores: OpenMP threads that spin
   # while they wait then take the cores from the other tests (the suite took 6 minutes instead of 3).
   test(stage, exe, depends : blockplan_exe, timeout : 900, is_parallel : true,
-    suite : stage.startswith('scale') ? 'slow' : 'fast', priority : priorities.get(stage, 0),
-    env : ['OMP_WAIT_POLICY=PASSIVE'])
+    suite : [stage.startswith('scale') ? 'slow' : 'fast'] + (stage in memory_stages ? ['memory'] : []),
+    priority : priorities.get(stage, 0), env : ['OMP_WAIT_POLICY=PASSIVE'])
+  if stage in memory_stages
+    memory_targets += exe
+  endif
 endforeach
 
 # The viewer page in headless Chromium (tests/test_viewer.mjs; playwright-core and three.js come from
@@ -41,3 +49,5 @@ test('viewer', find_program('node'),
 if get_option('fuzz')
   subdir('fuzz')
 endif
+# what the sanitized pass builds: `ninja memory-tests` (with the fuzz targets when they are on)
+alias_target('memory-tests', memory_targets)

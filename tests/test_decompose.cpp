@@ -1,5 +1,6 @@
 // The planner end to end: complete plans that the exact replay accepts, from both engines, on the
-// fixtures, the paper's products and generated assemblies; infeasibility; determinism; the CLI.
+// fixtures, the paper's products and generated assemblies; infeasibility; the same plan for any
+// thread count; the CLI (plan.json byte for byte across runs: test_determinism.cpp).
 #include <doctest/doctest.h>
 #include <omp.h>
 
@@ -374,44 +375,6 @@ TEST_CASE("plan.json keeps every DIG of a small assembly, none of a large one un
   CHECK(digs_of(large, DigRecords::root) == 1);
 }
 
-TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads and across runs (timings aside)") {
-  const fs::path data = fs::path(BLOCKPLAN_SOURCE_ROOT) / "data";
-  std::vector<fs::path> shipped{data / "motor_driver", data / "module_box"};
-  for (const auto& entry : fs::directory_iterator(data / "fixtures"))
-    if (entry.is_directory() && entry.path().filename() != "sealed_box") shipped.push_back(entry.path());
-  std::sort(shipped.begin() + 2, shipped.end());
-  shipped.push_back(data / "real-cad" / "as1" / "as1_pe_203.stp");  // its bolts rest on tilted hull faces
-  // the file's text with its timings block cut out (a top-level member: from its key to its brace)
-  auto text_without_timings = [](const fs::path& file) {
-    std::string text = test::read_text(file);
-    const auto at = text.find("\n  \"timings\": {");
-    REQUIRE(at != std::string::npos);
-    const auto end = text.find("\n  }", at);
-    REQUIRE(end != std::string::npos);
-    text.erase(at, end + 4 - at);
-    REQUIRE(text.find("\"tree\"") != std::string::npos);
-    return text;
-  };
-  const auto dir = test::scratch("determinism");
-  for (const fs::path& assembly : shipped) {
-    CAPTURE(assembly.string());
-    for (const char* engine : {"voxel", "exact"}) {
-      CAPTURE(engine);
-      std::vector<std::string> texts;
-      for (const char* threads : {"1", "2", "2"}) {
-        const fs::path out = dir / ("plan-" + std::to_string(texts.size()) + ".json");
-        const auto r = test::run_cli(
-            "plan " + assembly.string() + " -q --engine " + engine + " --threads " + threads + " --out " + out.string(),
-            "determinism");
-        REQUIRE(r.exit_code == 0);
-        texts.push_back(text_without_timings(out));
-      }
-      CHECK(texts[0] == texts[1]);  // 1 and 2 threads
-      CHECK(texts[1] == texts[2]);  // runs
-    }
-  }
-}
-
 TEST_CASE(
     "degenerate assemblies: one part is a plan of no steps; a part touching nothing leaves first; a speck is planned") {
   // found by hand (issue: a single part crashed plan with a segfault, both engines)
@@ -501,8 +464,9 @@ TEST_CASE("plan text: the whole tree while it fits on a screen, beyond it a summ
   // the CLI: --tree full prints every line the summary leaves out
   const auto dir = test::scratch("plan_text_grid");
   write_case(dir, c);
-  const auto summary_run = test::run_cli("plan " + dir.string() + " --engine exact", "tree_auto");
-  const auto full_run = test::run_cli("plan " + dir.string() + " --engine exact --tree full", "tree_full");
+  const std::string out = " --out " + (dir / "plan.json").string();  // not where the test runs
+  const auto summary_run = test::run_cli("plan " + dir.string() + " --engine exact" + out, "tree_auto");
+  const auto full_run = test::run_cli("plan " + dir.string() + " --engine exact --tree full" + out, "tree_full");
   REQUIRE(summary_run.exit_code == 0);
   REQUIRE(full_run.exit_code == 0);
   CHECK(summary_run.out.find("summary: --tree full prints all of it") != std::string::npos);

@@ -10,6 +10,7 @@ foreach target : ['assembly_json', 'mesh', 'pipeline', 'step']
     dependencies : [blockplan_dep],
     cpp_args : ['-fsanitize=fuzzer'],
     link_args : ['-fsanitize=fuzzer'])
+  memory_targets += exe
   found = meson.current_build_dir() / 'found' / target
   run_command('mkdir', '-p', found, check : true)
   test('fuzz_' + target, exe,
