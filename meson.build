@@ -23,6 +23,14 @@ add_project_arguments('-DOCTOMAP_NODEBUGOUT', language : 'cpp')
 if get_option('debug') and get_option('debug_info') == 'lines'
   add_project_arguments(cpp.get_id() == 'clang' ? '-gline-tables-only' : '-g1', language : 'cpp')
 endif
+# gold (GCC) or lld (clang) where they are installed: every test and app links the whole engine,
+# which took BFD ld 2.7 s a binary and gold 0.8 s.
+foreach ld : cpp.get_id() == 'clang' ? ['lld', 'gold'] : ['gold']
+  if cpp.has_link_argument('-fuse-ld=' + ld)
+    add_project_link_arguments('-fuse-ld=' + ld, language : 'cpp')
+    break
+  endif
+endforeach
 
 # Libraries fixed by the user, plus the well-kept ones that do a job better than our own code would
 # (README, "Dependencies").

@@ -192,7 +192,8 @@ TEST_CASE("rows asked for alone equal the same rows of the whole DIG; a row depe
     }
   CHECK(compared > 0);
   o.rows = {s->assembly.parts.size()};
-  CHECK_THROWS_AS(compute_dig(s->assembly, s->contacts, *s->engine, o), Error);
+  CHECK_THROWS_WITH_AS(compute_dig(s->assembly, s->contacts, *s->engine, o),
+                       doctest::Contains("asked for outside its subassembly"), Error);
 }
 
 /// Tilted rays through the scene, from outside the grid and from within: points sampled densely

@@ -1,7 +1,10 @@
 // Determinism as a user meets it: `blockplan plan` on every shipped assembly, on both engines,
-// writes the same plan.json (timings aside) for one and two threads and from run to run. Its own
-// test, outside suite 'memory': it runs the CLI 78 times, which the sanitized pass has no need to
-// repeat (the in-process thread-count test of test_decompose.cpp is there).
+// writes the same plan.json (timings aside) for one and two threads and from run to run, and on
+// the paper's two products the plan is the one recorded in tests/expected/ (a planner that is
+// deterministic but wrong, or changed by accident, fails there). A deliberate change of plans
+// rewrites those files: BLOCKPLAN_UPDATE_EXPECTED=1 build/tests/test_determinism, then review the
+// diff. Its own test, outside suite 'memory': it runs the CLI 78 times, which the sanitized pass
+// has no need to repeat (the in-process thread-count test of test_decompose.cpp is there).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -9,11 +12,61 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "blockplan/report.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
 
-TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads and across runs (timings aside)") {
+namespace {
+
+/// A plan.json as what makes the plan: each step's moving set and direction (to 1e-6, so that a
+/// last-bit difference of another compiler does not count), then the makespans.
+std::string plan_digest(const fs::path& file) {
+  std::string out;
+  char line[160];
+  auto fixed = [](double v) { return std::abs(v) < 5e-7 ? 0.0 : v; };
+  for (const blockplan::PlanStep& step : blockplan::read_plan_steps(file)) {
+    std::vector<std::string> moving = step.moving;
+    std::sort(moving.begin(), moving.end());
+    out += "{";
+    for (std::size_t i = 0; i < moving.size(); ++i) out += (i ? ", " : "") + moving[i];
+    std::snprintf(line, sizeof line, "} along (%.6f, %.6f, %.6f)\n", fixed(step.direction.x()),
+                  fixed(step.direction.y()), fixed(step.direction.z()));
+    out += line;
+  }
+  const nlohmann::json plan = nlohmann::json::parse(test::read_text(file));
+  for (const auto& row : plan.at("schedule"))
+    out += "makespan " + std::to_string(row.at("makespan").get<int>()) + " on " +
+           std::to_string(row.at("robots").get<int>()) + " robots\n";
+  return out;
+}
+
+/// CHECKs the digest of `file` against tests/expected/determinism/`name`, or writes it there when
+/// BLOCKPLAN_UPDATE_EXPECTED is set.
+void check_expected(const fs::path& file, const std::string& name) {
+  const fs::path expected = fs::path(BLOCKPLAN_SOURCE_ROOT) / "tests" / "expected" / "determinism" / name;
+  const std::string got = plan_digest(file);
+  if (std::getenv("BLOCKPLAN_UPDATE_EXPECTED")) {
+    fs::create_directories(expected.parent_path());
+    std::ofstream(expected) << got;
+    MESSAGE("wrote " << expected.string());
+    return;
+  }
+  REQUIRE(fs::exists(expected));
+  CHECK(got == test::read_text(expected));
+}
+
+}  // namespace
+
+TEST_CASE(
+    "every shipped assembly: byte-identical plan.json for 1 and 2 threads and across runs (timings aside); "
+    "the products' plans as recorded") {
   const fs::path data = fs::path(BLOCKPLAN_SOURCE_ROOT) / "data";
   std::vector<fs::path> shipped{data / "motor_driver", data / "module_box"};
   for (const auto& entry : fs::directory_iterator(data / "fixtures"))
@@ -45,6 +98,9 @@ TEST_CASE("every shipped assembly: byte-identical plan.json for 1 and 2 threads 
         REQUIRE(r.exit_code == 0);
         texts.push_back(text_without_timings(out));
       }
+      const std::string name = assembly.filename().string();
+      if (name == "motor_driver" || name == "module_box")
+        check_expected(dir / "plan-0.json", name + "-" + engine + ".txt");
       CHECK(texts[0] == texts[1]);  // 1 and 2 threads
       CHECK(texts[1] == texts[2]);  // runs
     }

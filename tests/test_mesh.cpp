@@ -180,7 +180,10 @@ TEST_CASE("prisms with through and blind holes are closed, outward and of the cl
 }
 
 TEST_CASE("prism refuses a hole that reaches neither face") {
-  CHECK_THROWS_AS(make_prism(rectangle({0, 0}, {10, 10}), {{circle_polygon({5, 5}, 2, 12), 2, 4}}, 0, 6), Error);
+  // the hole's own check, not another one the same call could trip
+  CHECK_THROWS_WITH_AS(make_prism(rectangle({0, 0}, {10, 10}), {{circle_polygon({5, 5}, 2, 12), 2, 4}}, 0, 6),
+                       doctest::Contains("a prism hole must span part of [z0, z1] and reach the top or the bottom"),
+                       Error);
 }
 
 namespace {
@@ -285,7 +288,7 @@ TEST_CASE("a cracked export: corners that differ by float noise are welded, and 
   TriMesh bounded_copy = noisy_soup(cube, 2e-5);
   const RepairReport rb = repair_mesh(bounded_copy, {});
   CHECK(rb.near_welded_vertices == 28);
-  CHECK_THROWS_AS(repair_mesh(wide, bounded), Error);
+  CHECK_THROWS_WITH_AS(repair_mesh(wide, bounded), doctest::Contains("open (non-watertight) mesh"), Error);
 }
 
 TEST_CASE("a T-junction (a vertex on its neighbour's edge) is split so that the edges pair") {

@@ -208,5 +208,5 @@ TEST_CASE("where the paper's rules have no answer: exit 4 naming the subassembly
   o.paper_strict = true;
   o.method = PlanMethod::belhadj;
   const Assembly a = assembly_of(products::motor_driver());
-  CHECK_THROWS_AS(plan_assembly(a, o), Error);
+  CHECK_THROWS_WITH_AS(plan_assembly(a, o), doctest::Contains("it does not apply to --method belhadj"), Error);
 }

@@ -346,7 +346,8 @@ TEST_CASE(
     CHECK(keyless.parts[i].voxel_count == with.parts[i].keys.size());
   }
   CHECK(keyless.memory_bytes() < without.memory_bytes());
-  CHECK_THROWS_AS(write_octrees(keyless, a, test::scratch("voxel_grid_keyless")), Error);
+  CHECK_THROWS_WITH_AS(write_octrees(keyless, a, test::scratch("voxel_grid_keyless")),
+                       doctest::Contains("write_octrees needs the parts' keys"), Error);
   CHECK(with.conflicts() == 400);
   CHECK(without.conflicts() == 400);
   REQUIRE(with.labels);
@@ -463,6 +464,8 @@ TEST_CASE("a speck far below the assembly's scale does not set the default edge;
   REQUIRE(s.warnings.size() == 1);
   CHECK(s.warnings[0].kind == "speck");
   CHECK(s.warnings[0].part == "speck");
+  REQUIRE(s.unseen.size() == 1);  // what the planner's report carries on
+  CHECK(s.unseen[0].part == "speck");
   CHECK(s.parts[1].keys.empty());
   // asked for explicitly, an edge at which a part vanishes is still an error
   VoxelOptions coarse;
@@ -543,6 +546,9 @@ TEST_CASE("a foil thinner than the default edge can afford is named and voxelise
   CHECK(s.warnings[0].part == "plate");
   CHECK(s.warnings[1].kind == "thin");
   CHECK(s.warnings[1].part == "foil");
+  REQUIRE(s.unseen.size() == 1);  // the foil, not the plate's volume error
+  CHECK(s.unseen[0].part == "foil");
+  CHECK(s.unseen[0].kind == "thin");
   CHECK(s.warnings[1].message.find("--resolution 0.1 mm voxelises it whole") != std::string::npos);
   CHECK(s.warnings[1].message.find("would fill more than 4194304 voxels") != std::string::npos);
   // asked for, the foil's own edge is still refused for its memory

@@ -69,7 +69,7 @@ int compare(const Assembly& a, const CompareCliOptions& o, ProgressPrinter& prog
   const LiaisonGraph graph = find_contacts(a);
   progress.report({"engines"});
   const EngineSetup setup = make_engine(a, parse_engine(o.engine), o.voxel, /*confirm=*/true);
-  if (setup.scene) print_warnings(setup.scene->warnings);
+  print_warnings(setup.warnings);
   const auto exact = make_exact_engine(a);
   std::vector<Row> rows;
   std::vector<std::string> failures;  ///< a method with no plan: why, one line each

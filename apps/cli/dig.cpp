@@ -40,7 +40,7 @@ int run(DigCliOptions o) {
   voxel.progress = progress.counter("voxels", "parts");
   if (kind == EngineKind::exact) progress.report({"exact engine"});
   const EngineSetup setup = make_engine(a, kind, voxel);
-  if (setup.scene) print_warnings(setup.scene->warnings);
+  print_warnings(setup.warnings);
   const GeometryEngine* engine = setup.engine.get();
   const auto dig_start = std::chrono::steady_clock::now();
   o.dig.progress = progress.counter("DIG", "rows");

@@ -67,7 +67,7 @@ int run(RemovableCliOptions o) {
   voxel.progress = progress.counter("voxels", "parts");
   if (kind == EngineKind::exact) progress.report({"exact engine"});
   const EngineSetup setup = make_engine(a, kind, voxel);
-  if (setup.scene) print_warnings(setup.scene->warnings);
+  print_warnings(setup.warnings);
   const auto check_start = std::chrono::steady_clock::now();
   progress.report({"sweeps"});
   const Removal r = check_removal(a, graph, *setup.engine, request, o.removal);

@@ -54,15 +54,26 @@ std::int64_t FeatureEdgeIndex::key(const Eigen::Vector3d& p) const {
 // Each edge is walked in steps of cell/2; every point of the edge is then within cell/4 of a step,
 // so its ε-neighbourhood lies in the boxes of half-width ε + cell/4 ≤ cell/2 round the steps, and
 // each of those boxes meets at most two cells a side. A query then looks in its own cell only.
-FeatureEdgeIndex::FeatureEdgeIndex(const TriMesh& mesh, double eps, double cell,
+FeatureEdgeIndex::FeatureEdgeIndex(const TriMesh& mesh, double eps, double largest_cell,
                                    const std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>& keep)
-    : eps_(eps), cell_(std::max(cell, 4 * eps)) {
-  const double reach = eps_ + cell_ / 4;
+    : eps_(eps) {
+  std::vector<double> lengths;
   for (const auto& [v, w] : feature_edges(mesh)) {
     const Eigen::Vector3d a = mesh.vertices.row(v).transpose(), b = mesh.vertices.row(w).transpose();
     if (!keep(a, b)) continue;
-    const auto id = static_cast<std::uint32_t>(segments_.size());
     segments_.emplace_back(a, b);
+    lengths.push_back((b - a).norm());
+  }
+  const double smallest = 4 * eps;
+  double median = smallest;
+  if (!lengths.empty()) {
+    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+    median = lengths[lengths.size() / 2];
+  }
+  cell_ = std::clamp(median, smallest, std::max(largest_cell, smallest));
+  const double reach = eps_ + cell_ / 4;
+  for (std::size_t id = 0; id < segments_.size(); ++id) {
+    const auto& [a, b] = segments_[id];
     const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (cell_ / 2))));
     for (int s = 0; s <= steps; ++s) {
       const Eigen::Vector3d x = a + (static_cast<double>(s) / steps) * (b - a);
@@ -70,7 +81,7 @@ FeatureEdgeIndex::FeatureEdgeIndex(const TriMesh& mesh, double eps, double cell,
         for (int dy = -1; dy <= 1; dy += 2)
           for (int dz = -1; dz <= 1; dz += 2) {
             std::vector<std::uint32_t>& bin = cells_[key(x + reach * Eigen::Vector3d(dx, dy, dz))];
-            if (bin.empty() || bin.back() != id) bin.push_back(id);
+            if (bin.empty() || bin.back() != id) bin.push_back(static_cast<std::uint32_t>(id));
           }
     }
   }

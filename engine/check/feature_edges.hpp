@@ -25,8 +25,12 @@ std::vector<std::pair<int, int>> feature_edges(const TriMesh& mesh);
 /// The feature edges of one part, binned so that "is p within ε of one" looks in one cell.
 class FeatureEdgeIndex {
  public:
-  /// `keep(a, b)` says which edges can matter (e.g. those over a footprint); `cell` ≥ 4ε.
-  FeatureEdgeIndex(const TriMesh& mesh, double eps, double cell,
+  /// `keep(a, b)` says which edges can matter (e.g. those over a footprint). Cells are as long as
+  /// the kept edges' median, between 4ε and `largest_cell`: a cell then holds a few edges and an
+  /// edge crosses a few cells, whether the part has a dozen long edges or the rim of a cylinder of
+  /// 250,000 sides (in cells of the sample spacing, 16,000 rim edges a cell; in cells of 4ε, a
+  /// box's long edges walked in thousands of steps).
+  FeatureEdgeIndex(const TriMesh& mesh, double eps, double largest_cell,
                    const std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>& keep);
   /// Whether p lies within ε of a feature edge.
   bool near(const Eigen::Vector3d& p) const;

@@ -86,10 +86,8 @@ SampledSweepResult sampled_sweep(const Assembly& assembly, const SampledSweepReq
   // large part beside a small set costs what the footprint holds, not its whole surface.
   auto add_samples = [&](std::size_t part, bool from_s) {
     const TriMesh& m = assembly.parts[part].mesh;
-    // only the edges a kept sample can be near: over the footprint, not wholly behind S; in cells
-    // of 4ε, not of the spacing: the rim of a cylinder of 250,000 sides put 16,000 edges in a cell
-    // as wide as the spacing, and each sample beside it measured the distance to all of them
-    const detail::FeatureEdgeIndex features(m, eps, 4 * eps, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    // only the edges a kept sample can be near: over the footprint, not wholly behind S
+    const detail::FeatureEdgeIndex features(m, eps, spacing, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
       const Eigen::Vector3d fa = frame(a), fb = frame(b);
       return std::max(fa.x(), fb.x()) >= x0 - eps && std::min(fa.x(), fb.x()) <= x1 + eps &&
              std::max(fa.y(), fb.y()) >= y0 - eps && std::min(fa.y(), fb.y()) <= y1 + eps &&

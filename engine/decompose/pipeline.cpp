@@ -25,6 +25,10 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
     voxel.octrees = false;  // the engine reads the label grid alone
     voxel.keep_keys = false;
     setup.scene = std::make_unique<VoxelScene>(voxelize(assembly, voxel));
+    for (std::size_t p = 0; p < setup.scene->slender.size(); ++p)
+      if (setup.scene->slender[p]) setup.slender.push_back(p);
+    setup.unseen = setup.scene->unseen;
+    setup.warnings = setup.scene->warnings;
     if (confirm) {
       // first, so that the voxel engine traces its rays from slender parts through it
       setup.exact = make_exact_engine(assembly);
@@ -67,13 +71,9 @@ Plan plan_once(const Assembly& assembly, const PlanOptions& options, const Engin
   const EngineSetup setup = make_engine(assembly, engine_options.kind, voxel, engine_options.confirm_exact);
   const double engine = since(engine_start);
   Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
-  if (setup.scene) {
-    for (std::size_t p = 0; p < setup.scene->slender.size(); ++p)
-      if (setup.scene->slender[p]) plan.slender.push_back(p);
-    // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
-    for (const Finding& w : setup.scene->warnings)
-      if (w.kind == "speck" || w.kind == "thin") plan.warnings.push_back(w);
-  }
+  plan.slender = setup.slender;
+  // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
+  plan.warnings.insert(plan.warnings.end(), setup.unseen.begin(), setup.unseen.end());
   if (setup.tally) plan.sweeps = setup.tally->counts();
   plan.timings.contacts = contacts;
   plan.timings.engine = engine;

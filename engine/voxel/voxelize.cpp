@@ -416,15 +416,16 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
     const PartVoxels& pv = scene.parts[i];
     const std::string file = assembly.file_of(part);
     if (pv.voxel_count == 0 && options.resolution <= 0 && is_speck(assembly, part)) {
-      scene.warnings.push_back({file,
-                                part.name,
-                                "speck",
-                                "far below the assembly's scale (its smallest extent is " +
-                                    length_text(part.mass.bounds.sizes().minCoeff(), assembly) + ", the assembly " +
-                                    length_text(assembly.bounds().diagonal().norm(), assembly) +
-                                    " across): no voxel at the " + length_text(scene.resolution, assembly) +
-                                    " its neighbours need; planning sweeps it exactly",
-                                {{"extent", part.mass.bounds.sizes().minCoeff()}}});
+      scene.unseen.push_back({file,
+                              part.name,
+                              "speck",
+                              "far below the assembly's scale (its smallest extent is " +
+                                  length_text(part.mass.bounds.sizes().minCoeff(), assembly) + ", the assembly " +
+                                  length_text(assembly.bounds().diagonal().norm(), assembly) +
+                                  " across): no voxel at the " + length_text(scene.resolution, assembly) +
+                                  " its neighbours need; planning sweeps it exactly",
+                              {{"extent", part.mass.bounds.sizes().minCoeff()}}});
+      scene.warnings.push_back(scene.unseen.back());
       continue;
     }
     const double thinnest = part.mass.bounds.sizes().minCoeff();
@@ -435,7 +436,8 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
         << length_text(scene.resolution, assembly) << " (" << default_stop_text(assembly) << "): " << pv.voxel_count
         << " voxels hold it, and planning sweeps it exactly; --resolution " << length_text(thinnest / 2, assembly)
         << " voxelises it whole";
-      scene.warnings.push_back({file, part.name, "thin", s.str(), {{"extent", thinnest}}});
+      scene.unseen.push_back({file, part.name, "thin", s.str(), {{"extent", thinnest}}});
+      scene.warnings.push_back(scene.unseen.back());
       continue;
     }
     if (pv.voxel_count == 0)

@@ -24,6 +24,10 @@ struct EngineSetup {
   std::unique_ptr<GeometryEngine> engine;
   std::unique_ptr<GeometryEngine> exact, voxel;  ///< what a confirmed engine stands on (the voxels on exact)
   std::unique_ptr<SweepTally> tally;             ///< a confirmed engine's counts
+  // what building it found (voxel engine only; empty for the exact one)
+  std::vector<std::size_t> slender;  ///< parts the voxel engine traces rays through on their meshes
+  std::vector<Warning> unseen;       ///< parts the voxels do not see (VoxelScene::unseen)
+  std::vector<Warning> warnings;     ///< everything voxelising found, to show the user
 };
 
 /// Voxelises the assembly (voxel: at options.resolution, default_resolution when 0) or builds the

@@ -45,6 +45,10 @@ struct VoxelScene {
   LabelGrid grid;                       ///< label = part index + 1, what the voxel engine queries
   std::unique_ptr<LabelOcTree> labels;  ///< the same labels as an octree, pruned; null unless VoxelOptions::octrees
   std::vector<Warning> warnings;
+  /// Of `warnings`, those of parts the voxels do not see (a speck with no voxel, a part thinner
+  /// than two voxels at the default edge): the planner's exact confirmation answers for them, and
+  /// its report names them.
+  std::vector<Warning> unseen;
   /// One flag per part: slender for the grid (slender_parts at VoxelOptions::slender_cells), so the
   /// voxel engine traces rays through it on its mesh. Its voxels are in the grid all the same.
   std::vector<char> slender;

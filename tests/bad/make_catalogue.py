@@ -272,7 +272,8 @@ def main():
           ["part 'block'", "inverted orientation"], "a box with every triangle wound inward: repaired (reversed) with a warning")
     write("nan_vertex", two("nan_vertex", block_file="solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 1 0\n"
                                                       "vertex 0 1 0\nendloop\nendfacet\nendsolid x\n"),
-          info, 3, ["part 'block'"], "a vertex coordinate that is not a number")
+          info, 3, ["part 'block'", "non-finite coordinate (NaN or infinity) at vertex 1"],
+          "a vertex coordinate that is not a number")
     doc = assembly("degenerate_triangles", ["plate", "block"])
     doc["parts"][1]["mesh"] = "meshes/block.ply"
     ply = ["ply", "format ascii 1.0", "element vertex 8", "property float x", "property float y", "property float z",
