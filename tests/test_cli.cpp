@@ -542,7 +542,7 @@ TEST_CASE("--quiet: every command prints nothing but errors, and still writes th
   CHECK(test::run_cli("removable " + d + " --parts a_plate --dir 0,0,1 --engine exact -q").exit_code == 1);
   // a CSV sent to stdout on purpose still comes
   const auto csv = test::run_cli("study " + d + " --resolutions 4 --csv - -q");
-  CHECK(csv.out.rfind("resolution,voxels,", 0) == 0);
+  CHECK(csv.out.rfind("resolution,outcome,voxels,", 0) == 0);
   // --progress outranks --quiet
   const auto logged = test::run_cli("plan " + d + " -q --progress always");
   CHECK(logged.out.empty());

@@ -7,6 +7,7 @@
 
 #include "blockplan/cases.hpp"
 #include "blockplan/generate.hpp"
+#include "blockplan/primitives.hpp"
 #include "blockplan/study.hpp"
 #include "blockplan/voxel.hpp"
 #include "support.hpp"
@@ -16,16 +17,33 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The CSV's cells, a field in double quotes taken whole (an outcome naming parts holds commas).
 std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream l(line);
-    for (std::string cell; std::getline(l, cell, ',');) cells.push_back(cell);
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') cells.back() += '"', ++i;
+      else if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) cells.emplace_back();
+      else cells.back() += c;
+    }
     rows.push_back(cells);
   }
   return rows;
+}
+
+/// The column named `name` of a CSV's rows (header first).
+std::vector<std::string> column(const std::vector<std::vector<std::string>>& rows, const std::string& name) {
+  const auto at = std::find(rows.front().begin(), rows.front().end(), name);
+  REQUIRE(at != rows.front().end());
+  std::vector<std::string> out;
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    out.push_back(rows[r][static_cast<std::size_t>(at - rows.front().begin())]);
+  return out;
 }
 
 /// The CSV without its timing columns (*_s), which differ from run to run.
@@ -112,9 +130,10 @@ TEST_CASE("study on the command line: every column, shards merged equal one run,
   REQUIRE(r.exit_code == 0);
   const auto rows = csv_cells(test::read_text(one));
   REQUIRE(rows.size() == 4);
-  for (const char* column : {"resolution", "voxels", "memory_bytes", "voxelize_s", "dig_s", "plan_s", "mean_abs_dw",
-                             "max_abs_dw", "removal_agreement", "plan_equal", "tree_equal", "plan_valid", "slender"})
-    CHECK(std::find(rows[0].begin(), rows[0].end(), column) != rows[0].end());
+  for (const char* name :
+       {"resolution", "outcome", "voxels", "memory_bytes", "voxelize_s", "dig_s", "plan_s", "mean_abs_dw", "max_abs_dw",
+        "removal_agreement", "plan_equal", "tree_equal", "plan_valid", "slender"})
+    CHECK(std::find(rows[0].begin(), rows[0].end(), name) != rows[0].end());
   const std::string image = test::read_text(png);
   CHECK(image.size() > 5000);
   CHECK(image.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
@@ -144,4 +163,68 @@ TEST_CASE("study on the command line: every column, shards merged equal one run,
   r = test::run_cli("study " + lip + " --resolutions 1 --shard 2/2", "study_bad_shard");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--shard must be i/n") != std::string::npos);
+}
+
+TEST_CASE("a study goes on past a resolution where a part vanishes or the budget is exceeded: a row each") {
+  // a 0.5 mm foil on a plate: no voxel centre lies inside it at 4 mm; a 10 µm edge needs more than
+  // the 256 MiB budget given
+  const Assembly a = make_assembly(
+      "foil", Units::mm, {{"plate", make_box({0, 0, 0}, {40, 40, 5})}, {"foil", make_box({10, 10, 5}, {30, 30, 5.5})}});
+  const LiaisonGraph graph = find_contacts(a);
+  PlanOptions options;
+  options.memory_budget = std::size_t{256} << 20;
+  const StudyRow coarse = run_study(a, graph, 4.0, options, 0), fine = run_study(a, graph, 0.25, options, 1),
+                 tiny = run_study(a, graph, 0.01, options, 2);
+  CHECK(coarse.outcome == "vanished: foil");
+  CHECK(coarse.voxels == 0);
+  CHECK(fine.outcome == "ok");
+  CHECK(fine.plan_valid);
+  CHECK(tiny.outcome.rfind("over budget: ", 0) == 0);
+  CHECK(tiny.outcome.find("GiB") != std::string::npos);
+  CHECK(tiny.voxels == 0);
+  // outcomes survive the JSON line of a shard
+  for (const StudyRow& row : {coarse, fine, tiny})
+    CHECK(study_row_from_json(study_json_line(row)).outcome == row.outcome);
+}
+
+TEST_CASE("study of the real-CAD pump at 4 and 1 mm: a part vanishes, the voxel-only plan is infeasible, exit 0") {
+  const std::string pump = test::real_cad("pump").string();
+  const auto dir = test::scratch("study_pump");
+  const std::string csv = (dir / "pump.csv").string();
+  const auto r = test::run_cli("study " + pump + " --resolutions 4,1 --csv " + csv + " -q", "study_pump");
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto rows = csv_cells(test::read_text(csv));
+  REQUIRE(rows.size() == 3);
+  const auto outcome = column(rows, "outcome");
+  CHECK(outcome[0].rfind("vanished: ", 0) == 0);
+  CHECK(outcome[1].rfind("infeasible: ", 0) == 0);
+  CHECK(outcome[1].find("Screw3-1") != std::string::npos);  // the screw the voxels see blocked in its seat
+  // what could still be measured was: the DIG against the exact one, the sweeps made until then
+  CHECK(std::stod(column(rows, "voxels")[1]) > 0);
+  CHECK(std::stod(column(rows, "sweeps")[1]) > 0);
+  CHECK(column(rows, "plan_valid")[1] == "false");
+}
+
+TEST_CASE("--resolutions relative to the default edge: 2x,1x, and auto for 4x to 0.25x") {
+  const std::string lip = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/fixtures/lip_over_block";
+  const double edge = default_resolution(load_assembly(lip));
+  const auto dir = test::scratch("study_relative");
+  const std::string relative = (dir / "relative.csv").string(), automatic = (dir / "auto.csv").string();
+  auto r = test::run_cli("study " + lip + " --resolutions 2x,1x,0.5 --csv " + relative, "study_relative");
+  REQUIRE(r.exit_code == 0);
+  auto res = column(csv_cells(test::read_text(relative)), "resolution");
+  REQUIRE(res.size() == 3);
+  CHECK(std::stod(res[0]) == doctest::Approx(2 * edge));
+  CHECK(std::stod(res[1]) == doctest::Approx(edge));
+  CHECK(std::stod(res[2]) == doctest::Approx(0.5));
+  r = test::run_cli("study " + lip + " --csv " + automatic, "study_auto");  // auto is the default
+  REQUIRE(r.exit_code == 0);
+  res = column(csv_cells(test::read_text(automatic)), "resolution");
+  REQUIRE(res.size() == 5);
+  const double factors[] = {4, 2, 1, 0.5, 0.25};
+  for (std::size_t k = 0; k < 5; ++k) CHECK(std::stod(res[k]) == doctest::Approx(factors[k] * edge));
+  r = test::run_cli("study " + lip + " --resolutions 2y", "study_bad_relative");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--resolutions takes positive lengths in model units, NX") != std::string::npos);
 }

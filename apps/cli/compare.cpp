@@ -38,9 +38,8 @@ struct Row {
   double speedup, seconds;
 };
 
-/// The table for `a`, whose parts named in `joined` are stuck units compare joined.
-int compare(const Assembly& a, const CompareCliOptions& o, ProgressPrinter& progress,
-            const std::vector<std::string>& joined);
+/// The table for `a`, whose joined parts (Part::members) are stuck units compare joined.
+int compare(const Assembly& a, const CompareCliOptions& o, ProgressPrinter& progress);
 
 int run(const CompareCliOptions& o) {
   apply_threads(o.threads);
@@ -48,23 +47,17 @@ int run(const CompareCliOptions& o) {
   Assembly a = load_for_cli(o.assembly, o.load, progress);
   // parts nothing separates are joined first, as `plan` joins them, so that every method plans the
   // same parts
-  std::vector<std::string> joined;
   for (std::size_t round = 0;; ++round) {
     try {
-      return compare(a, o, progress, joined);
+      return compare(a, o, progress);
     } catch (const StuckError& e) {
       if (round >= kJoinRoundsUpTo) throw;
-      std::vector<std::string> before;
-      for (const Part& p : a.parts) before.push_back(p.name);
       a = join_stuck_cores(a, e.cores());
-      for (const Part& p : a.parts)
-        if (std::find(before.begin(), before.end(), p.name) == before.end()) joined.push_back(p.name);
     }
   }
 }
 
-int compare(const Assembly& a, const CompareCliOptions& o, ProgressPrinter& progress,
-            const std::vector<std::string>& joined) {
+int compare(const Assembly& a, const CompareCliOptions& o, ProgressPrinter& progress) {
   progress.report({"contacts"});
   const LiaisonGraph graph = find_contacts(a);
   progress.report({"engines"});

@@ -1,7 +1,8 @@
-// blockplan study ASSEMBLY --resolutions r1,r2,... [--csv FILE] [--plot FILE.png] [--shard i/n --jsonl FILE]
+// blockplan study ASSEMBLY [--resolutions auto|r1,2x,...] [--csv FILE] [--plot FILE.png] [--shard i/n --jsonl FILE]
 // blockplan study --merge FILE... [--csv FILE] [--plot FILE.png]
 // Accuracy against resolution: one run per resolution; runs are independent, so --shard i/n runs
-// every n-th (from the i-th) and writes one JSON line per run, and --merge rebuilds the table.
+// every n-th (from the i-th) and writes one JSON line per run, and --merge rebuilds the table. A
+// run that cannot voxelise or plan is a row with its outcome; the study goes on.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +10,10 @@
 #include <iostream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/pipeline.hpp"
 #include "blockplan/study.hpp"
+#include "blockplan/text.hpp"
+#include "blockplan/voxel.hpp"
 #include "command.hpp"
 #include "gnuplot.hpp"
 #include "progress.hpp"
@@ -19,7 +23,7 @@ namespace {
 
 struct StudyCliOptions {
   std::string assembly, csv, plot, jsonl, shard = "0/1";
-  std::vector<double> resolutions;
+  std::vector<std::string> resolutions;
   std::vector<std::string> merge;
   LoadOptions load;
   PlanOptions plan;
@@ -35,6 +39,45 @@ std::pair<int, int> parse_shard(const std::string& text) {
   BP_CHECK(!s.fail() && slash == '/' && !(s >> extra) && n >= 1 && i >= 0 && i < n, usage,
            "--shard must be i/n with 0 ≤ i < n, not '" << text << "'");
   return {i, n};
+}
+
+/// The factors of the default edge `--resolutions auto` stands for, coarsest first.
+constexpr double kAutoFactors[] = {4, 2, 1, 0.5, 0.25};
+
+/// --resolutions as edges in model units: absolute lengths, NX (N times the default edge) and
+/// auto (the default edge times 4, 2, 1, 1/2 and 1/4, less those the memory budget refuses, each
+/// named on stderr).
+std::vector<double> study_resolutions(const std::vector<std::string>& given, const Assembly& a, std::size_t budget,
+                                      const ReportOptions& report) {
+  const double edge = default_resolution(a);
+  std::vector<double> out;
+  for (const std::string& text : given.empty() ? std::vector<std::string>{"auto"} : given) {
+    if (text == "auto") {
+      for (double f : kAutoFactors) {
+        const std::size_t bytes = estimate_voxels(a, f * edge).bytes;
+        if (bytes <= (budget ? budget : default_memory_budget())) {
+          out.push_back(f * edge);
+        } else if (!report.quiet) {
+          std::fprintf(stderr, "blockplan study: leaving out %gx (%s): voxelising would need about %s\n", f,
+                       length_text(f * edge, a).c_str(), bytes_text(static_cast<double>(bytes)).c_str());
+        }
+      }
+      continue;
+    }
+    const bool relative = !text.empty() && (text.back() == 'x' || text.back() == 'X');
+    std::size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(text.substr(0, text.size() - (relative ? 1 : 0)), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    BP_CHECK(used == text.size() - (relative ? 1 : 0) && used > 0 && std::isfinite(value) && value > 0, usage,
+             "--resolutions takes positive lengths in model units, NX (N times the default edge) or auto, not '"
+                 << text << "'");
+    out.push_back(relative ? value * edge : value);
+  }
+  return out;
 }
 
 void write_csv(const std::string& file, const std::vector<StudyRow>& rows) {
@@ -55,8 +98,9 @@ void write_plot(const std::string& png, const std::vector<StudyRow>& rows) {
   std::ostringstream data;
   data.precision(9);
   for (const StudyRow& r : rows)
-    data << r.resolution << " " << std::max(r.mean_abs_dw, 1e-9) << " " << std::max(r.max_abs_dw, 1e-9) << " "
-         << r.voxelize_s << " " << r.dig_s << " " << r.plan_s << "\n";
+    if (r.voxels > 0)  // a run refused before voxelising measured nothing to plot
+      data << r.resolution << " " << std::max(r.mean_abs_dw, 1e-9) << " " << std::max(r.max_abs_dw, 1e-9) << " "
+           << r.voxelize_s << " " << r.dig_s << " " << r.plan_s << "\n";
   // the first-order reference passes through the coarsest run's mean error
   const StudyRow& coarse = *std::max_element(rows.begin(), rows.end(),
                                              [](const auto& a, const auto& b) { return a.resolution < b.resolution; });
@@ -73,6 +117,29 @@ void write_plot(const std::string& png, const std::vector<StudyRow>& rows) {
          << "plot '$DATA' using 1:4 with linespoints title 'voxelise', '' using 1:5 with linespoints title 'DIG', "
             "'' using 1:6 with linespoints title 'plan'\nunset multiplot\n";
   plot_png(png, data.str(), script.str());
+}
+
+/// Joins the parts nothing separates on the exact engine first, as `plan` joins them, so that the
+/// exact plan every run compares with exists; names each unit on stderr.
+void join_what_nothing_separates(Assembly& a, LiaisonGraph& graph, const StudyCliOptions& o) {
+  for (std::size_t round = 0;; ++round) {
+    try {
+      plan_blocking_reduction(a, graph, *make_exact_engine(a), o.plan);
+      break;
+    } catch (const StuckError& e) {
+      if (round >= kJoinRoundsUpTo) throw;
+      a = join_stuck_cores(a, e.cores());
+      graph = find_contacts(a);
+    }
+  }
+  if (o.report.quiet) return;
+  for (const Part& p : a.parts)
+    if (!p.members.empty() &&
+        std::none_of(o.load.rigid.begin(), o.load.rigid.end(), [&](const RigidGroup& g) { return g.name == p.name; }))
+      std::fprintf(stderr,
+                   "blockplan study: joined '%s' (%zu parts): nothing separates them, so the study plans "
+                   "them as one part\n",
+                   p.name.c_str(), p.members.size());
 }
 
 int run(const StudyCliOptions& o) {
@@ -96,24 +163,25 @@ int run(const StudyCliOptions& o) {
     std::sort(rows.begin(), rows.end(), [](const StudyRow& a, const StudyRow& b) { return a.run < b.run; });
   } else {
     BP_CHECK(!o.assembly.empty(), usage, "study needs an ASSEMBLY (or --merge FILES)");
-    BP_CHECK(!o.resolutions.empty(), usage, "study needs --resolutions r1,r2,...");
     const auto [shard, shards] = parse_shard(o.shard);
     ProgressPrinter progress("blockplan study", o.report);
-    const Assembly a = load_for_cli(o.assembly, o.load, progress);
+    Assembly a = load_for_cli(o.assembly, o.load, progress);
     progress.report({"contacts"});
-    const LiaisonGraph graph = find_contacts(a);
+    LiaisonGraph graph = find_contacts(a);
+    join_what_nothing_separates(a, graph, o);
+    const std::vector<double> resolutions = study_resolutions(o.resolutions, a, o.plan.memory_budget, o.report);
     std::size_t mine = 0, done = 0;  // this shard's runs
-    for (std::size_t k = 0; k < o.resolutions.size(); ++k)
+    for (std::size_t k = 0; k < resolutions.size(); ++k)
       if (static_cast<int>(k % static_cast<std::size_t>(shards)) == shard) ++mine;
     std::ofstream jsonl;
     if (!o.jsonl.empty()) {
       jsonl.open(o.jsonl);
       BP_CHECK(jsonl.good(), input, "cannot write " << o.jsonl);
     }
-    for (std::size_t k = 0; k < o.resolutions.size(); ++k) {
+    for (std::size_t k = 0; k < resolutions.size(); ++k) {
       if (static_cast<int>(k % static_cast<std::size_t>(shards)) != shard) continue;
       progress.report({"resolutions", done, mine, "runs"});
-      rows.push_back(run_study(a, graph, o.resolutions[k], o.plan, static_cast<int>(k)));
+      rows.push_back(run_study(a, graph, resolutions[k], o.plan, static_cast<int>(k)));
       if (jsonl.is_open()) jsonl << study_json_line(rows.back()) << "\n" << std::flush;
       ++done;
     }
@@ -132,9 +200,10 @@ void add_study_command(CLI::App& root, Commands& commands) {
   CLI::App* app =
       root.add_subcommand("study", "Accuracy against resolution: voxel engine against exact, per resolution");
   app->add_option("ASSEMBLY", options->assembly, "assembly.json, a directory holding one, or a directory of meshes");
-  app->add_option("--resolutions", options->resolutions, "voxel edges, model units, e.g. 4,2,1")
-      ->delimiter(',')
-      ->check(positive("length in model units"));
+  app->add_option("--resolutions", options->resolutions,
+                  "voxel edges: model units (0.5), times the default edge (2x), or auto (default: 4x,2x,1x,0.5x,0.25x "
+                  "within the memory budget)")
+      ->delimiter(',');
   app->add_option("--csv", options->csv, "write the table here (default: stdout)");
   app->add_option("--plot", options->plot, "write error and time against resolution as a PNG");
   app->add_option("--shard", options->shard, "run every n-th run from the i-th, as i/n (default 0/1: all)");

@@ -6,11 +6,14 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/file_write.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/report.hpp"
+#include "blockplan/text.hpp"
 #include "blockplan/verify.hpp"
 #include "blockplan/voxel.hpp"
 #include "elapsed.hpp"
@@ -78,20 +81,37 @@ TreeByParts tree_by_parts(const Plan& plan) {
 
 bool same_tree(const Plan& a, const Plan& b) { return tree_by_parts(a) == tree_by_parts(b); }
 
+/// The outcome of a run whose voxelising was refused: the part that vanished, or the budget.
+std::string refused_outcome(const Error& e, const Assembly& a, double resolution, std::size_t budget) {
+  if (e.category() == ErrorCategory::input && !e.part().empty()) return "vanished: " + e.part();
+  const std::size_t bytes = estimate_voxels(a, resolution).bytes;
+  if (e.category() == ErrorCategory::limit && bytes > (budget ? budget : default_memory_budget()))
+    return "over budget: " + bytes_text(static_cast<double>(bytes));
+  return std::string(category_name(e.category())) + ": " + e.message();
+}
+
+/// The outcome of a voxel-only plan that ended at parts it could not separate.
+std::string infeasible_outcome(const StuckError& e, const Assembly& a) {
+  std::string out = "infeasible: ";
+  for (std::size_t k = 0; k < e.cores().size(); ++k) out += (k ? "; " : "") + part_set_text(a, e.cores()[k].parts);
+  return out;
+}
+
 }  // namespace
 
 std::string study_csv_header() {
-  return "resolution,voxels,memory_bytes,voxelize_s,dig_s,plan_s,mean_abs_dw,max_abs_dw,removal_agreement,plan_equal,"
-         "tree_equal,plan_valid,sweeps,slender,assembly,run";
+  return "resolution,outcome,voxels,memory_bytes,voxelize_s,dig_s,plan_s,mean_abs_dw,max_abs_dw,removal_agreement,"
+         "plan_equal,tree_equal,plan_valid,sweeps,slender,assembly,run";
 }
 
 std::string study_csv_line(const StudyRow& r) {
   std::ostringstream s;
   s.precision(9);
-  s << r.resolution << "," << r.voxels << "," << r.memory_bytes << "," << r.voxelize_s << "," << r.dig_s << ","
-    << r.plan_s << "," << r.mean_abs_dw << "," << r.max_abs_dw << "," << r.removal_agreement << ","
-    << (r.plan_equal ? "true" : "false") << "," << (r.tree_equal ? "true" : "false") << ","
-    << (r.plan_valid ? "true" : "false") << "," << r.sweeps << "," << r.slender << "," << r.assembly << "," << r.run;
+  s << r.resolution << "," << csv_field(r.outcome) << "," << r.voxels << "," << r.memory_bytes << "," << r.voxelize_s
+    << "," << r.dig_s << "," << r.plan_s << "," << r.mean_abs_dw << "," << r.max_abs_dw << "," << r.removal_agreement
+    << "," << (r.plan_equal ? "true" : "false") << "," << (r.tree_equal ? "true" : "false") << ","
+    << (r.plan_valid ? "true" : "false") << "," << r.sweeps << "," << r.slender << "," << csv_field(r.assembly) << ","
+    << r.run;
   return s.str();
 }
 
@@ -99,6 +119,7 @@ std::string study_json_line(const StudyRow& r) {
   return nlohmann::json{{"run", r.run},
                         {"assembly", r.assembly},
                         {"resolution", r.resolution},
+                        {"outcome", r.outcome},
                         {"voxels", r.voxels},
                         {"memory_bytes", r.memory_bytes},
                         {"voxelize_s", r.voxelize_s},
@@ -123,6 +144,7 @@ StudyRow study_row_from_json(const std::string& line) {
     r.run = j.at("run").get<int>();
     r.assembly = j.at("assembly").get<std::string>();
     r.resolution = j.at("resolution").get<double>();
+    r.outcome = j.value("outcome", std::string("ok"));  // lines written before the column: every run planned
     r.voxels = j.at("voxels").get<std::size_t>();
     r.memory_bytes = j.at("memory_bytes").get<std::size_t>();
     r.voxelize_s = j.at("voxelize_s").get<double>();
@@ -153,7 +175,14 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
   VoxelOptions vo;
   vo.resolution = resolution;
   vo.memory_budget = options.memory_budget;
-  const EngineSetup voxel = make_engine(a, EngineKind::voxel, vo);
+  EngineSetup voxel;
+  try {
+    voxel = make_engine(a, EngineKind::voxel, vo);
+  } catch (const Error& e) {
+    if (e.category() != ErrorCategory::input && e.category() != ErrorCategory::limit) throw;
+    row.outcome = refused_outcome(e, a, resolution, options.memory_budget);
+    return row;
+  }
   row.voxelize_s = since(t);
   row.voxels = voxel.scene->voxel_count();
   row.memory_bytes = voxel.scene->memory_bytes();
@@ -191,17 +220,23 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
   // the voxel plan, with every sweep it asked for put to the exact engine too
   const RecordingEngine recording(*voxel.engine);
   t = Clock::now();
-  const Plan vp = plan_blocking_reduction(a, graph, recording, options);
+  std::optional<Plan> vp;
+  try {
+    vp = plan_blocking_reduction(a, graph, recording, options);
+  } catch (const StuckError& e) {
+    row.outcome = infeasible_outcome(e, a);  // the sweeps it made until then still compare
+  }
   row.plan_s = since(t);
   const auto sweeps = recording.sweeps();
   std::size_t agree = 0;
   for (const auto& [request, hit] : sweeps) agree += exact->sweep(request).free() == hit.free() ? 1 : 0;
   row.sweeps = sweeps.size();
   row.removal_agreement = sweeps.empty() ? 1.0 : static_cast<double>(agree) / static_cast<double>(sweeps.size());
+  if (!vp) return row;
   const Plan ep = plan_blocking_reduction(a, graph, *exact, options);
-  row.plan_equal = same_steps(vp, ep);
-  row.tree_equal = same_tree(vp, ep);
-  row.plan_valid = verify_plan(a, graph, *exact, plan_steps(a, vp)).valid;
+  row.plan_equal = same_steps(*vp, ep);
+  row.tree_equal = same_tree(*vp, ep);
+  row.plan_valid = verify_plan(a, graph, *exact, plan_steps(a, *vp)).valid;
   return row;
 }
 

@@ -15,6 +15,11 @@ struct StudyRow {
   int run = 0;  ///< index in the study's list of runs
   std::string assembly;
   double resolution = 0;  ///< model units
+  /// What the run came to: "ok"; "vanished: PART" (a part got no voxel: nothing measured);
+  /// "over budget: 12.1 GiB" or "limit: …" (voxelising refused: nothing measured); "infeasible:
+  /// {parts}" (the voxel-only plan met parts it could not separate: the DIG error and the sweep
+  /// agreement up to there are measured, the plan columns false). A study goes on past each.
+  std::string outcome = "ok";
   std::size_t voxels = 0, memory_bytes = 0;
   double voxelize_s = 0, dig_s = 0, plan_s = 0;
   double mean_abs_dw = 0, max_abs_dw = 0;  ///< voxel DIG against the exact DIG at the same shells
