@@ -544,7 +544,7 @@ TEST_CASE("--quiet: every command prints nothing but errors, and still writes th
   const auto csv = test::run_cli("study " + d + " --resolutions 4 --csv - -q");
   CHECK(csv.out.rfind("resolution,outcome,voxels,", 0) == 0);
   // --progress outranks --quiet
-  const auto logged = test::run_cli("plan " + d + " -q --progress always");
+  const auto logged = test::run_cli("plan " + d + " -q --progress always --out " + o + "/logged.json");
   CHECK(logged.out.empty());
   CHECK(logged.err.find("blockplan plan: done in ") != std::string::npos);
   CHECK(logged.err.find("assuming mm") == std::string::npos);
