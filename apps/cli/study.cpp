@@ -119,27 +119,20 @@ void write_plot(const std::string& png, const std::vector<StudyRow>& rows) {
   plot_png(png, data.str(), script.str());
 }
 
-/// Joins the parts nothing separates on the exact engine first, as `plan` joins them, so that the
-/// exact plan every run compares with exists; names each unit on stderr.
-void join_what_nothing_separates(Assembly& a, LiaisonGraph& graph, const StudyCliOptions& o) {
-  for (std::size_t round = 0;; ++round) {
-    try {
-      plan_blocking_reduction(a, graph, *make_exact_engine(a), o.plan);
-      break;
-    } catch (const StuckError& e) {
-      if (round >= kJoinRoundsUpTo) throw;
-      a = join_stuck_cores(a, e.cores());
-      graph = find_contacts(a);
-    }
-  }
-  if (o.report.quiet) return;
-  for (const Part& p : a.parts)
-    if (!p.members.empty() &&
-        std::none_of(o.load.rigid.begin(), o.load.rigid.end(), [&](const RigidGroup& g) { return g.name == p.name; }))
+/// The exact engine's plan of `a` as `plan` makes it (plan_assembly): with the parts nothing
+/// separates joined, which the study then plans as one, so that the exact plan every run compares
+/// with exists. Names each joined unit on stderr.
+Plan plan_joining_what_nothing_separates(const Assembly& a, const StudyCliOptions& o) {
+  EngineOptions exact;
+  exact.kind = EngineKind::exact;
+  Plan plan = plan_assembly(a, o.plan, exact);
+  if (!o.report.quiet)
+    for (const JoinedUnit& unit : plan.joined)
       std::fprintf(stderr,
                    "blockplan study: joined '%s' (%zu parts): nothing separates them, so the study plans "
                    "them as one part\n",
-                   p.name.c_str(), p.members.size());
+                   unit.name.c_str(), unit.parts.size());
+  return plan;
 }
 
 int run(const StudyCliOptions& o) {
@@ -165,10 +158,12 @@ int run(const StudyCliOptions& o) {
     BP_CHECK(!o.assembly.empty(), usage, "study needs an ASSEMBLY (or --merge FILES)");
     const auto [shard, shards] = parse_shard(o.shard);
     ProgressPrinter progress("blockplan study", o.report);
-    Assembly a = load_for_cli(o.assembly, o.load, progress);
+    const Assembly loaded = load_for_cli(o.assembly, o.load, progress);
+    progress.report({"exact plan"});
+    const Plan joining = plan_joining_what_nothing_separates(loaded, o);
+    const Assembly& a = planned_assembly(joining, loaded);
     progress.report({"contacts"});
-    LiaisonGraph graph = find_contacts(a);
-    join_what_nothing_separates(a, graph, o);
+    const LiaisonGraph graph = find_contacts(a);
     const std::vector<double> resolutions = study_resolutions(o.resolutions, a, o.plan.memory_budget, o.report);
     std::size_t mine = 0, done = 0;  // this shard's runs
     for (std::size_t k = 0; k < resolutions.size(); ++k)
