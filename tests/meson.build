@@ -13,9 +13,10 @@ priorities = {'scale10k' : 40, 'decompose' : 30, 'pipeline' : 25, 'scale' : 20, 
 # The STEP tests write their files with OpenCASCADE's modelling (boxes, cylinders, booleans) too.
 occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_library('TKPrim'), cpp.find_library('TKBO'),
                                                         cpp.find_library('TKShHealing')])
-# the planner's stages are tested at their own headers, inside the engine; the glTF test reads files
+# the planner's stages are tested at their own headers, inside the engine (the exact sweep's facets too); the glTF test reads files
 # back with the engine's tinygltf
-private_headers = {'stages' : '../engine/decompose', 'paper' : '../engine/decompose', 'gltf' : '../engine/gltf'}
+private_headers = {'stages' : '../engine/decompose', 'paper' : '../engine/decompose', 'gltf' : '../engine/gltf',
+                   'removal' : '../engine/geometry'}
 # The tests that exercise memory (the parsers, the voxeliser, the sweeps and the planner's core):
 # suite 'memory', which scripts/sanitize runs under ASan + UBSan; the native pass runs every suite.
 memory_stages = ['mesh', 'assembly', 'step', 'bad', 'interference', 'voxel', 'contact', 'removal', 'check',

@@ -14,6 +14,7 @@
 #include "blockplan/removal.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/voxel.hpp"
+#include "convex_facets.hpp"  // engine/geometry: the exact sweep's facets
 #include "support.hpp"
 
 using namespace blockplan;
@@ -741,5 +742,169 @@ TEST_CASE("a pin in a tilted 64-sided hole leaves along the hole's axis, not alo
     const Removal r = check_removal(a, graph, *engine.engine, q, o);
     REQUIRE(r.removable());
     CHECK(std::acos(std::min(1.0, std::abs(r.direction.dot(axis)))) < 1e-6);
+  }
+}
+
+// The exact sweep's tolerance band lies along the swept region's outside only (facet_prism.hpp):
+// faces narrower than 2ε, tessellated or not, still sweep what they cover.
+
+namespace {
+
+/// Part 0 of `a` swept along u by the exact engine, 20 far, with ε = 0.2.
+SweepHit first_part_swept(const Assembly& a, const EngineSetup& exact, const Vector3d& u) {
+  SweepRequest q = part_alone_along(a, 0, u);
+  q.distance = 20;
+  q.tolerance = 0.2;
+  return exact.engine->sweep(q);
+}
+
+}  // namespace
+
+TEST_CASE("a pin narrower than 2ε meets a cube smaller than 3.4ε above it: the cube's face is one square") {
+  // ε = 0.2. The pin's top (0.3 across) and each half of the cube's bottom (legs 0.6, inradius
+  // 0.18) are emptied by ε; the square bottom keeps 0.2 × 0.2. The seed-26 random assembly, in
+  // closed form: drawn up and sideways (more than 8° off head on), the pin's top reaches the cube
+  // after the 2 between them, over u's rise, under the square's middle.
+  const Assembly a = make_assembly(
+      "pin under cube", Units::mm,
+      {{"pin", make_box({-0.15, -0.15, 0}, {0.15, 0.15, 5})}, {"cube", make_box({0, -0.3, 7}, {0.6, 0.3, 7.6})}});
+  const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+  const Vector3d u = Vector3d(0.15, 0, 1).normalized();
+  const SweepHit hit = first_part_swept(a, exact, u);
+  CHECK(hit.part == 1);
+  CHECK(hit.distance == doctest::Approx(2 / u.z()).epsilon(1e-9));
+}
+
+TEST_CASE("a blade in a slot, both narrower than 2ε, meets the slot's end; it still leaves by the open top") {
+  // ε = 0.2; the slot is 0.3 wide, the blade 0.24. The blade's front and the slot's end face are
+  // both emptied by ε from side to side, but the slot's end face is backed by the block's solid on
+  // three sides (concave edges to faces that do not sweep): only its top edge is the outside.
+  // Drawn along the slot and up by 1 in 5 (11° off head on), the blade's front reaches the end
+  // after the 4 between them, over u's run.
+  const std::vector<double> xs{-5, 0, 0.3, 5.3}, ys{0, 10, 11}, zs{0, 1, 3};
+  const TriMesh block = make_cell_solid(xs, ys, zs, [](int i, int j, int k) { return !(i == 1 && j == 0 && k == 1); });
+  const Assembly a =
+      make_assembly("slot", Units::mm, {{"blade", make_box({0.03, 2, 1}, {0.27, 6, 2.5})}, {"block", block}});
+  const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+  const Vector3d u = Vector3d(0, 1, 0.2).normalized();
+  const SweepHit hit = first_part_swept(a, exact, u);
+  CHECK(hit.part == 1);
+  CHECK(hit.distance == doctest::Approx(4 / u.y()).epsilon(1e-9));
+  for (const Vector3d& v : {Vector3d(0, 0, 1), Vector3d(0, -1, 0), Vector3d(0, -1, 1).normalized()}) {
+    CAPTURE(v.transpose());
+    CHECK(first_part_swept(a, exact, v).free());  // out of the top or the open end, sliding on the floor
+  }
+}
+
+TEST_CASE("a tube drawn sideways into the next one meets it where both are seen edge on") {
+  // Two 62-sided tubes of radius R = 5.25, 20 apart; the first drawn along u passes L = 20·|u_x|
+  // from the second's axis. Their flats near the overlap face u at a glancing angle: each is
+  // narrower than 2ε across u, and the prisms shrunk by ε on their shared sides kept none of them.
+  const double R = 5.25, eps = 0.2638;
+  const Polygon2 outer = circle_polygon({0, 0}, R, 62), hole = circle_polygon({0, 0}, 3.5, 62);
+  auto tube = [&](double y) {
+    TriMesh m = make_prism(outer, {{hole, 0, 11.5}}, 0, 11.5);
+    m.vertices.col(1).array() += y;
+    return m;
+  };
+  for (const double ux : {0.471, 0.53}) {
+    const Assembly a = make_assembly("tubes", Units::mm, {{"first", tube(0)}, {"second", tube(20)}});
+    const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+    const Vector3d u = Vector3d(-ux, std::sqrt(1 - ux * ux), 0);
+    SweepRequest q = part_alone_along(a, 0, u);
+    q.distance = 40;
+    q.tolerance = eps;
+    const SweepHit hit = exact.engine->sweep(q);
+    const double L = 20 * ux, along = 20 * u.y();
+    CAPTURE(ux);
+    if (L < 2 * R - 2 * eps) {
+      // blocked between first touch (circles 2R apart) and an overlap ε deep, the flats' sagitta aside
+      const double sagitta = R * (1 - std::cos(M_PI / 62));
+      CHECK(hit.part == 1);
+      CHECK(hit.distance >= along - std::sqrt(4 * R * R - L * L) - 2 * sagitta);
+      CHECK(hit.distance <= along - std::sqrt((2 * R - eps) * (2 * R - eps) - L * L) + 2 * sagitta);
+    } else {
+      CHECK(hit.free());  // 10.6 from the axis: they pass 0.1 apart
+    }
+  }
+}
+
+TEST_CASE("the rc-car's spacers: one drawn sideways runs into the other (real CAD)") {
+  // the rc-car plan's step for entretoise-3, with the rc-car's contact tolerance; the exact engine
+  // let it through, and verify's penetration sweep caught it 13.68 mm on
+  const Assembly a = load_assembly(test::real_cad("spacer-pair"));
+  const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+  const int first = a.find_part("TXT-1 - Chassis-1 F4 entrtoise-3");
+  REQUIRE(first >= 0);
+  SweepRequest q =
+      part_alone_along(a, static_cast<std::size_t>(first), Vector3d(-0.47139673682599764, 0.881921264348355, 0));
+  q.distance = 77.5;
+  q.tolerance = 0.2638;
+  const SweepHit hit = exact.engine->sweep(q);
+  CHECK(hit.part == a.find_part("TXT-1 - Chassis-1 F4 entrtoise-6"));
+  CHECK(hit.distance == doctest::Approx(13.0).epsilon(0.02));
+}
+
+TEST_CASE(
+    "the pump's shaft leaves its bore along the axis: the bore's flats inside its rim are no collision (real CAD)") {
+  // The bore's flats lie up to 0.12 mm inside the shaft's 40 mm rim (a slight overlap), under ε;
+  // the shaft's end is a fan whose last facet is a thin segment between a chord and the rim. A
+  // shared side that gave way not at all, with no regard for the rim beyond it, called this a
+  // collision after 0.13 mm.
+  const Assembly a = load_assembly(test::real_cad("pump"));
+  const LiaisonGraph graph = find_contacts(a);
+  const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+  const int shaft = a.find_part("PumpAssembly - Shaft-1"), body = a.find_part("PumpAssembly - Pump-1");
+  REQUIRE(shaft >= 0);
+  REQUIRE(body >= 0);
+  SweepRequest q;
+  q.moving = {static_cast<std::size_t>(shaft)};
+  q.obstacle.assign(a.parts.size(), 0);
+  q.obstacle[static_cast<std::size_t>(body)] = 1;
+  q.direction = -Vector3d::UnitY();
+  q.distance = 100;
+  q.tolerance = graph.distance_tolerance;
+  CHECK(exact.engine->sweep(q).free());
+}
+
+TEST_CASE(
+    "convex facets: a box's faces are six squares; a holed prism's caps are convex pieces, each triangle in one") {
+  auto facets_of = [](const TriMesh& mesh) {
+    // the sides' neighbours, as the exact engine finds them
+    std::vector<std::array<std::int32_t, 3>> around(static_cast<std::size_t>(mesh.triangle_count()), {-1, -1, -1});
+    for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
+      for (Eigen::Index s = 0; s < mesh.triangle_count(); ++s)
+        for (int k = 0; k < 3; ++k)
+          for (int j = 0; j < 3; ++j)
+            if (s != t && mesh.triangles(t, k) == mesh.triangles(s, (j + 1) % 3) &&
+                mesh.triangles(t, (k + 1) % 3) == mesh.triangles(s, j))
+              around[static_cast<std::size_t>(t)][k] = static_cast<std::int32_t>(s);
+    detail::ConvexFacets out;
+    detail::append_convex_facets(mesh, around.data(), 1e-9, out);
+    return out;
+  };
+  const detail::ConvexFacets box = facets_of(make_box({0, 0, 0}, {1, 2, 3}));
+  REQUIRE(box.size() == 6);
+  for (std::size_t f = 0; f < box.size(); ++f) CHECK(box.corner_count(f) == 4);
+
+  const TriMesh holed = make_prism(circle_polygon({0, 0}, 5, 40), {{circle_polygon({1, 0}, 2, 24), 0, 1}}, 0, 1);
+  const detail::ConvexFacets pieces = facets_of(holed);
+  CHECK(pieces.size() < static_cast<std::size_t>(holed.triangle_count()));
+  std::vector<int> members(pieces.size(), 0);
+  for (const std::int32_t f : pieces.facet_of) {
+    REQUIRE(f >= 0);
+    ++members[static_cast<std::size_t>(f)];
+  }
+  for (std::size_t f = 0; f < pieces.size(); ++f) {
+    CHECK(members[f] == static_cast<int>(pieces.corner_count(f)) - 2);  // a convex n-gon is n − 2 triangles
+    const Vector3d n = holed.unit_normal(pieces.seed[f]);
+    const std::size_t m = pieces.corner_count(f);
+    for (std::size_t k = 0; k < m; ++k) {
+      auto at = [&](std::size_t i) -> Vector3d {
+        return holed.vertices.row(pieces.corners[pieces.first[f] + i % m]).transpose();
+      };
+      CHECK(std::abs(n.dot(at(k) - at(0))) < 1e-9);                              // flat
+      CHECK((at(k + 1) - at(k)).cross(at(k + 2) - at(k + 1)).dot(n) >= -1e-12);  // convex
+    }
   }
 }

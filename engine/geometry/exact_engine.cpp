@@ -8,6 +8,7 @@
 
 #include "../embree/embree_mesh.hpp"
 #include "../embree/embree_trace.hpp"
+#include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"  // default_resolution: both engines space shells alike
@@ -26,6 +27,9 @@ class ExactEngine final : public GeometryEngine {
     // they do not walk the moving set's own triangles
     part_scenes_.parts.reserve(assembly.parts.size());
     part_scenes_.first_triangle.push_back(0);
+    // facets are flat to a hundredth of the contact tolerance: their prisms' faces lie as near
+    // their triangles' as rounding allows
+    const double flatness = 0.01 * default_contact_tolerance(assembly);
     for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
       RTCGeometry g = detail::embree_triangles(device_.get(), assembly.parts[p].mesh);
       rtcAttachGeometryByID(scene_.get(), g, static_cast<unsigned>(p));
@@ -42,6 +46,9 @@ class ExactEngine final : public GeometryEngine {
         }
       }
       add_neighbours(mesh);
+      detail::append_convex_facets(mesh, part_scenes_.neighbours.data() + part_scenes_.first_triangle[p], flatness,
+                                   part_scenes_.facets);
+      part_scenes_.first_facet.push_back(part_scenes_.facets.size());
       detail::EmbreeScene& own = part_scenes_.parts.emplace_back(device_.get());
       rtcAttachGeometryByID(own.get(), g, 0);
       rtcCommitScene(own.get());

@@ -1,15 +1,14 @@
 // The exact engine's sweep. The region a translating solid passes through is its start pose plus
-// the prisms its front-facing triangles (n·u > 0) sweep out; the start pose holds no other part
+// the prisms its front-facing facets (n·u > 0) sweep out; the start pose holds no other part
 // (validation rejects overlaps), so an obstacle collides exactly when one of its triangles reaches
-// into one of those prisms. "Reaches into" means deeper than the tolerance ε: each prism is shrunk
-// by ε on every face before the obstacle triangle is clipped against it, so faces that touch at the
-// start, or slide along each other, or overlap by less than ε, do not collide.
+// deeper than the tolerance ε into that union (facet_prism.hpp: where the prisms give way by ε).
 //
-// The same test runs the other way too: each obstacle triangle facing against the motion sweeps a
+// The same test runs the other way too: each obstacle facet facing against the motion sweeps a
 // prism back along −u, and a moving triangle deeper than ε inside it collides. A prism narrower
-// than 2ε is empty once shrunk, so a moving part whose triangles are all that narrow (a pin a few ε
-// across, a thin shield going edge first) sweeps nothing of its own; the obstacle's prisms still
-// meet it. The sampled sweep of `verify` found such pins going through blocks in random assemblies.
+// than 2ε along the swept region's outside is empty, so a moving part whose facets are all that
+// narrow (a pin a few ε across, a thin shield going edge first) sweeps nothing of its own; the
+// obstacle's prisms still meet it. The sampled sweep of `verify` found such pins going through
+// blocks in random assemblies.
 #include "exact_sweep.hpp"
 
 #include <algorithm>
@@ -20,96 +19,11 @@
 #include <optional>
 
 #include "blockplan/contact.hpp"
+#include "convex_facets.hpp"
+#include "facet_prism.hpp"
 
 namespace blockplan::detail {
 namespace {
-
-struct Plane {
-  Eigen::Vector3d n;  ///< unit, outward
-  double d;           ///< inside: n·x ≤ d
-};
-
-/// The prism a triangle (a, b, c) sweeps along u over [0, D], as five planes.
-struct Prism {
-  std::array<Plane, 5> planes;
-  Eigen::Vector3d a, normal;  ///< a corner and the unit face normal
-  Eigen::Vector3d u;          ///< the direction it is swept in
-  double rate;                ///< normal·u > 0: how fast the face advances
-  double quarter_inradius;    ///< of the triangle, model units
-  /// side k (from corner k to k + 1) is shared with another triangle of the face being swept, not
-  /// the swept region's silhouette
-  std::array<bool, 3> inner{false, false, false};
-
-  Prism(const Eigen::Vector3d& a_, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& normal_,
-        const Eigen::Vector3d& u_, double D)
-      : a(a_), normal(normal_), u(u_), rate(normal_.dot(u_)) {
-    const double perimeter = (b - a).norm() + (c - b).norm() + (a - c).norm();
-    quarter_inradius = perimeter > 0 ? 0.25 * (b - a).cross(c - a).norm() / perimeter : 0;
-    planes[0] = {-normal, -normal.dot(a)};
-    planes[1] = {normal, normal.dot(a + D * u)};
-    const Eigen::Vector3d corner[3] = {a, b, c};
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d& p = corner[k];
-      const Eigen::Vector3d& q = corner[(k + 1) % 3];
-      Eigen::Vector3d m = (q - p).cross(u).normalized();
-      if (m.dot(corner[(k + 2) % 3] - p) > 0) m = -m;
-      planes[2 + k] = {m, m.dot(p)};
-    }
-  }
-
-  /// How far the face had advanced when the triangle (p, q, r) first reached deeper than ε into the
-  /// prism, or +∞ if it never does: the triangle clipped to the shrunk prism, then the smallest
-  /// advance over the clipped polygon's corners (a linear function is least at a corner).
-  ///
-  /// The sides give way by ε to surfaces that run along the motion (a wall slid along, the corners
-  /// of a shaft's polygon poking past its bore's at the seams between the bore face's triangles).
-  /// A triangle that faces the motion head-on (within 8°) is met face to face, not slid along: for
-  /// it the sides shared with the next triangle of the swept face give way by at most a quarter of
-  /// the prism's inradius (the silhouette's still by ε), since a face tessellated into slivers
-  /// narrower than 2ε (a spacer's annulus) kept no prism at all, and a spacer slid up its axle
-  /// through the next one (the rc-car, found by verify's sampled sweep).
-  double first_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r, double eps) const {
-    const Eigen::Vector3d facing = (q - p).cross(r - p);
-    const double seam = facing.dot(u) <= -0.99 * facing.norm() ? std::min(eps, quarter_inradius) : eps;
-    const double shrink[5] = {eps, eps, inner[0] ? seam : eps, inner[1] ? seam : eps, inner[2] ? seam : eps};
-    // Most triangles a query finds lie wholly outside one plane (nothing to clip) or wholly inside
-    // all five (nothing clipped): decided from the fifteen signs alone.
-    bool inside = true;
-    for (int i = 0; i < 5; ++i) {
-      const Plane& plane = planes[i];
-      const double limit = plane.d - shrink[i];
-      const double fp = plane.n.dot(p) - limit, fq = plane.n.dot(q) - limit, fr = plane.n.dot(r) - limit;
-      if (fp > 0 && fq > 0 && fr > 0) return std::numeric_limits<double>::infinity();
-      inside = inside && fp <= 0 && fq <= 0 && fr <= 0;
-    }
-    if (inside) return std::max(0.0, std::min({normal.dot(p - a), normal.dot(q - a), normal.dot(r - a)}) / rate);
-    // Sutherland–Hodgman: a triangle clipped by five planes has at most eight corners
-    std::array<Eigen::Vector3d, 8> buffer[2];
-    int count = 3;
-    buffer[0][0] = p, buffer[0][1] = q, buffer[0][2] = r;
-    int from = 0;
-    for (int i = 0; i < 5; ++i) {
-      const Plane& plane = planes[i];
-      const auto& in = buffer[from];
-      auto& out = buffer[1 - from];
-      int kept = 0;
-      const double limit = plane.d - shrink[i];
-      for (int k = 0; k < count; ++k) {
-        const Eigen::Vector3d& x = in[k];
-        const Eigen::Vector3d& y = in[(k + 1) % count];
-        const double fx = plane.n.dot(x) - limit, fy = plane.n.dot(y) - limit;
-        if (fx <= 0) out[kept++] = x;
-        if ((fx < 0 && fy > 0) || (fx > 0 && fy < 0)) out[kept++] = x + (fx / (fx - fy)) * (y - x);
-      }
-      count = kept;
-      from = 1 - from;
-      if (count == 0) return std::numeric_limits<double>::infinity();
-    }
-    double t = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < count; ++k) t = std::min(t, normal.dot(buffer[from][k] - a) / rate);
-    return std::max(0.0, t);
-  }
-};
 
 /// Which triangles a prism has been tested against: the balls along it overlap, and half of what
 /// they found on the threaded pump had been tested already. A stamp per triangle of the assembly
@@ -127,11 +41,25 @@ struct Tested {
   bool first_time(std::size_t t) { return stamps[t] != current ? (stamps[t] = current, true) : false; }
 };
 
+/// A facet's prism, built when the first candidate triangle reaches its queries: most prisms meet
+/// none, and building one searches the facet's neighbourhood (facet_prism.hpp).
+struct LazyPrism {
+  PartFacets part;
+  std::size_t facet;
+  Eigen::Vector3d dir;
+  double D, eps;
+  std::optional<std::optional<FacetPrism>> built;
+  const FacetPrism* get() {
+    if (!built) built.emplace(facet_prism(part, facet, dir, D, eps));
+    return *built ? &**built : nullptr;
+  }
+};
+
 struct QueryState {
   const Assembly* assembly;
   std::size_t part;  ///< the part whose scene is queried
   int obstacle;      ///< the obstacle a contact is charged to (the queried part, or the prism's own)
-  const Prism* prism;
+  LazyPrism* prism;
   double eps;
   SweepHit* best;
   Tested* tested;
@@ -155,7 +83,9 @@ bool visit(RTCPointQueryFunctionArguments* args) {
   if (!s->tested->first_time(s->first_triangle + args->primID)) return false;
   const TriMesh& mesh = s->assembly->parts[s->part].mesh;
   const auto t = static_cast<Eigen::Index>(args->primID);
-  const double at = s->prism->first_contact(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), s->eps);
+  const FacetPrism* prism = s->prism->get();
+  if (!prism) return false;
+  const double at = prism->first_contact(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), s->eps);
   if (s->met) {
     if (at < std::numeric_limits<double>::infinity()) (*s->met)[static_cast<std::size_t>(s->obstacle)] = 1;
     return false;
@@ -165,24 +95,25 @@ bool visit(RTCPointQueryFunctionArguments* args) {
   return false;
 }
 
-/// Sphere queries along the prism of triangle (a, b, c) swept along `dir` over [0, D], in order,
-/// each no wider than it must be, into the scenes of the `near` parts; a contact found in one is
-/// exact for the whole prism, so once one is known the farther ones cannot beat it (unless every
-/// obstacle met is wanted: `met`, QueryState). `obstacle`: the part a contact is charged to, or −1
-/// for the part whose triangle it is.
-void query_prism(const Assembly& assembly, const SweepScenes& scenes, const Prism& prism, const Eigen::Vector3d& a,
-                 const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& dir, double D, double eps,
+/// Sphere queries along the prism of a facet (its `n` corners) swept along `dir` over [0, D], in
+/// order, each no wider than it must be, into the scenes of the `near` parts; a contact found in
+/// one is exact for the whole prism, so once one is known the farther ones cannot beat it (unless
+/// every obstacle met is wanted: `met`, QueryState). `obstacle`: the part a contact is charged to,
+/// or −1 for the part whose triangle it is.
+void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism& prism, const Eigen::Vector3d* corner,
+                 int n, const Eigen::Vector3d& dir, double D, double eps,
                  const std::vector<const std::pair<std::size_t, Box3>*>& near, int obstacle, SweepHit& best,
                  std::vector<char>* met) {
-  const Eigen::Vector3d centre = (a + b + c) / 3;
-  const double radius = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
+  Box3 face;
+  for (int k = 0; k < n; ++k) face.extend(corner[k]);
+  const Eigen::Vector3d centre = face.center();
+  double radius = 0;
+  for (int k = 0; k < n; ++k) radius = std::max(radius, (corner[k] - centre).norm());
   const double chunk = std::max(2 * radius, D / 64);
   const int chunks = static_cast<int>(std::ceil(D / chunk));
   thread_local Tested tested;
   tested.next(scenes.first_triangle.back());
   QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, &scenes.triangle_boxes, Box3(), 0, met};
-  Box3 face;
-  for (const Eigen::Vector3d& x : {a, b, c}) face.extend(x);
   for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
     const Eigen::Vector3d at = centre + (k + 0.5) * chunk * dir;
     const double reach = radius + chunk / 2 + eps;
@@ -237,48 +168,37 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
   const double slack = 1e-9 * (1 + D + obstacles.min().cwiseAbs().cwiseMax(obstacles.max().cwiseAbs()).maxCoeff());
   auto stretch = [&] { return std::min(D, best.distance + slack); };
 
-  // triangle t's unit normal if it sweeps a prism along `dir`: back faces sweep through the
-  // solid's own start, and a prism thinner than 2ε is empty once shrunk
-  auto sweeping_normal = [&](const TriMesh& mesh, Eigen::Index t,
-                             const Eigen::Vector3d& dir) -> std::optional<Eigen::Vector3d> {
-    const Eigen::Vector3d a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
-    const Eigen::Vector3d n = (b - a).cross(c - a);
-    const double length = n.norm();
-    if (length == 0) return std::nullopt;
-    const Eigen::Vector3d normal = n / length;
-    if (normal.dot(dir) * D <= 2 * eps) return std::nullopt;
-    return normal;
-  };
-  auto prism_of = [&](std::size_t part, Eigen::Index f, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                      const Eigen::Vector3d& c, const Eigen::Vector3d& normal, const Eigen::Vector3d& dir) {
-    Prism prism(a, b, c, normal, dir, D);
-    const TriMesh& mesh = assembly.parts[part].mesh;
-    const auto& around = scenes.neighbours[scenes.first_triangle[part] + static_cast<std::size_t>(f)];
-    for (int k = 0; k < 3; ++k) prism.inner[k] = around[k] >= 0 && sweeping_normal(mesh, around[k], dir);
-    return prism;
-  };
-
-  std::vector<const std::pair<std::size_t, Box3>*> near;  // per prism: the obstacles its box meets
-  for (std::size_t s : request.moving) {
-    const TriMesh& mesh = assembly.parts[s].mesh;
-    for (Eigen::Index f = 0; f < mesh.triangle_count(); ++f) {
-      const std::optional<Eigen::Vector3d> normal = sweeping_normal(mesh, f, u);
-      if (!normal) continue;
-      const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
-      const double t = stretch();
-      Box3 swept;
-      for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x + t * u));
-      swept = Box3(swept.min().array() - slack, swept.max().array() + slack);
-      if (!swept.intersects(obstacles)) continue;
-      // the obstacles this prism's box meets, one by one (their union's box says little)
-      near.clear();
-      for (const auto& obstacle : obstacle_boxes)
-        if (swept.intersects(obstacle.second)) near.push_back(&obstacle);
-      if (near.empty()) continue;
-
-      query_prism(assembly, scenes, prism_of(s, f, a, b, c, *normal, u), a, b, c, u, D, eps, near, -1, best, met);
+  // Sweeps facet f of `part` along `dir` (its prism's box grown by the stretch so far), into the
+  // `targets` its box meets; `obstacle` as query_prism's.
+  std::vector<const std::pair<std::size_t, Box3>*> near;  // per prism: the targets its box meets
+  std::array<Eigen::Vector3d, kMaxFacetCorners> corner;
+  auto sweep_facet = [&](std::size_t part, std::size_t f, const Eigen::Vector3d& dir, const Box3& all_targets,
+                         const std::vector<std::pair<std::size_t, Box3>>& targets, int obstacle) {
+    const PartFacets facets{&assembly.parts[part].mesh, &scenes.facets, scenes.first_facet[part],
+                            scenes.first_triangle[part]};
+    const std::size_t at = facets.first_facet + f;
+    if (!sweeps(facets.mesh->unit_normal(scenes.facets.seed[at]), dir, D, eps)) return;
+    const int n = static_cast<int>(scenes.facets.corner_count(at));
+    const double t = stretch();
+    Box3 swept;
+    for (int k = 0; k < n; ++k) {
+      corner[k] = facets.mesh->vertices.row(scenes.facets.corners[scenes.facets.first[at] + k]).transpose();
+      swept.extend(corner[k]), swept.extend(Eigen::Vector3d(corner[k] + t * dir));
     }
-  }
+    swept = Box3(swept.min().array() - slack, swept.max().array() + slack);
+    if (!swept.intersects(all_targets)) return;
+    // the targets this prism's box meets, one by one (their union's box says little)
+    near.clear();
+    for (const auto& target : targets)
+      if (swept.intersects(target.second)) near.push_back(&target);
+    if (near.empty()) return;
+    LazyPrism prism{facets, f, dir, D, eps, std::nullopt};
+    query_prism(assembly, scenes, prism, corner.data(), n, dir, D, eps, near, obstacle, best, met);
+  };
+  auto facet_count = [&](std::size_t part) { return scenes.first_facet[part + 1] - scenes.first_facet[part]; };
+
+  for (std::size_t s : request.moving)
+    for (std::size_t f = 0; f < facet_count(s); ++f) sweep_facet(s, f, u, obstacles, obstacle_boxes, -1);
 
   // the other way: the obstacles' faces turned against the motion, swept back onto the moving set
   Box3 moving_box;
@@ -295,24 +215,8 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
     Box3 reach(grown.min() - t_part * u, grown.max() - t_part * u);
     reach.extend(grown);
     if (!reach.intersects(moving_box)) continue;
-    const TriMesh& mesh = assembly.parts[j].mesh;
-    for (Eigen::Index f = 0; f < mesh.triangle_count(); ++f) {
-      const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
-      const double t = stretch();
-      Box3 swept;
-      for (const Eigen::Vector3d& x : {a, b, c}) swept.extend(x), swept.extend(Eigen::Vector3d(x - t * u));
-      swept = Box3(swept.min().array() - slack, swept.max().array() + slack);
-      if (!swept.intersects(moving_box)) continue;
-      const std::optional<Eigen::Vector3d> normal = sweeping_normal(mesh, f, -u);
-      if (!normal) continue;
-      near.clear();
-      for (const auto& part : moving_boxes)
-        if (swept.intersects(part.second)) near.push_back(&part);
-      if (near.empty()) continue;
-      query_prism(assembly, scenes, prism_of(j, f, a, b, c, *normal, -u), a, b, c, -u, D, eps, near,
-                  static_cast<int>(j), best, met);
-      if (met && (*met)[j]) break;
-    }
+    for (std::size_t f = 0; f < facet_count(j) && !(met && (*met)[j]); ++f)
+      sweep_facet(j, f, -u, moving_box, moving_boxes, static_cast<int>(j));
   }
   if (best.part < 0) return {};
   return best;

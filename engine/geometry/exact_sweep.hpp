@@ -11,6 +11,7 @@
 
 #include "../embree/embree_mesh.hpp"
 #include "blockplan/geometry_engine.hpp"
+#include "convex_facets.hpp"
 
 namespace blockplan::detail {
 
@@ -25,10 +26,14 @@ struct SweepScenes {
   /// Each triangle's neighbours in its part (local indices): across the side from corner k to
   /// k + 1, or −1 where that side is not shared by exactly two triangles.
   std::vector<std::array<std::int32_t, 3>> neighbours;
+  /// What sweeps: every part's convex facets, part j's from `first_facet[j]` (one entry more than
+  /// parts).
+  ConvexFacets facets;
+  std::vector<std::size_t> first_facet{0};
 };
 
-/// The moving parts' front-facing triangles, each swept into a prism along the direction; an
-/// obstacle triangle collides when it reaches deeper than the tolerance into a prism. Candidate
+/// The moving parts' front-facing facets, each swept into a prism along the direction; an obstacle
+/// triangle collides when it reaches deeper than the tolerance into a prism. Candidate
 /// obstacle triangles come from sphere queries along each prism, in the scenes of the obstacles
 /// whose boxes the query meets.
 ///

@@ -8,7 +8,8 @@
 // or overlap by less than ε do not collide, and neither does a modelling overlap that the motion
 // does not deepen by ε, nor one that it only shrinks (a tab modelled into the part it is drawn out
 // of, where P's surface sinks deeper inside S as S leaves). The exact engine applies it to
-// triangles swept into prisms shrunk by ε (the prisms lie outside S's start); the sampled sweep to
+// convex facets swept into prisms that give way by ε along the swept region's outside (the prisms
+// lie outside S's start; facet_prism.hpp says where the band can be too wide); the sampled sweep to
 // points sampled ε inside each surface (it is wrong only where a wall is thinner than 2ε or a
 // feature narrower than its sample spacing).
 //
