@@ -45,8 +45,8 @@ struct PipelineOutcome {
   std::vector<std::string> violations;
   bool skipped = false;                              ///< loaded, but above the voxel limit asked for: not planned
   std::size_t held_steps = 0, reoriented_steps = 0;  ///< in the plans made, both engines
-  /// steps the sampled sweep disputes (Verdict::settled, Verdict::collisions), "engine: step …"; reported, not a
-  /// violation
+  /// steps the sampled sweep disputes and the penetration sweep finds free (Verdict::settled), "engine: step …";
+  /// reported, not a violation
   std::vector<std::string> second_opinions;
   std::vector<std::string> joined;  ///< "engine: unit name" for each unit a plan joined
   bool ok() const { return violations.empty(); }
@@ -162,7 +162,6 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
           if (!v.valid)
             violate(engine + ": the plan does not verify at step " + std::to_string(v.step) + ": " + v.reason);
           for (const std::string& line : v.settled) out.second_opinions.push_back(engine + ": " + line);
-          for (const std::string& line : v.collisions) out.second_opinions.push_back(engine + ": " + line);
           if (!detail::same_steps(steps, detail::steps_through_file(planned, plan)))
             violate(engine + ": plan.json read back gives other steps than the plan");
           for (const std::string& wrong : separable_units(a, graph, *exact, plan.joined))

@@ -193,24 +193,25 @@ TEST_CASE(
   steps[1].moving = {"block"};
   steps[1].direction = {0, 0, 1};
   steps[1].gravity = a.gravity;
+  // the penetration sweep settles it: the plan is invalid at step 0
   const Verdict fooled = verify_plan(a, graph, blind, steps);
   CHECK(fooled.settled.empty());
-  REQUIRE(fooled.collisions.size() == 1);
-  CHECK(fooled.collisions[0].find("step 0") != std::string::npos);
-  CHECK(fooled.collisions[0].find("meets 'block' after 20.0") != std::string::npos);  // 20 mm + ε
-  CHECK(fooled.collisions[0].find("penetration sweep") != std::string::npos);
+  CHECK_FALSE(fooled.valid);
+  CHECK(fooled.step == 0);
+  CHECK(fooled.reason.find("step 0: {cube}") != std::string::npos);
+  CHECK(fooled.reason.find("meets 'block' after 20.0") != std::string::npos);  // 20 mm + ε
+  CHECK(fooled.reason.find("penetration sweep") != std::string::npos);
   // the honest engine refuses it itself
   const Verdict honest = verify_plan(a, graph, *exact, steps);
   CHECK_FALSE(honest.valid);
   CHECK(honest.step == 0);
-  CHECK(honest.collisions.empty());
+  CHECK(honest.reason.find("penetration sweep") == std::string::npos);
   // the other order verifies under both
   std::swap(steps[0], steps[1]);
   for (const GeometryEngine* engine : std::vector<const GeometryEngine*>{&blind, exact.get()}) {
     const Verdict v = verify_plan(a, graph, *engine, steps);
     CHECK(v.valid);
     CHECK(v.settled.empty());
-    CHECK(v.collisions.empty());
   }
 }
 
@@ -270,7 +271,6 @@ TEST_CASE("a wall thinner than 2ε fools the sampled sweep; the penetration swee
   options.tolerance = eps;
   const Verdict v = verify_plan(a, graph, *exact, steps, options);
   CHECK(v.valid);
-  CHECK(v.collisions.empty());
   REQUIRE(v.settled.size() == 1);
   CHECK(v.settled[0].find("step 0: {plate}") != std::string::npos);
   CHECK(v.settled[0].find("free by the penetration sweep") != std::string::npos);
@@ -418,7 +418,7 @@ TEST_CASE("the rc-car's shock-absorber support drawn out of the battery box it i
   const Verdict v = verify_plan(a, graph, *exact, steps, options);
   CAPTURE(v.reason);
   CHECK(v.valid);
-  CHECK(v.collisions.empty());
+  for (const std::string& line : v.settled) CHECK(line.find("free by the penetration sweep") != std::string::npos);
 }
 
 TEST_CASE("a threaded bolt leaving its plain hole along the axis: no collision by any check (real CAD)") {

@@ -58,9 +58,6 @@ int run(const VerifyCliOptions& o) {
   progress.finish(v.valid ? "valid" : "invalid at step " + std::to_string(v.steps_checked));
   if (!o.report.quiet)
     for (const std::string& line : v.settled) std::printf("settled: %s\n", line.c_str());
-  if (!o.report.quiet)
-    for (const std::string& line : v.collisions)
-      std::fprintf(stderr, "blockplan: warning: %s: %s\n", o.plan.c_str(), line.c_str());
   if (v.valid) {
     if (!o.report.quiet)
       std::printf("valid: %d steps replayed with the exact engine take %s apart completely (%.3f s)\n", v.steps_checked,

@@ -15,33 +15,33 @@
 namespace blockplan {
 namespace {
 
-Verdict invalid(int step, const std::string& reason, int checked) { return {false, step, reason, checked, {}, {}}; }
+Verdict invalid(int step, const std::string& reason, int checked) { return {false, step, reason, checked, {}}; }
 
 /// The step swept again by the sampled sweep, which shares no code with check_removal's; where it
-/// finds a collision the exact engine did not, the penetration sweep measures it. A line in the
-/// verdict's `settled` if the step is free after all, in `collisions` if it is not.
-void second_opinion(const Assembly& assembly, const std::vector<std::size_t>& moving,
-                    const std::vector<std::size_t>& reference, const Removal& r, double tol, int step, Verdict& v) {
+/// finds a collision the exact engine did not, the penetration sweep settles it: a line in the
+/// verdict's `settled` if the step is free after all, and the reason the plan is invalid if not.
+std::optional<std::string> second_opinion(const Assembly& assembly, const std::vector<std::size_t>& moving,
+                                          const std::vector<std::size_t>& reference, const Removal& r, double tol,
+                                          int step, Verdict& v) {
   LineCheckRequest line;
   line.moving = moving;
   line.reference = reference;
   line.direction = r.direction;
   line.gravity = r.gravity;
   line.tolerance = tol;
-  if (sampled_sweep(assembly, line).free) return;
+  if (sampled_sweep(assembly, line).free) return std::nullopt;
   const PenetrationResult p = penetration_sweep(assembly, line);
   const std::string what =
       "step " + std::to_string(step) + ": " + part_set_text(assembly, moving) + " along " + direction_text(r.direction);
-  if (p.free)
+  if (p.free) {
     v.settled.push_back(what + " is free by the penetration sweep (deepest " + length_text(p.deepest, assembly) +
                         " beyond the start, under the " + length_text(tol, assembly) + " tolerance)");
-  else if (p.floor)
-    v.collisions.push_back(what + " goes below the floor by the penetration sweep (the exact engine found it free)");
-  else
-    v.collisions.push_back(what + " meets '" + assembly.parts[static_cast<std::size_t>(p.blocking_part)].name +
-                           "' after " + length_text(p.blocked_at, assembly) + ", deeper than the " +
-                           length_text(tol, assembly) +
-                           " tolerance, by the penetration sweep (the exact engine found the way free)");
+    return std::nullopt;
+  }
+  if (p.floor) return what + " goes below the floor by the penetration sweep (the exact engine found it free)";
+  return what + " meets '" + assembly.parts[static_cast<std::size_t>(p.blocking_part)].name + "' after " +
+         length_text(p.blocked_at, assembly) + ", deeper than the " + length_text(tol, assembly) +
+         " tolerance, by the penetration sweep (the exact engine found the way free)";
 }
 
 }  // namespace
@@ -97,7 +97,8 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
     replay.hold_lone_part = step.held;  // only where the plan says so
     const Removal r = check_removal(assembly, graph, exact, q, replay);
     if (!r.removable()) return invalid(at, "step " + std::to_string(k) + ": " + describe(assembly, q, r), at);
-    second_opinion(assembly, q.moving, q.reference, r, tol, at, opinions);
+    if (const auto collision = second_opinion(assembly, q.moving, q.reference, r, tol, at, opinions))
+      return {false, at, *collision, at, std::move(opinions.settled)};
 
     // the rest keeps the step's pose; the removed set is put down anew
     pose[s] = step.gravity;

@@ -21,11 +21,9 @@ struct Verdict {
   /// Steps check_removal accepted and the sampled sweep found running into the rest, which the
   /// penetration sweep then measured as free: one line each, with how deep the deepest point went.
   /// Each is a place where the sampled sweep was wrong (penetration_sweep.hpp says where it can be).
+  /// Where the penetration sweep finds the collision too, the exact engine missed it: the plan is
+  /// invalid at that step, and `reason` says so.
   std::vector<std::string> settled;
-  /// The same, where the penetration sweep finds the collision too: the exact engine missed it.
-  /// Reported beside the verdict, which stays the exact engine's. On the fixtures, products, real
-  /// CAD and generated assemblies of the suite there is neither kind.
-  std::vector<std::string> collisions;
 };
 
 /// Replays `steps` on `assembly` from its assembled state: each step's moving set must be part of
@@ -35,7 +33,7 @@ struct Verdict {
 /// and of the floor (exact engine); every piece left must stand. A set just removed may be put
 /// down in any pose it stands in. At the end every subassembly must be a single part. Every step
 /// check_removal accepts is swept again by the sampled sweep, and where the two disagree the
-/// penetration sweep measures the step (Verdict::settled, Verdict::collisions).
+/// penetration sweep settles the step (Verdict::settled, or invalid).
 Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& exact,
                     const std::vector<PlanStep>& steps, const RemovalOptions& options = {},
                     const ProgressSink& progress = {});
