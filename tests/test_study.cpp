@@ -89,6 +89,20 @@ TEST_CASE("a study of the lip fixture at 2 and 1 mm: errors fall, the coarse pla
   CHECK(fine.tree_equal);
   CHECK(fine.plan_valid);
   CHECK(fine.sweeps > 0);
+  // the exact plan's sweeps, asked of the voxels alone: at 2 mm they let the block up through the
+  // lip (the exact engine meets it after the 5 mm gap); at 1 mm they agree on every one
+  CHECK(coarse.exact_sweeps > 0);
+  CHECK(coarse.false_free >= 1);
+  CHECK(coarse.worst_false_free.find("{block} along (0, 0, 1): the exact engine meets lip after 5") == 0);
+  CHECK(fine.exact_sweeps > 0);
+  CHECK(fine.false_free == 0);
+  CHECK(fine.false_blocked == 0);
+  CHECK(fine.worst_false_free.empty());
+  // the confirmed engine settles what the voxels cannot be sure of, and at 2 mm overturns the lift
+  CHECK(coarse.settled_exactly > 0);
+  CHECK(coarse.overturned >= 1);
+  CHECK(fine.settled_exactly > 0);
+  CHECK(fine.overturned == 0);
   auto slender = [&a](double r) {
     const auto flags = slender_parts(a, r, VoxelOptions{}.slender_cells);
     return static_cast<std::size_t>(std::count(flags.begin(), flags.end(), 1));
@@ -204,6 +218,13 @@ TEST_CASE("study of the real-CAD pump at 4 and 1 mm: a part vanishes, the voxel-
   CHECK(std::stod(column(rows, "voxels")[1]) > 0);
   CHECK(std::stod(column(rows, "sweeps")[1]) > 0);
   CHECK(column(rows, "plan_valid")[1] == "false");
+  // why: at 1 mm the voxels see the screw meet the pump face to face as it leaves its hole, where
+  // the exact engine finds the way free (a fit tighter than a voxel); `plan` settles it exactly
+  CHECK(std::stod(column(rows, "false_blocked")[1]) >= 1);
+  CHECK(column(rows, "worst_false_blocked")[1].find("Screw3-1} along (0, -1, 0): the voxels meet PumpAssembly - "
+                                                    "Pump-1 after 0 mm, the exact engine finds it free") !=
+        std::string::npos);
+  CHECK(std::stod(column(rows, "overturned")[1]) >= 1);
 }
 
 TEST_CASE("--resolutions relative to the default edge: 2x,1x, and auto for 4x to 0.25x") {

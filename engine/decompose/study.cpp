@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -97,11 +98,54 @@ std::string infeasible_outcome(const StuckError& e, const Assembly& a) {
   return out;
 }
 
+/// The sweeps an exact plan made, each answered again by the voxel engine alone (StudyRow's
+/// exact_sweeps, false_blocked, false_free and the worst of each).
+void compare_with_voxels(const Assembly& a, const std::vector<std::pair<SweepRequest, SweepHit>>& exact_sweeps,
+                         const GeometryEngine& voxels, StudyRow& row) {
+  row.exact_sweeps = exact_sweeps.size();
+  double nearest_blocked = std::numeric_limits<double>::infinity(), nearest_free = nearest_blocked;
+  for (const auto& [request, exact] : exact_sweeps) {
+    const SweepHit voxel = voxels.sweep(request);
+    if (voxel.free() == exact.free()) continue;
+    const std::string what = part_set_text(a, request.moving) + " along " + direction_text(request.direction) + ": ";
+    if (!voxel.free()) {
+      ++row.false_blocked;
+      if (voxel.distance < nearest_blocked)
+        nearest_blocked = voxel.distance,
+        row.worst_false_blocked = what + "the voxels meet " + a.parts[static_cast<std::size_t>(voxel.part)].name +
+                                  " after " + length_text(voxel.distance, a) + ", the exact engine finds it free";
+    } else {
+      ++row.false_free;
+      if (exact.distance < nearest_free)
+        nearest_free = exact.distance,
+        row.worst_false_free = what + "the exact engine meets " + a.parts[static_cast<std::size_t>(exact.part)].name +
+                               " after " + length_text(exact.distance, a) + ", the voxels find it free";
+    }
+  }
+}
+
+/// Plans with the confirmed engine (voxels, the uncertain answers settled exactly) and counts what
+/// it settled (StudyRow's settled_exactly, overturned).
+void count_settled(const Assembly& a, const LiaisonGraph& graph, const GeometryEngine& voxels,
+                   const GeometryEngine& exact, const PlanOptions& options, StudyRow& row) {
+  SweepTally tally;
+  const auto confirmed = make_confirmed_engine(voxels, exact, &tally);
+  try {
+    plan_blocking_reduction(a, graph, *confirmed, options);
+  } catch (const StuckError&) {
+    // the sweeps made until then are counted as well
+  }
+  const SweepCounts c = tally.counts();
+  row.settled_exactly = c.free_confirmed + c.free_overturned + c.blocked_confirmed + c.blocked_overturned;
+  row.overturned = c.free_overturned + c.blocked_overturned;
+}
+
 }  // namespace
 
 std::string study_csv_header() {
   return "resolution,outcome,voxels,memory_bytes,voxelize_s,dig_s,plan_s,mean_abs_dw,max_abs_dw,removal_agreement,"
-         "plan_equal,tree_equal,plan_valid,sweeps,slender,assembly,run";
+         "plan_equal,tree_equal,plan_valid,sweeps,slender,exact_sweeps,false_blocked,false_free,settled_exactly,"
+         "overturned,worst_false_blocked,worst_false_free,assembly,run";
 }
 
 std::string study_csv_line(const StudyRow& r) {
@@ -110,7 +154,9 @@ std::string study_csv_line(const StudyRow& r) {
   s << r.resolution << "," << csv_field(r.outcome) << "," << r.voxels << "," << r.memory_bytes << "," << r.voxelize_s
     << "," << r.dig_s << "," << r.plan_s << "," << r.mean_abs_dw << "," << r.max_abs_dw << "," << r.removal_agreement
     << "," << (r.plan_equal ? "true" : "false") << "," << (r.tree_equal ? "true" : "false") << ","
-    << (r.plan_valid ? "true" : "false") << "," << r.sweeps << "," << r.slender << "," << csv_field(r.assembly) << ","
+    << (r.plan_valid ? "true" : "false") << "," << r.sweeps << "," << r.slender << "," << r.exact_sweeps << ","
+    << r.false_blocked << "," << r.false_free << "," << r.settled_exactly << "," << r.overturned << ","
+    << csv_field(r.worst_false_blocked) << "," << csv_field(r.worst_false_free) << "," << csv_field(r.assembly) << ","
     << r.run;
   return s.str();
 }
@@ -132,7 +178,14 @@ std::string study_json_line(const StudyRow& r) {
                         {"slender", r.slender},
                         {"plan_equal", r.plan_equal},
                         {"tree_equal", r.tree_equal},
-                        {"plan_valid", r.plan_valid}}
+                        {"plan_valid", r.plan_valid},
+                        {"exact_sweeps", r.exact_sweeps},
+                        {"false_blocked", r.false_blocked},
+                        {"false_free", r.false_free},
+                        {"worst_false_blocked", r.worst_false_blocked},
+                        {"worst_false_free", r.worst_false_free},
+                        {"settled_exactly", r.settled_exactly},
+                        {"overturned", r.overturned}}
       .dump();
 }
 
@@ -158,6 +211,14 @@ StudyRow study_row_from_json(const std::string& line) {
     r.plan_equal = j.at("plan_equal").get<bool>();
     r.tree_equal = j.at("tree_equal").get<bool>();
     r.plan_valid = j.at("plan_valid").get<bool>();
+    // lines written before these columns: nothing measured
+    r.exact_sweeps = j.value("exact_sweeps", std::size_t{0});
+    r.false_blocked = j.value("false_blocked", std::size_t{0});
+    r.false_free = j.value("false_free", std::size_t{0});
+    r.worst_false_blocked = j.value("worst_false_blocked", std::string());
+    r.worst_false_free = j.value("worst_false_free", std::string());
+    r.settled_exactly = j.value("settled_exactly", std::size_t{0});
+    r.overturned = j.value("overturned", std::size_t{0});
     return r;
   } catch (const nlohmann::json::exception& e) {
     BP_FAIL(input, "not a study result line: " << e.what());
@@ -232,11 +293,22 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
   for (const auto& [request, hit] : sweeps) agree += exact->sweep(request).free() == hit.free() ? 1 : 0;
   row.sweeps = sweeps.size();
   row.removal_agreement = sweeps.empty() ? 1.0 : static_cast<double>(agree) / static_cast<double>(sweeps.size());
+
+  // the exact plan, every sweep it made put to the voxels alone; then the plan `plan` makes
+  const RecordingEngine exact_recording(*exact);
+  std::optional<Plan> ep;
+  try {
+    ep = plan_blocking_reduction(a, graph, exact_recording, options);
+  } catch (const StuckError&) {
+    // the exact engine finds no plan either: its sweeps until then still compare
+  }
+  compare_with_voxels(a, exact_recording.sweeps(), *voxel.engine, row);
+  count_settled(a, graph, *voxel.engine, *exact, options, row);
   if (!vp) return row;
-  const Plan ep = plan_blocking_reduction(a, graph, *exact, options);
-  row.plan_equal = same_steps(*vp, ep);
-  row.tree_equal = same_tree(*vp, ep);
   row.plan_valid = verify_plan(a, graph, *exact, plan_steps(a, *vp)).valid;
+  if (!ep) return row;
+  row.plan_equal = same_steps(*vp, *ep);
+  row.tree_equal = same_tree(*vp, *ep);
   return row;
 }
 

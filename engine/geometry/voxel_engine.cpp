@@ -286,7 +286,10 @@ class VoxelEngine final : public GeometryEngine {
           }
         }
     if (best_part < 0) return {};
-    return {best_part, std::max(0.0, best - 0.5 * resolution_)};
+    // a voxel entered at half an edge is face to face with the front: 0, not the walk's rounding
+    // of it (8.7e-14 mm along an axis tilted by 3e-7)
+    const double distance = best - 0.5 * resolution_;
+    return {best_part, distance > 1e-9 * resolution_ ? distance : 0.0};
   }
 
   /// sweep() along an axis, on its runs: the same rays (one from each front voxel, entering the

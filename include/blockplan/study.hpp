@@ -35,6 +35,15 @@ struct StudyRow {
   /// the voxel τ decides where parts tie exactly, translated copies).
   bool tree_equal = false;
   bool plan_valid = false;  ///< verify (exact replay) accepts the voxel plan
+  /// Every sweep the exact engine's plan makes, answered by the voxel engine alone: how many, how
+  /// many the voxels call blocked where the exact engine finds the way free (a fit tighter than a
+  /// voxel) and free where it is blocked (a graze shallower than a voxel), and of each kind the one
+  /// nearest the start, named ("{part} along (x, y, z): …"; empty: none).
+  std::size_t exact_sweeps = 0, false_blocked = 0, false_free = 0;
+  std::string worst_false_blocked, worst_false_free;
+  /// The confirmed engine's plan (what `plan` runs at this edge): how many of its sweeps it settled
+  /// exactly, and how many of those the exact engine decided the other way.
+  std::size_t settled_exactly = 0, overturned = 0;
 };
 
 /// The CSV header, and one row (the column order of the header).
