@@ -551,8 +551,28 @@ TEST_CASE("a foil thinner than the default edge can afford is named and voxelise
   CHECK(s.unseen[0].kind == "thin");
   CHECK(s.warnings[1].message.find("--resolution 0.1 mm voxelises it whole") != std::string::npos);
   CHECK(s.warnings[1].message.find("would fill more than 4194304 voxels") != std::string::npos);
-  // asked for, the foil's own edge is still refused for its memory
+  // asked for, the foil's own edge is still refused for its memory (about 14 GiB of surface and
+  // volume; the budget named, so that a machine with more RAM refuses it too)
   VoxelOptions fine;
   fine.resolution = 0.1;
+  fine.memory_budget = std::size_t{4} << 30;
   CHECK_THROWS_WITH_AS(voxelize(a, fine), doctest::Contains("beyond the memory budget"), Error);
+}
+
+TEST_CASE("memory follows surface: the cube frame's beams at 0.5 mm are estimated in MiB, not GiB (real CAD)") {
+  // 203.6 million voxels of volume, which the label grid holds as bricks one part fills; what it
+  // holds voxel by voxel is the surface (the study at 0.5 mm was refused at 12.1 GiB)
+  const Assembly a = load_assembly(test::real_cad("cube-frame"));
+  const VoxelEstimate half = estimate_voxels(a, 0.5);
+  CHECK(half.voxels > 200'000'000u);
+  CHECK(half.bytes < std::size_t{512} << 20);
+  CHECK(estimate_voxels(a, 0.5, true).bytes > std::size_t{12} << 30);  // keys or octrees kept: volume counts
+  // the scene as the planner holds it stays under its estimate
+  VoxelOptions o;
+  o.resolution = 1.0;
+  o.octrees = false;
+  o.keep_keys = false;
+  const VoxelScene s = voxelize(a, o);
+  CHECK(s.memory_bytes() > 0);
+  CHECK(s.memory_bytes() <= estimate_voxels(a, 1.0).bytes);
 }

@@ -25,10 +25,16 @@ namespace {
 using detail::kKeyMax;
 using detail::kKeyOffset;
 
-// Bytes per voxel at peak, where keys and trees are kept (`voxelize`, export): the key (6), the part's tree before
+// Bytes at peak of the scene the planner holds, which follows the parts' surfaces: per voxel of
+// surface (area / edge²: the column runs, the label grid's bricks that hold more than one label,
+// the engine's surface rows and axis runs) and per voxel of volume (the bricks one part fills, held
+// without labels). Measured on the cube frame (real CAD, 20 beams and corners, 866 mm across) at
+// 0.85 and 0.5 mm: 7–12 bytes a surface voxel and 0.16 a voxel; taken at 32 and 0.25.
+constexpr double kBytesPerSurfaceVoxel = 32, kBytesPerVolumeVoxel = 0.25;
+// Bytes per voxel at peak where keys and trees are kept (`voxelize`, export): the key (6), the part's tree before
 // pruning (leaf 16 + a share of the inner nodes and their 64-byte child arrays ≈ 12), the labelled scene (≈ 28), a span
 // share (≈ 2). Calibrated against memoryUsage() on solid boxes; pruning then frees most of it.
-constexpr double kBytesPerVoxel = 64;
+constexpr double kBytesPerKeptVoxel = 64;
 
 // The default edge stops where the parts fill this many voxels (coarsest_default_resolution): a
 // 10,000-part module grid takes 56 million at its 1 mm, and no real export tried needs more than a
@@ -73,34 +79,38 @@ Eigen::Vector3d voxel_origin(const Assembly& assembly, double resolution) {
 
 /// The finest resolution at or above `from` (rounded to two significant digits) that fits the
 /// memory budget: what a message suggests must pass every check.
-double fitting_resolution(const Assembly& assembly, double from, std::size_t budget) {
+double fitting_resolution(const Assembly& assembly, double from, std::size_t budget, bool keys_or_trees) {
   double r = from;
-  for (int k = 0; k < 200 && static_cast<double>(estimate_voxels(assembly, r).bytes) > static_cast<double>(budget); ++k)
-    r *= std::max(1.01, std::cbrt(static_cast<double>(estimate_voxels(assembly, r).bytes) / budget) * 1.01);
+  auto bytes = [&](double edge) { return static_cast<double>(estimate_voxels(assembly, edge, keys_or_trees).bytes); };
+  for (int k = 0; k < 200 && bytes(r) > static_cast<double>(budget); ++k)
+    r *= std::max(1.01, std::cbrt(bytes(r) / static_cast<double>(budget)) * 1.01);
   const double scale = std::pow(10.0, std::floor(std::log10(r)) - 1);
   return std::ceil(r / scale) * scale;
 }
 
-void check_key_range(const Assembly& assembly, double resolution, const Eigen::Vector3d& origin, std::size_t budget) {
+void check_key_range(const Assembly& assembly, double resolution, const Eigen::Vector3d& origin, std::size_t budget,
+                     bool keys_or_trees) {
   const double far = reach_from(assembly, origin);
-  BP_CHECK(
-      far < key_reach(resolution), limit,
-      "at resolution " << length_text(resolution, assembly) << " OctoMap's 16-bit keys reach ±"
-                       << length_text(kKeyOffset * resolution, assembly) << ", but the assembly reaches "
-                       << length_text(far, assembly)
-                       << (origin.cwiseAbs().maxCoeff() < resolution ? " from the origin" : " from its centre")
-                       << "; use --resolution "
-                       << length_text(fitting_resolution(assembly, resolution_for_key_range(far), budget), assembly)
-                       << " or coarser");
+  BP_CHECK(far < key_reach(resolution), limit,
+           "at resolution " << length_text(resolution, assembly) << " OctoMap's 16-bit keys reach ±"
+                            << length_text(kKeyOffset * resolution, assembly) << ", but the assembly reaches "
+                            << length_text(far, assembly)
+                            << (origin.cwiseAbs().maxCoeff() < resolution ? " from the origin" : " from its centre")
+                            << "; use --resolution "
+                            << length_text(
+                                   fitting_resolution(assembly, resolution_for_key_range(far), budget, keys_or_trees),
+                                   assembly)
+                            << " or coarser");
 }
 
-void check_memory(const Assembly& assembly, double resolution, std::size_t budget) {
-  const VoxelEstimate estimate = estimate_voxels(assembly, resolution);
+void check_memory(const Assembly& assembly, double resolution, std::size_t budget, bool keys_or_trees) {
+  const VoxelEstimate estimate = estimate_voxels(assembly, resolution, keys_or_trees);
   if (static_cast<double>(estimate.bytes) <= static_cast<double>(budget)) return;
   BP_FAIL(limit, "voxelising at resolution "
                      << length_text(resolution, assembly) << " needs about " << bytes_text(estimate.bytes) << " ("
                      << estimate.voxels << " voxels), beyond the memory budget of " << bytes_text(budget)
-                     << "; use --resolution " << length_text(fitting_resolution(assembly, resolution, budget), assembly)
+                     << "; use --resolution "
+                     << length_text(fitting_resolution(assembly, resolution, budget, keys_or_trees), assembly)
                      << " or coarser, or raise --memory-budget");
 }
 
@@ -327,12 +337,17 @@ double default_resolution(const Assembly& assembly) {
   return std::max(resolution, coarsest_default_resolution(assembly));
 }
 
-VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution) {
+VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution, bool keys_or_trees) {
   VoxelEstimate e;
-  double voxels = 0;
-  for (const Part& p : assembly.parts) voxels += std::max(1.0, p.mass.volume / std::pow(resolution, 3));
+  double voxels = 0, surface = 0;
+  for (const Part& p : assembly.parts) {
+    voxels += std::max(1.0, p.mass.volume / std::pow(resolution, 3));
+    surface += std::max(1.0, p.mass.area / (resolution * resolution));
+  }
+  const double bytes =
+      keys_or_trees ? voxels * kBytesPerKeptVoxel : surface * kBytesPerSurfaceVoxel + voxels * kBytesPerVolumeVoxel;
   e.voxels = static_cast<std::size_t>(std::min(voxels, 1e18));
-  e.bytes = static_cast<std::size_t>(std::min(voxels * kBytesPerVoxel, 1e18));
+  e.bytes = static_cast<std::size_t>(std::min(bytes, 1e18));
   return e;
 }
 
@@ -377,8 +392,9 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
                                                << assembly.parts.size());
   scene.origin = voxel_origin(assembly, scene.resolution);
   const std::size_t budget = options.memory_budget ? options.memory_budget : default_memory_budget();
-  check_key_range(assembly, scene.resolution, scene.origin, budget);
-  check_memory(assembly, scene.resolution, budget);
+  const bool keys_or_trees = options.keep_keys || options.octrees;
+  check_key_range(assembly, scene.resolution, scene.origin, budget, keys_or_trees);
+  check_memory(assembly, scene.resolution, budget, keys_or_trees);
 
   const std::size_t n = assembly.parts.size();
   scene.parts.resize(n);

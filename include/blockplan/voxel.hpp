@@ -92,9 +92,11 @@ std::vector<char> slender_parts(const Assembly& assembly, double resolution, dou
 /// What voxelising at `resolution` would take, without doing it.
 struct VoxelEstimate {
   std::size_t voxels = 0;  ///< expected count (Σ part volume / resolution³)
-  std::size_t bytes = 0;   ///< expected peak memory
+  /// expected peak memory: of the scene the planner holds, which follows the parts' surfaces; or,
+  /// where every voxel's key or an octree is kept (`keys_or_trees`), of those, which follow volume
+  std::size_t bytes = 0;
 };
-VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution);
+VoxelEstimate estimate_voxels(const Assembly& assembly, double resolution, bool keys_or_trees = false);
 
 /// Half the machine's physical memory: the default of every --memory-budget (voxels, the DIG).
 std::size_t default_memory_budget();
