@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "blockplan/error.hpp"
@@ -184,233 +185,308 @@ double clearing_distance(const Box3& moving, const Box3& fixed, const Eigen::Vec
   return std::max(0.0, best);
 }
 
-Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
-                      const RemovalRequest& request, const RemovalOptions& options) {
-  const std::vector<std::size_t>& S = request.moving;
-  const std::vector<std::size_t>& R = request.reference;
-  BP_CHECK(!S.empty(), usage, "the moving set is empty");
-  {
-    std::vector<char> seen(assembly.parts.size(), 0);
-    for (std::size_t p : S) {
-      BP_CHECK(p < assembly.parts.size(), usage, "part index " << p << " out of range");
-      BP_CHECK(!seen[p], usage, "part '" << assembly.parts[p].name << "' is named twice");
-      seen[p] = 1;
-    }
-    for (std::size_t p : R) {
-      BP_CHECK(p < assembly.parts.size(), usage, "part index " << p << " out of range");
-      BP_CHECK(!seen[p], usage, "part '" << assembly.parts[p].name << "' is both moving and staying");
-      seen[p] = 1;
-    }
-  }
-  const double tol = removal_tolerance(options, graph, assembly);
-  const Eigen::Vector3d g = request.gravity.normalized();
-  Removal out;
-  out.gravity = g;
+namespace {
 
-  if (connected_pieces(graph, S).size() != 1) {
-    out.verdict = RemovalVerdict::disconnected;
-    return out;
+/// The moving and the staying sets name parts of the assembly, each once.
+void check_sets(const Assembly& assembly, const RemovalRequest& request) {
+  BP_CHECK(!request.moving.empty(), usage, "the moving set is empty");
+  std::vector<char> seen(assembly.parts.size(), 0);
+  for (std::size_t p : request.moving) {
+    BP_CHECK(p < assembly.parts.size(), usage, "part index " << p << " out of range");
+    BP_CHECK(!seen[p], usage, "part '" << assembly.parts[p].name << "' is named twice");
+    seen[p] = 1;
   }
-  std::vector<std::size_t> W = S;
-  W.insert(W.end(), R.begin(), R.end());
-  const double floor = floor_height(assembly, W, g);
-  // A set that touches nothing of R (a part floating free of the rest) leaves without disturbing it:
-  // whether it stood before is not R's concern, and what R does without it is checked below.
-  const std::vector<std::size_t> touched = touching(graph, S, R);
-  const bool strict = options.stability == StabilityRule::strict;
-  if (options.check_stability && strict && !touched.empty() &&
-      falls(out, RemovalVerdict::unstable_before, check_standing(assembly, graph, W, g, floor, tol)))
-    return out;
-  // what taking S out makes fall in pose `gravity` (floor at `floor_at`), by the rule chosen
-  const bool lone_part_held = options.hold_lone_part && !strict && R.size() == 1;
-  auto standing_after = [&](const Eigen::Vector3d& gravity, double floor_at) {
-    if (lone_part_held) return StandingCheck{};
-    return strict ? check_standing(assembly, graph, R, gravity, floor_at, tol)
-                  : newly_falling(assembly, graph, S, W, R, gravity, floor_at, tol);
-  };
+  for (std::size_t p : request.reference) {
+    BP_CHECK(p < assembly.parts.size(), usage, "part index " << p << " out of range");
+    BP_CHECK(!seen[p], usage, "part '" << assembly.parts[p].name << "' is both moving and staying");
+    seen[p] = 1;
+  }
+}
 
-  out.freedom = local_freedom(constraint_normals(graph, S, R));
-  std::vector<Candidate> candidates;
-  if (request.direction) {
-    const Eigen::Vector3d u = request.direction->normalized();
+/// One removal check, step by step (check_removal): the sets and what they touch, the candidate
+/// directions, the sweeps in order, a turn over when only the floor is in the way, the verdict.
+class RemovalCheck {
+ public:
+  RemovalCheck(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
+               const RemovalRequest& request, const RemovalOptions& options)
+      : assembly_(assembly),
+        graph_(graph),
+        engine_(engine),
+        options_(options),
+        S_(request.moving),
+        R_(request.reference),
+        tol_(removal_tolerance(options, graph, assembly)),
+        g_(request.gravity.normalized()),
+        strict_(options.stability == StabilityRule::strict),
+        lone_part_held_(options.hold_lone_part && !strict_ && R_.size() == 1) {
+    W_ = S_;
+    W_.insert(W_.end(), R_.begin(), R_.end());
+    floor_ = floor_height(assembly, W_, g_);
+    // A set that touches nothing of R (a part floating free of the rest) leaves without disturbing
+    // it: whether it stood before is not R's concern, and what R does without it is checked below.
+    touched_ = touching(graph, S_, R_);
+    out_.gravity = g_;
+  }
+
+  Removal run(const std::optional<Eigen::Vector3d>& direction) {
+    if (connected_pieces(graph_, S_).size() != 1) return verdict(RemovalVerdict::disconnected);
+    if (options_.check_stability && strict_ && !touched_.empty() &&
+        falls(out_, RemovalVerdict::unstable_before, check_standing(assembly_, graph_, W_, g_, floor_, tol_)))
+      return out_;
+    out_.freedom = local_freedom(constraint_normals(graph_, S_, R_));
+    if (!(direction ? asked_direction(*direction) : sampled_directions())) return out_;
+    // after the removal, in this pose
+    if (options_.check_stability && falls(out_, RemovalVerdict::unstable, standing_after(g_, floor_))) return out_;
+    prepare_sweeps();
+    if (const Candidate* c = first_free([](const Candidate& c) { return c.floor_free; })) return accept(*c, g_, false);
+    bool floor_only = false;
+    if (const std::optional<Removal> turned = turned_over(floor_only)) return *turned;
+    return floor_only ? verdict(RemovalVerdict::floor) : blocked();
+  }
+
+ private:
+  Removal verdict(RemovalVerdict v) {
+    out_.verdict = v;
+    return out_;
+  }
+
+  /// What taking S out makes fall in pose `gravity` (floor at `floor_at`), by the rule chosen.
+  StandingCheck standing_after(const Eigen::Vector3d& gravity, double floor_at) const {
+    if (lone_part_held_) return StandingCheck{};
+    return strict_ ? check_standing(assembly_, graph_, R_, gravity, floor_at, tol_)
+                   : newly_falling(assembly_, graph_, S_, W_, R_, gravity, floor_at, tol_);
+  }
+
+  /// The one direction asked for, if the set's freedom allows it (else the verdict is locked, by
+  /// the first reference part whose normals it turns into).
+  bool asked_direction(const Eigen::Vector3d& asked) {
+    const Eigen::Vector3d u = asked.normalized();
     BP_CHECK(u.allFinite(), usage, "the direction has no length");
-    if (!out.freedom.allows(u, 1e-6)) {
-      // name the contact that forbids it: the first reference part whose normals u turns into
-      out.verdict = RemovalVerdict::locked;
-      for (std::size_t r : touched)
-        for (const Eigen::Vector3d& n : constraint_normals(graph, S, std::vector<std::size_t>{r}))
-          if (out.blocking_part < 0 && n.dot(u) < -1e-6) out.blocking_part = static_cast<int>(r);
-      return out;
+    if (!out_.freedom.allows(u, 1e-6)) {
+      out_.verdict = RemovalVerdict::locked;
+      for (std::size_t r : touched_)
+        for (const Eigen::Vector3d& n : constraint_normals(graph_, S_, std::vector<std::size_t>{r}))
+          if (out_.blocking_part < 0 && n.dot(u) < -1e-6) out_.blocking_part = static_cast<int>(r);
+      return false;
     }
-    candidates.emplace_back(u);
-  } else {
-    if (out.freedom.type == FreedomType::locked) {
-      out.verdict = RemovalVerdict::locked;
-      out.depends_on = touched;
-      if (!out.depends_on.empty()) out.blocking_part = static_cast<int>(out.depends_on.front());
-      return out;
+    candidates_.emplace_back(u);
+    return true;
+  }
+
+  /// The freedom's most-free axis (up, for an unconstrained set), then its samples, each snapped to
+  /// a slide axis it runs along, each once; false (locked) if the freedom has none.
+  bool sampled_directions() {
+    if (out_.freedom.type == FreedomType::locked) {
+      out_.verdict = RemovalVerdict::locked;
+      out_.depends_on = touched_;
+      if (!out_.depends_on.empty()) out_.blocking_part = static_cast<int>(out_.depends_on.front());
+      return false;
     }
-    // an unconstrained set goes up first
-    const bool sphere = out.freedom.type == FreedomType::cone && out.freedom.shape == ConeShape::sphere;
-    const std::vector<Eigen::Vector3d> axes = slide_axes(graph, S, R);
-    std::vector<Eigen::Vector3d> directions{sphere ? Eigen::Vector3d(-g) : out.freedom.axis};
-    for (const Eigen::Vector3d& u : sample_directions(out.freedom, options.directions)) directions.push_back(u);
+    const bool sphere = out_.freedom.type == FreedomType::cone && out_.freedom.shape == ConeShape::sphere;
+    const std::vector<Eigen::Vector3d> axes = slide_axes(graph_, S_, R_);
+    std::vector<Eigen::Vector3d> directions{sphere ? Eigen::Vector3d(-g_) : out_.freedom.axis};
+    for (const Eigen::Vector3d& u : sample_directions(out_.freedom, options_.directions)) directions.push_back(u);
     for (const Eigen::Vector3d& d : directions) {
-      const Eigen::Vector3d u = snapped_to_slide(d, axes, out.freedom);
-      if (std::none_of(candidates.begin(), candidates.end(),
+      const Eigen::Vector3d u = snapped_to_slide(d, axes, out_.freedom);
+      if (std::none_of(candidates_.begin(), candidates_.end(),
                        [&](const Candidate& c) { return (u - c.u).norm() <= 1e-9; }))
-        candidates.emplace_back(u);
+        candidates_.emplace_back(u);
     }
+    return true;
   }
 
-  // after the removal, in this pose
-  if (options.check_stability && falls(out, RemovalVerdict::unstable, standing_after(g, floor))) return out;
+  /// A set may go down by as much as it stands above the floor.
+  bool floor_free(const Eigen::Vector3d& u, double D, const Eigen::Vector3d& gravity, double floor_at,
+                  double lowest) const {
+    return gravity.dot(u) * D <= lowest - floor_at + tol_;
+  }
 
-  // A fastened joint's parts start inside each other: leaving along the fit, the layer they share is
-  // not a collision (the joint's contact normals keep every other direction locked).
-  std::vector<char> fastened_to_moving(assembly.parts.size(), 0);
-  std::vector<std::size_t> sorted_s = S;
-  std::sort(sorted_s.begin(), sorted_s.end());
-  for (const Joint& j : assembly.joints) {
-    const bool a_moves = std::binary_search(sorted_s.begin(), sorted_s.end(), j.a);
-    const bool b_moves = std::binary_search(sorted_s.begin(), sorted_s.end(), j.b);
-    if (a_moves != b_moves) fastened_to_moving[a_moves ? j.b : j.a] = 1;
+  /// Each candidate's distance and floor, and what its sweeps may meet: the boxes of R's parts
+  /// (less those fastened to S: a fastened joint's parts start inside each other, and leaving along
+  /// the fit the layer they share is not a collision; the joint's normals keep every other
+  /// direction locked).
+  void prepare_sweeps() {
+    std::vector<char> fastened_to_moving(assembly_.parts.size(), 0);
+    std::vector<std::size_t> sorted_s = S_;
+    std::sort(sorted_s.begin(), sorted_s.end());
+    for (const Joint& j : assembly_.joints) {
+      const bool a_moves = std::binary_search(sorted_s.begin(), sorted_s.end(), j.a);
+      const bool b_moves = std::binary_search(sorted_s.begin(), sorted_s.end(), j.b);
+      if (a_moves != b_moves) fastened_to_moving[a_moves ? j.b : j.a] = 1;
+    }
+    const Box3 box_s = bounds_of_parts(assembly_, S_), box_r = bounds_of_parts(assembly_, R_);
+    const double lowest_s = floor_height(assembly_, S_, g_);
+    for (Candidate& c : candidates_) {
+      c.distance = R_.empty() ? 0 : clearing_distance(box_s, box_r, c.u);
+      c.floor_free = floor_free(c.u, c.distance, g_, floor_, lowest_s);
+    }
+    touching_flags_.assign(assembly_.parts.size(), 0);
+    for (std::size_t r : touched_) touching_flags_[r] = 1;
+    std::vector<std::size_t> unfastened;
+    for (std::size_t r : R_)
+      if (!fastened_to_moving[r]) unfastened.push_back(r);
+    swept_boxes_.emplace(assembly_, box_s, unfastened, tol_);
   }
-  const Box3 box_s = bounds_of_parts(assembly, S), box_r = bounds_of_parts(assembly, R);
-  const double lowest_s = floor_height(assembly, S, g);
-  // a set may go down by as much as it stands above the floor
-  auto floor_free = [&](const Eigen::Vector3d& u, double D, const Eigen::Vector3d& gravity, double floor_at,
-                        double lowest) { return gravity.dot(u) * D <= lowest - floor_at + tol; };
-  for (Candidate& c : candidates) {
-    c.distance = R.empty() ? 0 : clearing_distance(box_s, box_r, c.u);
-    c.floor_free = floor_free(c.u, c.distance, g, floor, lowest_s);
-  }
-  std::vector<char> touching_flags(assembly.parts.size(), 0);
-  for (std::size_t r : touched) touching_flags[r] = 1;
-  std::vector<std::size_t> unfastened;
-  for (std::size_t r : R)
-    if (!fastened_to_moving[r]) unfastened.push_back(r);
-  const SweptBoxes swept_boxes(assembly, box_s, unfastened, tol);
-  auto request_for = [&](const Candidate& c) {
+
+  SweepRequest request_for(const Candidate& c) const {
     SweepRequest q;
-    q.moving = S;
-    q.obstacle.assign(assembly.parts.size(), 0);
-    for (std::size_t k = 0; k < swept_boxes.parts.size(); ++k)
-      if (sweep_meets(swept_boxes.offsets[k], c.u, c.distance)) q.obstacle[swept_boxes.parts[k]] = 1;
+    q.moving = S_;
+    q.obstacle.assign(assembly_.parts.size(), 0);
+    for (std::size_t k = 0; k < swept_boxes_->parts.size(); ++k)
+      if (sweep_meets(swept_boxes_->offsets[k], c.u, c.distance)) q.obstacle[swept_boxes_->parts[k]] = 1;
     q.direction = c.u;
     q.distance = c.distance;
-    q.tolerance = tol;
-    q.touching = touching_flags;
+    q.tolerance = tol_;
+    q.touching = touching_flags_;
     return q;
-  };
-  auto look = [&](Candidate& c) {
+  }
+
+  void look(Candidate& c) const {
     if (c.swept) return;
-    const GeometryEngine::Look first = engine.first_look(request_for(c));
+    const GeometryEngine::Look first = engine_.first_look(request_for(c));
     c.hit = first.hit;
     c.settled = first.settled;
     c.swept = true;
-  };
-  auto settle = [&](Candidate& c) {
-    c.hit = engine.settle(request_for(c), c.hit);
-    c.settled = true;
-  };
-  // Sweep the candidates `pick` accepts, in order, a batch at a time across threads; the first
-  // free one in order wins, so the answer does not depend on the thread count. Of a batch's first
-  // looks, only those up to the first free one are settled (the confirmed engine's exact sweeps):
-  // the rest are never read unless it is overturned.
-  auto first_free = [&](auto pick) -> Candidate* {
+  }
+
+  /// The first looks of queue[k, end) that the answer reads, settled together: every unsettled one
+  /// up to the first free one. The first free one in [k, stop), or none; `stop` is set.
+  Candidate* settle_up_to_free(const std::vector<Candidate*>& queue, std::size_t k, std::size_t end,
+                               std::size_t& stop) const {
+    std::vector<Candidate*> needed;
+    stop = k;
+    while (stop < end) {
+      Candidate* c = queue[stop++];
+      if (!c->settled) needed.push_back(c);
+      if (c->hit.free()) break;
+    }
+#pragma omp parallel for schedule(dynamic, 1) if (needed.size() > 1)
+    for (std::ptrdiff_t m = 0; m < static_cast<std::ptrdiff_t>(needed.size()); ++m) {
+      Candidate& c = *needed[static_cast<std::size_t>(m)];
+      c.hit = engine_.settle(request_for(c), c.hit);
+      c.settled = true;
+    }
+    for (; k < stop; ++k)
+      if (queue[k]->hit.free()) return queue[k];
+    return nullptr;
+  }
+
+  /// Sweeps the candidates `pick` accepts, in order, a batch at a time across threads; the first
+  /// free one in order wins, so the answer does not depend on the thread count. Of a batch's first
+  /// looks, only those up to the first free one are settled (the confirmed engine's exact sweeps):
+  /// the rest are never read unless it is overturned.
+  template <class Pick>
+  Candidate* first_free(Pick pick) {
     std::vector<Candidate*> queue;
-    for (Candidate& c : candidates)
+    for (Candidate& c : candidates_)
       if (pick(c)) queue.push_back(&c);
     const std::size_t batch = 2 * static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
     for (std::size_t begin = 0; begin < queue.size();) {
       const std::size_t end = std::min(queue.size(), begin == 0 ? 1 : begin + batch);  // the axis alone first
-      for (std::size_t k = begin; k < end; ++k) out.directions_tried += queue[k]->swept ? 0 : 1;
+      for (std::size_t k = begin; k < end; ++k) out_.directions_tried += queue[k]->swept ? 0 : 1;
         // a team only for a batch (the axis alone is swept on this thread: waking a team for one
         // sweep cost a scheduler slice whenever the machine was busy)
 #pragma omp parallel for schedule(dynamic, 1) if (end - begin > 1)
       for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(begin); k < static_cast<std::ptrdiff_t>(end); ++k)
         look(*queue[static_cast<std::size_t>(k)]);
-      for (std::size_t k = begin; k < end;) {
-        // what the answer reads: every unsettled look up to the first free one, settled together
-        std::vector<Candidate*> needed;
-        std::size_t stop = k;
-        while (stop < end) {
-          Candidate* c = queue[stop++];
-          if (!c->settled) needed.push_back(c);
-          if (c->hit.free()) break;
-        }
-#pragma omp parallel for schedule(dynamic, 1) if (needed.size() > 1)
-        for (std::ptrdiff_t m = 0; m < static_cast<std::ptrdiff_t>(needed.size()); ++m)
-          settle(*needed[static_cast<std::size_t>(m)]);
-        for (; k < stop; ++k)
-          if (queue[k]->hit.free()) return queue[k];
-      }
+      for (std::size_t k = begin, stop = begin; k < end; k = stop)
+        if (Candidate* free = settle_up_to_free(queue, k, end, stop)) return free;
       begin = end;
     }
     return nullptr;
-  };
-  auto accept = [&](const Candidate& c, const Eigen::Vector3d& gravity, bool reoriented) {
-    out.verdict = RemovalVerdict::removable;
-    out.direction = c.u;
-    out.distance = c.distance;
-    out.reoriented = reoriented;
-    out.gravity = gravity;
-    out.held = options.check_stability && lone_part_held &&
-               !check_standing(assembly, graph, R, gravity, floor_height(assembly, W, gravity), tol).stable;
-    return out;
-  };
+  }
 
-  if (const Candidate* c = first_free([](const Candidate& c) { return c.floor_free; })) return accept(*c, g, false);
+  Removal accept(const Candidate& c, const Eigen::Vector3d& gravity, bool reoriented) {
+    out_.verdict = RemovalVerdict::removable;
+    out_.direction = c.u;
+    out_.distance = c.distance;
+    out_.reoriented = reoriented;
+    out_.gravity = gravity;
+    out_.held = options_.check_stability && lone_part_held_ &&
+                !check_standing(assembly_, graph_, R_, gravity, floor_height(assembly_, W_, gravity), tol_).stable;
+    return out_;
+  }
 
-  // Free of R but into the floor: turn the subassembly onto the stable resting pose that points
-  // the direction most nearly up, then check the floor and the pieces left in that pose.
-  bool floor_only = false;
-  std::vector<char> turned(candidates.size(), 0);
-  std::vector<RestingPose> poses;
-  bool poses_known = false;
-  while (Candidate* c =
-             first_free([&](const Candidate& c) { return !c.floor_free && !turned[&c - candidates.data()]; })) {
-    floor_only = true;
-    turned[c - candidates.data()] = 1;
-    if (!options.reorient) break;
-    if (!poses_known) poses = resting_poses(assembly, W, tol), poses_known = true;
+  /// Free of R but into the floor: the subassembly turned onto the stable resting pose that points
+  /// the direction most nearly up, where the floor is clear and the pieces left stand. `floor_only`:
+  /// some direction was free of R.
+  std::optional<Removal> turned_over(bool& floor_only) {
+    std::vector<char> turned(candidates_.size(), 0);
+    std::vector<RestingPose> poses;
+    bool poses_known = false;
+    while (Candidate* c =
+               first_free([&](const Candidate& c) { return !c.floor_free && !turned[&c - candidates_.data()]; })) {
+      floor_only = true;
+      turned[c - candidates_.data()] = 1;
+      if (!options_.reorient) break;
+      if (!poses_known) poses = resting_poses(assembly_, W_, tol_), poses_known = true;
+      for (const RestingPose* p : most_nearly_up(poses, c->u)) {
+        const double floor_p = floor_height(assembly_, W_, p->gravity);
+        if (!floor_free(c->u, c->distance, p->gravity, floor_p, floor_height(assembly_, S_, p->gravity))) continue;
+        if (options_.check_stability && !standing_after(p->gravity, floor_p).stable) continue;
+        return accept(*c, p->gravity, true);
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// The poses, the one pointing u most nearly up first, then the smallest turn.
+  std::vector<const RestingPose*> most_nearly_up(const std::vector<RestingPose>& poses,
+                                                 const Eigen::Vector3d& u) const {
     std::vector<const RestingPose*> order;
     for (const RestingPose& p : poses) order.push_back(&p);
     std::stable_sort(order.begin(), order.end(), [&](const RestingPose* a, const RestingPose* b) {
-      const double ua = -a->gravity.dot(c->u), ub = -b->gravity.dot(c->u);
+      const double ua = -a->gravity.dot(u), ub = -b->gravity.dot(u);
       if (std::abs(ua - ub) > 1e-9) return ua > ub;
-      return a->gravity.dot(g) > b->gravity.dot(g);  // then the smallest turn
+      return a->gravity.dot(g_) > b->gravity.dot(g_);
     });
-    for (const RestingPose* p : order) {
-      const double floor_p = floor_height(assembly, W, p->gravity);
-      if (!floor_free(c->u, c->distance, p->gravity, floor_p, floor_height(assembly, S, p->gravity))) continue;
-      if (options.check_stability && !standing_after(p->gravity, floor_p).stable) continue;
-      return accept(*c, p->gravity, true);
-    }
+    return order;
   }
 
-  // Nothing worked: report what stands in the way, along the first direction tried that met R.
-  if (floor_only) {
-    out.verdict = RemovalVerdict::floor;
-    return out;
+  /// Nothing worked: what stands in the way, along the first direction tried that met R. The cone,
+  /// so the directions, follow from S's contacts with R; each direction stays blocked while the part
+  /// it met stays (what S meets first cannot get farther when R loses parts).
+  Removal blocked() {
+    out_.verdict = RemovalVerdict::blocked;
+    for (const Candidate& c : candidates_)
+      if (c.swept && !c.hit.free()) {
+        out_.direction = c.u;
+        out_.blocking_part = c.hit.part;
+        out_.blocked_at = c.hit.distance;
+        break;
+      }
+    out_.depends_on = touched_;
+    for (const Candidate& c : candidates_)
+      if (c.swept && !c.hit.free() && c.hit.part >= 0) out_.depends_on.push_back(static_cast<std::size_t>(c.hit.part));
+    std::sort(out_.depends_on.begin(), out_.depends_on.end());
+    out_.depends_on.erase(std::unique(out_.depends_on.begin(), out_.depends_on.end()), out_.depends_on.end());
+    return out_;
   }
-  out.verdict = RemovalVerdict::blocked;
-  for (const Candidate& c : candidates)
-    if (c.swept && !c.hit.free()) {
-      out.direction = c.u;
-      out.blocking_part = c.hit.part;
-      out.blocked_at = c.hit.distance;
-      break;
-    }
-  // The cone, so the directions, follow from S's contacts with R; each direction stays blocked
-  // while the part it met stays (what S meets first cannot get farther when R loses parts).
-  out.depends_on = touched;
-  for (const Candidate& c : candidates)
-    if (c.swept && !c.hit.free() && c.hit.part >= 0) out.depends_on.push_back(static_cast<std::size_t>(c.hit.part));
-  std::sort(out.depends_on.begin(), out.depends_on.end());
-  out.depends_on.erase(std::unique(out.depends_on.begin(), out.depends_on.end()), out.depends_on.end());
-  return out;
+
+  const Assembly& assembly_;
+  const LiaisonGraph& graph_;
+  const GeometryEngine& engine_;
+  const RemovalOptions& options_;
+  const std::vector<std::size_t>& S_;  ///< moving
+  const std::vector<std::size_t>& R_;  ///< staying
+  std::vector<std::size_t> W_;         ///< both: the subassembly
+  const double tol_;
+  const Eigen::Vector3d g_;
+  const bool strict_, lone_part_held_;
+  double floor_ = 0;
+  std::vector<std::size_t> touched_;  ///< the parts of R that touch S
+  std::vector<Candidate> candidates_;
+  std::vector<char> touching_flags_;
+  std::optional<SweptBoxes> swept_boxes_;
+  Removal out_;
+};
+
+}  // namespace
+
+Removal check_removal(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
+                      const RemovalRequest& request, const RemovalOptions& options) {
+  check_sets(assembly, request);
+  return RemovalCheck(assembly, graph, engine, request, options).run(request.direction);
 }
 
 std::string describe(const Assembly& assembly, const RemovalRequest& request, const Removal& removal) {
