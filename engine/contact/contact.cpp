@@ -233,129 +233,191 @@ std::vector<std::size_t> LiaisonGraph::neighbours(std::size_t i) const {
   return out;
 }
 
-LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& options) {
-  LiaisonGraph graph;
-  const std::size_t n = assembly.parts.size();
-  graph.part_count = n;
-  graph.distance_tolerance =
-      options.distance_tolerance > 0 ? options.distance_tolerance : default_contact_tolerance(assembly);
-  const double tol = graph.distance_tolerance;
-  const double cos_facing = std::cos(options.facing_angle_deg * M_PI / 180);
-  const double cos_cluster = std::cos(options.cluster_angle_deg * M_PI / 180);
+namespace {
 
-  // broad phase: sort and sweep on x over boxes grown by the tolerance
-  std::vector<Box3> grown(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    grown[i] = assembly.parts[i].mass.bounds;
-    grown[i].min().array() -= tol;
-    grown[i].max().array() += tol;
+/// The samples of one part's surface that face the other part within the tolerance, from the part
+/// named first into the second: one sampled triangle at a time, the other part's triangles near it
+/// listed once where it holds many samples (most triangles sampled lie near none, the region being
+/// two grown boxes' overlap, and most others near a few); a triangle of few samples, or near many
+/// triangles, has its samples query the BVH one by one.
+class PairSampler {
+ public:
+  PairSampler(const Part& sampled, const Part& other, const SurfaceIndex& other_index, bool from_sampled, double tol,
+              double cos_facing, std::vector<Sample>& out)
+      : sampled_(sampled),
+        other_(other),
+        index_(other_index),
+        from_sampled_(from_sampled),
+        tol_(tol),
+        cos_facing_(cos_facing),
+        out_(out) {}
+
+  /// Whether any of the other part's triangles lie within reach of sampled triangle t.
+  bool within_reach(Eigen::Index t, int sample_count) {
+    listed_ = false;
+    if (sample_count < kListFrom) return true;
+    const TriMesh& m = sampled_.mesh;
+    const Eigen::Vector3d centre = (m.corner(t, 0) + m.corner(t, 1) + m.corner(t, 2)) / 3;
+    double radius = 0;
+    for (int k = 0; k < 3; ++k) radius = std::max(radius, (m.corner(t, k) - centre).norm());
+    // (margins for the rounding of samples and centre)
+    index_.near(centre, radius * (1 + 1e-9) + tol_ + 1e-12 * (1 + centre.cwiseAbs().maxCoeff()), kBruteForce, near_);
+    listed_ = near_.size() <= kBruteForce;
+    return !near_.empty();
   }
-  const auto pairs = detail::intersecting_box_pairs(grown);
 
-  // an Embree index for every part in some pair (either side may be the one queried)
-  detail::EmbreeDevice device;
-  std::vector<std::unique_ptr<SurfaceIndex>> index(n);
-  for (const auto& [a, b] : pairs)
-    for (std::size_t p : {a, b})
-      if (!index[p]) index[p] = std::make_unique<SurfaceIndex>(device.get(), assembly.parts[p].mesh);
+  /// Keeps sample p of triangle t if the other part's nearest surface within the tolerance faces it.
+  void sample(Eigen::Index t, const Eigen::Vector3d& p, double weight) {
+    const auto hit = listed_ ? index_.closest_among(near_, p, tol_) : index_.closest(p, tol_);
+    if (!hit) return;
+    if (t != normal_of_) normal_ = sampled_.mesh.unit_normal(t), normal_of_ = t;
+    if (normal_.dot(hit->normal ? *hit->normal : other_.mesh.unit_normal(hit->triangle)) > -cos_facing_) return;
+    out_.push_back({from_sampled_ ? normal_ : Eigen::Vector3d(-normal_), weight});
+  }
 
-  // A fastened joint's contact is the fit itself: the faces found inside the interference (thread
-  // flanks, say) would lock what the fit lets slide, so jointed pairs are not sampled.
-  std::vector<std::optional<Contact>> found(pairs.size());
-  std::vector<double> band(pairs.size(), options.bore_band_deg);  // of each contact's walls
-  for (std::size_t k = 0, next = 0; k < pairs.size(); ++k) {
-    const auto [a, b] = pairs[k];
-    const auto& joints = assembly.joints;  // sorted by (a, b), as the pairs are
-    while (next < joints.size() && std::make_pair(joints[next].a, joints[next].b) < std::make_pair(a, b)) ++next;
-    if (next < joints.size() && joints[next].a == a && joints[next].b == b) {
-      const Joint& joint = joints[next];
-      found[k] = Contact{a, b, 0.5 * joint.area, joint_normals(joint),  // one side of the layer
-                         joint.kind == JointKind::planar ? Eigen::Vector3d::Zero() : joint.axis};
+ private:
+  const Part &sampled_, &other_;
+  const SurfaceIndex& index_;
+  const bool from_sampled_;  ///< the sampled part is the pair's first
+  const double tol_, cos_facing_;
+  std::vector<Sample>& out_;
+  std::vector<SurfaceIndex::Near> near_;
+  bool listed_ = false;          ///< `near_` holds the current triangle's neighbours
+  Eigen::Index normal_of_ = -1;  ///< the sampled triangle whose unit normal `normal_` is
+  Eigen::Vector3d normal_;
+};
+
+/// The contact search over an assembly (find_contacts): candidate pairs by their grown boxes, a
+/// fastened joint's contact from the joint, every other pair's from surface samples.
+class ContactSearch {
+ public:
+  ContactSearch(const Assembly& assembly, const ContactOptions& options)
+      : assembly_(assembly),
+        options_(options),
+        tol_(options.distance_tolerance > 0 ? options.distance_tolerance : default_contact_tolerance(assembly)),
+        cos_facing_(std::cos(options.facing_angle_deg * M_PI / 180)),
+        cos_cluster_(std::cos(options.cluster_angle_deg * M_PI / 180)) {
+    const std::size_t n = assembly.parts.size();
+    // broad phase: sort and sweep on x over boxes grown by the tolerance
+    grown_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      grown_[i] = assembly.parts[i].mass.bounds;
+      grown_[i].min().array() -= tol_;
+      grown_[i].max().array() += tol_;
+    }
+    pairs_ = detail::intersecting_box_pairs(grown_);
+    // an Embree index for every part in some pair (either side may be the one queried)
+    index_.resize(n);
+    for (const auto& [a, b] : pairs_)
+      for (std::size_t p : {a, b})
+        if (!index_[p]) index_[p] = std::make_unique<SurfaceIndex>(device_.get(), assembly.parts[p].mesh);
+    found_.resize(pairs_.size());
+    band_.assign(pairs_.size(), options.bore_band_deg);
+  }
+
+  LiaisonGraph run() {
+    contacts_of_joints();
+    examine_pairs();
+    LiaisonGraph graph;
+    graph.part_count = assembly_.parts.size();
+    graph.distance_tolerance = tol_;
+    std::vector<double> bands;
+    for (std::size_t k = 0; k < found_.size(); ++k)
+      if (found_[k]) graph.contacts.push_back(std::move(*found_[k])), bands.push_back(band_[k]);
+    detail::unify_slide_axes(graph.contacts, bands, graph.part_count);
+    index_contacts(graph);
+    return graph;
+  }
+
+ private:
+  /// A fastened joint's contact is the fit itself: the faces found inside the interference (thread
+  /// flanks, say) would lock what the fit lets slide, so jointed pairs are not sampled.
+  void contacts_of_joints() {
+    const auto& joints = assembly_.joints;  // sorted by (a, b), as the pairs are
+    for (std::size_t k = 0, next = 0; k < pairs_.size(); ++k) {
+      const auto [a, b] = pairs_[k];
+      while (next < joints.size() && std::make_pair(joints[next].a, joints[next].b) < std::make_pair(a, b)) ++next;
+      if (next < joints.size() && joints[next].a == a && joints[next].b == b) {
+        const Joint& joint = joints[next];
+        found_[k] = Contact{a, b, 0.5 * joint.area, joint_normals(joint),  // one side of the layer
+                            joint.kind == JointKind::planar ? Eigen::Vector3d::Zero() : joint.axis};
+      }
     }
   }
-  std::mutex progress_mutex;
-  std::size_t examined = 0;
-  const std::size_t report_every = std::max<std::size_t>(1, pairs.size() / 100);
-  const auto report = [&] {
-    if (!options.progress) return;
-    std::lock_guard<std::mutex> lock(progress_mutex);
-    if (++examined % report_every == 0 || examined == pairs.size()) options.progress(examined, pairs.size());
-  };
-  // `samples`: the calling thread's buffer, kept from pair to pair (a fresh one a pair faulted its
-  // pages in: a fifth of the time) and given back when the pairs are done
-  const auto examine = [&](std::size_t k, std::vector<Sample>& samples) {
-    if (found[k]) return;  // a joint
-    const auto [a, b] = pairs[k];
-    const Part &pa = assembly.parts[a], &pb = assembly.parts[b];
-    // sample the smaller part, whose facets are the finer ones near the contact
+
+  /// Every pair not a joint, across threads; each thread keeps its sample buffer from pair to pair
+  /// (a fresh one a pair faulted its pages in: a fifth of the time).
+  void examine_pairs() {
+    std::mutex progress_mutex;
+    std::size_t examined = 0;
+    const std::size_t report_every = std::max<std::size_t>(1, pairs_.size() / 100);
+#pragma omp parallel
+    {
+      std::vector<Sample> samples;
+#pragma omp for schedule(dynamic, 4)
+      for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs_.size()); ++k) {
+        if (!found_[static_cast<std::size_t>(k)]) examine(static_cast<std::size_t>(k), samples);
+        if (options_.progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          if (++examined % report_every == 0 || examined == pairs_.size()) options_.progress(examined, pairs_.size());
+        }
+      }
+    }
+  }
+
+  /// Pair k's contact from samples of its smaller part, whose facets are the finer ones near it.
+  void examine(std::size_t k, std::vector<Sample>& samples) {
+    const auto [a, b] = pairs_[k];
+    const Part &pa = assembly_.parts[a], &pb = assembly_.parts[b];
     const bool sample_a = pa.mass.bounds.sizes().maxCoeff() <= pb.mass.bounds.sizes().maxCoeff();
     const Part &sampled = sample_a ? pa : pb, &other = sample_a ? pb : pa;
-    const double h = sampled.mass.bounds.sizes().maxCoeff() / options.samples_across;
-    const Box3 region = grown[a].intersection(grown[b]);
-    const SurfaceIndex& other_index = *index[sample_a ? b : a];
     samples.clear();
-    // The other part's triangles within reach of a sampled triangle of many samples, found once
-    // for all of them: most triangles sampled lie near none (the region is two grown boxes'
-    // overlap), and most others near a few, which each sample then looks through itself. A
-    // triangle of few samples, or near many triangles, has its samples query the BVH one by one.
-    std::vector<SurfaceIndex::Near> near;
-    bool listed = false;          // `near` holds the current triangle's neighbours
-    Eigen::Index normal_of = -1;  // the sampled triangle whose unit normal `normal` is
-    Eigen::Vector3d normal;
-    auto within_reach = [&](Eigen::Index t, int sample_count) {
-      listed = false;
-      if (sample_count < kListFrom) return true;
-      const TriMesh& m = sampled.mesh;
-      const Eigen::Vector3d centre = (m.corner(t, 0) + m.corner(t, 1) + m.corner(t, 2)) / 3;
-      double radius = 0;
-      for (int k = 0; k < 3; ++k) radius = std::max(radius, (m.corner(t, k) - centre).norm());
-      // (margins for the rounding of samples and centre)
-      other_index.near(centre, radius * (1 + 1e-9) + tol + 1e-12 * (1 + centre.cwiseAbs().maxCoeff()), kBruteForce,
-                       near);
-      listed = near.size() <= kBruteForce;
-      return !near.empty();
-    };
+    PairSampler sampler(sampled, other, *index_[sample_a ? b : a], sample_a, tol_, cos_facing_, samples);
     detail::sample_surface_in_box(
-        sampled.mesh, region, h, within_reach, [&](Eigen::Index t, const Eigen::Vector3d& p, double weight) {
-          const auto hit = listed ? other_index.closest_among(near, p, tol) : other_index.closest(p, tol);
-          if (!hit) return;
-          if (t != normal_of) normal = sampled.mesh.unit_normal(t), normal_of = t;
-          const Eigen::Vector3d& n = normal;
-          if (n.dot(hit->normal ? *hit->normal : other.mesh.unit_normal(hit->triangle)) > -cos_facing) return;
-          samples.push_back({sample_a ? n : Eigen::Vector3d(-n), weight});  // from a into b
-        });
-    if (samples.empty()) return;
+        sampled.mesh, grown_[a].intersection(grown_[b]),
+        sampled.mass.bounds.sizes().maxCoeff() / options_.samples_across,
+        [&](Eigen::Index t, int count) { return sampler.within_reach(t, count); },
+        [&](Eigen::Index t, const Eigen::Vector3d& p, double weight) { sampler.sample(t, p, weight); });
+    if (!samples.empty()) contact_of(k, samples);
+  }
+
+  /// The samples of pair k clustered into its contact normals (the clusters too small to count
+  /// left out), and the walls of a bore or slide straightened onto its axis.
+  void contact_of(std::size_t k, const std::vector<Sample>& samples) {
+    const auto [a, b] = pairs_[k];
     Contact c;
     c.a = a;
     c.b = b;
-    const double floor = options.min_area_fraction * std::min(pa.mass.area, pb.mass.area);
-    for (ContactNormal& cn : cluster(samples, cos_cluster))
+    const double floor =
+        options_.min_area_fraction * std::min(assembly_.parts[a].mass.area, assembly_.parts[b].mass.area);
+    for (ContactNormal& cn : cluster(samples, cos_cluster_))
       if (cn.area >= floor) {
         c.area += cn.area;
         c.normals.push_back(cn);
       }
-    if (const auto slide = detail::slide_axis(c.normals, options.bore_band_deg, options.flank_band_deg)) {
+    if (const auto slide = detail::slide_axis(c.normals, options_.bore_band_deg, options_.flank_band_deg)) {
       detail::straighten_walls(c.normals, slide->axis, slide->band_deg);
       c.slide_axis = slide->axis;
-      band[k] = slide->band_deg;
+      band_[k] = slide->band_deg;
     }
-    if (!c.normals.empty()) found[k] = std::move(c);
-  };
-#pragma omp parallel
-  {
-    std::vector<Sample> samples;
-#pragma omp for schedule(dynamic, 4)
-    for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs.size()); ++k) {
-      examine(static_cast<std::size_t>(k), samples);
-      report();
-    }
+    if (!c.normals.empty()) found_[k] = std::move(c);
   }
-  std::vector<double> bands;
-  for (std::size_t k = 0; k < found.size(); ++k)
-    if (found[k]) graph.contacts.push_back(std::move(*found[k])), bands.push_back(band[k]);
-  detail::unify_slide_axes(graph.contacts, bands, n);
-  index_contacts(graph);
-  return graph;
+
+  const Assembly& assembly_;
+  const ContactOptions& options_;
+  const double tol_, cos_facing_, cos_cluster_;
+  std::vector<Box3> grown_;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs_;
+  detail::EmbreeDevice device_;
+  std::vector<std::unique_ptr<SurfaceIndex>> index_;  ///< after the device: released before it
+  std::vector<std::optional<Contact>> found_;
+  std::vector<double> band_;  ///< of each contact's walls
+};
+
+}  // namespace
+
+LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& options) {
+  return ContactSearch(assembly, options).run();
 }
 
 std::vector<ContactNormal> joint_normals(const Joint& joint) {
