@@ -329,31 +329,21 @@ struct Side {
   }
 };
 
-}  // namespace
+/// The surfaces whose points are carried: S's whole (less parts below the tolerance), R's where
+/// they lie over the footprint.
+struct Surfaces {
+  std::vector<std::size_t> moving;  ///< S's parts that count
+  std::vector<SurfacePoints> s, r;
+};
 
-PenetrationResult penetration_sweep(const Assembly& assembly, const PenetrationRequest& request) {
-  detail::check_request(request, "the penetration sweep");
-  const double eps = request.tolerance;
-  const Frame frame(request.direction);
-  const Eigen::Vector3d& u = frame.u;
-  PenetrationResult out;
-
-  const Box3 box_s = detail::vertex_bounds(assembly, request.moving);
-  const double travel =
-      request.reference.empty() ? 0 : detail::clearing(box_s, detail::vertex_bounds(assembly, request.reference), u);
-  const Footprint foot =
-      detail::footprint_of(assembly, request.moving, frame, eps + 1e-9 * (1 + box_s.diagonal().norm()));
-  const std::vector<std::size_t> near =
-      detail::obstacles_near(assembly, request.moving, request.reference, frame, foot, eps);
-  std::vector<std::size_t> moving;
+Surfaces surfaces_of(const Assembly& assembly, const PenetrationRequest& request, const Frame& frame,
+                     const Footprint& foot, const std::vector<std::size_t>& near) {
+  Surfaces out;
   for (std::size_t s : request.moving)
-    if (!detail::below_tolerance(assembly.parts[s], eps)) moving.push_back(s);
-
-  // the points: S's all, R's those over the footprint and ahead of S's back
-  std::vector<SurfacePoints> s_surfaces, r_surfaces;
-  for (std::size_t p : moving) s_surfaces.emplace_back(assembly.parts[p].mesh, static_cast<int>(p));
+    if (!detail::below_tolerance(assembly.parts[s], request.tolerance)) out.moving.push_back(s);
+  for (std::size_t p : out.moving) out.s.emplace_back(assembly.parts[p].mesh, static_cast<int>(p));
   for (std::size_t p : near) {
-    SurfacePoints& surface = r_surfaces.emplace_back(assembly.parts[p].mesh, static_cast<int>(p));
+    SurfacePoints& surface = out.r.emplace_back(assembly.parts[p].mesh, static_cast<int>(p));
     const TriMesh& m = assembly.parts[p].mesh;
     std::vector<std::vector<Eigen::Vector3d>> pieces;
     for (Eigen::Index t = 0; t < m.triangle_count(); ++t)
@@ -362,54 +352,46 @@ PenetrationResult penetration_sweep(const Assembly& assembly, const PenetrationR
         pieces.push_back(std::move(piece));
     surface.keep_pieces(std::move(pieces));
   }
-  double spacing = request.spacing > 0 ? request.spacing : eps / 2;
-  if (request.spacing <= 0) {
-    double area = 0, length = 0;
-    for (const auto* side : {&s_surfaces, &r_surfaces})
-      for (const SurfacePoints& surface : *side) area += surface.area(), length += surface.edge_length();
-    while (area / (spacing * spacing) + length / spacing > kMaxPoints) spacing *= 1.25;
-  }
-  std::vector<SurfacePoint> s_points, r_points;
-  for (const SurfacePoints& surface : s_surfaces)
-    surface.sample(
-        spacing, [](const Eigen::Vector3d&) { return true; }, s_points);
-  for (const SurfacePoints& surface : r_surfaces)
-    surface.sample(
-        spacing,
-        [&](const Eigen::Vector3d& x) {
-          const Eigen::Vector3d f = frame(x);
-          return foot.over(f.x(), f.y()) && f.z() >= foot.z0;
-        },
-        r_points);
-  out.points = s_points.size() + r_points.size();
+  return out;
+}
 
-  // each side's obstacles: crossings over the footprint, and triangles near the points' paths
-  const double reach = (kDeepestStart + 1) * eps;
-  Box3 swept = box_s;
-  swept.extend(Box3(box_s.min() + travel * u, box_s.max() + travel * u));
-  Box3 r_region(swept.min().array() - reach, swept.max().array() + reach);
-  Box3 s_region(box_s.min().array() - reach, box_s.max().array() + reach);
-  auto cell_for = [&](const Box3& region) { return std::max(2 * eps, region.diagonal().maxCoeff() / 64); };
-  const double across = std::max(spacing, std::max(foot.x1 - foot.x0, foot.y1 - foot.y0) / 256);
-  FootprintGrid r_crossings(foot, across), s_crossings(foot, across);
-  std::unordered_map<int, TriangleCells> r_cells, s_cells;
-  auto bin = [&](std::size_t part, FootprintGrid& grid, std::unordered_map<int, TriangleCells>& cells,
-                 const Box3& region) {
-    const TriMesh& m = assembly.parts[part].mesh;
-    for (Eigen::Index t = 0; t < m.triangle_count(); ++t) {
-      const double along = detail::outward(assembly, part, t).dot(u);
-      if (std::abs(along) > 1e-12) grid.insert({frame, m, t, static_cast<int>(part), along});
+/// The request's spacing, else ε/2 widened until the points number at most kMaxPoints.
+double point_spacing(const PenetrationRequest& request, const Surfaces& surfaces) {
+  double spacing = request.spacing > 0 ? request.spacing : request.tolerance / 2;
+  if (request.spacing > 0) return spacing;
+  double area = 0, length = 0;
+  for (const auto* side : {&surfaces.s, &surfaces.r})
+    for (const SurfacePoints& surface : *side) area += surface.area(), length += surface.edge_length();
+  while (area / (spacing * spacing) + length / spacing > kMaxPoints) spacing *= 1.25;
+  return spacing;
+}
+
+/// Each side's obstacles, binned: crossings over the footprint (every triangle not parallel to
+/// u), and triangle cells over the region the points' paths can reach.
+struct Obstacles {
+  FootprintGrid crossings;
+  std::unordered_map<int, TriangleCells> cells;
+
+  Obstacles(const Assembly& assembly, const Frame& frame, const Footprint& foot, double across,
+            const std::vector<std::size_t>& parts, const Box3& region, double eps)
+      : crossings(foot, across) {
+    const double cell = std::max(2 * eps, region.diagonal().maxCoeff() / 64);
+    for (std::size_t part : parts) {
+      const TriMesh& m = assembly.parts[part].mesh;
+      for (Eigen::Index t = 0; t < m.triangle_count(); ++t) {
+        const double along = detail::outward(assembly, part, t).dot(frame.u);
+        if (std::abs(along) > 1e-12) crossings.insert({frame, m, t, static_cast<int>(part), along});
+      }
+      cells.emplace(static_cast<int>(part), TriangleCells(m, region, cell));
     }
-    cells.emplace(static_cast<int>(part), TriangleCells(m, region, cell_for(region)));
-  };
-  for (std::size_t r : near) bin(r, r_crossings, r_cells, r_region);
-  for (std::size_t s : moving) bin(s, s_crossings, s_cells, s_region);
-  const Side s_into_r{assembly, frame, r_crossings, r_cells, s_crossings, s_cells, +1, travel, eps};
-  const Side r_into_s{assembly, frame, s_crossings, s_cells, s_crossings, s_cells, -1, travel, eps};
+  }
+};
 
-  // the first collision over all points, reduced in a fixed order: any thread count, same answer
+/// The first collision over all points (S's carried into R, R's back into S), and the deepest any
+/// went; reduced in a fixed order, so any thread count gives the same answer.
+Hit first_collision(const Side& s_into_r, const Side& r_into_s, const std::vector<SurfacePoint>& s_points,
+                    const std::vector<SurfacePoint>& r_points, double& deepest) {
   Hit best;
-  double deepest = 0;
   const std::size_t total = s_points.size() + r_points.size();
 #pragma omp parallel
   {
@@ -434,7 +416,56 @@ PenetrationResult penetration_sweep(const Assembly& assembly, const PenetrationR
       deepest = std::max(deepest, my_deepest);
     }
   }
-  out.deepest = deepest;
+  return best;
+}
+
+}  // namespace
+
+PenetrationResult penetration_sweep(const Assembly& assembly, const PenetrationRequest& request) {
+  detail::check_request(request, "the penetration sweep");
+  const double eps = request.tolerance;
+  const Frame frame(request.direction);
+  const Eigen::Vector3d& u = frame.u;
+  PenetrationResult out;
+
+  const Box3 box_s = detail::vertex_bounds(assembly, request.moving);
+  const double travel =
+      request.reference.empty() ? 0 : detail::clearing(box_s, detail::vertex_bounds(assembly, request.reference), u);
+  const Footprint foot =
+      detail::footprint_of(assembly, request.moving, frame, eps + 1e-9 * (1 + box_s.diagonal().norm()));
+  const std::vector<std::size_t> near =
+      detail::obstacles_near(assembly, request.moving, request.reference, frame, foot, eps);
+
+  // the points: S's all, R's those over the footprint and ahead of S's back
+  const Surfaces surfaces = surfaces_of(assembly, request, frame, foot, near);
+  const double spacing = point_spacing(request, surfaces);
+  std::vector<SurfacePoint> s_points, r_points;
+  for (const SurfacePoints& surface : surfaces.s)
+    surface.sample(
+        spacing, [](const Eigen::Vector3d&) { return true; }, s_points);
+  for (const SurfacePoints& surface : surfaces.r)
+    surface.sample(
+        spacing,
+        [&](const Eigen::Vector3d& x) {
+          const Eigen::Vector3d f = frame(x);
+          return foot.over(f.x(), f.y()) && f.z() >= foot.z0;
+        },
+        r_points);
+  out.points = s_points.size() + r_points.size();
+
+  // each side's obstacles, over the region its points' paths reach
+  const double reach = (kDeepestStart + 1) * eps;
+  Box3 swept = box_s;
+  swept.extend(Box3(box_s.min() + travel * u, box_s.max() + travel * u));
+  const Box3 r_region(swept.min().array() - reach, swept.max().array() + reach);
+  const Box3 s_region(box_s.min().array() - reach, box_s.max().array() + reach);
+  const double across = std::max(spacing, std::max(foot.x1 - foot.x0, foot.y1 - foot.y0) / 256);
+  const Obstacles r_side(assembly, frame, foot, across, near, r_region, eps);
+  const Obstacles s_side(assembly, frame, foot, across, surfaces.moving, s_region, eps);
+  const Side s_into_r{assembly, frame, r_side.crossings, r_side.cells, s_side.crossings, s_side.cells, +1, travel, eps};
+  const Side r_into_s{assembly, frame, s_side.crossings, s_side.cells, s_side.crossings, s_side.cells, -1, travel, eps};
+
+  const Hit best = first_collision(s_into_r, r_into_s, s_points, r_points, out.deepest);
   if (best.part >= 0) {
     out.free = false;
     out.blocked_at = best.at;
