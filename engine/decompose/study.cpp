@@ -225,6 +225,77 @@ StudyRow study_row_from_json(const std::string& line) {
   }
 }
 
+namespace {
+
+/// The voxel DIG against the exact one, same cones (base contacts), same directions, same shells:
+/// |Δw| over the entries either engine has (every other one is 0 on both), merged row by row.
+void compare_digs(const Assembly& a, const LiaisonGraph& graph, const GeometryEngine& voxels,
+                  const GeometryEngine& exact, const PlanOptions& options, double resolution, StudyRow& row) {
+  DigOptions d;
+  d.measure = options.measure;
+  d.directions = options.directions;
+  d.step = resolution;
+  d.base_only = true;
+  const auto t = Clock::now();
+  const Dig dv = compute_dig(a, graph, voxels, d);
+  row.dig_s = since(t);
+  const Dig de = compute_dig(a, graph, exact, d);
+  double sum = 0, largest = 0;
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    const auto &rv = dv.rows[i], &re = de.rows[i];
+    std::size_t x = 0, y = 0;
+    while (x < rv.size() || y < re.size()) {
+      double w;
+      if (y == re.size() || (x < rv.size() && rv[x].part < re[y].part)) w = rv[x++].w;
+      else if (x == rv.size() || re[y].part < rv[x].part) w = re[y++].w;
+      else w = std::abs(rv[x++].w - re[y++].w);
+      sum += w;
+      largest = std::max(largest, w);
+    }
+  }
+  const auto n = static_cast<double>(a.parts.size());
+  row.mean_abs_dw = n > 1 ? sum / (n * (n - 1)) : 0;
+  row.max_abs_dw = largest;
+}
+
+/// The voxel-only plan (none if it met parts it could not separate: the row's outcome says so),
+/// with every sweep it asked for put to the exact engine too.
+std::optional<Plan> voxel_plan(const Assembly& a, const LiaisonGraph& graph, const GeometryEngine& voxels,
+                               const GeometryEngine& exact, const PlanOptions& options, StudyRow& row) {
+  const RecordingEngine recording(voxels);
+  const auto t = Clock::now();
+  std::optional<Plan> plan;
+  try {
+    plan = plan_blocking_reduction(a, graph, recording, options);
+  } catch (const StuckError& e) {
+    row.outcome = infeasible_outcome(e, a);  // the sweeps it made until then still compare
+  }
+  row.plan_s = since(t);
+  const auto sweeps = recording.sweeps();
+  std::size_t agree = 0;
+  for (const auto& [request, hit] : sweeps) agree += exact.sweep(request).free() == hit.free() ? 1 : 0;
+  row.sweeps = sweeps.size();
+  row.removal_agreement = sweeps.empty() ? 1.0 : static_cast<double>(agree) / static_cast<double>(sweeps.size());
+  return plan;
+}
+
+/// The exact engine's plan (none if it finds none either), every sweep it made put to the voxels
+/// alone.
+std::optional<Plan> exact_plan(const Assembly& a, const LiaisonGraph& graph, const GeometryEngine& voxels,
+                               const GeometryEngine& exact, const PlanOptions& options, StudyRow& row) {
+  const RecordingEngine recording(exact);
+  std::optional<Plan> plan;
+  try {
+    plan = plan_blocking_reduction(a, graph, recording, options);
+  } catch (const StuckError&) {
+    // its sweeps until then still compare
+  }
+  compare_with_voxels(a, recording.sweeps(), voxels, row);
+  return plan;
+}
+
+}  // namespace
+
 StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resolution, const PlanOptions& options,
                    int run_index) {
   forget_freedom_answers();  // every run pays for its cones, so that runs compare
@@ -232,7 +303,7 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
   row.run = run_index;
   row.assembly = a.name;
   row.resolution = resolution;
-  auto t = Clock::now();
+  const auto t = Clock::now();
   VoxelOptions vo;
   vo.resolution = resolution;
   vo.memory_budget = options.memory_budget;
@@ -249,61 +320,10 @@ StudyRow run_study(const Assembly& a, const LiaisonGraph& graph, double resoluti
   row.memory_bytes = voxel.scene->memory_bytes();
   row.slender = voxel.scene->slender_count();
   const auto exact = make_exact_engine(a);
-
-  // the DIG on both engines, same cones (base contacts), same directions, same shells
-  DigOptions d;
-  d.measure = options.measure;
-  d.directions = options.directions;
-  d.step = resolution;
-  d.base_only = true;
-  t = Clock::now();
-  const Dig dv = compute_dig(a, graph, *voxel.engine, d);
-  row.dig_s = since(t);
-  const Dig de = compute_dig(a, graph, *exact, d);
-  // |Δw| over the entries either engine has (every other one is 0 on both), merged row by row
-  double sum = 0, largest = 0;
-  for (std::size_t i = 0; i < a.parts.size(); ++i) {
-    const auto &rv = dv.rows[i], &re = de.rows[i];
-    std::size_t x = 0, y = 0;
-    while (x < rv.size() || y < re.size()) {
-      double d;
-      if (y == re.size() || (x < rv.size() && rv[x].part < re[y].part)) d = rv[x++].w;
-      else if (x == rv.size() || re[y].part < rv[x].part) d = re[y++].w;
-      else d = std::abs(rv[x++].w - re[y++].w);
-      sum += d;
-      largest = std::max(largest, d);
-    }
-  }
-  const auto n = static_cast<double>(a.parts.size());
-  row.mean_abs_dw = n > 1 ? sum / (n * (n - 1)) : 0;
-  row.max_abs_dw = largest;
-
-  // the voxel plan, with every sweep it asked for put to the exact engine too
-  const RecordingEngine recording(*voxel.engine);
-  t = Clock::now();
-  std::optional<Plan> vp;
-  try {
-    vp = plan_blocking_reduction(a, graph, recording, options);
-  } catch (const StuckError& e) {
-    row.outcome = infeasible_outcome(e, a);  // the sweeps it made until then still compare
-  }
-  row.plan_s = since(t);
-  const auto sweeps = recording.sweeps();
-  std::size_t agree = 0;
-  for (const auto& [request, hit] : sweeps) agree += exact->sweep(request).free() == hit.free() ? 1 : 0;
-  row.sweeps = sweeps.size();
-  row.removal_agreement = sweeps.empty() ? 1.0 : static_cast<double>(agree) / static_cast<double>(sweeps.size());
-
-  // the exact plan, every sweep it made put to the voxels alone; then the plan `plan` makes
-  const RecordingEngine exact_recording(*exact);
-  std::optional<Plan> ep;
-  try {
-    ep = plan_blocking_reduction(a, graph, exact_recording, options);
-  } catch (const StuckError&) {
-    // the exact engine finds no plan either: its sweeps until then still compare
-  }
-  compare_with_voxels(a, exact_recording.sweeps(), *voxel.engine, row);
-  count_settled(a, graph, *voxel.engine, *exact, options, row);
+  compare_digs(a, graph, *voxel.engine, *exact, options, resolution, row);
+  const std::optional<Plan> vp = voxel_plan(a, graph, *voxel.engine, *exact, options, row);
+  const std::optional<Plan> ep = exact_plan(a, graph, *voxel.engine, *exact, options, row);
+  count_settled(a, graph, *voxel.engine, *exact, options, row);  // the plan `plan` makes
   if (!vp) return row;
   row.plan_valid = verify_plan(a, graph, *exact, plan_steps(a, *vp)).valid;
   if (!ep) return row;
