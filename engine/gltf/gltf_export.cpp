@@ -123,26 +123,21 @@ ShapeKey shape_key(const LocalMesh& m, const Triangles& triangles, double quantu
   return {m.vertices.rows(), triangles.rows(), h};
 }
 
-}  // namespace
+/// A shape, shared by the parts that have it: whose local mesh it is, and its accessors.
+struct Shape {
+  std::size_t part;
+  int positions, indices;
+};
 
-GltfExport export_gltf(const Assembly& a, const PlanMotion& motion) {
-  BP_CHECK(!motion.nodes.empty(), usage, "no motion to export");
-  GltfWriter w(metres_per_unit(a.units));
-  tinygltf::Model& model = w.model();
-  GltfExport out;
-
-  // shapes, shared by the parts that have them
+/// Each part's shape (`shape_of`), one geometry per distinct shape: the same triangles, and
+/// vertices within `quantum` of each other in the part's own frame.
+std::vector<Shape> shared_shapes(const Assembly& a, const std::vector<LocalMesh>& locals, GltfWriter& w,
+                                 std::vector<int>& shape_of) {
   const double quantum = std::max(1e-12, 1e-7 * a.bounds().diagonal().norm());
-  struct Shape {
-    std::size_t part;  ///< whose local mesh it is
-    int positions, indices;
-  };
   std::vector<Shape> shapes;
   std::map<ShapeKey, std::vector<std::size_t>> shapes_by_key;
-  std::vector<LocalMesh> locals(a.parts.size());
-  std::vector<int> shape_of(a.parts.size(), -1);
+  shape_of.assign(a.parts.size(), -1);
   for (std::size_t p = 0; p < a.parts.size(); ++p) {
-    locals[p] = local_mesh(a.parts[p]);
     const Triangles& triangles = a.parts[p].mesh.triangles;
     std::vector<std::size_t>& same_key = shapes_by_key[shape_key(locals[p], triangles, quantum)];
     for (std::size_t s : same_key) {
@@ -159,10 +154,12 @@ GltfExport export_gltf(const Assembly& a, const PlanMotion& motion) {
     shape_of[p] = static_cast<int>(shapes.size()) - 1;
     same_key.push_back(shapes.size() - 1);
   }
-  out.geometries = shapes.size();
+  return shapes;
+}
 
-  // materials and meshes, one per part
-  std::vector<int> mesh_of(a.parts.size());
+/// A material and a mesh per part, in part order (mesh p is part p's).
+void add_part_meshes(const Assembly& a, const std::vector<Shape>& shapes, const std::vector<int>& shape_of,
+                     tinygltf::Model& model) {
   for (std::size_t p = 0; p < a.parts.size(); ++p) {
     tinygltf::Material material;
     material.name = a.parts[p].name;
@@ -181,71 +178,94 @@ GltfExport export_gltf(const Assembly& a, const PlanMotion& motion) {
     mesh.name = a.parts[p].name;
     mesh.primitives.push_back(primitive);
     model.meshes.push_back(mesh);
-    mesh_of[p] = static_cast<int>(model.meshes.size()) - 1;
   }
+}
 
-  // nodes: the scene root, then the motion's, in its order (node i + 1 is motion.nodes[i])
+/// Where a motion node's part rests in its own frame (identity for a subassembly's node).
+Eigen::Isometry3d rest_of(const MotionNode& n, const std::vector<LocalMesh>& locals) {
+  return n.part >= 0 ? locals[n.part].rest : Eigen::Isometry3d::Identity();
+}
+
+/// The scene root (gravity turned to glTF's −y), then the motion's nodes in its order (node i + 1
+/// is motion.nodes[i]), each at its first key.
+void add_nodes(const Assembly& a, const PlanMotion& motion, const std::vector<LocalMesh>& locals, GltfWriter& w) {
+  tinygltf::Model& model = w.model();
   tinygltf::Node root;
   root.name = a.name;
   const Eigen::Quaterniond up = Eigen::Quaterniond::FromTwoVectors(a.gravity.normalized(), Eigen::Vector3d(0, -1, 0));
   if (std::abs(up.w()) < 1) root.rotation = {up.x(), up.y(), up.z(), up.w()};
   root.children = {1};
   model.nodes.push_back(root);
-  auto rest_of = [&](const MotionNode& n) { return n.part >= 0 ? locals[n.part].rest : Eigen::Isometry3d::Identity(); };
   for (const MotionNode& n : motion.nodes) {
     tinygltf::Node node;
     node.name = n.name;
     for (int c : n.children) node.children.push_back(c + 1);
-    if (n.part >= 0) node.mesh = mesh_of[n.part];
-    w.set_transform(node, motion_transform(n, 0) * rest_of(n));
+    if (n.part >= 0) node.mesh = n.part;  // add_part_meshes: mesh p is part p's
+    w.set_transform(node, motion_transform(n, 0) * rest_of(n, locals));
     model.nodes.push_back(node);
   }
+}
 
+/// Motion node i's keys as channels of `animation`: its translation, and its rotation where it turns.
+void add_channels(const MotionNode& n, std::size_t i, const std::vector<LocalMesh>& locals, GltfWriter& w,
+                  tinygltf::Animation& animation) {
+  std::vector<float> times, translations, rotations;
+  bool turns = false;
+  const Eigen::Isometry3d rest = rest_of(n, locals);
+  const Eigen::Quaterniond first = n.keys.front().rotation;
+  for (const MotionKey& k : n.keys) {
+    const Eigen::Isometry3d t = k.isometry() * rest;
+    times.push_back(static_cast<float>(k.time));
+    const Eigen::Vector3d x = t.translation() * w.metres();
+    translations.insert(translations.end(), {float(x.x()), float(x.y()), float(x.z())});
+    const Eigen::Quaterniond q(t.rotation());
+    rotations.insert(rotations.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
+    turns = turns || k.rotation.angularDistance(first) > 1e-9;
+  }
+  const int input = w.add_floats(times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+  auto add_channel = [&](const std::vector<float>& values, int type, int components, const char* path) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = input;
+    sampler.output = w.add_floats(values, type, components, 0, false);
+    sampler.interpolation = "LINEAR";
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+    channel.target_node = static_cast<int>(i) + 1;
+    channel.target_path = path;
+    animation.channels.push_back(channel);
+  };
+  add_channel(translations, TINYGLTF_TYPE_VEC3, 3, "translation");
+  if (turns) add_channel(rotations, TINYGLTF_TYPE_VEC4, 4, "rotation");
+}
+
+}  // namespace
+
+GltfExport export_gltf(const Assembly& a, const PlanMotion& motion) {
+  BP_CHECK(!motion.nodes.empty(), usage, "no motion to export");
+  GltfWriter w(metres_per_unit(a.units));
+  tinygltf::Model& model = w.model();
+  GltfExport out;
+  std::vector<LocalMesh> locals(a.parts.size());
+  for (std::size_t p = 0; p < a.parts.size(); ++p) locals[p] = local_mesh(a.parts[p]);
+  std::vector<int> shape_of;
+  const std::vector<Shape> shapes = shared_shapes(a, locals, w, shape_of);
+  out.geometries = shapes.size();
+  add_part_meshes(a, shapes, shape_of, model);
+  add_nodes(a, motion, locals, w);
   // the animation: a channel per moving node for translation, another where it turns
   tinygltf::Animation animation;
   animation.name = "disassembly";
-  for (std::size_t i = 0; i < motion.nodes.size(); ++i) {
-    const MotionNode& n = motion.nodes[i];
-    if (n.keys.size() < 2) continue;
-    std::vector<float> times, translations, rotations;
-    bool turns = false;
-    const Eigen::Isometry3d rest = rest_of(n);
-    const Eigen::Quaterniond first = n.keys.front().rotation;
-    for (const MotionKey& k : n.keys) {
-      const Eigen::Isometry3d t = k.isometry() * rest;
-      times.push_back(static_cast<float>(k.time));
-      const Eigen::Vector3d x = t.translation() * w.metres();
-      translations.insert(translations.end(), {float(x.x()), float(x.y()), float(x.z())});
-      const Eigen::Quaterniond q(t.rotation());
-      rotations.insert(rotations.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
-      turns = turns || k.rotation.angularDistance(first) > 1e-9;
-    }
-    const int input = w.add_floats(times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
-    auto add_channel = [&](const std::vector<float>& values, int type, int components, const char* path) {
-      tinygltf::AnimationSampler sampler;
-      sampler.input = input;
-      sampler.output = w.add_floats(values, type, components, 0, false);
-      sampler.interpolation = "LINEAR";
-      animation.samplers.push_back(sampler);
-      tinygltf::AnimationChannel channel;
-      channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
-      channel.target_node = static_cast<int>(i) + 1;
-      channel.target_path = path;
-      animation.channels.push_back(channel);
-    };
-    add_channel(translations, TINYGLTF_TYPE_VEC3, 3, "translation");
-    if (turns) add_channel(rotations, TINYGLTF_TYPE_VEC4, 4, "rotation");
-  }
+  for (std::size_t i = 0; i < motion.nodes.size(); ++i)
+    if (motion.nodes[i].keys.size() >= 2) add_channels(motion.nodes[i], i, locals, w, animation);
   out.channels = animation.channels.size();
   if (!animation.channels.empty()) model.animations.push_back(animation);
-
   tinygltf::Scene scene;
   scene.name = a.name;
   scene.nodes = {0};
   model.scenes.push_back(scene);
   model.defaultScene = 0;
   out.nodes = model.nodes.size();
-
   std::ostringstream bytes;
   tinygltf::TinyGLTF gltf;
   BP_CHECK(gltf.WriteGltfSceneToStream(&model, bytes, false, true), internal, "tinygltf could not write the glTF");
