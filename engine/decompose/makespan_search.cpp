@@ -68,114 +68,144 @@ std::pair<int, int> MakespanSearch::score(const std::vector<Key>& children) cons
   return {simulate_line(jobs, options_.robots).makespan, critical_path(jobs)};
 }
 
-const MakespanSearch::Solved& MakespanSearch::solve(const NodeState& node) {
-  const Key key = key_of(node);
-  if (auto it = solved_.find(key); it != solved_.end()) return it->second;
-  ++counts_.nodes;
-  const int bound = std::max(makespan_lower_bound(node.parts.size(), options_.robots), critical_path_bound(node.parts));
-  const int width = counts_.expanded >= budget_ ? 1 : options_.width;
-  std::optional<Solved> best;
-  std::string best_source, runner_up_source;
-  int runner_up = -1, expanded = 0;  // expanded: in all stages; the width applies to each
-  std::size_t offered = 0, pruned = 0;
-  std::set<std::vector<std::vector<std::size_t>>> seen;
+/// The search of one node: the layers its stages offer, best estimate first, then (a small node
+/// still short of its bound) its two-way splits; each expanded (its children solved) and kept if
+/// its subtree finishes sooner, then with a shorter critical path, than the best so far.
+class MakespanSearch::NodeSearch {
+ public:
+  NodeSearch(MakespanSearch& search, const NodeState& node)
+      : search_(search),
+        node_(node),
+        bound_(std::max(makespan_lower_bound(node.parts.size(), search.options_.robots),
+                        search.critical_path_bound(node.parts))),
+        width_(search.counts_.expanded >= search.budget_ ? 1 : search.options_.width) {}
 
-  // solves the option's children and keeps it if its subtree finishes sooner (then with a
-  // shorter critical path) than the best so far
-  auto expand = [&](const LayerOption& option, const std::vector<NodeState>& children) {
-    ++expanded;
-    ++counts_.expanded;
+  std::optional<Solved> run() {
+    for (OptionStage stage : {OptionStage::even, OptionStage::methods}) {
+      if (done()) break;
+      try_stage(stage);
+    }
+    if (node_.parts.size() <= kSplitsUpTo && !done()) try_splits();
+    if (!best_) search_.source_.no_layer(node_);
+    search_.counts_.pruned += pruned_;
+    if (search_.explain_) search_.say(explanation());
+    return std::move(best_);
+  }
+
+ private:
+  /// Nothing can finish sooner than the best so far.
+  bool done() const { return best_ && best_->makespan <= bound_; }
+  /// No option whose estimate is this can beat the best found.
+  bool hopeless(int estimate) const { return best_ && std::max(bound_, estimate) >= best_->makespan; }
+
+  void expand(const LayerOption& option, const std::vector<NodeState>& children) {
+    ++expanded_;
+    ++search_.counts_.expanded;
     Solved candidate;
     candidate.layer = option.layer;
     for (const NodeState& child : children) {
-      if (child.parts.size() > 1) solve(child);
+      if (child.parts.size() > 1) search_.solve(child);
       candidate.children.push_back(key_of(child));
     }
-    std::tie(candidate.makespan, candidate.critical) = score(candidate.children);
-    const bool better = !best || candidate.makespan < best->makespan ||
-                        (candidate.makespan == best->makespan && candidate.critical < best->critical);
+    std::tie(candidate.makespan, candidate.critical) = search_.score(candidate.children);
+    const bool better = !best_ || candidate.makespan < best_->makespan ||
+                        (candidate.makespan == best_->makespan && candidate.critical < best_->critical);
     if (better) {
-      if (best) runner_up = best->makespan, runner_up_source = best_source;
-      best = std::move(candidate);
-      best_source = option.source;
-    } else if (runner_up < 0 || candidate.makespan < runner_up) {
-      runner_up = candidate.makespan, runner_up_source = option.source;
+      if (best_) runner_up_ = best_->makespan, runner_up_source_ = best_source_;
+      best_ = std::move(candidate);
+      best_source_ = option.source;
+    } else if (runner_up_ < 0 || candidate.makespan < runner_up_) {
+      runner_up_ = candidate.makespan, runner_up_source_ = option.source;
     }
-  };
-  // no option whose estimate is this can beat the best found
-  auto hopeless = [&](int estimate) { return best && std::max(bound, estimate) >= best->makespan; };
+  }
 
-  for (OptionStage stage : {OptionStage::even, OptionStage::methods}) {
-    if (best && best->makespan <= bound) break;  // nothing can finish sooner
+  /// The stage's layers not seen before, ranked by removals plus the children's bound, the first
+  /// `width` that are not hopeless expanded.
+  void try_stage(OptionStage stage) {
     struct Ranked {
       LayerOption option;
       int estimate;
       std::vector<NodeState> children;
     };
     std::vector<Ranked> ranked;
-    for (LayerOption& o : source_.options(node, stage)) {
-      if (!seen.insert(taken_sets(o.layer)).second) continue;
+    for (LayerOption& o : search_.source_.options(node_, stage)) {
+      if (!seen_.insert(taken_sets(o.layer)).second) continue;
       Ranked r{std::move(o), 0, {}};
-      r.children = source_.children(node, r.option.layer);
+      r.children = search_.source_.children(node_, r.option.layer);
       int below = 0;
-      for (const NodeState& c : r.children) below = std::max(below, critical_path_bound(c.parts));
+      for (const NodeState& c : r.children) below = std::max(below, search_.critical_path_bound(c.parts));
       r.estimate = static_cast<int>(r.option.layer.removals.size()) + below;
       ranked.push_back(std::move(r));
     }
-    offered += ranked.size();
+    offered_ += ranked.size();
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const Ranked& x, const Ranked& y) { return x.estimate < y.estimate; });
     int expanded_here = 0;
     for (const Ranked& r : ranked) {
       if (hopeless(r.estimate)) {
-        ++pruned;  // nor can the rest (sorted by estimate)
+        ++pruned_;  // nor can the rest (sorted by estimate)
         continue;
       }
-      if (expanded_here++ == width) break;
+      if (expanded_here++ == width_) break;
       expand(r.option, r.children);
     }
   }
 
-  // a small node still short of its bound: two-way splits, each estimated from its parts alone and
-  // validated only when its turn comes (most of a node's subsets do not leave)
-  if (node.parts.size() <= kSplitsUpTo && (!best || best->makespan > bound)) {
+  /// Two-way splits, each estimated from its parts alone and validated only when its turn comes
+  /// (most of a node's subsets do not leave).
+  void try_splits() {
     std::vector<std::pair<int, std::vector<std::size_t>>> splits;
-    const std::size_t subsets = std::size_t{1} << node.parts.size();
+    const std::size_t subsets = std::size_t{1} << node_.parts.size();
     for (std::size_t mask = 1; mask + 1 < subsets; ++mask) {
       std::vector<std::size_t> S, rest;
-      for (std::size_t k = 0; k < node.parts.size(); ++k) (mask >> k & 1 ? S : rest).push_back(node.parts[k]);
-      if (!source_.connected(S) || seen.count({S})) continue;
-      splits.push_back({1 + std::max(critical_path_bound(S), critical_path_bound(rest)), std::move(S)});
+      for (std::size_t k = 0; k < node_.parts.size(); ++k) (mask >> k & 1 ? S : rest).push_back(node_.parts[k]);
+      if (!search_.source_.connected(S) || seen_.count({S})) continue;
+      splits.push_back({1 + std::max(search_.critical_path_bound(S), search_.critical_path_bound(rest)), std::move(S)});
     }
     std::stable_sort(splits.begin(), splits.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     int validated = 0, expanded_here = 0;
     for (std::size_t k = 0; k < splits.size(); ++k) {
       if (hopeless(splits[k].first)) {
-        pruned += splits.size() - k;
+        pruned_ += splits.size() - k;
         break;
       }
-      if (validated++ == kSplitsValidated || expanded_here == width) break;
-      std::optional<Layer> layer = source_.split(node, splits[k].second);
+      if (validated++ == kSplitsValidated || expanded_here == width_) break;
+      std::optional<Layer> layer = search_.source_.split(node_, splits[k].second);
       if (!layer) continue;
-      ++offered;
+      ++offered_;
       ++expanded_here;
-      expand({"split", *layer}, source_.children(node, *layer));
+      expand({"split", *layer}, search_.source_.children(node_, *layer));
     }
   }
 
-  if (!best) source_.no_layer(node);
-  counts_.pruned += pruned;
-  if (explain_) {
+  std::string explanation() const {
+    const int robots = search_.options_.robots;
     std::ostringstream s;
-    s << "makespan " << names_(node.parts) << ": " << offered << " layers, " << expanded << " expanded, " << pruned
-      << " pruned; " << best_source << " (" << best->layer.removals.size()
-      << (best->layer.removals.size() == 1 ? " set" : " sets") << ") finishes in " << best->makespan << " on "
-      << options_.robots << (options_.robots == 1 ? " robot" : " robots") << " (bound " << bound << "), critical path "
-      << best->critical;
-    if (runner_up >= 0)
-      s << "; next " << runner_up_source << " " << runner_up << " (+" << runner_up - best->makespan << ")";
-    say(s.str());
+    s << "makespan " << search_.names_(node_.parts) << ": " << offered_ << " layers, " << expanded_ << " expanded, "
+      << pruned_ << " pruned; " << best_source_ << " (" << best_->layer.removals.size()
+      << (best_->layer.removals.size() == 1 ? " set" : " sets") << ") finishes in " << best_->makespan << " on "
+      << robots << (robots == 1 ? " robot" : " robots") << " (bound " << bound_ << "), critical path "
+      << best_->critical;
+    if (runner_up_ >= 0)
+      s << "; next " << runner_up_source_ << " " << runner_up_ << " (+" << runner_up_ - best_->makespan << ")";
+    return s.str();
   }
+
+  MakespanSearch& search_;
+  const NodeState& node_;
+  const int bound_, width_;
+  std::optional<Solved> best_;
+  std::string best_source_, runner_up_source_;
+  int runner_up_ = -1, expanded_ = 0;  ///< expanded: in all stages; the width applies to each
+  std::size_t offered_ = 0, pruned_ = 0;
+  std::set<std::vector<std::vector<std::size_t>>> seen_;
+};
+
+const MakespanSearch::Solved& MakespanSearch::solve(const NodeState& node) {
+  const Key key = key_of(node);
+  if (auto it = solved_.find(key); it != solved_.end()) return it->second;
+  ++counts_.nodes;
+  std::optional<Solved> best = NodeSearch(*this, node).run();
   return solved_.emplace(key, std::move(*best)).first->second;
 }
 

@@ -76,6 +76,7 @@ class MakespanSearch {
     int makespan = 0, critical = 0;  ///< of the subtree on the line's robots
   };
   const Solved& solve(const NodeState& node);
+  class NodeSearch;  ///< one node's search: its options, expanded and kept (makespan_search.cpp)
   /// No subtree of a node of `parts` has a shorter critical path: ⌈log2 parts⌉, and pieces − 1.
   int critical_path_bound(const std::vector<std::size_t>& parts) const;
   /// A node whose children are solved, scored on the line: makespan, critical path.
