@@ -382,20 +382,11 @@ std::size_t VoxelScene::slender_count() const {
   return static_cast<std::size_t>(std::count(slender.begin(), slender.end(), 1));
 }
 
-VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
-  VoxelScene scene;
-  scene.resolution = options.resolution > 0 ? options.resolution : default_resolution(assembly);
-  BP_CHECK(std::isfinite(scene.resolution) && scene.resolution > 0, usage,
-           "resolution must be a positive number, got " << scene.resolution);
-  BP_CHECK(assembly.parts.size() <= kMaxLabelledParts, limit,
-           "the labelled scene holds at most " << kMaxLabelledParts << " parts; this assembly has "
-                                               << assembly.parts.size());
-  scene.origin = voxel_origin(assembly, scene.resolution);
-  const std::size_t budget = options.memory_budget ? options.memory_budget : default_memory_budget();
-  const bool keys_or_trees = options.keep_keys || options.octrees;
-  check_key_range(assembly, scene.resolution, scene.origin, budget, keys_or_trees);
-  check_memory(assembly, scene.resolution, budget, keys_or_trees);
+namespace {
 
+/// Every part's column runs (OpenMP across parts), and its voxel count, keys and octree as asked.
+std::vector<std::vector<ColumnRun>> voxelise_parts(const Assembly& assembly, const VoxelOptions& options,
+                                                   VoxelScene& scene) {
   const std::size_t n = assembly.parts.size();
   scene.parts.resize(n);
   std::vector<std::vector<ColumnRun>> runs(n);  // until the grid is built from them
@@ -427,6 +418,14 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
     detail::release_cut_scratch();  // not held on through planning
   }
 
+  return runs;
+}
+
+/// What voxelising lost, part by part: a speck or a part thinner than two voxels at the default
+/// edge (named, planned on its mesh), a part with no voxel (an error), a volume error beyond
+/// the warning's fraction.
+void check_parts_seen(const Assembly& assembly, const VoxelOptions& options, VoxelScene& scene) {
+  const std::size_t n = assembly.parts.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Part& part = assembly.parts[i];
     const PartVoxels& pv = scene.parts[i];
@@ -471,6 +470,26 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
       scene.warnings.push_back({file, part.name, "voxel-volume", s.str(), {{"relative_error", pv.relative_error()}}});
     }
   }
+}
+
+}  // namespace
+
+VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
+  VoxelScene scene;
+  scene.resolution = options.resolution > 0 ? options.resolution : default_resolution(assembly);
+  BP_CHECK(std::isfinite(scene.resolution) && scene.resolution > 0, usage,
+           "resolution must be a positive number, got " << scene.resolution);
+  BP_CHECK(assembly.parts.size() <= kMaxLabelledParts, limit,
+           "the labelled scene holds at most " << kMaxLabelledParts << " parts; this assembly has "
+                                               << assembly.parts.size());
+  scene.origin = voxel_origin(assembly, scene.resolution);
+  const std::size_t budget = options.memory_budget ? options.memory_budget : default_memory_budget();
+  const bool keys_or_trees = options.keep_keys || options.octrees;
+  check_key_range(assembly, scene.resolution, scene.origin, budget, keys_or_trees);
+  check_memory(assembly, scene.resolution, budget, keys_or_trees);
+
+  const std::vector<std::vector<ColumnRun>> runs = voxelise_parts(assembly, options, scene);
+  check_parts_seen(assembly, options, scene);
 
   // Of two parts claiming a voxel (a tolerated overlap) the lower-numbered one keeps it, in the grid
   // and in the octree alike, whatever the thread count.
