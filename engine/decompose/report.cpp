@@ -59,12 +59,9 @@ Eigen::Vector3d read_vector(const json& j, const std::string& what) {
   return v;
 }
 
-}  // namespace
-
-std::string plan_json(const Assembly& a, const Plan& plan) {
-  json out{{"format", "blockplan-plan/2"}, {"assembly", a.name},    {"units", units_name(a.units)},
-           {"gravity", vec(a.gravity)},    {"method", plan.method}, {"engine", engine_name(plan.engine)},
-           {"resolution", plan.resolution}};
+/// The parts, and the groups the plan took as one part each or joined (so that verify, animate
+/// and render join them too, and say why).
+void add_parts(json& out, const Assembly& a, const Plan& plan) {
   json parts = json::array();
   for (const Part& p : a.parts) parts.push_back(p.name);
   out["parts"] = parts;
@@ -73,18 +70,19 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
     for (std::size_t p : plan.slender) slender.push_back(a.parts[p].name);
     out["slender"] = slender;
   }
-  // the groups the plan took as one part each, so that verify, animate and render join them too
   json rigid = json::array();
   for (const Part& p : a.parts)
     if (!p.members.empty()) rigid.push_back({{"name", p.name}, {"parts", p.members}});
   if (!rigid.empty()) out["rigid"] = rigid;
-  // which of them the planner joined, and why: verify and the pictures say so
   if (!plan.joined.empty()) {
     json joined = json::array();
     for (const JoinedUnit& u : plan.joined)
       joined.push_back({{"name", u.name}, {"parts", u.parts}, {"why", u.why}, {"evidence", u.evidence}});
     out["joined"] = joined;
   }
+}
+
+json tree_json(const Assembly& a, const Plan& plan) {
   json nodes = json::array();
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
     const TreeNode& n = plan.nodes[id];
@@ -99,7 +97,11 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
     if (n.step >= 0) node["step"] = n.step, node["tau"] = n.tau;
     nodes.push_back(node);
   }
-  out["tree"] = {{"root", 0}, {"nodes", nodes}};
+  return {{"root", 0}, {"nodes", nodes}};
+}
+
+/// The disassembly's steps, and the assembly sequence (their reverse, as joins).
+void add_steps(json& out, const Assembly& a, const Plan& plan) {
   json steps = json::array();
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const RemovalStep& s = plan.steps[k];
@@ -123,6 +125,10 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
                         {"along", vec(-s->direction)},
                         {"step", s - plan.steps.data()}});
   out["sequence"] = sequence;
+}
+
+/// The DIGs of each level, and the line's makespan for 1, 2, ... robots.
+void add_digs_and_schedule(json& out, const Assembly& a, const Plan& plan) {
   json digs = json::array();
   for (const LevelDigRecord& d : plan.digs_per_level) {
     json entries = json::array();
@@ -137,26 +143,43 @@ std::string plan_json(const Assembly& a, const Plan& plan) {
     schedule.push_back({{"robots", k + 1}, {"makespan", m}, {"speedup", m > 0 ? double(makespans[0]) / m : 1.0}});
   }
   out["schedule"] = schedule;
+}
+
+/// Timings, and how the sweeps were settled: that depends on the thread count (candidate directions
+/// are swept a batch at a time, and a batch may sweep past the first free one), so it stands with
+/// the timings.
+json timings_json(const Plan& plan) {
+  const SweepCounts& c = plan.sweeps;
+  return {{"contacts_s", plan.timings.contacts},
+          {"engine_s", plan.timings.engine},
+          {"dig_s", plan.timings.dig},
+          {"identify_s", plan.timings.identify},
+          {"validate_s", plan.timings.validate},
+          {"total_s", plan.timings.total},
+          {"sweeps_remembered", plan.sweeps_remembered},
+          {"sweeps",
+           {{"free_confirmed", c.free_confirmed},
+            {"free_overturned", c.free_overturned},
+            {"blocked_by_voxels", c.blocked_voxel},
+            {"blocked_confirmed", c.blocked_confirmed},
+            {"blocked_overturned", c.blocked_overturned}}}};
+}
+
+}  // namespace
+
+std::string plan_json(const Assembly& a, const Plan& plan) {
+  json out{{"format", "blockplan-plan/2"}, {"assembly", a.name},    {"units", units_name(a.units)},
+           {"gravity", vec(a.gravity)},    {"method", plan.method}, {"engine", engine_name(plan.engine)},
+           {"resolution", plan.resolution}};
+  add_parts(out, a, plan);
+  out["tree"] = tree_json(a, plan);
+  add_steps(out, a, plan);
+  add_digs_and_schedule(out, a, plan);
   out["stats"] = {{"digs", plan.digs},
                   {"validations", plan.validations},
                   {"validations_reused", plan.validations_reused},
                   {"steps", plan.steps.size()}};
-  // How the sweeps were settled depends on the thread count (candidate directions are swept a batch
-  // at a time, and a batch may sweep past the first free one), so it stands with the timings.
-  const SweepCounts& c = plan.sweeps;
-  out["timings"] = {{"contacts_s", plan.timings.contacts},
-                    {"engine_s", plan.timings.engine},
-                    {"dig_s", plan.timings.dig},
-                    {"identify_s", plan.timings.identify},
-                    {"validate_s", plan.timings.validate},
-                    {"total_s", plan.timings.total},
-                    {"sweeps_remembered", plan.sweeps_remembered},
-                    {"sweeps",
-                     {{"free_confirmed", c.free_confirmed},
-                      {"free_overturned", c.free_overturned},
-                      {"blocked_by_voxels", c.blocked_voxel},
-                      {"blocked_confirmed", c.blocked_confirmed},
-                      {"blocked_overturned", c.blocked_overturned}}}};
+  out["timings"] = timings_json(plan);
   return out.dump(2) + "\n";
 }
 
