@@ -20,106 +20,146 @@ bool locked(const LiaisonGraph& graph, const std::vector<std::size_t>& S, const 
   return freedom_type(normals) == FreedomType::locked;
 }
 
-}  // namespace
+/// The growth of the sets of one node (grow_sets): what is assigned to a set and what has been
+/// evaluated, across the nuclei.
+class Growth {
+ public:
+  explicit Growth(const GrowthRequest& r)
+      : r_(r),
+        a_(*r.assembly),
+        graph_(*r.graph),
+        dig_(*r.dig),
+        in_w_(a_.parts.size(), 0),
+        assigned_(a_.parts.size(), 0),
+        evaluated_(a_.parts.size(), 0) {
+    for (std::size_t p : r.parts) in_w_[p] = 1;
+    assigned_[r.base] = 1;
+  }
 
-std::vector<std::vector<std::size_t>> grow_sets(const GrowthRequest& r) {
-  const Assembly& a = *r.assembly;
-  const LiaisonGraph& graph = *r.graph;
-  const NodeDig& dig = *r.dig;
-  auto names = [&](const std::vector<std::size_t>& parts) { return part_set_text(a, parts, 8); };
-  std::vector<char> in_w(a.parts.size(), 0), assigned(a.parts.size(), 0);
-  for (std::size_t p : r.parts) in_w[p] = 1;
-  assigned[r.base] = 1;
-  // the neighbours of p in the node, through p's own contacts
-  auto neighbours = [&](std::size_t p) {
+  std::vector<std::vector<std::size_t>> run() {
+    std::vector<std::vector<std::size_t>> sets;
+    for (std::size_t nucleus : r_.nuclei)
+      if (!assigned_[nucleus]) sets.push_back(grow(nucleus));
+    return sets;
+  }
+
+ private:
+  /// "sorted by the degree to which each blocks the nucleus part": w_nj, fixed when enqueued; then
+  /// by index
+  using Entry = std::pair<double, std::size_t>;
+  struct Later {
+    bool operator()(const Entry& x, const Entry& y) const {
+      return x.first != y.first ? x.first < y.first : x.second > y.second;
+    }
+  };
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, Later>;
+
+  /// The neighbours of p in the node, through p's own contacts.
+  std::vector<std::size_t> neighbours(std::size_t p) const {
     std::vector<std::size_t> out;
-    for (std::size_t k : graph.contacts_of[p]) {
-      const Contact& c = graph.contacts[k];
+    for (std::size_t k : graph_.contacts_of[p]) {
+      const Contact& c = graph_.contacts[k];
       const std::size_t other = c.a == p ? c.b : c.a;
-      if (in_w[other]) out.push_back(other);
+      if (in_w_[other]) out.push_back(other);
     }
     return out;
-  };
+  }
 
-  std::vector<std::vector<std::size_t>> sets;
-  // "parts that have neither been evaluated nor assigned to another subassembly": a part evaluated
-  // for one nucleus is not evaluated for a later one
-  std::vector<char> evaluated(a.parts.size(), 0);
-  for (std::size_t nucleus : r.nuclei) {
-    if (assigned[nucleus]) continue;
+  void enqueue_neighbours(std::size_t nucleus, std::size_t of, Queue& queue) const {
+    for (std::size_t j : neighbours(of))
+      if (!assigned_[j] && !evaluated_[j]) queue.push({dig_.w(nucleus, j), j});
+  }
+
+  /// The set the nucleus grows into. "Parts that have neither been evaluated nor assigned to
+  /// another subassembly": a part evaluated for one nucleus is not evaluated for a later one.
+  std::vector<std::size_t> grow(std::size_t nucleus) {
     std::vector<std::size_t> S{nucleus};
-    assigned[nucleus] = 1;
-    evaluated[nucleus] = 1;
-    // "sorted by the degree to which each blocks the nucleus part": w_nj, fixed when enqueued; then by
-    // index
-    using Entry = std::pair<double, std::size_t>;
-    auto later = [](const Entry& x, const Entry& y) {
-      return x.first != y.first ? x.first < y.first : x.second > y.second;
-    };
-    std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
-    auto enqueue_neighbours = [&](std::size_t of) {
-      for (std::size_t j : neighbours(of))
-        if (!assigned[j] && !evaluated[j]) queue.push({dig.w(nucleus, j), j});
-    };
-    enqueue_neighbours(nucleus);
-    bool is_locked = locked(graph, S, in_w);
-    double tau = dig.tau(S);
+    assigned_[nucleus] = evaluated_[nucleus] = 1;
+    Queue queue;
+    enqueue_neighbours(nucleus, nucleus, queue);
+    bool is_locked = locked(graph_, S, in_w_);
+    double tau = dig_.tau(S);
     while (!queue.empty()) {
       const std::size_t p = queue.top().second;
       queue.pop();
-      if (assigned[p] || evaluated[p]) continue;
-      evaluated[p] = 1;
+      if (assigned_[p] || evaluated_[p]) continue;
+      evaluated_[p] = 1;
       std::vector<std::size_t> grown = S;
       grown.push_back(p);
-      const bool grown_locked = locked(graph, grown, in_w);
-      double grown_tau = dig.tau(grown);
-      bool accept;
-      const char* why;
-      if (is_locked && !grown_locked) accept = true, why = "frees the locked set";
-      else if (!is_locked && grown_locked) accept = false, why = "would lock the set";
-      else if (grown_tau <= tau + 1e-12) accept = true, why = "τ does not rise";
-      else accept = false, why = "τ rises";
-      if (r.explain) {
-        std::ostringstream s;
-        s << "  grow " << names(S) << " + " << a.parts[p].name << ": τ " << tau << " → " << grown_tau
-          << (is_locked ? " (locked)" : "") << (grown_locked ? " (locked after)" : "") << ", "
-          << (accept ? "accept" : "reject") << ": " << why;
-        r.explain(s.str());
-      }
+      const bool grown_locked = locked(graph_, grown, in_w_);
+      double grown_tau = dig_.tau(grown);
+      bool accept = decide(S, p, tau, grown_tau, is_locked, grown_locked);
       std::size_t partner = kNone;
-      if (!accept && r.lookahead && grown_tau > tau + 1e-12 && !grown_locked) {
-        // one step further: p together with one of its own free neighbours, if that pair lowers τ
-        double best_tau = tau + 1e-12;
-        for (std::size_t q : neighbours(p)) {
-          if (assigned[q] || q == p || std::find(S.begin(), S.end(), q) != S.end()) continue;
-          std::vector<std::size_t> pair = grown;
-          pair.push_back(q);
-          const double pair_tau = dig.tau(pair);
-          if (pair_tau <= best_tau && !locked(graph, pair, in_w) && (partner == kNone || pair_tau < best_tau))
-            best_tau = pair_tau, partner = q;
-        }
+      if (!accept && r_.lookahead && grown_tau > tau + 1e-12 && !grown_locked) {
+        partner = lookahead_partner(S, p, grown, tau);
         if (partner != kNone) {
           grown.push_back(partner);
-          grown_tau = dig.tau(grown);
+          grown_tau = dig_.tau(grown);
           accept = true;
-          if (r.explain)
-            r.explain("    with " + a.parts[partner].name + " (lookahead): τ " + std::to_string(tau) + " → " +
-                      std::to_string(grown_tau) + ", accept both");
+          if (r_.explain)
+            r_.explain("    with " + a_.parts[partner].name + " (lookahead): τ " + std::to_string(tau) + " → " +
+                       std::to_string(grown_tau) + ", accept both");
         }
       }
       if (!accept) continue;
       S = std::move(grown);
-      assigned[p] = 1;
+      assigned_[p] = 1;
       is_locked = false;
       tau = grown_tau;
-      enqueue_neighbours(p);
-      if (partner != kNone) assigned[partner] = evaluated[partner] = 1, enqueue_neighbours(partner);
+      enqueue_neighbours(nucleus, p, queue);
+      if (partner != kNone) assigned_[partner] = evaluated_[partner] = 1, enqueue_neighbours(nucleus, partner, queue);
       else is_locked = grown_locked;
     }
     std::sort(S.begin(), S.end());
-    sets.push_back(std::move(S));
+    return S;
   }
-  return sets;
-}
+
+  /// Whether p joins S: when it frees a locked set, never when it would lock a free one, else when
+  /// τ does not rise; explained as asked.
+  bool decide(const std::vector<std::size_t>& S, std::size_t p, double tau, double grown_tau, bool is_locked,
+              bool grown_locked) const {
+    bool accept;
+    const char* why;
+    if (is_locked && !grown_locked) accept = true, why = "frees the locked set";
+    else if (!is_locked && grown_locked) accept = false, why = "would lock the set";
+    else if (grown_tau <= tau + 1e-12) accept = true, why = "τ does not rise";
+    else accept = false, why = "τ rises";
+    if (r_.explain) {
+      std::ostringstream s;
+      s << "  grow " << part_set_text(a_, S, 8) << " + " << a_.parts[p].name << ": τ " << tau << " → " << grown_tau
+        << (is_locked ? " (locked)" : "") << (grown_locked ? " (locked after)" : "") << ", "
+        << (accept ? "accept" : "reject") << ": " << why;
+      r_.explain(s.str());
+    }
+    return accept;
+  }
+
+  /// One step further: p together with one of its own free neighbours, if that pair lowers τ (the
+  /// lowest such, by index among equals), or kNone.
+  std::size_t lookahead_partner(const std::vector<std::size_t>& S, std::size_t p, const std::vector<std::size_t>& grown,
+                                double tau) const {
+    std::size_t partner = kNone;
+    double best_tau = tau + 1e-12;
+    for (std::size_t q : neighbours(p)) {
+      if (assigned_[q] || q == p || std::find(S.begin(), S.end(), q) != S.end()) continue;
+      std::vector<std::size_t> pair = grown;
+      pair.push_back(q);
+      const double pair_tau = dig_.tau(pair);
+      if (pair_tau <= best_tau && !locked(graph_, pair, in_w_) && (partner == kNone || pair_tau < best_tau))
+        best_tau = pair_tau, partner = q;
+    }
+    return partner;
+  }
+
+  const GrowthRequest& r_;
+  const Assembly& a_;
+  const LiaisonGraph& graph_;
+  const NodeDig& dig_;
+  std::vector<char> in_w_, assigned_, evaluated_;
+};
+
+}  // namespace
+
+std::vector<std::vector<std::size_t>> grow_sets(const GrowthRequest& r) { return Growth(r).run(); }
 
 }  // namespace blockplan::detail
