@@ -8,6 +8,14 @@
 namespace blockplan {
 
 LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_part) {
+  span(runs_by_part);
+  allocate_bricks(runs_by_part, number_bricks(runs_by_part));
+  fill(runs_by_part);
+  merge_uniform_bricks();
+}
+
+/// The grid: from the lowest key any run reaches, as many bricks as reach the highest.
+void LabelGrid::span(const RunsByPart& runs_by_part) {
   int lo[3] = {detail::kKeyMax + 1, detail::kKeyMax + 1, detail::kKeyMax + 1}, hi[3] = {-1, -1, -1};
   for (const auto* runs : runs_by_part)
     for (const ColumnRun& r : *runs) {
@@ -19,27 +27,35 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_p
     bricks_[a] = hi[a] >= lo[a] ? (hi[a] - lo[a]) / kBrick + 1 : 0;
   }
   index_.assign(static_cast<std::size_t>(bricks_[0]) * bricks_[1] * bricks_[2], kNoBrick);
-  // f(index_ entry, z begin, z end) for each brick the run passes through, from the bottom up,
-  // with the part of the run inside it (grid coordinates)
-  auto for_each_brick = [&](const ColumnRun& r, auto&& f) {
-    const int x = r.x - lo[0], y = r.y - lo[1], z_end = r.z_end - lo[2];
-    for (int z = r.z_begin - lo[2]; z < z_end;) {
-      const int z_stop = std::min(z_end, (z / kBrick + 1) * kBrick);
-      f(index_[brick_at(x, y, z)], z, z_stop);
-      z = z_stop;
-    }
-  };
-  // The bricks any part reaches, numbered in grid order and allocated at once: growing the cells
-  // brick by brick copied and page-faulted them about twice over, and grid order keeps the bricks a
-  // ray crosses near one another in memory.
+}
+
+/// f(index_ entry, z begin, z end) for each brick the run passes through, from the bottom up, with
+/// the part of the run inside it (grid coordinates).
+template <class F>
+void LabelGrid::for_each_brick(const ColumnRun& r, F&& f) {
+  const int x = r.x - origin_key_[0], y = r.y - origin_key_[1], z_end = r.z_end - origin_key_[2];
+  for (int z = r.z_begin - origin_key_[2]; z < z_end;) {
+    const int z_stop = std::min(z_end, (z / kBrick + 1) * kBrick);
+    f(index_[brick_at(x, y, z)], z, z_stop);
+    z = z_stop;
+  }
+}
+
+/// The bricks any part reaches, numbered in grid order (how many): allocated at once, since growing
+/// the cells brick by brick copied and page-faulted them about twice over, and grid order keeps the
+/// bricks a ray crosses near one another in memory.
+std::uint32_t LabelGrid::number_bricks(const RunsByPart& runs_by_part) {
   for (const auto* runs : runs_by_part)
     for (const ColumnRun& r : *runs) for_each_brick(r, [](std::uint32_t& b, int, int) { b = 0; });
   std::uint32_t allocated = 0;
   for (std::uint32_t& b : index_)
     if (b == 0) b = allocated++;
+  return allocated;
+}
 
-  // Each brick's labels in part order, air first, up to four: which bricks pack is known before any
-  // is filled, so the bricks are written once, packed or whole, with no 1 KB-a-brick draft.
+/// Each brick's labels in part order, air first, up to four: which bricks pack is known before any
+/// is filled, so the bricks are written once, packed or whole, with no 1 KB-a-brick draft.
+void LabelGrid::allocate_bricks(const RunsByPart& runs_by_part, std::uint32_t allocated) {
   struct Palette {
     PartLabel labels[4] = {kNoPart, kNoPart, kNoPart, kNoPart};
     std::uint8_t used = 1;  // air, whether or not the brick has any
@@ -70,12 +86,14 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_p
     std::copy(std::begin(palette.labels), std::end(palette.labels), packed_.back().palette);
   }
   full_.assign(static_cast<std::size_t>(whole) * kBrickCells, kNoPart);
+}
 
-  // in part order, so that a voxel claimed twice keeps the first part
+/// The labels, in part order, so that a voxel claimed twice keeps the first part.
+void LabelGrid::fill(const RunsByPart& runs_by_part) {
   for (std::size_t p = 0; p < runs_by_part.size(); ++p) {
     const auto label = static_cast<PartLabel>(p + 1);
     for (const ColumnRun& r : *runs_by_part[p]) {
-      const int x = r.x - lo[0], y = r.y - lo[1];
+      const int x = r.x - origin_key_[0], y = r.y - origin_key_[1];
       for_each_brick(r, [&](std::uint32_t b, int z_begin, int z_end) {
         if (b >> kTagShift == kFull) {
           PartLabel* cells = full_.data() + static_cast<std::size_t>(b & kPayload) * kBrickCells;
@@ -99,8 +117,11 @@ LabelGrid::LabelGrid(const std::vector<const std::vector<ColumnRun>*>& runs_by_p
       });
     }
   }
-  // A brick one part fills alone needs no labels: its index entry names the part (a walk steps over
-  // it whole). Solid parts' interiors are mostly such bricks; the packed bricks left keep grid order.
+}
+
+/// A brick one part fills alone needs no labels: its index entry names the part (a walk steps over
+/// it whole). Solid parts' interiors are mostly such bricks; the packed bricks left keep grid order.
+void LabelGrid::merge_uniform_bricks() {
   std::size_t kept = 0;
   for (std::uint32_t& b : index_) {
     if (b >> kTagShift != kPacked) continue;

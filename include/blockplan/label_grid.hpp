@@ -116,6 +116,16 @@ class LabelGrid {
     PartLabel label(int cell) const { return palette[(codes[cell >> 5] >> ((cell & 31) * 2)) & 3]; }
   };
 
+  // the constructor's steps (label_grid.cpp)
+  using RunsByPart = std::vector<const std::vector<ColumnRun>*>;
+  void span(const RunsByPart& runs_by_part);
+  template <class F>
+  void for_each_brick(const ColumnRun& r, F&& f);
+  std::uint32_t number_bricks(const RunsByPart& runs_by_part);
+  void allocate_bricks(const RunsByPart& runs_by_part, std::uint32_t allocated);
+  void fill(const RunsByPart& runs_by_part);
+  void merge_uniform_bricks();
+
   /// index_ entry of the brick holding grid voxel (x, y, z) (inside the grid)
   std::size_t brick_at(int x, int y, int z) const {
     return (static_cast<std::size_t>(z / kBrick) * bricks_[1] + y / kBrick) * bricks_[0] + x / kBrick;
