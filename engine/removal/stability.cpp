@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "blockplan/stability.hpp"
 
@@ -281,6 +282,122 @@ bool solid_hull(const std::vector<Point3>& points, HullMesh& hull) {
   return triangulated_hull(drop_inner_points(points), hull);
 }
 
+/// The corner a facet's cycle starts at is where CGAL put its halfedge, which differs between runs;
+/// the cross product of the same triangle from another corner differs in the last bit. So the cycle
+/// starts at its smallest corner (same orientation), and the normal is the same in every run.
+Eigen::Vector3d face_normal(const HullMesh& hull, HullMesh::Face_index f) {
+  std::vector<Eigen::Vector3d> c;
+  for (auto v : hull.vertices_around_face(hull.halfedge(f))) c.push_back(to_eigen(hull.point(v)));
+  const auto smallest = std::min_element(c.begin(), c.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  });
+  std::rotate(c.begin(), smallest, c.end());
+  return Eigen::Vector3d((c[1] - c[0]).cross(c[2] - c[0]));  // CGAL orients hull facets outward
+}
+
+/// The facet's three corners, sorted: ties between equal normals.
+using FacetCorners = std::array<std::array<double, 3>, 3>;
+FacetCorners corner_key(const HullMesh& hull, HullMesh::Face_index f) {
+  FacetCorners c{};
+  std::size_t k = 0;
+  for (auto v : hull.vertices_around_face(hull.halfedge(f)))
+    if (k < 3) c[k++] = {hull.point(v).x(), hull.point(v).y(), hull.point(v).z()};
+  std::sort(c.begin(), c.end());
+  return c;
+}
+
+/// The hull's facets merged into its faces: a flood across edges while the normal stays within
+/// 1e-4 rad of the seed's (coplanar facets of one face differ only by rounding). CGAL's facet order
+/// follows where its nodes were allocated, so it differs between runs of one process: seeds go in
+/// the order of their normals (computed once: a flat face of a triangulated hull is many facets of
+/// one normal, and the sort compares them often), then of their corners.
+class HullFaces {
+ public:
+  explicit HullFaces(const HullMesh& hull)
+      : hull_(hull), normal_of_(hull.number_of_faces()), corners_of_(hull.number_of_faces()) {
+    by_normal_.assign(hull.faces().begin(), hull.faces().end());
+    for (auto f : by_normal_) normal_of_[f.idx()] = face_normal(hull, f), corners_of_[f.idx()] = corner_key(hull, f);
+    std::sort(by_normal_.begin(), by_normal_.end(), [&](HullMesh::Face_index x, HullMesh::Face_index y) {
+      const Eigen::Vector3d& a = normal_of_[x.idx()];
+      const Eigen::Vector3d& b = normal_of_[y.idx()];
+      if (a != b) return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+      return corners_of_[x.idx()] < corners_of_[y.idx()];
+    });
+  }
+
+  /// Each face's facets, in seed order.
+  std::vector<std::vector<HullMesh::Face_index>> faces() const {
+    std::vector<std::vector<HullMesh::Face_index>> out;
+    std::vector<char> seen(hull_.number_of_faces(), 0);
+    for (auto seed : by_normal_)
+      if (!seen[seed.idx()]) out.push_back(flood(seed, seen));
+    return out;
+  }
+
+ private:
+  std::vector<HullMesh::Face_index> flood(HullMesh::Face_index seed, std::vector<char>& seen) const {
+    const Eigen::Vector3d n0 = normal_of_[seed.idx()].normalized();
+    std::vector<HullMesh::Face_index> stack{seed}, group;
+    seen[seed.idx()] = 1;
+    while (!stack.empty()) {
+      const auto f = stack.back();
+      stack.pop_back();
+      group.push_back(f);
+      for (auto h : hull_.halfedges_around_face(hull_.halfedge(f))) {
+        const auto g = hull_.face(hull_.opposite(h));
+        if (g == HullMesh::null_face() || seen[g.idx()]) continue;
+        if (normal_of_[g.idx()].normalized().dot(n0) < std::cos(1e-4) && !coplanar_across(h)) continue;
+        seen[g.idx()] = 1;
+        stack.push_back(g);
+      }
+    }
+    return group;
+  }
+
+  /// Exactly coplanar neighbours belong together whatever their rounded normals say: a point exactly
+  /// on a hull face or edge stays on the triangulated hull (triangulated_hull) and can make slivers
+  /// whose cross products are all rounding (the pipeline property test found one of 1e-24 m² in
+  /// coordinates of 1e-3 m), which the normals alone would cut out of their face.
+  bool coplanar_across(HullMesh::Halfedge_index h) const {
+    const auto across = hull_.opposite(h);
+    return CGAL::coplanar(hull_.point(hull_.source(h)), hull_.point(hull_.target(h)),
+                          hull_.point(hull_.target(hull_.next(h))), hull_.point(hull_.target(hull_.next(across))));
+  }
+
+  const HullMesh& hull_;
+  std::vector<HullMesh::Face_index> by_normal_;
+  std::vector<Eigen::Vector3d> normal_of_;
+  std::vector<FacetCorners> corners_of_;
+};
+
+/// The pose resting on a face of the hull (its normal from its boundary, boundary_normal, so that
+/// it is the same in every run), if the centre of mass lies more than the tolerance inside it.
+std::optional<RestingPose> pose_on(const HullMesh& hull, const std::vector<HullMesh::Face_index>& face,
+                                   const Eigen::Vector3d& com, double tolerance) {
+  const Eigen::Vector3d n = boundary_normal(hull, face);
+  // a face whose corners are collinear to within rounding has no area to stand on, and no
+  // direction to give a frame
+  if (n.isZero(0)) return std::nullopt;
+  const PlaneFrame frame(-n);
+  std::vector<Point2> corners;
+  double offset = -std::numeric_limits<double>::infinity();
+  for (auto f : face)
+    for (auto v : hull.vertices_around_face(hull.halfedge(f))) {
+      corners.push_back(frame.project(to_eigen(hull.point(v))));
+      offset = std::max(offset, n.dot(to_eigen(hull.point(v))));
+    }
+  std::vector<Point2> polygon;
+  const double margin = hull_margin(corners, frame.project(com), polygon);
+  if (polygon.size() < 3 || margin <= tolerance) return std::nullopt;
+  RestingPose pose;
+  pose.gravity = n;
+  pose.support.stable = true;
+  pose.support.margin = margin;
+  pose.support.centre_of_mass = com;
+  for (const Point2& q : polygon) pose.support.polygon.push_back(q.x() * frame.e1 + q.y() * frame.e2 + offset * n);
+  return pose;
+}
+
 }  // namespace
 
 std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,
@@ -293,98 +410,9 @@ std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vect
   std::vector<RestingPose> poses;
   HullMesh hull;
   if (!solid_hull(points, hull)) return poses;  // flat: no solid to rest
-
-  // The corner a facet's cycle starts at is where CGAL put its halfedge, which differs between runs;
-  // the cross product of the same triangle from another corner differs in the last bit. So the cycle
-  // starts at its smallest corner (same orientation), and the normal is the same in every run.
-  auto face_normal = [&](HullMesh::Face_index f) {
-    std::vector<Eigen::Vector3d> c;
-    for (auto v : hull.vertices_around_face(hull.halfedge(f))) c.push_back(to_eigen(hull.point(v)));
-    const auto smallest = std::min_element(c.begin(), c.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-      return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-    });
-    std::rotate(c.begin(), smallest, c.end());
-    return Eigen::Vector3d((c[1] - c[0]).cross(c[2] - c[0]));  // CGAL orients hull facets outward
-  };
-  // the facet's three corners, sorted: ties between equal normals (computed once: a flat face of a
-  // triangulated hull is many facets of one normal, and the sort compares them often)
-  using Corners = std::array<std::array<double, 3>, 3>;
-  auto corner_key = [&](HullMesh::Face_index f) {
-    Corners c{};
-    std::size_t k = 0;
-    for (auto v : hull.vertices_around_face(hull.halfedge(f)))
-      if (k < 3) c[k++] = {hull.point(v).x(), hull.point(v).y(), hull.point(v).z()};
-    std::sort(c.begin(), c.end());
-    return c;
-  };
-  // Merge hull facets into faces: flood across edges while the normal stays within 1e-4 rad of the
-  // seed's (coplanar facets of one face differ only by rounding).
-  // CGAL's facet order follows where its nodes were allocated, so it differs between runs of one
-  // process: seeds go in the order of their normals, and a face's normal comes from its boundary
-  // (boundary_normal), or the poses differ in the last bit from run to run (found by the pipeline
-  // property test, and on pump-threaded).
   const Eigen::Vector3d com = centre_of_mass(assembly, parts);
-  std::vector<HullMesh::Face_index> by_normal(hull.faces().begin(), hull.faces().end());
-  std::vector<Eigen::Vector3d> normal_of(hull.number_of_faces());
-  std::vector<Corners> corners_of(hull.number_of_faces());
-  for (auto f : by_normal) normal_of[f.idx()] = face_normal(f), corners_of[f.idx()] = corner_key(f);
-  auto before = [&](HullMesh::Face_index x, HullMesh::Face_index y) {
-    const Eigen::Vector3d& a = normal_of[x.idx()];
-    const Eigen::Vector3d& b = normal_of[y.idx()];
-    if (a != b) return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-    return corners_of[x.idx()] < corners_of[y.idx()];
-  };
-  std::sort(by_normal.begin(), by_normal.end(), before);
-  // Exactly coplanar neighbours belong together whatever their rounded normals say: a point exactly
-  // on a hull face or edge stays on the triangulated hull (triangulated_hull) and can make slivers
-  // whose cross products are all rounding (the pipeline property test found one of 1e-24 m² in
-  // coordinates of 1e-3 m), which the normals alone would cut out of their face.
-  auto coplanar_across = [&](HullMesh::Halfedge_index h) {
-    const auto across = hull.opposite(h);
-    return CGAL::coplanar(hull.point(hull.source(h)), hull.point(hull.target(h)), hull.point(hull.target(hull.next(h))),
-                          hull.point(hull.target(hull.next(across))));
-  };
-  std::vector<char> seen(hull.number_of_faces(), 0);
-  for (auto seed : by_normal) {
-    if (seen[seed.idx()]) continue;
-    const Eigen::Vector3d n0 = normal_of[seed.idx()].normalized();
-    std::vector<HullMesh::Face_index> stack{seed}, group;
-    seen[seed.idx()] = 1;
-    while (!stack.empty()) {
-      const auto f = stack.back();
-      stack.pop_back();
-      group.push_back(f);
-      for (auto h : hull.halfedges_around_face(hull.halfedge(f))) {
-        const auto g = hull.face(hull.opposite(h));
-        if (g == HullMesh::null_face() || seen[g.idx()]) continue;
-        if (normal_of[g.idx()].normalized().dot(n0) < std::cos(1e-4) && !coplanar_across(h)) continue;
-        seen[g.idx()] = 1;
-        stack.push_back(g);
-      }
-    }
-    const Eigen::Vector3d n = boundary_normal(hull, group);
-    // a face whose corners are collinear to within rounding has no area to stand on, and no
-    // direction to give a frame
-    if (n.isZero(0)) continue;
-    const PlaneFrame frame(-n);
-    std::vector<Point2> corners;
-    double offset = -std::numeric_limits<double>::infinity();
-    for (auto f : group)
-      for (auto v : hull.vertices_around_face(hull.halfedge(f))) {
-        corners.push_back(frame.project(to_eigen(hull.point(v))));
-        offset = std::max(offset, n.dot(to_eigen(hull.point(v))));
-      }
-    std::vector<Point2> polygon;
-    const double margin = hull_margin(corners, frame.project(com), polygon);
-    if (polygon.size() < 3 || margin <= tolerance) continue;
-    RestingPose pose;
-    pose.gravity = n;
-    pose.support.stable = true;
-    pose.support.margin = margin;
-    pose.support.centre_of_mass = com;
-    for (const Point2& q : polygon) pose.support.polygon.push_back(q.x() * frame.e1 + q.y() * frame.e2 + offset * n);
-    poses.push_back(std::move(pose));
-  }
+  for (const auto& face : HullFaces(hull).faces())
+    if (std::optional<RestingPose> pose = pose_on(hull, face, com, tolerance)) poses.push_back(std::move(*pose));
   std::sort(poses.begin(), poses.end(), [](const RestingPose& a, const RestingPose& b) {
     return std::lexicographical_compare(a.gravity.data(), a.gravity.data() + 3, b.gravity.data(), b.gravity.data() + 3);
   });
