@@ -168,23 +168,21 @@ std::size_t split_tjunctions(TriMesh& mesh, double distance) {
   return splits;
 }
 
-HoleFilling fill_small_holes(TriMesh& mesh, double max_area) {
-  HoleFilling result;
-  const auto boundary = boundary_edges(mesh);
-  result.boundary_edges = boundary.size();
-  if (boundary.empty()) return result;
+namespace {
 
-  // walk the loops over the undirected boundary graph (each vertex of a loop has even degree)
+/// The boundary's loops, as edge indices in walking order, over the undirected boundary graph (each
+/// vertex of a loop has even degree); `closed` false if some vertex has odd degree or a walk ends.
+std::vector<std::vector<int>> boundary_loops(const std::vector<BoundaryEdge>& boundary, bool& closed) {
   std::unordered_map<int, std::vector<int>> edges_at;  // vertex → boundary edges, ascending
   for (std::size_t k = 0; k < boundary.size(); ++k) {
     edges_at[boundary[k].from].push_back(static_cast<int>(k));
     edges_at[boundary[k].to].push_back(static_cast<int>(k));
   }
   for (const auto& [v, list] : edges_at)
-    if (list.size() % 2) result.loops_closed = false;
-  std::vector<std::vector<int>> loops;  // boundary edge indices in walking order
+    if (list.size() % 2) closed = false;
+  std::vector<std::vector<int>> loops;
   std::vector<char> used(boundary.size(), 0);
-  for (std::size_t first = 0; first < boundary.size() && result.loops_closed; ++first) {
+  for (std::size_t first = 0; first < boundary.size() && closed; ++first) {
     if (used[first]) continue;
     std::vector<int> loop{static_cast<int>(first)};
     used[first] = 1;
@@ -198,53 +196,87 @@ HoleFilling fill_small_holes(TriMesh& mesh, double max_area) {
           break;
         }
       if (next < 0) {
-        result.loops_closed = false;
+        closed = false;
         break;
       }
       used[static_cast<std::size_t>(next)] = 1;
       loop.push_back(next);
-      at = boundary[static_cast<std::size_t>(next)].from == at ? boundary[static_cast<std::size_t>(next)].to
-                                                               : boundary[static_cast<std::size_t>(next)].from;
+      const BoundaryEdge& e = boundary[static_cast<std::size_t>(next)];
+      at = e.from == at ? e.to : e.from;
     }
     loops.push_back(std::move(loop));
   }
+  return loops;
+}
+
+/// What closes a loop: one triangle for three edges, else a fan around the centroid.
+struct Closing {
+  std::vector<Eigen::Vector3i> triangles;  ///< vertex −1: the centroid
+  Eigen::Vector3d centroid;
+  double area = 0;
+};
+
+Closing closing_of(const TriMesh& mesh, const std::vector<BoundaryEdge>& boundary, const std::vector<int>& loop) {
+  Closing c;
+  c.centroid.setZero();
+  for (int k : loop)
+    c.centroid += vertex(mesh, boundary[static_cast<std::size_t>(k)].from) +
+                  vertex(mesh, boundary[static_cast<std::size_t>(k)].to);
+  c.centroid /= 2.0 * static_cast<double>(loop.size());
+  if (loop.size() == 3) {
+    // the one triangle that closes it, facing against the majority of the edges' owners
+    const BoundaryEdge& e = boundary[static_cast<std::size_t>(loop[0])];
+    int third = -1;
+    for (int k : {loop[1], loop[2]})
+      for (int v : {boundary[static_cast<std::size_t>(k)].from, boundary[static_cast<std::size_t>(k)].to})
+        if (v != e.from && v != e.to) third = v;
+    if (third >= 0) {
+      c.triangles.emplace_back(e.to, e.from, third);
+      c.area = 0.5 * (vertex(mesh, e.from) - vertex(mesh, e.to)).cross(vertex(mesh, third) - vertex(mesh, e.to)).norm();
+    }
+  }
+  if (c.triangles.empty())
+    for (int k : loop) {
+      const BoundaryEdge& e = boundary[static_cast<std::size_t>(k)];
+      c.triangles.emplace_back(e.to, e.from, -1);
+      c.area += 0.5 * (vertex(mesh, e.from) - c.centroid).cross(vertex(mesh, e.to) - c.centroid).norm();
+    }
+  return c;
+}
+
+/// The closing's triangles added to the mesh (its centroid a new vertex where a fan needs it).
+void add_closing(TriMesh& mesh, const Closing& c) {
+  int centre = -1;
+  for (const Eigen::Vector3i& t : c.triangles)
+    if ((t.array() < 0).any()) centre = 0;
+  if (centre == 0) {
+    centre = static_cast<int>(mesh.vertex_count());
+    mesh.vertices.conservativeResize(mesh.vertex_count() + 1, 3);
+    mesh.vertices.row(centre) = c.centroid.transpose();
+  }
+  const Eigen::Index first = mesh.triangle_count();
+  mesh.triangles.conservativeResize(first + static_cast<Eigen::Index>(c.triangles.size()), 3);
+  for (std::size_t k = 0; k < c.triangles.size(); ++k) {
+    Eigen::Vector3i t = c.triangles[k];
+    for (int i = 0; i < 3; ++i)
+      if (t[i] < 0) t[i] = centre;
+    mesh.triangles.row(first + static_cast<Eigen::Index>(k)) = t.transpose();
+  }
+}
+
+}  // namespace
+
+HoleFilling fill_small_holes(TriMesh& mesh, double max_area) {
+  HoleFilling result;
+  const auto boundary = boundary_edges(mesh);
+  result.boundary_edges = boundary.size();
+  if (boundary.empty()) return result;
+  const std::vector<std::vector<int>> loops = boundary_loops(boundary, result.loops_closed);
   result.loops = loops.size();
   if (!result.loops_closed) return result;
-
-  // the area each loop needs: one triangle for three edges, else a fan around the centroid
-  struct Closing {
-    std::vector<Eigen::Vector3i> triangles;  // vertex −1: the centroid
-    Eigen::Vector3d centroid;
-    double area = 0;
-  };
-  std::vector<Closing> closings(loops.size());
-  for (std::size_t l = 0; l < loops.size(); ++l) {
-    Closing& c = closings[l];
-    const auto& loop = loops[l];
-    c.centroid.setZero();
-    for (int k : loop)
-      c.centroid += vertex(mesh, boundary[static_cast<std::size_t>(k)].from) +
-                    vertex(mesh, boundary[static_cast<std::size_t>(k)].to);
-    c.centroid /= 2.0 * static_cast<double>(loop.size());
-    if (loop.size() == 3) {
-      // the one triangle that closes it, facing against the majority of the edges' owners
-      const BoundaryEdge& e = boundary[static_cast<std::size_t>(loop[0])];
-      int third = -1;
-      for (int k : {loop[1], loop[2]})
-        for (int v : {boundary[static_cast<std::size_t>(k)].from, boundary[static_cast<std::size_t>(k)].to})
-          if (v != e.from && v != e.to) third = v;
-      if (third >= 0) {
-        c.triangles.emplace_back(e.to, e.from, third);
-        c.area =
-            0.5 * (vertex(mesh, e.from) - vertex(mesh, e.to)).cross(vertex(mesh, third) - vertex(mesh, e.to)).norm();
-      }
-    }
-    if (c.triangles.empty())
-      for (int k : loop) {
-        const BoundaryEdge& e = boundary[static_cast<std::size_t>(k)];
-        c.triangles.emplace_back(e.to, e.from, -1);
-        c.area += 0.5 * (vertex(mesh, e.from) - c.centroid).cross(vertex(mesh, e.to) - c.centroid).norm();
-      }
+  std::vector<Closing> closings;
+  for (const auto& loop : loops) {
+    const Closing& c = closings.emplace_back(closing_of(mesh, boundary, loop));
     if (c.area >= result.largest_area) {
       if (c.area > result.largest_area || result.largest_area == 0)
         result.largest_at = vertex(mesh, boundary[static_cast<std::size_t>(loop[0])].from);
@@ -252,24 +284,8 @@ HoleFilling fill_small_holes(TriMesh& mesh, double max_area) {
     }
   }
   if (result.largest_area > max_area) return result;
-
   for (const Closing& c : closings) {
-    int centre = -1;
-    for (const Eigen::Vector3i& t : c.triangles)
-      if ((t.array() < 0).any()) centre = 0;
-    if (centre == 0) {
-      centre = static_cast<int>(mesh.vertex_count());
-      mesh.vertices.conservativeResize(mesh.vertex_count() + 1, 3);
-      mesh.vertices.row(centre) = c.centroid.transpose();
-    }
-    const Eigen::Index first = mesh.triangle_count();
-    mesh.triangles.conservativeResize(first + static_cast<Eigen::Index>(c.triangles.size()), 3);
-    for (std::size_t k = 0; k < c.triangles.size(); ++k) {
-      Eigen::Vector3i t = c.triangles[k];
-      for (int i = 0; i < 3; ++i)
-        if (t[i] < 0) t[i] = centre;
-      mesh.triangles.row(first + static_cast<Eigen::Index>(k)) = t.transpose();
-    }
+    add_closing(mesh, c);
     result.area_added += c.area;
     ++result.filled;
   }
