@@ -222,6 +222,83 @@ void close_boundary(TriMesh& mesh, double weld_distance, const RepairOptions& op
   report.hole_area_added = holes.area_added;
 }
 
+/// Each shell (edge-connected triangles) oriented consistently with its first triangle, breadth
+/// first, deterministic; the triangles that had to flip marked in `flipped`.
+std::vector<std::vector<int>> orient_shells(const TriMesh& mesh, const std::vector<std::vector<Neighbour>>& next,
+                                            std::vector<char>& flipped) {
+  const std::size_t n = next.size();
+  std::vector<int> shell_of(n, -1);
+  flipped.assign(n, 0);
+  std::vector<std::vector<int>> shells;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (shell_of[seed] >= 0) continue;
+    const int id = static_cast<int>(shells.size());
+    std::vector<int>& members = shells.emplace_back();
+    shell_of[seed] = id;
+    members.push_back(static_cast<int>(seed));
+    for (std::size_t head = 0; head < members.size(); ++head) {
+      const int t = members[head];
+      for (const Neighbour& nb : next[static_cast<std::size_t>(t)]) {
+        const char want = static_cast<char>(flipped[static_cast<std::size_t>(t)] ^ nb.same_direction);
+        auto& other = shell_of[static_cast<std::size_t>(nb.triangle)];
+        if (other < 0) {
+          other = id;
+          flipped[static_cast<std::size_t>(nb.triangle)] = want;
+          members.push_back(nb.triangle);
+        } else {
+          BP_CHECK(
+              flipped[static_cast<std::size_t>(nb.triangle)] == want, input,
+              "non-orientable surface (like a Moebius strip) near " << exact_point_text(mesh.corner(nb.triangle, 0)));
+        }
+      }
+    }
+  }
+  return shells;
+}
+
+/// Keeps the majority orientation of each shell, so that the count names the few odd triangles.
+std::size_t flip_minorities(TriMesh& mesh, const std::vector<std::vector<int>>& shells,
+                            const std::vector<char>& flipped) {
+  std::size_t count = 0;
+  for (const auto& members : shells) {
+    std::size_t odd = 0;
+    for (int t : members) odd += flipped[static_cast<std::size_t>(t)];
+    const bool invert_choice = odd * 2 > members.size();
+    for (int t : members)
+      if (flipped[static_cast<std::size_t>(t)] != invert_choice) flip(mesh, t), ++count;
+  }
+  return count;
+}
+
+/// Outward orientation: a shell nested in an odd number of others bounds a cavity and faces
+/// inward. True if some shell was turned inside out.
+bool face_shells_outward(TriMesh& mesh, const std::vector<std::vector<int>>& shells) {
+  std::vector<Box3> shell_box(shells.size());
+  std::vector<double> shell_volume(shells.size(), 0.0);
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    for (int t : shells[s])
+      for (int k = 0; k < 3; ++k) shell_box[s].extend(mesh.corner(t, k));
+    // about a point of the shell: about the origin, a 4 µm box 2 cm out sums terms of 10⁻¹⁵ to its
+    // 10⁻¹⁶ volume, and its sign is noise (found by the pipeline property test)
+    const Eigen::Vector3d r = shell_box[s].center();
+    for (int t : shells[s])
+      shell_volume[s] += (mesh.corner(t, 0) - r).dot((mesh.corner(t, 1) - r).cross(mesh.corner(t, 2) - r)) / 6.0;
+  }
+  bool reversed = false;
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    const Eigen::Vector3d probe = mesh.corner(shells[s].front(), 0);
+    int depth = 0;
+    for (std::size_t o = 0; o < shells.size(); ++o)
+      if (o != s && shell_box[o].contains(probe) && std::abs(winding_number(mesh, shells[o], probe)) > 0.5) ++depth;
+    const bool want_positive = depth % 2 == 0;
+    if ((shell_volume[s] > 0) != want_positive) {
+      for (int t : shells[s]) flip(mesh, t);
+      reversed = true;
+    }
+  }
+  return reversed;
+}
+
 }  // namespace
 
 RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
@@ -243,76 +320,11 @@ RepairReport repair_mesh(TriMesh& mesh, const RepairOptions& options) {
   BP_CHECK(mesh.triangle_count() > 0, input, "empty mesh: every triangle is degenerate");
   close_boundary(mesh, weld_distance, options, report);
 
-  const auto next = adjacency(mesh, report.degenerate_dropped);
-  const auto n = static_cast<std::size_t>(mesh.triangle_count());
-
-  // Orient each shell consistently with its first triangle (breadth first, deterministic).
-  std::vector<int> shell_of(n, -1);
-  std::vector<char> flipped(n, 0);
-  std::vector<std::vector<int>> shells;
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    if (shell_of[seed] >= 0) continue;
-    const int id = static_cast<int>(shells.size());
-    shells.emplace_back();
-    std::vector<int>& members = shells.back();
-    shell_of[seed] = id;
-    members.push_back(static_cast<int>(seed));
-    for (std::size_t head = 0; head < members.size(); ++head) {
-      const int t = members[head];
-      for (const Neighbour& nb : next[static_cast<std::size_t>(t)]) {
-        const char want = static_cast<char>(flipped[static_cast<std::size_t>(t)] ^ nb.same_direction);
-        auto& other = shell_of[static_cast<std::size_t>(nb.triangle)];
-        if (other < 0) {
-          other = id;
-          flipped[static_cast<std::size_t>(nb.triangle)] = want;
-          members.push_back(nb.triangle);
-        } else {
-          BP_CHECK(
-              flipped[static_cast<std::size_t>(nb.triangle)] == want, input,
-              "non-orientable surface (like a Moebius strip) near " << exact_point_text(mesh.corner(nb.triangle, 0)));
-        }
-      }
-    }
-  }
-  // Keep the majority orientation of each shell so the count names the few odd triangles.
-  for (const auto& members : shells) {
-    std::size_t odd = 0;
-    for (int t : members) odd += flipped[static_cast<std::size_t>(t)];
-    const bool invert_choice = odd * 2 > members.size();
-    for (int t : members) {
-      if (flipped[static_cast<std::size_t>(t)] != invert_choice) {
-        flip(mesh, t);
-        ++report.flipped_triangles;
-      }
-    }
-  }
+  std::vector<char> flipped;
+  const std::vector<std::vector<int>> shells = orient_shells(mesh, adjacency(mesh, report.degenerate_dropped), flipped);
+  report.flipped_triangles = flip_minorities(mesh, shells, flipped);
   report.shells = shells.size();
-
-  // Outward orientation: a shell nested in an odd number of others bounds a cavity and faces inward.
-  std::vector<Box3> shell_box(shells.size());
-  std::vector<double> shell_volume(shells.size(), 0.0);
-  for (std::size_t s = 0; s < shells.size(); ++s) {
-    for (int t : shells[s])
-      for (int k = 0; k < 3; ++k) shell_box[s].extend(mesh.corner(t, k));
-    // about a point of the shell: about the origin, a 4 µm box 2 cm out sums terms of 10⁻¹⁵ to its
-    // 10⁻¹⁶ volume, and its sign is noise (found by the pipeline property test)
-    const Eigen::Vector3d r = shell_box[s].center();
-    for (int t : shells[s])
-      shell_volume[s] += (mesh.corner(t, 0) - r).dot((mesh.corner(t, 1) - r).cross(mesh.corner(t, 2) - r)) / 6.0;
-  }
-  std::size_t reversed = 0;
-  for (std::size_t s = 0; s < shells.size(); ++s) {
-    const Eigen::Vector3d probe = mesh.corner(shells[s].front(), 0);
-    int depth = 0;
-    for (std::size_t o = 0; o < shells.size(); ++o)
-      if (o != s && shell_box[o].contains(probe) && std::abs(winding_number(mesh, shells[o], probe)) > 0.5) ++depth;
-    const bool want_positive = depth % 2 == 0;
-    if ((shell_volume[s] > 0) != want_positive) {
-      for (int t : shells[s]) flip(mesh, t);
-      ++reversed;
-    }
-  }
-  report.inverted = reversed > 0;
+  report.inverted = face_shells_outward(mesh, shells);
   return report;
 }
 
