@@ -130,6 +130,74 @@ double fit_axis(const std::vector<SurfaceSample>& samples, const Eigen::Vector3d
   return scale > 0 ? std::max(0.0, se.eigenvalues()[0]) / scale : 1.0;
 }
 
+/// The surface of each part inside the other, sampled over their boxes' overlap, with normals from
+/// a into b, and the moments the classification reads.
+struct SharedSurface {
+  std::vector<SurfaceSample> inside;
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
+  double area = 0;
+};
+
+/// The samples of `surface` (side 0: a, 1: b) inside `other`. Each is tested a little inside its
+/// own part, so that a face touching the other part's face (a bolt head under a nut) does not count
+/// as inside it; a face truly inside stays inside.
+void add_inside(const TriMesh& surface, const TriMesh& other_mesh, int side, const Box3& common, SharedSurface& out) {
+  const InsideTest other(other_mesh);
+  std::vector<std::pair<Eigen::Index, Eigen::Vector3d>> points;
+  std::vector<double> weights;
+  detail::sample_surface_in_box(surface, common, common.sizes().maxCoeff() / 96,
+                                [&](Eigen::Index t, const Eigen::Vector3d& p, double w) {
+                                  points.emplace_back(t, p);
+                                  weights.push_back(w);
+                                });
+  const double inset = 1e-4 * common.sizes().maxCoeff();
+  std::vector<char> in(points.size(), 0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(points.size()); ++k) {
+    const auto& [t, p] = points[static_cast<std::size_t>(k)];
+    in[static_cast<std::size_t>(k)] = other.inside(p - inset * surface.unit_normal(t));
+  }
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!in[k]) continue;
+    const Eigen::Vector3d n = (side == 0 ? 1.0 : -1.0) * surface.unit_normal(points[k].first);
+    out.inside.push_back({points[k].second, n, weights[k]});
+    out.scatter += weights[k] * n * n.transpose();
+    out.normal_sum += weights[k] * n;
+    out.centroid += weights[k] * points[k].second;
+    out.area += weights[k];
+  }
+}
+
+/// The joint's kind and axis from the shared surface: planar where the normals agree, else
+/// around the axis they fit (a thread where the flanks slant, a press fit where the faces run along
+/// it); false (with the reason) where no axis explains them.
+bool classify_shape(const SharedSurface& shared, const InterferenceOptions& options, InterferenceShape& out) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(shared.scatter / shared.area);
+  if (eigen.eigenvalues()[2] >= options.plane_min) {
+    out.joint.kind = JointKind::planar;
+    out.joint.axis = eigen.eigenvectors().col(2);
+    if (out.joint.axis.dot(shared.normal_sum) < 0) out.joint.axis = -out.joint.axis;
+    return true;
+  }
+  Eigen::Vector3d axis;
+  const double residual = fit_axis(shared.inside, out.joint.point, axis, out.joint.point);
+  if (residual > options.axis_residual_max) {
+    out.reason =
+        "the surfaces inside each other face neither around one axis nor across one plane (axis fit residual " +
+        text(residual) + ")";
+    return false;
+  }
+  Eigen::Index big;
+  axis.cwiseAbs().maxCoeff(&big);
+  if (axis[big] < 0) axis = -axis;
+  out.joint.axis = axis;
+  // slanted flanks (n · axis away from 0) make a thread; faces parallel to the axis a press fit
+  out.joint.kind =
+      axis.dot(shared.scatter * axis) / shared.area >= options.thread_min ? JointKind::thread : JointKind::press_fit;
+  return true;
+}
+
 }  // namespace
 
 const char* joint_kind_name(JointKind kind) {
@@ -160,75 +228,24 @@ InterferenceShape classify_interference(const TriMesh& a, const TriMesh& b, doub
     return out;
   }
 
-  // the surface of each part inside the other, with normals from a into b
   const Box3 common = ma.bounds.intersection(mb.bounds);
-  const double h = common.sizes().maxCoeff() / 96;
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
-  double area = 0;
-  std::vector<SurfaceSample> inside;
-  for (int side = 0; side < 2; ++side) {
-    const TriMesh& surface = side == 0 ? a : b;
-    const InsideTest other(side == 0 ? b : a);
-    std::vector<std::pair<Eigen::Index, Eigen::Vector3d>> points;
-    std::vector<double> weights;
-    detail::sample_surface_in_box(surface, common, h, [&](Eigen::Index t, const Eigen::Vector3d& p, double w) {
-      points.emplace_back(t, p);
-      weights.push_back(w);
-    });
-    // Each sample is tested a little inside its own part, so that a face touching the other part's
-    // face (a bolt head under a nut) does not count as inside it; a face truly inside stays inside.
-    const double inset = 1e-4 * common.sizes().maxCoeff();
-    std::vector<char> in(points.size(), 0);
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(points.size()); ++k) {
-      const auto& [t, p] = points[static_cast<std::size_t>(k)];
-      in[static_cast<std::size_t>(k)] = other.inside(p - inset * surface.unit_normal(t));
-    }
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      if (!in[k]) continue;
-      const Eigen::Vector3d n = (side == 0 ? 1.0 : -1.0) * surface.unit_normal(points[k].first);
-      inside.push_back({points[k].second, n, weights[k]});
-      scatter += weights[k] * n * n.transpose();
-      normal_sum += weights[k] * n;
-      centroid += weights[k] * points[k].second;
-      area += weights[k];
-    }
-  }
-  if (!(area > 0)) {
+  SharedSurface shared;
+  add_inside(a, b, 0, common, shared);
+  add_inside(b, a, 1, common, shared);
+  if (!(shared.area > 0)) {
     out.reason = "no surface of either lies inside the other";
     return out;
   }
-  out.joint.area = area;
-  out.joint.depth = 2 * volume / area;
-  out.joint.point = centroid / area;
+  out.joint.area = shared.area;
+  out.joint.depth = 2 * volume / shared.area;
+  out.joint.point = shared.centroid / shared.area;
   if (out.joint.depth > options.max_depth_relative * smaller_diagonal) {
     out.reason = "the layer they share is " + text(out.joint.depth) + " " + unit_name + " thick, " +
                  text(100 * out.joint.depth / smaller_diagonal) + "% of the smaller part's size (a fit is at most " +
                  text(100 * options.max_depth_relative) + "%)";
     return out;
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter / area);
-  if (eigen.eigenvalues()[2] >= options.plane_min) {
-    out.joint.kind = JointKind::planar;
-    out.joint.axis = eigen.eigenvectors().col(2);
-    if (out.joint.axis.dot(normal_sum) < 0) out.joint.axis = -out.joint.axis;
-  } else {
-    Eigen::Vector3d axis;
-    const double residual = fit_axis(inside, out.joint.point, axis, out.joint.point);
-    if (residual > options.axis_residual_max) {
-      out.reason =
-          "the surfaces inside each other face neither around one axis nor across one plane (axis fit residual " +
-          text(residual) + ")";
-      return out;
-    }
-    Eigen::Index big;
-    axis.cwiseAbs().maxCoeff(&big);
-    if (axis[big] < 0) axis = -axis;
-    out.joint.axis = axis;
-    // slanted flanks (n · axis away from 0) make a thread; faces parallel to the axis a press fit
-    out.joint.kind = axis.dot(scatter * axis) / area >= options.thread_min ? JointKind::thread : JointKind::press_fit;
-  }
+  if (!classify_shape(shared, options, out)) return out;
   out.fit = true;
   return out;
 }
