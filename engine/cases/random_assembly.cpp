@@ -145,6 +145,56 @@ struct RandomAssemblyBuilder {
     return {b.min().x() + u * b.sizes().x() - s * d.x(), b.min().y() + v * b.sizes().y() - t * d.y()};
   }
 
+  /// A pin in j's hole: face to face (the hole's own polygon) or with clearance, inside the circle
+  /// the hole's polygon is drawn around (its edges lie in by cos(π/n)); standing on the hole's
+  /// floor. On top of j where j has no hole.
+  void place_nested(int j, double size, const RandomPart& rp) {
+    const Solid& host = solids[static_cast<std::size_t>(j)];
+    if (!host.has_hole) return place(Arrangement::on_top, j, size);
+    const Box3 b = host.box;
+    const bool fit = c.chance(128);
+    const double inner = host.hole_radius * std::cos(kPi / host.hole_segments);
+    const double r = fit ? host.hole_radius : inner * c.uniform(0.4, 0.95);
+    const int segments = fit ? host.hole_segments : 6 + c.below(27);
+    const double depth = b.max().z() - host.hole_floor;
+    const double height = depth * c.uniform(0.3, 2.0);
+    const Eigen::Vector2d centre =
+        fit ? host.hole_centre : host.hole_centre + (inner - r) * c.uniform(0, 1) * Eigen::Vector2d(1, 0);
+    add(finish("pin", make_cylinder({centre.x(), centre.y(), host.hole_floor}, r, height, segments)), rp);
+  }
+
+  /// A shell apart from j (box b), and its content: filling the cavity, or resting on its floor.
+  void place_sealed(const Box3& b, const Eigen::Vector3d& d, int j, double size) {
+    const double wall = size * c.uniform(0.05, 0.3);
+    const Eigen::Vector3d lo(b.max().x() + size * c.log_uniform(0.01, 1), b.min().y(), 0);
+    const Eigen::Vector3d hi = lo + d + Eigen::Vector3d::Constant(2 * wall);
+    TriMesh shell = make_box(lo, hi);
+    TriMesh cavity = make_box(lo + Eigen::Vector3d::Constant(wall), hi - Eigen::Vector3d::Constant(wall));
+    cavity.triangles.col(1).swap(cavity.triangles.col(2));  // a cavity's faces point into it
+    append(shell, cavity);
+    if (!add(finish("shell", shell), {Arrangement::apart, j})) return;
+    const int host = static_cast<int>(solids.size()) - 1;
+    const Eigen::Vector3d inner_lo = lo + Eigen::Vector3d::Constant(wall);
+    const Eigen::Vector3d inner = c.chance(128) ? d
+                                                : Eigen::Vector3d(d.cwiseProduct(Eigen::Vector3d(
+                                                      c.uniform(0.3, 0.9), c.uniform(0.3, 0.9), c.uniform(0.3, 0.9))));
+    add(finish("content", make_box(inner_lo, inner_lo + inner)), {Arrangement::sealed, host});
+  }
+
+  /// A copy of j in place, or moved by a hair (up to 1% of its size).
+  void place_copy(int j, const RandomPart& rp) {
+    Solid copy = solids[static_cast<std::size_t>(j)];
+    if (c.chance(128)) {
+      const Eigen::Vector3d shift = copy.box.sizes().maxCoeff() * c.log_uniform(1e-7, 1e-2) *
+                                    Eigen::Vector3d(c.uniform(-1, 1), c.uniform(-1, 1), c.uniform(-1, 1));
+      copy.mesh.vertices.rowwise() += shift.transpose();
+      copy.box = bounds_of(copy.mesh);
+    }
+    copy.shape = "copy";
+    copy.has_hole = false;
+    add(std::move(copy), rp);
+  }
+
   void place(Arrangement how, int j, double size) {
     const Box3 b = solids[static_cast<std::size_t>(j)].box;
     const Eigen::Vector3d d = extents(c, size);
@@ -175,54 +225,15 @@ struct RandomAssemblyBuilder {
         add_free(random_solid(c, {b.max().x() + gap, b.min().y() + c.unit() * b.sizes().y()}, floor, d), rp);
         break;
       }
-      case Arrangement::nested: {
-        const Solid& host = solids[static_cast<std::size_t>(j)];
-        if (!host.has_hole) return place(Arrangement::on_top, j, size);
-        // face to face (the hole's own polygon) or with clearance, inside the circle the hole's
-        // polygon is drawn around (its edges lie in by cos(π/n)); standing on the hole's floor
-        const bool fit = c.chance(128);
-        const double inner = host.hole_radius * std::cos(kPi / host.hole_segments);
-        const double r = fit ? host.hole_radius : inner * c.uniform(0.4, 0.95);
-        const int segments = fit ? host.hole_segments : 6 + c.below(27);
-        const double depth = b.max().z() - host.hole_floor;
-        const double height = depth * c.uniform(0.3, 2.0);
-        const Eigen::Vector2d centre =
-            fit ? host.hole_centre : host.hole_centre + (inner - r) * c.uniform(0, 1) * Eigen::Vector2d(1, 0);
-        add(finish("pin", make_cylinder({centre.x(), centre.y(), host.hole_floor}, r, height, segments)), rp);
+      case Arrangement::nested:
+        place_nested(j, size, rp);
         break;
-      }
-      case Arrangement::sealed: {
-        // a shell apart from j, and its content: filling the cavity, or resting on its floor
-        const double wall = size * c.uniform(0.05, 0.3);
-        const Eigen::Vector3d lo(b.max().x() + size * c.log_uniform(0.01, 1), b.min().y(), floor);
-        const Eigen::Vector3d hi = lo + d + Eigen::Vector3d::Constant(2 * wall);
-        TriMesh shell = make_box(lo, hi);
-        TriMesh cavity = make_box(lo + Eigen::Vector3d::Constant(wall), hi - Eigen::Vector3d::Constant(wall));
-        cavity.triangles.col(1).swap(cavity.triangles.col(2));  // a cavity's faces point into it
-        append(shell, cavity);
-        if (!add(finish("shell", shell), {Arrangement::apart, j})) return;
-        const int host = static_cast<int>(solids.size()) - 1;
-        const Eigen::Vector3d inner_lo = lo + Eigen::Vector3d::Constant(wall);
-        const Eigen::Vector3d inner = c.chance(128)
-                                          ? d
-                                          : Eigen::Vector3d(d.cwiseProduct(Eigen::Vector3d(
-                                                c.uniform(0.3, 0.9), c.uniform(0.3, 0.9), c.uniform(0.3, 0.9))));
-        add(finish("content", make_box(inner_lo, inner_lo + inner)), {Arrangement::sealed, host});
+      case Arrangement::sealed:
+        place_sealed(b, d, j, size);
         break;
-      }
-      case Arrangement::coincident: {
-        Solid copy = solids[static_cast<std::size_t>(j)];
-        if (c.chance(128)) {
-          const Eigen::Vector3d shift = copy.box.sizes().maxCoeff() * c.log_uniform(1e-7, 1e-2) *
-                                        Eigen::Vector3d(c.uniform(-1, 1), c.uniform(-1, 1), c.uniform(-1, 1));
-          copy.mesh.vertices.rowwise() += shift.transpose();
-          copy.box = bounds_of(copy.mesh);
-        }
-        copy.shape = "copy";
-        copy.has_hole = false;
-        add(std::move(copy), rp);
+      case Arrangement::coincident:
+        place_copy(j, rp);
         break;
-      }
       case Arrangement::first:
         break;
     }
