@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,17 @@ void add_load_options(CLI::App& app, LoadOptions& options);
 
 /// --resolution R, --memory-budget SIZE (e.g. 512M, 4G).
 void add_voxel_options(CLI::App& app, VoxelOptions& options);
+
+/// What every command that loads an assembly ends with: the loading, thread and report options
+/// (progress.hpp's add_report_options), and the command registered to run `run(*options)` when it
+/// is chosen. `Options` has members load, threads and report.
+template <class Options, class Run>
+void finish_command(CLI::App& app, Commands& commands, const std::shared_ptr<Options>& options, Run run) {
+  add_load_options(app, options->load);
+  add_thread_options(app, options->threads);
+  add_report_options(app, options->report);
+  commands.push_back({&app, [options, run] { return run(*options); }});
+}
 
 /// Parses a byte count with an optional K/M/G/T suffix (powers of 1024; "B"/"iB" accepted).
 std::size_t parse_size(const std::string& text);

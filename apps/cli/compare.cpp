@@ -189,10 +189,7 @@ void add_compare_command(CLI::App& root, Commands& commands) {
   app->add_flag("--lookahead", options->lookahead, "the default blocking reduction with --lookahead");
   add_engine_option(*app, options->engine);
   add_voxel_options(*app, options->voxel);
-  add_load_options(*app, options->load);
-  add_thread_options(*app, options->threads);
-  add_report_options(*app, options->report);
-  commands.push_back({app, [options] { return run(*options); }});
+  finish_command(*app, commands, options, [](const auto& o) { return run(o); });
 }
 
 }  // namespace blockplan::cli

@@ -108,10 +108,7 @@ void add_contacts_command(CLI::App& root, Commands& commands) {
   app->add_option("--cluster-angle", options->contact.cluster_angle_deg,
                   "normals within this many degrees form one cluster")
       ->check(CLI::Range(0.01, 45.0));
-  add_load_options(*app, options->load);
-  add_thread_options(*app, options->threads);
-  add_report_options(*app, options->report);
-  commands.push_back({app, [options] { return run(*options); }});
+  finish_command(*app, commands, options, [](const auto& o) { return run(o); });
 }
 
 }  // namespace blockplan::cli

@@ -95,10 +95,7 @@ void add_dig_command(CLI::App& root, Commands& commands) {
       ->check(CLI::IsMember({"all", "base"}));
   app->add_option("--csv", options->csv, "write the matrix: a header of part names, then one row per part");
   add_voxel_options(*app, options->voxel);
-  add_load_options(*app, options->load);
-  add_thread_options(*app, options->threads);
-  add_report_options(*app, options->report);
-  commands.push_back({app, [options] { return run(*options); }});
+  finish_command(*app, commands, options, [](const auto& o) { return run(o); });
 }
 
 }  // namespace blockplan::cli

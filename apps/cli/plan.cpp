@@ -142,10 +142,7 @@ void add_plan_command(CLI::App& root, Commands& commands) {
       ->check(CLI::NonNegativeNumber);
   add_voxel_options(*app, options->engine_options.voxel);
   add_stability_option(*app, options->plan.removal);
-  add_load_options(*app, options->load);
-  add_thread_options(*app, options->threads);
-  add_report_options(*app, options->report);
-  commands.push_back({app, [options] { return run(*options); }});
+  finish_command(*app, commands, options, [](const auto& o) { return run(o); });
 }
 
 }  // namespace blockplan::cli

@@ -134,10 +134,7 @@ void add_removable_command(CLI::App& root, Commands& commands) {
   app->add_flag("--no-reorient", options->no_reorient, "never turn the subassembly over when only the floor blocks");
   app->add_flag("--json", options->json, "machine-readable output");
   add_voxel_options(*app, options->voxel);
-  add_load_options(*app, options->load);
-  add_thread_options(*app, options->threads);
-  add_report_options(*app, options->report);
-  commands.push_back({app, [options] { return run(*options); }});
+  finish_command(*app, commands, options, [](const auto& o) { return run(o); });
 }
 
 }  // namespace blockplan::cli

@@ -170,10 +170,7 @@ void add_render_commands(CLI::App& root, Commands& commands) {
   app->add_option("PLAN", options->plan, "plan.json written by blockplan plan")->required();
   app->add_option("--out,-o", options->out, "directory for the PNG files (created)")->required();
   app->add_option("--size", options->size, "picture size in pixels, WIDTHxHEIGHT (default 1024x768)");
-  add_load_options(*app, options->load);
-  add_thread_options(*app, options->threads);
-  add_report_options(*app, options->report);
-  commands.push_back({app, [options] { return run_render(*options); }});
+  finish_command(*app, commands, options, [](const auto& o) { return run_render(o); });
 
   auto cone = std::make_shared<RenderCliOptions>();
   CLI::App* cone_app =

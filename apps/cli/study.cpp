@@ -205,10 +205,7 @@ void add_study_command(CLI::App& root, Commands& commands) {
   app->add_option("--jsonl", options->jsonl, "write one JSON line per run (for --merge) instead of the table");
   app->add_option("--merge", options->merge, "rebuild the table (and plot) from --jsonl files")->expected(1, 1 << 20);
   app->add_option("--directions", options->plan.directions, "DIG directions per cone")->check(CLI::Range(1, 100000));
-  add_load_options(*app, options->load);
-  add_thread_options(*app, options->threads);
-  add_report_options(*app, options->report);
-  commands.push_back({app, [options] { return run(*options); }});
+  finish_command(*app, commands, options, [](const auto& o) { return run(o); });
 }
 
 }  // namespace blockplan::cli

@@ -76,10 +76,7 @@ void add_verify_command(CLI::App& root, Commands& commands) {
   add_assembly_argument(*app, options->assembly);
   app->add_option("PLAN", options->plan, "plan.json written by blockplan plan")->required();
   add_stability_option(*app, options->removal);
-  add_load_options(*app, options->load);
-  add_thread_options(*app, options->threads);
-  add_report_options(*app, options->report);
-  commands.push_back({app, [options] { return run(*options); }});
+  finish_command(*app, commands, options, [](const auto& o) { return run(o); });
 }
 
 }  // namespace blockplan::cli

@@ -65,10 +65,7 @@ void add_voxelize_command(CLI::App& root, Commands& commands) {
   add_assembly_argument(*app, options->assembly);
   app->add_option("--out,-o", options->out, "output directory for <part>.bt and scene.ot")->required();
   add_voxel_options(*app, options->voxel);
-  add_load_options(*app, options->load);
-  add_thread_options(*app, options->threads);
-  add_report_options(*app, options->report);
-  commands.push_back({app, [options] { return run(*options); }});
+  finish_command(*app, commands, options, [](const auto& o) { return run(o); });
 }
 
 }  // namespace blockplan::cli
