@@ -13,28 +13,12 @@
 #include <vector>
 
 #include "../embree/embree_mesh.hpp"
+#include "../embree/embree_trace.hpp"
 #include "../mesh/surface_samples.hpp"
 #include "blockplan/error.hpp"
 
 namespace blockplan {
 namespace {
-
-struct CountingContext {
-  RTCIntersectContext context;  // first member: Embree passes this pointer back to the filter
-  const TriMesh* mesh;
-  Eigen::Vector3d direction;
-  std::vector<std::pair<float, int>>* crossings;  // (t, +1 leaving / −1 entering)
-};
-
-void count_crossing(const RTCFilterFunctionNArguments* args) {
-  auto* c = reinterpret_cast<const CountingContext*>(args->context);
-  const unsigned prim = RTCHitN_primID(args->hit, args->N, 0);
-  const Eigen::Vector3d n =
-      (c->mesh->corner(prim, 1) - c->mesh->corner(prim, 0)).cross(c->mesh->corner(prim, 2) - c->mesh->corner(prim, 0));
-  const double facing = n.dot(c->direction);
-  if (facing != 0) c->crossings->push_back({RTCRayN_tfar(args->ray, args->N, 0), facing > 0 ? +1 : -1});
-  args->valid[0] = 0;
-}
 
 /// Inside or outside one closed mesh, by the winding of a ray's crossings.
 class InsideTest {
@@ -58,23 +42,25 @@ class InsideTest {
   bool inside(const Eigen::Vector3d& p) const {
     // skew, so that rays from a lattice of samples do not run along edges
     static const Eigen::Vector3d u = Eigen::Vector3d(0.5773, 0.5801, 0.5749).normalized();
-    std::vector<std::pair<float, int>> crossings;
-    CountingContext c;
+    std::vector<detail::RayCrossing> crossings;
+    detail::CrossingContext c;
     rtcInitIntersectContext(&c.context);
-    c.context.filter = count_crossing;
+    c.context.filter = detail::record_crossing;
     c.mesh = &mesh_;
     c.direction = u;
-    c.crossings = &crossings;
+    c.hits = &crossings;
     RTCRayHit rh = detail::embree_ray(p, u, std::numeric_limits<float>::infinity());
     rtcIntersect1(scene_, &c.context, &rh);
-    std::sort(crossings.begin(), crossings.end());
+    std::sort(crossings.begin(), crossings.end(), [](const detail::RayCrossing& x, const detail::RayCrossing& y) {
+      return x.t != y.t ? x.t < y.t : x.entering > y.entering;  // entering first, as the winding reads them
+    });
     int winding = 0;
     for (std::size_t k = 0; k < crossings.size(); ++k) {
       // an edge hit twice reports one crossing twice
-      if (k > 0 && crossings[k].second == crossings[k - 1].second &&
-          std::abs(crossings[k].first - crossings[k - 1].first) <= 1e-6f * (1 + crossings[k].first))
+      if (k > 0 && crossings[k].entering == crossings[k - 1].entering &&
+          std::abs(crossings[k].t - crossings[k - 1].t) <= 1e-6f * (1 + crossings[k].t))
         continue;
-      winding += crossings[k].second;
+      winding -= crossings[k].entering;
     }
     return winding > 0;  // more leaving than entering on the way out: started inside
   }

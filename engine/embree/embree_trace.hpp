@@ -23,17 +23,19 @@ struct RayCrossing {
 };
 
 struct CrossingContext {
-  RTCIntersectContext context;  // first member: Embree passes this pointer back to the filter
-  const Assembly* assembly;
+  RTCIntersectContext context;         // first member: Embree passes this pointer back to the filter
+  const Assembly* assembly = nullptr;  ///< geometry id = part index
+  const TriMesh* mesh = nullptr;       ///< or one mesh, geometry id 0
   Eigen::Vector3d direction;
   std::vector<RayCrossing>* hits;
 };
 
+/// The context filter that records every crossing and rejects it, so that the traversal goes on.
 inline void record_crossing(const RTCFilterFunctionNArguments* args) {
   auto* c = reinterpret_cast<const CrossingContext*>(args->context);
   const unsigned part = RTCHitN_geomID(args->hit, args->N, 0);
   const unsigned prim = RTCHitN_primID(args->hit, args->N, 0);
-  const TriMesh& mesh = c->assembly->parts[part].mesh;
+  const TriMesh& mesh = c->mesh ? *c->mesh : c->assembly->parts[part].mesh;
   const Eigen::Vector3d n =
       (mesh.corner(prim, 1) - mesh.corner(prim, 0)).cross(mesh.corner(prim, 2) - mesh.corner(prim, 0));
   const double facing = n.dot(c->direction);

@@ -8,6 +8,17 @@ Box3 bounds_of(const TriMesh& mesh) {
   return box;
 }
 
+TriMesh TriMesh::from_lists(const std::vector<Eigen::Vector3d>& points,
+                            const std::vector<std::array<int, 3>>& triangles) {
+  TriMesh m;
+  m.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t v = 0; v < points.size(); ++v) m.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
+  m.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    m.triangles.row(static_cast<Eigen::Index>(t)) << triangles[t][0], triangles[t][1], triangles[t][2];
+  return m;
+}
+
 MassProperties mass_properties(const TriMesh& mesh) {
   MassProperties out;
   out.bounds = bounds_of(mesh);

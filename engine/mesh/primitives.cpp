@@ -88,13 +88,7 @@ TriMesh make_cell_solid(const std::vector<double>& xs, const std::vector<double>
         if (!cell(i, j, k + 1))
           quad(vertex(i, j, k + 1), vertex(i + 1, j, k + 1), vertex(i + 1, j + 1, k + 1), vertex(i, j + 1, k + 1));
       }
-  TriMesh m;
-  m.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t v = 0; v < points.size(); ++v) m.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
-  m.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
-  for (std::size_t t = 0; t < tris.size(); ++t)
-    m.triangles.row(static_cast<Eigen::Index>(t)) << tris[t][0], tris[t][1], tris[t][2];
-  return m;
+  return TriMesh::from_lists(points, tris);
 }
 
 TriMesh make_lathe(const Eigen::Vector3d& base, const Polygon2& profile, int segments) {
@@ -115,21 +109,16 @@ TriMesh make_lathe(const Eigen::Vector3d& base, const Polygon2& profile, int seg
     }
   }
   auto at = [&](std::size_t i, int k) { return profile[i].x() == 0 ? first[i] : first[i] + k % segments; };
-  std::vector<Eigen::Vector3i> triangles;
+  std::vector<std::array<int, 3>> triangles;
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const std::size_t j = (i + 1) % profile.size();
     if (profile[i].x() == 0 && profile[j].x() == 0) continue;  // along the axis
     for (int k = 0; k < segments; ++k) {
-      if (profile[i].x() != 0) triangles.emplace_back(at(i, k), at(j, k), at(i, k + 1));
-      if (profile[j].x() != 0) triangles.emplace_back(at(j, k), at(j, k + 1), at(i, k + 1));
+      if (profile[i].x() != 0) triangles.push_back({at(i, k), at(j, k), at(i, k + 1)});
+      if (profile[j].x() != 0) triangles.push_back({at(j, k), at(j, k + 1), at(i, k + 1)});
     }
   }
-  TriMesh m;
-  m.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t v = 0; v < points.size(); ++v) m.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
-  m.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    m.triangles.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
+  TriMesh m = TriMesh::from_lists(points, triangles);
   if (mass_properties(m).volume < 0)
     for (Eigen::Index t = 0; t < m.triangle_count(); ++t) std::swap(m.triangles(t, 1), m.triangles(t, 2));
   return m;

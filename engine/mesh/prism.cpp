@@ -126,7 +126,6 @@ TriMesh make_prism(const Polygon2& outer_in, const std::vector<PrismHole>& holes
     BP_CHECK(h.z_from >= z0 && h.z_to <= z1 && h.z_to > h.z_from && (h.z_from == z0 || h.z_to == z1), usage,
              "a prism hole must span part of [z0, z1] and reach the top or the bottom");
   }
-  TriMesh m;
   std::vector<Eigen::Vector3d> points;
   std::vector<std::array<int, 3>> tris;
   auto ring = [&](const Polygon2& poly, double z) {
@@ -171,12 +170,7 @@ TriMesh make_prism(const Polygon2& outer_in, const std::vector<PrismHole>& holes
     if (ceiling)
       for (auto t : triangulate({&holes[h].polygon}, {hole_top[h]})) tris.push_back({t[0], t[2], t[1]});
   }
-  m.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t v = 0; v < points.size(); ++v) m.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
-  m.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
-  for (std::size_t t = 0; t < tris.size(); ++t)
-    m.triangles.row(static_cast<Eigen::Index>(t)) << tris[t][0], tris[t][1], tris[t][2];
-  return m;
+  return TriMesh::from_lists(points, tris);
 }
 
 }  // namespace blockplan

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <vector>
 
 namespace blockplan {
 
@@ -17,6 +19,10 @@ using Box3 = Eigen::AlignedBox3d;
 struct TriMesh {
   Vertices vertices;
   Triangles triangles;
+
+  /// The mesh of these points and triangles (corner indices into `points`), as generators build them.
+  static TriMesh from_lists(const std::vector<Eigen::Vector3d>& points,
+                            const std::vector<std::array<int, 3>>& triangles);
 
   Eigen::Index vertex_count() const { return vertices.rows(); }
   Eigen::Index triangle_count() const { return triangles.rows(); }
