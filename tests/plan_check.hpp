@@ -16,6 +16,14 @@
 
 namespace test {
 
+/// The whole pipeline's plan of `assembly` (plan_assembly) on one engine, with the planner's options.
+inline blockplan::Plan plan_on(const blockplan::Assembly& assembly, blockplan::EngineKind kind,
+                               const blockplan::PlanOptions& options = {}) {
+  blockplan::EngineOptions engine;
+  engine.kind = kind;
+  return blockplan::plan_assembly(assembly, options, engine);
+}
+
 /// Writes `plan` to `file` (plan.json), reads its steps back and replays them on `assembly` with
 /// `exact`; CHECKs that the replay accepts every step and that the sampled sweep agrees with each.
 /// Returns the verdict for further checks.

@@ -29,10 +29,8 @@ namespace {
 Plan plan_and_verify(const Case& c, EngineKind kind, bool lookahead = false) {
   const Assembly a = assembly_of(c);
   PlanOptions o;
-  EngineOptions o_engine;
-  o_engine.kind = kind;
   o.lookahead = lookahead;
-  const Plan plan = plan_assembly(a, o, o_engine);
+  const Plan plan = test::plan_on(a, kind, o);
   CAPTURE(c.name);
   CAPTURE(engine_name(kind));
   test::expect_plan_verifies(a, plan, test::scratch("plan_" + c.name + "_" + engine_name(kind)) / "plan.json");
@@ -386,10 +384,7 @@ TEST_CASE(
                     {{"plate", make_box({0, 0, 0}, {100, 100, 5})}, {"cube", make_box({40, 40, 25}, {60, 60, 45})}});
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(kind));
-    PlanOptions o;
-    EngineOptions o_engine;
-    o_engine.kind = kind;
-    const Plan single = plan_assembly(one, o, o_engine);
+    const Plan single = test::plan_on(one, kind);
     CHECK(single.steps.empty());
     CHECK(single.nodes.size() == 1);
     test::expect_plan_verifies(one, single, test::scratch(std::string("plan_one_") + engine_name(kind)) / "plan.json");
@@ -399,13 +394,13 @@ TEST_CASE(
     const Assembly speck = make_assembly(
         "speck", Units::mm,
         {{"plate", make_box({0, 0, 0}, {100, 100, 5})}, {"speck", make_box({50, 50, 5}, {50.001, 50.001, 5.001})}});
-    const Plan tiny = plan_assembly(speck, o, o_engine);
+    const Plan tiny = test::plan_on(speck, kind);
     CHECK(tiny.steps.size() == 1);
     CHECK(tiny.warnings.size() == (kind == EngineKind::voxel ? 1u : 0u));
     test::expect_plan_verifies(speck, tiny,
                                test::scratch(std::string("plan_speck_") + engine_name(kind)) / "plan.json");
 
-    const Plan apart = plan_assembly(floating, o, o_engine);
+    const Plan apart = test::plan_on(floating, kind);
     REQUIRE(apart.steps.size() == 1);
     REQUIRE(apart.steps[0].moving.size() == 1);
     CHECK(floating.parts[apart.steps[0].moving[0]].name == "cube");
@@ -417,10 +412,7 @@ TEST_CASE(
 TEST_CASE("plan text: the whole tree while it fits on a screen, beyond it a summary whose numbers are the tree's") {
   const Case c = generate({GeneratedKind::module_grid, 100, 1});
   const Assembly a = assembly_of(c);
-  PlanOptions o;
-  EngineOptions o_engine;
-  o_engine.kind = EngineKind::exact;
-  const Plan plan = plan_assembly(a, o, o_engine);
+  const Plan plan = test::plan_on(a, EngineKind::exact);
   const auto lines = [](const std::string& s) {
     return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
   };

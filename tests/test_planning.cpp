@@ -203,10 +203,7 @@ TEST_CASE("the pump: a shaft in its bore, screws in countersunk holes; both engi
   REQUIRE(a.parts.size() == 15);
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(engine));
-    PlanOptions po;
-    EngineOptions po_engine;
-    po_engine.kind = engine;
-    const Plan plan = plan_assembly(a, po, po_engine);
+    const Plan plan = test::plan_on(a, engine);
     CHECK(plan.steps.size() == 14);
     test::expect_plan_verifies(a, plan, test::scratch("pump") / "plan.json");
     // the shaft leaves along its bore, (0, −1, 0)
@@ -228,10 +225,7 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
                                     {"lid", make_box({-20, -20, 40}, {20, 20, 45})},
                                     {"board", make_box({-10, -10, 15}, {10, 10, 17})}});
   const auto board = static_cast<std::size_t>(a.find_part("board"));
-  PlanOptions po;
-  EngineOptions po_engine;
-  po_engine.kind = EngineKind::exact;
-  const Plan plan = plan_assembly(a, po, po_engine);
+  const Plan plan = test::plan_on(a, EngineKind::exact);
   REQUIRE(plan.warnings.size() == 1);
   CHECK(plan.warnings[0].kind == "unsupported");
   CHECK(plan.warnings[0].part == "board");
@@ -241,9 +235,10 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
   CHECK(plan.steps[1].moving == std::vector<std::size_t>{board});
   test::expect_plan_verifies(a, plan, test::scratch("housing") / "plan.json");
   // strict: the lid may not leave while the board floats, and the board cannot pass the lid
-  po.removal.stability = StabilityRule::strict;
-  po.stuck = StuckRule::fail;
-  CHECK_THROWS_WITH_AS(plan_assembly(a, po, po_engine),
+  PlanOptions strict;
+  strict.removal.stability = StabilityRule::strict;
+  strict.stuck = StuckRule::fail;
+  CHECK_THROWS_WITH_AS(test::plan_on(a, EngineKind::exact, strict),
                        doctest::Contains("{housing, lid, board}: 'board' is blocked along all"), StuckError);
   // the same on the command line: warned and planned, verified; --stability strict: exit 4
   const fs::path dir = test::scratch("housing-cli");
@@ -345,10 +340,7 @@ TEST_CASE("a shaft whose facets tilt both ways along its bore (a thread's crests
   // and it goes: up (down is the floor), on both engines, verified
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(engine));
-    PlanOptions po;
-    EngineOptions po_engine;
-    po_engine.kind = engine;
-    const Plan plan = plan_assembly(a, po, po_engine);
+    const Plan plan = test::plan_on(a, engine);
     REQUIRE(plan.steps.size() == 1);
     CHECK(plan.steps[0].moving == std::vector<std::size_t>{shaft});
     CHECK(plan.steps[0].direction.z() > 1 - 1e-6);
@@ -582,16 +574,13 @@ TEST_CASE(
                                        {"weight", make_box({400, 400, 10.2}, {600, 600, 60})}});
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
     CAPTURE(engine_name(kind));
-    PlanOptions o;
-    EngineOptions o_engine;
-    o_engine.kind = kind;
-    const Plan p = plan_assembly(distant, o, o_engine);
+    const Plan p = test::plan_on(distant, kind);
     REQUIRE(p.steps.size() == 1);
     CHECK(distant.parts[p.steps[0].moving[0]].name == "block");
     CHECK(p.steps[0].direction.isApprox(Vector3d(0, 0, 1)));
     test::expect_plan_verifies(distant, p, test::scratch(std::string("far_") + engine_name(kind)) / "plan.json");
 
-    const Plan q = plan_assembly(foil, o, o_engine);
+    const Plan q = test::plan_on(foil, kind);
     REQUIRE(q.steps.size() == 2);
     CHECK(q.steps[0].direction.isApprox(Vector3d(0, 0, 1)));  // off the plate, the weight with or before the foil
     const bool warned =

@@ -231,10 +231,7 @@ TEST_CASE("STEP: a bolt through two plates with a nut comes apart along its axis
   CHECK(names_of(a) == std::vector<std::string>{"plate_1", "plate_2", "bolt_1", "nut_1"});
   CHECK(a.joints.empty());
   for (const EngineKind engine : {EngineKind::exact, EngineKind::voxel}) {
-    PlanOptions options;
-    EngineOptions options_engine;
-    options_engine.kind = engine;
-    const Plan plan = plan_assembly(a, options, options_engine);
+    const Plan plan = test::plan_on(a, engine);
     REQUIRE(plan.steps.size() == 3);
     // nothing is threaded, so every part slides along the common axis; the bolt's head stops it
     // going down through the plates, so whichever set holds it leaves the rest upwards (in the
