@@ -1,10 +1,13 @@
 // The sources keep the house style: every C++ file under engine/, include/, apps/ and tests/ is as
-// clang-format (with the repository's .clang-format) would write it.
+// clang-format (with the repository's .clang-format) would write it, and no function of engine/ runs
+// past 80 lines.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,4 +38,68 @@ TEST_CASE("every C++ source is formatted as .clang-format says (clang-format --d
     INFO(complaint);
     CHECK_MESSAGE(clean, "run clang-format -i on it");
   }
+}
+
+namespace {
+
+/// The functions of a source longer than `most` lines, as "file:line name (N lines)": a definition
+/// starts at a line indented by 0 or 2 (a free function, or a member defined in its class) that
+/// opens a parameter list, its body at the first line within eight ending in '{', and it ends at the
+/// '}' indented as it is (clang-format, checked above, lays every definition out so).
+std::vector<std::string> long_functions(const fs::path& file, std::size_t most) {
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(test::read_text(file));
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  static const std::regex signature(
+      R"(^( {0,2})(?!(if|for|while|switch|return|namespace|struct|class|enum|using|typedef|template|static_assert|TEST_CASE|BP_)\b)[A-Za-z_~][^;]*\()");
+  auto ends_with = [](const std::string& s, char c) {
+    const std::size_t last = s.find_last_not_of(' ');
+    return last != std::string::npos && s[last] == c;
+  };
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::smatch m;
+    if (!std::regex_search(lines[i], m, signature) || ends_with(lines[i], ';')) continue;
+    std::size_t open = i;
+    // (a definition on one line, or a declaration, has no body to count)
+    while (open < lines.size() && open < i + 8 && !ends_with(lines[open], '{') && !ends_with(lines[open], ';') &&
+           !ends_with(lines[open], '}'))
+      ++open;
+    if (open == lines.size() || !ends_with(lines[open], '{')) continue;
+    const std::string close = m[1].str() + "}";
+    std::size_t end = open + 1;
+    while (end < lines.size() && lines[end].rfind(close, 0) != 0) ++end;
+    if (end - i + 1 > most)
+      out.push_back(file.string() + ":" + std::to_string(i + 1) + " " + lines[i].substr(0, 60) + " (" +
+                    std::to_string(end - i + 1) + " lines)");
+    i = end;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("no function in engine/ is longer than 80 lines: each step of the pipeline is a unit of its own") {
+  const fs::path root = BLOCKPLAN_SOURCE_ROOT;
+  std::vector<std::string> found;
+  std::size_t files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(root / "engine")) {
+    const auto ext = entry.path().extension();
+    if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
+    ++files;
+    for (std::string& f : long_functions(entry.path(), 80)) found.push_back(std::move(f));
+  }
+  REQUIRE(files > 100);
+  for (const std::string& f : found) MESSAGE(f);
+  CHECK(found.empty());
+  // the counter itself: this file's long_functions is counted, and a 90-line body would be found
+  const auto here = test::scratch("format") / "long.cpp";
+  std::string body = "int f(int x) {\n";
+  for (int k = 0; k < 90; ++k) body += "  x += " + std::to_string(k) + ";\n";
+  body += "  return x;\n}\n";
+  test::write_text(here, body);
+  CHECK(long_functions(here, 80).size() == 1);
+  CHECK(long_functions(here, 100).empty());
 }
