@@ -870,20 +870,20 @@ TEST_CASE(
 TEST_CASE(
     "convex facets: a box's faces are six squares; a holed prism's caps are convex pieces, each triangle in one") {
   auto facets_of = [](const TriMesh& mesh) {
-    // the sides' neighbours, as the exact engine finds them
-    std::vector<std::array<std::int32_t, 3>> around(static_cast<std::size_t>(mesh.triangle_count()), {-1, -1, -1});
-    for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
-      for (Eigen::Index s = 0; s < mesh.triangle_count(); ++s)
-        for (int k = 0; k < 3; ++k)
-          for (int j = 0; j < 3; ++j)
-            if (s != t && mesh.triangles(t, k) == mesh.triangles(s, (j + 1) % 3) &&
-                mesh.triangles(t, (k + 1) % 3) == mesh.triangles(s, j))
-              around[static_cast<std::size_t>(t)][k] = static_cast<std::int32_t>(s);
     detail::ConvexFacets out;
-    detail::append_convex_facets(mesh, around.data(), 1e-9, out);
+    detail::append_convex_facets(mesh, 1e-9, out);
     return out;
   };
-  const detail::ConvexFacets box = facets_of(make_box({0, 0, 0}, {1, 2, 3}));
+  // a closed mesh: every side shared, and each neighbour names the triangle back
+  const TriMesh cube = make_box({0, 0, 0}, {1, 2, 3});
+  const auto around = detail::triangle_neighbours(cube);
+  for (std::size_t t = 0; t < around.size(); ++t)
+    for (const std::int32_t n : around[t]) {
+      REQUIRE(n >= 0);
+      const auto& back = around[static_cast<std::size_t>(n)];
+      CHECK(std::find(back.begin(), back.end(), static_cast<std::int32_t>(t)) != back.end());
+    }
+  const detail::ConvexFacets box = facets_of(cube);
   REQUIRE(box.size() == 6);
   for (std::size_t f = 0; f < box.size(); ++f) CHECK(box.corner_count(f) == 4);
 

@@ -59,8 +59,36 @@ bool take_across(const TriMesh& mesh, const std::array<std::int32_t, 3>* neighbo
 
 }  // namespace
 
-void append_convex_facets(const TriMesh& mesh, const std::array<std::int32_t, 3>* neighbours, double flatness,
-                          ConvexFacets& out) {
+std::vector<std::array<std::int32_t, 3>> triangle_neighbours(const TriMesh& mesh) {
+  struct Side {
+    std::uint64_t key;  ///< the two vertex indices, lower first
+    std::int32_t triangle;
+    int k;
+  };
+  std::vector<Side> sides;
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const auto v0 = static_cast<std::uint64_t>(mesh.triangles(t, k));
+      const auto v1 = static_cast<std::uint64_t>(mesh.triangles(t, (k + 1) % 3));
+      sides.push_back({std::min(v0, v1) << 32 | std::max(v0, v1), static_cast<std::int32_t>(t), k});
+    }
+  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.key < y.key; });
+  std::vector<std::array<std::int32_t, 3>> out(static_cast<std::size_t>(mesh.triangle_count()), {-1, -1, -1});
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i;
+    while (j < sides.size() && sides[j].key == sides[i].key) ++j;
+    if (j - i == 2) {
+      out[static_cast<std::size_t>(sides[i].triangle)][sides[i].k] = sides[i + 1].triangle;
+      out[static_cast<std::size_t>(sides[i + 1].triangle)][sides[i + 1].k] = sides[i].triangle;
+    }
+    i = j;
+  }
+  return out;
+}
+
+void append_convex_facets(const TriMesh& mesh, double flatness, ConvexFacets& out) {
+  const std::vector<std::array<std::int32_t, 3>> around = triangle_neighbours(mesh);
+  const std::array<std::int32_t, 3>* neighbours = around.data();
   std::vector<char> taken(static_cast<std::size_t>(mesh.triangle_count()), 0);
   const std::size_t first_triangle = out.facet_of.size();
   out.facet_of.resize(first_triangle + taken.size(), -1);

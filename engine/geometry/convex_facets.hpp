@@ -23,8 +23,8 @@ struct ConvexFacets {
   /// facet f's corners are corners[first[f] .. first[f + 1]) (one entry more than facets)
   std::vector<std::uint32_t> first{0};
   std::vector<std::int32_t> corners;  ///< vertex indices in the facet's mesh
-  /// the triangle across the side from corner k to k + 1 (local index in the mesh), or −1 where
-  /// that side is not shared by exactly two triangles
+  /// the triangle across the side from corner k to k + 1 (local index in the mesh, as
+  /// triangle_neighbours gives it), or −1
   std::vector<std::int32_t> across;
   std::vector<std::int32_t> seed;  ///< per facet: one of its triangles (its normal is the facet's)
   /// per triangle of the meshes appended, in order: the facet it lies in
@@ -34,11 +34,14 @@ struct ConvexFacets {
   std::size_t corner_count(std::size_t f) const { return first[f + 1] - first[f]; }
 };
 
-/// Appends `mesh`'s facets to `out`. `neighbours[t][k]`: the triangle across triangle t's side from
-/// corner k to k + 1, or −1. A triangle joins a facet across a shared side when its corner off that
-/// side lies within `flatness` of the plane of the facet's first triangle, the two normals agree to
-/// 0.1° and the polygon stays convex; every triangle lands in exactly one facet.
-void append_convex_facets(const TriMesh& mesh, const std::array<std::int32_t, 3>* neighbours, double flatness,
-                          ConvexFacets& out);
+/// Each triangle's neighbours (local indices): across the side from corner k to k + 1, or −1 where
+/// that side is not shared by exactly two triangles. Sides are matched by their corners' vertex
+/// indices (a validated mesh is a closed 2-manifold).
+std::vector<std::array<std::int32_t, 3>> triangle_neighbours(const TriMesh& mesh);
+
+/// Appends `mesh`'s facets to `out`. A triangle joins a facet across a shared side when its corner
+/// off that side lies within `flatness` of the plane of the facet's first triangle, the two normals
+/// agree to 0.1° and the polygon stays convex; every triangle lands in exactly one facet.
+void append_convex_facets(const TriMesh& mesh, double flatness, ConvexFacets& out);
 
 }  // namespace blockplan::detail

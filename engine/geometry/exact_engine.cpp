@@ -45,9 +45,7 @@ class ExactEngine final : public GeometryEngine {
           rounded.max()[axis] = std::nextafter(static_cast<float>(box.max()[axis]), INFINITY);
         }
       }
-      add_neighbours(mesh);
-      detail::append_convex_facets(mesh, part_scenes_.neighbours.data() + part_scenes_.first_triangle[p], flatness,
-                                   part_scenes_.facets);
+      detail::append_convex_facets(mesh, flatness, part_scenes_.facets);
       part_scenes_.first_facet.push_back(part_scenes_.facets.size());
       detail::EmbreeScene& own = part_scenes_.parts.emplace_back(device_.get());
       rtcAttachGeometryByID(own.get(), g, 0);
@@ -78,37 +76,6 @@ class ExactEngine final : public GeometryEngine {
   }
 
  private:
-  /// The mesh's triangles' neighbours, appended to part_scenes_.neighbours: sides matched by their
-  /// corners' vertex indices (a validated mesh is a closed 2-manifold).
-  void add_neighbours(const TriMesh& mesh) {
-    struct Side {
-      std::uint64_t key;  ///< the two vertex indices, lower first
-      std::int32_t triangle;
-      int k;
-    };
-    std::vector<Side> sides;
-    for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        const auto v0 = static_cast<std::uint64_t>(mesh.triangles(t, k));
-        const auto v1 = static_cast<std::uint64_t>(mesh.triangles(t, (k + 1) % 3));
-        sides.push_back({std::min(v0, v1) << 32 | std::max(v0, v1), static_cast<std::int32_t>(t), k});
-      }
-    std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.key < y.key; });
-    const std::size_t first = part_scenes_.neighbours.size();
-    part_scenes_.neighbours.resize(first + static_cast<std::size_t>(mesh.triangle_count()), {-1, -1, -1});
-    for (std::size_t i = 0; i < sides.size();) {
-      std::size_t j = i;
-      while (j < sides.size() && sides[j].key == sides[i].key) ++j;
-      if (j - i == 2) {
-        part_scenes_.neighbours[first + static_cast<std::size_t>(sides[i].triangle)][sides[i].k] =
-            sides[i + 1].triangle;
-        part_scenes_.neighbours[first + static_cast<std::size_t>(sides[i + 1].triangle)][sides[i + 1].k] =
-            sides[i].triangle;
-      }
-      i = j;
-    }
-  }
-
   const Assembly& assembly_;
   detail::EmbreeDevice device_;  // first: the scenes are released before it
   detail::EmbreeScene scene_;

@@ -23,9 +23,6 @@ struct SweepScenes {
   std::vector<std::size_t> first_triangle;
   /// Each triangle's box, in the same numbering, rounded outwards to single precision.
   std::vector<Eigen::AlignedBox3f> triangle_boxes;
-  /// Each triangle's neighbours in its part (local indices): across the side from corner k to
-  /// k + 1, or −1 where that side is not shared by exactly two triangles.
-  std::vector<std::array<std::int32_t, 3>> neighbours;
   /// What sweeps: every part's convex facets, part j's from `first_facet[j]` (one entry more than
   /// parts).
   ConvexFacets facets;
