@@ -41,17 +41,17 @@ struct Tested {
   bool first_time(std::size_t t) { return stamps[t] != current ? (stamps[t] = current, true) : false; }
 };
 
-/// A facet's prism, built when the first candidate triangle reaches its queries: most prisms meet
-/// none, and building one searches the facet's neighbourhood (facet_prism.hpp).
+/// A sweeping facet's prism, built when the first candidate triangle reaches its queries: most
+/// prisms meet none, and building one searches the facet's neighbourhood (facet_prism.hpp).
 struct LazyPrism {
   PartFacets part;
   std::size_t facet;
   Eigen::Vector3d dir;
   double D, eps;
-  std::optional<std::optional<FacetPrism>> built;
-  const FacetPrism* get() {
+  std::optional<FacetPrism> built;
+  const FacetPrism& get() {
     if (!built) built.emplace(facet_prism(part, facet, dir, D, eps));
-    return *built ? &**built : nullptr;
+    return *built;
   }
 };
 
@@ -83,9 +83,7 @@ bool visit(RTCPointQueryFunctionArguments* args) {
   if (!s->tested->first_time(s->first_triangle + args->primID)) return false;
   const TriMesh& mesh = s->assembly->parts[s->part].mesh;
   const auto t = static_cast<Eigen::Index>(args->primID);
-  const FacetPrism* prism = s->prism->get();
-  if (!prism) return false;
-  const double at = prism->first_contact(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), s->eps);
+  const double at = s->prism->get().first_contact(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), s->eps);
   if (s->met) {
     if (at < std::numeric_limits<double>::infinity()) (*s->met)[static_cast<std::size_t>(s->obstacle)] = 1;
     return false;

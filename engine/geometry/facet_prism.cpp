@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace blockplan::detail {
 namespace {
@@ -132,11 +133,9 @@ bool add_near_silhouette(FacetPrism& prism, const PartFacets& part, std::size_t 
 
 }  // namespace
 
-std::optional<FacetPrism> facet_prism(const PartFacets& part, std::size_t f, const Eigen::Vector3d& dir, double D,
-                                      double eps) {
+FacetPrism facet_prism(const PartFacets& part, std::size_t f, const Eigen::Vector3d& dir, double D, double eps) {
   const std::size_t g = part.first_facet + f;
   const Eigen::Vector3d normal = facet_normal(part, g);
-  if (!normal.allFinite() || !sweeps(normal, dir, D, eps)) return std::nullopt;
   const Corners c = corners_of(part, g);
   FacetPrism prism;
   prism.a = c.at[0];

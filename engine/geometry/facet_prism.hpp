@@ -20,7 +20,6 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
-#include <optional>
 
 #include "convex_facets.hpp"
 
@@ -63,9 +62,8 @@ struct PartFacets {
   std::size_t first_facet, first_triangle;
 };
 
-/// The prism of the part's facet `f` (local index) swept along `dir` over [0, D], or none if the
-/// facet does not sweep.
-std::optional<FacetPrism> facet_prism(const PartFacets& part, std::size_t f, const Eigen::Vector3d& dir, double D,
-                                      double eps);
+/// The prism of the part's facet `f` (local index) swept along `dir` over [0, D]. The facet must
+/// sweep: sweeps() of its normal (its first triangle's) holds.
+FacetPrism facet_prism(const PartFacets& part, std::size_t f, const Eigen::Vector3d& dir, double D, double eps);
 
 }  // namespace blockplan::detail
