@@ -221,15 +221,15 @@ class RemovalCheck {
         lone_part_held_(options.hold_lone_part && !strict_ && R_.size() == 1) {
     W_ = S_;
     W_.insert(W_.end(), R_.begin(), R_.end());
-    floor_ = floor_height(assembly, W_, g_);
-    // A set that touches nothing of R (a part floating free of the rest) leaves without disturbing
-    // it: whether it stood before is not R's concern, and what R does without it is checked below.
-    touched_ = touching(graph, S_, R_);
     out_.gravity = g_;
   }
 
   Removal run(const std::optional<Eigen::Vector3d>& direction) {
     if (connected_pieces(graph_, S_).size() != 1) return verdict(RemovalVerdict::disconnected);
+    floor_ = floor_height(assembly_, W_, g_);
+    // A set that touches nothing of R (a part floating free of the rest) leaves without disturbing
+    // it: whether it stood before is not R's concern, and what R does without it is checked below.
+    touched_ = touching(graph_, S_, R_);
     if (options_.check_stability && strict_ && !touched_.empty() &&
         falls(out_, RemovalVerdict::unstable_before, check_standing(assembly_, graph_, W_, g_, floor_, tol_)))
       return out_;
