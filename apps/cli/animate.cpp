@@ -98,7 +98,7 @@ void add_animate_commands(CLI::App& root, Commands& commands) {
   CLI::App* app = root.add_subcommand(
       "export", "The plan as binary glTF 2.0 (.glb): parts, tree, and the disassembly as an animation");
   add_common(*app, *options);
-  app->add_option("--gltf", options->out, "the .glb file to write")->required();
+  app->add_option("-o,--out,--gltf", options->out, "the .glb file to write (--gltf: the same)")->required();
   commands.push_back({app, [options] { return run_export(*options); }});
 
   auto view = std::make_shared<AnimateCliOptions>();

@@ -19,6 +19,14 @@ inline std::string gnuplot_quoted(const std::string& text) {
   return out + "'";
 }
 
+/// A tic label: gnuplot reads the labels of `set xtics ("label" position, …)` as format strings, so
+/// a `%` in a name (`Ring 50%`) must be doubled, then quoted.
+inline std::string gnuplot_tic_label(const std::string& text) {
+  std::string escaped;
+  for (char c : text) escaped += c == '%' ? std::string("%%") : std::string(1, c);
+  return gnuplot_quoted(escaped);
+}
+
 /// Writes `data` to <png>.dat and runs `script` (which reads the data file as '$DATA' and writes
 /// to '$PNG', both substituted here, quoted: a path may hold an apostrophe) through gnuplot. Throws Error(internal)
 /// when gnuplot is missing or fails.

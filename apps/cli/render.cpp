@@ -91,10 +91,10 @@ void write_dig_png(const Assembly& a, const std::filesystem::path& png, const Re
   if (labelled) {
     script << "set xtics rotate by 60 right font ',8' (";
     for (std::size_t k = 0; k < a.parts.size(); ++k)
-      script << (k ? ", " : "") << gnuplot_quoted(a.parts[k].name) << " " << k;
+      script << (k ? ", " : "") << gnuplot_tic_label(a.parts[k].name) << " " << k;
     script << ")\nset ytics font ',8' (";
     for (std::size_t k = 0; k < a.parts.size(); ++k)
-      script << (k ? ", " : "") << gnuplot_quoted(a.parts[k].name) << " " << k;
+      script << (k ? ", " : "") << gnuplot_tic_label(a.parts[k].name) << " " << k;
     script << ")\n";
   }
   script << "plot '$DATA' matrix with image";
