@@ -91,6 +91,7 @@ engine_sources = files(
   'decompose/schedule.cpp',
   'decompose/study.cpp',
   'decompose/report.cpp',
+  'decompose/plan_text.cpp',
   'decompose/verify.cpp',
   'decompose/subassembly_splits.cpp',
   'render/plan_pictures.cpp',

@@ -47,6 +47,18 @@ test('viewer', find_program('node'),
   args : [files('test_viewer.mjs'), blockplan_exe.full_path(), meson.project_source_root(), meson.current_build_dir() / 'tmp'],
   depends : blockplan_exe, timeout : 900, is_parallel : true, suite : 'browser', priority : 15)
 
+# Every plan.json matches docs/plan.schema.json (tests/plan_schema.py): the plans of each kind it
+# writes, and every plan the suite left in its scratch folder, so it runs last and alone.
+# (Debian's python3-jsonschema: the first python3 on the PATH may be another one, without it)
+schema_python = import('python').find_installation('python3', modules : ['jsonschema'], required : false)
+if not schema_python.found()
+  schema_python = import('python').find_installation('/usr/bin/python3', modules : ['jsonschema'])
+endif
+test('plan_schema', schema_python,
+  args : [files('plan_schema.py'), files('../docs/plan.schema.json'), blockplan_exe.full_path(),
+          meson.project_source_root(), meson.current_build_dir() / 'tmp'],
+  depends : blockplan_exe, timeout : 300, is_parallel : false, suite : 'fast', priority : -100)
+
 if get_option('fuzz')
   subdir('fuzz')
 endif

@@ -91,13 +91,16 @@ inline std::vector<blockplan::PlanStep> steps_through_file(const blockplan::Asse
 /// Equal steps; directions as plan.json holds them: it writes components below 1e-12 as 0 (so that
 /// equal plans print equal) and reading normalises again, so a direction may move by up to about
 /// 1e-12 (fuzz_pipeline found a step along (−0.711, 1.1e-13, 0.703), read back 1.1e-13 away).
-inline bool same_steps(const std::vector<blockplan::PlanStep>& x, const std::vector<blockplan::PlanStep>& y) {
-  constexpr double kWritten = 2e-12;  // √3 components of at most 1e-12 each, and the renormalisation
+/// The same steps, as plan.json writes them: directions to 1e-9 (√3 components rounded by at most
+/// 5e-10 each, and the renormalisation), distances to a tenth of the contact tolerance or finer.
+inline bool same_steps(const std::vector<blockplan::PlanStep>& x, const std::vector<blockplan::PlanStep>& y,
+                       double tolerance) {
+  constexpr double kWritten = 1e-9;
   if (x.size() != y.size()) return false;
   for (std::size_t k = 0; k < x.size(); ++k)
     if (x[k].moving != y[k].moving || (x[k].direction - y[k].direction).norm() > kWritten ||
         (x[k].gravity - y[k].gravity).norm() > kWritten || x[k].reoriented != y[k].reoriented ||
-        x[k].held != y[k].held || x[k].distance != y[k].distance)
+        x[k].held != y[k].held || std::abs(x[k].distance - y[k].distance) > tolerance / 20)
       return false;
   return true;
 }
@@ -162,7 +165,7 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
           if (!v.valid)
             violate(engine + ": the plan does not verify at step " + std::to_string(v.step) + ": " + v.reason);
           for (const std::string& line : v.settled) out.second_opinions.push_back(engine + ": " + line);
-          if (!detail::same_steps(steps, detail::steps_through_file(planned, plan)))
+          if (!detail::same_steps(steps, detail::steps_through_file(planned, plan), default_contact_tolerance(planned)))
             violate(engine + ": plan.json read back gives other steps than the plan");
           for (const std::string& wrong : separable_units(a, graph, *exact, plan.joined))
             violate(engine + ": " + wrong);

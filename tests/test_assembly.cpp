@@ -63,7 +63,7 @@ TEST_CASE("a directory of meshes in STL, OBJ and PLY loads with identity poses")
   CHECK(a.parts[3].mass.volume == doctest::Approx(4.5 * 1.25 * 2).epsilon(1e-9));
   CHECK(a.units == Units::mm);
   REQUIRE(a.warnings.size() == 1);
-  CHECK(a.warnings[0].message.find("assuming mm") != std::string::npos);
+  CHECK(a.warnings[0].message.find("lengths read as mm") != std::string::npos);
 }
 
 TEST_CASE("a directory holding assembly.json is read through it") {

@@ -2,12 +2,15 @@
 // and exit code (usage 2, input 3, limit 5).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/mesh_io.hpp"
+#include "blockplan/names.hpp"
 #include "blockplan/primitives.hpp"
 #include "support.hpp"
 
@@ -162,6 +165,55 @@ TEST_CASE("plan writes <assembly name>.plan.json where it runs unless told other
   CHECK(nlohmann::json::parse(piped.out)["assembly"] == "default_out");
 }
 
+/// How many times `needle` occurs in `text`.
+std::size_t occurrences(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + needle.size())) ++n;
+  return n;
+}
+
+TEST_CASE("plan's report: the summary first, names without the prefix they share, the base named once") {
+  const std::string pump = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/real-cad/pump";
+  const fs::path out = test::scratch("cli_report") / "pump.plan.json";
+  const auto r = test::run_cli("plan " + pump + " -o " + out.string(), "report");
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::istringstream lines(r.out);
+  std::string first;
+  std::getline(lines, first);
+  // parts, removals, and the line's makespans on 1/2/3 robots in steps
+  CHECK(first.rfind("pump: 15 parts, 14 removals; makespan ", 0) == 0);
+  CHECK(first.find(" steps on 1 robot, ") != std::string::npos);
+  // the export's "PumpAssembly - " said once, above the tree
+  CHECK(occurrences(r.out, "PumpAssembly - ") == 1);
+  CHECK(r.out.find("names      below without the \"PumpAssembly - \" they all begin with") != std::string::npos);
+  // every join names the base it is built on, not the growing list of parts on it
+  CHECK(occurrences(r.out, ". join ") == 14);
+  CHECK(occurrences(r.out, " onto {BackLid2-1}") == 14);
+  CHECK(r.out.find("and the 13 parts on it") != std::string::npos);
+  CHECK(r.out.find("more}") == std::string::npos);
+  // diagnostics only when asked for
+  CHECK(r.out.find("\ntime ") == std::string::npos);
+  CHECK(r.out.find("\nsweeps ") == std::string::npos);
+  // the Y-up hint in full, the 17 other warnings counted in one line
+  CHECK(occurrences(r.err, "blockplan: warning: ") == 1);
+  CHECK(r.err.find("a Y-up export?") != std::string::npos);
+  CHECK(r.err.find("blockplan: 17 warnings while loading (overlap 16, units 1): --verbose prints them") !=
+        std::string::npos);
+  // plan.json: onto names the base a set joins, onto_parts counts what is on it by then
+  const auto plan = nlohmann::json::parse(test::read_text(out));
+  CHECK(plan["sequence"][0]["onto"] == nlohmann::json({"PumpAssembly - BackLid2-1"}));
+  CHECK(plan["sequence"][0]["onto_parts"] == 1);
+  CHECK(plan["sequence"][13]["onto"] == nlohmann::json({"PumpAssembly - BackLid2-1"}));
+  CHECK(plan["sequence"][13]["onto_parts"] == 14);
+
+  const auto verbose = test::run_cli("plan " + pump + " -o " + out.string() + " --verbose", "report_verbose");
+  REQUIRE(verbose.exit_code == 0);
+  CHECK(verbose.out.find("\ntime ") != std::string::npos);
+  CHECK(occurrences(verbose.err, "blockplan: warning: ") == 11);  // ten shown, then how many more
+  CHECK(verbose.err.find("slight overlap") != std::string::npos);
+}
+
 TEST_CASE("a resolution a message suggests passes every check") {
   // too fine for OctoMap's keys, and the key range's own bound too fine for the memory budget
   const std::string pump = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/real-cad/pump";
@@ -188,7 +240,7 @@ TEST_CASE("names are data: a Latin-1 file name and an apostrophe survive plan, p
   write_mesh(dir / "Ring o'clock.stl", make_box({10, 10, 5}, {30, 30, 15}));
   const fs::path plan = dir.parent_path() / "cli_names.plan.json";
   fs::remove(plan);
-  const auto r = test::run_cli("plan '" + dir.string() + "' -o " + plan.string(), "names_plan");
+  const auto r = test::run_cli("plan '" + dir.string() + "' -o " + plan.string() + " --verbose", "names_plan");
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.err.find("file name is not UTF-8: read as Latin-1") != std::string::npos);
@@ -205,6 +257,125 @@ TEST_CASE("names are data: a Latin-1 file name and an apostrophe survive plan, p
   CAPTURE(picture.err);
   CHECK(picture.exit_code == 0);
   CHECK(fs::exists(pictures / "dig.png"));
+}
+
+/// A file name of random pieces: quotes, shell and format characters, a newline, Latin-1 bytes and
+/// UTF-8 sequences (a name that mixes the two is not UTF-8, and is read as Latin-1 whole).
+std::string random_file_name(std::mt19937& random, std::size_t index) {
+  static const char* const pieces[] = {"a",
+                                       "Z",
+                                       "7",
+                                       " ",
+                                       "'",
+                                       "\"",
+                                       "%",
+                                       "%d",
+                                       "%s",
+                                       "$",
+                                       "$HOME",
+                                       "`",
+                                       "\\",
+                                       ";",
+                                       "&",
+                                       "\n",
+                                       "\t",
+                                       "#",
+                                       "!",
+                                       "~",
+                                       "{",
+                                       "}",
+                                       "(",
+                                       ")",
+                                       "[",
+                                       "]",
+                                       "*",
+                                       "?",
+                                       ",",
+                                       "<",
+                                       ">",
+                                       "|",
+                                       "\xe9",
+                                       "\xfc",
+                                       "\xb0",
+                                       "\xc3\xa9",
+                                       "\xe2\x86\x92",
+                                       "\xe6\x97\xa5",
+                                       "-",
+                                       ".",
+                                       "@",
+                                       "^",
+                                       "="};
+  std::uniform_int_distribution<std::size_t> piece(0, std::size(pieces) - 1), length(1, 8);
+  // distinct, and not hidden (no leading dot); the first holds every kind of trouble for certain
+  std::string name = "p" + std::to_string(index) + (index == 0 ? " %d'\"$x\n\xe9 " : " ");
+  for (std::size_t k = length(random); k > 0; --k) name += pieces[piece(random)];
+  return name;
+}
+
+/// Fields of each line of RFC 4180 CSV text (quoted fields may hold commas, quotes and line breaks).
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
+  bool quoted = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (quoted && c == '"' && k + 1 < text.size() && text[k + 1] == '"') rows.back().back() += '"', ++k;
+    else if (c == '"') quoted = !quoted;
+    else if (!quoted && c == ',') rows.back().emplace_back();
+    else if (!quoted && c == '\n') rows.emplace_back(1);
+    else rows.back().back() += c;
+  }
+  if (rows.back().size() == 1 && rows.back().front().empty()) rows.pop_back();
+  return rows;
+}
+
+TEST_CASE("names are data: random file names survive plan, plan.json, verify, DOT, render, view, export and CSV") {
+  std::mt19937 random(20261224);
+  for (int round = 0; round < 3; ++round) {
+    const fs::path dir = test::scratch("cli_random_names_" + std::to_string(round)), in = dir / "meshes";
+    fs::remove_all(dir);
+    fs::create_directories(in);
+    std::vector<std::string> expected;  // the parts' names, as UTF-8
+    std::string listed;                 // the same, for the test's log
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::string name = random_file_name(random, k);
+      const double z = 5.0 * static_cast<double>(k);
+      write_mesh(in / (name + ".stl"), make_box({10.0 * k, 10.0 * k, z}, {40.0 - 5 * k, 40.0 - 5 * k, z + 5}));
+      expected.push_back(utf8_name(name));
+      listed += "[" + expected.back() + "] ";
+    }
+    const std::string d = "'" + in.string() + "'", plan = (dir / "plan.json").string();
+    const auto planned =
+        test::run_cli("plan " + d + " -o " + plan + " --dot " + (dir / "tree.dot").string(), "random_names_plan");
+    CAPTURE(round);
+    CAPTURE(listed);
+    CAPTURE(planned.err);
+    REQUIRE(planned.exit_code == 0);
+    // plan.json is valid UTF-8 JSON that names every part as loaded
+    const auto j = nlohmann::json::parse(test::read_text(plan));
+    std::vector<std::string> parts = j["parts"].get<std::vector<std::string>>(), sorted = expected;
+    std::sort(parts.begin(), parts.end()), std::sort(sorted.begin(), sorted.end());
+    CHECK(parts == sorted);
+    CHECK(j["steps"].size() == 2);
+    CHECK(test::run_cli("verify " + d + " " + plan, "random_names_verify").exit_code == 0);
+    CHECK(std::system(("dot -Tsvg -o /dev/null '" + (dir / "tree.dot").string() + "'").c_str()) == 0);
+    const auto pictures = test::run_cli(
+        "render " + d + " " + plan + " -o " + (dir / "pictures").string() + " --size 320x240", "random_names_render");
+    CAPTURE(pictures.err);
+    CHECK(pictures.exit_code == 0);
+    CHECK(fs::exists(dir / "pictures" / "dig.png"));
+    CHECK(test::run_cli("view " + d + " " + plan + " -o " + (dir / "plan.html").string(), "random_names_view")
+              .exit_code == 0);
+    CHECK(test::run_cli("export " + d + " " + plan + " -o " + (dir / "plan.glb").string(), "random_names_export")
+              .exit_code == 0);
+    // the accuracy study's CSV: every row as many fields as the header, whatever the names hold
+    const auto study =
+        test::run_cli("study " + d + " --resolutions 1x --csv " + (dir / "study.csv").string(), "random_names_study");
+    CAPTURE(study.err);
+    REQUIRE(study.exit_code == 0);
+    const auto rows = csv_rows(test::read_text(dir / "study.csv"));
+    REQUIRE(rows.size() >= 2);
+    for (const auto& row : rows) CHECK(row.size() == rows.front().size());
+  }
 }
 
 TEST_CASE("bad files exit 3 naming the file, the part and the problem") {
@@ -394,10 +565,11 @@ TEST_CASE("a directory of meshes takes --units and --gravity; init writes the ma
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["units"] == "cm");
   CHECK(j["gravity"] == nlohmann::json({0.0, -1.0, 0.0}));
-  CHECK(r.err.find("assuming mm") == std::string::npos);
+  CHECK(r.err.find("lengths read as mm") == std::string::npos);
   // without --units the directory is mm, with a warning saying how to change it
   r = test::run_cli("info " + dir.string());
-  CHECK(r.err.find("directory of meshes: assuming mm (--units says otherwise)") != std::string::npos);
+  CHECK(r.err.find("directory of meshes: lengths read as mm (--units cm or --units m if they are not)") !=
+        std::string::npos);
   // removable reads the gravity: the block leaves along +y, away from the floor the plate stands on
   r = test::run_cli("removable " + dir.string() + " --parts b_block --gravity 0,-1,0 --engine exact");
   CHECK(r.exit_code == 0);
@@ -502,7 +674,7 @@ TEST_CASE("--quiet: every command prints nothing but errors, and still writes th
   const std::string d = dir.string(), o = out.string();
   const auto loud = test::run_cli("info " + d);
   REQUIRE(loud.exit_code == 0);
-  REQUIRE(loud.err.find("assuming mm") != std::string::npos);
+  REQUIRE(loud.err.find("lengths read as mm") != std::string::npos);
   REQUIRE(!loud.out.empty());
   struct Run {
     std::string args;
@@ -547,7 +719,7 @@ TEST_CASE("--quiet: every command prints nothing but errors, and still writes th
   const auto logged = test::run_cli("plan " + d + " -q --progress always --out " + o + "/logged.json");
   CHECK(logged.out.empty());
   CHECK(logged.err.find("blockplan plan: done in ") != std::string::npos);
-  CHECK(logged.err.find("assuming mm") == std::string::npos);
+  CHECK(logged.err.find("lengths read as mm") == std::string::npos);
 }
 
 TEST_CASE("progress of dig, contacts, removable, voxelize and generate: counted stages, ending with the figures") {
@@ -597,7 +769,7 @@ TEST_CASE("--rigid: the parts it names are planned as one; verify, export and in
   auto r = test::run_cli("plan " + bumper + group + " --out " + plan);
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(r.out.find("2 parts: 1 removal") != std::string::npos);
+  CHECK(r.out.find(": 2 parts, 1 removal;") != std::string::npos);
   // the plan carries the group: replayed and animated without repeating --rigid
   r = test::run_cli("verify " + bumper + " " + plan);
   CAPTURE(r.out);
@@ -640,13 +812,15 @@ TEST_CASE("plan names the units nothing separates first, plans them as one part;
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   std::istringstream out(r.out);
-  std::string heading, unit, rigid;
-  std::getline(out, heading), std::getline(out, unit), std::getline(out, rigid);
+  std::string summary, heading, unit, rigid;
+  std::getline(out, summary), std::getline(out, heading), std::getline(out, unit), std::getline(out, rigid);
+  CHECK(summary ==
+        "sealed_box_on_plate: 3 parts, 2 removals; makespan 2 steps on 1 robot, 2 on 2, 2 on 3; 1 unit joined "
+        "(below)");
   CHECK(heading == "1 unit could not be taken apart by straight-line motion and is planned as one part:");
   CHECK(unit.rfind("  {box, cube}: 'cube' is blocked along all ", 0) == 0);
   CHECK(unit.size() < 200);
   CHECK(rigid == "    --rigid 'box+cube=box,cube'");
-  CHECK(r.out.find("plan       sealed_box_on_plate, 3 parts: 2 removals") != std::string::npos);
   const auto j = nlohmann::json::parse(test::read_text(plan));
   REQUIRE(j.contains("joined"));
   CHECK(j["joined"][0]["name"] == "box+cube");

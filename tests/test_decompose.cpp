@@ -447,12 +447,15 @@ TEST_CASE("plan text: the whole tree while it fits on a screen, beyond it a summ
   REQUIRE(taken_out > 0);
   CHECK(automatic.find("largest subassemblies taken out (of " + std::to_string(taken_out) + "):\n    " +
                        std::to_string(largest) + " parts") != std::string::npos);
-  // the makespans are the simulator's, in both texts
+  // the makespans are the simulator's, in both texts' first line
   const JobTree jobs = job_tree(plan);
-  const std::string line = "assembly line makespan " + std::to_string(simulate_line(jobs, 1).makespan) +
-                           " on 1 robot, " + std::to_string(simulate_line(jobs, 2).makespan) + " on 2";
-  CHECK(automatic.find(line) != std::string::npos);
-  CHECK(full.find(line) != std::string::npos);
+  const std::string line = a.name + ": " + std::to_string(a.parts.size()) + " parts, " +
+                           std::to_string(plan.steps.size()) + " removals; makespan " +
+                           std::to_string(simulate_line(jobs, 1).makespan) + " steps on 1 robot, " +
+                           std::to_string(simulate_line(jobs, 2).makespan) + " on 2, " +
+                           std::to_string(simulate_line(jobs, 3).makespan) + " on 3\n";
+  CHECK(automatic.rfind(line, 0) == 0);
+  CHECK(full.rfind(line, 0) == 0);
   // the CLI: --tree full prints every line the summary leaves out
   const auto dir = test::scratch("plan_text_grid");
   write_case(dir, c);

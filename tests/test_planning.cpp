@@ -246,7 +246,8 @@ TEST_CASE("a board held by screws the export left out floats in its housing: war
                  {{"housing", housing},
                   {"lid", make_box({-20, -20, 40}, {20, 20, 45})},
                   {"board", make_box({-10, -10, 15}, {10, 10, 17})}});
-  const auto planned = test::run_cli("plan " + dir.string() + " --out " + (dir / "plan.json").string(), "housing-plan");
+  const auto planned =
+      test::run_cli("plan " + dir.string() + " --verbose --out " + (dir / "plan.json").string(), "housing-plan");
   CHECK(planned.exit_code == 0);
   CHECK(planned.err.find("'board': {board} does not stand as assembled") != std::string::npos);
   CHECK(test::run_cli("verify " + dir.string() + " " + (dir / "plan.json").string(), "housing-verify").exit_code == 0);
@@ -509,12 +510,13 @@ TEST_CASE("the rc-car's front bumper joined as one rigid part: the board is held
     // a plan whose groups are malformed is refused as an assembly.json's would be, naming the plan
     std::string text = test::read_text(file);
     text.replace(text.find("\"rigid\""), 7, "\"rigid\": [{\"name\": \"x\", \"members\": []}], \"_was\"");
-    test::write_text(file, text);
+    const fs::path malformed = file.parent_path() / "malformed.plan";  // not a .json: not a plan the schema test reads
+    test::write_text(malformed, text);
     try {
-      read_plan_rigid_groups(file);
+      read_plan_rigid_groups(malformed);
       FAIL("read malformed rigid groups");
     } catch (const Error& e) {
-      CHECK(e.file() == file.string());
+      CHECK(e.file() == malformed.string());
       CHECK(e.message().find("rigid[0]: unknown key 'members'") != std::string::npos);
     }
   }

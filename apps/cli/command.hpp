@@ -103,8 +103,13 @@ void refuse_faults(const Assembly& assembly);
 PlanTree read_plan_tree_of(const std::string& plan, const Assembly& assembly);
 /// "x,y,z" as a vector; Error(usage) naming `option` otherwise.
 Eigen::Vector3d parse_vector(const std::string& text, const char* option);
-void print_warnings(const std::vector<Warning>& warnings);
-/// Whether print_warnings prints (default yes); --quiet turns it off for the run.
-void show_warnings(bool shown);
+/// How print_warnings shows a run's warnings: one summary line with their count by kind (the
+/// default; a gravity hint, which asks the user to act, in full beside it), every one (--verbose,
+/// and `info`, whose job they are), or none (--quiet). One run, one reader: process-wide, like a
+/// log level.
+enum class WarningDisplay { summary, full, none };
+void set_warning_display(WarningDisplay display);
+/// `during` says when they arose ("loading", "planning") in the summary line.
+void print_warnings(const std::vector<Warning>& warnings, const char* during = "loading");
 
 }  // namespace blockplan::cli

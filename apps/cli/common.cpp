@@ -1,10 +1,12 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "blockplan/error.hpp"
@@ -153,20 +155,46 @@ void print_finding(const char* label, const Finding& f) {
   std::cerr << f.message << "\n";
 }
 
-bool warnings_shown = true;  // one run, one reader: a process-wide setting like a log level
+WarningDisplay warning_display = WarningDisplay::summary;
 
-}  // namespace
+/// "17 warnings while loading (overlap 15, name 1, units 1)": kinds by count, most first.
+void print_warning_summary(const std::vector<Warning>& warnings, const char* during) {
+  std::map<std::string, std::size_t> counts;
+  for (const Warning& w : warnings) ++counts[w.kind.empty() ? "other" : w.kind];
+  std::vector<std::pair<std::string, std::size_t>> kinds(counts.begin(), counts.end());
+  std::stable_sort(kinds.begin(), kinds.end(), [](const auto& p, const auto& q) { return p.second > q.second; });
+  ProgressPrinter::make_room();
+  std::cerr << "blockplan: " << warnings.size() << (warnings.size() == 1 ? " warning" : " warnings") << " while "
+            << during << " (";
+  for (std::size_t k = 0; k < kinds.size(); ++k)
+    std::cerr << (k ? ", " : "") << kinds[k].first << " " << kinds[k].second;
+  std::cerr << "): --verbose prints " << (warnings.size() == 1 ? "it" : "them")
+            << ", `blockplan info ASSEMBLY` lists what loading found\n";
+}
 
-void show_warnings(bool shown) { warnings_shown = shown; }
-
-void print_warnings(const std::vector<Warning>& warnings) {
-  if (!warnings_shown) return;
+/// Every warning, the first few of a long list.
+void print_every_warning(const std::vector<Warning>& warnings) {
   // a large assembly can repeat one warning for thousands of parts: show the first few
   constexpr std::size_t kShown = 10;
   for (std::size_t k = 0; k < warnings.size() && k < kShown; ++k) print_finding("warning", warnings[k]);
   if (warnings.size() > kShown)
     std::cerr << "blockplan: warning: " << warnings.size() - kShown
               << " more warnings not shown (`blockplan info --json` lists every validation warning)\n";
+}
+
+}  // namespace
+
+void set_warning_display(WarningDisplay display) { warning_display = display; }
+
+void print_warnings(const std::vector<Warning>& warnings, const char* during) {
+  if (warning_display == WarningDisplay::none || warnings.empty()) return;
+  if (warning_display == WarningDisplay::full) return print_every_warning(warnings);
+  // a gravity hint asks the user to act: in full; the rest counted
+  std::vector<Warning> rest;
+  for (const Warning& w : warnings)
+    if (w.kind == "gravity") print_finding("warning", w);
+    else rest.push_back(w);
+  if (!rest.empty()) print_warning_summary(rest, during);
 }
 
 namespace {
@@ -248,7 +276,7 @@ Assembly load_for_plan(const std::string& path, const std::string& plan, LoadOpt
   const std::vector<RigidGroup> groups = read_plan_rigid_groups(plan);
   options.rigid.insert(options.rigid.end(), groups.begin(), groups.end());
   Assembly assembly = load_for_cli(path, options);
-  if (const std::string note = joined_note(plan); !note.empty() && warnings_shown) {
+  if (const std::string note = joined_note(plan); !note.empty() && warning_display != WarningDisplay::none) {
     ProgressPrinter::make_room();
     std::cerr << "blockplan: note: " << note << "\n";
   }

@@ -182,6 +182,8 @@ void add_info_command(CLI::App& root, Commands& commands) {
   add_report_options(*app, options->report);
   commands.push_back({app, [options] {
                         apply_threads(options->threads);
+                        // listing what loading found is this command's job
+                        if (!options->report.quiet) set_warning_display(WarningDisplay::full);
                         const Assembly a = load_with_faults(options->assembly, options->load);
                         if (!options->report.quiet) options->json ? print_json(a) : print_text(a);
                         refuse_faults(a);

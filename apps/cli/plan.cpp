@@ -64,7 +64,7 @@ int run(PlanCliOptions o) {
   const Plan plan = plan_assembly(a, o.plan, o.engine_options);
   const Assembly& planned = planned_assembly(plan, a);  // with the stuck units joined
   progress.finish(std::to_string(plan.steps.size()) + (plan.steps.size() == 1 ? " removal" : " removals"));
-  print_warnings(plan.warnings);
+  print_warnings(plan.warnings, "planning");
   if (!o.dot.empty()) write_tree_dot(o.dot, planned, plan);
   if (o.out == "-") {  // plan.json is the output: no report beside it on stdout
     std::cout << plan_json(planned, plan);
@@ -74,8 +74,8 @@ int run(PlanCliOptions o) {
   write_plan_json(out, planned, plan);
   if (o.report.quiet) return 0;
   if (o.explain) std::cout << "\n";
-  std::cout << plan_text(planned, plan, {parse_tree_text(o.tree), screen_lines()});
-  std::cout << "written    " << out << " (blockplan verify, view, render and export read it)\n";
+  std::cout << plan_text(planned, plan, {parse_tree_text(o.tree), screen_lines(), o.report.verbose});
+  std::cout << "\nwritten    " << out << " (blockplan verify, view, render and export read it)\n";
   return 0;
 }
 

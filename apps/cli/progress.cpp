@@ -23,10 +23,18 @@ void add_report_options(CLI::App& app, ReportOptions& options) {
       "--quiet,-q",
       [&options] {
         options.quiet = true;
-        show_warnings(false);
+        set_warning_display(WarningDisplay::none);
       },
       "errors only: no report on stdout, no warnings, no progress (unless --progress is given); files asked for are "
       "still written");
+  app.add_flag_callback(
+         "--verbose,-v",
+         [&options] {
+           options.verbose = true;
+           set_warning_display(WarningDisplay::full);
+         },
+         "every warning in full (by default one line counts them), and the report's timings and sweep counts")
+      ->excludes("--quiet");
 }
 
 ProgressPrinter::ProgressPrinter(const std::string& command, const ReportOptions& options, std::ostream& out)

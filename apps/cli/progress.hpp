@@ -20,8 +20,10 @@ struct ReportOptions {
   std::string progress = "auto";  ///< auto | always | never
   bool progress_given = false;    ///< --progress on the command line (it outranks --quiet)
   bool quiet = false;
+  bool verbose = false;  ///< every warning, and the timings and diagnostics of a report
 };
-/// --progress MODE and --quiet/-q; --quiet also silences the warnings of the whole run.
+/// --progress MODE, --quiet/-q and --verbose/-v; --quiet silences the warnings of the whole run,
+/// --verbose prints every one.
 void add_report_options(CLI::App& app, ReportOptions& options);
 
 class ProgressPrinter {

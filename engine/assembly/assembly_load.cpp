@@ -233,7 +233,8 @@ void apply_overrides(Assembly& assembly, bool from_manifest, bool manifest_had_u
                                    {}});
     assembly.units = *options.units;
   } else if (!from_manifest) {
-    assembly.warnings.push_back({source, "", "units", "directory of meshes: assuming mm (--units says otherwise)", {}});
+    assembly.warnings.push_back(
+        {source, "", "units", "directory of meshes: lengths read as mm (--units cm or --units m if they are not)", {}});
   }
   if (options.gravity) {
     const Eigen::Vector3d g = detail::gravity_direction(*options.gravity);

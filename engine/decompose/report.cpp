@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "../assembly/rigid_join.hpp"
+#include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/file_write.hpp"
 #include "blockplan/part_set.hpp"
@@ -18,11 +19,31 @@ namespace {
 
 using nlohmann::json;
 
-json vec(const Eigen::Vector3d& v) {
-  // −0 and rounding dust print as 0, so that equal plans print equal
-  auto clean = [](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; };
-  return {clean(v.x()), clean(v.y()), clean(v.z())};
+/// Numbers as the data supports them: a fraction or a direction to 1e-9 (−0 and rounding dust print
+/// as 0, so that equal plans print equal).
+double fraction(double x) {
+  const double r = std::round(x * 1e9) / 1e9;
+  return r == 0 ? 0.0 : r;
 }
+
+json vec(const Eigen::Vector3d& v) { return {fraction(v.x()), fraction(v.y()), fraction(v.z())}; }
+
+/// A length to a tenth of the model's contact tolerance, rounded down to a power of ten: the
+/// digits below it are the arithmetic's, not the geometry's.
+class LengthRounding {
+ public:
+  explicit LengthRounding(const Assembly& a)
+      : scale_(std::pow(10.0, 1 - std::floor(std::log10(std::max(default_contact_tolerance(a), 1e-12))))) {}
+  /// x·10^d rounded, over 10^d: for d ≥ 0 an exact integer, so the quotient reads back as the
+  /// shortest decimal
+  double operator()(double x) const {
+    const double r = std::round(x * scale_) / scale_;
+    return r == 0 ? 0.0 : r;
+  }
+
+ private:
+  double scale_;
+};
 
 json names_json(const Assembly& a, const std::vector<std::size_t>& parts) {
   json j = json::array();
@@ -33,20 +54,6 @@ json names_json(const Assembly& a, const std::vector<std::size_t>& parts) {
 }  // namespace
 
 namespace {
-
-/// The assembly line's makespan on 1, 2 and 3 robots (§IV-E).
-std::vector<int> line_makespans(const Plan& plan) {
-  const JobTree jobs = job_tree(plan);
-  return {simulate_line(jobs, 1).makespan, simulate_line(jobs, 2).makespan, simulate_line(jobs, 3).makespan};
-}
-
-int depth_of(const Plan& plan, int id) {
-  int depth = 0;
-  for (int p = plan.nodes[static_cast<std::size_t>(id)].parent; p >= 0;
-       p = plan.nodes[static_cast<std::size_t>(p)].parent)
-    ++depth;
-  return depth;
-}
 
 Eigen::Vector3d read_vector(const json& j, const std::string& what) {
   BP_CHECK(j.is_array() && j.size() == 3, input, what << " must be an array of 3 numbers");
@@ -94,7 +101,7 @@ json tree_json(const Assembly& a, const Plan& plan) {
                        : n.remainder ? "remainder"
                                      : "removed"},
               {"gravity", vec(n.gravity)}};
-    if (n.step >= 0) node["step"] = n.step, node["tau"] = n.tau;
+    if (n.step >= 0) node["step"] = n.step, node["tau"] = fraction(n.tau);
     nodes.push_back(node);
   }
   return {{"root", 0}, {"nodes", nodes}};
@@ -102,6 +109,7 @@ json tree_json(const Assembly& a, const Plan& plan) {
 
 /// The disassembly's steps, and the assembly sequence (their reverse, as joins).
 void add_steps(json& out, const Assembly& a, const Plan& plan) {
+  const LengthRounding length(a);
   json steps = json::array();
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const RemovalStep& s = plan.steps[k];
@@ -111,7 +119,7 @@ void add_steps(json& out, const Assembly& a, const Plan& plan) {
                      {"moving", names_json(a, s.moving)},
                      {"reference_size", s.reference_size},
                      {"direction", vec(s.direction)},
-                     {"distance", s.distance},
+                     {"distance", length(s.distance)},
                      {"reoriented", s.reoriented},
                      {"held", s.held},
                      {"gravity_before", vec(s.gravity_before)},
@@ -119,11 +127,15 @@ void add_steps(json& out, const Assembly& a, const Plan& plan) {
   }
   out["steps"] = steps;
   json sequence = json::array();
-  for (const RemovalStep* s : assembly_sequence(plan))
+  const std::vector<JoinTarget> targets = join_targets(plan);
+  for (const RemovalStep* s : assembly_sequence(plan)) {
+    const JoinTarget& onto = targets[static_cast<std::size_t>(s - plan.steps.data())];
     sequence.push_back({{"join", names_json(a, s->moving)},
-                        {"onto", s->parent},
+                        {"onto", names_json(a, plan.nodes[static_cast<std::size_t>(onto.base_node)].parts)},
+                        {"onto_parts", onto.parts},
                         {"along", vec(-s->direction)},
                         {"step", s - plan.steps.data()}});
+  }
   out["sequence"] = sequence;
 }
 
@@ -132,15 +144,16 @@ void add_digs_and_schedule(json& out, const Assembly& a, const Plan& plan) {
   json digs = json::array();
   for (const LevelDigRecord& d : plan.digs_per_level) {
     json entries = json::array();
-    for (const auto& [i, j, w] : d.entries) entries.push_back({a.parts[i].name, a.parts[j].name, w});
+    for (const auto& [i, j, w] : d.entries) entries.push_back({a.parts[i].name, a.parts[j].name, fraction(w)});
     digs.push_back({{"node", d.node}, {"base", a.parts[d.base].name}, {"entries", entries}});
   }
   out["digs"] = digs;
   json schedule = json::array();
-  const std::vector<int> makespans = line_makespans(plan);
+  const std::vector<int> makespans = line_makespans(job_tree(plan));
   for (std::size_t k = 0; k < makespans.size(); ++k) {
     const int m = makespans[k];
-    schedule.push_back({{"robots", k + 1}, {"makespan", m}, {"speedup", m > 0 ? double(makespans[0]) / m : 1.0}});
+    schedule.push_back(
+        {{"robots", k + 1}, {"makespan", m}, {"speedup", fraction(m > 0 ? double(makespans[0]) / m : 1.0)}});
   }
   out["schedule"] = schedule;
 }
@@ -168,9 +181,13 @@ json timings_json(const Plan& plan) {
 }  // namespace
 
 std::string plan_json(const Assembly& a, const Plan& plan) {
-  json out{{"format", "blockplan-plan/2"}, {"assembly", a.name},    {"units", units_name(a.units)},
-           {"gravity", vec(a.gravity)},    {"method", plan.method}, {"engine", engine_name(plan.engine)},
-           {"resolution", plan.resolution}};
+  json out{{"format", "blockplan-plan/2"},
+           {"assembly", a.name},
+           {"units", units_name(a.units)},
+           {"gravity", vec(a.gravity)},
+           {"method", plan.method},
+           {"engine", engine_name(plan.engine)},
+           {"resolution", LengthRounding(a)(plan.resolution)}};
   add_parts(out, a, plan);
   out["tree"] = tree_json(a, plan);
   add_steps(out, a, plan);
@@ -230,161 +247,6 @@ void write_tree_dot(const std::filesystem::path& file, const Assembly& a, const 
   }
   out << "}\n";
   write_file_atomically(file, out.str());
-}
-
-TreeText parse_tree_text(const std::string& name) {
-  if (name == "auto") return TreeText::automatic;
-  if (name == "full") return TreeText::full;
-  if (name == "summary") return TreeText::summary;
-  BP_FAIL(usage, "unknown tree text '" << name << "' (use auto, full or summary)");
-}
-
-namespace {
-
-/// The whole tree, each removed set with its motion, then the whole assembly sequence.
-std::string tree_and_sequence_text(const Assembly& a, const Plan& plan) {
-  std::ostringstream s;
-  const char* units = units_name(a.units);
-  char line[256];
-  s << "\ndisassembly tree (removed sets, then the remainder that keeps the base)\n";
-  std::function<void(int, const std::string&, bool)> draw = [&](int id, const std::string& indent, bool last) {
-    const TreeNode& n = plan.nodes[static_cast<std::size_t>(id)];
-    s << indent << (id == 0 ? "" : last ? "└─ " : "├─ ") << "{" << part_names(a, n.parts) << "}";
-    if (n.step >= 0) {
-      const RemovalStep& st = plan.steps[static_cast<std::size_t>(n.step)];
-      std::snprintf(line, sizeof line, "  out along %s, %.4g %s%s%s", direction_text(st.direction).c_str(), st.distance,
-                    units,
-                    st.reoriented ? (", after turning to rest on gravity " + direction_text(st.gravity)).c_str() : "",
-                    st.held ? ", the part left held" : "");
-      s << line;
-    } else if (n.remainder) {
-      s << "  remainder";
-    }
-    s << "\n";
-    const std::string next = id == 0 ? "" : indent + (last ? "   " : "│  ");
-    for (std::size_t k = 0; k < n.children.size(); ++k) draw(n.children[k], next, k + 1 == n.children.size());
-  };
-  draw(0, "  ", true);
-  s << "\nassembly sequence (leaf first; the reverse of the removals)\n";
-  std::size_t k = 1;
-  for (const RemovalStep* st : assembly_sequence(plan)) {
-    const std::vector<std::size_t> onto = step_reference(plan, static_cast<std::size_t>(st - plan.steps.data()));
-    s << "  " << k++ << ". join {" << part_names(a, st->moving) << "} onto {" << part_names(a, onto, 4) << "} along "
-      << direction_text(-st->direction) << "\n";
-  }
-  return s.str();
-}
-
-/// What a tree too long to read is like: its depth, its widest layers, its largest subassemblies.
-std::string tree_summary_text(const Assembly& a, const Plan& plan) {
-  std::ostringstream s;
-  std::size_t subassemblies = 0, leaves = 0, widest = 0, widest_node = 0;
-  std::vector<std::size_t> per_depth;
-  for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
-    const TreeNode& n = plan.nodes[id];
-    (n.parts.size() > 1 ? subassemblies : leaves) += 1;
-    const auto d = static_cast<std::size_t>(depth_of(plan, static_cast<int>(id)));
-    if (per_depth.size() <= d) per_depth.resize(d + 1, 0);
-    ++per_depth[d];
-    if (n.children.size() > widest) widest = n.children.size(), widest_node = id;
-  }
-  const auto busiest =
-      static_cast<std::size_t>(std::max_element(per_depth.begin(), per_depth.end()) - per_depth.begin());
-  s << "\ndisassembly tree (summary: --tree full prints all of it; plan.json has it)\n"
-    << "  depth " << per_depth.size() - 1 << "; " << subassemblies << " subassemblies and " << leaves
-    << " single parts in " << plan.nodes.size() << " nodes\n"
-    << "  widest layer: " << widest << " sets taken from {" << part_names(a, plan.nodes[widest_node].parts, 2) << "} ("
-    << plan.nodes[widest_node].parts.size() << " parts)\n"
-    << "  most nodes at one depth: " << per_depth[busiest] << " at depth " << busiest << "\n";
-  // the largest subassemblies that leave as one (a remainder is only what is left), largest first,
-  // ties in tree order
-  std::vector<std::size_t> order;
-  for (std::size_t id = 1; id < plan.nodes.size(); ++id)
-    if (plan.nodes[id].parts.size() > 1 && plan.nodes[id].step >= 0) order.push_back(id);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) {
-    return plan.nodes[p].parts.size() > plan.nodes[q].parts.size();
-  });
-  constexpr std::size_t kLargest = 5;
-  if (order.empty()) s << "  every removal takes a single part\n";
-  else s << "  largest subassemblies taken out (of " << order.size() << "):\n";
-  for (std::size_t k = 0; k < order.size() && k < kLargest; ++k) {
-    const TreeNode& n = plan.nodes[order[k]];
-    s << "    " << n.parts.size() << " parts at depth " << depth_of(plan, static_cast<int>(order[k])) << ", along "
-      << direction_text(plan.steps[static_cast<std::size_t>(n.step)].direction) << ": {" << part_names(a, n.parts, 3)
-      << "}\n";
-  }
-  return s.str();
-}
-
-/// Lines of a text.
-std::size_t line_count(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
-
-}  // namespace
-
-std::string joined_text(const Assembly& a, const Plan& plan) {
-  if (plan.joined.empty()) return {};
-  std::ostringstream s;
-  const std::size_t n = plan.joined.size();
-  s << n << (n == 1 ? " unit" : " units") << " could not be taken apart by straight-line motion and "
-    << (n == 1 ? "is" : "are") << " planned as one part" << (n == 1 ? ":\n" : " each:\n");
-  const std::vector<std::string> loaded = detail::loaded_names(a, all_parts(a.parts.size()));
-  for (const JoinedUnit& u : plan.joined)
-    s << "  " << detail::stuck_line(u.parts, u.evidence) << "\n    "
-      << detail::rigid_option_text(u.name, u.parts, loaded) << "\n";
-  return s.str();
-}
-
-std::string plan_text(const Assembly& a, const Plan& plan, const PlanTextOptions& options) {
-  std::ostringstream s;
-  s << joined_text(a, plan);
-  int depth = 0;
-  for (std::size_t id = 0; id < plan.nodes.size(); ++id) depth = std::max(depth, depth_of(plan, static_cast<int>(id)));
-  char line[256];
-  std::snprintf(line, sizeof line, "plan       %s, %zu part%s: %zu removal%s, tree depth %d; %s engine at %.4g %s",
-                a.name.c_str(), a.parts.size(), a.parts.size() == 1 ? "" : "s", plan.steps.size(),
-                plan.steps.size() == 1 ? "" : "s", depth, engine_name(plan.engine), plan.resolution,
-                units_name(a.units));
-  s << line;
-  if (!plan.slender.empty())
-    s << " (" << plan.slender.size()
-      << (plan.slender.size() == 1 ? " part too slender for it, traced on its mesh)"
-                                   : " parts too slender for it, traced on their meshes)");
-  s << "\n";
-  if (!a.gravity_chosen.empty())
-    s << "gravity    " << direction_text(a.gravity) << ", chosen by --gravity auto: " << a.gravity_chosen << "\n";
-  const std::string whole = options.tree == TreeText::summary ? "" : tree_and_sequence_text(a, plan);
-  const bool fits = options.tree == TreeText::full ||
-                    (options.tree == TreeText::automatic && line_count(whole) <= options.screen_lines);
-  s << (fits ? whole : tree_summary_text(a, plan));
-  const std::vector<int> makespans = line_makespans(plan);
-  s << "\nassembly line makespan " << makespans[0] << " on 1 robot";
-  for (std::size_t k = 1; k < makespans.size(); ++k) {
-    const int m = makespans[k];
-    std::snprintf(line, sizeof line, ", %d on %zu (speedup %.2f)", m, k + 1, m > 0 ? double(makespans[0]) / m : 1.0);
-    s << line;
-  }
-  s << "\n";
-  const PlanTimings& t = plan.timings;
-  std::snprintf(line, sizeof line,
-                "time       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks, "
-                "%zu reused, %zu sweeps as asked before)\n",
-                t.total, t.contacts, plan.engine == EngineKind::voxel ? "voxels" : "BVH", t.engine, t.dig, plan.digs,
-                t.identify, t.validate, plan.validations, plan.validations_reused, plan.sweeps_remembered);
-  s << line;
-  const SweepCounts& c = plan.sweeps;
-  if (c.free_confirmed + c.free_overturned + c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned > 0) {
-    std::snprintf(
-        line, sizeof line,
-        "sweeps     voxels free %zu (exact: %zu free, %zu blocked); voxels blocked %zu (%zu taken, %zu near the "
-        "start or a contact swept exactly: %zu blocked, %zu free)\n",
-        c.free_confirmed + c.free_overturned, c.free_confirmed, c.free_overturned,
-        c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned, c.blocked_voxel,
-        c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_overturned);
-    s << line;
-  }
-  return s.str();
 }
 
 std::vector<PlanStep> plan_steps(const Assembly& a, const Plan& plan) {

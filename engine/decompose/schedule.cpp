@@ -86,6 +86,12 @@ Schedule simulate_line(const JobTree& tree, int robots) {
   return s;
 }
 
+std::vector<int> line_makespans(const JobTree& tree, int robots) {
+  std::vector<int> makespans;
+  for (int r = 1; r <= robots; ++r) makespans.push_back(simulate_line(tree, r).makespan);
+  return makespans;
+}
+
 int critical_path(const JobTree& tree) {
   const std::size_t n = tree.children.size();
   if (n == 0) return 0;

@@ -102,6 +102,16 @@ inline const Assembly& planned_assembly(const Plan& plan, const Assembly& given)
 /// earlier steps and its own, sorted.
 std::vector<std::size_t> step_reference(const Plan& plan, std::size_t k);
 
+/// Where a step's set joins in the assembly sequence: what step_reference() leaves, named by its
+/// base (the end of its chain of remainders: the parts it is built on) and counted.
+struct JoinTarget {
+  int base_node = -1;     ///< the node whose parts are the base
+  std::size_t parts = 0;  ///< parts the set joins (step_reference's size)
+};
+/// Every step's join target, in step order; linear in the tree (step_reference for every step
+/// would be quadratic).
+std::vector<JoinTarget> join_targets(const Plan& plan);
+
 /// The assembly sequence: the steps reversed, each a join of its moving set onto its reference
 /// (leaf-first: a subassembly is complete before it is joined).
 std::vector<const RemovalStep*> assembly_sequence(const Plan& plan);

@@ -34,15 +34,17 @@ TreeText parse_tree_text(const std::string& name);  ///< "auto", "full", "summar
 struct PlanTextOptions {
   TreeText tree = TreeText::automatic;
   std::size_t screen_lines = 50;  ///< lines of tree and sequence that still count as a screenful
+  bool verbose = false;           ///< the timings and how the sweeps were settled, at the end
 };
 
 /// The units the plan joined (Plan::joined), as the report's first lines: how many, then for each
 /// its parts and why, and the `--rigid` option that joins it on loading. Empty when none.
 std::string joined_text(const Assembly& assembly, const Plan& plan);
 
-/// A readable account: the joined units first (joined_text), the tree with each removal and the
-/// assembly sequence (or, beyond a screenful, a summary of the tree), the assembly line's makespans
-/// on 1–3 robots, the timings.
+/// A readable account: one summary line (parts, removals, the assembly line's makespans on 1–3
+/// robots), the joined units (joined_text), the engine, then the tree with each removal and the
+/// assembly sequence (or, beyond a screenful, a summary of the tree), part names without the prefix
+/// they all share; the timings when `verbose`.
 std::string plan_text(const Assembly& assembly, const Plan& plan, const PlanTextOptions& options = {});
 
 /// One step as read from a plan.json: part names and the motion, nothing else.

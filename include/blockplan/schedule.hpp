@@ -36,6 +36,8 @@ struct Schedule {
 /// Simulates the line with `robots` robots (≥ 1). Deterministic: among equally deep jobs, the
 /// lower node index first; robots take jobs in index order.
 Schedule simulate_line(const JobTree& tree, int robots);
+/// The makespans on 1, 2, …, `robots` robots, in that order.
+std::vector<int> line_makespans(const JobTree& tree, int robots = 3);
 
 /// The longest chain of joins from a leaf to the root: Σ (c − 1) over the nodes on the path. No
 /// line, however many robots, finishes the tree sooner.
