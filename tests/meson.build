@@ -28,7 +28,10 @@ foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 
                    (stage == 'step' ? [occt_modelling_dep] : []),
     link_with : test_main,
     include_directories : stage in private_headers ? [include_directories(private_headers[stage])] : [],
-    cpp_args : test_env)
+    cpp_args : test_env,
+    # the tests' own code is glue around the engine (optimised in its library): -O1 compiles it a
+    # quarter faster than -O2, and the suite runs as fast
+    override_options : ['optimization=1'])
   # 'slow': the scale tests, left out of the sanitizer run (scripts/sanitize), which is several times slower
   # Tests run side by side, each with as many OpenMP threads as cores: OpenMP threads that spin
   # while they wait then take the cores from the other tests (the suite took 6 minutes instead of 3).

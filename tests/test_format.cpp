@@ -29,11 +29,19 @@ TEST_CASE("every C++ source is formatted as .clang-format says (clang-format --d
   std::sort(sources.begin(), sources.end());
   REQUIRE(sources.size() > 100);
   const auto log = test::scratch("format") / "clang-format.txt";
+  auto formatted = [&](const std::string& files) {
+    return std::system(
+               ("clang-format --style=file --dry-run --Werror " + files + " > '" + log.string() + "' 2>&1").c_str()) ==
+           0;
+  };
+  // one clang-format for them all (a process per file took 19 s); file by file only to name the
+  // ones that are not
+  std::string all;
+  for (const fs::path& source : sources) all += " '" + source.string() + "'";
+  if (formatted(all)) return;
   for (const fs::path& source : sources) {
     CAPTURE(source.string());
-    const std::string command =
-        "clang-format --style=file --dry-run --Werror '" + source.string() + "' > '" + log.string() + "' 2>&1";
-    const bool clean = std::system(command.c_str()) == 0;
+    const bool clean = formatted("'" + source.string() + "'");
     const std::string complaint = clean ? "" : test::read_text(log);
     INFO(complaint);
     CHECK_MESSAGE(clean, "run clang-format -i on it");
