@@ -118,10 +118,12 @@ blockplan_lib = static_library('blockplan',
   link_whole : [mesh_io_lib, step_lib, prism_lib, exact_geometry_lib, render_lib, gltf_lib],
   pic : true)
 
-# What apps and tests build against: our headers, OctoMap/Eigen (they appear in the public API),
-# OpenMP for thread control. PCL's libraries are linked but its headers are not exposed.
+# What apps and tests build against: our headers, Eigen (it appears in the public API), OpenMP for
+# thread control. OctoMap's, PCL's, Embree's and OpenCASCADE's libraries are linked but their
+# headers are not exposed (tests/test_format.cpp fails when a public header includes one).
 blockplan_dep = declare_dependency(
   include_directories : inc,
   link_with : blockplan_lib,
-  dependencies : [octomap_dep, eigen_dep, openmp_dep, pcl_visualization_dep.partial_dependency(links : true),
+  dependencies : [eigen_dep, openmp_dep, octomap_dep.partial_dependency(links : true),
+                  pcl_visualization_dep.partial_dependency(links : true),
                   embree_dep.partial_dependency(links : true), occt_dep.partial_dependency(links : true)])

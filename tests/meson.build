@@ -15,8 +15,12 @@ occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_libra
                                                         cpp.find_library('TKShHealing')])
 # the planner's stages are tested at their own headers, inside the engine (the exact sweep's facets too); the glTF test reads files
 # back with the engine's tinygltf
-private_headers = {'stages' : '../engine/decompose', 'paper' : '../engine/decompose', 'gltf' : '../engine/gltf',
-                   'removal' : '../engine/geometry'}
+# (and the voxel stage's scene data: its octrees, keys and label grid)
+private_headers = {'stages' : ['../engine/decompose'], 'paper' : ['../engine/decompose'], 'gltf' : ['../engine/gltf'],
+                   'removal' : ['../engine/geometry', '../engine/voxel'], 'voxel' : ['../engine/voxel'],
+                   'cases' : ['../engine/voxel'], 'blocking' : ['../engine/voxel']}
+# OctoMap: only the tests that read the voxel stage's data see it (the public headers do not)
+octomap_stages = ['voxel', 'cases', 'blocking', 'removal']
 # The tests that exercise memory (the parsers, the voxeliser, the sweeps and the planner's core):
 # suite 'memory', which scripts/sanitize runs under ASan + UBSan; the native pass runs every suite.
 memory_stages = ['mesh', 'assembly', 'step', 'bad', 'interference', 'voxel', 'contact', 'removal', 'check',
@@ -25,9 +29,10 @@ memory_targets = [blockplan_exe]
 foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'paper', 'makespan', 'decompose', 'planning', 'determinism', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'gltf', 'bad', 'pipeline']
   exe = executable('test_' + stage, 'test_' + stage + '.cpp',
     dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []) +
+                   (stage in octomap_stages ? [octomap_dep] : []) +
                    (stage == 'step' ? [occt_modelling_dep] : []),
     link_with : test_main,
-    include_directories : stage in private_headers ? [include_directories(private_headers[stage])] : [],
+    include_directories : stage in private_headers ? include_directories(private_headers[stage]) : [],
     cpp_args : test_env,
     # the tests' own code is glue around the engine (optimised in its library): -O1 compiles it a
     # quarter faster than -O2, and the suite runs as fast

@@ -12,6 +12,7 @@
 #include "blockplan/primitives.hpp"
 #include "blockplan/voxel.hpp"
 #include "support.hpp"
+#include "voxel_scene_data.hpp"
 
 using namespace blockplan;
 using Eigen::Vector3d;
@@ -268,7 +269,7 @@ TEST_CASE("rays step over bricks one part fills alone and still see every voxel 
   VoxelOptions o;
   o.resolution = 0.5;
   const VoxelScene scene = voxelize(a, o);
-  REQUIRE(scene.grid.uniform_bricks() > 100);
+  REQUIRE(scene.data().grid.uniform_bricks() > 100);
   const auto engine = make_voxel_engine(scene, a);
   const auto [checked, inside] = check_tilted_rays(a, scene, *engine, 120);
   CHECK(checked > 10000);

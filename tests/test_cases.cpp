@@ -12,6 +12,7 @@
 #include "blockplan/mesh_io.hpp"
 #include "blockplan/voxel.hpp"
 #include "support.hpp"
+#include "voxel_scene_data.hpp"
 
 using namespace blockplan;
 namespace fs = std::filesystem;
@@ -48,7 +49,7 @@ bool comes_apart_upward(const Assembly& a, double resolution) {
   for (std::size_t r = 0; r < order.size(); ++r) rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
   std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> columns;  // (kx, ky) → (kz, part)
   for (std::size_t p = 0; p < s.parts.size(); ++p)
-    for (const auto& k : s.parts[p].keys) columns[{k[0], k[1]}].push_back({k[2], static_cast<int>(p)});
+    for (const auto& k : s.data().parts[p].keys) columns[{k[0], k[1]}].push_back({k[2], static_cast<int>(p)});
   for (auto& [xy, cells] : columns) {
     std::sort(cells.begin(), cells.end(), std::greater<>());  // top down
     int worst_part = -1, worst_rank = -1;                     // the latest-removed part seen above

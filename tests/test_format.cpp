@@ -111,3 +111,46 @@ TEST_CASE("no function in engine/ is longer than 80 lines: each step of the pipe
   CHECK(long_functions(here, 80).size() == 1);
   CHECK(long_functions(here, 100).empty());
 }
+
+namespace {
+
+/// The includes of a public header that are neither the standard library's, Eigen's nor another
+/// public header: "file: #include <octomap/OcTree.h>".
+std::vector<std::string> foreign_includes(const fs::path& header) {
+  static const std::regex include(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
+  std::vector<std::string> out;
+  std::istringstream in(test::read_text(header));
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, include)) continue;
+    const std::string name = m[2].str();
+    // the standard library's headers have no directory and no extension
+    const bool standard = m[1] == "<" && name.find_first_of("/.") == std::string::npos;
+    const bool ours = m[1] == "\"" && name.rfind("blockplan/", 0) == 0 && name.find("..") == std::string::npos;
+    if (!standard && !ours && name.rfind("Eigen/", 0) != 0) out.push_back(header.filename().string() + ": " + line);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("public headers show no third-party library but Eigen: OctoMap, CGAL, Embree, OCCT, PCL stay inside") {
+  const fs::path root = BLOCKPLAN_SOURCE_ROOT;
+  std::vector<std::string> found;
+  std::size_t headers = 0;
+  for (const auto& entry : fs::directory_iterator(root / "include" / "blockplan")) {
+    if (entry.path().extension() != ".hpp") continue;
+    ++headers;
+    for (std::string& f : foreign_includes(entry.path())) found.push_back(std::move(f));
+  }
+  REQUIRE(headers > 30);
+  for (const std::string& f : found) MESSAGE(f);
+  CHECK(found.empty());
+  // the rule itself: a header that includes OctoMap, or reaches into the engine, is found
+  const auto leaky = test::scratch("format") / "leaky.hpp";
+  test::write_text(
+      leaky,
+      "#pragma once\n#include <vector>\n#include <Eigen/Core>\n#include \"blockplan/mesh.hpp\"\n"
+      "#include <octomap/OcTree.h>\n#include \"../engine/voxel/label_grid.hpp\"\n#include <tiny_gltf.h>\n");
+  CHECK(foreign_includes(leaky).size() == 3);
+}

@@ -16,6 +16,7 @@
 #include "blockplan/voxel.hpp"
 #include "convex_facets.hpp"  // engine/geometry: the exact sweep's facets
 #include "support.hpp"
+#include "voxel_scene_data.hpp"
 
 using namespace blockplan;
 using Eigen::Vector3d;
@@ -362,7 +363,7 @@ TEST_CASE("the voxel engine reads the grid alone: a scene without its keys sweep
     const VoxelScene keyed = voxelize(a, o);
     o.keep_keys = false;  // as make_engine voxelises
     const VoxelScene keyless = voxelize(a, o);
-    REQUIRE(keyless.parts.front().keys.empty());
+    REQUIRE(keyless.data().parts.front().keys.empty());
     const auto with = make_voxel_engine(keyed, a), without = make_voxel_engine(keyless, a);
     std::vector<Vector3d> directions;
     for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));

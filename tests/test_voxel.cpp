@@ -11,6 +11,7 @@
 #include "blockplan/primitives.hpp"
 #include "blockplan/voxel.hpp"
 #include "support.hpp"
+#include "voxel_scene_data.hpp"
 
 using namespace blockplan;
 using Eigen::Vector3d;
@@ -103,7 +104,7 @@ TEST_CASE("touching parts share no voxel, and their voxels partition the occupie
         return std::make_tuple(p[0], p[1], p[2]) < std::make_tuple(q[0], q[1], q[2]);
       });
   std::size_t total = 0;
-  for (const auto& part : s.parts)
+  for (const auto& part : s.data().parts)
     for (const auto& key : part.keys) {
       CHECK(seen.insert(key).second);
       ++total;
@@ -111,7 +112,7 @@ TEST_CASE("touching parts share no voxel, and their voxels partition the occupie
   CHECK(s.conflicts() == 0);
   // the union is a 20 × 8 × 9 block of voxel centres, each inside exactly one part
   CHECK(total == 20 * 8 * 9);
-  CHECK(s.parts[0].keys.size() + s.parts[1].keys.size() == 20 * 8 * 6);
+  CHECK(s.data().parts[0].keys.size() + s.data().parts[1].keys.size() == 20 * 8 * 6);
 }
 
 TEST_CASE("a plate wider than one band of the column cutter gets exactly the voxels whose centres it holds") {
@@ -129,8 +130,8 @@ TEST_CASE("a plate wider than one band of the column cutter gets exactly the vox
   const VoxelScene s = voxelize(a, o);
   REQUIRE(s.origin.isZero());
   std::set<std::tuple<int, int, int>> keys;
-  for (const auto& key : s.parts[0].keys) keys.insert({key[0], key[1], key[2]});
-  CHECK(keys.size() == s.parts[0].keys.size());  // none twice
+  for (const auto& key : s.data().parts[0].keys) keys.insert({key[0], key[1], key[2]});
+  CHECK(keys.size() == s.data().parts[0].keys.size());  // none twice
   const Box3 box = a.parts[0].mass.bounds;
   std::size_t inside = 0, missing = 0;
   auto key_of = [](double c) { return static_cast<int>(std::floor(c)) + 32768; };
@@ -164,7 +165,7 @@ TEST_CASE("the labelled scene names the right part at interior points and none o
   CHECK(s.part_at(Vector3d(1e6, 0, 0)) == -1);   // beyond the key range
   // every voxel of every part reads back with its own label, after pruning
   for (std::size_t i = 0; i < s.parts.size(); ++i)
-    for (const auto& key : s.parts[i].keys) REQUIRE(s.part_at(key) == static_cast<int>(i));
+    for (const auto& key : s.data().parts[i].keys) REQUIRE(s.data().part_at(key) == static_cast<int>(i));
   // and sampled points match the meshes (points off the voxel centres: the voxel decides)
   int agree = 0, total = 0;
   for (double x = 0.25; x < 30; x += 1.5)
@@ -194,10 +195,10 @@ TEST_CASE("the same octrees for 1 and 2 threads") {
   omp_set_num_threads(before);
   REQUIRE(one.parts.size() == two.parts.size());
   for (std::size_t i = 0; i < one.parts.size(); ++i) {
-    CHECK(one.parts[i].keys == two.parts[i].keys);
-    CHECK(bytes_of(*one.parts[i].tree) == bytes_of(*two.parts[i].tree));
+    CHECK(one.data().parts[i].keys == two.data().parts[i].keys);
+    CHECK(bytes_of(*one.data().parts[i].tree) == bytes_of(*two.data().parts[i].tree));
   }
-  CHECK(one.labels->size() == two.labels->size());
+  CHECK(one.data().labels->size() == two.data().labels->size());
   CHECK(one.voxel_count() == two.voxel_count());
 }
 
@@ -206,13 +207,13 @@ TEST_CASE("part trees are pruned and hold exactly the part's voxels") {
   VoxelOptions o;
   o.resolution = 1;
   const VoxelScene s = voxelize(a, o);
-  CHECK(s.parts[0].keys.size() == 16 * 16 * 16);
+  CHECK(s.data().parts[0].keys.size() == 16 * 16 * 16);
   // an aligned 16³ block prunes down to a handful of nodes
-  CHECK(s.parts[0].tree->getNumLeafNodes() < 64);
-  for (const auto& key : s.parts[0].keys) {
-    const auto* node = s.parts[0].tree->search(key);
+  CHECK(s.data().parts[0].tree->getNumLeafNodes() < 64);
+  for (const auto& key : s.data().parts[0].keys) {
+    const auto* node = s.data().parts[0].tree->search(key);
     REQUIRE(node);
-    CHECK(s.parts[0].tree->isNodeOccupied(node));
+    CHECK(s.data().parts[0].tree->isNodeOccupied(node));
   }
 }
 
@@ -282,7 +283,7 @@ TEST_CASE("export: one .bt per part and a coloured scene.ot that OctoMap reads b
   octomap::OcTree back(0.1);
   REQUIRE(back.readBinary((dir / "post.bt").string()));
   CHECK(back.getResolution() == doctest::Approx(1));
-  for (const auto& key : s.parts[2].keys) {
+  for (const auto& key : s.data().parts[2].keys) {
     const auto* node = back.search(key);
     REQUIRE(node);
     CHECK(back.isNodeOccupied(node));
@@ -291,7 +292,7 @@ TEST_CASE("export: one .bt per part and a coloured scene.ot that OctoMap reads b
   REQUIRE(scene);
   auto* coloured = dynamic_cast<octomap::ColorOcTree*>(scene.get());
   REQUIRE(coloured);
-  const auto* node = coloured->search(s.parts[1].keys.front());
+  const auto* node = coloured->search(s.data().parts[1].keys.front());
   REQUIRE(node);
   const auto want = part_colour(1);
   CHECK(node->getColor() == octomap::ColorOcTreeNode::Color(want[0], want[1], want[2]));
@@ -305,20 +306,20 @@ TEST_CASE("trees built bottom-up equal trees built by inserting every voxel and 
   LabelOcTree inserted(s.resolution);
   for (std::size_t i = 0; i < s.parts.size(); ++i) {
     octomap::OcTree part(s.resolution);
-    for (const auto& key : s.parts[i].keys) {
+    for (const auto& key : s.data().parts[i].keys) {
       part.setNodeValue(key, part.getClampingThresMaxLog(), true);
       inserted.fill(key, static_cast<PartLabel>(i + 1));
     }
     part.updateInnerOccupancy();
     part.prune();
-    CHECK(part.size() == s.parts[i].tree->size());
-    CHECK(bytes_of(part) == bytes_of(*s.parts[i].tree));
+    CHECK(part.size() == s.data().parts[i].tree->size());
+    CHECK(bytes_of(part) == bytes_of(*s.data().parts[i].tree));
   }
   inserted.finish();
-  CHECK(inserted.size() == s.labels->size());
-  CHECK(inserted.getNumLeafNodes() == s.labels->getNumLeafNodes());
+  CHECK(inserted.size() == s.data().labels->size());
+  CHECK(inserted.getNumLeafNodes() == s.data().labels->getNumLeafNodes());
   for (auto it = inserted.begin_leafs(), end = inserted.end_leafs(); it != end; ++it) {
-    const LabelNode* other = s.labels->search(it.getKey(), it.getDepth());
+    const LabelNode* other = s.data().labels->search(it.getKey(), it.getDepth());
     REQUIRE(other);
     CHECK(other->label() == it->label());
   }
@@ -342,30 +343,30 @@ TEST_CASE(
   CHECK(keyless.conflicts() == 400);
   CHECK(keyless.voxel_count() == with.voxel_count());
   for (std::size_t i = 0; i < a.parts.size(); ++i) {
-    CHECK(keyless.parts[i].keys.empty());
-    CHECK(keyless.parts[i].voxel_count == with.parts[i].keys.size());
+    CHECK(keyless.data().parts[i].keys.empty());
+    CHECK(keyless.parts[i].voxel_count == with.data().parts[i].keys.size());
   }
   CHECK(keyless.memory_bytes() < without.memory_bytes());
   CHECK_THROWS_WITH_AS(write_octrees(keyless, a, test::scratch("voxel_grid_keyless")),
                        doctest::Contains("write_octrees needs the parts' keys"), Error);
   CHECK(with.conflicts() == 400);
   CHECK(without.conflicts() == 400);
-  REQUIRE(with.labels);
-  CHECK_FALSE(without.labels);
-  for (const PartVoxels& part : without.parts) CHECK_FALSE(part.tree);
+  REQUIRE(with.data().labels);
+  CHECK_FALSE(without.data().labels);
+  for (const PartOccupancy& part : without.data().parts) CHECK_FALSE(part.tree);
   CHECK(without.memory_bytes() < with.memory_bytes());
   std::size_t checked = 0;
   for (std::size_t i = 0; i < with.parts.size(); ++i) {
-    REQUIRE(with.parts[i].keys == without.parts[i].keys);
-    for (const auto& key : with.parts[i].keys)
+    REQUIRE(with.data().parts[i].keys == without.data().parts[i].keys);
+    for (const auto& key : with.data().parts[i].keys)
       for (int a = 0; a < 3; ++a)
         for (int step : {-1, 0, 1}) {  // the voxel and its face neighbours, some empty
           octomap::OcTreeKey k = key;
           k[a] = static_cast<octomap::key_type>(k[a] + step);
-          const PartLabel want = with.labels->label_at(k);
-          REQUIRE(with.grid.label_at(k) == want);
-          REQUIRE(without.grid.label_at(k) == want);
-          REQUIRE(keyless.grid.label_at(k) == want);
+          const PartLabel want = with.data().labels->label_at(k);
+          REQUIRE(with.data().grid.label_at(k) == want);
+          REQUIRE(without.data().grid.label_at(k) == want);
+          REQUIRE(keyless.data().grid.label_at(k) == want);
           ++checked;
         }
   }
@@ -404,18 +405,18 @@ TEST_CASE(
   VoxelOptions o;
   o.resolution = 0.5;
   const VoxelScene s = voxelize(a, o);
-  const LabelGrid& grid = s.grid;
+  const LabelGrid& grid = s.data().grid;
   CHECK(grid.packed_bricks() > 0);
   CHECK(grid.uniform_bricks() > 0);
   CHECK(grid.allocated_bricks() > grid.packed_bricks() + grid.uniform_bricks());
   std::size_t checked = 0;
   for (std::size_t i = 0; i < s.parts.size(); ++i)
-    for (const auto& key : s.parts[i].keys)
+    for (const auto& key : s.data().parts[i].keys)
       for (int axis = 0; axis < 3; ++axis)
         for (int step : {-1, 0, 1}) {
           octomap::OcTreeKey k = key;
           k[axis] = static_cast<octomap::key_type>(k[axis] + step);
-          REQUIRE(grid.label_at(k) == s.labels->label_at(k));
+          REQUIRE(grid.label_at(k) == s.data().labels->label_at(k));
           ++checked;
         }
   CHECK(checked == 9 * s.voxel_count());
@@ -466,7 +467,7 @@ TEST_CASE("a speck far below the assembly's scale does not set the default edge;
   CHECK(s.warnings[0].part == "speck");
   REQUIRE(s.unseen.size() == 1);  // what the planner's report carries on
   CHECK(s.unseen[0].part == "speck");
-  CHECK(s.parts[1].keys.empty());
+  CHECK(s.data().parts[1].keys.empty());
   // asked for explicitly, an edge at which a part vanishes is still an error
   VoxelOptions coarse;
   coarse.resolution = default_resolution(a);
@@ -518,11 +519,11 @@ TEST_CASE("mirror-image parts get mirror-image voxels, wherever the assembly's m
   REQUIRE(s.parts[0].voxel_count > 0);
   CHECK(s.parts[0].voxel_count == s.parts[1].voxel_count);
   std::size_t matched = 0;
-  for (const auto& key : s.parts[0].keys) {
+  for (const auto& key : s.data().parts[0].keys) {
     const Vector3d centre = s.origin + Vector3d(key[0] - 32768 + 0.5, key[1] - 32768 + 0.5, key[2] - 32768 + 0.5);
     matched += s.part_at(mirrored(centre)) == 1;
   }
-  CHECK(matched == s.parts[0].keys.size());
+  CHECK(matched == s.data().parts[0].keys.size());
   // since the grid is its own mirror image: x ↦ 2·mid − x takes voxel centres onto voxel centres
   const double halves = (mid - s.origin.x()) / 0.5;
   CHECK(std::abs(halves - std::round(halves)) < 1e-9);

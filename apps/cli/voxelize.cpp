@@ -44,11 +44,10 @@ int run(const VoxelizeOptions& o) {
   }
   std::printf("\nvoxels     %zu in %.3f s; octrees hold %.1f MiB\n", scene.voxel_count(), seconds,
               scene.memory_bytes() / 1048576.0);
-  const LabelGrid& grid = scene.grid;
-  const std::size_t packed = grid.packed_bricks(), uniform = grid.uniform_bricks();
+  const VoxelGridStats grid = scene.grid_stats();
   std::printf("grid       %zu bricks of %d³ hold parts: %zu filled by one part, %zu packed, %zu whole; %.1f MiB\n",
-              grid.allocated_bricks(), LabelGrid::kBrick, uniform, packed, grid.allocated_bricks() - uniform - packed,
-              grid.memory_bytes() / 1048576.0);
+              grid.bricks, grid.brick, grid.uniform, grid.packed, grid.bricks - grid.uniform - grid.packed,
+              grid.memory_bytes / 1048576.0);
   if (scene.slender_count())
     std::printf(
         "slender    %zu parts under %g x %g voxels across: the voxel engine's rays cross them on their meshes\n",

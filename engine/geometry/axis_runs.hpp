@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "blockplan/label_grid.hpp"
+#include "../voxel/label_grid.hpp"
 
 namespace blockplan::detail {
 

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "../voxel/octomap_keys.hpp"
+#include "../voxel/voxel_scene_data.hpp"
 #include "axis_runs.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
@@ -88,7 +89,7 @@ struct Walk {
 class VoxelEngine final : public GeometryEngine {
  public:
   VoxelEngine(const VoxelScene& scene, const Assembly& assembly, const GeometryEngine* exact)
-      : assembly_(assembly), grid_(scene.grid), resolution_(scene.resolution), origin_(scene.origin) {
+      : assembly_(assembly), grid_(scene.data().grid), resolution_(scene.resolution), origin_(scene.origin) {
     for (int a = 0; a < 3; ++a) origin_key_[a] = grid_.origin_key(a), extent_[a] = grid_.bricks(a) * LabelGrid::kBrick;
     mesh_rays_ = detail::MeshRays::make(assembly, scene.slender, resolution_, exact);
     // Each part's surface: its voxels with a face neighbour of another label. A sweep's front voxels

@@ -1,4 +1,4 @@
-#include "blockplan/label_grid.hpp"
+#include "label_grid.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "blockplan/label_octree.hpp"
+#include "label_octree.hpp"
 
 #include "octree_build.hpp"
 

@@ -17,6 +17,7 @@
 #include "column_raster.hpp"
 #include "octomap_keys.hpp"
 #include "octree_build.hpp"
+#include "voxel_scene_data.hpp"
 
 namespace blockplan {
 namespace fs = std::filesystem;
@@ -262,22 +263,29 @@ std::string file_safe(const std::string& name) {
 
 }  // namespace
 
+VoxelScene::VoxelScene() : data_(std::make_unique<VoxelSceneData>()) {}
+VoxelScene::~VoxelScene() = default;
+VoxelScene::VoxelScene(VoxelScene&&) noexcept = default;
+VoxelScene& VoxelScene::operator=(VoxelScene&&) noexcept = default;
+
 std::size_t VoxelScene::voxel_count() const {
   std::size_t n = 0;
   for (const auto& p : parts) n += p.voxel_count;
   return n;
 }
 
+std::size_t VoxelScene::conflicts() const { return data_->grid.conflicts(); }
+
 std::size_t VoxelScene::memory_bytes() const {
-  std::size_t bytes = grid.memory_bytes() + (labels ? labels->memoryUsage() : 0);
-  for (const auto& p : parts)
+  std::size_t bytes = data_->grid.memory_bytes() + (data_->labels ? data_->labels->memoryUsage() : 0);
+  for (const auto& p : data_->parts)
     bytes += (p.tree ? p.tree->memoryUsage() : 0) + p.keys.capacity() * sizeof(octomap::OcTreeKey);
   return bytes;
 }
 
-int VoxelScene::part_at(const octomap::OcTreeKey& key) const {
-  const PartLabel label = grid.label_at(key);
-  return label == kNoPart ? -1 : static_cast<int>(label) - 1;
+VoxelGridStats VoxelScene::grid_stats() const {
+  const LabelGrid& grid = data_->grid;
+  return {LabelGrid::kBrick, grid.allocated_bricks(), grid.uniform_bricks(), grid.packed_bricks(), grid.memory_bytes()};
 }
 
 int VoxelScene::part_at(const Eigen::Vector3d& point) const {
@@ -288,7 +296,7 @@ int VoxelScene::part_at(const Eigen::Vector3d& point) const {
     if (!(k >= 0 && k <= kKeyMax)) return -1;
     key[a] = static_cast<octomap::key_type>(k);
   }
-  return part_at(key);
+  return data_->part_at(key);
 }
 
 bool is_speck(const Assembly& assembly, const Part& part) {
@@ -389,6 +397,7 @@ std::vector<std::vector<ColumnRun>> voxelise_parts(const Assembly& assembly, con
                                                    VoxelScene& scene) {
   const std::size_t n = assembly.parts.size();
   scene.parts.resize(n);
+  scene.data().parts.resize(n);
   std::vector<std::vector<ColumnRun>> runs(n);  // until the grid is built from them
   std::size_t done = 0;
   std::mutex progress_mutex;
@@ -400,13 +409,14 @@ std::vector<std::vector<ColumnRun>> voxelise_parts(const Assembly& assembly, con
       PartVoxels& out = scene.parts[static_cast<std::size_t>(i)];
       runs[static_cast<std::size_t>(i)] = part_runs(part.mesh, part.mass.bounds, scene.resolution, scene.origin);
       const auto& own = runs[static_cast<std::size_t>(i)];
-      if (options.keep_keys) out.keys = keys_of(own);
+      PartOccupancy& occupancy = scene.data().parts[static_cast<std::size_t>(i)];
+      if (options.keep_keys) occupancy.keys = keys_of(own);
       out.voxel_count = voxel_count_of(own);
       if (options.octrees) {
         std::vector<std::uint64_t> codes;
         codes.reserve(out.voxel_count);
         for_each_code(own, [&](std::uint64_t code) { codes.push_back(code); });
-        out.tree = tree_of(std::move(codes), scene.resolution);
+        occupancy.tree = tree_of(std::move(codes), scene.resolution);
       }
       out.mesh_volume = part.mass.volume;
       out.voxel_volume = static_cast<double>(out.voxel_count) * std::pow(scene.resolution, 3);
@@ -495,9 +505,9 @@ VoxelScene voxelize(const Assembly& assembly, const VoxelOptions& options) {
   // and in the octree alike, whatever the thread count.
   std::vector<const std::vector<ColumnRun>*> runs_by_part;
   for (const auto& part_runs : runs) runs_by_part.push_back(&part_runs);
-  scene.grid = LabelGrid(runs_by_part);
+  scene.data().grid = LabelGrid(runs_by_part);
   scene.slender = slender_parts(assembly, scene.resolution, options.slender_cells);
-  if (options.octrees) scene.labels = labelled_tree(scene, runs);
+  if (options.octrees) scene.data().labels = labelled_tree(scene, runs);
   if (scene.conflicts())
     scene.warnings.push_back({assembly.source.string(),
                               "",
@@ -550,14 +560,15 @@ std::vector<fs::path> write_octrees(const VoxelScene& scene, const Assembly& ass
     if (stem == "scene" || !used.insert(stem).second) stem += "_" + std::to_string(i);
     used.insert(stem);
     const fs::path file = dir / (stem + ".bt");
-    BP_CHECK(scene.parts[i].keys.size() == scene.parts[i].voxel_count, internal,
+    const PartOccupancy& occupancy = scene.data().parts[i];
+    BP_CHECK(occupancy.keys.size() == scene.parts[i].voxel_count, internal,
              "write_octrees needs the parts' keys; this scene was voxelised without VoxelOptions::keep_keys");
     std::unique_ptr<octomap::OcTree> built;
-    const octomap::OcTree* tree = scene.parts[i].tree.get();
+    const octomap::OcTree* tree = occupancy.tree.get();
     if (!tree) {
       std::vector<std::uint64_t> codes;
-      codes.reserve(scene.parts[i].keys.size());
-      for (const auto& key : scene.parts[i].keys) codes.push_back(detail::morton_code(key));
+      codes.reserve(occupancy.keys.size());
+      for (const auto& key : occupancy.keys) codes.push_back(detail::morton_code(key));
       built = tree_of(std::move(codes), scene.resolution), tree = built.get();
     }
     bool ok = false;
@@ -568,7 +579,7 @@ std::vector<fs::path> write_octrees(const VoxelScene& scene, const Assembly& ass
     BP_CHECK(ok, input, "cannot write " << file.string());
     written.push_back(file);
     const auto colour = part_colour(i);
-    for (const auto& key : scene.parts[i].keys) {
+    for (const auto& key : occupancy.keys) {
       coloured.setNodeValue(key, coloured.getClampingThresMaxLog(), true);
       coloured.setNodeColor(key, colour[0], colour[1], colour[2]);
     }

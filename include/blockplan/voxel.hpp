@@ -6,34 +6,48 @@
 // touching parts never coincide with both, so the part voxels partition the occupied space.
 #pragma once
 
-#include <octomap/OcTree.h>
-
+#include <Eigen/Core>
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "blockplan/assembly.hpp"
-#include "blockplan/label_grid.hpp"
-#include "blockplan/label_octree.hpp"
 #include "blockplan/voxel_options.hpp"
 
 namespace blockplan {
 
+struct VoxelSceneData;  // engine/voxel/voxel_scene_data.hpp: the octrees, keys and label grid
+
+/// A part's voxels, as figures.
 struct PartVoxels {
-  std::unique_ptr<octomap::OcTree>
-      tree;  ///< pruned; every voxel at the clamped occupied log-odds; null unless VoxelOptions::octrees. Read-only:
-             ///< built without OctoMap's ray buffers, so insertRay/insertPointCloud must not be called on it
-  std::vector<octomap::OcTreeKey>
-      keys;  ///< every voxel, column by column (y, then x, then z); empty unless VoxelOptions::keep_keys
-  std::size_t voxel_count = 0;  ///< the part's voxels (keys.size() where they are kept)
+  std::size_t voxel_count = 0;  ///< the part's voxels
   double mesh_volume = 0;       ///< model units³
   double voxel_volume = 0;      ///< voxel_count · resolution³
   double relative_error() const { return (voxel_volume - mesh_volume) / mesh_volume; }
 };
 
-struct VoxelScene {
+/// How the label grid holds the scene (LabelGrid's bricks): for `voxelize`'s report.
+struct VoxelGridStats {
+  int brick = 0;            ///< voxels along a brick's side
+  std::size_t bricks = 0;   ///< bricks that hold parts
+  std::size_t uniform = 0;  ///< of them, filled by one part
+  std::size_t packed = 0;   ///< holding two bits a voxel (air and up to three parts)
+  std::size_t memory_bytes = 0;
+};
+
+/// The voxelised assembly: figures and findings here, the occupancy structures behind data()
+/// (OctoMap trees, keys and the label grid, which only the engine's stages read). Move-only.
+class VoxelScene {
+ public:
+  VoxelScene();
+  ~VoxelScene();
+  VoxelScene(VoxelScene&&) noexcept;
+  VoxelScene& operator=(VoxelScene&&) noexcept;
+
   double resolution = 0;
   /// The model point at OctoMap's coordinate origin: trees hold (point − origin). Within a quarter
   /// voxel of zero, placed so that the assembly's bounds centre is a voxel boundary or centre (the
@@ -41,9 +55,7 @@ struct VoxelScene {
   /// of voxels further, to about that centre, where the assembly lies beyond the key range from zero
   /// (CAD exports in a vehicle's or a building's coordinates).
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  std::vector<PartVoxels> parts;        ///< in assembly order
-  LabelGrid grid;                       ///< label = part index + 1, what the voxel engine queries
-  std::unique_ptr<LabelOcTree> labels;  ///< the same labels as an octree, pruned; null unless VoxelOptions::octrees
+  std::vector<PartVoxels> parts;  ///< in assembly order
   std::vector<Warning> warnings;
   /// Of `warnings`, those of parts the voxels do not see (a speck with no voxel, a part thinner
   /// than two voxels at the default edge): the planner's exact confirmation answers for them, and
@@ -54,13 +66,19 @@ struct VoxelScene {
   std::vector<char> slender;
   std::size_t slender_count() const;
 
-  std::size_t conflicts() const { return grid.conflicts(); }  ///< voxels claimed by two parts (kept by the first)
+  std::size_t conflicts() const;  ///< voxels claimed by two parts (kept by the first)
   std::size_t voxel_count() const;
   std::size_t memory_bytes() const;  ///< octrees, key lists and the grid as held now
+  VoxelGridStats grid_stats() const;
 
-  /// Index of the part filling the voxel at `key` or containing `point` (model units), else -1.
-  int part_at(const octomap::OcTreeKey& key) const;
+  /// Index of the part containing `point` (model units), else -1.
   int part_at(const Eigen::Vector3d& point) const;
+
+  const VoxelSceneData& data() const { return *data_; }
+  VoxelSceneData& data() { return *data_; }
+
+ private:
+  std::unique_ptr<VoxelSceneData> data_;
 };
 
 /// The assembly's bounding-box diagonal / 256, or half the thinnest part's smallest extent if that

@@ -18,7 +18,7 @@
 
 #include <octomap/OcTreeKey.h>
 
-#include "blockplan/label_octree.hpp"
+#include "label_octree.hpp"
 
 namespace blockplan {
 
