@@ -115,7 +115,7 @@ void lock_test_table(int repeats, int exact_limit) {
       const double exact =
           count <= exact_limit ? median_of(std::min(repeats, 3), [&] { (void)local_freedom_exact(normals); }) : 0;
       std::printf("%-9s %7d %-7s %10.1f %10.1f %12.1f %8.0f\n", name.c_str(), count,
-                  freedom_type_name(local_freedom(normals).type), 1e6 * lock, 1e6 * fast, 1e6 * exact,
+                  enum_name(local_freedom(normals).type), 1e6 * lock, 1e6 * fast, 1e6 * exact,
                   exact > 0 ? exact / fast : 0.0);
     }
   }
@@ -245,7 +245,7 @@ int main(int argc, char** argv) {
     if (products_too)
       for (const Case& c : products::all()) inputs.push_back({c.name, [c] { return c; }});
     for (const std::string& kind_name : kinds) {
-      const GeneratedKind kind = parse_generated_kind(kind_name);
+      const GeneratedKind kind = parse_enum<GeneratedKind>(kind_name);
       for (int n : sizes) inputs.push_back({kind_name, [kind, n] { return generate({kind, n, 1}); }});
     }
     std::map<std::string, std::size_t> peak_by_input;

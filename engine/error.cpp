@@ -1,4 +1,5 @@
 #include "blockplan/error.hpp"
+#include "blockplan/name_table.hpp"
 
 namespace blockplan {
 
@@ -59,3 +60,14 @@ std::string Error::compose(const std::string& message, const std::string& file, 
 }
 
 }  // namespace blockplan
+
+namespace blockplan::detail {
+
+void unknown_name(const char* what, const std::string& text, const std::vector<std::string>& names) {
+  std::string choices;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    choices += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
+  BP_FAIL(usage, "unknown " << what << " '" << text << "' (use " << choices << ")");
+}
+
+}  // namespace blockplan::detail

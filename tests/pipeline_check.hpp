@@ -141,7 +141,7 @@ inline PipelineOutcome check_pipeline(const blockplan::RandomAssembly& random, i
   const int threads_before = omp_get_max_threads();
   for (const EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
     std::string& outcome = kind == EngineKind::voxel ? out.voxel : out.exact;
-    const std::string engine = engine_name(kind);
+    const std::string engine = enum_name(kind);
     PlanOptions options;
     EngineOptions options_engine;
     options_engine.kind = kind;

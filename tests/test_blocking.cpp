@@ -104,7 +104,7 @@ TEST_CASE("slab over a part: w = t/(h+t), exact engine within 2%, voxel engine w
 
 TEST_CASE("a part enclosed by another's shell is blocked 1; a part out of every removal path 0") {
   for (EngineKind kind : {EngineKind::exact, EngineKind::voxel}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     const auto s = setup(cube_under_cup(), kind, 1.0);
     const Dig d = dig_of(*s, 1.0, BlockingMeasure::shell, 1000);
     CHECK(w(*s, d, "cube", "cup") == doctest::Approx(1.0));

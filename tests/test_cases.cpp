@@ -131,7 +131,7 @@ TEST_CASE("the committed data/ is what the code generates") {
 TEST_CASE("generator: part counts within 10%, valid, touching parts share no voxel, top-down disassembly") {
   for (GeneratedKind kind : {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks})
     for (int n : {10, 100, 1000}) {
-      CAPTURE(generated_kind_name(kind));
+      CAPTURE(enum_name(kind));
       CAPTURE(n);
       const Case c = generate({kind, n, 7});
       CHECK(std::abs(static_cast<int>(c.parts.size()) - n) <= n / 10);
@@ -155,7 +155,7 @@ TEST_CASE("generator: frames are lattices of cube cells sharing beams, every par
 
 TEST_CASE("generator: 10,000 parts within 10%") {
   for (GeneratedKind kind : {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks}) {
-    CAPTURE(generated_kind_name(kind));
+    CAPTURE(enum_name(kind));
     const Case c = generate({kind, 10000, 3});
     CHECK(std::abs(static_cast<int>(c.parts.size()) - 10000) <= 1000);
   }
@@ -163,7 +163,7 @@ TEST_CASE("generator: 10,000 parts within 10%") {
 
 TEST_CASE("generator: the same seed gives the same assembly, another seed another") {
   for (GeneratedKind kind : {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks}) {
-    CAPTURE(generated_kind_name(kind));
+    CAPTURE(enum_name(kind));
     const Case a = generate({kind, 200, 11}), b = generate({kind, 200, 11}), other = generate({kind, 200, 12});
     REQUIRE(a.parts.size() == b.parts.size());
     for (std::size_t i = 0; i < a.parts.size(); ++i) {

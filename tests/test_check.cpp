@@ -440,7 +440,7 @@ TEST_CASE("a threaded bolt leaving its plain hole along the axis: no collision b
   RemovalOptions options;
   options.check_stability = false;  // the shaft alone does not stand; the sweep is what is tested
   const Removal removal = check_removal(a, graph, *exact, r, options);
-  CAPTURE(verdict_name(removal.verdict));
+  CAPTURE(enum_name(removal.verdict));
   REQUIRE(removal.removable());
   const double eps = graph.distance_tolerance;
   SampledSweepRequest s;

@@ -133,7 +133,7 @@ TEST_CASE("the designed contacts of every fixture and generated assembly are fou
   }
   for (GeneratedKind kind :
        {GeneratedKind::module_grid, GeneratedKind::tower, GeneratedKind::bricks, GeneratedKind::frame}) {
-    const std::string kind_name = generated_kind_name(kind);
+    const std::string kind_name = enum_name(kind);
     CAPTURE(kind_name);
     const Case c = generate({kind, 300, 5});
     const Assembly a = assembly_of(c);

@@ -32,8 +32,8 @@ Plan plan_and_verify(const Case& c, EngineKind kind, bool lookahead = false) {
   o.lookahead = lookahead;
   const Plan plan = test::plan_on(a, kind, o);
   CAPTURE(c.name);
-  CAPTURE(engine_name(kind));
-  test::expect_plan_verifies(a, plan, test::scratch("plan_" + c.name + "_" + engine_name(kind)) / "plan.json");
+  CAPTURE(enum_name(kind));
+  test::expect_plan_verifies(a, plan, test::scratch("plan_" + c.name + "_" + enum_name(kind)) / "plan.json");
   return plan;
 }
 
@@ -82,7 +82,7 @@ TEST_CASE("a sealed part: joined with its box by default; --stuck fail names the
   const Assembly loose =
       make_assembly("loose", Units::mm, {{"box", box}, {"content", make_box({12, 12, 10}, {28, 28, 20})}});
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     PlanOptions o;
     EngineOptions o_engine;
     o_engine.kind = kind;
@@ -114,7 +114,7 @@ TEST_CASE(
   const Case c = fixtures::sealed_box_on_plate();
   const Assembly a = assembly_of(c);
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     PlanOptions o;
     EngineOptions o_engine;
     o_engine.kind = kind;
@@ -156,7 +156,7 @@ TEST_CASE("a frame of 81 parts, every part locked alone: blocking-graph groups a
   const Case c = generate({GeneratedKind::frame, 81, 1});
   REQUIRE(c.parts.size() == 81);
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     const Plan plan = plan_and_verify(c, kind);
     CHECK(plan.joined.empty());
     // the first step: a face of the frame (9 blocks, their 12 beams) slides off the beams that join
@@ -383,11 +383,11 @@ TEST_CASE(
       make_assembly("floating", Units::mm,
                     {{"plate", make_box({0, 0, 0}, {100, 100, 5})}, {"cube", make_box({40, 40, 25}, {60, 60, 45})}});
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     const Plan single = test::plan_on(one, kind);
     CHECK(single.steps.empty());
     CHECK(single.nodes.size() == 1);
-    test::expect_plan_verifies(one, single, test::scratch(std::string("plan_one_") + engine_name(kind)) / "plan.json");
+    test::expect_plan_verifies(one, single, test::scratch(std::string("plan_one_") + enum_name(kind)) / "plan.json");
 
     // a 1 µm cube on a 100 mm plate: exit 5 before (the default voxel edge followed it below the key
     // range); now planned at its neighbours' edge, the speck named
@@ -397,15 +397,14 @@ TEST_CASE(
     const Plan tiny = test::plan_on(speck, kind);
     CHECK(tiny.steps.size() == 1);
     CHECK(tiny.warnings.size() == (kind == EngineKind::voxel ? 1u : 0u));
-    test::expect_plan_verifies(speck, tiny,
-                               test::scratch(std::string("plan_speck_") + engine_name(kind)) / "plan.json");
+    test::expect_plan_verifies(speck, tiny, test::scratch(std::string("plan_speck_") + enum_name(kind)) / "plan.json");
 
     const Plan apart = test::plan_on(floating, kind);
     REQUIRE(apart.steps.size() == 1);
     REQUIRE(apart.steps[0].moving.size() == 1);
     CHECK(floating.parts[apart.steps[0].moving[0]].name == "cube");
     test::expect_plan_verifies(floating, apart,
-                               test::scratch(std::string("plan_floating_") + engine_name(kind)) / "plan.json");
+                               test::scratch(std::string("plan_floating_") + enum_name(kind)) / "plan.json");
   }
 }
 

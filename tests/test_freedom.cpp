@@ -203,7 +203,7 @@ std::vector<Vector3d> planar_fan(const Vector3d& plane_normal, double a0, double
 void check_same_cone(const std::vector<Vector3d>& normals) {
   const Freedom fast = local_freedom(normals), exact = local_freedom_exact(normals);
   CAPTURE(normals.size());
-  REQUIRE(std::string(freedom_type_name(fast.type)) == std::string(freedom_type_name(exact.type)));
+  REQUIRE(std::string(enum_name(fast.type)) == std::string(enum_name(exact.type)));
   switch (exact.type) {
     case FreedomType::locked:
       break;

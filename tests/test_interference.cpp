@@ -126,7 +126,7 @@ TEST_CASE("a fastened joint: loaded with a warning, its contact leaves the axis 
   CHECK(nut_free.axis.z() > 1 - 1e-9);
 
   for (const EngineKind kind : {EngineKind::exact, EngineKind::voxel}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     const EngineSetup setup = make_engine(a, kind, VoxelOptions{}, kind == EngineKind::voxel);
     RemovalRequest request;
     request.moving = {2};

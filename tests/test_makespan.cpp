@@ -223,7 +223,7 @@ TEST_CASE("a 100-part module grid: the bound on 3 robots, below every method of 
   const int makespan = makespan_of(plan, 3);
   CHECK(makespan == makespan_lower_bound(a.parts.size(), 3));
   for (PlanMethod method : {PlanMethod::blocking_reduction, PlanMethod::morato, PlanMethod::belhadj}) {
-    CAPTURE(method_name(method));
+    CAPTURE(enum_name(method));
     PlanOptions o;
     o.method = method;
     CHECK(makespan < makespan_of(plan_blocking_reduction(a, graph, *exact, o), 3));

@@ -112,7 +112,7 @@ TEST_CASE("the strict plans of both products verify under the paper's stability 
     const Assembly a = assembly_of(c);
     for (const EngineKind kind : {EngineKind::exact, EngineKind::voxel}) {
       CAPTURE(c.name);
-      CAPTURE(engine_name(kind));
+      CAPTURE(enum_name(kind));
       PlanOptions o;
       o.paper_strict = true;
       EngineOptions e;
@@ -122,7 +122,7 @@ TEST_CASE("the strict plans of both products verify under the paper's stability 
       REQUIRE(plan.steps.size() == a.parts.size() - 1);
       const LiaisonGraph graph = find_contacts(a);
       const auto exact = make_exact_engine(a);
-      expect_plan_verifies(a, graph, *exact, plan, scratch("paper_" + c.name + "_" + engine_name(kind)) / "plan.json");
+      expect_plan_verifies(a, graph, *exact, plan, scratch("paper_" + c.name + "_" + enum_name(kind)) / "plan.json");
       RemovalOptions strict;
       strict.stability = StabilityRule::strict;
       const Verdict v = verify_plan(a, graph, *exact, plan_steps(a, plan), strict);

@@ -165,7 +165,7 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
   // the plan does not depend on the thread count
   std::vector<std::vector<RemovalStep>> steps_of;
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(engine));
+    CAPTURE(enum_name(engine));
     PlanOptions po;
     EngineOptions po_engine;
     po_engine.kind = engine;
@@ -202,7 +202,7 @@ TEST_CASE("the pump: a shaft in its bore, screws in countersunk holes; both engi
   const Assembly a = load_assembly(real_cad("pump"));
   REQUIRE(a.parts.size() == 15);
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(engine));
+    CAPTURE(enum_name(engine));
     const Plan plan = test::plan_on(a, engine);
     CHECK(plan.steps.size() == 14);
     test::expect_plan_verifies(a, plan, test::scratch("pump") / "plan.json");
@@ -340,7 +340,7 @@ TEST_CASE("a shaft whose facets tilt both ways along its bore (a thread's crests
   CHECK(std::abs(f.axis.z()) > 1 - 1e-6);
   // and it goes: up (down is the floor), on both engines, verified
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(engine));
+    CAPTURE(enum_name(engine));
     const Plan plan = test::plan_on(a, engine);
     REQUIRE(plan.steps.size() == 1);
     CHECK(plan.steps[0].moving == std::vector<std::size_t>{shaft});
@@ -420,7 +420,7 @@ TEST_CASE(
     if (p.name != a.parts[board].name) bumper.push_back(p.name);
   std::sort(bumper.begin(), bumper.end());
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(engine));
+    CAPTURE(enum_name(engine));
     PlanOptions po;
     std::vector<std::string> explained;
     po.explain = [&](const std::string& line) { explained.push_back(line); };
@@ -444,7 +444,7 @@ TEST_CASE(
     REQUIRE(joined.steps.size() == 1);
     CHECK(joined.steps[0].held);
     test::expect_plan_verifies(a, joined,
-                               test::scratch("bumper-joined-" + std::string(engine_name(engine))) / "plan.json");
+                               test::scratch("bumper-joined-" + std::string(enum_name(engine))) / "plan.json");
   }
   // the held step, replayed: it passes as held (the plan then stops: the bumper is never taken
   // apart), and fails unheld
@@ -489,13 +489,13 @@ TEST_CASE("the rc-car's front bumper joined as one rigid part: the board is held
   const auto bumper = static_cast<std::size_t>(a.find_part("front bumper"));
   CHECK(a.parts[bumper].members.size() == 4);
   for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(engine));
+    CAPTURE(enum_name(engine));
     EngineOptions eo;
     eo.kind = engine;
     const Plan plan = plan_assembly(a, {}, eo);
     REQUIRE(plan.steps.size() == 1);
     CHECK(plan.steps[0].held);
-    const auto file = test::scratch("front_bumper_rigid") / (std::string(engine_name(engine)) + ".json");
+    const auto file = test::scratch("front_bumper_rigid") / (std::string(enum_name(engine)) + ".json");
     test::expect_plan_verifies(a, plan, file);
     // the plan says which parts it took as one, and loading with what it says gives its parts
     const std::vector<RigidGroup> said = read_plan_rigid_groups(file);
@@ -575,12 +575,12 @@ TEST_CASE(
                                        {"foil", make_box({0, 0, 10}, {1000, 1000, 10.2})},
                                        {"weight", make_box({400, 400, 10.2}, {600, 600, 60})}});
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     const Plan p = test::plan_on(distant, kind);
     REQUIRE(p.steps.size() == 1);
     CHECK(distant.parts[p.steps[0].moving[0]].name == "block");
     CHECK(p.steps[0].direction.isApprox(Vector3d(0, 0, 1)));
-    test::expect_plan_verifies(distant, p, test::scratch(std::string("far_") + engine_name(kind)) / "plan.json");
+    test::expect_plan_verifies(distant, p, test::scratch(std::string("far_") + enum_name(kind)) / "plan.json");
 
     const Plan q = test::plan_on(foil, kind);
     REQUIRE(q.steps.size() == 2);
@@ -588,6 +588,6 @@ TEST_CASE(
     const bool warned =
         std::any_of(q.warnings.begin(), q.warnings.end(), [](const Finding& w) { return w.kind == "thin"; });
     CHECK(warned == (kind == EngineKind::voxel));
-    test::expect_plan_verifies(foil, q, test::scratch(std::string("foil_") + engine_name(kind)) / "plan.json");
+    test::expect_plan_verifies(foil, q, test::scratch(std::string("foil_") + enum_name(kind)) / "plan.json");
   }
 }

@@ -191,7 +191,7 @@ TEST_CASE("resting poses: a vertex on a hull face, collinear with its edge to wi
 
 TEST_CASE("blind peg: only along its axis, on both engines") {
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     const auto s = setup(fixtures::peg_blind_hole(), kind);
     const Removal r = remove(*s, {"peg"});
     REQUIRE(r.removable());
@@ -220,7 +220,7 @@ TEST_CASE("a sealed part never leaves") {
 
 TEST_CASE("cube in the notch: the positive octant, and only it") {
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     const auto s = setup(fixtures::cube_notch(), kind);
     const Removal r = remove(*s, {"cube"});
     REQUIRE(r.removable());
@@ -275,7 +275,7 @@ TEST_CASE("removing a leg of the three-legged table is unstable") {
 
 TEST_CASE("into the floor only: rejected, then accepted after turning the assembly over") {
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     const auto s = setup(flush_peg_upside_down(), kind);
     s->assembly.gravity = Vector3d(0, 0, 1);  // upside down: it stands on the block's top and the peg's end
     RemovalOptions no_turn;
@@ -305,7 +305,7 @@ TEST_CASE("voxel and exact engines agree on every fixture at the default resolut
       CAPTURE(c.name);
       CAPTURE(set.front());
       const Removal rv = remove(*v, set), re = remove(*e, set);
-      CHECK(verdict_name(rv.verdict) == std::string(verdict_name(re.verdict)));
+      CHECK(enum_name(rv.verdict) == std::string(enum_name(re.verdict)));
       CHECK((rv.direction - re.direction).norm() < 1e-9);
       CHECK(rv.reoriented == re.reoriented);
       CHECK(rv.blocking_part == re.blocking_part);
@@ -473,7 +473,7 @@ TEST_CASE("every obstacle met, in one pass: what the first looks find one after 
     VoxelOptions o;
     o.resolution = 0.5;
     const EngineSetup e = make_engine(row, kind, o);
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     CHECK(e.engine->obstacles_met(request(row, 0, Vector3d::UnitX())) == std::vector<std::size_t>{1, 2});
     CHECK(e.engine->obstacles_met(request(row, 0, Vector3d::UnitY())) == std::vector<std::size_t>{3, 4});
     CHECK(e.engine->obstacles_met(request(row, 0, -Vector3d::UnitX())).empty());
@@ -495,7 +495,7 @@ TEST_CASE("every obstacle met, in one pass: what the first looks find one after 
           const SweepRequest q = request(s->assembly, p, u);
           const std::vector<std::size_t> met = engine.obstacles_met(q);
           CAPTURE(c.name);
-          CAPTURE(engine_name(kind));
+          CAPTURE(enum_name(kind));
           CAPTURE(p);
           CAPTURE(u.transpose());
           CHECK(met == engine.GeometryEngine::obstacles_met(q));
@@ -733,7 +733,7 @@ TEST_CASE("a pin in a tilted 64-sided hole leaves along the hole's axis, not alo
   REQUIRE_FALSE(axis.isZero());
   CHECK(std::abs(axis.dot(tilt.linear() * Vector3d::UnitZ())) > std::cos(1e-6));
   for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
-    CAPTURE(engine_name(kind));
+    CAPTURE(enum_name(kind));
     const EngineSetup engine = make_engine(a, kind, {}, /*confirm=*/true);
     RemovalRequest q;
     q.moving = {static_cast<std::size_t>(a.find_part("pin"))};

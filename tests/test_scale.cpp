@@ -20,7 +20,7 @@ TEST_CASE("1,000-part generated assemblies plan completely on both engines and v
     const auto exact = make_exact_engine(a);
     for (EngineKind engine : {EngineKind::voxel, EngineKind::exact}) {
       CAPTURE(c.name);
-      CAPTURE(engine_name(engine));
+      CAPTURE(enum_name(engine));
       VoxelOptions voxel;
       const EngineSetup setup = make_engine(a, engine, voxel);
       PlanOptions o;
@@ -28,7 +28,7 @@ TEST_CASE("1,000-part generated assemblies plan completely on both engines and v
       o_engine.kind = engine;
       const Plan plan = plan_blocking_reduction(a, graph, *setup.engine, o);
       test::expect_plan_verifies(a, graph, *exact, plan,
-                                 test::scratch("scale_" + c.name + "_" + engine_name(engine)) / "plan.json");
+                                 test::scratch("scale_" + c.name + "_" + enum_name(engine)) / "plan.json");
     }
   }
 }

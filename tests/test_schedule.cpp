@@ -89,13 +89,13 @@ TEST_CASE("every method's plan of every shipped assembly verifies, in the same t
   for (const Case& c : shipped)
     for (PlanMethod method : {PlanMethod::blocking_reduction, PlanMethod::morato, PlanMethod::belhadj}) {
       CAPTURE(c.name);
-      CAPTURE(method_name(method));
+      CAPTURE(enum_name(method));
       const Assembly a = assembly_of(c);
       PlanOptions o;
       o.method = method;
       const Plan plan = plan_assembly(a, o);
-      CHECK(plan.method == method_name(method));
-      const auto file = test::scratch(std::string("method_") + method_name(method) + "_" + c.name) / "plan.json";
+      CHECK(plan.method == enum_name(method));
+      const auto file = test::scratch(std::string("method_") + enum_name(method) + "_" + c.name) / "plan.json";
       test::expect_plan_verifies(a, plan, file);
       const PlanTree tree = read_plan_tree(file);
       // one join per step, a joined unit one part

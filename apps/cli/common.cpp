@@ -24,15 +24,15 @@ void add_assembly_argument(CLI::App& app, std::string& path) {
 
 void add_engine_option(CLI::App& app, std::string& engine) {
   app.add_option("--engine", engine, "voxel (octree approximation, default) or exact (meshes)")
-      ->check(CLI::IsMember({"voxel", "exact"}));
+      ->check(CLI::IsMember(enum_names<EngineKind>()));
 }
 
 void add_stability_option(CLI::App& app, RemovalOptions& options) {
   app.add_option_function<std::string>(
-         "--stability", [&options](const std::string& s) { options.stability = parse_stability_rule(s); },
+         "--stability", [&options](const std::string& s) { options.stability = parse_enum<StabilityRule>(s); },
          "given (default): the assembled state stands as it is, a removal may not make fall what stood before it "
          "or take away what held it up; strict: every piece must stand before and after each removal")
-      ->check(CLI::IsMember({"given", "strict"}));
+      ->check(CLI::IsMember(enum_names<StabilityRule>()));
 }
 
 void add_thread_options(CLI::App& app, ThreadOptions& options) {
@@ -71,13 +71,14 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
   app.add_flag_callback(
       "--no-overlap-check", [&options] { options.check_overlaps = false; }, "skip the overlap check");
   app.add_option_function<std::string>(
-         "--interference", [&options](const std::string& s) { options.interference = parse_interference_policy(s); },
+         "--interference",
+         [&options](const std::string& s) { options.interference = parse_enum<InterferencePolicy>(s); },
          "what an overlap shaped like a fit (thread, press fit) is: fastened (a joint, default) or error")
-      ->check(CLI::IsMember({"fastened", "error"}));
+      ->check(CLI::IsMember(enum_names<InterferencePolicy>()));
   app.add_option_function<std::string>(
-         "--units", [&options](const std::string& s) { options.units = parse_units(s); },
+         "--units", [&options](const std::string& s) { options.units = parse_enum<Units>(s); },
          "units of a directory of meshes (mm, cm, m; default mm); overrides an assembly.json's")
-      ->check(CLI::IsMember({"mm", "cm", "m"}));
+      ->check(CLI::IsMember(enum_names<Units>()));
   app.add_option_function<std::string>(
          "--gravity",
          [&options](const std::string& s) {

@@ -61,7 +61,7 @@ int compare(const Assembly& a, const CompareCliOptions& o, ProgressPrinter& prog
   progress.report({"contacts"});
   const LiaisonGraph graph = find_contacts(a);
   progress.report({"engines"});
-  const EngineSetup setup = make_engine(a, parse_engine(o.engine), o.voxel, /*confirm=*/true);
+  const EngineSetup setup = make_engine(a, parse_enum<EngineKind>(o.engine), o.voxel, /*confirm=*/true);
   print_warnings(setup.warnings);
   const auto exact = make_exact_engine(a);
   std::vector<Row> rows;
@@ -93,7 +93,7 @@ int compare(const Assembly& a, const CompareCliOptions& o, ProgressPrinter& prog
       }
       const std::string name = po.paper_strict       ? kPaperStrictMethod
                                : methods[m].makespan ? kMakespanMethod
-                                                     : method_name(po.method);
+                                                     : enum_name(po.method);
       const auto start = std::chrono::steady_clock::now();
       std::optional<Plan> plan;
       try {

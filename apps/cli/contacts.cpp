@@ -59,7 +59,7 @@ int run(ContactsOptions o) {
   if (o.json) {
     nlohmann::json out{{"format", "blockplan-contacts/1"},
                        {"assembly", a.name},
-                       {"units", units_name(a.units)},
+                       {"units", enum_name(a.units)},
                        {"distance_tolerance", g.distance_tolerance},
                        {"base", a.parts[base].name}};
     out["contacts"] = nlohmann::json::array();
@@ -79,7 +79,7 @@ int run(ContactsOptions o) {
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
   }
-  const char* u = units_name(a.units);
+  const char* u = enum_name(a.units);
   std::printf("assembly   %s, %zu parts, %zu contacts (tolerance %.3g %s)\n\n", a.name.c_str(), a.parts.size(),
               g.contacts.size(), g.distance_tolerance, u);
   std::printf("  %-18s %-18s %12s %8s  %s\n", "part a", "part b", "area", "normals", "slides along");

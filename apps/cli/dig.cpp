@@ -25,9 +25,9 @@ int run(DigCliOptions o) {
   apply_threads(o.threads);
   ProgressPrinter progress("blockplan dig", o.report);
   const Assembly a = load_for_cli(o.assembly, o.load, progress);
-  o.dig.measure = parse_blocking(o.blocking);
+  o.dig.measure = parse_enum<BlockingMeasure>(o.blocking);
   o.dig.base_only = o.freedom == "base";
-  const EngineKind kind = parse_engine(o.engine);
+  const EngineKind kind = parse_enum<EngineKind>(o.engine);
   const double resolution = o.voxel.resolution > 0 ? o.voxel.resolution : default_resolution(a);
   o.dig.step = resolution;  // both engines sample the same radii
   o.dig.memory_budget = o.voxel.memory_budget;
@@ -51,8 +51,8 @@ int run(DigCliOptions o) {
   if (o.report.quiet) return 0;
 
   std::printf("assembly   %s, %zu parts; engine %s, blocking %s, freedom from %s contacts\n", a.name.c_str(),
-              a.parts.size(), engine_name(kind), blocking_name(dig.measure), o.dig.base_only ? "base" : "all");
-  std::printf("shells     every %.4g %s, %d directions per cone\n\n", dig.step, units_name(a.units), dig.directions);
+              a.parts.size(), enum_name(kind), enum_name(dig.measure), o.dig.base_only ? "base" : "all");
+  std::printf("shells     every %.4g %s, %d directions per cone\n\n", dig.step, enum_name(a.units), dig.directions);
   const std::size_t n = a.parts.size();
   if (n <= 16) {
     std::printf("  %-16s", "w_ij (row blocked by column)");
@@ -62,7 +62,7 @@ int run(DigCliOptions o) {
     for (std::size_t i = 0; i < n; ++i) {
       std::printf("  %2zu %-13.13s", i, a.parts[i].name.c_str());
       for (std::size_t j = 0; j < n; ++j) std::printf(" %6.3f", dig.w(i, j));
-      std::printf(" %7.3f  %s\n", dig.tau(i), freedom_type_name(dig.freedom[i].type));
+      std::printf(" %7.3f  %s\n", dig.tau(i), enum_name(dig.freedom[i].type));
     }
   } else {
     std::printf("  %zu × %zu matrix (use --csv to see it); the most blocked parts:\n", n, n);
@@ -71,7 +71,7 @@ int run(DigCliOptions o) {
     std::stable_sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return dig.tau(p) > dig.tau(q); });
     for (std::size_t k = 0; k < std::min<std::size_t>(10, n); ++k)
       std::printf("  %-20s tau %.3f  %s\n", a.parts[order[k]].name.c_str(), dig.tau(order[k]),
-                  freedom_type_name(dig.freedom[order[k]].type));
+                  enum_name(dig.freedom[order[k]].type));
   }
   std::printf("\ntime       %.3f s (contacts and %s %.3f s, DIG %.3f s)\n",
               std::chrono::duration<double>(end - start).count(), kind == EngineKind::voxel ? "voxels" : "BVH",
@@ -88,7 +88,7 @@ void add_dig_command(CLI::App& root, Commands& commands) {
   add_assembly_argument(*app, options->assembly);
   add_engine_option(*app, options->engine);
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
-      ->check(CLI::IsMember({"shell", "swept"}));
+      ->check(CLI::IsMember(enum_names<BlockingMeasure>()));
   app->add_option("--directions", options->dig.directions, "directions sampled per removal cone")
       ->check(CLI::Range(1, 100000));
   app->add_option("--freedom", options->freedom, "cones from contacts with all parts (default) or the base only")

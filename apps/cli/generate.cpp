@@ -29,7 +29,7 @@ int run_random(const GenerateOptions& o) {
 int run(const GenerateOptions& o) {
   if (o.kind == "random") return run_random(o);
   GenerateRequest request;
-  request.kind = parse_generated_kind(o.kind);
+  request.kind = parse_enum<GeneratedKind>(o.kind);
   request.parts = o.parts;
   request.seed = o.seed;
   ProgressPrinter progress("blockplan generate", o.report);
@@ -57,7 +57,11 @@ void add_generate_command(CLI::App& root, Commands& commands) {
                   "the property test's seed "
                   "(--parts does not apply)")
       ->required()
-      ->check(CLI::IsMember({"module-grid", "tower", "bricks", "frame", "random"}));
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> kinds = enum_names<GeneratedKind>();
+        kinds.push_back("random");
+        return kinds;
+      }()));
   app->add_option("--parts,-n", options->parts, "part count, 10..10000 (the result is within 10%)")
       ->check(CLI::Range(10, 10000));
   app->add_option("--seed,-s", options->seed, "random seed: the same seed gives the same assembly");

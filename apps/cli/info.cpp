@@ -32,7 +32,7 @@ void print_json(const Assembly& a) {
   out["format"] = "blockplan-info/2";
   out["name"] = a.name;
   out["source"] = a.source.string();
-  out["units"] = units_name(a.units);
+  out["units"] = enum_name(a.units);
   out["gravity"] = vec(a.gravity);
   const Box3 bounds = a.bounds();
   if (!bounds.isEmpty()) out["bounds"] = {{"min", vec(bounds.min())}, {"max", vec(bounds.max())}};
@@ -58,7 +58,7 @@ void print_json(const Assembly& a) {
   for (const Joint& j : a.joints)
     out["joints"].push_back({{"a", a.parts[j.a].name},
                              {"b", a.parts[j.b].name},
-                             {"kind", joint_kind_name(j.kind)},
+                             {"kind", enum_name(j.kind)},
                              {"axis", vec(j.axis)},
                              {"point", vec(j.point)},
                              {"volume", j.volume},
@@ -114,7 +114,7 @@ void print_findings(const char* label, const std::vector<Finding>& findings) {
 }
 
 void print_text(const Assembly& a) {
-  const char* u = units_name(a.units);
+  const char* u = enum_name(a.units);
   const Box3 b = a.bounds();
   std::printf("assembly   %s  (%s)\n", a.name.c_str(), a.source.string().c_str());
   std::printf("units      %s    gravity (%g, %g, %g)\n", u, a.gravity.x(), a.gravity.y(), a.gravity.z());
@@ -153,7 +153,7 @@ void print_text(const Assembly& a) {
     std::printf("\njoints     %zu (interference fits, planned as fastened joints)\n", a.joints.size());
     for (const Joint& j : a.joints)
       std::printf("  %-10s %s + %s  %s (%.4g, %.4g, %.4g) through (%.4g, %.4g, %.4g)  %.4g %s^3, %.3g %s deep\n",
-                  joint_kind_name(j.kind), a.parts[j.a].name.c_str(), a.parts[j.b].name.c_str(),
+                  enum_name(j.kind), a.parts[j.a].name.c_str(), a.parts[j.b].name.c_str(),
                   j.kind == JointKind::planar ? "normal" : "axis", j.axis.x(), j.axis.y(), j.axis.z(), j.point.x(),
                   j.point.y(), j.point.z(), j.volume, u, j.depth, u);
   }

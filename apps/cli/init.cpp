@@ -35,7 +35,7 @@ void add_init_command(CLI::App& root, Commands& commands) {
                   "bounding-box diagonal)")
       ->check(positive("length in mm"));
   app->add_option("--units", options->units, "units of the meshes (mm, cm, m)")
-      ->check(CLI::IsMember({"mm", "cm", "m"}));
+      ->check(CLI::IsMember(enum_names<Units>()));
   app->add_option("--gravity", options->gravity, "gravity, x,y,z (Y-up CAD exports: 0,-1,0)")->type_name("X,Y,Z");
   app->add_flag("--force", options->force, "replace an existing assembly.json");
   add_rigid_option(*app, options->rigid,
@@ -53,7 +53,7 @@ void add_init_command(CLI::App& root, Commands& commands) {
                               progress.sink(), options->rigid);
                           progress.finish(file.string());
                         } else {
-                          file = write_manifest_for_directory(options->dir, parse_units(options->units),
+                          file = write_manifest_for_directory(options->dir, parse_enum<Units>(options->units),
                                                               parse_vector(options->gravity, "--gravity"),
                                                               options->force, options->rigid);
                         }

@@ -51,13 +51,13 @@ int run(PlanCliOptions o) {
   apply_threads(o.threads);
   ProgressPrinter progress("blockplan plan", o.report);
   const Assembly a = load_for_cli(o.assembly, o.load, progress);
-  o.plan.method = parse_method(o.method);
-  o.plan.objective = parse_objective(o.objective);
-  o.plan.stuck = parse_stuck_rule(o.stuck);
-  o.engine_options.kind = parse_engine(o.engine);
+  o.plan.method = parse_enum<PlanMethod>(o.method);
+  o.plan.objective = parse_enum<PlanObjective>(o.objective);
+  o.plan.stuck = parse_enum<StuckRule>(o.stuck);
+  o.engine_options.kind = parse_enum<EngineKind>(o.engine);
   o.plan.memory_budget = o.engine_options.voxel.memory_budget;  // one --memory-budget for voxels and DIG rows
-  o.plan.measure = parse_blocking(o.blocking);
-  o.plan.record_digs = parse_dig_records(o.digs);
+  o.plan.measure = parse_enum<BlockingMeasure>(o.blocking);
+  o.plan.record_digs = parse_enum<DigRecords>(o.digs);
   if (!o.weights.empty()) o.plan.weights = {o.weights[0], o.weights[1], o.weights[2]};
   if (o.explain && !o.report.quiet) o.plan.explain = [](const std::string& line) { std::cout << line << "\n"; };
   o.plan.progress = progress.sink();
@@ -74,7 +74,7 @@ int run(PlanCliOptions o) {
   write_plan_json(out, planned, plan);
   if (o.report.quiet) return 0;
   if (o.explain) std::cout << "\n";
-  std::cout << plan_text(planned, plan, {parse_tree_text(o.tree), screen_lines(), o.report.verbose});
+  std::cout << plan_text(planned, plan, {parse_enum<TreeText>(o.tree), screen_lines(), o.report.verbose});
   std::cout << "\nwritten    " << out << " (blockplan verify, view, render and export read it)\n";
   return 0;
 }
@@ -87,7 +87,7 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   add_assembly_argument(*app, options->assembly);
   app->add_option("--method", options->method,
                   "blocking-reduction (the paper's, default), morato (k-means) or belhadj (contact fitness)")
-      ->check(CLI::IsMember({"blocking-reduction", "morato", "belhadj"}));
+      ->check(CLI::IsMember(enum_names<PlanMethod>()));
   add_engine_option(*app, options->engine);
   app->add_option("--out,-o", options->out,
                   "where to write plan.json (default: <assembly name>.plan.json in the current directory; - for "
@@ -96,14 +96,14 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   app->add_option("--digs", options->digs,
                   "DIGs written into plan.json: all (every level's), root (the whole assembly's), none, or auto "
                   "(default: all up to 200 parts, none above)")
-      ->check(CLI::IsMember({"auto", "none", "root", "all"}));
+      ->check(CLI::IsMember(enum_names<DigRecords>()));
   app->add_flag("!--no-confirm", options->engine_options.confirm_exact,
                 "voxel engine: take removal directions the voxels find free without sweeping them again exactly");
   app->add_flag("--explain", options->explain, "print every decision with its numbers");
   app->add_option("--tree", options->tree,
                   "auto: the whole tree and sequence when they fit on a screen, a summary otherwise (default); full; "
                   "summary")
-      ->check(CLI::IsMember({"auto", "full", "summary"}));
+      ->check(CLI::IsMember(enum_names<TreeText>()));
   app->add_flag("--lookahead", options->plan.lookahead,
                 "grow sets by a part and one of its neighbours when the part alone raises τ (not in the paper)");
   app->add_flag("--paper-strict", options->plan.paper_strict,
@@ -113,11 +113,11 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   app->add_option("--stuck", options->stuck,
                   "where nothing separates some parts by straight-line motion: join (default) plans each such unit as "
                   "one part, as --rigid would, and names it first in the report; fail exits 4 naming them")
-      ->check(CLI::IsMember({"join", "fail"}));
+      ->check(CLI::IsMember(enum_names<StuckRule>()));
   app->add_option("--objective", options->objective,
                   "paper (default): each layer by the method's rule; makespan: the layer whose subtree the assembly "
                   "line finishes soonest, among every method's candidates (not in the paper)")
-      ->check(CLI::IsMember({"paper", "makespan"}))
+      ->check(CLI::IsMember(enum_names<PlanObjective>()))
       ->excludes("--paper-strict");
   app->add_option("--robots", options->plan.makespan.robots, "--objective makespan: robots on the line (default 3)")
       ->check(CLI::Range(1, 10000));
@@ -128,7 +128,7 @@ void add_plan_command(CLI::App& root, Commands& commands) {
                 "--objective makespan: try every two-way split of every subassembly, for the true optimum (up to 16 "
                 "parts)");
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
-      ->check(CLI::IsMember({"shell", "swept"}));
+      ->check(CLI::IsMember(enum_names<BlockingMeasure>()));
   app->add_option("--directions", options->plan.directions, "DIG directions per removal cone")
       ->check(CLI::Range(1, 100000));
   app->add_option("--removal-directions", options->plan.removal.directions,

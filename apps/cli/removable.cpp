@@ -58,7 +58,7 @@ int run(RemovableCliOptions o) {
   }
   o.removal.reorient = !o.no_reorient;
 
-  const EngineKind kind = parse_engine(o.engine);
+  const EngineKind kind = parse_enum<EngineKind>(o.engine);
   const auto start = std::chrono::steady_clock::now();
   ContactOptions contact;
   contact.progress = progress.counter("contacts", "pairs");
@@ -79,11 +79,11 @@ int run(RemovableCliOptions o) {
   if (o.json) {
     nlohmann::json out{{"format", "blockplan-removable/1"},
                        {"assembly", a.name},
-                       {"units", units_name(a.units)},
-                       {"engine", engine_name(kind)},
+                       {"units", enum_name(a.units)},
+                       {"engine", enum_name(kind)},
                        {"resolution", setup.engine->resolution()},
                        {"moving", names(a, request.moving)},
-                       {"verdict", verdict_name(r.verdict)},
+                       {"verdict", enum_name(r.verdict)},
                        {"removable", r.removable()},
                        {"freedom", freedom_json(r.freedom)},
                        {"gravity_before", vec(request.gravity.normalized())},
@@ -109,8 +109,8 @@ int run(RemovableCliOptions o) {
   } else {
     std::printf("%s\n", describe(a, request, r).c_str());
     std::printf("  freedom against the rest: %s\n", freedom_text(r.freedom).c_str());
-    std::printf("  engine %s (resolution %.4g %s); %d sweeps in %.3f s; setup %.3f s\n", engine_name(kind),
-                setup.engine->resolution(), units_name(a.units), r.directions_tried, seconds,
+    std::printf("  engine %s (resolution %.4g %s); %d sweeps in %.3f s; setup %.3f s\n", enum_name(kind),
+                setup.engine->resolution(), enum_name(a.units), r.directions_tried, seconds,
                 std::chrono::duration<double>(check_start - start).count());
   }
   return r.removable() ? 0 : 1;

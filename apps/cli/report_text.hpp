@@ -13,7 +13,7 @@ namespace blockplan::cli {
 inline nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 inline nlohmann::json freedom_json(const Freedom& f) {
-  nlohmann::json j{{"type", freedom_type_name(f.type)}, {"dof", f.dof()}};
+  nlohmann::json j{{"type", enum_name(f.type)}, {"dof", f.dof()}};
   if (f.type != FreedomType::locked) j["axis"] = vec(f.axis);
   if (f.type == FreedomType::cone) j["solid_angle_sr"] = f.solid_angle;
   if (f.type == FreedomType::fan) j["arc_deg"] = f.arc_angle * 180 / M_PI;

@@ -36,7 +36,7 @@ std::string viewer_page(const Assembly& a, const PlanTree& tree, const std::vect
                         const PlanMotion& motion, const GltfExport& gltf) {
   nlohmann::json data;
   data["assembly"] = a.name;
-  data["units"] = units_name(a.units);
+  data["units"] = enum_name(a.units);
   data["method"] = tree.method;
   data["parts"] = a.parts.size();
   data["duration"] = motion.duration;

@@ -30,7 +30,7 @@ int run(const VoxelizeOptions& o) {
   const auto files = write_octrees(scene, a, o.out);
   if (o.report.quiet) return 0;
 
-  const char* u = units_name(a.units);
+  const char* u = enum_name(a.units);
   std::printf("assembly   %s, %zu parts\n", a.name.c_str(), a.parts.size());
   std::printf("resolution %.6g %s\n", scene.resolution, u);
   // the .bt files and scene.ot hold model coordinates minus this (+ 0.0: no "-0")

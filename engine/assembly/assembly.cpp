@@ -27,18 +27,6 @@ double metres_per_unit(Units units) {
   return 1.0;
 }
 
-const char* units_name(Units units) {
-  switch (units) {
-    case Units::mm:
-      return "mm";
-    case Units::cm:
-      return "cm";
-    case Units::m:
-      return "m";
-  }
-  return "?";
-}
-
 Eigen::Isometry3d Pose::isometry() const {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   out.linear() = rotation.toRotationMatrix();
@@ -85,12 +73,6 @@ const Joint* Assembly::joint_between(std::size_t i, std::size_t j) const {
   return it != joints.end() && it->a == a && it->b == b ? &*it : nullptr;
 }
 
-InterferencePolicy parse_interference_policy(const std::string& text) {
-  if (text == "fastened") return InterferencePolicy::fastened;
-  if (text == "error") return InterferencePolicy::error;
-  BP_FAIL(usage, "unknown interference policy '" << text << "' (use fastened or error)");
-}
-
 void throw_first_fault(const Assembly& assembly) {
   if (assembly.faults.empty()) return;
   const Finding& f = assembly.faults.front();
@@ -116,22 +98,22 @@ std::string fault_kind(const std::string& message) {
 
 void check_part(Part& part, Units units, const LoadOptions& options, double weld_max) {
   RepairOptions repair = options.repair;
-  repair.unit_name = units_name(units);
+  repair.unit_name = enum_name(units);
   if (weld_max > 0 && (repair.weld_max <= 0 || weld_max < repair.weld_max)) repair.weld_max = weld_max;
   part.repair = repair_mesh(part.mesh, repair);
   part.mass = mass_properties(part.mesh);
   const double limit = options.max_coordinate_m / metres_per_unit(units);
   const double far = part.mesh.vertices.cwiseAbs().maxCoeff();
   BP_CHECK(far <= limit, input,
-           "coordinate " << far << " " << units_name(units) << " is beyond ±" << limit << " " << units_name(units)
-                         << " (" << options.max_coordinate_m << " m): wrong units or a corrupt file");
+           "coordinate " << far << " " << enum_name(units) << " is beyond ±" << limit << " " << enum_name(units) << " ("
+                         << options.max_coordinate_m << " m): wrong units or a corrupt file");
   BP_CHECK(part.mass.volume > 0, input, "encloses no volume");
 }
 
 std::string volume_text(double v, Units units) {
   std::ostringstream s;
   s.precision(4);
-  s << v << " " << units_name(units) << "^3";
+  s << v << " " << enum_name(units) << "^3";
   return s.str();
 }
 
@@ -170,17 +152,17 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
       continue;
     }
     const InterferenceShape shape =
-        classify_interference(a.mesh, b.mesh, o.volume, options.fits, units_name(assembly.units));
+        classify_interference(a.mesh, b.mesh, o.volume, options.fits, enum_name(assembly.units));
     if (shape.fit) {
       Joint joint = shape.joint;
       joint.a = ia;
       joint.b = ib;
       std::ostringstream what;
       what.precision(3);
-      what << pair.str() << " as a " << joint_kind_name(joint.kind)
+      what << pair.str() << " as a " << enum_name(joint.kind)
            << (joint.kind == JointKind::planar ? " across the plane with normal " : " around the axis ")
            << direction_text(joint.axis) << " through " << point_text(joint.point) << ", " << joint.depth << " "
-           << units_name(assembly.units) << " deep";
+           << enum_name(assembly.units) << " deep";
       std::map<std::string, double> record = numbers;
       record["depth"] = joint.depth;
       record["area"] = joint.area;
@@ -246,7 +228,7 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
   }
   for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
     if (!loaded[i]) continue;
-    for (Finding f : assembly.parts[i].repair.findings(units_name(assembly.units))) {
+    for (Finding f : assembly.parts[i].repair.findings(enum_name(assembly.units))) {
       f.file = assembly.file_of(assembly.parts[i]);
       f.part = assembly.parts[i].name;
       assembly.warnings.push_back(std::move(f));

@@ -19,12 +19,6 @@
 namespace blockplan {
 namespace fs = std::filesystem;
 
-Units parse_units(const std::string& text) {
-  if (text == "mm") return Units::mm;
-  if (text == "cm") return Units::cm;
-  if (text == "m") return Units::m;
-  BP_FAIL(usage, "unknown units '" << text << "' (use mm, cm or m)");
-}
 using nlohmann::json;
 
 namespace {
@@ -64,9 +58,9 @@ Eigen::Matrix<double, N, 1> get_numbers(const json& value, const std::string& wh
   return out;
 }
 
-Units parse_units(const std::string& text, const std::string& where) {
+Units manifest_units(const std::string& text, const std::string& where) {
   try {
-    return blockplan::parse_units(text);
+    return blockplan::parse_enum<Units>(text);
   } catch (const Error&) {
     BP_FAIL(input, where << ": unknown units '" << text << "' (use \"mm\", \"cm\" or \"m\")");
   }
@@ -141,7 +135,7 @@ Assembly parse_assembly_json(const fs::path& file, std::vector<PartEntry>& entri
       root.contains("name") ? get_string(root, "name", "assembly") : utf8_name(file.parent_path().filename().string());
   had_units = root.contains("units");
   if (root.contains("units")) {
-    assembly.units = parse_units(get_string(root, "units", "assembly"), "assembly.units");
+    assembly.units = manifest_units(get_string(root, "units", "assembly"), "assembly.units");
   } else if (!options_units_given) {
     assembly.warnings.push_back({file.string(), "", "units", "no \"units\" given: assuming mm", {}});
   }
@@ -228,8 +222,8 @@ void apply_overrides(Assembly& assembly, bool from_manifest, bool manifest_had_u
       assembly.warnings.push_back({source,
                                    "",
                                    "units",
-                                   std::string("units ") + units_name(*options.units) +
-                                       " given on the command line override the file's " + units_name(assembly.units),
+                                   std::string("units ") + enum_name(*options.units) +
+                                       " given on the command line override the file's " + enum_name(assembly.units),
                                    {}});
     assembly.units = *options.units;
   } else if (!from_manifest) {
@@ -267,7 +261,7 @@ Assembly load_step_assembly(const fs::path& path, const LoadOptions& options) {
         {source,
          "",
          "units",
-         std::string("--units ") + units_name(*options.units) + " ignored: a STEP file states its units (read as mm)",
+         std::string("--units ") + enum_name(*options.units) + " ignored: a STEP file states its units (read as mm)",
          {}});
   if (options.gravity) {
     assembly.gravity = detail::gravity_direction(*options.gravity);
@@ -358,7 +352,7 @@ fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Ei
   const Assembly listed = list_mesh_directory(dir, entries);
   nlohmann::ordered_json doc;
   doc["name"] = listed.name;
-  doc["units"] = units_name(units);
+  doc["units"] = enum_name(units);
   doc["gravity"] = {g.x(), g.y(), g.z()};
   doc["parts"] = nlohmann::ordered_json::array();
   for (const PartEntry& e : entries)

@@ -41,7 +41,7 @@ fs::path write_assembly(const fs::path& dir, const std::string& name, Units unit
   BP_CHECK(!ec, input, "cannot create " << (dir / "meshes").string() << ": " << ec.message());
   nlohmann::ordered_json doc;
   doc["name"] = name;
-  doc["units"] = units_name(units);
+  doc["units"] = enum_name(units);
   doc["gravity"] = {0, 0, -1};
   doc["parts"] = nlohmann::ordered_json::array();
   for (const PartMesh& p : parts) {

@@ -186,18 +186,6 @@ bool classify_shape(const SharedSurface& shared, const InterferenceOptions& opti
 
 }  // namespace
 
-const char* joint_kind_name(JointKind kind) {
-  switch (kind) {
-    case JointKind::thread:
-      return "thread";
-    case JointKind::press_fit:
-      return "press-fit";
-    case JointKind::planar:
-      return "planar";
-  }
-  return "?";
-}
-
 InterferenceShape classify_interference(const TriMesh& a, const TriMesh& b, double volume,
                                         const InterferenceOptions& options, const std::string& unit_name) {
   InterferenceShape out;

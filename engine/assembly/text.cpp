@@ -10,7 +10,7 @@ namespace blockplan {
 std::string length_text(double v, const Assembly& assembly) {
   std::ostringstream s;
   s.precision(4);
-  s << v << " " << units_name(assembly.units);
+  s << v << " " << enum_name(assembly.units);
   return s.str();
 }
 

@@ -11,14 +11,6 @@
 
 namespace blockplan {
 
-BlockingMeasure parse_blocking(const std::string& name) {
-  if (name == "shell") return BlockingMeasure::shell;
-  if (name == "swept") return BlockingMeasure::swept;
-  BP_FAIL(usage, "unknown blocking measure '" << name << "' (use shell or swept)");
-}
-
-const char* blocking_name(BlockingMeasure measure) { return measure == BlockingMeasure::shell ? "shell" : "swept"; }
-
 double Dig::w(std::size_t i, std::size_t j) const {
   const std::vector<DigEntry>& row = rows[i];
   const auto it =

@@ -331,28 +331,6 @@ Case frame(int wanted) {
 
 }  // namespace
 
-GeneratedKind parse_generated_kind(const std::string& name) {
-  if (name == "module-grid") return GeneratedKind::module_grid;
-  if (name == "tower") return GeneratedKind::tower;
-  if (name == "bricks") return GeneratedKind::bricks;
-  if (name == "frame") return GeneratedKind::frame;
-  BP_FAIL(usage, "unknown kind '" << name << "' (use module-grid, tower, bricks or frame)");
-}
-
-const char* generated_kind_name(GeneratedKind kind) {
-  switch (kind) {
-    case GeneratedKind::module_grid:
-      return "module-grid";
-    case GeneratedKind::tower:
-      return "tower";
-    case GeneratedKind::bricks:
-      return "bricks";
-    case GeneratedKind::frame:
-      return "frame";
-  }
-  return "?";
-}
-
 Case generate(const GenerateRequest& request) {
   BP_CHECK(request.parts >= 10 && request.parts <= 10000, usage,
            "--parts must be between 10 and 10000, got " << request.parts);
@@ -372,10 +350,10 @@ Case generate(const GenerateRequest& request) {
       c = frame(request.parts);  // a lattice: the seed has nothing to choose
       break;
   }
-  c.name = std::string(generated_kind_name(request.kind)) + "-" + std::to_string(request.parts) + "-s" +
-           std::to_string(request.seed);
-  c.description = std::string("generated ") + generated_kind_name(request.kind) + ", " +
-                  std::to_string(c.parts.size()) + " parts, seed " + std::to_string(request.seed);
+  c.name =
+      std::string(enum_name(request.kind)) + "-" + std::to_string(request.parts) + "-s" + std::to_string(request.seed);
+  c.description = std::string("generated ") + enum_name(request.kind) + ", " + std::to_string(c.parts.size()) +
+                  " parts, seed " + std::to_string(request.seed);
   return c;
 }
 

@@ -289,13 +289,13 @@ RandomAssembly build(Choices& c, const std::string& origin) {
   out.assembly.name = "random";
   out.assembly.units = units;
   std::ostringstream description;
-  description << "random assembly (" << origin << "): " << b.solids.size() << " parts in " << units_name(units);
+  description << "random assembly (" << origin << "): " << b.solids.size() << " parts in " << enum_name(units);
   for (std::size_t k = 0; k < b.solids.size(); ++k) {
     const std::string name = b.solids[k].shape + std::to_string(k);
     out.assembly.parts.push_back({name, transformed(b.solids[k].mesh, pose)});
     description << (k == 0 ? ": " : "; ") << name;
     if (b.layout[k].relative_to >= 0)
-      description << " " << arrangement_name(b.layout[k].arrangement) << " "
+      description << " " << enum_name(b.layout[k].arrangement) << " "
                   << out.assembly.parts[static_cast<std::size_t>(b.layout[k].relative_to)].name;
   }
   out.assembly.description = description.str();
@@ -304,30 +304,6 @@ RandomAssembly build(Choices& c, const std::string& origin) {
 }
 
 }  // namespace
-
-const char* arrangement_name(Arrangement arrangement) {
-  switch (arrangement) {
-    case Arrangement::first:
-      return "first";
-    case Arrangement::on_top:
-      return "on-top-of";
-    case Arrangement::beside:
-      return "beside";
-    case Arrangement::apart:
-      return "apart-from";
-    case Arrangement::floating:
-      return "floating-over";
-    case Arrangement::nested:
-      return "nested-in";
-    case Arrangement::sealed:
-      return "sealed-in";
-    case Arrangement::interpenetrating:
-      return "sunk-into";
-    case Arrangement::coincident:
-      return "coincident-with";
-  }
-  return "?";
-}
 
 bool RandomAssembly::overlaps() const {
   return std::any_of(layout.begin(), layout.end(), [](const RandomPart& p) {

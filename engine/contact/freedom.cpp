@@ -37,22 +37,6 @@ Eigen::Vector3d sample_spherical_triangle(const Eigen::Vector3d& a, const Eigen:
 
 }  // namespace
 
-const char* freedom_type_name(FreedomType type) {
-  switch (type) {
-    case FreedomType::locked:
-      return "locked";
-    case FreedomType::ray:
-      return "ray";
-    case FreedomType::line:
-      return "line";
-    case FreedomType::fan:
-      return "fan";
-    case FreedomType::cone:
-      return "cone";
-  }
-  return "?";
-}
-
 int Freedom::dof() const {
   switch (type) {
     case FreedomType::locked:

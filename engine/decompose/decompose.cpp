@@ -67,7 +67,7 @@ PlanOptions effective_options(PlanOptions o) {
              "--paper-strict");
     BP_CHECK(o.method == PlanMethod::blocking_reduction, usage,
              "--objective makespan takes every method's sets itself; it does not combine with --method "
-                 << method_name(o.method));
+                 << enum_name(o.method));
     BP_CHECK(o.makespan.robots >= 1, usage, "--robots must be at least 1, not " << o.makespan.robots);
     BP_CHECK(o.makespan.width >= 1, usage, "--width must be at least 1, not " << o.makespan.width);
   } else {
@@ -77,7 +77,7 @@ PlanOptions effective_options(PlanOptions o) {
   if (!o.paper_strict) return o;
   o.stuck = StuckRule::fail;
   BP_CHECK(o.method == PlanMethod::blocking_reduction, usage,
-           "--paper-strict is the paper's blocking reduction; it does not apply to --method " << method_name(o.method));
+           "--paper-strict is the paper's blocking reduction; it does not apply to --method " << enum_name(o.method));
   BP_CHECK(!o.lookahead, usage, "--paper-strict grows sets by the paper's rule alone; it excludes --lookahead");
   o.removal.check_stability = true;
   o.removal.stability = StabilityRule::strict;
@@ -123,7 +123,7 @@ class Planner : private detail::SplitSource {
     plan_.method = o_.paper_strict ? std::string(kPaperStrictMethod)
                    : exhaustive_   ? std::string(kMakespanExhaustiveMethod)
                    : search_       ? std::string(kMakespanMethod)
-                                   : std::string(method_name(o_.method));
+                                   : std::string(enum_name(o_.method));
     plan_.resolution = engine_.resolution();
     TreeNode root;
     for (std::size_t p = 0; p < a_.parts.size(); ++p) root.parts.push_back(p);
@@ -472,50 +472,9 @@ class Planner : private detail::SplitSource {
 
 }  // namespace
 
-PlanObjective parse_objective(const std::string& name) {
-  if (name == "paper") return PlanObjective::paper;
-  if (name == "makespan") return PlanObjective::makespan;
-  BP_FAIL(usage, "unknown objective '" << name << "' (use paper or makespan)");
-}
-
-PlanMethod parse_method(const std::string& name) {
-  if (name == "blocking-reduction") return PlanMethod::blocking_reduction;
-  if (name == "morato") return PlanMethod::morato;
-  if (name == "belhadj") return PlanMethod::belhadj;
-  BP_FAIL(usage, "unknown method '" << name << "' (use blocking-reduction, morato or belhadj)");
-}
-
-const char* method_name(PlanMethod method) {
-  switch (method) {
-    case PlanMethod::blocking_reduction:
-      return "blocking-reduction";
-    case PlanMethod::morato:
-      return "morato";
-    case PlanMethod::belhadj:
-      return "belhadj";
-  }
-  return "?";
-}
-
 Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
                              const PlanOptions& options) {
   return Planner(assembly, graph, engine, options).run();
-}
-
-StuckRule parse_stuck_rule(const std::string& name) {
-  if (name == "join") return StuckRule::join;
-  if (name == "fail") return StuckRule::fail;
-  BP_FAIL(usage, "unknown stuck rule '" << name << "' (use join or fail)");
-}
-
-const char* stuck_rule_name(StuckRule rule) { return rule == StuckRule::join ? "join" : "fail"; }
-
-DigRecords parse_dig_records(const std::string& name) {
-  if (name == "auto") return DigRecords::automatic;
-  if (name == "none") return DigRecords::none;
-  if (name == "root") return DigRecords::root;
-  if (name == "all") return DigRecords::all;
-  BP_FAIL(usage, "unknown DIG record choice '" << name << "' (use auto, none, root or all)");
 }
 
 }  // namespace blockplan

@@ -13,13 +13,6 @@
 
 namespace blockplan {
 
-TreeText parse_tree_text(const std::string& name) {
-  if (name == "auto") return TreeText::automatic;
-  if (name == "full") return TreeText::full;
-  if (name == "summary") return TreeText::summary;
-  BP_FAIL(usage, "unknown tree text '" << name << "' (use auto, full or summary)");
-}
-
 namespace {
 
 /// Part names as the report prints them: the prefix every part's name shares (an export's
@@ -76,7 +69,7 @@ std::string summary_line(const Assembly& a, const Plan& plan) {
 /// How it was planned: the engine, its resolution, the parts traced on their meshes, the tree's depth.
 std::string engine_line(const Assembly& a, const Plan& plan) {
   std::ostringstream s;
-  s << "planned    on the " << engine_name(plan.engine) << " engine at " << length_text(plan.resolution, a);
+  s << "planned    on the " << enum_name(plan.engine) << " engine at " << length_text(plan.resolution, a);
   if (!plan.slender.empty())
     s << " (" << plan.slender.size()
       << (plan.slender.size() == 1 ? " part too slender for it, traced on its mesh)"

@@ -183,10 +183,10 @@ json timings_json(const Plan& plan) {
 std::string plan_json(const Assembly& a, const Plan& plan) {
   json out{{"format", "blockplan-plan/2"},
            {"assembly", a.name},
-           {"units", units_name(a.units)},
+           {"units", enum_name(a.units)},
            {"gravity", vec(a.gravity)},
            {"method", plan.method},
-           {"engine", engine_name(plan.engine)},
+           {"engine", enum_name(plan.engine)},
            {"resolution", LengthRounding(a)(plan.resolution)}};
   add_parts(out, a, plan);
   out["tree"] = tree_json(a, plan);

@@ -8,14 +8,6 @@
 
 namespace blockplan {
 
-EngineKind parse_engine(const std::string& name) {
-  if (name == "voxel") return EngineKind::voxel;
-  if (name == "exact") return EngineKind::exact;
-  BP_FAIL(usage, "unknown engine '" << name << "' (use voxel or exact)");
-}
-
-const char* engine_name(EngineKind kind) { return kind == EngineKind::voxel ? "voxel" : "exact"; }
-
 SweepHit GeometryEngine::sweep_within(const SweepRequest& request, double within) const {
   const SweepHit hit = sweep(request);
   return hit.distance < within ? hit : SweepHit{};

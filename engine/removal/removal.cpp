@@ -148,32 +148,6 @@ std::string support_text(double margin, const char* units) {
 
 }  // namespace
 
-StabilityRule parse_stability_rule(const std::string& name) {
-  if (name == "given") return StabilityRule::given;
-  if (name == "strict") return StabilityRule::strict;
-  BP_FAIL(usage, "unknown stability rule '" << name << "' (use given or strict)");
-}
-
-const char* verdict_name(RemovalVerdict verdict) {
-  switch (verdict) {
-    case RemovalVerdict::removable:
-      return "removable";
-    case RemovalVerdict::disconnected:
-      return "disconnected";
-    case RemovalVerdict::unstable_before:
-      return "unstable-before";
-    case RemovalVerdict::locked:
-      return "locked";
-    case RemovalVerdict::blocked:
-      return "blocked";
-    case RemovalVerdict::floor:
-      return "floor";
-    case RemovalVerdict::unstable:
-      return "unstable";
-  }
-  return "?";
-}
-
 double clearing_distance(const Box3& moving, const Box3& fixed, const Eigen::Vector3d& u) {
   // clear for good along axis a once past the far side of `fixed`; clear overall once along any axis
   double best = std::numeric_limits<double>::infinity();
@@ -493,7 +467,7 @@ std::string describe(const Assembly& assembly, const RemovalRequest& request, co
   std::ostringstream s;
   s.precision(4);
   const std::string set = part_set_text(assembly, request.moving);
-  const char* units = units_name(assembly.units);
+  const char* units = enum_name(assembly.units);
   switch (removal.verdict) {
     case RemovalVerdict::removable:
       s << set << " leaves along " << direction_text(removal.direction);

@@ -129,7 +129,7 @@ Picture cone_picture(const Assembly& a, const LiaisonGraph& graph, const Geometr
   const Eigen::Vector3d centre = me.mass.centroid;
   const double r = part_radius(me);
   picture.notes.push_back(
-      me.name + ": " + freedom_type_name(cone.type) + " (" + std::to_string(cone.dof()) + " DOF" +
+      me.name + ": " + enum_name(cone.type) + " (" + std::to_string(cone.dof()) + " DOF" +
       (cone.type == FreedomType::cone ? ", " + std::to_string(cone.solid_angle).substr(0, 5) + " sr" : "") + ")");
   if (cone.type == FreedomType::locked) {
     picture.notes.push_back("locked: its contacts leave no removal direction, so it has no shells");

@@ -12,6 +12,7 @@
 #include "blockplan/joint.hpp"
 #include "blockplan/mesh.hpp"
 #include "blockplan/mesh_repair.hpp"
+#include "blockplan/name_table.hpp"
 #include "blockplan/progress.hpp"
 #include "blockplan/rigid_group.hpp"
 #include "blockplan/step_read.hpp"
@@ -19,8 +20,11 @@
 namespace blockplan {
 
 enum class Units { mm, cm, m };
+template <>
+struct EnumNames<Units> {
+  static constexpr NameTable<Units, 3> table{"units", {{{Units::mm, "mm"}, {Units::cm, "cm"}, {Units::m, "m"}}}};
+};
 double metres_per_unit(Units units);
-const char* units_name(Units units);
 
 struct Pose {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();         ///< model units
@@ -82,7 +86,11 @@ enum class InterferencePolicy {
   fastened,  ///< a fastened joint, with a warning
   error,     ///< refused like any other overlap
 };
-InterferencePolicy parse_interference_policy(const std::string& text);  ///< "fastened" | "error"
+template <>
+struct EnumNames<InterferencePolicy> {
+  static constexpr NameTable<InterferencePolicy, 2> table{
+      "interference policy", {{{InterferencePolicy::fastened, "fastened"}, {InterferencePolicy::error, "error"}}}};
+};
 
 struct LoadOptions {
   RepairOptions repair;
@@ -110,8 +118,6 @@ struct LoadOptions {
   /// Groups of parts to plan as one part each, beside those an assembly.json's "rigid" lists.
   std::vector<RigidGroup> rigid;
 };
-
-Units parse_units(const std::string& text);  ///< "mm" | "cm" | "m"; throws Error(usage) otherwise
 
 /// Loads `path`: an assembly.json, or a directory holding one, or a directory whose .stl, .obj
 /// and .ply files are the parts (named by file stem, identity poses, units mm with a warning unless

@@ -15,6 +15,7 @@
 #include "blockplan/contact.hpp"
 #include "blockplan/freedom.hpp"
 #include "blockplan/geometry_engine.hpp"
+#include "blockplan/name_table.hpp"
 
 namespace blockplan {
 
@@ -22,8 +23,11 @@ enum class BlockingMeasure {
   shell,  ///< the paper's: the largest fraction of any one shell inside j
   swept,  ///< the fraction of removal directions along which j is met at any distance
 };
-BlockingMeasure parse_blocking(const std::string& name);  ///< "shell" | "swept"
-const char* blocking_name(BlockingMeasure measure);
+template <>
+struct EnumNames<BlockingMeasure> {
+  static constexpr NameTable<BlockingMeasure, 2> table{
+      "blocking measure", {{{BlockingMeasure::shell, "shell"}, {BlockingMeasure::swept, "swept"}}}};
+};
 
 struct DigOptions {
   BlockingMeasure measure = BlockingMeasure::shell;

@@ -20,6 +20,7 @@
 
 #include "blockplan/blocking.hpp"
 #include "blockplan/error.hpp"
+#include "blockplan/name_table.hpp"
 #include "blockplan/nuclei.hpp"
 #include "blockplan/plan.hpp"
 #include "blockplan/progress.hpp"
@@ -33,8 +34,13 @@ enum class PlanMethod {
   morato,              ///< k-means on centroids, clusters split into connected pieces (baselines.hpp)
   belhadj,             ///< fitness nuclei grown by contact area (baselines.hpp)
 };
-PlanMethod parse_method(const std::string& name);  ///< "blocking-reduction" | "morato" | "belhadj"
-const char* method_name(PlanMethod method);
+template <>
+struct EnumNames<PlanMethod> {
+  static constexpr NameTable<PlanMethod, 3> table{"method",
+                                                  {{{PlanMethod::blocking_reduction, "blocking-reduction"},
+                                                    {PlanMethod::morato, "morato"},
+                                                    {PlanMethod::belhadj, "belhadj"}}}};
+};
 /// Plan::method of a PlanOptions::paper_strict plan.
 constexpr const char* kPaperStrictMethod = "blocking-reduction-paper-strict";
 
@@ -43,7 +49,11 @@ enum class PlanObjective {
   paper,     ///< the method's own rule (for blocking reduction the paper's Algorithm 2)
   makespan,  ///< the layer whose subtree the line finishes soonest (MakespanOptions)
 };
-PlanObjective parse_objective(const std::string& name);  ///< "paper" | "makespan"
+template <>
+struct EnumNames<PlanObjective> {
+  static constexpr NameTable<PlanObjective, 2> table{
+      "objective", {{{PlanObjective::paper, "paper"}, {PlanObjective::makespan, "makespan"}}}};
+};
 /// Plan::method of PlanObjective::makespan plans, searched and exhaustive.
 constexpr const char* kMakespanMethod = "makespan";
 constexpr const char* kMakespanExhaustiveMethod = "makespan-exhaustive";
@@ -73,8 +83,15 @@ struct MakespanOptions {
 /// assembly is not sparse enough to print (3,000 bricks: 900,000 entries, 55 MB of JSON), so `automatic`
 /// keeps every level's up to `kDigRecordsUpTo` parts and none above.
 enum class DigRecords { automatic, none, root, all };
+template <>
+struct EnumNames<DigRecords> {
+  static constexpr NameTable<DigRecords, 4> table{"DIG record choice",
+                                                  {{{DigRecords::automatic, "auto"},
+                                                    {DigRecords::none, "none"},
+                                                    {DigRecords::root, "root"},
+                                                    {DigRecords::all, "all"}}}};
+};
 constexpr std::size_t kDigRecordsUpTo = 200;
-DigRecords parse_dig_records(const std::string& name);  ///< "auto" | "none" | "root" | "all"
 
 /// What the planner does with a subassembly that no stage takes apart (layer.hpp's stages, every
 /// pose, held steps): it finds the node's minimal stuck cores (stuck_cores.hpp).
@@ -82,8 +99,11 @@ enum class StuckRule {
   join,  ///< plan each core as one part, as --rigid would, and plan again: a complete plan
   fail,  ///< Error(infeasible), one line per core (StuckError)
 };
-StuckRule parse_stuck_rule(const std::string& name);  ///< "join" | "fail"
-const char* stuck_rule_name(StuckRule rule);
+template <>
+struct EnumNames<StuckRule> {
+  static constexpr NameTable<StuckRule, 2> table{"stuck rule",
+                                                 {{{StuckRule::join, "join"}, {StuckRule::fail, "fail"}}}};
+};
 
 /// Parts of a node that nothing the planner tries separates, once the rest of the node has left:
 /// a stuck pair of touching parts, or the union of such pairs sharing parts; where no pair is

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include "blockplan/name_table.hpp"
 
 namespace blockplan {
 
@@ -17,7 +18,15 @@ enum class FreedomType {
   fan,     ///< 2 DOF: an arc of directions in a plane (up to the full circle)
   cone,    ///< 3 DOF: a solid cone (up to the whole sphere)
 };
-const char* freedom_type_name(FreedomType type);
+template <>
+struct EnumNames<FreedomType> {
+  static constexpr NameTable<FreedomType, 5> table{"freedom type",
+                                                   {{{FreedomType::locked, "locked"},
+                                                     {FreedomType::ray, "ray"},
+                                                     {FreedomType::line, "line"},
+                                                     {FreedomType::fan, "fan"},
+                                                     {FreedomType::cone, "cone"}}}};
+};
 
 /// The shape of a 3-DOF cone, which decides its solid angle and how it is sampled.
 enum class ConeShape {

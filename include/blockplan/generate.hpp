@@ -7,6 +7,7 @@
 #include <string>
 
 #include "blockplan/cases.hpp"
+#include "blockplan/name_table.hpp"
 
 namespace blockplan {
 
@@ -18,9 +19,14 @@ enum class GeneratedKind {
   frame,        ///< a lattice of cube cells, beams in the sockets of corner blocks, neighbouring cells
                 ///< sharing beams: every part is locked alone, layers lift off as groups
 };
-
-GeneratedKind parse_generated_kind(const std::string& name);  ///< "module-grid" | "tower" | "bricks" | "frame"
-const char* generated_kind_name(GeneratedKind kind);
+template <>
+struct EnumNames<GeneratedKind> {
+  static constexpr NameTable<GeneratedKind, 4> table{"kind",
+                                                     {{{GeneratedKind::module_grid, "module-grid"},
+                                                       {GeneratedKind::tower, "tower"},
+                                                       {GeneratedKind::bricks, "bricks"},
+                                                       {GeneratedKind::frame, "frame"}}}};
+};
 
 struct GenerateRequest {
   GeneratedKind kind = GeneratedKind::module_grid;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "blockplan/assembly.hpp"
+#include "blockplan/name_table.hpp"
 
 namespace blockplan {
 
@@ -46,8 +47,11 @@ struct SweepHit {
 };
 
 enum class EngineKind { voxel, exact };
-EngineKind parse_engine(const std::string& name);  ///< "voxel" | "exact"
-const char* engine_name(EngineKind kind);
+template <>
+struct EnumNames<EngineKind> {
+  static constexpr NameTable<EngineKind, 2> table{"engine",
+                                                  {{{EngineKind::voxel, "voxel"}, {EngineKind::exact, "exact"}}}};
+};
 
 class GeometryEngine {
  public:

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <Eigen/Core>
+#include "blockplan/name_table.hpp"
 
 namespace blockplan {
 
@@ -16,7 +17,12 @@ enum class JointKind {
   press_fit,  ///< around an axis, the surfaces inside each other parallel to it (a pin, a bushing)
   planar,     ///< across a plane (a snap, a part pressed onto a face)
 };
-const char* joint_kind_name(JointKind kind);  ///< "thread" | "press-fit" | "planar"
+template <>
+struct EnumNames<JointKind> {
+  static constexpr NameTable<JointKind, 3> table{
+      "joint kind",
+      {{{JointKind::thread, "thread"}, {JointKind::press_fit, "press-fit"}, {JointKind::planar, "planar"}}}};
+};
 
 struct Joint {
   std::size_t a = 0, b = 0;  ///< part indices, a < b

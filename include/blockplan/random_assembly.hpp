@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "blockplan/cases.hpp"
+#include "blockplan/name_table.hpp"
 
 namespace blockplan {
 
@@ -30,7 +31,19 @@ enum class Arrangement {
   interpenetrating,  ///< sunk into it: an overlap the loader must refuse or take as a fit
   coincident,        ///< the same solid as it, or nearly
 };
-const char* arrangement_name(Arrangement arrangement);
+template <>
+struct EnumNames<Arrangement> {
+  static constexpr NameTable<Arrangement, 9> table{"arrangement",
+                                                   {{{Arrangement::first, "first"},
+                                                     {Arrangement::on_top, "on-top-of"},
+                                                     {Arrangement::beside, "beside"},
+                                                     {Arrangement::apart, "apart-from"},
+                                                     {Arrangement::floating, "floating-over"},
+                                                     {Arrangement::nested, "nested-in"},
+                                                     {Arrangement::sealed, "sealed-in"},
+                                                     {Arrangement::interpenetrating, "sunk-into"},
+                                                     {Arrangement::coincident, "coincident-with"}}}};
+};
 
 struct RandomPart {
   Arrangement arrangement = Arrangement::first;

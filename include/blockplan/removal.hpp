@@ -18,6 +18,7 @@
 #include "blockplan/contact.hpp"
 #include "blockplan/freedom.hpp"
 #include "blockplan/geometry_engine.hpp"
+#include "blockplan/name_table.hpp"
 
 namespace blockplan {
 
@@ -31,7 +32,11 @@ enum class StabilityRule {
   /// Every piece must stand before and after each removal (the paper's assumption 5 read strictly).
   strict,
 };
-StabilityRule parse_stability_rule(const std::string& name);  ///< "given" | "strict"
+template <>
+struct EnumNames<StabilityRule> {
+  static constexpr NameTable<StabilityRule, 2> table{
+      "stability rule", {{{StabilityRule::given, "given"}, {StabilityRule::strict, "strict"}}}};
+};
 
 struct RemovalOptions {
   int directions = 64;   ///< directions sampled from the set's freedom after its most-free axis
@@ -65,7 +70,17 @@ enum class RemovalVerdict {
   floor,            ///< free of R only into the floor, and no resting pose turns that upward
   unstable,         ///< without S, a piece of R would not stand
 };
-const char* verdict_name(RemovalVerdict verdict);
+template <>
+struct EnumNames<RemovalVerdict> {
+  static constexpr NameTable<RemovalVerdict, 7> table{"verdict",
+                                                      {{{RemovalVerdict::removable, "removable"},
+                                                        {RemovalVerdict::disconnected, "disconnected"},
+                                                        {RemovalVerdict::unstable_before, "unstable-before"},
+                                                        {RemovalVerdict::locked, "locked"},
+                                                        {RemovalVerdict::blocked, "blocked"},
+                                                        {RemovalVerdict::floor, "floor"},
+                                                        {RemovalVerdict::unstable, "unstable"}}}};
+};
 
 struct Removal {
   RemovalVerdict verdict = RemovalVerdict::blocked;

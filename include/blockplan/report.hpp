@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "blockplan/name_table.hpp"
 #include "blockplan/plan.hpp"
 #include "blockplan/rigid_group.hpp"
 #include "blockplan/schedule.hpp"
@@ -29,7 +30,11 @@ enum class TreeText {
   full,       ///< the whole tree and sequence, however long
   summary,    ///< depth, widest layer, the largest subassemblies, no sequence
 };
-TreeText parse_tree_text(const std::string& name);  ///< "auto", "full", "summary"
+template <>
+struct EnumNames<TreeText> {
+  static constexpr NameTable<TreeText, 3> table{
+      "tree text", {{{TreeText::automatic, "auto"}, {TreeText::full, "full"}, {TreeText::summary, "summary"}}}};
+};
 
 struct PlanTextOptions {
   TreeText tree = TreeText::automatic;
