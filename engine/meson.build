@@ -78,6 +78,7 @@ engine_sources = files(
   'decompose/decompose.cpp',
   'decompose/growth.cpp',
   'decompose/layer.cpp',
+  'decompose/fallback_stages.cpp',
   'decompose/layer_options.cpp',
   'decompose/makespan_exhaustive.cpp',
   'decompose/makespan_search.cpp',

@@ -11,6 +11,7 @@
 #include "blockplan/stability.hpp"
 #include "blockplan/text.hpp"
 #include "elapsed.hpp"
+#include "fallback_stages.hpp"
 #include "growth.hpp"
 #include "layer.hpp"
 #include "layer_options.hpp"
@@ -246,25 +247,9 @@ class Planner : private detail::SplitSource {
 
     t = Clock::now();
     detail::LayerContext ctx = context(out.dig ? &*out.dig : nullptr, explain);
-    Layer layer = detail::candidate_layer(ctx, node, sets, detail::empty_layer(node));
-    if (layer.empty() && o_.paper_strict) {
-      layer = detail::first_single_layer(ctx, node, detail::singles_order(ctx, node), std::move(layer));
-    } else if (layer.empty()) {
-      const std::vector<std::size_t> singles = detail::singles_order(ctx, node);
-      layer = detail::singles_layer(ctx, node, singles, std::move(layer));
-      if (layer.empty()) {
-        // parts locked alone may leave together, in this pose or, below, in a turned one
-        const std::vector<BlockingGroup> groups = detail::node_blocking_groups(ctx, node);
-        layer = detail::group_layer(ctx, node, groups, std::move(layer), node.gravity, std::nullopt);
-        if (layer.empty()) layer = detail::turned_layer(ctx, node, singles, groups, std::move(layer));
-      }
-    }
-    // the last resort, by the given rule: one part left behind is held while the rest leaves
-    // (whoever joins the rest onto it holds it anyway)
-    if (layer.empty() && o_.removal.check_stability && o_.removal.stability == StabilityRule::given)
-      layer = detail::held_part_layer(ctx, node, std::move(layer));
+    const Layer layer = detail::candidate_layer(ctx, node, sets, detail::empty_layer(node));
+    out.layer = fallbacks_.run(ctx, node, layer);
     plan_.timings.validate += since(t);
-    out.layer = std::move(layer);
     return out;
   }
 
@@ -462,6 +447,7 @@ class Planner : private detail::SplitSource {
   const PlanOptions o_;  ///< effective_options
   double tol_;
   detail::RemovalCache cache_;                          ///< verdicts remembered across nodes
+  detail::FallbackStages fallbacks_{o_};                ///< the layer's stages after the candidates
   Plan plan_;                                           ///< what the planner builds
   detail::NodeDigs digs_;                               ///< every node's DIG, shared where the rows are the same
   std::optional<detail::MakespanSearch> search_;        ///< PlanObjective::makespan
