@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -153,4 +155,30 @@ TEST_CASE("public headers show no third-party library but Eigen: OctoMap, CGAL, 
       "#pragma once\n#include <vector>\n#include <Eigen/Core>\n#include \"blockplan/mesh.hpp\"\n"
       "#include <octomap/OcTree.h>\n#include \"../engine/voxel/label_grid.hpp\"\n#include <tiny_gltf.h>\n");
   CHECK(foreign_includes(leaky).size() == 3);
+}
+
+TEST_CASE("an engine stage includes another stage's private headers only where docs/ARCHITECTURE.md allows") {
+  // the layering of docs/ARCHITECTURE.md, "Folders and what each may include"
+  const std::map<std::string, std::set<std::string>> allowed{{"assembly", {"mesh", "embree", "voxel"}},
+                                                             {"contact", {"assembly", "mesh", "embree"}},
+                                                             {"geometry", {"voxel", "embree"}},
+                                                             {"decompose", {"assembly"}}};
+  static const std::regex reach(R"(^\s*#\s*include\s*"\.\./([a-z_]+)/)");
+  const fs::path root = BLOCKPLAN_SOURCE_ROOT;
+  std::vector<std::string> found;
+  for (const auto& entry : fs::recursive_directory_iterator(root / "engine")) {
+    const auto ext = entry.path().extension();
+    if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
+    const std::string stage = entry.path().parent_path().filename().string();
+    std::istringstream in(test::read_text(entry.path()));
+    for (std::string line; std::getline(in, line);) {
+      std::smatch m;
+      if (!std::regex_search(line, m, reach)) continue;
+      const auto it = allowed.find(stage);
+      if (it == allowed.end() || !it->second.count(m[1].str()))
+        found.push_back(entry.path().filename().string() + " (" + stage + "): " + line);
+    }
+  }
+  for (const std::string& f : found) MESSAGE(f);
+  CHECK(found.empty());
 }
