@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <random>
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/cases.hpp"
@@ -14,6 +15,7 @@
 #include "blockplan/removal.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/voxel.hpp"
+#include "box_index.hpp"      // engine/geometry: where rays start at slender parts
 #include "convex_facets.hpp"  // engine/geometry: the exact sweep's facets
 #include "support.hpp"
 #include "voxel_scene_data.hpp"
@@ -907,5 +909,31 @@ TEST_CASE(
       CHECK(std::abs(n.dot(at(k) - at(0))) < 1e-9);                              // flat
       CHECK((at(k + 1) - at(k)).cross(at(k + 2) - at(k + 1)).dot(n) >= -1e-12);  // convex
     }
+  }
+}
+
+TEST_CASE("the box index answers as a scan of every box: boxes of any size, points inside, outside, on faces") {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> at(-50, 50), size(0, 8);
+  for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{300}}) {
+    std::vector<Box3> boxes;
+    for (std::size_t k = 0; k < count; ++k) {
+      const Eigen::Vector3d corner(at(random), at(random), at(random));
+      // a flat box, a long one across everything, and small ones
+      const Eigen::Vector3d extent = k == 0   ? Eigen::Vector3d(size(random), size(random), 0)
+                                     : k == 1 ? Eigen::Vector3d(100, 1, 1)
+                                              : Eigen::Vector3d(size(random), size(random), size(random));
+      boxes.emplace_back(corner, corner + extent);
+    }
+    const detail::BoxIndex index(boxes);
+    std::size_t inside = 0;
+    for (int k = 0; k < 20000; ++k) {
+      Eigen::Vector3d p(at(random), at(random), at(random));
+      if (k % 10 == 0 && !boxes.empty()) p = boxes[static_cast<std::size_t>(k) % boxes.size()].min();  // a corner
+      const bool scanned = std::any_of(boxes.begin(), boxes.end(), [&](const Box3& b) { return b.contains(p); });
+      inside += scanned;
+      REQUIRE(index.contains(p) == scanned);
+    }
+    if (count == 300) CHECK(inside > 1000);
   }
 }

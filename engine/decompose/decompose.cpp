@@ -98,7 +98,7 @@ class Planner : private detail::SplitSource {
         engine_(e),
         o_(effective_options(o)),
         tol_(removal_tolerance(o_.removal, g, a)),
-        cache_(a, g, e, o_.removal, o_.reuse_verdicts,
+        cache_(a, g, e, o_.removal, {o_.reuse_verdicts, o_.objective == PlanObjective::makespan},
                [this](std::size_t checks, int node) {
                  if (o_.progress)
                    report(node_text(node) + ": validation, " + std::to_string(checks) + " checks so far");
@@ -111,7 +111,6 @@ class Planner : private detail::SplitSource {
         }) {
     auto set_names = [this](const std::vector<std::size_t>& parts) { return names(a_, parts); };
     detail::SplitSource& source = *this;
-    if (o_.objective == PlanObjective::makespan) cache_.remember_answers();
     if (o_.objective == PlanObjective::makespan && o_.makespan.exhaustive)
       exhaustive_.emplace(source, o_.makespan.robots, o_.explain, set_names);
     else if (o_.objective == PlanObjective::makespan)

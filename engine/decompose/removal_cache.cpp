@@ -20,7 +20,7 @@ Removal RemovalCache::run(const RemovalQuery& q) {
 Removal RemovalCache::check(const RemovalQuery& q) {
   if (q.directions >= 0) return run(q);  // a probe: neither looked up nor remembered
   AnswerKey answer_key;
-  if (answers_on_) {
+  if (memory_.answers) {
     std::vector<std::uint64_t> bits((assembly_.parts.size() + 63) / 64, 0);
     for (std::size_t p : q.reference) bits[p / 64] |= std::uint64_t{1} << (p % 64);
     answer_key = {q.moving, std::move(bits), {q.gravity.x(), q.gravity.y(), q.gravity.z()}, q.hold_lone_part};
@@ -30,14 +30,14 @@ Removal RemovalCache::check(const RemovalQuery& q) {
     }
   }
   const Removal r = check_uncached(q);
-  if (answers_on_) answers_.emplace(std::move(answer_key), r);
+  if (memory_.answers) answers_.emplace(std::move(answer_key), r);
   return r;
 }
 
 Removal RemovalCache::check_uncached(const RemovalQuery& q) {
   std::vector<std::size_t> key = q.moving;
   std::sort(key.begin(), key.end());
-  if (reuse_) {
+  if (memory_.verdicts) {
     auto same_answer_in = [&](const Removal& r) {
       const bool free_all_round = r.freedom.type == FreedomType::cone && r.freedom.shape == ConeShape::sphere;
       return (r.gravity - q.gravity).norm() < 1e-12 || r.verdict == RemovalVerdict::locked || !free_all_round;
@@ -51,7 +51,7 @@ Removal RemovalCache::check_uncached(const RemovalQuery& q) {
     }
   }
   Removal r = run(q);
-  if (!reuse_) return r;
+  if (!memory_.verdicts) return r;
   if (r.verdict == RemovalVerdict::locked || r.verdict == RemovalVerdict::blocked) stuck_[key] = r;
   else stuck_.erase(key);
   return r;

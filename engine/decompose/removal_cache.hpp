@@ -29,17 +29,28 @@ struct RemovalQuery {
   int directions = -1;
 };
 
+/// What a RemovalCache remembers, fixed for its life.
+struct RemovalMemory {
+  /// answer from remembered locked or blocked verdicts (PlanOptions::reuse_verdicts)
+  bool verdicts = true;
+  /// also answer a query asked before (the same set, reference, pose and hold rule) with its
+  /// answer, whatever it was: the makespan search validates a set in the same place from several
+  /// options
+  bool answers = false;
+};
+
 class RemovalCache {
  public:
-  /// `reuse`: answer from remembered verdicts (PlanOptions::reuse_verdicts); `before_check`: called
-  /// with the checks run so far and the asking node before each new one (progress).
+  /// `before_check`: called with the checks run so far and the asking node before each new one
+  /// (progress).
   RemovalCache(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
-               const RemovalOptions& options, bool reuse, std::function<void(std::size_t, int)> before_check = {})
+               const RemovalOptions& options, RemovalMemory memory,
+               std::function<void(std::size_t, int)> before_check = {})
       : assembly_(assembly),
         graph_(graph),
         engine_(make_remembering_engine(engine, kRememberedSweeps, &sweeps_remembered_)),
         options_(options),
-        reuse_(reuse),
+        memory_(memory),
         before_check_(std::move(before_check)) {}
 
   /// check_removal, or the remembered verdict on the same set when it was locked or blocked and
@@ -49,10 +60,6 @@ class RemovalCache {
   /// the sweeps do not see gravity, and a turned subassembly can only add the floor and stability
   /// to what stops it.
   Removal check(const RemovalQuery& query);
-
-  /// Also answer a query asked before (the same set, reference, pose and hold rule) with its answer,
-  /// whatever it was: the makespan search validates a set in the same place from several options.
-  void remember_answers() { answers_on_ = true; }
 
   std::size_t checks() const { return checks_; }  ///< check_removal calls
   std::size_t reused() const { return reused_; }  ///< answers remembered
@@ -71,13 +78,12 @@ class RemovalCache {
   std::atomic<std::size_t> sweeps_remembered_{0};  ///< before engine_, which counts into it
   std::unique_ptr<GeometryEngine> engine_;
   const RemovalOptions& options_;
-  bool reuse_;
+  const RemovalMemory memory_;
   std::function<void(std::size_t, int)> before_check_;
   std::map<std::vector<std::size_t>, Removal> stuck_;  ///< by set: its last verdict, if locked or blocked
-  /// remember_answers(): by set (as given), reference (one bit per part), pose and hold rule
+  /// RemovalMemory::answers: by set (as given), reference (one bit per part), pose and hold rule
   using AnswerKey = std::tuple<std::vector<std::size_t>, std::vector<std::uint64_t>, std::array<double, 3>, bool>;
   std::map<AnswerKey, Removal> answers_;
-  bool answers_on_ = false;
   std::size_t checks_ = 0, reused_ = 0;
 };
 

@@ -3,12 +3,12 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <optional>
 
 #include "../embree/embree_mesh.hpp"
 #include "../embree/embree_trace.hpp"
+#include "box_index.hpp"
 
 namespace blockplan::detail {
 
@@ -18,10 +18,7 @@ struct MeshRays::Scenes {
   EmbreeDevice device;  // first: the scenes are released before it
   std::optional<EmbreeScene> slender_parts, every_part;
   const GeometryEngine* exact = nullptr;  ///< traces the rays from slender parts, if given
-  std::vector<Box3> starts;               ///< slender parts' boxes grown by one voxel
-  /// Unique per object, so that a thread's remembered answer is never taken for another object's,
-  /// even one allocated where a destroyed one was.
-  std::uint64_t id = 0;
+  BoxIndex starts;                        ///< slender parts' boxes grown by one voxel
 };
 
 namespace {
@@ -51,13 +48,13 @@ std::unique_ptr<MeshRays> MeshRays::make(const Assembly& assembly, const std::ve
   s->assembly = &assembly;
   s->slender = slender;
   s->exact = exact;
-  static std::atomic<std::uint64_t> next_id{1};
-  s->id = next_id.fetch_add(1, std::memory_order_relaxed);
+  std::vector<Box3> starts;
   for (std::size_t p = 0; p < slender.size(); ++p)
     if (slender[p]) {
       const Box3& b = assembly.parts[p].mass.bounds;
-      s->starts.emplace_back(b.min().array() - resolution, b.max().array() + resolution);
+      starts.emplace_back(b.min().array() - resolution, b.max().array() + resolution);
     }
+  s->starts = BoxIndex(std::move(starts));
   s->slender_parts.emplace(scene_of(s->device.get(), assembly, slender));
   if (!exact) s->every_part.emplace(scene_of(s->device.get(), assembly, std::vector<char>(slender.size(), 1)));
   return std::unique_ptr<MeshRays>(new MeshRays(std::move(s)));
@@ -68,18 +65,7 @@ MeshRays::~MeshRays() = default;
 
 const std::vector<char>& MeshRays::slender() const { return scenes_->slender; }
 
-bool MeshRays::starts_at_slender(const Eigen::Vector3d& origin) const {
-  // a DIG row traces all its rays from one centroid: the answer is kept for the next ray
-  thread_local std::uint64_t last_id = 0;
-  thread_local Eigen::Vector3d last_origin;
-  thread_local bool last_answer = false;
-  if (last_id == scenes_->id && last_origin == origin) return last_answer;
-  last_id = scenes_->id;
-  last_origin = origin;
-  last_answer = std::any_of(scenes_->starts.begin(), scenes_->starts.end(),
-                            [&origin](const Box3& b) { return b.contains(origin); });
-  return last_answer;
-}
+bool MeshRays::starts_at_slender(const Eigen::Vector3d& origin) const { return scenes_->starts.contains(origin); }
 
 void MeshRays::trace_all(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
                          std::vector<RaySegment>& out) const {
