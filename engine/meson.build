@@ -66,6 +66,7 @@ engine_sources = files(
   'geometry/axis_runs.cpp', 'geometry/geometry_engine.cpp', 'geometry/voxel_engine.cpp',
   'geometry/confirmed_engine.cpp',
   'geometry/remembering_engine.cpp',
+  'geometry/sweep_memo.cpp',
   'removal/removal.cpp',
   'removal/axis_rest.cpp',
   'cases/case.cpp',

@@ -14,6 +14,7 @@
 #include "blockplan/primitives.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/stability.hpp"
+#include "blockplan/sweep_memo.hpp"
 #include "blockplan/voxel.hpp"
 #include "box_index.hpp"      // engine/geometry: where rays start at slender parts
 #include "convex_facets.hpp"  // engine/geometry: the exact sweep's facets
@@ -518,8 +519,8 @@ TEST_CASE("a sweep asked again is answered as before, and only the same sweep") 
     const EngineSetup exact = make_engine(a, EngineKind::exact, {});
     for (const GeometryEngine* inner : {confirmed.engine.get(), exact.engine.get()}) {
       const bool voxels = inner->kind() == EngineKind::voxel;
-      std::atomic<std::size_t> remembered{0};
-      const auto memo = make_remembering_engine(*inner, 1 << 20, &remembered);
+      SweepMemo answers(1 << 20);
+      const auto memo = make_remembering_engine(*inner, answers);
       std::size_t asked = 0, settled_again = 0;
       for (int round = 0; round < 2; ++round)
         for (std::size_t p = 0; p < a.parts.size(); ++p)
@@ -542,12 +543,12 @@ TEST_CASE("a sweep asked again is answered as before, and only the same sweep") 
           }
       // exact: each first look kept, then given again to sweep() and to the second round's look and
       // sweep(); voxels: only the exact confirmations (settle) kept, and given again in round two
-      CHECK(remembered == (voxels ? settled_again : 3 * asked));
+      CHECK(answers.given_again() == (voxels ? settled_again : 3 * asked));
       if (voxels) confirmations += settled_again;
     }
     // not the same sweep: another tolerance, one obstacle fewer, another distance
-    std::atomic<std::size_t> remembered{0};
-    const auto memo = make_remembering_engine(*exact.engine, 1 << 20, &remembered);
+    SweepMemo answers(1 << 20);
+    const auto memo = make_remembering_engine(*exact.engine, answers);
     const SweepRequest q = part_alone_along(a, 0, Vector3d::UnitZ());
     (void)memo->sweep(q);
     SweepRequest other = q;
@@ -559,25 +560,25 @@ TEST_CASE("a sweep asked again is answered as before, and only the same sweep") 
     other = q;
     other.distance = std::nextafter(q.distance, 0.0);
     (void)memo->sweep(other);
-    CHECK(remembered == 0);
+    CHECK(answers.given_again() == 0);
     // `touching` changes no answer
     other = q;
     other.touching.assign(a.parts.size(), 1);
     (void)memo->sweep(other);
-    CHECK(remembered == 1);
+    CHECK(answers.given_again() == 1);
   }
   CHECK(confirmations > 0);
   // full, it keeps what it has and sweeps the rest
   const Assembly a = assembly_of(fixtures::lip_over_block());
   const EngineSetup exact = make_engine(a, EngineKind::exact, {});
-  std::atomic<std::size_t> remembered{0};
-  const auto memo = make_remembering_engine(*exact.engine, 200, &remembered);  // room for one key
+  SweepMemo answers(200);  // room for one key
+  const auto memo = make_remembering_engine(*exact.engine, answers);
   const SweepRequest up = part_alone_along(a, 0, Vector3d::UnitZ()), down = part_alone_along(a, 0, -Vector3d::UnitZ());
   for (int k = 0; k < 2; ++k) {
     CHECK(memo->sweep(up).part == exact.engine->sweep(up).part);
     CHECK(memo->sweep(down).part == exact.engine->sweep(down).part);
   }
-  CHECK(remembered == 1);
+  CHECK(answers.given_again() == 1);
 }
 
 TEST_CASE("resting poses do not depend on how the hull's flat faces were triangulated") {

@@ -15,6 +15,7 @@
 
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/removal.hpp"
+#include "blockplan/sweep_memo.hpp"
 
 namespace blockplan::detail {
 
@@ -48,7 +49,7 @@ class RemovalCache {
                std::function<void(std::size_t, int)> before_check = {})
       : assembly_(assembly),
         graph_(graph),
-        engine_(make_remembering_engine(engine, kRememberedSweeps, &sweeps_remembered_)),
+        engine_(make_remembering_engine(engine, sweeps_)),
         options_(options),
         memory_(memory),
         before_check_(std::move(before_check)) {}
@@ -64,7 +65,7 @@ class RemovalCache {
   std::size_t checks() const { return checks_; }  ///< check_removal calls
   std::size_t reused() const { return reused_; }  ///< answers remembered
   /// sweeps of those checks answered as asked before (make_remembering_engine)
-  std::size_t sweeps_remembered() const { return sweeps_remembered_; }
+  std::size_t sweeps_remembered() const { return sweeps_.given_again(); }
 
  private:
   Removal check_uncached(const RemovalQuery& query);
@@ -75,7 +76,7 @@ class RemovalCache {
   /// Sweeps' answers are kept in at most 16 MB (the 10,000-part module grid's exact plan, whose
   /// sweeps list hundreds of obstacles, fills it; a real export's plan takes well under 1 MB).
   static constexpr std::size_t kRememberedSweeps = std::size_t{16} << 20;
-  std::atomic<std::size_t> sweeps_remembered_{0};  ///< before engine_, which counts into it
+  SweepMemo sweeps_{kRememberedSweeps};  ///< before engine_, which consults it
   std::unique_ptr<GeometryEngine> engine_;
   const RemovalOptions& options_;
   const RemovalMemory memory_;

@@ -3,11 +3,10 @@
 // the same, bit for bit: pump-threaded's bolts were each swept out of their threaded holes twice.
 #include <cstdint>
 #include <cstring>
-#include <mutex>
 #include <optional>
-#include <unordered_map>
 
 #include "blockplan/geometry_engine.hpp"
+#include "blockplan/sweep_memo.hpp"
 
 namespace blockplan {
 namespace {
@@ -31,18 +30,9 @@ std::vector<std::uint64_t> key_of(const SweepRequest& request) {
   return key;
 }
 
-struct KeyHash {
-  std::size_t operator()(const std::vector<std::uint64_t>& key) const {
-    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-    for (std::uint64_t w : key) h = (h ^ w) * 0x100000001b3ULL, h ^= h >> 29;
-    return static_cast<std::size_t>(h);
-  }
-};
-
 class RememberingEngine final : public GeometryEngine {
  public:
-  RememberingEngine(const GeometryEngine& inner, std::size_t capacity_bytes, std::atomic<std::size_t>* remembered)
-      : inner_(inner), capacity_(capacity_bytes), remembered_(remembered) {}
+  RememberingEngine(const GeometryEngine& inner, SweepMemo& memo) : inner_(inner), memo_(memo) {}
 
   EngineKind kind() const override { return inner_.kind(); }
   double resolution() const override { return inner_.resolution(); }
@@ -53,9 +43,9 @@ class RememberingEngine final : public GeometryEngine {
   SweepHit sweep(const SweepRequest& request) const override {
     if (inner_.kind() == EngineKind::voxel) return inner_.sweep(request);
     const std::vector<std::uint64_t> key = key_of(request);
-    if (const auto known = find(key)) return *known;
+    if (const auto known = memo_.find(key)) return *known;
     const SweepHit hit = inner_.sweep(request);
-    keep(key, hit);
+    memo_.keep(key, hit);
     return hit;
   }
   /// A sweep answered before is settled at once; a first look the inner engine settles is kept.
@@ -65,16 +55,16 @@ class RememberingEngine final : public GeometryEngine {
   Look first_look(const SweepRequest& request) const override {
     if (inner_.kind() == EngineKind::voxel) return inner_.first_look(request);
     const std::vector<std::uint64_t> key = key_of(request);
-    if (const auto known = find(key)) return {*known, true};
+    if (const auto known = memo_.find(key)) return {*known, true};
     const Look look = inner_.first_look(request);
-    if (look.settled) keep(key, look.hit);
+    if (look.settled) memo_.keep(key, look.hit);
     return look;
   }
   SweepHit settle(const SweepRequest& request, const SweepHit& first) const override {
     const std::vector<std::uint64_t> key = key_of(request);
-    if (const auto known = find(key)) return *known;
+    if (const auto known = memo_.find(key)) return *known;
     const SweepHit hit = inner_.settle(request, first);
-    keep(key, hit);
+    memo_.keep(key, hit);
     return hit;
   }
   SweepHit sweep_within(const SweepRequest& request, double within) const override {
@@ -85,35 +75,14 @@ class RememberingEngine final : public GeometryEngine {
   }
 
  private:
-  std::optional<SweepHit> find(const std::vector<std::uint64_t>& key) const {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = answers_.find(key);
-    if (it == answers_.end()) return std::nullopt;
-    if (remembered_) remembered_->fetch_add(1, std::memory_order_relaxed);
-    return it->second;
-  }
-  void keep(const std::vector<std::uint64_t>& key, const SweepHit& hit) const {
-    const std::size_t bytes = key.size() * sizeof(std::uint64_t) + kEntryBytes;
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (held_ + bytes > capacity_) return;
-    if (answers_.emplace(key, hit).second) held_ += bytes;
-  }
-  /// a map node, its key's vector and the bucket, beside the key's words
-  static constexpr std::size_t kEntryBytes = 96;
-
   const GeometryEngine& inner_;
-  std::size_t capacity_;  ///< bytes
-  std::atomic<std::size_t>* remembered_;
-  mutable std::mutex mutex_;
-  mutable std::unordered_map<std::vector<std::uint64_t>, SweepHit, KeyHash> answers_;
-  mutable std::size_t held_ = 0;  ///< bytes, about
+  SweepMemo& memo_;  ///< the planner run's, kept alive by it
 };
 
 }  // namespace
 
-std::unique_ptr<GeometryEngine> make_remembering_engine(const GeometryEngine& inner, std::size_t capacity_bytes,
-                                                        std::atomic<std::size_t>* remembered) {
-  return std::make_unique<RememberingEngine>(inner, capacity_bytes, remembered);
+std::unique_ptr<GeometryEngine> make_remembering_engine(const GeometryEngine& inner, SweepMemo& memo) {
+  return std::make_unique<RememberingEngine>(inner, memo);
 }
 
 }  // namespace blockplan

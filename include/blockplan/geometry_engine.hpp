@@ -132,14 +132,12 @@ struct SweepTally {
 std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact,
                                                       SweepTally* tally = nullptr);
 
-/// `inner` (kept alive by the caller) with the settled answer of every sweep remembered by its
-/// request (the moving parts, the obstacles flagged, the direction, distance and tolerance, bit for
-/// bit; not `touching`, which changes no answer) and given again when the same sweep is asked: the
-/// planner checks a set against many references, whose boxes often leave the same obstacles in its
-/// way (pump-threaded: 13 of its 48 exact sweeps). Only exact answers are kept (a voxel look costs
-/// less than its key), in at most about `capacity_bytes` (a key is a word per part moving and per
-/// obstacle flagged); `remembered` (optional) counts the answers given again. Thread-safe.
-std::unique_ptr<GeometryEngine> make_remembering_engine(const GeometryEngine& inner, std::size_t capacity_bytes,
-                                                        std::atomic<std::size_t>* remembered = nullptr);
+class SweepMemo;  // sweep_memo.hpp
+
+/// `inner` (kept alive by the caller) answering a sweep asked before from `memo` (kept alive by the
+/// caller) and keeping what it settles there: the planner checks a set against many references,
+/// whose boxes often leave the same obstacles in its way (pump-threaded: 13 of its 48 exact
+/// sweeps). Only exact answers are kept (a voxel look costs less than its key).
+std::unique_ptr<GeometryEngine> make_remembering_engine(const GeometryEngine& inner, SweepMemo& memo);
 
 }  // namespace blockplan
