@@ -72,6 +72,7 @@ engine_sources = files(
   'cases/case.cpp',
   'cases/fixtures.cpp',
   'cases/generate.cpp',
+  'cases/tiling.cpp',
   'cases/random_assembly.cpp',
   'cases/products.cpp',
   'decompose/baselines.cpp',

@@ -10,7 +10,10 @@
 #include "blockplan/error.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/mesh_io.hpp"
+#include "blockplan/pipeline.hpp"
+#include "blockplan/tiling.hpp"
 #include "blockplan/voxel.hpp"
+#include "plan_check.hpp"
 #include "support.hpp"
 #include "voxel_scene_data.hpp"
 
@@ -189,4 +192,49 @@ TEST_CASE("generate rejects part counts out of range and unknown kinds") {
   r = test::run_cli("generate castle --parts 50 --out /tmp/never", "gen_kind");
   CHECK(r.exit_code == 2);
   CHECK_THROWS_AS(generate({GeneratedKind::tower, 20000, 1}), Error);
+}
+
+TEST_CASE("generate tiled: copies of a real assembly side by side, each mesh written once, planned and verified") {
+  const fs::path pump = fs::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / "pump";
+  const Assembly unit = load_assembly(pump);
+  const fs::path dir = test::scratch("tiled_pump");
+  TilingRequest request;
+  request.unit = pump;
+  request.rows = 2, request.columns = 2;
+  request.gap = 10;
+  write_tiling(dir, request);
+  // each part's mesh once, named by every copy
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "meshes")) files += entry.path().extension() == ".stl";
+  CHECK(files == unit.parts.size());
+  const Assembly tiled = load_assembly(dir);
+  REQUIRE(tiled.parts.size() == 4 * unit.parts.size());
+  CHECK(tiled.units == unit.units);
+  CHECK(tiled.gravity.isApprox(unit.gravity));
+  // copy (i, j) is the unit moved across the floor (gravity −z: x by rows, y by columns) by whole
+  // extents and gaps; the meshes are written as binary STL, in single precision (1e-5 mm at the
+  // pump's 200 mm)
+  const Eigen::Vector3d size = unit.bounds().sizes();
+  for (std::size_t k = 0; k < unit.parts.size(); ++k)
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        const Part& copy = tiled.parts[static_cast<std::size_t>(i * 2 + j) * unit.parts.size() + k];
+        CAPTURE(copy.name);
+        CHECK(copy.name == "r" + std::to_string(i) + "c" + std::to_string(j) + " " + unit.parts[k].name);
+        const Eigen::Vector3d shift(i * (size.x() + 10), j * (size.y() + 10), 0);
+        CHECK((copy.mass.bounds.min() - unit.parts[k].mass.bounds.min() - shift).norm() < 1e-4);
+        CHECK(copy.mass.volume == doctest::Approx(unit.parts[k].mass.volume).epsilon(1e-6));
+      }
+  // copies apart: no contact between two of them
+  const LiaisonGraph graph = find_contacts(tiled);
+  for (const Contact& c : graph.contacts) CHECK(c.a / unit.parts.size() == c.b / unit.parts.size());
+  const Plan plan = plan_assembly(tiled, PlanOptions{});
+  CHECK(plan.steps.size() == tiled.parts.size() - 1);
+  test::expect_plan_verifies(tiled, graph, *make_exact_engine(tiled), plan, dir / "plan.json");
+
+  CHECK_THROWS_WITH_AS(parse_grid("4by4"), doctest::Contains("--grid must be ROWSxCOLUMNS"), Error);
+  CHECK(parse_grid("3x12") == std::pair<int, int>{3, 12});
+  const auto missing = test::run_cli("generate tiled -o " + (dir / "none").string(), "tiled_no_unit");
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find("generate tiled needs --unit ASSEMBLY") != std::string::npos);
 }

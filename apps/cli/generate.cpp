@@ -1,10 +1,12 @@
 // blockplan generate KIND --parts N --seed S --out DIR: a large assembly with a known disassembly,
-// or (KIND random) the small random assembly of the property test's seed S, to reproduce a failure.
+// or (KIND random) the small random assembly of the property test's seed S, to reproduce a failure,
+// or (KIND tiled --unit ASSEMBLY --grid NxM) copies of a real assembly side by side.
 #include <chrono>
 #include <cstdio>
 
 #include "blockplan/generate.hpp"
 #include "blockplan/random_assembly.hpp"
+#include "blockplan/tiling.hpp"
 #include "command.hpp"
 #include "progress.hpp"
 
@@ -12,11 +14,29 @@ namespace blockplan::cli {
 namespace {
 
 struct GenerateOptions {
-  std::string kind, out;
+  std::string kind, out, unit, grid = "2x2";
   int parts = 100;
   std::uint64_t seed = 1;
+  double gap = -1;
+  LoadOptions load;
   ReportOptions report;
 };
+
+int run_tiled(const GenerateOptions& o) {
+  if (o.unit.empty()) throw Error(ErrorCategory::usage, "generate tiled needs --unit ASSEMBLY");
+  TilingRequest request;
+  request.unit = o.unit;
+  request.load = o.load;
+  std::tie(request.rows, request.columns) = parse_grid(o.grid);
+  request.gap = o.gap;
+  ProgressPrinter progress("blockplan generate", o.report);
+  const auto file = write_tiling(o.out, request, progress.sink());
+  progress.finish(o.grid + " copies");
+  if (o.report.quiet) return 0;
+  std::printf("%s: %d x %d copies of %s, each part's mesh written once\n", file.string().c_str(), request.rows,
+              request.columns, o.unit.c_str());
+  return 0;
+}
 
 int run_random(const GenerateOptions& o) {
   const RandomAssembly r = random_assembly(o.seed);
@@ -28,6 +48,7 @@ int run_random(const GenerateOptions& o) {
 
 int run(const GenerateOptions& o) {
   if (o.kind == "random") return run_random(o);
+  if (o.kind == "tiled") return run_tiled(o);
   GenerateRequest request;
   request.kind = parse_enum<GeneratedKind>(o.kind);
   request.parts = o.parts;
@@ -53,19 +74,28 @@ void add_generate_command(CLI::App& root, Commands& commands) {
   auto options = std::make_shared<GenerateOptions>();
   CLI::App* app = root.add_subcommand("generate", "Generate a large assembly with a known disassembly");
   app->add_option("KIND", options->kind,
-                  "module-grid, tower, bricks or frame (cube cells sharing beams); or random: the 1-8 part assembly of "
-                  "the property test's seed "
-                  "(--parts does not apply)")
+                  "module-grid, tower, bricks or frame (cube cells sharing beams); random: the 1-8 part assembly of "
+                  "the property test's seed (--parts does not apply); tiled: --grid copies of --unit side by side")
       ->required()
       ->check(CLI::IsMember([] {
         std::vector<std::string> kinds = enum_names<GeneratedKind>();
         kinds.push_back("random");
+        kinds.push_back("tiled");
         return kinds;
       }()));
   app->add_option("--parts,-n", options->parts, "part count, 10..10000 (the result is within 10%)")
       ->check(CLI::Range(10, 10000));
   app->add_option("--seed,-s", options->seed, "random seed: the same seed gives the same assembly");
   app->add_option("--out,-o", options->out, "output directory (assembly.json + meshes/)")->required();
+  app->add_option("--unit", options->unit,
+                  "tiled: the assembly to copy (assembly.json, a directory holding one, a directory of meshes, or a "
+                  "STEP file)");
+  app->add_option("--grid", options->grid, "tiled: ROWSxCOLUMNS copies on the floor (default 2x2)");
+  app->add_option("--gap", options->gap,
+                  "tiled: space between neighbouring copies, model units (default: a tenth of the unit's larger "
+                  "extent on the floor)")
+      ->check(CLI::NonNegativeNumber);
+  add_load_options(*app, options->load);
   add_report_options(*app, options->report);
   commands.push_back({app, [options] { return run(*options); }});
 }

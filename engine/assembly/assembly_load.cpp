@@ -2,9 +2,11 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <variant>
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/error.hpp"
@@ -368,6 +370,48 @@ fs::path write_manifest_for_directory(const fs::path& dir, Units units, const Ei
   return file;
 }
 
+namespace {
+
+/// The parts of `entries`, their meshes read and placed, into `assembly`; one flag per part, 0
+/// where the mesh did not read (a fault of its part).
+std::vector<char> read_part_meshes(const std::vector<PartEntry>& entries, Assembly& assembly) {
+  // VTK's readers share global state, so meshes are read one after another; repair runs in parallel.
+  // A mesh that cannot be read is a fault of its part; the others are still read and checked. A
+  // file many parts name (the copies of a tiling) is read once.
+  std::vector<char> loaded;
+  std::map<fs::path, std::size_t> uses;  // parts still to read each file
+  for (const PartEntry& entry : entries) ++uses[entry.mesh_file];
+  std::map<fs::path, std::variant<TriMesh, std::string>> read;  // the mesh, or why it did not read
+  for (const PartEntry& entry : entries) {
+    Part part;
+    part.name = entry.name;
+    part.mesh_file = entry.mesh_file;
+    part.pose = entry.pose;
+    auto it = read.find(entry.mesh_file);
+    if (it == read.end()) {
+      try {
+        it = read.emplace(entry.mesh_file, read_mesh(entry.mesh_file)).first;
+      } catch (const Error& e) {
+        if (e.category() != ErrorCategory::input) throw;
+        it = read.emplace(entry.mesh_file, e.message()).first;
+      }
+    }
+    if (const TriMesh* mesh = std::get_if<TriMesh>(&it->second)) {
+      part.mesh = transformed(*mesh, entry.pose.isometry());
+      loaded.push_back(1);
+    } else {
+      assembly.faults.push_back(
+          {entry.mesh_file.string(), entry.name, "unreadable", std::get<std::string>(it->second), {}});
+      loaded.push_back(0);
+    }
+    if (--uses[entry.mesh_file] == 0) read.erase(it);  // held only while a part still names it
+    assembly.parts.push_back(std::move(part));
+  }
+  return loaded;
+}
+
+}  // namespace
+
 Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
   std::error_code ec;
   BP_CHECK(fs::exists(path, ec), input, "no such file or directory: " << path.string());
@@ -399,24 +443,7 @@ Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
     }
   }
   apply_overrides(assembly, from_manifest, had_units, options);
-  // VTK's readers share global state, so meshes are read one after another; repair runs in parallel.
-  // A mesh that cannot be read is a fault of its part; the others are still read and checked.
-  std::vector<char> loaded;
-  for (const PartEntry& entry : entries) {
-    Part part;
-    part.name = entry.name;
-    part.mesh_file = entry.mesh_file;
-    part.pose = entry.pose;
-    try {
-      part.mesh = transformed(read_mesh(entry.mesh_file), entry.pose.isometry());
-      loaded.push_back(1);
-    } catch (const Error& e) {
-      if (e.category() != ErrorCategory::input) throw;
-      assembly.faults.push_back({entry.mesh_file.string(), entry.name, "unreadable", e.message(), {}});
-      loaded.push_back(0);
-    }
-    assembly.parts.push_back(std::move(part));
-  }
+  std::vector<char> loaded = read_part_meshes(entries, assembly);
   groups.insert(groups.end(), options.rigid.begin(), options.rigid.end());
   validate_parts(assembly, options, std::move(loaded), std::move(groups));
   return assembly;
