@@ -26,6 +26,7 @@
 #include "blockplan/report.hpp"
 #include "blockplan/schedule.hpp"
 #include "blockplan/stability.hpp"
+#include "blockplan/tiling.hpp"
 #include "blockplan/verify.hpp"
 #include "blockplan/voxel.hpp"
 #include "cli/command.hpp"
@@ -119,6 +120,26 @@ void lock_test_table(int repeats, int exact_limit) {
                   exact > 0 ? exact / fast : 0.0);
     }
   }
+}
+
+/// Each of `units` tiled by each of `grids` (write_tiling) into the system's temporary directory:
+/// the tilings' directories, named <unit>-<grid>.
+std::vector<std::string> tiled_assemblies(const std::vector<std::string>& units, const std::vector<std::string>& grids,
+                                          const LoadOptions& load_options) {
+  std::vector<std::string> out;
+  const std::filesystem::path root = std::filesystem::temp_directory_path() / "blockplan-bench-tiled";
+  for (const std::string& unit : units)
+    for (const std::string& grid : grids) {
+      TilingRequest request;
+      request.unit = unit;
+      request.load = load_options;
+      std::tie(request.rows, request.columns) = parse_grid(grid);
+      const std::filesystem::path dir = root / (std::filesystem::path(unit).filename().string() + "-" + grid);
+      std::filesystem::remove_all(dir);
+      write_tiling(dir, request);
+      out.push_back(dir.string());
+    }
+  return out;
 }
 
 /// Real assemblies from disk (directories of meshes or assembly.json): loading, contacts, and the
@@ -215,6 +236,11 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   LoadOptions load_options;
   cli::add_rigid_option(app, load_options.rigid, "--assemblies: parts to plan as one, as blockplan's --rigid");
+  std::vector<std::string> tilings;
+  app.add_option("--tile", tilings,
+                 "--assemblies: time ROWSxCOLUMNS copies of each side by side (blockplan generate tiled) instead; "
+                 "several grids (--tile 1x1,2x2,4x4) give a row each")
+      ->delimiter(',');
   cli::ReportOptions report;
   app.add_option(
          "--progress", report.progress,
@@ -233,7 +259,8 @@ int main(int argc, char** argv) {
     }
     if (!real.empty()) {
       omp_set_num_threads(threads.front());
-      real_assembly_table(real, repeats, load_options);
+      real_assembly_table(tilings.empty() ? real : tiled_assemblies(real, tilings, load_options), repeats,
+                          tilings.empty() ? load_options : LoadOptions{});
       return 0;
     }
     std::printf("# medians of %d runs; voxel edge %g mm; speedup against %d thread(s)\n", repeats, resolution,
