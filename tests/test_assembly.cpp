@@ -44,6 +44,36 @@ TEST_CASE("assembly.json: poses move the meshes into the world frame") {
   CHECK(a.warnings.empty());
 }
 
+TEST_CASE("a mesh file named by several parts is read once and placed for each; unreadable, each part says so") {
+  const auto dir = test::scratch("assembly_shared_file");
+  write_mesh(dir / "rod.stl", make_box({0, 0, 0}, {4, 1, 1}));
+  test::write_text(dir / "plate.stl", "not a mesh at all\n");
+  test::write_text(dir / "assembly.json", R"({
+    "name": "shared", "units": "mm",
+    "parts": [
+      {"name": "rod 1", "mesh": "rod.stl"},
+      {"name": "rod 2", "mesh": "rod.stl", "pose": {"translation": [0, 5, 0]}},
+      {"name": "rod 3", "mesh": "rod.stl", "pose": {"translation": [0, 0, 3], "rotation_xyzw": [0, 0, 0.70710678, 0.70710678]}},
+      {"name": "plate 1", "mesh": "plate.stl"},
+      {"name": "plate 2", "mesh": "plate.stl", "pose": {"translation": [50, 0, 0]}}
+    ]})");
+  LoadOptions keep_going;
+  keep_going.keep_going = true;
+  const Assembly a = load_assembly(dir, keep_going);
+  REQUIRE(a.parts.size() == 5);
+  CHECK((a.parts[0].mass.centroid - Vector3d(2, 0.5, 0.5)).norm() < 1e-6);
+  CHECK((a.parts[1].mass.centroid - Vector3d(2, 5.5, 0.5)).norm() < 1e-6);
+  CHECK((a.parts[2].mass.centroid - Vector3d(-0.5, 2, 3.5)).norm() < 1e-5);
+  // both parts of the unreadable file are faults, with the same reason
+  std::vector<std::string> unreadable;
+  for (const Finding& f : a.faults)
+    if (f.kind == "unreadable") unreadable.push_back(f.part + ": " + f.message);
+  REQUIRE(unreadable.size() == 2);
+  CHECK(unreadable[0].rfind("plate 1: ", 0) == 0);
+  CHECK(unreadable[1].rfind("plate 2: ", 0) == 0);
+  CHECK(unreadable[0].substr(9) == unreadable[1].substr(9));
+}
+
 TEST_CASE("a directory of meshes in STL, OBJ and PLY loads with identity poses") {
   const auto dir = test::scratch("assembly_dir");
   write_mesh(dir / "a_box.stl", make_box({0, 0, 0}, {2, 2, 2}));
