@@ -198,8 +198,8 @@ TEST_CASE("plan's report: the summary first, names without the prefix they share
   // the Y-up hint in full, the 17 other warnings counted in one line
   CHECK(occurrences(r.err, "blockplan: warning: ") == 1);
   CHECK(r.err.find("a Y-up export?") != std::string::npos);
-  CHECK(r.err.find("blockplan: 17 warnings while loading (overlap 16, units 1): --verbose prints them") !=
-        std::string::npos);
+  CHECK(r.err.find("blockplan: 17 warnings while loading (overlap 16, units 1): --verbose prints them, `blockplan "
+                   "info ASSEMBLY` lists them\n") != std::string::npos);
   // plan.json: onto names the base a set joins, onto_parts counts what is on it by then
   const auto plan = nlohmann::json::parse(test::read_text(out));
   CHECK(plan["sequence"][0]["onto"] == nlohmann::json({"PumpAssembly - BackLid2-1"}));

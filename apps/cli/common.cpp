@@ -169,8 +169,10 @@ void print_warning_summary(const std::vector<Warning>& warnings, const char* dur
             << during << " (";
   for (std::size_t k = 0; k < kinds.size(); ++k)
     std::cerr << (k ? ", " : "") << kinds[k].first << " " << kinds[k].second;
-  std::cerr << "): --verbose prints " << (warnings.size() == 1 ? "it" : "them")
-            << ", `blockplan info ASSEMBLY` lists what loading found\n";
+  std::cerr << "): --verbose prints " << (warnings.size() == 1 ? "it" : "them");
+  // what loading found, info lists too
+  if (std::string(during) == "loading") std::cerr << ", `blockplan info ASSEMBLY` lists them";
+  std::cerr << "\n";
 }
 
 /// Every warning, the first few of a long list.
