@@ -271,12 +271,17 @@ TEST_CASE("makespan on the command line: explain names the winner, compare has t
 
 TEST_CASE("makespan usage errors") {
   const std::string md = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver";
-  for (const char* args : {" --objective makespan --paper-strict", " --objective makespan --method morato",
-                           " --exhaustive", " --objective fastest", " --objective makespan --robots 0"}) {
+  for (const char* args :
+       {" --objective makespan --paper-strict", " --objective makespan --method morato", " --exhaustive",
+        " --objective fastest", " --objective makespan --robots 0", " --robots 2", " --objective paper --width 3"}) {
     CAPTURE(args);
     const auto r = test::run_cli("plan " + md + " -q --engine exact" + args, "makespan_usage");
     CHECK(r.exit_code == 2);
   }
+  // a makespan option under the paper's objective would change nothing: refused, not ignored
+  const auto ignored = test::run_cli("plan " + md + " -q --robots 2", "makespan_ignored");
+  CHECK(ignored.exit_code == 2);
+  CHECK(ignored.err.find("--robots, --width and --exhaustive apply to --objective makespan") != std::string::npos);
   // the exhaustive search stops above kExhaustiveUpTo parts, saying so
   GenerateRequest request;
   request.parts = 20;

@@ -18,6 +18,7 @@ namespace blockplan::cli {
 namespace {
 
 struct PlanCliOptions {
+  bool makespan_options_given = false;  ///< --robots, --width or --exhaustive on the command line
   std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", digs = "auto", out, dot,
                         tree = "auto", objective = "paper", stuck = "join";
   std::vector<double> weights;
@@ -53,6 +54,9 @@ int run(PlanCliOptions o) {
   const Assembly a = load_for_cli(o.assembly, o.load, progress);
   o.plan.method = parse_enum<PlanMethod>(o.method);
   o.plan.objective = parse_enum<PlanObjective>(o.objective);
+  // asked for, they would change nothing under the paper's objective: say so rather than ignore them
+  if (o.makespan_options_given && o.plan.objective != PlanObjective::makespan)
+    throw Error(ErrorCategory::usage, "--robots, --width and --exhaustive apply to --objective makespan");
   o.plan.stuck = parse_enum<StuckRule>(o.stuck);
   o.engine_options.kind = parse_enum<EngineKind>(o.engine);
   o.plan.memory_budget = o.engine_options.voxel.memory_budget;  // one --memory-budget for voxels and DIG rows
@@ -119,14 +123,18 @@ void add_plan_command(CLI::App& root, Commands& commands) {
                   "line finishes soonest, among every method's candidates (not in the paper)")
       ->check(CLI::IsMember(enum_names<PlanObjective>()))
       ->excludes("--paper-strict");
+  const auto given = [o = options.get()](const std::string&) { o->makespan_options_given = true; };
   app->add_option("--robots", options->plan.makespan.robots, "--objective makespan: robots on the line (default 3)")
-      ->check(CLI::Range(1, 10000));
+      ->check(CLI::Range(1, 10000))
+      ->each(given);
   app->add_option("--width", options->plan.makespan.width,
                   "--objective makespan: candidate layers expanded per subassembly (default 4)")
-      ->check(CLI::Range(1, 1000));
+      ->check(CLI::Range(1, 1000))
+      ->each(given);
   app->add_flag("--exhaustive", options->plan.makespan.exhaustive,
                 "--objective makespan: try every two-way split of every subassembly, for the true optimum (up to 16 "
-                "parts)");
+                "parts)")
+      ->each(given);
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
       ->check(CLI::IsMember(enum_names<BlockingMeasure>()));
   app->add_option("--directions", options->plan.directions, "DIG directions per removal cone")
