@@ -15,44 +15,38 @@ const std::vector<BlockingGroup>& FallbackStages::Shared::groups_of(const LayerC
 FallbackStages::FallbackStages(const PlanOptions& options) {
   if (options.paper_strict) {
     // the paper's fallback: one single part, the freest that leaves in some stable pose
-    stages_.push_back({"first single", [](LayerContext& ctx, const NodeState& node, Shared& shared, Layer layer) {
-                         return first_single_layer(ctx, node, shared.singles_of(ctx, node), std::move(layer));
-                       }});
+    stages_.push_back([](LayerContext& ctx, const NodeState& node, Shared& shared, Layer layer) {
+      return first_single_layer(ctx, node, shared.singles_of(ctx, node), std::move(layer));
+    });
   } else {
-    stages_.push_back({"singles", [](LayerContext& ctx, const NodeState& node, Shared& shared, Layer layer) {
-                         return singles_layer(ctx, node, shared.singles_of(ctx, node), std::move(layer));
-                       }});
-    // parts locked alone may leave together, in this pose or, below, in a turned one
-    stages_.push_back({"groups", [](LayerContext& ctx, const NodeState& node, Shared& shared, Layer layer) {
-                         return group_layer(ctx, node, shared.groups_of(ctx, node), std::move(layer), node.gravity,
-                                            std::nullopt);
-                       }});
-    stages_.push_back({"turned", [](LayerContext& ctx, const NodeState& node, Shared& shared, Layer layer) {
-                         const std::vector<std::size_t>& singles = shared.singles_of(ctx, node);
-                         return turned_layer(ctx, node, singles, shared.groups_of(ctx, node), std::move(layer));
-                       }});
+    // single parts, then blocking-graph groups, then both in the turned poses
+    stages_.push_back([](LayerContext& ctx, const NodeState& node, Shared& shared, Layer layer) {
+      return singles_layer(ctx, node, shared.singles_of(ctx, node), std::move(layer));
+    });
+    // (parts locked alone may leave together)
+    stages_.push_back([](LayerContext& ctx, const NodeState& node, Shared& shared, Layer layer) {
+      return group_layer(ctx, node, shared.groups_of(ctx, node), std::move(layer), node.gravity, std::nullopt);
+    });
+    stages_.push_back([](LayerContext& ctx, const NodeState& node, Shared& shared, Layer layer) {
+      const std::vector<std::size_t>& singles = shared.singles_of(ctx, node);
+      return turned_layer(ctx, node, singles, shared.groups_of(ctx, node), std::move(layer));
+    });
   }
   // the last resort, by the given rule: one part left behind is held while the rest leaves
   // (whoever joins the rest onto it holds it anyway)
   if (options.removal.check_stability && options.removal.stability == StabilityRule::given)
-    stages_.push_back({"held", [](LayerContext& ctx, const NodeState& node, Shared&, Layer layer) {
-                         return held_part_layer(ctx, node, std::move(layer));
-                       }});
+    stages_.push_back([](LayerContext& ctx, const NodeState& node, Shared&, Layer layer) {
+      return held_part_layer(ctx, node, std::move(layer));
+    });
 }
 
 Layer FallbackStages::run(LayerContext& ctx, const NodeState& node, Layer layer) const {
   Shared shared;
   for (const Stage& stage : stages_) {
     if (!layer.empty()) break;
-    layer = stage.step(ctx, node, shared, std::move(layer));
+    layer = stage(ctx, node, shared, std::move(layer));
   }
   return layer;
-}
-
-std::vector<const char*> FallbackStages::names() const {
-  std::vector<const char*> out;
-  for (const Stage& stage : stages_) out.push_back(stage.name);
-  return out;
 }
 
 }  // namespace blockplan::detail

@@ -22,9 +22,6 @@ class FallbackStages {
   /// left it (or empty).
   Layer run(LayerContext& ctx, const NodeState& node, Layer layer) const;
 
-  /// The stages' names, in order ("singles", "groups", "turned", "held"; "first single").
-  std::vector<const char*> names() const;
-
  private:
   /// What the stages of one node share, found on first use.
   struct Shared {
@@ -33,11 +30,7 @@ class FallbackStages {
     const std::vector<std::size_t>& singles_of(const LayerContext& ctx, const NodeState& node);
     const std::vector<BlockingGroup>& groups_of(const LayerContext& ctx, const NodeState& node);
   };
-  using Step = Layer (*)(LayerContext&, const NodeState&, Shared&, Layer);
-  struct Stage {
-    const char* name;
-    Step step;
-  };
+  using Stage = Layer (*)(LayerContext&, const NodeState&, Shared&, Layer);
   std::vector<Stage> stages_;
 };
 
