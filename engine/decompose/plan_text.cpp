@@ -39,17 +39,11 @@ class ReportNames {
   std::string prefix_;
 };
 
-int depth_of(const Plan& plan, int id) {
-  int depth = 0;
-  for (int p = plan.nodes[static_cast<std::size_t>(id)].parent; p >= 0;
-       p = plan.nodes[static_cast<std::size_t>(p)].parent)
-    ++depth;
-  return depth;
-}
-
-int tree_depth(const Plan& plan) {
-  int depth = 0;
-  for (std::size_t id = 0; id < plan.nodes.size(); ++id) depth = std::max(depth, depth_of(plan, static_cast<int>(id)));
+/// Every node's depth (the root's 0), in one pass: a node comes after its parent.
+std::vector<std::size_t> node_depths(const Plan& plan) {
+  std::vector<std::size_t> depth(plan.nodes.size(), 0);
+  for (std::size_t id = 1; id < plan.nodes.size(); ++id)
+    depth[id] = depth[static_cast<std::size_t>(plan.nodes[id].parent)] + 1;
   return depth;
 }
 
@@ -67,14 +61,14 @@ std::string summary_line(const Assembly& a, const Plan& plan) {
 }
 
 /// How it was planned: the engine, its resolution, the parts traced on their meshes, the tree's depth.
-std::string engine_line(const Assembly& a, const Plan& plan) {
+std::string engine_line(const Assembly& a, const Plan& plan, const std::vector<std::size_t>& depths) {
   std::ostringstream s;
   s << "planned    on the " << enum_name(plan.engine) << " engine at " << length_text(plan.resolution, a);
   if (!plan.slender.empty())
     s << " (" << plan.slender.size()
       << (plan.slender.size() == 1 ? " part too slender for it, traced on its mesh)"
                                    : " parts too slender for it, traced on their meshes)");
-  s << "; tree depth " << tree_depth(plan) << "\n";
+  s << "; tree depth " << *std::max_element(depths.begin(), depths.end()) << "\n";
   if (!a.gravity_chosen.empty())
     s << "gravity    " << direction_text(a.gravity) << ", chosen by --gravity auto: " << a.gravity_chosen << "\n";
   return s.str();
@@ -131,7 +125,8 @@ std::string sequence_text(const Plan& plan, const ReportNames& names) {
 
 /// The largest subassemblies that leave as one (a remainder is only what is left), largest first,
 /// ties in tree order.
-std::string largest_subassemblies_text(const Plan& plan, const ReportNames& names) {
+std::string largest_subassemblies_text(const Plan& plan, const ReportNames& names,
+                                       const std::vector<std::size_t>& depths) {
   std::vector<std::size_t> order;
   for (std::size_t id = 1; id < plan.nodes.size(); ++id)
     if (plan.nodes[id].parts.size() > 1 && plan.nodes[id].step >= 0) order.push_back(id);
@@ -144,7 +139,7 @@ std::string largest_subassemblies_text(const Plan& plan, const ReportNames& name
   constexpr std::size_t kLargest = 5;
   for (std::size_t k = 0; k < order.size() && k < kLargest; ++k) {
     const TreeNode& n = plan.nodes[order[k]];
-    s << "    " << n.parts.size() << " parts at depth " << depth_of(plan, static_cast<int>(order[k])) << ", along "
+    s << "    " << n.parts.size() << " parts at depth " << depths[order[k]] << ", along "
       << direction_text(plan.steps[static_cast<std::size_t>(n.step)].direction) << ": " << names.set(n.parts, 3)
       << "\n";
   }
@@ -152,14 +147,14 @@ std::string largest_subassemblies_text(const Plan& plan, const ReportNames& name
 }
 
 /// What a tree too long to read is like: its depth, its widest layers, its largest subassemblies.
-std::string tree_summary_text(const Plan& plan, const ReportNames& names) {
+std::string tree_summary_text(const Plan& plan, const ReportNames& names, const std::vector<std::size_t>& depths) {
   std::ostringstream s;
   std::size_t subassemblies = 0, leaves = 0, widest = 0, widest_node = 0;
   std::vector<std::size_t> per_depth;
   for (std::size_t id = 0; id < plan.nodes.size(); ++id) {
     const TreeNode& n = plan.nodes[id];
     (n.parts.size() > 1 ? subassemblies : leaves) += 1;
-    const auto d = static_cast<std::size_t>(depth_of(plan, static_cast<int>(id)));
+    const std::size_t d = depths[id];
     if (per_depth.size() <= d) per_depth.resize(d + 1, 0);
     ++per_depth[d];
     if (n.children.size() > widest) widest = n.children.size(), widest_node = id;
@@ -172,7 +167,7 @@ std::string tree_summary_text(const Plan& plan, const ReportNames& names) {
     << "  widest layer: " << widest << " sets taken from " << names.set(plan.nodes[widest_node].parts, 2) << " ("
     << plan.nodes[widest_node].parts.size() << " parts)\n"
     << "  most nodes at one depth: " << per_depth[busiest] << " at depth " << busiest << "\n";
-  return s.str() + largest_subassemblies_text(plan, names);
+  return s.str() + largest_subassemblies_text(plan, names, depths);
 }
 
 /// Timings and how the sweeps were settled (--verbose).
@@ -219,13 +214,14 @@ std::string joined_text(const Assembly& a, const Plan& plan) {
 
 std::string plan_text(const Assembly& a, const Plan& plan, const PlanTextOptions& options) {
   const ReportNames names(a);
-  std::string s = summary_line(a, plan) + joined_text(a, plan) + engine_line(a, plan);
+  const std::vector<std::size_t> depths = node_depths(plan);
+  std::string s = summary_line(a, plan) + joined_text(a, plan) + engine_line(a, plan, depths);
   if (!names.prefix().empty()) s += "names      below without the \"" + names.prefix() + "\" they all begin with\n";
   const std::string whole =
       options.tree == TreeText::summary ? "" : tree_text(a, plan, names) + sequence_text(plan, names);
   const bool fits = options.tree == TreeText::full ||
                     (options.tree == TreeText::automatic && line_count(whole) <= options.screen_lines);
-  s += fits ? whole : tree_summary_text(plan, names);
+  s += fits ? whole : tree_summary_text(plan, names, depths);
   if (options.verbose) s += "\n" + diagnostics_text(plan);
   return s;
 }

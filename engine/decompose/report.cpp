@@ -108,8 +108,7 @@ json tree_json(const Assembly& a, const Plan& plan) {
 }
 
 /// The disassembly's steps, and the assembly sequence (their reverse, as joins).
-void add_steps(json& out, const Assembly& a, const Plan& plan) {
-  const LengthRounding length(a);
+void add_steps(json& out, const Assembly& a, const Plan& plan, const LengthRounding& length) {
   json steps = json::array();
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const RemovalStep& s = plan.steps[k];
@@ -181,16 +180,17 @@ json timings_json(const Plan& plan) {
 }  // namespace
 
 std::string plan_json(const Assembly& a, const Plan& plan) {
+  const LengthRounding length(a);
   json out{{"format", "blockplan-plan/2"},
            {"assembly", a.name},
            {"units", enum_name(a.units)},
            {"gravity", vec(a.gravity)},
            {"method", plan.method},
            {"engine", enum_name(plan.engine)},
-           {"resolution", LengthRounding(a)(plan.resolution)}};
+           {"resolution", length(plan.resolution)}};
   add_parts(out, a, plan);
   out["tree"] = tree_json(a, plan);
-  add_steps(out, a, plan);
+  add_steps(out, a, plan, length);
   add_digs_and_schedule(out, a, plan);
   out["stats"] = {{"digs", plan.digs},
                   {"validations", plan.validations},
