@@ -5,13 +5,15 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/report.hpp"
-#include "blockplan/voxel.hpp"
+#include "blockplan/voxel_options.hpp"
 
 namespace blockplan::cli {
 
@@ -103,6 +105,11 @@ void refuse_faults(const Assembly& assembly);
 PlanTree read_plan_tree_of(const std::string& plan, const Assembly& assembly);
 /// "x,y,z" as a vector; Error(usage) naming `option` otherwise.
 Eigen::Vector3d parse_vector(const std::string& text, const char* option);
+/// "NxM" (or "NXM") as its two integers; nothing for any other text. Each option says its own
+/// ranges and message (--size, --grid).
+std::optional<std::pair<int, int>> read_dimensions(const std::string& text);
+/// --grid ROWSxCOLUMNS, each 1..1000; Error(usage) otherwise.
+std::pair<int, int> parse_grid(const std::string& text);
 /// How print_warnings shows a run's warnings: one summary line with their count by kind (the
 /// default; a gravity hint, which asks the user to act, in full beside it), every one (--verbose,
 /// and `info`, whose job they are), or none (--quiet). One run, one reader: process-wide, like a

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "blockplan/voxel.hpp"
 #include "command.hpp"
 #include "progress.hpp"
 
