@@ -133,7 +133,7 @@ std::vector<std::string> tiled_assemblies(const std::vector<std::string>& units,
       TilingRequest request;
       request.unit = unit;
       request.load = load_options;
-      std::tie(request.rows, request.columns) = parse_grid(grid);
+      std::tie(request.rows, request.columns) = cli::parse_grid(grid);
       const std::filesystem::path dir = root / (std::filesystem::path(unit).filename().string() + "-" + grid);
       std::filesystem::remove_all(dir);
       write_tiling(dir, request);

@@ -232,8 +232,17 @@ TEST_CASE("generate tiled: copies of a real assembly side by side, each mesh wri
   CHECK(plan.steps.size() == tiled.parts.size() - 1);
   test::expect_plan_verifies(tiled, graph, *make_exact_engine(tiled), plan, dir / "plan.json");
 
-  CHECK_THROWS_WITH_AS(parse_grid("4by4"), doctest::Contains("--grid must be ROWSxCOLUMNS"), Error);
-  CHECK(parse_grid("3x12") == std::pair<int, int>{3, 12});
+  const auto bad_grid = test::run_cli(
+      "generate tiled --unit " + pump.string() + " --grid 4by4 -o " + (dir / "none").string(), "tiled_grid");
+  CHECK(bad_grid.exit_code == 2);
+  CHECK(bad_grid.err.find("--grid must be ROWSxCOLUMNS, each 1..1000 (got '4by4')") != std::string::npos);
+  const auto tall = test::run_cli(
+      "generate tiled --unit " + pump.string() + " --grid 3x1001 -o " + (dir / "none").string(), "tiled_grid_range");
+  CHECK(tall.exit_code == 2);
+  const fs::path by_cli = dir / "cli";
+  CHECK(test::run_cli("generate tiled -q --unit " + pump.string() + " --grid 1x2 -o " + by_cli.string(), "tiled_cli")
+            .exit_code == 0);
+  CHECK(load_assembly(by_cli).parts.size() == 2 * unit.parts.size());
   const auto missing = test::run_cli("generate tiled -o " + (dir / "none").string(), "tiled_no_unit");
   CHECK(missing.exit_code == 2);
   CHECK(missing.err.find("generate tiled needs --unit ASSEMBLY") != std::string::npos);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -51,6 +52,21 @@ Eigen::Vector3d parse_vector(const std::string& text, const char* option) {
                v.allFinite(),
            usage, option << " takes three numbers x,y,z, not '" << text << "'");
   return v;
+}
+
+std::optional<std::pair<int, int>> read_dimensions(const std::string& text) {
+  int first = 0, second = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &first, &x, &second, &rest) == 3 && (x == 'x' || x == 'X'))
+    return std::make_pair(first, second);
+  return std::nullopt;
+}
+
+std::pair<int, int> parse_grid(const std::string& text) {
+  const auto grid = read_dimensions(text);
+  BP_CHECK(grid && grid->first >= 1 && grid->second >= 1 && grid->first <= 1000 && grid->second <= 1000, usage,
+           "--grid must be ROWSxCOLUMNS, each 1..1000 (got '" << text << "')");
+  return *grid;
 }
 
 void add_rigid_option(CLI::App& app, std::vector<RigidGroup>& groups, const std::string& what) {

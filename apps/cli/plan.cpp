@@ -4,11 +4,11 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
-#include <cctype>
 #include <cstdio>
 #include <iostream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/file_write.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/report.hpp"
 #include "command.hpp"
@@ -42,8 +42,7 @@ std::size_t screen_lines() {
 /// Where plan.json goes when -o is not given: <assembly name>.plan.json in the current directory,
 /// the name kept to what every file system takes.
 std::string default_plan_file(const std::string& name) {
-  std::string safe;
-  for (char c : name) safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  std::string safe = file_safe_name(name);
   if (safe.empty() || safe.front() == '.') safe = "assembly" + safe;
   return safe + ".plan.json";
 }

@@ -21,10 +21,9 @@ namespace {
 constexpr std::size_t kHeatmapUpTo = 400;  ///< parts; beyond, a heatmap has more cells than pixels
 
 RenderOptions parse_picture_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  BP_CHECK(std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) == 3 && (x == 'x' || x == 'X'), usage,
-           "--size must be WIDTHxHEIGHT in pixels, e.g. 1024x768 (got '" << text << "')");
+  const auto size = read_dimensions(text);
+  BP_CHECK(size, usage, "--size must be WIDTHxHEIGHT in pixels, e.g. 1024x768 (got '" << text << "')");
+  const auto [w, h] = *size;
   BP_CHECK(w >= 64 && h >= 64 && w <= 8192 && h <= 8192, usage,
            "--size " << text << " is out of range (64..8192 each way)");
   return {w, h};

@@ -1,4 +1,3 @@
-#include <cctype>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -15,14 +14,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Whether `c` may stand in a file name written for a part: [A-Za-z0-9_.-].
-bool file_safe_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; }
-
 /// A file name from a product name: characters outside [A-Za-z0-9_.-] become '_', and a name
 /// already taken gets a number.
 std::string file_safe(const std::string& name, std::map<std::string, int>& taken) {
-  std::string out;
-  for (char c : name) out += file_safe_char(c) ? c : '_';
+  std::string out = file_safe_name(name);
   if (out.empty()) out = "part";
   const int uses = ++taken[out];
   return uses == 1 ? out : out + "_" + std::to_string(uses);
@@ -45,7 +40,7 @@ fs::path write_assembly(const fs::path& dir, const std::string& name, Units unit
   doc["gravity"] = {0, 0, -1};
   doc["parts"] = nlohmann::ordered_json::array();
   for (const PartMesh& p : parts) {
-    for (char c : p.name) BP_CHECK(file_safe_char(c), usage, "part name '" << p.name << "' is not file-safe");
+    BP_CHECK(file_safe_name(p.name) == p.name, usage, "part name '" << p.name << "' is not file-safe");
     const fs::path mesh = fs::path("meshes") / (p.name + ".stl");
     write_mesh(dir / mesh, p.mesh);
     doc["parts"].push_back({{"name", p.name},

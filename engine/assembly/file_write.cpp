@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <fstream>
 #include <system_error>
 
@@ -31,6 +32,12 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
     std::filesystem::remove(temporary, ignored);
     BP_FAIL(input, "cannot write " << file.string() << ": " << error.message());
   }
+}
+
+std::string file_safe_name(const std::string& name) {
+  std::string out;
+  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ? c : '_';
+  return out;
 }
 
 std::string csv_field(const std::string& text) {

@@ -1,7 +1,6 @@
 #include "blockplan/tiling.hpp"
 
 #include <cmath>
-#include <map>
 #include <nlohmann/json.hpp>
 
 #include "blockplan/error.hpp"
@@ -41,27 +40,15 @@ std::vector<fs::path> write_unit_meshes(const fs::path& dir, const Assembly& uni
   fs::create_directories(dir / "meshes", ec);
   BP_CHECK(!ec, input, "cannot create " << (dir / "meshes").string() << ": " << ec.message());
   std::vector<fs::path> files;
-  std::map<std::string, int> taken;
   for (std::size_t k = 0; k < unit.parts.size(); ++k) {
-    std::string stem;
-    for (char c : unit.parts[k].name) stem += std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? c : '_';
-    if (++taken[stem] > 1) stem += "_" + std::to_string(taken[stem]);
-    files.push_back(fs::path("meshes") / (std::to_string(k) + "_" + stem + ".stl"));
+    // the index first: distinct, and never a leading dot
+    files.push_back(fs::path("meshes") / (std::to_string(k) + "_" + file_safe_name(unit.parts[k].name) + ".stl"));
     write_mesh(dir / files.back(), unit.parts[k].mesh);
   }
   return files;
 }
 
 }  // namespace
-
-std::pair<int, int> parse_grid(const std::string& text) {
-  int rows = 0, columns = 0;
-  char x = 0, rest = 0;
-  const bool read = std::sscanf(text.c_str(), "%d%c%d%c", &rows, &x, &columns, &rest) == 3 && (x == 'x' || x == 'X');
-  BP_CHECK(read && rows >= 1 && columns >= 1 && rows <= 1000 && columns <= 1000, usage,
-           "--grid must be ROWSxCOLUMNS, each 1..1000 (got '" << text << "')");
-  return {rows, columns};
-}
 
 fs::path write_tiling(const fs::path& dir, const TilingRequest& request, const ProgressSink& progress) {
   BP_CHECK(request.rows >= 1 && request.columns >= 1 && request.rows <= 1000 && request.columns <= 1000, usage,

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/file_write.hpp"
 #include "blockplan/text.hpp"
 #include "blockplan/voxel.hpp"
 #include "column_raster.hpp"
@@ -254,9 +255,7 @@ class QuietStderr {
 };
 
 std::string file_safe(const std::string& name) {
-  std::string out;
-  for (char c : name)
-    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  std::string out = file_safe_name(name);
   if (out.empty() || out[0] == '.') out = "_" + out;
   return out;
 }

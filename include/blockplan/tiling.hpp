@@ -28,7 +28,4 @@ struct TilingRequest {
 std::filesystem::path write_tiling(const std::filesystem::path& dir, const TilingRequest& request,
                                    const ProgressSink& progress = {});
 
-/// "NxM" as rows and columns; Error(usage) otherwise.
-std::pair<int, int> parse_grid(const std::string& text);
-
 }  // namespace blockplan
