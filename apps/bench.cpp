@@ -20,6 +20,7 @@
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/freedom.hpp"
+#include "blockplan/freedom_memo.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/removal.hpp"
@@ -108,10 +109,7 @@ void lock_test_table(int repeats, int exact_limit) {
     for (const auto& entry : sets) {
       const std::string& name = entry.first;
       const std::vector<Eigen::Vector3d>& normals = entry.second;
-      const double fast = median_of(repeats, [&] {
-        forget_freedom_answers();
-        (void)local_freedom(normals);
-      });
+      const double fast = median_of(repeats, [&] { (void)local_freedom(normals); });
       const double lock = median_of(repeats, [&] { (void)freedom_type(normals); });
       const double exact =
           count <= exact_limit ? median_of(std::min(repeats, 3), [&] { (void)local_freedom_exact(normals); }) : 0;
@@ -160,7 +158,6 @@ void real_assembly_table(const std::vector<std::string>& paths, int repeats, con
       EngineOptions eo;
       eo.kind = engine;
       return median_of(repeats, [&] {
-        forget_freedom_answers();
         try {
           last = plan_assembly(a, PlanOptions{}, eo);
         } catch (const Error& e) {
@@ -352,15 +349,19 @@ int main(int argc, char** argv) {
         exact_engine = make_exact_engine(a);
         return triangles;
       });
-      // cold: removal cones are solved afresh in every run
+      // cold: removal cones are solved afresh in every run (each with its own memo)
       stage("dig-voxel", [&] {
-        forget_freedom_answers();
-        return static_cast<std::size_t>(compute_dig(a, contacts, *voxel_engine, dig).entries());
+        FreedomMemo freedoms;  // the run's, as the planner's DIGs share one
+        DigOptions cold = dig;
+        cold.freedoms = &freedoms;
+        return static_cast<std::size_t>(compute_dig(a, contacts, *voxel_engine, cold).entries());
       });
       if (static_cast<int>(c.parts.size()) <= exact_limit) {
         stage("dig-exact", [&] {
-          forget_freedom_answers();
-          return static_cast<std::size_t>(compute_dig(a, contacts, *exact_engine, dig).entries());
+          FreedomMemo freedoms;
+          DigOptions cold = dig;
+          cold.freedoms = &freedoms;
+          return static_cast<std::size_t>(compute_dig(a, contacts, *exact_engine, cold).entries());
         });
       }
       // Removal sweeps: single parts against all the others, along each one's most-free axis and 7
@@ -411,7 +412,6 @@ int main(int argc, char** argv) {
            {std::pair<const char*, const GeometryEngine*>{"plan-voxel", confirmed.get()},
             {"plan-exact", exact_engine.get()}})
         plan_seconds[plan_stage] = stage(plan_stage, [&, engine = engine] {
-          forget_freedom_answers();
           Plan p = plan_blocking_reduction(a, contacts, *engine, PlanOptions{});
           const std::size_t steps = p.steps.size();
           plan_makespan[plan_stage] = simulate_line(job_tree(p), 3).makespan;
@@ -424,7 +424,6 @@ int main(int argc, char** argv) {
              {std::pair<const char*, const GeometryEngine*>{"plan-makespan-voxel", confirmed.get()},
               {"plan-makespan-exact", exact_engine.get()}})
           plan_seconds[plan_stage] = stage(plan_stage, [&, engine = engine] {
-            forget_freedom_answers();
             PlanOptions po;
             po.objective = PlanObjective::makespan;
             po.makespan.robots = 3;
@@ -445,7 +444,6 @@ int main(int argc, char** argv) {
       // What progress costs the planner: the same exact plan with a printer listening (plain lines, as
       // `--progress always` writes them, into a stream of its own); compare with plan-exact's row.
       stage("plan-exact-progress", [&] {
-        forget_freedom_answers();
         std::ostringstream lines;
         cli::ReportOptions always;
         always.progress = "always";

@@ -102,7 +102,8 @@ struct LayerBench {
   LiaisonGraph graph = find_contacts(assembly);
   std::unique_ptr<GeometryEngine> engine = make_exact_engine(assembly);
   PlanOptions options;
-  detail::RemovalCache cache{assembly, graph, *engine, options.removal, detail::RemovalMemory{}};
+  FreedomMemo freedoms;
+  detail::RemovalCache cache{assembly, graph, *engine, options.removal, detail::RemovalMemory{}, freedoms};
   std::map<std::vector<std::size_t>, double> taus;
   double tau_value = 0;
   detail::LayerContext ctx() {

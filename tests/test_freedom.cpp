@@ -2,10 +2,12 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "blockplan/freedom.hpp"
+#include "blockplan/freedom_memo.hpp"
 
 using namespace blockplan;
 using Eigen::Vector3d;
@@ -293,4 +295,35 @@ TEST_CASE("thousands of normals from curved contacts classify as their few bound
   const Freedom seated = local_freedom(bore);
   CHECK(seated.type == FreedomType::ray);
   CHECK((seated.axis - axis).norm() < 1e-6);
+}
+
+TEST_CASE("a FreedomMemo answers as local_freedom does, once per set of normals in any order") {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> angle(0.05, 1.5);
+  FreedomMemo memo;
+  std::vector<std::vector<Vector3d>> sets;
+  for (int k = 0; k < 40; ++k) sets.push_back(random_cap(rng, random_units(rng, 1)[0], angle(rng), 3 + k % 7));
+  sets.push_back(radial(12));  // a pin's bore: a line
+  sets.push_back({});          // nothing touched: the sphere
+  for (const auto& normals : sets) {
+    const Freedom fresh = local_freedom(normals);
+    std::vector<Vector3d> shuffled = normals;
+    std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    if (!shuffled.empty()) shuffled.push_back(2.0 * shuffled.front());  // a repeat, not unit
+    for (const Freedom& f : {memo.freedom(normals), memo.freedom(shuffled), local_freedom(shuffled, &memo)}) {
+      CHECK(f.type == fresh.type);
+      CHECK(f.axis == fresh.axis);  // bit for bit: the same classification of the same sorted set
+      CHECK(f.solid_angle == fresh.solid_angle);
+      CHECK(f.rays.size() == fresh.rays.size());
+    }
+  }
+  CHECK(memo.asked() == 3 * sets.size());
+  CHECK(memo.answered() == 2 * sets.size());
+  // a different tolerance is a different question
+  FreedomOptions loose;
+  loose.tolerance = 1e-3;
+  (void)memo.freedom(sets.front(), loose);
+  CHECK(memo.answered() == 2 * sets.size());
+  // no memo: classified afresh, the same answer
+  CHECK(local_freedom(sets.front(), nullptr).axis == local_freedom(sets.front()).axis);
 }

@@ -7,6 +7,7 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/file_write.hpp"
+#include "blockplan/freedom_memo.hpp"
 #include "blockplan/voxel.hpp"
 
 namespace blockplan {
@@ -154,8 +155,9 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
     // (i's own flag does not count: a part has no contact with itself)
     std::vector<std::size_t> base_only;
     if (i != base) base_only.push_back(base);
-    Freedom cone = options.base_only ? local_freedom(constraint_normals(contacts, {i}, base_only))
-                                     : local_freedom(constraint_normals(contacts, {i}, present));
+    Freedom cone = local_freedom(
+        options.base_only ? constraint_normals(contacts, {i}, base_only) : constraint_normals(contacts, {i}, present),
+        options.freedoms);
     std::vector<DigEntry>& row = dig.rows[i];
     if (cone.type == FreedomType::locked) {
       // the parts it touches within the subassembly (and, with base-only freedom, the base alone)

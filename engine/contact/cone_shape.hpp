@@ -31,6 +31,9 @@ void shape_flat_cone(Freedom& f, const std::vector<Eigen::Vector3d>& equalities,
 /// two holes have the same facet normals) counts once, and the order of the input does not matter.
 std::vector<Eigen::Vector3d> unique_unit_normals(const std::vector<Eigen::Vector3d>& normals);
 
+/// local_freedom of normals unique_unit_normals has already made unit, sorted and free of repeats.
+Freedom local_freedom_of_unique(std::vector<Eigen::Vector3d> normals, const FreedomOptions& options);
+
 /// The rank of a set of directions (singular values above 1e-3 of the largest) and the eigenvectors
 /// of its 3×3 Gram matrix, largest first: for rank 1 the first spans the set, for rank 2 the last is
 /// its normal.

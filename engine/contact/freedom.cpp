@@ -3,8 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <mutex>
 
 #include "blockplan/freedom.hpp"
 #include "cone_shape.hpp"
@@ -143,31 +141,16 @@ FreedomType freedom_type(const std::vector<Eigen::Vector3d>& normals, const Free
   return f.type;
 }
 
-// Identical parts in identical surroundings (fasteners, generated modules) ask the same question
-// many times: the answer depends only on the set of normals, so it is remembered.
-using AnswerKey = std::pair<std::vector<double>, double>;
-std::mutex answers_mutex;
-std::map<AnswerKey, Freedom> answers;
+namespace detail {
 
-void forget_freedom_answers() {
-  std::lock_guard<std::mutex> lock(answers_mutex);
-  answers.clear();
+Freedom local_freedom_of_unique(std::vector<Eigen::Vector3d> normals, const FreedomOptions& options) {
+  return classify(std::move(normals), options);
 }
 
-Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals_in, const FreedomOptions& options) {
-  std::vector<Eigen::Vector3d> normals = detail::unique_unit_normals(normals_in);
-  AnswerKey key{{}, options.tolerance};
-  key.first.reserve(3 * normals.size());
-  for (const auto& n : normals) key.first.insert(key.first.end(), {n.x(), n.y(), n.z()});
-  {
-    std::lock_guard<std::mutex> lock(answers_mutex);
-    if (const auto it = answers.find(key); it != answers.end()) return it->second;
-  }
-  Freedom f = classify(std::move(normals), options);
-  std::lock_guard<std::mutex> lock(answers_mutex);
-  if (answers.size() > 100000) answers.clear();  // bounded memory on endless streams of new sets
-  answers.emplace(std::move(key), f);
-  return f;
+}  // namespace detail
+
+Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options) {
+  return classify(detail::unique_unit_normals(normals), options);
 }
 
 std::vector<Eigen::Vector3d> sample_directions(const Freedom& f, int count) {

@@ -98,17 +98,18 @@ class Planner : private detail::SplitSource {
         engine_(e),
         o_(effective_options(o)),
         tol_(removal_tolerance(o_.removal, g, a)),
-        cache_(a, g, e, o_.removal, {o_.reuse_verdicts, o_.objective == PlanObjective::makespan},
+        cache_(a, g, e, o_.removal, {o_.reuse_verdicts, o_.objective == PlanObjective::makespan}, freedoms_,
                [this](std::size_t checks, int node) {
                  if (o_.progress)
                    report(node_text(node) + ": validation, " + std::to_string(checks) + " checks so far");
                }),
-        digs_(a, g, e, o_, o_.explain, [this](const NodeState& node) -> std::function<void(std::size_t, std::size_t)> {
-          if (!o_.progress) return {};
-          return [this, where = node_text(node.id)](std::size_t done, std::size_t total) {
-            report(where + ": DIG " + std::to_string(done) + "/" + std::to_string(total) + " rows");
-          };
-        }) {
+        digs_(a, g, e, o_, freedoms_, o_.explain,
+              [this](const NodeState& node) -> std::function<void(std::size_t, std::size_t)> {
+                if (!o_.progress) return {};
+                return [this, where = node_text(node.id)](std::size_t done, std::size_t total) {
+                  report(where + ": DIG " + std::to_string(done) + "/" + std::to_string(total) + " rows");
+                };
+              }) {
     auto set_names = [this](const std::vector<std::size_t>& parts) { return names(a_, parts); };
     detail::SplitSource& source = *this;
     if (o_.objective == PlanObjective::makespan && o_.makespan.exhaustive)
@@ -445,6 +446,7 @@ class Planner : private detail::SplitSource {
   const GeometryEngine& engine_;
   const PlanOptions o_;  ///< effective_options
   double tol_;
+  FreedomMemo freedoms_;                                ///< cones remembered for the DIGs and the checks
   detail::RemovalCache cache_;                          ///< verdicts remembered across nodes
   detail::FallbackStages fallbacks_{o_};                ///< the layer's stages after the candidates
   Plan plan_;                                           ///< what the planner builds

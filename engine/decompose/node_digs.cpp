@@ -7,12 +7,13 @@
 namespace blockplan::detail {
 
 NodeDigs::NodeDigs(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
-                   const PlanOptions& options, std::function<void(const std::string&)> explain,
+                   const PlanOptions& options, FreedomMemo& freedoms, std::function<void(const std::string&)> explain,
                    std::function<std::function<void(std::size_t, std::size_t)>(const NodeState&)> progress_for)
     : a_(assembly),
       graph_(graph),
       engine_(engine),
       o_(options),
+      freedoms_(freedoms),
       explain_(std::move(explain)),
       progress_for_(std::move(progress_for)) {}
 
@@ -24,6 +25,7 @@ DigOptions NodeDigs::options_for(const NodeState& node) const {
   d.base_only = true;
   d.base = node.base;
   d.memory_budget = o_.memory_budget;
+  d.freedoms = &freedoms_;
   if (progress_for_) d.progress = progress_for_(node);
   return d;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "blockplan/decompose.hpp"
+#include "blockplan/freedom_memo.hpp"
 #include "layer.hpp"
 #include "node_dig.hpp"
 
@@ -17,10 +18,10 @@ namespace blockplan::detail {
 
 class NodeDigs {
  public:
-  /// `options`: the plan's (effective); `explain` hears which rows a node reads; `progress_for`
-  /// gives the DIG's row progress for a node (null: none).
+  /// `options`: the plan's (effective); `freedoms`: the run's remembered cones; `explain` hears
+  /// which rows a node reads; `progress_for` gives the DIG's row progress for a node (null: none).
   NodeDigs(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
-           const PlanOptions& options, std::function<void(const std::string&)> explain,
+           const PlanOptions& options, FreedomMemo& freedoms, std::function<void(const std::string&)> explain,
            std::function<std::function<void(std::size_t, std::size_t)>(const NodeState&)> progress_for);
 
   /// The DIG of `node`. In one tree (`searched` false): the rows of an earlier node with the same
@@ -49,6 +50,7 @@ class NodeDigs {
   const LiaisonGraph& graph_;
   const GeometryEngine& engine_;
   const PlanOptions& o_;
+  FreedomMemo& freedoms_;
   std::function<void(const std::string&)> explain_;
   std::function<std::function<void(std::size_t, std::size_t)>(const NodeState&)> progress_for_;
   std::map<std::size_t, std::vector<Source>> by_base_;                         ///< one tree's DIGs

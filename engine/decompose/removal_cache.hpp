@@ -13,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "blockplan/freedom_memo.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/sweep_memo.hpp"
@@ -42,15 +43,16 @@ struct RemovalMemory {
 
 class RemovalCache {
  public:
-  /// `before_check`: called with the checks run so far and the asking node before each new one
-  /// (progress).
+  /// `freedoms`: the run's remembered cones; `before_check`: called with the checks run so far and
+  /// the asking node before each new one (progress).
   RemovalCache(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
-               const RemovalOptions& options, RemovalMemory memory,
+               const RemovalOptions& options, RemovalMemory memory, FreedomMemo& freedoms,
                std::function<void(std::size_t, int)> before_check = {})
       : assembly_(assembly),
         graph_(graph),
         engine_(make_remembering_engine(engine, sweeps_)),
         options_(options),
+        freedoms_(freedoms),
         memory_(memory),
         before_check_(std::move(before_check)) {}
 
@@ -79,6 +81,7 @@ class RemovalCache {
   SweepMemo sweeps_{kRememberedSweeps};  ///< before engine_, which consults it
   std::unique_ptr<GeometryEngine> engine_;
   const RemovalOptions& options_;
+  FreedomMemo& freedoms_;
   const RemovalMemory memory_;
   std::function<void(std::size_t, int)> before_check_;
   std::map<std::vector<std::size_t>, Removal> stuck_;  ///< by set: its last verdict, if locked or blocked

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/freedom_memo.hpp"
 #include "blockplan/part_set.hpp"
 #include "blockplan/penetration_sweep.hpp"
 #include "blockplan/sampled_sweep.hpp"
@@ -62,6 +63,8 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
   RemovalOptions replay = options;
   replay.reorient = false;  // a turn must be in the plan, not found here
   replay.check_stability = true;
+  FreedomMemo freedoms;  // the replay's steps share cones as the planner's checks did
+  replay.freedoms = &freedoms;
 
   for (std::size_t k = 0; k < steps.size(); ++k) {
     if (progress) progress({"replay", k, steps.size(), "steps"});

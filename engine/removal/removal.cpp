@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "blockplan/error.hpp"
+#include "blockplan/freedom_memo.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/text.hpp"
 
@@ -207,7 +208,7 @@ class RemovalCheck {
     if (options_.check_stability && strict_ && !touched_.empty() &&
         falls(out_, RemovalVerdict::unstable_before, check_standing(assembly_, graph_, W_, g_, floor_, tol_)))
       return out_;
-    out_.freedom = local_freedom(constraint_normals(graph_, S_, R_));
+    out_.freedom = local_freedom(constraint_normals(graph_, S_, R_), options_.freedoms);
     if (!(direction ? asked_direction(*direction) : sampled_directions())) return out_;
     // after the removal, in this pose
     if (options_.check_stability && falls(out_, RemovalVerdict::unstable, standing_after(g_, floor_))) return out_;

@@ -48,6 +48,8 @@ struct DigOptions {
   std::size_t memory_budget = 0;
   /// Rows done of the rows asked for, after each block of rows (a twentieth of them, at least 64).
   std::function<void(std::size_t done, std::size_t total)> progress;
+  /// The run's remembered cones (shared with its removal checks); none: each row classifies its own.
+  FreedomMemo* freedoms = nullptr;
 };
 
 /// One non-zero blocking fraction of a DIG row: `part` blocks the row's part by `w` (0 < w ≤ 1).

@@ -64,6 +64,8 @@ struct Freedom {
   bool allows(const Eigen::Vector3d& u, double tolerance = 1e-9) const;
 };
 
+class FreedomMemo;  // freedom_memo.hpp: a run's remembered answers
+
 struct FreedomOptions {
   /// Normals may carry this much noise (and near-balanced constraints count as balanced).
   double tolerance = 1e-5;
@@ -74,12 +76,13 @@ struct FreedomOptions {
 /// most-free axis scaled by its clearance; if it lies within `tolerance` of the origin the cone has
 /// no interior, and the normals that hold the origin between them are equalities, the cone living in
 /// their orthogonal space. Linear in the number of normals per GJK step (a few tens of steps), plus
-/// a sort; 10,000 normals take well under a millisecond (README, "Benchmarks").
+/// a sort; 10,000 normals take well under a millisecond (README, "Benchmarks"). Remembers
+/// nothing: a run that asks the same sets again keeps their answers in a FreedomMemo.
 Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options = {});
 
 /// Only the class of the cone (locked, ray, line, fan, cone), as local_freedom finds it, without its
-/// shape, without sorting the normals and without remembering the answer: the lock test the
-/// planner's growth loop asks thousands of times. The same normals in the same order give the same
+/// shape and without sorting the normals: the lock test the planner's growth loop asks thousands of
+/// times. The same normals in the same order give the same
 /// answer; a different order may differ only where the answer is within `tolerance` of changing.
 FreedomType freedom_type(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options = {});
 
@@ -88,10 +91,6 @@ FreedomType freedom_type(const std::vector<Eigen::Vector3d>& normals, const Free
 /// equality. One exact program per normal: the reference for tests, and local_freedom's fallback
 /// when GJK does not converge.
 Freedom local_freedom_exact(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options = {});
-
-/// local_freedom remembers its answer per set of normals (process-wide, thread-safe, bounded);
-/// this forgets them all, for benchmarks that want cold timings.
-void forget_freedom_answers();
 
 /// `count` deterministic directions over the cone: area-uniform on the sphere for 3 DOF, uniform in
 /// angle over the arc for 2 DOF, the ray or both line directions for 1 DOF, none when locked.

@@ -51,6 +51,8 @@ struct RemovalOptions {
   /// Distance within which surfaces touch (sweeps, floor contact, stability margin), model units;
   /// 0: the liaison graph's.
   double tolerance = 0;
+  /// The run's remembered cones (shared with its DIGs); none: each check classifies its own.
+  FreedomMemo* freedoms = nullptr;
 };
 
 struct RemovalRequest {
