@@ -1,4 +1,4 @@
-# One doctest executable per pipeline stage (tests/test_<stage>.cpp), each a meson test.
+# One doctest file per pipeline stage (tests/test_<stage>.cpp), each a meson test.
 test_env = [
   '-DBLOCKPLAN_TEST_TMP="' + meson.current_build_dir() / 'tmp' + '"',
   '-DBLOCKPLAN_EXE="' + blockplan_exe.full_path() + '"',
@@ -13,39 +13,47 @@ priorities = {'scale10k' : 40, 'decompose' : 30, 'pipeline' : 25, 'scale' : 20, 
 # The STEP tests write their files with OpenCASCADE's modelling (boxes, cylinders, booleans) too.
 occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_library('TKPrim'), cpp.find_library('TKBO'),
                                                         cpp.find_library('TKShHealing')])
-# the planner's stages are tested at their own headers, inside the engine (the exact sweep's facets too); the glTF test reads files
-# back with the engine's tinygltf
-# (and the voxel stage's scene data: its octrees, keys and label grid)
-private_headers = {'stages' : ['../engine/decompose'], 'paper' : ['../engine/decompose'], 'gltf' : ['../engine/gltf'],
-                   'removal' : ['../engine/geometry', '../engine/voxel'], 'voxel' : ['../engine/voxel'],
-                   'cases' : ['../engine/voxel'], 'blocking' : ['../engine/voxel']}
-# OctoMap: only the tests that read the voxel stage's data see it (the public headers do not)
-octomap_stages = ['voxel', 'cases', 'blocking', 'removal']
+# The planner's stages are tested at their own headers, inside the engine: the decomposer's, the
+# exact sweep's facets, the voxel stage's scene data (its octrees, keys and label grid, hence
+# OctoMap) and the engine's tinygltf, which the glTF test reads files back with.
+private_headers = include_directories('../engine/decompose', '../engine/gltf', '../engine/geometry', '../engine/voxel')
 # The tests that exercise memory (the parsers, the voxeliser, the sweeps and the planner's core):
 # suite 'memory', which scripts/sanitize runs under ASan + UBSan; the native pass runs every suite.
 memory_stages = ['mesh', 'assembly', 'step', 'bad', 'interference', 'voxel', 'contact', 'removal', 'check',
                  'decompose', 'gltf', 'pipeline']
-memory_targets = [blockplan_exe]
-foreach stage : ['format', 'mesh', 'assembly', 'step', 'interference', 'voxel', 'cases', 'contact', 'freedom', 'blocking', 'removal', 'check', 'stages', 'paper', 'makespan', 'decompose', 'planning', 'determinism', 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render', 'gltf', 'bad', 'pipeline']
-  exe = executable('test_' + stage, 'test_' + stage + '.cpp',
-    dependencies : [blockplan_dep, doctest_dep] + (stage == 'render' ? [libpng_dep] : []) +
-                   (stage in octomap_stages ? [octomap_dep] : []) +
-                   (stage == 'step' ? [occt_modelling_dep] : []),
+other_stages = ['format', 'cases', 'freedom', 'blocking', 'stages', 'paper', 'makespan', 'planning', 'determinism',
+                'schedule', 'study', 'scale', 'scale10k', 'cli', 'render']
+# Two executables, not one per stage: each test file parses doctest, Eigen and our headers and each
+# executable links the whole engine, so 27 of them took a cold build 240 CPU-seconds; built in
+# unity, two take a third of that. The memory stages' executable is all the sanitized pass builds.
+# Each stage stays a meson test of its own, its file selected by doctest's --source-file.
+test_groups = {'blockplan-memory-tests' : memory_stages, 'blockplan-tests' : other_stages}
+test_executables = {}
+foreach name, stages : test_groups
+  sources = []
+  foreach stage : stages
+    sources += 'test_' + stage + '.cpp'
+  endforeach
+  test_executables += {name : executable(name, sources,
+    dependencies : [blockplan_dep, doctest_dep, octomap_dep, libpng_dep] +
+                   (name == 'blockplan-memory-tests' ? [occt_modelling_dep] : []),
     link_with : test_main,
-    include_directories : stage in private_headers ? include_directories(private_headers[stage]) : [],
+    include_directories : private_headers,
     cpp_args : test_env,
     # the tests' own code is glue around the engine (optimised in its library): -O1 compiles it a
     # quarter faster than -O2, and the suite runs as fast
-    override_options : ['optimization=1'])
+    override_options : ['optimization=1'])}
+endforeach
+memory_targets = [blockplan_exe, test_executables['blockplan-memory-tests']]
+foreach stage : memory_stages + other_stages
+  exe = test_executables[stage in memory_stages ? 'blockplan-memory-tests' : 'blockplan-tests']
   # 'slow': the scale tests, left out of the sanitizer run (scripts/sanitize), which is several times slower
   # Tests run side by side, each with as many OpenMP threads as cores: OpenMP threads that spin
   # while they wait then take the cores from the other tests (the suite took 6 minutes instead of 3).
-  test(stage, exe, depends : blockplan_exe, timeout : 900, is_parallel : true,
+  test(stage, exe, args : ['--source-file=*/test_' + stage + '.cpp'], depends : blockplan_exe, timeout : 900,
+    is_parallel : true,
     suite : [stage.startswith('scale') ? 'slow' : 'fast'] + (stage in memory_stages ? ['memory'] : []),
     priority : priorities.get(stage, 0), env : ['OMP_WAIT_POLICY=PASSIVE'])
-  if stage in memory_stages
-    memory_targets += exe
-  endif
 endforeach
 
 # The viewer page in headless Chromium (tests/test_viewer.mjs; playwright-core and three.js come from

@@ -12,6 +12,8 @@
 #include "blockplan/text.hpp"
 #include "support.hpp"
 
+namespace assembly_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 namespace fs = std::filesystem;
@@ -323,3 +325,5 @@ TEST_CASE("names: UTF-8 kept as it is, anything else read as Latin-1; output fil
   for (const auto& item : fs::directory_iterator(dir)) files += item.is_regular_file();
   CHECK(files == 1);  // no temporary left behind
 }
+
+}  // namespace assembly_tests

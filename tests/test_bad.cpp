@@ -7,6 +7,8 @@
 
 #include "support.hpp"
 
+namespace bad_tests {  // the stages' tests share executables (tests/meson.build)
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -51,3 +53,5 @@ TEST_CASE("every case of the bad-input catalogue exits with its code and names t
     CHECK(r.err.find("Segmentation") == std::string::npos);
   }
 }
+
+}  // namespace bad_tests

@@ -14,6 +14,8 @@
 #include "support.hpp"
 #include "voxel_scene_data.hpp"
 
+namespace blocking_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 
@@ -476,3 +478,5 @@ TEST_CASE("dig CLI writes the CSV: a header of names, one row per part") {
   const auto bad = test::run_cli("dig x --engine gpu", "dig_bad");
   CHECK(bad.exit_code == 2);
 }
+
+}  // namespace blocking_tests

@@ -17,6 +17,8 @@
 #include "support.hpp"
 #include "voxel_scene_data.hpp"
 
+namespace cases_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 namespace fs = std::filesystem;
 
@@ -247,3 +249,5 @@ TEST_CASE("generate tiled: copies of a real assembly side by side, each mesh wri
   CHECK(missing.exit_code == 2);
   CHECK(missing.err.find("generate tiled needs --unit ASSEMBLY") != std::string::npos);
 }
+
+}  // namespace cases_tests

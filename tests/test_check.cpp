@@ -16,6 +16,8 @@
 #include "blockplan/verify.hpp"
 #include "support.hpp"
 
+namespace check_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 
@@ -525,3 +527,5 @@ TEST_CASE("a block coming down onto such a pin meets it, whatever else its prism
   CHECK(hit.part == 2);
   CHECK(hit.distance == doctest::Approx(5).epsilon(1e-6));
 }
+
+}  // namespace check_tests

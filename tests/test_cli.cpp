@@ -14,6 +14,8 @@
 #include "blockplan/primitives.hpp"
 #include "support.hpp"
 
+namespace cli_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 namespace fs = std::filesystem;
 
@@ -905,3 +907,5 @@ TEST_CASE("compare joins what nothing separates, as plan does, and every method 
     CHECK(r.out.substr(at, r.out.find('\n', at + 1) - at).find("no plan") == std::string::npos);
   }
 }
+
+}  // namespace cli_tests

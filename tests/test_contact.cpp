@@ -11,6 +11,8 @@
 #include "blockplan/generate.hpp"
 #include "blockplan/primitives.hpp"
 
+namespace contact_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 
@@ -172,3 +174,5 @@ TEST_CASE("a part short of its neighbour by more than the tolerance is not in co
   CHECK(g.contacts[0].area == doctest::Approx(100).epsilon(0.02));
   CHECK((g.contacts[0].normals[0].direction - Vector3d::UnitX()).norm() < 1e-9);
 }
+
+}  // namespace contact_tests

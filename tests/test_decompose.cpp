@@ -20,6 +20,8 @@
 #include "plan_check.hpp"
 #include "support.hpp"
 
+namespace decompose_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 namespace fs = std::filesystem;
 
@@ -466,3 +468,5 @@ TEST_CASE("plan text: the whole tree while it fits on a screen, beyond it a summ
   CHECK(summary_run.out.find("summary: --tree full prints all of it") != std::string::npos);
   CHECK(lines(full_run.out) > lines(summary_run.out) + plan.steps.size());
 }
+
+}  // namespace decompose_tests

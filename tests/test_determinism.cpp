@@ -21,6 +21,8 @@
 #include "blockplan/report.hpp"
 #include "support.hpp"
 
+namespace determinism_tests {  // the stages' tests share executables (tests/meson.build)
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -107,3 +109,5 @@ TEST_CASE(
     }
   }
 }
+
+}  // namespace determinism_tests

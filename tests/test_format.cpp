@@ -15,6 +15,8 @@
 
 #include "support.hpp"
 
+namespace format_tests {  // the stages' tests share executables (tests/meson.build)
+
 namespace fs = std::filesystem;
 
 TEST_CASE("every C++ source is formatted as .clang-format says (clang-format --dry-run --Werror)") {
@@ -182,3 +184,5 @@ TEST_CASE("an engine stage includes another stage's private headers only where d
   for (const std::string& f : found) MESSAGE(f);
   CHECK(found.empty());
 }
+
+}  // namespace format_tests

@@ -9,6 +9,8 @@
 #include "blockplan/freedom.hpp"
 #include "blockplan/freedom_memo.hpp"
 
+namespace freedom_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 
@@ -327,3 +329,5 @@ TEST_CASE("a FreedomMemo answers as local_freedom does, once per set of normals 
   // no memo: classified afresh, the same answer
   CHECK(local_freedom(sets.front(), nullptr).axis == local_freedom(sets.front()).axis);
 }
+
+}  // namespace freedom_tests

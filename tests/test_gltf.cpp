@@ -19,6 +19,8 @@
 #include "support.hpp"
 #include "tinygltf.hpp"
 
+namespace gltf_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 namespace fs = std::filesystem;
 
@@ -389,3 +391,5 @@ TEST_CASE("blockplan export and view, as a user runs them") {
   const test::RunResult usage = test::run_cli("export " + assembly + " " + plan, "gltf-usage");
   CHECK(usage.exit_code == 2);
 }
+
+}  // namespace gltf_tests

@@ -16,6 +16,8 @@
 #include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"
 
+namespace interference_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 
@@ -164,3 +166,5 @@ TEST_CASE("--interference error refuses the fit; every fault of every part is re
   CHECK(a.faults[2].kind == "non-finite");
   CHECK_THROWS_WITH_AS(make_assembly("faulty", Units::mm, parts), doctest::Contains("(and 2 more faults"), Error);
 }
+
+}  // namespace interference_tests

@@ -17,6 +17,8 @@
 #include "plan_check.hpp"
 #include "support.hpp"
 
+namespace makespan_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 
 namespace {
@@ -295,3 +297,5 @@ TEST_CASE("makespan usage errors") {
     CHECK(std::string(e.what()).find("up to 16 parts") != std::string::npos);
   }
 }
+
+}  // namespace makespan_tests

@@ -11,6 +11,8 @@
 #include "blockplan/primitives.hpp"
 #include "support.hpp"
 
+namespace mesh_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 
@@ -381,3 +383,5 @@ TEST_CASE("a tiny solid far from the origin keeps its orientation: its volume is
     CHECK(mass_properties(box).volume == doctest::Approx(volume).epsilon(1e-6));
   }
 }
+
+}  // namespace mesh_tests

@@ -19,6 +19,8 @@
 #include "stage_fixtures.hpp"
 #include "support.hpp"
 
+namespace paper_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using namespace test;
 
@@ -210,3 +212,5 @@ TEST_CASE("where the paper's rules have no answer: exit 4 naming the subassembly
   const Assembly a = assembly_of(products::motor_driver());
   CHECK_THROWS_WITH_AS(plan_assembly(a, o), doctest::Contains("it does not apply to --method belhadj"), Error);
 }
+
+}  // namespace paper_tests

@@ -13,6 +13,8 @@
 
 #include "pipeline_check.hpp"
 
+namespace pipeline_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 
 namespace {
@@ -109,3 +111,5 @@ TEST_CASE("random assemblies: the same seed or bytes give the same assembly; the
   CHECK(empty.assembly.parts.size() == 1);
   CHECK(test::check_pipeline(empty).ok());
 }
+
+}  // namespace pipeline_tests

@@ -15,6 +15,8 @@
 #include "plan_check.hpp"
 #include "support.hpp"
 
+namespace planning_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
@@ -591,3 +593,5 @@ TEST_CASE(
     test::expect_plan_verifies(foil, q, test::scratch(std::string("foil_") + enum_name(kind)) / "plan.json");
   }
 }
+
+}  // namespace planning_tests

@@ -21,6 +21,8 @@
 #include "support.hpp"
 #include "voxel_scene_data.hpp"
 
+namespace removal_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 
@@ -938,3 +940,5 @@ TEST_CASE("the box index answers as a scan of every box: boxes of any size, poin
     if (count == 300) CHECK(inside > 1000);
   }
 }
+
+}  // namespace removal_tests

@@ -13,6 +13,8 @@
 #include "blockplan/report.hpp"
 #include "support.hpp"
 
+namespace render_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 namespace fs = std::filesystem;
 
@@ -172,3 +174,5 @@ TEST_CASE("render refuses a bad size and a plan of another assembly") {
   CHECK(r.exit_code == 3);
   CHECK(r.err.find("not 'table'") != std::string::npos);
 }
+
+}  // namespace render_tests

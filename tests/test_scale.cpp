@@ -10,6 +10,8 @@
 #include "plan_check.hpp"
 #include "support.hpp"
 
+namespace scale_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 
 TEST_CASE("1,000-part generated assemblies plan completely on both engines and verify") {
@@ -48,3 +50,5 @@ TEST_CASE("a 1,000-part module grid: the makespan objective meets the lower boun
     CHECK(simulate_line(job_tree(plan), robots).makespan == makespan_lower_bound(a.parts.size(), robots));
   }
 }
+
+}  // namespace scale_tests

@@ -13,6 +13,8 @@
 #include "plan_check.hpp"
 #include "support.hpp"
 
+namespace scale10k_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 
 TEST_CASE("a 10,000-brick wall loads, plans completely and verifies") {
@@ -54,3 +56,5 @@ TEST_CASE("a part of a million triangles loads, plans and verifies") {
   MESSAGE("peak memory so far " << static_cast<double>(usage.ru_maxrss) / (1024.0 * 1024.0) << " GiB");
   CHECK(static_cast<double>(usage.ru_maxrss) * 1024.0 < static_cast<double>(default_memory_budget()));
 }
+
+}  // namespace scale10k_tests

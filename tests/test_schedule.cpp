@@ -12,6 +12,8 @@
 #include "plan_check.hpp"
 #include "support.hpp"
 
+namespace schedule_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 
 namespace {
@@ -133,3 +135,5 @@ TEST_CASE("simulate and compare on the command line") {
                    std::to_string(simulate_line(strict.jobs, k).makespan) + ",") != std::string::npos);
   CHECK(test::read_text(dir / "t.md").find("| method | robots | makespan | speedup | seconds |") == 0);
 }
+
+}  // namespace schedule_tests

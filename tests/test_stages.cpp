@@ -8,6 +8,8 @@
 #include "stage_fixtures.hpp"
 #include "stuck_cores.hpp"
 
+namespace stages_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using namespace test;
 
@@ -275,3 +277,5 @@ TEST_CASE(
   // a node that is not stuck after all has no core
   CHECK(detail::stuck_units(node, chain, stuck_if({})).empty());
 }
+
+}  // namespace stages_tests

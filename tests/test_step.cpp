@@ -31,6 +31,8 @@
 #include "plan_check.hpp"
 #include "support.hpp"
 
+namespace step_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 namespace fs = std::filesystem;
@@ -427,3 +429,5 @@ TEST_CASE("STEP: damaged copies of AS1 end in exit 0 or 3 with one line, never a
     CHECK(own.parts[k].mesh.triangles == isolated.parts[k].mesh.triangles);
   }
 }
+
+}  // namespace step_tests

@@ -12,6 +12,8 @@
 #include "blockplan/voxel.hpp"
 #include "support.hpp"
 
+namespace study_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 namespace fs = std::filesystem;
 
@@ -249,3 +251,5 @@ TEST_CASE("--resolutions relative to the default edge: 2x,1x, and auto for 4x to
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--resolutions takes positive lengths in model units, NX") != std::string::npos);
 }
+
+}  // namespace study_tests

@@ -13,6 +13,8 @@
 #include "support.hpp"
 #include "voxel_scene_data.hpp"
 
+namespace voxel_tests {  // the stages' tests share executables (tests/meson.build)
+
 using namespace blockplan;
 using Eigen::Vector3d;
 
@@ -577,3 +579,5 @@ TEST_CASE("memory follows surface: the cube frame's beams at 0.5 mm are estimate
   CHECK(s.memory_bytes() > 0);
   CHECK(s.memory_bytes() <= estimate_voxels(a, 1.0).bytes);
 }
+
+}  // namespace voxel_tests
