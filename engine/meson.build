@@ -39,7 +39,7 @@ gltf_lib = static_library('blockplan_tinygltf',
 # Compiled file by file even in unity builds: as one unit GCC optimises the contact search worse,
 # and planning the 1,000-part module grid took 12.3 s instead of 8.4 s.
 exact_geometry_lib = static_library('blockplan_exact_geometry',
-  'contact/contact.cpp', 'contact/sliding_walls.cpp', 'contact/freedom.cpp', 'contact/freedom_memo.cpp', 'contact/freedom_exact.cpp', 'contact/cone_shape.cpp',
+  'contact/contact.cpp', 'contact/sliding_walls.cpp', 'contact/freedom.cpp', 'contact/freedom_memo.cpp', 'contact/repeated_pairs.cpp', 'contact/freedom_exact.cpp', 'contact/cone_shape.cpp',
   'contact/hull_nearest.cpp', 'geometry/exact_engine.cpp', 'geometry/exact_sweep.cpp', 'geometry/convex_facets.cpp', 'geometry/facet_prism.cpp', 'geometry/mesh_rays.cpp', 'geometry/box_index.cpp',
   'removal/stability.cpp', 'assembly/interference.cpp',
   override_options : ['unity=off'],

@@ -10,6 +10,8 @@
 #include "blockplan/freedom.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/primitives.hpp"
+#include "blockplan/tiling.hpp"
+#include "support.hpp"
 
 namespace contact_tests {  // the stages' tests share executables (tests/meson.build)
 
@@ -173,6 +175,104 @@ TEST_CASE("a part short of its neighbour by more than the tolerance is not in co
   REQUIRE(g.contacts.size() == 1);
   CHECK(g.contacts[0].area == doctest::Approx(100).epsilon(0.02));
   CHECK((g.contacts[0].normals[0].direction - Vector3d::UnitX()).norm() < 1e-9);
+}
+
+namespace {
+
+/// find_contacts, and how many pairs it sampled (its progress's total).
+std::pair<LiaisonGraph, std::size_t> contacts_sampling(const Assembly& a, bool share) {
+  ContactOptions o;
+  o.share_repeated_pairs = share;
+  std::size_t sampled = 0;
+  o.progress = [&](std::size_t, std::size_t total) { sampled = total; };
+  LiaisonGraph g = find_contacts(a, o);
+  return {std::move(g), sampled};
+}
+
+/// The same contacts as sampling each pair gives, up to its noise: a copy's samples that fall
+/// within rounding of the tolerance or of a box's edge come out either way, so the same pair
+/// translated gives areas a few 1e-4 apart and cluster means a few 1e-5 rad apart, which may swap
+/// two clusters of near-equal area. Each normal is matched to the nearest of the other's.
+void check_same_contacts(const LiaisonGraph& shared, const LiaisonGraph& sampled) {
+  REQUIRE(shared.contacts.size() == sampled.contacts.size());
+  double worst_area = 0, worst_cluster = 0, worst_direction = 0, worst_axis = 0;
+  for (std::size_t k = 0; k < shared.contacts.size(); ++k) {
+    const Contact &c = shared.contacts[k], &d = sampled.contacts[k];
+    CAPTURE(k);
+    CHECK(c.a == d.a);
+    CHECK(c.b == d.b);
+    worst_area = std::max(worst_area, std::abs(c.area - d.area) / d.area);
+    worst_axis = std::max(worst_axis, (c.slide_axis - d.slide_axis).norm());
+    REQUIRE(c.normals.size() == d.normals.size());
+    for (const ContactNormal& n : c.normals) {
+      const ContactNormal* nearest = &d.normals.front();
+      for (const ContactNormal& m : d.normals)
+        if ((m.direction - n.direction).norm() < (nearest->direction - n.direction).norm()) nearest = &m;
+      worst_direction = std::max(worst_direction, (nearest->direction - n.direction).norm());
+      worst_cluster = std::max(worst_cluster, std::abs(n.area - nearest->area) / c.area);
+    }
+  }
+  MESSAGE("worst: area " << worst_area << ", cluster " << worst_cluster << ", normal " << worst_direction
+                         << ", slide axis " << worst_axis);
+  CHECK(worst_area < 1e-3);       // of the contact's area (measured 5e-4 on the tiled pump)
+  CHECK(worst_cluster < 1e-3);    // a cluster's area, as a fraction of its contact's (2e-4)
+  CHECK(worst_direction < 1e-3);  // radians: 0.06°, against 3° between clusters (6e-5)
+  CHECK(worst_axis < 1e-6);       // (4e-9)
+}
+
+}  // namespace
+
+TEST_CASE("a pair that repeats another gets its contact: a tiled pump and a brick wall, as if each were sampled") {
+  const Assembly pump = load_assembly(std::filesystem::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / "pump");
+  const std::size_t kinds = contacts_sampling(pump, true).second;
+  TilingRequest request;
+  request.unit = std::filesystem::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / "pump";
+  request.rows = request.columns = 2;
+  const auto dir = test::scratch("contact-tiled-pump");
+  const Assembly tiled = load_assembly(write_tiling(dir, request));
+  const auto [shared, sampled_shared] = contacts_sampling(tiled, true);
+  const auto [each, sampled_each] = contacts_sampling(tiled, false);
+  check_same_contacts(shared, each);
+  CHECK(sampled_each == 4 * contacts_sampling(pump, false).second);  // the copies do not touch
+  CHECK(sampled_shared == kinds);                                    // and add no kind of pair
+
+  const Assembly wall = assembly_of(generate({GeneratedKind::bricks, 300, 3}));
+  const auto [wall_shared, wall_sampled_shared] = contacts_sampling(wall, true);
+  const auto [wall_each, wall_sampled_each] = contacts_sampling(wall, false);
+  check_same_contacts(wall_shared, wall_each);
+  CHECK(wall_sampled_shared * 10 < wall_sampled_each);  // a few kinds of brick and neighbour
+}
+
+TEST_CASE("pairs of the same shapes at another offset, or of shapes a little apart, are sampled each") {
+  const TriMesh cube = make_box({0, 0, 0}, {10, 10, 10});
+  auto moved = [](TriMesh m, const Vector3d& by) {
+    m.vertices.rowwise() += by.transpose();
+    return m;
+  };
+  // 0 below 1 and 2 beside 3: the same cubes, touching across z and across x
+  const Assembly a = make_assembly(
+      "offsets", Units::mm,
+      {{"0", cube}, {"1", moved(cube, {0, 0, 10})}, {"2", moved(cube, {100, 0, 0})}, {"3", moved(cube, {110, 0, 0})}});
+  const auto [g, sampled] = contacts_sampling(a, true);
+  CHECK(sampled == 2);
+  REQUIRE(g.contacts.size() == 2);
+  CHECK((g.contacts[0].normals[0].direction - Vector3d::UnitZ()).norm() < 1e-9);
+  CHECK((g.contacts[1].normals[0].direction - Vector3d::UnitX()).norm() < 1e-9);
+  // 0 below 1 and 2 below 3, but 3's top corner a micrometre out: not the same shape
+  TriMesh bent = moved(cube, {100, 0, 10});
+  Eigen::Index top = 0;
+  for (Eigen::Index v = 0; v < bent.vertex_count(); ++v)
+    if (bent.vertices.row(v).sum() > bent.vertices.row(top).sum()) top = v;
+  bent.vertices(top, 2) += 1e-3;
+  const Assembly b = make_assembly(
+      "bent", Units::mm, {{"0", cube}, {"1", moved(cube, {0, 0, 10})}, {"2", moved(cube, {100, 0, 0})}, {"3", bent}});
+  CHECK(contacts_sampling(b, true).second == 2);
+  // and the same cubes in the same places are sampled once
+  const Assembly c = make_assembly(
+      "same", Units::mm,
+      {{"0", cube}, {"1", moved(cube, {0, 0, 10})}, {"2", moved(cube, {100, 0, 0})}, {"3", moved(cube, {100, 0, 10})}});
+  CHECK(contacts_sampling(c, true).second == 1);
+  CHECK(contacts_sampling(c, false).second == 2);
 }
 
 }  // namespace contact_tests

@@ -13,6 +13,7 @@
 #include "../mesh/surface_samples.hpp"
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
+#include "repeated_pairs.hpp"
 #include "sliding_walls.hpp"
 
 namespace blockplan {
@@ -306,18 +307,16 @@ class ContactSearch {
       grown_[i].max().array() += tol_;
     }
     pairs_ = detail::intersecting_box_pairs(grown_);
-    // an Embree index for every part in some pair (either side may be the one queried)
-    index_.resize(n);
-    for (const auto& [a, b] : pairs_)
-      for (std::size_t p : {a, b})
-        if (!index_[p]) index_[p] = std::make_unique<SurfaceIndex>(device_.get(), assembly.parts[p].mesh);
     found_.resize(pairs_.size());
     band_.assign(pairs_.size(), options.bore_band_deg);
   }
 
   LiaisonGraph run() {
     contacts_of_joints();
+    find_repeats();
+    index_examined_parts();
     examine_pairs();
+    copy_repeats();
     LiaisonGraph graph;
     graph.part_count = assembly_.parts.size();
     graph.distance_tolerance = tol_;
@@ -345,23 +344,54 @@ class ContactSearch {
     }
   }
 
-  /// Every pair not a joint, across threads; each thread keeps its sample buffer from pair to pair
+  /// The pairs to examine: each not a joint and not a repeat of an earlier one
+  /// (ContactOptions::share_repeated_pairs), in pair order.
+  void find_repeats() {
+    std::vector<char> eligible(pairs_.size());
+    for (std::size_t k = 0; k < pairs_.size(); ++k) eligible[k] = !found_[k];
+    repeat_of_ = options_.share_repeated_pairs ? detail::repeated_pairs(assembly_, pairs_, eligible)
+                                               : std::vector<std::size_t>();
+    for (std::size_t k = 0; k < pairs_.size(); ++k)
+      if (eligible[k] && (repeat_of_.empty() || repeat_of_[k] == k)) examined_.push_back(k);
+  }
+
+  /// An Embree index for every part of a pair examined (either side may be the one queried).
+  void index_examined_parts() {
+    index_.resize(assembly_.parts.size());
+    for (std::size_t k : examined_)
+      for (std::size_t p : {pairs_[k].first, pairs_[k].second})
+        if (!index_[p]) index_[p] = std::make_unique<SurfaceIndex>(device_.get(), assembly_.parts[p].mesh);
+  }
+
+  /// The pairs examined, across threads; each thread keeps its sample buffer from pair to pair
   /// (a fresh one a pair faulted its pages in: a fifth of the time).
   void examine_pairs() {
     std::mutex progress_mutex;
-    std::size_t examined = 0;
-    const std::size_t report_every = std::max<std::size_t>(1, pairs_.size() / 100);
+    std::size_t done = 0;
+    const std::size_t total = examined_.size(), report_every = std::max<std::size_t>(1, total / 100);
 #pragma omp parallel
     {
       std::vector<Sample> samples;
 #pragma omp for schedule(dynamic, 4)
-      for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(pairs_.size()); ++k) {
-        if (!found_[static_cast<std::size_t>(k)]) examine(static_cast<std::size_t>(k), samples);
+      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(total); ++i) {
+        examine(examined_[static_cast<std::size_t>(i)], samples);
         if (options_.progress) {
           std::lock_guard<std::mutex> lock(progress_mutex);
-          if (++examined % report_every == 0 || examined == pairs_.size()) options_.progress(examined, pairs_.size());
+          if (++done % report_every == 0 || done == total) options_.progress(done, total);
         }
       }
+    }
+  }
+
+  /// Each repeated pair gets the contact of the pair it repeats, translated: the same normals.
+  void copy_repeats() {
+    for (std::size_t k = 0; k < repeat_of_.size(); ++k) {
+      const std::size_t first = repeat_of_[k];
+      if (first == k || !found_[first]) continue;
+      found_[k] = *found_[first];
+      found_[k]->a = pairs_[k].first;
+      found_[k]->b = pairs_[k].second;
+      band_[k] = band_[first];
     }
   }
 
@@ -408,6 +438,8 @@ class ContactSearch {
   const double tol_, cos_facing_, cos_cluster_;
   std::vector<Box3> grown_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;
+  std::vector<std::size_t> repeat_of_;  ///< per pair, the first it repeats (detail::repeated_pairs); empty: none shared
+  std::vector<std::size_t> examined_;   ///< the pairs sampled
   detail::EmbreeDevice device_;
   std::vector<std::unique_ptr<SurfaceIndex>> index_;  ///< after the device: released before it
   std::vector<std::optional<Contact>> found_;

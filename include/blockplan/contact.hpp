@@ -37,6 +37,10 @@ struct ContactOptions {
   /// to ~8°), and within the next one of an axis they only flank (drafts, float noise); 0: never.
   double bore_band_deg = 10;
   double flank_band_deg = 3;
+  /// A pair that repeats an earlier one (the same two shapes, in the same order, at the same offset:
+  /// a tiling's copies, a wall's bricks, identical fasteners in identical fittings) gets its
+  /// contact, translated, instead of being sampled again; off: every pair is sampled.
+  bool share_repeated_pairs = true;
   /// Candidate pairs (boxes within the tolerance) examined of all of them, now and then (about a
   /// hundred times in all) and at the end; called under a lock.
   std::function<void(std::size_t done, std::size_t total)> progress;
