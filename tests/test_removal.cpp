@@ -359,6 +359,41 @@ TEST_CASE("voxel sweeps along an axis (run to run) meet what voxel-by-voxel walk
   }
 }
 
+TEST_CASE("a tilted voxel sweep meets the obstacle beyond a gap, past boxes beside its path, few or many") {
+  // A 10 mm cube moving along (1, 0, 1)/√2 meets a box whose corner region it reaches when its own
+  // far corner has gone 30 mm along x and z: at 30√2. Boxes beside the path (y from 20) are never
+  // met; with 60 of them the sweep clips its rays to their union rather than to each.
+  for (int beside : {3, 60}) {
+    std::vector<PartMesh> parts{{"mover", make_box({0, 0, 0}, {10, 10, 10})},
+                                {"far", make_box({40, 0, 40}, {50, 10, 50})}};
+    for (int k = 0; k < beside; ++k) {
+      const double x = 5.0 * (k % 12), z = 5.0 * (k / 12);
+      parts.push_back({"beside" + std::to_string(k), make_box({x, 20, z}, {x + 4, 24, z + 4})});
+    }
+    const Assembly a = make_assembly("gap", Units::mm, parts);
+    for (EngineKind kind : {EngineKind::voxel, EngineKind::exact}) {
+      VoxelOptions o;
+      o.resolution = 0.5;
+      const EngineSetup e = make_engine(a, kind, o);
+      SweepRequest q;
+      q.moving = {0};
+      q.obstacle.assign(a.parts.size(), 1);
+      q.obstacle[0] = 0;
+      q.direction = Vector3d(1, 0, 1).normalized();
+      q.distance = 200;
+      CAPTURE(beside);
+      CAPTURE(enum_name(kind));
+      const SweepHit hit = e.engine->sweep(q);
+      CHECK(hit.part == 1);
+      CHECK(hit.distance == doctest::Approx(30 * std::sqrt(2.0)).epsilon(kind == EngineKind::voxel ? 0.04 : 1e-6));
+      std::vector<std::size_t> met = e.engine->obstacles_met(q);
+      CHECK(met == std::vector<std::size_t>{1});
+      q.distance = 40;  // short of it: free
+      CHECK(e.engine->sweep(q).free());
+    }
+  }
+}
+
 TEST_CASE("the voxel engine reads the grid alone: a scene without its keys sweeps as one with them") {
   // tilted directions walk from the parts' surface voxels, which the engine finds in the grid
   for (const Case& c : {products::motor_driver(), fixtures::cube_notch(), fixtures::lip_over_block()}) {

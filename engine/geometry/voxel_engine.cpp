@@ -173,11 +173,7 @@ class VoxelEngine final : public GeometryEngine {
   /// sweep(), or with `met` (a flag per part) every obstacle met.
   SweepHit march(const SweepRequest& request, std::vector<char>* met) const {
     const Eigen::Vector3d& u = request.direction;
-    Box3 obstacles;
-    for (std::size_t j = 0; j < assembly_.parts.size(); ++j)
-      if (request.obstacle[j]) obstacles.extend(assembly_.parts[j].mass.bounds);
-    if (request.distance <= 0 || obstacles.isEmpty() || grid_.empty()) return {};
-    obstacles = Box3(obstacles.min().array() - resolution_, obstacles.max().array() + resolution_);
+    if (request.distance <= 0 || grid_.empty()) return {};
     thread_local std::vector<char> moving;
     moving.assign(assembly_.parts.size() + 1, 0);
     for (std::size_t s : request.moving) moving[s + 1] = 1;  // by label
@@ -189,7 +185,76 @@ class VoxelEngine final : public GeometryEngine {
     const double reach = request.distance + resolution_;  // Walk's t is a distance, model units
     if (moving_axes == 1 && !runs_[axes[0]].empty())
       return axis_sweep(request, moving, runs_[axes[0]], steps[0], reach, met);
-    return tilted_sweep(request, moving, axes, steps, moving_axes, obstacles, reach, met);
+    thread_local std::vector<Box3> boxes;
+    boxes_in_reach(request, reach, boxes);
+    if (boxes.empty()) return {};
+    return tilted_sweep(request, moving, axes, steps, moving_axes, boxes, reach, met);
+  }
+
+  /// Boxes past which a ray of the sweep meets no obstacle voxel: the obstacles' boxes (grown by a
+  /// voxel, as their voxels may reach) that the moving parts' box, grown by two (every ray starts
+  /// at a voxel centre in it) and swept along the direction as far as `reach`, meets. Beyond kMostBoxes of them,
+  /// their union instead: each ray clips itself to every box.
+  void boxes_in_reach(const SweepRequest& request, double reach, std::vector<Box3>& out) const {
+    constexpr std::size_t kMostBoxes = 48;
+    out.clear();
+    Box3 moving;
+    for (std::size_t s : request.moving) moving.extend(assembly_.parts[s].mass.bounds);
+    const Eigen::Vector3d half = 0.5 * moving.sizes() + Eigen::Vector3d::Constant(2 * resolution_);
+    const Eigen::Vector3d from = moving.center(), along = reach * request.direction;
+    Box3 all;
+    for (std::size_t j = 0; j < assembly_.parts.size(); ++j) {
+      if (!request.obstacle[j]) continue;
+      const Box3& b = assembly_.parts[j].mass.bounds;
+      const Box3 grown(b.min().array() - resolution_, b.max().array() + resolution_);
+      if (!segment_meets(from, along, Box3(grown.min() - half, grown.max() + half))) continue;
+      all.extend(grown);
+      if (out.size() <= kMostBoxes) out.push_back(grown);
+    }
+    if (out.size() > kMostBoxes) out.assign(1, all);
+  }
+
+  /// Whether the segment from + s·along, s in [0, 1], meets `box` (closed).
+  static bool segment_meets(const Eigen::Vector3d& from, const Eigen::Vector3d& along, const Box3& box) {
+    double s0 = 0, s1 = 1;
+    for (int a = 0; a < 3; ++a) {
+      if (along[a] == 0) {
+        if (from[a] < box.min()[a] || from[a] > box.max()[a]) return false;
+        continue;
+      }
+      double lo = (box.min()[a] - from[a]) / along[a], hi = (box.max()[a] - from[a]) / along[a];
+      if (lo > hi) std::swap(lo, hi);
+      s0 = std::max(s0, lo), s1 = std::min(s1, hi);
+      if (s0 > s1) return false;
+    }
+    return true;
+  }
+
+  /// The stretches of the ray start + t·u, t in [0, t_max], inside any of `boxes`, merged, in order.
+  static void ray_stretches(const Eigen::Vector3d& start, const Eigen::Vector3d& u, double t_max,
+                            const std::vector<Box3>& boxes, std::vector<std::pair<double, double>>& out) {
+    out.clear();
+    for (const Box3& box : boxes) {
+      double t0 = 0, t1 = t_max;
+      for (int a = 0; a < 3 && t0 <= t1; ++a) {
+        if (u[a] == 0) {
+          if (start[a] < box.min()[a] || start[a] > box.max()[a]) t1 = -1;
+          continue;
+        }
+        double lo = (box.min()[a] - start[a]) / u[a], hi = (box.max()[a] - start[a]) / u[a];
+        if (lo > hi) std::swap(lo, hi);
+        t0 = std::max(t0, lo), t1 = std::min(t1, hi);
+      }
+      if (t0 <= t1) out.push_back({t0, t1});
+    }
+    std::sort(out.begin(), out.end());
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      if (kept > 0 && out[k].first <= out[kept - 1].second)
+        out[kept - 1].second = std::max(out[kept - 1].second, out[k].second);
+      else out[kept++] = out[k];
+    }
+    out.resize(kept);
   }
 
   /// Past the grid and moving away from it on some axis: nothing more to meet.
@@ -226,7 +291,7 @@ class VoxelEngine final : public GeometryEngine {
   /// average, most of them through air inside occupied bricks, where the walk's own arithmetic
   /// was a third of the time.
   SweepHit tilted_sweep(const SweepRequest& request, const std::vector<char>& moving, const int axes[3],
-                        const int steps[3], int moving_axes, const Box3& obstacles, double reach,
+                        const int steps[3], int moving_axes, const std::vector<Box3>& boxes, double reach,
                         std::vector<char>* met) const {
     const Eigen::Vector3d& u = request.direction;
     struct Step {
@@ -246,6 +311,7 @@ class VoxelEngine final : public GeometryEngine {
     };
     double best = std::numeric_limits<double>::infinity();
     int best_part = -1;
+    thread_local std::vector<std::pair<double, double>> stretches;
     for (std::size_t s : request.moving)
       for (const SurfaceRow& row : surface_[s])
         for (int x = row.x_begin; x < row.x_end; ++x) {
@@ -257,33 +323,30 @@ class VoxelEngine final : public GeometryEngine {
             v[axes[k]] -= steps[k];
           }
           if (!front) continue;
-          // the stretch of the ray inside the obstacles' bounds
+          // the ray's stretches inside the boxes, each walked from the voxel that holds its start
+          // on to its end or the best hit so far, inclusive: of obstacles met at the same distance
+          // the lowest index wins, whichever ray meets it
           const Eigen::Vector3d start = world_point(Eigen::Vector3d(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5));
-          double t0 = 0, t1 = std::min(reach, best);
-          for (int a = 0; a < 3 && t0 <= t1; ++a) {
-            if (u[a] == 0) {
-              if (start[a] < obstacles.min()[a] || start[a] > obstacles.max()[a]) t1 = -1;
-              continue;
-            }
-            double lo = (obstacles.min()[a] - start[a]) / u[a], hi = (obstacles.max()[a] - start[a]) / u[a];
-            if (lo > hi) std::swap(lo, hi);
-            t0 = std::max(t0, lo), t1 = std::min(t1, hi);
-          }
-          if (t0 > t1) continue;
-          // on to the best hit so far, inclusive: of obstacles met at the same distance the lowest
-          // index wins, whichever ray meets it
-          for (std::size_t k = 0;; ++k) {
-            const Step& at = step_of(k);
-            if (at.t >= t1 && at.t != best) break;
-            const int l = grid_.probe(v[0] + at.offset[0], v[1] + at.offset[1], v[2] + at.offset[2]);
-            if (l > 0 && request.obstacle[static_cast<std::size_t>(l - 1)]) {
-              if (met) {
-                (*met)[static_cast<std::size_t>(l - 1)] = 1;
-                continue;
+          ray_stretches(start, u, std::min(reach, best), boxes, stretches);
+          std::size_t k = 0;
+          for (const auto& [t0, t1] : stretches) {
+            while (step_of(k + 1).t <= t0) ++k;
+            bool hit = false;
+            for (;; ++k) {
+              const Step& at = step_of(k);
+              if (at.t >= t1 && at.t != best) break;
+              const int l = grid_.probe(v[0] + at.offset[0], v[1] + at.offset[1], v[2] + at.offset[2]);
+              if (l > 0 && request.obstacle[static_cast<std::size_t>(l - 1)]) {
+                if (met) {
+                  (*met)[static_cast<std::size_t>(l - 1)] = 1;
+                  continue;
+                }
+                if (at.t < best || (at.t == best && l - 1 < best_part)) best = at.t, best_part = l - 1;
+                hit = true;
+                break;
               }
-              if (at.t < best || (at.t == best && l - 1 < best_part)) best = at.t, best_part = l - 1;
-              break;
             }
+            if (hit) break;
           }
         }
     if (best_part < 0) return {};
