@@ -7,11 +7,13 @@
 #include <cmath>
 
 #include "blockplan/cases.hpp"
+#include "blockplan/generate.hpp"
 #include "blockplan/mesh.hpp"
 #include "blockplan/penetration_sweep.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/removal.hpp"
+#include "blockplan/report.hpp"
 #include "blockplan/sampled_sweep.hpp"
 #include "blockplan/verify.hpp"
 #include "support.hpp"
@@ -526,6 +528,39 @@ TEST_CASE("a block coming down onto such a pin meets it, whatever else its prism
   const SweepHit hit = exact->sweep(q);
   CHECK(hit.part == 2);
   CHECK(hit.distance == doctest::Approx(5).epsilon(1e-6));
+}
+
+TEST_CASE("verify checks steps side by side and still reports the first invalid one, for any thread count") {
+  const Assembly a = assembly_of(generate({GeneratedKind::tower, 40, 2}));
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  const Plan plan = plan_assembly(a, PlanOptions{});
+  const std::vector<PlanStep> steps = plan_steps(a, plan);
+  REQUIRE(steps.size() >= 30);  // several blocks of steps on two threads
+  std::vector<PlanStep> reversed = steps, unknown = steps, both = steps;
+  reversed[21].direction = -reversed[21].direction;  // into what it rested on
+  unknown[23].moving = {"nobody"};
+  both[21] = reversed[21];
+  both[23] = unknown[23];
+  const int before = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    CAPTURE(threads);
+    omp_set_num_threads(threads);
+    const Verdict v = verify_plan(a, graph, *exact, steps);
+    CHECK(v.valid);
+    CHECK(v.steps_checked == static_cast<int>(steps.size()));
+    const Verdict r = verify_plan(a, graph, *exact, reversed);
+    CHECK_FALSE(r.valid);
+    CHECK(r.step == 21);
+    CHECK(r.reason.rfind("step 21: ", 0) == 0);
+    // a later step naming a part the assembly lacks is not reached
+    const Verdict b = verify_plan(a, graph, *exact, both);
+    CHECK(b.step == 21);
+    CHECK(b.reason == r.reason);
+    CHECK_THROWS_WITH_AS(verify_plan(a, graph, *exact, unknown), doctest::Contains("step 23 moves part 'nobody'"),
+                         Error);
+  }
+  omp_set_num_threads(before);
 }
 
 }  // namespace check_tests

@@ -1,8 +1,12 @@
 #include "blockplan/verify.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <exception>
 #include <optional>
 #include <sstream>
+#include <variant>
 
 #include "blockplan/error.hpp"
 #include "blockplan/freedom_memo.hpp"
@@ -47,73 +51,159 @@ std::optional<std::string> second_opinion(const Assembly& assembly, const std::v
 
 }  // namespace
 
+namespace {
+
+/// A step as the state before it gives it: what check_removal is asked, and how.
+struct ReplayStep {
+  RemovalRequest request;
+  bool held = false;
+};
+
+/// The replay's subassemblies and their poses, stepped through the plan: each step's request, or
+/// why the step cannot be one (a part the assembly does not have, two subassemblies, …).
+class ReplayState {
+ public:
+  ReplayState(const Assembly& assembly, const LiaisonGraph& graph, double tol)
+      : assembly_(assembly), subs_(assembly.parts.size()), pose_(1) {
+    // each subassembly's pose; none: just put down, in any pose it stands in. The assembly is as
+    // given if it stands so; otherwise it was put down in some pose first.
+    if (check_standing(assembly, graph, subs_.parts(0), assembly.gravity,
+                       floor_height(assembly, subs_.parts(0), assembly.gravity), tol)
+            .stable)
+      pose_[0] = assembly.gravity;
+  }
+
+  /// Step k's request, the state moved past it; or the reason it is not a step.
+  std::variant<ReplayStep, std::string> next(std::size_t k, const PlanStep& step) {
+    const std::string at = "step " + std::to_string(k);
+    ReplayStep out;
+    RemovalRequest& q = out.request;
+    for (const std::string& name : step.moving) {
+      const int p = assembly_.find_part(name);
+      BP_CHECK(p >= 0, input,
+               at << " moves part '" << name << "', which " << assembly_.name
+                  << " does not have: the plan is not for this assembly");
+      if (std::find(q.moving.begin(), q.moving.end(), static_cast<std::size_t>(p)) != q.moving.end())
+        return at + " names part '" + name + "' twice";
+      q.moving.push_back(static_cast<std::size_t>(p));
+    }
+    const std::size_t s = subs_.holding(q.moving.front());
+    for (std::size_t p : q.moving)
+      if (subs_.holding(p) != s)
+        return at + " moves parts of two separate subassemblies ('" + assembly_.parts[q.moving.front()].name +
+               "' and '" + assembly_.parts[p].name + "')";
+    q.reference = without(subs_.parts(s), q.moving);
+    if (q.reference.empty()) return at + " moves a whole subassembly away from nothing";
+    if (pose_[s] && (step.gravity - *pose_[s]).norm() > 1e-6 && !step.reoriented)
+      return at + " changes the subassembly's pose without declaring a reorientation";
+    q.gravity = step.gravity;
+    q.direction = step.direction;
+    out.held = step.held;  // only where the plan says so
+    // the rest keeps the step's pose; the removed set is put down anew
+    std::vector<std::size_t> moving_sorted = q.moving;
+    std::sort(moving_sorted.begin(), moving_sorted.end());
+    pose_[s] = step.gravity;
+    subs_.split(s, moving_sorted);
+    pose_.emplace_back();
+    return out;
+  }
+
+  /// A subassembly of more than one part the steps never took apart, if any.
+  const std::vector<std::size_t>* left_whole() const {
+    for (std::size_t sub = 0; sub < subs_.count(); ++sub)
+      if (subs_.parts(sub).size() > 1) return &subs_.parts(sub);
+    return nullptr;
+  }
+
+ private:
+  const Assembly& assembly_;
+  SubassemblySplits subs_;
+  std::vector<std::optional<Eigen::Vector3d>> pose_;
+};
+
+/// What checking one step found: the removal, and where it was accepted the sampled sweep's
+/// disagreement, if any (second_opinion), with the lines it settled.
+struct StepCheck {
+  Removal removal;
+  std::optional<std::string> collision;
+  Verdict opinions;
+  std::exception_ptr error;  ///< thrown inside the parallel loop, rethrown outside it
+};
+
+/// Checks `steps` side by side: each depends only on its own request.
+std::vector<StepCheck> check_steps(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& exact,
+                                   const std::vector<ReplayStep>& steps, std::size_t first,
+                                   const RemovalOptions& options, double tol) {
+  std::vector<StepCheck> out(steps.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(steps.size()); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    StepCheck& c = out[k];
+    try {
+      RemovalOptions o = options;
+      o.hold_lone_part = steps[k].held;
+      c.removal = check_removal(assembly, graph, exact, steps[k].request, o);
+      if (c.removal.removable())
+        c.collision = second_opinion(assembly, steps[k].request.moving, steps[k].request.reference, c.removal, tol,
+                                     static_cast<int>(first + k), c.opinions);
+    } catch (...) {
+      c.error = std::current_exception();
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& exact,
                     const std::vector<PlanStep>& steps, const RemovalOptions& options, const ProgressSink& progress) {
-  const std::size_t n = assembly.parts.size();
   const double tol = removal_tolerance(options, graph, assembly);
-  SubassemblySplits subs(n);
-  // each subassembly's pose; none: just put down, in any pose it stands in. The assembly is as
-  // given if it stands so; otherwise it was put down in some pose first.
-  std::vector<std::optional<Eigen::Vector3d>> pose(1);
-  if (check_standing(assembly, graph, subs.parts(0), assembly.gravity,
-                     floor_height(assembly, subs.parts(0), assembly.gravity), tol)
-          .stable)
-    pose[0] = assembly.gravity;
+  ReplayState state(assembly, graph, tol);
   Verdict opinions;  // the second opinions gathered on the way
   RemovalOptions replay = options;
   replay.reorient = false;  // a turn must be in the plan, not found here
   replay.check_stability = true;
   FreedomMemo freedoms;  // the replay's steps share cones as the planner's checks did
   replay.freedoms = &freedoms;
-
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    if (progress) progress({"replay", k, steps.size(), "steps"});
-    const PlanStep& step = steps[k];
-    const int at = static_cast<int>(k);
-    RemovalRequest q;
-    for (const std::string& name : step.moving) {
-      const int p = assembly.find_part(name);
-      BP_CHECK(p >= 0, input,
-               "step " << k << " moves part '" << name << "', which " << assembly.name
-                       << " does not have: the plan is not for this assembly");
-      if (std::find(q.moving.begin(), q.moving.end(), static_cast<std::size_t>(p)) != q.moving.end())
-        return invalid(at, "step " + std::to_string(k) + " names part '" + name + "' twice", at);
-      q.moving.push_back(static_cast<std::size_t>(p));
+  // the steps a block at a time: their requests in order (each reference a copy of a
+  // subassembly's parts, so not all at once), then their checks side by side, then the verdicts in
+  // order, the first invalid step deciding
+  const std::size_t block = 8 * static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+  for (std::size_t begin = 0; begin < steps.size(); begin += block) {
+    if (progress) progress({"replay", begin, steps.size(), "steps"});
+    std::vector<ReplayStep> requests;
+    std::optional<std::string> fault;  // a step that is no step, after `requests`
+    std::exception_ptr not_this_plan;  // or one that names what the assembly lacks, thrown after them
+    for (std::size_t k = begin; k < std::min(steps.size(), begin + block) && !fault && !not_this_plan; ++k) {
+      try {
+        auto next = state.next(k, steps[k]);
+        if (auto* reason = std::get_if<std::string>(&next)) fault = std::move(*reason);
+        else requests.push_back(std::move(std::get<ReplayStep>(next)));
+      } catch (const Error&) {
+        not_this_plan = std::current_exception();
+      }
     }
-    const std::size_t s = subs.holding(q.moving.front());
-    for (std::size_t p : q.moving)
-      if (subs.holding(p) != s)
-        return invalid(at,
-                       "step " + std::to_string(k) + " moves parts of two separate subassemblies ('" +
-                           assembly.parts[q.moving.front()].name + "' and '" + assembly.parts[p].name + "')",
+    std::vector<StepCheck> checks = check_steps(assembly, graph, exact, requests, begin, replay, tol);
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+      StepCheck& c = checks[i];
+      const int at = static_cast<int>(begin + i);
+      if (c.error) std::rethrow_exception(c.error);
+      if (!c.removal.removable())
+        return invalid(at, "step " + std::to_string(at) + ": " + describe(assembly, requests[i].request, c.removal),
                        at);
-    std::vector<std::size_t> moving_sorted = q.moving;
-    std::sort(moving_sorted.begin(), moving_sorted.end());
-    q.reference = without(subs.parts(s), q.moving);
-    if (q.reference.empty())
-      return invalid(at, "step " + std::to_string(k) + " moves a whole subassembly away from nothing", at);
-    if (pose[s] && (step.gravity - *pose[s]).norm() > 1e-6 && !step.reoriented)
-      return invalid(
-          at, "step " + std::to_string(k) + " changes the subassembly's pose without declaring a reorientation", at);
-    q.gravity = step.gravity;
-    q.direction = step.direction;
-    replay.hold_lone_part = step.held;  // only where the plan says so
-    const Removal r = check_removal(assembly, graph, exact, q, replay);
-    if (!r.removable()) return invalid(at, "step " + std::to_string(k) + ": " + describe(assembly, q, r), at);
-    if (const auto collision = second_opinion(assembly, q.moving, q.reference, r, tol, at, opinions))
-      return {false, at, *collision, at, std::move(opinions.settled)};
-
-    // the rest keeps the step's pose; the removed set is put down anew
-    pose[s] = step.gravity;
-    subs.split(s, moving_sorted);
-    pose.emplace_back();
-  }
-  for (std::size_t sub = 0; sub < subs.count(); ++sub)
-    if (const std::vector<std::size_t>& parts = subs.parts(sub); parts.size() > 1) {
-      return invalid(static_cast<int>(steps.size()),
-                     "the plan is incomplete: " + part_set_text(assembly, parts) + " is never taken apart",
-                     static_cast<int>(steps.size()));
+      for (std::string& line : c.opinions.settled) opinions.settled.push_back(std::move(line));
+      if (c.collision) return {false, at, *c.collision, at, std::move(opinions.settled)};
     }
+    if (not_this_plan) std::rethrow_exception(not_this_plan);
+    if (fault) {
+      const int at = static_cast<int>(begin + requests.size());
+      return invalid(at, *fault, at);
+    }
+  }
+  if (const std::vector<std::size_t>* parts = state.left_whole())
+    return invalid(static_cast<int>(steps.size()),
+                   "the plan is incomplete: " + part_set_text(assembly, *parts) + " is never taken apart",
+                   static_cast<int>(steps.size()));
   if (progress) progress({"replay", steps.size(), steps.size(), "steps"});
   opinions.steps_checked = static_cast<int>(steps.size());
   return opinions;
