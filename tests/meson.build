@@ -24,8 +24,8 @@ memory_stages = ['mesh', 'assembly', 'step', 'bad', 'interference', 'voxel', 'co
 other_stages = ['format', 'cases', 'freedom', 'blocking', 'stages', 'paper', 'makespan', 'planning', 'determinism',
                 'schedule', 'study', 'scale', 'scale10k', 'cli', 'render']
 # Two executables, not one per stage: each test file parses doctest, Eigen and our headers and each
-# executable links the whole engine, so 27 of them took a cold build 240 CPU-seconds; built in
-# unity, two take a third of that. The memory stages' executable is all the sanitized pass builds.
+# executable links the whole engine, so 27 of them took a cold build 145 CPU-seconds; built in
+# unity, two take 67. The memory stages' executable is all the sanitized pass builds.
 # Each stage stays a meson test of its own, its file selected by doctest's --source-file.
 test_groups = {'blockplan-memory-tests' : memory_stages, 'blockplan-tests' : other_stages}
 test_executables = {}
