@@ -9,7 +9,7 @@ libpng_dep = dependency('libpng')
 test_main = static_library('test_main', 'test_main.cpp', dependencies : doctest_dep)
 
 # The longest tests start first, so that the short ones fill the other cores beside them.
-priorities = {'scale10k' : 40, 'decompose' : 30, 'pipeline' : 25, 'scale' : 20, 'schedule' : 10}
+priorities = {'scale10k' : 40, 'decompose' : 30, 'pipeline' : 25, 'scale' : 20, 'check' : 15, 'schedule' : 10}
 # The STEP tests write their files with OpenCASCADE's modelling (boxes, cylinders, booleans) too.
 occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_library('TKPrim'), cpp.find_library('TKBO'),
                                                         cpp.find_library('TKShHealing')])

@@ -7,6 +7,8 @@
 // L − d further on: the walk steps by that and cannot step over a collision.
 #include "blockplan/penetration_sweep.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -393,7 +395,8 @@ Hit first_collision(const Side& s_into_r, const Side& r_into_s, const std::vecto
                     const std::vector<SurfacePoint>& r_points, double& deepest) {
   Hit best;
   const std::size_t total = s_points.size() + r_points.size();
-#pragma omp parallel
+// (one thread inside another parallel region: verify checks steps side by side)
+#pragma omp parallel if (!omp_in_parallel())
   {
     Hit mine;
     double my_deepest = 0;

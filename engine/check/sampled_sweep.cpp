@@ -5,6 +5,8 @@
 // either kind can be in.
 #include "blockplan/sampled_sweep.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -122,7 +124,8 @@ std::pair<double, int> nearest_hit(const std::vector<Ray>& rays, const detail::F
   auto better = [](const std::pair<double, int>& x, const std::pair<double, int>& y) {
     return x.first < y.first || (x.first == y.first && x.second < y.second);
   };
-#pragma omp parallel
+// (one thread inside another parallel region: verify checks steps side by side)
+#pragma omp parallel if (!omp_in_parallel())
   {
     std::pair<double, int> mine{kInfinity, -1};
 #pragma omp for schedule(static) nowait

@@ -335,7 +335,9 @@ class RemovalCheck {
       if (!c->settled) needed.push_back(c);
       if (c->hit.free()) break;
     }
-#pragma omp parallel for schedule(dynamic, 1) if (needed.size() > 1)
+// one thread when already in a parallel region (verify checks its steps side by side): LLVM's
+// OpenMP nests teams by default, and nested teams oversubscribed the cores (ASan: 2.5x slower)
+#pragma omp parallel for schedule(dynamic, 1) if (needed.size() > 1 && !omp_in_parallel())
     for (std::ptrdiff_t m = 0; m < static_cast<std::ptrdiff_t>(needed.size()); ++m) {
       Candidate& c = *needed[static_cast<std::size_t>(m)];
       c.hit = engine_.settle(request_for(c), c.hit);
@@ -361,7 +363,7 @@ class RemovalCheck {
       for (std::size_t k = begin; k < end; ++k) out_.directions_tried += queue[k]->swept ? 0 : 1;
         // a team only for a batch (the axis alone is swept on this thread: waking a team for one
         // sweep cost a scheduler slice whenever the machine was busy)
-#pragma omp parallel for schedule(dynamic, 1) if (end - begin > 1)
+#pragma omp parallel for schedule(dynamic, 1) if (end - begin > 1 && !omp_in_parallel())
       for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(begin); k < static_cast<std::ptrdiff_t>(end); ++k)
         look(*queue[static_cast<std::size_t>(k)]);
       for (std::size_t k = begin, stop = begin; k < end; k = stop)

@@ -92,7 +92,7 @@ class GeometryEngine {
   virtual double resolution() const = 0;
 };
 
-struct VoxelScene;
+class VoxelScene;
 struct VoxelOptions;
 
 /// The voxel engine over a voxelised assembly. The caller keeps the scene alive and in place (not

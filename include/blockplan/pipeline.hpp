@@ -10,7 +10,7 @@
 
 namespace blockplan {
 
-struct VoxelScene;
+class VoxelScene;
 
 /// An engine together with what it stands on (the voxel scene, for the voxel engine).
 struct EngineSetup {
