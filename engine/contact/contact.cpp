@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <numeric>
 #include <optional>
 
 #include "../assembly/box_sweep.hpp"
@@ -349,10 +350,14 @@ class ContactSearch {
   void find_repeats() {
     std::vector<char> eligible(pairs_.size());
     for (std::size_t k = 0; k < pairs_.size(); ++k) eligible[k] = !found_[k];
-    repeat_of_ = options_.share_repeated_pairs ? detail::repeated_pairs(assembly_, pairs_, eligible)
-                                               : std::vector<std::size_t>();
+    if (options_.share_repeated_pairs) {
+      repeat_of_ = detail::repeated_pairs(assembly_, pairs_, eligible);
+    } else {
+      repeat_of_.resize(pairs_.size());
+      std::iota(repeat_of_.begin(), repeat_of_.end(), std::size_t{0});
+    }
     for (std::size_t k = 0; k < pairs_.size(); ++k)
-      if (eligible[k] && (repeat_of_.empty() || repeat_of_[k] == k)) examined_.push_back(k);
+      if (eligible[k] && repeat_of_[k] == k) examined_.push_back(k);
   }
 
   /// An Embree index for every part of a pair examined (either side may be the one queried).
@@ -438,7 +443,7 @@ class ContactSearch {
   const double tol_, cos_facing_, cos_cluster_;
   std::vector<Box3> grown_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;
-  std::vector<std::size_t> repeat_of_;  ///< per pair, the first it repeats (detail::repeated_pairs); empty: none shared
+  std::vector<std::size_t> repeat_of_;  ///< per pair, the first it repeats (detail::repeated_pairs), or itself
   std::vector<std::size_t> examined_;   ///< the pairs sampled
   detail::EmbreeDevice device_;
   std::vector<std::unique_ptr<SurfaceIndex>> index_;  ///< after the device: released before it

@@ -36,7 +36,7 @@ std::uint64_t shape_hash(const TriMesh& mesh, double bin) {
 
 bool same_shape(const Part& p, const Part& q) {
   const TriMesh &m = p.mesh, &n = q.mesh;
-  if (m.vertex_count() != n.vertex_count() || m.triangles.rows() != n.triangles.rows() || m.vertex_count() == 0)
+  if (m.vertex_count() != n.vertex_count() || m.triangle_count() != n.triangle_count() || m.vertex_count() == 0)
     return false;
   if ((m.triangles.array() != n.triangles.array()).any()) return false;
   const double within = kSameWithin * std::max(size_of(p), size_of(q));

@@ -193,8 +193,8 @@ class VoxelEngine final : public GeometryEngine {
 
   /// Boxes past which a ray of the sweep meets no obstacle voxel: the obstacles' boxes (grown by a
   /// voxel, as their voxels may reach) that the moving parts' box, grown by two (every ray starts
-  /// at a voxel centre in it) and swept along the direction as far as `reach`, meets. Beyond kMostBoxes of them,
-  /// their union instead: each ray clips itself to every box.
+  /// at a voxel centre in it) and swept along the direction as far as `reach`, meets. Beyond
+  /// kMostBoxes of them, their union instead: each ray clips itself to every box.
   void boxes_in_reach(const SweepRequest& request, double reach, std::vector<Box3>& out) const {
     constexpr std::size_t kMostBoxes = 48;
     out.clear();
@@ -207,16 +207,18 @@ class VoxelEngine final : public GeometryEngine {
       if (!request.obstacle[j]) continue;
       const Box3& b = assembly_.parts[j].mass.bounds;
       const Box3 grown(b.min().array() - resolution_, b.max().array() + resolution_);
-      if (!segment_meets(from, along, Box3(grown.min() - half, grown.max() + half))) continue;
+      double s0 = 0, s1 = 1;  // the moving box's centre from `from` to `from + along`
+      if (!clip_to_box(from, along, Box3(grown.min() - half, grown.max() + half), s0, s1)) continue;
       all.extend(grown);
       if (out.size() <= kMostBoxes) out.push_back(grown);
     }
     if (out.size() > kMostBoxes) out.assign(1, all);
   }
 
-  /// Whether the segment from + s·along, s in [0, 1], meets `box` (closed).
-  static bool segment_meets(const Eigen::Vector3d& from, const Eigen::Vector3d& along, const Box3& box) {
-    double s0 = 0, s1 = 1;
+  /// [t0, t1] narrowed to where from + t·along lies in `box` (closed, slab by slab); false when
+  /// nothing is left.
+  static bool clip_to_box(const Eigen::Vector3d& from, const Eigen::Vector3d& along, const Box3& box, double& t0,
+                          double& t1) {
     for (int a = 0; a < 3; ++a) {
       if (along[a] == 0) {
         if (from[a] < box.min()[a] || from[a] > box.max()[a]) return false;
@@ -224,8 +226,8 @@ class VoxelEngine final : public GeometryEngine {
       }
       double lo = (box.min()[a] - from[a]) / along[a], hi = (box.max()[a] - from[a]) / along[a];
       if (lo > hi) std::swap(lo, hi);
-      s0 = std::max(s0, lo), s1 = std::min(s1, hi);
-      if (s0 > s1) return false;
+      t0 = std::max(t0, lo), t1 = std::min(t1, hi);
+      if (t0 > t1) return false;
     }
     return true;
   }
@@ -236,16 +238,7 @@ class VoxelEngine final : public GeometryEngine {
     out.clear();
     for (const Box3& box : boxes) {
       double t0 = 0, t1 = t_max;
-      for (int a = 0; a < 3 && t0 <= t1; ++a) {
-        if (u[a] == 0) {
-          if (start[a] < box.min()[a] || start[a] > box.max()[a]) t1 = -1;
-          continue;
-        }
-        double lo = (box.min()[a] - start[a]) / u[a], hi = (box.max()[a] - start[a]) / u[a];
-        if (lo > hi) std::swap(lo, hi);
-        t0 = std::max(t0, lo), t1 = std::min(t1, hi);
-      }
-      if (t0 <= t1) out.push_back({t0, t1});
+      if (clip_to_box(start, u, box, t0, t1)) out.push_back({t0, t1});
     }
     std::sort(out.begin(), out.end());
     std::size_t kept = 0;
@@ -312,6 +305,25 @@ class VoxelEngine final : public GeometryEngine {
     double best = std::numeric_limits<double>::infinity();
     int best_part = -1;
     thread_local std::vector<std::pair<double, double>> stretches;
+    // the ray from voxel v through its stretches, to the first obstacle (or, with `met`, past all)
+    auto walk_ray = [&](const int v[3]) {
+      std::size_t k = 0;
+      for (const auto& [t0, t1] : stretches) {
+        while (step_of(k + 1).t <= t0) ++k;
+        for (;; ++k) {
+          const Step& at = step_of(k);
+          if (at.t >= t1 && at.t != best) break;
+          const int l = grid_.probe(v[0] + at.offset[0], v[1] + at.offset[1], v[2] + at.offset[2]);
+          if (l <= 0 || !request.obstacle[static_cast<std::size_t>(l - 1)]) continue;
+          if (met) {
+            (*met)[static_cast<std::size_t>(l - 1)] = 1;
+            continue;
+          }
+          if (at.t < best || (at.t == best && l - 1 < best_part)) best = at.t, best_part = l - 1;
+          return;
+        }
+      }
+    };
     for (std::size_t s : request.moving)
       for (const SurfaceRow& row : surface_[s])
         for (int x = row.x_begin; x < row.x_end; ++x) {
@@ -328,26 +340,7 @@ class VoxelEngine final : public GeometryEngine {
           // the lowest index wins, whichever ray meets it
           const Eigen::Vector3d start = world_point(Eigen::Vector3d(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5));
           ray_stretches(start, u, std::min(reach, best), boxes, stretches);
-          std::size_t k = 0;
-          for (const auto& [t0, t1] : stretches) {
-            while (step_of(k + 1).t <= t0) ++k;
-            bool hit = false;
-            for (;; ++k) {
-              const Step& at = step_of(k);
-              if (at.t >= t1 && at.t != best) break;
-              const int l = grid_.probe(v[0] + at.offset[0], v[1] + at.offset[1], v[2] + at.offset[2]);
-              if (l > 0 && request.obstacle[static_cast<std::size_t>(l - 1)]) {
-                if (met) {
-                  (*met)[static_cast<std::size_t>(l - 1)] = 1;
-                  continue;
-                }
-                if (at.t < best || (at.t == best && l - 1 < best_part)) best = at.t, best_part = l - 1;
-                hit = true;
-                break;
-              }
-            }
-            if (hit) break;
-          }
+          walk_ray(v);
         }
     if (best_part < 0) return {};
     // a voxel entered at half an edge is face to face with the front: 0, not the walk's rounding
