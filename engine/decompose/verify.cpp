@@ -49,18 +49,21 @@ std::optional<std::string> second_opinion(const Assembly& assembly, const std::v
          " tolerance, by the penetration sweep (the exact engine found the way free)";
 }
 
-}  // namespace
-
-namespace {
-
 /// A step as the state before it gives it: what check_removal is asked, and how.
 struct ReplayStep {
   RemovalRequest request;
   bool held = false;
 };
 
+/// Why a step of the plan is not one: the plan is invalid there (two subassemblies, a part named
+/// twice, …), or, `foreign`, it names a part the assembly does not have: not a plan for it at all.
+struct NotAStep {
+  std::string reason;
+  bool foreign = false;
+};
+
 /// The replay's subassemblies and their poses, stepped through the plan: each step's request, or
-/// why the step cannot be one (a part the assembly does not have, two subassemblies, …).
+/// why the step cannot be one.
 class ReplayState {
  public:
   ReplayState(const Assembly& assembly, const LiaisonGraph& graph, double tol)
@@ -74,28 +77,29 @@ class ReplayState {
   }
 
   /// Step k's request, the state moved past it; or the reason it is not a step.
-  std::variant<ReplayStep, std::string> next(std::size_t k, const PlanStep& step) {
+  std::variant<ReplayStep, NotAStep> next(std::size_t k, const PlanStep& step) {
     const std::string at = "step " + std::to_string(k);
     ReplayStep out;
     RemovalRequest& q = out.request;
     for (const std::string& name : step.moving) {
       const int p = assembly_.find_part(name);
-      BP_CHECK(p >= 0, input,
-               at << " moves part '" << name << "', which " << assembly_.name
-                  << " does not have: the plan is not for this assembly");
+      if (p < 0)
+        return NotAStep{at + " moves part '" + name + "', which " + assembly_.name +
+                            " does not have: the plan is not for this assembly",
+                        true};
       if (std::find(q.moving.begin(), q.moving.end(), static_cast<std::size_t>(p)) != q.moving.end())
-        return at + " names part '" + name + "' twice";
+        return NotAStep{at + " names part '" + name + "' twice"};
       q.moving.push_back(static_cast<std::size_t>(p));
     }
     const std::size_t s = subs_.holding(q.moving.front());
     for (std::size_t p : q.moving)
       if (subs_.holding(p) != s)
-        return at + " moves parts of two separate subassemblies ('" + assembly_.parts[q.moving.front()].name +
-               "' and '" + assembly_.parts[p].name + "')";
+        return NotAStep{at + " moves parts of two separate subassemblies ('" + assembly_.parts[q.moving.front()].name +
+                        "' and '" + assembly_.parts[p].name + "')"};
     q.reference = without(subs_.parts(s), q.moving);
-    if (q.reference.empty()) return at + " moves a whole subassembly away from nothing";
+    if (q.reference.empty()) return NotAStep{at + " moves a whole subassembly away from nothing"};
     if (pose_[s] && (step.gravity - *pose_[s]).norm() > 1e-6 && !step.reoriented)
-      return at + " changes the subassembly's pose without declaring a reorientation";
+      return NotAStep{at + " changes the subassembly's pose without declaring a reorientation"};
     q.gravity = step.gravity;
     q.direction = step.direction;
     out.held = step.held;  // only where the plan says so
@@ -172,16 +176,11 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
   for (std::size_t begin = 0; begin < steps.size(); begin += block) {
     if (progress) progress({"replay", begin, steps.size(), "steps"});
     std::vector<ReplayStep> requests;
-    std::optional<std::string> fault;  // a step that is no step, after `requests`
-    std::exception_ptr not_this_plan;  // or one that names what the assembly lacks, thrown after them
-    for (std::size_t k = begin; k < std::min(steps.size(), begin + block) && !fault && !not_this_plan; ++k) {
-      try {
-        auto next = state.next(k, steps[k]);
-        if (auto* reason = std::get_if<std::string>(&next)) fault = std::move(*reason);
-        else requests.push_back(std::move(std::get<ReplayStep>(next)));
-      } catch (const Error&) {
-        not_this_plan = std::current_exception();
-      }
+    std::optional<NotAStep> fault;  // a step that is no step, after `requests`
+    for (std::size_t k = begin; k < std::min(steps.size(), begin + block) && !fault; ++k) {
+      auto next = state.next(k, steps[k]);
+      if (auto* not_a_step = std::get_if<NotAStep>(&next)) fault = std::move(*not_a_step);
+      else requests.push_back(std::move(std::get<ReplayStep>(next)));
     }
     std::vector<StepCheck> checks = check_steps(assembly, graph, exact, requests, begin, replay, tol);
     for (std::size_t i = 0; i < checks.size(); ++i) {
@@ -194,10 +193,10 @@ Verdict verify_plan(const Assembly& assembly, const LiaisonGraph& graph, const G
       for (std::string& line : c.opinions.settled) opinions.settled.push_back(std::move(line));
       if (c.collision) return {false, at, *c.collision, at, std::move(opinions.settled)};
     }
-    if (not_this_plan) std::rethrow_exception(not_this_plan);
     if (fault) {
+      BP_CHECK(!fault->foreign, input, fault->reason);
       const int at = static_cast<int>(begin + requests.size());
-      return invalid(at, *fault, at);
+      return invalid(at, fault->reason, at);
     }
   }
   if (const std::vector<std::size_t>* parts = state.left_whole())
