@@ -305,7 +305,9 @@ class VoxelEngine final : public GeometryEngine {
     double best = std::numeric_limits<double>::infinity();
     int best_part = -1;
     thread_local std::vector<std::pair<double, double>> stretches;
-    // the ray from voxel v through its stretches, to the first obstacle (or, with `met`, past all)
+    // the ray from voxel v through its stretches, each from the voxel that holds its start on to its
+    // end or the best hit so far, inclusive: of obstacles met at the same distance the lowest index
+    // wins, whichever ray meets it (with `met`, on past every obstacle)
     auto walk_ray = [&](const int v[3]) {
       std::size_t k = 0;
       for (const auto& [t0, t1] : stretches) {
@@ -335,9 +337,6 @@ class VoxelEngine final : public GeometryEngine {
             v[axes[k]] -= steps[k];
           }
           if (!front) continue;
-          // the ray's stretches inside the boxes, each walked from the voxel that holds its start
-          // on to its end or the best hit so far, inclusive: of obstacles met at the same distance
-          // the lowest index wins, whichever ray meets it
           const Eigen::Vector3d start = world_point(Eigen::Vector3d(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5));
           ray_stretches(start, u, std::min(reach, best), boxes, stretches);
           walk_ray(v);
