@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "blockplan/error.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/random_assembly.hpp"
 #include "blockplan/tiling.hpp"
