@@ -12,11 +12,14 @@ foreach target : ['assembly_json', 'mesh', 'pipeline', 'step']
     link_args : ['-fsanitize=fuzzer'])
   memory_targets += exe
   found = meson.current_build_dir() / 'found' / target
-  run_command('mkdir', '-p', found, check : true)
+  # the targets write their inputs to files in the temporary directory: the build tree's, not /tmp,
+  # where each run's directory stayed behind
+  scratch = meson.current_build_dir() / 'tmp'
+  run_command('mkdir', '-p', found, scratch, check : true)
   test('fuzz_' + target, exe,
     args : ['-max_total_time=' + fuzz_seconds.to_string(), '-rss_limit_mb=4096', '-print_final_stats=1',
             '-error_exitcode=1', '-seed=1',
             '-artifact_prefix=' + meson.current_build_dir() / 'crash-' + target + '-',
             found, meson.current_source_dir() / 'corpus' / target],
-    suite : 'fuzz', timeout : fuzz_seconds + 300, priority : 20)
+    env : ['TMPDIR=' + scratch], suite : 'fuzz', timeout : fuzz_seconds + 300, priority : 20)
 endforeach
