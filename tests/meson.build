@@ -44,13 +44,17 @@ foreach name, stages : test_groups
     # quarter faster than -O2, and the suite runs as fast
     override_options : ['optimization=1'])}
 endforeach
+# Instrumented, the cases marked test::native_only (tests/support.hpp) took 86 of the sanitized
+# pass's 316 test-seconds; the native pass runs them, and their code runs instrumented in the
+# smaller cases beside them.
+sanitized_exclusion = get_option('b_sanitize') == 'none' ? [] : ['--test-suite-exclude=native-only']
 memory_targets = [blockplan_exe, test_executables['blockplan-memory-tests']]
 foreach stage : memory_stages + other_stages
   exe = test_executables[stage in memory_stages ? 'blockplan-memory-tests' : 'blockplan-tests']
   # 'slow': the scale tests, left out of the sanitizer run (scripts/sanitize), which is several times slower
   # Tests run side by side, each with as many OpenMP threads as cores: OpenMP threads that spin
   # while they wait then take the cores from the other tests (the suite took 6 minutes instead of 3).
-  test(stage, exe, args : ['--source-file=*/test_' + stage + '.cpp'], depends : blockplan_exe, timeout : 900,
+  test(stage, exe, args : ['--source-file=*/test_' + stage + '.cpp'] + sanitized_exclusion, depends : blockplan_exe, timeout : 900,
     is_parallel : true,
     suite : [stage.startswith('scale') ? 'slow' : 'fast'] + (stage in memory_stages ? ['memory'] : []),
     priority : priorities.get(stage, 0), env : ['OMP_WAIT_POLICY=PASSIVE'])

@@ -10,12 +10,16 @@
 
 namespace test {
 
-/// A fresh directory under the build tree's tmp, removed first if a previous run left it.
+/// Marks a test case the sanitized pass leaves out (tests/meson.build): many sweeps' arithmetic,
+/// which the sanitizers slow 10-20 times, over code that smaller cases beside it run instrumented.
+inline const auto native_only = doctest::test_suite("native-only");
+
 /// A small real-CAD case shipped with the tests (data/real-cad/NAME).
 inline std::filesystem::path real_cad(const std::string& name) {
   return std::filesystem::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / name;
 }
 
+/// A fresh directory under the build tree's tmp, removed first if a previous run left it.
 inline std::filesystem::path scratch(const std::string& name) {
   const auto dir = std::filesystem::path(BLOCKPLAN_TEST_TMP) / name;
   std::filesystem::remove_all(dir);

@@ -136,7 +136,8 @@ TEST_CASE("the floor: free of the rest but below the lowest point; a fastened pa
   CHECK(sweep(pressed, {1}, {0, 0, 1}, 0.01).free);  // along the fit: it only leaves the block
 }
 
-TEST_CASE("the sampled sweep agrees with the exact engine on every fixture and product, every part, 26 directions") {
+TEST_CASE("the sampled sweep agrees with the exact engine on every fixture and product, every part, 26 directions" *
+          test::native_only) {
   std::vector<Case> cases = fixtures::all();
   cases.push_back(products::motor_driver());
   cases.push_back(products::module_box());
@@ -233,7 +234,7 @@ Assembly thin_plate(double eps) {
 
 }  // namespace
 
-TEST_CASE("a wall thinner than 2ε fools the sampled sweep; the penetration sweep settles it free") {
+TEST_CASE("a wall thinner than 2ε fools the sampled sweep; the penetration sweep settles it free" * test::native_only) {
   const double eps = 0.1;
   const Assembly a = thin_plate(eps);
   const SampledSweepResult fooled = sweep(a, {2}, {1, 0, 0}, eps);
@@ -381,7 +382,8 @@ TEST_CASE("a tab modelled into a block's side: free while drawing it out shrinks
   CHECK(hit.distance <= up.blocked_at);
 }
 
-TEST_CASE("the rc-car's shock-absorber support drawn out of the battery box it is modelled into: free (real CAD)") {
+TEST_CASE("the rc-car's shock-absorber support drawn out of the battery box it is modelled into: free (real CAD)" *
+          test::native_only) {
   // The support's end lies 1 mm inside the box's wall (62.7 mm³ shared); both are shells curved
   // round the same axis. Drawn out along the rc-car plan's step (0, −1, −1)/√2, the box's surface
   // sinks deeper inside the support while what they share shrinks: the penetration sweep used to
@@ -425,7 +427,8 @@ TEST_CASE("the rc-car's shock-absorber support drawn out of the battery box it i
   for (const std::string& line : v.settled) CHECK(line.find("free by the penetration sweep") != std::string::npos);
 }
 
-TEST_CASE("a threaded bolt leaving its plain hole along the axis: no collision by any check (real CAD)") {
+TEST_CASE("a threaded bolt leaving its plain hole along the axis: no collision by any check (real CAD)" *
+          test::native_only) {
   // pump-threaded's Bolt10 and Ext-Shaft: the thread crests poke 0.009 mm through the 64-sided
   // hole's flats from the start. The sampled sweep used to find a collision after 16.26 mm: a
   // sample on a sliver of the shaft's face, a hair from the hole's rim of a neighbouring

@@ -300,7 +300,7 @@ TEST_CASE("into the floor only: rejected, then accepted after turning the assemb
   }
 }
 
-TEST_CASE("voxel and exact engines agree on every fixture at the default resolution") {
+TEST_CASE("voxel and exact engines agree on every fixture at the default resolution" * test::native_only) {
   for (const Case& c : fixtures::all()) {
     const auto v = setup(c, EngineKind::voxel), e = setup(c, EngineKind::exact);
     std::vector<std::vector<std::string>> sets;
@@ -654,7 +654,8 @@ TEST_CASE("resting poses do not depend on how the hull's flat faces were triangu
   CHECK(compared == 3 * 8 * 6);
 }
 
-TEST_CASE("an exact sweep told how near to look finds the first contact nearer than that, or none") {
+TEST_CASE("an exact sweep told how near to look finds the first contact nearer than that, or none" *
+          test::native_only) {
   // the first contact comes from the last prism swept: a plate far ahead of a box's whole front,
   // a fin nearer ahead of one edge of it, at each edge in turn (whichever of the front face's
   // triangles is swept first, the nearer contact is found after the farther one); the fin is
