@@ -448,7 +448,7 @@ TEST_CASE(
           if (held.count(l)) REQUIRE(grid.brick_may_hold(bx, by, bz, l));
         if (cells && held.size() - held.count(kNoPart) <= 3)  // packed: its palette is searched
           for (PartLabel l = 1; l <= s.parts.size(); ++l)
-            REQUIRE(grid.brick_may_hold(bx, by, bz, l) == held.count(l) > 0);
+            REQUIRE(grid.brick_may_hold(bx, by, bz, l) == (held.count(l) > 0));
         bricks += cells != nullptr;
       }
   CHECK(bricks == grid.allocated_bricks());

@@ -57,7 +57,7 @@ class Reader {
   template <class T>
   T pod() {
     T value;
-    std::memcpy(&value, bytes(sizeof value), sizeof value);
+    std::memcpy(static_cast<void*>(&value), bytes(sizeof value), sizeof value);  // Eigen matrices too: plain doubles
     return value;
   }
   std::string text() {
