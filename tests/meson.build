@@ -16,7 +16,7 @@ occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_libra
 # The planner's stages are tested at their own headers, inside the engine: the decomposer's, the
 # exact sweep's facets, the voxel stage's scene data (its octrees, keys and label grid, hence
 # OctoMap) and the engine's tinygltf, which the glTF test reads files back with.
-private_headers = include_directories('../engine/decompose', '../engine/gltf', '../engine/geometry', '../engine/voxel')
+private_headers = [decompose_internals, gltf_internals, geometry_internals, voxel_internals]
 # The tests that exercise memory (the parsers, the voxeliser, the sweeps and the planner's core):
 # suite 'memory', which scripts/sanitize runs under ASan + UBSan; the native pass runs every suite.
 memory_stages = ['mesh', 'assembly', 'step', 'bad', 'interference', 'voxel', 'contact', 'removal', 'check',
@@ -35,10 +35,9 @@ foreach name, stages : test_groups
     sources += 'test_' + stage + '.cpp'
   endforeach
   test_executables += {name : executable(name, sources,
-    dependencies : [blockplan_dep, doctest_dep, octomap_dep, libpng_dep] +
+    dependencies : [blockplan_dep, doctest_dep, libpng_dep] + private_headers +
                    (name == 'blockplan-memory-tests' ? [occt_modelling_dep] : []),
     link_with : test_main,
-    include_directories : private_headers,
     cpp_args : test_env,
     # the tests' own code is glue around the engine (optimised in its library): -O1 compiles it a
     # quarter faster than -O2, and the suite runs as fast

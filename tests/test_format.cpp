@@ -159,30 +159,67 @@ TEST_CASE("public headers show no third-party library but Eigen: OctoMap, CGAL, 
   CHECK(foreign_includes(leaky).size() == 3);
 }
 
+namespace {
+
+/// The stages whose private headers the stage in `meson_build` (engine/<stage>/meson.build) puts on
+/// its include path: the `<stage>_internals` dependencies it uses, not the one it declares.
+std::set<std::string> internals_used(const fs::path& meson_build) {
+  static const std::regex use(R"(\b([a-z]+)_internals\b(\s*=)?)");
+  std::set<std::string> out;
+  const std::string text = test::read_text(meson_build);
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), use); it != std::sregex_iterator(); ++it)
+    if (!(*it)[2].matched) out.insert((*it)[1].str());
+  return out;
+}
+
+/// An engine file's includes that reach a folder by a relative path ("file: #include ...").
+std::vector<std::string> relative_includes(const fs::path& file) {
+  static const std::regex reach(R"(^\s*#\s*include\s*"\.\./)");
+  std::vector<std::string> out;
+  std::istringstream in(test::read_text(file));
+  for (std::string line; std::getline(in, line);)
+    if (std::regex_search(line, reach)) out.push_back(file.filename().string() + ": " + line);
+  return out;
+}
+
+}  // namespace
+
 TEST_CASE("an engine stage includes another stage's private headers only where docs/ARCHITECTURE.md allows") {
-  // the layering of docs/ARCHITECTURE.md, "Folders and what each may include"
+  // The build holds the rule: a stage's library has on its include path its own folder and the
+  // folders of the stages whose `<stage>_internals` it lists. This checks that the lists are the
+  // layering of docs/ARCHITECTURE.md ("Folders and what each may include") and that no file walks
+  // around them with a relative path.
   const std::map<std::string, std::set<std::string>> allowed{{"assembly", {"mesh", "embree", "voxel"}},
                                                              {"contact", {"assembly", "mesh", "embree"}},
                                                              {"geometry", {"voxel", "embree"}},
                                                              {"decompose", {"assembly"}}};
-  static const std::regex reach(R"(^\s*#\s*include\s*"\.\./([a-z_]+)/)");
   const fs::path root = BLOCKPLAN_SOURCE_ROOT;
   std::vector<std::string> found;
+  std::size_t stages = 0;
+  for (const auto& entry : fs::directory_iterator(root / "engine")) {
+    if (!entry.is_directory()) continue;
+    const std::string stage = entry.path().filename().string();
+    ++stages;
+    const auto it = allowed.find(stage);
+    const std::set<std::string> expected = it == allowed.end() ? std::set<std::string>{} : it->second;
+    REQUIRE(fs::exists(entry.path() / "meson.build"));
+    for (const std::string& used : internals_used(entry.path() / "meson.build"))
+      if (!expected.count(used)) found.push_back(stage + "/meson.build uses " + used + "_internals");
+  }
+  CHECK(stages >= 13);
   for (const auto& entry : fs::recursive_directory_iterator(root / "engine")) {
     const auto ext = entry.path().extension();
     if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
-    const std::string stage = entry.path().parent_path().filename().string();
-    std::istringstream in(test::read_text(entry.path()));
-    for (std::string line; std::getline(in, line);) {
-      std::smatch m;
-      if (!std::regex_search(line, m, reach)) continue;
-      const auto it = allowed.find(stage);
-      if (it == allowed.end() || !it->second.count(m[1].str()))
-        found.push_back(entry.path().filename().string() + " (" + stage + "): " + line);
-    }
+    for (std::string& f : relative_includes(entry.path())) found.push_back(std::move(f));
   }
   for (const std::string& f : found) MESSAGE(f);
   CHECK(found.empty());
+  // the rules themselves: a use is found, a declaration is not; a relative include is found
+  const auto dir = test::scratch("format");
+  test::write_text(dir / "meson.build", "x_internals = declare_dependency()\ndependencies : [voxel_internals, y]\n");
+  CHECK(internals_used(dir / "meson.build") == std::set<std::string>{"voxel"});
+  test::write_text(dir / "reach.cpp", "#include \"box_sweep.hpp\"\n#include \"../assembly/box_sweep.hpp\"\n");
+  CHECK(relative_includes(dir / "reach.cpp").size() == 1);
 }
 
 }  // namespace format_tests

@@ -12,10 +12,10 @@
 #include <sstream>
 #include <vector>
 
-#include "../embree/embree_mesh.hpp"
-#include "../embree/embree_trace.hpp"
-#include "../mesh/surface_samples.hpp"
 #include "blockplan/error.hpp"
+#include "embree_mesh.hpp"
+#include "embree_trace.hpp"
+#include "surface_samples.hpp"
 
 namespace blockplan {
 namespace {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../voxel/column_raster.hpp"
 #include "box_sweep.hpp"
+#include "column_raster.hpp"
 
 namespace blockplan {
 namespace {

@@ -9,13 +9,13 @@
 #include <numeric>
 #include <optional>
 
-#include "../assembly/box_sweep.hpp"
-#include "../embree/embree_mesh.hpp"
-#include "../mesh/surface_samples.hpp"
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
+#include "box_sweep.hpp"
+#include "embree_mesh.hpp"
 #include "repeated_pairs.hpp"
 #include "sliding_walls.hpp"
+#include "surface_samples.hpp"
 
 namespace blockplan {
 namespace {

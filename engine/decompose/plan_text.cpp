@@ -5,10 +5,10 @@
 #include <functional>
 #include <sstream>
 
-#include "../assembly/rigid_join.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/part_set.hpp"
 #include "blockplan/report.hpp"
+#include "rigid_join.hpp"
 #include "stuck_cores.hpp"
 
 namespace blockplan {

@@ -7,11 +7,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "../assembly/rigid_join.hpp"
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/file_write.hpp"
 #include "blockplan/part_set.hpp"
+#include "rigid_join.hpp"
 #include "stuck_cores.hpp"
 
 namespace blockplan {

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "../voxel/label_grid.hpp"
+#include "label_grid.hpp"
 
 namespace blockplan::detail {
 

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdint>
 
-#include "../embree/embree_mesh.hpp"
-#include "../embree/embree_trace.hpp"
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"  // default_resolution: both engines space shells alike
+#include "embree_mesh.hpp"
+#include "embree_trace.hpp"
 #include "exact_sweep.hpp"
 
 namespace blockplan {

@@ -9,9 +9,9 @@
 #include <limits>
 #include <vector>
 
-#include "../embree/embree_mesh.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "convex_facets.hpp"
+#include "embree_mesh.hpp"
 
 namespace blockplan::detail {
 

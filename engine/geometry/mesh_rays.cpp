@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "../embree/embree_mesh.hpp"
-#include "../embree/embree_trace.hpp"
 #include "box_index.hpp"
+#include "embree_mesh.hpp"
+#include "embree_trace.hpp"
 
 namespace blockplan::detail {
 

@@ -9,13 +9,13 @@
 #include <cstdint>
 #include <limits>
 
-#include "../voxel/octomap_keys.hpp"
-#include "../voxel/voxel_scene_data.hpp"
 #include "axis_runs.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"
 #include "mesh_rays.hpp"
+#include "octomap_keys.hpp"
+#include "voxel_scene_data.hpp"
 
 namespace blockplan {
 namespace {

@@ -1,0 +1,13 @@
+# removal: whether a set leaves along a straight line and what is left stands (stability: CGAL's
+# hulls, in a file of its own, compiled alone).
+stability_lib = static_library('blockplan_stability',
+  'stability.cpp',
+  include_directories : inc,
+  dependencies : [eigen_dep, cgal_dep],
+  pic : true)
+removal_lib = static_library('blockplan_removal',
+  'removal.cpp', 'axis_rest.cpp',
+  include_directories : inc,
+  dependencies : [eigen_dep, openmp_dep],
+  link_whole : stability_lib,
+  pic : true)
