@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "axis_runs.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/voxel.hpp"
@@ -387,13 +388,10 @@ TEST_CASE(
   }
 }
 
-TEST_CASE(
-    "bricks of one part alone hold no labels, of up to four are packed, busier ones held whole; all answer as the "
-    "octree "
-    "does") {
-  // 1.5 mm cubes 2 mm apart at 0.5 mm: a 4 mm brick meets eight of them (held whole); a plate
-  // beside them fills bricks of one or two labels (packed), some voxels on its edge beside an
-  // empty one in their pair of codes
+/// 1.5 mm cubes 2 mm apart, to be voxelised at 0.5 mm: a 4 mm brick meets eight of them (held
+/// whole); a plate beside them fills bricks of one or two labels (packed), some voxels on its edge
+/// beside an empty one in their pair of codes; a block fills bricks alone (uniform).
+Assembly brick_kinds() {
   std::vector<PartMesh> parts;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
@@ -403,7 +401,13 @@ TEST_CASE(
       }
   parts.push_back({"plate", make_box({10.7, 0, 0}, {30, 20, 3.1})});  // from an odd voxel column, x = 21
   parts.push_back({"block", make_box({32, 0, 0}, {42, 10, 10})});     // 20 voxels across: whole bricks of it alone
-  const Assembly a = make_assembly("bricks", Units::mm, parts);
+  return make_assembly("bricks", Units::mm, parts);
+}
+
+TEST_CASE(
+    "bricks of one part alone hold no labels, of up to four are packed, busier ones held whole; all answer as the "
+    "octree does") {
+  const Assembly a = brick_kinds();
   VoxelOptions o;
   o.resolution = 0.5;
   const VoxelScene s = voxelize(a, o);
@@ -453,6 +457,52 @@ TEST_CASE(
       }
   CHECK(bricks == grid.allocated_bricks());
   CHECK(whole_bricks == grid.uniform_bricks());
+}
+
+TEST_CASE("a grid's runs along each axis are its voxels, part by part, joined across bricks of every kind") {
+  const Assembly a = brick_kinds();
+  VoxelOptions o;
+  o.resolution = 0.5;
+  const VoxelScene s = voxelize(a, o);
+  const LabelGrid& grid = s.data().grid;
+  REQUIRE(grid.uniform_bricks() > 0);
+  const int extent[3] = {grid.bricks(0) * LabelGrid::kBrick, grid.bricks(1) * LabelGrid::kBrick,
+                         grid.bricks(2) * LabelGrid::kBrick};
+  for (int axis = 0; axis < 3; ++axis) {
+    CAPTURE(axis);
+    // by voxel lookups: each part's voxels, and its maximal runs along the axis
+    std::vector<std::size_t> voxels(s.parts.size() + 1, 0), runs(s.parts.size() + 1, 0);
+    int at[3];
+    for (at[0] = 0; at[0] < extent[0]; ++at[0])
+      for (at[1] = 0; at[1] < extent[1]; ++at[1])
+        for (at[2] = 0; at[2] < extent[2]; ++at[2]) {
+          const PartLabel l = grid.label(at[0], at[1], at[2]);
+          if (l == kNoPart) continue;
+          ++voxels[l];
+          int before[3] = {at[0], at[1], at[2]};
+          --before[axis];
+          runs[l] += grid.label(before[0], before[1], before[2]) != l;
+        }
+    const detail::AxisRuns axis_runs(grid, axis, s.parts.size());
+    std::size_t columns = 0;
+    for (std::size_t k = 0; k < axis_runs.runs().size(); ++k) {
+      columns += axis_runs.column_last(k);
+      if (!axis_runs.column_first(k)) REQUIRE(axis_runs.runs()[k - 1].last < axis_runs.runs()[k].begin);
+    }
+    CHECK(columns > 0);
+    for (std::size_t p = 0; p < s.parts.size(); ++p) {
+      CAPTURE(p);
+      std::size_t covered = 0, counted = 0;
+      axis_runs.for_each_run_of(p, [&](std::size_t k) {
+        const detail::AxisRuns::Run& r = axis_runs.runs()[k];
+        REQUIRE(r.label == p + 1);
+        covered += r.last - r.begin + 1u;
+        ++counted;
+      });
+      CHECK(covered == voxels[p + 1]);
+      CHECK(counted == runs[p + 1]);
+    }
+  }
 }
 
 TEST_CASE("a speck far below the assembly's scale does not set the default edge; it is named, not refused") {

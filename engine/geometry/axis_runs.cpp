@@ -30,7 +30,9 @@ class BrickWalk {
     for (brick[axis_] = 0; brick[axis_] < grid_.bricks(axis_); ++brick[axis_])
       for (brick[w_] = 0; brick[w_] < grid_.bricks(w_); ++brick[w_])
         for (brick[u_] = 0; brick[u_] < grid_.bricks(u_); ++brick[u_])
-          if (const PartLabel* cells = grid_.brick_labels(brick[0], brick[1], brick[2], scratch_))
+          if (const PartLabel whole = grid_.uniform_label(brick[0], brick[1], brick[2]); whole != kNoPart)
+            uniform_brick(whole, brick, emit, extend);
+          else if (const PartLabel* cells = grid_.brick_labels(brick[0], brick[1], brick[2], scratch_))
             for (int iw = 0; iw < B; ++iw)
               for (int iu = 0; iu < B; ++iu) column_in_brick(cells, brick, iu, iw, emit, extend);
   }
@@ -38,11 +40,30 @@ class BrickWalk {
  private:
   static constexpr int B = LabelGrid::kBrick;
 
+  /// A brick one part fills: each of its columns one run, its cells not read.
+  template <class Emit, class Extend>
+  void uniform_brick(PartLabel label, const int brick[3], Emit& emit, Extend& extend) {
+    const int base = brick[axis_] * B;
+    for (int iw = 0; iw < B; ++iw)
+      for (int iu = 0; iu < B; ++iu) add(column_of(brick, iu, iw), base, base + B, label, emit, extend);
+  }
+
+  std::size_t column_of(const int brick[3], int iu, int iw) const {
+    return static_cast<std::size_t>(brick[u_] * B + iu) + static_cast<std::size_t>(brick[w_] * B + iw) * extent_u_;
+  }
+
+  /// The run [begin, end) of `label` in `column`: the column's latest run goes on, or a new one starts.
+  template <class Emit, class Extend>
+  void add(std::size_t column, int begin, int end, PartLabel label, Emit& emit, Extend& extend) {
+    if (last_label_[column] == label && last_end_[column] == begin) extend(column, end);
+    else emit(column, begin, end, label);
+    last_label_[column] = label, last_end_[column] = end;
+  }
+
   /// The runs of one column of a brick: cells (iu, iw, 0 .. B) along the axis.
   template <class Emit, class Extend>
   void column_in_brick(const PartLabel* cells, const int brick[3], int iu, int iw, Emit& emit, Extend& extend) {
-    const std::size_t column =
-        static_cast<std::size_t>(brick[u_] * B + iu) + static_cast<std::size_t>(brick[w_] * B + iw) * extent_u_;
+    const std::size_t column = column_of(brick, iu, iw);
     const int base = brick[axis_] * B;
     int cell[3];
     cell[u_] = iu, cell[w_] = iw;
@@ -54,11 +75,7 @@ class BrickWalk {
         cell[axis_] = end;
         if (cells[LabelGrid::cell_in_brick(cell[0], cell[1], cell[2])] != label) break;
       }
-      if (label != kNoPart) {
-        if (last_label_[column] == label && last_end_[column] == base + ia) extend(column, base + end);
-        else emit(column, base + ia, base + end, label);
-        last_label_[column] = label, last_end_[column] = base + end;
-      }
+      if (label != kNoPart) add(column, base + ia, base + end, label, emit, extend);
       ia = end;
     }
   }

@@ -423,11 +423,19 @@ class VoxelEngine final : public GeometryEngine {
           any = any || row_bricks[k];
         }
         if (!any) continue;
+        // a neighbour inside the voxel's brick is read from the decoded brick, one outside it from
+        // the grid (a lookup five times dearer)
         auto on_surface = [&](int x, int y, int z) {
           const PartLabel* cells = row_bricks[static_cast<std::size_t>(x / B - bx0)];
-          if (!cells || cells[LabelGrid::cell_in_brick(x, y, z)] != own) return false;
-          return label(x - 1, y, z) != own || label(x + 1, y, z) != own || label(x, y - 1, z) != own ||
-                 label(x, y + 1, z) != own || label(x, y, z - 1) != own || label(x, y, z + 1) != own;
+          const int c = LabelGrid::cell_in_brick(x, y, z);
+          if (!cells || cells[c] != own) return false;
+          const int ix = x % B, iy = y % B, iz = z % B;
+          auto other = [&](bool inside, int step, int nx, int ny, int nz) {
+            return inside ? cells[c + step] != own : label(nx, ny, nz) != own;
+          };
+          return other(ix > 0, -1, x - 1, y, z) || other(ix < B - 1, 1, x + 1, y, z) ||
+                 other(iy > 0, -B, x, y - 1, z) || other(iy < B - 1, B, x, y + 1, z) ||
+                 other(iz > 0, -B * B, x, y, z - 1) || other(iz < B - 1, B * B, x, y, z + 1);
         };
         for (int z = std::max(lo[2], bz * B); z <= std::min(hi[2], bz * B + B - 1); ++z)
           for (int y = std::max(lo[1], by * B); y <= std::min(hi[1], by * B + B - 1); ++y)

@@ -74,6 +74,12 @@ class LabelGrid {
   /// grid's own where it holds them all, else written into `scratch` (512 labels); null where no
   /// part is.
   const PartLabel* brick_labels(int bx, int by, int bz, PartLabel* scratch) const;
+  /// The label filling brick (bx, by, bz) alone (one part's interior), else kNoPart: a brick whose
+  /// every column is one run, and whose inner voxels are no part's surface.
+  PartLabel uniform_label(int bx, int by, int bz) const {
+    const std::uint32_t b = index_[brick_at(bx * kBrick, by * kBrick, bz * kBrick)];
+    return b >> kTagShift == kUniform ? static_cast<PartLabel>(b & kPayload) : kNoPart;
+  }
   /// False where brick (bx, by, bz) holds no voxel labelled `label` (true where it may: a brick of
   /// more than three parts is not searched).
   bool brick_may_hold(int bx, int by, int bz, PartLabel label) const;
