@@ -5,7 +5,9 @@ then every plan.json the rest of the suite wrote in its scratch folder with this
 runs this test last, alone), and the recorded plans of tests/expected. Directions and fractions are rounded to 1e-9.
 
 Usage: plan_schema.py SCHEMA BLOCKPLAN SOURCE_ROOT SCRATCH"""
+import concurrent.futures
 import json
+import os
 import pathlib
 import subprocess
 import sys
@@ -17,16 +19,18 @@ validator = jsonschema.Draft202012Validator(json.loads(schema_file.read_text()))
 failures = []
 
 
-def check(plan, where):
+def problems(plan, where):
+    """What is wrong with `plan` (read from `where`): its schema errors (the first three) and the
+    directions not rounded to what the data supports (1e-9)."""
+    out = []
     errors = sorted(validator.iter_errors(plan), key=lambda e: list(e.path))
     for e in errors[:3]:
-        failures.append(f"{where}: {'/'.join(map(str, e.path)) or '(top)'}: {e.message[:200]}")
-    # rounded to what the data supports: directions and fractions to 1e-9
+        out.append(f"{where}: {'/'.join(map(str, e.path)) or '(top)'}: {e.message[:200]}")
     for step in plan.get("steps", []):
         for x in step["direction"] + step["gravity"]:
             if abs(x * 1e9 - round(x * 1e9)) > 1e-3:
-                failures.append(f"{where}: step {step['index']}: {x} is not rounded to 1e-9")
-    return not errors
+                out.append(f"{where}: step {step['index']}: {x} is not rounded to 1e-9")
+    return out
 
 
 def plan(name, args, assembly):
@@ -35,10 +39,20 @@ def plan(name, args, assembly):
     command = [str(blockplan), "plan", str(root / assembly), "-q", "-o", "-" if name == "stdout" else str(out)] + args
     run = subprocess.run(command, capture_output=True, text=True)
     if run.returncode != 0:
-        failures.append(f"{' '.join(command)}: exit {run.returncode}: {run.stderr.strip()[-300:]}")
-        return
+        return [f"{' '.join(command)}: exit {run.returncode}: {run.stderr.strip()[-300:]}"]
     text = run.stdout if name == "stdout" else out.read_text()
-    check(json.loads(text), name)
+    return problems(json.loads(text), name)
+
+
+def plan_file(path):
+    """problems() of the file at `path`, or None where it is no plan.json."""
+    try:
+        data = json.loads(path.read_text(errors="replace"))
+    except (json.JSONDecodeError, OSError):
+        return None  # a bad-input fixture, or a file another test writes on purpose
+    if not (isinstance(data, dict) and data.get("format") == "blockplan-plan/2"):
+        return None
+    return problems(data, str(path))
 
 
 kinds = {
@@ -55,21 +69,22 @@ kinds = {
     "real_cad": (["--digs", "root"], "data/real-cad/pump"),
     "stdout": ([], "data/motor_driver"),
 }
-for name, (args, assembly) in kinds.items():
-    plan(name, args, assembly)
+# on every core: this test runs alone, last (the 10,000-part plan alone takes 4 s to validate)
+cores = os.cpu_count() or 1
+with concurrent.futures.ThreadPoolExecutor(cores) as pool:
+    for found_here in pool.map(lambda kind: plan(kind[0], *kind[1]), kinds.items()):
+        failures += found_here
 
 # the scratch folder's plans written by this build (older ones are a former build's leftovers)
 built = blockplan.stat().st_mtime
 written = [p for p in scratch.rglob("*.json") if p.stat().st_mtime >= built]
 found = 0
-for path in sorted(written + list((root / "tests" / "expected").rglob("*.json"))):
-    try:
-        data = json.loads(path.read_text(errors="replace"))
-    except (json.JSONDecodeError, OSError):
-        continue  # a bad-input fixture, or a file another test writes on purpose
-    if isinstance(data, dict) and data.get("format") == "blockplan-plan/2":
-        found += 1
-        check(data, str(path))
+with concurrent.futures.ProcessPoolExecutor(cores) as pool:
+    paths = sorted(written + list((root / "tests" / "expected").rglob("*.json")))
+    for result in pool.map(plan_file, paths, chunksize=4):
+        if result is not None:
+            found += 1
+            failures += result
 
 for f in failures[:40]:
     print(f)
