@@ -15,8 +15,8 @@ occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_libra
                                                         cpp.find_library('TKShHealing')])
 # The planner's stages are tested at their own headers, inside the engine: the decomposer's, the
 # exact sweep's facets, the voxel stage's scene data (its octrees, keys and label grid, hence
-# OctoMap) and the engine's tinygltf, which the glTF test reads files back with.
-private_headers = [decompose_internals, gltf_internals, geometry_internals, voxel_internals]
+# OctoMap), the engine's tinygltf, which the glTF test reads files back with, and the module loader.
+private_headers = [decompose_internals, gltf_internals, geometry_internals, voxel_internals, module_internals]
 # The tests that exercise memory (the parsers, the voxeliser, the sweeps and the planner's core):
 # suite 'memory', which scripts/sanitize runs under ASan + UBSan; the native pass runs every suite.
 memory_stages = ['mesh', 'assembly', 'step', 'bad', 'interference', 'voxel', 'contact', 'removal', 'check',
@@ -47,13 +47,13 @@ endforeach
 # pass's 316 test-seconds; the native pass runs them, and their code runs instrumented in the
 # smaller cases beside them.
 sanitized_exclusion = get_option('b_sanitize') == 'none' ? [] : ['--test-suite-exclude=native-only']
-memory_targets = [blockplan_exe, test_executables['blockplan-memory-tests']]
+memory_targets = [blockplan_exe, test_executables['blockplan-memory-tests']] + blockplan_modules
 foreach stage : memory_stages + other_stages
   exe = test_executables[stage in memory_stages ? 'blockplan-memory-tests' : 'blockplan-tests']
   # 'slow': the scale tests, left out of the sanitizer run (scripts/sanitize), which is several times slower
   # Tests run side by side, each with as many OpenMP threads as cores: OpenMP threads that spin
   # while they wait then take the cores from the other tests (the suite took 6 minutes instead of 3).
-  test(stage, exe, args : ['--source-file=*/test_' + stage + '.cpp'] + sanitized_exclusion, depends : blockplan_exe, timeout : 900,
+  test(stage, exe, args : ['--source-file=*/test_' + stage + '.cpp'] + sanitized_exclusion, depends : [blockplan_exe] + blockplan_modules, timeout : 900,
     is_parallel : true,
     suite : [stage.startswith('scale') ? 'slow' : 'fast'] + (stage in memory_stages ? ['memory'] : []),
     priority : priorities.get(stage, 0), env : ['OMP_WAIT_POLICY=PASSIVE'])

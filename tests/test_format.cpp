@@ -189,10 +189,12 @@ TEST_CASE("an engine stage includes another stage's private headers only where d
   // folders of the stages whose `<stage>_internals` it lists. This checks that the lists are the
   // layering of docs/ARCHITECTURE.md ("Folders and what each may include") and that no file walks
   // around them with a relative path.
-  const std::map<std::string, std::set<std::string>> allowed{{"assembly", {"mesh", "embree", "voxel"}},
+  const std::map<std::string, std::set<std::string>> allowed{{"assembly", {"mesh", "embree", "voxel", "module"}},
                                                              {"contact", {"assembly", "mesh", "embree"}},
                                                              {"geometry", {"voxel", "embree"}},
-                                                             {"decompose", {"assembly"}}};
+                                                             {"decompose", {"assembly"}},
+                                                             {"mesh", {"module"}},
+                                                             {"render", {"module"}}};
   const fs::path root = BLOCKPLAN_SOURCE_ROOT;
   std::vector<std::string> found;
   std::size_t stages = 0;
@@ -206,7 +208,7 @@ TEST_CASE("an engine stage includes another stage's private headers only where d
     for (const std::string& used : internals_used(entry.path() / "meson.build"))
       if (!expected.count(used)) found.push_back(stage + "/meson.build uses " + used + "_internals");
   }
-  CHECK(stages >= 13);
+  CHECK(stages >= 14);
   for (const auto& entry : fs::recursive_directory_iterator(root / "engine")) {
     const auto ext = entry.path().extension();
     if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;

@@ -28,6 +28,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/step_read.hpp"
+#include "module.hpp"
 #include "plan_check.hpp"
 #include "support.hpp"
 
@@ -428,6 +429,32 @@ TEST_CASE("STEP: damaged copies of AS1 end in exit 0 or 3 with one line, never a
     CHECK(own.parts[k].mesh.vertices == isolated.parts[k].mesh.vertices);
     CHECK(own.parts[k].mesh.triangles == isolated.parts[k].mesh.triangles);
   }
+}
+
+TEST_CASE(
+    "modules: loaded from BLOCKPLAN_MODULE_DIR first; a missing or broken one is named, with where it was sought") {
+  using detail::module_table;
+  // the STEP module from the build tree, its table the same on every call
+  const void* step = module_table("step");
+  CHECK(step != nullptr);
+  CHECK(module_table("step") == step);
+  CHECK_THROWS_WITH_AS(module_table("no-such"),
+                       doctest::Contains("blockplan's module libblockplan-no-such.so is missing (looked in "), Error);
+  try {
+    module_table("no-such");
+  } catch (const Error& e) {
+    CHECK(e.category() == ErrorCategory::internal);
+    // the build tree's engine folder, where meson puts the modules
+    const fs::path built = fs::path(BLOCKPLAN_EXE).parent_path().parent_path() / "engine";
+    CHECK(e.message().find(built.string() + ", ") != std::string::npos);
+  }
+  // a file of that name that is no shared object: dlopen's complaint, naming the file
+  const auto dir = test::scratch("modules");
+  test::write_text(dir / "libblockplan-broken.so", "not an ELF file\n");
+  ::setenv("BLOCKPLAN_MODULE_DIR", dir.c_str(), 1);
+  const std::string broken = "cannot load blockplan's module " + (dir / "libblockplan-broken.so").string();
+  CHECK_THROWS_WITH_AS(module_table("broken"), doctest::Contains(broken.c_str()), Error);
+  ::unsetenv("BLOCKPLAN_MODULE_DIR");
 }
 
 }  // namespace step_tests

@@ -14,6 +14,8 @@
 #include <new>
 
 #include "blockplan/error.hpp"
+#include "module.hpp"
+#include "step_module.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define BLOCKPLAN_ASAN 1
@@ -231,6 +233,9 @@ StepModel read_step_isolated(const std::filesystem::path& path, StepReadOptions 
     options.isolate = false;
     return read_step(path, options);
   }
+  // the STEP module loaded here, so that the child's memory and time limits measure OpenCASCADE's
+  // reading, not the mapping of its libraries
+  (void)module<StepModule>("step");
   std::fflush(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) {

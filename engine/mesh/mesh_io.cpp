@@ -4,20 +4,14 @@
 #include "ply_read.hpp"
 #include "stl_read.hpp"
 
-#include <pcl/PolygonMesh.h>
-#include <pcl/conversions.h>
-#include <pcl/io/obj_io.h>
-#include <pcl/io/vtk_lib_io.h>
-#include <pcl/point_types.h>
-#include <vtkObject.h>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <fstream>
-#include <mutex>
 
 #include "blockplan/error.hpp"
+#include "mesh_writer_module.hpp"
+#include "module.hpp"
 
 namespace blockplan {
 namespace fs = std::filesystem;
@@ -28,12 +22,6 @@ std::string lower_extension(const fs::path& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
-}
-
-void quiet_vtk() {
-  // VTK reports parse failures on stderr in several lines; we report one line of our own instead.
-  static std::once_flag once;
-  std::call_once(once, [] { vtkObject::GlobalWarningDisplayOff(); });
 }
 
 /// Whether the bytes read as text: no NUL, and few control characters other than white space.
@@ -117,24 +105,8 @@ TriMesh read_mesh(const fs::path& path) {
 void write_mesh(const fs::path& path, const TriMesh& mesh) {
   BP_CHECK(is_mesh_file(path), usage,
            "cannot write mesh format '" << path.extension().string() << "' (use .stl, .obj or .ply)");
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  cloud.resize(static_cast<std::size_t>(mesh.vertex_count()));
-  for (Eigen::Index v = 0; v < mesh.vertex_count(); ++v)
-    cloud[static_cast<std::size_t>(v)] =
-        pcl::PointXYZ(static_cast<float>(mesh.vertices(v, 0)), static_cast<float>(mesh.vertices(v, 1)),
-                      static_cast<float>(mesh.vertices(v, 2)));
-  pcl::PolygonMesh polygon_mesh;
-  pcl::toPCLPointCloud2(cloud, polygon_mesh.cloud);
-  polygon_mesh.polygons.resize(static_cast<std::size_t>(mesh.triangle_count()));
-  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
-    for (int k = 0; k < 3; ++k)
-      polygon_mesh.polygons[static_cast<std::size_t>(t)].vertices.push_back(
-          static_cast<pcl::index_t>(mesh.triangles(t, k)));
-  quiet_vtk();
-  // savePolygonFile has no OBJ writer; PCL's own does
-  const bool ok = lower_extension(path) == ".obj" ? pcl::io::saveOBJFile(path.string(), polygon_mesh) == 0
-                                                  : pcl::io::savePolygonFile(path.string(), polygon_mesh, true);
-  BP_CHECK(ok, input, "cannot write mesh file " << path.string());
+  const auto writer = lower_extension(path) == ".obj" ? detail::MeshWriter::obj : detail::MeshWriter::vtk;
+  detail::rethrow(detail::module<detail::MeshWriterModule>("mesh-writer").write(path, mesh, writer));
 }
 
 }  // namespace blockplan

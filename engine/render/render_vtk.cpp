@@ -1,3 +1,5 @@
+// The render module (libblockplan-render.so, engine/module/module.hpp): pictures drawn offscreen
+// through PCL's visualizer (VTK).
 #include "blockplan/render.hpp"
 
 #include <pcl/PolygonMesh.h>
@@ -13,7 +15,8 @@
 #include <fstream>
 
 #include "blockplan/error.hpp"
-#include "blockplan/voxel.hpp"
+#include "module.hpp"
+#include "render_module.hpp"
 
 namespace blockplan {
 namespace {
@@ -30,13 +33,13 @@ pcl::PointXYZ point(const Eigen::Vector3d& v) {
 
 /// The parts of one style class as one mesh with a colour per vertex (one actor, whatever the
 /// number of parts).
-pcl::PolygonMesh merged_mesh(const Assembly& a, const Picture& picture, bool dimmed) {
+pcl::PolygonMesh merged_mesh(const Assembly& a, const Picture& picture, const Colours& colours, bool dimmed) {
   pcl::PointCloud<pcl::PointXYZRGB> cloud;
   pcl::PolygonMesh mesh;
   for (std::size_t p = 0; p < a.parts.size(); ++p) {
     const PartStyle style = picture.parts.empty() ? PartStyle{} : picture.parts[p];
     if (!style.shown || style.dimmed != dimmed) continue;
-    const Rgb c = dimmed ? dim(part_rgb(p)) : part_rgb(p);
+    const Rgb c = dimmed ? dim(colours[p]) : colours[p];
     const TriMesh& m = a.parts[p].mesh;
     const auto first = static_cast<std::uint32_t>(cloud.size());
     for (Eigen::Index v = 0; v < m.vertex_count(); ++v) {
@@ -77,9 +80,9 @@ void extent(const Assembly& a, const Picture& picture, Eigen::Vector3d& centre, 
 using pcl::visualization::PCLVisualizer;
 
 /// The shown parts as one mesh, the dimmed ones as another, see-through.
-void add_parts(PCLVisualizer& viewer, const Assembly& a, const Picture& picture) {
+void add_parts(PCLVisualizer& viewer, const Assembly& a, const Picture& picture, const Colours& colours) {
   for (const bool dimmed : {false, true}) {
-    const pcl::PolygonMesh mesh = merged_mesh(a, picture, dimmed);
+    const pcl::PolygonMesh mesh = merged_mesh(a, picture, colours, dimmed);
     if (mesh.polygons.empty()) continue;
     const std::string id = dimmed ? "dimmed" : "shown";
     viewer.addPolygonMesh(mesh, id);
@@ -135,7 +138,8 @@ void add_lines_and_markers(PCLVisualizer& viewer, const Picture& picture, int& i
 
 /// Text: the notes at the top left, the legend (the shown parts in their colours, at most 40) down
 /// the right-hand side.
-void add_text(PCLVisualizer& viewer, const Assembly& a, const Picture& picture, const RenderOptions& options, int& id) {
+void add_text(PCLVisualizer& viewer, const Assembly& a, const Picture& picture, const Colours& colours,
+              const RenderOptions& options, int& id) {
   const int font = std::max(10, options.height / 50);
   int y = options.height - font - 8;
   for (const std::string& note : picture.notes) {
@@ -151,7 +155,7 @@ void add_text(PCLVisualizer& viewer, const Assembly& a, const Picture& picture, 
   for (std::size_t k = 0; k < shown.size() && k < 40; ++k) {
     const std::size_t p = shown[k];
     const bool dimmed = !picture.parts.empty() && picture.parts[p].dimmed;
-    const Rgb c = dimmed ? dim(part_rgb(p)) : part_rgb(p);
+    const Rgb c = dimmed ? dim(colours[p]) : colours[p];
     viewer.addText(a.parts[p].name, options.width - 14 * small, ly, small, c.r / 255.0, c.g / 255.0, c.b / 255.0,
                    "legend" + std::to_string(id++));
     ly -= small + 3;
@@ -175,45 +179,33 @@ void aim_camera(PCLVisualizer& viewer, const Picture& picture, const RenderOptio
   viewer.setCameraClipDistances(std::max(1e-6, distance - 2 * radius), distance + 2 * radius);
 }
 
-}  // namespace
-
-Rgb part_rgb(std::size_t index) {
-  const auto c = part_colour(index);
-  return {c[0], c[1], c[2]};
-}
-
-void render_picture(const Assembly& a, const Picture& picture, const std::filesystem::path& png,
-                    const RenderOptions& options) {
-  BP_CHECK(options.width >= 16 && options.height >= 16 && options.width <= 8192 && options.height <= 8192, usage,
-           "picture size " << options.width << "x" << options.height << " is out of range (16..8192)");
-  BP_CHECK(picture.parts.empty() || picture.parts.size() == a.parts.size(), usage,
-           "a picture styles " << picture.parts.size() << " parts of " << a.parts.size());
-  const char* display = std::getenv("DISPLAY");
-  BP_CHECK(display && *display, internal,
-           "no X display to render with (set DISPLAY, or run under xvfb-run; blockplan render starts Xvfb itself)");
-  {
-    std::ofstream probe(png);
-    BP_CHECK(probe.good(), input, "cannot write " << png.string());
-  }
-
+/// The picture drawn by VTK into `png`, which render_picture checked can be written.
+void draw(const Assembly& a, const Picture& picture, const Colours& colours, const std::filesystem::path& png,
+          const RenderOptions& options) {
   PCLVisualizer viewer("blockplan", true);
   viewer.getRenderWindow()->SetOffScreenRendering(1);
   viewer.setSize(options.width, options.height);
   viewer.setBackgroundColor(kBackground.r / 255.0, kBackground.g / 255.0, kBackground.b / 255.0);
   viewer.setShowFPS(false);
-  add_parts(viewer, a, picture);
+  add_parts(viewer, a, picture, colours);
   Eigen::Vector3d centre;
   double radius;
   extent(a, picture, centre, radius);
   int id = 0;
   for (const Arrow& r : picture.arrows) add_arrow(viewer, r, radius, id);
   add_lines_and_markers(viewer, picture, id);
-  add_text(viewer, a, picture, options, id);
+  add_text(viewer, a, picture, colours, options, id);
   aim_camera(viewer, picture, options, centre, radius);
   viewer.spinOnce(1, true);
   viewer.saveScreenshot(png.string());
-  BP_CHECK(std::filesystem::exists(png) && std::filesystem::file_size(png) > 0, internal,
-           "VTK wrote no picture to " << png.string());
 }
 
+const detail::RenderModule table{
+    [](const Assembly& a, const Picture& picture, const Colours& colours, const std::filesystem::path& png,
+       const RenderOptions& options) { return detail::guarded([&] { draw(a, picture, colours, png, options); }); }};
+
+}  // namespace
+
 }  // namespace blockplan
+
+BLOCKPLAN_MODULE(render, blockplan::table)
