@@ -54,14 +54,18 @@ class BlindEngine : public GeometryEngine {
   const GeometryEngine& inner_;
 };
 
+/// A 10 mm cube on a plate, under a block 20 mm above it.
+Assembly cube_under_block() {
+  return make_assembly("gap", Units::mm,
+                       {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
+                        {"cube", make_box({0, 0, 0}, {10, 10, 10})},
+                        {"block", make_box({-5, -5, 30}, {15, 15, 40})}});
+}
+
 }  // namespace
 
 TEST_CASE("a gap of g: blocked after g + ε, by either kind of ray; sideways and upward free") {
-  // a 10 mm cube under a block 20 mm above it, on a plate
-  const Assembly a = make_assembly("gap", Units::mm,
-                                   {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
-                                    {"cube", make_box({0, 0, 0}, {10, 10, 10})},
-                                    {"block", make_box({-5, -5, 30}, {15, 15, 40})}});
+  const Assembly a = cube_under_block();
   const double eps = 0.05;
   const SampledSweepResult up = sweep(a, {1}, {0, 0, 1}, eps);
   CHECK_FALSE(up.free);
@@ -183,10 +187,7 @@ TEST_CASE("the sampled sweep agrees with the exact engine on every fixture and p
 TEST_CASE(
     "verify reports a step an engine let through: the sampled sweep sees the block, the penetration sweep measures "
     "it") {
-  const Assembly a = make_assembly("gap", Units::mm,
-                                   {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
-                                    {"cube", make_box({0, 0, 0}, {10, 10, 10})},
-                                    {"block", make_box({-5, -5, 30}, {15, 15, 40})}});
+  const Assembly a = cube_under_block();
   const LiaisonGraph graph = find_contacts(a);
   const auto exact = make_exact_engine(a);
   const BlindEngine blind(*exact);
@@ -282,10 +283,7 @@ TEST_CASE("a wall thinner than 2ε fools the sampled sweep; the penetration swee
 }
 
 TEST_CASE("the penetration sweep: a gap of g is blocked after g + ε, a fit deepened by less than ε is free") {
-  const Assembly a = make_assembly("gap", Units::mm,
-                                   {{"plate", make_box({-20, -20, -5}, {40, 40, 0})},
-                                    {"cube", make_box({0, 0, 0}, {10, 10, 10})},
-                                    {"block", make_box({-5, -5, 30}, {15, 15, 40})}});
+  const Assembly a = cube_under_block();
   const double eps = 0.05;
   PenetrationRequest q;
   q.moving = {1};
