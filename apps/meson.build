@@ -32,9 +32,13 @@ viewer_page_cpp = custom_target('viewer-page',
   command : [find_program('python3'), files('viewer/embed.py'), '@INPUT@', '@OUTPUT@'])
 cli_sources += viewer_page_cpp
 
+# Instrumented (scripts/sanitize), the CLI's own code is built at -O0: it compiles 2.4 times
+# faster than at the engine's -O1 (22 s against 9 s a unity chunk), and the work it asks for runs
+# in the engine, which stays at -O1.
+glue_args = get_option('b_sanitize') == 'none' ? [] : ['-O0']
 blockplan_exe = executable('blockplan', cli_sources,
   dependencies : [blockplan_dep, cli11_dep, json_dep],
-  cpp_args : ['-DBLOCKPLAN_VERSION="' + meson.project_version() + '"'],
+  cpp_args : ['-DBLOCKPLAN_VERSION="' + meson.project_version() + '"'] + glue_args,
   install : true)
 
 executable('blockplan-cases', 'cases.cpp', dependencies : [blockplan_dep, cli11_dep])

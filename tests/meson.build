@@ -40,7 +40,8 @@ foreach name, stages : test_groups
     link_with : test_main,
     cpp_args : test_env,
     # the tests' own code is glue around the engine (optimised in its library): -O1 compiles it a
-    # quarter faster than -O2, and the suite runs as fast
+    # quarter faster than -O2, and the suite runs as fast (at -O0 instrumented, the sanitized
+    # tests took 370 s instead of 217: the engine's inline code they compile runs slow)
     override_options : ['optimization=1'])}
 endforeach
 # Instrumented, the cases marked test::native_only (tests/support.hpp) took 86 of the sanitized
