@@ -446,7 +446,7 @@ TEST_CASE(
     CHECK(e.category() == ErrorCategory::internal);
     // the build tree's engine folder, where meson puts the modules
     const fs::path built = fs::path(BLOCKPLAN_EXE).parent_path().parent_path() / "engine";
-    CHECK(e.message().find(built.string() + ", ") != std::string::npos);
+    CHECK(e.message().find("(looked in " + built.string() + ")") != std::string::npos);
   }
   // a file of that name that is no shared object: dlopen's complaint, naming the file
   const auto dir = test::scratch("modules");

@@ -3,7 +3,8 @@
 module_lib = static_library('blockplan_module',
   'module.cpp',
   include_directories : inc,
-  cpp_args : ['-DBLOCKPLAN_BUILD_MODULE_DIR="' + meson.project_build_root() / 'engine' + '"',
+  cpp_args : ['-DBLOCKPLAN_BUILD_ROOT="' + meson.project_build_root() + '"',
+              '-DBLOCKPLAN_BUILD_MODULE_DIR="' + meson.project_build_root() / 'engine' + '"',
               '-DBLOCKPLAN_INSTALL_MODULE_DIR="' + get_option('prefix') / get_option('libdir') / 'blockplan' + '"'],
   dependencies : dependency('dl'),
   pic : true)

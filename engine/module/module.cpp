@@ -13,12 +13,17 @@ namespace blockplan::detail {
 namespace fs = std::filesystem;
 namespace {
 
-/// Where modules are looked for, in order (see module_table).
+/// Where modules are looked for, in order (see module_table): the build tree's folder only for an
+/// executable the build tree holds, so that an installed blockplan never loads the modules of a
+/// newer build (their tables may differ); both where the executable's path is unknown.
 std::vector<fs::path> module_dirs() {
   std::vector<fs::path> dirs;
   if (const char* dir = std::getenv("BLOCKPLAN_MODULE_DIR"); dir && *dir) dirs.emplace_back(dir);
-  dirs.emplace_back(BLOCKPLAN_BUILD_MODULE_DIR);
-  dirs.emplace_back(BLOCKPLAN_INSTALL_MODULE_DIR);
+  std::error_code ec;
+  const std::string exe = fs::read_symlink("/proc/self/exe", ec).string();
+  const bool built_here = exe.rfind(std::string(BLOCKPLAN_BUILD_ROOT) + "/", 0) == 0;
+  if (ec || built_here) dirs.emplace_back(BLOCKPLAN_BUILD_MODULE_DIR);
+  if (ec || !built_here) dirs.emplace_back(BLOCKPLAN_INSTALL_MODULE_DIR);
   return dirs;
 }
 

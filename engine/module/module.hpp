@@ -47,10 +47,10 @@ ModuleFault guarded(F&& f) noexcept {
 void rethrow(const ModuleFault& fault);
 
 /// The function table of module `name` ("step", "mesh-writer", "render"), loading the module on
-/// first use: from $BLOCKPLAN_MODULE_DIR when set, else the build tree it was built in, else the
-/// installed library folder (<libdir>/blockplan). Throws Error(internal) naming where it looked when
-/// the module is missing or does not load. Loaded modules stay loaded: a process's libraries are
-/// the process's, like the ones linked at start.
+/// first use: from $BLOCKPLAN_MODULE_DIR when set, else the build tree's for an executable in the
+/// build tree, else the installed library folder (<libdir>/blockplan). Throws Error(internal)
+/// naming where it looked when the module is missing or does not load. Loaded modules stay
+/// loaded: a process's libraries are the process's, like the ones linked at start.
 const void* module_table(const std::string& name);
 
 /// module_table(name) as the stage's table type.
