@@ -404,13 +404,18 @@ Assembly brick_kinds() {
   return make_assembly("bricks", Units::mm, parts);
 }
 
+/// brick_kinds() voxelised at 0.5 mm, the edge its bricks are laid out for.
+VoxelScene voxelize_bricks(const Assembly& a) {
+  VoxelOptions o;
+  o.resolution = 0.5;
+  return voxelize(a, o);
+}
+
 TEST_CASE(
     "bricks of one part alone hold no labels, of up to four are packed, busier ones held whole; all answer as the "
     "octree does") {
   const Assembly a = brick_kinds();
-  VoxelOptions o;
-  o.resolution = 0.5;
-  const VoxelScene s = voxelize(a, o);
+  const VoxelScene s = voxelize_bricks(a);
   const LabelGrid& grid = s.data().grid;
   CHECK(grid.packed_bricks() > 0);
   CHECK(grid.uniform_bricks() > 0);
@@ -461,9 +466,7 @@ TEST_CASE(
 
 TEST_CASE("a grid's runs along each axis are its voxels, part by part, joined across bricks of every kind") {
   const Assembly a = brick_kinds();
-  VoxelOptions o;
-  o.resolution = 0.5;
-  const VoxelScene s = voxelize(a, o);
+  const VoxelScene s = voxelize_bricks(a);
   const LabelGrid& grid = s.data().grid;
   REQUIRE(grid.uniform_bricks() > 0);
   const int extent[3] = {grid.bricks(0) * LabelGrid::kBrick, grid.bricks(1) * LabelGrid::kBrick,
