@@ -103,7 +103,8 @@ struct LayerBench {
   std::unique_ptr<GeometryEngine> engine = make_exact_engine(assembly);
   PlanOptions options;
   FreedomMemo freedoms;
-  detail::RemovalCache cache{assembly, graph, *engine, options.removal, detail::RemovalMemory{}, freedoms};
+  PoseMemo poses{assembly};
+  detail::RemovalCache cache{assembly, graph, *engine, options.removal, detail::RemovalMemory{}, freedoms, poses};
   std::map<std::vector<std::size_t>, double> taus;
   double tau_value = 0;
   detail::LayerContext ctx() {

@@ -11,6 +11,7 @@
 #include "blockplan/assembly.hpp"
 #include "blockplan/cases.hpp"
 #include "blockplan/pipeline.hpp"
+#include "blockplan/pose_memo.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/stability.hpp"
@@ -583,19 +584,23 @@ TEST_CASE("a sweep asked again is answered as before, and only the same sweep") 
       CHECK(answers.given_again() == (voxels ? settled_again : 3 * asked));
       if (voxels) confirmations += settled_again;
     }
-    // not the same sweep: another tolerance, one obstacle fewer, another distance
+    // not the same sweep: another tolerance, another direction, another distance, one obstacle more
     SweepMemo answers(1 << 20);
     const auto memo = make_remembering_engine(*exact.engine, answers);
-    const SweepRequest q = part_alone_along(a, 0, Vector3d::UnitZ());
+    SweepRequest q = part_alone_along(a, 0, Vector3d::UnitZ());
+    q.obstacle[1] = 0;
     (void)memo->sweep(q);
     SweepRequest other = q;
     other.tolerance = 1e-3;
     (void)memo->sweep(other);
     other = q;
-    other.obstacle[1] = 0;
+    other.direction = Vector3d(0, std::nextafter(0.0, 1.0), 1);
     (void)memo->sweep(other);
     other = q;
     other.distance = std::nextafter(q.distance, 0.0);
+    (void)memo->sweep(other);
+    other = q;
+    other.obstacle[1] = 1;
     (void)memo->sweep(other);
     CHECK(answers.given_again() == 0);
     // `touching` changes no answer
@@ -608,7 +613,7 @@ TEST_CASE("a sweep asked again is answered as before, and only the same sweep") 
   // full, it keeps what it has and sweeps the rest
   const Assembly a = assembly_of(fixtures::lip_over_block());
   const EngineSetup exact = make_engine(a, EngineKind::exact, {});
-  SweepMemo answers(200);  // room for one key
+  SweepMemo answers(200);  // room for one sweep
   const auto memo = make_remembering_engine(*exact.engine, answers);
   const SweepRequest up = part_alone_along(a, 0, Vector3d::UnitZ()), down = part_alone_along(a, 0, -Vector3d::UnitZ());
   for (int k = 0; k < 2; ++k) {
@@ -616,6 +621,81 @@ TEST_CASE("a sweep asked again is answered as before, and only the same sweep") 
     CHECK(memo->sweep(down).part == exact.engine->sweep(down).part);
   }
   CHECK(answers.given_again() == 1);
+}
+
+TEST_CASE("a sweep among fewer obstacles is answered as a new sweep would be") {
+  // every part swept along several directions among every other part, then among random subsets of
+  // them: each answer the memory gives is the exact engine's, bit for bit
+  std::vector<Vector3d> directions;
+  for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
+  directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
+  directions.push_back(Vector3d(-0.3, 1, -0.7).normalized());
+  std::mt19937 random(7);
+  std::size_t answered = 0, hits_answered = 0, asked = 0;
+  for (const Case& c : {products::motor_driver(), products::module_box(), fixtures::lip_over_block()}) {
+    const Assembly a = assembly_of(c);
+    const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+    SweepMemo answers(1 << 22);
+    const auto memo = make_remembering_engine(*exact.engine, answers);
+    for (std::size_t p = 0; p < a.parts.size(); ++p)
+      for (const Vector3d& u : directions) {
+        const SweepRequest all = part_alone_along(a, p, u);
+        (void)memo->sweep(all);
+        for (int trial = 0; trial < 6; ++trial) {
+          SweepRequest q = all;
+          for (std::size_t j = 0; j < a.parts.size(); ++j)
+            if (j != p && random() % 3 == 0) q.obstacle[j] = 0;
+          const std::size_t before = answers.given_again();
+          const SweepHit got = memo->sweep(q);
+          const SweepHit expected = exact.engine->sweep(q);
+          CAPTURE(c.name);
+          CAPTURE(p);
+          CAPTURE(u.transpose());
+          CAPTURE(trial);
+          CHECK(got.part == expected.part);
+          CHECK(got.distance == expected.distance);
+          ++asked;
+          if (answers.given_again() > before) ++answered, hits_answered += !got.free();
+        }
+      }
+  }
+  // most are answered from memory, blocked ones among them (the obstacle met first still there)
+  CHECK(answered > asked / 2);
+  CHECK(hits_answered > 0);
+}
+
+TEST_CASE("a run's remembered resting poses are those found from every vertex") {
+  // built from the parts' own hull corners, for sets of real parts (curved, so most vertices are
+  // not corners) and of boxes (whose faces hold other boxes' corners); asked twice, the second from
+  // memory
+  const Assembly pump = load_assembly(test::real_cad("pump"));
+  const Assembly bricks = assembly_of(products::module_box());
+  std::mt19937 random(11);
+  for (const Assembly* a : {&pump, &bricks}) {
+    PoseMemo memo(*a);
+    const double tol = default_contact_tolerance(*a);
+    std::size_t compared = 0;
+    for (int trial = 0; trial < 24; ++trial) {
+      std::vector<std::size_t> parts;
+      for (std::size_t p = 0; p < a->parts.size(); ++p)
+        if (trial == 0 || random() % 3 == 0) parts.push_back(p);
+      if (parts.empty()) continue;
+      const std::vector<RestingPose> expected = resting_poses(*a, parts, tol);
+      for (int round = 0; round < 2; ++round) {
+        const std::vector<RestingPose> got = resting_poses(*a, parts, tol, &memo);
+        CAPTURE(a->name);
+        CAPTURE(trial);
+        REQUIRE(got.size() == expected.size());
+        for (std::size_t k = 0; k < got.size(); ++k) {
+          CHECK((got[k].gravity - expected[k].gravity).norm() < 1e-12);
+          CHECK(got[k].support.margin == doctest::Approx(expected[k].support.margin).epsilon(1e-9));
+          ++compared;
+        }
+      }
+    }
+    CHECK(compared > 0);
+    CHECK(memo.answered() == memo.asked() / 2);
+  }
 }
 
 TEST_CASE("resting poses do not depend on how the hull's flat faces were triangulated") {

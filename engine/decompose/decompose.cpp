@@ -8,6 +8,7 @@
 #include "blockplan/baselines.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/part_set.hpp"
+#include "blockplan/pose_memo.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/text.hpp"
 #include "elapsed.hpp"
@@ -50,9 +51,9 @@ bool stands(const Assembly& a, const LiaisonGraph& graph, const std::vector<std:
 /// The pose a set is put down in after its removal: as it is if it stands so, else the stable
 /// resting pose that turns it least.
 Eigen::Vector3d rest_pose(const Assembly& a, const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
-                          const Eigen::Vector3d& gravity, double tol, StabilityRule rule) {
+                          const Eigen::Vector3d& gravity, double tol, StabilityRule rule, PoseMemo& memo) {
   if (stands(a, graph, parts, gravity, tol, rule)) return gravity;
-  const std::vector<RestingPose> poses = resting_poses(a, parts, tol);
+  const std::vector<RestingPose> poses = resting_poses(a, parts, tol, &memo);
   const RestingPose* best = nullptr;
   for (const RestingPose& p : poses)
     if (!best || p.gravity.dot(gravity) > best->gravity.dot(gravity) + 1e-12) best = &p;
@@ -98,7 +99,7 @@ class Planner : private detail::SplitSource {
         engine_(e),
         o_(effective_options(o)),
         tol_(removal_tolerance(o_.removal, g, a)),
-        cache_(a, g, e, o_.removal, {o_.reuse_verdicts, o_.objective == PlanObjective::makespan}, freedoms_,
+        cache_(a, g, e, o_.removal, {o_.reuse_verdicts, o_.objective == PlanObjective::makespan}, freedoms_, poses_,
                [this](std::size_t checks, int node) {
                  if (o_.progress)
                    report(node_text(node) + ": validation, " + std::to_string(checks) + " checks so far");
@@ -128,7 +129,7 @@ class Planner : private detail::SplitSource {
     plan_.resolution = engine_.resolution();
     TreeNode root;
     for (std::size_t p = 0; p < a_.parts.size(); ++p) root.parts.push_back(p);
-    root.gravity = rest_pose(a_, graph_, root.parts, a_.gravity, tol_, o_.removal.stability);
+    root.gravity = rest_pose(a_, graph_, root.parts, a_.gravity, tol_, o_.removal.stability, poses_);
     plan_.nodes.push_back(root);
     if (o_.removal.check_stability && o_.removal.stability == StabilityRule::given) warn_unsupported(root);
     std::deque<int> queue;
@@ -262,7 +263,8 @@ class Planner : private detail::SplitSource {
                                 tol_,
                                 cache_,
                                 [dig](const std::vector<std::size_t>& S) { return dig ? dig->tau(S) : 0.0; },
-                                std::move(explain)};
+                                std::move(explain),
+                                &poses_};
   }
 
   /// Splits node `id` into its precedence layer and remainder; returns the new children.
@@ -340,7 +342,8 @@ class Planner : private detail::SplitSource {
     for (const detail::LayerRemoval& removal : layer.removals) {
       std::vector<std::size_t> parts = removal.moving;
       std::sort(parts.begin(), parts.end());
-      const Eigen::Vector3d pose = rest_pose(a_, graph_, parts, removal.removal.gravity, tol_, o_.removal.stability);
+      const Eigen::Vector3d pose =
+          rest_pose(a_, graph_, parts, removal.removal.gravity, tol_, o_.removal.stability, poses_);
       out.push_back(node(std::move(parts), pose));
     }
     out.push_back(node(layer.rest, layer.gravity));
@@ -446,8 +449,9 @@ class Planner : private detail::SplitSource {
   const GeometryEngine& engine_;
   const PlanOptions o_;  ///< effective_options
   double tol_;
-  FreedomMemo freedoms_;                                ///< cones remembered for the DIGs and the checks
-  detail::RemovalCache cache_;                          ///< verdicts remembered across nodes
+  FreedomMemo freedoms_;        ///< cones remembered for the DIGs and the checks
+  mutable PoseMemo poses_{a_};  ///< resting poses remembered for the layers, checks and children (a cache: mutable)
+  detail::RemovalCache cache_;  ///< verdicts remembered across nodes
   detail::FallbackStages fallbacks_{o_};                ///< the layer's stages after the candidates
   Plan plan_;                                           ///< what the planner builds
   detail::NodeDigs digs_;                               ///< every node's DIG, shared where the rows are the same

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "blockplan/part_set.hpp"
+#include "blockplan/pose_memo.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/text.hpp"
 
@@ -72,7 +73,7 @@ std::vector<std::size_t> by_rising(const std::vector<std::size_t>& parts, const 
 /// The stable resting poses of `parts` other than `g`, the smallest turn from it first.
 std::vector<Eigen::Vector3d> other_poses(const LayerContext& ctx, const std::vector<std::size_t>& parts,
                                          const Eigen::Vector3d& g) {
-  std::vector<RestingPose> poses = resting_poses(ctx.assembly, parts, ctx.tolerance);
+  std::vector<RestingPose> poses = resting_poses(ctx.assembly, parts, ctx.tolerance, ctx.poses);
   std::stable_sort(poses.begin(), poses.end(),
                    [&](const RestingPose& x, const RestingPose& y) { return x.gravity.dot(g) > y.gravity.dot(g); });
   std::vector<Eigen::Vector3d> out;
@@ -237,7 +238,7 @@ Layer turned_layer(LayerContext& ctx, const NodeState& node, const std::vector<s
 Layer held_part_layer(LayerContext& ctx, const NodeState& node, Layer layer) {
   const Eigen::Vector3d g = layer.gravity;
   std::vector<Eigen::Vector3d> poses{g};
-  for (const RestingPose& pose : resting_poses(ctx.assembly, node.parts, ctx.tolerance))
+  for (const RestingPose& pose : resting_poses(ctx.assembly, node.parts, ctx.tolerance, ctx.poses))
     if ((pose.gravity - g).norm() > 1e-9) poses.push_back(pose.gravity);
   // the part to hold: the base first (what the rest is joined onto), then the others, the freest
   // rest first (equal τ in part order)

@@ -60,6 +60,7 @@ struct LayerContext {
   RemovalCache& cache;
   std::function<double(const std::vector<std::size_t>&)> tau;  ///< τ_S within the node; 0 without a DIG
   std::function<void(const std::string&)> explain;             ///< null: silent
+  PoseMemo* poses = nullptr;                                   ///< the run's resting poses; null: found each time
 };
 
 /// The layer before anything leaves: the whole node, in its pose.

@@ -12,6 +12,7 @@ Removal RemovalCache::run(const RemovalQuery& q) {
   RemovalOptions options = options_;
   options.hold_lone_part = q.hold_lone_part;
   options.freedoms = &freedoms_;
+  options.poses = &poses_;
   if (q.directions >= 0) options.directions = q.directions;
   if (before_check_) before_check_(checks_, q.node);
   ++checks_;

@@ -15,6 +15,7 @@
 
 #include "blockplan/freedom_memo.hpp"
 #include "blockplan/geometry_engine.hpp"
+#include "blockplan/pose_memo.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/sweep_memo.hpp"
 
@@ -43,16 +44,17 @@ struct RemovalMemory {
 
 class RemovalCache {
  public:
-  /// `freedoms`: the run's remembered cones; `before_check`: called with the checks run so far and
-  /// the asking node before each new one (progress).
+  /// `freedoms`, `poses`: the run's remembered cones and resting poses; `before_check`: called with
+  /// the checks run so far and the asking node before each new one (progress).
   RemovalCache(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
-               const RemovalOptions& options, RemovalMemory memory, FreedomMemo& freedoms,
+               const RemovalOptions& options, RemovalMemory memory, FreedomMemo& freedoms, PoseMemo& poses,
                std::function<void(std::size_t, int)> before_check = {})
       : assembly_(assembly),
         graph_(graph),
         engine_(make_remembering_engine(engine, sweeps_)),
         options_(options),
         freedoms_(freedoms),
+        poses_(poses),
         memory_(memory),
         before_check_(std::move(before_check)) {}
 
@@ -82,6 +84,7 @@ class RemovalCache {
   std::unique_ptr<GeometryEngine> engine_;
   const RemovalOptions& options_;
   FreedomMemo& freedoms_;
+  PoseMemo& poses_;
   const RemovalMemory memory_;
   std::function<void(std::size_t, int)> before_check_;
   std::map<std::vector<std::size_t>, Removal> stuck_;  ///< by set: its last verdict, if locked or blocked

@@ -1,8 +1,7 @@
-// An engine that answers a sweep asked before from its answer. The planner checks a set against
-// many references, and where their boxes leave the same obstacles in the set's way the sweeps are
-// the same, bit for bit: pump-threaded's bolts were each swept out of their threaded holes twice.
-#include <cstdint>
-#include <cstring>
+// An engine that answers a sweep from an earlier answer to the same sweep among as many obstacles
+// or more (SweepMemo says when that settles it). The planner checks a set against many references:
+// the reference shrinks as the layer's other sets leave, and the makespan search checks the same
+// set in sibling layers.
 #include <optional>
 
 #include "blockplan/geometry_engine.hpp"
@@ -10,25 +9,6 @@
 
 namespace blockplan {
 namespace {
-
-/// The request as words: the moving parts, a separator, the obstacles flagged, then the bits of
-/// the direction, distance and tolerance. `touching` is left out: it only tells the confirmed
-/// engine where its voxels are not to be trusted, not what the answer is.
-std::vector<std::uint64_t> key_of(const SweepRequest& request) {
-  std::vector<std::uint64_t> key;
-  key.reserve(request.moving.size() + 8);
-  for (std::size_t s : request.moving) key.push_back(s);
-  key.push_back(~std::uint64_t{0});
-  for (std::size_t j = 0; j < request.obstacle.size(); ++j)
-    if (request.obstacle[j]) key.push_back(j);
-  for (double x :
-       {request.direction.x(), request.direction.y(), request.direction.z(), request.distance, request.tolerance}) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    key.push_back(bits);
-  }
-  return key;
-}
 
 class RememberingEngine final : public GeometryEngine {
  public:
@@ -42,10 +22,9 @@ class RememberingEngine final : public GeometryEngine {
   }
   SweepHit sweep(const SweepRequest& request) const override {
     if (inner_.kind() == EngineKind::voxel) return inner_.sweep(request);
-    const std::vector<std::uint64_t> key = key_of(request);
-    if (const auto known = memo_.find(key)) return *known;
+    if (const auto known = memo_.find(request)) return *known;
     const SweepHit hit = inner_.sweep(request);
-    memo_.keep(key, hit);
+    memo_.keep(request, hit);
     return hit;
   }
   /// A sweep answered before is settled at once; a first look the inner engine settles is kept.
@@ -54,17 +33,15 @@ class RememberingEngine final : public GeometryEngine {
   /// remembering is its exact confirmations, which come through settle().
   Look first_look(const SweepRequest& request) const override {
     if (inner_.kind() == EngineKind::voxel) return inner_.first_look(request);
-    const std::vector<std::uint64_t> key = key_of(request);
-    if (const auto known = memo_.find(key)) return {*known, true};
+    if (const auto known = memo_.find(request)) return {*known, true};
     const Look look = inner_.first_look(request);
-    if (look.settled) memo_.keep(key, look.hit);
+    if (look.settled) memo_.keep(request, look.hit);
     return look;
   }
   SweepHit settle(const SweepRequest& request, const SweepHit& first) const override {
-    const std::vector<std::uint64_t> key = key_of(request);
-    if (const auto known = memo_.find(key)) return *known;
+    if (const auto known = memo_.find(request)) return *known;
     const SweepHit hit = inner_.settle(request, first);
-    memo_.keep(key, hit);
+    memo_.keep(request, hit);
     return hit;
   }
   SweepHit sweep_within(const SweepRequest& request, double within) const override {

@@ -1,20 +1,80 @@
 #include "blockplan/sweep_memo.hpp"
 
-namespace blockplan {
+#include <algorithm>
+#include <cstring>
 
-std::optional<SweepHit> SweepMemo::find(const std::vector<std::uint64_t>& key) {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  const auto it = answers_.find(key);
-  if (it == answers_.end()) return std::nullopt;
-  given_again_.fetch_add(1, std::memory_order_relaxed);
-  return it->second;
+namespace blockplan {
+namespace {
+
+/// The sweep as words: the moving parts, a separator, then the bits of the direction, distance and
+/// tolerance. `touching` is left out: it only tells the confirmed engine where its voxels are not
+/// to be trusted, not what the answer is.
+std::vector<std::uint64_t> sweep_key(const SweepRequest& request) {
+  std::vector<std::uint64_t> key(request.moving.begin(), request.moving.end());
+  key.push_back(~std::uint64_t{0});
+  for (double x :
+       {request.direction.x(), request.direction.y(), request.direction.z(), request.distance, request.tolerance}) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    key.push_back(bits);
+  }
+  return key;
 }
 
-void SweepMemo::keep(const std::vector<std::uint64_t>& key, const SweepHit& hit) {
-  const std::size_t bytes = key.size() * sizeof(std::uint64_t) + kEntryBytes;
+std::vector<std::uint32_t> obstacles_of(const SweepRequest& request) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t j = 0; j < request.obstacle.size(); ++j)
+    if (request.obstacle[j]) out.push_back(static_cast<std::uint32_t>(j));
+  return out;
+}
+
+/// What `known` says of the same sweep among `obstacles` (a subset of its own), if anything (see
+/// SweepMemo).
+std::optional<SweepHit> implied(const std::vector<std::uint32_t>& obstacles, const SweepHit& known) {
+  if (known.free() || std::binary_search(obstacles.begin(), obstacles.end(), static_cast<std::uint32_t>(known.part)))
+    return known;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<SweepHit> SweepMemo::find(const SweepRequest& request) {
+  const std::vector<std::uint64_t> key = sweep_key(request);
+  const std::vector<std::uint32_t> obstacles = obstacles_of(request);
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (held_ + bytes > capacity_) return;
-  if (answers_.emplace(key, hit).second) held_ += bytes;
+  const auto it = sweeps_.find(key);
+  if (it == sweeps_.end()) return std::nullopt;
+  for (const Answer& a : it->second.kept) {
+    if (!std::includes(a.obstacles.begin(), a.obstacles.end(), obstacles.begin(), obstacles.end())) continue;
+    if (const std::optional<SweepHit> hit = implied(obstacles, a.hit)) {
+      given_again_.fetch_add(1, std::memory_order_relaxed);
+      return hit;
+    }
+  }
+  return std::nullopt;
+}
+
+void SweepMemo::keep(const SweepRequest& request, const SweepHit& hit) {
+  std::vector<std::uint64_t> key = sweep_key(request);
+  Answer answer{obstacles_of(request), hit};
+  const std::size_t bytes = (key.size() + answer.obstacles.size() / 2) * sizeof(std::uint64_t) + kEntryBytes;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  auto it = sweeps_.find(key);
+  if (it == sweeps_.end()) {
+    if (held_ + bytes > capacity_) return;
+    held_ += bytes;
+    it = sweeps_.emplace(std::move(key), Answers{}).first;
+  } else if (it->second.kept.size() < kAnswersPerSweep) {
+    if (held_ + bytes > capacity_) return;
+    held_ += bytes;
+  } else {
+    // full: the oldest answer gives way (its bytes, about the same, counted once)
+    Answers& answers = it->second;
+    answers.kept[answers.next] = std::move(answer);
+    answers.next = (answers.next + 1) % kAnswersPerSweep;
+    return;
+  }
+  it->second.kept.push_back(std::move(answer));
 }
 
 std::size_t SweepMemo::given_again() const { return given_again_.load(std::memory_order_relaxed); }

@@ -1,7 +1,7 @@
 # removal: whether a set leaves along a straight line and what is left stands (stability: CGAL's
 # hulls, in a file of its own, compiled alone).
 stability_lib = static_library('blockplan_stability',
-  'stability.cpp',
+  'stability.cpp', 'pose_memo.cpp',
   include_directories : inc,
   dependencies : [eigen_dep, cgal_dep],
   pic : true)

@@ -11,6 +11,7 @@
 
 #include "blockplan/error.hpp"
 #include "blockplan/freedom_memo.hpp"
+#include "blockplan/pose_memo.hpp"
 #include "blockplan/stability.hpp"
 #include "blockplan/text.hpp"
 
@@ -396,7 +397,7 @@ class RemovalCheck {
       floor_only = true;
       turned[c - candidates_.data()] = 1;
       if (!options_.reorient) break;
-      if (!poses_known) poses = resting_poses(assembly_, W_, tol_), poses_known = true;
+      if (!poses_known) poses = resting_poses(assembly_, W_, tol_, options_.poses), poses_known = true;
       for (const RestingPose* p : most_nearly_up(poses, c->u)) {
         const double floor_p = floor_height(assembly_, W_, p->gravity);
         if (!floor_free(c->u, c->distance, p->gravity, floor_p, floor_height(assembly_, S_, p->gravity))) continue;

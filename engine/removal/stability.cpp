@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "blockplan/stability.hpp"
+#include "hull_poses.hpp"
 
 namespace blockplan {
 namespace {
@@ -400,23 +401,46 @@ std::optional<RestingPose> pose_on(const HullMesh& hull, const std::vector<HullM
 
 }  // namespace
 
-std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,
-                                       double tolerance) {
-  std::vector<Point3> points;
-  for (std::size_t p : parts) {
-    const Vertices& v = assembly.parts[p].mesh.vertices;
-    for (Eigen::Index i = 0; i < v.rows(); ++i) points.emplace_back(v(i, 0), v(i, 1), v(i, 2));
-  }
+std::vector<Eigen::Vector3d> detail::hull_corners(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<Point3> in;
+  in.reserve(points.size());
+  for (const Eigen::Vector3d& p : points) in.emplace_back(p.x(), p.y(), p.z());
+  HullMesh hull;
+  if (!solid_hull(in, hull)) return points;  // flat: every point may count in a union's hull
+  std::vector<Eigen::Vector3d> out;
+  for (auto v : hull.vertices()) out.push_back(to_eigen(hull.point(v)));
+  // in a fixed order, whatever order CGAL's containers hold them in
+  std::sort(out.begin(), out.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  });
+  return out;
+}
+
+std::vector<RestingPose> detail::resting_poses_of(const std::vector<Eigen::Vector3d>& points,
+                                                  const Eigen::Vector3d& centre_of_mass, double tolerance) {
+  std::vector<Point3> in;
+  in.reserve(points.size());
+  for (const Eigen::Vector3d& p : points) in.emplace_back(p.x(), p.y(), p.z());
   std::vector<RestingPose> poses;
   HullMesh hull;
-  if (!solid_hull(points, hull)) return poses;  // flat: no solid to rest
-  const Eigen::Vector3d com = centre_of_mass(assembly, parts);
+  if (!solid_hull(in, hull)) return poses;  // flat: no solid to rest
   for (const auto& face : HullFaces(hull).faces())
-    if (std::optional<RestingPose> pose = pose_on(hull, face, com, tolerance)) poses.push_back(std::move(*pose));
+    if (std::optional<RestingPose> pose = pose_on(hull, face, centre_of_mass, tolerance))
+      poses.push_back(std::move(*pose));
   std::sort(poses.begin(), poses.end(), [](const RestingPose& a, const RestingPose& b) {
     return std::lexicographical_compare(a.gravity.data(), a.gravity.data() + 3, b.gravity.data(), b.gravity.data() + 3);
   });
   return poses;
+}
+
+std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,
+                                       double tolerance) {
+  std::vector<Eigen::Vector3d> points;
+  for (std::size_t p : parts) {
+    const Vertices& v = assembly.parts[p].mesh.vertices;
+    for (Eigen::Index i = 0; i < v.rows(); ++i) points.emplace_back(v(i, 0), v(i, 1), v(i, 2));
+  }
+  return detail::resting_poses_of(points, centre_of_mass(assembly, parts), tolerance);
 }
 
 }  // namespace blockplan

@@ -21,6 +21,10 @@
 #include "blockplan/name_table.hpp"
 
 namespace blockplan {
+class PoseMemo;  // pose_memo.hpp: a run's remembered resting poses
+}
+
+namespace blockplan {
 
 /// What a removal may do to the pieces left behind.
 enum class StabilityRule {
@@ -53,6 +57,8 @@ struct RemovalOptions {
   double tolerance = 0;
   /// The run's remembered cones (shared with its DIGs); none: each check classifies its own.
   FreedomMemo* freedoms = nullptr;
+  /// The run's remembered resting poses; none: each turn finds its own.
+  PoseMemo* poses = nullptr;
 };
 
 struct RemovalRequest {

@@ -1,6 +1,7 @@
-// What one planner run remembers of its exact sweeps, so that a sweep asked again is answered from
-// its first answer (make_remembering_engine, geometry_engine.hpp, consults it). An object of the
-// run, passed to the engine that uses it, not state hidden in the engine.
+// What one planner run remembers of its exact sweeps, so that a sweep asked again, or asked with
+// fewer obstacles, is answered from an earlier answer (make_remembering_engine, geometry_engine.hpp,
+// consults it). An object of the run, passed to the engine that uses it, not state hidden in the
+// engine.
 #pragma once
 
 #include <atomic>
@@ -15,19 +16,31 @@
 
 namespace blockplan {
 
-/// The settled answers of exact sweeps, by request (the moving parts, the obstacles flagged, the
-/// direction, distance and tolerance, bit for bit; not `touching`, which changes no answer), in at
-/// most about `capacity_bytes` (a key is a word per part moving and per obstacle flagged). One
-/// planner run owns one and hands it to the engine that consults it (make_remembering_engine).
-/// Thread-safe.
+/// The settled answers of exact sweeps, by sweep (the moving parts, direction, distance and
+/// tolerance, bit for bit), each with the obstacles it was asked among, in at most about
+/// `capacity_bytes` (a word per part moving and per two obstacles). One planner run owns one and
+/// hands it to the engine that consults it (make_remembering_engine). Thread-safe.
+///
+/// An exact sweep's answer is the first contact over its obstacles, each obstacle's contact found
+/// on its own, so an answer settles the same sweep among fewer obstacles: free stays free, and a
+/// first contact with b stays that contact, at the same distance to the bit, while b is among the
+/// obstacles. The planner checks a set against a reference that shrinks as other sets leave, and
+/// the makespan search against sibling layers' references: such sweeps are settled so, exactly as
+/// a new sweep would settle them. (Not over another distance: the swept prisms are built over the
+/// sweep's length, and a contact found in a longer one differs in its last bits.)
 class SweepMemo {
  public:
   explicit SweepMemo(std::size_t capacity_bytes) : capacity_(capacity_bytes) {}
-  std::optional<SweepHit> find(const std::vector<std::uint64_t>& key);  ///< counted when found
-  void keep(const std::vector<std::uint64_t>& key, const SweepHit& hit);
+  std::optional<SweepHit> find(const SweepRequest& request);  ///< counted when found
+  void keep(const SweepRequest& request, const SweepHit& hit);
   std::size_t given_again() const;  ///< answers found
 
  private:
+  /// One answer: the obstacles (rising part indices) it was asked with.
+  struct Answer {
+    std::vector<std::uint32_t> obstacles;
+    SweepHit hit;
+  };
   struct KeyHash {
     std::size_t operator()(const std::vector<std::uint64_t>& key) const {
       std::uint64_t h = 0x9e3779b97f4a7c15ULL;
@@ -35,10 +48,17 @@ class SweepMemo {
       return static_cast<std::size_t>(h);
     }
   };
-  /// a map node, its key's vector and the bucket, beside the key's words
+  /// answers kept per sweep, the oldest replaced beyond (a set swept the same way against many
+  /// references keeps those most recently asked, which the next references resemble most)
+  static constexpr std::size_t kAnswersPerSweep = 8;
+  /// a map node, its vectors and the bucket, beside the words
   static constexpr std::size_t kEntryBytes = 96;
+  struct Answers {
+    std::vector<Answer> kept;
+    std::size_t next = 0;  ///< the one to replace when full
+  };
   std::mutex mutex_;
-  std::unordered_map<std::vector<std::uint64_t>, SweepHit, KeyHash> answers_;
+  std::unordered_map<std::vector<std::uint64_t>, Answers, KeyHash> sweeps_;
   std::size_t capacity_;  ///< bytes
   std::size_t held_ = 0;  ///< bytes, about
   std::atomic<std::size_t> given_again_{0};
