@@ -127,7 +127,8 @@ void add_plan_command(CLI::App& root, Commands& commands) {
       ->check(CLI::Range(1, 10000))
       ->each(given);
   app->add_option("--width", options->plan.makespan.width,
-                  "--objective makespan: candidate layers expanded per subassembly (default 4)")
+                  "--objective makespan: candidate layers expanded per subassembly and stage, beside the even "
+                  "splits (default 1, at least 4 in subassemblies of up to 16 parts; more: slower, sometimes shorter)")
       ->check(CLI::Range(1, 1000))
       ->each(given);
   app->add_flag("--exhaustive", options->plan.makespan.exhaustive,

@@ -35,7 +35,12 @@ NodeKey key_of(const NodeState& node) { return {node.parts, {node.gravity.x(), n
 MakespanSearch::MakespanSearch(SplitSource& source, const MakespanOptions& options, std::size_t parts,
                                std::function<void(const std::string&)> explain,
                                std::function<std::string(const std::vector<std::size_t>&)> names)
-    : source_(source), options_(options), explain_(std::move(explain)), names_(std::move(names)), budget_(8 * parts) {
+    : source_(source),
+      options_(options),
+      explain_(std::move(explain)),
+      names_(std::move(names)),
+      budget_(8 * parts),
+      parts_(parts) {
   BP_CHECK(options_.robots >= 1, usage, "the makespan objective needs at least one robot, not " << options_.robots);
   BP_CHECK(options_.width >= 1, usage, "the makespan search needs a width of at least 1, not " << options_.width);
 }
@@ -78,7 +83,9 @@ class MakespanSearch::NodeSearch {
         node_(node),
         bound_(std::max(makespan_lower_bound(node.parts.size(), search.options_.robots),
                         search.critical_path_bound(node.parts))),
-        width_(search.counts_.expanded >= search.budget_ ? 1 : search.options_.width) {}
+        width_(search.counts_.expanded >= search.budget_ ? 1
+               : node.parts.size() <= kWideUpTo          ? std::max(search.options_.width, kSmallNodeWidth)
+                                                         : search.options_.width) {}
 
   std::optional<Solved> run() {
     for (OptionStage stage : {OptionStage::even, OptionStage::methods}) {
@@ -93,8 +100,9 @@ class MakespanSearch::NodeSearch {
   }
 
  private:
-  /// Nothing can finish sooner than the best so far.
-  bool done() const { return best_ && best_->makespan <= bound_; }
+  /// Nothing can finish sooner than the best so far, or not by more than 2% (the methods' layers
+  /// of a node of many units do not beat an even split by one step, and cost most of the search).
+  bool done() const { return best_ && best_->makespan <= bound_ + bound_ / 50; }
   /// No option whose estimate is this can beat the best found.
   bool hopeless(int estimate) const { return best_ && std::max(bound_, estimate) >= best_->makespan; }
 
@@ -146,7 +154,12 @@ class MakespanSearch::NodeSearch {
         ++pruned_;  // nor can the rest (sorted by estimate)
         continue;
       }
-      if (expanded_here++ == width_) break;
+      // at the root the paper's own layer is expanded whatever its rank, so that the plan is not
+      // worse than the paper's first layer with the best found below it (its many sets rank it
+      // low: one join each)
+      const bool paper = r.option.source == "paper" && node_.parts.size() == search_.parts_;
+      if (!paper && expanded_here == width_) continue;
+      if (!paper) ++expanded_here;
       expand(r.option, r.children);
     }
   }

@@ -48,6 +48,10 @@ NodeKey key_of(const NodeState& node);
 /// exhaustive search tries), the most promising first, at most kSplitsValidated of them validated.
 constexpr std::size_t kSplitsUpTo = 8;
 constexpr int kSplitsValidated = 16;
+/// Nodes of up to kWideUpTo parts expand at least kSmallNodeWidth layers per stage: their checks
+/// are cheap, and a narrower search misses the optimum on small fixtures (six cubes on a plate).
+constexpr std::size_t kWideUpTo = 16;
+constexpr int kSmallNodeWidth = 4;
 
 struct SearchCounts {
   std::size_t nodes = 0;     ///< nodes solved
@@ -92,6 +96,7 @@ class MakespanSearch {
   std::map<Key, Solved> solved_;
   SearchCounts counts_;
   std::size_t budget_;
+  std::size_t parts_;  ///< the root's
   Layer leaf_;
 };
 

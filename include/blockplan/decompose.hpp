@@ -69,10 +69,16 @@ constexpr std::size_t kExhaustiveUpTo = 16;
 /// each option leads to, its nodes solved the same way, is scored by the line simulation on
 /// `robots` robots (makespan, then critical path). Options go best estimate first (the layer's
 /// joins plus the longest chain its children must have); one that cannot beat the best found, by
-/// that estimate or the node's lower bound (makespan_lower_bound), is not expanded.
+/// that estimate or the node's lower bound (makespan_lower_bound), is not expanded, and a node
+/// whose best is within 2% of its bound tries no more. At the root the paper's own layer is expanded
+/// whatever its estimate (its many sets rank it low), so that the plan is never worse than the
+/// paper's first layer with the best found below it.
 struct MakespanOptions {
   int robots = 3;  ///< the line the plan is for
-  int width = 4;   ///< candidate layers expanded per node (more: slower, possibly shorter)
+  /// Candidate layers expanded per node and stage (more: slower, sometimes shorter). At 1 the search
+  /// costs about the paper's objective on real assemblies; 4 found a plan one step shorter on the
+  /// rc-car's 3 robots at 3× the time.
+  int width = 1;
   /// Instead of the candidates, every way to split each node in two (any connected set that leaves,
   /// the base's too, in any stable pose), every subtree kept that could still be best: the true
   /// optimum over such trees. Assemblies of up to kExhaustiveUpTo parts.
