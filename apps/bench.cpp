@@ -174,10 +174,13 @@ void real_assembly_table(const std::vector<std::string>& paths, int repeats, con
         ", exact: " + (last.steps.empty() ? std::string("infeasible") : std::to_string(last.steps.size()) + " steps");
     double verify = 0;
     if (!last.steps.empty()) {
-      const std::vector<PlanStep> replay = plan_steps(a, last);
-      const auto engine = make_exact_engine(a);
+      // the units nothing separates were joined: the plan is of the joined assembly, and so is its replay
+      const Assembly& planned = last.assembly ? *last.assembly : a;
+      const LiaisonGraph planned_graph = last.assembly ? find_contacts(planned) : graph;
+      const std::vector<PlanStep> replay = plan_steps(planned, last);
+      const auto engine = make_exact_engine(planned);
       Verdict v;
-      verify = median_of(repeats, [&] { v = verify_plan(a, graph, *engine, replay); });
+      verify = median_of(repeats, [&] { v = verify_plan(planned, planned_graph, *engine, replay); });
       outcome +=
           v.valid ? ", " + std::to_string(v.steps_checked) + " steps verified" : ", REJECTED by verify: " + v.reason;
     }

@@ -55,7 +55,7 @@ TEST_CASE("random assemblies: every plan verifies, every refusal says why, engin
   }
   for (const auto& [outcome, count] : outcomes) std::cout << count << " × " << outcome << "\n";
   std::cout << held << " with a part held, " << turned << " with a subassembly turned over, " << disputed
-            << " where the sampled sweep disputes a step (README, \"The planner\")\n";
+            << " where the sampled sweep disputes a step (docs/guide.md, \"Planning real CAD\")\n";
   CHECK(failed == 0);
   // the generator must keep producing every kind of answer, or the test no longer tests them
   if (seeds >= 200) {

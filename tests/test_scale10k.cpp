@@ -35,7 +35,7 @@ TEST_CASE("a 10,000-brick wall loads, plans completely and verifies") {
   MESSAGE("peak memory " << peak_gib << " GiB, " << plan.validations << " removal checks, " << plan.validations_reused
                          << " reused, " << plan.digs << " DIGs");
   CHECK(peak_gib < static_cast<double>(default_memory_budget()) / double(1ull << 30));  // half the RAM
-  CHECK(peak_gib < 3.0);  // measured 1.4 GiB (README, "Scale"): a regression guard, not the budget
+  CHECK(peak_gib < 3.0);  // measured 1.4 GiB (docs/benchmarks.md): a regression guard, not the budget
 }
 
 TEST_CASE("a part of a million triangles loads, plans and verifies") {

@@ -351,7 +351,7 @@ TEST_CASE("STEP: info shows the instance tree; plan and verify run on the file f
 }
 
 TEST_CASE("STEP: a 1,000-part file of instanced rows reads with every placement composed") {
-  // 100 rows (10 × 10, 30 mm apart) of 10 parts (a block and a peg in turn, 12 mm apart); the README
+  // 100 rows (10 × 10, 30 mm apart) of 10 parts (a block and a peg in turn, 12 mm apart); docs/guide.md
   // quotes the time and memory of `blockplan info` on the file this leaves
   const auto dir = test::scratch("step_grid");
   {

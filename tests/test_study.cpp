@@ -168,7 +168,7 @@ TEST_CASE("study on the command line: every column, shards merged equal one run,
   REQUIRE(r.exit_code == 0);
   CHECK(without_timings(test::read_text(merged)) == without_timings(test::read_text(one)));
 
-  // through GNU parallel, as the README shows (locally; --sshlogin spreads the same over hosts)
+  // through GNU parallel, as docs/guide.md shows (locally; --sshlogin spreads the same over hosts)
   const std::string command = "cd " + dir.string() + " && parallel --will-cite " + std::string(BLOCKPLAN_EXE) +
                               " study " + lip + " --resolutions 4,2,1 --shard {}/3 --jsonl gnu{}.jsonl ::: 0 1 2 " +
                               "2>/dev/null && " + BLOCKPLAN_EXE + " study --merge gnu0.jsonl gnu1.jsonl gnu2.jsonl" +

@@ -19,7 +19,7 @@ enum class ErrorCategory {
   internal,    ///< a bug in blockplan
 };
 
-/// Process exit codes, one per category; 0 is success. Listed in the README.
+/// Process exit codes, one per category; 0 is success. Listed in the README and docs/guide.md.
 int exit_code(ErrorCategory category);
 const char* category_name(ErrorCategory category);
 

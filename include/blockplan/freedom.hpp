@@ -76,7 +76,7 @@ struct FreedomOptions {
 /// most-free axis scaled by its clearance; if it lies within `tolerance` of the origin the cone has
 /// no interior, and the normals that hold the origin between them are equalities, the cone living in
 /// their orthogonal space. Linear in the number of normals per GJK step (a few tens of steps), plus
-/// a sort; 10,000 normals take well under a millisecond (README, "Benchmarks"). Remembers
+/// a sort; 10,000 normals take well under a millisecond (docs/benchmarks.md, "The lock test"). Remembers
 /// nothing: a run that asks the same sets again keeps their answers in a FreedomMemo.
 Freedom local_freedom(const std::vector<Eigen::Vector3d>& normals, const FreedomOptions& options = {});
 

@@ -36,7 +36,7 @@ struct Joint {
   double depth = 0;  ///< mean thickness of the shared layer: 2 · volume / area, model units
 };
 
-/// Thresholds of the classification (README, "Interference fits").
+/// Thresholds of the classification (docs/guide.md, "Real CAD exports").
 struct InterferenceOptions {
   /// A fit shares at most this fraction of the smaller part's volume.
   double max_volume_fraction = 0.25;

@@ -14,7 +14,7 @@
 
 namespace blockplan {
 
-/// The plan as JSON text (format documented in the README). Timings are the only part that
+/// The plan as JSON text (format: docs/plan.schema.json, docs/guide.md "plan.json"). Timings are the only part that
 /// differs between runs.
 std::string plan_json(const Assembly& assembly, const Plan& plan);
 void write_plan_json(const std::filesystem::path& file, const Assembly& assembly, const Plan& plan);
