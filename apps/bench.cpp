@@ -16,6 +16,7 @@
 #include <random>
 #include <sstream>
 
+#include "bench_objectives.hpp"
 #include "blockplan/blocking.hpp"
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
@@ -232,7 +233,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> real;
   app.add_option("--assemblies", real,
                  "time only these assemblies from disk (directories or assembly.json): load, contacts, plan on each "
-                 "engine, verify")
+                 "engine, verify; then the paper's and the makespan objective's plan times, peak memory and "
+                 "ratios")
       ->delimiter(',');
   LoadOptions load_options;
   cli::add_rigid_option(app, load_options.rigid, "--assemblies: parts to plan as one, as blockplan's --rigid");
@@ -259,8 +261,11 @@ int main(int argc, char** argv) {
     }
     if (!real.empty()) {
       omp_set_num_threads(threads.front());
-      real_assembly_table(tilings.empty() ? real : tiled_assemblies(real, tilings, load_options), repeats,
-                          tilings.empty() ? load_options : LoadOptions{});
+      const std::vector<std::string> inputs = tilings.empty() ? real : tiled_assemblies(real, tilings, load_options);
+      const LoadOptions input_options = tilings.empty() ? load_options : LoadOptions{};
+      real_assembly_table(inputs, repeats, input_options);
+      std::printf("\n");
+      bench::objectives_table(inputs, repeats, input_options);
       return 0;
     }
     std::printf("# medians of %d runs; voxel edge %g mm; speedup against %d thread(s)\n", repeats, resolution,

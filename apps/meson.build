@@ -44,5 +44,5 @@ blockplan_exe = executable('blockplan', cli_sources,
 executable('blockplan-cases', 'cases.cpp', dependencies : [blockplan_dep, cli11_dep])
 
 if get_option('benchmarks')
-  executable('blockplan-bench', 'bench.cpp', 'cli/progress.cpp', 'cli/common.cpp', dependencies : [blockplan_dep, cli11_dep])
+  executable('blockplan-bench', 'bench.cpp', 'bench_objectives.cpp', 'cli/progress.cpp', 'cli/common.cpp', dependencies : [blockplan_dep, cli11_dep])
 endif
