@@ -14,6 +14,7 @@
 #include "blockplan/primitives.hpp"
 #include "blockplan/report.hpp"
 #include "blockplan/schedule.hpp"
+#include "blockplan/tiling.hpp"
 #include "plan_check.hpp"
 #include "support.hpp"
 
@@ -240,6 +241,27 @@ TEST_CASE("a 100-part module grid: the bound on 3 robots, below every method of 
     CHECK(one.steps[k].moving == plan.steps[k].moving);
     CHECK((one.steps[k].direction - plan.steps[k].direction).norm() == 0);
   }
+}
+
+TEST_CASE(
+    "copies of a real assembly side by side: built in parallel, at the bound, where the paper's rule chains them") {
+  // four pumps on the floor (generate tiled), planned as `blockplan plan` plans them (voxel engine,
+  // confirmed): the makespan objective takes the copies apart side by side and meets the lower
+  // bound on 3 robots; the paper's rule peels them one after the other. Fails if the search falls
+  // back to a serial tree on independent units.
+  const std::filesystem::path dir = test::scratch("makespan_tiled_pump");
+  TilingRequest request;
+  request.unit = test::real_cad("pump");
+  request.rows = 2, request.columns = 2;
+  write_tiling(dir, request);
+  const Assembly a = load_assembly(dir);
+  REQUIRE(a.parts.size() == 60);
+  const Plan plan = plan_assembly(a, makespan_options(3), EngineOptions{});
+  test::expect_plan_verifies(a, plan, dir / "plan.json");
+  CHECK(makespan_of(plan, 3) == makespan_lower_bound(a.parts.size(), 3));
+  CHECK(makespan_of(plan, 2) <= makespan_lower_bound(a.parts.size(), 2) + 1);
+  const Plan paper = plan_assembly(a, PlanOptions{}, EngineOptions{});
+  CHECK(makespan_of(paper, 3) > 2 * makespan_of(plan, 3));
 }
 
 TEST_CASE("makespan on the command line: explain names the winner, compare has the family and the bound") {
