@@ -88,11 +88,15 @@ class MakespanSearch::NodeSearch {
                                                          : search.options_.width) {}
 
   std::optional<Solved> run() {
+    // past the budget, the first stage that gives a layer decides: two stages' subtrees at every
+    // node make the nodes solved grow with the square of the parts (a 300-brick wall: 12,380 nodes
+    // for a tree of 600)
+    const bool frugal = search_.counts_.expanded >= search_.budget_;
     for (OptionStage stage : {OptionStage::even, OptionStage::methods}) {
-      if (done()) break;
+      if (done() || (frugal && best_)) break;
       try_stage(stage);
     }
-    if (node_.parts.size() <= kSplitsUpTo && !done()) try_splits();
+    if (node_.parts.size() <= kSplitsUpTo && !done() && !(frugal && best_)) try_splits();
     if (!best_) search_.source_.no_layer(node_);
     search_.counts_.pruned += pruned_;
     if (search_.explain_) search_.say(explanation());

@@ -70,7 +70,8 @@ constexpr std::size_t kExhaustiveUpTo = 16;
 /// `robots` robots (makespan, then critical path). Options go best estimate first (the layer's
 /// joins plus the longest chain its children must have); one that cannot beat the best found, by
 /// that estimate or the node's lower bound (makespan_lower_bound), is not expanded, and a node
-/// whose best is within 2% of its bound tries no more. At the root the paper's own layer is expanded
+/// whose best is within 2% of its bound tries no more; past a budget of 8 expansions per part, the
+/// first stage that gives a node a layer decides it. At the root the paper's own layer is expanded
 /// whatever its estimate (its many sets rank it low), so that the plan is never worse than the
 /// paper's first layer with the best found below it.
 struct MakespanOptions {
