@@ -16,6 +16,7 @@
 #include <random>
 #include <sstream>
 
+#include "bench_common.hpp"
 #include "bench_objectives.hpp"
 #include "blockplan/blocking.hpp"
 #include "blockplan/contact.hpp"
@@ -39,24 +40,9 @@ using namespace blockplan;
 
 namespace {
 
-std::string fs_name(const std::string& path) {
-  const std::filesystem::path p(path);
-  return (p.has_filename() ? p.filename() : p.parent_path().filename()).string();
-}
-
-double seconds_of(const std::function<void()>& work) {
-  const auto start = std::chrono::steady_clock::now();
-  work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double median_of(int repeats, const std::function<void()>& work) {
-  std::vector<double> runs;
-  for (int r = 0; r < repeats; ++r) runs.push_back(seconds_of(work));
-  std::sort(runs.begin(), runs.end());
-  const std::size_t n = runs.size();
-  return n % 2 ? runs[n / 2] : 0.5 * (runs[n / 2 - 1] + runs[n / 2]);
-}
+using bench::fs_name;
+using bench::median_of;
+using bench::seconds_of;
 
 struct Row {
   std::string kind;

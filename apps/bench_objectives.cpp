@@ -5,14 +5,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "bench_common.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/pipeline.hpp"
+#include "blockplan/report.hpp"
 #include "blockplan/schedule.hpp"
 
 extern char** environ;
@@ -20,21 +20,14 @@ extern char** environ;
 namespace blockplan::bench {
 namespace {
 
-/// The 3-robot makespan of a plan of `a` with `objective`, and the median seconds of `repeats` plans.
+/// The median seconds of `repeats` plans of `a` with `objective`, and the plan's 3-robot makespan.
 std::pair<double, int> timed_plan(const Assembly& a, PlanObjective objective, int repeats) {
-  std::vector<double> seconds;
-  int makespan = 0;
-  for (int k = 0; k < repeats; ++k) {
-    PlanOptions options;
-    options.objective = objective;
-    options.makespan.robots = 3;
-    const auto start = std::chrono::steady_clock::now();
-    const Plan plan = plan_assembly(a, options, EngineOptions{});
-    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    makespan = simulate_line(job_tree(plan), 3).makespan;
-  }
-  std::sort(seconds.begin(), seconds.end());
-  return {seconds[seconds.size() / 2], makespan};
+  PlanOptions options;
+  options.objective = objective;
+  options.makespan.robots = 3;
+  Plan plan;
+  const double seconds = median_of(repeats, [&] { plan = plan_assembly(a, options, EngineOptions{}); });
+  return {seconds, simulate_line(job_tree(plan), 3).makespan};
 }
 
 /// The peak resident memory (bytes) of `blockplan plan PATH --objective OBJECTIVE -q` (with the
@@ -83,10 +76,10 @@ void objectives_table(const std::vector<std::string>& paths, int repeats, const 
     const auto [makespan_s, makespan_steps] = timed_plan(a, PlanObjective::makespan, repeats);
     const double paper_mb = static_cast<double>(plan_peak_bytes(path, "paper", load_options)) / 1e6;
     const double makespan_mb = static_cast<double>(plan_peak_bytes(path, "makespan", load_options)) / 1e6;
-    std::printf("%-28s %6zu %9.3f %12.3f %13.2f %9.1f %12.1f %9.2f %d / %d / %d\n",
-                std::filesystem::path(path).filename().string().c_str(), a.parts.size(), paper_s, makespan_s,
-                makespan_s / paper_s, paper_mb, makespan_mb, paper_mb > 0 ? makespan_mb / paper_mb : 0.0, paper_steps,
-                makespan_steps, makespan_lower_bound(a.parts.size(), 3));
+    std::printf("%-28s %6zu %9.3f %12.3f %13.2f %9.1f %12.1f %9.2f %d / %d / %d\n", fs_name(path).c_str(),
+                a.parts.size(), paper_s, makespan_s, makespan_s / paper_s, paper_mb, makespan_mb,
+                paper_mb > 0 ? makespan_mb / paper_mb : 0.0, paper_steps, makespan_steps,
+                makespan_lower_bound(a.parts.size(), 3));
     std::fflush(stdout);
   }
 }
