@@ -35,12 +35,7 @@ NodeKey key_of(const NodeState& node) { return {node.parts, {node.gravity.x(), n
 MakespanSearch::MakespanSearch(SplitSource& source, const MakespanOptions& options, std::size_t parts,
                                std::function<void(const std::string&)> explain,
                                std::function<std::string(const std::vector<std::size_t>&)> names)
-    : source_(source),
-      options_(options),
-      explain_(std::move(explain)),
-      names_(std::move(names)),
-      budget_(8 * parts),
-      parts_(parts) {
+    : source_(source), options_(options), explain_(std::move(explain)), names_(std::move(names)), parts_(parts) {
   BP_CHECK(options_.robots >= 1, usage, "the makespan objective needs at least one robot, not " << options_.robots);
   BP_CHECK(options_.width >= 1, usage, "the makespan search needs a width of at least 1, not " << options_.width);
 }
@@ -83,20 +78,17 @@ class MakespanSearch::NodeSearch {
         node_(node),
         bound_(std::max(makespan_lower_bound(node.parts.size(), search.options_.robots),
                         search.critical_path_bound(node.parts))),
-        width_(search.counts_.expanded >= search.budget_ ? 1
-               : node.parts.size() <= kWideUpTo          ? std::max(search.options_.width, kSmallNodeWidth)
-                                                         : search.options_.width) {}
+        frugal_(search.counts_.expanded >= search.budget()),
+        width_(frugal_                          ? 1
+               : node.parts.size() <= kWideUpTo ? std::max(search.options_.width, kSmallNodeWidth)
+                                                : search.options_.width) {}
 
   std::optional<Solved> run() {
-    // past the budget, the first stage that gives a layer decides: two stages' subtrees at every
-    // node make the nodes solved grow with the square of the parts (a 300-brick wall: 12,380 nodes
-    // for a tree of 600)
-    const bool frugal = search_.counts_.expanded >= search_.budget_;
     for (OptionStage stage : {OptionStage::even, OptionStage::methods}) {
-      if (done() || (frugal && best_)) break;
+      if (settled()) break;
       try_stage(stage);
     }
-    if (node_.parts.size() <= kSplitsUpTo && !done() && !(frugal && best_)) try_splits();
+    if (node_.parts.size() <= kSplitsUpTo && !settled()) try_splits();
     if (!best_) search_.source_.no_layer(node_);
     search_.counts_.pruned += pruned_;
     if (search_.explain_) search_.say(explanation());
@@ -107,6 +99,10 @@ class MakespanSearch::NodeSearch {
   /// Nothing can finish sooner than the best so far, or not by more than 2% (the methods' layers
   /// of a node of many units do not beat an even split by one step, and cost most of the search).
   bool done() const { return best_ && best_->makespan <= bound_ + bound_ / 50; }
+  /// Done, or past the budget with a layer found: then the first stage that gives a layer decides
+  /// (two stages' subtrees at every node make the nodes solved grow with the square of the parts:
+  /// a 300-brick wall took 12,380 nodes for a tree of 600).
+  bool settled() const { return done() || (frugal_ && best_); }
   /// No option whose estimate is this can beat the best found.
   bool hopeless(int estimate) const { return best_ && std::max(bound_, estimate) >= best_->makespan; }
 
@@ -210,7 +206,9 @@ class MakespanSearch::NodeSearch {
 
   MakespanSearch& search_;
   const NodeState& node_;
-  const int bound_, width_;
+  const int bound_;
+  const bool frugal_;  ///< the search is past its budget of expansions
+  const int width_;
   std::optional<Solved> best_;
   std::string best_source_, runner_up_source_;
   int runner_up_ = -1, expanded_ = 0;  ///< expanded: in all stages; the width applies to each

@@ -95,8 +95,9 @@ class MakespanSearch {
   std::function<std::string(const std::vector<std::size_t>&)> names_;
   std::map<Key, Solved> solved_;
   SearchCounts counts_;
-  std::size_t budget_;
   std::size_t parts_;  ///< the root's
+  /// expansions past which each node expands one layer (and only its first stage's)
+  std::size_t budget() const { return 8 * parts_; }
   Layer leaf_;
 };
 

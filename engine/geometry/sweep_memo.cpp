@@ -59,22 +59,18 @@ void SweepMemo::keep(const SweepRequest& request, const SweepHit& hit) {
   Answer answer{obstacles_of(request), hit};
   const std::size_t bytes = (key.size() + answer.obstacles.size() / 2) * sizeof(std::uint64_t) + kEntryBytes;
   const std::lock_guard<std::mutex> lock(mutex_);
-  auto it = sweeps_.find(key);
-  if (it == sweeps_.end()) {
-    if (held_ + bytes > capacity_) return;
-    held_ += bytes;
-    it = sweeps_.emplace(std::move(key), Answers{}).first;
-  } else if (it->second.kept.size() < kAnswersPerSweep) {
-    if (held_ + bytes > capacity_) return;
-    held_ += bytes;
-  } else {
+  const auto it = sweeps_.find(key);
+  if (it != sweeps_.end() && it->second.kept.size() == kAnswersPerSweep) {
     // full: the oldest answer gives way (its bytes, about the same, counted once)
     Answers& answers = it->second;
     answers.kept[answers.next] = std::move(answer);
     answers.next = (answers.next + 1) % kAnswersPerSweep;
     return;
   }
-  it->second.kept.push_back(std::move(answer));
+  if (held_ + bytes > capacity_) return;
+  held_ += bytes;
+  Answers& answers = it != sweeps_.end() ? it->second : sweeps_.emplace(std::move(key), Answers{}).first->second;
+  answers.kept.push_back(std::move(answer));
 }
 
 std::size_t SweepMemo::given_again() const { return given_again_.load(std::memory_order_relaxed); }

@@ -8,6 +8,9 @@
 
 namespace blockplan::detail {
 
+/// `mesh`'s vertices added to `points`.
+void append_vertices(const TriMesh& mesh, std::vector<Eigen::Vector3d>& points);
+
 /// The points on the boundary of the convex hull of `points` (corners, and points on its faces and
 /// edges), sorted; all of `points` if they span no solid.
 std::vector<Eigen::Vector3d> hull_corners(const std::vector<Eigen::Vector3d>& points);

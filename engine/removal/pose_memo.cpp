@@ -7,16 +7,14 @@ namespace blockplan {
 const std::vector<Eigen::Vector3d>& PoseMemo::corners(std::size_t p) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (cornered_[p]) return corners_[p];
+    if (!corners_[p].empty()) return corners_[p];
   }
   // found outside the lock: two threads asking for the same part both find it, and agree
-  const Vertices& v = assembly_.parts[p].mesh.vertices;
   std::vector<Eigen::Vector3d> points;
-  points.reserve(static_cast<std::size_t>(v.rows()));
-  for (Eigen::Index i = 0; i < v.rows(); ++i) points.emplace_back(v(i, 0), v(i, 1), v(i, 2));
+  detail::append_vertices(assembly_.parts[p].mesh, points);
   std::vector<Eigen::Vector3d> found = detail::hull_corners(points);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!cornered_[p]) corners_[p] = std::move(found), cornered_[p] = 1;
+  if (corners_[p].empty()) corners_[p] = std::move(found);
   return corners_[p];  // never changed once found
 }
 

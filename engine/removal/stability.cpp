@@ -399,14 +399,25 @@ std::optional<RestingPose> pose_on(const HullMesh& hull, const std::vector<HullM
   return pose;
 }
 
+/// `points` as CGAL's.
+std::vector<Point3> cgal_points(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<Point3> out;
+  out.reserve(points.size());
+  for (const Eigen::Vector3d& p : points) out.emplace_back(p.x(), p.y(), p.z());
+  return out;
+}
+
 }  // namespace
 
+void detail::append_vertices(const TriMesh& mesh, std::vector<Eigen::Vector3d>& points) {
+  const Vertices& v = mesh.vertices;
+  points.reserve(points.size() + static_cast<std::size_t>(v.rows()));
+  for (Eigen::Index i = 0; i < v.rows(); ++i) points.emplace_back(v(i, 0), v(i, 1), v(i, 2));
+}
+
 std::vector<Eigen::Vector3d> detail::hull_corners(const std::vector<Eigen::Vector3d>& points) {
-  std::vector<Point3> in;
-  in.reserve(points.size());
-  for (const Eigen::Vector3d& p : points) in.emplace_back(p.x(), p.y(), p.z());
   HullMesh hull;
-  if (!solid_hull(in, hull)) return points;  // flat: every point may count in a union's hull
+  if (!solid_hull(cgal_points(points), hull)) return points;  // flat: every point may count in a union's hull
   std::vector<Eigen::Vector3d> out;
   for (auto v : hull.vertices()) out.push_back(to_eigen(hull.point(v)));
   // in a fixed order, whatever order CGAL's containers hold them in
@@ -418,12 +429,9 @@ std::vector<Eigen::Vector3d> detail::hull_corners(const std::vector<Eigen::Vecto
 
 std::vector<RestingPose> detail::resting_poses_of(const std::vector<Eigen::Vector3d>& points,
                                                   const Eigen::Vector3d& centre_of_mass, double tolerance) {
-  std::vector<Point3> in;
-  in.reserve(points.size());
-  for (const Eigen::Vector3d& p : points) in.emplace_back(p.x(), p.y(), p.z());
   std::vector<RestingPose> poses;
   HullMesh hull;
-  if (!solid_hull(in, hull)) return poses;  // flat: no solid to rest
+  if (!solid_hull(cgal_points(points), hull)) return poses;  // flat: no solid to rest
   for (const auto& face : HullFaces(hull).faces())
     if (std::optional<RestingPose> pose = pose_on(hull, face, centre_of_mass, tolerance))
       poses.push_back(std::move(*pose));
@@ -436,10 +444,7 @@ std::vector<RestingPose> detail::resting_poses_of(const std::vector<Eigen::Vecto
 std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,
                                        double tolerance) {
   std::vector<Eigen::Vector3d> points;
-  for (std::size_t p : parts) {
-    const Vertices& v = assembly.parts[p].mesh.vertices;
-    for (Eigen::Index i = 0; i < v.rows(); ++i) points.emplace_back(v(i, 0), v(i, 1), v(i, 2));
-  }
+  for (std::size_t p : parts) detail::append_vertices(assembly.parts[p].mesh, points);
   return detail::resting_poses_of(points, centre_of_mass(assembly, parts), tolerance);
 }
 

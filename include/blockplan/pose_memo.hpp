@@ -23,8 +23,7 @@ namespace blockplan {
 /// safe to share between threads; bounded.
 class PoseMemo {
  public:
-  explicit PoseMemo(const Assembly& assembly)
-      : assembly_(assembly), corners_(assembly.parts.size()), cornered_(assembly.parts.size(), 0) {}
+  explicit PoseMemo(const Assembly& assembly) : assembly_(assembly), corners_(assembly.parts.size()) {}
   /// resting_poses(assembly, parts, tolerance), or the answer given before for the same parts (as
   /// given) and tolerance.
   std::vector<RestingPose> poses(const std::vector<std::size_t>& parts, double tolerance);
@@ -42,7 +41,6 @@ class PoseMemo {
   mutable std::mutex mutex_;
   std::map<Key, std::vector<RestingPose>> answers_;
   std::vector<std::vector<Eigen::Vector3d>> corners_;  ///< by part; empty: not found yet
-  std::vector<char> cornered_;
   std::size_t asked_ = 0, answered_ = 0;
 };
 
