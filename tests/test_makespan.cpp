@@ -243,6 +243,26 @@ TEST_CASE("a 100-part module grid: the bound on 3 robots, below every method of 
   }
 }
 
+TEST_CASE("a 600-part module grid is split in halves, not peeled a module at a time") {
+  // bridges from lid to lid cross any cut of the grid: half of it leaves only with the bridges
+  // lying on it and those its leaving would drop. Closed one part at a time, the halves failed and
+  // the search took the grid apart a module per level (a tree 32 deep; at 6,000 parts 313 deep,
+  // every level a node of thousands of parts, so the search grew with the square of the parts).
+  GenerateRequest request;
+  request.parts = 600;
+  const Assembly a = assembly_of(generate(request));
+  const Plan plan = plan_assembly(a, makespan_options(3), EngineOptions{});
+  test::expect_plan_verifies(a, plan, test::scratch("makespan_grid_600") / "plan.json");
+  CHECK(makespan_of(plan, 3) == makespan_lower_bound(a.parts.size(), 3));
+  const TreeNode& root = plan.nodes[0];
+  for (int child : root.children)
+    CHECK(3 * plan.nodes[static_cast<std::size_t>(child)].parts.size() <= 2 * a.parts.size());
+  std::vector<int> depth(plan.nodes.size(), 0);
+  for (std::size_t k = 0; k < plan.nodes.size(); ++k)
+    for (int child : plan.nodes[k].children) depth[static_cast<std::size_t>(child)] = depth[k] + 1;
+  CHECK(*std::max_element(depth.begin(), depth.end()) <= 20);  // halves: ⌈log2 600⌉ = 10, and a module's own
+}
+
 TEST_CASE(
     "copies of a real assembly side by side: built in parallel, at the bound, where the paper's rule chains them") {
   // four pumps on the floor (generate tiled), planned as `blockplan plan` plans them (voxel engine,

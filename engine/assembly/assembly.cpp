@@ -65,6 +65,12 @@ std::string Assembly::file_of(const Part& part) const {
   return part.mesh_file.empty() ? source.string() : part.mesh_file.string();
 }
 
+Box3 bounds_of_parts(const Assembly& assembly, const std::vector<std::size_t>& parts) {
+  Box3 box;
+  for (std::size_t p : parts) box.extend(assembly.parts[p].mass.bounds);
+  return box;
+}
+
 const Joint* Assembly::joint_between(std::size_t i, std::size_t j) const {
   const std::size_t a = std::min(i, j), b = std::max(i, j);
   const auto it = std::lower_bound(

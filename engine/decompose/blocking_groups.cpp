@@ -88,8 +88,7 @@ std::vector<BlockingGroup> blocking_groups(const Assembly& assembly, const Liais
   std::vector<char> in_node(assembly.parts.size(), 0);
   std::vector<int> local(assembly.parts.size(), -1);
   for (std::size_t k = 0; k < n; ++k) in_node[parts[k]] = 1, local[parts[k]] = static_cast<int>(k);
-  Box3 node_box;
-  for (std::size_t p : parts) node_box.extend(assembly.parts[p].mass.bounds);
+  const Box3 node_box = bounds_of_parts(assembly, parts);
   std::map<std::vector<std::size_t>, std::size_t> seen;  // set → index in out
 
   for (const Eigen::Vector3d& d : candidate_directions(graph, in_node, options.max_directions)) {

@@ -26,9 +26,9 @@ class Options {
     if (sets.empty() || !proposed_.insert(sets).second) return;
     add(source, ordered_layer(ctx_, node_, sets, empty_layer(node_)));
   }
-  /// `S` alone, with each part it runs into (not the base) added, until it leaves or kClosureSteps.
-  /// The closing probes sweep the most-free axis only (a set of hundreds of parts blocked in every
-  /// direction would sweep them all); the closed set is then validated as any other.
+  /// `S` alone, with what keeps it in (blockers(); not the base) added, until it leaves or
+  /// kClosureSteps rounds. The closing probes sweep the most-free axis only (a set of hundreds of parts blocked in
+  /// every direction would sweep them all); the closed set is then validated as any other.
   void add_closed(const std::string& source, std::vector<std::size_t> S) {
     for (int step = 0; step <= kClosureSteps; ++step) {
       RemovalQuery q;
@@ -40,16 +40,55 @@ class Options {
       if (q.reference.empty()) return;
       const Removal r = ctx_.cache.check(q);
       if (r.removable() || step == kClosureSteps) return add_sets(source, {S});
-      const bool stuck = r.verdict == RemovalVerdict::blocked || r.verdict == RemovalVerdict::locked;
-      if (!stuck || r.blocking_part < 0 || static_cast<std::size_t>(r.blocking_part) == node_.base) return;
-      S.insert(std::upper_bound(S.begin(), S.end(), static_cast<std::size_t>(r.blocking_part)),
-               static_cast<std::size_t>(r.blocking_part));
+      const std::vector<std::size_t> in_the_way = blockers(q, r);
+      if (in_the_way.empty() || std::binary_search(in_the_way.begin(), in_the_way.end(), node_.base)) return;
+      S = united(S, in_the_way);
     }
   }
   std::vector<LayerOption> take() { return std::move(out_); }
   const std::vector<LayerOption>& so_far() const { return out_; }
 
  private:
+  /// What keeps `q.moving` from being lifted out, sorted: the parts of the rest whose contacts
+  /// forbid lifting it, every part its lift meets (not only the first), and the piece its leaving
+  /// would make fall; failing those (a set that leaves sideways), the part the check names. Half of
+  /// a grid of modules is held by a bridge over each module on the cut and leaves the bridges of the
+  /// other half lying on nothing: one part per step closed 6 of them, and the 6,000-part grid was
+  /// split a module at a time, 1,500 nodes of thousands of parts.
+  std::vector<std::size_t> blockers(const RemovalQuery& q, const Removal& r) const {
+    const Assembly& a = ctx_.assembly;
+    const Eigen::Vector3d up = -node_.gravity;
+    SweepRequest lift;
+    lift.moving = q.moving;
+    lift.obstacle.assign(a.parts.size(), 0);
+    lift.touching.assign(a.parts.size(), 0);
+    for (std::size_t p : q.reference) lift.obstacle[p] = 1;
+    std::vector<std::size_t> out;
+    for (std::size_t p : q.moving)
+      for (std::size_t k : ctx_.graph.contacts_of[p]) {
+        const Contact& c = ctx_.graph.contacts[k];
+        const std::size_t other = c.a == p ? c.b : c.a;
+        if (!lift.obstacle[other]) continue;
+        lift.touching[other] = 1;
+        const double sense = c.b == p ? 1.0 : -1.0;  // normals point from a into b
+        if (std::any_of(c.normals.begin(), c.normals.end(),
+                        [&](const ContactNormal& m) { return sense * m.direction.dot(up) < -1e-3; }))
+          out.push_back(other);
+      }
+    for (std::size_t p : out) lift.obstacle[p] = 0;
+    lift.direction = up;
+    lift.distance = clearing_distance(bounds_of_parts(a, q.moving), bounds_of_parts(a, q.reference), up);
+    lift.tolerance = ctx_.tolerance;
+    for (std::size_t p : ctx_.engine.obstacles_met(lift)) out.push_back(p);
+    if (r.verdict == RemovalVerdict::unstable) out.insert(out.end(), r.falling.begin(), r.falling.end());
+    if (out.empty() && r.blocking_part >= 0 &&
+        (r.verdict == RemovalVerdict::blocked || r.verdict == RemovalVerdict::locked))
+      out.push_back(static_cast<std::size_t>(r.blocking_part));
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
   LayerContext& ctx_;
   const NodeState& node_;
   std::set<Sets> seen_;      ///< the sets of the layers kept

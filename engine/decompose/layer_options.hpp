@@ -28,7 +28,7 @@ struct OptionInputs {
 /// The sets a layer takes out, each sorted, in order: two layers with the same are the same split.
 std::vector<std::vector<std::size_t>> taken_sets(const Layer& layer);
 
-/// Closing a set under what blocks it: at most this many parts added one by one.
+/// Closing a set under what blocks it: at most this many rounds of additions.
 constexpr int kClosureSteps = 6;
 
 /// The generators in two stages, so that a node split evenly at once costs no more (the search asks

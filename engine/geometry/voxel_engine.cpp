@@ -198,8 +198,7 @@ class VoxelEngine final : public GeometryEngine {
   void boxes_in_reach(const SweepRequest& request, double reach, std::vector<Box3>& out) const {
     constexpr std::size_t kMostBoxes = 48;
     out.clear();
-    Box3 moving;
-    for (std::size_t s : request.moving) moving.extend(assembly_.parts[s].mass.bounds);
+    const Box3 moving = bounds_of_parts(assembly_, request.moving);
     const Eigen::Vector3d half = 0.5 * moving.sizes() + Eigen::Vector3d::Constant(2 * resolution_);
     const Eigen::Vector3d from = moving.center(), along = reach * request.direction;
     Box3 all;

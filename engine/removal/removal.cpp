@@ -18,12 +18,6 @@
 namespace blockplan {
 namespace {
 
-Box3 bounds_of_parts(const Assembly& assembly, const std::vector<std::size_t>& parts) {
-  Box3 box;
-  for (std::size_t p : parts) box.extend(assembly.parts[p].mass.bounds);
-  return box;
-}
-
 /// The boxes of the parts a set's sweeps may meet, as the offsets at which its box would overlap
 /// each (grown by a margin), side by side: a removal check tests them all for every direction, and
 /// read from the parts themselves they were a fifth of a 10,000-part plan (cache misses, the boxes

@@ -81,6 +81,9 @@ struct Assembly {
   std::string file_of(const Part& part) const;
 };
 
+/// The box around the parts' meshes (world frame).
+Box3 bounds_of_parts(const Assembly& assembly, const std::vector<std::size_t>& parts);
+
 /// What an overlap that has the shape of a fit (interference.hpp) becomes.
 enum class InterferencePolicy {
   fastened,  ///< a fastened joint, with a warning

@@ -92,9 +92,10 @@ struct EnumNames<RemovalVerdict> {
 
 struct Removal {
   RemovalVerdict verdict = RemovalVerdict::blocked;
-  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< removable: the direction (unit)
-  double distance = 0;                                  ///< removable: how far until S's bounds clear R's
-  bool reoriented = false;                              ///< removable: the subassembly was turned first
+  /// removable: the direction (unit); blocked: the first direction whose sweep met R
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  double distance = 0;      ///< removable: how far until S's bounds clear R's
+  bool reoriented = false;  ///< removable: the subassembly was turned first
   /// removable, StabilityRule::given: R is one part that does not stand alone in the pose; it is
   /// held while S leaves
   bool held = false;
