@@ -369,6 +369,9 @@ class Planner : private detail::SplitSource {
         q.moving = {p};
         q.reference = without(unit, {p});
         q.gravity = n.gravity;
+        // as the layer's last stage asks (a lone part held while the other leaves; not under the
+        // strict rule), so that the evidence does not hang on which checks the cache saw first
+        q.hold_lone_part = true;
         verdicts.push_back(cache_.check(q));
       }
       StuckCore core;
