@@ -177,7 +177,8 @@ std::size_t occurrences(const std::string& text, const std::string& needle) {
 TEST_CASE("plan's report: the summary first, names without the prefix they share, the base named once") {
   const std::string pump = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/real-cad/pump";
   const fs::path out = test::scratch("cli_report") / "pump.plan.json";
-  const auto r = test::run_cli("plan " + pump + " -o " + out.string(), "report");
+  // the paper's objective: its chain onto the back lid is what the report has to name compactly
+  const auto r = test::run_cli("plan " + pump + " --objective paper -o " + out.string(), "report");
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   std::istringstream lines(r.out);

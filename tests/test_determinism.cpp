@@ -1,10 +1,11 @@
 // Determinism as a user meets it: `blockplan plan` on every shipped assembly, on both engines,
 // writes the same plan.json (timings aside) for one and two threads and from run to run, and on
-// the paper's two products the plan is the one recorded in tests/expected/ (a planner that is
-// deterministic but wrong, or changed by accident, fails there). A deliberate change of plans
-// rewrites those files: BLOCKPLAN_UPDATE_EXPECTED=1 build/tests/test_determinism, then review the
-// diff. Its own test, outside suite 'memory': it runs the CLI 78 times, which the sanitized pass
-// has no need to repeat (the in-process thread-count test of test_decompose.cpp is there).
+// the paper's two products the plan is the one recorded in tests/expected/, for the default
+// (makespan) objective and for the paper's (a planner that is deterministic but wrong, or changed
+// by accident, fails there). A deliberate change of plans rewrites those files:
+// BLOCKPLAN_UPDATE_EXPECTED=1 meson test -C build determinism, then review the diff. Its own test,
+// outside suite 'memory': it runs the CLI 82 times, which the sanitized pass has no need to repeat
+// (the in-process thread-count test of test_decompose.cpp is there).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -103,9 +104,15 @@ TEST_CASE(
         texts.push_back(text_without_timings(out));
       }
       const std::string name = assembly.filename().string();
-      if (name == "motor_driver" || name == "module_box")
-        check_expected(dir / "plan-0.json", name + "-" + engine + ".txt");
       CHECK(texts[0] == texts[1]);
+      if (name != "motor_driver" && name != "module_box") continue;
+      check_expected(dir / "plan-0.json", name + "-" + engine + ".txt");  // the default: the makespan objective
+      const fs::path paper = dir / "plan-paper.json";
+      REQUIRE(test::run_cli(
+                  "plan " + assembly.string() + " -q --objective paper --engine " + engine + " --out " + paper.string(),
+                  "determinism")
+                  .exit_code == 0);
+      check_expected(paper, name + "-" + engine + "-paper.txt");
     }
   }
 }

@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "blockplan/cases.hpp"
@@ -282,6 +283,13 @@ TEST_CASE(
   CHECK(makespan_of(plan, 2) <= makespan_lower_bound(a.parts.size(), 2) + 1);
   const Plan paper = plan_assembly(a, PlanOptions{}, EngineOptions{});
   CHECK(makespan_of(paper, 3) > 2 * makespan_of(plan, 3));
+  // and `blockplan plan` with no options is this plan: the default objective is the makespan's
+  const auto r = test::run_cli("plan " + dir.string() + " -q --out " + (dir / "cli.plan.json").string(), "tiled_cli");
+  REQUIRE(r.exit_code == 0);
+  const auto written = nlohmann::json::parse(test::read_text(dir / "cli.plan.json"));
+  CHECK(written["method"] == kMakespanMethod);
+  CHECK(written["schedule"][2]["robots"] == 3);
+  CHECK(written["schedule"][2]["makespan"] == makespan_lower_bound(a.parts.size(), 3));
 }
 
 TEST_CASE("makespan on the command line: explain names the winner, compare has the family and the bound") {
@@ -316,16 +324,23 @@ TEST_CASE("makespan on the command line: explain names the winner, compare has t
 TEST_CASE("makespan usage errors") {
   const std::string md = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver";
   for (const char* args :
-       {" --objective makespan --paper-strict", " --objective makespan --method morato", " --exhaustive",
-        " --objective fastest", " --objective makespan --robots 0", " --robots 2", " --objective paper --width 3"}) {
+       {" --objective makespan --paper-strict", " --objective makespan --method morato",
+        " --objective paper --exhaustive", " --objective fastest", " --objective makespan --robots 0", " --robots 0",
+        " --paper-strict --robots 2", " --method belhadj --width 2", " --objective paper --width 3"}) {
     CAPTURE(args);
     const auto r = test::run_cli("plan " + md + " -q --engine exact" + args, "makespan_usage");
     CHECK(r.exit_code == 2);
   }
   // a makespan option under the paper's objective would change nothing: refused, not ignored
-  const auto ignored = test::run_cli("plan " + md + " -q --robots 2", "makespan_ignored");
+  const auto ignored = test::run_cli("plan " + md + " -q --objective paper --robots 2", "makespan_ignored");
   CHECK(ignored.exit_code == 2);
-  CHECK(ignored.err.find("--robots, --width and --exhaustive apply to --objective makespan") != std::string::npos);
+  CHECK(ignored.err.find("--robots, --width and --exhaustive apply to the makespan objective (the default), not to "
+                         "the paper's") != std::string::npos);
+  // without an objective they apply to the default's
+  const std::filesystem::path out = test::scratch("makespan_default_robots") / "plan.json";
+  REQUIRE(test::run_cli("plan " + md + " -q --engine exact --robots 2 --out " + out.string(), "makespan_robots")
+              .exit_code == 0);
+  CHECK(nlohmann::json::parse(test::read_text(out))["method"] == kMakespanMethod);
   // the exhaustive search stops above kExhaustiveUpTo parts, saying so
   GenerateRequest request;
   request.parts = 20;

@@ -1,4 +1,4 @@
-// blockplan plan ASSEMBLY [--method blocking-reduction] [--engine voxel|exact] [--resolution R]
+// blockplan plan ASSEMBLY [--objective makespan|paper] [--robots N] [--method M] [--engine voxel|exact]
 //                [--out FILE|-] [--dot tree.dot] [--explain] [--tree auto|full|summary]: the
 // disassembly tree and the assembly sequence.
 #include <sys/ioctl.h>
@@ -19,8 +19,11 @@ namespace {
 
 struct PlanCliOptions {
   bool makespan_options_given = false;  ///< --robots, --width or --exhaustive on the command line
+  bool method_given = false;            ///< --method on the command line
+  /// empty: makespan, unless --paper-strict or --method asks for a method's own rule (objective_of)
+  std::string objective;
   std::string assembly, method = "blocking-reduction", engine = "voxel", blocking = "shell", digs = "auto", out, dot,
-                        tree = "auto", objective = "paper", stuck = "join";
+                        tree = "auto", stuck = "join";
   std::vector<double> weights;
   bool explain = false;
   LoadOptions load;
@@ -47,15 +50,25 @@ std::string default_plan_file(const std::string& name) {
   return safe + ".plan.json";
 }
 
+/// The objective asked for; without --objective the makespan's, except where the paper's rule is
+/// what was asked for: --paper-strict (the paper as written) and --method (a method's own plan, as
+/// the baselines are compared).
+PlanObjective objective_of(const PlanCliOptions& o) {
+  if (!o.objective.empty()) return parse_enum<PlanObjective>(o.objective);
+  return o.plan.paper_strict || o.method_given ? PlanObjective::paper : PlanObjective::makespan;
+}
+
 int run(PlanCliOptions o) {
   apply_threads(o.threads);
   ProgressPrinter progress("blockplan plan", o.report);
   const Assembly a = load_for_cli(o.assembly, o.load, progress);
   o.plan.method = parse_enum<PlanMethod>(o.method);
-  o.plan.objective = parse_enum<PlanObjective>(o.objective);
+  o.plan.objective = objective_of(o);
   // asked for, they would change nothing under the paper's objective: say so rather than ignore them
   if (o.makespan_options_given && o.plan.objective != PlanObjective::makespan)
-    throw Error(ErrorCategory::usage, "--robots, --width and --exhaustive apply to --objective makespan");
+    throw Error(ErrorCategory::usage,
+                "--robots, --width and --exhaustive apply to the makespan objective (the default), not to the "
+                "paper's (--objective paper, --paper-strict or --method)");
   o.plan.stuck = parse_enum<StuckRule>(o.stuck);
   o.engine_options.kind = parse_enum<EngineKind>(o.engine);
   o.plan.memory_budget = o.engine_options.voxel.memory_budget;  // one --memory-budget for voxels and DIG rows
@@ -89,8 +102,10 @@ void add_plan_command(CLI::App& root, Commands& commands) {
   CLI::App* app = root.add_subcommand("plan", "Plan the disassembly (tree) and assembly (sequence) of an assembly");
   add_assembly_argument(*app, options->assembly);
   app->add_option("--method", options->method,
-                  "blocking-reduction (the paper's, default), morato (k-means) or belhadj (contact fitness)")
-      ->check(CLI::IsMember(enum_names<PlanMethod>()));
+                  "plan by one method's rule (the paper's objective): blocking-reduction (the paper's), morato "
+                  "(k-means) or belhadj (contact fitness); without it the makespan objective chooses among all three")
+      ->check(CLI::IsMember(enum_names<PlanMethod>()))
+      ->each([o = options.get()](const std::string&) { o->method_given = true; });
   add_engine_option(*app, options->engine);
   app->add_option("--out,-o", options->out,
                   "where to write plan.json (default: <assembly name>.plan.json in the current directory; - for "
@@ -118,21 +133,22 @@ void add_plan_command(CLI::App& root, Commands& commands) {
                   "one part, as --rigid would, and names it first in the report; fail exits 4 naming them")
       ->check(CLI::IsMember(enum_names<StuckRule>()));
   app->add_option("--objective", options->objective,
-                  "paper (default): each layer by the method's rule; makespan: the layer whose subtree the assembly "
-                  "line finishes soonest, among every method's candidates (not in the paper)")
+                  "makespan (default): the layer whose subtree the assembly line finishes soonest, among every "
+                  "method's candidates (not in the paper); paper: each layer by the method's rule (Algorithm 2 with "
+                  "the planner's extensions)")
       ->check(CLI::IsMember(enum_names<PlanObjective>()))
       ->excludes("--paper-strict");
   const auto given = [o = options.get()](const std::string&) { o->makespan_options_given = true; };
-  app->add_option("--robots", options->plan.makespan.robots, "--objective makespan: robots on the line (default 3)")
+  app->add_option("--robots", options->plan.makespan.robots, "makespan objective: robots on the line (default 3)")
       ->check(CLI::Range(1, 10000))
       ->each(given);
   app->add_option("--width", options->plan.makespan.width,
-                  "--objective makespan: candidate layers expanded per subassembly and stage, beside the even "
+                  "makespan objective: candidate layers expanded per subassembly and stage, beside the even "
                   "splits (default 1, at least 4 in subassemblies of up to 16 parts; more: slower, sometimes shorter)")
       ->check(CLI::Range(1, 1000))
       ->each(given);
   app->add_flag("--exhaustive", options->plan.makespan.exhaustive,
-                "--objective makespan: try every two-way split of every subassembly, for the true optimum (up to 16 "
+                "makespan objective: try every two-way split of every subassembly, for the true optimum (up to 16 "
                 "parts)")
       ->each(given);
   app->add_option("--blocking", options->blocking, "shell (the paper's, default) or swept")
