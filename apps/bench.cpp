@@ -234,6 +234,10 @@ int main(int argc, char** argv) {
          "--progress", report.progress,
          "which assembly and stage is being timed, on stderr: auto (in place on a terminal; default), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  bool objectives_only = false;
+  app.add_flag("--objectives", objectives_only,
+               "--assemblies: only the objectives' table (the default makespan objective's and the paper's plan "
+               "times, peak memory and ratios), for inputs too large to plan on the exact engine");
   bool lock_test = false;
   app.add_flag("--lock-test", lock_test,
                "time only the lock test (cone classification), floating point against exact, on normal sets of "
@@ -249,8 +253,10 @@ int main(int argc, char** argv) {
       omp_set_num_threads(threads.front());
       const std::vector<std::string> inputs = tilings.empty() ? real : tiled_assemblies(real, tilings, load_options);
       const LoadOptions input_options = tilings.empty() ? load_options : LoadOptions{};
-      real_assembly_table(inputs, repeats, input_options);
-      std::printf("\n");
+      if (!objectives_only) {
+        real_assembly_table(inputs, repeats, input_options);
+        std::printf("\n");
+      }
       bench::objectives_table(inputs, repeats, input_options);
       return 0;
     }

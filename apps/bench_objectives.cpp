@@ -20,14 +20,20 @@ extern char** environ;
 namespace blockplan::bench {
 namespace {
 
-/// The median seconds of `repeats` plans of `a` with `objective`, and the plan's 3-robot makespan.
-std::pair<double, int> timed_plan(const Assembly& a, PlanObjective objective, int repeats) {
+struct TimedPlan {
+  double seconds = 0;     ///< median of the repeats
+  int makespan = 0;       ///< on 3 robots
+  std::size_t parts = 0;  ///< planned: stuck units joined count as one
+};
+
+/// `repeats` plans of `a` with `objective`, timed.
+TimedPlan timed_plan(const Assembly& a, PlanObjective objective, int repeats) {
   PlanOptions options;
   options.objective = objective;
   options.makespan.robots = 3;
   Plan plan;
   const double seconds = median_of(repeats, [&] { plan = plan_assembly(a, options, EngineOptions{}); });
-  return {seconds, simulate_line(job_tree(plan), 3).makespan};
+  return {seconds, simulate_line(job_tree(plan), 3).makespan, plan.nodes.front().parts.size()};
 }
 
 /// The peak resident memory (bytes) of `blockplan plan PATH --objective OBJECTIVE -q` (with the
@@ -72,14 +78,14 @@ void objectives_table(const std::vector<std::string>& paths, int repeats, const 
               "makespan/paper", "paper_MB", "makespan_MB", "MB_ratio", "steps on 3 robots: paper / makespan / bound");
   for (const std::string& path : paths) {
     const Assembly a = load_assembly(path, load_options);
-    const auto [paper_s, paper_steps] = timed_plan(a, PlanObjective::paper, repeats);
-    const auto [makespan_s, makespan_steps] = timed_plan(a, PlanObjective::makespan, repeats);
+    const TimedPlan paper = timed_plan(a, PlanObjective::paper, repeats);
+    const TimedPlan makespan = timed_plan(a, PlanObjective::makespan, repeats);
     const double paper_mb = static_cast<double>(plan_peak_bytes(path, "paper", load_options)) / 1e6;
     const double makespan_mb = static_cast<double>(plan_peak_bytes(path, "makespan", load_options)) / 1e6;
     std::printf("%-28s %6zu %9.3f %12.3f %13.2f %9.1f %12.1f %9.2f %d / %d / %d\n", fs_name(path).c_str(),
-                a.parts.size(), paper_s, makespan_s, makespan_s / paper_s, paper_mb, makespan_mb,
-                paper_mb > 0 ? makespan_mb / paper_mb : 0.0, paper_steps, makespan_steps,
-                makespan_lower_bound(a.parts.size(), 3));
+                a.parts.size(), paper.seconds, makespan.seconds, makespan.seconds / paper.seconds, paper_mb,
+                makespan_mb, paper_mb > 0 ? makespan_mb / paper_mb : 0.0, paper.makespan, makespan.makespan,
+                makespan_lower_bound(makespan.parts, 3));
     std::fflush(stdout);
   }
 }
