@@ -597,17 +597,24 @@ TEST_CASE("a sweep asked again is answered as before, and only the same sweep") 
     other.direction = Vector3d(0, std::nextafter(0.0, 1.0), 1);
     (void)memo->sweep(other);
     other = q;
-    other.distance = std::nextafter(q.distance, 0.0);
+    other.distance = std::nextafter(q.distance, 2 * q.distance);
     (void)memo->sweep(other);
     other = q;
     other.obstacle[1] = 1;
     (void)memo->sweep(other);
     CHECK(answers.given_again() == 0);
+    // a shorter sweep: answered if the longer one was free, else swept
+    other = q;
+    other.distance = std::nextafter(q.distance, 0.0);
+    const bool free = exact.engine->sweep(q).free();
+    (void)memo->sweep(other);
+    CHECK(answers.given_again() == (free ? 1 : 0));
+    const std::size_t before_touching = answers.given_again();
     // `touching` changes no answer
     other = q;
     other.touching.assign(a.parts.size(), 1);
     (void)memo->sweep(other);
-    CHECK(answers.given_again() == 1);
+    CHECK(answers.given_again() == before_touching + 1);
   }
   CHECK(confirmations > 0);
   // full, it keeps what it has and sweeps the rest
@@ -625,13 +632,14 @@ TEST_CASE("a sweep asked again is answered as before, and only the same sweep") 
 
 TEST_CASE("a sweep among fewer obstacles is answered as a new sweep would be") {
   // every part swept along several directions among every other part, then among random subsets of
-  // them: each answer the memory gives is the exact engine's, bit for bit
+  // them, over its whole distance or a random shorter one: each answer the memory gives is the
+  // exact engine's, bit for bit
   std::vector<Vector3d> directions;
   for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
   directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
   directions.push_back(Vector3d(-0.3, 1, -0.7).normalized());
   std::mt19937 random(7);
-  std::size_t answered = 0, hits_answered = 0, asked = 0;
+  std::size_t answered = 0, hits_answered = 0, shorter_answered = 0, asked = 0;
   for (const Case& c : {products::motor_driver(), products::module_box(), fixtures::lip_over_block()}) {
     const Assembly a = assembly_of(c);
     const EngineSetup exact = make_engine(a, EngineKind::exact, {});
@@ -645,6 +653,7 @@ TEST_CASE("a sweep among fewer obstacles is answered as a new sweep would be") {
           SweepRequest q = all;
           for (std::size_t j = 0; j < a.parts.size(); ++j)
             if (j != p && random() % 3 == 0) q.obstacle[j] = 0;
+          if (trial % 2) q.distance *= std::uniform_real_distribution<double>(0.2, 1.0)(random);
           const std::size_t before = answers.given_again();
           const SweepHit got = memo->sweep(q);
           const SweepHit expected = exact.engine->sweep(q);
@@ -654,14 +663,18 @@ TEST_CASE("a sweep among fewer obstacles is answered as a new sweep would be") {
           CAPTURE(trial);
           CHECK(got.part == expected.part);
           CHECK(got.distance == expected.distance);
-          ++asked;
-          if (answers.given_again() > before) ++answered, hits_answered += !got.free();
+          const bool whole = q.distance == all.distance;
+          asked += whole;
+          if (answers.given_again() > before)
+            answered += whole, hits_answered += !got.free(), shorter_answered += !whole;
         }
       }
   }
-  // most are answered from memory, blocked ones among them (the obstacle met first still there)
+  // most of those over the whole distance are answered from memory, blocked ones among them (the
+  // obstacle met first still there), and shorter free ones too
   CHECK(answered > asked / 2);
   CHECK(hits_answered > 0);
+  CHECK(shorter_answered > 0);
 }
 
 TEST_CASE("a run's remembered resting poses are those found from every vertex") {

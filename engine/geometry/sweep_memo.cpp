@@ -6,14 +6,13 @@
 namespace blockplan {
 namespace {
 
-/// The sweep as words: the moving parts, a separator, then the bits of the direction, distance and
-/// tolerance. `touching` is left out: it only tells the confirmed engine where its voxels are not
-/// to be trusted, not what the answer is.
+/// The sweep as words: the moving parts, a separator, then the bits of the direction and tolerance.
+/// The distance is the answers' (SweepMemo). `touching` is left out: it only tells the confirmed
+/// engine where its voxels are not to be trusted, not what the answer is.
 std::vector<std::uint64_t> sweep_key(const SweepRequest& request) {
   std::vector<std::uint64_t> key(request.moving.begin(), request.moving.end());
   key.push_back(~std::uint64_t{0});
-  for (double x :
-       {request.direction.x(), request.direction.y(), request.direction.z(), request.distance, request.tolerance}) {
+  for (double x : {request.direction.x(), request.direction.y(), request.direction.z(), request.tolerance}) {
     std::uint64_t bits;
     std::memcpy(&bits, &x, sizeof bits);
     key.push_back(bits);
@@ -28,10 +27,13 @@ std::vector<std::uint32_t> obstacles_of(const SweepRequest& request) {
   return out;
 }
 
-/// What `known` says of the same sweep among `obstacles` (a subset of its own), if anything (see
-/// SweepMemo).
-std::optional<SweepHit> implied(const std::vector<std::uint32_t>& obstacles, const SweepHit& known) {
-  if (known.free() || std::binary_search(obstacles.begin(), obstacles.end(), static_cast<std::uint32_t>(known.part)))
+/// What `known`, found over `known_distance`, says of the same sweep over `distance` among
+/// `obstacles` (a subset of its own), if anything (see SweepMemo).
+std::optional<SweepHit> implied(const std::vector<std::uint32_t>& obstacles, double distance, const SweepHit& known,
+                                double known_distance) {
+  if (known.free() ? distance <= known_distance
+                   : distance == known_distance &&
+                         std::binary_search(obstacles.begin(), obstacles.end(), static_cast<std::uint32_t>(known.part)))
     return known;
   return std::nullopt;
 }
@@ -46,7 +48,7 @@ std::optional<SweepHit> SweepMemo::find(const SweepRequest& request) {
   if (it == sweeps_.end()) return std::nullopt;
   for (const Answer& a : it->second.kept) {
     if (!std::includes(a.obstacles.begin(), a.obstacles.end(), obstacles.begin(), obstacles.end())) continue;
-    if (const std::optional<SweepHit> hit = implied(obstacles, a.hit)) {
+    if (const std::optional<SweepHit> hit = implied(obstacles, request.distance, a.hit, a.distance)) {
       given_again_.fetch_add(1, std::memory_order_relaxed);
       return hit;
     }
@@ -56,7 +58,7 @@ std::optional<SweepHit> SweepMemo::find(const SweepRequest& request) {
 
 void SweepMemo::keep(const SweepRequest& request, const SweepHit& hit) {
   std::vector<std::uint64_t> key = sweep_key(request);
-  Answer answer{obstacles_of(request), hit};
+  Answer answer{obstacles_of(request), request.distance, hit};
   const std::size_t bytes = (key.size() + answer.obstacles.size() / 2) * sizeof(std::uint64_t) + kEntryBytes;
   const std::lock_guard<std::mutex> lock(mutex_);
   const auto it = sweeps_.find(key);

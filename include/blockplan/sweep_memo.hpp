@@ -16,8 +16,8 @@
 
 namespace blockplan {
 
-/// The settled answers of exact sweeps, by sweep (the moving parts, direction, distance and
-/// tolerance, bit for bit), each with the obstacles it was asked among, in at most about
+/// The settled answers of exact sweeps, by sweep (the moving parts, direction and tolerance, bit for
+/// bit), each with the obstacles and distance it was asked with, in at most about
 /// `capacity_bytes` (a word per part moving and per two obstacles). One planner run owns one and
 /// hands it to the engine that consults it (make_remembering_engine). Thread-safe.
 ///
@@ -26,8 +26,10 @@ namespace blockplan {
 /// first contact with b stays that contact, at the same distance to the bit, while b is among the
 /// obstacles. The planner checks a set against a reference that shrinks as other sets leave, and
 /// the makespan search against sibling layers' references: such sweeps are settled so, exactly as
-/// a new sweep would settle them. (Not over another distance: the swept prisms are built over the
-/// sweep's length, and a contact found in a longer one differs in its last bits.)
+/// a new sweep would settle them. A free sweep also settles a shorter one (its path is part of the
+/// longer path: a set whose reference shrank clears it sooner); a contact does not settle another
+/// distance (the swept prisms are built over the sweep's length, and a contact found in a longer
+/// one differs in its last bits).
 class SweepMemo {
  public:
   explicit SweepMemo(std::size_t capacity_bytes) : capacity_(capacity_bytes) {}
@@ -36,9 +38,10 @@ class SweepMemo {
   std::size_t given_again() const;  ///< answers found
 
  private:
-  /// One answer: the obstacles (rising part indices) it was asked with.
+  /// One answer: the obstacles (rising part indices) and distance it was asked with.
   struct Answer {
     std::vector<std::uint32_t> obstacles;
+    double distance = 0;
     SweepHit hit;
   };
   struct KeyHash {
