@@ -78,6 +78,35 @@ std::vector<int> components(const std::vector<std::vector<int>>& edges, int& cou
 
 }  // namespace
 
+std::vector<std::size_t> parts_in_the_way(const LiaisonGraph& graph, const GeometryEngine& engine,
+                                          const std::vector<std::size_t>& moving, const std::vector<char>& is_reference,
+                                          const Eigen::Vector3d& d, double distance, double tolerance) {
+  SweepRequest q;
+  q.moving = moving;
+  q.obstacle = is_reference;
+  q.touching.assign(is_reference.size(), 0);
+  std::vector<std::size_t> out;
+  for (std::size_t p : moving)
+    for (std::size_t k : graph.contacts_of[p]) {
+      const Contact& c = graph.contacts[k];
+      const std::size_t other = c.a == p ? c.b : c.a;
+      if (!is_reference[other]) continue;
+      q.touching[other] = 1;
+      const double sense = c.b == p ? 1.0 : -1.0;  // normals point from a into b
+      if (std::any_of(c.normals.begin(), c.normals.end(),
+                      [&](const ContactNormal& m) { return sense * m.direction.dot(d) < -1e-3; }))
+        out.push_back(other);
+    }
+  for (std::size_t p : out) q.obstacle[p] = 0;  // met at once: not swept
+  q.direction = d;
+  q.distance = distance;
+  q.tolerance = tolerance;
+  for (std::size_t p : engine.obstacles_met(q)) out.push_back(p);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 std::vector<BlockingGroup> blocking_groups(const Assembly& assembly, const LiaisonGraph& graph,
                                            const GeometryEngine& engine, const std::vector<std::size_t>& parts,
                                            std::size_t base, const BlockingGroupOptions& options) {
@@ -97,31 +126,14 @@ std::vector<BlockingGroup> blocking_groups(const Assembly& assembly, const Liais
 #pragma omp parallel for schedule(dynamic, 1) if (n > 1)
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii), p = parts[i];
-      std::vector<char> blocker(n, 0);
-      SweepRequest q;
-      q.moving = {p};
-      q.obstacle.assign(assembly.parts.size(), 0);
-      q.touching.assign(assembly.parts.size(), 0);
-      for (std::size_t k : graph.contacts_of[p]) {
-        const Contact& c = graph.contacts[k];
-        const std::size_t other = c.a == p ? c.b : c.a;
-        if (!in_node[other]) continue;
-        q.touching[other] = 1;
-        const double sense = c.b == p ? 1.0 : -1.0;  // normals point from a into b
-        for (const ContactNormal& m : c.normals)
-          if (sense * m.direction.dot(d) < -1e-3) blocker[static_cast<std::size_t>(local[other])] = 1;
-      }
-      for (std::size_t k = 0; k < n; ++k) q.obstacle[parts[k]] = k != i && !blocker[k];
-      q.direction = d;
-      q.distance = clearing_distance(assembly.parts[p].mass.bounds, node_box, d);
-      q.tolerance = tol;
-      // every part met, not only the first. The engine's first look is enough (the voxels alone, on
-      // the confirmed engine): a group is a proposal, and its removal is checked like any other
-      // before the plan takes it. Settling each look exactly, as sweep() does, was 23 s of the
-      // rc-car's 28 s of voxel planning (two threads; the same plan).
-      for (std::size_t part : engine.obstacles_met(q)) blocker[static_cast<std::size_t>(local[part])] = 1;
-      for (std::size_t k = 0; k < n; ++k)
-        if (blocker[k]) blocked_by[i].push_back(static_cast<int>(k));
+      std::vector<char> others = in_node;
+      others[p] = 0;
+      // the engine's first look: settling each look exactly, as sweep() does, was 23 s of the
+      // rc-car's 28 s of voxel planning (two threads; the same plan)
+      for (std::size_t part : parts_in_the_way(graph, engine, {p}, others, d,
+                                               clearing_distance(assembly.parts[p].mass.bounds, node_box, d), tol))
+        blocked_by[i].push_back(local[part]);
+      std::sort(blocked_by[i].begin(), blocked_by[i].end());
     }
     int count = 0;
     const std::vector<int> comp = components(blocked_by, count);

@@ -27,8 +27,9 @@ class Options {
     add(source, ordered_layer(ctx_, node_, sets, empty_layer(node_)));
   }
   /// `S` alone, with what keeps it in (blockers(); not the base) added, until it leaves or
-  /// kClosureSteps rounds. The closing probes sweep the most-free axis only (a set of hundreds of parts blocked in
-  /// every direction would sweep them all); the closed set is then validated as any other.
+  /// kClosureSteps rounds. The closing probes sweep the most-free axis only (a set of hundreds of
+  /// parts blocked in every direction would sweep them all); the closed set is then validated as
+  /// any other.
   void add_closed(const std::string& source, std::vector<std::size_t> S) {
     for (int step = 0; step <= kClosureSteps; ++step) {
       RemovalQuery q;
@@ -58,34 +59,15 @@ class Options {
   std::vector<std::size_t> blockers(const RemovalQuery& q, const Removal& r) const {
     const Assembly& a = ctx_.assembly;
     const Eigen::Vector3d up = -node_.gravity;
-    SweepRequest lift;
-    lift.moving = q.moving;
-    lift.obstacle.assign(a.parts.size(), 0);
-    lift.touching.assign(a.parts.size(), 0);
-    for (std::size_t p : q.reference) lift.obstacle[p] = 1;
-    std::vector<std::size_t> out;
-    for (std::size_t p : q.moving)
-      for (std::size_t k : ctx_.graph.contacts_of[p]) {
-        const Contact& c = ctx_.graph.contacts[k];
-        const std::size_t other = c.a == p ? c.b : c.a;
-        if (!lift.obstacle[other]) continue;
-        lift.touching[other] = 1;
-        const double sense = c.b == p ? 1.0 : -1.0;  // normals point from a into b
-        if (std::any_of(c.normals.begin(), c.normals.end(),
-                        [&](const ContactNormal& m) { return sense * m.direction.dot(up) < -1e-3; }))
-          out.push_back(other);
-      }
-    for (std::size_t p : out) lift.obstacle[p] = 0;
-    lift.direction = up;
-    lift.distance = clearing_distance(bounds_of_parts(a, q.moving), bounds_of_parts(a, q.reference), up);
-    lift.tolerance = ctx_.tolerance;
-    for (std::size_t p : ctx_.engine.obstacles_met(lift)) out.push_back(p);
-    if (r.verdict == RemovalVerdict::unstable) out.insert(out.end(), r.falling.begin(), r.falling.end());
+    std::vector<char> is_reference(a.parts.size(), 0);
+    for (std::size_t p : q.reference) is_reference[p] = 1;
+    std::vector<std::size_t> out = parts_in_the_way(
+        ctx_.graph, ctx_.engine, q.moving, is_reference, up,
+        clearing_distance(bounds_of_parts(a, q.moving), bounds_of_parts(a, q.reference), up), ctx_.tolerance);
+    if (r.verdict == RemovalVerdict::unstable) out = united(out, r.falling);
     if (out.empty() && r.blocking_part >= 0 &&
         (r.verdict == RemovalVerdict::blocked || r.verdict == RemovalVerdict::locked))
       out.push_back(static_cast<std::size_t>(r.blocking_part));
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
   }
 

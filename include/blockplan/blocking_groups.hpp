@@ -33,6 +33,15 @@ struct BlockingGroup {
   Eigen::Vector3d direction;       ///< unit: along it no part outside the set blocks one inside
 };
 
+/// The blocking relation itself: every part of `is_reference` (a flag per part of the assembly) that
+/// keeps `moving` from translating by `distance` along `d` (unit), sorted: those touching it whose
+/// contact normals turn against d, and every other the sweep meets, not only the first (the
+/// engine's first look: GeometryEngine::obstacles_met; on the confirmed engine the voxels alone —
+/// a proposal, whose removal is checked like any other). `tolerance`: the sweep's.
+std::vector<std::size_t> parts_in_the_way(const LiaisonGraph& graph, const GeometryEngine& engine,
+                                          const std::vector<std::size_t>& moving, const std::vector<char>& is_reference,
+                                          const Eigen::Vector3d& d, double distance, double tolerance);
+
 /// The closed sets of the directional blocking graphs of `parts` (the node) that do not hold `base`,
 /// each once (with the first direction that gave it), smallest first, then in direction order.
 /// Sweeps go to `engine`; O(directions × parts) sweeps, each repeated once per blocker found.
