@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "blockplan/baselines.hpp"
 #include "blockplan/cases.hpp"
@@ -114,6 +115,23 @@ TEST_CASE("simulate and compare on the command line") {
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("makespan") != std::string::npos);
   CHECK(r.out.find("robot 2") != std::string::npos);
+  // each robot count's row ends with the lower bound for the plan's 8 parts
+  for (int k : {1, 2}) {
+    std::istringstream lines(r.out);
+    std::string line, last;
+    bool found = false;
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::string first;
+      if (!(words >> first) || first != std::to_string(k) || line.find("robot ") != std::string::npos) continue;
+      for (std::string w; words >> w;) last = w;
+      found = true;
+      break;
+    }
+    CAPTURE(k);
+    REQUIRE(found);
+    CHECK(last == std::to_string(makespan_lower_bound(8, k)));
+  }
   r = test::run_cli(
       "compare " + md + " --robots 1,2,3 --csv " + (dir / "t.csv").string() + " --markdown " + (dir / "t.md").string(),
       "compare");

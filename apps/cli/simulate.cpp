@@ -30,13 +30,16 @@ int run(const SimulateCliOptions& o) {
   std::printf("line       %s, %s plan: %zu tree nodes\n", t.assembly.c_str(), t.method.c_str(), t.jobs.children.size());
   if (const std::string note = joined_note(o.plan); !note.empty()) std::printf("joined     %s\n", note.c_str());
   std::printf("\n");
-  std::printf("  %6s %9s %8s %8s\n", "robots", "makespan", "speedup", "actions");
+  // no tree of these parts does better than the bound (schedule.hpp)
+  std::printf("  %6s %9s %8s %8s %6s\n", "robots", "makespan", "speedup", "actions", "bound");
   const int one = simulate_line(t.jobs, 1).makespan;
+  const std::size_t parts = t.parts.empty() ? 0 : t.parts.front().size();
   std::vector<Schedule> schedules;
   for (int k : o.robots) {
     schedules.push_back(simulate_line(t.jobs, k));
     const Schedule& s = schedules.back();
-    std::printf("  %6d %9d %8.2f %8d\n", k, s.makespan, s.makespan ? double(one) / s.makespan : 1.0, s.actions);
+    std::printf("  %6d %9d %8.2f %8d %6d\n", k, s.makespan, s.makespan ? double(one) / s.makespan : 1.0, s.actions,
+                makespan_lower_bound(parts, k));
   }
   if (o.gantt)
     for (const Schedule& s : schedules) {
