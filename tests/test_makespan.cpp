@@ -292,6 +292,126 @@ TEST_CASE(
   CHECK(written["schedule"][2]["makespan"] == makespan_lower_bound(a.parts.size(), 3));
 }
 
+namespace {
+
+/// A voxel engine that finds every sweep free (rays as the exact engine traces them): what the
+/// search proposes on its word must still be checked before a plan takes it.
+class CredulousEngine final : public GeometryEngine {
+ public:
+  explicit CredulousEngine(const GeometryEngine& exact) : exact_(exact) {}
+  EngineKind kind() const override { return EngineKind::voxel; }
+  void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
+             std::vector<RaySegment>& out) const override {
+    exact_.trace(origin, direction, t_max, out);
+  }
+  SweepHit sweep(const SweepRequest&) const override { return {}; }
+  std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
+    return exact_.obstacles_met(request);
+  }
+  double resolution() const override { return 1; }
+
+ private:
+  const GeometryEngine& exact_;
+};
+
+/// `inner` as it is but with no proposing engine: the search checks every layer it weighs.
+class UnproposingEngine final : public GeometryEngine {
+ public:
+  explicit UnproposingEngine(const GeometryEngine& inner) : inner_(inner) {}
+  EngineKind kind() const override { return inner_.kind(); }
+  void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
+             std::vector<RaySegment>& out) const override {
+    inner_.trace(origin, direction, t_max, out);
+  }
+  SweepHit sweep(const SweepRequest& request) const override { return inner_.sweep(request); }
+  Look first_look(const SweepRequest& request) const override { return inner_.first_look(request); }
+  SweepHit settle(const SweepRequest& request, const SweepHit& first) const override {
+    return inner_.settle(request, first);
+  }
+  std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
+    return inner_.obstacles_met(request);
+  }
+  double resolution() const override { return inner_.resolution(); }
+
+ private:
+  const GeometryEngine& inner_;
+};
+
+}  // namespace
+
+TEST_CASE("the search weighs layers on the voxels' free sweeps, and plans only with sweeps checked exactly") {
+  const Assembly a = tower(2);
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  const auto cube0 = static_cast<std::size_t>(a.find_part("cube0"));
+  CHECK(exact->proposing() == nullptr);
+  SUBCASE("a proposal's free sweep, then the same sweep overturned exactly: proposals see it blocked since") {
+    const CredulousEngine credulous(*exact);
+    SweepTally tally;
+    const auto confirmed = make_confirmed_engine(credulous, *exact, &tally);
+    const GeometryEngine* proposing = confirmed->proposing();
+    REQUIRE(proposing != nullptr);
+    SweepRequest down;  // cube0 into the base
+    down.moving = {cube0};
+    down.obstacle.assign(a.parts.size(), 1);
+    down.obstacle[cube0] = 0;
+    down.direction = {0, 0, -1};
+    down.distance = 20;
+    down.tolerance = graph.distance_tolerance;
+    const GeometryEngine::Look proposed = proposing->first_look(down);
+    CHECK(proposed.settled);
+    CHECK(proposed.hit.free());
+    CHECK(tally.free_proposed == 1);
+    CHECK(tally.free_overturned == 0);
+    CHECK_FALSE(confirmed->sweep(down).free());
+    CHECK(tally.free_overturned == 1);
+    const GeometryEngine::Look again = proposing->first_look(down);
+    CHECK_FALSE(again.settled);
+    CHECK(proposing->settle(down, again.hit).part == static_cast<int>(a.find_part("base")));
+    CHECK_FALSE(proposing->sweep(down).free());
+    CHECK(tally.free_proposed == 1);
+  }
+  SUBCASE("proposals that are all wrong: every layer the search keeps is checked, and the plan is the exact one's") {
+    for (const Case& product : {products::module_box(), products::motor_driver()}) {
+      CAPTURE(product.name);
+      const Assembly p = assembly_of(product);
+      const LiaisonGraph g = find_contacts(p);
+      const auto exact_p = make_exact_engine(p);
+      const CredulousEngine credulous(*exact_p);
+      SweepTally tally;
+      const auto confirmed = make_confirmed_engine(credulous, *exact_p, &tally);
+      const Plan plan = plan_blocking_reduction(p, g, *confirmed, makespan_options(3));
+      CHECK(tally.free_proposed > 0);
+      CHECK(tally.free_overturned > 0);
+      test::expect_plan_verifies(p, g, *exact_p, plan,
+                                 test::scratch("makespan_credulous_" + product.name) / "plan.json");
+      CHECK(makespan_of(plan, 3) == makespan_of(plan_blocking_reduction(p, g, *exact_p, makespan_options(3)), 3));
+    }
+  }
+  SUBCASE("real voxels: the same plan as checking every layer weighed, with fewer exact sweeps") {
+    const Assembly p = assembly_of(products::module_box());
+    const LiaisonGraph g = find_contacts(p);
+    const auto exact_p = make_exact_engine(p);
+    const EngineSetup voxels = make_engine(p, EngineKind::voxel, {});
+    SweepTally proposing_tally, checking_tally;
+    const auto confirmed = make_confirmed_engine(*voxels.engine, *exact_p, &proposing_tally);
+    const auto checked_all = make_confirmed_engine(*voxels.engine, *exact_p, &checking_tally);
+    const UnproposingEngine unproposing(*checked_all);
+    const Plan plan = plan_blocking_reduction(p, g, *confirmed, makespan_options(3));
+    const Plan checked = plan_blocking_reduction(p, g, unproposing, makespan_options(3));
+    CHECK(proposing_tally.free_proposed > 0);
+    CHECK(checking_tally.free_proposed == 0);
+    CHECK(proposing_tally.free_confirmed < checking_tally.free_confirmed);
+    REQUIRE(plan.steps.size() == checked.steps.size());
+    for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+      CAPTURE(k);
+      CHECK(plan.steps[k].moving == checked.steps[k].moving);
+      CHECK((plan.steps[k].direction - checked.steps[k].direction).norm() == 0);
+    }
+    test::expect_plan_verifies(p, g, *exact_p, plan, test::scratch("makespan_proposing") / "plan.json");
+  }
+}
+
 TEST_CASE("makespan on the command line: explain names the winner, compare has the family and the bound") {
   const std::string md = std::string(BLOCKPLAN_SOURCE_ROOT) + "/data/motor_driver";
   const auto dir = test::scratch("makespan_cli");

@@ -117,6 +117,11 @@ class Planner : private detail::SplitSource {
       exhaustive_.emplace(source, o_.makespan.robots, o_.explain, set_names);
     else if (o_.objective == PlanObjective::makespan)
       search_.emplace(source, o_.makespan, a_.parts.size(), o_.explain, set_names);
+    // the search weighs many layers per node and keeps one: it checks them with the engine's
+    // proposals, and the layers it keeps are checked again through cache_ (decompose)
+    if (search_ && engine_.proposing())
+      proposals_.emplace(a_, graph_, *engine_.proposing(), o_.removal, detail::RemovalMemory{o_.reuse_verdicts, true},
+                         freedoms_, poses_, std::function<void(std::size_t, int)>{}, &cache_.sweeps());
   }
 
   Plan run() {
@@ -147,8 +152,8 @@ class Planner : private detail::SplitSource {
     if (!stuck_.empty()) throw_stuck();
     plan_.digs_per_level = digs_.take_records();
     plan_.digs = digs_.computed();
-    plan_.validations = cache_.checks();
-    plan_.validations_reused = cache_.reused();
+    plan_.validations = cache_.checks() + (proposals_ ? proposals_->checks() : 0);
+    plan_.validations_reused = cache_.reused() + (proposals_ ? proposals_->reused() : 0);
     plan_.sweeps_remembered = cache_.sweeps_remembered();
     plan_.timings.total = since(start);
     return std::move(plan_);
@@ -254,14 +259,15 @@ class Planner : private detail::SplitSource {
     return out;
   }
 
-  /// What the layer stages read at a node with DIG `dig` (none: τ 0).
+  /// What the layer stages read at a node with DIG `dig` (none: τ 0): the checks of proposals
+  /// while the makespan search weighs layers, else those of plans.
   detail::LayerContext context(const NodeDig* dig, std::function<void(const std::string&)> explain) {
     return detail::LayerContext{a_,
                                 graph_,
                                 engine_,
                                 o_,
                                 tol_,
-                                cache_,
+                                proposals_ && !confirming_ ? *proposals_ : cache_,
                                 [dig](const std::vector<std::size_t>& S) { return dig ? dig->tau(S) : 0.0; },
                                 std::move(explain),
                                 &poses_};
@@ -274,7 +280,7 @@ class Planner : private detail::SplitSource {
     n.id = id;
     Layer layer;
     if (exhaustive_ || search_) {
-      layer = exhaustive_ ? exhaustive_->layer(n) : search_->layer(n);
+      layer = exhaustive_ ? exhaustive_->layer(n) : searched_layer(n);
       digs_.place(n);
     } else {
       layer = paper_layer(n, o_.explain).layer;
@@ -285,6 +291,34 @@ class Planner : private detail::SplitSource {
       return {};
     }
     return record(n, layer);
+  }
+
+  /// The makespan search's layer of `n`, checked again through cache_ when the search checked
+  /// proposals. One that does not hold (a free voxel sweep the exact engine finds blocked: the
+  /// proposing engine then sweeps it exactly) is searched for again, and after kProposalRounds
+  /// tries with the checks of plans throughout.
+  Layer searched_layer(const NodeState& n) {
+    static constexpr int kProposalRounds = 3;
+    for (int round = 1;; ++round) {
+      const Layer& proposed = search_->layer(n);
+      if (!proposals_ || proposed.empty()) return proposed;
+      const bool was_confirming = confirming_;
+      confirming_ = true;
+      const auto t = Clock::now();
+      detail::LayerContext ctx = context(nullptr, nullptr);
+      std::optional<Layer> sure = detail::confirmed_layer(ctx, n, proposed);
+      plan_.timings.validate += since(t);
+      confirming_ = was_confirming || round == kProposalRounds;
+      if (sure) {
+        confirming_ = was_confirming;
+        return std::move(*sure);
+      }
+      say("node " + std::to_string(n.id) + " " + names(a_, n.parts) +
+          ": the layer proposed does not hold when swept exactly; searching again" +
+          (confirming_ ? " with exact checks throughout" : ""));
+      proposals_->forget_answers();
+      search_->forget(n);
+    }
   }
 
   // detail::SplitSource, for the makespan searches
@@ -357,6 +391,9 @@ class Planner : private detail::SplitSource {
   /// The stuck cores of `n`, a node no stage splits: each tested with the stages themselves, alone
   /// in the node's pose (stuck_cores.hpp).
   void note_stuck(const NodeState& n) {
+    // the cores as plans' checks see them (a proposal's free sweep may free what does not leave)
+    const bool was_confirming = confirming_;
+    confirming_ = true;
     say("node " + std::to_string(n.id) + " " + names(a_, n.parts) + ": nothing leaves it; looking for its stuck cores");
     auto stuck_alone = [&](const std::vector<std::size_t>& parts) {
       return paper_layer(node(parts, n.gravity), nullptr).layer.empty();
@@ -380,6 +417,7 @@ class Planner : private detail::SplitSource {
       say("  stuck core " + detail::stuck_line(a_, core.parts, core.evidence));
       stuck_.push_back(std::move(core));
     }
+    confirming_ = was_confirming;
   }
 
   /// StuckError with one line per core found (under 200 characters each).
@@ -455,10 +493,13 @@ class Planner : private detail::SplitSource {
   FreedomMemo freedoms_;        ///< cones remembered for the DIGs and the checks
   mutable PoseMemo poses_{a_};  ///< resting poses remembered for the layers, checks and children (a cache: mutable)
   detail::RemovalCache cache_;  ///< verdicts remembered across nodes
-  detail::FallbackStages fallbacks_{o_};                ///< the layer's stages after the candidates
-  Plan plan_;                                           ///< what the planner builds
-  detail::NodeDigs digs_;                               ///< every node's DIG, shared where the rows are the same
-  std::optional<detail::MakespanSearch> search_;        ///< PlanObjective::makespan
+  /// the makespan search's checks with GeometryEngine::proposing(), when the engine has one
+  std::optional<detail::RemovalCache> proposals_;
+  bool confirming_ = false;                       ///< the search checks with cache_ too (searched_layer, note_stuck)
+  detail::FallbackStages fallbacks_{o_};          ///< the layer's stages after the candidates
+  Plan plan_;                                     ///< what the planner builds
+  detail::NodeDigs digs_;                         ///< every node's DIG, shared where the rows are the same
+  std::optional<detail::MakespanSearch> search_;  ///< PlanObjective::makespan
   std::optional<detail::ExhaustiveSearch> exhaustive_;  ///< MakespanOptions::exhaustive
   std::size_t apart_ = 0;                               ///< parts standing alone so far, for progress
   std::vector<StuckCore> stuck_;                        ///< the cores of the nodes nothing splits

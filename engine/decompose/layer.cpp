@@ -54,6 +54,8 @@ Attempt attempt(LayerContext& ctx, const NodeState& node, const Layer& layer, co
   removal.removal = r;
   removal.gravity_before = turned_from.value_or(pose);
   removal.turned = turned_from.has_value();
+  removal.pose = pose;
+  removal.hold_lone_part = hold_lone_part;
   out.removal = std::move(removal);
   out.reference = std::move(q.reference);
   return out;
@@ -110,6 +112,21 @@ Layer empty_layer(const NodeState& node) {
   Layer layer;
   layer.rest = node.parts;
   layer.gravity = node.gravity;
+  return layer;
+}
+
+std::optional<Layer> confirmed_layer(LayerContext& ctx, const NodeState& node, const Layer& proposed) {
+  Layer layer = empty_layer(node);
+  for (const LayerRemoval& r : proposed.removals) {
+    const std::optional<Eigen::Vector3d> turned_from =
+        r.turned ? std::optional(r.gravity_before) : std::optional<Eigen::Vector3d>();
+    Attempt a = attempt(ctx, node, layer, r.moving, r.pose, turned_from, r.hold_lone_part);
+    // a removal turned another way leaves the rest in another pose than the proposal's next sets
+    // were checked in
+    if (!a.removal || (a.removal->removal.gravity - r.removal.gravity).norm() > 1e-12) return std::nullopt;
+    a.removal->tau = r.tau;
+    layer = accepted(std::move(layer), std::move(a));
+  }
   return layer;
 }
 

@@ -41,6 +41,8 @@ struct LayerRemoval {
   Removal removal;
   Eigen::Vector3d gravity_before{0, 0, -1};  ///< the pose before (differs from removal.gravity when turned)
   bool turned = false;                       ///< the node was turned onto another resting pose first
+  Eigen::Vector3d pose{0, 0, -1};            ///< the pose it was checked in (RemovalQuery::gravity)
+  bool hold_lone_part = false;               ///< RemovalQuery::hold_lone_part of its check
 };
 
 struct Layer {
@@ -65,6 +67,12 @@ struct LayerContext {
 
 /// The layer before anything leaves: the whole node, in its pose.
 Layer empty_layer(const NodeState& node);
+
+/// `proposed` (a layer of `node` found with other checks: GeometryEngine::proposing) checked again
+/// through ctx.cache, each removal as it was asked, against what the ones before it left: the
+/// layer with the answers of ctx.cache (a direction may differ), or nothing when one of its sets
+/// does not leave so.
+std::optional<Layer> confirmed_layer(LayerContext& ctx, const NodeState& node, const Layer& proposed);
 
 /// Stage 1: `sets`, each validated against what is left; for blocking reduction in rising τ_S (equal
 /// τ in the order given), sets with τ_S above f_accept skipped unvalidated; for the baselines in

@@ -70,6 +70,9 @@ class MakespanSearch {
   /// The layer chosen for `node` (solving it and everything below it first). A node of one part
   /// has none.
   const Layer& layer(const NodeState& node);
+  /// Forgets the layer chosen for `node` (what is below it stays solved): the next layer() solves
+  /// it again, with what the source has learnt since (a proposal that did not hold).
+  void forget(const NodeState& node) { solved_.erase(key_of(node)); }
   const SearchCounts& counts() const { return counts_; }
 
  private:

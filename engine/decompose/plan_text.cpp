@@ -181,15 +181,17 @@ std::string diagnostics_text(const Plan& plan) {
                 t.identify, t.validate, plan.validations, plan.validations_reused, plan.sweeps_remembered);
   std::string s = line;
   const SweepCounts& c = plan.sweeps;
-  if (c.free_confirmed + c.free_overturned + c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned == 0)
+  if (c.free_proposed + c.free_confirmed + c.free_overturned + c.blocked_voxel + c.blocked_confirmed +
+          c.blocked_overturned ==
+      0)
     return s;
-  std::snprintf(
-      line, sizeof line,
-      "sweeps     voxels free %zu (exact: %zu free, %zu blocked); voxels blocked %zu (%zu taken, %zu near the "
-      "start or a contact swept exactly: %zu blocked, %zu free)\n",
-      c.free_confirmed + c.free_overturned, c.free_confirmed, c.free_overturned,
-      c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned, c.blocked_voxel,
-      c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_overturned);
+  std::snprintf(line, sizeof line,
+                "sweeps     voxels free %zu (%zu proposals' taken; exact: %zu free, %zu blocked); voxels blocked %zu "
+                "(%zu taken, %zu near the "
+                "start or a contact swept exactly: %zu blocked, %zu free)\n",
+                c.free_proposed + c.free_confirmed + c.free_overturned, c.free_proposed, c.free_confirmed,
+                c.free_overturned, c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned, c.blocked_voxel,
+                c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_overturned);
   return s + line;
 }
 

@@ -45,12 +45,17 @@ struct RemovalMemory {
 class RemovalCache {
  public:
   /// `freedoms`, `poses`: the run's remembered cones and resting poses; `before_check`: called with
-  /// the checks run so far and the asking node before each new one (progress).
+  /// the checks run so far and the asking node before each new one (progress); `sweeps`: another
+  /// cache's remembered sweeps to share (null: its own). The memo holds only settled sweeps, the
+  /// exact ones, so a cache checking proposals (GeometryEngine::proposing) and one checking plans
+  /// may share it.
   RemovalCache(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
                const RemovalOptions& options, RemovalMemory memory, FreedomMemo& freedoms, PoseMemo& poses,
-               std::function<void(std::size_t, int)> before_check = {})
+               std::function<void(std::size_t, int)> before_check = {}, SweepMemo* sweeps = nullptr)
       : assembly_(assembly),
         graph_(graph),
+        own_sweeps_(sweeps ? nullptr : std::make_unique<SweepMemo>(kRememberedSweeps)),
+        sweeps_(sweeps ? *sweeps : *own_sweeps_),
         engine_(make_remembering_engine(engine, sweeps_)),
         options_(options),
         freedoms_(freedoms),
@@ -68,8 +73,13 @@ class RemovalCache {
 
   std::size_t checks() const { return checks_; }  ///< check_removal calls
   std::size_t reused() const { return reused_; }  ///< answers remembered
-  /// sweeps of those checks answered as asked before (make_remembering_engine)
+  /// sweeps of those checks answered as asked before (make_remembering_engine), with any cache's
+  /// sharing them
   std::size_t sweeps_remembered() const { return sweeps_.given_again(); }
+  SweepMemo& sweeps() { return sweeps_; }
+  /// Forgets the answers of RemovalMemory::answers, keeping the locked and blocked verdicts: a
+  /// proposals' cache whose engine has since learnt better of a free sweep.
+  void forget_answers() { answers_.clear(); }
 
  private:
   Removal check_uncached(const RemovalQuery& query);
@@ -80,7 +90,8 @@ class RemovalCache {
   /// Sweeps' answers are kept in at most 16 MB (the 10,000-part module grid's exact plan, whose
   /// sweeps list hundreds of obstacles, fills it; a real export's plan takes well under 1 MB).
   static constexpr std::size_t kRememberedSweeps = std::size_t{16} << 20;
-  SweepMemo sweeps_{kRememberedSweeps};  ///< before engine_, which consults it
+  std::unique_ptr<SweepMemo> own_sweeps_;  ///< when not shared
+  SweepMemo& sweeps_;                      ///< before engine_, which consults it
   std::unique_ptr<GeometryEngine> engine_;
   const RemovalOptions& options_;
   FreedomMemo& freedoms_;

@@ -1,16 +1,55 @@
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <tuple>
+#include <vector>
+
 #include "blockplan/geometry_engine.hpp"
 
 namespace blockplan {
 namespace {
 
+/// The sweeps whose voxels said free and whose exact sweep was blocked, by set, direction and
+/// tolerance (bit for bit): where a proposal must not take the voxels' word. Only grows, and only
+/// from exact sweeps, so what it holds when a search starts does not depend on the thread count.
+class OverturnedSweeps {
+ public:
+  void add(const SweepRequest& request) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    keys_.insert(key_of(request));
+  }
+  bool has(const SweepRequest& request) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return keys_.count(key_of(request)) > 0;
+  }
+
+ private:
+  using Key = std::tuple<std::vector<std::size_t>, std::array<std::uint64_t, 4>>;
+  static Key key_of(const SweepRequest& request) {
+    std::array<std::uint64_t, 4> bits{};
+    const double values[4] = {request.direction.x(), request.direction.y(), request.direction.z(), request.tolerance};
+    std::memcpy(bits.data(), values, sizeof values);
+    return {request.moving, bits};
+  }
+  mutable std::mutex mutex_;
+  std::set<Key> keys_;
+};
+
 /// The voxel engine's answers where they are sure, the exact engine's elsewhere
 /// (make_confirmed_engine says which). Free answers are few (most candidate directions are
 /// blocked) and they are the ones a plan is made of; blocked answers at a contact are the ones a
-/// fit tighter than a voxel gets wrong.
+/// fit tighter than a voxel gets wrong. The proposing one (`proposes`) takes a free answer on the
+/// voxels' word unless the checking one, which shares `overturned`, has found it blocked exactly.
 class ConfirmedEngine final : public GeometryEngine {
  public:
-  ConfirmedEngine(const GeometryEngine& fast, const GeometryEngine& exact, SweepTally* tally)
-      : fast_(fast), exact_(exact), tally_(tally) {}
+  ConfirmedEngine(const GeometryEngine& fast, const GeometryEngine& exact, SweepTally* tally,
+                  std::shared_ptr<OverturnedSweeps> overturned, bool proposes)
+      : fast_(fast), exact_(exact), tally_(tally), overturned_(std::move(overturned)), proposes_(proposes) {
+    if (!proposes_) proposing_ = std::make_unique<ConfirmedEngine>(fast, exact, tally, overturned_, true);
+  }
   EngineKind kind() const override { return fast_.kind(); }
   void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
              std::vector<RaySegment>& out) const override {
@@ -20,9 +59,14 @@ class ConfirmedEngine final : public GeometryEngine {
     const Look look = first_look(request);
     return look.settled ? look.hit : settle(request, look.hit);
   }
-  /// The voxels' answer, settled where it is blocked far from the start and from any contact.
+  /// The voxels' answer, settled where it is blocked far from the start and from any contact (and,
+  /// proposing, where it is free and not known to be overturned).
   Look first_look(const SweepRequest& request) const override {
     const SweepHit hit = fast_.sweep(request);
+    if (hit.free() && proposes_ && !overturned_->has(request)) {
+      count(&SweepTally::free_proposed);
+      return {hit, true};
+    }
     if (hit.free() || !far_and_clear(request, hit)) return {hit, false};
     count(&SweepTally::blocked_voxel);
     return {hit, true};
@@ -38,6 +82,7 @@ class ConfirmedEngine final : public GeometryEngine {
     if (!first.free())
       sure = exact_.sweep_within(request, first.distance + 2 * (fast_.resolution() + request.tolerance));
     if (sure.free()) sure = exact_.sweep(request);
+    if (first.free() && !sure.free()) overturned_->add(request);
     if (first.free()) count(sure.free() ? &SweepTally::free_confirmed : &SweepTally::free_overturned);
     else count(sure.free() ? &SweepTally::blocked_overturned : &SweepTally::blocked_confirmed);
     return sure;
@@ -47,6 +92,7 @@ class ConfirmedEngine final : public GeometryEngine {
     return fast_.obstacles_met(request);
   }
   double resolution() const override { return fast_.resolution(); }
+  const GeometryEngine* proposing() const override { return proposing_.get(); }
 
  private:
   bool far_and_clear(const SweepRequest& request, const SweepHit& hit) const {
@@ -60,13 +106,16 @@ class ConfirmedEngine final : public GeometryEngine {
   const GeometryEngine& fast_;
   const GeometryEngine& exact_;
   SweepTally* tally_;
+  std::shared_ptr<OverturnedSweeps> overturned_;  ///< shared by the checking engine and its proposing one
+  bool proposes_;
+  std::unique_ptr<ConfirmedEngine> proposing_;  ///< the checking one's
 };
 
 }  // namespace
 
 std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact,
                                                       SweepTally* tally) {
-  return std::make_unique<ConfirmedEngine>(fast, exact, tally);
+  return std::make_unique<ConfirmedEngine>(fast, exact, tally, std::make_shared<OverturnedSweeps>(), false);
 }
 
 }  // namespace blockplan

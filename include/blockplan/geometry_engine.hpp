@@ -90,6 +90,11 @@ class GeometryEngine {
   /// The length scale below which the engine cannot tell things apart (voxel edge; for the exact
   /// engine a small fraction of the model).
   virtual double resolution() const = 0;
+  /// An engine for proposals that this one checks again, or null (the default): the confirmed
+  /// engine's takes the voxels' free answers on their word, so that a search weighing many
+  /// candidate layers sweeps exactly only those of the layers it chooses. Its free answers are never
+  /// a plan's: whatever it lets leave is checked again through this engine. Kept alive by this one.
+  virtual const GeometryEngine* proposing() const { return nullptr; }
 };
 
 class VoxelScene;
@@ -109,18 +114,20 @@ std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
 /// far from the start and any contact is settled as it is looked at (blocked_voxel).
 struct SweepCounts {
   std::size_t free_confirmed = 0, free_overturned = 0, blocked_voxel = 0, blocked_confirmed = 0, blocked_overturned = 0;
+  std::size_t free_proposed = 0;  ///< GeometryEngine::proposing(): voxels free, taken on their word for a proposal
 };
 
 /// The same counts, as a confirmed engine updates them (thread-safe).
 struct SweepTally {
   SweepCounts counts() const {
-    return {free_confirmed, free_overturned, blocked_voxel, blocked_confirmed, blocked_overturned};
+    return {free_confirmed, free_overturned, blocked_voxel, blocked_confirmed, blocked_overturned, free_proposed};
   }
   std::atomic<std::size_t> free_confirmed{0};      ///< voxels free, exact free
   std::atomic<std::size_t> free_overturned{0};     ///< voxels free, exact blocked (a graze the voxels missed)
   std::atomic<std::size_t> blocked_voxel{0};       ///< voxels blocked far from the start and from any contact: kept
   std::atomic<std::size_t> blocked_confirmed{0};   ///< voxels blocked near the start or at a contact, exact blocked
   std::atomic<std::size_t> blocked_overturned{0};  ///< the same, but exact free (a fit tighter than a voxel)
+  std::atomic<std::size_t> free_proposed{0};       ///< voxels free, not swept exactly (a proposal's)
 };
 
 /// `fast` (kept alive by the caller) with every sweep the voxels cannot be sure of swept again by
@@ -129,6 +136,10 @@ struct SweepTally {
 /// set touches (a shaft in a bore with less clearance than a voxel meets its bore at once). The
 /// voxel engine keeps its speed on the blocked directions that run into something farther away.
 /// `tally` (optional, kept alive by the caller) counts which way each sweep was settled.
+///
+/// Its proposing() engine answers as it does but takes a free voxel sweep on the voxels' word,
+/// unless this engine has found that sweep (the same set, direction and tolerance) blocked exactly
+/// before: a search for proposals meets such a sweep again and again until it sweeps it exactly.
 std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact,
                                                       SweepTally* tally = nullptr);
 
