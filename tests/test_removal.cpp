@@ -824,6 +824,47 @@ TEST_CASE("an exact sweep told how near to look finds the first contact nearer t
   }
 }
 
+TEST_CASE("an exact sweep through rings far apart meets only the wall beyond them, at its distance") {
+  // a 2 mm bar drawn along x through square rings at 100 mm intervals, then into a fin: the bar's
+  // faces meet each ring's box, never a ring; the stretches between are empty space. The fin is
+  // thinner than 2ε, so that only the bar's own faces, swept past every ring, find it.
+  std::vector<PartMesh> parts{{"bar", make_box({0, -1, -1}, {10, 1, 1})}};
+  for (int k = 1; k <= 4; ++k) {
+    const double x = 100.0 * k;
+    parts.push_back({"ring" + std::to_string(k),
+                     make_prism(rectangle({-3, -3}, {3, 3}), {{rectangle({-1.5, -1.5}, {1.5, 1.5}), -5, 5}}, -5, 5)});
+    // the prism stands along z: turn it to face x, then move it along the path
+    TriMesh& ring = parts.back().mesh;
+    for (Eigen::Index v = 0; v < ring.vertices.rows(); ++v) {
+      const Vector3d p = ring.vertices.row(v).transpose();
+      ring.vertices.row(v) = Vector3d(p.z() + x, p.x(), p.y()).transpose();
+    }
+  }
+  parts.push_back({"fin", make_box({530, -0.05, -0.5}, {532, 0.05, 0.5})});
+  const Assembly a = make_assembly("rings", Units::mm, parts);
+  const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+  SweepRequest q = part_alone_along(a, 0, Vector3d::UnitX());
+  q.tolerance = 0.2;
+  const SweepHit hit = exact.engine->sweep(q);
+  CHECK(hit.part == static_cast<int>(a.parts.size()) - 1);
+  CHECK(hit.distance == doctest::Approx(520));
+  CHECK(exact.engine->obstacles_met(q) == std::vector<std::size_t>{a.parts.size() - 1});
+  // without the fin the way is free, however long
+  q.obstacle.back() = 0;
+  CHECK(exact.engine->sweep(q).free());
+  // a bar wider than the rings' holes meets the first ring
+  SweepRequest wide = q;
+  const Assembly b = make_assembly("rings, a wide bar", Units::mm, [&] {
+    std::vector<PartMesh> w = parts;
+    w[0].mesh = make_box({0, -2, -1}, {10, 2, 1});
+    return w;
+  }());
+  const EngineSetup exact_b = make_engine(b, EngineKind::exact, {});
+  const SweepHit first_ring = exact_b.engine->sweep(wide);
+  CHECK(first_ring.part == 1);
+  CHECK(first_ring.distance == doctest::Approx(85));
+}
+
 TEST_CASE("a ring slid up its axis meets the next ring, however thin its cap's triangles") {
   // Two spacers on one axis, as on the rc-car's axles: caps tessellated into 250 slivers 0.09 mm
   // wide against ε = 0.2 mm. Each prism shrunk by ε on every side kept nothing, and the lower

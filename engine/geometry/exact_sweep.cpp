@@ -17,6 +17,8 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "blockplan/contact.hpp"
 #include "convex_facets.hpp"
@@ -93,11 +95,42 @@ bool visit(RTCPointQueryFunctionArguments* args) {
   return false;
 }
 
+/// The stretches of [0, D], rising and apart, over which the box `face` advanced by t·dir meets one
+/// of the `near` boxes grown by `margin`: no obstacle triangle lies outside them.
+std::vector<std::pair<double, double>> meeting_stretches(const Box3& face, const Eigen::Vector3d& dir, double D,
+                                                         double margin,
+                                                         const std::vector<const std::pair<std::size_t, Box3>*>& near) {
+  std::vector<std::pair<double, double>> spans;
+  for (const auto* part : near) {
+    double t0 = 0, t1 = D;
+    for (int a = 0; a < 3 && t0 <= t1; ++a) {
+      const double lo = part->second.min()[a] - margin - face.max()[a],
+                   hi = part->second.max()[a] + margin - face.min()[a];
+      if (std::abs(dir[a]) < 1e-300) {
+        if (lo > 0 || hi < 0) t1 = -1;
+        continue;
+      }
+      const double x = lo / dir[a], y = hi / dir[a];
+      t0 = std::max(t0, std::min(x, y)), t1 = std::min(t1, std::max(x, y));
+    }
+    if (t0 <= t1) spans.push_back({t0, t1});
+  }
+  std::sort(spans.begin(), spans.end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& span : spans)
+    if (!merged.empty() && span.first <= merged.back().second)
+      merged.back().second = std::max(merged.back().second, span.second);
+    else merged.push_back(span);
+  return merged;
+}
+
 /// Sphere queries along the prism of a facet (its `n` corners) swept along `dir` over [0, D], in
-/// order, each no wider than it must be, into the scenes of the `near` parts; a contact found in
-/// one is exact for the whole prism, so once one is known the farther ones cannot beat it (unless
-/// every obstacle met is wanted: `met`, QueryState). `obstacle`: the part a contact is charged to,
-/// or −1 for the part whose triangle it is.
+/// order, each no wider than it must be, into the scenes of the `near` parts, only over the
+/// stretches where the facet's box meets one of theirs (a sweep across a grid of copies passes
+/// most of its way through empty space, where balls a 64th of the whole way long found triangles
+/// far from the prism); a contact found in one is exact for the whole prism, so once one is known
+/// the farther ones cannot beat it (unless every obstacle met is wanted: `met`, QueryState).
+/// `obstacle`: the part a contact is charged to, or −1 for the part whose triangle it is.
 void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism& prism, const Eigen::Vector3d* corner,
                  int n, const Eigen::Vector3d& dir, double D, double eps,
                  const std::vector<const std::pair<std::size_t, Box3>*>& near, int obstacle, SweepHit& best,
@@ -107,36 +140,43 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism&
   const Eigen::Vector3d centre = face.center();
   double radius = 0;
   for (int k = 0; k < n; ++k) radius = std::max(radius, (corner[k] - centre).norm());
-  const double chunk = std::max(2 * radius, D / 64);
-  const int chunks = static_cast<int>(std::ceil(D / chunk));
+  const double scale = 1 + face.min().cwiseAbs().cwiseMax(face.max().cwiseAbs()).maxCoeff() + D;
+  const std::vector<std::pair<double, double>> spans = meeting_stretches(face, dir, D, eps + 1e-9 * scale, near);
+  double along = 0;
+  for (const auto& span : spans) along += span.second - span.first;
+  const double chunk = std::max(2 * radius, along / 64);
   thread_local Tested tested;
   tested.next(scenes.first_triangle.back());
   QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, &scenes.triangle_boxes, Box3(), 0, met};
-  for (int k = 0; k < chunks && k * chunk <= best.distance; ++k) {
-    const Eigen::Vector3d at = centre + (k + 0.5) * chunk * dir;
-    const double reach = radius + chunk / 2 + eps;
-    // the face advanced over [k, k + 1] chunks (the last one ends at D), grown by ε and by what
-    // rounding the prism's planes might cost
-    const Eigen::Vector3d from = k * chunk * dir, to = std::min((k + 1) * chunk, D) * dir;
-    const double margin = eps + 1e-9 * (1 + at.cwiseAbs().maxCoeff() + reach);
-    state.reach = Box3(face.min() + from.cwiseMin(to), face.max() + from.cwiseMax(to));
-    state.reach = Box3(state.reach.min().array() - margin, state.reach.max().array() + margin);
-    const Box3& ball = state.reach;
-    RTCPointQuery query;
-    query.x = static_cast<float>(at.x());
-    query.y = static_cast<float>(at.y());
-    query.z = static_cast<float>(at.z());
-    query.time = 0;
-    query.radius = static_cast<float>(reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
-    for (const auto* part : near) {
-      if (!part->second.intersects(ball)) continue;
-      if (met && (*met)[obstacle < 0 ? part->first : static_cast<std::size_t>(obstacle)]) continue;
-      state.part = part->first;
-      state.first_triangle = scenes.first_triangle[part->first];
-      if (obstacle < 0) state.obstacle = static_cast<int>(part->first);
-      RTCPointQueryContext context;
-      rtcInitPointQueryContext(&context);
-      rtcPointQuery(scenes.parts[part->first].get(), &query, &context, visit, &state);
+  for (const auto& [s0, s1] : spans) {
+    const int chunks = std::max(1, static_cast<int>(std::ceil((s1 - s0) / chunk)));
+    for (int k = 0; k < chunks && s0 + k * chunk <= best.distance; ++k) {
+      // the face advanced over [a, b] (the last piece ends at the stretch's end), grown by ε and by
+      // what rounding the prism's planes might cost
+      const double a = s0 + k * chunk, b = std::min(s0 + (k + 1) * chunk, s1);
+      const Eigen::Vector3d at = centre + 0.5 * (a + b) * dir;
+      const double reach = radius + 0.5 * (b - a) + eps;
+      const Eigen::Vector3d from = a * dir, to = b * dir;
+      const double margin = eps + 1e-9 * (1 + at.cwiseAbs().maxCoeff() + reach);
+      state.reach = Box3(face.min() + from.cwiseMin(to), face.max() + from.cwiseMax(to));
+      state.reach = Box3(state.reach.min().array() - margin, state.reach.max().array() + margin);
+      const Box3& ball = state.reach;
+      RTCPointQuery query;
+      query.x = static_cast<float>(at.x());
+      query.y = static_cast<float>(at.y());
+      query.z = static_cast<float>(at.z());
+      query.time = 0;
+      query.radius = static_cast<float>(reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
+      for (const auto* part : near) {
+        if (!part->second.intersects(ball)) continue;
+        if (met && (*met)[obstacle < 0 ? part->first : static_cast<std::size_t>(obstacle)]) continue;
+        state.part = part->first;
+        state.first_triangle = scenes.first_triangle[part->first];
+        if (obstacle < 0) state.obstacle = static_cast<int>(part->first);
+        RTCPointQueryContext context;
+        rtcInitPointQueryContext(&context);
+        rtcPointQuery(scenes.parts[part->first].get(), &query, &context, visit, &state);
+      }
     }
   }
 }
