@@ -277,10 +277,24 @@ TEST_CASE(
   write_tiling(dir, request);
   const Assembly a = load_assembly(dir);
   REQUIRE(a.parts.size() == 60);
-  const Plan plan = plan_assembly(a, makespan_options(3), EngineOptions{});
+  PlanOptions options = makespan_options(3);
+  std::vector<std::string> copies;  // subassemblies solved as moved copies of one solved before
+  options.explain = [&copies](const std::string& line) {
+    if (line.rfind("makespan ", 0) == 0 && line.find(": a copy of ") != std::string::npos) copies.push_back(line);
+  };
+  const Plan plan = plan_assembly(a, options, EngineOptions{});
   test::expect_plan_verifies(a, plan, dir / "plan.json");
   CHECK(makespan_of(plan, 3) == makespan_lower_bound(a.parts.size(), 3));
   CHECK(makespan_of(plan, 2) <= makespan_lower_bound(a.parts.size(), 2) + 1);
+  CHECK_FALSE(copies.empty());
+  // the same on the exact engine, whose checks the copies' layers are checked with again
+  EngineOptions exact;
+  exact.kind = EngineKind::exact;
+  copies.clear();
+  const Plan on_meshes = plan_assembly(a, options, exact);
+  test::expect_plan_verifies(a, on_meshes, dir / "exact.plan.json");
+  CHECK(makespan_of(on_meshes, 3) == makespan_lower_bound(a.parts.size(), 3));
+  CHECK_FALSE(copies.empty());
   const Plan paper = plan_assembly(a, PlanOptions{}, EngineOptions{});
   CHECK(makespan_of(paper, 3) > 2 * makespan_of(plan, 3));
   // and `blockplan plan` with no options is this plan: the default objective is the makespan's

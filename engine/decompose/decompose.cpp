@@ -1,7 +1,9 @@
 #include "blockplan/decompose.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <deque>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -294,14 +296,14 @@ class Planner : private detail::SplitSource {
   }
 
   /// The makespan search's layer of `n`, checked again through cache_ when the search checked
-  /// proposals. One that does not hold (a free voxel sweep the exact engine finds blocked: the
-  /// proposing engine then sweeps it exactly) is searched for again, and after kProposalRounds
-  /// tries with the checks of plans throughout.
+  /// proposals or took it from a twin. One that does not hold (a free voxel sweep the exact engine
+  /// finds blocked: the proposing engine then sweeps it exactly; a twin's that does not hold here)
+  /// is searched for again, and after kProposalRounds tries with the checks of plans throughout.
   Layer searched_layer(const NodeState& n) {
     static constexpr int kProposalRounds = 3;
     for (int round = 1;; ++round) {
       const Layer& proposed = search_->layer(n);
-      if (!proposals_ || proposed.empty()) return proposed;
+      if ((!proposals_ && !search_->adopted(n)) || proposed.empty()) return proposed;
       const bool was_confirming = confirming_;
       confirming_ = true;
       const auto t = Clock::now();
@@ -314,9 +316,9 @@ class Planner : private detail::SplitSource {
         return std::move(*sure);
       }
       say("node " + std::to_string(n.id) + " " + names(a_, n.parts) +
-          ": the layer proposed does not hold when swept exactly; searching again" +
+          ": the layer proposed does not hold when checked again; searching again" +
           (confirming_ ? " with exact checks throughout" : ""));
-      proposals_->forget_answers();
+      if (proposals_) proposals_->forget_answers();
       search_->forget(n);
     }
   }
@@ -386,6 +388,36 @@ class Planner : private detail::SplitSource {
 
   std::size_t pieces(const std::vector<std::size_t>& parts) const override {
     return connected_pieces(graph_, parts).size();
+  }
+
+  /// The pose, then per part its mesh, rotation and offset from the first part, rounded (to a
+  /// millionth of a model unit, a billionth of a rotation's and the pose's components): copies a
+  /// tiling wrote from the same files differ in their translations' last bits.
+  std::vector<std::int64_t> twin_key(const NodeState& n) const override {
+    std::vector<std::int64_t> key;
+    auto add = [&key](double x, double scale) { key.push_back(std::llround(x * scale)); };
+    for (int k = 0; k < 3; ++k) add(n.gravity[k], 1e9);
+    const Eigen::Vector3d& anchor = a_.parts[n.parts.front()].pose.translation;
+    for (std::size_t p : n.parts) {
+      if (mesh_ids_[p] < 0) return {};
+      const Pose& pose = a_.parts[p].pose;
+      key.push_back(mesh_ids_[p]);
+      for (double q : {pose.rotation.x(), pose.rotation.y(), pose.rotation.z(), pose.rotation.w()}) add(q, 1e9);
+      for (int k = 0; k < 3; ++k) add(pose.translation[k] - anchor[k], 1e6);
+    }
+    return key;
+  }
+
+  /// Per part the number of its mesh file among the assembly's, or −1 for a part without one (built
+  /// in memory, joined): twin_key's identity of a part's shape.
+  static std::vector<int> mesh_ids(const Assembly& a) {
+    std::map<std::string, int> ids;
+    std::vector<int> out;
+    for (const Part& part : a.parts) {
+      if (part.mesh_file.empty() || !part.members.empty()) out.push_back(-1);
+      else out.push_back(ids.emplace(part.mesh_file.string(), static_cast<int>(ids.size())).first->second);
+    }
+    return out;
   }
 
   /// The stuck cores of `n`, a node no stage splits: each tested with the stages themselves, alone
@@ -492,7 +524,8 @@ class Planner : private detail::SplitSource {
   double tol_;
   FreedomMemo freedoms_;        ///< cones remembered for the DIGs and the checks
   mutable PoseMemo poses_{a_};  ///< resting poses remembered for the layers, checks and children (a cache: mutable)
-  detail::RemovalCache cache_;  ///< verdicts remembered across nodes
+  const std::vector<int> mesh_ids_ = mesh_ids(a_);  ///< twin_key's
+  detail::RemovalCache cache_;                      ///< verdicts remembered across nodes
   /// the makespan search's checks with GeometryEngine::proposing(), when the engine has one
   std::optional<detail::RemovalCache> proposals_;
   bool confirming_ = false;                       ///< the search checks with cache_ too (searched_layer, note_stuck)

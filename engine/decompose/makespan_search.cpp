@@ -219,9 +219,55 @@ class MakespanSearch::NodeSearch {
 const MakespanSearch::Solved& MakespanSearch::solve(const NodeState& node) {
   const Key key = key_of(node);
   if (auto it = solved_.find(key); it != solved_.end()) return it->second;
+  std::vector<std::int64_t> twin;
+  if (node.parts.size() <= kTwinsUpTo) twin = source_.twin_key(node);
+  if (!twin.empty() && !untwinned_.count(key))
+    if (const auto it = twins_.find(twin); it != twins_.end() && solved_.count(it->second)) {
+      ++counts_.adopted;
+      if (explain_) say("makespan " + names_(node.parts) + ": a copy of " + names_(it->second.first) + ", moved");
+      return adopt(key, it->second);
+    }
   ++counts_.nodes;
   std::optional<Solved> best = NodeSearch(*this, node).run();
+  if (!twin.empty()) twins_.emplace(std::move(twin), key);
   return solved_.emplace(key, std::move(*best)).first->second;
+}
+
+const MakespanSearch::Solved& MakespanSearch::adopt(const Key& target, const Key& twin) {
+  const Solved& from = solved_.at(twin);
+  std::map<std::size_t, std::size_t> renamed;
+  for (std::size_t k = 0; k < twin.first.size(); ++k) renamed[twin.first[k]] = target.first[k];
+  auto rename = [&](std::vector<std::size_t> parts, bool sorted) {
+    for (std::size_t& p : parts) p = renamed.at(p);
+    if (sorted) std::sort(parts.begin(), parts.end());
+    return parts;
+  };
+  Solved out;
+  out.layer = from.layer;
+  for (LayerRemoval& r : out.layer.removals) {
+    r.moving = rename(r.moving, false);
+    // what the twin's check found rests on the twin's parts; the planner checks the layer again
+    r.removal.depends_on.clear(), r.removal.falling.clear();
+    r.removal.blocking_part = -1;
+  }
+  out.layer.rest = rename(out.layer.rest, true);
+  for (const Key& child : from.children) {
+    Key renamed_child{rename(child.first, true), child.second};
+    // (a child forgotten since is solved on its own when it is reached)
+    if (renamed_child.first.size() > 1 && !solved_.count(renamed_child) && solved_.count(child))
+      adopt(renamed_child, child);
+    out.children.push_back(std::move(renamed_child));
+  }
+  out.makespan = from.makespan, out.critical = from.critical;
+  adopted_.insert(target);
+  return solved_.emplace(target, std::move(out)).first->second;
+}
+
+void MakespanSearch::forget(const NodeState& node) {
+  const Key key = key_of(node);
+  solved_.erase(key);
+  adopted_.erase(key);
+  untwinned_.insert(key);
 }
 
 }  // namespace blockplan::detail

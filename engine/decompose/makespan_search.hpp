@@ -7,9 +7,11 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,12 @@ class SplitSource {
   virtual std::vector<NodeState> children(const NodeState& node, const Layer& layer) const = 0;
   /// How many connected pieces `parts` form in the liaison graph.
   virtual std::size_t pieces(const std::vector<std::size_t>& parts) const = 0;
+  /// The same words for nodes that are copies of one another moved by a translation (each part, in
+  /// index order, the same mesh turned alike at the same offset from the first part, the node in
+  /// the same pose), so that part k of one stands where part k of the other does; empty where a
+  /// part has no such identity (built in memory, joined). Copies side by side (generate tiled)
+  /// and a product's repeated units are solved once.
+  virtual std::vector<std::int64_t> twin_key(const NodeState& node) const = 0;
   bool connected(const std::vector<std::size_t>& parts) const { return pieces(parts) == 1; }
 };
 
@@ -52,11 +60,15 @@ constexpr int kSplitsValidated = 16;
 /// are cheap, and a narrower search misses the optimum on small fixtures (six cubes on a plate).
 constexpr std::size_t kWideUpTo = 16;
 constexpr int kSmallNodeWidth = 4;
+/// Nodes of up to this many parts are matched with their twins (SplitSource::twin_key): the units
+/// a tiling repeats, not the groups of them, whose keys would cost memory on grids of thousands.
+constexpr std::size_t kTwinsUpTo = 64;
 
 struct SearchCounts {
   std::size_t nodes = 0;     ///< nodes solved
   std::size_t expanded = 0;  ///< options whose subtrees were solved and scored
   std::size_t pruned = 0;    ///< options whose lower bound could not beat the best found
+  std::size_t adopted = 0;   ///< nodes given a twin's subtree, its parts renamed
 };
 
 class MakespanSearch {
@@ -72,7 +84,10 @@ class MakespanSearch {
   const Layer& layer(const NodeState& node);
   /// Forgets the layer chosen for `node` (what is below it stays solved): the next layer() solves
   /// it again, with what the source has learnt since (a proposal that did not hold).
-  void forget(const NodeState& node) { solved_.erase(key_of(node)); }
+  void forget(const NodeState& node);
+  /// Whether the layer of `node` was a twin's, renamed (its checks were the twin's parts', so the
+  /// planner checks it again on its own).
+  bool adopted(const NodeState& node) const { return adopted_.count(key_of(node)) > 0; }
   const SearchCounts& counts() const { return counts_; }
 
  private:
@@ -83,6 +98,9 @@ class MakespanSearch {
     int makespan = 0, critical = 0;  ///< of the subtree on the line's robots
   };
   const Solved& solve(const NodeState& node);
+  /// The subtree solved for `twin` with its parts renamed to those of `target` (part k for part k),
+  /// every node below it too.
+  const Solved& adopt(const Key& target, const Key& twin);
   class NodeSearch;  ///< one node's search: its options, expanded and kept (makespan_search.cpp)
   /// No subtree of a node of `parts` has a shorter critical path: ⌈log2 parts⌉, and pieces − 1.
   int critical_path_bound(const std::vector<std::size_t>& parts) const;
@@ -97,6 +115,9 @@ class MakespanSearch {
   std::function<void(const std::string&)> explain_;
   std::function<std::string(const std::vector<std::size_t>&)> names_;
   std::map<Key, Solved> solved_;
+  std::map<std::vector<std::int64_t>, Key> twins_;  ///< by twin key: the first node solved with it
+  std::set<Key> adopted_;                           ///< solved_ entries adopted from a twin
+  std::set<Key> untwinned_;                         ///< forgotten: solved on their own since
   SearchCounts counts_;
   std::size_t parts_;  ///< the root's
   /// expansions past which each node expands one layer (and only its first stage's)
