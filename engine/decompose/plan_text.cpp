@@ -186,7 +186,8 @@ std::string diagnostics_text(const Plan& plan) {
       0)
     return s;
   std::snprintf(line, sizeof line,
-                "sweeps     voxels free %zu (%zu proposals' taken; exact: %zu free, %zu blocked); voxels blocked %zu "
+                "sweeps     voxels free %zu (%zu taken as the search's proposals; exact: %zu free, %zu blocked); "
+                "voxels blocked %zu "
                 "(%zu taken, %zu near the "
                 "start or a contact swept exactly: %zu blocked, %zu free)\n",
                 c.free_proposed + c.free_confirmed + c.free_overturned, c.free_proposed, c.free_confirmed,
