@@ -21,6 +21,7 @@ void say(const LayerContext& ctx, const std::string& line) {
 struct Attempt {
   std::optional<LayerRemoval> removal;
   std::vector<std::size_t> reference;
+  bool stuck_in_every_pose = false;  ///< refused, and no other pose would take it (stuck_in_every_pose)
 };
 
 /// S leaving what is left of the layer, in `pose`.
@@ -45,7 +46,10 @@ Attempt attempt(LayerContext& ctx, const NodeState& node, const Layer& layer, co
     s << "  validate (τ " << tau << "): " << describe(ctx.assembly, request, r);
     say(ctx, s.str());
   }
-  if (!r.removable()) return out;
+  if (!r.removable()) {
+    out.stuck_in_every_pose = stuck_in_every_pose(r);
+    return out;
+  }
   LayerRemoval removal;
   removal.moving = S;
   removal.reference_size = q.reference.size();
@@ -90,7 +94,8 @@ std::vector<Eigen::Vector3d> other_poses(const LayerContext& ctx, const std::vec
 Attempt attempt_in_some_pose(LayerContext& ctx, const NodeState& node, const Layer& layer,
                              const std::vector<std::size_t>& S) {
   Attempt here = attempt(ctx, node, layer, S, layer.gravity);
-  if (here.removal) return here;
+  // the poses are not looked for where none could help (their hull is most of a refused split's cost)
+  if (here.removal || here.stuck_in_every_pose) return here;
   for (const Eigen::Vector3d& pose : other_poses(ctx, layer.rest, layer.gravity)) {
     say(ctx, "  turned to rest on gravity " + direction_text(pose) + ":");
     if (Attempt turned = attempt(ctx, node, layer, S, pose, layer.gravity); turned.removal) return turned;

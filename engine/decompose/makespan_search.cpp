@@ -133,15 +133,19 @@ class MakespanSearch::NodeSearch {
     struct Ranked {
       LayerOption option;
       int estimate;
-      std::vector<NodeState> children;
     };
     std::vector<Ranked> ranked;
     for (LayerOption& o : search_.source_.options(node_, stage)) {
       if (!seen_.insert(taken_sets(o.layer)).second) continue;
-      Ranked r{std::move(o), 0, {}};
-      r.children = search_.source_.children(node_, r.option.layer);
-      int below = 0;
-      for (const NodeState& c : r.children) below = std::max(below, search_.critical_path_bound(c.parts));
+      Ranked r{std::move(o), 0};
+      // the children's parts are the sets and the rest; their poses (a resting pose each, a hull
+      // to find) only if the option is expanded
+      int below = search_.critical_path_bound(r.option.layer.rest);
+      for (const LayerRemoval& removal : r.option.layer.removals) {
+        std::vector<std::size_t> parts = removal.moving;
+        std::sort(parts.begin(), parts.end());
+        below = std::max(below, search_.critical_path_bound(parts));
+      }
       r.estimate = static_cast<int>(r.option.layer.removals.size()) + below;
       ranked.push_back(std::move(r));
     }
@@ -160,7 +164,7 @@ class MakespanSearch::NodeSearch {
       const bool paper = r.option.source == "paper" && node_.parts.size() == search_.parts_;
       if (!paper && expanded_here == width_) continue;
       if (!paper) ++expanded_here;
-      expand(r.option, r.children);
+      expand(r.option, search_.source_.children(node_, r.option.layer));
     }
   }
 

@@ -4,6 +4,12 @@
 
 namespace blockplan::detail {
 
+bool stuck_in_every_pose(const Removal& r) {
+  if (r.verdict != RemovalVerdict::locked && r.verdict != RemovalVerdict::blocked) return false;
+  const bool free_all_round = r.freedom.type == FreedomType::cone && r.freedom.shape == ConeShape::sphere;
+  return r.verdict == RemovalVerdict::locked || !free_all_round;
+}
+
 Removal RemovalCache::run(const RemovalQuery& q) {
   RemovalRequest request;
   request.moving = q.moving;
@@ -41,8 +47,7 @@ Removal RemovalCache::check_uncached(const RemovalQuery& q) {
   std::sort(key.begin(), key.end());
   if (memory_.verdicts) {
     auto same_answer_in = [&](const Removal& r) {
-      const bool free_all_round = r.freedom.type == FreedomType::cone && r.freedom.shape == ConeShape::sphere;
-      return (r.gravity - q.gravity).norm() < 1e-12 || r.verdict == RemovalVerdict::locked || !free_all_round;
+      return (r.gravity - q.gravity).norm() < 1e-12 || stuck_in_every_pose(r);
     };
     auto still_there = [&](std::size_t d) { return std::binary_search(q.reference.begin(), q.reference.end(), d); };
     if (const auto it = stuck_.find(key);

@@ -42,6 +42,12 @@ struct RemovalMemory {
   bool answers = false;
 };
 
+/// Whether locked or blocked verdict `r` holds for the same set and reference in every pose: a set
+/// held by its contacts, or blocked along directions its contacts give (the sweeps do not see
+/// gravity, and a turn can only add the floor and stability to what stops it). Not one that was
+/// free all round, whose first direction is straight up in its pose.
+bool stuck_in_every_pose(const Removal& r);
+
 class RemovalCache {
  public:
   /// `freedoms`, `poses`: the run's remembered cones and resting poses; `before_check`: called with
