@@ -135,12 +135,7 @@ class SurfaceIndex {
   /// Embree's point query about p reaching `radius` (widened for the float BVH): visit(args) for
   /// each triangle it does not rule out, args->userPtr = state.
   void ask(const Eigen::Vector3d& p, double radius, void* state, RTCPointQueryFunction visit) const {
-    RTCPointQuery q;
-    q.x = static_cast<float>(p.x());
-    q.y = static_cast<float>(p.y());
-    q.z = static_cast<float>(p.z());
-    q.time = 0;
-    q.radius = static_cast<float>(radius * (1 + 1e-3) + 1e-5 * (1 + p.cwiseAbs().maxCoeff()));
+    RTCPointQuery q = detail::embree_point_query(p, radius * (1 + 1e-3) + 1e-5 * (1 + p.cwiseAbs().maxCoeff()));
     RTCPointQueryContext context;
     rtcInitPointQueryContext(&context);
     rtcPointQuery(scene_.get(), &q, &context, visit, state);

@@ -84,4 +84,15 @@ inline RTCRayHit embree_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d
   return rh;
 }
 
+/// A point query about `centre` reaching `radius` (the caller widens it for the float BVH).
+inline RTCPointQuery embree_point_query(const Eigen::Vector3d& centre, double radius) {
+  RTCPointQuery q;
+  q.x = static_cast<float>(centre.x());
+  q.y = static_cast<float>(centre.y());
+  q.z = static_cast<float>(centre.z());
+  q.time = 0;
+  q.radius = static_cast<float>(radius);
+  return q;
+}
+
 }  // namespace blockplan::detail

@@ -161,12 +161,7 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism&
       state.reach = Box3(face.min() + from.cwiseMin(to), face.max() + from.cwiseMax(to));
       state.reach = Box3(state.reach.min().array() - margin, state.reach.max().array() + margin);
       const Box3& ball = state.reach;
-      RTCPointQuery query;
-      query.x = static_cast<float>(at.x());
-      query.y = static_cast<float>(at.y());
-      query.z = static_cast<float>(at.z());
-      query.time = 0;
-      query.radius = static_cast<float>(reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
+      RTCPointQuery query = embree_point_query(at, reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
       for (const auto* part : near) {
         if (!part->second.intersects(ball)) continue;
         if (met && (*met)[obstacle < 0 ? part->first : static_cast<std::size_t>(obstacle)]) continue;
