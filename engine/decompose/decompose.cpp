@@ -34,6 +34,19 @@ using detail::NodeDig;
 using detail::NodeState;
 using detail::since;
 
+/// `flag` set to `value` while it lives, then as it was.
+class FlagScope {
+ public:
+  FlagScope(bool& flag, bool value) : flag_(flag), was_(flag) { flag_ = value; }
+  FlagScope(const FlagScope&) = delete;
+  FlagScope& operator=(const FlagScope&) = delete;
+  ~FlagScope() { flag_ = was_; }
+
+ private:
+  bool& flag_;
+  bool was_;
+};
+
 /// A set as the planner's messages name it: up to eight parts.
 std::string names(const Assembly& a, const std::vector<std::size_t>& parts) { return part_set_text(a, parts, 8); }
 
@@ -102,10 +115,7 @@ class Planner : private detail::SplitSource {
         o_(effective_options(o)),
         tol_(removal_tolerance(o_.removal, g, a)),
         cache_(a, g, e, o_.removal, {o_.reuse_verdicts, o_.objective == PlanObjective::makespan}, freedoms_, poses_,
-               [this](std::size_t checks, int node) {
-                 if (o_.progress)
-                   report(node_text(node) + ": validation, " + std::to_string(checks) + " checks so far");
-               }),
+               [this](std::size_t, int node) { report_check(node); }),
         digs_(a, g, e, o_, freedoms_, o_.explain,
               [this](const NodeState& node) -> std::function<void(std::size_t, std::size_t)> {
                 if (!o_.progress) return {};
@@ -122,8 +132,9 @@ class Planner : private detail::SplitSource {
     // the search weighs many layers per node and keeps one: it checks them with the engine's
     // proposals, and the layers it keeps are checked again through cache_ (decompose)
     if (search_ && engine_.proposing())
-      proposals_.emplace(a_, graph_, *engine_.proposing(), o_.removal, detail::RemovalMemory{o_.reuse_verdicts, true},
-                         freedoms_, poses_, std::function<void(std::size_t, int)>{}, &cache_.sweeps());
+      proposals_.emplace(
+          a_, graph_, *engine_.proposing(), o_.removal, detail::RemovalMemory{o_.reuse_verdicts, true}, freedoms_,
+          poses_, [this](std::size_t, int node) { report_check(node); }, &cache_.sweeps());
   }
 
   Plan run() {
@@ -190,6 +201,12 @@ class Planner : private detail::SplitSource {
   /// in the node being split the work is.
   void report(const std::string& detail) const {
     if (o_.progress) o_.progress({"planning", apart_, a_.parts.size(), "parts apart", detail});
+  }
+  /// Progress before each removal check, counted over both caches (proposals' and plans').
+  void report_check(int node) const {
+    if (o_.progress)
+      report(node_text(node) + ": validation, " +
+             std::to_string(cache_.checks() + (proposals_ ? proposals_->checks() : 0)) + " checks so far");
   }
   std::string node_text(int id) const {
     if (id < 0) return "makespan search";  // a subassembly not in the tree (yet)
@@ -302,22 +319,21 @@ class Planner : private detail::SplitSource {
   Layer searched_layer(const NodeState& n) {
     static constexpr int kProposalRounds = 3;
     for (int round = 1;; ++round) {
-      const Layer& proposed = search_->layer(n);
-      if ((!proposals_ && !search_->adopted(n)) || proposed.empty()) return proposed;
-      const bool was_confirming = confirming_;
-      confirming_ = true;
-      const auto t = Clock::now();
-      detail::LayerContext ctx = context(nullptr, nullptr);
-      std::optional<Layer> sure = detail::confirmed_layer(ctx, n, proposed);
-      plan_.timings.validate += since(t);
-      confirming_ = was_confirming || round == kProposalRounds;
-      if (sure) {
-        confirming_ = was_confirming;
-        return std::move(*sure);
+      std::optional<Layer> sure;
+      {
+        const FlagScope exact_search(confirming_, confirming_ || round > kProposalRounds);
+        const Layer& proposed = search_->layer(n);
+        if ((!proposals_ && !search_->adopted(n)) || proposed.empty()) return proposed;
+        const FlagScope exact_checks(confirming_, true);
+        const auto t = Clock::now();
+        detail::LayerContext ctx = context(nullptr, nullptr);
+        sure = detail::confirmed_layer(ctx, n, proposed);
+        plan_.timings.validate += since(t);
       }
+      if (sure) return std::move(*sure);
       say("node " + std::to_string(n.id) + " " + names(a_, n.parts) +
           ": the layer proposed does not hold when checked again; searching again" +
-          (confirming_ ? " with exact checks throughout" : ""));
+          (round >= kProposalRounds ? " with exact checks throughout" : ""));
       if (proposals_) proposals_->forget_answers();
       search_->forget(n);
     }
@@ -424,8 +440,7 @@ class Planner : private detail::SplitSource {
   /// in the node's pose (stuck_cores.hpp).
   void note_stuck(const NodeState& n) {
     // the cores as plans' checks see them (a proposal's free sweep may free what does not leave)
-    const bool was_confirming = confirming_;
-    confirming_ = true;
+    const FlagScope exact_checks(confirming_, true);
     say("node " + std::to_string(n.id) + " " + names(a_, n.parts) + ": nothing leaves it; looking for its stuck cores");
     auto stuck_alone = [&](const std::vector<std::size_t>& parts) {
       return paper_layer(node(parts, n.gravity), nullptr).layer.empty();
@@ -449,7 +464,6 @@ class Planner : private detail::SplitSource {
       say("  stuck core " + detail::stuck_line(a_, core.parts, core.evidence));
       stuck_.push_back(std::move(core));
     }
-    confirming_ = was_confirming;
   }
 
   /// StuckError with one line per core found (under 200 characters each).
