@@ -747,18 +747,30 @@ TEST_CASE("resting poses do not depend on how the hull's flat faces were triangu
   CHECK(compared == 3 * 8 * 6);
 }
 
-TEST_CASE("an exact sweep told how near to look finds the first contact nearer than that, or none" *
-          test::native_only) {
+namespace {
+
+/// A 10 mm box, a plate 20 mm ahead of its front (x = 10), and a fin 0.1 mm thin 5 mm ahead of
+/// its front at `edge` (a point near the front face's rim, x = 1), in the box's path along +x.
+Assembly fin_before_plate(const Vector3d& edge) {
+  const Vector3d fin = edge + Vector3d(14, 0, 0);
+  return make_assembly("fin before plate", Units::mm,
+                       {{"box", make_box({0, 0, 0}, {10, 10, 10})},
+                        {"plate", make_box({30, -5, -5}, {31, 15, 15})},
+                        {"fin", make_box(fin - Vector3d(0, 0.05, 0.5), fin + Vector3d(2, 0.05, 0.5))}});
+}
+
+}  // namespace
+
+TEST_CASE(
+    "an exact sweep told how near to look finds the first contact nearer than that, or none; told to "
+    "stop at a collision, one that near" *
+    test::native_only) {
   // the first contact comes from the last prism swept: a plate far ahead of a box's whole front,
   // a fin nearer ahead of one edge of it, at each edge in turn (whichever of the front face's
   // triangles is swept first, the nearer contact is found after the farther one); the fin is
   // thinner than 2ε, so that its own faces swept back find nothing
   for (const Vector3d& edge : {Vector3d(1, 1, 5), Vector3d(1, 9, 5), Vector3d(1, 5, 1), Vector3d(1, 5, 9)}) {
-    const Vector3d fin = edge + Vector3d(14, 0, 0);
-    const Assembly a = make_assembly("fin before plate", Units::mm,
-                                     {{"box", make_box({0, 0, 0}, {10, 10, 10})},
-                                      {"plate", make_box({30, -5, -5}, {31, 15, 15})},
-                                      {"fin", make_box(fin - Vector3d(0, 0.05, 0.5), fin + Vector3d(2, 0.05, 0.5))}});
+    const Assembly a = fin_before_plate(edge);
     const EngineSetup exact = make_engine(a, EngineKind::exact, {});
     SweepRequest q = part_alone_along(a, 0, Vector3d::UnitX());
     q.tolerance = 0.2;
@@ -770,8 +782,15 @@ TEST_CASE("an exact sweep told how near to look finds the first contact nearer t
       const SweepHit near = exact.engine->sweep_within(q, within);
       CHECK(near.part == 2);
       CHECK(near.distance == first.distance);
+      // told to stop at the first collision it comes upon: the fin or the plate, either real
+      const SweepHit any = exact.engine->contact_within(q, within);
+      REQUIRE(!any.free());
+      CHECK(!any.first);
+      if (within < 20) CHECK(any.part == 2);
+      CHECK(any.distance == doctest::Approx(any.part == 1 ? 20 : 5));
     }
     CHECK(exact.engine->sweep_within(q, 4).free());
+    CHECK(exact.engine->contact_within(q, 4).free());
   }
   // the same when only the obstacles' faces, swept back, can find it: a blade thinner than 2ε going
   // edge first sweeps no prism of its own (the plate is swept back before the pin)
@@ -792,12 +811,14 @@ TEST_CASE("an exact sweep told how near to look finds the first contact nearer t
   }
   CHECK(edge.engine->sweep_within(q, 4.5).free());
   // on real parts, every part and direction, bounds below, at, just past and well past the first
-  // contact: what the whole sweep finds, if nearer than the bound
+  // contact: what the whole sweep finds, if nearer than the bound; told to stop at a collision, one
+  // no nearer than the first and real (the part it names, alone, is met by then), or none
   std::vector<Vector3d> directions;
   for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
   directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
   directions.push_back(Vector3d(-0.3, 1, -0.7).normalized());
   const Assembly pump = load_assembly(std::filesystem::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / "pump");
+  std::size_t not_first = 0;  // collisions the search stopped at that are not the first
   for (const Assembly& a : {assembly_of(products::motor_driver()), assembly_of(fixtures::lip_over_block()), pump}) {
     const EngineSetup exact = make_engine(a, EngineKind::exact, {});
     std::size_t nearer = 0;
@@ -818,9 +839,50 @@ TEST_CASE("an exact sweep told how near to look finds the first contact nearer t
           CHECK(near.distance == expected.distance);
           CHECK(near.part == exact.engine->GeometryEngine::sweep_within(q, within).part);
           nearer += !near.free() && within < std::numeric_limits<double>::infinity();
+          const SweepHit any = exact.engine->contact_within(q, within);
+          REQUIRE(any.free() == near.free());
+          if (any.free()) continue;
+          CHECK(!any.first);
+          CHECK(any.distance >= near.distance);
+          CHECK(any.distance < within);
+          SweepRequest alone = q;
+          alone.obstacle.assign(a.parts.size(), 0);
+          alone.obstacle[static_cast<std::size_t>(any.part)] = 1;
+          const SweepHit met = exact.engine->sweep(alone);
+          CHECK(met.part == any.part);
+          CHECK(met.distance <= any.distance);
+          not_first += any.part != near.part || any.distance != near.distance;
         }
       }
     CHECK(nearer > 0);
+  }
+  CHECK(not_first > 0);
+}
+
+TEST_CASE("a collision not known to be the first settles only the same sweep among the same obstacles") {
+  // a first contact with b settles the sweep among fewer obstacles while b is among them; a
+  // collision found by a search that stopped there does not (among fewer, it may come upon another)
+  const Assembly a = assembly_of(products::motor_driver());
+  const SweepRequest q = part_alone_along(a, 0, Vector3d::UnitX());
+  std::vector<std::size_t> obstacles;
+  for (std::size_t j = 0; j < a.parts.size(); ++j)
+    if (q.obstacle[j]) obstacles.push_back(j);
+  REQUIRE(obstacles.size() >= 2);
+  SweepRequest fewer = q;
+  fewer.obstacle[obstacles[1]] = 0;
+  for (const bool first : {true, false}) {
+    CAPTURE(first);
+    SweepMemo answers(1 << 20);
+    SweepHit hit;
+    hit.part = static_cast<int>(obstacles[0]);
+    hit.distance = 3;
+    hit.first = first;
+    answers.keep(q, hit);
+    const std::optional<SweepHit> same = answers.find(q);
+    REQUIRE(same);
+    CHECK(same->part == hit.part);
+    CHECK(same->first == first);
+    CHECK(answers.find(fewer).has_value() == first);
   }
 }
 

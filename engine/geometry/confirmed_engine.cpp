@@ -73,14 +73,14 @@ class ConfirmedEngine final : public GeometryEngine {
   }
   /// A blocked look is settled by an exact sweep told to look no farther than a little past the
   /// voxels' hit (the voxels see a contact up to a voxel late, or a contact shallower than the
-  /// tolerance early); only if nothing is that near is the whole sweep made. On the rc-car the
-  /// exact sweeps of blocked looks were two thirds of the voxel engine's validation (3.2 of 5.1 s,
-  /// one thread): every prism of a 1,276-triangle lid queried along the whole way out, and every
-  /// triangle of the 30,644-triangle box under it swept back, until the first contact was known.
+  /// tolerance early), and to stop at the first collision it comes upon: a blocked direction needs
+  /// one collision for proof, not the first (SweepHit::first). Only if nothing is that near is the
+  /// whole sweep made. A blocked look at a contact is mostly a set sliding along a big part: every
+  /// prism of its sliding faces meets that part's triangles and nothing deeper than the tolerance.
   SweepHit settle(const SweepRequest& request, const SweepHit& first) const override {
     SweepHit sure;
     if (!first.free())
-      sure = exact_.sweep_within(request, first.distance + 2 * (fast_.resolution() + request.tolerance));
+      sure = exact_.contact_within(request, first.distance + 2 * (fast_.resolution() + request.tolerance));
     if (sure.free()) sure = exact_.sweep(request);
     if (first.free() && !sure.free()) overturned_->add(request);
     if (first.free()) count(sure.free() ? &SweepTally::free_confirmed : &SweepTally::free_overturned);

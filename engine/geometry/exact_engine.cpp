@@ -64,6 +64,11 @@ class ExactEngine final : public GeometryEngine {
   SweepHit sweep_within(const SweepRequest& request, double within) const override {
     return detail::exact_sweep(assembly_, part_scenes_, request, within);
   }
+  SweepHit contact_within(const SweepRequest& request, double within) const override {
+    SweepHit hit = detail::exact_sweep(assembly_, part_scenes_, request, within, detail::ContactSought::any);
+    hit.first = hit.free();
+    return hit;
+  }
   std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
     return detail::exact_obstacles_met(assembly_, part_scenes_, request);
   }

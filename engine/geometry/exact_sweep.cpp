@@ -71,11 +71,13 @@ struct QueryState {
   /// obstacles_met(): a flag per part, set on the first contact with it; its other triangles are
   /// then skipped. Null: the sweep's first contact, in `best`.
   std::vector<char>* met;
+  bool any;  ///< ContactSought::any: the first contact found ends the sweep
 };
 
 bool visit(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
   if (s->met && (*s->met)[static_cast<std::size_t>(s->obstacle)]) return false;
+  if (s->any && !s->best->free()) return false;
   // A ball holds the stretch of prism it queries loosely (a tenth of its volume for a triangle
   // about as long as wide): a triangle whose box misses the stretch's box cannot reach into it
   // there. It is not stamped, so the query of the stretch it does reach into tests it.
@@ -92,6 +94,10 @@ bool visit(RTCPointQueryFunctionArguments* args) {
   }
   SweepHit& best = *s->best;
   if (at < best.distance || (at == best.distance && s->obstacle < best.part)) best = {s->obstacle, at};
+  if (s->any && !best.free()) {
+    args->query->radius = 0;  // the rest of this query can only be passed by
+    return true;
+  }
   return false;
 }
 
@@ -134,7 +140,7 @@ std::vector<std::pair<double, double>> meeting_stretches(const Box3& face, const
 void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism& prism, const Eigen::Vector3d* corner,
                  int n, const Eigen::Vector3d& dir, double D, double eps,
                  const std::vector<const std::pair<std::size_t, Box3>*>& near, int obstacle, SweepHit& best,
-                 std::vector<char>* met) {
+                 std::vector<char>* met, bool any) {
   Box3 face;
   for (int k = 0; k < n; ++k) face.extend(corner[k]);
   const Eigen::Vector3d centre = face.center();
@@ -147,10 +153,11 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism&
   const double chunk = std::max(2 * radius, along / 64);
   thread_local Tested tested;
   tested.next(scenes.first_triangle.back());
-  QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, &scenes.triangle_boxes, Box3(), 0, met};
+  QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, &scenes.triangle_boxes, Box3(), 0, met, any};
+  auto found = [&] { return any && !best.free(); };
   for (const auto& [s0, s1] : spans) {
     const int chunks = std::max(1, static_cast<int>(std::ceil((s1 - s0) / chunk)));
-    for (int k = 0; k < chunks && s0 + k * chunk <= best.distance; ++k) {
+    for (int k = 0; k < chunks && s0 + k * chunk <= best.distance && !found(); ++k) {
       // the face advanced over [a, b] (the last piece ends at the stretch's end), grown by ε and by
       // what rounding the prism's planes might cost
       const double a = s0 + k * chunk, b = std::min(s0 + (k + 1) * chunk, s1);
@@ -163,6 +170,7 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism&
       const Box3& ball = state.reach;
       RTCPointQuery query = embree_point_query(at, reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
       for (const auto* part : near) {
+        if (found()) break;
         if (!part->second.intersects(ball)) continue;
         if (met && (*met)[obstacle < 0 ? part->first : static_cast<std::size_t>(obstacle)]) continue;
         state.part = part->first;
@@ -176,10 +184,11 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism&
   }
 }
 
-/// The first contact of the sweep nearer than `within`, or with `met` (one flag per part) every
-/// obstacle it meets.
+/// The first contact of the sweep nearer than `within` (`sought` any: the first one found), or
+/// with `met` (one flag per part) every obstacle it meets.
 SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request, double within,
-                      std::vector<char>* met) {
+                      ContactSought sought, std::vector<char>* met) {
+  const bool any = sought == ContactSought::any;
   const double D = request.distance;
   const Eigen::Vector3d& u = request.direction;
   const double eps = request.tolerance > 0 ? request.tolerance : default_contact_tolerance(assembly);
@@ -207,6 +216,7 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
   std::array<Eigen::Vector3d, kMaxFacetCorners> corner;
   auto sweep_facet = [&](std::size_t part, std::size_t f, const Eigen::Vector3d& dir, const Box3& all_targets,
                          const std::vector<std::pair<std::size_t, Box3>>& targets, int obstacle) {
+    if (any && !best.free()) return;
     const PartFacets facets{&assembly.parts[part].mesh, &scenes.facets, scenes.first_facet[part],
                             scenes.first_triangle[part]};
     const std::size_t at = facets.first_facet + f;
@@ -226,7 +236,7 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
       if (swept.intersects(target.second)) near.push_back(&target);
     if (near.empty()) return;
     LazyPrism prism{facets, f, dir, D, eps, std::nullopt};
-    query_prism(assembly, scenes, prism, corner.data(), n, dir, D, eps, near, obstacle, best, met);
+    query_prism(assembly, scenes, prism, corner.data(), n, dir, D, eps, near, obstacle, best, met, any);
   };
   auto facet_count = [&](std::size_t part) { return scenes.first_facet[part + 1] - scenes.first_facet[part]; };
 
@@ -244,6 +254,7 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
   moving_box = Box3(moving_box.min().array() - eps, moving_box.max().array() + eps);
   for (const auto& [j, grown] : obstacle_boxes) {
     if (met && (*met)[j]) continue;
+    if (any && !best.free()) break;
     const double t_part = stretch() + slack;
     Box3 reach(grown.min() - t_part * u, grown.max() - t_part * u);
     reach.extend(grown);
@@ -257,14 +268,15 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
 
 }  // namespace
 
-SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request, double within) {
-  return sweep_prisms(assembly, scenes, request, within, nullptr);
+SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request, double within,
+                     ContactSought sought) {
+  return sweep_prisms(assembly, scenes, request, within, sought, nullptr);
 }
 
 std::vector<std::size_t> exact_obstacles_met(const Assembly& assembly, const SweepScenes& scenes,
                                              const SweepRequest& request) {
   std::vector<char> met(assembly.parts.size(), 0);
-  sweep_prisms(assembly, scenes, request, std::numeric_limits<double>::infinity(), &met);
+  sweep_prisms(assembly, scenes, request, std::numeric_limits<double>::infinity(), ContactSought::first, &met);
   std::vector<std::size_t> out;
   for (std::size_t j = 0; j < met.size(); ++j)
     if (met[j]) out.push_back(j);

@@ -36,8 +36,16 @@ struct SweepScenes {
 ///
 /// Only contacts nearer than `within` (model units) are looked for: a sweep told where the first
 /// contact must lie skips the rest, and answers free if there is none that near.
+///
+/// `any`: the first contact found (the moving set's facets in order, then the obstacles' swept
+/// back; along each prism, nearer stretches first) ends the sweep. It is a collision with that part
+/// at that distance, though an earlier one may exist: proof enough that the direction is blocked.
+/// What it saves is the rest of the search, mostly facets sliding along a big part that meet
+/// nothing (the rc-car's axle and spacers through its 30,644-triangle battery box: 30-50 ms a sweep).
+enum class ContactSought { first, any };
 SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request,
-                     double within = std::numeric_limits<double>::infinity());
+                     double within = std::numeric_limits<double>::infinity(),
+                     ContactSought sought = ContactSought::first);
 /// The same test, every obstacle part that collides (rising): one pass, each part's triangles
 /// skipped once it is known to collide.
 std::vector<std::size_t> exact_obstacles_met(const Assembly& assembly, const SweepScenes& scenes,

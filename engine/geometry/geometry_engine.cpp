@@ -1,5 +1,5 @@
-// What every engine shares: the engine names, and the default answers to sweep_within() and
-// obstacles_met().
+// What every engine shares: the engine names, and the default answers to sweep_within(),
+// contact_within() and obstacles_met().
 #include "blockplan/geometry_engine.hpp"
 
 #include <algorithm>
@@ -11,6 +11,10 @@ namespace blockplan {
 SweepHit GeometryEngine::sweep_within(const SweepRequest& request, double within) const {
   const SweepHit hit = sweep(request);
   return hit.distance < within ? hit : SweepHit{};
+}
+
+SweepHit GeometryEngine::contact_within(const SweepRequest& request, double within) const {
+  return sweep_within(request, within);
 }
 
 std::vector<std::size_t> GeometryEngine::obstacles_met(const SweepRequest& request) const {

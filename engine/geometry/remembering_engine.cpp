@@ -47,6 +47,9 @@ class RememberingEngine final : public GeometryEngine {
   SweepHit sweep_within(const SweepRequest& request, double within) const override {
     return inner_.sweep_within(request, within);
   }
+  SweepHit contact_within(const SweepRequest& request, double within) const override {
+    return inner_.contact_within(request, within);
+  }
   std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
     return inner_.obstacles_met(request);
   }

@@ -27,15 +27,19 @@ std::vector<std::uint32_t> obstacles_of(const SweepRequest& request) {
   return out;
 }
 
-/// What `known`, found over `known_distance`, says of the same sweep over `distance` among
-/// `obstacles` (a subset of its own), if anything (see SweepMemo).
+/// What `known`, found over `known_distance` among `known_obstacles`, says of the same sweep over
+/// `distance` among `obstacles` (a subset of those), if anything (see SweepMemo). A collision not
+/// known to be the first settles only the same sweep among the same obstacles: among fewer, the
+/// search that found it may come upon another first, and what the memo gives must not depend on
+/// which was asked first.
 std::optional<SweepHit> implied(const std::vector<std::uint32_t>& obstacles, double distance, const SweepHit& known,
-                                double known_distance) {
-  if (known.free() ? distance <= known_distance
-                   : distance == known_distance &&
-                         std::binary_search(obstacles.begin(), obstacles.end(), static_cast<std::uint32_t>(known.part)))
-    return known;
-  return std::nullopt;
+                                const std::vector<std::uint32_t>& known_obstacles, double known_distance) {
+  if (known.free()) return distance <= known_distance ? std::optional<SweepHit>(known) : std::nullopt;
+  if (distance != known_distance) return std::nullopt;
+  const bool met_among =
+      known.first ? std::binary_search(obstacles.begin(), obstacles.end(), static_cast<std::uint32_t>(known.part))
+                  : obstacles == known_obstacles;
+  return met_among ? std::optional<SweepHit>(known) : std::nullopt;
 }
 
 }  // namespace
@@ -48,7 +52,7 @@ std::optional<SweepHit> SweepMemo::find(const SweepRequest& request) {
   if (it == sweeps_.end()) return std::nullopt;
   for (const Answer& a : it->second.kept) {
     if (!std::includes(a.obstacles.begin(), a.obstacles.end(), obstacles.begin(), obstacles.end())) continue;
-    if (const std::optional<SweepHit> hit = implied(obstacles, request.distance, a.hit, a.distance)) {
+    if (const std::optional<SweepHit> hit = implied(obstacles, request.distance, a.hit, a.obstacles, a.distance)) {
       given_again_.fetch_add(1, std::memory_order_relaxed);
       return hit;
     }

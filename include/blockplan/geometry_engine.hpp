@@ -43,6 +43,9 @@ struct SweepRequest {
 struct SweepHit {
   int part = -1;        ///< the obstacle met first (the lowest index among equals), or −1: free
   double distance = 0;  ///< how far the moving parts had gone when they met it, model units
+  /// false: a collision with `part` at `distance`, which blocks the sweep as surely, but not known
+  /// to be its first (GeometryEngine::contact_within)
+  bool first = true;
   bool free() const { return part < 0; }
 };
 
@@ -83,6 +86,12 @@ class GeometryEngine {
   /// that knows about where the first contact lies (the confirmed engine, from the voxels) has the
   /// rest skipped. By default the whole sweep, its answer kept only if nearer. Thread-safe.
   virtual SweepHit sweep_within(const SweepRequest& request, double within) const;
+  /// A collision of the sweep nearer than `within` if there is one, else free: the first the engine
+  /// comes upon (SweepHit::first false), proof that the direction is blocked, though the moving
+  /// parts may meet something sooner. What settles a blocked look whose blocker need not be the
+  /// first: the search for the first one spends most of its time on the facets of a set sliding
+  /// along a big part, which meet nothing. By default sweep_within(). Thread-safe.
+  virtual SweepHit contact_within(const SweepRequest& request, double within) const;
   /// Every obstacle the sweep meets within its distance, not only the first: part indices, rising.
   /// The blocking graph asks this for every part and direction. By default: first looks, again
   /// without each part met, until one is free (the engines answer it in one pass). Thread-safe.

@@ -100,8 +100,9 @@ struct Removal {
   /// held while S leaves
   bool held = false;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the pose the removal happens in
-  /// locked: a part of R whose contact forbids the motion; blocked: the first part of R met along
-  /// the first direction tried, after `blocked_at` model units.
+  /// locked: a part of R whose contact forbids the motion; blocked: a part of R met along the first
+  /// direction tried, after `blocked_at` model units (the first met, unless a confirmed voxel
+  /// engine's exact sweep stopped at another: GeometryEngine::contact_within).
   int blocking_part = -1;
   double blocked_at = 0;
   std::vector<std::size_t> falling;  ///< unstable, unstable_before: the piece that would not stand

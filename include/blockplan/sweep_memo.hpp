@@ -29,7 +29,8 @@ namespace blockplan {
 /// a new sweep would settle them. A free sweep also settles a shorter one (its path is part of the
 /// longer path: a set whose reference shrank clears it sooner); a contact does not settle another
 /// distance (the swept prisms are built over the sweep's length, and a contact found in a longer
-/// one differs in its last bits).
+/// one differs in its last bits). A collision not known to be the first (SweepHit::first, the
+/// confirmed engine's proof of a blocked look) settles only the same sweep among the same obstacles.
 class SweepMemo {
  public:
   explicit SweepMemo(std::size_t capacity_bytes) : capacity_(capacity_bytes) {}
