@@ -71,13 +71,11 @@ struct QueryState {
   /// obstacles_met(): a flag per part, set on the first contact with it; its other triangles are
   /// then skipped. Null: the sweep's first contact, in `best`.
   std::vector<char>* met;
-  bool any;  ///< ContactSought::any: the first contact found ends the sweep
 };
 
 bool visit(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
   if (s->met && (*s->met)[static_cast<std::size_t>(s->obstacle)]) return false;
-  if (s->any && !s->best->free()) return false;
   // A ball holds the stretch of prism it queries loosely (a tenth of its volume for a triangle
   // about as long as wide): a triangle whose box misses the stretch's box cannot reach into it
   // there. It is not stamped, so the query of the stretch it does reach into tests it.
@@ -94,10 +92,6 @@ bool visit(RTCPointQueryFunctionArguments* args) {
   }
   SweepHit& best = *s->best;
   if (at < best.distance || (at == best.distance && s->obstacle < best.part)) best = {s->obstacle, at};
-  if (s->any && !best.free()) {
-    args->query->radius = 0;  // the rest of this query can only be passed by
-    return true;
-  }
   return false;
 }
 
@@ -153,7 +147,9 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism&
   const double chunk = std::max(2 * radius, along / 64);
   thread_local Tested tested;
   tested.next(scenes.first_triangle.back());
-  QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, &scenes.triangle_boxes, Box3(), 0, met, any};
+  QueryState state{&assembly, 0, obstacle, &prism, eps, &best, &tested, &scenes.triangle_boxes, Box3(), 0, met};
+  // ContactSought::any: the sweep ends with the query that finds a contact, the nearest of that
+  // query's (the order Embree visits a query's triangles in does not decide the answer)
   auto found = [&] { return any && !best.free(); };
   for (const auto& [s0, s1] : spans) {
     const int chunks = std::max(1, static_cast<int>(std::ceil((s1 - s0) / chunk)));

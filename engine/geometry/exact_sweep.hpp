@@ -37,9 +37,11 @@ struct SweepScenes {
 /// Only contacts nearer than `within` (model units) are looked for: a sweep told where the first
 /// contact must lie skips the rest, and answers free if there is none that near.
 ///
-/// `any`: the first contact found (the moving set's facets in order, then the obstacles' swept
-/// back; along each prism, nearer stretches first) ends the sweep. It is a collision with that part
-/// at that distance, though an earlier one may exist: proof enough that the direction is blocked.
+/// `any`: the first query that finds a contact ends the sweep, with the nearest contact it found
+/// (the moving set's facets in order, then the obstacles' swept back; along each prism, nearer
+/// stretches first; in a query, every triangle in reach, whatever order Embree visits them in). It
+/// is a collision with that part at that distance, though an earlier one may exist: proof enough
+/// that the direction is blocked.
 /// What it saves is the rest of the search, mostly facets sliding along a big part that meet
 /// nothing (the rc-car's axle and spacers through its 30,644-triangle battery box: 30-50 ms a sweep).
 enum class ContactSought { first, any };
