@@ -10,8 +10,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <optional>
 #include <unordered_map>
@@ -70,7 +73,11 @@ double winding_number(const TriMesh& m, const Eigen::Vector3d& p, double orienta
   return orientation * total / (4 * M_PI);
 }
 
-/// One part's triangles that lie in a region, binned in cubes, for distances up to a bound.
+/// One part's triangles that lie in a region, binned in cubes, for distances up to a bound. A query
+/// looks only at cubes inside the box of those the triangles reach, and only at cubes nearer than
+/// the nearest triangle found so far, the point's own cube first: a walk asks thousands of depths
+/// around one point, and measuring every triangle of a screw for each of them (most of them cubes
+/// away) was most of `verify` on a grid of pumps.
 class TriangleCells {
  public:
   TriangleCells(const TriMesh& mesh, const Box3& region, double cell) : mesh_(mesh), cell_(cell) {
@@ -80,24 +87,34 @@ class TriangleCells {
       box = box.intersection(region);
       if (box.isEmpty()) continue;
       const Eigen::Array3i lo = cell_of(box.min()), hi = cell_of(box.max());
+      lo_ = lo_.min(lo), hi_ = hi_.max(hi);
       for (int i = lo.x(); i <= hi.x(); ++i)
         for (int j = lo.y(); j <= hi.y(); ++j)
           for (int k = lo.z(); k <= hi.z(); ++k) cells_[key(i, j, k)].push_back(static_cast<std::uint32_t>(t));
     }
   }
-  /// The distance from p to the part's surface and the triangle that far, or (`bound`, −1) if
-  /// nothing is nearer.
+  /// The distance from p to the part's surface and the triangle that far (the lowest index among
+  /// equals), or (`bound`, −1) if nothing is nearer. A triangle is listed in every cube its box
+  /// meets, so its point nearest p lies in one of its cubes, no farther from p than that point:
+  /// a cube at least as far as the best so far holds nothing nearer.
   std::pair<double, int> nearest_within(const Eigen::Vector3d& p, double bound) const {
     std::pair<double, int> best{bound, -1};
-    const Eigen::Array3i lo = cell_of(p.array() - bound), hi = cell_of(p.array() + bound);
+    const Eigen::Array3i lo = cell_of(p.array() - bound).max(lo_), hi = cell_of(p.array() + bound).min(hi_);
+    if ((lo > hi).any()) return best;
+    auto visit = [&](int i, int j, int k) {
+      const auto it = cells_.find(key(i, j, k));
+      if (it == cells_.end()) return;
+      for (std::uint32_t t : it->second) {
+        const double d = distance_to(p, static_cast<int>(t));
+        if (d < best.first || (d == best.first && static_cast<int>(t) < best.second)) best = {d, static_cast<int>(t)};
+      }
+    };
+    const Eigen::Array3i own = cell_of(p).max(lo).min(hi);
+    visit(own.x(), own.y(), own.z());
     for (int i = lo.x(); i <= hi.x(); ++i)
       for (int j = lo.y(); j <= hi.y(); ++j)
-        for (int k = lo.z(); k <= hi.z(); ++k) {
-          const auto it = cells_.find(key(i, j, k));
-          if (it == cells_.end()) continue;
-          for (std::uint32_t t : it->second)
-            if (const double d = distance_to(p, static_cast<int>(t)); d < best.first) best = {d, static_cast<int>(t)};
-        }
+        for (int k = lo.z(); k <= hi.z(); ++k)
+          if ((Eigen::Array3i(i, j, k) != own).any() && cube_distance(p, i, j, k) <= best.first) visit(i, j, k);
     return best;
   }
   double distance_to(const Eigen::Vector3d& p, int t) const {
@@ -106,12 +123,21 @@ class TriangleCells {
 
  private:
   Eigen::Array3i cell_of(const Eigen::Vector3d& x) const { return (x.array() / cell_).floor().cast<int>(); }
+  /// From p to cube (i, j, k), a little short (rounding must not pass over a triangle).
+  double cube_distance(const Eigen::Vector3d& p, int i, int j, int k) const {
+    const Eigen::Array3d low = Eigen::Array3d(i, j, k) * cell_, high = low + cell_;
+    const Eigen::Array3d gap = (low - p.array()).max(p.array() - high).max(0.0);
+    return gap.matrix().norm() * (1 - 1e-9) - 1e-12 * (1 + p.cwiseAbs().maxCoeff());
+  }
   static std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k) {
     constexpr std::int64_t span = 1 << 20;
     return ((i & (span - 1)) * span + (j & (span - 1))) * span + (k & (span - 1));
   }
   const TriMesh& mesh_;
   double cell_;
+  /// the cubes the triangles reach (empty: lo_ above hi_)
+  Eigen::Array3i lo_ = Eigen::Array3i::Constant(std::numeric_limits<int>::max()),
+                 hi_ = Eigen::Array3i::Constant(std::numeric_limits<int>::min());
   std::unordered_map<std::int64_t, std::vector<std::uint32_t>> cells_;
 };
 
