@@ -180,11 +180,14 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism&
   }
 }
 
-/// The first contact of the sweep nearer than `within` (`sought` any: the first one found), or
-/// with `met` (one flag per part) every obstacle it meets.
+/// The first contact of the sweep nearer than `within` (ContactSought::any: the nearest of the first
+/// query that finds one), or with `met` (one flag per part) every obstacle it meets.
 SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request, double within,
                       ContactSought sought, std::vector<char>* met) {
   const bool any = sought == ContactSought::any;
+  SweepHit best;
+  best.distance = within;
+  auto found = [&] { return any && !best.free(); };
   const double D = request.distance;
   const Eigen::Vector3d& u = request.direction;
   const double eps = request.tolerance > 0 ? request.tolerance : default_contact_tolerance(assembly);
@@ -196,8 +199,6 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
       obstacles.extend(box);
       obstacle_boxes.emplace_back(j, Box3(box.min().array() - eps, box.max().array() + eps));
     }
-  SweepHit best;
-  best.distance = within;
   if (D <= 0 || obstacles.isEmpty()) return {};
   obstacles = Box3(obstacles.min().array() - eps, obstacles.max().array() + eps);
   // A contact at distance t lies within ε of the face advanced by at most t: once the best so far
@@ -212,7 +213,7 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
   std::array<Eigen::Vector3d, kMaxFacetCorners> corner;
   auto sweep_facet = [&](std::size_t part, std::size_t f, const Eigen::Vector3d& dir, const Box3& all_targets,
                          const std::vector<std::pair<std::size_t, Box3>>& targets, int obstacle) {
-    if (any && !best.free()) return;
+    if (found()) return;
     const PartFacets facets{&assembly.parts[part].mesh, &scenes.facets, scenes.first_facet[part],
                             scenes.first_triangle[part]};
     const std::size_t at = facets.first_facet + f;
@@ -250,7 +251,7 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
   moving_box = Box3(moving_box.min().array() - eps, moving_box.max().array() + eps);
   for (const auto& [j, grown] : obstacle_boxes) {
     if (met && (*met)[j]) continue;
-    if (any && !best.free()) break;
+    if (found()) break;
     const double t_part = stretch() + slack;
     Box3 reach(grown.min() - t_part * u, grown.max() - t_part * u);
     reach.extend(grown);

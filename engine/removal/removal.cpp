@@ -54,28 +54,6 @@ bool sweep_meets(const std::array<double, 6>& offsets, const Eigen::Vector3d& u,
   return t1 > t0 && t1 > 0;
 }
 
-/// The parts of R that touch S, in index order.
-std::vector<std::size_t> touching(const LiaisonGraph& graph, const std::vector<std::size_t>& S,
-                                  const std::vector<std::size_t>& R) {
-  std::vector<char> in_s(graph.part_count, 0), in_r(graph.part_count, 0);
-  for (std::size_t p : S) in_s[p] = 1;
-  for (std::size_t p : R) in_r[p] = 1;
-  std::vector<std::size_t> out;
-  auto take = [&](const Contact& c) {
-    if (in_s[c.a] && in_r[c.b]) out.push_back(c.b);
-    if (in_s[c.b] && in_r[c.a]) out.push_back(c.a);
-  };
-  if (graph.contacts_of.size() == graph.part_count) {
-    for (std::size_t p : S)
-      for (std::size_t k : graph.contacts_of[p]) take(graph.contacts[k]);
-  } else {
-    for (const Contact& c : graph.contacts) take(c);
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
 /// Records a piece that would not stand; true when there is one.
 bool falls(Removal& out, RemovalVerdict verdict, StandingCheck check) {
   if (check.stable) return false;

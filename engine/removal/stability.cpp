@@ -132,33 +132,18 @@ StandingCheck check_standing(const Assembly& assembly, const LiaisonGraph& graph
   return {};
 }
 
-namespace {
-
-/// A flag per part: is it in contact with a part of `moving` (and not one of them)?
-std::vector<char> touching_any(const LiaisonGraph& graph, const std::vector<char>& is_moving) {
-  std::vector<char> touching(is_moving.size(), 0);
-  for (const Contact& c : graph.contacts) {
-    if (is_moving[c.a] && !is_moving[c.b]) touching[c.b] = 1;
-    if (is_moving[c.b] && !is_moving[c.a]) touching[c.a] = 1;
-  }
-  return touching;
-}
-
-}  // namespace
-
 StandingCheck newly_falling(const Assembly& assembly, const LiaisonGraph& graph, const std::vector<std::size_t>& moving,
                             const std::vector<std::size_t>& before, const std::vector<std::size_t>& after,
                             const Eigen::Vector3d& gravity, double floor, double tolerance) {
-  std::vector<char> is_moving(assembly.parts.size(), 0);
-  for (std::size_t p : moving) is_moving[p] = 1;
   // A piece of `after` that touches no moving part was the same piece before, on the same floor: if
   // it does not stand now it did not then, and nothing moving held it. Only the others can count
   // (a grid of a hundred pumps, none standing as assembled, built a hundred support polygons for
   // every set checked).
-  const std::vector<char> touching = touching_any(graph, is_moving);
+  std::vector<char> touches_moving(assembly.parts.size(), 0);
+  for (std::size_t p : touching(graph, moving, after)) touches_moving[p] = 1;
   std::vector<StandingCheck> falling;
   for (auto& piece : connected_pieces(graph, after)) {
-    if (std::none_of(piece.begin(), piece.end(), [&](std::size_t p) { return touching[p]; })) continue;
+    if (std::none_of(piece.begin(), piece.end(), [&](std::size_t p) { return touches_moving[p]; })) continue;
     Support s = support_on_floor(assembly, piece, gravity, floor, tolerance);
     if (!s.stable) falling.push_back({false, std::move(piece), std::move(s)});
   }
@@ -167,6 +152,8 @@ StandingCheck newly_falling(const Assembly& assembly, const LiaisonGraph& graph,
   const std::vector<std::vector<std::size_t>> pieces_before = connected_pieces(graph, before);
   for (std::size_t k = 0; k < pieces_before.size(); ++k)
     for (std::size_t p : pieces_before[k]) piece_of[p] = static_cast<int>(k);
+  std::vector<char> is_moving(assembly.parts.size(), 0);
+  for (std::size_t p : moving) is_moving[p] = 1;
   const double kHoldsUp = std::sin(6 * M_PI / 180);
   for (StandingCheck& f : falling) {
     const std::vector<std::size_t>& was = pieces_before[static_cast<std::size_t>(piece_of[f.falling.front()])];

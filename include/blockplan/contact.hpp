@@ -89,6 +89,10 @@ void index_contacts(LiaisonGraph& graph);
 /// Embree BVH, so the cost follows the number of touching pairs, not n². Deterministic for any thread count.
 LiaisonGraph find_contacts(const Assembly& assembly, const ContactOptions& options = {});
 
+/// The parts of R that touch S, in index order.
+std::vector<std::size_t> touching(const LiaisonGraph& graph, const std::vector<std::size_t>& S,
+                                  const std::vector<std::size_t>& R);
+
 /// The connected pieces of `parts` (the contacts among them as edges): each piece sorted, pieces
 /// ordered by their first part.
 std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph,
