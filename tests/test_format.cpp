@@ -191,7 +191,8 @@ TEST_CASE("an engine stage includes another stage's private headers only where d
   // around them with a relative path.
   const std::map<std::string, std::set<std::string>> allowed{{"assembly", {"mesh", "embree", "voxel", "module"}},
                                                              {"contact", {"assembly", "mesh", "embree"}},
-                                                             {"geometry", {"voxel", "embree"}},
+                                                             {"geometry", {"voxel", "embree", "mesh"}},
+                                                             {"check", {"mesh"}},
                                                              {"decompose", {"assembly"}},
                                                              {"mesh", {"module"}},
                                                              {"render", {"module"}}};

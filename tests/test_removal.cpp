@@ -762,6 +762,104 @@ Assembly fin_before_plate(const Vector3d& edge) {
 }  // namespace
 
 TEST_CASE(
+    "a collision proven by rays is a collision the exact sweep finds no later; nothing is proven where the "
+    "parts slide or where the only crossing lies inside the moving part as it stands" *
+    test::native_only) {
+  // a pin in a bore of the same radius: pushed sideways it is in the plate at once; lifted along
+  // its axis it slides out and nothing can be proven
+  const Assembly pin = assembly_of(fixtures::pin_through_hole());
+  const EngineSetup exact = make_engine(pin, EngineKind::exact, {});
+  const SweepRequest sideways = part_alone_along(pin, 1, Vector3d::UnitX());
+  const SweepHit pushed = exact.engine->collision_near(sideways, Vector3d(25, 20, 5), 2);
+  REQUIRE(!pushed.free());
+  CHECK(pushed.part == 0);
+  CHECK(!pushed.first);
+  CHECK(pushed.distance <= 15.5);  // the plate's far side, at the most
+  CHECK(exact.engine->sweep(sideways).distance <= pushed.distance);
+  const SweepRequest up = part_alone_along(pin, 1, Vector3d::UnitZ());
+  REQUIRE(exact.engine->sweep(up).free());
+  for (const Vector3d& where : {Vector3d(20, 20, 20), Vector3d(25, 20, 5), Vector3d(25, 20, 10)})
+    CHECK(exact.engine->collision_near(up, where, 6).free());
+
+  // blocks overlapping by half a millimetre as exported: the proof is the crossing out of the
+  // obstacle past the moving block's face, no nearer than the first contact
+  const Assembly overlapping =
+      make_assembly("overlapping", Units::mm,
+                    {{"a", make_box({0, 0, 0}, {10, 10, 10})}, {"b", make_box({9.5, -2, -2}, {20, 12, 12})}});
+  const EngineSetup both = make_engine(overlapping, EngineKind::exact, {});
+  const SweepRequest into = part_alone_along(overlapping, 0, Vector3d::UnitX());
+  const SweepHit crossed = both.engine->collision_near(into, Vector3d(10, 5, 5), 3);
+  REQUIRE(!crossed.free());
+  CHECK(crossed.part == 1);
+  CHECK(crossed.distance == doctest::Approx(10).epsilon(0.01));
+  CHECK(both.engine->sweep(into).distance <= crossed.distance);
+  CHECK(both.engine->collision_near(part_alone_along(overlapping, 0, -Vector3d::UnitX()), Vector3d(0, 5, 5), 3).free());
+
+  // a part of two blocks with a pebble inside the far one as it stands: every crossing of the
+  // pebble by a ray from the near block's front lies inside the moving part's start
+  TriMesh two = make_box({0, 0, 0}, {2, 10, 10});
+  append(two, make_box({6, 0, 0}, {10, 10, 10}));
+  LoadOptions overlaps;
+  overlaps.check_overlaps = false;  // the pebble lies wholly inside the far block
+  const Assembly pebble =
+      make_assembly("pebble", Units::mm, {{"two", two}, {"pebble", make_box({7, 1, 1}, {8, 9, 9})}}, overlaps);
+  const EngineSetup inner = make_engine(pebble, EngineKind::exact, {});
+  SweepRequest along = part_alone_along(pebble, 0, Vector3d::UnitX());
+  along.distance = 6;  // the near block's front reaches into the pebble, the far one's nothing
+  CHECK(inner.engine->collision_near(along, Vector3d(2, 5, 5), 3).free());
+
+  // a sheet thinner than the tolerance lying on a block, lifted: a point 2ε below its top lies
+  // outside it, in the block, whose top the ray crosses first; nothing is proven (a point
+  // outside the moving part proves nothing), and nothing is met
+  const Assembly sheet =
+      make_assembly("sheet", Units::mm,
+                    {{"block", make_box({0, 0, -5}, {10, 10, 0})}, {"sheet", make_box({0, 0, 0.01}, {10, 10, 0.21})}});
+  const EngineSetup lifted = make_engine(sheet, EngineKind::exact, {});
+  SweepRequest lift = part_alone_along(sheet, 1, Vector3d::UnitZ());
+  lift.tolerance = 0.5;
+  REQUIRE(lifted.engine->sweep(lift).free());
+  CHECK(lifted.engine->collision_near(lift, Vector3d(5, 5, 0.21), 4).free());
+
+  // on real parts, every part and direction where the voxels met something: what is proven from
+  // where their ray started is an obstacle met no later by the exact sweep of it alone
+  std::vector<Vector3d> directions;
+  for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
+  directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
+  directions.push_back(Vector3d(-0.3, 1, -0.7).normalized());
+  directions.push_back(Vector3d(0.2, -0.1, 1).normalized());
+  const Assembly pump = load_assembly(std::filesystem::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / "pump");
+  std::size_t proven = 0, tried = 0;
+  for (const Assembly& a : {assembly_of(products::motor_driver()), assembly_of(fixtures::lip_over_block()), pump}) {
+    const EngineSetup real = make_engine(a, EngineKind::exact, {});
+    const EngineSetup voxels = make_engine(a, EngineKind::voxel, {});
+    const double radius = 2 * voxels.engine->resolution();
+    for (std::size_t p = 0; p < a.parts.size(); ++p)
+      for (const Vector3d& u : directions) {
+        const SweepRequest q = part_alone_along(a, p, u);
+        const SweepHit looked = voxels.engine->sweep(q);
+        if (looked.free() || !looked.where.allFinite()) continue;
+        ++tried;
+        const SweepHit proof = real.engine->collision_near(q, looked.where.cast<double>(), radius);
+        if (proof.free()) continue;
+        ++proven;
+        CAPTURE(a.name);
+        CAPTURE(p);
+        CAPTURE(u.transpose());
+        CHECK(!proof.first);
+        CHECK(proof.distance <= q.distance);
+        SweepRequest alone = q;
+        alone.obstacle.assign(a.parts.size(), 0);
+        alone.obstacle[static_cast<std::size_t>(proof.part)] = 1;
+        const SweepHit met = real.engine->sweep(alone);
+        REQUIRE(!met.free());
+        CHECK(met.distance <= proof.distance + 1e-6 * (1 + proof.distance));
+      }
+  }
+  CHECK(tried > 0);
+  CHECK(proven > tried / 4);
+}
+
+TEST_CASE(
     "an exact sweep told how near to look finds the first contact nearer than that, or none; told to "
     "stop at a collision, one that near" *
     test::native_only) {

@@ -3,5 +3,5 @@
 check_lib = static_library('blockplan_check',
   'feature_edges.cpp', 'footprint.cpp', 'penetration_sweep.cpp', 'sampled_sweep.cpp',
   include_directories : inc,
-  dependencies : [eigen_dep, openmp_dep],
+  dependencies : [eigen_dep, openmp_dep, mesh_internals],
   pic : true)

@@ -17,6 +17,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "closest_on_triangle.hpp"
 #include "footprint.hpp"
 
 namespace blockplan {
@@ -32,29 +33,6 @@ constexpr double kDeepestStart = 8;         ///< in ε: deeper starts count as t
 constexpr double kShortestStep = 1.0 / 64;  ///< in ε
 constexpr std::size_t kMaxPoints = 1000000;
 constexpr double kEdgeSlack = 1e-9;  ///< barycentric
-
-/// Distance from p to the triangle (a, b, c): the nearest point by the triangle's Voronoi regions.
-double triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                         const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return ap.norm();
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return bp.norm();
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + (d1 / (d1 - d3)) * ab)).norm();
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return cp.norm();
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + (d2 / (d2 - d6)) * ac)).norm();
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
-    return (p - (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b))).norm();
-  const double denom = 1 / (va + vb + vc);
-  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
-}
 
 /// The winding number of a closed mesh about p (1 inside, 0 outside), by the solid angles of its
 /// triangles (Van Oosterom and Strackee): unlike a line's crossings, it is not thrown by a crack
@@ -116,7 +94,7 @@ class TriangleCells {
     return best;
   }
   double distance_to(const Eigen::Vector3d& p, int t) const {
-    return triangle_distance(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
+    return detail::triangle_distance(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
   }
 
  private:

@@ -187,11 +187,12 @@ std::string diagnostics_text(const Plan& plan) {
     return s;
   std::snprintf(line, sizeof line,
                 "sweeps     voxels free %zu (%zu taken as the search's proposals; exact: %zu free, %zu blocked); "
-                "voxels blocked %zu (%zu taken, %zu near the start or a contact swept exactly: %zu blocked, %zu "
-                "free)\n",
+                "voxels blocked %zu (%zu taken, %zu near the start or a contact settled exactly: %zu blocked, %zu "
+                "of them proven by rays, %zu free)\n",
                 c.free_proposed + c.free_confirmed + c.free_overturned, c.free_proposed, c.free_confirmed,
                 c.free_overturned, c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned, c.blocked_voxel,
-                c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_overturned);
+                c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_proven,
+                c.blocked_overturned);
   return s + line;
 }
 

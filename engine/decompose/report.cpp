@@ -175,6 +175,7 @@ json timings_json(const Plan& plan) {
             {"free_overturned", c.free_overturned},
             {"blocked_by_voxels", c.blocked_voxel},
             {"blocked_confirmed", c.blocked_confirmed},
+            {"blocked_proven", c.blocked_proven},
             {"blocked_overturned", c.blocked_overturned}}}};
 }
 

@@ -77,10 +77,19 @@ class ConfirmedEngine final : public GeometryEngine {
   /// one collision for proof, not the first (SweepHit::first). Only if nothing is that near is the
   /// whole sweep made. A blocked look at a contact is mostly a set sliding along a big part: every
   /// prism of its sliding faces meets that part's triangles and nothing deeper than the tolerance.
+  /// Before any sweep, a few rays from the moving parts beside where the voxels met it try to
+  /// prove the collision (GeometryEngine::collision_near): a shaft pushed sideways in its bore, a
+  /// part pressed into the plate it stands on.
   SweepHit settle(const SweepRequest& request, const SweepHit& first) const override {
     SweepHit sure;
-    if (!first.free())
-      sure = exact_.contact_within(request, first.distance + 2 * (fast_.resolution() + request.tolerance));
+    if (!first.free()) {
+      const double within = first.distance + 2 * (fast_.resolution() + request.tolerance);
+      if (first.where.allFinite()) {
+        sure = exact_.collision_near(request, first.where.cast<double>(), 2 * fast_.resolution());
+        if (!sure.free()) count(&SweepTally::blocked_proven);
+      }
+      if (sure.free()) sure = exact_.contact_within(request, within);
+    }
     if (sure.free()) sure = exact_.sweep(request);
     if (first.free() && !sure.free()) overturned_->add(request);
     if (first.free()) count(sure.free() ? &SweepTally::free_confirmed : &SweepTally::free_overturned);

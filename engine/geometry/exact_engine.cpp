@@ -10,6 +10,7 @@
 #include "blockplan/error.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/voxel.hpp"  // default_resolution: both engines space shells alike
+#include "collision_proof.hpp"
 #include "embree_mesh.hpp"
 #include "embree_trace.hpp"
 #include "exact_sweep.hpp"
@@ -68,6 +69,9 @@ class ExactEngine final : public GeometryEngine {
     SweepHit hit = detail::exact_sweep(assembly_, part_scenes_, request, within, detail::ContactSought::any);
     hit.first = hit.free();
     return hit;
+  }
+  SweepHit collision_near(const SweepRequest& request, const Eigen::Vector3d& where, double radius) const override {
+    return detail::prove_collision(assembly_, scene_.get(), part_scenes_, request, where, radius);
   }
   std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
     return detail::exact_obstacles_met(assembly_, part_scenes_, request);

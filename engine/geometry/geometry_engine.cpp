@@ -1,5 +1,5 @@
 // What every engine shares: the engine names, and the default answers to sweep_within(),
-// contact_within() and obstacles_met().
+// contact_within(), collision_near() and obstacles_met().
 #include "blockplan/geometry_engine.hpp"
 
 #include <algorithm>
@@ -16,6 +16,8 @@ SweepHit GeometryEngine::sweep_within(const SweepRequest& request, double within
 SweepHit GeometryEngine::contact_within(const SweepRequest& request, double within) const {
   return sweep_within(request, within);
 }
+
+SweepHit GeometryEngine::collision_near(const SweepRequest&, const Eigen::Vector3d&, double) const { return {}; }
 
 std::vector<std::size_t> GeometryEngine::obstacles_met(const SweepRequest& request) const {
   SweepRequest rest = request;

@@ -1,10 +1,10 @@
 # geometry: the GeometryEngine's two questions (rays, sweeps) on voxels or on meshes.
 # The exact engine's files (Embree) compiled one by one, as the contact search's (contact/).
 geometry_exact_lib = static_library('blockplan_geometry_exact',
-  'exact_engine.cpp', 'exact_sweep.cpp', 'convex_facets.cpp', 'facet_prism.cpp', 'mesh_rays.cpp', 'box_index.cpp',
+  'exact_engine.cpp', 'exact_sweep.cpp', 'collision_proof.cpp', 'convex_facets.cpp', 'facet_prism.cpp', 'mesh_rays.cpp', 'box_index.cpp',
   override_options : ['unity=off'],
   include_directories : inc,
-  dependencies : [eigen_dep, embree_internals, openmp_dep],
+  dependencies : [eigen_dep, embree_internals, openmp_dep, mesh_internals],
   pic : true)
 geometry_lib = static_library('blockplan_geometry',
   'axis_runs.cpp', 'geometry_engine.cpp', 'voxel_engine.cpp', 'confirmed_engine.cpp', 'remembering_engine.cpp',

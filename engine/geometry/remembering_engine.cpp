@@ -50,6 +50,9 @@ class RememberingEngine final : public GeometryEngine {
   SweepHit contact_within(const SweepRequest& request, double within) const override {
     return inner_.contact_within(request, within);
   }
+  SweepHit collision_near(const SweepRequest& request, const Eigen::Vector3d& where, double radius) const override {
+    return inner_.collision_near(request, where, radius);
+  }
   std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
     return inner_.obstacles_met(request);
   }

@@ -303,11 +303,12 @@ class VoxelEngine final : public GeometryEngine {
     };
     double best = std::numeric_limits<double>::infinity();
     int best_part = -1;
+    Eigen::Vector3d best_start;  // the winning ray's
     thread_local std::vector<std::pair<double, double>> stretches;
     // the ray from voxel v through its stretches, each from the voxel that holds its start on to its
     // end or the best hit so far, inclusive: of obstacles met at the same distance the lowest index
     // wins, whichever ray meets it (with `met`, on past every obstacle)
-    auto walk_ray = [&](const int v[3]) {
+    auto walk_ray = [&](const int v[3], const Eigen::Vector3d& start) {
       std::size_t k = 0;
       for (const auto& [t0, t1] : stretches) {
         while (step_of(k + 1).t <= t0) ++k;
@@ -320,7 +321,7 @@ class VoxelEngine final : public GeometryEngine {
             (*met)[static_cast<std::size_t>(l - 1)] = 1;
             continue;
           }
-          if (at.t < best || (at.t == best && l - 1 < best_part)) best = at.t, best_part = l - 1;
+          if (at.t < best || (at.t == best && l - 1 < best_part)) best = at.t, best_part = l - 1, best_start = start;
           return;
         }
       }
@@ -336,15 +337,17 @@ class VoxelEngine final : public GeometryEngine {
             v[axes[k]] -= steps[k];
           }
           if (!front) continue;
-          const Eigen::Vector3d start = world_point(Eigen::Vector3d(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5));
-          ray_stretches(start, u, std::min(reach, best), boxes, stretches);
-          walk_ray(v);
+          const Eigen::Vector3d from = world_point(Eigen::Vector3d(v[0] + 0.5, v[1] + 0.5, v[2] + 0.5));
+          ray_stretches(from, u, std::min(reach, best), boxes, stretches);
+          walk_ray(v, from);
         }
     if (best_part < 0) return {};
     // a voxel entered at half an edge is face to face with the front: 0, not the walk's rounding
     // of it (8.7e-14 mm along an axis tilted by 3e-7)
     const double distance = best - 0.5 * resolution_;
-    return {best_part, distance > 1e-9 * resolution_ ? distance : 0.0};
+    SweepHit hit{best_part, distance > 1e-9 * resolution_ ? distance : 0.0};
+    hit.where = best_start.cast<float>();
+    return hit;
   }
 
   /// sweep() along an axis, on its runs: the same rays (one from each front voxel, entering the

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,6 +47,10 @@ struct SweepHit {
   /// false: a collision with `part` at `distance`, which blocks the sweep as surely, but not known
   /// to be its first (GeometryEngine::contact_within)
   bool first = true;
+  /// Where the moving parts met `part`: a point of theirs, at the start, whose path along the
+  /// direction meets it (the voxel engine's off-axis sweeps: the centre of the front voxel whose ray
+  /// met it). NaN where not known. What GeometryEngine::collision_near starts from.
+  Eigen::Vector3f where = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
   bool free() const { return part < 0; }
 };
 
@@ -92,6 +97,12 @@ class GeometryEngine {
   /// first: the search for the first one spends most of its time on the facets of a set sliding
   /// along a big part, which meet nothing. By default sweep_within(). Thread-safe.
   virtual SweepHit contact_within(const SweepRequest& request, double within) const;
+  /// A collision of the sweep nearer than `within`, proven along the paths of a few points of the
+  /// moving parts near `where` (within `radius`), else free, which proves nothing: where a voxel
+  /// sweep met a part at a contact, the solids mostly cross within a voxel of it, and a few rays
+  /// show it for a fraction of a sweep's cost. A hit is a collision with that part no farther than
+  /// its distance (SweepHit::first false). By default nothing is proven. Thread-safe.
+  virtual SweepHit collision_near(const SweepRequest& request, const Eigen::Vector3d& where, double radius) const;
   /// Every obstacle the sweep meets within its distance, not only the first: part indices, rising.
   /// The blocking graph asks this for every part and direction. By default: first looks, again
   /// without each part met, until one is free (the engines answer it in one pass). Thread-safe.
@@ -123,13 +134,15 @@ std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
 /// far from the start and any contact is settled as it is looked at (blocked_voxel).
 struct SweepCounts {
   std::size_t free_confirmed = 0, free_overturned = 0, blocked_voxel = 0, blocked_confirmed = 0, blocked_overturned = 0;
-  std::size_t free_proposed = 0;  ///< GeometryEngine::proposing(): voxels free, taken on their word for a proposal
+  std::size_t free_proposed = 0;   ///< GeometryEngine::proposing(): voxels free, taken on their word for a proposal
+  std::size_t blocked_proven = 0;  ///< of blocked_confirmed, those proven by rays (collision_near), not swept
 };
 
 /// The same counts, as a confirmed engine updates them (thread-safe).
 struct SweepTally {
   SweepCounts counts() const {
-    return {free_confirmed, free_overturned, blocked_voxel, blocked_confirmed, blocked_overturned, free_proposed};
+    return {free_confirmed,     free_overturned, blocked_voxel, blocked_confirmed,
+            blocked_overturned, free_proposed,   blocked_proven};
   }
   std::atomic<std::size_t> free_confirmed{0};      ///< voxels free, exact free
   std::atomic<std::size_t> free_overturned{0};     ///< voxels free, exact blocked (a graze the voxels missed)
@@ -137,6 +150,7 @@ struct SweepTally {
   std::atomic<std::size_t> blocked_confirmed{0};   ///< voxels blocked near the start or at a contact, exact blocked
   std::atomic<std::size_t> blocked_overturned{0};  ///< the same, but exact free (a fit tighter than a voxel)
   std::atomic<std::size_t> free_proposed{0};       ///< voxels free, not swept exactly (a proposal's)
+  std::atomic<std::size_t> blocked_proven{0};      ///< of blocked_confirmed, proven by rays, not swept
 };
 
 /// `fast` (kept alive by the caller) with every sweep the voxels cannot be sure of swept again by
