@@ -191,11 +191,23 @@ std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph
     while (parent[k] != k) k = parent[k] = parent[parent[k]];
     return k;
   };
-  for (const Contact& c : graph.contacts)
-    if (slot[c.a] >= 0 && slot[c.b] >= 0) {
-      const std::size_t ra = root(static_cast<std::size_t>(slot[c.a])), rb = root(static_cast<std::size_t>(slot[c.b]));
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
-    }
+  auto join = [&](const Contact& c) {
+    if (slot[c.a] < 0 || slot[c.b] < 0) return;
+    const std::size_t ra = root(static_cast<std::size_t>(slot[c.a])), rb = root(static_cast<std::size_t>(slot[c.b]));
+    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+  };
+  // the parts' own contacts where the graph is indexed and they are fewer (the makespan search
+  // asks for the pieces of small sets of a 1,000-part tower thousands of times); the pieces are
+  // the same whichever order the contacts are joined in
+  std::size_t own = 0;
+  if (graph.contacts_of.size() == graph.part_count)
+    for (std::size_t p : parts) own += graph.contacts_of[p].size();
+  if (graph.contacts_of.size() == graph.part_count && own < graph.contacts.size()) {
+    for (std::size_t p : parts)
+      for (std::size_t k : graph.contacts_of[p]) join(graph.contacts[k]);
+  } else {
+    for (const Contact& c : graph.contacts) join(c);
+  }
   std::vector<std::size_t> sorted = parts;
   std::sort(sorted.begin(), sorted.end());
   std::vector<std::vector<std::size_t>> pieces;
