@@ -774,8 +774,21 @@ TEST_CASE(
   REQUIRE(!pushed.free());
   CHECK(pushed.part == 0);
   CHECK(!pushed.first);
-  CHECK(pushed.distance <= 15.5);  // the plate's far side, at the most
-  CHECK(exact.engine->sweep(sideways).distance <= pushed.distance);
+  CHECK(pushed.distance < 1e-3);  // in the plate at once
+  // the exact sweep's first contact is where the overlap passes ε
+  CHECK(exact.engine->sweep(sideways).distance <= pushed.distance + 2 * default_contact_tolerance(pin));
+  // the voxel engine's sweep along the axis says where its ray started, beside the bore, and the
+  // rays from there prove it
+  const EngineSetup voxels = make_engine(pin, EngineKind::voxel, {});
+  SweepRequest touching = sideways;
+  touching.touching.assign(pin.parts.size(), 0);
+  touching.touching[0] = 1;
+  const SweepHit looked = voxels.engine->sweep(touching);
+  REQUIRE(looked.part == 0);
+  REQUIRE(looked.where.allFinite());
+  CHECK((looked.where.cast<double>() - Vector3d(20, 20, looked.where.z())).norm() ==
+        doctest::Approx(5).epsilon(0.3));  // about the pin's radius from its axis
+  CHECK(!exact.engine->collision_near(sideways, looked.where.cast<double>(), 2 * voxels.engine->resolution()).free());
   const SweepRequest up = part_alone_along(pin, 1, Vector3d::UnitZ());
   REQUIRE(exact.engine->sweep(up).free());
   for (const Vector3d& where : {Vector3d(20, 20, 20), Vector3d(25, 20, 5), Vector3d(25, 20, 10)})
@@ -792,7 +805,7 @@ TEST_CASE(
   REQUIRE(!crossed.free());
   CHECK(crossed.part == 1);
   CHECK(crossed.distance == doctest::Approx(10).epsilon(0.01));
-  CHECK(both.engine->sweep(into).distance <= crossed.distance);
+  CHECK(both.engine->sweep(into).distance <= crossed.distance + 2 * default_contact_tolerance(overlapping));
   CHECK(both.engine->collision_near(part_alone_along(overlapping, 0, -Vector3d::UnitX()), Vector3d(0, 5, 5), 3).free());
 
   // a part of two blocks with a pebble inside the far one as it stands: every crossing of the
@@ -821,7 +834,9 @@ TEST_CASE(
   CHECK(lifted.engine->collision_near(lift, Vector3d(5, 5, 0.21), 4).free());
 
   // on real parts, every part and direction where the voxels met something: what is proven from
-  // where their ray started is an obstacle met no later by the exact sweep of it alone
+  // where their ray started is an obstacle the exact sweep of it alone meets, about where the proof
+  // says the surfaces meet: no later than that plus the proving point's depth along its ray (at
+  // most 2ε over the least facing a tried triangle has, a quarter)
   std::vector<Vector3d> directions;
   for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
   directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
@@ -832,7 +847,7 @@ TEST_CASE(
   for (const Assembly& a : {assembly_of(products::motor_driver()), assembly_of(fixtures::lip_over_block()), pump}) {
     const EngineSetup real = make_engine(a, EngineKind::exact, {});
     const EngineSetup voxels = make_engine(a, EngineKind::voxel, {});
-    const double radius = 2 * voxels.engine->resolution();
+    const double radius = 2 * voxels.engine->resolution(), eps = default_contact_tolerance(a);
     for (std::size_t p = 0; p < a.parts.size(); ++p)
       for (const Vector3d& u : directions) {
         const SweepRequest q = part_alone_along(a, p, u);
@@ -852,7 +867,7 @@ TEST_CASE(
         alone.obstacle[static_cast<std::size_t>(proof.part)] = 1;
         const SweepHit met = real.engine->sweep(alone);
         REQUIRE(!met.free());
-        CHECK(met.distance <= proof.distance + 1e-6 * (1 + proof.distance));
+        CHECK(met.distance <= proof.distance + 8 * eps + 1e-6 * (1 + proof.distance));
       }
   }
   CHECK(tried > 0);

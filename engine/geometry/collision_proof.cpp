@@ -93,23 +93,26 @@ bool clear_of(const TriMesh& mesh, RTCScene scene, const Eigen::Vector3d& point,
   return state.clear;
 }
 
-/// The ray's segments of `part` among `segments`: whether the first starts at the ray's origin
-/// (the first crossing of the part's surface leaves it), and, if so, where it ends.
+/// Whether the first of the ray's segments of `part` among `segments` starts at the ray's origin
+/// (the first crossing of the part's surface leaves it).
 bool starts_inside(const std::vector<RaySegment>& segments, std::size_t part) {
   for (const RaySegment& s : segments)
     if (s.part == static_cast<int>(part)) return s.enter == 0;
   return false;
 }
 
-bool inside_at(const std::vector<RaySegment>& segments, std::size_t part, double t) {
+/// Whether the ray at t is inside `part` by more than `band` along it: a crossing on the part's own
+/// surface, within the band, is a touching contact (a pin in a bore of its own radius), not an
+/// overlap of the start.
+bool inside_at(const std::vector<RaySegment>& segments, std::size_t part, double t, double band) {
   for (const RaySegment& s : segments)
-    if (s.part == static_cast<int>(part) && s.enter <= t && t <= s.exit) return true;
+    if (s.part == static_cast<int>(part) && s.enter + band < t && t < s.exit - band) return true;
   return false;
 }
 
 /// The proof from the point c of moving part s (collision_proof.hpp), or free.
 SweepHit prove_from(const Assembly& assembly, RTCScene whole, const SweepRequest& request, std::size_t s,
-                    const Eigen::Vector3d& c, double reach) {
+                    const Eigen::Vector3d& c, double reach, double eps) {
   const Eigen::Vector3d& u = request.direction;
   thread_local std::vector<RaySegment> ahead, behind;
   ahead.clear();
@@ -119,7 +122,7 @@ SweepHit prove_from(const Assembly& assembly, RTCScene whole, const SweepRequest
   // where the ray crosses an obstacle's surface, into it or out of it (CAD parts often overlap a
   // little as they stand: the crossing out of one, past s's own surface, proves as well)
   auto take = [&](int part, double t) {
-    if (inside_at(ahead, s, t)) return;
+    if (inside_at(ahead, s, t, eps / 16)) return;
     if (hit.free() || t < hit.distance || (t == hit.distance && part < hit.part)) hit = {part, t};
   };
   for (const RaySegment& seg : ahead) {
@@ -131,6 +134,12 @@ SweepHit prove_from(const Assembly& assembly, RTCScene whole, const SweepRequest
   behind.clear();
   trace_mesh_segments(whole, assembly, c, -u, assembly.parts[s].mass.bounds.diagonal().norm(), behind);
   if (!starts_inside(behind, s)) return {};
+  // reported where s's surface, the last crossing of it before x, reaches x: where the two meet
+  // along this ray (the overlap passes ε within c's clearance beyond, inside the sweep's distance)
+  double surface = 0;
+  for (const RaySegment& seg : ahead)
+    if (seg.part == static_cast<int>(s) && seg.exit <= hit.distance + eps / 16) surface = std::max(surface, seg.exit);
+  hit.distance = std::max(0.0, hit.distance - surface);
   hit.first = false;
   return hit;
 }
@@ -150,7 +159,7 @@ SweepHit prove_collision(const Assembly& assembly, RTCScene whole, const SweepSc
     // clear by ε and a sixteenth, and by what single precision may cost the rays
     const double clearance = eps * (1 + 1.0 / 16) + 1e-6 * (1 + c.cwiseAbs().maxCoeff() + reach);
     if (!clear_of(mesh, scenes.parts[near.part].get(), c, clearance)) continue;
-    const SweepHit hit = prove_from(assembly, whole, request, near.part, c, reach);
+    const SweepHit hit = prove_from(assembly, whole, request, near.part, c, reach, eps);
     if (!hit.free()) return hit;
   }
   return {};

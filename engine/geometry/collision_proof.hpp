@@ -9,15 +9,17 @@
 
 namespace blockplan::detail {
 
-/// A collision of the sweep no farther than `within` (and its distance), proven by one point c of
-/// a moving part s, else free (which proves nothing).
+/// A collision of the sweep within its distance, proven by one point c of a moving part s, else
+/// free (which proves nothing). Its distance is where the ray shows the two surfaces meeting: how
+/// far s had gone when its surface, where the ray leaves it, reached the obstacle's.
 ///
 /// The proof: c lies inside s, farther than the tolerance ε from its surface, and the ray from c
-/// along the direction crosses an obstacle's surface at distance t ≤ within, at a point x outside s
-/// as it stands. By t, the ball of radius ε about x lies inside s moved by t, so inside the region
-/// the sweep passes through, and x is on the obstacle: its surface reaches deeper than ε into that
-/// region, which is what a collision is (exact_sweep.hpp). x lies outside s's start, so the start
-/// pose, which the sweep's region holds anyway, does not account for it.
+/// along the direction crosses an obstacle's surface at a distance t within the sweep's, at a
+/// point x outside s as it stands (or on its surface, within a sixteenth of ε: a contact). By t,
+/// the ball of radius ε about x lies inside s moved by t, so inside the region the sweep passes
+/// through, and x is on the obstacle: its surface reaches deeper than ε into that region, which is
+/// what a collision is (exact_sweep.hpp). As x lies outside s's start, the start pose, which the
+/// sweep's region holds anyway, does not account for it.
 ///
 /// The points tried: each front-facing triangle of a moving part within `radius` of `where`
 /// (nearest first, a few), its centroid moved 2ε inwards. Inside s is read from the first crossing

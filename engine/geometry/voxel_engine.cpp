@@ -183,8 +183,7 @@ class VoxelEngine final : public GeometryEngine {
     for (int a = 0; a < 3; ++a)
       if (std::abs(u[a]) > 1e-12) axes[moving_axes] = a, steps[moving_axes++] = u[a] > 0 ? 1 : -1;
     const double reach = request.distance + resolution_;  // Walk's t is a distance, model units
-    if (moving_axes == 1 && !runs_[axes[0]].empty())
-      return axis_sweep(request, moving, runs_[axes[0]], steps[0], reach, met);
+    if (moving_axes == 1 && !runs_[axes[0]].empty()) return axis_sweep(request, moving, axes[0], steps[0], reach, met);
     thread_local std::vector<Box3> boxes;
     boxes_in_reach(request, reach, boxes);
     if (boxes.empty()) return {};
@@ -353,8 +352,9 @@ class VoxelEngine final : public GeometryEngine {
   /// sweep() along an axis, on its runs: the same rays (one from each front voxel, entering the
   /// voxels ahead of it at (m − ½) voxel edges for m = 1, 2, ...), but each steps from run to run of
   /// its column. `moving` flags labels; `reach` as in sweep().
-  SweepHit axis_sweep(const SweepRequest& request, const std::vector<char>& moving, const detail::AxisRuns& axis,
-                      int step, double reach, std::vector<char>* met) const {
+  SweepHit axis_sweep(const SweepRequest& request, const std::vector<char>& moving, int a, int step, double reach,
+                      std::vector<char>* met) const {
+    const detail::AxisRuns& axis = runs_[a];
     const auto& runs = axis.runs();
     // nearest hit in voxels ahead (ties to the lower part), only those entered before `reach`
     // (an unbounded reach, or one beyond the key range, bounds nothing)
@@ -363,6 +363,8 @@ class VoxelEngine final : public GeometryEngine {
         voxels_ahead < 1e9 ? static_cast<std::int64_t>(voxels_ahead) : std::numeric_limits<std::int64_t>::max();
     std::int64_t best = std::numeric_limits<std::int64_t>::max();
     int best_part = -1;
+    std::size_t best_moving = 0;  // the moving part whose front met it, and that front's place along the axis
+    int best_front = 0;
     using Run = detail::AxisRuns::Run;
     // the end of its column along the motion: nothing lies beyond run k
     auto column_end = [&](std::size_t k) { return step > 0 ? axis.column_last(k) : axis.column_first(k); };
@@ -386,14 +388,44 @@ class VoxelEngine final : public GeometryEngine {
               if (column_end(k)) break;
               continue;
             }
-            if (m < most && (m < best || (m == best && part < best_part))) best = m, best_part = part;
+            if (m < most && (m < best || (m == best && part < best_part)))
+              best = m, best_part = part, best_moving = s, best_front = front;
             break;
           }
           if (column_end(k)) break;
         }
       });
     if (best_part < 0) return {};
-    return {best_part, std::max(0.0, static_cast<double>(best - 1) * resolution_)};
+    SweepHit hit{best_part, std::max(0.0, static_cast<double>(best - 1) * resolution_)};
+    // where the confirmed engine will ask for a proof (at a contact, or near the start)
+    const bool at_contact = !request.touching.empty() && request.touching[static_cast<std::size_t>(best_part)];
+    if (at_contact || hit.distance <= 2 * resolution_)
+      hit.where = axis_witness(best_moving, a, step, best_front, best, best_part).cast<float>();
+    return hit;
+  }
+
+  /// A front voxel of `moving` at `front` along axis `a` whose column meets `part` `ahead` voxels
+  /// on (axis_sweep's hit), as a point: its centre, the first such in the part's surface rows. NaN
+  /// if none (the hit's front voxel is then inside, not on the surface: never, a front voxel has a
+  /// neighbour of another label).
+  Eigen::Vector3d axis_witness(std::size_t moving, int a, int step, int front, std::int64_t ahead, int part) const {
+    for (const SurfaceRow& row : surface_[moving]) {
+      int v[3] = {row.x_begin, row.y, row.z};
+      int x0 = row.x_begin, x1 = row.x_end;
+      if (a == 0) {
+        if (front < x0 || front >= x1) continue;
+        x0 = front, x1 = front + 1;
+      } else if (v[a] != front) {
+        continue;
+      }
+      for (int x = x0; x < x1; ++x) {
+        v[0] = x;
+        int w[3] = {v[0], v[1], v[2]};
+        w[a] += static_cast<int>(step * ahead);
+        if (label(w[0], w[1], w[2]) == part + 1) return world_point(Eigen::Vector3d(x + 0.5, v[1] + 0.5, v[2] + 0.5));
+      }
+    }
+    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   }
 
   /// The voxels labelled `own` with a face neighbour of another label, row by row within `bounds`

@@ -48,8 +48,10 @@ struct SweepHit {
   /// to be its first (GeometryEngine::contact_within)
   bool first = true;
   /// Where the moving parts met `part`: a point of theirs, at the start, whose path along the
-  /// direction meets it (the voxel engine's off-axis sweeps: the centre of the front voxel whose ray
-  /// met it). NaN where not known. What GeometryEngine::collision_near starts from.
+  /// direction meets it (the voxel engine: the centre of the front voxel whose ray met it; along an
+  /// axis only where the hit is at a contact or within two voxels of the start, which is where the
+  /// confirmed engine asks for a proof). NaN where not known. What GeometryEngine::collision_near
+  /// starts from.
   Eigen::Vector3f where = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
   bool free() const { return part < 0; }
 };
@@ -97,11 +99,12 @@ class GeometryEngine {
   /// first: the search for the first one spends most of its time on the facets of a set sliding
   /// along a big part, which meet nothing. By default sweep_within(). Thread-safe.
   virtual SweepHit contact_within(const SweepRequest& request, double within) const;
-  /// A collision of the sweep nearer than `within`, proven along the paths of a few points of the
+  /// A collision of the sweep within its distance, proven along the paths of a few points of the
   /// moving parts near `where` (within `radius`), else free, which proves nothing: where a voxel
   /// sweep met a part at a contact, the solids mostly cross within a voxel of it, and a few rays
-  /// show it for a fraction of a sweep's cost. A hit is a collision with that part no farther than
-  /// its distance (SweepHit::first false). By default nothing is proven. Thread-safe.
+  /// show it for a fraction of a sweep's cost. A hit is a collision with that part (SweepHit::first
+  /// false), at the distance where a ray shows the two surfaces meeting. By default nothing is
+  /// proven. Thread-safe.
   virtual SweepHit collision_near(const SweepRequest& request, const Eigen::Vector3d& where, double radius) const;
   /// Every obstacle the sweep meets within its distance, not only the first: part indices, rising.
   /// The blocking graph asks this for every part and direction. By default: first looks, again
