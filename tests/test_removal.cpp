@@ -546,6 +546,48 @@ TEST_CASE("every obstacle met, in one pass: what the first looks find one after 
     }
 }
 
+TEST_CASE("the obstacles a sweep meets, asked again among fewer, are the earlier answer's still in the way") {
+  std::vector<Vector3d> directions;
+  for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));
+  directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
+  const Assembly pump = load_assembly(std::filesystem::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / "pump");
+  for (const Assembly& a : {assembly_of(products::motor_driver()), pump}) {
+    const EngineSetup confirmed = make_engine(a, EngineKind::voxel, {}, true);
+    const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+    for (const GeometryEngine* inner : {confirmed.engine.get(), exact.engine.get()}) {
+      SweepMemo answers(1 << 22);
+      const auto memo = make_remembering_engine(*inner, answers);
+      std::size_t asked_again = 0, several = 0;
+      for (std::size_t p = 0; p < a.parts.size(); ++p)
+        for (const Vector3d& u : directions) {
+          const SweepRequest q = part_alone_along(a, p, u);
+          const std::vector<std::size_t> all = memo->obstacles_met(q);
+          several += all.size() > 1;
+          // each obstacle met left out in turn, and every other part: what a fresh march finds
+          for (std::size_t j = 0; j < a.parts.size(); ++j) {
+            if (!q.obstacle[j]) continue;
+            SweepRequest fewer = q;
+            fewer.obstacle[j] = 0;
+            CAPTURE(a.name);
+            CAPTURE(p);
+            CAPTURE(j);
+            CAPTURE(u.transpose());
+            CHECK(memo->obstacles_met(fewer) == inner->obstacles_met(fewer));
+            ++asked_again;
+          }
+          // over another distance it is another sweep
+          SweepRequest shorter = q;
+          shorter.distance = 0.5 * q.distance;
+          const std::size_t before = answers.given_again();
+          CHECK(memo->obstacles_met(shorter) == inner->obstacles_met(shorter));
+          CHECK(answers.given_again() == before);
+        }
+      CHECK(answers.given_again() == asked_again);
+      CHECK(several > 0);
+    }
+  }
+}
+
 TEST_CASE("a sweep asked again is answered as before, and only the same sweep") {
   std::vector<Vector3d> directions;
   for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));

@@ -226,7 +226,7 @@ std::vector<BlockingGroup> node_blocking_groups(const LayerContext& ctx, const N
   BlockingGroupOptions options;
   options.tolerance = ctx.tolerance;
   std::vector<BlockingGroup> groups =
-      blocking_groups(ctx.assembly, ctx.graph, ctx.engine, node.parts, node.base, options);
+      blocking_groups(ctx.assembly, ctx.graph, ctx.cache.engine(), node.parts, node.base, options);
   say(ctx, "  no single part leaves: " + std::to_string(groups.size()) + " sets of the directional blocking graphs");
   return groups;
 }

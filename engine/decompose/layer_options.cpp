@@ -62,7 +62,7 @@ class Options {
     std::vector<char> is_reference(a.parts.size(), 0);
     for (std::size_t p : q.reference) is_reference[p] = 1;
     std::vector<std::size_t> out = parts_in_the_way(
-        ctx_.graph, ctx_.engine, q.moving, is_reference, up,
+        ctx_.graph, ctx_.cache.engine(), q.moving, is_reference, up,
         clearing_distance(bounds_of_parts(a, q.moving), bounds_of_parts(a, q.reference), up), ctx_.tolerance);
     if (r.verdict == RemovalVerdict::unstable) out = united(out, r.falling);
     if (out.empty() && r.blocking_part >= 0 &&

@@ -83,6 +83,8 @@ class RemovalCache {
   /// sharing them
   std::size_t sweeps_remembered() const { return sweeps_.given_again(); }
   SweepMemo& sweeps() { return sweeps_; }
+  /// The engine its checks sweep with: the one given, answering from the remembered sweeps.
+  const GeometryEngine& engine() const { return *engine_; }
   /// Forgets the answers of RemovalMemory::answers, keeping the locked and blocked verdicts: a
   /// proposals' cache whose engine has since learnt better of a free sweep.
   void forget_answers() { answers_.clear(); }

@@ -53,8 +53,13 @@ class RememberingEngine final : public GeometryEngine {
   SweepHit collision_near(const SweepRequest& request, const Eigen::Vector3d& where, double radius) const override {
     return inner_.collision_near(request, where, radius);
   }
+  /// From an answer among as many obstacles or more (SweepMemo), on every engine: a march of the
+  /// voxels past every obstacle costs more than its key.
   std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
-    return inner_.obstacles_met(request);
+    if (auto known = memo_.find_met(request)) return std::move(*known);
+    std::vector<std::size_t> met = inner_.obstacles_met(request);
+    memo_.keep_met(request, met);
+    return met;
   }
 
  private:

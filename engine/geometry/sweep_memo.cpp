@@ -20,6 +20,15 @@ std::vector<std::uint64_t> sweep_key(const SweepRequest& request) {
   return key;
 }
 
+/// The same with the distance's bits: obstacles met over another distance are another answer.
+std::vector<std::uint64_t> met_key(const SweepRequest& request) {
+  std::vector<std::uint64_t> key = sweep_key(request);
+  std::uint64_t bits;
+  std::memcpy(&bits, &request.distance, sizeof bits);
+  key.push_back(bits);
+  return key;
+}
+
 std::vector<std::uint32_t> obstacles_of(const SweepRequest& request) {
   std::vector<std::uint32_t> out;
   for (std::size_t j = 0; j < request.obstacle.size(); ++j)
@@ -77,6 +86,34 @@ void SweepMemo::keep(const SweepRequest& request, const SweepHit& hit) {
   held_ += bytes;
   Answers& answers = it != sweeps_.end() ? it->second : sweeps_.emplace(std::move(key), Answers{}).first->second;
   answers.kept.push_back(std::move(answer));
+}
+
+std::optional<std::vector<std::size_t>> SweepMemo::find_met(const SweepRequest& request) {
+  const std::vector<std::uint64_t> key = met_key(request);
+  const std::vector<std::uint32_t> obstacles = obstacles_of(request);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = met_.find(key);
+  if (it == met_.end()) return std::nullopt;
+  for (const Met& m : it->second) {
+    if (!std::includes(m.obstacles.begin(), m.obstacles.end(), obstacles.begin(), obstacles.end())) continue;
+    std::vector<std::size_t> out;
+    for (std::uint32_t j : m.met)
+      if (request.obstacle[j]) out.push_back(j);
+    given_again_.fetch_add(1, std::memory_order_relaxed);
+    return out;
+  }
+  return std::nullopt;
+}
+
+void SweepMemo::keep_met(const SweepRequest& request, const std::vector<std::size_t>& met) {
+  std::vector<std::uint64_t> key = met_key(request);
+  Met answer{obstacles_of(request), std::vector<std::uint32_t>(met.begin(), met.end())};
+  const std::size_t bytes =
+      key.size() * sizeof(std::uint64_t) + (answer.obstacles.size() + answer.met.size()) * 4 + kEntryBytes;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (held_met_ + bytes > capacity_) return;
+  held_met_ += bytes;
+  met_[std::move(key)].push_back(std::move(answer));
 }
 
 std::size_t SweepMemo::given_again() const { return given_again_.load(std::memory_order_relaxed); }

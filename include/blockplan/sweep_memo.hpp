@@ -31,12 +31,23 @@ namespace blockplan {
 /// distance (the swept prisms are built over the sweep's length, and a contact found in a longer
 /// one differs in its last bits). A collision not known to be the first (SweepHit::first, the
 /// confirmed engine's proof of a blocked look) settles only the same sweep among the same obstacles.
+///
+/// It also keeps what GeometryEngine::obstacles_met answered (the blocking graph's sweeps, which
+/// march on past every obstacle), in as much again. Each obstacle is met or not on its own (the
+/// voxels' rays march through every obstacle's voxels; the exact engine tests each obstacle's
+/// triangles), so an answer among more obstacles gives the same sweep's among fewer over the same
+/// distance: the parts met that are still obstacles. A node's blocking graph asks the same part
+/// and direction with one part fewer in the way for each part that left (pump-threaded 4×4: 29% of
+/// the blocking graph's sweeps).
 class SweepMemo {
  public:
   explicit SweepMemo(std::size_t capacity_bytes) : capacity_(capacity_bytes) {}
   std::optional<SweepHit> find(const SweepRequest& request);  ///< counted when found
   void keep(const SweepRequest& request, const SweepHit& hit);
-  std::size_t given_again() const;  ///< answers found
+  std::size_t given_again() const;  ///< answers found (sweeps' and obstacles met)
+  /// obstacles_met() of the request, from an earlier answer, if one settles it (counted)
+  std::optional<std::vector<std::size_t>> find_met(const SweepRequest& request);
+  void keep_met(const SweepRequest& request, const std::vector<std::size_t>& met);
 
  private:
   /// One answer: the obstacles (rising part indices) and distance it was asked with.
@@ -61,10 +72,15 @@ class SweepMemo {
     std::vector<Answer> kept;
     std::size_t next = 0;  ///< the one to replace when full
   };
+  /// obstacles_met(): by sweep and distance, the obstacles asked among and the ones met (rising)
+  struct Met {
+    std::vector<std::uint32_t> obstacles, met;
+  };
   std::mutex mutex_;
   std::unordered_map<std::vector<std::uint64_t>, Answers, KeyHash> sweeps_;
-  std::size_t capacity_;  ///< bytes
-  std::size_t held_ = 0;  ///< bytes, about
+  std::unordered_map<std::vector<std::uint64_t>, std::vector<Met>, KeyHash> met_;
+  std::size_t capacity_;                 ///< bytes, for each of the two
+  std::size_t held_ = 0, held_met_ = 0;  ///< bytes, about
   std::atomic<std::size_t> given_again_{0};
 };
 
