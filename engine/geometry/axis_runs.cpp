@@ -61,25 +61,24 @@ class BrickWalk {
   }
 
   /// The runs of one column of a brick: cells (iu, iw, 0 .. B) along the axis.
+  /// The cells are read at a stride (cell_in_brick's layout: x fastest, then y, then z), without
+  /// cell_in_brick's signed modulo per cell: a sixth of building the runs on the pump tiles.
   template <class Emit, class Extend>
   void column_in_brick(const PartLabel* cells, const int brick[3], int iu, int iw, Emit& emit, Extend& extend) {
     const std::size_t column = column_of(brick, iu, iw);
     const int base = brick[axis_] * B;
-    int cell[3];
-    cell[u_] = iu, cell[w_] = iw;
+    const PartLabel* along = cells + iu * stride_[u_] + iw * stride_[w_];
+    const int stride = stride_[axis_];
     for (int ia = 0; ia < B;) {
-      cell[axis_] = ia;
-      const PartLabel label = cells[LabelGrid::cell_in_brick(cell[0], cell[1], cell[2])];
+      const PartLabel label = along[ia * stride];
       int end = ia + 1;
-      for (; end < B; ++end) {
-        cell[axis_] = end;
-        if (cells[LabelGrid::cell_in_brick(cell[0], cell[1], cell[2])] != label) break;
-      }
+      while (end < B && along[end * stride] == label) ++end;
       if (label != kNoPart) add(column, base + ia, base + end, label, emit, extend);
       ia = end;
     }
   }
 
+  static constexpr int stride_[3] = {1, B, B* B};  ///< a step along each axis in a brick's cells
   const LabelGrid& grid_;
   const int axis_, u_, w_, extent_u_;
   std::vector<PartLabel> last_label_;

@@ -458,12 +458,11 @@ class VoxelEngine final : public GeometryEngine {
         }
         if (!any) continue;
         // a neighbour inside the voxel's brick is read from the decoded brick, one outside it from
-        // the grid (a lookup five times dearer)
-        auto on_surface = [&](int x, int y, int z) {
-          const PartLabel* cells = row_bricks[static_cast<std::size_t>(x / B - bx0)];
-          const int c = LabelGrid::cell_in_brick(x, y, z);
-          if (!cells || cells[c] != own) return false;
-          const int ix = x % B, iy = y % B, iz = z % B;
+        // the grid (a lookup five times dearer); grid coordinates are not negative, so a voxel's
+        // place in its brick is x − bx·B, and bricks without the part are stepped over whole
+        auto on_surface = [&](const PartLabel* cells, int x, int y, int z, int ix, int iy, int iz) {
+          const int c = (iz * B + iy) * B + ix;
+          if (cells[c] != own) return false;
           auto other = [&](bool inside, int step, int nx, int ny, int nz) {
             return inside ? cells[c + step] != own : label(nx, ny, nz) != own;
           };
@@ -472,14 +471,23 @@ class VoxelEngine final : public GeometryEngine {
                  other(iz > 0, -B * B, x, y, z - 1) || other(iz < B - 1, B * B, x, y, z + 1);
         };
         for (int z = std::max(lo[2], bz * B); z <= std::min(hi[2], bz * B + B - 1); ++z)
-          for (int y = std::max(lo[1], by * B); y <= std::min(hi[1], by * B + B - 1); ++y)
-            for (int x = lo[0]; x <= hi[0]; ++x) {
-              if (!on_surface(x, y, z)) continue;
-              const int begin = x;
-              while (x + 1 <= hi[0] && on_surface(x + 1, y, z)) ++x;
-              surface.push_back({static_cast<std::uint16_t>(begin), static_cast<std::uint16_t>(x + 1),
-                                 static_cast<std::uint16_t>(y), static_cast<std::uint16_t>(z)});
+          for (int y = std::max(lo[1], by * B); y <= std::min(hi[1], by * B + B - 1); ++y) {
+            int run_end = -1;  // one past the row's latest surface run, which the next voxel may extend
+            for (int bx = bx0; bx <= bx1; ++bx) {
+              const PartLabel* cells = row_bricks[static_cast<std::size_t>(bx - bx0)];
+              if (!cells) continue;
+              for (int x = std::max(lo[0], bx * B); x <= std::min(hi[0], bx * B + B - 1); ++x) {
+                if (!on_surface(cells, x, y, z, x - bx * B, y - by * B, z - bz * B)) continue;
+                if (x == run_end) {
+                  surface.back().x_end = static_cast<std::uint16_t>(++run_end);
+                  continue;
+                }
+                surface.push_back({static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(x + 1),
+                                   static_cast<std::uint16_t>(y), static_cast<std::uint16_t>(z)});
+                run_end = x + 1;
+              }
             }
+          }
       }
     surface.shrink_to_fit();  // held through planning
     return surface;
