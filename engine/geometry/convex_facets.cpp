@@ -117,4 +117,21 @@ void append_convex_facets(const TriMesh& mesh, double flatness, ConvexFacets& ou
   }
 }
 
+void join_facets(const std::vector<ConvexFacets>& found, ConvexFacets& out) {
+  std::size_t facets = out.size(), corners = out.corners.size(), triangles = out.facet_of.size();
+  for (const ConvexFacets& more : found)
+    facets += more.size(), corners += more.corners.size(), triangles += more.facet_of.size();
+  out.first.reserve(facets + 1), out.seed.reserve(facets);
+  out.corners.reserve(corners), out.across.reserve(corners), out.facet_of.reserve(triangles);
+  for (const ConvexFacets& more : found) {
+    const auto facet_offset = static_cast<std::int32_t>(out.size());
+    const auto corner_offset = static_cast<std::uint32_t>(out.corners.size());
+    out.corners.insert(out.corners.end(), more.corners.begin(), more.corners.end());
+    out.across.insert(out.across.end(), more.across.begin(), more.across.end());
+    out.seed.insert(out.seed.end(), more.seed.begin(), more.seed.end());
+    for (std::size_t f = 1; f < more.first.size(); ++f) out.first.push_back(corner_offset + more.first[f]);
+    for (std::int32_t f : more.facet_of) out.facet_of.push_back(f < 0 ? f : f + facet_offset);
+  }
+}
+
 }  // namespace blockplan::detail

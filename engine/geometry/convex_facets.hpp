@@ -44,4 +44,9 @@ std::vector<std::array<std::int32_t, 3>> triangle_neighbours(const TriMesh& mesh
 /// agree to 0.1° and the polygon stays convex; every triangle lands in exactly one facet.
 void append_convex_facets(const TriMesh& mesh, double flatness, ConvexFacets& out);
 
+/// Appends each of `found` (facets found on their own, as append_convex_facets gives them to an
+/// empty set), in order, to `out`, as if they had been found there: what lets meshes find their
+/// facets side by side.
+void join_facets(const std::vector<ConvexFacets>& found, ConvexFacets& out);
+
 }  // namespace blockplan::detail

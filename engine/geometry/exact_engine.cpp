@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "blockplan/contact.hpp"
 #include "blockplan/error.hpp"
@@ -18,6 +19,20 @@
 namespace blockplan {
 namespace {
 
+/// Each triangle's box, rounded outwards to single precision (SweepScenes::triangle_boxes), into
+/// `out` (one a triangle).
+void round_triangle_boxes(const TriMesh& mesh, Eigen::AlignedBox3f* out) {
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) {
+    Box3 box;
+    for (int k = 0; k < 3; ++k) box.extend(mesh.corner(t, k));
+    Eigen::AlignedBox3f& rounded = out[t];
+    for (int axis = 0; axis < 3; ++axis) {
+      rounded.min()[axis] = std::nextafter(static_cast<float>(box.min()[axis]), -INFINITY);
+      rounded.max()[axis] = std::nextafter(static_cast<float>(box.max()[axis]), INFINITY);
+    }
+  }
+}
+
 class ExactEngine final : public GeometryEngine {
  public:
   explicit ExactEngine(const Assembly& assembly)
@@ -29,25 +44,28 @@ class ExactEngine final : public GeometryEngine {
     part_scenes_.parts.reserve(assembly.parts.size());
     part_scenes_.first_triangle.push_back(0);
     // facets are flat to a hundredth of the contact tolerance: their prisms' faces lie as near
-    // their triangles' as rounding allows
+    // their triangles' as rounding allows. Each part's facets and triangle boxes are found side by
+    // side (four fifths of building the engine for the 2.4 million triangles of sixteen threaded
+    // pumps), then joined in part order; Embree's calls stay on this thread.
     const double flatness = 0.01 * default_contact_tolerance(assembly);
-    for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
-      RTCGeometry g = detail::embree_triangles(device_.get(), assembly.parts[p].mesh);
-      rtcAttachGeometryByID(scene_.get(), g, static_cast<unsigned>(p));
+    const std::size_t parts = assembly.parts.size();
+    for (std::size_t p = 0; p < parts; ++p)
       part_scenes_.first_triangle.push_back(part_scenes_.first_triangle.back() +
                                             static_cast<std::size_t>(assembly.parts[p].mesh.triangle_count()));
-      const TriMesh& mesh = assembly.parts[p].mesh;
-      for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) {
-        Box3 box;
-        for (int k = 0; k < 3; ++k) box.extend(mesh.corner(t, k));
-        Eigen::AlignedBox3f& rounded = part_scenes_.triangle_boxes.emplace_back();
-        for (int axis = 0; axis < 3; ++axis) {
-          rounded.min()[axis] = std::nextafter(static_cast<float>(box.min()[axis]), -INFINITY);
-          rounded.max()[axis] = std::nextafter(static_cast<float>(box.max()[axis]), INFINITY);
-        }
-      }
-      detail::append_convex_facets(mesh, flatness, part_scenes_.facets);
-      part_scenes_.first_facet.push_back(part_scenes_.facets.size());
+    part_scenes_.triangle_boxes.resize(part_scenes_.first_triangle.back());
+    std::vector<detail::ConvexFacets> facets(parts);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(parts); ++p) {
+      const auto part = static_cast<std::size_t>(p);
+      const TriMesh& mesh = assembly.parts[part].mesh;
+      round_triangle_boxes(mesh, part_scenes_.triangle_boxes.data() + part_scenes_.first_triangle[part]);
+      detail::append_convex_facets(mesh, flatness, facets[part]);
+    }
+    detail::join_facets(facets, part_scenes_.facets);
+    for (std::size_t p = 0; p < parts; ++p) {
+      part_scenes_.first_facet.push_back(part_scenes_.first_facet.back() + facets[p].size());
+      RTCGeometry g = detail::embree_triangles(device_.get(), assembly.parts[p].mesh);
+      rtcAttachGeometryByID(scene_.get(), g, static_cast<unsigned>(p));
       detail::EmbreeScene& own = part_scenes_.parts.emplace_back(device_.get());
       rtcAttachGeometryByID(own.get(), g, 0);
       rtcCommitScene(own.get());
