@@ -266,23 +266,27 @@ std::vector<Point3> drop_inner_points(const std::vector<Point3>& points) {
   std::sort(extremes.begin(), extremes.end());
   const double margin = 1e-9 * scale;
   std::vector<Point3> kept;
+  std::vector<const Facet*> near;  // the facets whose plane a point is within rounding of
   for (const Point3& p : points) {
     const Eigen::Vector3d x = to_eigen(p);
-    bool outside = false, near = false;
+    bool outside = false;
+    near.clear();
     for (const Facet& q : facets) {
       const double height = q.normal.dot(x) - q.offset;
       if (height > margin) {
         outside = true;
         break;
       }
-      near = near || height >= -margin;
+      if (height >= -margin) near.push_back(&q);
     }
-    // within rounding of a facet's plane, the exact predicate decides; a corner of the extremes'
-    // hull stays (it may be a corner of the whole)
-    if (!outside && near)
+    // within rounding of a facet's plane, the exact predicate decides (beyond it the height does,
+    // as above: only the near facets can put the point outside); a corner of the extremes' hull
+    // stays (it may be a corner of the whole). A wall of bricks has most of its corners on the
+    // planes of its faces, each exactly: the exact predicate on every facet was a third of its poses.
+    if (!outside && !near.empty())
       outside = std::binary_search(extremes.begin(), extremes.end(), p) ||
-                std::any_of(facets.begin(), facets.end(), [&](const Facet& q) {
-                  return CGAL::orientation(q.corners[0], q.corners[1], q.corners[2], p) == CGAL::POSITIVE;
+                std::any_of(near.begin(), near.end(), [&](const Facet* q) {
+                  return CGAL::orientation(q->corners[0], q->corners[1], q->corners[2], p) == CGAL::POSITIVE;
                 });
     if (outside) kept.push_back(p);
   }
