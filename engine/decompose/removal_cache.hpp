@@ -8,9 +8,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <memory>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "blockplan/freedom_memo.hpp"
@@ -106,10 +106,19 @@ class RemovalCache {
   PoseMemo& poses_;
   const RemovalMemory memory_;
   std::function<void(std::size_t, int)> before_check_;
-  std::map<std::vector<std::size_t>, Removal> stuck_;  ///< by set: its last verdict, if locked or blocked
+  /// Hashed, not ordered: nothing walks them, and the makespan search looks up a million answers on
+  /// a wall of 10,000 bricks, where comparing keys of long sets and references down a tree was a
+  /// twentieth of the plan.
+  struct KeyHash {
+    std::size_t operator()(const std::vector<std::size_t>& set) const;
+    template <class Key>
+    std::size_t operator()(const Key& key) const;
+  };
+  std::unordered_map<std::vector<std::size_t>, Removal, KeyHash>
+      stuck_;  ///< by set: its last verdict, if locked or blocked
   /// RemovalMemory::answers: by set (as given), reference (one bit per part), pose and hold rule
   using AnswerKey = std::tuple<std::vector<std::size_t>, std::vector<std::uint64_t>, std::array<double, 3>, bool>;
-  std::map<AnswerKey, Removal> answers_;
+  std::unordered_map<AnswerKey, Removal, KeyHash> answers_;
   std::size_t checks_ = 0, reused_ = 0;
 };
 
