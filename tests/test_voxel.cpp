@@ -529,6 +529,27 @@ TEST_CASE("a speck far below the assembly's scale does not set the default edge;
   CHECK_THROWS_WITH_AS(voxelize(a, coarse), doctest::Contains("vanishes"), Error);
 }
 
+TEST_CASE("a needle lying across the axes, thinner than its bounds show, is named at the default edge, not refused") {
+  // its box is 11.5 mm at its thinnest, so it does not set the edge (half the thinnest extent); at
+  // the 0.55 mm the plate sets, no voxel centre falls in its 0.1 mm (found by the pipeline fuzz target)
+  const Eigen::Isometry3d pose = Eigen::Translation3d(30.13, 40.27, 25.31) *
+                                 Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), Vector3d(1, 1, 1).normalized());
+  const Assembly a = make_assembly("needle", Units::mm,
+                                   {{"plate", make_box({0, 0, 0}, {100, 100, 5})},
+                                    {"needle", transformed(make_cylinder({0, 0, 0}, 0.05, 20, 16), pose)}});
+  REQUIRE(a.parts[1].mass.bounds.sizes().minCoeff() > 4 * default_resolution(a));
+  const VoxelScene s = voxelize(a, VoxelOptions{});
+  REQUIRE(s.parts[1].voxel_count == 0);
+  REQUIRE(s.unseen.size() == 1);
+  CHECK(s.unseen[0].part == "needle");
+  CHECK(s.unseen[0].kind == "thin");
+  CHECK(s.unseen[0].message.find("no voxel centre lies inside it at the default edge") == 0);
+  // asked for explicitly, the same edge is still refused
+  VoxelOptions asked;
+  asked.resolution = default_resolution(a);
+  CHECK_THROWS_WITH_AS(voxelize(a, asked), doctest::Contains("vanishes"), Error);
+}
+
 TEST_CASE("an assembly far from the model's origin is voxelised about its own centre, at the edge it needs") {
   // a CAD export in a vehicle's coordinates: 30 m out, in mm. At its default 0.55 mm edge the keys
   // reach ±18 m, so the grid used to refuse it (found by the pipeline property test)

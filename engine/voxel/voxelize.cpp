@@ -430,9 +430,9 @@ std::vector<std::vector<ColumnRun>> voxelise_parts(const Assembly& assembly, con
   return runs;
 }
 
-/// What voxelising lost, part by part: a speck or a part thinner than two voxels at the default
-/// edge (named, planned on its mesh), a part with no voxel (an error), a volume error beyond
-/// the warning's fraction.
+/// What voxelising lost, part by part: a speck, a part thinner than two voxels at the default
+/// edge or one that gets no voxel at it (named, planned on its mesh), a part with no voxel at an
+/// edge asked for (an error), a volume error beyond the warning's fraction.
 void check_parts_seen(const Assembly& assembly, const VoxelOptions& options, VoxelScene& scene) {
   const std::size_t n = assembly.parts.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -460,6 +460,19 @@ void check_parts_seen(const Assembly& assembly, const VoxelOptions& options, Vox
         << length_text(scene.resolution, assembly) << " (" << default_stop_text(assembly) << "): " << pv.voxel_count
         << " voxels hold it, and planning sweeps it exactly; --resolution " << length_text(thinnest / 2, assembly)
         << " voxelises it whole";
+      scene.unseen.push_back({file, part.name, "thin", s.str(), {{"extent", thinnest}}});
+      scene.warnings.push_back(scene.unseen.back());
+      continue;
+    }
+    if (pv.voxel_count == 0 && options.resolution <= 0) {
+      // thicker by its bounds than two default edges, and still no voxel centre in it: a needle
+      // or a sheet lying across the axes is thinner than its box shows (found by the pipeline fuzz
+      // target: a cylinder 0.063 mm across its box at a 0.024 mm edge)
+      std::ostringstream s;
+      s << "no voxel centre lies inside it at the default edge " << length_text(scene.resolution, assembly)
+        << " (its bounds are " << length_text(thinnest, assembly)
+        << " across at their thinnest, but it lies across the axes thinner than that): planning sweeps it "
+           "exactly; a finer --resolution voxelises it";
       scene.unseen.push_back({file, part.name, "thin", s.str(), {{"extent", thinnest}}});
       scene.warnings.push_back(scene.unseen.back());
       continue;
