@@ -1,43 +1,18 @@
 #include "removal_cache.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 namespace blockplan::detail {
 
-namespace {
-
-/// FNV-1a over 64-bit words.
-struct WordHash {
-  std::uint64_t h = 14695981039346656037ull;
-  void add(std::uint64_t word) { h = (h ^ word) * 1099511628211ull; }
-};
-
-}  // namespace
-
-std::size_t RemovalCache::KeyHash::operator()(const std::vector<std::size_t>& set) const {
-  WordHash hash;
-  for (std::size_t p : set) hash.add(p);
-  return hash.h;
-}
-
-template <class Key>
-std::size_t RemovalCache::KeyHash::operator()(const Key& key) const {
+std::size_t RemovalCache::AnswerKeyHash::operator()(const AnswerKey& key) const {
   const auto& [set, reference, gravity, hold] = key;
   WordHash hash;
-  hash.add((*this)(set));
+  for (std::size_t p : set) hash.add(p);
   for (std::uint64_t word : reference) hash.add(word);
-  for (double g : gravity) {
-    const double value = g + 0.0;  // −0 and 0 are equal keys: one hash
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &value, sizeof bits);
-    hash.add(bits);
-  }
+  for (double g : gravity) hash.add_double(g);
   hash.add(hold ? 1 : 0);
-  return hash.h;
+  return hash.value();
 }
-
-template std::size_t RemovalCache::KeyHash::operator()(const RemovalCache::AnswerKey&) const;
 
 bool stuck_in_every_pose(const Removal& r) {
   if (r.verdict != RemovalVerdict::locked && r.verdict != RemovalVerdict::blocked) return false;

@@ -18,6 +18,7 @@
 #include "blockplan/pose_memo.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/sweep_memo.hpp"
+#include "blockplan/word_hash.hpp"
 
 namespace blockplan::detail {
 
@@ -109,16 +110,14 @@ class RemovalCache {
   /// Hashed, not ordered: nothing walks them, and the makespan search looks up a million answers on
   /// a wall of 10,000 bricks, where comparing keys of long sets and references down a tree was a
   /// twentieth of the plan.
-  struct KeyHash {
-    std::size_t operator()(const std::vector<std::size_t>& set) const;
-    template <class Key>
-    std::size_t operator()(const Key& key) const;
-  };
-  std::unordered_map<std::vector<std::size_t>, Removal, KeyHash>
+  std::unordered_map<std::vector<std::size_t>, Removal, WordsHash>
       stuck_;  ///< by set: its last verdict, if locked or blocked
   /// RemovalMemory::answers: by set (as given), reference (one bit per part), pose and hold rule
   using AnswerKey = std::tuple<std::vector<std::size_t>, std::vector<std::uint64_t>, std::array<double, 3>, bool>;
-  std::unordered_map<AnswerKey, Removal, KeyHash> answers_;
+  struct AnswerKeyHash {
+    std::size_t operator()(const AnswerKey& key) const;
+  };
+  std::unordered_map<AnswerKey, Removal, AnswerKeyHash> answers_;
   std::size_t checks_ = 0, reused_ = 0;
 };
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "blockplan/geometry_engine.hpp"
+#include "blockplan/word_hash.hpp"
 
 namespace blockplan {
 
@@ -56,13 +57,6 @@ class SweepMemo {
     double distance = 0;
     SweepHit hit;
   };
-  struct KeyHash {
-    std::size_t operator()(const std::vector<std::uint64_t>& key) const {
-      std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-      for (std::uint64_t w : key) h = (h ^ w) * 0x100000001b3ULL, h ^= h >> 29;
-      return static_cast<std::size_t>(h);
-    }
-  };
   /// answers kept per sweep, the oldest replaced beyond (a set swept the same way against many
   /// references keeps those most recently asked, which the next references resemble most)
   static constexpr std::size_t kAnswersPerSweep = 8;
@@ -77,8 +71,8 @@ class SweepMemo {
     std::vector<std::uint32_t> obstacles, met;
   };
   std::mutex mutex_;
-  std::unordered_map<std::vector<std::uint64_t>, Answers, KeyHash> sweeps_;
-  std::unordered_map<std::vector<std::uint64_t>, std::vector<Met>, KeyHash> met_;
+  std::unordered_map<std::vector<std::uint64_t>, Answers, WordsHash> sweeps_;
+  std::unordered_map<std::vector<std::uint64_t>, std::vector<Met>, WordsHash> met_;
   std::size_t capacity_;                 ///< bytes, for each of the two
   std::size_t held_ = 0, held_met_ = 0;  ///< bytes, about
   std::atomic<std::size_t> given_again_{0};
