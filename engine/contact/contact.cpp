@@ -199,10 +199,11 @@ std::vector<std::vector<std::size_t>> connected_pieces(const LiaisonGraph& graph
   // the parts' own contacts where the graph is indexed and they are fewer (the makespan search
   // asks for the pieces of small sets of a 1,000-part tower thousands of times); the pieces are
   // the same whichever order the contacts are joined in
+  const bool indexed = graph.contacts_of.size() == graph.part_count;
   std::size_t own = 0;
-  if (graph.contacts_of.size() == graph.part_count)
+  if (indexed)
     for (std::size_t p : parts) own += graph.contacts_of[p].size();
-  if (graph.contacts_of.size() == graph.part_count && own < graph.contacts.size()) {
+  if (indexed && own < graph.contacts.size()) {
     for (std::size_t p : parts)
       for (std::size_t k : graph.contacts_of[p]) join(graph.contacts[k]);
   } else {
