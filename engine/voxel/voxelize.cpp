@@ -439,50 +439,45 @@ void check_parts_seen(const Assembly& assembly, const VoxelOptions& options, Vox
     const Part& part = assembly.parts[i];
     const PartVoxels& pv = scene.parts[i];
     const std::string file = assembly.file_of(part);
-    if (pv.voxel_count == 0 && options.resolution <= 0 && is_speck(assembly, part)) {
-      scene.unseen.push_back({file,
-                              part.name,
-                              "speck",
-                              "far below the assembly's scale (its smallest extent is " +
-                                  length_text(part.mass.bounds.sizes().minCoeff(), assembly) + ", the assembly " +
-                                  length_text(assembly.bounds().diagonal().norm(), assembly) +
-                                  " across): no voxel at the " + length_text(scene.resolution, assembly) +
-                                  " its neighbours need; planning sweeps it exactly",
-                              {{"extent", part.mass.bounds.sizes().minCoeff()}}});
+    const double thinnest = part.mass.bounds.sizes().minCoeff();
+    // named in a warning and planned on its mesh: every free voxel sweep is swept again exactly
+    auto unseen = [&](const char* kind, const std::string& message) {
+      scene.unseen.push_back({file, part.name, kind, message, {{"extent", thinnest}}});
       scene.warnings.push_back(scene.unseen.back());
+    };
+    const bool default_edge = options.resolution <= 0;
+    if (pv.voxel_count == 0 && default_edge && is_speck(assembly, part)) {
+      unseen("speck", "far below the assembly's scale (its smallest extent is " + length_text(thinnest, assembly) +
+                          ", the assembly " + length_text(assembly.bounds().diagonal().norm(), assembly) +
+                          " across): no voxel at the " + length_text(scene.resolution, assembly) +
+                          " its neighbours need; planning sweeps it exactly");
       continue;
     }
-    const double thinnest = part.mass.bounds.sizes().minCoeff();
-    if (options.resolution <= 0 && thinnest < 2 * scene.resolution * (1 - 1e-9)) {
+    if (default_edge && thinnest < 2 * scene.resolution * (1 - 1e-9)) {
       // the default stopped at coarsest_default_resolution above what this part needs
       std::ostringstream s;
       s << "thinner (" << length_text(thinnest, assembly) << ") than two voxels at the default edge "
         << length_text(scene.resolution, assembly) << " (" << default_stop_text(assembly) << "): " << pv.voxel_count
         << " voxels hold it, and planning sweeps it exactly; --resolution " << length_text(thinnest / 2, assembly)
         << " voxelises it whole";
-      scene.unseen.push_back({file, part.name, "thin", s.str(), {{"extent", thinnest}}});
-      scene.warnings.push_back(scene.unseen.back());
+      unseen("thin", s.str());
       continue;
     }
-    if (pv.voxel_count == 0 && options.resolution <= 0) {
+    if (pv.voxel_count == 0 && default_edge) {
       // thicker by its bounds than two default edges, and still no voxel centre in it: a needle
       // or a sheet lying across the axes is thinner than its box shows (found by the pipeline fuzz
       // target: a cylinder 0.063 mm across its box at a 0.024 mm edge)
-      std::ostringstream s;
-      s << "no voxel centre lies inside it at the default edge " << length_text(scene.resolution, assembly)
-        << " (its bounds are " << length_text(thinnest, assembly)
-        << " across at their thinnest, but it lies across the axes thinner than that): planning sweeps it "
-           "exactly; a finer --resolution voxelises it";
-      scene.unseen.push_back({file, part.name, "thin", s.str(), {{"extent", thinnest}}});
-      scene.warnings.push_back(scene.unseen.back());
+      unseen("thin", "no voxel centre lies inside it at the default edge " + length_text(scene.resolution, assembly) +
+                         " (its bounds are " + length_text(thinnest, assembly) +
+                         " across at their thinnest, but it lies across the axes thinner than that): planning "
+                         "sweeps it exactly; a finer --resolution voxelises it");
       continue;
     }
     if (pv.voxel_count == 0)
       throw Error(ErrorCategory::input,
                   "vanishes at resolution " + length_text(scene.resolution, assembly) +
-                      ": no voxel centre lies inside it (its smallest extent is " +
-                      length_text(part.mass.bounds.sizes().minCoeff(), assembly) + "); use --resolution " +
-                      length_text(part.mass.bounds.sizes().minCoeff() / 2, assembly) + " or finer",
+                      ": no voxel centre lies inside it (its smallest extent is " + length_text(thinnest, assembly) +
+                      "); use --resolution " + length_text(thinnest / 2, assembly) + " or finer",
                   file, part.name);
     if (std::abs(pv.relative_error()) > options.volume_warning) {
       std::ostringstream s;
