@@ -390,12 +390,24 @@ class Planner : private detail::SplitSource {
   }
 
   std::vector<NodeState> children(const NodeState&, const Layer& layer) const override {
+    return posed_children(layer, true);
+  }
+
+  std::vector<NodeState> searched_children(const NodeState&, const Layer& layer) const override {
+    return posed_children(layer, false);
+  }
+
+  /// Each removed set in the pose it is put down in (a single part too if `lone_parts`, else in the
+  /// pose it left in), then the remainder.
+  std::vector<NodeState> posed_children(const Layer& layer, bool lone_parts) const {
     std::vector<NodeState> out;
     for (const detail::LayerRemoval& removal : layer.removals) {
       std::vector<std::size_t> parts = removal.moving;
       std::sort(parts.begin(), parts.end());
-      const Eigen::Vector3d pose =
-          rest_pose(a_, graph_, parts, removal.removal.gravity, tol_, o_.removal.stability, poses_);
+      const Eigen::Vector3d& left_in = removal.removal.gravity;
+      const Eigen::Vector3d pose = parts.size() == 1 && !lone_parts
+                                       ? left_in
+                                       : rest_pose(a_, graph_, parts, left_in, tol_, o_.removal.stability, poses_);
       out.push_back(node(std::move(parts), pose));
     }
     out.push_back(node(layer.rest, layer.gravity));

@@ -164,7 +164,7 @@ class MakespanSearch::NodeSearch {
       const bool paper = r.option.source == "paper" && node_.parts.size() == search_.parts_;
       if (!paper && expanded_here == width_) continue;
       if (!paper) ++expanded_here;
-      expand(r.option, search_.source_.children(node_, r.option.layer));
+      expand(r.option, search_.source_.searched_children(node_, r.option.layer));
     }
   }
 
@@ -191,7 +191,7 @@ class MakespanSearch::NodeSearch {
       if (!layer) continue;
       ++offered_;
       ++expanded_here;
-      expand({"split", *layer}, search_.source_.children(node_, *layer));
+      expand({"split", *layer}, search_.source_.searched_children(node_, *layer));
     }
   }
 

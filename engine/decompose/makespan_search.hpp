@@ -36,6 +36,10 @@ class SplitSource {
   virtual std::optional<Layer> split(const NodeState& node, const std::vector<std::size_t>& moving) = 0;
   /// The nodes a layer gives: each removed set in the pose it is put down in, then the remainder.
   virtual std::vector<NodeState> children(const NodeState& node, const Layer& layer) const = 0;
+  /// children(), except that a removed single part keeps the pose it left in: the makespan search
+  /// never takes a leaf apart nor reads its pose, and finding the pose a part is put down in is a
+  /// hull (on pump-threaded, most of the search's hulls were of single parts).
+  virtual std::vector<NodeState> searched_children(const NodeState& node, const Layer& layer) const = 0;
   /// How many connected pieces `parts` form in the liaison graph.
   virtual std::size_t pieces(const std::vector<std::size_t>& parts) const = 0;
   /// The same words for nodes that are copies of one another moved by a translation (each part, in
