@@ -753,6 +753,47 @@ TEST_CASE("a run's remembered resting poses are those found from every vertex") 
   }
 }
 
+TEST_CASE("resting poses asked for ahead are those found when asked, in any order, from any thread") {
+  // PoseMemo::prefetch finds a set's poses on the memo's own thread; a question for a set on its way
+  // waits for it, one for a set still waiting finds it itself, and the order of the parts given
+  // does not matter. Every answer equals resting_poses' own.
+  const Assembly pump = load_assembly(test::real_cad("pump"));
+  const double tol = default_contact_tolerance(pump);
+  std::mt19937 random(5);
+  std::vector<std::vector<std::size_t>> sets;
+  for (int k = 0; k < 16; ++k) {
+    std::vector<std::size_t> parts;
+    for (std::size_t p = 0; p < pump.parts.size(); ++p)
+      if (random() % 2 == 0) parts.push_back(p);
+    if (parts.size() > 1) sets.push_back(parts);
+  }
+  REQUIRE(sets.size() > 8);
+  std::vector<std::vector<RestingPose>> expected;
+  for (const auto& parts : sets) expected.push_back(resting_poses(pump, parts, tol));
+  PoseMemo memo(pump);
+  for (const auto& parts : sets) memo.prefetch(parts, tol);
+  std::vector<std::vector<RestingPose>> got(sets.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(2)
+  for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(sets.size()) - 1; k >= 0; --k) {
+    std::vector<std::size_t> reversed(sets[static_cast<std::size_t>(k)].rbegin(),
+                                      sets[static_cast<std::size_t>(k)].rend());
+    got[static_cast<std::size_t>(k)] = memo.poses(reversed, tol);
+  }
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    CAPTURE(k);
+    REQUIRE(got[k].size() == expected[k].size());
+    for (std::size_t i = 0; i < got[k].size(); ++i) {
+      CHECK((got[k][i].gravity - expected[k][i].gravity).norm() < 1e-12);
+      CHECK(got[k][i].support.margin == doctest::Approx(expected[k][i].support.margin).epsilon(1e-9));
+    }
+  }
+  // asked again: every one from memory, however the first answers were found
+  const std::size_t answered = memo.answered();
+  for (const auto& parts : sets) memo.poses(parts, tol);
+  CHECK(memo.answered() == answered + sets.size());
+  CHECK(memo.asked() == 2 * sets.size());
+}
+
 TEST_CASE("resting poses do not depend on how the hull's flat faces were triangulated") {
   // CGAL triangulates a flat face of the hull one way or another depending on where its nodes were
   // allocated (so on the thread): pump-threaded's plan changed gravity in the last bit from run to

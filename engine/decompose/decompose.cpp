@@ -352,6 +352,9 @@ class Planner : private detail::SplitSource {
     if (o_.progress)
       report("makespan search: " + std::to_string(n.parts.size()) + " parts, " +
              std::to_string(search_ ? search_->counts().nodes : 0) + " subassemblies solved");
+    // a split's checks turn the node over when a set can only leave through the floor, and that
+    // needs the node's poses: found meanwhile on the memo's thread (a hull: most of the search's)
+    if (stage == detail::OptionStage::even) poses_.prefetch(n.parts, tol_);
     detail::OptionInputs in;
     std::optional<NodeDig> dig;
     if (stage == detail::OptionStage::methods) {

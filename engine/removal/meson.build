@@ -3,7 +3,7 @@
 stability_lib = static_library('blockplan_stability',
   'stability.cpp', 'pose_memo.cpp',
   include_directories : inc,
-  dependencies : [eigen_dep, cgal_dep],
+  dependencies : [eigen_dep, cgal_dep, dependency('threads')],  # PoseMemo's prefetching thread
   pic : true)
 removal_lib = static_library('blockplan_removal',
   'removal.cpp', 'axis_rest.cpp',

@@ -1,8 +1,28 @@
 #include "blockplan/pose_memo.hpp"
 
+#include <algorithm>
+
 #include "hull_poses.hpp"
 
 namespace blockplan {
+
+PoseMemo::~PoseMemo() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+// by set: a removal check asks for its moving parts then the staying ones, and every split of a
+// node asks for the node (pump-threaded: 148 questions, 95 sets). Found from the sorted set too, so
+// that the answer cannot depend on which order of it was asked first (the threads decide that).
+PoseMemo::Key PoseMemo::key_of(const std::vector<std::size_t>& parts, double tolerance) {
+  Key key{parts, tolerance};
+  std::sort(key.first.begin(), key.first.end());
+  return key;
+}
 
 const std::vector<Eigen::Vector3d>& PoseMemo::corners(std::size_t p) {
   {
@@ -18,26 +38,66 @@ const std::vector<Eigen::Vector3d>& PoseMemo::corners(std::size_t p) {
   return corners_[p];  // never changed once found
 }
 
+std::vector<RestingPose> PoseMemo::find(const Key& key) {
+  std::vector<Eigen::Vector3d> points;
+  for (std::size_t p : key.first) {
+    const std::vector<Eigen::Vector3d>& c = corners(p);
+    points.insert(points.end(), c.begin(), c.end());
+  }
+  return detail::resting_poses_of(points, centre_of_mass(assembly_, key.first), key.second);
+}
+
+void PoseMemo::keep(Key key, const std::vector<RestingPose>& poses) {
+  if (answers_.size() >= kMaxAnswers) answers_.clear();
+  answers_.emplace(std::move(key), poses);
+}
+
 std::vector<RestingPose> PoseMemo::poses(const std::vector<std::size_t>& parts, double tolerance) {
-  Key key{parts, tolerance};
+  Key key = key_of(parts, tolerance);
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
     ++asked_;
+    // a prefetch of this set under way is waited for (the memory may have started again meanwhile)
+    changed_.wait(lock, [&] { return finding_ != key; });
     if (const auto it = answers_.find(key); it != answers_.end()) {
       ++answered_;
       return it->second;
     }
+    waiting_.erase(std::remove(waiting_.begin(), waiting_.end(), key), waiting_.end());
   }
-  std::vector<Eigen::Vector3d> points;
-  for (std::size_t p : parts) {
-    const std::vector<Eigen::Vector3d>& c = corners(p);
-    points.insert(points.end(), c.begin(), c.end());
-  }
-  std::vector<RestingPose> poses = detail::resting_poses_of(points, centre_of_mass(assembly_, parts), tolerance);
+  std::vector<RestingPose> poses = find(key);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (answers_.size() >= kMaxAnswers) answers_.clear();
-  answers_.emplace(std::move(key), poses);
+  keep(std::move(key), poses);
   return poses;
+}
+
+void PoseMemo::prefetch(const std::vector<std::size_t>& parts, double tolerance) {
+  Key key = key_of(parts, tolerance);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (answers_.count(key) || finding_ == key || std::find(waiting_.begin(), waiting_.end(), key) != waiting_.end())
+      return;
+    if (waiting_.size() == kMaxWaiting) waiting_.pop_front();
+    waiting_.push_back(std::move(key));
+    if (!thread_.joinable()) thread_ = std::thread(&PoseMemo::prefetching, this);
+  }
+  changed_.notify_all();
+}
+
+void PoseMemo::prefetching() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return stopping_ || !waiting_.empty(); });
+    if (stopping_) return;
+    finding_ = std::move(waiting_.front());
+    waiting_.pop_front();
+    lock.unlock();
+    std::vector<RestingPose> poses = find(*finding_);
+    lock.lock();
+    keep(*finding_, poses);
+    finding_.reset();
+    changed_.notify_all();
+  }
 }
 
 std::size_t PoseMemo::asked() const {

@@ -1,9 +1,13 @@
 // resting_poses' answers remembered per set of parts, for one planning run.
 #pragma once
 
+#include <condition_variable>
 #include <cstddef>
+#include <deque>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -21,27 +25,51 @@ namespace blockplan {
 /// hull, so the hull and its faces are those of every vertex. Owned by the run that asks (the
 /// planner, `verify`) and handed to its stages through RemovalOptions::poses and LayerContext;
 /// safe to share between threads; bounded.
+///
+/// A set's poses can also be asked for ahead (prefetch): they are then found on a thread of the
+/// memo's own while the planner works on, which is otherwise serial. The answer is a function of
+/// the set alone, found the same way on either thread, so plans do not depend on which found it.
 class PoseMemo {
  public:
   explicit PoseMemo(const Assembly& assembly) : assembly_(assembly), corners_(assembly.parts.size()) {}
-  /// resting_poses(assembly, parts, tolerance), or the answer given before for the same parts (as
-  /// given) and tolerance.
+  ~PoseMemo();  ///< stops the prefetching thread, if one was started
+  PoseMemo(const PoseMemo&) = delete;
+  PoseMemo& operator=(const PoseMemo&) = delete;
+
+  /// resting_poses(assembly, parts, tolerance), or the answer given before for the same set of parts
+  /// (in any order) and tolerance. Waits for a prefetch of the same set under way.
   std::vector<RestingPose> poses(const std::vector<std::size_t>& parts, double tolerance);
+  /// Starts finding poses(parts, tolerance) on the memo's thread, for a question expected soon;
+  /// nothing if it is known or on its way. Of the sets waiting, the oldest are dropped past a few
+  /// (the planner has moved on from them).
+  void prefetch(const std::vector<std::size_t>& parts, double tolerance);
 
   std::size_t asked() const;     ///< questions so far
-  std::size_t answered() const;  ///< of them, answered from memory
+  std::size_t answered() const;  ///< of them, answered from memory (or from a prefetch)
 
  private:
+  using Key = std::pair<std::vector<std::size_t>, double>;  ///< the parts sorted, the tolerance
+  static Key key_of(const std::vector<std::size_t>& parts, double tolerance);
   /// Part p's hull corners, found on first use.
   const std::vector<Eigen::Vector3d>& corners(std::size_t p);
+  /// The poses of the set, found (no lock held).
+  std::vector<RestingPose> find(const Key& key);
+  /// The answer kept (the lock held).
+  void keep(Key key, const std::vector<RestingPose>& poses);
+  void prefetching();  ///< the memo's thread
 
   static constexpr std::size_t kMaxAnswers = 100000;  ///< past it, the memory starts again
-  using Key = std::pair<std::vector<std::size_t>, double>;
+  static constexpr std::size_t kMaxWaiting = 4;       ///< prefetches waiting, at most
   const Assembly& assembly_;
   mutable std::mutex mutex_;
   std::map<Key, std::vector<RestingPose>> answers_;
   std::vector<std::vector<Eigen::Vector3d>> corners_;  ///< by part; empty: not found yet
   std::size_t asked_ = 0, answered_ = 0;
+  std::deque<Key> waiting_;          ///< prefetches not started, oldest first
+  std::optional<Key> finding_;       ///< the prefetch under way
+  std::condition_variable changed_;  ///< a prefetch waits, or one was found, or the memo stops
+  std::thread thread_;
+  bool stopping_ = false;
 };
 
 /// resting_poses through `memo` when there is one.
