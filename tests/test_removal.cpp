@@ -2,14 +2,17 @@
 #include <doctest/doctest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <random>
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/cases.hpp"
+#include "blockplan/generate.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/pose_memo.hpp"
 #include "blockplan/primitives.hpp"
@@ -751,6 +754,52 @@ TEST_CASE("a run's remembered resting poses are those found from every vertex") 
     CHECK(compared > 0);
     CHECK(memo.answered() == memo.asked() / 2);
   }
+}
+
+TEST_CASE("a set resting on a flat face of its own has that pose without its hull, bit for bit") {
+  // PoseMemo::pose_on_axis answers only where it is certain to give what the hull gives: then the
+  // pose is in resting_poses' list with the same gravity, margin and polygon, to the last bit
+  // (the turn-over of a removal check takes it instead of the list). Walls of bricks and towers of
+  // plates, whose faces hold many parts' corners; the pump, curved, where it mostly declines.
+  const Assembly pump = load_assembly(test::real_cad("pump"));
+  const Assembly bricks = assembly_of(generate({GeneratedKind::bricks, 100, 3}));
+  const Assembly tower = assembly_of(generate({GeneratedKind::tower, 60, 3}));
+  std::size_t answered = 0, declined = 0;
+  std::mt19937 random(17);
+  for (const Assembly* a : {&bricks, &tower, &pump}) {
+    PoseMemo memo(*a);
+    const double tol = default_contact_tolerance(*a);
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<std::size_t> parts;
+      for (std::size_t p = 0; p < a->parts.size(); ++p)
+        if (trial == 0 || random() % 4 != 0) parts.push_back(p);
+      const std::vector<RestingPose> all = resting_poses(*a, parts, tol);
+      for (int axis = 0; axis < 6; ++axis) {
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        g[axis % 3] = axis < 3 ? 1 : -1;
+        const std::optional<RestingPose> fast = memo.pose_on_axis(parts, g, tol);
+        if (!fast) {
+          ++declined;
+          continue;
+        }
+        ++answered;
+        CAPTURE(a->name);
+        CAPTURE(trial);
+        CAPTURE(axis);
+        const auto same = std::find_if(all.begin(), all.end(), [&](const RestingPose& p) {
+          return std::memcmp(p.gravity.data(), fast->gravity.data(), sizeof(double) * 3) == 0;
+        });
+        REQUIRE(same != all.end());
+        CHECK(same->support.margin == fast->support.margin);
+        CHECK(same->support.centre_of_mass == fast->support.centre_of_mass);
+        REQUIRE(same->support.polygon.size() == fast->support.polygon.size());
+        for (std::size_t k = 0; k < fast->support.polygon.size(); ++k)
+          CHECK(same->support.polygon[k] == fast->support.polygon[k]);
+      }
+    }
+  }
+  CHECK(answered > 100);
+  CHECK(declined > 50);
 }
 
 TEST_CASE("resting poses asked for ahead are those found when asked, in any order, from any thread") {

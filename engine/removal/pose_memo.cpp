@@ -38,18 +38,28 @@ const std::vector<Eigen::Vector3d>& PoseMemo::corners(std::size_t p) {
   return corners_[p];  // never changed once found
 }
 
-std::vector<RestingPose> PoseMemo::find(const Key& key) {
+std::vector<Eigen::Vector3d> PoseMemo::corners(const std::vector<std::size_t>& parts) {
   std::vector<Eigen::Vector3d> points;
-  for (std::size_t p : key.first) {
+  for (std::size_t p : parts) {
     const std::vector<Eigen::Vector3d>& c = corners(p);
     points.insert(points.end(), c.begin(), c.end());
   }
-  return detail::resting_poses_of(points, centre_of_mass(assembly_, key.first), key.second);
+  return points;
+}
+
+std::vector<RestingPose> PoseMemo::find(const Key& key) {
+  return detail::resting_poses_of(corners(key.first), centre_of_mass(assembly_, key.first), key.second);
 }
 
 void PoseMemo::keep(Key key, const std::vector<RestingPose>& poses) {
   if (answers_.size() >= kMaxAnswers) answers_.clear();
   answers_.emplace(std::move(key), poses);
+}
+
+std::optional<RestingPose> PoseMemo::pose_on_axis(const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity,
+                                                  double tolerance) {
+  const Key key = key_of(parts, tolerance);
+  return detail::pose_facing_axis(corners(key.first), centre_of_mass(assembly_, key.first), gravity, tolerance);
 }
 
 std::vector<RestingPose> PoseMemo::poses(const std::vector<std::size_t>& parts, double tolerance) {

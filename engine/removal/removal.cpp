@@ -369,15 +369,23 @@ class RemovalCheck {
       floor_only = true;
       turned[c - candidates_.data()] = 1;
       if (!options_.reorient) break;
+      // the pose that points u straight up is the first tried; a set resting on a flat face of its
+      // own (a wall of bricks) has it without its hull (PoseMemo::pose_on_axis)
+      if (!poses_known && options_.poses)
+        if (const std::optional<RestingPose> up = options_.poses->pose_on_axis(W_, -c->u, tol_); up && takes(*c, *up))
+          return accept(*c, up->gravity, true);
       if (!poses_known) poses = resting_poses(assembly_, W_, tol_, options_.poses), poses_known = true;
-      for (const RestingPose* p : most_nearly_up(poses, c->u)) {
-        const double floor_p = floor_height(assembly_, W_, p->gravity);
-        if (!floor_free(c->u, c->distance, p->gravity, floor_p, floor_height(assembly_, S_, p->gravity))) continue;
-        if (options_.check_stability && !standing_after(p->gravity, floor_p).stable) continue;
-        return accept(*c, p->gravity, true);
-      }
+      for (const RestingPose* p : most_nearly_up(poses, c->u))
+        if (takes(*c, *p)) return accept(*c, p->gravity, true);
     }
     return std::nullopt;
+  }
+
+  /// Turned onto pose p, c is clear of the floor and what is left stands.
+  bool takes(const Candidate& c, const RestingPose& p) const {
+    const double floor_p = floor_height(assembly_, W_, p.gravity);
+    if (!floor_free(c.u, c.distance, p.gravity, floor_p, floor_height(assembly_, S_, p.gravity))) return false;
+    return !options_.check_stability || standing_after(p.gravity, floor_p).stable;
   }
 
   /// The poses, the one pointing u most nearly up first, then the smallest turn.

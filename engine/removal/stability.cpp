@@ -386,6 +386,24 @@ class HullFaces {
   std::vector<FacetCorners> corners_of_;
 };
 
+/// The pose resting on a face of outward normal `n` at height `offset` along it, whose corners
+/// (and maybe other points on it) are `corners` in `frame`, if the centre of mass lies more than
+/// the tolerance inside their hull.
+std::optional<RestingPose> pose_resting_on(std::vector<Point2>& corners, const PlaneFrame& frame,
+                                           const Eigen::Vector3d& n, double offset, const Eigen::Vector3d& com,
+                                           double tolerance) {
+  std::vector<Point2> polygon;
+  const double margin = hull_margin(corners, frame.project(com), polygon);
+  if (polygon.size() < 3 || margin <= tolerance) return std::nullopt;
+  RestingPose pose;
+  pose.gravity = n;
+  pose.support.stable = true;
+  pose.support.margin = margin;
+  pose.support.centre_of_mass = com;
+  for (const Point2& q : polygon) pose.support.polygon.push_back(q.x() * frame.e1 + q.y() * frame.e2 + offset * n);
+  return pose;
+}
+
 /// The pose resting on a face of the hull (its normal from its boundary, boundary_normal, so that
 /// it is the same in every run), if the centre of mass lies more than the tolerance inside it.
 std::optional<RestingPose> pose_on(const HullMesh& hull, const std::vector<HullMesh::Face_index>& face,
@@ -402,16 +420,7 @@ std::optional<RestingPose> pose_on(const HullMesh& hull, const std::vector<HullM
       corners.push_back(frame.project(to_eigen(hull.point(v))));
       offset = std::max(offset, n.dot(to_eigen(hull.point(v))));
     }
-  std::vector<Point2> polygon;
-  const double margin = hull_margin(corners, frame.project(com), polygon);
-  if (polygon.size() < 3 || margin <= tolerance) return std::nullopt;
-  RestingPose pose;
-  pose.gravity = n;
-  pose.support.stable = true;
-  pose.support.margin = margin;
-  pose.support.centre_of_mass = com;
-  for (const Point2& q : polygon) pose.support.polygon.push_back(q.x() * frame.e1 + q.y() * frame.e2 + offset * n);
-  return pose;
+  return pose_resting_on(corners, frame, n, offset, com, tolerance);
 }
 
 /// `points` as CGAL's.
@@ -454,6 +463,34 @@ std::vector<RestingPose> detail::resting_poses_of(const std::vector<Eigen::Vecto
     return std::lexicographical_compare(a.gravity.data(), a.gravity.data() + 3, b.gravity.data(), b.gravity.data() + 3);
   });
   return poses;
+}
+
+std::optional<RestingPose> detail::pose_facing_axis(const std::vector<Eigen::Vector3d>& points,
+                                                    const Eigen::Vector3d& centre_of_mass,
+                                                    const Eigen::Vector3d& normal, double tolerance) {
+  int axis = 0;
+  normal.cwiseAbs().maxCoeff(&axis);
+  const double sense = normal[axis];
+  if (std::abs(sense) != 1 || normal[(axis + 1) % 3] != 0 || normal[(axis + 2) % 3] != 0 || points.size() < 3)
+    return std::nullopt;
+  Box3 box;
+  double top = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : points) {
+    box.extend(p);
+    top = std::max(top, sense * p[axis]);
+  }
+  const double gap = 1e-3 * box.diagonal().norm();
+  std::vector<Point2> corners;
+  // boundary_normal gives such a face exactly this normal, its other components +0
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  n[axis] = sense;
+  const PlaneFrame frame(-n);
+  for (const Eigen::Vector3d& p : points) {
+    const double height = sense * p[axis];
+    if (height == top) corners.push_back(frame.project(p));
+    else if (height > top - gap) return std::nullopt;  // a facet nearly on the plane: the hull decides
+  }
+  return pose_resting_on(corners, frame, n, top, centre_of_mass, tolerance);
 }
 
 std::vector<RestingPose> resting_poses(const Assembly& assembly, const std::vector<std::size_t>& parts,

@@ -44,6 +44,13 @@ class PoseMemo {
   /// (the planner has moved on from them).
   void prefetch(const std::vector<std::size_t>& parts, double tolerance);
 
+  /// Of poses(parts, tolerance), the one whose gravity is the axis `gravity`, found without the
+  /// hull where that is certain to give the same pose (a set resting on a flat face of its own);
+  /// nothing when it is not certain or there is no such pose. A wall of bricks that can only leave
+  /// through the floor is turned onto its top this way, never hulled.
+  std::optional<RestingPose> pose_on_axis(const std::vector<std::size_t>& parts, const Eigen::Vector3d& gravity,
+                                          double tolerance);
+
   std::size_t asked() const;     ///< questions so far
   std::size_t answered() const;  ///< of them, answered from memory (or from a prefetch)
 
@@ -52,6 +59,8 @@ class PoseMemo {
   static Key key_of(const std::vector<std::size_t>& parts, double tolerance);
   /// Part p's hull corners, found on first use.
   const std::vector<Eigen::Vector3d>& corners(std::size_t p);
+  /// The corners of every part of `parts`, in that order.
+  std::vector<Eigen::Vector3d> corners(const std::vector<std::size_t>& parts);
   /// The poses of the set, found (no lock held).
   std::vector<RestingPose> find(const Key& key);
   /// The answer kept (the lock held).
