@@ -124,8 +124,11 @@ class MakespanSearch {
   std::set<Key> untwinned_;                         ///< forgotten: solved on their own since
   SearchCounts counts_;
   std::size_t parts_;  ///< the root's
-  /// expansions past which each node expands one layer (and only its first stage's)
-  std::size_t budget() const { return 8 * parts_; }
+  /// expansions past which each node expands one layer (and only its first stage's): 2 per part,
+  /// and 200 more, so that a product of up to 33 parts keeps the 8 per part it needs (pump-threaded:
+  /// 15 steps on 2 robots at 2 per part, 14 at 8) while a wall of 3,000 bricks spends a quarter of
+  /// the expansions for the same makespans (its methods' layers at every node were 60% of it)
+  std::size_t budget() const { return 2 * parts_ + 200; }
   Layer leaf_;
 };
 
