@@ -79,7 +79,8 @@ TEST_CASE("a shaft in a bore with less clearance than a voxel: the voxels alone 
     CHECK(check_removal(a, graph, *exact, up).removable());
     // confirmed: a hit that close is swept again exactly, and the exact sweep is free
     SweepTally tally;
-    const auto confirmed = make_confirmed_engine(*voxels.engine, *exact, &tally);
+    // (its few facets would be swept exactly at once, the cheaper way: here the voxels look first)
+    const auto confirmed = make_confirmed_engine(*voxels.engine, *exact, &tally, ConfirmOptions{false});
     const Removal settled = check_removal(a, graph, *confirmed, up);
     CHECK(settled.removable());
     CHECK(tally.blocked_overturned == 1);
@@ -107,6 +108,7 @@ TEST_CASE("a shaft in a bore with less clearance than a voxel: the voxels alone 
       EngineOptions po_engine;
       po_engine.kind = engine;
       po_engine.voxel = coarse;
+      po_engine.confirm.exact_where_cheaper = false;
       const Plan plan = plan_assembly(a, {}, po_engine);
       REQUIRE(plan.steps.size() == 1);
       CHECK(plan.steps[0].moving == std::vector<std::size_t>{shaft});
@@ -151,7 +153,8 @@ TEST_CASE("the cube frame: every part is locked alone, yet its top face lifts of
   {
     const EngineSetup voxels = make_engine(a, EngineKind::voxel, {});
     SweepTally tally;
-    const auto confirmed = make_confirmed_engine(*voxels.engine, *exact, &tally);
+    // (its few facets would be swept exactly at once, the cheaper way: here the voxels look first)
+    const auto confirmed = make_confirmed_engine(*voxels.engine, *exact, &tally, ConfirmOptions{false});
     const std::vector<BlockingGroup> looked = blocking_groups(a, graph, *confirmed, all, a.base_part(all));
     const auto lifted =
         std::find_if(looked.begin(), looked.end(), [](const BlockingGroup& g) { return g.direction.z() > 1 - 1e-9; });

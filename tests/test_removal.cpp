@@ -474,6 +474,46 @@ TEST_CASE("the products: the top covers leave upward, inner parts are held") {
   }
 }
 
+TEST_CASE("the confirmed engine sweeps box meshes exactly at once off the axes, fine meshes on the voxels first") {
+  // a block under a roof on a plate, and beside it a peg of 20,000 sides: the block's tilted sweep
+  // is a few facets against thousands of surface voxels, so the exact engine answers it alone (and
+  // its answer is the exact engine's own); straight up the voxels' runs answer first. The peg's
+  // short tilted sweep is 20,000 facets against a few thousand voxel probes: the voxels look first.
+  const Assembly a = make_assembly("roofed", Units::mm,
+                                   {{"plate", make_box({-60, -60, -5}, {70, 70, 0})},
+                                    {"block", make_box({0, 0, 0}, {10, 10, 10})},
+                                    {"roof", make_box({0, 0, 50}, {10, 10, 52})},
+                                    {"peg", make_cylinder({40, 40, 0}, 1, 4, 20000)}});
+  const LiaisonGraph graph = find_contacts(a);
+  const EngineSetup setup = make_engine(a, EngineKind::voxel, {}, true);
+  auto request = [&](std::size_t moving, const Eigen::Vector3d& u, double distance) {
+    SweepRequest q;
+    q.moving = {moving};
+    q.obstacle.assign(a.parts.size(), 1);
+    q.obstacle[moving] = 0;
+    q.touching = q.obstacle;
+    q.direction = u.normalized();
+    q.distance = distance;
+    q.tolerance = graph.distance_tolerance;
+    return q;
+  };
+  const SweepRequest tilted = request(1, {1, 1, 2}, 60);
+  const GeometryEngine::Look look = setup.engine->first_look(tilted);
+  CHECK(look.settled);
+  const SweepHit exact = setup.exact->sweep(tilted);
+  CHECK(look.hit.part == exact.part);
+  CHECK(look.hit.distance == exact.distance);
+  CHECK(setup.tally->counts().exact_at_once == 1);
+  setup.engine->first_look(request(1, {0, 0, 1}, 60));  // on the runs
+  CHECK(setup.tally->counts().exact_at_once == 1);
+  setup.engine->first_look(request(3, {1, 0, 3}, 0.5));  // the peg: on the voxels
+  CHECK(setup.tally->counts().exact_at_once == 1);
+  // off, every look is the voxels' first
+  const EngineSetup voxels_first = make_engine(a, EngineKind::voxel, {}, true, ConfirmOptions{false});
+  voxels_first.engine->first_look(tilted);
+  CHECK(voxels_first.tally->counts().exact_at_once == 0);
+}
+
 TEST_CASE("the confirmed engine sweeps exactly only the first free direction of a batch, whatever the threads") {
   // a block on a plate under a roof 40 mm above it: straight up meets the roof far from the start
   // (the voxels' answer stands), while the tilted directions of the block's cone pass beside it.
@@ -491,7 +531,8 @@ TEST_CASE("the confirmed engine sweeps exactly only the first free direction of 
   for (int threads : {1, 2}) {
     CAPTURE(threads);
     omp_set_num_threads(threads);
-    const EngineSetup confirmed = make_engine(a, EngineKind::voxel, {}, true);
+    // (box meshes: every sweep off the axes would be swept exactly at once, the cheaper way)
+    const EngineSetup confirmed = make_engine(a, EngineKind::voxel, {}, true, ConfirmOptions{false});
     const Removal r = check_removal(a, graph, *confirmed.engine, off, options);
     REQUIRE(r.removable());
     CHECK(r.direction.z() < 0.99);  // not straight up: the roof is there

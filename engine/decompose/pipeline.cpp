@@ -17,7 +17,8 @@ EngineSetup::EngineSetup(EngineSetup&&) noexcept = default;
 EngineSetup& EngineSetup::operator=(EngineSetup&&) noexcept = default;
 EngineSetup::~EngineSetup() = default;
 
-EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm) {
+EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm,
+                        ConfirmOptions confirm_options) {
   EngineSetup setup;
   setup.kind = kind;
   if (kind == EngineKind::voxel) {
@@ -34,7 +35,7 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
       setup.exact = make_exact_engine(assembly);
       setup.voxel = make_voxel_engine(*setup.scene, assembly, setup.exact.get());
       setup.tally = std::make_unique<SweepTally>();
-      setup.engine = make_confirmed_engine(*setup.voxel, *setup.exact, setup.tally.get());
+      setup.engine = make_confirmed_engine(*setup.voxel, *setup.exact, setup.tally.get(), confirm_options);
     } else {
       setup.engine = make_voxel_engine(*setup.scene, assembly);
     }
@@ -68,7 +69,8 @@ Plan plan_once(const Assembly& assembly, const PlanOptions& options, const Engin
   } else {
     report({engine_options.kind == EngineKind::voxel ? "voxels" : "exact engine"});
   }
-  const EngineSetup setup = make_engine(assembly, engine_options.kind, voxel, engine_options.confirm_exact);
+  const EngineSetup setup =
+      make_engine(assembly, engine_options.kind, voxel, engine_options.confirm_exact, engine_options.confirm);
   const double engine = since(engine_start);
   Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
   plan.slender = setup.slender;

@@ -182,17 +182,17 @@ std::string diagnostics_text(const Plan& plan) {
   std::string s = line;
   const SweepCounts& c = plan.sweeps;
   if (c.free_proposed + c.free_confirmed + c.free_overturned + c.blocked_voxel + c.blocked_confirmed +
-          c.blocked_overturned ==
+          c.blocked_overturned + c.exact_at_once ==
       0)
     return s;
   std::snprintf(line, sizeof line,
                 "sweeps     voxels free %zu (%zu taken as the search's proposals; exact: %zu free, %zu blocked); "
                 "voxels blocked %zu (%zu taken, %zu near the start or a contact settled exactly: %zu blocked, %zu "
-                "of them proven by rays, %zu free)\n",
+                "of them proven by rays, %zu free); %zu swept exactly at once, the cheaper way\n",
                 c.free_proposed + c.free_confirmed + c.free_overturned, c.free_proposed, c.free_confirmed,
                 c.free_overturned, c.blocked_voxel + c.blocked_confirmed + c.blocked_overturned, c.blocked_voxel,
-                c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_proven,
-                c.blocked_overturned);
+                c.blocked_confirmed + c.blocked_overturned, c.blocked_confirmed, c.blocked_proven, c.blocked_overturned,
+                c.exact_at_once);
   return s + line;
 }
 

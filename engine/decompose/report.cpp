@@ -176,7 +176,8 @@ json timings_json(const Plan& plan) {
             {"blocked_by_voxels", c.blocked_voxel},
             {"blocked_confirmed", c.blocked_confirmed},
             {"blocked_proven", c.blocked_proven},
-            {"blocked_overturned", c.blocked_overturned}}}};
+            {"blocked_overturned", c.blocked_overturned},
+            {"exact_at_once", c.exact_at_once}}}};
 }
 
 }  // namespace

@@ -136,7 +136,8 @@ void count_settled(const Assembly& a, const LiaisonGraph& graph, const GeometryE
     // the sweeps made until then are counted as well
   }
   const SweepCounts c = tally.counts();
-  row.settled_exactly = c.free_confirmed + c.free_overturned + c.blocked_confirmed + c.blocked_overturned;
+  row.settled_exactly =
+      c.free_confirmed + c.free_overturned + c.blocked_confirmed + c.blocked_overturned + c.exact_at_once;
   row.overturned = c.free_overturned + c.blocked_overturned;
 }
 

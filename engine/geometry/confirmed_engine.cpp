@@ -46,9 +46,14 @@ class OverturnedSweeps {
 class ConfirmedEngine final : public GeometryEngine {
  public:
   ConfirmedEngine(const GeometryEngine& fast, const GeometryEngine& exact, SweepTally* tally,
-                  std::shared_ptr<OverturnedSweeps> overturned, bool proposes)
-      : fast_(fast), exact_(exact), tally_(tally), overturned_(std::move(overturned)), proposes_(proposes) {
-    if (!proposes_) proposing_ = std::make_unique<ConfirmedEngine>(fast, exact, tally, overturned_, true);
+                  std::shared_ptr<OverturnedSweeps> overturned, ConfirmOptions options, bool proposes)
+      : fast_(fast),
+        exact_(exact),
+        tally_(tally),
+        overturned_(std::move(overturned)),
+        options_(options),
+        proposes_(proposes) {
+    if (!proposes_) proposing_ = std::make_unique<ConfirmedEngine>(fast, exact, tally, overturned_, options, true);
   }
   EngineKind kind() const override { return fast_.kind(); }
   void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
@@ -62,6 +67,10 @@ class ConfirmedEngine final : public GeometryEngine {
   /// The voxels' answer, settled where it is blocked far from the start and from any contact (and,
   /// proposing, where it is free and not known to be overturned).
   Look first_look(const SweepRequest& request) const override {
+    if (options_.exact_where_cheaper && exact_is_cheaper(request)) {
+      count(&SweepTally::exact_at_once);
+      return {exact_.sweep(request), true};
+    }
     const SweepHit hit = fast_.sweep(request);
     if (hit.free() && proposes_ && !overturned_->has(request)) {
       count(&SweepTally::free_proposed);
@@ -104,6 +113,19 @@ class ConfirmedEngine final : public GeometryEngine {
   const GeometryEngine* proposing() const override { return proposing_.get(); }
 
  private:
+  /// A voxel sweep off the axes probes a ray per surface voxel and voxel of its path; an exact one
+  /// sweeps a prism per facet. On box meshes (a few facets a part) a tilted voxel sweep cost 36
+  /// times the exact one (the module box's makespan plan: 198 ms against 5.5 ms), and most of
+  /// them are free, so swept exactly anyway. Measured over the planning of nine real and generated
+  /// assemblies, a facet's prism costs 65 to 2,900 ns and a voxel probe 0.4 to 4 ns; at 1,000
+  /// probes to the facet the exact sweep is chosen where it wins by far and never where it loses
+  /// much (the rc-car: 1% more sweep time; the module box 33 times less, the 1,000-part module
+  /// grid 1.9 times).
+  bool exact_is_cheaper(const SweepRequest& request) const {
+    constexpr double kProbesPerFacet = 1000;
+    const double voxel = fast_.sweep_work(request), exact = exact_.sweep_work(request);
+    return exact * kProbesPerFacet < voxel;  // false if either is unknown (NaN)
+  }
   bool far_and_clear(const SweepRequest& request, const SweepHit& hit) const {
     const bool at_contact = !request.touching.empty() && request.touching[static_cast<std::size_t>(hit.part)];
     return hit.distance > 2 * fast_.resolution() && !at_contact;
@@ -116,6 +138,7 @@ class ConfirmedEngine final : public GeometryEngine {
   const GeometryEngine& exact_;
   SweepTally* tally_;
   std::shared_ptr<OverturnedSweeps> overturned_;  ///< shared by the checking engine and its proposing one
+  ConfirmOptions options_;
   bool proposes_;
   std::unique_ptr<ConfirmedEngine> proposing_;  ///< the checking one's
 };
@@ -123,8 +146,8 @@ class ConfirmedEngine final : public GeometryEngine {
 }  // namespace
 
 std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact,
-                                                      SweepTally* tally) {
-  return std::make_unique<ConfirmedEngine>(fast, exact, tally, std::make_shared<OverturnedSweeps>(), false);
+                                                      SweepTally* tally, ConfirmOptions options) {
+  return std::make_unique<ConfirmedEngine>(fast, exact, tally, std::make_shared<OverturnedSweeps>(), options, false);
 }
 
 }  // namespace blockplan

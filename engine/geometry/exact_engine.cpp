@@ -77,6 +77,14 @@ class ExactEngine final : public GeometryEngine {
   EngineKind kind() const override { return EngineKind::exact; }
   double resolution() const override { return resolution_; }
 
+  /// A prism per facet of the moving parts, each a query of the obstacles' triangles.
+  double sweep_work(const SweepRequest& request) const override {
+    double facets = 0;
+    for (std::size_t s : request.moving)
+      facets += static_cast<double>(part_scenes_.first_facet[s + 1] - part_scenes_.first_facet[s]);
+    return facets;
+  }
+
   SweepHit sweep(const SweepRequest& request) const override {
     return detail::exact_sweep(assembly_, part_scenes_, request);
   }

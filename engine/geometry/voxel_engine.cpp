@@ -97,10 +97,12 @@ class VoxelEngine final : public GeometryEngine {
     // those only, not the interior (which was 90% of a sweep's time on parts of a million voxels).
     // Read off the grid, so that the scene need not keep the parts' keys (VoxelOptions::keep_keys).
     surface_.resize(scene.parts.size());
+    surface_voxels_.assign(scene.parts.size(), 0);
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(scene.parts.size()); ++p) {
       const auto part = static_cast<std::size_t>(p);
       surface_[part] = surface_of(assembly.parts[part].mass.bounds, static_cast<PartLabel>(p + 1));
+      for (const SurfaceRow& row : surface_[part]) surface_voxels_[part] += row.x_end - row.x_begin;
     }
     // Runs along each axis, for sweeps along it, unless the column index that building them takes
     // (10 bytes a column) would outweigh the allocated bricks' voxels at 2 bytes each (a sparse
@@ -157,6 +159,23 @@ class VoxelEngine final : public GeometryEngine {
   /// obstacles' bounds and at the best hit so far. Along an axis, the same rays run on the axis's runs
   /// (axis_sweep).
   SweepHit sweep(const SweepRequest& request) const override { return march(request, nullptr); }
+
+  /// Along an axis with runs, a step per surface row (a run each, about); else a probe per surface
+  /// voxel and voxel of the path, the path no longer than the grid is across.
+  double sweep_work(const SweepRequest& request) const override {
+    int axes = 0, axis = 0;
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(request.direction[a]) > 1e-12) ++axes, axis = a;
+    double work = 0;
+    if (axes == 1 && !runs_[axis].empty()) {
+      for (std::size_t s : request.moving) work += static_cast<double>(surface_[s].size());
+      return work;
+    }
+    const double across = static_cast<double>(std::max({extent_[0], extent_[1], extent_[2]}));
+    const double path = std::min(across, request.distance / resolution_ + 1);
+    for (std::size_t s : request.moving) work += surface_voxels_[s] * path;
+    return work;
+  }
 
   /// The same rays, each marched on past every obstacle it meets to the sweep's reach.
   std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
@@ -500,6 +519,7 @@ class VoxelEngine final : public GeometryEngine {
   int origin_key_[3] = {0, 0, 0};
   int extent_[3] = {0, 0, 0};  ///< the grid's size in voxels
   std::vector<std::vector<SurfaceRow>> surface_;
+  std::vector<double> surface_voxels_;           ///< by part: its surface voxels, sweep_work's count
   detail::AxisRuns runs_[3];                     ///< per axis; empty where its columns would outweigh the grid
   std::unique_ptr<detail::MeshRays> mesh_rays_;  ///< null when no part is slender
 };

@@ -110,6 +110,12 @@ class GeometryEngine {
   /// The blocking graph asks this for every part and direction. By default: first looks, again
   /// without each part met, until one is free (the engines answer it in one pass). Thread-safe.
   virtual std::vector<std::size_t> obstacles_met(const SweepRequest& request) const;
+  /// What sweep(request) will cost, roughly, in the engine's own count of elementary steps (voxels
+  /// probed, facets swept), or NaN when the engine has no estimate (the default).
+  virtual double sweep_work(const SweepRequest& request) const {
+    (void)request;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   /// The length scale below which the engine cannot tell things apart (voxel edge; for the exact
   /// engine a small fraction of the model).
   virtual double resolution() const = 0;
@@ -139,13 +145,14 @@ struct SweepCounts {
   std::size_t free_confirmed = 0, free_overturned = 0, blocked_voxel = 0, blocked_confirmed = 0, blocked_overturned = 0;
   std::size_t free_proposed = 0;   ///< GeometryEngine::proposing(): voxels free, taken on their word for a proposal
   std::size_t blocked_proven = 0;  ///< of blocked_confirmed, those proven by rays (collision_near), not swept
+  std::size_t exact_at_once = 0;   ///< swept exactly, not by voxels: the exact sweep costs less (box meshes)
 };
 
 /// The same counts, as a confirmed engine updates them (thread-safe).
 struct SweepTally {
   SweepCounts counts() const {
-    return {free_confirmed,     free_overturned, blocked_voxel, blocked_confirmed,
-            blocked_overturned, free_proposed,   blocked_proven};
+    return {free_confirmed,     free_overturned, blocked_voxel,  blocked_confirmed,
+            blocked_overturned, free_proposed,   blocked_proven, exact_at_once};
   }
   std::atomic<std::size_t> free_confirmed{0};      ///< voxels free, exact free
   std::atomic<std::size_t> free_overturned{0};     ///< voxels free, exact blocked (a graze the voxels missed)
@@ -154,6 +161,7 @@ struct SweepTally {
   std::atomic<std::size_t> blocked_overturned{0};  ///< the same, but exact free (a fit tighter than a voxel)
   std::atomic<std::size_t> free_proposed{0};       ///< voxels free, not swept exactly (a proposal's)
   std::atomic<std::size_t> blocked_proven{0};      ///< of blocked_confirmed, proven by rays, not swept
+  std::atomic<std::size_t> exact_at_once{0};       ///< swept exactly at once, the cheaper way (no voxels)
 };
 
 /// `fast` (kept alive by the caller) with every sweep the voxels cannot be sure of swept again by
@@ -166,8 +174,17 @@ struct SweepTally {
 /// Its proposing() engine answers as it does but takes a free voxel sweep on the voxels' word,
 /// unless this engine has found that sweep (the same set, direction and tolerance) blocked exactly
 /// before: a search for proposals meets such a sweep again and again until it sweeps it exactly.
+/// How a confirmed engine shares the sweeps between its two engines.
+struct ConfirmOptions {
+  /// A sweep the exact engine makes for much less than the voxels would (GeometryEngine::
+  /// sweep_work; box meshes, a few facets a part, moving off the axes) is swept exactly at once and
+  /// counted as exact_at_once. Off: every sweep is looked at on the voxels first (what the tests
+  /// of the confirmation itself need).
+  bool exact_where_cheaper = true;
+};
+
 std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact,
-                                                      SweepTally* tally = nullptr);
+                                                      SweepTally* tally = nullptr, ConfirmOptions options = {});
 
 class SweepMemo;  // sweep_memo.hpp
 

@@ -33,7 +33,8 @@ struct EngineSetup {
 /// Voxelises the assembly (voxel: at options.resolution, default_resolution when 0) or builds the
 /// exact engine's BVH. `confirm` (voxel only): free sweeps are confirmed by the exact engine
 /// (make_confirmed_engine) — what planning uses; accuracy studies measure the voxels alone.
-EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm = false);
+EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm = false,
+                        ConfirmOptions confirm_options = {});
 
 /// How plan_assembly builds the engine it plans on (plan_blocking_reduction is handed one).
 struct EngineOptions {
@@ -43,6 +44,7 @@ struct EngineOptions {
   /// taken, so that a graze finer than the voxels cannot make a step verify rejects
   /// (make_confirmed_engine). Off: the voxels alone decide (what accuracy studies measure).
   bool confirm_exact = true;
+  ConfirmOptions confirm;  ///< with confirm_exact: how the confirmed engine shares its sweeps
 };
 
 /// Finds the contacts, builds the engine and plans; the timings include both. Where a subassembly
