@@ -504,6 +504,8 @@ TEST_CASE("the confirmed engine sweeps box meshes exactly at once off the axes, 
   CHECK(look.hit.part == exact.part);
   CHECK(look.hit.distance == exact.distance);
   CHECK(setup.tally->counts().exact_at_once == 1);
+  // the blocking graph's question too (uncounted): every obstacle met, as the exact engine finds them
+  CHECK(setup.engine->obstacles_met(tilted) == setup.exact->obstacles_met(tilted));
   setup.engine->first_look(request(1, {0, 0, 1}, 60));  // on the runs
   CHECK(setup.tally->counts().exact_at_once == 1);
   setup.engine->first_look(request(3, {1, 0, 3}, 0.5));  // the peg: on the voxels

@@ -105,8 +105,10 @@ class ConfirmedEngine final : public GeometryEngine {
     else count(sure.free() ? &SweepTally::blocked_overturned : &SweepTally::blocked_confirmed);
     return sure;
   }
-  /// The voxels' answer alone: the blocking graph's sets are proposals, each removal is checked.
+  /// The voxels' answer alone (the exact one where it costs far less): the blocking graph's sets
+  /// are proposals, each removal is checked.
   std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
+    if (options_.exact_where_cheaper && exact_is_cheaper(request)) return exact_.obstacles_met(request);
     return fast_.obstacles_met(request);
   }
   double resolution() const override { return fast_.resolution(); }
