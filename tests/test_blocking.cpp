@@ -116,6 +116,22 @@ TEST_CASE("a part enclosed by another's shell is blocked 1; a part out of every 
   }
 }
 
+TEST_CASE("a DIG without its cones has the same rows") {
+  // the planner's DIGs leave the cones out (DigOptions::keep_cones): they are indexed by part, and a
+  // cone per part of the assembly at each node was a tenth of the DIG stage on a 10,000-brick wall
+  const auto s = setup(cube_under_cup(), EngineKind::voxel, 1.0);
+  DigOptions o;
+  o.step = 1.0;
+  o.directions = 500;
+  const Dig with = compute_dig(s->assembly, s->contacts, *s->engine, o);
+  o.keep_cones = false;
+  const Dig without = compute_dig(s->assembly, s->contacts, *s->engine, o);
+  CHECK(with.freedom.size() == s->assembly.parts.size());
+  CHECK(without.freedom.empty());
+  CHECK(without.rows == with.rows);
+  CHECK(without.entries() > 0);
+}
+
 TEST_CASE("a locked part's row is 1 for the parts that lock it") {
   const auto s = setup(fixtures::sealed_box(), EngineKind::exact, 0);
   const Dig d = dig_of(*s, 1.0);

@@ -145,7 +145,7 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
   const std::size_t base = options.base < n && present[options.base] ? options.base : assembly.base_part(parts);
   Dig dig;
   dig.rows.resize(n);
-  dig.freedom.resize(n);
+  if (options.keep_cones) dig.freedom.resize(n);
   dig.step = options.step > 0 ? options.step : engine.resolution();
   dig.directions = options.directions;
   dig.measure = options.measure;
@@ -168,7 +168,7 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
       for (const DigEntry& e : blocking_row(assembly, i, cone, engine, options))
         if (present[e.part]) row.push_back(e);
     }
-    dig.freedom[i] = std::move(cone);
+    if (options.keep_cones) dig.freedom[i] = std::move(cone);
   };
 
   // Blocks of rows in part order, each across threads; after each block the rows so far are
@@ -186,8 +186,9 @@ Dig compute_dig(const Assembly& assembly, const LiaisonGraph& contacts, const Ge
       compute_row(rows[static_cast<std::size_t>(k)]);
     for (std::size_t k = begin; k < end; ++k) entries += dig.rows[rows[k]].size();
     if (options.progress) options.progress(end, rows.size());
-    const double per_row = static_cast<double>(entries * sizeof(DigEntry)) / static_cast<double>(end) +
-                           static_cast<double>(sizeof(std::vector<DigEntry>) + sizeof(Freedom));
+    const double per_row =
+        static_cast<double>(entries * sizeof(DigEntry)) / static_cast<double>(end) +
+        static_cast<double>(sizeof(std::vector<DigEntry>) + (options.keep_cones ? sizeof(Freedom) : 0));
     const double projected = per_row * static_cast<double>(rows.size());
     BP_CHECK(projected <= static_cast<double>(budget), limit,
              "the DIG of " << rows.size() << " parts would need about " << bytes_text(projected) << " (" << entries

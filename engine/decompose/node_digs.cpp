@@ -26,6 +26,7 @@ DigOptions NodeDigs::options_for(const NodeState& node) const {
   d.base = node.base;
   d.memory_budget = o_.memory_budget;
   d.freedoms = &freedoms_;
+  d.keep_cones = false;  // the planner reads the rows alone
   if (progress_for_) d.progress = progress_for_(node);
   return d;
 }

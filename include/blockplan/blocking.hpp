@@ -50,6 +50,9 @@ struct DigOptions {
   std::function<void(std::size_t done, std::size_t total)> progress;
   /// The run's remembered cones (shared with its removal checks); none: each row classifies its own.
   FreedomMemo* freedoms = nullptr;
+  /// Keep each row's cone (Dig::freedom). The planner's DIGs do not: a node's DIG is indexed by
+  /// part, and a cone for each of 10,000 parts at each of 816 nodes was a tenth of the DIG stage.
+  bool keep_cones = true;
 };
 
 /// One non-zero blocking fraction of a DIG row: `part` blocks the row's part by `w` (0 < w ≤ 1).
@@ -64,7 +67,7 @@ struct DigEntry {
 /// the entries (tens per part), not n² (800 MB of doubles at 10,000 parts).
 struct Dig {
   std::vector<std::vector<DigEntry>> rows;  ///< by part: its non-zero w_ij, in increasing j
-  std::vector<Freedom> freedom;             ///< the cone each row was computed over
+  std::vector<Freedom> freedom;             ///< the cone each row was computed over (DigOptions::keep_cones)
   double step = 0;
   int directions = 0;
   BlockingMeasure measure = BlockingMeasure::shell;
