@@ -102,9 +102,14 @@ void PoseMemo::prefetching() {
     finding_ = std::move(waiting_.front());
     waiting_.pop_front();
     lock.unlock();
-    std::vector<RestingPose> poses = find(*finding_);
+    std::optional<std::vector<RestingPose>> poses;
+    try {
+      poses = find(*finding_);
+    } catch (...) {
+      // not kept: whoever asks finds it on its own thread, where the error reaches the planner
+    }
     lock.lock();
-    keep(*finding_, poses);
+    if (poses) keep(*finding_, *poses);
     finding_.reset();
     changed_.notify_all();
   }
