@@ -1,5 +1,7 @@
 #include "blockplan/decompose.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -353,8 +355,9 @@ class Planner : private detail::SplitSource {
       report("makespan search: " + std::to_string(n.parts.size()) + " parts, " +
              std::to_string(search_ ? search_->counts().nodes : 0) + " subassemblies solved");
     // a split's checks turn the node over when a set can only leave through the floor, and that
-    // needs the node's poses: found meanwhile on the memo's thread (a hull: most of the search's)
-    if (stage == detail::OptionStage::even) poses_.prefetch(n.parts, tol_);
+    // needs the node's poses: found meanwhile on the memo's thread (a hull: most of the search's),
+    // unless the run was given one thread (--threads 1 keeps to one core)
+    if (stage == detail::OptionStage::even && omp_get_max_threads() > 1) poses_.prefetch(n.parts, tol_);
     detail::OptionInputs in;
     std::optional<NodeDig> dig;
     if (stage == detail::OptionStage::methods) {
