@@ -163,11 +163,8 @@ class VoxelEngine final : public GeometryEngine {
   /// Along an axis with runs, a step per surface row (a run each, about); else a probe per surface
   /// voxel and voxel of the path, the path no longer than the grid is across.
   double sweep_work(const SweepRequest& request) const override {
-    int axes = 0, axis = 0;
-    for (int a = 0; a < 3; ++a)
-      if (std::abs(request.direction[a]) > 1e-12) ++axes, axis = a;
     double work = 0;
-    if (axes == 1 && !runs_[axis].empty()) {
+    if (on_runs(request.direction) >= 0) {
       for (std::size_t s : request.moving) work += static_cast<double>(surface_[s].size());
       return work;
     }
@@ -202,11 +199,23 @@ class VoxelEngine final : public GeometryEngine {
     for (int a = 0; a < 3; ++a)
       if (std::abs(u[a]) > 1e-12) axes[moving_axes] = a, steps[moving_axes++] = u[a] > 0 ? 1 : -1;
     const double reach = request.distance + resolution_;  // Walk's t is a distance, model units
-    if (moving_axes == 1 && !runs_[axes[0]].empty()) return axis_sweep(request, moving, axes[0], steps[0], reach, met);
+    if (const int a = on_runs(u); a >= 0) return axis_sweep(request, moving, a, steps[0], reach, met);
     thread_local std::vector<Box3> boxes;
     boxes_in_reach(request, reach, boxes);
     if (boxes.empty()) return {};
     return tilted_sweep(request, moving, axes, steps, moving_axes, boxes, reach, met);
+  }
+
+  /// The axis a sweep along `u` steps along on that axis's runs (u lies along it, and it has runs),
+  /// else −1: the sweep probes voxel by voxel.
+  int on_runs(const Eigen::Vector3d& u) const {
+    int along = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (std::abs(u[a]) <= 1e-12) continue;
+      if (along >= 0) return -1;
+      along = a;
+    }
+    return along >= 0 && !runs_[along].empty() ? along : -1;
   }
 
   /// Boxes past which a ray of the sweep meets no obstacle voxel: the obstacles' boxes (grown by a
