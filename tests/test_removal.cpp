@@ -487,12 +487,8 @@ TEST_CASE("the confirmed engine sweeps box meshes exactly at once off the axes, 
   const LiaisonGraph graph = find_contacts(a);
   const EngineSetup setup = make_engine(a, EngineKind::voxel, {}, true);
   auto request = [&](std::size_t moving, const Eigen::Vector3d& u, double distance) {
-    SweepRequest q;
-    q.moving = {moving};
-    q.obstacle.assign(a.parts.size(), 1);
-    q.obstacle[moving] = 0;
+    SweepRequest q = part_alone_along(a, moving, u.normalized());
     q.touching = q.obstacle;
-    q.direction = u.normalized();
     q.distance = distance;
     q.tolerance = graph.distance_tolerance;
     return q;
