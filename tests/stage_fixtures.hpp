@@ -69,6 +69,7 @@ inline std::shared_ptr<const Dig> dig_of(std::size_t n,
 /// How grow() runs: the options of GrowthRequest that a test sets.
 struct GrowthFlags {
   bool lookahead = false;
+  detail::LockMemo* locks = nullptr;
 };
 
 /// The sets grow_sets finds in the node of all of `a`'s parts.
@@ -86,6 +87,7 @@ inline std::vector<std::vector<std::size_t>> grow(const Assembly& a, const Liais
   r.nuclei = std::move(nuclei);
   r.dig = &node_dig;
   r.lookahead = flags.lookahead;
+  r.locks = flags.locks;
   return detail::grow_sets(r);
 }
 

@@ -110,6 +110,50 @@ TEST_CASE("growth: a part that frees a locked set joins even if τ rises; one th
   }
 }
 
+TEST_CASE("growth: the lock tests remembered give the same sets, the same normals asked again answered from memory") {
+  const Assembly a = boxes({20, 5, 5, 5});
+  LiaisonGraph g = graph_of(4);
+  touch(g, 0, 1, {Z, -Z, X, -X, Y});  // p1 locked until p2 joins (as above)
+  touch(g, 2, 1, {-Y});
+  touch(g, 0, 3, {Z, -Z, X, -X, Y});  // p3 the same, held alike by p2 on its sixth side
+  touch(g, 2, 3, {-Y});
+  finish(g);
+  const auto dig = dig_of(4, {{2, 3, 0.9}});
+  detail::LockMemo locks;
+  for (const std::vector<std::size_t>& nuclei : {std::vector<std::size_t>{1}, {3}, {1, 3}, {3, 1}}) {
+    const Sets fresh = grow(a, g, dig, 0, nuclei);
+    CHECK(grow(a, g, dig, 0, nuclei, {false, &locks}) == fresh);
+    CHECK(grow(a, g, dig, 0, nuclei, {true, &locks}) == grow(a, g, dig, 0, nuclei, {true}));
+  }
+  CHECK(locks.answered() > 0);
+  CHECK(locks.answered() < locks.asked());
+}
+
+TEST_CASE("a LockMemo answers as freedom_type does, by the normals in their order, bit for bit") {
+  const std::vector<std::vector<Eigen::Vector3d>> questions{
+      {Z, -Z, X, -X, Y, -Y},                                     // boxed in: locked
+      {Z, -Z, X, -X, Y},                                         // one way out: a ray
+      {Z, X, -X},                                                // a fan
+      {Z},                                                       // a cone
+      {Eigen::Vector3d(1, 1, 1).normalized(), -Z, -X, -Y, Y, X}  // locked, tilted
+  };
+  detail::LockMemo memo;
+  for (const auto& normals : questions) {
+    const bool fresh = freedom_type(normals) == FreedomType::locked;
+    CHECK(memo.locked(normals) == fresh);
+    CHECK(memo.locked(normals) == fresh);
+    std::vector<Eigen::Vector3d> reversed(normals.rbegin(), normals.rend());
+    CHECK(memo.locked(reversed) == (freedom_type(reversed) == FreedomType::locked));
+    CHECK(detail::locked_normals(normals, nullptr) == fresh);
+  }
+  CHECK(memo.locked(questions[0]));
+  CHECK(!memo.locked(questions[1]));
+  CHECK(memo.asked() == 3 * questions.size() + 2);
+  // the second asking of each, and the last two; a reversed order is a question of its own, except
+  // where reversing gives the same sequence (the single normal)
+  CHECK(memo.answered() == questions.size() + 2 + 1);
+}
+
 TEST_CASE("growth: with lookahead a rejected neighbour joins with its own neighbour when the pair lowers τ") {
   // p1 blocked by p2 (0.5); p2 blocked by p3 (0.9): p2 alone raises τ to 0.9, p2 with p3 lowers it to 0
   const Assembly a = boxes({20, 5, 5, 5});

@@ -231,6 +231,7 @@ class Planner : private detail::SplitSource {
         grow.dig = dig;
         grow.lookahead = o_.lookahead;
         grow.explain = explain;
+        grow.locks = &locks_;
         return detail::grow_sets(grow);
       }
       case PlanMethod::morato:
@@ -359,6 +360,7 @@ class Planner : private detail::SplitSource {
     // unless the run was given one thread (--threads 1 keeps to one core)
     if (stage == detail::OptionStage::even && omp_get_max_threads() > 1) poses_.prefetch(n.parts, tol_);
     detail::OptionInputs in;
+    in.locks = &locks_;
     std::optional<NodeDig> dig;
     if (stage == detail::OptionStage::methods) {
       PaperLayer paper = paper_layer(n, nullptr);
@@ -554,8 +556,9 @@ class Planner : private detail::SplitSource {
   const GeometryEngine& engine_;
   const PlanOptions o_;  ///< effective_options
   double tol_;
-  FreedomMemo freedoms_;        ///< cones remembered for the DIGs and the checks
-  mutable PoseMemo poses_{a_};  ///< resting poses remembered for the layers, checks and children (a cache: mutable)
+  FreedomMemo freedoms_;            ///< cones remembered for the DIGs and the checks
+  mutable PoseMemo poses_{a_};      ///< resting poses remembered for the layers, checks and children (a cache: mutable)
+  mutable detail::LockMemo locks_;  ///< the growth loop's lock tests (a cache: mutable)
   const std::vector<int> mesh_ids_ = mesh_ids(a_);  ///< twin_key's
   detail::RemovalCache cache_;                      ///< verdicts remembered across nodes
   /// the makespan search's checks with GeometryEngine::proposing(), when the engine has one

@@ -4,7 +4,6 @@
 #include <queue>
 #include <sstream>
 
-#include "blockplan/freedom.hpp"
 #include "blockplan/text.hpp"
 
 namespace blockplan::detail {
@@ -14,10 +13,11 @@ constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
 /// Whether S's contacts with the rest of the node (flags `in_w`; S itself is skipped) leave it no
 /// direction.
-bool locked(const LiaisonGraph& graph, const std::vector<std::size_t>& S, const std::vector<char>& in_w) {
+bool locked(const LiaisonGraph& graph, const std::vector<std::size_t>& S, const std::vector<char>& in_w,
+            LockMemo* memo) {
   const std::vector<Eigen::Vector3d> normals = constraint_normals(graph, S, in_w);
   if (normals.empty()) return false;
-  return freedom_type(normals) == FreedomType::locked;
+  return locked_normals(normals, memo);
 }
 
 /// The growth of the sets of one node (grow_sets): what is assigned to a set and what has been
@@ -77,7 +77,7 @@ class Growth {
     assigned_[nucleus] = evaluated_[nucleus] = 1;
     Queue queue;
     enqueue_neighbours(nucleus, nucleus, queue);
-    bool is_locked = locked(graph_, S, in_w_);
+    bool is_locked = locked(graph_, S, in_w_, r_.locks);
     double tau = dig_.tau(S);
     while (!queue.empty()) {
       const std::size_t p = queue.top().second;
@@ -86,7 +86,7 @@ class Growth {
       evaluated_[p] = 1;
       std::vector<std::size_t> grown = S;
       grown.push_back(p);
-      const bool grown_locked = locked(graph_, grown, in_w_);
+      const bool grown_locked = locked(graph_, grown, in_w_, r_.locks);
       double grown_tau = dig_.tau(grown);
       bool accept = decide(S, p, tau, grown_tau, is_locked, grown_locked);
       std::size_t partner = kNone;
@@ -145,7 +145,7 @@ class Growth {
       std::vector<std::size_t> pair = grown;
       pair.push_back(q);
       const double pair_tau = dig_.tau(pair);
-      if (pair_tau <= best_tau && !locked(graph_, pair, in_w_) && (partner == kNone || pair_tau < best_tau))
+      if (pair_tau <= best_tau && !locked(graph_, pair, in_w_, r_.locks) && (partner == kNone || pair_tau < best_tau))
         best_tau = pair_tau, partner = q;
     }
     return partner;

@@ -9,6 +9,7 @@
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/contact.hpp"
+#include "lock_memo.hpp"
 #include "node_dig.hpp"
 
 namespace blockplan::detail {
@@ -23,6 +24,7 @@ struct GrowthRequest {
   /// PlanOptions::lookahead: a rejected neighbour may join with one of its own neighbours.
   bool lookahead = false;
   std::function<void(const std::string&)> explain;  ///< each decision as a line; null: silent
+  LockMemo* locks = nullptr;                        ///< the run's lock tests (null: each computed)
 };
 
 /// One set per nucleus not taken by an earlier one, sorted, in nucleus order. A neighbour joins

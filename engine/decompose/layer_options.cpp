@@ -126,6 +126,7 @@ std::vector<LayerOption> layer_options(LayerContext& ctx, const NodeState& node,
       grow.nuclei = in.nuclei;
       grow.dig = in.dig;
       grow.lookahead = !ctx.options.lookahead;
+      grow.locks = in.locks;
       options.add(grow.lookahead ? "lookahead" : "no-lookahead",
                   candidate_layer(ctx, node, grow_sets(grow), empty_layer(node)));
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "layer.hpp"
+#include "lock_memo.hpp"
 #include "node_dig.hpp"
 
 namespace blockplan::detail {
@@ -23,6 +24,7 @@ struct OptionInputs {
   const NodeDig* dig = nullptr;     ///< the node's DIG (τ, growth)
   std::vector<std::size_t> nuclei;  ///< find_nuclei of the node
   Layer paper;                      ///< OptionStage::methods: the default planner's layer (possibly empty)
+  LockMemo* locks = nullptr;        ///< the run's lock tests, for growth (null: each computed)
 };
 
 /// The sets a layer takes out, each sorted, in order: two layers with the same are the same split.
