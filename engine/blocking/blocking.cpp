@@ -12,12 +12,7 @@
 
 namespace blockplan {
 
-double Dig::w(std::size_t i, std::size_t j) const {
-  const std::vector<DigEntry>& row = rows[i];
-  const auto it =
-      std::lower_bound(row.begin(), row.end(), j, [](const DigEntry& e, std::size_t k) { return e.part < k; });
-  return it != row.end() && it->part == j ? it->w : 0.0;
-}
+double Dig::w(std::size_t i, std::size_t j) const { return detail::w_in_row(rows[i], j); }
 
 std::size_t Dig::entries() const {
   std::size_t total = 0;
@@ -39,28 +34,14 @@ double Dig::tau(std::size_t i) const {
   return total;
 }
 
-namespace {
-
-/// Σ_{i∈S} Σ_{j∉S, counted(j)} w_ij, summed in the order of S and of each row.
-template <class Counted>
-double tau_of(const std::vector<std::vector<DigEntry>>& rows, const std::vector<std::size_t>& set, Counted counted) {
-  std::vector<std::size_t> sorted = set;
-  std::sort(sorted.begin(), sorted.end());
-  double total = 0;
-  for (std::size_t i : set)
-    for (const DigEntry& e : rows[i])
-      if (counted(e.part) && !std::binary_search(sorted.begin(), sorted.end(), e.part)) total += e.w;
-  return total;
-}
-
-}  // namespace
-
 double Dig::tau(const std::vector<std::size_t>& set) const {
-  return tau_of(rows, set, [](std::size_t) { return true; });
+  return detail::tau_sum([this](std::size_t i) -> const std::vector<DigEntry>& { return rows[i]; }, set,
+                         [](std::size_t) { return true; });
 }
 
 double Dig::tau(const std::vector<std::size_t>& set, const std::vector<char>& counted) const {
-  return tau_of(rows, set, [&counted](std::size_t j) { return counted[j] != 0; });
+  return detail::tau_sum([this](std::size_t i) -> const std::vector<DigEntry>& { return rows[i]; }, set,
+                         [&counted](std::size_t j) { return counted[j] != 0; });
 }
 
 std::vector<DigEntry> blocking_row(const Assembly& assembly, std::size_t i, const Freedom& cone,

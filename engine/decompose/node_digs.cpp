@@ -31,7 +31,8 @@ DigOptions NodeDigs::options_for(const NodeState& node) const {
   return d;
 }
 
-void NodeDigs::record(const NodeState& node, const Dig& dig, bool own_columns_only) {
+void NodeDigs::record(const NodeState& node, const std::function<const NodeDig::Row&(std::size_t)>& row_of,
+                      bool own_columns_only) {
   const DigRecords keep = o_.record_digs != DigRecords::automatic ? o_.record_digs
                           : a_.parts.size() <= kDigRecordsUpTo    ? DigRecords::all
                                                                   : DigRecords::none;
@@ -40,7 +41,7 @@ void NodeDigs::record(const NodeState& node, const Dig& dig, bool own_columns_on
   r.node = node.id;
   r.base = node.base;
   for (std::size_t i : node.parts)
-    for (const DigEntry& e : dig.rows[i])
+    for (const DigEntry& e : row_of(i))
       if (!own_columns_only || std::binary_search(node.parts.begin(), node.parts.end(), e.part))
         r.entries.emplace_back(i, e.part, e.w);
   // the searches compute DIGs for nodes the plan may not keep: recorded once the node is in it
@@ -64,24 +65,22 @@ NodeDig NodeDigs::of(const NodeState& node, bool searched) {
     auto cone_key = [&](std::size_t i) {
       return std::binary_search(at_base.begin(), at_base.end(), i) ? node.base : kNoBase;
     };
-    auto dig = std::make_shared<Dig>();
-    dig->rows.resize(a_.parts.size());
+    std::vector<const NodeDig::Row*> rows(a_.parts.size(), nullptr);
     std::vector<std::size_t> missing;
     for (std::size_t i : node.parts)
-      if (auto it = rows_.find({i, cone_key(i)}); it != rows_.end()) dig->rows[i] = it->second;
+      if (auto it = rows_.find({i, cone_key(i)}); it != rows_.end()) rows[i] = &it->second;
       else missing.push_back(i);
     if (!missing.empty()) {
       DigOptions d = options_for(node);
       d.rows = missing;  // columns: every part
       Dig computed = compute_dig(a_, graph_, engine_, d);
-      for (std::size_t i : missing) {
-        dig->rows[i] = computed.rows[i];
-        rows_.emplace(std::make_pair(i, cone_key(i)), std::move(computed.rows[i]));
-      }
+      for (std::size_t i : missing)
+        rows[i] = &rows_.emplace(std::make_pair(i, cone_key(i)), std::move(computed.rows[i])).first->second;
       ++computed_;
-      record(node, *dig, /*own_columns_only=*/true);
+      record(
+          node, [&rows](std::size_t i) -> const NodeDig::Row& { return *rows[i]; }, /*own_columns_only=*/true);
     }
-    return NodeDig(std::move(dig), node.parts, a_.parts.size());
+    return NodeDig(std::move(rows), node.parts);
   }
   std::vector<Source>& known = by_base_[node.base];
   const Source* source = nullptr;
@@ -96,7 +95,9 @@ NodeDig NodeDigs::of(const NodeState& node, bool searched) {
     DigOptions d = options_for(node);
     d.parts = node.parts;
     auto computed = std::make_shared<Dig>(compute_dig(a_, graph_, engine_, d));
-    record(node, *computed, /*own_columns_only=*/false);
+    record(
+        node, [&computed](std::size_t i) -> const NodeDig::Row& { return computed->rows[i]; },
+        /*own_columns_only=*/false);
     known.push_back({node.parts, std::move(computed)});
     source = &known.back();
     ++computed_;

@@ -44,7 +44,9 @@ class NodeDigs {
     std::shared_ptr<const Dig> dig;
   };
   DigOptions options_for(const NodeState& node) const;
-  void record(const NodeState& node, const Dig& dig, bool own_columns_only);
+  /// `row_of(i)`: the row of node part i.
+  void record(const NodeState& node, const std::function<const NodeDig::Row&(std::size_t)>& row_of,
+              bool own_columns_only);
 
   const Assembly& a_;
   const LiaisonGraph& graph_;

@@ -7,6 +7,7 @@
 // centroid + k·step·u, inside part j when it lies on one of the ray's segments in j.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -61,6 +62,27 @@ struct DigEntry {
   double w = 0;
   bool operator==(const DigEntry& other) const { return part == other.part && w == other.w; }
 };
+
+namespace detail {
+/// Σ_{i∈S} Σ_{j∉S, counted(j)} w_ij, `row_of(i)` giving part i's row, summed in the order of S and
+/// of each row: the one sum every τ is, wherever its rows are kept.
+template <class RowOf, class Counted>
+double tau_sum(RowOf row_of, const std::vector<std::size_t>& set, Counted counted) {
+  std::vector<std::size_t> sorted = set;
+  std::sort(sorted.begin(), sorted.end());
+  double total = 0;
+  for (std::size_t i : set)
+    for (const DigEntry& e : row_of(i))
+      if (counted(e.part) && !std::binary_search(sorted.begin(), sorted.end(), e.part)) total += e.w;
+  return total;
+}
+/// The w of column `j` in `row` (sorted by part), 0 where it has none.
+inline double w_in_row(const std::vector<DigEntry>& row, std::size_t j) {
+  const auto it =
+      std::lower_bound(row.begin(), row.end(), j, [](const DigEntry& e, std::size_t k) { return e.part < k; });
+  return it != row.end() && it->part == j ? it->w : 0.0;
+}
+}  // namespace detail
 
 /// W = [w_ij] (rows: the blocked part i, columns: the blocking part j), not symmetric. Kept as
 /// sparse rows: a part is blocked by its neighbourhood, not by the whole assembly, so memory follows
