@@ -36,8 +36,8 @@ Attempt attempt(LayerContext& ctx, const NodeState& node, const Layer& layer, co
   q.hold_lone_part = hold_lone_part;
   const Removal r = ctx.cache.check(q);
   Attempt out;
-  const double tau = ctx.tau(S);
   if (ctx.explain) {
+    const double tau = ctx.tau(S);
     RemovalRequest request;
     request.moving = S;
     request.reference = q.reference;
@@ -54,7 +54,7 @@ Attempt attempt(LayerContext& ctx, const NodeState& node, const Layer& layer, co
   removal.moving = S;
   removal.reference_size = q.reference.size();
   removal.held_part = r.held ? static_cast<int>(q.reference.front()) : -1;
-  removal.tau = tau;
+  removal.tau = ctx.tau(S);  // (only where S leaves: τ of a large set reads all its rows)
   removal.removal = r;
   removal.gravity_before = turned_from.value_or(pose);
   removal.turned = turned_from.has_value();
