@@ -77,8 +77,8 @@ struct SearchCounts {
 
 class MakespanSearch {
  public:
-  /// `parts`: the assembly's, for the search's budget (after 8 × parts expansions each node takes
-  /// its best-estimate option alone, so that no product makes the search exponential).
+  /// `parts`: the assembly's, for the search's budget (past budget() expansions each node takes its
+  /// first stage's best-estimate option alone, so that no product makes the search exponential).
   MakespanSearch(SplitSource& source, const MakespanOptions& options, std::size_t parts,
                  std::function<void(const std::string&)> explain,
                  std::function<std::string(const std::vector<std::size_t>&)> names);
@@ -124,11 +124,12 @@ class MakespanSearch {
   std::set<Key> untwinned_;                         ///< forgotten: solved on their own since
   SearchCounts counts_;
   std::size_t parts_;  ///< the root's
-  /// expansions past which each node expands one layer (and only its first stage's): 2 per part,
-  /// and 200 more, so that a product of up to 33 parts keeps the 8 per part it needs (pump-threaded:
-  /// 15 steps on 2 robots at 2 per part, 14 at 8) while a wall of 3,000 bricks spends a quarter of
-  /// the expansions for the same makespans (its methods' layers at every node were 60% of it)
-  std::size_t budget() const { return 2 * parts_ + 200; }
+  /// expansions past which each node expands one layer (and only its first stage's): half a part
+  /// each and 300 more. The 300 keep a product of up to 40 parts at the 8 per part it needs
+  /// (pump-threaded, 27 parts: 15 steps on 2 robots at 200 expansions, 14 at 213); on large
+  /// assemblies the first expansions find the splits the large nodes keep, and more bought no step
+  /// on frames, grids, walls or tilings while costing a third of a 1,000-brick wall's plan
+  std::size_t budget() const { return parts_ / 2 + 300; }
   Layer leaf_;
 };
 
