@@ -1,9 +1,11 @@
 #include "growth.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <queue>
 #include <sstream>
 
+#include "blockplan/freedom.hpp"
 #include "blockplan/text.hpp"
 
 namespace blockplan::detail {
@@ -159,6 +161,38 @@ class Growth {
 };
 
 }  // namespace
+
+bool LockMemo::locked(const std::vector<Eigen::Vector3d>& normals) {
+  std::vector<std::uint64_t> key(3 * normals.size());
+  for (std::size_t k = 0; k < normals.size(); ++k) std::memcpy(&key[3 * k], normals[k].data(), 3 * sizeof(double));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++asked_;
+    if (const auto it = answers_.find(key); it != answers_.end()) {
+      ++answered_;
+      return it->second;
+    }
+  }
+  const bool answer = freedom_type(normals) == FreedomType::locked;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (answers_.size() >= kMaxAnswers) answers_.clear();
+  answers_.emplace(std::move(key), answer);
+  return answer;
+}
+
+std::size_t LockMemo::asked() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return asked_;
+}
+
+std::size_t LockMemo::answered() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return answered_;
+}
+
+bool locked_normals(const std::vector<Eigen::Vector3d>& normals, LockMemo* memo) {
+  return memo ? memo->locked(normals) : freedom_type(normals) == FreedomType::locked;
+}
 
 std::vector<std::vector<std::size_t>> grow_sets(const GrowthRequest& r) { return Growth(r).run(); }
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "growth.hpp"
 #include "layer.hpp"
-#include "lock_memo.hpp"
 #include "node_dig.hpp"
 
 namespace blockplan::detail {
