@@ -306,6 +306,26 @@ TEST_CASE(
   CHECK(written["schedule"][2]["makespan"] == makespan_lower_bound(a.parts.size(), 3));
 }
 
+TEST_CASE("copies a generator wrote part by part in place (a brick wall) are solved once and moved") {
+  // each brick is a mesh of its own in the world frame, as `generate` writes it: the search knows
+  // the copies by their meshes, not by a shared file, and takes their subtrees from one another
+  GenerateRequest request;
+  request.kind = GeneratedKind::bricks;
+  request.parts = 100;
+  const Assembly a = assembly_of(generate(request));
+  PlanOptions options = makespan_options(3);
+  std::size_t copies = 0;
+  options.explain = [&copies](const std::string& line) {
+    if (line.rfind("makespan ", 0) == 0 && line.find(": a copy of ") != std::string::npos) ++copies;
+  };
+  const LiaisonGraph graph = find_contacts(a);
+  const auto exact = make_exact_engine(a);
+  const Plan plan = plan_blocking_reduction(a, graph, *exact, options);
+  test::expect_plan_verifies(a, graph, *exact, plan, test::scratch("makespan_wall_copies") / "plan.json");
+  CHECK(copies > 0);
+  CHECK(makespan_of(plan, 3) == makespan_lower_bound(a.parts.size(), 3));
+}
+
 namespace {
 
 /// A voxel engine that finds every sweep free (rays as the exact engine traces them): what the

@@ -26,6 +26,7 @@
 #include "node_digs.hpp"
 #include "removal_cache.hpp"
 #include "stuck_cores.hpp"
+#include "translated_shapes.hpp"
 
 namespace blockplan {
 namespace {
@@ -426,34 +427,20 @@ class Planner : private detail::SplitSource {
     return connected_pieces(graph_, parts).size();
   }
 
-  /// The pose, then per part its mesh, rotation and offset from the first part, rounded (to a
-  /// millionth of a model unit, a billionth of a rotation's and the pose's components): copies a
-  /// tiling wrote from the same files differ in their translations' last bits.
+  /// The pose, then per part its shape and its offset from the first part, rounded (to a millionth
+  /// of a model unit, a billionth of the pose's components): copies a tiling wrote from the same
+  /// files differ in their translations' last bits.
   std::vector<std::int64_t> twin_key(const NodeState& n) const override {
     std::vector<std::int64_t> key;
     auto add = [&key](double x, double scale) { key.push_back(std::llround(x * scale)); };
     for (int k = 0; k < 3; ++k) add(n.gravity[k], 1e9);
-    const Eigen::Vector3d& anchor = a_.parts[n.parts.front()].pose.translation;
+    const Eigen::Vector3d& anchor = shapes_.anchor[n.parts.front()];
     for (std::size_t p : n.parts) {
-      if (mesh_ids_[p] < 0) return {};
-      const Pose& pose = a_.parts[p].pose;
-      key.push_back(mesh_ids_[p]);
-      for (double q : {pose.rotation.x(), pose.rotation.y(), pose.rotation.z(), pose.rotation.w()}) add(q, 1e9);
-      for (int k = 0; k < 3; ++k) add(pose.translation[k] - anchor[k], 1e6);
+      if (shapes_.shape[p] < 0) return {};
+      key.push_back(shapes_.shape[p]);
+      for (int k = 0; k < 3; ++k) add(shapes_.anchor[p][k] - anchor[k], 1e6);
     }
     return key;
-  }
-
-  /// Per part the number of its mesh file among the assembly's, or −1 for a part without one (built
-  /// in memory, joined): twin_key's identity of a part's shape.
-  static std::vector<int> mesh_ids(const Assembly& a) {
-    std::map<std::string, int> ids;
-    std::vector<int> out;
-    for (const Part& part : a.parts) {
-      if (part.mesh_file.empty() || !part.members.empty()) out.push_back(-1);
-      else out.push_back(ids.emplace(part.mesh_file.string(), static_cast<int>(ids.size())).first->second);
-    }
-    return out;
   }
 
   /// The stuck cores of `n`, a node no stage splits: each tested with the stages themselves, alone
@@ -559,8 +546,10 @@ class Planner : private detail::SplitSource {
   FreedomMemo freedoms_;            ///< cones remembered for the DIGs and the checks
   mutable PoseMemo poses_{a_};      ///< resting poses remembered for the layers, checks and children (a cache: mutable)
   mutable detail::LockMemo locks_;  ///< the growth loop's lock tests (a cache: mutable)
-  const std::vector<int> mesh_ids_ = mesh_ids(a_);  ///< twin_key's
-  detail::RemovalCache cache_;                      ///< verdicts remembered across nodes
+  /// twin_key's identity of the parts (the makespan search's alone)
+  const detail::TranslatedShapes shapes_ =
+      o_.objective == PlanObjective::makespan ? detail::translated_shapes(a_) : detail::TranslatedShapes{};
+  detail::RemovalCache cache_;  ///< verdicts remembered across nodes
   /// the makespan search's checks with GeometryEngine::proposing(), when the engine has one
   std::optional<detail::RemovalCache> proposals_;
   bool confirming_ = false;                       ///< the search checks with cache_ too (searched_layer, note_stuck)

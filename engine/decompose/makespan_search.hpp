@@ -43,10 +43,10 @@ class SplitSource {
   /// How many connected pieces `parts` form in the liaison graph.
   virtual std::size_t pieces(const std::vector<std::size_t>& parts) const = 0;
   /// The same words for nodes that are copies of one another moved by a translation (each part, in
-  /// index order, the same mesh turned alike at the same offset from the first part, the node in
-  /// the same pose), so that part k of one stands where part k of the other does; empty where a
-  /// part has no such identity (built in memory, joined). Copies side by side (generate tiled)
-  /// and a product's repeated units are solved once.
+  /// index order, of the same shape at the same offset from the first part, translated_shapes.hpp;
+  /// the node in the same pose), so that part k of one stands where part k of the other does;
+  /// empty where a part has no shape (an empty mesh). Copies side by side (generate tiled), the
+  /// bricks of a wall and a product's repeated units are solved once.
   virtual std::vector<std::int64_t> twin_key(const NodeState& node) const = 0;
   bool connected(const std::vector<std::size_t>& parts) const { return pieces(parts) == 1; }
 };
