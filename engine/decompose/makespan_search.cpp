@@ -223,8 +223,9 @@ class MakespanSearch::NodeSearch {
 const MakespanSearch::Solved& MakespanSearch::solve(const NodeState& node) {
   const Key key = key_of(node);
   if (auto it = solved_.find(key); it != solved_.end()) return it->second;
-  std::vector<std::int64_t> twin;
-  if (node.parts.size() <= kTwinsUpTo) twin = source_.twin_key(node);
+  // every node, however large: a wall's halves are copies of one another too, and a key (four words
+  // a part) costs less memory than the subtree solved again
+  std::vector<std::int64_t> twin = source_.twin_key(node);
   if (!twin.empty() && !untwinned_.count(key))
     if (const auto it = twins_.find(twin); it != twins_.end() && solved_.count(it->second)) {
       ++counts_.adopted;

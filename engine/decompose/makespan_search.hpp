@@ -64,9 +64,6 @@ constexpr int kSplitsValidated = 16;
 /// are cheap, and a narrower search misses the optimum on small fixtures (six cubes on a plate).
 constexpr std::size_t kWideUpTo = 16;
 constexpr int kSmallNodeWidth = 4;
-/// Nodes of up to this many parts are matched with their twins (SplitSource::twin_key): the units
-/// a tiling repeats, not the groups of them, whose keys would cost memory on grids of thousands.
-constexpr std::size_t kTwinsUpTo = 64;
 
 struct SearchCounts {
   std::size_t nodes = 0;     ///< nodes solved
