@@ -78,7 +78,7 @@ class MakespanSearch::NodeSearch {
         node_(node),
         bound_(std::max(makespan_lower_bound(node.parts.size(), search.options_.robots),
                         search.critical_path_bound(node.parts))),
-        frugal_(search.counts_.expanded >= search.budget()),
+        frugal_(search.counts_.expanded >= kExpansionBudget),
         width_(frugal_                          ? 1
                : node.parts.size() <= kWideUpTo ? std::max(search.options_.width, kSmallNodeWidth)
                                                 : search.options_.width) {}

@@ -55,6 +55,13 @@ class SplitSource {
 using NodeKey = std::pair<std::vector<std::size_t>, std::array<double, 3>>;
 NodeKey key_of(const NodeState& node);
 
+/// Expansions past which each node expands one layer (and only its first stage's), whatever the
+/// assembly's size, so that no product makes the search exponential: 300 keep a product of up to 37
+/// parts at the 8 per part it needs (pump-threaded, 27 parts: 15 steps on 2 robots at 200
+/// expansions, 14 at 213); on large assemblies the first expansions find the splits the large nodes
+/// keep, and more bought no step on any frame, grid, wall, tower or tiling measured, up to 10,000
+/// parts.
+constexpr std::size_t kExpansionBudget = 300;
 /// Nodes of up to this many parts, still short of their bound after the generators' options, try
 /// two-way splits (every connected subset, the base's too, leaving in any stable pose: what the
 /// exhaustive search tries), the most promising first, at most kSplitsValidated of them validated.
@@ -74,8 +81,7 @@ struct SearchCounts {
 
 class MakespanSearch {
  public:
-  /// `parts`: the assembly's, for the search's budget (past budget() expansions each node takes its
-  /// first stage's best-estimate option alone, so that no product makes the search exponential).
+  /// `parts`: the assembly's part count (the root is the node of all of them).
   MakespanSearch(SplitSource& source, const MakespanOptions& options, std::size_t parts,
                  std::function<void(const std::string&)> explain,
                  std::function<std::string(const std::vector<std::size_t>&)> names);
@@ -121,12 +127,6 @@ class MakespanSearch {
   std::set<Key> untwinned_;                         ///< forgotten: solved on their own since
   SearchCounts counts_;
   std::size_t parts_;  ///< the root's
-  /// expansions past which each node expands one layer (and only its first stage's): half a part
-  /// each and 300 more. The 300 keep a product of up to 40 parts at the 8 per part it needs
-  /// (pump-threaded, 27 parts: 15 steps on 2 robots at 200 expansions, 14 at 213); on large
-  /// assemblies the first expansions find the splits the large nodes keep, and more bought no step
-  /// on frames, grids, walls or tilings while costing a third of a 1,000-brick wall's plan
-  std::size_t budget() const { return parts_ / 2 + 300; }
   Layer leaf_;
 };
 
