@@ -16,7 +16,8 @@ occt_modelling_dep = declare_dependency(dependencies : [occt_dep, cpp.find_libra
 # The planner's stages are tested at their own headers, inside the engine: the decomposer's, the
 # exact sweep's facets, the voxel stage's scene data (its octrees, keys and label grid, hence
 # OctoMap), the engine's tinygltf, which the glTF test reads files back with, and the module loader.
-private_headers = [decompose_internals, gltf_internals, geometry_internals, voxel_internals, module_internals]
+private_headers = [decompose_internals, gltf_internals, geometry_internals, voxel_internals, module_internals,
+                   contact_internals]
 # The tests that exercise memory (the parsers, the voxeliser, the sweeps and the planner's core):
 # suite 'memory', which scripts/sanitize runs under ASan + UBSan; the native pass runs every suite.
 memory_stages = ['mesh', 'assembly', 'step', 'bad', 'interference', 'voxel', 'contact', 'removal', 'check',

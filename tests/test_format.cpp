@@ -193,7 +193,7 @@ TEST_CASE("an engine stage includes another stage's private headers only where d
                                                              {"contact", {"assembly", "mesh", "embree"}},
                                                              {"geometry", {"voxel", "embree", "mesh"}},
                                                              {"check", {"mesh"}},
-                                                             {"decompose", {"assembly"}},
+                                                             {"decompose", {"assembly", "contact"}},
                                                              {"mesh", {"module"}},
                                                              {"render", {"module"}}};
   const fs::path root = BLOCKPLAN_SOURCE_ROOT;

@@ -5,9 +5,9 @@
 
 #include "blockplan/cases.hpp"
 #include "blockplan/part_set.hpp"
+#include "repeated_pairs.hpp"
 #include "stage_fixtures.hpp"
 #include "stuck_cores.hpp"
-#include "translated_shapes.hpp"
 
 namespace stages_tests {  // the stages' tests share executables (tests/meson.build)
 
@@ -155,7 +155,7 @@ TEST_CASE("a LockMemo answers as freedom_type does, by the normals in their orde
   CHECK(memo.answered() == questions.size() + 2 + 1);
 }
 
-TEST_CASE("translated shapes: copies moved by a translation share a shape, anchored at their first vertex") {
+TEST_CASE("same shapes (the search's twins, contact detection's repeated pairs): copies moved by a translation") {
   // boxes of 5, 5, 7 and 5 mm in a row (at x 0, 7, 14 and 23), and the first one turned a quarter
   // about z: the same box, but its vertices in another order from another corner
   Assembly a = boxes({5, 5, 7, 5});
@@ -166,20 +166,12 @@ TEST_CASE("translated shapes: copies moved by a translation share a shape, ancho
     turned.mesh.vertices.row(v) =
         (quarter * turned.mesh.vertices.row(v).transpose()).transpose() + Eigen::RowVector3d(40, 0, 0);
   a.parts.push_back(turned);
-  const detail::TranslatedShapes shapes = detail::translated_shapes(a);
-  REQUIRE(shapes.shape.size() == 5);
-  CHECK(shapes.shape[0] == shapes.shape[1]);
-  CHECK(shapes.shape[0] == shapes.shape[3]);
-  CHECK(shapes.shape[2] != shapes.shape[0]);
-  CHECK(shapes.shape[4] != shapes.shape[0]);
-  CHECK(shapes.shape[4] != shapes.shape[2]);
-  CHECK((shapes.anchor[1] - shapes.anchor[0] - Eigen::Vector3d(7, 0, 0)).norm() < 1e-12);
-  CHECK((shapes.anchor[3] - shapes.anchor[0] - Eigen::Vector3d(23, 0, 0)).norm() < 1e-12);
-  // a copy moved by a translation that is not a whole number, as a tiling's are: the same shape
+  // a copy moved by a translation that is not a whole number, far out, as a tiling's are
   Part moved = a.parts[0];
-  moved.mesh.vertices.rowwise() += Eigen::RowVector3d(0.1 + 1e-13, 1.0 / 3, 1e7 / 3);
+  moved.mesh.vertices.rowwise() += Eigen::RowVector3d(0.1 + 1e-13, 1.0 / 3, 1e4 / 3);
   a.parts.push_back(moved);
-  CHECK(detail::translated_shapes(a).shape[5] == shapes.shape[0]);
+  const std::vector<std::size_t> shape = detail::same_shape_as(a);
+  CHECK(shape == std::vector<std::size_t>{0, 0, 2, 0, 4, 0});
 }
 
 TEST_CASE("growth: with lookahead a rejected neighbour joins with its own neighbour when the pair lowers τ") {

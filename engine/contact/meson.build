@@ -8,3 +8,5 @@ contact_lib = static_library('blockplan_contact',
   include_directories : inc,
   dependencies : [eigen_dep, cgal_dep, embree_internals, openmp_dep, assembly_internals, mesh_internals],
   pic : true)
+# what other stages may include of this one: repeated_pairs.hpp (decompose: the search's twins)
+contact_internals = declare_dependency(include_directories : include_directories('.'))

@@ -25,8 +25,8 @@
 #include "node_dig.hpp"
 #include "node_digs.hpp"
 #include "removal_cache.hpp"
+#include "repeated_pairs.hpp"
 #include "stuck_cores.hpp"
-#include "translated_shapes.hpp"
 
 namespace blockplan {
 namespace {
@@ -427,18 +427,20 @@ class Planner : private detail::SplitSource {
     return connected_pieces(graph_, parts).size();
   }
 
-  /// The pose, then per part its shape and its offset from the first part, rounded (to a millionth
-  /// of a model unit, a billionth of the pose's components): copies a tiling wrote from the same
-  /// files differ in their translations' last bits.
+  /// The pose, then per part its shape (shapes_) and its mesh's first vertex's offset from the first
+  /// part's, rounded (to a millionth of a model unit, a billionth of the pose's components): copies
+  /// a tiling wrote from the same files differ in their translations' last bits.
   std::vector<std::int64_t> twin_key(const NodeState& n) const override {
     std::vector<std::int64_t> key;
     auto add = [&key](double x, double scale) { key.push_back(std::llround(x * scale)); };
     for (int k = 0; k < 3; ++k) add(n.gravity[k], 1e9);
-    const Eigen::Vector3d& anchor = shapes_.anchor[n.parts.front()];
+    const TriMesh& first = a_.parts[n.parts.front()].mesh;
+    if (first.vertex_count() == 0) return {};
     for (std::size_t p : n.parts) {
-      if (shapes_.shape[p] < 0) return {};
-      key.push_back(shapes_.shape[p]);
-      for (int k = 0; k < 3; ++k) add(shapes_.anchor[p][k] - anchor[k], 1e6);
+      const TriMesh& mesh = a_.parts[p].mesh;
+      if (mesh.vertex_count() == 0) return {};
+      key.push_back(static_cast<std::int64_t>(shapes_[p]));
+      for (int k = 0; k < 3; ++k) add(mesh.vertices(0, k) - first.vertices(0, k), 1e6);
     }
     return key;
   }
@@ -546,9 +548,10 @@ class Planner : private detail::SplitSource {
   FreedomMemo freedoms_;            ///< cones remembered for the DIGs and the checks
   mutable PoseMemo poses_{a_};      ///< resting poses remembered for the layers, checks and children (a cache: mutable)
   mutable detail::LockMemo locks_;  ///< the growth loop's lock tests (a cache: mutable)
-  /// twin_key's identity of the parts (the makespan search's alone)
-  const detail::TranslatedShapes shapes_ =
-      o_.objective == PlanObjective::makespan ? detail::translated_shapes(a_) : detail::TranslatedShapes{};
+  /// twin_key's identity of the parts' shapes (the makespan search's alone): per part the first
+  /// part whose mesh is its mesh moved, as contact detection finds repeated pairs
+  const std::vector<std::size_t> shapes_ =
+      o_.objective == PlanObjective::makespan ? detail::same_shape_as(a_) : std::vector<std::size_t>{};
   detail::RemovalCache cache_;  ///< verdicts remembered across nodes
   /// the makespan search's checks with GeometryEngine::proposing(), when the engine has one
   std::optional<detail::RemovalCache> proposals_;

@@ -43,9 +43,9 @@ class SplitSource {
   /// How many connected pieces `parts` form in the liaison graph.
   virtual std::size_t pieces(const std::vector<std::size_t>& parts) const = 0;
   /// The same words for nodes that are copies of one another moved by a translation (each part, in
-  /// index order, of the same shape at the same offset from the first part, translated_shapes.hpp;
-  /// the node in the same pose), so that part k of one stands where part k of the other does;
-  /// empty where a part has no shape (an empty mesh). Copies side by side (generate tiled), the
+  /// index order, of the same shape at the same offset from the first part, shapes as
+  /// detail::same_shape_as finds them; the node in the same pose), so that part k of one stands
+  /// where part k of the other does; empty where a part has no mesh. Copies side by side (generate tiled), the
   /// bricks of a wall and a product's repeated units are solved once.
   virtual std::vector<std::int64_t> twin_key(const NodeState& node) const = 0;
   bool connected(const std::vector<std::size_t>& parts) const { return pieces(parts) == 1; }
