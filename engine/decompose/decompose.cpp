@@ -435,7 +435,6 @@ class Planner : private detail::SplitSource {
     auto add = [&key](double x, double scale) { key.push_back(std::llround(x * scale)); };
     for (int k = 0; k < 3; ++k) add(n.gravity[k], 1e9);
     const TriMesh& first = a_.parts[n.parts.front()].mesh;
-    if (first.vertex_count() == 0) return {};
     for (std::size_t p : n.parts) {
       const TriMesh& mesh = a_.parts[p].mesh;
       if (mesh.vertex_count() == 0) return {};

@@ -17,7 +17,8 @@ class NodeDig {
   /// `dig`: rows over (at least) `parts`; `n`: the assembly's part count.
   NodeDig(std::shared_ptr<const Dig> dig, const std::vector<std::size_t>& parts, std::size_t n)
       : rows_(n, nullptr), present_(n, 0), owner_(std::move(dig)) {
-    for (std::size_t p : parts) rows_[p] = &owner_->rows[p], present_[p] = 1;
+    for (std::size_t p = 0; p < owner_->rows.size(); ++p) rows_[p] = &owner_->rows[p];
+    for (std::size_t p : parts) present_[p] = 1;
   }
   /// The rows of `parts` kept elsewhere, `rows[p]` part p's (each outliving this DIG): the
   /// searches' DIGs share the rows they keep by part and base instead of copying them per node.
@@ -32,18 +33,16 @@ class NodeDig {
   }
   double tau(std::size_t i) const { return tau(std::vector<std::size_t>{i}); }
   /// How much part j blocks part i: w_ij.
-  double w(std::size_t i, std::size_t j) const {
-    return rows_[i] ? w_in_row(*rows_[i], j) : owner_ ? owner_->w(i, j) : 0.0;
-  }
+  double w(std::size_t i, std::size_t j) const { return w_in_row(row(i), j); }
 
  private:
   const Row& row(std::size_t i) const {
     static const Row kNone;
     return rows_[i] ? *rows_[i] : kNone;
   }
-  std::vector<const Row*> rows_;  ///< by part: its row, null outside the node
+  std::vector<const Row*> rows_;  ///< by part: its row, null where none is kept
   std::vector<char> present_;
-  std::shared_ptr<const Dig> owner_;  ///< the rows' owner, when they are one DIG's
+  std::shared_ptr<const Dig> owner_;  ///< the rows' owner, when they are one DIG's (kept alive)
 };
 
 }  // namespace blockplan::detail
