@@ -232,6 +232,7 @@ TEST_CASE("generate tiled: copies of a real assembly side by side, each mesh wri
   for (const Contact& c : graph.contacts) CHECK(c.a / unit.parts.size() == c.b / unit.parts.size());
   const Plan plan = plan_assembly(tiled, PlanOptions{});
   CHECK(plan.steps.size() == tiled.parts.size() - 1);
+  CHECK(plan.sweeps_of_copies > 0);  // a copy's sets swept as the first copy's (make_copies_engine)
   test::expect_plan_verifies(tiled, graph, *make_exact_engine(tiled), plan, dir / "plan.json");
 
   const auto bad_grid = test::run_cli(

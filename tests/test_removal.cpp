@@ -20,8 +20,9 @@
 #include "blockplan/stability.hpp"
 #include "blockplan/sweep_memo.hpp"
 #include "blockplan/voxel.hpp"
-#include "box_index.hpp"      // engine/geometry: where rays start at slender parts
-#include "convex_facets.hpp"  // engine/geometry: the exact sweep's facets
+#include "box_index.hpp"       // engine/geometry: where rays start at slender parts
+#include "convex_facets.hpp"   // engine/geometry: the exact sweep's facets
+#include "repeated_pairs.hpp"  // engine/contact: which parts are copies
 #include "support.hpp"
 #include "voxel_scene_data.hpp"
 
@@ -628,6 +629,114 @@ TEST_CASE("the obstacles a sweep meets, asked again among fewer, are the earlier
       CHECK(several > 0);
     }
   }
+}
+
+/// The pump and a copy of it moved by `shift` (parts n.. are the copy's), and a box lying on the
+/// copy's base when `box_on_copy` (the last part): something the first pump does not have.
+Assembly two_pumps(const Vector3d& shift, bool box_on_copy) {
+  Assembly a = load_assembly(std::filesystem::path(BLOCKPLAN_SOURCE_ROOT) / "data" / "real-cad" / "pump");
+  const std::size_t n = a.parts.size();
+  for (std::size_t p = 0; p < n; ++p) {
+    Part copy = a.parts[p];
+    copy.name += " copy";
+    copy.mesh = transformed(copy.mesh, Eigen::Isometry3d(Eigen::Translation3d(shift)));
+    copy.mass = mass_properties(copy.mesh);
+    a.parts.push_back(copy);
+  }
+  if (box_on_copy) {
+    Box3 pump;  // the copy's
+    for (std::size_t p = n; p < 2 * n; ++p) pump.extend(a.parts[p].mass.bounds);
+    Part box = a.parts[n];
+    box.name = "box";
+    box.mesh = make_box(Vector3d(pump.min().x(), pump.min().y(), pump.max().z() + 50),
+                        Vector3d(pump.max().x(), pump.max().y(), pump.max().z() + 60));
+    box.mass = mass_properties(box.mesh);
+    a.parts.push_back(box);
+  }
+  return a;
+}
+
+/// Part p of the pump (or of its copy, `copy`) along u, its own pump's parts in the way (and the box).
+SweepRequest in_own_pump(const Assembly& a, std::size_t n, std::size_t p, bool copy, const Vector3d& u) {
+  SweepRequest q;
+  q.moving = {p + (copy ? n : 0)};
+  q.obstacle.assign(a.parts.size(), 0);
+  for (std::size_t j = 0; j < n; ++j) q.obstacle[j + (copy ? n : 0)] = j != p;
+  if (a.parts.size() > 2 * n) q.obstacle[2 * n] = 1;
+  q.distance = 300;
+  q.direction = u;
+  return q;
+}
+
+TEST_CASE("a sweep of a moved copy is answered by the first copy's, in the copy's parts, in any order") {
+  // the second pump a non-integer way off, as a tiling's copies are (their vertices differ from the
+  // first's by rounding): each sweep of a part of it among its own pump is the first pump's sweep
+  const Vector3d shift(213.356627 + 1e-9, -97.0 / 3, 0);
+  const Assembly a = two_pumps(shift, false);
+  const std::size_t n = a.parts.size() / 2;
+  const std::vector<std::size_t> shape = detail::same_shape_as(a);
+  const EngineSetup exact = make_engine(a, EngineKind::exact, {});
+  std::vector<Vector3d> directions;
+  for (int k = 0; k < 3; ++k) directions.push_back(Vector3d::Unit(k)), directions.push_back(-Vector3d::Unit(k));
+  directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
+  std::atomic<std::size_t> copied{0}, copied_reversed{0};
+  const auto copies = make_copies_engine(*exact.exact, a, shape, &copied);
+  const auto reversed = make_copies_engine(*exact.exact, a, shape, &copied_reversed);
+  std::size_t heavy = 0, blocked = 0;
+  for (std::size_t p = 0; p < n; ++p)
+    for (const Vector3d& u : directions) {
+      const SweepRequest first = in_own_pump(a, n, p, false, u), second = in_own_pump(a, n, p, true, u);
+      if (!(exact.exact->sweep_work(first) >= 256)) continue;
+      ++heavy;
+      const SweepHit own = exact.exact->sweep(second), of_first = exact.exact->sweep(first);
+      // asked of the copy after the first pump, and of the copy first (another engine)
+      (void)copies->sweep(first);
+      const SweepHit later = copies->sweep(second);
+      const SweepHit sooner = reversed->sweep(second);
+      (void)reversed->sweep(first);
+      CAPTURE(a.parts[p].name);
+      CAPTURE(u.transpose());
+      for (const SweepHit& h : {later, sooner}) {
+        CHECK(h.part == (of_first.free() ? -1 : of_first.part + static_cast<int>(n)));
+        CHECK(h.distance == of_first.distance);  // the first pump's, to the bit
+        // and the copy's own sweep, to rounding: where two obstacles are met at the same distance
+        // (at the start), rounding may name the other one first
+        CHECK(h.free() == own.free());
+        if (h.free() || own.free()) continue;
+        CHECK(h.distance == doctest::Approx(own.distance).epsilon(1e-9));
+        SweepRequest only = second;
+        std::fill(only.obstacle.begin(), only.obstacle.end(), 0);
+        only.obstacle[static_cast<std::size_t>(h.part)] = 1;
+        CHECK(exact.exact->sweep(only).distance == doctest::Approx(own.distance).epsilon(1e-9));
+      }
+      blocked += !own.free();
+    }
+  CHECK(heavy >= 10);
+  CHECK(blocked > 0);
+  CHECK(copied == heavy);           // every copy's sweep from the first pump's
+  CHECK(copied_reversed == heavy);  // the copy asked first: the first pump's swept, then given again
+
+  // a box over the copy that the first pump does not have: the copy's sweeps are its own
+  const Assembly boxed = two_pumps(shift, true);
+  const EngineSetup boxed_exact = make_engine(boxed, EngineKind::exact, {});
+  std::atomic<std::size_t> none{0};
+  const auto boxed_copies = make_copies_engine(*boxed_exact.exact, boxed, detail::same_shape_as(boxed), &none);
+  for (const Vector3d& u : directions) {
+    // the whole first pump, then the whole copy, the box alone in the way (above the copy)
+    SweepRequest whole = in_own_pump(boxed, n, 0, false, u);
+    whole.moving.clear();
+    for (std::size_t p = 0; p < n; ++p) whole.moving.push_back(p);
+    std::fill(whole.obstacle.begin(), whole.obstacle.end(), 0);
+    whole.obstacle[2 * n] = 1;
+    (void)boxed_copies->sweep(whole);
+    for (std::size_t& p : whole.moving) p += n;
+    const SweepHit h = boxed_copies->sweep(whole), own = boxed_exact.exact->sweep(whole);
+    CAPTURE(u.transpose());
+    CHECK(h.part == own.part);
+    CHECK(h.distance == own.distance);
+    CHECK(h.free() == (u != Vector3d::UnitZ()));
+  }
+  CHECK(none == 0);
 }
 
 TEST_CASE("a sweep asked again is answered as before, and only the same sweep") {

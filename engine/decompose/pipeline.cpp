@@ -5,6 +5,7 @@
 #include "blockplan/contact.hpp"
 #include "blockplan/voxel.hpp"
 #include "elapsed.hpp"
+#include "repeated_pairs.hpp"
 #include "stuck_cores.hpp"
 
 namespace blockplan {
@@ -16,6 +17,16 @@ EngineSetup::EngineSetup() = default;
 EngineSetup::EngineSetup(EngineSetup&&) noexcept = default;
 EngineSetup& EngineSetup::operator=(EngineSetup&&) noexcept = default;
 EngineSetup::~EngineSetup() = default;
+
+namespace {
+
+/// setup.copies over setup.exact, counting into setup.copied.
+void copies_of(const Assembly& assembly, EngineSetup& setup) {
+  setup.copied = std::make_unique<std::atomic<std::size_t>>(0);
+  setup.copies = make_copies_engine(*setup.exact, assembly, detail::same_shape_as(assembly), setup.copied.get());
+}
+
+}  // namespace
 
 EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOptions& options, bool confirm,
                         ConfirmOptions confirm_options) {
@@ -35,12 +46,15 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
       setup.exact = make_exact_engine(assembly);
       setup.voxel = make_voxel_engine(*setup.scene, assembly, setup.exact.get());
       setup.tally = std::make_unique<SweepTally>();
-      setup.engine = make_confirmed_engine(*setup.voxel, *setup.exact, setup.tally.get(), confirm_options);
+      copies_of(assembly, setup);
+      setup.engine = make_confirmed_engine(*setup.voxel, *setup.copies, setup.tally.get(), confirm_options);
     } else {
       setup.engine = make_voxel_engine(*setup.scene, assembly);
     }
   } else {
-    setup.engine = make_exact_engine(assembly);
+    setup.exact = make_exact_engine(assembly);
+    copies_of(assembly, setup);
+    setup.engine = std::move(setup.copies);
   }
   return setup;
 }
@@ -77,6 +91,7 @@ Plan plan_once(const Assembly& assembly, const PlanOptions& options, const Engin
   // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
   plan.warnings.insert(plan.warnings.end(), setup.unseen.begin(), setup.unseen.end());
   if (setup.tally) plan.sweeps = setup.tally->counts();
+  if (setup.copied) plan.sweeps_of_copies = setup.copied->load();
   plan.timings.contacts = contacts;
   plan.timings.engine = engine;
   plan.timings.total = since(start);

@@ -176,9 +176,10 @@ std::string diagnostics_text(const Plan& plan) {
   const PlanTimings& t = plan.timings;
   std::snprintf(line, sizeof line,
                 "time       %.3f s: contacts %.3f, %s %.3f, DIG %.3f (%zu), identify %.3f, validate %.3f (%zu checks, "
-                "%zu reused, %zu sweeps as asked before)\n",
+                "%zu reused, %zu sweeps as asked before, %zu as a copy's)\n",
                 t.total, t.contacts, plan.engine == EngineKind::voxel ? "voxels" : "BVH", t.engine, t.dig, plan.digs,
-                t.identify, t.validate, plan.validations, plan.validations_reused, plan.sweeps_remembered);
+                t.identify, t.validate, plan.validations, plan.validations_reused, plan.sweeps_remembered,
+                plan.sweeps_of_copies);
   std::string s = line;
   const SweepCounts& c = plan.sweeps;
   if (c.free_proposed + c.free_confirmed + c.free_overturned + c.blocked_voxel + c.blocked_confirmed +

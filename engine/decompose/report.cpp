@@ -169,6 +169,7 @@ json timings_json(const Plan& plan) {
           {"validate_s", plan.timings.validate},
           {"total_s", plan.timings.total},
           {"sweeps_remembered", plan.sweeps_remembered},
+          {"sweeps_of_copies", plan.sweeps_of_copies},
           {"sweeps",
            {{"free_proposed", c.free_proposed},
             {"free_confirmed", c.free_confirmed},

@@ -8,7 +8,7 @@ geometry_exact_lib = static_library('blockplan_geometry_exact',
   pic : true)
 geometry_lib = static_library('blockplan_geometry',
   'axis_runs.cpp', 'geometry_engine.cpp', 'voxel_engine.cpp', 'confirmed_engine.cpp', 'remembering_engine.cpp',
-  'sweep_memo.cpp',
+  'sweep_memo.cpp', 'copies_engine.cpp',
   include_directories : inc,
   dependencies : [eigen_dep, openmp_dep, voxel_internals, embree_internals],
   link_whole : geometry_exact_lib,

@@ -6,20 +6,15 @@
 
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/sweep_memo.hpp"
+#include "forwarding_engine.hpp"
 
 namespace blockplan {
 namespace {
 
-class RememberingEngine final : public GeometryEngine {
+class RememberingEngine final : public detail::ForwardingEngine {
  public:
-  RememberingEngine(const GeometryEngine& inner, SweepMemo& memo) : inner_(inner), memo_(memo) {}
+  RememberingEngine(const GeometryEngine& inner, SweepMemo& memo) : ForwardingEngine(inner), memo_(memo) {}
 
-  EngineKind kind() const override { return inner_.kind(); }
-  double resolution() const override { return inner_.resolution(); }
-  void trace(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
-             std::vector<RaySegment>& out) const override {
-    inner_.trace(origin, direction, t_max, out);
-  }
   SweepHit sweep(const SweepRequest& request) const override {
     if (inner_.kind() == EngineKind::voxel) return inner_.sweep(request);
     if (const auto known = memo_.find(request)) return *known;
@@ -44,15 +39,6 @@ class RememberingEngine final : public GeometryEngine {
     memo_.keep(request, hit);
     return hit;
   }
-  SweepHit sweep_within(const SweepRequest& request, double within) const override {
-    return inner_.sweep_within(request, within);
-  }
-  SweepHit contact_within(const SweepRequest& request, double within) const override {
-    return inner_.contact_within(request, within);
-  }
-  SweepHit collision_near(const SweepRequest& request, const Eigen::Vector3d& where, double radius) const override {
-    return inner_.collision_near(request, where, radius);
-  }
   /// From an answer among as many obstacles or more (SweepMemo), on every engine: a march of the
   /// voxels past every obstacle costs more than its key.
   std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
@@ -63,7 +49,6 @@ class RememberingEngine final : public GeometryEngine {
   }
 
  private:
-  const GeometryEngine& inner_;
   SweepMemo& memo_;  ///< the planner run's, kept alive by it
 };
 

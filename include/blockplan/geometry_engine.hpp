@@ -186,6 +186,21 @@ struct ConfirmOptions {
 std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast, const GeometryEngine& exact,
                                                       SweepTally* tally = nullptr, ConfirmOptions options = {});
 
+/// `exact` (kept alive by the caller) sweeping a set that is a moved copy of a set earlier in the
+/// assembly as that first copy, and remembering the answer, so that copies side by side (a tiling,
+/// a grid of modules) sweep each of their sets once. `same_shape`: for each part, the first part
+/// whose mesh is its own translated (detail::same_shape_as, contact detection's). A set and its
+/// obstacles are a copy where every one of them, moved by one offset, is a part of the same shape
+/// (first vertices within 1e-9 of the parts' size); the copy swept is the lowest-numbered such
+/// before the set's first part, among its first eight, whatever was swept before, so the answers do
+/// not depend on the order sweeps are asked in. The answer is given in the parts asked. Sweeps of
+/// fewer than 256 facets (box meshes) are swept as asked: finding their copy costs as much.
+/// `copied` (optional, kept alive by the caller) counts the sweeps answered by an earlier one.
+/// Only sweep() goes to copies; the other questions are the exact engine's as asked.
+std::unique_ptr<GeometryEngine> make_copies_engine(const GeometryEngine& exact, const Assembly& assembly,
+                                                   std::vector<std::size_t> same_shape,
+                                                   std::atomic<std::size_t>* copied = nullptr);
+
 class SweepMemo;  // sweep_memo.hpp
 
 /// `inner` (kept alive by the caller) answering a sweep asked before from `memo` (kept alive by the

@@ -24,6 +24,9 @@ struct EngineSetup {
   std::unique_ptr<GeometryEngine> engine;
   std::unique_ptr<GeometryEngine> exact, voxel;  ///< what a confirmed engine stands on (the voxels on exact)
   std::unique_ptr<SweepTally> tally;             ///< a confirmed engine's counts
+  /// the exact engine answering copies by their first (make_copies_engine), and its count
+  std::unique_ptr<GeometryEngine> copies;
+  std::unique_ptr<std::atomic<std::size_t>> copied;
   // what building it found (voxel engine only; empty for the exact one)
   std::vector<std::size_t> slender;  ///< parts the voxel engine traces rays through on their meshes
   std::vector<Warning> unseen;       ///< parts the voxels do not see (VoxelScene::unseen)

@@ -87,6 +87,8 @@ struct Plan {
   /// like `sweeps`, it depends on the thread count (a batch of directions may sweep past the first
   /// free one)
   std::size_t sweeps_remembered = 0;
+  /// exact sweeps answered by the same sweep of an earlier copy of the set (make_copies_engine)
+  std::size_t sweeps_of_copies = 0;
   /// The units joined because nothing separates them (PlanOptions::stuck), and the assembly with
   /// them joined, which the plan's part indices refer to; empty and null when none was.
   std::vector<JoinedUnit> joined;
