@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <type_traits>
 
 #include "blockplan/assembly.hpp"
 #include "blockplan/error.hpp"
@@ -17,6 +18,22 @@ namespace assembly_tests {  // the stages' tests share executables (tests/meson.
 using namespace blockplan;
 using Eigen::Vector3d;
 namespace fs = std::filesystem;
+
+TEST_CASE("parts move without copying their meshes") {
+  // a std::vector<Part> that grows moves its parts only if moving cannot throw; else it copies
+  // every mesh (an eighth of loading sixteen pumps side by side)
+  CHECK(std::is_nothrow_move_constructible_v<MassProperties>);
+  CHECK(std::is_nothrow_move_constructible_v<Part>);
+  CHECK(std::is_nothrow_move_assignable_v<Part>);
+  std::vector<Part> parts(1);
+  parts[0].mesh = make_box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  parts[0].mass = mass_properties(parts[0].mesh);
+  const double* vertices = parts[0].mesh.vertices.data();
+  parts.reserve(parts.capacity() + 1);  // the parts move to new storage
+  CHECK(parts[0].mesh.vertices.data() == vertices);
+  CHECK(parts[0].mass.volume == doctest::Approx(1));
+  CHECK(parts[0].mass.bounds.max() == Eigen::Vector3d::Ones());
+}
 
 TEST_CASE("assembly.json: poses move the meshes into the world frame") {
   const auto dir = test::scratch("assembly_pose");

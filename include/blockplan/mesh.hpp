@@ -40,6 +40,19 @@ struct MassProperties {
   Eigen::Vector3d centroid;  ///< volume centroid, model units
   double area = 0;           ///< surface area, model units²
   Box3 bounds;               ///< axis-aligned bounding box of the vertices
+
+  MassProperties() = default;
+  MassProperties(const MassProperties&) = default;
+  MassProperties& operator=(const MassProperties&) = default;
+  /// Copying fixed-size Eigen values throws nothing, but Eigen's AlignedBox does not say so, and
+  /// without a move that does, a Part could not move without throwing either: a growing
+  /// std::vector<Part> copied every part's mesh (an eighth of loading sixteen pumps side by side).
+  MassProperties(MassProperties&& other) noexcept
+      : volume(other.volume), centroid(other.centroid), area(other.area), bounds(other.bounds) {}
+  MassProperties& operator=(MassProperties&& other) noexcept {
+    volume = other.volume, centroid = other.centroid, area = other.area, bounds = other.bounds;
+    return *this;
+  }
 };
 
 /// Volume, volume centroid (divergence theorem over the triangles), area and bounds. Exact up to
