@@ -93,6 +93,50 @@ TEST_CASE("a mesh file named by several parts is read once and placed for each; 
   CHECK(unreadable[0].substr(9) == unreadable[1].substr(9));
 }
 
+TEST_CASE("parts naming one mesh file, turned alike, are each its first part's repair moved") {
+  // a pin with one triangle of its cap missing (a small hole, closed by the repair), named by three
+  // parts moved a non-integer way and by one turned a quarter
+  const auto dir = test::scratch("assembly_shared_repair");
+  TriMesh pin = make_cylinder({0, 0, 0}, 1, 4, 64);
+  TriMesh holed = pin;
+  holed.triangles.conservativeResize(pin.triangle_count() - 1, 3);
+  holed.triangles.row(holed.triangle_count() - 1) = pin.triangles.row(pin.triangle_count() - 1);
+  write_mesh(dir / "pin.stl", holed);
+  test::write_text(dir / "assembly.json", R"({
+    "name": "pins", "units": "mm",
+    "parts": [
+      {"name": "pin 1", "mesh": "pin.stl"},
+      {"name": "pin 2", "mesh": "pin.stl", "pose": {"translation": [213.356627, 1.0, 0]}},
+      {"name": "pin 3", "mesh": "pin.stl", "pose": {"translation": [0, 2.7182818, 0]}},
+      {"name": "pin 4", "mesh": "pin.stl", "pose": {"translation": [5, 5, 0], "rotation_xyzw": [0, 0, 0.70710678, 0.70710678]}}
+    ]})");
+  const Assembly a = load_assembly(dir);
+  REQUIRE(a.parts.size() == 4);
+  const Part& first = a.parts[0];
+  CHECK(first.repair.holes_filled == 1);
+  std::size_t hole_warnings = 0;
+  for (const Warning& w : a.warnings) hole_warnings += w.kind == "hole-filled";
+  CHECK(hole_warnings == 4);  // each part says so
+  for (std::size_t k = 1; k < a.parts.size(); ++k) {
+    const Part& p = a.parts[k];
+    CAPTURE(p.name);
+    CHECK(p.repair.holes_filled == 1);
+    CHECK(p.mesh.triangle_count() == first.mesh.triangle_count());
+    CHECK(p.mass.volume == doctest::Approx(first.mass.volume).epsilon(1e-9));
+    if (k == 3) {  // turned: repaired on its own, the same repair
+      CHECK((p.mass.centroid -
+             Vector3d(5 - first.mass.centroid.y(), 5 + first.mass.centroid.x(), first.mass.centroid.z()))
+                .norm() < 1e-6);
+      continue;
+    }
+    // moved: the first's mesh moved, vertex for vertex, triangle for triangle
+    const Vector3d shift = p.pose.translation;
+    CHECK((p.mesh.triangles.array() == first.mesh.triangles.array()).all());
+    for (Eigen::Index v = 0; v < p.mesh.vertex_count(); ++v)
+      CHECK(p.mesh.vertices.row(v) == first.mesh.vertices.row(v) + shift.transpose());
+  }
+}
+
 TEST_CASE("a directory of meshes in STL, OBJ and PLY loads with identity poses") {
   const auto dir = test::scratch("assembly_dir");
   write_mesh(dir / "a_box.stl", make_box({0, 0, 0}, {2, 2, 2}));

@@ -102,11 +102,8 @@ std::string fault_kind(const std::string& message) {
   return "unreadable";
 }
 
-void check_part(Part& part, Units units, const LoadOptions& options, double weld_max) {
-  RepairOptions repair = options.repair;
-  repair.unit_name = enum_name(units);
-  if (weld_max > 0 && (repair.weld_max <= 0 || weld_max < repair.weld_max)) repair.weld_max = weld_max;
-  part.repair = repair_mesh(part.mesh, repair);
+/// What a repaired mesh must be: within the coordinate limit, enclosing a volume (its mass found).
+void check_repaired(Part& part, Units units, const LoadOptions& options) {
   part.mass = mass_properties(part.mesh);
   const double limit = options.max_coordinate_m / metres_per_unit(units);
   const double far = part.mesh.vertices.cwiseAbs().maxCoeff();
@@ -114,6 +111,26 @@ void check_part(Part& part, Units units, const LoadOptions& options, double weld
            "coordinate " << far << " " << enum_name(units) << " is beyond ±" << limit << " " << enum_name(units) << " ("
                          << options.max_coordinate_m << " m): wrong units or a corrupt file");
   BP_CHECK(part.mass.volume > 0, input, "encloses no volume");
+}
+
+void check_part(Part& part, Units units, const LoadOptions& options, double weld_max) {
+  RepairOptions repair = options.repair;
+  repair.unit_name = enum_name(units);
+  if (weld_max > 0 && (repair.weld_max <= 0 || weld_max < repair.weld_max)) repair.weld_max = weld_max;
+  part.repair = repair_mesh(part.mesh, repair);
+  check_repaired(part, units, options);
+}
+
+/// Part `copy`, read from the same file as `first` and turned the same way, as `first` repaired,
+/// moved by the difference of their poses' translations: the repair of a mesh moved is the repair
+/// moved (welds, T-junctions, holes and orientation are decided by distances and topology, which
+/// a translation keeps, to rounding). Sixteen copies of the threaded pump were repaired sixteen
+/// times, three fifths of loading them.
+void check_copy(Part& copy, const Part& first, Units units, const LoadOptions& options) {
+  copy.mesh = first.mesh;
+  copy.mesh.vertices.rowwise() += (copy.pose.translation - first.pose.translation).transpose();
+  copy.repair = first.repair;
+  check_repaired(copy, units, options);
 }
 
 std::string volume_text(double v, Units units) {
@@ -193,7 +210,7 @@ void validate_assembly(Assembly& assembly, const LoadOptions& options) {
 }
 
 void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<char> loaded,
-                    std::vector<RigidGroup> groups) {
+                    std::vector<RigidGroup> groups, const std::vector<std::size_t>& copy_of) {
   const std::string source = assembly.source.string();
   BP_CHECK(!assembly.parts.empty(), input, "assembly has no parts");
   std::map<std::string, std::size_t> first_index;
@@ -214,17 +231,25 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
   const double weld_max = 5e-4 * raw_diagonal(assembly);
   const auto n = static_cast<std::ptrdiff_t>(assembly.parts.size());
   std::vector<std::optional<Finding>> failure(assembly.parts.size());
+  auto first_of = [&](std::size_t i) { return copy_of.empty() ? i : copy_of[i]; };
+  // the parts of their own and the first of each file's copies, then the other copies, each as its
+  // first repaired if that one passed
+  for (const bool copies : {false, true}) {
 #pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (!loaded[static_cast<std::size_t>(i)]) continue;
-    Part& part = assembly.parts[static_cast<std::size_t>(i)];
-    try {
-      check_part(part, assembly.units, options, weld_max);
-    } catch (const Error& e) {
-      failure[static_cast<std::size_t>(i)] =
-          Finding{assembly.file_of(part), part.name, fault_kind(e.message()), e.message(), {}};
-    } catch (const std::exception& e) {
-      throw Error(ErrorCategory::internal, e.what(), assembly.file_of(part), part.name);
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const std::size_t first = first_of(k);
+      if (!loaded[k] || (first != k) != copies) continue;
+      Part& part = assembly.parts[k];
+      try {
+        if (copies && loaded[first] && !failure[first])
+          check_copy(part, assembly.parts[first], assembly.units, options);
+        else check_part(part, assembly.units, options, weld_max);
+      } catch (const Error& e) {
+        failure[k] = Finding{assembly.file_of(part), part.name, fault_kind(e.message()), e.message(), {}};
+      } catch (const std::exception& e) {
+        throw Error(ErrorCategory::internal, e.what(), assembly.file_of(part), part.name);
+      }
     }
   }
   for (std::size_t i = 0; i < failure.size(); ++i) {

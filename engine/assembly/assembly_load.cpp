@@ -1,6 +1,9 @@
 // Parsing assembly.json (or listing a directory of meshes) and reading every part's mesh.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -374,10 +377,26 @@ namespace {
 
 /// The parts of `entries`, their meshes read and placed, into `assembly`; one flag per part, 0
 /// where the mesh did not read (a fault of its part).
-std::vector<char> read_part_meshes(const std::vector<PartEntry>& entries, Assembly& assembly) {
+/// The bits of a rotation, to tell parts turned exactly alike.
+std::array<std::uint64_t, 4> rotation_bits(const Eigen::Quaterniond& q) {
+  std::array<std::uint64_t, 4> bits{};
+  const double values[4] = {q.x(), q.y(), q.z(), q.w()};
+  std::memcpy(bits.data(), values, sizeof values);
+  return bits;
+}
+
+/// Each part's mesh, posed, and whether it could be read. A file many parts name (the copies of a
+/// tiling) is read once; `copy_of` (validate_parts) gets, for each part, the first one that names
+/// the same file turned the same way.
+std::vector<char> read_part_meshes(const std::vector<PartEntry>& entries, Assembly& assembly,
+                                   std::vector<std::size_t>& copy_of) {
   // VTK's readers share global state, so meshes are read one after another; repair runs in parallel.
-  // A mesh that cannot be read is a fault of its part; the others are still read and checked. A
-  // file many parts name (the copies of a tiling) is read once.
+  // A mesh that cannot be read is a fault of its part; the others are still read and checked.
+  std::map<std::pair<fs::path, std::array<std::uint64_t, 4>>, std::size_t> first_turned;
+  for (const PartEntry& entry : entries)
+    copy_of.push_back(
+        first_turned.emplace(std::make_pair(entry.mesh_file, rotation_bits(entry.pose.rotation)), copy_of.size())
+            .first->second);
   std::vector<char> loaded;
   std::map<fs::path, std::size_t> uses;  // parts still to read each file
   for (const PartEntry& entry : entries) ++uses[entry.mesh_file];
@@ -443,9 +462,10 @@ Assembly load_assembly(const fs::path& path, const LoadOptions& options) {
     }
   }
   apply_overrides(assembly, from_manifest, had_units, options);
-  std::vector<char> loaded = read_part_meshes(entries, assembly);
+  std::vector<std::size_t> copy_of;
+  std::vector<char> loaded = read_part_meshes(entries, assembly, copy_of);
   groups.insert(groups.end(), options.rigid.begin(), options.rigid.end());
-  validate_parts(assembly, options, std::move(loaded), std::move(groups));
+  validate_parts(assembly, options, std::move(loaded), std::move(groups), copy_of);
   return assembly;
 }
 
