@@ -191,8 +191,9 @@ TEST_CASE("an engine stage includes another stage's private headers only where d
   // around them with a relative path.
   const std::map<std::string, std::set<std::string>> allowed{{"assembly", {"mesh", "embree", "voxel", "module"}},
                                                              {"contact", {"assembly", "mesh", "embree"}},
-                                                             {"geometry", {"voxel", "embree", "mesh"}},
+                                                             {"geometry", {"voxel", "embree", "mesh", "contact"}},
                                                              {"check", {"mesh"}},
+                                                             {"removal", {"contact"}},
                                                              {"decompose", {"assembly", "contact"}},
                                                              {"mesh", {"module"}},
                                                              {"render", {"module"}}};

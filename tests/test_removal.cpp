@@ -904,6 +904,56 @@ TEST_CASE("a run's remembered resting poses are those found from every vertex") 
   }
 }
 
+TEST_CASE("a moved copy of a set rests as that set does, moved, whichever is asked first") {
+  const Vector3d shift(213.356627 + 1e-9, -97.0 / 3, 0);
+  const Assembly a = two_pumps(shift, false);
+  const std::size_t n = a.parts.size() / 2;
+  const double tol = default_contact_tolerance(a);
+  std::mt19937 random(23);
+  PoseMemo memo(a);
+  std::size_t compared = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<std::size_t> first, copy;
+    for (std::size_t p = 0; p < n; ++p)
+      if (trial == 0 || random() % 3 == 0) first.push_back(p), copy.push_back(p + n);
+    if (first.empty()) continue;
+    // the copy first: its poses are the first set's (found then), moved; the first set's from memory
+    const std::size_t answered = memo.answered();
+    const std::vector<RestingPose> moved = memo.poses(copy, tol);
+    CHECK(memo.answered() == answered);
+    const std::vector<RestingPose> own = memo.poses(first, tol);
+    CHECK(memo.answered() == answered + 1);
+    const std::vector<RestingPose> direct = resting_poses(a, copy, tol);
+    CAPTURE(trial);
+    REQUIRE(moved.size() == own.size());
+    REQUIRE(moved.size() == direct.size());
+    for (std::size_t k = 0; k < moved.size(); ++k) {
+      CHECK(std::memcmp(moved[k].gravity.data(), own[k].gravity.data(), sizeof(double) * 3) == 0);
+      CHECK(moved[k].support.margin == own[k].support.margin);
+      CHECK(moved[k].support.stable == own[k].support.stable);
+      CHECK((moved[k].support.centre_of_mass - own[k].support.centre_of_mass - shift).norm() < 1e-9);
+      REQUIRE(moved[k].support.polygon.size() == own[k].support.polygon.size());
+      for (std::size_t c = 0; c < own[k].support.polygon.size(); ++c)
+        CHECK((moved[k].support.polygon[c] - own[k].support.polygon[c] - shift).norm() < 1e-9);
+      // and what the copy's own vertices give, to rounding (which may order two poses whose
+      // gravities tie to rounding the other way)
+      const auto same = std::find_if(direct.begin(), direct.end(), [&](const RestingPose& d) {
+        return (d.gravity - moved[k].gravity).norm() < 1e-12;
+      });
+      REQUIRE(same != direct.end());
+      CHECK(moved[k].support.margin == doctest::Approx(same->support.margin).epsilon(1e-9));
+      CHECK((moved[k].support.centre_of_mass - same->support.centre_of_mass).norm() < 1e-9);
+      ++compared;
+    }
+  }
+  CHECK(compared > 10);
+  // a set of both pumps is no copy of anything before it: found on its own
+  const std::size_t answered = memo.answered();
+  const std::vector<RestingPose> both = memo.poses({0, n + 1}, tol);
+  CHECK(memo.answered() == answered);
+  CHECK(both.size() == resting_poses(a, {0, n + 1}, tol).size());
+}
+
 TEST_CASE("a set resting on a flat face of its own has that pose without its hull, bit for bit") {
   // PoseMemo::pose_on_axis answers only where it is certain to give what the hull gives: then the
   // pose is in resting_poses' list with the same gravity, margin and polygon, to the last bit

@@ -10,7 +10,7 @@ geometry_lib = static_library('blockplan_geometry',
   'axis_runs.cpp', 'geometry_engine.cpp', 'voxel_engine.cpp', 'confirmed_engine.cpp', 'remembering_engine.cpp',
   'sweep_memo.cpp', 'copies_engine.cpp',
   include_directories : inc,
-  dependencies : [eigen_dep, openmp_dep, voxel_internals, embree_internals],
+  dependencies : [eigen_dep, openmp_dep, voxel_internals, embree_internals, contact_internals],
   link_whole : geometry_exact_lib,
   pic : true)
 # what the tests may include of this one (convex_facets.hpp, the exact sweep's facets)

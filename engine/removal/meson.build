@@ -3,7 +3,8 @@
 stability_lib = static_library('blockplan_stability',
   'stability.cpp', 'pose_memo.cpp',
   include_directories : inc,
-  dependencies : [eigen_dep, cgal_dep, dependency('threads')],  # PoseMemo's prefetching thread
+  # PoseMemo's prefetching thread; contact: which sets are copies of which
+  dependencies : [eigen_dep, cgal_dep, dependency('threads'), contact_internals],
   pic : true)
 removal_lib = static_library('blockplan_removal',
   'removal.cpp', 'axis_rest.cpp',

@@ -2,9 +2,16 @@
 
 #include <algorithm>
 
+#include "copy_index.hpp"
 #include "hull_poses.hpp"
+#include "repeated_pairs.hpp"
 
 namespace blockplan {
+
+PoseMemo::PoseMemo(const Assembly& assembly)
+    : assembly_(assembly),
+      copies_(std::make_unique<const detail::CopyIndex>(assembly, detail::same_shape_as(assembly))),
+      corners_(assembly.parts.size()) {}
 
 PoseMemo::~PoseMemo() {
   {
@@ -62,8 +69,23 @@ std::optional<RestingPose> PoseMemo::pose_on_axis(const std::vector<std::size_t>
   return detail::pose_facing_axis(corners(key.first), centre_of_mass(assembly_, key.first), gravity, tolerance);
 }
 
+std::pair<PoseMemo::Key, Eigen::Vector3d> PoseMemo::asked_of(const Key& key) const {
+  if (const auto moved = copies_->first_copy(key.first)) return {key_of(moved->parts, key.second), moved->shift};
+  return {key, Eigen::Vector3d::Zero()};
+}
+
 std::vector<RestingPose> PoseMemo::poses(const std::vector<std::size_t>& parts, double tolerance) {
-  Key key = key_of(parts, tolerance);
+  auto [key, shift] = asked_of(key_of(parts, tolerance));
+  std::vector<RestingPose> poses = own_poses(std::move(key));
+  if (shift.isZero()) return poses;
+  for (RestingPose& pose : poses) {  // back from the copy asked of
+    pose.support.centre_of_mass -= shift;
+    for (Eigen::Vector3d& corner : pose.support.polygon) corner -= shift;
+  }
+  return poses;
+}
+
+std::vector<RestingPose> PoseMemo::own_poses(Key key) {
   {
     std::unique_lock<std::mutex> lock(mutex_);
     ++asked_;
@@ -82,7 +104,7 @@ std::vector<RestingPose> PoseMemo::poses(const std::vector<std::size_t>& parts, 
 }
 
 void PoseMemo::prefetch(const std::vector<std::size_t>& parts, double tolerance) {
-  Key key = key_of(parts, tolerance);
+  Key key = asked_of(key_of(parts, tolerance)).first;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (answers_.count(key) || finding_ == key || std::find(waiting_.begin(), waiting_.end(), key) != waiting_.end())

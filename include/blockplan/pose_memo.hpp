@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <deque>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -16,6 +17,10 @@
 
 namespace blockplan {
 
+namespace detail {
+class CopyIndex;  // engine/contact/copy_index.hpp
+}
+
 /// The planner asks for the resting poses of the same sets many times (a set that cannot leave in
 /// its pose, from every layer that tries it; the makespan search, from sibling layers), and each
 /// asks for the hull of every vertex of every part in the set: on the rc-car's makespan plan 2,253
@@ -26,12 +31,18 @@ namespace blockplan {
 /// planner, `verify`) and handed to its stages through RemovalOptions::poses and LayerContext;
 /// safe to share between threads; bounded.
 ///
+/// A set that is a moved copy of a set numbered before it (the same shapes at the same offsets from
+/// one another: a tiling's copies, bricks of a wall) gets that set's poses, moved: the gravity and
+/// margins the same, the centre of mass and support polygon shifted. The set asked of is chosen
+/// from the set alone (detail::CopyIndex::first_copy), so the answer does not depend on which was
+/// asked first.
+///
 /// A set's poses can also be asked for ahead (prefetch): they are then found on a thread of the
 /// memo's own while the planner works on, which is otherwise serial. The answer is a function of
 /// the set alone, found the same way on either thread, so plans do not depend on which found it.
 class PoseMemo {
  public:
-  explicit PoseMemo(const Assembly& assembly) : assembly_(assembly), corners_(assembly.parts.size()) {}
+  explicit PoseMemo(const Assembly& assembly);
   ~PoseMemo();  ///< stops the prefetching thread, if one was started
   PoseMemo(const PoseMemo&) = delete;
   PoseMemo& operator=(const PoseMemo&) = delete;
@@ -57,6 +68,11 @@ class PoseMemo {
  private:
   using Key = std::pair<std::vector<std::size_t>, double>;  ///< the parts sorted, the tolerance
   static Key key_of(const std::vector<std::size_t>& parts, double tolerance);
+  /// The set whose poses answer the key's (its first copy's, or its own), and the shift from the
+  /// key's parts to that set's.
+  std::pair<Key, Eigen::Vector3d> asked_of(const Key& key) const;
+  /// The poses of the key's own set, from memory or found (what poses() moves).
+  std::vector<RestingPose> own_poses(Key key);
   /// Part p's hull corners, found on first use.
   const std::vector<Eigen::Vector3d>& corners(std::size_t p);
   /// The corners of every part of `parts`, in that order.
@@ -70,6 +86,7 @@ class PoseMemo {
   static constexpr std::size_t kMaxAnswers = 100000;  ///< past it, the memory starts again
   static constexpr std::size_t kMaxWaiting = 4;       ///< prefetches waiting, at most
   const Assembly& assembly_;
+  std::unique_ptr<const detail::CopyIndex> copies_;
   mutable std::mutex mutex_;
   std::map<Key, std::vector<RestingPose>> answers_;
   std::vector<std::vector<Eigen::Vector3d>> corners_;  ///< by part; empty: not found yet
