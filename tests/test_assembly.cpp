@@ -135,6 +135,27 @@ TEST_CASE("parts naming one mesh file, turned alike, are each its first part's r
     for (Eigen::Index v = 0; v < p.mesh.vertex_count(); ++v)
       CHECK(p.mesh.vertices.row(v) == first.mesh.vertices.row(v) + shift.transpose());
   }
+
+  // an open mesh named by two parts: each is refused, for the same reason
+  TriMesh open = pin;
+  open.triangles.conservativeResize(pin.triangle_count() / 2, 3);
+  write_mesh(dir / "open.stl", open);
+  test::write_text(dir / "assembly.json", R"({
+    "name": "open", "units": "mm",
+    "parts": [
+      {"name": "open 1", "mesh": "open.stl"},
+      {"name": "open 2", "mesh": "open.stl", "pose": {"translation": [10, 0, 0]}},
+      {"name": "pin", "mesh": "pin.stl", "pose": {"translation": [20, 0, 0]}}
+    ]})");
+  LoadOptions keep_going;
+  keep_going.keep_going = true;
+  const Assembly refused = load_assembly(dir, keep_going);
+  REQUIRE(refused.faults.size() == 2);
+  CHECK(refused.faults[0].part == "open 1");
+  CHECK(refused.faults[1].part == "open 2");
+  CHECK(refused.faults[0].kind == "open-mesh");
+  CHECK(refused.faults[1].kind == refused.faults[0].kind);
+  CHECK(refused.faults[1].message == refused.faults[0].message);
 }
 
 TEST_CASE("a directory of meshes in STL, OBJ and PLY loads with identity poses") {

@@ -10,11 +10,13 @@
 #include "blockplan/freedom.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/interference.hpp"
+#include "blockplan/mesh_io.hpp"
 #include "blockplan/overlap.hpp"
 #include "blockplan/pipeline.hpp"
 #include "blockplan/primitives.hpp"
 #include "blockplan/removal.hpp"
 #include "blockplan/voxel.hpp"
+#include "support.hpp"
 
 namespace interference_tests {  // the stages' tests share executables (tests/meson.build)
 
@@ -99,6 +101,60 @@ TEST_CASE("modelling errors are not fits: a part inside another, a thick overlap
   const InterferenceShape thick = classify_interference(big, sunk, overlap_volume(big, sunk));
   CHECK_FALSE(thick.fit);
   CHECK(thick.reason.find("thick") != std::string::npos);
+}
+
+TEST_CASE("copies of a bolted pair side by side share its overlaps and its fits, moved") {
+  // the plate, bolt and nut written once and named by a second set of parts moved a non-integer way
+  const auto dir = test::scratch("interference_copies");
+  write_mesh(dir / "plate.stl", plate());
+  write_mesh(dir / "bolt.stl", threaded_bolt());
+  write_mesh(dir / "nut.stl", nut());
+  test::write_text(dir / "assembly.json", R"({
+    "name": "two bolted", "units": "mm",
+    "parts": [
+      {"name": "plate", "mesh": "plate.stl"}, {"name": "bolt", "mesh": "bolt.stl"}, {"name": "nut", "mesh": "nut.stl"},
+      {"name": "plate 2", "mesh": "plate.stl", "pose": {"translation": [50.123456789, 1.0, 0]}},
+      {"name": "bolt 2", "mesh": "bolt.stl", "pose": {"translation": [50.123456789, 1.0, 0]}},
+      {"name": "nut 2", "mesh": "nut.stl", "pose": {"translation": [50.123456789, 1.0, 0]}}
+    ]})");
+  const Assembly a = load_assembly(dir);
+  const Vector3d shift(50.123456789, 1.0, 0);
+  REQUIRE(a.joints.size() == 2);
+  const Joint &first = a.joints[0], &copy = a.joints[1];
+  CHECK(first.a == 1);
+  CHECK(first.b == 2);
+  CHECK(copy.a == 4);
+  CHECK(copy.b == 5);
+  CHECK(copy.kind == first.kind);
+  CHECK(copy.axis == first.axis);  // to the bit
+  CHECK(copy.point == first.point + shift);
+  CHECK(copy.volume == first.volume);
+  CHECK(copy.depth == first.depth);
+  // the copy's own classification, to the sampling's accuracy
+  const InterferenceShape own = classify_interference(a.parts[4].mesh, a.parts[5].mesh, copy.volume);
+  REQUIRE(own.fit);
+  CHECK(own.joint.kind == copy.kind);
+  CHECK(std::abs(own.joint.axis.dot(copy.axis)) > 1 - 1e-9);
+  CHECK((own.joint.point - copy.point).norm() < 1e-3);
+
+  // find_overlaps: a pair of copies moved alike takes its first pair's volume; moved apart, its own
+  const TriMesh bolt = threaded_bolt(), n = nut();
+  TriMesh bolt2 = bolt, nut2 = n, nut3 = n;
+  bolt2.vertices.rowwise() += shift.transpose();
+  nut2.vertices.rowwise() += shift.transpose();
+  nut3.vertices.rowwise() += (shift + Vector3d(0, 0, 0.5)).transpose();
+  OverlapOptions alike;
+  alike.copy_of = {0, 1, 0, 1};
+  alike.moved_by = {Vector3d::Zero(), Vector3d::Zero(), shift, shift};
+  const std::vector<Overlap> shared = find_overlaps({&bolt, &n, &bolt2, &nut2}, alike);
+  REQUIRE(shared.size() == 2);
+  CHECK(shared[1].volume == shared[0].volume);
+  OverlapOptions apart = alike;
+  apart.moved_by[3] = shift + Vector3d(0, 0, 0.5);
+  const std::vector<Overlap> own_volumes = find_overlaps({&bolt, &n, &bolt2, &nut3}, apart);
+  REQUIRE(own_volumes.size() == 2);
+  CHECK(own_volumes[1].volume == overlap_volume(bolt2, nut3));
+  CHECK(own_volumes[1].volume != own_volumes[0].volume);
 }
 
 TEST_CASE("a fastened joint: loaded with a warning, its contact leaves the axis free, the nut unscrews upward") {

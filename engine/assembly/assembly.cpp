@@ -142,23 +142,53 @@ std::string volume_text(double v, Units units) {
 
 /// The bounding-box diagonal of every part's raw mesh, for the weld bound (the contact tolerance
 /// of contact.hpp, 5e-4 of it, before any part is repaired).
-double raw_diagonal(const Assembly& assembly) {
+double raw_diagonal(const Assembly& assembly, const std::vector<std::size_t>& copy_of) {
   Box3 box;
-  for (const Part& p : assembly.parts)
-    if (p.mesh.vertex_count() && p.mesh.vertices.allFinite()) box.extend(bounds_of(p.mesh));
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
+    const std::size_t first = copy_of.empty() ? i : copy_of[i];
+    const Part& p = assembly.parts[first];
+    if (!p.mesh.vertex_count() || !p.mesh.vertices.allFinite()) continue;
+    const Box3 own = bounds_of(p.mesh);  // a copy's is its first part's, moved
+    const Eigen::Vector3d shift = assembly.parts[i].pose.translation - p.pose.translation;
+    box.extend(Box3(own.min() + shift, own.max() + shift));
+  }
   return box.isEmpty() ? 0.0 : box.diagonal().norm();
 }
 
+/// A part's copy (validate_parts' `copy_of`): the part it copies and how far it is moved from it.
+std::pair<std::size_t, Eigen::Vector3d> copied_from(const Assembly& assembly, const std::vector<std::size_t>& copy_of,
+                                                    std::size_t part) {
+  const std::size_t first = copy_of.empty() ? part : copy_of[part];
+  return {first, assembly.parts[part].pose.translation - assembly.parts[first].pose.translation};
+}
+
+/// The overlaps of the loaded parts (find_overlaps), a pair of copies moved alike taking its first
+/// pair's volume; `index_of` gets the part of each mesh list position.
+std::vector<Overlap> overlaps_of(const Assembly& assembly, const std::vector<char>& loaded,
+                                 const std::vector<std::size_t>& copy_of, std::vector<std::size_t>& index_of) {
+  std::vector<const TriMesh*> meshes;
+  std::vector<std::size_t> position(assembly.parts.size(), 0);
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
+    if (loaded[i]) position[i] = meshes.size(), meshes.push_back(&assembly.parts[i].mesh), index_of.push_back(i);
+  OverlapOptions options;
+  for (std::size_t i : index_of) {
+    const auto [first, moved] = copied_from(assembly, copy_of, i);
+    options.copy_of.push_back(loaded[first] ? position[first] : position[i]);
+    options.moved_by.push_back(moved);
+  }
+  return find_overlaps(meshes, options);
+}
+
 void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const LoadOptions& options,
-                    const std::vector<int>& group_of) {
+                    const std::vector<int>& group_of, const std::vector<std::size_t>& copy_of) {
   const std::string source = assembly.source.string();
   const std::string beyond =
       "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) + "%: ";
-  std::vector<const TriMesh*> meshes;
   std::vector<std::size_t> index_of;  // mesh list position → part
-  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
-    if (loaded[i]) meshes.push_back(&assembly.parts[i].mesh), index_of.push_back(i);
-  for (const Overlap& o : find_overlaps(meshes)) {
+  // each pair classified, by its parts: a pair of copies moved alike is its first pair's fit, moved
+  // (the first comes before it: its parts are numbered no higher)
+  std::map<std::pair<std::size_t, std::size_t>, InterferenceShape> classified;
+  for (const Overlap& o : overlaps_of(assembly, loaded, copy_of, index_of)) {
     const std::size_t ia = index_of[o.a], ib = index_of[o.b];
     if (group_of[ia] >= 0 && group_of[ia] == group_of[ib]) continue;  // one part once joined
     const Part &a = assembly.parts[ia], &b = assembly.parts[ib];
@@ -174,8 +204,18 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
       assembly.warnings.push_back({source, a.name, "overlap", "slight overlap: " + pair.str(), numbers});
       continue;
     }
-    const InterferenceShape shape =
-        classify_interference(a.mesh, b.mesh, o.volume, options.fits, enum_name(assembly.units));
+    const auto [first_a, moved_a] = copied_from(assembly, copy_of, ia);
+    const auto [first_b, moved_b] = copied_from(assembly, copy_of, ib);
+    const auto known = classified.find({first_a, first_b});
+    InterferenceShape shape;
+    if (known != classified.end() &&
+        (moved_a - moved_b).cwiseAbs().maxCoeff() <= 1e-9 * a.mass.bounds.diagonal().norm()) {
+      shape = known->second;
+      shape.joint.point += moved_a;
+    } else {
+      shape = classify_interference(a.mesh, b.mesh, o.volume, options.fits, enum_name(assembly.units));
+      classified.emplace(std::make_pair(ia, ib), shape);
+    }
     if (shape.fit) {
       Joint joint = shape.joint;
       joint.a = ia;
@@ -228,12 +268,12 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
   for (const Part& p : assembly.parts) names.push_back(p.name);
   const std::vector<int> group_of = detail::resolve_rigid_groups(names, groups);
 
-  const double weld_max = 5e-4 * raw_diagonal(assembly);
+  const double weld_max = 5e-4 * raw_diagonal(assembly, copy_of);
   const auto n = static_cast<std::ptrdiff_t>(assembly.parts.size());
   std::vector<std::optional<Finding>> failure(assembly.parts.size());
   auto first_of = [&](std::size_t i) { return copy_of.empty() ? i : copy_of[i]; };
-  // the parts of their own and the first of each file's copies, then the other copies, each as its
-  // first repaired if that one passed
+  // the parts of their own and the first of each file's copies, then the other copies (their meshes
+  // not read: read_part_meshes), each as its first repaired, or refused as it was
   for (const bool copies : {false, true}) {
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -242,9 +282,9 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
       if (!loaded[k] || (first != k) != copies) continue;
       Part& part = assembly.parts[k];
       try {
-        if (copies && loaded[first] && !failure[first])
-          check_copy(part, assembly.parts[first], assembly.units, options);
-        else check_part(part, assembly.units, options, weld_max);
+        if (!copies) check_part(part, assembly.units, options, weld_max);
+        else if (!failure[first]) check_copy(part, assembly.parts[first], assembly.units, options);
+        else failure[k] = Finding{assembly.file_of(part), part.name, failure[first]->kind, failure[first]->message, {}};
       } catch (const Error& e) {
         failure[k] = Finding{assembly.file_of(part), part.name, fault_kind(e.message()), e.message(), {}};
       } catch (const std::exception& e) {
@@ -265,7 +305,7 @@ void validate_parts(Assembly& assembly, const LoadOptions& options, std::vector<
       assembly.warnings.push_back(std::move(f));
     }
   }
-  if (options.check_overlaps) check_overlaps(assembly, loaded, options, group_of);
+  if (options.check_overlaps) check_overlaps(assembly, loaded, options, group_of, copy_of);
   // part by part, in part order (the assembly's own faults, with no part, first)
   auto order = [&](const Finding& f) {
     const auto it = first_index.find(f.part);

@@ -387,7 +387,7 @@ std::array<std::uint64_t, 4> rotation_bits(const Eigen::Quaterniond& q) {
 
 /// Each part's mesh, posed, and whether it could be read. A file many parts name (the copies of a
 /// tiling) is read once; `copy_of` (validate_parts) gets, for each part, the first one that names
-/// the same file turned the same way.
+/// the same file turned the same way, and only those first parts get their meshes here.
 std::vector<char> read_part_meshes(const std::vector<PartEntry>& entries, Assembly& assembly,
                                    std::vector<std::size_t>& copy_of) {
   // VTK's readers share global state, so meshes are read one after another; repair runs in parallel.
@@ -416,7 +416,9 @@ std::vector<char> read_part_meshes(const std::vector<PartEntry>& entries, Assemb
       }
     }
     if (const TriMesh* mesh = std::get_if<TriMesh>(&it->second)) {
-      part.mesh = transformed(*mesh, entry.pose.isometry());
+      // a copy is its first part's repaired mesh, moved (validate_parts): not posed here
+      if (copy_of[assembly.parts.size()] == assembly.parts.size())
+        part.mesh = transformed(*mesh, entry.pose.isometry());
       loaded.push_back(1);
     } else {
       assembly.faults.push_back(

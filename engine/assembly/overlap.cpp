@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "box_sweep.hpp"
 #include "column_raster.hpp"
@@ -44,6 +46,28 @@ double common_volume(const TriMesh& a, const TriMesh& b, const Box3& common, con
   return length * du * dv;
 }
 
+/// For each pair, the earlier pair it is a moved copy of (OverlapOptions::copy_of), else itself.
+std::vector<std::size_t> repeated(const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                                  const std::vector<Box3>& boxes, const OverlapOptions& options) {
+  std::vector<std::size_t> out(pairs.size());
+  for (std::size_t p = 0; p < pairs.size(); ++p) out[p] = p;
+  if (options.copy_of.size() != boxes.size() || options.moved_by.size() != boxes.size()) return out;
+  Box3 all;
+  for (const Box3& box : boxes) all.extend(box);
+  const double within = 1e-9 * (all.isEmpty() ? 0.0 : all.diagonal().norm());
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> index;
+  for (std::size_t p = 0; p < pairs.size(); ++p) index.emplace(pairs[p], p);
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const auto [a, b] = pairs[p];
+    const std::size_t ca = options.copy_of[a], cb = options.copy_of[b];
+    if ((ca == a && cb == b) || ca >= cb) continue;
+    if ((options.moved_by[a] - options.moved_by[b]).cwiseAbs().maxCoeff() > within) continue;
+    const auto first = index.find({ca, cb});
+    if (first != index.end()) out[p] = first->second;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes, const OverlapOptions& options) {
@@ -54,13 +78,16 @@ std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes, co
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (const auto& [a, b] : detail::intersecting_box_pairs(boxes))
     if ((boxes[a].intersection(boxes[b]).sizes().array() > 0).all()) pairs.emplace_back(a, b);
+  const std::vector<std::size_t> repeats = repeated(pairs, boxes, options);
   std::vector<double> volume(pairs.size(), 0.0);
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(pairs.size()); ++p) {
     const auto [a, b] = pairs[static_cast<std::size_t>(p)];
-    volume[static_cast<std::size_t>(p)] =
-        common_volume(*meshes[a], *meshes[b], boxes[a].intersection(boxes[b]), options);
+    if (repeats[static_cast<std::size_t>(p)] == static_cast<std::size_t>(p))
+      volume[static_cast<std::size_t>(p)] =
+          common_volume(*meshes[a], *meshes[b], boxes[a].intersection(boxes[b]), options);
   }
+  for (std::size_t p = 0; p < pairs.size(); ++p) volume[p] = volume[repeats[p]];
   std::vector<Overlap> out;
   for (std::size_t p = 0; p < pairs.size(); ++p)
     if (volume[p] > 0) out.push_back({pairs[p].first, pairs[p].second, volume[p]});

@@ -2,7 +2,8 @@
 // part); load_assembly records the others' read failures as faults first. `groups` are the rigid
 // groups to join: LoadOptions::rigid, and an assembly.json's own. `copy_of` (empty, or one entry
 // per part): the first part read from the same mesh file and turned the same way (itself if none
-// comes before it), whose repair, moved, is the part's.
+// comes before it), whose repair, moved, is the part's (or whose refusal); a copy's own mesh is
+// not read.
 #pragma once
 
 #include <cstddef>

@@ -11,6 +11,12 @@ namespace blockplan {
 struct OverlapOptions {
   /// Columns across the larger side of the common bounding box (a lattice of up to this squared).
   int columns_across = 48;
+  /// Optional, one each per mesh: the mesh it is a moved copy of (itself if none; load_assembly's
+  /// parts that name one file turned alike), and by how much it is moved from it. A pair whose
+  /// meshes are copies of an earlier pair's, both moved alike (within 1e-9 of the meshes' extent),
+  /// takes that pair's volume instead of measuring its own.
+  std::vector<std::size_t> copy_of;
+  std::vector<Eigen::Vector3d> moved_by;
 };
 
 struct Overlap {
