@@ -12,11 +12,8 @@
 // asked of is chosen from the request alone (the lowest-numbered one that has every part), so the
 // answer does not depend on which copy was swept first, nor on the thread count.
 #include <algorithm>
-#include <cmath>
-#include <cstdint>
-#include <limits>
+#include <atomic>
 #include <optional>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -39,7 +36,7 @@ constexpr double kLeastFacets = 256;
 constexpr std::size_t kMemoBytes = std::size_t{32} << 20;
 
 /// A request put on the parts of another copy: the request there, and each of its parts' own.
-struct Moved {
+struct MovedRequest {
   SweepRequest request;
   std::vector<std::pair<std::size_t, std::size_t>> back;  ///< (part there, part asked), rising by the first
   Eigen::Vector3d shift;                                  ///< from the parts asked to theirs
@@ -58,7 +55,7 @@ class CopiesEngine final : public detail::ForwardingEngine {
   /// The first copy's sweep, remembered; the answer in the parts asked.
   SweepHit sweep(const SweepRequest& request) const override {
     if (!(inner_.sweep_work(request) >= kLeastFacets)) return inner_.sweep(request);
-    const std::optional<Moved> moved = first_copy(request);
+    const std::optional<MovedRequest> moved = first_copy(request);
     const SweepRequest& asked = moved ? moved->request : request;
     SweepHit hit;
     if (const auto known = memo_.find(asked)) {
@@ -78,13 +75,13 @@ class CopiesEngine final : public detail::ForwardingEngine {
   /// The request on the lowest-numbered copy before it of the moving set's first part whose
   /// parts, moved by the same offset, are all of the same shapes (the moving ones and every
   /// obstacle), among the first kCopiesTried; none if no such copy comes before it.
-  std::optional<Moved> first_copy(const SweepRequest& request) const {
+  std::optional<MovedRequest> first_copy(const SweepRequest& request) const {
     std::vector<std::size_t> parts = request.moving;
     for (std::size_t j = 0; j < request.obstacle.size(); ++j)
       if (request.obstacle[j]) parts.push_back(j);
     std::optional<detail::CopyIndex::Moved> there = index_.first_copy(parts, kCopiesTried);
     if (!there) return std::nullopt;
-    Moved moved;
+    MovedRequest moved;
     moved.shift = there->shift;
     SweepRequest& out = moved.request;
     out.direction = request.direction;
