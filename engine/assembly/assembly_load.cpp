@@ -401,7 +401,8 @@ std::vector<char> read_part_meshes(const std::vector<PartEntry>& entries, Assemb
   std::map<fs::path, std::size_t> uses;  // parts still to read each file
   for (const PartEntry& entry : entries) ++uses[entry.mesh_file];
   std::map<fs::path, std::variant<TriMesh, std::string>> read;  // the mesh, or why it did not read
-  for (const PartEntry& entry : entries) {
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const PartEntry& entry = entries[k];
     Part part;
     part.name = entry.name;
     part.mesh_file = entry.mesh_file;
@@ -417,8 +418,7 @@ std::vector<char> read_part_meshes(const std::vector<PartEntry>& entries, Assemb
     }
     if (const TriMesh* mesh = std::get_if<TriMesh>(&it->second)) {
       // a copy is its first part's repaired mesh, moved (validate_parts): not posed here
-      if (copy_of[assembly.parts.size()] == assembly.parts.size())
-        part.mesh = transformed(*mesh, entry.pose.isometry());
+      if (copy_of[k] == k) part.mesh = transformed(*mesh, entry.pose.isometry());
       loaded.push_back(1);
     } else {
       assembly.faults.push_back(
