@@ -179,15 +179,37 @@ std::vector<Overlap> overlaps_of(const Assembly& assembly, const std::vector<cha
   return find_overlaps(meshes, options);
 }
 
+/// Pairs classified (classify_interference), by their parts.
+using Classified = std::map<std::pair<std::size_t, std::size_t>, InterferenceShape>;
+
+/// The fit of the overlap of parts ia and ib: where they are copies, moved alike, of a pair
+/// classified before (which comes first: its parts are numbered no higher), that pair's, its point
+/// moved; else classified here, and kept.
+InterferenceShape fit_of(const Assembly& assembly, const std::vector<std::size_t>& copy_of, std::size_t ia,
+                         std::size_t ib, double volume, const LoadOptions& options, Classified& classified) {
+  const Part &a = assembly.parts[ia], &b = assembly.parts[ib];
+  const auto [first_a, moved_a] = copied_from(assembly, copy_of, ia);
+  const auto [first_b, moved_b] = copied_from(assembly, copy_of, ib);
+  const auto known = classified.find({first_a, first_b});
+  if (known != classified.end() &&
+      (moved_a - moved_b).cwiseAbs().maxCoeff() <= 1e-9 * a.mass.bounds.diagonal().norm()) {
+    InterferenceShape shape = known->second;
+    shape.joint.point += moved_a;
+    return shape;
+  }
+  const InterferenceShape shape =
+      classify_interference(a.mesh, b.mesh, volume, options.fits, enum_name(assembly.units));
+  classified.emplace(std::make_pair(ia, ib), shape);
+  return shape;
+}
+
 void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const LoadOptions& options,
                     const std::vector<int>& group_of, const std::vector<std::size_t>& copy_of) {
   const std::string source = assembly.source.string();
   const std::string beyond =
       "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) + "%: ";
   std::vector<std::size_t> index_of;  // mesh list position → part
-  // each pair classified, by its parts: a pair of copies moved alike is its first pair's fit, moved
-  // (the first comes before it: its parts are numbered no higher)
-  std::map<std::pair<std::size_t, std::size_t>, InterferenceShape> classified;
+  Classified classified;
   for (const Overlap& o : overlaps_of(assembly, loaded, copy_of, index_of)) {
     const std::size_t ia = index_of[o.a], ib = index_of[o.b];
     if (group_of[ia] >= 0 && group_of[ia] == group_of[ib]) continue;  // one part once joined
@@ -204,18 +226,7 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
       assembly.warnings.push_back({source, a.name, "overlap", "slight overlap: " + pair.str(), numbers});
       continue;
     }
-    const auto [first_a, moved_a] = copied_from(assembly, copy_of, ia);
-    const auto [first_b, moved_b] = copied_from(assembly, copy_of, ib);
-    const auto known = classified.find({first_a, first_b});
-    InterferenceShape shape;
-    if (known != classified.end() &&
-        (moved_a - moved_b).cwiseAbs().maxCoeff() <= 1e-9 * a.mass.bounds.diagonal().norm()) {
-      shape = known->second;
-      shape.joint.point += moved_a;
-    } else {
-      shape = classify_interference(a.mesh, b.mesh, o.volume, options.fits, enum_name(assembly.units));
-      classified.emplace(std::make_pair(ia, ib), shape);
-    }
+    const InterferenceShape shape = fit_of(assembly, copy_of, ia, ib, o.volume, options, classified);
     if (shape.fit) {
       Joint joint = shape.joint;
       joint.a = ia;
