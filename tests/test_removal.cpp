@@ -713,14 +713,44 @@ TEST_CASE("a sweep of a moved copy is answered by the first copy's, in the copy'
     }
   CHECK(heavy >= 10);
   CHECK(blocked > 0);
-  CHECK(copied == heavy);           // every copy's sweep from the first pump's
-  CHECK(copied_reversed == heavy);  // the copy asked first: the first pump's swept, then given again
+  CHECK(copied.load() == heavy);           // every copy's sweep from the first pump's
+  CHECK(copied_reversed.load() == heavy);  // the copy asked first: the first pump's swept, then given again
 
-  // a box over the copy that the first pump does not have: the copy's sweeps are its own
+  // every other part in the way, both pumps', over a distance that does not reach the other pump:
+  // the copy is still the first pump's (obstacles out of the sweep's reach need no counterpart),
+  // for the first contact and for every obstacle met
+  std::atomic<std::size_t> reached{0};
+  const auto near = make_copies_engine(*exact.exact, a, shape, &reached);
+  std::size_t near_heavy = 0;
+  for (std::size_t p = 0; p < n; ++p)
+    for (const Vector3d& u : directions) {
+      SweepRequest first = in_own_pump(a, n, p, false, u), second = in_own_pump(a, n, p, true, u);
+      for (SweepRequest* q : {&first, &second}) {
+        q->distance = 20;
+        std::fill(q->obstacle.begin(), q->obstacle.end(), 1);
+        q->obstacle[q->moving.front()] = 0;
+      }
+      if (!(exact.exact->sweep_work(first) >= 256)) continue;
+      ++near_heavy;
+      (void)near->sweep(first);
+      (void)near->obstacles_met(first);
+      const SweepHit h = near->sweep(second), own = exact.exact->sweep(second);
+      CAPTURE(a.parts[p].name);
+      CAPTURE(u.transpose());
+      CHECK(h.free() == own.free());
+      if (!h.free()) CHECK(h.distance == doctest::Approx(own.distance).epsilon(1e-9));
+      CHECK(near->obstacles_met(second) == exact.exact->obstacles_met(second));
+    }
+  CHECK(near_heavy == heavy);
+  CHECK(reached.load() == 2 * heavy);
+
+  // a box over the copy that the first pump does not have: the copy's sweep up, which meets it, is
+  // its own; along most other directions the box is out of reach, and the first pump's answer holds
   const Assembly boxed = two_pumps(shift, true);
   const EngineSetup boxed_exact = make_engine(boxed, EngineKind::exact, {});
-  std::atomic<std::size_t> none{0};
-  const auto boxed_copies = make_copies_engine(*boxed_exact.exact, boxed, detail::same_shape_as(boxed), &none);
+  std::atomic<std::size_t> boxed_copied{0};
+  std::size_t copied_other = 0;
+  const auto boxed_copies = make_copies_engine(*boxed_exact.exact, boxed, detail::same_shape_as(boxed), &boxed_copied);
   for (const Vector3d& u : directions) {
     // the whole first pump, then the whole copy, the box alone in the way (above the copy)
     SweepRequest whole = in_own_pump(boxed, n, 0, false, u);
@@ -730,13 +760,17 @@ TEST_CASE("a sweep of a moved copy is answered by the first copy's, in the copy'
     whole.obstacle[2 * n] = 1;
     (void)boxed_copies->sweep(whole);
     for (std::size_t& p : whole.moving) p += n;
+    const std::size_t before = boxed_copied.load();
     const SweepHit h = boxed_copies->sweep(whole), own = boxed_exact.exact->sweep(whole);
+    const bool up = u == Vector3d::UnitZ();
     CAPTURE(u.transpose());
     CHECK(h.part == own.part);
     CHECK(h.distance == own.distance);
-    CHECK(h.free() == (u != Vector3d::UnitZ()));
+    CHECK(h.free() == !up);
+    if (up) CHECK(boxed_copied.load() == before);  // not the first pump's: the box is in its way
+    else copied_other += boxed_copied.load() - before;
   }
-  CHECK(none == 0);
+  CHECK(copied_other >= 4);  // the box out of reach (its box off the sweep's), the first pump's
 }
 
 TEST_CASE("a sweep asked again is answered as before, and only the same sweep") {

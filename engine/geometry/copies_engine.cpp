@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "blockplan/contact.hpp"
 #include "blockplan/geometry_engine.hpp"
 #include "blockplan/sweep_memo.hpp"
 #include "copy_index.hpp"
@@ -50,13 +51,19 @@ class CopiesEngine final : public detail::ForwardingEngine {
  public:
   CopiesEngine(const GeometryEngine& exact, const Assembly& assembly, std::vector<std::size_t> same_shape,
                std::atomic<std::size_t>* copied)
-      : ForwardingEngine(exact), index_(assembly, std::move(same_shape)), memo_(kMemoBytes), copied_(copied) {}
+      : ForwardingEngine(exact),
+        assembly_(assembly),
+        index_(assembly, std::move(same_shape)),
+        memo_(kMemoBytes),
+        copied_(copied),
+        default_tolerance_(default_contact_tolerance(assembly)) {}
 
   /// The first copy's sweep, remembered; the answer in the parts asked.
   SweepHit sweep(const SweepRequest& request) const override {
     if (!(inner_.sweep_work(request) >= kLeastFacets)) return inner_.sweep(request);
-    const std::optional<MovedRequest> moved = first_copy(request);
-    const SweepRequest& asked = moved ? moved->request : request;
+    const SweepRequest culled = within_reach(request);
+    const std::optional<MovedRequest> moved = first_copy(culled);
+    const SweepRequest& asked = moved ? moved->request : culled;
     SweepHit hit;
     if (const auto known = memo_.find(asked)) {
       hit = *known;
@@ -69,6 +76,26 @@ class CopiesEngine final : public detail::ForwardingEngine {
     hit.part = static_cast<int>(moved->own(static_cast<std::size_t>(hit.part)));
     if (hit.where.allFinite()) hit.where -= moved->shift.cast<float>();
     return hit;
+  }
+  /// The same for every obstacle the sweep meets (the blocking graph's sweeps, which the confirmed
+  /// engine makes exactly where that costs less): the first copy's, in the parts asked, rising.
+  std::vector<std::size_t> obstacles_met(const SweepRequest& request) const override {
+    if (!(inner_.sweep_work(request) >= kLeastFacets)) return inner_.obstacles_met(request);
+    const SweepRequest culled = within_reach(request);
+    const std::optional<MovedRequest> moved = first_copy(culled);
+    const SweepRequest& asked = moved ? moved->request : culled;
+    std::vector<std::size_t> met;
+    if (auto known = memo_.find_met(asked)) {
+      met = std::move(*known);
+      if (copied_) copied_->fetch_add(1, std::memory_order_relaxed);
+    } else {
+      met = inner_.obstacles_met(asked);
+      memo_.keep_met(asked, met);
+    }
+    if (!moved) return met;
+    for (std::size_t& part : met) part = moved->own(part);
+    std::sort(met.begin(), met.end());
+    return met;
   }
 
  private:
@@ -97,9 +124,30 @@ class CopiesEngine final : public detail::ForwardingEngine {
     return moved;
   }
 
+  /// The request without the obstacles whose boxes miss the moving parts' box over the whole
+  /// sweep (grown by twice the tolerance): those are never met (the exact engine culls obstacles by
+  /// their boxes against the sweep's), so the copy asked of need not have them (a node of a tiling
+  /// sweeps each part among every copy's parts), and a copy and its first, asked in either order,
+  /// ask the same.
+  SweepRequest within_reach(const SweepRequest& request) const {
+    const Box3 start = bounds_of_parts(assembly_, request.moving);
+    Box3 swept = start;
+    swept.extend(
+        Box3(start.min() + request.distance * request.direction, start.max() + request.distance * request.direction));
+    const double margin = 2 * std::max(request.tolerance, default_tolerance_) + 1e-9 * (1 + swept.diagonal().norm());
+    swept = Box3(swept.min().array() - margin, swept.max().array() + margin);
+    SweepRequest out = request;
+    out.touching.clear();
+    for (std::size_t k = 0; k < out.obstacle.size(); ++k)
+      if (out.obstacle[k] && !assembly_.parts[k].mass.bounds.intersects(swept)) out.obstacle[k] = 0;
+    return out;
+  }
+
+  const Assembly& assembly_;
   detail::CopyIndex index_;
   mutable SweepMemo memo_;
   std::atomic<std::size_t>* copied_;
+  double default_tolerance_;  ///< default_contact_tolerance: what a request's tolerance of 0 means
 };
 
 }  // namespace

@@ -190,13 +190,15 @@ std::unique_ptr<GeometryEngine> make_confirmed_engine(const GeometryEngine& fast
 /// assembly as that first copy, and remembering the answer, so that copies side by side (a tiling,
 /// a grid of modules) sweep each of their sets once. `same_shape`: for each part, the first part
 /// whose mesh is its own translated (detail::same_shape_as, contact detection's). A set and its
-/// obstacles are a copy where every one of them, moved by one offset, is a part of the same shape
-/// (first vertices within 1e-9 of the parts' size); the copy swept is the lowest-numbered such
-/// before the set's first part, among its first eight, whatever was swept before, so the answers do
-/// not depend on the order sweeps are asked in. The answer is given in the parts asked. Sweeps of
-/// fewer than 256 facets (box meshes) are swept as asked: finding their copy costs as much.
-/// `copied` (optional, kept alive by the caller) counts the sweeps answered by an earlier one.
-/// Only sweep() goes to copies; the other questions are the exact engine's as asked.
+/// obstacles within the sweep's reach (an obstacle whose box misses the moving parts' box over the
+/// sweep is never met) are a copy where every one of them, moved by one offset, is a part of the
+/// same shape (first vertices within 1e-9 of the parts' size); the copy swept is the
+/// lowest-numbered such before the set's first part, among its first eight, whatever was swept
+/// before, so the answers do not depend on the order sweeps are asked in. The answer is given in
+/// the parts asked. Sweeps of fewer than 256 facets (box meshes) are swept as asked: finding their
+/// copy costs as much. `copied` (optional, kept alive by the caller) counts the sweeps answered by
+/// an earlier one. sweep() and obstacles_met() go to copies; the other questions are the exact
+/// engine's as asked.
 std::unique_ptr<GeometryEngine> make_copies_engine(const GeometryEngine& exact, const Assembly& assembly,
                                                    std::vector<std::size_t> same_shape,
                                                    std::atomic<std::size_t>* copied = nullptr);
