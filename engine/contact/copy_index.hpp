@@ -33,9 +33,6 @@ class CopyIndex {
   /// alone (not of what was asked before).
   std::optional<Moved> first_copy(const std::vector<std::size_t>& parts, std::size_t tries = 8) const;
 
-  /// Whether any part has a copy.
-  bool any() const { return !members_.empty(); }
-
  private:
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   /// The part of p's shape whose place is `at`, or npos.
