@@ -149,12 +149,15 @@ TEST_CASE("copies of a bolted pair side by side share its overlaps and its fits,
   const std::vector<Overlap> shared = find_overlaps({&bolt, &n, &bolt2, &nut2}, alike);
   REQUIRE(shared.size() == 2);
   CHECK(shared[1].volume == shared[0].volume);
+  CHECK(shared[0].copy_of == 0);
+  CHECK(shared[1].copy_of == 0);
   OverlapOptions apart = alike;
   apart.moved_by[3] = shift + Vector3d(0, 0, 0.5);
   const std::vector<Overlap> own_volumes = find_overlaps({&bolt, &n, &bolt2, &nut3}, apart);
   REQUIRE(own_volumes.size() == 2);
   CHECK(own_volumes[1].volume == overlap_volume(bolt2, nut3));
   CHECK(own_volumes[1].volume != own_volumes[0].volume);
+  CHECK(own_volumes[1].copy_of == 1);
 }
 
 TEST_CASE("a fastened joint: loaded with a warning, its contact leaves the axis free, the nut unscrews upward") {

@@ -140,26 +140,27 @@ std::string volume_text(double v, Units units) {
   return s.str();
 }
 
-/// The bounding-box diagonal of every part's raw mesh, for the weld bound (the contact tolerance
-/// of contact.hpp, 5e-4 of it, before any part is repaired).
-double raw_diagonal(const Assembly& assembly, const std::vector<std::size_t>& copy_of) {
-  Box3 box;
-  for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
-    const std::size_t first = copy_of.empty() ? i : copy_of[i];
-    const Part& p = assembly.parts[first];
-    if (!p.mesh.vertex_count() || !p.mesh.vertices.allFinite()) continue;
-    const Box3 own = bounds_of(p.mesh);  // a copy's is its first part's, moved
-    const Eigen::Vector3d shift = assembly.parts[i].pose.translation - p.pose.translation;
-    box.extend(Box3(own.min() + shift, own.max() + shift));
-  }
-  return box.isEmpty() ? 0.0 : box.diagonal().norm();
-}
-
 /// A part's copy (validate_parts' `copy_of`): the part it copies and how far it is moved from it.
 std::pair<std::size_t, Eigen::Vector3d> copied_from(const Assembly& assembly, const std::vector<std::size_t>& copy_of,
                                                     std::size_t part) {
   const std::size_t first = copy_of.empty() ? part : copy_of[part];
   return {first, assembly.parts[part].pose.translation - assembly.parts[first].pose.translation};
+}
+
+/// The bounding-box diagonal of every part's raw mesh, for the weld bound (the contact tolerance
+/// of contact.hpp, 5e-4 of it, before any part is repaired).
+double raw_diagonal(const Assembly& assembly, const std::vector<std::size_t>& copy_of) {
+  std::vector<Box3> own(assembly.parts.size());  // of the parts with a mesh of their own
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    const TriMesh& mesh = assembly.parts[i].mesh;
+    if (mesh.vertex_count() && mesh.vertices.allFinite()) own[i] = bounds_of(mesh);
+  }
+  Box3 box;
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    const auto [first, moved] = copied_from(assembly, copy_of, i);  // a copy's is its first part's, moved
+    if (!own[first].isEmpty()) box.extend(Box3(own[first].min() + moved, own[first].max() + moved));
+  }
+  return box.isEmpty() ? 0.0 : box.diagonal().norm();
 }
 
 /// The overlaps of the loaded parts (find_overlaps), a pair of copies moved alike taking its first
@@ -179,28 +180,21 @@ std::vector<Overlap> overlaps_of(const Assembly& assembly, const std::vector<cha
   return find_overlaps(meshes, options);
 }
 
-/// Pairs classified (classify_interference), by their parts.
-using Classified = std::map<std::pair<std::size_t, std::size_t>, InterferenceShape>;
-
-/// The fit of the overlap of parts ia and ib: where they are copies, moved alike, of a pair
-/// classified before (which comes first: its parts are numbered no higher), that pair's, its point
-/// moved; else classified here, and kept.
-InterferenceShape fit_of(const Assembly& assembly, const std::vector<std::size_t>& copy_of, std::size_t ia,
-                         std::size_t ib, double volume, const LoadOptions& options, Classified& classified) {
-  const Part &a = assembly.parts[ia], &b = assembly.parts[ib];
-  const auto [first_a, moved_a] = copied_from(assembly, copy_of, ia);
-  const auto [first_b, moved_b] = copied_from(assembly, copy_of, ib);
-  const auto known = classified.find({first_a, first_b});
-  if (known != classified.end() &&
-      (moved_a - moved_b).cwiseAbs().maxCoeff() <= 1e-9 * a.mass.bounds.diagonal().norm()) {
-    InterferenceShape shape = known->second;
-    shape.joint.point += moved_a;
+/// The fit of overlap k (of `overlaps`, between parts ia and ib): where it is a moved copy of an
+/// earlier one already classified (Overlap::copy_of), that one's, its point moved; else classified
+/// here, and kept in `fits` (one per overlap).
+InterferenceShape fit_of(const Assembly& assembly, const std::vector<Overlap>& overlaps,
+                         const std::vector<std::size_t>& index_of, std::size_t k, const LoadOptions& options,
+                         std::vector<std::optional<InterferenceShape>>& fits) {
+  const Overlap& o = overlaps[k];
+  const Part &a = assembly.parts[index_of[o.a]], &b = assembly.parts[index_of[o.b]];
+  if (const auto& first = fits[o.copy_of]; o.copy_of != k && first) {
+    InterferenceShape shape = *first;
+    shape.joint.point += a.pose.translation - assembly.parts[index_of[overlaps[o.copy_of].a]].pose.translation;
     return shape;
   }
-  const InterferenceShape shape =
-      classify_interference(a.mesh, b.mesh, volume, options.fits, enum_name(assembly.units));
-  classified.emplace(std::make_pair(ia, ib), shape);
-  return shape;
+  fits[k] = classify_interference(a.mesh, b.mesh, o.volume, options.fits, enum_name(assembly.units));
+  return *fits[k];
 }
 
 void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const LoadOptions& options,
@@ -209,8 +203,10 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
   const std::string beyond =
       "parts overlap in volume beyond " + std::to_string(100.0 * options.overlap_tolerance).substr(0, 4) + "%: ";
   std::vector<std::size_t> index_of;  // mesh list position → part
-  Classified classified;
-  for (const Overlap& o : overlaps_of(assembly, loaded, copy_of, index_of)) {
+  const std::vector<Overlap> overlaps = overlaps_of(assembly, loaded, copy_of, index_of);
+  std::vector<std::optional<InterferenceShape>> fits(overlaps.size());
+  for (std::size_t k = 0; k < overlaps.size(); ++k) {
+    const Overlap& o = overlaps[k];
     const std::size_t ia = index_of[o.a], ib = index_of[o.b];
     if (group_of[ia] >= 0 && group_of[ia] == group_of[ib]) continue;  // one part once joined
     const Part &a = assembly.parts[ia], &b = assembly.parts[ib];
@@ -226,7 +222,7 @@ void check_overlaps(Assembly& assembly, const std::vector<char>& loaded, const L
       assembly.warnings.push_back({source, a.name, "overlap", "slight overlap: " + pair.str(), numbers});
       continue;
     }
-    const InterferenceShape shape = fit_of(assembly, copy_of, ia, ib, o.volume, options, classified);
+    const InterferenceShape shape = fit_of(assembly, overlaps, index_of, k, options, fits);
     if (shape.fit) {
       Joint joint = shape.joint;
       joint.a = ia;

@@ -63,7 +63,7 @@ std::vector<std::size_t> repeated(const std::vector<std::pair<std::size_t, std::
     if ((ca == a && cb == b) || ca >= cb) continue;
     if ((options.moved_by[a] - options.moved_by[b]).cwiseAbs().maxCoeff() > within) continue;
     const auto first = index.find({ca, cb});
-    if (first != index.end()) out[p] = first->second;
+    if (first != index.end() && first->second < p) out[p] = first->second;  // pairs are sorted: always
   }
   return out;
 }
@@ -87,10 +87,14 @@ std::vector<Overlap> find_overlaps(const std::vector<const TriMesh*>& meshes, co
       volume[static_cast<std::size_t>(p)] =
           common_volume(*meshes[a], *meshes[b], boxes[a].intersection(boxes[b]), options);
   }
-  for (std::size_t p = 0; p < pairs.size(); ++p) volume[p] = volume[repeats[p]];
   std::vector<Overlap> out;
-  for (std::size_t p = 0; p < pairs.size(); ++p)
-    if (volume[p] > 0) out.push_back({pairs[p].first, pairs[p].second, volume[p]});
+  std::vector<std::size_t> listed(pairs.size());  // by pair: its place in `out`
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const std::size_t first = repeats[p];  // before p, so already listed if it shares volume
+    if (volume[first] <= 0) continue;
+    listed[p] = out.size();
+    out.push_back({pairs[p].first, pairs[p].second, volume[first], first == p ? out.size() : listed[first]});
+  }
   return out;
 }
 

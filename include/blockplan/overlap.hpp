@@ -22,6 +22,9 @@ struct OverlapOptions {
 struct Overlap {
   std::size_t a = 0, b = 0;  ///< indices into the mesh list, a < b
   double volume = 0;         ///< common volume, model units³
+  /// The overlap, earlier in the list, this one is a moved copy of (OverlapOptions::copy_of) and
+  /// took its volume from, or its own index.
+  std::size_t copy_of = 0;
 };
 
 /// Every pair of closed, outward-oriented meshes whose solids share volume, with the common volume:
