@@ -544,14 +544,14 @@ class Planner : private detail::SplitSource {
   const GeometryEngine& engine_;
   const PlanOptions o_;  ///< effective_options
   double tol_;
-  FreedomMemo freedoms_;            ///< cones remembered for the DIGs and the checks
-  mutable PoseMemo poses_{a_};      ///< resting poses remembered for the layers, checks and children (a cache: mutable)
+  FreedomMemo freedoms_;  ///< cones remembered for the DIGs and the checks
+  /// per part the first part whose mesh is its mesh moved, as contact detection finds repeated
+  /// pairs: the resting poses' copies, and twin_key's identity of the parts' shapes
+  const std::vector<std::size_t> shapes_ = detail::same_shape_as(a_);
+  mutable PoseMemo poses_{
+      a_, shapes_};                 ///< resting poses remembered for the layers, checks and children (a cache: mutable)
   mutable detail::LockMemo locks_;  ///< the growth loop's lock tests (a cache: mutable)
-  /// twin_key's identity of the parts' shapes (the makespan search's alone): per part the first
-  /// part whose mesh is its mesh moved, as contact detection finds repeated pairs
-  const std::vector<std::size_t> shapes_ =
-      o_.objective == PlanObjective::makespan ? detail::same_shape_as(a_) : std::vector<std::size_t>{};
-  detail::RemovalCache cache_;  ///< verdicts remembered across nodes
+  detail::RemovalCache cache_;      ///< verdicts remembered across nodes
   /// the makespan search's checks with GeometryEngine::proposing(), when the engine has one
   std::optional<detail::RemovalCache> proposals_;
   bool confirming_ = false;                       ///< the search checks with cache_ too (searched_layer, note_stuck)

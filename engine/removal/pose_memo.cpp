@@ -1,6 +1,7 @@
 #include "blockplan/pose_memo.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "copy_index.hpp"
 #include "hull_poses.hpp"
@@ -8,9 +9,11 @@
 
 namespace blockplan {
 
-PoseMemo::PoseMemo(const Assembly& assembly)
+PoseMemo::PoseMemo(const Assembly& assembly) : PoseMemo(assembly, detail::same_shape_as(assembly)) {}
+
+PoseMemo::PoseMemo(const Assembly& assembly, std::vector<std::size_t> same_shape)
     : assembly_(assembly),
-      copies_(std::make_unique<const detail::CopyIndex>(assembly, detail::same_shape_as(assembly))),
+      copies_(std::make_unique<const detail::CopyIndex>(assembly, std::move(same_shape))),
       corners_(assembly.parts.size()) {}
 
 PoseMemo::~PoseMemo() {

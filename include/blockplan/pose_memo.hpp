@@ -43,6 +43,9 @@ class CopyIndex;  // engine/contact/copy_index.hpp
 class PoseMemo {
  public:
   explicit PoseMemo(const Assembly& assembly);
+  /// The same, given each part's shape (detail::same_shape_as of the assembly), which the caller
+  /// has already found.
+  PoseMemo(const Assembly& assembly, std::vector<std::size_t> same_shape);
   ~PoseMemo();  ///< stops the prefetching thread, if one was started
   PoseMemo(const PoseMemo&) = delete;
   PoseMemo& operator=(const PoseMemo&) = delete;
