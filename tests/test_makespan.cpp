@@ -264,6 +264,29 @@ TEST_CASE("a 600-part module grid is split in halves, not peeled a module at a t
   CHECK(*std::max_element(depth.begin(), depth.end()) <= 20);  // halves: ⌈log2 600⌉ = 10, and a module's own
 }
 
+TEST_CASE("a frame of 2 × 2 × 2 cells sharing beams is cut by planes between cells, at the bound") {
+  // 27 corner blocks and 54 beams in their sockets: a set leaves its neighbours only sideways, out
+  // of the sockets of a beam along its axis, so the cells interlock across any cut but a plane
+  // between them. Two-means halves of the 29-part bottom layer cut through cells and are locked;
+  // without the slices the search peeled that layer a beam per join (32 steps on 3 robots).
+  GenerateRequest request;
+  request.kind = GeneratedKind::frame;
+  request.parts = 81;
+  const Assembly a = assembly_of(generate(request));
+  REQUIRE(a.parts.size() == 81);
+  PlanOptions options = makespan_options(3);
+  int slices = 0;  // nodes whose layer is a slice
+  options.explain = [&slices](const std::string& line) {
+    if (line.rfind("makespan ", 0) == 0 && line.find("pruned; slice (") != std::string::npos) ++slices;
+  };
+  const Plan plan = plan_assembly(a, options, EngineOptions{});
+  test::expect_plan_verifies(a, plan, test::scratch("makespan_frame_81") / "plan.json");
+  CHECK(makespan_of(plan, 3) == makespan_lower_bound(a.parts.size(), 3));
+  CHECK(slices > 0);
+  options.makespan.robots = 2;
+  CHECK(makespan_of(plan_assembly(a, options, EngineOptions{}), 2) == makespan_lower_bound(a.parts.size(), 2));
+}
+
 TEST_CASE(
     "copies of a real assembly side by side: built in parallel, at the bound, where the paper's rule chains them") {
   // four pumps on the floor (generate tiled), planned as `blockplan plan` plans them (voxel engine,

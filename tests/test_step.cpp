@@ -27,6 +27,8 @@
 #include "blockplan/cases.hpp"
 #include "blockplan/error.hpp"
 #include "blockplan/pipeline.hpp"
+#include "blockplan/report.hpp"
+#include "blockplan/schedule.hpp"
 #include "blockplan/step_read.hpp"
 #include "module.hpp"
 #include "plan_check.hpp"
@@ -331,6 +333,18 @@ TEST_CASE("STEP: the CAx-IF AS1 assembly (Pro/ENGINEER, inches) reads as its 18 
   const Plan plan = plan_assembly(a);
   CHECK(plan.steps.size() == 17);
   test::expect_plan_verifies(a, plan, test::scratch("step_as1") / "plan.json");
+  // the makespan objective (`plan`'s default): the brackets, bolts and rod slide off the plate and
+  // its nuts as one set (a plane between them; two-means cuts through a bracket's bolts), and each
+  // side is taken apart on its own: the line's bound on 3 robots, where the paper's rule joins 16 of
+  // 17 in a chain
+  CHECK(simulate_line(job_tree(plan), 3).makespan == 16);
+  PlanOptions makespan;
+  makespan.objective = PlanObjective::makespan;
+  makespan.makespan.robots = 3;
+  const Plan parallel = plan_assembly(a, makespan);
+  test::expect_plan_verifies(a, parallel, test::scratch("step_as1") / "makespan.plan.json");
+  CHECK(simulate_line(job_tree(parallel), 3).makespan == makespan_lower_bound(a.parts.size(), 3));
+  CHECK(simulate_line(job_tree(parallel), 2).makespan == makespan_lower_bound(a.parts.size(), 2));
 }
 
 TEST_CASE("STEP: info shows the instance tree; plan and verify run on the file from the command line") {

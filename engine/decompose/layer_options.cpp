@@ -1,6 +1,7 @@
 #include "layer_options.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include "blockplan/baselines.hpp"
@@ -83,6 +84,27 @@ Sets largest_first(Sets sets) {
   return sets;
 }
 
+/// `parts` cut by a plane across `axis` between two centroids, as near the middle as the centroids
+/// allow (parts whose centroids lie within `tolerance` of each other stay on one side): the two
+/// sides, or nothing when every centroid is at one place.
+std::optional<std::pair<Sets::value_type, Sets::value_type>> sliced(const Assembly& a, std::vector<std::size_t> parts,
+                                                                    int axis, double tolerance) {
+  auto at = [&](std::size_t p) { return a.parts[p].mass.centroid[axis]; };
+  std::stable_sort(parts.begin(), parts.end(), [&](std::size_t x, std::size_t y) { return at(x) < at(y); });
+  std::size_t cut = 0;
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    if (at(parts[i]) - at(parts[i - 1]) <= tolerance) continue;
+    const auto off = [&](std::size_t k) { return k > parts.size() / 2 ? 2 * k - parts.size() : parts.size() - 2 * k; };
+    if (cut == 0 || off(i) < off(cut)) cut = i;
+  }
+  if (cut == 0) return std::nullopt;
+  std::vector<std::size_t> low(parts.begin(), parts.begin() + static_cast<std::ptrdiff_t>(cut));
+  std::vector<std::size_t> high(parts.begin() + static_cast<std::ptrdiff_t>(cut), parts.end());
+  std::sort(low.begin(), low.end());
+  std::sort(high.begin(), high.end());
+  return std::make_pair(std::move(low), std::move(high));
+}
+
 }  // namespace
 
 Sets taken_sets(const Layer& layer) {
@@ -115,6 +137,12 @@ std::vector<LayerOption> layer_options(LayerContext& ctx, const NodeState& node,
       }
     }
     options.add_sets("pieces", largest_first(connected_pieces(ctx.graph, others)));
+  } else if (stage == OptionStage::slices) {
+    const double tolerance = 1e-6 * bounds_of_parts(a, node.parts).diagonal().norm();
+    for (int axis = 0; axis < 3 && others.size() >= 2; ++axis)
+      if (const auto sides = sliced(a, others, axis, tolerance))
+        for (const std::vector<std::size_t>* side : {&sides->first, &sides->second})
+          options.add_closed("slice", largest_first(connected_pieces(ctx.graph, *side)).front());
   } else {
     options.add("paper", in.paper);
     if (in.dig && !in.nuclei.empty()) {

@@ -40,6 +40,11 @@ enum class OptionStage {
   ///         alone, with the parts it runs into added until it leaves (kClosureSteps);
   /// pieces: the connected pieces of the node without its base, largest first.
   even,
+  /// slice: the non-base parts cut in two by a plane across x, y or z between centroids, as near
+  ///        the middle as they allow; each side's largest piece, closed as the halves are. A
+  ///        frame's cells and a bracket's bolts interlock across any cut but such a plane, which
+  ///        two-means rarely finds.
+  slices,
   /// paper: the default planner's layer (OptionInputs::paper); lookahead: blocking-reduction growth
   /// with the other --lookahead setting; morato, belhadj: the baselines' sets, in their order.
   methods,

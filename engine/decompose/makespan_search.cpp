@@ -84,7 +84,7 @@ class MakespanSearch::NodeSearch {
                                                 : search.options_.width) {}
 
   std::optional<Solved> run() {
-    for (OptionStage stage : {OptionStage::even, OptionStage::methods}) {
+    for (OptionStage stage : {OptionStage::even, OptionStage::slices, OptionStage::methods}) {
       if (settled()) break;
       try_stage(stage);
     }
