@@ -1,99 +1,78 @@
 #include "axis_runs.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace blockplan::detail {
 
 namespace {
 
-/// Passes over the grid's allocated bricks, in ascending order along the axis so that each
-/// column's runs come in order. A run that reaches a brick's far face and goes on in the next brick
-/// with the same label is one run: each column's latest run's label and end join them, alike in
-/// every pass.
-class BrickWalk {
+/// The runs of the columns of one row of bundles: a bundle is the B × B columns through one brick
+/// across the axis, walked brick by brick along it, so that every brick is decoded once and a
+/// column's runs are complete (in order) when its bundle is done. A run that reaches a brick's far
+/// face and goes on in the next brick with the same label is one run.
+class BundleRow {
  public:
-  BrickWalk(const LabelGrid& grid, int axis)
-      : grid_(grid), axis_(axis), u_((axis + 1) % 3), w_((axis + 2) % 3), extent_u_(grid.bricks(u_) * B) {
-    const std::size_t columns = static_cast<std::size_t>(extent_u_) * grid.bricks(w_) * B;
-    last_label_.resize(columns);
-    last_end_.resize(columns);
-  }
-  std::size_t columns() const { return last_label_.size(); }
+  BundleRow(const LabelGrid& grid, int axis) : grid_(grid), axis_(axis), u_((axis + 1) % 3), w_((axis + 2) % 3) {}
 
-  /// emit(column, begin, end, label) for each new run, extend(column, end) where the latest run of
-  /// the column goes on.
-  template <class Emit, class Extend>
-  void pass(Emit&& emit, Extend&& extend) {
-    std::fill(last_label_.begin(), last_label_.end(), kNoPart);
-    std::fill(last_end_.begin(), last_end_.end(), -1);
+  /// Appends to `runs` the runs of every non-empty column of bundles (·, bw), bundle after bundle,
+  /// each column's in ascending order, and to `ends` the place in `runs` of each column's last.
+  void walk(int bw, std::vector<AxisRuns::Run>& runs, std::vector<std::uint32_t>& ends) {
     int brick[3];
-    for (brick[axis_] = 0; brick[axis_] < grid_.bricks(axis_); ++brick[axis_])
-      for (brick[w_] = 0; brick[w_] < grid_.bricks(w_); ++brick[w_])
-        for (brick[u_] = 0; brick[u_] < grid_.bricks(u_); ++brick[u_])
-          if (const PartLabel whole = grid_.uniform_label(brick[0], brick[1], brick[2]); whole != kNoPart)
-            uniform_brick(whole, brick, emit, extend);
-          else if (const PartLabel* cells = grid_.brick_labels(brick[0], brick[1], brick[2], scratch_))
-            for (int iw = 0; iw < B; ++iw)
-              for (int iu = 0; iu < B; ++iu) column_in_brick(cells, brick, iu, iw, emit, extend);
+    brick[w_] = bw;
+    for (brick[u_] = 0; brick[u_] < grid_.bricks(u_); ++brick[u_]) {
+      for (auto& column : columns_) column.clear();
+      for (brick[axis_] = 0; brick[axis_] < grid_.bricks(axis_); ++brick[axis_])
+        if (const PartLabel whole = grid_.uniform_label(brick[0], brick[1], brick[2]); whole != kNoPart)
+          for (int c = 0; c < B * B; ++c) add(c, brick[axis_] * B, brick[axis_] * B + B, whole);
+        else if (const PartLabel* cells = grid_.brick_labels(brick[0], brick[1], brick[2], scratch_))
+          for (int iw = 0; iw < B; ++iw)
+            for (int iu = 0; iu < B; ++iu) column_in_brick(cells, brick[axis_] * B, iu, iw);
+      for (const auto& column : columns_) {
+        if (column.empty()) continue;
+        runs.insert(runs.end(), column.begin(), column.end());
+        ends.push_back(static_cast<std::uint32_t>(runs.size() - 1));
+      }
+    }
   }
 
  private:
   static constexpr int B = LabelGrid::kBrick;
 
-  /// A brick one part fills: each of its columns one run, its cells not read.
-  template <class Emit, class Extend>
-  void uniform_brick(PartLabel label, const int brick[3], Emit& emit, Extend& extend) {
-    const int base = brick[axis_] * B;
-    for (int iw = 0; iw < B; ++iw)
-      for (int iu = 0; iu < B; ++iu) add(column_of(brick, iu, iw), base, base + B, label, emit, extend);
+  /// The run [begin, end) of `label` in column c of the bundle: the column's latest run goes on, or
+  /// a new one starts.
+  void add(int c, int begin, int end, PartLabel label) {
+    std::vector<AxisRuns::Run>& column = columns_[static_cast<std::size_t>(c)];
+    if (!column.empty() && column.back().label == label && column.back().last + 1 == begin)
+      column.back().last = static_cast<std::uint16_t>(end - 1);
+    else column.push_back({static_cast<std::uint16_t>(begin), static_cast<std::uint16_t>(end - 1), label});
   }
 
-  std::size_t column_of(const int brick[3], int iu, int iw) const {
-    return static_cast<std::size_t>(brick[u_] * B + iu) + static_cast<std::size_t>(brick[w_] * B + iw) * extent_u_;
-  }
-
-  /// The run [begin, end) of `label` in `column`: the column's latest run goes on, or a new one starts.
-  template <class Emit, class Extend>
-  void add(std::size_t column, int begin, int end, PartLabel label, Emit& emit, Extend& extend) {
-    if (last_label_[column] == label && last_end_[column] == begin) extend(column, end);
-    else emit(column, begin, end, label);
-    last_label_[column] = label, last_end_[column] = end;
-  }
-
-  /// The runs of one column of a brick: cells (iu, iw, 0 .. B) along the axis.
-  /// The cells are read at a stride (cell_in_brick's layout: x fastest, then y, then z), without
-  /// cell_in_brick's signed modulo per cell: a sixth of building the runs on the pump tiles.
-  template <class Emit, class Extend>
-  void column_in_brick(const PartLabel* cells, const int brick[3], int iu, int iw, Emit& emit, Extend& extend) {
-    const std::size_t column = column_of(brick, iu, iw);
-    const int base = brick[axis_] * B;
+  /// The runs of one column of a brick: cells (iu, iw, 0 .. B) along the axis, read at a stride
+  /// (cell_in_brick's layout: x fastest, then y, then z).
+  void column_in_brick(const PartLabel* cells, int base, int iu, int iw) {
     const PartLabel* along = cells + iu * stride_[u_] + iw * stride_[w_];
     const int stride = stride_[axis_];
     for (int ia = 0; ia < B;) {
       const PartLabel label = along[ia * stride];
       int end = ia + 1;
       while (end < B && along[end * stride] == label) ++end;
-      if (label != kNoPart) add(column, base + ia, base + end, label, emit, extend);
+      if (label != kNoPart) add(iu + iw * B, base + ia, base + end, label);
       ia = end;
     }
   }
 
   static constexpr int stride_[3] = {1, B, B* B};  ///< a step along each axis in a brick's cells
   const LabelGrid& grid_;
-  const int axis_, u_, w_, extent_u_;
-  std::vector<PartLabel> last_label_;
-  std::vector<std::int32_t> last_end_;
+  const int axis_, u_, w_;
+  std::array<std::vector<AxisRuns::Run>, B * B> columns_;
   PartLabel scratch_[LabelGrid::kBrickCells];
 };
 
-/// A bit per run, set on each column's last (`first`: where each column's runs start).
-std::vector<std::uint64_t> column_ends(const std::vector<std::uint32_t>& first, std::size_t runs) {
+/// A bit per run, set on each column's last (`ends`: their places, ascending).
+std::vector<std::uint64_t> column_ends(const std::vector<std::uint32_t>& ends, std::size_t runs) {
   std::vector<std::uint64_t> out((runs + 63) / 64, 0);
-  for (std::size_t c = 0; c + 1 < first.size(); ++c) {
-    if (first[c] == first[c + 1]) continue;
-    const std::size_t k = first[c + 1] - 1;
-    out[k / 64] |= std::uint64_t{1} << (k % 64);
-  }
+  for (const std::uint32_t k : ends) out[k / 64] |= std::uint64_t{1} << (k % 64);
   return out;
 }
 
@@ -129,20 +108,30 @@ std::vector<std::vector<std::uint8_t>> part_run_lists(const std::vector<AxisRuns
 
 AxisRuns::AxisRuns(const LabelGrid& grid, int axis, std::size_t parts) : part_runs_(parts) {
   if (grid.empty()) return;
-  // two passes: the first counts each column's runs, the second writes them
-  BrickWalk walk(grid, axis);
-  const std::size_t columns = walk.columns();
-  std::vector<std::uint32_t> first(columns + 1, 0);  // where each column's runs start in runs_
-  walk.pass([&](std::size_t column, int, int, PartLabel) { ++first[column + 1]; }, [](std::size_t, int) {});
-  for (std::size_t c = 0; c < columns; ++c) first[c + 1] += first[c];
-  runs_.resize(first[columns]);
-  std::vector<std::uint32_t> next(first.begin(), first.end() - 1);  // where column c's next run goes
-  walk.pass(
-      [&](std::size_t column, int begin, int end, PartLabel label) {
-        runs_[next[column]++] = {static_cast<std::uint16_t>(begin), static_cast<std::uint16_t>(end - 1), label};
-      },
-      [&](std::size_t column, int end) { runs_[next[column] - 1].last = static_cast<std::uint16_t>(end - 1); });
-  column_last_ = column_ends(first, runs_.size());
+  // each row of bundles on its own, in parallel, then joined in order: the same runs for any
+  // thread count, each brick decoded once, and no index over every column of the grid
+  const auto rows = static_cast<std::size_t>(grid.bricks((axis + 2) % 3));
+  std::vector<std::vector<Run>> row_runs(rows);
+  std::vector<std::vector<std::uint32_t>> row_ends(rows);
+#pragma omp parallel
+  {
+    BundleRow row(grid, axis);
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t bw = 0; bw < static_cast<std::ptrdiff_t>(rows); ++bw)
+      row.walk(static_cast<int>(bw), row_runs[static_cast<std::size_t>(bw)], row_ends[static_cast<std::size_t>(bw)]);
+  }
+  std::size_t total = 0, columns = 0;
+  for (std::size_t r = 0; r < rows; ++r) total += row_runs[r].size(), columns += row_ends[r].size();
+  runs_.reserve(total);
+  std::vector<std::uint32_t> ends;
+  ends.reserve(columns);
+  for (std::size_t r = 0; r < rows; ++r) {
+    const auto offset = static_cast<std::uint32_t>(runs_.size());
+    for (const std::uint32_t k : row_ends[r]) ends.push_back(offset + k);
+    runs_.insert(runs_.end(), row_runs[r].begin(), row_runs[r].end());
+    std::vector<Run>().swap(row_runs[r]);  // freed as it is joined
+  }
+  column_last_ = column_ends(ends, runs_.size());
   part_runs_ = part_run_lists(runs_, parts);
 }
 

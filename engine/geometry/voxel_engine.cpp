@@ -104,18 +104,9 @@ class VoxelEngine final : public GeometryEngine {
       surface_[part] = surface_of(assembly.parts[part].mass.bounds, static_cast<PartLabel>(p + 1));
       for (const SurfaceRow& row : surface_[part]) surface_voxels_[part] += row.x_end - row.x_begin;
     }
-    // Runs along each axis, for sweeps along it, unless the column index that building them takes
-    // (10 bytes a column) would outweigh the allocated bricks' voxels at 2 bytes each (a sparse
-    // scene, parts far apart): those sweeps walk voxel by voxel instead. Built here, not on the
-    // first sweep along each axis: planning sweeps along all three, and here the axes build in
-    // parallel (tried lazily, 2026-12-18: the same planning time, and benchmarks would hide the cost).
-    const double voxel_bytes =
-        static_cast<double>(grid_.allocated_bricks()) * LabelGrid::kBrickCells * sizeof(PartLabel);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int a = 0; a < 3; ++a) {
-      const double columns = static_cast<double>(extent_[(a + 1) % 3]) * extent_[(a + 2) % 3];
-      if (columns * 10 <= voxel_bytes + (16 << 20)) runs_[a] = detail::AxisRuns(grid_, a, scene.parts.size());
-    }
+    // Runs along each axis, for sweeps along it. Built here, not on the first sweep along each
+    // axis: planning sweeps along all three.
+    for (int a = 0; a < 3; ++a) runs_[a] = detail::AxisRuns(grid_, a, scene.parts.size());
   }
 
   EngineKind kind() const override { return EngineKind::voxel; }
@@ -529,7 +520,7 @@ class VoxelEngine final : public GeometryEngine {
   int extent_[3] = {0, 0, 0};  ///< the grid's size in voxels
   std::vector<std::vector<SurfaceRow>> surface_;
   std::vector<double> surface_voxels_;           ///< by part: its surface voxels, sweep_work's count
-  detail::AxisRuns runs_[3];                     ///< per axis; empty where its columns would outweigh the grid
+  detail::AxisRuns runs_[3];                     ///< per axis
   std::unique_ptr<detail::MeshRays> mesh_rays_;  ///< null when no part is slender
 };
 
