@@ -43,7 +43,7 @@ enum class OptionStage {
   /// slice: the non-base parts cut in two by a plane across x, y or z between centroids, as near
   ///        the middle as they allow; each side's largest piece, closed as the halves are. A
   ///        frame's cells and a bracket's bolts interlock across any cut but such a plane, which
-  ///        two-means rarely finds.
+  ///        two-means rarely finds (the search asks for slices where the even stage gave nothing).
   slices,
   /// paper: the default planner's layer (OptionInputs::paper); lookahead: blocking-reduction growth
   /// with the other --lookahead setting; morato, belhadj: the baselines' sets, in their order.

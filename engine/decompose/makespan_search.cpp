@@ -86,6 +86,10 @@ class MakespanSearch::NodeSearch {
   std::optional<Solved> run() {
     for (OptionStage stage : {OptionStage::even, OptionStage::slices, OptionStage::methods}) {
       if (settled()) break;
+      // slices where the even stage split nothing (its halves cut through interlocked cells), and
+      // not in nodes small enough for every two-way split: elsewhere they bought no step and cost
+      // a tenth of the pump's search
+      if (stage == OptionStage::slices && (best_ || node_.parts.size() <= kSplitsUpTo)) continue;
       try_stage(stage);
     }
     if (node_.parts.size() <= kSplitsUpTo && !settled()) try_splits();
