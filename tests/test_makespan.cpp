@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -310,6 +311,16 @@ TEST_CASE(
   CHECK(makespan_of(plan, 3) == makespan_lower_bound(a.parts.size(), 3));
   CHECK(makespan_of(plan, 2) <= makespan_lower_bound(a.parts.size(), 2) + 1);
   CHECK_FALSE(copies.empty());
+  // the pumps are halved whole: a subassembly of parts of several pumps holds each of them whole
+  // (two-means put a long screw of one nearer another's centre, the search then solved a pump of
+  // 14 parts and one of 16, and twice the nodes)
+  auto pump_of = [&a](std::size_t part) { return a.parts[part].name.substr(0, a.parts[part].name.find(' ')); };
+  for (const TreeNode& node : plan.nodes) {
+    std::map<std::string, std::size_t> held;
+    for (std::size_t part : node.parts) ++held[pump_of(part)];
+    if (held.size() > 1)
+      for (const auto& [pump, parts] : held) CHECK_MESSAGE(parts == 15, pump << " is cut: " << parts << " parts");
+  }
   // the same on the exact engine, whose checks the copies' layers are checked with again
   EngineOptions exact;
   exact.kind = EngineKind::exact;

@@ -105,6 +105,30 @@ std::optional<std::pair<Sets::value_type, Sets::value_type>> sliced(const Assemb
   return std::make_pair(std::move(low), std::move(high));
 }
 
+/// Two-means clusters of `parts` (cluster[i] for parts[i]) with each connected piece of which a
+/// tenth or less lies in one cluster moved whole into the other: units side by side are halved
+/// whole, not cut where a part of one (a long screw) lies nearer the other's centre. Larger
+/// minorities stay (on a grid of bridged modules, moving those made the halves uneven); so do the
+/// clusters where that would leave one empty.
+std::vector<int> whole_pieces(const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
+                              const std::vector<int>& cluster) {
+  std::vector<int> whole = cluster;
+  for (const std::vector<std::size_t>& piece : connected_pieces(graph, parts)) {
+    std::vector<std::size_t> at;  // the piece's places in `parts` (both sorted)
+    int votes[2] = {0, 0};
+    for (std::size_t p : piece) {
+      at.push_back(static_cast<std::size_t>(std::lower_bound(parts.begin(), parts.end(), p) - parts.begin()));
+      ++votes[cluster[at.back()]];
+    }
+    const int to = votes[1] > votes[0] ? 1 : 0;
+    if (10 * votes[1 - to] > static_cast<int>(piece.size())) continue;
+    for (std::size_t i : at) whole[i] = to;
+  }
+  // one piece, or every piece moved one way: the clusters as two-means found them
+  const auto first = std::count(whole.begin(), whole.end(), 0);
+  return first == 0 || first == static_cast<std::ptrdiff_t>(whole.size()) ? cluster : whole;
+}
+
 }  // namespace
 
 Sets taken_sets(const Layer& layer) {
@@ -127,7 +151,7 @@ std::vector<LayerOption> layer_options(LayerContext& ctx, const NodeState& node,
     if (others.size() >= 2) {
       std::vector<Eigen::Vector3d> centroids;
       for (std::size_t p : others) centroids.push_back(a.parts[p].mass.centroid);
-      const std::vector<int> cluster = kmeans(centroids, 2);
+      const std::vector<int> cluster = whole_pieces(ctx.graph, others, kmeans(centroids, 2));
       for (int c = 0; c < 2; ++c) {
         std::vector<std::size_t> members;
         for (std::size_t i = 0; i < others.size(); ++i)
