@@ -13,6 +13,11 @@ namespace {
 
 using Sets = std::vector<std::vector<std::size_t>>;
 
+Sets largest_first(Sets sets) {
+  std::stable_sort(sets.begin(), sets.end(), [](const auto& x, const auto& y) { return x.size() > y.size(); });
+  return sets;
+}
+
 class Options {
  public:
   Options(LayerContext& ctx, const NodeState& node) : ctx_(ctx), node_(node) {}
@@ -27,11 +32,12 @@ class Options {
     if (sets.empty() || !proposed_.insert(sets).second) return;
     add(source, ordered_layer(ctx_, node_, sets, empty_layer(node_)));
   }
-  /// `S` alone, with what keeps it in (blockers(); not the base) added, until it leaves or
-  /// kClosureSteps rounds. The closing probes sweep the most-free axis only (a set of hundreds of
-  /// parts blocked in every direction would sweep them all); the closed set is then validated as
-  /// any other.
-  void add_closed(const std::string& source, std::vector<std::size_t> S) {
+  /// The largest connected piece of `members` alone, with what keeps it in (blockers(); not the
+  /// base) added, until it leaves or kClosureSteps rounds. The closing probes sweep the most-free
+  /// axis only (a set of hundreds of parts blocked in every direction would sweep them all); the
+  /// closed set is then validated as any other.
+  void add_closed(const std::string& source, const std::vector<std::size_t>& members) {
+    std::vector<std::size_t> S = largest_first(connected_pieces(ctx_.graph, members)).front();
     for (int step = 0; step <= kClosureSteps; ++step) {
       RemovalQuery q;
       q.node = node_.id;
@@ -79,11 +85,6 @@ class Options {
   std::vector<LayerOption> out_;
 };
 
-Sets largest_first(Sets sets) {
-  std::stable_sort(sets.begin(), sets.end(), [](const auto& x, const auto& y) { return x.size() > y.size(); });
-  return sets;
-}
-
 /// `parts` cut by a plane across `axis` between two centroids, as near the middle as the centroids
 /// allow (parts whose centroids lie within `tolerance` of each other stay on one side): the two
 /// sides, or nothing when every centroid is at one place.
@@ -105,15 +106,15 @@ std::optional<std::pair<Sets::value_type, Sets::value_type>> sliced(const Assemb
   return std::make_pair(std::move(low), std::move(high));
 }
 
-/// Two-means clusters of `parts` (cluster[i] for parts[i]) with each connected piece of which a
+/// Two-means clusters of `parts` (cluster[i] for parts[i]) with each of its `pieces` of which a
 /// tenth or less lies in one cluster moved whole into the other: units side by side are halved
 /// whole, not cut where a part of one (a long screw) lies nearer the other's centre. Larger
 /// minorities stay (on a grid of bridged modules, moving those made the halves uneven); so do the
 /// clusters where that would leave one empty.
-std::vector<int> whole_pieces(const LiaisonGraph& graph, const std::vector<std::size_t>& parts,
+std::vector<int> whole_pieces(const Sets& pieces, const std::vector<std::size_t>& parts,
                               const std::vector<int>& cluster) {
   std::vector<int> whole = cluster;
-  for (const std::vector<std::size_t>& piece : connected_pieces(graph, parts)) {
+  for (const std::vector<std::size_t>& piece : pieces) {
     std::vector<std::size_t> at;  // the piece's places in `parts` (both sorted)
     int votes[2] = {0, 0};
     for (std::size_t p : piece) {
@@ -148,25 +149,25 @@ std::vector<LayerOption> layer_options(LayerContext& ctx, const NodeState& node,
   Options options(ctx, node);
   const std::vector<std::size_t> others = without(node.parts, {node.base});
   if (stage == OptionStage::even) {
+    const Sets pieces = largest_first(connected_pieces(ctx.graph, others));
     if (others.size() >= 2) {
       std::vector<Eigen::Vector3d> centroids;
       for (std::size_t p : others) centroids.push_back(a.parts[p].mass.centroid);
-      const std::vector<int> cluster = whole_pieces(ctx.graph, others, kmeans(centroids, 2));
+      const std::vector<int> cluster = whole_pieces(pieces, others, kmeans(centroids, 2));
       for (int c = 0; c < 2; ++c) {
         std::vector<std::size_t> members;
         for (std::size_t i = 0; i < others.size(); ++i)
           if (cluster[i] == c) members.push_back(others[i]);
         if (members.empty() || members.size() == others.size()) continue;
-        options.add_closed("halves", largest_first(connected_pieces(ctx.graph, members)).front());
+        options.add_closed("halves", members);
       }
     }
-    options.add_sets("pieces", largest_first(connected_pieces(ctx.graph, others)));
+    options.add_sets("pieces", pieces);
   } else if (stage == OptionStage::slices) {
     const double tolerance = 1e-6 * bounds_of_parts(a, node.parts).diagonal().norm();
     for (int axis = 0; axis < 3 && others.size() >= 2; ++axis)
       if (const auto sides = sliced(a, others, axis, tolerance))
-        for (const std::vector<std::size_t>* side : {&sides->first, &sides->second})
-          options.add_closed("slice", largest_first(connected_pieces(ctx.graph, *side)).front());
+        for (const std::vector<std::size_t>* side : {&sides->first, &sides->second}) options.add_closed("slice", *side);
   } else {
     options.add("paper", in.paper);
     if (in.dig && !in.nuclei.empty()) {
