@@ -33,11 +33,12 @@ std::vector<std::vector<std::size_t>> taken_sets(const Layer& layer);
 /// Closing a set under what blocks it: at most this many rounds of additions.
 constexpr int kClosureSteps = 6;
 
-/// The generators in two stages, so that a node split evenly at once costs no more (the search asks
-/// for the second only when the first's best can still be beaten).
+/// The generators in three stages, so that a node split evenly at once costs no more (the search
+/// asks for a later one only when the best so far can still be beaten).
 enum class OptionStage {
-  /// halves: a two-means split of the non-base parts by centroid: each cluster's largest piece,
-  ///         alone, with the parts it runs into added until it leaves (kClosureSteps);
+  /// halves: a two-means split of the non-base parts by centroid (a piece nine tenths in one
+  ///         cluster wholly in it): each cluster's largest piece, alone, with the parts it runs
+  ///         into added until it leaves (kClosureSteps);
   /// pieces: the connected pieces of the node without its base, largest first.
   even,
   /// slice: the non-base parts cut in two by a plane across x, y or z between centroids, as near
