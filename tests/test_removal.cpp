@@ -773,6 +773,51 @@ TEST_CASE("a sweep of a moved copy is answered by the first copy's, in the copy'
   CHECK(copied_other >= 4);  // the box out of reach (its box off the sweep's), the first pump's
 }
 
+TEST_CASE("a moved copy's sweeps through its first copy's scene are its own, to the bit, on the exact engine") {
+  // the exact engine queries a copy's triangles in the first copy's Embree scene, moved; the same
+  // assembly with the first pump's triangles listed from another corner (the same surfaces, no
+  // longer copies of the second's) gives the second pump scenes of its own
+  const Vector3d shift(213.356627 + 1e-9, -97.0 / 3, 0);
+  const Assembly shared = two_pumps(shift, false);
+  const std::size_t n = shared.parts.size() / 2;
+  Assembly own = shared;
+  for (std::size_t p = 0; p < n; ++p) {
+    Triangles& t = own.parts[p].mesh.triangles;
+    for (Eigen::Index k = 0; k < t.rows(); ++k) t.row(k) = Eigen::RowVector3i(t(k, 1), t(k, 2), t(k, 0));
+  }
+  for (std::size_t p = 0; p < n; ++p) {
+    CHECK(detail::same_shape_as(shared)[p + n] == p);
+    CHECK(detail::same_shape_as(own)[p + n] == p + n);
+  }
+  const EngineSetup a = make_engine(shared, EngineKind::exact, {}), b = make_engine(own, EngineKind::exact, {});
+  std::vector<Vector3d> directions;
+  for (int k = 0; k < 3; ++k) directions.push_back(Vector3d::Unit(k)), directions.push_back(-Vector3d::Unit(k));
+  directions.push_back(Vector3d(1, 0.5, 0.25).normalized());
+  auto same = [](const SweepHit& x, const SweepHit& y) {
+    return x.part == y.part && x.distance == y.distance && x.first == y.first;
+  };
+  std::size_t blocked = 0, proven = 0;
+  for (std::size_t p = 0; p < n; ++p)
+    for (const Vector3d& u : directions) {
+      const SweepRequest q = in_own_pump(shared, n, p, true, u);
+      CAPTURE(shared.parts[p].name);
+      CAPTURE(u.transpose());
+      const SweepHit hit = a.exact->sweep(q);
+      CHECK(same(hit, b.exact->sweep(q)));
+      CHECK(same(a.exact->contact_within(q, 50), b.exact->contact_within(q, 50)));
+      CHECK(a.exact->obstacles_met(q) == b.exact->obstacles_met(q));
+      // the proof of a collision near the first contact: the moving part's point queries too
+      if (hit.free()) continue;
+      ++blocked;
+      const Vector3d where = shared.parts[p + n].mesh.vertices.row(0).transpose();
+      const SweepHit near = a.exact->collision_near(q, where, 5);
+      CHECK(same(near, b.exact->collision_near(q, where, 5)));
+      proven += !near.free();
+    }
+  CHECK(blocked >= 10);
+  CHECK(proven > 0);
+}
+
 TEST_CASE("a sweep asked again is answered as before, and only the same sweep") {
   std::vector<Vector3d> directions;
   for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));

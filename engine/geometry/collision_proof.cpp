@@ -54,10 +54,7 @@ std::vector<NearTriangle> front_triangles_near(const Assembly& assembly, const S
     const Box3& box = assembly.parts[s].mass.bounds;
     if (box.exteriorDistance(where) > radius) continue;
     GatherState state{&assembly.parts[s].mesh, s, where, request.direction, radius, &out};
-    RTCPointQuery query = embree_point_query(where, radius * (1 + 1e-5) + 1e-5 * (1 + where.cwiseAbs().maxCoeff()));
-    RTCPointQueryContext context;
-    rtcInitPointQueryContext(&context);
-    rtcPointQuery(scenes.parts[s].get(), &query, &context, gather_front, &state);
+    query_part(scenes, s, where, radius * (1 + 1e-5) + 1e-5 * (1 + where.cwiseAbs().maxCoeff()), gather_front, &state);
   }
   std::sort(out.begin(), out.end(), [](const NearTriangle& a, const NearTriangle& b) {
     return std::tie(a.distance, a.part, a.triangle) < std::tie(b.distance, b.part, b.triangle);
@@ -83,13 +80,12 @@ bool check_clear(RTCPointQueryFunctionArguments* args) {
   return true;
 }
 
-/// No triangle of `mesh` (in `scene`) nearer to `point` than `clearance`.
-bool clear_of(const TriMesh& mesh, RTCScene scene, const Eigen::Vector3d& point, double clearance) {
+/// No triangle of `mesh`, part `part`'s (in its scene), nearer to `point` than `clearance`.
+bool clear_of(const SweepScenes& scenes, const TriMesh& mesh, std::size_t part, const Eigen::Vector3d& point,
+              double clearance) {
   ClearState state{&mesh, point, clearance};
-  RTCPointQuery query = embree_point_query(point, clearance * (1 + 1e-5) + 1e-5 * (1 + point.cwiseAbs().maxCoeff()));
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(scene, &query, &context, check_clear, &state);
+  query_part(scenes, part, point, clearance * (1 + 1e-5) + 1e-5 * (1 + point.cwiseAbs().maxCoeff()), check_clear,
+             &state);
   return state.clear;
 }
 
@@ -158,7 +154,7 @@ SweepHit prove_collision(const Assembly& assembly, RTCScene whole, const SweepSc
     const Eigen::Vector3d c = centre - 2 * eps * mesh.unit_normal(near.triangle);
     // clear by ε and a sixteenth, and by what single precision may cost the rays
     const double clearance = eps * (1 + 1.0 / 16) + 1e-6 * (1 + c.cwiseAbs().maxCoeff() + reach);
-    if (!clear_of(mesh, scenes.parts[near.part].get(), c, clearance)) continue;
+    if (!clear_of(scenes, mesh, near.part, c, clearance)) continue;
     const SweepHit hit = prove_from(assembly, whole, request, near.part, c, reach, eps);
     if (!hit.free()) return hit;
   }

@@ -15,6 +15,7 @@
 #include "embree_mesh.hpp"
 #include "embree_trace.hpp"
 #include "exact_sweep.hpp"
+#include "repeated_pairs.hpp"
 
 namespace blockplan {
 namespace {
@@ -41,7 +42,6 @@ class ExactEngine final : public GeometryEngine {
     rtcSetSceneBuildQuality(scene_.get(), RTC_BUILD_QUALITY_HIGH);
     // rays go to the whole scene; each sweep's point queries to the parts in its way alone, so that
     // they do not walk the moving set's own triangles
-    part_scenes_.parts.reserve(assembly.parts.size());
     part_scenes_.first_triangle.push_back(0);
     // facets are flat to a hundredth of the contact tolerance: their prisms' faces lie as near
     // their triangles' as rounding allows. Each part's facets and triangle boxes are found side by
@@ -62,13 +62,16 @@ class ExactEngine final : public GeometryEngine {
       detail::append_convex_facets(mesh, flatness, facets[part]);
     }
     detail::join_facets(facets, part_scenes_.facets);
+    share_copies_scenes(assembly);
     for (std::size_t p = 0; p < parts; ++p) {
       part_scenes_.first_facet.push_back(part_scenes_.first_facet.back() + facets[p].size());
       RTCGeometry g = detail::embree_triangles(device_.get(), assembly.parts[p].mesh);
       rtcAttachGeometryByID(scene_.get(), g, static_cast<unsigned>(p));
-      detail::EmbreeScene& own = part_scenes_.parts.emplace_back(device_.get());
-      rtcAttachGeometryByID(own.get(), g, 0);
-      rtcCommitScene(own.get());
+      if (part_scenes_.scene_of[p] == part_scenes_.scenes.size()) {
+        detail::EmbreeScene& own = part_scenes_.scenes.emplace_back(device_.get());
+        rtcAttachGeometryByID(own.get(), g, 0);
+        rtcCommitScene(own.get());
+      }
       rtcReleaseGeometry(g);
     }
     rtcCommitScene(scene_.get());
@@ -111,10 +114,38 @@ class ExactEngine final : public GeometryEngine {
   }
 
  private:
+  /// Which scene each part's point queries go to: a moved copy's (detail::same_shape_as) is the
+  /// first copy's, its offset and slack found here; the other parts' scenes are numbered in part
+  /// order as they are built. Building a scene per part was most of the engine's set-up on
+  /// tilings (a hundred pumps: 0.44 s of 1.0, serial: Embree commits one scene at a time here).
+  void share_copies_scenes(const Assembly& assembly) {
+    const std::vector<std::size_t> shape = detail::same_shape_as(assembly);
+    const std::size_t parts = assembly.parts.size();
+    part_scenes_.scene_of.assign(parts, 0);
+    part_scenes_.offset.assign(parts, Eigen::Vector3d::Zero());
+    part_scenes_.slack.assign(parts, 0);
+    std::size_t own = 0;
+    for (std::size_t p = 0; p < parts; ++p)
+      part_scenes_.scene_of[p] = shape[p] == p ? own++ : part_scenes_.scene_of[shape[p]];
+#pragma omp parallel for schedule(dynamic, 16)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(parts); ++i) {
+      const auto p = static_cast<std::size_t>(i);
+      if (shape[p] == p) continue;
+      const Vertices& mine = assembly.parts[p].mesh.vertices;
+      const Vertices& first = assembly.parts[shape[p]].mesh.vertices;
+      const Eigen::RowVector3d offset = mine.row(0) - first.row(0);
+      part_scenes_.offset[p] = offset.transpose();
+      double slack = 0;
+      for (Eigen::Index v = 0; v < mine.rows(); ++v)
+        slack = std::max(slack, (mine.row(v) - first.row(v) - offset).norm());
+      part_scenes_.slack[p] = slack;
+    }
+  }
+
   const Assembly& assembly_;
   detail::EmbreeDevice device_;  // first: the scenes are released before it
   detail::EmbreeScene scene_;
-  detail::SweepScenes part_scenes_;  ///< one scene per part, the same geometry
+  detail::SweepScenes part_scenes_;  ///< one scene per shape, the same geometry
   double resolution_;
 };
 

@@ -164,7 +164,7 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism&
       state.reach = Box3(face.min() + from.cwiseMin(to), face.max() + from.cwiseMax(to));
       state.reach = Box3(state.reach.min().array() - margin, state.reach.max().array() + margin);
       const Box3& ball = state.reach;
-      RTCPointQuery query = embree_point_query(at, reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff()));
+      const double radius_queried = reach * (1 + 1e-5) + 1e-5 * (1 + at.cwiseAbs().maxCoeff());
       for (const auto* part : near) {
         if (found()) break;
         if (!part->second.intersects(ball)) continue;
@@ -172,9 +172,7 @@ void query_prism(const Assembly& assembly, const SweepScenes& scenes, LazyPrism&
         state.part = part->first;
         state.first_triangle = scenes.first_triangle[part->first];
         if (obstacle < 0) state.obstacle = static_cast<int>(part->first);
-        RTCPointQueryContext context;
-        rtcInitPointQueryContext(&context);
-        rtcPointQuery(scenes.parts[part->first].get(), &query, &context, visit, &state);
+        query_part(scenes, part->first, at, radius_queried, visit, &state);
       }
     }
   }
@@ -264,6 +262,21 @@ SweepHit sweep_prisms(const Assembly& assembly, const SweepScenes& scenes, const
 }
 
 }  // namespace
+
+void query_part(const SweepScenes& scenes, std::size_t part, const Eigen::Vector3d& centre, double radius,
+                RTCPointQueryFunction visit, void* state) {
+  Eigen::Vector3d at = centre;
+  if (!scenes.offset[part].isZero() || scenes.slack[part] > 0) {  // a copy's scene
+    at = centre - scenes.offset[part];
+    // the scene's single-precision corners stand where part j's own would, but for the copies'
+    // difference and the rounding of coordinates in the other frame
+    radius += scenes.slack[part] + 1e-5 * (1 + at.cwiseAbs().maxCoeff());
+  }
+  RTCPointQuery query = embree_point_query(at, radius);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scenes.scenes[scenes.scene_of[part]].get(), &query, &context, visit, state);
+}
 
 SweepHit exact_sweep(const Assembly& assembly, const SweepScenes& scenes, const SweepRequest& request, double within,
                      ContactSought sought) {

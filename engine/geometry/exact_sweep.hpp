@@ -15,11 +15,15 @@
 
 namespace blockplan::detail {
 
-/// What sweeps query: one Embree scene per part (`parts[j]`: part j's triangles alone), and the
-/// parts' triangles numbered part after part (part j's from `first_triangle[j]`; one entry more
-/// than parts, the last the total).
+/// What sweeps query: one Embree scene per shape (`scenes[scene_of[j]]`: part j's triangles alone,
+/// or those of the first part it is a moved copy of, detail::same_shape_as, `offset[j]` away), and
+/// the parts' triangles numbered part after part (part j's from `first_triangle[j]`; one entry more
+/// than parts, the last the total). A hundred pumps side by side build fifteen scenes, not 1,500.
 struct SweepScenes {
-  std::vector<EmbreeScene> parts;
+  std::vector<EmbreeScene> scenes;
+  std::vector<std::size_t> scene_of;
+  std::vector<Eigen::Vector3d> offset;  ///< from the geometry of part j's scene to part j's
+  std::vector<double> slack;            ///< how far part j's vertices lie from its scene's, moved by the offset
   std::vector<std::size_t> first_triangle;
   /// Each triangle's box, in the same numbering, rounded outwards to single precision.
   std::vector<Eigen::AlignedBox3f> triangle_boxes;
@@ -28,6 +32,14 @@ struct SweepScenes {
   ConvexFacets facets;
   std::vector<std::size_t> first_facet{0};
 };
+
+/// rtcPointQuery of the ball about `centre` of `radius` (model units, the caller's margins for single
+/// precision included) in part j's scene, calling `visit` with `state` for its triangles: the same
+/// triangles of part j whether its scene is its own or a copy's. In a copy's, the ball is moved by
+/// the offset and grown by what single precision costs in either frame, and the triangles a visit
+/// reads are part j's own (the same numbering), so a sweep's answer is the same to the bit.
+void query_part(const SweepScenes& scenes, std::size_t part, const Eigen::Vector3d& centre, double radius,
+                RTCPointQueryFunction visit, void* state);
 
 /// The moving parts' front-facing facets, each swept into a prism along the direction; an obstacle
 /// triangle collides when it reaches deeper than the tolerance into a prism. Candidate

@@ -4,7 +4,7 @@ geometry_exact_lib = static_library('blockplan_geometry_exact',
   'exact_engine.cpp', 'exact_sweep.cpp', 'collision_proof.cpp', 'convex_facets.cpp', 'facet_prism.cpp', 'mesh_rays.cpp', 'box_index.cpp',
   override_options : ['unity=off'],
   include_directories : inc,
-  dependencies : [eigen_dep, embree_internals, openmp_dep, mesh_internals],
+  dependencies : [eigen_dep, embree_internals, openmp_dep, mesh_internals, contact_internals],
   pic : true)
 geometry_lib = static_library('blockplan_geometry',
   'axis_runs.cpp', 'geometry_engine.cpp', 'voxel_engine.cpp', 'confirmed_engine.cpp', 'remembering_engine.cpp',
