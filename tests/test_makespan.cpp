@@ -288,6 +288,26 @@ TEST_CASE("a frame of 2 × 2 × 2 cells sharing beams is cut by planes between c
   CHECK(makespan_of(plan_assembly(a, options, EngineOptions{}), 2) == makespan_lower_bound(a.parts.size(), 2));
 }
 
+TEST_CASE("the pump's lid comes off with half its screws, the other half left standing: at the bound (real CAD)") {
+  // the lid and its eight screws, the screws touching the lid alone: two-means halves of the screws
+  // are four pieces of one screw each, so the halves took the screws one per join (5 steps where
+  // ⌈log2 9⌉ = 4) and the pump took 7 on 3 robots. The lid with one half, leaving the other, is
+  // the even split (the hubs stage); 6 is the bound.
+  const Assembly a = load_assembly(test::real_cad("pump"));
+  PlanOptions options = makespan_options(3);
+  int hubs = 0;  // nodes whose layer is a hub's
+  options.explain = [&hubs](const std::string& line) {
+    if (line.rfind("makespan ", 0) == 0 && line.find("pruned; hub (") != std::string::npos) ++hubs;
+  };
+  const Plan plan = plan_assembly(a, options, EngineOptions{});
+  test::expect_plan_verifies(a, plan, test::scratch("makespan_pump_hub") / "plan.json");
+  CHECK(makespan_of(plan, 3) == makespan_lower_bound(a.parts.size(), 3));
+  CHECK(makespan_lower_bound(a.parts.size(), 3) == 6);
+  CHECK(hubs > 0);
+  options.makespan.robots = 2;
+  CHECK(makespan_of(plan_assembly(a, options, EngineOptions{}), 2) == makespan_lower_bound(a.parts.size(), 2));
+}
+
 TEST_CASE(
     "copies of a real assembly side by side: built in parallel, at the bound, where the paper's rule chains them") {
   // four pumps on the floor (generate tiled), planned as `blockplan plan` plans them (voxel engine,

@@ -53,6 +53,14 @@ class Options {
       S = united(S, in_the_way);
     }
   }
+  /// The base with `members`, leaving the rest of the node: where the base alone joins the node's
+  /// other pieces (a lid and its screws), each half's largest piece is one part, and this is the
+  /// even split. The rest may be many pieces; the search's bound counts them.
+  void add_hub(const std::string& source, const std::vector<std::size_t>& members) {
+    const std::vector<std::size_t> S = united(members, {node_.base});
+    if (connected_pieces(ctx_.graph, S).size() != 1) return;
+    add(source, lone_set_layer(ctx_, node_, S));
+  }
   std::vector<LayerOption> take() { return std::move(out_); }
   const std::vector<LayerOption>& so_far() const { return out_; }
 
@@ -130,6 +138,20 @@ std::vector<int> whole_pieces(const Sets& pieces, const std::vector<std::size_t>
   return first == 0 || first == static_cast<std::ptrdiff_t>(whole.size()) ? cluster : whole;
 }
 
+/// The node's non-base parts in two by their centroids (two-means, each piece nine tenths in one
+/// cluster wholly in it), or nothing when they do not fall in two.
+std::optional<std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> halves_of(
+    const Assembly& a, const std::vector<std::size_t>& others, const Sets& pieces) {
+  if (others.size() < 2) return std::nullopt;
+  std::vector<Eigen::Vector3d> centroids;
+  for (std::size_t p : others) centroids.push_back(a.parts[p].mass.centroid);
+  const std::vector<int> cluster = whole_pieces(pieces, others, kmeans(centroids, 2));
+  std::pair<std::vector<std::size_t>, std::vector<std::size_t>> out;
+  for (std::size_t i = 0; i < others.size(); ++i) (cluster[i] == 0 ? out.first : out.second).push_back(others[i]);
+  if (out.first.empty() || out.second.empty()) return std::nullopt;
+  return out;
+}
+
 }  // namespace
 
 Sets taken_sets(const Layer& layer) {
@@ -150,19 +172,15 @@ std::vector<LayerOption> layer_options(LayerContext& ctx, const NodeState& node,
   const std::vector<std::size_t> others = without(node.parts, {node.base});
   if (stage == OptionStage::even) {
     const Sets pieces = largest_first(connected_pieces(ctx.graph, others));
-    if (others.size() >= 2) {
-      std::vector<Eigen::Vector3d> centroids;
-      for (std::size_t p : others) centroids.push_back(a.parts[p].mass.centroid);
-      const std::vector<int> cluster = whole_pieces(pieces, others, kmeans(centroids, 2));
-      for (int c = 0; c < 2; ++c) {
-        std::vector<std::size_t> members;
-        for (std::size_t i = 0; i < others.size(); ++i)
-          if (cluster[i] == c) members.push_back(others[i]);
-        if (members.empty() || members.size() == others.size()) continue;
-        options.add_closed("halves", members);
-      }
-    }
+    if (const auto halves = halves_of(a, others, pieces))
+      for (const std::vector<std::size_t>* half : {&halves->first, &halves->second})
+        options.add_closed("halves", *half);
     options.add_sets("pieces", pieces);
+  } else if (stage == OptionStage::hubs) {
+    const Sets pieces = largest_first(connected_pieces(ctx.graph, others));
+    if (pieces.size() >= 3)
+      if (const auto halves = halves_of(a, others, pieces))
+        for (const std::vector<std::size_t>* half : {&halves->first, &halves->second}) options.add_hub("hub", *half);
   } else if (stage == OptionStage::slices) {
     const double tolerance = 1e-6 * bounds_of_parts(a, node.parts).diagonal().norm();
     for (int axis = 0; axis < 3 && others.size() >= 2; ++axis)

@@ -33,7 +33,7 @@ std::vector<std::vector<std::size_t>> taken_sets(const Layer& layer);
 /// Closing a set under what blocks it: at most this many rounds of additions.
 constexpr int kClosureSteps = 6;
 
-/// The generators in three stages, so that a node split evenly at once costs no more (the search
+/// The generators in four stages, so that a node split evenly at once costs no more (the search
 /// asks for a later one only when the best so far can still be beaten).
 enum class OptionStage {
   /// halves: a two-means split of the non-base parts by centroid (a piece nine tenths in one
@@ -46,6 +46,11 @@ enum class OptionStage {
   ///        frame's cells and a bracket's bolts interlock across any cut but such a plane, which
   ///        two-means rarely finds (the search asks for slices where the even stage gave nothing).
   slices,
+  /// hub: the base with each two-means half of the other parts (as the halves' clusters), leaving
+  ///      the other half, where the non-base parts fall into three pieces or more: a lid's screws
+  ///      touch the lid alone, and each half's largest piece is one screw (the search asks for hubs
+  ///      in nodes larger than its two-way splits reach, which try every set with the base).
+  hubs,
   /// paper: the default planner's layer (OptionInputs::paper); lookahead: blocking-reduction growth
   /// with the other --lookahead setting; morato, belhadj: the baselines' sets, in their order.
   methods,

@@ -84,12 +84,14 @@ class MakespanSearch::NodeSearch {
                                                 : search.options_.width) {}
 
   std::optional<Solved> run() {
-    for (OptionStage stage : {OptionStage::even, OptionStage::slices, OptionStage::methods}) {
+    for (OptionStage stage : {OptionStage::even, OptionStage::slices, OptionStage::hubs, OptionStage::methods}) {
       if (settled()) break;
       // slices where the even stage split nothing (its halves cut through interlocked cells), and
       // not in nodes small enough for every two-way split: elsewhere they bought no step and cost
       // a tenth of the pump's search
       if (stage == OptionStage::slices && (best_ || node_.parts.size() <= kSplitsUpTo)) continue;
+      // hubs where the two-way splits are not tried: those try every set with the base already
+      if (stage == OptionStage::hubs && node_.parts.size() <= kSplitsUpTo) continue;
       try_stage(stage);
     }
     if (node_.parts.size() <= kSplitsUpTo && !settled()) try_splits();
