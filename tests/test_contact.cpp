@@ -7,6 +7,7 @@
 
 #include "blockplan/cases.hpp"
 #include "blockplan/contact.hpp"
+#include "blockplan/contact_memo.hpp"
 #include "blockplan/freedom.hpp"
 #include "blockplan/generate.hpp"
 #include "blockplan/primitives.hpp"
@@ -241,6 +242,56 @@ TEST_CASE("a pair that repeats another gets its contact: a tiled pump and a bric
   const auto [wall_each, wall_sampled_each] = contacts_sampling(wall, false);
   check_same_contacts(wall_shared, wall_each);
   CHECK(wall_sampled_shared * 10 < wall_sampled_each);  // a few kinds of brick and neighbour
+}
+
+TEST_CASE("after a join, the pairs the join left as they were are taken from the memo: the same graph, to the bit") {
+  // as the planner does when it joins a stuck unit and plans again: the pump's lid joined with two
+  // of its screws, and its ring with its shaft
+  const Assembly pump = load_assembly(test::real_cad("pump"));
+  ContactMemo memo;
+  ContactOptions remembering;
+  remembering.memo = &memo;
+  const LiaisonGraph first = find_contacts(pump, remembering);
+  CHECK(memo.given_again() == 0);
+  CHECK(memo.size() >= first.contacts.size());
+  auto index = [&](const char* name) {
+    const int p = pump.find_part(name);
+    REQUIRE(p >= 0);
+    return static_cast<std::size_t>(p);
+  };
+  const std::vector<std::vector<std::size_t>> units = {
+      {index("PumpAssembly - Lid-1"), index("PumpAssembly - Screw1-1"), index("PumpAssembly - Screw2-1")},
+      {index("PumpAssembly - Ring-1"), index("PumpAssembly - Shaft-1")}};
+  const Assembly joined = join_parts(pump, units, {"lid unit", "body unit"});
+  std::vector<std::ptrdiff_t> kept(pump.parts.size(), -1);
+  std::size_t both_kept = 0;  // contacts of the first graph between parts the join left
+  for (std::size_t p = 0; p < pump.parts.size(); ++p)
+    if (const int q = joined.find_part(pump.parts[p].name); q >= 0) kept[p] = q;
+  for (const Contact& c : first.contacts) both_kept += kept[c.a] >= 0 && kept[c.b] >= 0;
+  ContactMemo moved = memo.moved(kept);
+  ContactOptions again;
+  again.memo = &moved;
+  const LiaisonGraph taken = find_contacts(joined, again), sampled = find_contacts(joined);
+  CHECK(both_kept > 0);
+  CHECK(moved.given_again() >= both_kept);  // and the pairs that touch nowhere
+  REQUIRE(taken.contacts.size() == sampled.contacts.size());
+  for (std::size_t k = 0; k < taken.contacts.size(); ++k) {
+    const Contact &c = taken.contacts[k], &d = sampled.contacts[k];
+    CAPTURE(joined.parts[d.a].name);
+    CAPTURE(joined.parts[d.b].name);
+    CHECK(c.a == d.a);
+    CHECK(c.b == d.b);
+    CHECK(c.area == d.area);
+    CHECK(c.slide_axis == d.slide_axis);
+    REQUIRE(c.normals.size() == d.normals.size());
+    for (std::size_t n = 0; n < c.normals.size(); ++n) {
+      CHECK(c.normals[n].direction == d.normals[n].direction);
+      CHECK(c.normals[n].area == d.normals[n].area);
+    }
+  }
+  // a pair whose order turns is sampled again (of two parts alike, the first is the one sampled)
+  ContactMemo turned = memo.moved({1, 0});
+  CHECK(turned.size() == 0);
 }
 
 TEST_CASE("pairs of the same shapes at another offset, or of shapes a little apart, are sampled each") {

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "blockplan/contact.hpp"
+#include "blockplan/contact_memo.hpp"
 #include "blockplan/error.hpp"
 #include "box_sweep.hpp"
 #include "closest_on_triangle.hpp"
@@ -324,8 +325,10 @@ class ContactSearch {
   LiaisonGraph run() {
     contacts_of_joints();
     find_repeats();
+    take_remembered();
     index_examined_parts();
     examine_pairs();
+    remember();
     copy_repeats();
     LiaisonGraph graph;
     graph.part_count = assembly_.parts.size();
@@ -367,6 +370,27 @@ class ContactSearch {
     }
     for (std::size_t k = 0; k < pairs_.size(); ++k)
       if (eligible[k] && repeat_of_[k] == k) examined_.push_back(k);
+  }
+
+  /// The pairs to examine that ContactOptions::memo holds, taken from it and no longer examined.
+  void take_remembered() {
+    if (!options_.memo) return;
+    std::vector<std::size_t> left;
+    for (std::size_t k : examined_)
+      if (const ContactMemo::Pair* known = options_.memo->find(pairs_[k].first, pairs_[k].second)) {
+        found_[k] = known->contact;
+        band_[k] = known->band_deg;
+        options_.memo->count_given();
+      } else {
+        left.push_back(k);
+      }
+    examined_ = std::move(left);
+  }
+
+  /// The pairs examined, as sampled, into ContactOptions::memo.
+  void remember() {
+    if (!options_.memo) return;
+    for (std::size_t k : examined_) options_.memo->keep(pairs_[k].first, pairs_[k].second, {found_[k], band_[k]});
   }
 
   /// An Embree index for every part of a pair examined (either side may be the one queried).

@@ -2,7 +2,7 @@
 # Compiled file by file even in unity builds: as one unit GCC optimises the contact search worse,
 # and planning the 1,000-part module grid took 12.3 s instead of 8.4 s.
 contact_lib = static_library('blockplan_contact',
-  'contact.cpp', 'sliding_walls.cpp', 'freedom.cpp', 'freedom_memo.cpp', 'repeated_pairs.cpp', 'copy_index.cpp',
+  'contact.cpp', 'contact_memo.cpp', 'sliding_walls.cpp', 'freedom.cpp', 'freedom_memo.cpp', 'repeated_pairs.cpp', 'copy_index.cpp',
   'freedom_exact.cpp', 'cone_shape.cpp', 'hull_nearest.cpp',
   override_options : ['unity=off'],
   include_directories : inc,

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "blockplan/contact.hpp"
+#include "blockplan/contact_memo.hpp"
 #include "blockplan/voxel.hpp"
 #include "elapsed.hpp"
 #include "repeated_pairs.hpp"
@@ -61,14 +62,17 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
 
 namespace {
 
-/// Contacts, engine, planner: one plan of `assembly` as it is.
-Plan plan_once(const Assembly& assembly, const PlanOptions& options, const EngineOptions& engine_options) {
+/// Contacts, engine, planner: one plan of `assembly` as it is; the pairs `sampled` holds are not
+/// sampled again, and those sampled are added to it.
+Plan plan_once(const Assembly& assembly, const PlanOptions& options, const EngineOptions& engine_options,
+               ContactMemo& sampled) {
   const auto start = Clock::now();
   const auto report = [&options](const ProgressEvent& event) {
     if (options.progress) options.progress(event);
   };
   const std::size_t n = assembly.parts.size();
   ContactOptions contact;
+  contact.memo = &sampled;
   if (options.progress) {
     report({"contacts"});
     contact.progress = [&report](std::size_t done, std::size_t total) { report({"contacts", done, total, "pairs"}); };
@@ -140,16 +144,29 @@ struct Joins {
   }
 };
 
+/// For each part of `before`, its index in `after` if it is there as it was (the same name, the same
+/// members: a part not joined, or a unit no later core took in), else −1.
+std::vector<std::ptrdiff_t> kept_parts(const Assembly& before, const Assembly& after) {
+  std::vector<std::ptrdiff_t> out(before.parts.size(), -1);
+  for (std::size_t p = 0; p < before.parts.size(); ++p) {
+    const int q = after.find_part(before.parts[p].name);
+    if (q >= 0 && after.parts[static_cast<std::size_t>(q)].members == before.parts[p].members) out[p] = q;
+  }
+  return out;
+}
+
 }  // namespace
 
 Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const EngineOptions& engine_options) {
   const auto start = Clock::now();
   Joins joins;
   std::shared_ptr<const Assembly> joined;
+  // a round after a join samples again only the pairs with a joined unit: the rest are as they were
+  ContactMemo contacts;
   for (std::size_t round = 0;; ++round) {
     const Assembly& planned = joined ? *joined : assembly;
     try {
-      Plan plan = plan_once(planned, options, engine_options);
+      Plan plan = plan_once(planned, options, engine_options, contacts);
       plan.joined = joins.records(assembly);
       plan.assembly = joined;
       plan.timings.total = since(start);
@@ -158,7 +175,9 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const E
       // each round joins at least two parts into one, so the rounds end
       if (options.stuck == StuckRule::fail || options.paper_strict || round >= kJoinRoundsUpTo) throw;
       joins.add(assembly, planned, e.cores());
-      joined = std::make_shared<const Assembly>(join_parts(assembly, joins.units, joins.names));
+      auto next = std::make_shared<const Assembly>(join_parts(assembly, joins.units, joins.names));
+      contacts = contacts.moved(kept_parts(planned, *next));
+      joined = std::move(next);
       if (options.progress)
         options.progress(
             {"planning", 0, 0, "", std::to_string(joins.units.size()) + " stuck units joined, planning again"});

@@ -19,6 +19,8 @@ namespace blockplan {
 /// product: covers float rounding and modelled fits). Contacts, sweeps and the floor all use it.
 double default_contact_tolerance(const Assembly& assembly);
 
+class ContactMemo;  // contact_memo.hpp
+
 struct ContactOptions {
   /// Largest surface distance that counts as touching, model units; 0: default_contact_tolerance.
   double distance_tolerance = 0;
@@ -41,6 +43,9 @@ struct ContactOptions {
   /// a tiling's copies, a wall's bricks, identical fasteners in identical fittings) gets its
   /// contact, translated, instead of being sampled again; off: every pair is sampled.
   bool share_repeated_pairs = true;
+  /// Pairs sampled before over the same parts (contact_memo.hpp) are taken from it, and the pairs
+  /// sampled now are added to it; null: every pair is sampled.
+  ContactMemo* memo = nullptr;
   /// Candidate pairs (boxes within the tolerance) examined of all of them, now and then (about a
   /// hundred times in all) and at the end; called under a lock.
   std::function<void(std::size_t done, std::size_t total)> progress;
