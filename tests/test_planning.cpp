@@ -527,6 +527,41 @@ TEST_CASE("the rc-car's front bumper joined as one rigid part: the board is held
   }
 }
 
+TEST_CASE("planned again after a join, the sweeps the join left are answered from the first round: the same plan") {
+  // the rc-car's front bumper, whose bars come apart only by flexing, beside the pump: the first
+  // round ends at the bumper, the second plans with it joined and asks again many sweeps of the
+  // pump's parts among the pump's parts, which the first round swept exactly. The bumper's parts
+  // come first, so that joining them renumbers the pump's.
+  Assembly a = load_assembly(real_cad("front-bumper"));
+  const Assembly pump = load_assembly(real_cad("pump"));
+  const Box3 pump_box = pump.bounds(), bumper_box = a.bounds();
+  const Vector3d shift(bumper_box.max().x() - pump_box.min().x() + 50, bumper_box.min().y() - pump_box.min().y(),
+                       bumper_box.min().z() - pump_box.min().z());
+  for (Part part : pump.parts) {
+    part.mesh = transformed(part.mesh, Eigen::Isometry3d(Eigen::Translation3d(shift)));
+    part.mass = mass_properties(part.mesh);
+    a.parts.push_back(std::move(part));
+  }
+  EngineOptions exact;
+  exact.kind = EngineKind::exact;
+  const Plan plan = plan_assembly(a, {}, exact);
+  REQUIRE(plan.joined.size() == 1);
+  REQUIRE(plan.assembly);
+  test::expect_plan_verifies(*plan.assembly, plan, test::scratch("join_sweeps") / "plan.json");
+  // the joined assembly planned from scratch: the same steps, with fewer sweeps answered as before
+  const Plan fresh = plan_assembly(*plan.assembly, {}, exact);
+  CHECK(fresh.joined.empty());
+  REQUIRE(fresh.steps.size() == plan.steps.size());
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    CAPTURE(k);
+    CHECK(fresh.steps[k].moving == plan.steps[k].moving);
+    CHECK(fresh.steps[k].direction == plan.steps[k].direction);
+    CHECK(fresh.steps[k].distance == plan.steps[k].distance);
+  }
+  MESSAGE(plan.sweeps_remembered << " sweeps answered as before, " << fresh.sweeps_remembered << " from scratch");
+  CHECK(plan.sweeps_remembered > fresh.sweeps_remembered);
+}
+
 TEST_CASE("walls that only flank an axis (a cradle) are straightened within 3 degrees; the part slides both ways") {
   // a U-shaped cradle extruded 20 mm along z, its slot 20 mm wide, and in it a 20 mm cube whose
   // side faces lean inwards by `tilt` towards +z (the cube is the smaller part: contacts sample its

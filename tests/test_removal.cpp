@@ -818,6 +818,39 @@ TEST_CASE("a moved copy's sweeps through its first copy's scene are its own, to 
   CHECK(proven > 0);
 }
 
+TEST_CASE("a sweep memo renumbered into a joined assembly answers the kept parts' sweeps, and nothing else") {
+  // parts 0 and 1 of eight joined into a unit (part 0 of seven), parts 2..7 become 1..6
+  auto request = [](std::vector<std::size_t> moving, std::size_t parts, std::vector<std::size_t> obstacles) {
+    SweepRequest q;
+    q.moving = std::move(moving);
+    q.obstacle.assign(parts, 0);
+    for (std::size_t j : obstacles) q.obstacle[j] = 1;
+    q.direction = Vector3d::UnitZ();
+    q.distance = 10;
+    return q;
+  };
+  SweepMemo memo(1 << 20);
+  memo.keep(request({5}, 8, {2, 6, 7}), SweepHit{6, 2.5});
+  memo.keep(request({3}, 8, {2, 4}), SweepHit{});
+  memo.keep(request({5}, 8, {1, 6}), SweepHit{1, 1.0});  // meets a part now joined
+  memo.keep(request({0}, 8, {6}), SweepHit{});           // moves one
+  const std::unique_ptr<SweepMemo> moved = memo.renumbered({-1, -1, 1, 2, 3, 4, 5, 6});
+  std::optional<SweepHit> hit = moved->find(request({4}, 7, {1, 5, 6}));
+  REQUIRE(hit);
+  CHECK(hit->part == 5);
+  CHECK(hit->distance == 2.5);
+  hit = moved->find(request({4}, 7, {5}));  // among fewer obstacles, the one met among them
+  REQUIRE(hit);
+  CHECK(hit->part == 5);
+  hit = moved->find(request({2}, 7, {1, 3}));
+  REQUIRE(hit);
+  CHECK(hit->free());
+  CHECK_FALSE(moved->find(request({4}, 7, {0, 5})));  // the unit in the way: swept again
+  CHECK_FALSE(moved->find(request({0}, 7, {5})));     // the unit moving
+  CHECK_FALSE(moved->find(request({5}, 7, {2, 6})));  // the old numbers are not the new
+  CHECK(moved->given_again() == 3);
+}
+
 TEST_CASE("a sweep asked again is answered as before, and only the same sweep") {
   std::vector<Vector3d> directions;
   for (int a = 0; a < 3; ++a) directions.push_back(Vector3d::Unit(a)), directions.push_back(-Vector3d::Unit(a));

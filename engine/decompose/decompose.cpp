@@ -111,14 +111,15 @@ PlanOptions effective_options(PlanOptions o) {
 /// nodes is what it builds (the plan) and what it remembers to save work (DIGs, verdicts).
 class Planner : private detail::SplitSource {
  public:
-  Planner(const Assembly& a, const LiaisonGraph& g, const GeometryEngine& e, const PlanOptions& o)
+  Planner(const Assembly& a, const LiaisonGraph& g, const GeometryEngine& e, const PlanOptions& o, SweepMemo* sweeps)
       : a_(a),
         graph_(g),
         engine_(e),
         o_(effective_options(o)),
         tol_(removal_tolerance(o_.removal, g, a)),
-        cache_(a, g, e, o_.removal, {o_.reuse_verdicts, o_.objective == PlanObjective::makespan}, freedoms_, poses_,
-               [this](std::size_t, int node) { report_check(node); }),
+        cache_(
+            a, g, e, o_.removal, {o_.reuse_verdicts, o_.objective == PlanObjective::makespan}, freedoms_, poses_,
+            [this](std::size_t, int node) { report_check(node); }, sweeps),
         digs_(a, g, e, o_, freedoms_, o_.explain,
               [this](const NodeState& node) -> std::function<void(std::size_t, std::size_t)> {
                 if (!o_.progress) return {};
@@ -567,8 +568,8 @@ class Planner : private detail::SplitSource {
 }  // namespace
 
 Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
-                             const PlanOptions& options) {
-  return Planner(assembly, graph, engine, options).run();
+                             const PlanOptions& options, SweepMemo* sweeps) {
+  return Planner(assembly, graph, engine, options, sweeps).run();
 }
 
 }  // namespace blockplan

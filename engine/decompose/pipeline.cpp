@@ -4,8 +4,10 @@
 
 #include "blockplan/contact.hpp"
 #include "blockplan/contact_memo.hpp"
+#include "blockplan/sweep_memo.hpp"
 #include "blockplan/voxel.hpp"
 #include "elapsed.hpp"
+#include "removal_cache.hpp"
 #include "repeated_pairs.hpp"
 #include "stuck_cores.hpp"
 
@@ -63,9 +65,9 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
 namespace {
 
 /// Contacts, engine, planner: one plan of `assembly` as it is; the pairs `sampled` holds are not
-/// sampled again, and those sampled are added to it.
+/// sampled again, nor the sweeps `swept` answers, and what is found is added to them.
 Plan plan_once(const Assembly& assembly, const PlanOptions& options, const EngineOptions& engine_options,
-               ContactMemo& sampled) {
+               ContactMemo& sampled, SweepMemo& swept) {
   const auto start = Clock::now();
   const auto report = [&options](const ProgressEvent& event) {
     if (options.progress) options.progress(event);
@@ -90,7 +92,7 @@ Plan plan_once(const Assembly& assembly, const PlanOptions& options, const Engin
   const EngineSetup setup =
       make_engine(assembly, engine_options.kind, voxel, engine_options.confirm_exact, engine_options.confirm);
   const double engine = since(engine_start);
-  Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options);
+  Plan plan = plan_blocking_reduction(assembly, graph, *setup.engine, options, &swept);
   plan.slender = setup.slender;
   // the parts the voxels do not see; volume errors are the approximation's, which confirmation covers
   plan.warnings.insert(plan.warnings.end(), setup.unseen.begin(), setup.unseen.end());
@@ -161,12 +163,14 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const E
   const auto start = Clock::now();
   Joins joins;
   std::shared_ptr<const Assembly> joined;
-  // a round after a join samples again only the pairs with a joined unit: the rest are as they were
+  // a round after a join samples again only the pairs with a joined unit, and sweeps again only
+  // what meets one: the rest are as they were
   ContactMemo contacts;
+  auto sweeps = std::make_unique<SweepMemo>(detail::kRememberedSweepBytes);
   for (std::size_t round = 0;; ++round) {
     const Assembly& planned = joined ? *joined : assembly;
     try {
-      Plan plan = plan_once(planned, options, engine_options, contacts);
+      Plan plan = plan_once(planned, options, engine_options, contacts, *sweeps);
       plan.joined = joins.records(assembly);
       plan.assembly = joined;
       plan.timings.total = since(start);
@@ -176,7 +180,9 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const E
       if (options.stuck == StuckRule::fail || options.paper_strict || round >= kJoinRoundsUpTo) throw;
       joins.add(assembly, planned, e.cores());
       auto next = std::make_shared<const Assembly>(join_parts(assembly, joins.units, joins.names));
-      contacts = contacts.moved(kept_parts(planned, *next));
+      const std::vector<std::ptrdiff_t> kept = kept_parts(planned, *next);
+      contacts = contacts.moved(kept);
+      sweeps = sweeps->renumbered(kept);
       joined = std::move(next);
       if (options.progress)
         options.progress(

@@ -33,6 +33,10 @@ struct RemovalQuery {
   int directions = -1;
 };
 
+/// A run's sweeps' answers are kept in at most 16 MB (the 10,000-part module grid's exact plan,
+/// whose sweeps list hundreds of obstacles, fills it; a real export's plan takes well under 1 MB).
+constexpr std::size_t kRememberedSweepBytes = std::size_t{16} << 20;
+
 /// What a RemovalCache remembers, fixed for its life.
 struct RemovalMemory {
   /// answer from remembered locked or blocked verdicts (PlanOptions::reuse_verdicts)
@@ -61,7 +65,7 @@ class RemovalCache {
                std::function<void(std::size_t, int)> before_check = {}, SweepMemo* sweeps = nullptr)
       : assembly_(assembly),
         graph_(graph),
-        own_sweeps_(sweeps ? nullptr : std::make_unique<SweepMemo>(kRememberedSweeps)),
+        own_sweeps_(sweeps ? nullptr : std::make_unique<SweepMemo>(kRememberedSweepBytes)),
         sweeps_(sweeps ? *sweeps : *own_sweeps_),
         engine_(make_remembering_engine(engine, sweeps_)),
         options_(options),
@@ -96,9 +100,6 @@ class RemovalCache {
 
   const Assembly& assembly_;
   const LiaisonGraph& graph_;
-  /// Sweeps' answers are kept in at most 16 MB (the 10,000-part module grid's exact plan, whose
-  /// sweeps list hundreds of obstacles, fills it; a real export's plan takes well under 1 MB).
-  static constexpr std::size_t kRememberedSweeps = std::size_t{16} << 20;
   std::unique_ptr<SweepMemo> own_sweeps_;  ///< when not shared
   SweepMemo& sweeps_;                      ///< before engine_, which consults it
   std::unique_ptr<GeometryEngine> engine_;

@@ -118,4 +118,44 @@ void SweepMemo::keep_met(const SweepRequest& request, const std::vector<std::siz
 
 std::size_t SweepMemo::given_again() const { return given_again_.load(std::memory_order_relaxed); }
 
+std::unique_ptr<SweepMemo> SweepMemo::renumbered(const std::vector<std::ptrdiff_t>& new_index) const {
+  auto out = std::make_unique<SweepMemo>(capacity_);
+  auto moved = [&](std::uint64_t p, std::uint64_t& to) {
+    if (p >= new_index.size() || new_index[p] < 0) return false;
+    to = static_cast<std::uint64_t>(new_index[p]);
+    return true;
+  };
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [key, answers] : sweeps_) {
+    // the moving parts, then the separator and the direction's and tolerance's bits (sweep_key)
+    std::vector<std::uint64_t> renamed = key;
+    bool kept = true;
+    for (std::size_t i = 0; kept && renamed[i] != ~std::uint64_t{0}; ++i) kept = moved(key[i], renamed[i]);
+    if (!kept) continue;
+    Answers into;
+    for (const Answer& a : answers.kept) {
+      Answer b = a;
+      bool all = true;
+      for (std::uint32_t& j : b.obstacles) {
+        std::uint64_t to = 0;
+        if (!(all = moved(j, to))) break;
+        j = static_cast<std::uint32_t>(to);
+      }
+      if (!all) continue;
+      if (!b.hit.free()) {
+        std::uint64_t to = 0;
+        if (!moved(static_cast<std::uint64_t>(b.hit.part), to)) continue;
+        b.hit.part = static_cast<int>(to);
+      }
+      into.kept.push_back(std::move(b));
+    }
+    if (into.kept.empty()) continue;
+    for (const Answer& b : into.kept)
+      out->held_ += (renamed.size() + b.obstacles.size() / 2) * sizeof(std::uint64_t) + kEntryBytes;
+    into.next = into.kept.size() % kAnswersPerSweep;
+    out->sweeps_.emplace(std::move(renamed), std::move(into));
+  }
+  return out;
+}
+
 }  // namespace blockplan

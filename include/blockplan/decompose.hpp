@@ -28,6 +28,8 @@
 
 namespace blockplan {
 
+class SweepMemo;  // sweep_memo.hpp
+
 /// How candidate sets are found at each node; validation, recursion and the tree are shared.
 enum class PlanMethod {
   blocking_reduction,  ///< the paper's (this header)
@@ -176,8 +178,9 @@ struct PlanOptions {
 };
 
 /// Plans with the given contacts and engine. Throws StuckError naming the stuck cores when a
-/// subassembly cannot be taken apart at all (after planning every other node it can).
+/// subassembly cannot be taken apart at all (after planning every other node it can). `sweeps`:
+/// exact sweeps answered before to answer from, and to keep this run's in (null: the run's own).
 Plan plan_blocking_reduction(const Assembly& assembly, const LiaisonGraph& graph, const GeometryEngine& engine,
-                             const PlanOptions& options = {});
+                             const PlanOptions& options = {}, SweepMemo* sweeps = nullptr);
 
 }  // namespace blockplan

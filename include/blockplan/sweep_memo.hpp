@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <unordered_map>
@@ -50,6 +51,14 @@ class SweepMemo {
   std::optional<std::vector<std::size_t>> find_met(const SweepRequest& request);
   void keep_met(const SweepRequest& request, const std::vector<std::size_t>& met);
 
+  /// The sweeps' answers whose moving parts and obstacles all go on into another assembly,
+  /// renumbered (`new_index[p]`: part p's index there, or −1 where part p does not go on as it is;
+  /// rising, as join_parts keeps the parts' order), in as many bytes: planning again after a join
+  /// (pipeline.hpp) asks many of the same sweeps of parts the join left as they were, and an exact
+  /// sweep depends on its parts alone. The obstacles met are left out: a voxel march's answer
+  /// depends on the whole scene's labels.
+  std::unique_ptr<SweepMemo> renumbered(const std::vector<std::ptrdiff_t>& new_index) const;
+
  private:
   /// One answer: the obstacles (rising part indices) and distance it was asked with.
   struct Answer {
@@ -70,7 +79,7 @@ class SweepMemo {
   struct Met {
     std::vector<std::uint32_t> obstacles, met;
   };
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::unordered_map<std::vector<std::uint64_t>, Answers, WordsHash> sweeps_;
   std::unordered_map<std::vector<std::uint64_t>, std::vector<Met>, WordsHash> met_;
   std::size_t capacity_;                 ///< bytes, for each of the two
