@@ -289,10 +289,10 @@ TEST_CASE("a frame of 2 × 2 × 2 cells sharing beams is cut by planes between c
 }
 
 TEST_CASE("the pump's lid comes off with half its screws, the other half left standing: at the bound (real CAD)") {
-  // the lid and its eight screws, the screws touching the lid alone: two-means halves of the screws
-  // are four pieces of one screw each, so the halves took the screws one per join (5 steps where
-  // ⌈log2 9⌉ = 4) and the pump took 7 on 3 robots. The lid with one half, leaving the other, is
-  // the even split (the hubs stage); 6 is the bound.
+  // the lid and its eight screws, the screws touching the lid alone: each two-means half of the
+  // screws is one-screw pieces, so the halves took the screws one per join (5 steps where
+  // ⌈log2 9⌉ = 4) and the pump took 7 on 3 robots. The lid with one half (five screws), leaving the
+  // other three standing, takes 4 (the hubs stage); 6 is the bound.
   const Assembly a = load_assembly(test::real_cad("pump"));
   PlanOptions options = makespan_options(3);
   int hubs = 0;  // nodes whose layer is a hub's
