@@ -380,7 +380,6 @@ class ContactSearch {
       if (const ContactMemo::Pair* known = options_.memo->find(pairs_[k].first, pairs_[k].second)) {
         found_[k] = known->contact;
         band_[k] = known->band_deg;
-        options_.memo->count_given();
       } else {
         left.push_back(k);
       }

@@ -2,9 +2,11 @@
 
 namespace blockplan {
 
-const ContactMemo::Pair* ContactMemo::find(std::size_t a, std::size_t b) const {
+const ContactMemo::Pair* ContactMemo::find(std::size_t a, std::size_t b) {
   const auto it = pairs_.find({a, b});
-  return it == pairs_.end() ? nullptr : &it->second;
+  if (it == pairs_.end()) return nullptr;
+  ++given_again_;
+  return &it->second;
 }
 
 void ContactMemo::keep(std::size_t a, std::size_t b, Pair pair) { pairs_[{a, b}] = std::move(pair); }

@@ -25,12 +25,11 @@ class ContactMemo {
     double band_deg = 0;             ///< the walls' band where the contact has a slide axis
   };
 
-  /// The pair (a, b), a < b, as sampled before, or null.
-  const Pair* find(std::size_t a, std::size_t b) const;
+  /// The pair (a, b), a < b, as sampled before (counted), or null.
+  const Pair* find(std::size_t a, std::size_t b);
   void keep(std::size_t a, std::size_t b, Pair pair);
   std::size_t size() const { return pairs_.size(); }
-  std::size_t given_again() const { return given_again_; }
-  void count_given() { ++given_again_; }
+  std::size_t given_again() const { return given_again_; }  ///< pairs found
 
   /// The pairs whose parts both go on into another assembly, in the same order, renumbered:
   /// `new_index[p]` is part p's index there, or −1 where part p does not go on as it is (joined
