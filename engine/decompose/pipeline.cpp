@@ -23,10 +23,13 @@ EngineSetup::~EngineSetup() = default;
 
 namespace {
 
-/// setup.copies over setup.exact, counting into setup.copied.
-void copies_of(const Assembly& assembly, EngineSetup& setup) {
+/// setup.exact and setup.copies over it (counting into setup.copied), with the parts' shapes found
+/// once for both.
+void exact_and_copies(const Assembly& assembly, EngineSetup& setup) {
+  std::vector<std::size_t> shape = detail::same_shape_as(assembly);
+  setup.exact = make_exact_engine(assembly, shape);
   setup.copied = std::make_unique<std::atomic<std::size_t>>(0);
-  setup.copies = make_copies_engine(*setup.exact, assembly, detail::same_shape_as(assembly), setup.copied.get());
+  setup.copies = make_copies_engine(*setup.exact, assembly, std::move(shape), setup.copied.get());
 }
 
 }  // namespace
@@ -46,17 +49,15 @@ EngineSetup make_engine(const Assembly& assembly, EngineKind kind, const VoxelOp
     setup.warnings = setup.scene->warnings;
     if (confirm) {
       // first, so that the voxel engine traces its rays from slender parts through it
-      setup.exact = make_exact_engine(assembly);
+      exact_and_copies(assembly, setup);
       setup.voxel = make_voxel_engine(*setup.scene, assembly, setup.exact.get());
       setup.tally = std::make_unique<SweepTally>();
-      copies_of(assembly, setup);
       setup.engine = make_confirmed_engine(*setup.voxel, *setup.copies, setup.tally.get(), confirm_options);
     } else {
       setup.engine = make_voxel_engine(*setup.scene, assembly);
     }
   } else {
-    setup.exact = make_exact_engine(assembly);
-    copies_of(assembly, setup);
+    exact_and_copies(assembly, setup);
     setup.engine = std::move(setup.copies);
   }
   return setup;
@@ -181,7 +182,7 @@ Plan plan_assembly(const Assembly& assembly, const PlanOptions& options, const E
       joins.add(assembly, planned, e.cores());
       auto next = std::make_shared<const Assembly>(join_parts(assembly, joins.units, joins.names));
       const std::vector<std::ptrdiff_t> kept = kept_parts(planned, *next);
-      contacts = contacts.moved(kept);
+      contacts = contacts.renumbered(kept);
       sweeps = sweeps->renumbered(kept);
       joined = std::move(next);
       if (options.progress)

@@ -36,7 +36,7 @@ void round_triangle_boxes(const TriMesh& mesh, Eigen::AlignedBox3f* out) {
 
 class ExactEngine final : public GeometryEngine {
  public:
-  explicit ExactEngine(const Assembly& assembly)
+  ExactEngine(const Assembly& assembly, const std::vector<std::size_t>& same_shape)
       : assembly_(assembly), scene_(device_.get()), resolution_(default_resolution(assembly)) {
     rtcSetSceneFlags(scene_.get(), RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene_.get(), RTC_BUILD_QUALITY_HIGH);
@@ -62,7 +62,7 @@ class ExactEngine final : public GeometryEngine {
       detail::append_convex_facets(mesh, flatness, facets[part]);
     }
     detail::join_facets(facets, part_scenes_.facets);
-    share_copies_scenes(assembly);
+    share_copies_scenes(assembly, same_shape);
     for (std::size_t p = 0; p < parts; ++p) {
       part_scenes_.first_facet.push_back(part_scenes_.first_facet.back() + facets[p].size());
       RTCGeometry g = detail::embree_triangles(device_.get(), assembly.parts[p].mesh);
@@ -118,8 +118,7 @@ class ExactEngine final : public GeometryEngine {
   /// first copy's, its offset and slack found here; the other parts' scenes are numbered in part
   /// order as they are built. Building a scene per part was most of the engine's set-up on
   /// tilings (a hundred pumps: 0.44 s of 1.0, serial: Embree commits one scene at a time here).
-  void share_copies_scenes(const Assembly& assembly) {
-    const std::vector<std::size_t> shape = detail::same_shape_as(assembly);
+  void share_copies_scenes(const Assembly& assembly, const std::vector<std::size_t>& shape) {
     const std::size_t parts = assembly.parts.size();
     part_scenes_.scene_of.assign(parts, 0);
     part_scenes_.offset.assign(parts, Eigen::Vector3d::Zero());
@@ -152,7 +151,12 @@ class ExactEngine final : public GeometryEngine {
 }  // namespace
 
 std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly) {
-  return std::make_unique<ExactEngine>(assembly);
+  return make_exact_engine(assembly, detail::same_shape_as(assembly));
+}
+
+std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly,
+                                                  const std::vector<std::size_t>& same_shape) {
+  return std::make_unique<ExactEngine>(assembly, same_shape);
 }
 
 }  // namespace blockplan

@@ -137,6 +137,9 @@ std::unique_ptr<GeometryEngine> make_voxel_engine(const VoxelScene& scene, const
                                                   const GeometryEngine* exact = nullptr);
 /// The exact engine over the assembly's meshes (kept alive by the caller).
 std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly);
+/// The same, given each part's shape (detail::same_shape_as of the assembly: a moved copy's point
+/// queries go to its first copy's scene), which the caller has already found.
+std::unique_ptr<GeometryEngine> make_exact_engine(const Assembly& assembly, const std::vector<std::size_t>& same_shape);
 
 /// How a confirmed engine's sweeps were settled. A first look left unsettled (GeometryEngine::
 /// first_look) is in none of the counts, nor are the blocking graph's obstacles_met(); one blocked
