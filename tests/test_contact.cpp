@@ -268,7 +268,7 @@ TEST_CASE("after a join, the pairs the join left as they were are taken from the
   for (std::size_t p = 0; p < pump.parts.size(); ++p)
     if (const int q = joined.find_part(pump.parts[p].name); q >= 0) kept[p] = q;
   for (const Contact& c : first.contacts) both_kept += kept[c.a] >= 0 && kept[c.b] >= 0;
-  ContactMemo moved = memo.moved(kept);
+  ContactMemo moved = memo.renumbered(kept);
   ContactOptions again;
   again.memo = &moved;
   const LiaisonGraph taken = find_contacts(joined, again), sampled = find_contacts(joined);
@@ -290,7 +290,7 @@ TEST_CASE("after a join, the pairs the join left as they were are taken from the
     }
   }
   // a pair whose order turns is sampled again (of two parts alike, the first is the one sampled)
-  ContactMemo turned = memo.moved({1, 0});
+  ContactMemo turned = memo.renumbered({1, 0});
   CHECK(turned.size() == 0);
 }
 

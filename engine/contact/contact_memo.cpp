@@ -11,7 +11,7 @@ const ContactMemo::Pair* ContactMemo::find(std::size_t a, std::size_t b) {
 
 void ContactMemo::keep(std::size_t a, std::size_t b, Pair pair) { pairs_[{a, b}] = std::move(pair); }
 
-ContactMemo ContactMemo::moved(const std::vector<std::ptrdiff_t>& new_index) const {
+ContactMemo ContactMemo::renumbered(const std::vector<std::ptrdiff_t>& new_index) const {
   ContactMemo out;
   for (const auto& [key, pair] : pairs_) {
     if (key.first >= new_index.size() || key.second >= new_index.size()) continue;

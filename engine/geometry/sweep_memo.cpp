@@ -53,6 +53,10 @@ std::optional<SweepHit> implied(const std::vector<std::uint32_t>& obstacles, dou
 
 }  // namespace
 
+std::size_t SweepMemo::answer_bytes(const std::vector<std::uint64_t>& key, const Answer& answer) {
+  return (key.size() + answer.obstacles.size() / 2) * sizeof(std::uint64_t) + kEntryBytes;
+}
+
 std::optional<SweepHit> SweepMemo::find(const SweepRequest& request) {
   const std::vector<std::uint64_t> key = sweep_key(request);
   const std::vector<std::uint32_t> obstacles = obstacles_of(request);
@@ -72,7 +76,7 @@ std::optional<SweepHit> SweepMemo::find(const SweepRequest& request) {
 void SweepMemo::keep(const SweepRequest& request, const SweepHit& hit) {
   std::vector<std::uint64_t> key = sweep_key(request);
   Answer answer{obstacles_of(request), request.distance, hit};
-  const std::size_t bytes = (key.size() + answer.obstacles.size() / 2) * sizeof(std::uint64_t) + kEntryBytes;
+  const std::size_t bytes = answer_bytes(key, answer);
   const std::lock_guard<std::mutex> lock(mutex_);
   const auto it = sweeps_.find(key);
   if (it != sweeps_.end() && it->second.kept.size() == kAnswersPerSweep) {
@@ -150,8 +154,7 @@ std::unique_ptr<SweepMemo> SweepMemo::renumbered(const std::vector<std::ptrdiff_
       into.kept.push_back(std::move(b));
     }
     if (into.kept.empty()) continue;
-    for (const Answer& b : into.kept)
-      out->held_ += (renamed.size() + b.obstacles.size() / 2) * sizeof(std::uint64_t) + kEntryBytes;
+    for (const Answer& b : into.kept) out->held_ += answer_bytes(renamed, b);
     into.next = into.kept.size() % kAnswersPerSweep;
     out->sweeps_.emplace(std::move(renamed), std::move(into));
   }

@@ -35,7 +35,7 @@ class ContactMemo {
   /// `new_index[p]` is part p's index there, or −1 where part p does not go on as it is (joined
   /// into a unit, or gone). A pair whose order turns is left out: of two parts alike in size the
   /// first is sampled, so it might not be the same contact (join_parts keeps the order).
-  ContactMemo moved(const std::vector<std::ptrdiff_t>& new_index) const;
+  ContactMemo renumbered(const std::vector<std::ptrdiff_t>& new_index) const;
 
  private:
   std::map<std::pair<std::size_t, std::size_t>, Pair> pairs_;

@@ -71,6 +71,9 @@ class SweepMemo {
   static constexpr std::size_t kAnswersPerSweep = 8;
   /// a map node, its vectors and the bucket, beside the words
   static constexpr std::size_t kEntryBytes = 96;
+  /// What an answer is counted as against the capacity: a word per part moving and per two
+  /// obstacles, and the entry's overhead.
+  static std::size_t answer_bytes(const std::vector<std::uint64_t>& key, const Answer& answer);
   struct Answers {
     std::vector<Answer> kept;
     std::size_t next = 0;  ///< the one to replace when full
